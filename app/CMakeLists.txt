@@ -1,0 +1,4 @@
+# genu-cli: the headless interface of design/cli.md. One file per command under app/cli/.
+file(GLOB genu_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+add_executable(genu-cli ${genu_cli_sources})
+target_link_libraries(genu-cli PRIVATE genu_core genu_warnings)
