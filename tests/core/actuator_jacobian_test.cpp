@@ -1,0 +1,53 @@
+#include "core/model/actuator_jacobian.hpp"
+
+#include "core/model/inverse_kinematics.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace genu::model;
+
+Geometry cf1()
+{
+    GeometryParameters p;
+    p.baseRadius = {0.4, 0.4, 0.4};
+    p.centralOffset = 0.15;
+    p.beta2 = M_PI / 2;
+    p.beta3 = M_PI / 4;
+    p.platformRadius = {0.3, 0.3, 0.3};
+    p.alpha2 = 50.0 * M_PI / 180.0;
+    p.alpha3 = M_PI / 2;
+    return geometryFromParameters(p);
+}
+
+TEST(ActuatorJacobian, MatchesCentralFiniteDifferencesOfInverseKinematics)
+{
+    const Geometry g = cf1();
+    const Pose poses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
+    const double h = 1e-6;
+    for (const Pose& x : poses) {
+        const Eigen::Matrix4d j = actuatorJacobian(g, x);
+        for (int c = 0; c < 4; ++c) {
+            const Pose step = Pose::Unit(c) * h;
+            const Eigen::Vector4d fd = (actuatorLengths(g, x + step) - actuatorLengths(g, x - step)) / (2.0 * h);
+            for (int r = 0; r < 4; ++r) {
+                EXPECT_NEAR(j(r, c), fd[r], 1e-8) << "row " << r << " column " << c << " at " << x.transpose();
+            }
+        }
+    }
+}
+
+TEST(ActuatorJacobian, DoesNotAllocate)
+{
+    const Geometry g = cf1();
+    genu::test::AllocationGuard guard;
+    const Eigen::Matrix4d j = actuatorJacobian(g, Pose(0.02, 0.7, 0.05, 0.02));
+    EXPECT_EQ(guard.allocations(), 0u);
+    EXPECT_TRUE(j.allFinite());
+}
+
+} // namespace

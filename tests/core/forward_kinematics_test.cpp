@@ -1,0 +1,106 @@
+#include "core/model/forward_kinematics.hpp"
+
+#include "core/model/actuator_jacobian.hpp"
+#include "core/model/inverse_kinematics.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace genu::model;
+
+Geometry cf1()
+{
+    GeometryParameters p;
+    p.baseRadius = {0.4, 0.4, 0.4};
+    p.centralOffset = 0.15;
+    p.beta2 = M_PI / 2;
+    p.beta3 = M_PI / 4;
+    p.platformRadius = {0.3, 0.3, 0.3};
+    p.alpha2 = 50.0 * M_PI / 180.0;
+    p.alpha3 = M_PI / 2;
+    return geometryFromParameters(p);
+}
+
+bool withinStrokes(const ActuatorVector& q)
+{
+    const double lo[4] = {0.6537, 0.6474, 0.6502, 0.549};
+    const double hi[4] = {0.9337, 0.9274, 0.9302, 0.829};
+    for (int i = 0; i < 4; ++i) {
+        if (q[i] < lo[i] || q[i] > hi[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+
+TEST(ForwardKinematics, InvertsInverseKinematicsOverSampledWorkspace)
+{
+    const Geometry g = cf1();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> zs(0.62, 0.80), xs(-0.20, 0.15), angles(-0.25, 0.25);
+    int tested = 0;
+    for (int n = 0; n < 4000 && tested < 1000; ++n) {
+        const Pose x(xs(rng), zs(rng), angles(rng), angles(rng));
+        const ActuatorVector q = actuatorLengths(g, x);
+        if (!withinStrokes(q) || std::abs(actuatorJacobian(g, x).determinant()) < 0.015) {
+            continue;
+        }
+        ++tested;
+        // Warm start as at 100 Hz with a few cm and a few degrees of motion in between.
+        const Pose start = x + Pose(0.01, -0.01, 0.03, -0.03);
+        const ForwardKinematicsResult r = forwardKinematics(g, q, start);
+        ASSERT_TRUE(r.converged) << "pose " << x.transpose();
+        EXPECT_EQ(r.status, ForwardKinematicsStatus::Converged);
+        EXPECT_LE(r.residual, 1e-12);
+        EXPECT_LE((r.pose - x).cwiseAbs().maxCoeff(), 1e-10) << "pose " << x.transpose();
+        EXPECT_LE(r.iterations, 8);
+    }
+    EXPECT_GE(tested, 500);
+}
+
+TEST(ForwardKinematics, ReproducesFirstRowOfLabTrr1)
+{
+    const ForwardKinematicsResult r =
+        forwardKinematics(cf1(), ActuatorVector(0.646425, 0.652297, 0.655796, 0.620230), Pose(0.0, 0.70, 0.0, 0.0));
+    ASSERT_TRUE(r.converged);
+    const Pose expected(0.029390, 0.608390, 0.082380, 0.025656);
+    // The lab's files carry 6 decimals: 1 um of actuator rounding moves the pose by a few um/urad.
+    EXPECT_LE((r.pose - expected).cwiseAbs().maxCoeff(), 2e-5);
+}
+
+TEST(ForwardKinematics, ReportsNonFiniteInput)
+{
+    const double nan = std::nan("");
+    const ForwardKinematicsResult r = forwardKinematics(cf1(), ActuatorVector(0.7, nan, 0.7, 0.7), Pose(0.0, 0.7, 0.0, 0.0));
+    EXPECT_FALSE(r.converged);
+    EXPECT_EQ(r.status, ForwardKinematicsStatus::NonFinite);
+    EXPECT_TRUE(r.pose.array().isNaN().all());
+}
+
+TEST(ForwardKinematics, ReportsFailureForUnreachableLengths)
+{
+    // Limbs far longer than the central one cannot close the chain.
+    const ForwardKinematicsResult r = forwardKinematics(cf1(), ActuatorVector(1.9, 0.3, 1.9, 0.6), Pose(0.0, 0.7, 0.0, 0.0));
+    EXPECT_FALSE(r.converged);
+    EXPECT_NE(r.status, ForwardKinematicsStatus::Converged);
+    EXPECT_TRUE(r.pose.array().isNaN().all());
+}
+
+TEST(ForwardKinematics, DoesNotAllocate)
+{
+    const Geometry g = cf1();
+    const Pose x(0.02, 0.70, 0.05, 0.02);
+    const ActuatorVector q = actuatorLengths(g, x);
+    genu::test::AllocationGuard guard;
+    const ForwardKinematicsResult r = forwardKinematics(g, q, Pose(0.0, 0.7, 0.0, 0.0));
+    EXPECT_EQ(guard.allocations(), 0u);
+    EXPECT_TRUE(r.converged);
+}
+
+} // namespace
