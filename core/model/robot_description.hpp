@@ -28,6 +28,8 @@ struct GeometryParameters {
     double beta2 = 0.0, beta3 = 0.0;        // base angles (rad)
     std::array<double, 3> platformRadius{}; // Rp1..Rp3 (m)
     double alpha2 = 0.0, alpha3 = 0.0;      // platform angles (rad)
+
+    bool operator==(const GeometryParameters&) const = default;
 };
 
 // Joint centres derived from GeometryParameters (see geometryFromParameters()).
@@ -35,6 +37,8 @@ struct Geometry {
     std::array<Eigen::Vector3d, 3> baseJoints;     // A1..A3 in F (m)
     double centralOffset = 0.0;                    // d4: A4 = (d4, 0, 0) in F (m)
     std::array<Eigen::Vector3d, 3> platformJoints; // b1..b3 in M (m)
+
+    bool operator==(const Geometry&) const = default;
 };
 
 Geometry geometryFromParameters(const GeometryParameters& p);
@@ -45,11 +49,15 @@ struct InertialBody {
     double mass = 0.0;                                    // kg
     Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero(); // m, link frame
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // kg m^2, about the COM, link frame
+
+    bool operator==(const InertialBody&) const = default;
 };
 
 struct Interval {
     double min = 0.0;
     double max = 0.0;
+
+    bool operator==(const Interval&) const = default;
 };
 
 struct Limits {
@@ -59,6 +67,8 @@ struct Limits {
     double determinantMin = 0.0;     // |det J| below this is near-singular
     double otsAngleMin = 0.0;        // rad, smallest OTS angle below this is near-singular
     std::array<double, kActuatorCount> speedMax{};  // m/s per actuator
+
+    bool operator==(const Limits&) const = default;
 };
 
 // Drive chain of one actuator: command volts -> force, encoder counts -> metres.
@@ -69,6 +79,8 @@ struct Drive {
     double reflectedInertia = 0.0;  // kg, rotor + screw inertia seen at the actuator
     double currentLoopTimeConstant = 0.0; // s
     int dacBits = 12;
+
+    bool operator==(const Drive&) const = default;
 };
 
 // F = Fc tanh(q_dot / v_eps) + Fv q_dot in simulation, Fc sign(q_dot) + Fv q_dot for identification.
@@ -76,17 +88,23 @@ struct Friction {
     double coulomb = 0.0;            // N
     double viscous = 0.0;            // N s/m
     double smoothingVelocity = 0.0;  // v_eps (m/s)
+
+    bool operator==(const Friction&) const = default;
 };
 
 struct Gains {
     Eigen::Vector4d kp = Eigen::Vector4d::Zero(); // N/m
     Eigen::Vector4d kd = Eigen::Vector4d::Zero(); // N s/m
+
+    bool operator==(const Gains&) const = default;
 };
 
 // One term of a base or relevant parameter: coefficient * Phi_G[parameter].
 struct ParameterTerm {
     int parameter = 0;        // index into the 36 gravitational parameters
     double coefficient = 0.0;
+
+    bool operator==(const ParameterTerm&) const = default;
 };
 
 // A relevant parameter (the paper's Table 4): its leading gravitational parameter, whose K_G column
@@ -98,6 +116,17 @@ struct RelevantParameter {
     std::vector<ParameterTerm> terms;
     bool hasIdentifiedValue = false;
     double identifiedValue = 0.0;
+
+    bool operator==(const RelevantParameter&) const = default;
+};
+
+// A value of the description that is not public data but a plausible proposal (robot-model.md):
+// the JSON pointer of the key in the description file and why the value is proposed.
+struct ProposedValue {
+    std::string keyPath; // e.g. "/drives/*/reflected_inertia_kg"; '*' stands for every element
+    std::string note;
+
+    bool operator==(const ProposedValue&) const = default;
 };
 
 struct RobotDescription {
@@ -113,6 +142,10 @@ struct RobotDescription {
     Gains labGains;                     // the lab's later PD+G configuration
     Eigen::Vector4d homePose = Eigen::Vector4d::Zero(); // X = (x_m, z_m, theta, psi)
     std::vector<RelevantParameter> relevantParameters;
+    std::string source;                 // where the data come from (free text)
+    std::vector<ProposedValue> proposed; // in file order
+
+    bool operator==(const RobotDescription&) const = default;
 };
 
 } // namespace genu::model
