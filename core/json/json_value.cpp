@@ -402,12 +402,12 @@ private:
                 advance();
             }
         }
-        return Value(decimalToDouble(text_.substr(start, pos_ - start)));
+        return Value(numberFromText(text_.substr(start, pos_ - start)));
     }
 
     // The grammar is already checked; from_chars is locale-independent. Out of range: overflow gives
     // +-infinity and underflow +-0, told apart by the decimal exponent of the first significant digit.
-    static double decimalToDouble(std::string_view s)
+    static double numberFromText(std::string_view s)
     {
         double result = 0.0;
         const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), result);
