@@ -25,7 +25,10 @@ public:
     Value() = default; // null
     explicit Value(bool b) : data_(b) {}
     explicit Value(double n) : data_(n) {}
+    explicit Value(int n) : data_(static_cast<double>(n)) {}
     explicit Value(std::string s) : data_(std::move(s)) {}
+    // Without this, a string literal would convert to bool.
+    explicit Value(const char* s) : data_(std::string(s)) {}
     explicit Value(Array a) : data_(std::move(a)) {}
     explicit Value(Object o) : data_(std::move(o)) {}
 

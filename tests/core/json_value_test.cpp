@@ -151,6 +151,15 @@ TEST(JsonValue, ReadsWhatJsonWriterWrites)
     EXPECT_TRUE(v.find("v")->asArray()[1].isNull());
 }
 
+TEST(JsonValue, BuildsValuesInCode)
+{
+    const Value object(Value::Object{{"name", Value("CF1")}, {"n", Value(3)}, {"x", Value(0.5)}, {"ok", Value(true)},
+                                     {"list", Value(Value::Array{Value(), Value(std::string("s"))})}});
+    EXPECT_EQ(object, genu::json::parse(R"({"name": "CF1", "n": 3, "x": 0.5, "ok": true, "list": [null, "s"]})"));
+    EXPECT_TRUE(Value("text").isString());
+    EXPECT_EQ(object.line(), 0);
+}
+
 TEST(JsonValue, AccessorThrowsWhenTypeDiffers)
 {
     const Value v = genu::json::parse("[1]");
