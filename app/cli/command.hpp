@@ -15,11 +15,13 @@ struct Command {
 
 // Every command, in the order `genu-cli --help` lists them. Each is defined in app/cli/<name>_command.cpp.
 Command demoCommand();
+Command identifyCommand();
 
 inline std::vector<Command> allCommands()
 {
     return {
         demoCommand(),
+        identifyCommand(),
     };
 }
 
