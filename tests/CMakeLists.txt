@@ -50,6 +50,9 @@ genu_add_test_suite(genu_cli_tests cli cli)
 if(TARGET genu_cli_tests)
   add_dependencies(genu_cli_tests genu-cli)
 endif()
+if(TARGET genu_hardware)
+  add_subdirectory(hardware)
+endif()
 
 add_test(NAME layering.IncludesRespectLayers
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh" "${PROJECT_SOURCE_DIR}")

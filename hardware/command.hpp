@@ -1,0 +1,35 @@
+#pragma once
+
+// What the GUI asks of the worker, through the commands ring (GUI -> worker). Trivially copyable:
+// it crosses threads by value.
+
+#include <array>
+#include <cstdint>
+#include <type_traits>
+
+namespace genu::hardware {
+
+enum class CommandType : std::uint8_t {
+    Start,           // begin the planned exercise
+    Pause,           // hold where the robot is, with gravity compensation
+    Resume,          // continue after a pause, re-planned from the measured pose
+    Stop,            // decelerate along the path to rest, then hold
+    EmergencyStop,   // controlled stop within one period budget, then hold
+    SetGains,        // new Kp, Kd (reached gradually by the controller)
+    SwitchEstimator, // hand control to another configured estimator
+    ClearFault,      // recover after a fault: reset estimator and controller, re-plan
+};
+
+const char* commandTypeName(CommandType type) noexcept;
+
+struct Command {
+    CommandType type = CommandType::Stop;
+    std::uint32_t sequence = 0;   // set by the sender, echoed in the events that answer it
+    std::array<double, 4> kp{};   // SetGains: Kp per actuator (N/m)
+    std::array<double, 4> kd{};   // SetGains: Kd per actuator (N s/m)
+    std::int32_t estimator = 0;   // SwitchEstimator: index into the estimators the app configured
+};
+
+static_assert(std::is_trivially_copyable_v<Command>);
+
+} // namespace genu::hardware
