@@ -1,0 +1,454 @@
+#include "hardware/worker.hpp"
+
+#include "hardware/replay_robot.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+namespace {
+
+using namespace genu::hardware;
+using genu::model::ActuatorVector;
+using genu::telemetry::Sample;
+
+constexpr std::int64_t kPeriodNs = 10'000'000; // 100 Hz
+
+// A robot whose q_ind is 1 mm per read plus the last force / 1000, so that a test sees what was read
+// and written; it reports a fault from a chosen read on.
+class FakeRobot final : public RobotIo {
+public:
+    void configure(double) override {}
+    void activate() override {}
+    void deactivate() noexcept override {}
+    RobotReading read() noexcept override
+    {
+        RobotReading reading;
+        reading.q = ActuatorVector::Constant(1e-3 * static_cast<double>(reads)) + lastForce / 1000.0;
+        reading.status = reads >= faultFromRead ? RobotStatus::Faulted : RobotStatus::Ok;
+        reading.fault = reads >= faultFromRead ? RobotFault::DriveFault : RobotFault::None;
+        ++reads;
+        return reading;
+    }
+    void write(const ActuatorVector& tau) noexcept override
+    {
+        lastForce = tau;
+        ++writes;
+    }
+    void setHeartbeat(bool high) noexcept override
+    {
+        toggles += high != heartbeat ? 1 : 0;
+        heartbeat = high;
+    }
+    void onError() noexcept override { ++errors; }
+    RobotFault fault() const noexcept override { return RobotFault::None; }
+
+    std::uint64_t faultFromRead = ~std::uint64_t{0};
+    std::uint64_t reads = 0;
+    std::uint64_t writes = 0;
+    std::uint64_t toggles = 0;
+    std::uint64_t errors = 0;
+    bool heartbeat = false;
+    ActuatorVector lastForce = ActuatorVector::Zero();
+};
+
+// Commands tau = -100 (q - 0.01) and counts what it saw; tests add behaviour through hooks.
+struct RecordingHandler final : TickHandler {
+    void onTick(const TickInput& input, TickOutput& output) noexcept override
+    {
+        ++ticks;
+        lastInput = input;
+        for (const Command& command : input.commands) {
+            if (command.type == CommandType::EmergencyStop) {
+                emergencyStopTick = input.tick;
+            }
+        }
+        output.tau = -100.0 * (input.reading.q - ActuatorVector::Constant(0.01));
+        output.sample.stage = static_cast<std::int32_t>(input.tick % 3);
+        if (input.tick % 3 == 0) {
+            output.raise(EventCode::StageChanged, output.sample.stage);
+        }
+        holdSeen = holdSeen || input.holdRequested;
+        if (clock != nullptr && input.tick >= lateFrom && input.tick < lateUntil) {
+            clock->advanceNs(lateByNs);
+        }
+    }
+
+    std::uint64_t ticks = 0;
+    TickInput lastInput;
+    std::uint64_t emergencyStopTick = ~std::uint64_t{0};
+    bool holdSeen = false;
+    VirtualClock* clock = nullptr;
+    std::uint64_t lateFrom = 0;
+    std::uint64_t lateUntil = 0;
+    std::int64_t lateByNs = 0;
+};
+
+std::vector<Sample> drainAll(SpscRing<Sample>& ring)
+{
+    std::vector<Sample> samples;
+    Sample sample;
+    while (ring.pop(sample)) {
+        samples.push_back(sample);
+    }
+    return samples;
+}
+
+std::vector<Event> drainEvents(SpscRing<Event>& ring)
+{
+    std::vector<Event> events;
+    Event event;
+    while (ring.pop(event)) {
+        events.push_back(event);
+    }
+    return events;
+}
+
+TEST(Worker, RunsTicksOnTheVirtualClockAtExactlyThePeriod)
+{
+    FakeRobot robot;
+    VirtualClock clock(5'000'000);
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(50);
+
+    EXPECT_EQ(worker.ticks(), 50u);
+    EXPECT_EQ(handler.ticks, 50u);
+    EXPECT_EQ(robot.reads, 50u);
+    EXPECT_EQ(robot.writes, 50u);
+    EXPECT_EQ(robot.toggles, 50u);
+    EXPECT_EQ(clock.nowNs(), 5'000'000 + 49 * kPeriodNs);
+    EXPECT_DOUBLE_EQ(handler.lastInput.t, 0.49);
+    EXPECT_DOUBLE_EQ(handler.lastInput.dt, 0.01);
+    EXPECT_EQ(worker.statistics().ticks(), 50u);
+    EXPECT_EQ(worker.statistics().missedDeadlines(), 0u);
+    EXPECT_EQ(worker.statistics().periodJitter().maxNs(), 0);
+    EXPECT_EQ(worker.faults(), 0u);
+
+    const auto gui = drainAll(worker.guiSamples());
+    const auto recorded = drainAll(worker.recordedSamples());
+    ASSERT_EQ(gui.size(), 50u);
+    ASSERT_EQ(recorded.size(), 50u);
+    for (std::size_t k = 0; k < recorded.size(); ++k) {
+        EXPECT_EQ(recorded[k].tick, k);
+        EXPECT_DOUBLE_EQ(recorded[k].t, 0.01 * static_cast<double>(k));
+        EXPECT_EQ(recorded[k].stage, static_cast<std::int32_t>(k % 3));
+        EXPECT_EQ(recorded[k].flags, 0u);
+        EXPECT_EQ(gui[k].tick, k);
+    }
+    // The sample carries what was read and what was written in that tick.
+    EXPECT_DOUBLE_EQ(recorded[1].q[0], 1e-3 + recorded[0].tau[0] / 1000.0);
+    EXPECT_DOUBLE_EQ(recorded[1].tau[2], -100.0 * (recorded[1].q[2] - 0.01));
+}
+
+TEST(Worker, TwoRunsOnTheVirtualClockPublishTheSameSamples)
+{
+    auto run = [] {
+        FakeRobot robot;
+        VirtualClock clock;
+        RecordingHandler handler;
+        Worker worker(robot, clock, handler);
+        worker.begin();
+        worker.runTicks(200);
+        return drainAll(worker.recordedSamples());
+    };
+    const auto first = run();
+    const auto second = run();
+    ASSERT_EQ(first.size(), 200u);
+    ASSERT_EQ(second.size(), 200u);
+    for (std::size_t k = 0; k < first.size(); ++k) {
+        EXPECT_EQ(first[k].q, second[k].q);
+        EXPECT_EQ(first[k].tau, second[k].tau);
+        EXPECT_EQ(first[k].t, second[k].t);
+    }
+}
+
+TEST(Worker, EmergencyStopCommandReachesTheVeryNextTick)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(7);
+    Command command;
+    command.type = CommandType::EmergencyStop;
+    command.sequence = 42;
+    ASSERT_TRUE(worker.commands().push(command));
+    worker.runTicks(1);
+    EXPECT_EQ(handler.emergencyStopTick, 7u);
+    ASSERT_EQ(handler.lastInput.commands.size(), 1u);
+    worker.runTicks(1);
+    EXPECT_TRUE(handler.lastInput.commands.empty());
+
+    bool acknowledged = false;
+    for (const Event& event : drainEvents(worker.events())) {
+        if (event.code == EventCode::CommandReceived) {
+            acknowledged = true;
+            EXPECT_EQ(event.sequence, 42u);
+            EXPECT_EQ(event.tick, 7u);
+            EXPECT_EQ(event.value, static_cast<std::int64_t>(CommandType::EmergencyStop));
+        }
+    }
+    EXPECT_TRUE(acknowledged);
+}
+
+TEST(Worker, PassesTheHandlersEventsOnWithTheirTick)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(7);
+    std::vector<std::uint64_t> stageTicks;
+    for (const Event& event : drainEvents(worker.events())) {
+        if (event.code == EventCode::StageChanged) {
+            stageTicks.push_back(event.tick);
+            EXPECT_EQ(event.priority, EventPriority::Low);
+        }
+    }
+    EXPECT_EQ(stageTicks, (std::vector<std::uint64_t>{0, 3, 6}));
+}
+
+TEST(Worker, SeveralConsecutiveLateTicksLatchADeadlineFault)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    handler.clock = &clock;
+    // Ticks 5 and 6 take 1.2 periods: two misses in a row, below the limit of three.
+    handler.lateFrom = 5;
+    handler.lateUntil = 7;
+    handler.lateByNs = kPeriodNs * 12 / 10;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(10);
+    EXPECT_EQ(worker.statistics().missedDeadlines(), 2u);
+    EXPECT_EQ(worker.statistics().maxConsecutiveMisses(), 2u);
+    EXPECT_EQ(worker.faults(), 0u);
+
+    // Ticks 20..22 late: the third miss in a row (tick 22) latches the fault; tick 23 is told.
+    handler.lateFrom = 20;
+    handler.lateUntil = 23;
+    worker.runTicks(14);
+    EXPECT_EQ(worker.faults(), kWorkerFaultDeadline);
+    EXPECT_EQ(handler.lastInput.tick, 23u);
+    EXPECT_EQ(handler.lastInput.faults, kWorkerFaultDeadline);
+
+    const auto samples = drainAll(worker.recordedSamples());
+    ASSERT_EQ(samples.size(), 24u);
+    EXPECT_NE(samples[5].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
+    EXPECT_EQ(samples[7].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
+    EXPECT_NE(samples[22].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
+    EXPECT_EQ(samples[22].flags & genu::telemetry::kFlagFault, 0u);
+    EXPECT_NE(samples[23].flags & genu::telemetry::kFlagFault, 0u);
+    EXPECT_EQ(samples[23].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
+
+    std::vector<Event> faults;
+    for (const Event& event : drainEvents(worker.events())) {
+        if (event.code == EventCode::DeadlineFault) {
+            faults.push_back(event);
+        }
+    }
+    ASSERT_EQ(faults.size(), 1u);
+    EXPECT_EQ(faults[0].tick, 22u);
+    EXPECT_EQ(faults[0].priority, EventPriority::High);
+    EXPECT_EQ(faults[0].value, 3);
+}
+
+TEST(Worker, ATickLongerThanTwoPeriodsSkipsThePassedReleases)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    handler.clock = &clock;
+    handler.lateFrom = 3;
+    handler.lateUntil = 4;
+    handler.lateByNs = kPeriodNs * 35 / 10;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(6);
+    // Tick 3 ends at 6.5 T: releases 4 and 5 passed, tick 4 runs at once for release 6.
+    EXPECT_EQ(worker.statistics().skippedReleases(), 2u);
+    EXPECT_EQ(worker.faults(), 0u);
+    const auto samples = drainAll(worker.recordedSamples());
+    ASSERT_EQ(samples.size(), 6u);
+    EXPECT_DOUBLE_EQ(samples[4].t, 0.06);
+    EXPECT_DOUBLE_EQ(samples[5].t, 0.07);
+    // Only tick 3 missed: tick 4 started 0.5 T after its (re-aligned) release and met its deadline.
+    EXPECT_EQ(worker.statistics().missedDeadlines(), 1u);
+    EXPECT_EQ(worker.statistics().overruns(), 1u);
+}
+
+TEST(Worker, ARecordingBacklogRaisesAnAlarmAndAsksForAHoldBeforeAnySampleIsLost)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    const std::size_t capacity = worker.recordedSamples().capacity();
+    const std::size_t margin = worker.holdMarginSlots();
+    EXPECT_GE(capacity, 6000u); // >= 60 s at 100 Hz
+    EXPECT_EQ(margin, 500u);    // 5 s
+    worker.begin();
+    // The recorder stalls: the hold is asked for while a margin is still free.
+    worker.runTicks(capacity - margin);
+    EXPECT_FALSE(handler.holdSeen);
+    worker.runTicks(1);
+    EXPECT_TRUE(handler.holdSeen);
+    EXPECT_TRUE(worker.holdRequested());
+    EXPECT_EQ(worker.samplesLost(), 0u);
+    EXPECT_EQ(worker.faults(), 0u);
+
+    std::size_t backlogAlarms = 0;
+    for (const Event& event : drainEvents(worker.events())) {
+        if (event.code == EventCode::RecordingBacklog) {
+            ++backlogAlarms;
+            EXPECT_EQ(event.priority, EventPriority::Medium);
+            EXPECT_EQ(event.tick, capacity - margin);
+        }
+    }
+    EXPECT_EQ(backlogAlarms, 1u);
+    // The undrained events ring filled with stage changes; the alarm still found room.
+    EXPECT_GT(worker.eventsDropped(), 0u);
+
+    // The recorder catches up: the request is lifted once twice the margin is free.
+    std::vector<Sample> batch(capacity);
+    std::size_t drained = worker.recordedSamples().popInto(batch);
+    EXPECT_EQ(drained, capacity - margin + 1);
+    worker.runTicks(1);
+    EXPECT_FALSE(worker.holdRequested());
+    EXPECT_FALSE(handler.lastInput.holdRequested);
+    bool recovered = false;
+    for (const Event& event : drainEvents(worker.events())) {
+        recovered = recovered || event.code == EventCode::RecordingRecovered;
+    }
+    EXPECT_TRUE(recovered);
+}
+
+TEST(Worker, ASampleThatCannotBeRecordedIsCountedLatchedAndAlarmedOnce)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    const std::size_t capacity = worker.recordedSamples().capacity();
+    worker.begin();
+    worker.runTicks(capacity + 5);
+    EXPECT_EQ(worker.samplesLost(), 5u);
+    EXPECT_EQ(worker.recordedSamples().dropped(), 5u);
+    EXPECT_NE(worker.faults() & kWorkerFaultRecording, 0u);
+    std::size_t lostAlarms = 0;
+    for (const Event& event : drainEvents(worker.events())) {
+        if (event.code == EventCode::RecordingLost) {
+            ++lostAlarms;
+            EXPECT_EQ(event.priority, EventPriority::High);
+            EXPECT_EQ(event.value, 1);
+        }
+    }
+    EXPECT_EQ(lostAlarms, 1u);
+}
+
+TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
+{
+    FakeRobot robot;
+    robot.faultFromRead = 4;
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(4);
+    EXPECT_EQ(robot.errors, 0u);
+    worker.runTicks(3);
+    EXPECT_EQ(robot.errors, 1u);
+    EXPECT_EQ(worker.faults(), kWorkerFaultRobot);
+    EXPECT_EQ(handler.lastInput.reading.status, RobotStatus::Faulted);
+    std::vector<Event> robotFaults;
+    for (const Event& event : drainEvents(worker.events())) {
+        if (event.code == EventCode::RobotFault) {
+            robotFaults.push_back(event);
+        }
+    }
+    ASSERT_EQ(robotFaults.size(), 1u);
+    EXPECT_EQ(robotFaults[0].tick, 4u);
+    EXPECT_EQ(robotFaults[0].value, static_cast<std::int64_t>(RobotFault::DriveFault));
+}
+
+TEST(Worker, TicksAllocateNothingAfterBegin)
+{
+    std::vector<ActuatorVector> rows;
+    for (int k = 0; k < 3000; ++k) {
+        rows.push_back(ActuatorVector::Constant(0.3 + 1e-5 * k));
+    }
+    ReplayRobot robot(rows, 0.01, 2000);
+    robot.configure(0.01);
+    robot.activate();
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(10);
+    Command command;
+    command.type = CommandType::SetGains;
+    worker.commands().push(command);
+    std::array<Sample, 64> gui{};
+    std::array<Event, 64> events{};
+    {
+        genu::test::AllocationGuard guard;
+        for (int burst = 0; burst < 100; ++burst) {
+            worker.runTicks(10);
+            worker.guiSamples().popInto(gui);
+            worker.events().popInto(events);
+        }
+        EXPECT_EQ(guard.allocations(), 0u);
+    }
+    EXPECT_EQ(worker.ticks(), 1010u);
+    EXPECT_EQ(robot.writes(), 1010u);
+}
+
+TEST(Worker, RunsOnItsOwnThreadOnTheRealClockUntilStopped)
+{
+    FakeRobot robot;
+    RealClock clock;
+    RecordingHandler handler;
+    WorkerSettings settings;
+    settings.periodSeconds = 0.001;
+    Worker worker(robot, clock, handler, settings);
+    RealtimeOptions options;
+    options.memory = MemoryLocking::Leave;
+    options.priority = 10;
+    worker.start(options);
+    while (worker.ticks() < 20) {
+        clock.sleepUntilNs(clock.nowNs() + 1'000'000);
+    }
+    worker.stop();
+    const std::uint64_t ticks = worker.ticks();
+    EXPECT_GE(ticks, 20u);
+    EXPECT_EQ(worker.statistics().ticks(), ticks);
+    EXPECT_EQ(robot.writes, ticks);
+    const auto samples = drainAll(worker.recordedSamples());
+    ASSERT_EQ(samples.size(), ticks);
+    EXPECT_EQ(samples.back().tick, ticks - 1);
+}
+
+TEST(Worker, RejectsAPeriodOutsideOneMillisecondToOneSecond)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    WorkerSettings settings;
+    settings.periodSeconds = 0.0005;
+    EXPECT_THROW(Worker(robot, clock, handler, settings), std::invalid_argument);
+    settings.periodSeconds = 0.01;
+    settings.recordingSeconds = 30.0;
+    EXPECT_THROW(Worker(robot, clock, handler, settings), std::invalid_argument);
+    settings.recordingSeconds = 60.0;
+    settings.maxConsecutiveMisses = 0;
+    EXPECT_THROW(Worker(robot, clock, handler, settings), std::invalid_argument);
+}
+
+} // namespace
