@@ -1,5 +1,6 @@
 #include "core/json/json_value.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <limits>

@@ -646,7 +646,9 @@ RobotDescription parseRobotDescription(std::string_view jsonText)
 
 RobotDescription defaultRobotDescription()
 {
-    return parseRobotDescription(builtinRobotDescriptionJson());
+    // Parsed once: tests and commands ask for it often, and the text never changes.
+    static const RobotDescription builtin = parseRobotDescription(builtinRobotDescriptionJson());
+    return builtin;
 }
 
 std::string robotDescriptionToJson(const RobotDescription& d)
