@@ -1,5 +1,6 @@
 #include "core/model/robot_description_loader.hpp"
 
+#include "core/json/json_value.hpp"
 #include "core/model/builtin_robot_description.hpp"
 #include "core/model/gravity_parameter_names.hpp"
 
@@ -127,6 +128,12 @@ TEST(RobotDescriptionLoader, RoundTripsThroughJson)
     EXPECT_EQ(robotDescriptionToJson(back), text);
     // Degrees are written as the file had them, not as a long conversion artefact.
     EXPECT_NE(text.find("\"alpha2_deg\": 50,"), std::string::npos) << text;
+}
+
+TEST(RobotDescriptionLoader, WritesTheBuiltinFileBackKeyForKey)
+{
+    // Same keys in the same order with the same numbers: only the layout may differ.
+    EXPECT_EQ(genu::json::parse(robotDescriptionToJson(defaultRobotDescription())), genu::json::parse(builtinRobotDescriptionJson()));
 }
 
 TEST(RobotDescriptionLoader, RoundTripsEveryField)
