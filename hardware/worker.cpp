@@ -130,6 +130,19 @@ void Worker::latch(WorkerFault fault, EventCode code, std::int64_t value) noexce
     }
 }
 
+void Worker::clearFaults(const RobotReading& reading) noexcept
+{
+    // A latch is released only when its cause has gone; the rest stay latched.
+    std::uint32_t cleared = kWorkerFaultDeadline;
+    if (reading.status != RobotStatus::Faulted) {
+        cleared |= kWorkerFaultRobot;
+    }
+    if (recorded_.freeSlots() > 0) {
+        cleared |= kWorkerFaultRecording;
+    }
+    faults_.fetch_and(~cleared, std::memory_order_acq_rel);
+}
+
 void Worker::tick() noexcept
 {
     const std::int64_t startNs = clock_.nowNs();
@@ -143,6 +156,11 @@ void Worker::tick() noexcept
     }
 
     const RobotReading reading = robot_.read();
+    for (std::size_t i = 0; i < commandCount; ++i) {
+        if (commandBuffer_[i].type == CommandType::ClearFault) {
+            clearFaults(reading);
+        }
+    }
     if (reading.status == RobotStatus::Faulted && (faults() & kWorkerFaultRobot) == 0) {
         robot_.onError();
         latch(kWorkerFaultRobot, EventCode::RobotFault, static_cast<std::int64_t>(reading.fault));

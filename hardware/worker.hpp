@@ -29,7 +29,8 @@ namespace genu::hardware {
 inline constexpr std::size_t kMaxCommandsPerTick = 16; // more wait for the next tick
 inline constexpr std::size_t kMaxEventsPerTick = 8;    // a handler's events per tick
 
-// Faults the worker latches (bits of Worker::faults() and TickInput::faults).
+// Faults the worker latches (bits of Worker::faults() and TickInput::faults) until a ClearFault
+// command finds their cause gone; the command reaches the handler in the same tick.
 enum WorkerFault : std::uint32_t {
     kWorkerFaultDeadline = 1u << 0,  // maxConsecutiveMisses deadlines missed in a row
     kWorkerFaultRobot = 1u << 1,     // the backend reported a fault
@@ -151,6 +152,8 @@ public:
 private:
     void tick() noexcept;
     void latch(WorkerFault fault, EventCode code, std::int64_t value) noexcept;
+    // CommandType::ClearFault: the recovery the supervisor then carries out (re-plan, reset).
+    void clearFaults(const RobotReading& reading) noexcept;
     void publish(EventCode code, std::int64_t value, std::uint32_t sequence = 0) noexcept;
     void push(const Event& event) noexcept;
 

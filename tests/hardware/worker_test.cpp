@@ -258,6 +258,16 @@ TEST(Worker, SeveralConsecutiveLateTicksLatchADeadlineFault)
     EXPECT_EQ(faults[0].tick, 22u);
     EXPECT_EQ(faults[0].priority, EventPriority::High);
     EXPECT_EQ(faults[0].value, 3);
+
+    // Latched until cleared; once the ticks are on time again ClearFault releases it at once.
+    worker.runTicks(5);
+    EXPECT_EQ(worker.faults(), kWorkerFaultDeadline);
+    Command clear;
+    clear.type = CommandType::ClearFault;
+    worker.commands().push(clear);
+    worker.runTicks(1);
+    EXPECT_EQ(handler.lastInput.faults, 0u);
+    EXPECT_EQ(worker.faults(), 0u);
 }
 
 TEST(Worker, ATickLongerThanTwoPeriodsSkipsThePassedReleases)
@@ -376,6 +386,19 @@ TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
     ASSERT_EQ(robotFaults.size(), 1u);
     EXPECT_EQ(robotFaults[0].tick, 4u);
     EXPECT_EQ(robotFaults[0].value, static_cast<std::int64_t>(RobotFault::DriveFault));
+
+    // ClearFault cannot release it while the robot still reports the fault.
+    Command clear;
+    clear.type = CommandType::ClearFault;
+    worker.commands().push(clear);
+    worker.runTicks(1);
+    EXPECT_EQ(worker.faults(), kWorkerFaultRobot);
+    EXPECT_EQ(robot.errors, 1u);
+    robot.faultFromRead = ~std::uint64_t{0};
+    worker.commands().push(clear);
+    worker.runTicks(1);
+    EXPECT_EQ(worker.faults(), 0u);
+    EXPECT_EQ(handler.lastInput.faults, 0u);
 }
 
 TEST(Worker, TicksAllocateNothingAfterBegin)
