@@ -53,6 +53,9 @@ endif()
 if(TARGET genu_hardware)
   add_subdirectory(hardware)
 endif()
+if(TARGET genu_database)
+  add_subdirectory(database)
+endif()
 
 add_test(NAME layering.IncludesRespectLayers
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh" "${PROJECT_SOURCE_DIR}")

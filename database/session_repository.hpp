@@ -1,0 +1,112 @@
+#pragma once
+
+#include "core/telemetry/sample.hpp"
+#include "database/access_control.hpp"
+#include "database/audit_log.hpp"
+#include "database/connection.hpp"
+
+#include <chrono>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace genu::database {
+
+enum class SessionStatus { Running, Completed, Stopped, Aborted, Interrupted };
+std::string statusName(SessionStatus status);
+std::optional<SessionStatus> statusFromName(const std::string& name);
+
+// What a session records before its first sample (clinical.md "Everything recorded").
+struct SessionStart {
+    std::int64_t patientId = 0;
+    std::int64_t protocolVersionId = 0;
+    std::string side;                  // left or right
+    double rateHz = 100.0;             // control rate
+    std::string robotDescription;      // the description JSON the worker ran with
+    std::string softwareVersion;
+    std::string estimator;             // wls, rls, or none
+    std::string estimatorParameters;   // JSON object
+    std::string gains;                 // JSON object
+};
+
+struct SessionRecord {
+    std::int64_t id = 0;
+    std::int64_t patientId = 0;
+    std::string patient;               // record number, or the pseudonym for researchers
+    std::string protocol;
+    int protocolVersion = 0;
+    std::int64_t protocolVersionId = 0;
+    std::string therapist;
+    std::string side;
+    SessionStatus status = SessionStatus::Running;
+    std::string startedAt;
+    std::string endedAt;               // empty while running
+    double rateHz = 0.0;
+    std::string robotDescription;
+    std::string softwareVersion;
+    std::string estimator;
+    std::string estimatorParameters;
+    std::string gains;
+    std::string summary;               // JSON object (metrics as in `experiment`), empty until finished
+    std::int64_t samples = 0;
+    std::optional<double> lastT;
+    std::optional<double> legMassKg;   // summary.leg_mass_kg when present
+};
+
+struct SessionEvent {
+    std::int64_t id = 0;
+    double t = 0.0;
+    std::string kind;                  // event, alarm, stage, annotation
+    std::string priority;              // none, low, medium, high
+    std::string text;
+    std::string user;                  // empty for the worker's own events
+    std::string createdAt;
+};
+
+// A window of session time in s; open ends by default.
+struct TimeWindow {
+    std::optional<double> from;
+    std::optional<double> to;
+};
+
+enum class ExportFormat { Csv, Json };
+
+// Sessions: created running by a therapist, filled by the SessionRecorder, finished with a status
+// and summary. Reads for therapists and (pseudonymised) researchers; every call audited.
+class SessionRepository {
+public:
+    SessionRepository(Connection& connection, AuditLog& audit) : connection_(connection), audit_(audit) {}
+
+    std::int64_t create(const Actor& actor, const SessionStart& start);
+    // STATUS is completed, stopped or aborted; SUMMARY a JSON object (or empty).
+    void finish(const Actor& actor, std::int64_t id, SessionStatus status, const std::string& summary);
+    void addEvent(const Actor& actor, std::int64_t id, double t, const std::string& kind, const std::string& priority,
+                  const std::string& text);
+
+    // Newest first; PATIENT (a record number) restricts to one patient (therapists only).
+    std::vector<SessionRecord> list(const Actor& actor, const std::optional<std::string>& patientMrn);
+    SessionRecord get(const Actor& actor, std::int64_t id);
+    std::vector<SessionEvent> events(const Actor& actor, std::int64_t id);
+    std::vector<telemetry::Sample> samples(const Actor& actor, std::int64_t id, const TimeWindow& window);
+    // CSV: one header line (sampleColumnNames()), one row per tick, 17 significant digits.
+    // JSON: {session{...}, events[...], columns[...], samples[[...], ...]}. Streams; returns the rows.
+    std::size_t exportSession(const Actor& actor, std::int64_t id, ExportFormat format, const TimeWindow& window,
+                              std::ostream& out);
+
+    // Sessions left 'running' by a process that died: on this host the owner process is gone, on
+    // another host no heartbeat for HEARTBEATTIMEOUT. Marks them interrupted (ended at the last
+    // heartbeat), audited as Genu itself; returns their ids. Data up to the crash stays as written.
+    std::vector<std::int64_t> markInterrupted(std::chrono::seconds heartbeatTimeout);
+
+private:
+    std::vector<SessionRecord> select(const Actor& actor, const QString& where, const std::vector<std::string>& binds,
+                                      std::optional<std::int64_t> id);
+    void forEachChunk(std::int64_t id, const TimeWindow& window, const std::function<void(const telemetry::Sample&)>& visit);
+
+    Connection& connection_;
+    AuditLog& audit_;
+};
+
+} // namespace genu::database
