@@ -39,12 +39,11 @@ std::size_t holdMargin(const WorkerSettings& settings)
     return slotsFor(settings.holdMarginSeconds, settings.periodSeconds);
 }
 
-std::uint32_t checkedMisses(const WorkerSettings& settings)
+void checkMisses(const WorkerSettings& settings)
 {
     if (settings.maxConsecutiveMisses == 0) {
         throw std::invalid_argument("maxConsecutiveMisses must be at least 1");
     }
-    return settings.maxConsecutiveMisses;
 }
 
 } // namespace
@@ -79,7 +78,7 @@ Worker::Worker(RobotIo& robot, Clock& clock, TickHandler& handler, const WorkerS
       recorded_(recordingCapacity(settings)), events_(settings.eventRingCapacity),
       eventReserveSlots_(events_.capacity() / 4), statistics_(periodNs_)
 {
-    checkedMisses(settings);
+    checkMisses(settings);
 }
 
 Worker::~Worker() { stop(); }

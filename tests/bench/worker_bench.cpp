@@ -44,16 +44,18 @@ void report(benchmark::State& state, const LoopStatistics& statistics, const Rea
     state.counters["wake_max_us"] = static_cast<double>(statistics.wakeLatency().maxNs()) / 1e3;
     state.counters["missed"] = static_cast<double>(statistics.missedDeadlines());
     state.counters["max_in_row"] = static_cast<double>(statistics.maxConsecutiveMisses());
+    state.counters["skipped"] = static_cast<double>(statistics.skippedReleases());
     state.counters["fifo"] = granted.fifo ? 1.0 : 0.0;
     state.counters["mlocked"] = granted.memoryLocked ? 1.0 : 0.0;
     state.SetLabel(std::string("kernel ") + kernelPreemptionName(granted.kernel.preemption));
 }
 
-// The baseline: nothing but the absolute-deadline sleep, on the same kind of thread.
+// The baseline: nothing but the absolute-deadline sleep, on the same kind of thread, re-aligned like
+// the worker when it falls more than a period behind, so that both count missed deadlines alike.
 void BareSleepLoop(benchmark::State& state)
 {
     const std::int64_t periodNs = state.range(0) * 1000;
-    const auto ticks = static_cast<std::uint64_t>(runSeconds() * 1e9 / static_cast<double>(periodNs));
+    const auto runNs = static_cast<std::int64_t>(runSeconds() * 1e9);
     LoopStatistics statistics(periodNs);
     RealtimeReport granted;
     for (auto _ : state) {
@@ -63,11 +65,17 @@ void BareSleepLoop(benchmark::State& state)
             [&] {
                 RealClock clock;
                 std::int64_t release = clock.nowNs();
-                for (std::uint64_t k = 0; k < ticks; ++k) {
+                const std::int64_t end = release + runNs;
+                while (release < end) {
                     clock.sleepUntilNs(release);
                     const std::int64_t start = clock.nowNs();
                     statistics.record(release, start, clock.nowNs());
                     release += periodNs;
+                    const std::int64_t behind = clock.nowNs() - release;
+                    if (behind >= periodNs) {
+                        release += behind / periodNs * periodNs;
+                        statistics.recordSkippedReleases(static_cast<std::uint64_t>(behind / periodNs));
+                    }
                 }
             },
             realtimeOptions());
@@ -133,7 +141,6 @@ void WorkerLoop(benchmark::State& state)
         lost = worker->samplesLost();
     }
     report(state, worker->statistics(), granted);
-    state.counters["skipped"] = static_cast<double>(worker->statistics().skippedReleases());
     state.counters["samples_lost"] = static_cast<double>(lost);
 }
 
