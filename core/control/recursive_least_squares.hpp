@@ -1,0 +1,60 @@
+#pragma once
+
+// Recursive least squares with a forgetting factor, the paper's Algorithm 2 (eq. 28-33), exactly as
+// design/algorithms.md states it:
+//   Lambda = Sigma / lambda_f if max eigenvalue(Sigma / lambda_f) < vt, else Sigma
+//   S_k = K_E Lambda K_E^T + V,  G_k = Lambda K_E^T S_k^-1
+//   theta += G_k (tau_E - K_E theta),  Sigma = Lambda - G_k K_E Lambda
+// The variance gate is what stops windup when excitation stops: Sigma grows by 1/lambda_f per tick
+// only while its largest eigenvalue stays below vt lambda_f. Sigma is updated in the Joseph form
+// (I - G K) Lambda (I - G K)^T + G V G^T, algebraically equal to the line above for this G, and
+// symmetrized, so that it stays symmetric positive definite over hours of ticks.
+
+#include "core/control/estimator.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace genu::control {
+
+struct RecursiveLeastSquaresOptions {
+    Eigen::VectorXd theta0;          // initial estimate, EP x 1
+    double forgettingFactor = 0.999; // lambda_f in (0, 1]
+    double varianceThreshold = 0.001; // vt: bound on the largest eigenvalue of Sigma / lambda_f, >= 0
+    Eigen::Matrix4d noiseCovariance = 0.01 * Eigen::Matrix4d::Identity(); // V (N^2), positive definite
+    Eigen::MatrixXd initialCovariance; // Sigma0, EP x EP positive definite; empty: 1e-5 I_EP
+};
+
+class RecursiveLeastSquares final : public Estimator {
+public:
+    // Throws std::invalid_argument on invalid options.
+    void configure(const RecursiveLeastSquaresOptions& options);
+
+    EstimatorKind kind() const noexcept override { return EstimatorKind::RecursiveLeastSquares; }
+    int parameterCount() const noexcept override { return static_cast<int>(theta_.size()); }
+    void reset(const ParameterVector& theta0) noexcept override;
+    void step(const EstimatorInput& input) noexcept override;
+    const ParameterVector& estimate() const noexcept override { return theta_; }
+    // sqrt(Sigma_ii): the clinician sees theta +/- 2 sqrt(Sigma_ii).
+    ParameterVector uncertainty() const noexcept override { return sigma_.diagonal().cwiseSqrt(); }
+    EstimatorCounters counters() const noexcept override { return counters_; }
+
+    const ParameterMatrix& covariance() const noexcept { return sigma_; }
+
+private:
+    // max eigenvalue(m) < vt for symmetric m: vt I - m positive definite, by Cholesky.
+    bool largestEigenvalueBelowThreshold(const ParameterMatrix& m) noexcept;
+
+    double forgettingFactor_ = 1.0;
+    double varianceThreshold_ = 0.0;
+    Eigen::Matrix4d noiseCovariance_ = Eigen::Matrix4d::Identity();
+    ParameterMatrix initialCovariance_;
+    ParameterVector theta_;
+    ParameterMatrix sigma_;      // Sigma, EP x EP
+    ParameterMatrix lambda_;     // Lambda, EP x EP
+    ParameterMatrix work_;       // EP x EP scratch
+    Eigen::LLT<ParameterMatrix> gateCholesky_;
+    Eigen::LLT<Eigen::Matrix4d> innovationCholesky_;
+    EstimatorCounters counters_;
+};
+
+} // namespace genu::control

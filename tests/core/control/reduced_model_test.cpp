@@ -1,0 +1,111 @@
+#include "core/control/reduced_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace genu::control {
+namespace {
+
+FullGravityParameters samplePhi()
+{
+    FullGravityParameters phi;
+    for (int i = 0; i < 36; ++i) {
+        phi[i] = 0.5 + 0.01 * i;
+    }
+    return phi;
+}
+
+FullGravityRegressor sampleRegressor()
+{
+    FullGravityRegressor k;
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 36; ++c) {
+            k(r, c) = std::sin(1.0 + r + 7.0 * c);
+        }
+    }
+    return k;
+}
+
+std::vector<model::RelevantParameter> relevantSet()
+{
+    std::vector<model::RelevantParameter> set;
+    const int leading[8] = {32, 30, 22, 14, 13, 21, 31, 4};
+    for (int j = 0; j < 8; ++j) {
+        model::RelevantParameter p;
+        p.name = "p" + std::to_string(j);
+        p.leading = leading[j];
+        p.terms = {{leading[j], 1.0}, {(leading[j] + 5) % 36, -0.3}};
+        set.push_back(p);
+    }
+    return set;
+}
+
+TEST(ReducedModel, ValuesComeFromTheTermsUnlessIdentified)
+{
+    std::vector<model::RelevantParameter> set = relevantSet();
+    set[2].hasIdentifiedValue = true;
+    set[2].identifiedValue = 42.0;
+    const FullGravityParameters phi = samplePhi();
+    const ReducedModel m(set, phi, 1);
+    ASSERT_EQ(m.relevantCount(), 8);
+    EXPECT_DOUBLE_EQ(m.relevantValues()[0], phi[32] - 0.3 * phi[1]);
+    EXPECT_DOUBLE_EQ(m.relevantValues()[1], phi[30] - 0.3 * phi[35]);
+    EXPECT_EQ(m.relevantValues()[2], 42.0);
+    EXPECT_EQ(m.names()[3], "p3");
+    EXPECT_EQ(m.leadingParameters()[7], 4);
+}
+
+TEST(ReducedModel, RegressorColumnsAreTheLeadingColumnsOfTheGravityRegressor)
+{
+    const ReducedModel m(relevantSet(), samplePhi(), 3);
+    const FullGravityRegressor kG = sampleRegressor();
+    RelevantRegressor kRel;
+    m.relevantRegressor(kG, kRel);
+    ASSERT_EQ(kRel.cols(), 8);
+    for (int j = 0; j < 8; ++j) {
+        EXPECT_EQ(kRel.col(j), kG.col(m.leadingParameters()[static_cast<std::size_t>(j)]));
+    }
+}
+
+TEST(ReducedModel, SplitAddsUpToTheRelevantGravityForEveryEstimatedCount)
+{
+    const ReducedModel base(relevantSet(), samplePhi(), 1);
+    const FullGravityRegressor kG = sampleRegressor();
+    RelevantRegressor kRel;
+    base.relevantRegressor(kG, kRel);
+    const Eigen::Vector4d total = kRel * base.relevantValues();
+    for (int ep = 1; ep <= 8; ++ep) {
+        const ReducedModel m = base.withEstimatedCount(ep);
+        EstimatedRegressor kE;
+        Eigen::Vector4d gNE;
+        m.split(kG, kE, gNE);
+        ASSERT_EQ(kE.cols(), ep);
+        EXPECT_EQ(kE, kRel.leftCols(ep));
+        EXPECT_EQ(m.initialEstimate(), base.relevantValues().head(ep));
+        EXPECT_EQ(m.fixedValues().size(), 8 - ep);
+        EXPECT_LT((kE * m.initialEstimate() + gNE - total).cwiseAbs().maxCoeff(), 1e-12) << "EP = " << ep;
+    }
+}
+
+TEST(ReducedModel, RejectsInvalidSets)
+{
+    const FullGravityParameters phi = samplePhi();
+    EXPECT_THROW(ReducedModel({}, phi, 1), std::invalid_argument);
+    std::vector<model::RelevantParameter> nine = relevantSet();
+    nine.push_back(nine.front());
+    EXPECT_THROW(ReducedModel(nine, phi, 1), std::invalid_argument);
+    EXPECT_THROW(ReducedModel(relevantSet(), phi, 0), std::invalid_argument);
+    EXPECT_THROW(ReducedModel(relevantSet(), phi, 9), std::invalid_argument);
+    std::vector<model::RelevantParameter> badLeading = relevantSet();
+    badLeading[1].leading = 36;
+    EXPECT_THROW(ReducedModel(badLeading, phi, 1), std::invalid_argument);
+    std::vector<model::RelevantParameter> badTerm = relevantSet();
+    badTerm[1].terms.push_back({-1, 1.0});
+    EXPECT_THROW(ReducedModel(badTerm, phi, 1), std::invalid_argument);
+    const ReducedModel m(relevantSet(), phi, 2);
+    EXPECT_THROW((void)m.withEstimatedCount(9), std::invalid_argument);
+}
+
+} // namespace
+} // namespace genu::control
