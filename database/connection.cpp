@@ -81,6 +81,8 @@ Connection::Connection(const ConnectionSettings& settings, OpenMode mode)
             // Every batch is durable once acknowledged (architecture.md), whatever the server default.
             execute(QStringLiteral("SET synchronous_commit = on"), "configuring the session");
             execute(QStringLiteral("SET client_min_messages = warning"), "configuring the session");
+            // The same meaning as SQLite's busy timeout: wait this long for another writer, then Locked.
+            execute(QStringLiteral("SET lock_timeout = %1").arg(settings_.busyTimeoutMs), "configuring the session");
         }
     } catch (...) {
         db_.close();
@@ -201,6 +203,15 @@ void Connection::fail(const QSqlError& error, const std::string& context) const
     std::string detail = toStd(error.databaseText());
     if (detail.empty()) {
         detail = toStd(error.driverText());
+    }
+    // One line: libpq's messages span several.
+    for (char& c : detail) {
+        if (c == '\n' || c == '\r' || c == '\t') {
+            c = ' ';
+        }
+    }
+    while (!detail.empty() && detail.back() == ' ') {
+        detail.pop_back();
     }
     const std::string message = context + " (" + where + "): " + detail;
     const QString code = error.nativeErrorCode();
@@ -334,7 +345,7 @@ std::int64_t Query::integer(int column) const
 
 double Query::real(int column) const
 {
-    return query_.value(column).toDouble();
+    return query_.value(column).toReal();
 }
 
 std::optional<double> Query::optionalReal(int column) const
@@ -342,7 +353,7 @@ std::optional<double> Query::optionalReal(int column) const
     if (query_.isNull(column)) {
         return std::nullopt;
     }
-    return query_.value(column).toDouble();
+    return query_.value(column).toReal();
 }
 
 QByteArray Query::blob(int column) const

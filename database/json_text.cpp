@@ -17,7 +17,7 @@ void writeValue(json::JsonWriter& w, const QJsonValue& v)
         w.value(v.toBool());
         break;
     case QJsonValue::Double:
-        w.value(v.toDouble());
+        w.value(v.toVariant().toReal());
         break;
     case QJsonValue::String:
         w.value(toStd(v.toString()));
@@ -74,7 +74,7 @@ std::optional<double> jsonNumber(const std::string& text, const char* key)
     if (!v.isDouble()) {
         return std::nullopt;
     }
-    return v.toDouble();
+    return v.toVariant().toReal();
 }
 
 } // namespace genu::database

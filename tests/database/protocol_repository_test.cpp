@@ -34,14 +34,14 @@ TEST_P(ProtocolRepositoryTest, ShippedTemplatesAreThereAfterInit)
         const QJsonObject p = parameters(v);
         EXPECT_TRUE(p.contains(QStringLiteral("centre_pose"))) << v.name;
         EXPECT_TRUE(p.contains(QStringLiteral("repetitions"))) << v.name;
-        EXPECT_LE(p.value(QStringLiteral("linear_speed_m_s")).toDouble(), 0.02) << v.name;
+        EXPECT_LE(p.value(QStringLiteral("linear_speed_m_s")).toVariant().toReal(), 0.02) << v.name;
         EXPECT_TRUE(p.value(QStringLiteral("estimator_parameters")).toObject().contains(QStringLiteral("wls"))) << v.name;
     }
     const std::set<std::string> expected{"flexion-extension", "flexion-extension-rotations", "tibial-rotation",
                                          "ankle-rotation", "lachman", "pivot-shift"};
     EXPECT_EQ(exercises, expected);
     const ProtocolVersion flexion = db->protocols().latest(therapist, "Flexion-extension with hip flexion");
-    EXPECT_DOUBLE_EQ(parameters(flexion).value(QStringLiteral("angular_speed_rad_s")).toDouble(), 2.0 * M_PI / 180.0);
+    EXPECT_DOUBLE_EQ(parameters(flexion).value(QStringLiteral("angular_speed_rad_s")).toVariant().toReal(), 2.0 * M_PI / 180.0);
 }
 
 TEST_P(ProtocolRepositoryTest, InstallingTemplatesAgainAddsNothing)

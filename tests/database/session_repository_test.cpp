@@ -223,7 +223,7 @@ TEST_P(SessionRepositoryTest, ExportsCsvAndJsonWithFullPrecision)
     const QJsonObject o = doc.object();
     EXPECT_EQ(o.value(QStringLiteral("session")).toObject().value(QStringLiteral("status")).toString(), QStringLiteral("completed"));
     EXPECT_DOUBLE_EQ(o.value(QStringLiteral("session")).toObject().value(QStringLiteral("summary")).toObject()
-                         .value(QStringLiteral("leg_mass_kg")).toDouble(), 4.25);
+                         .value(QStringLiteral("leg_mass_kg")).toVariant().toReal(), 4.25);
     EXPECT_EQ(o.value(QStringLiteral("samples")).toArray().size(), 300);
     EXPECT_EQ(o.value(QStringLiteral("columns")).toArray().size(), static_cast<qsizetype>(sampleColumnNames().size()));
     const Actor admin = login(*db_, "admin", test::kAdminPassword);
