@@ -196,6 +196,66 @@ TEST(Worker, EmergencyStopCommandReachesTheVeryNextTick)
     EXPECT_TRUE(acknowledged);
 }
 
+TEST(Worker, HandsCommandsOverInOrderAndKeepsTheExcessForTheNextTick)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    std::vector<std::uint32_t> seen;
+    std::vector<std::uint64_t> seenTick;
+    seen.reserve(64);
+    seenTick.reserve(64);
+    auto record = [&](const TickInput& input, TickOutput&) noexcept {
+        for (const Command& command : input.commands) {
+            seen.push_back(command.sequence);
+            seenTick.push_back(input.tick);
+        }
+    };
+    TickFunction<decltype(record)> handler(record);
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    for (std::uint32_t i = 1; i <= kMaxCommandsPerTick + 3; ++i) {
+        Command command;
+        command.type = i % 2 == 0 ? CommandType::Pause : CommandType::Resume;
+        command.sequence = i;
+        ASSERT_TRUE(worker.commands().push(command));
+    }
+    worker.runTicks(2);
+    ASSERT_EQ(seen.size(), kMaxCommandsPerTick + 3);
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+        EXPECT_EQ(seen[i], i + 1);
+        EXPECT_EQ(seenTick[i], i < kMaxCommandsPerTick ? 0u : 1u);
+    }
+}
+
+TEST(Worker, ReplaysARecordingThroughTheWholeTickPath)
+{
+    std::vector<ActuatorVector> rows;
+    for (int k = 0; k < 30; ++k) {
+        rows.push_back(ActuatorVector(0.30 + 1e-4 * k, 0.31, 0.32 - 1e-4 * k, 0.60));
+    }
+    ReplayRobot robot(rows, 0.01, rows.size());
+    robot.configure(0.01);
+    robot.activate();
+    VirtualClock clock;
+    RecordingHandler handler;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(rows.size());
+    const auto samples = drainAll(worker.recordedSamples());
+    ASSERT_EQ(samples.size(), rows.size());
+    ASSERT_EQ(robot.forceLog().size(), rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        for (std::size_t i = 0; i < 4; ++i) {
+            const auto row = static_cast<Eigen::Index>(i);
+            EXPECT_EQ(samples[k].q[i], rows[k][row]);
+            EXPECT_EQ(samples[k].tau[i], robot.forceLog()[k][row]);
+        }
+    }
+    EXPECT_EQ(robot.heartbeatToggles(), rows.size());
+    worker.runTicks(1);
+    EXPECT_EQ(handler.lastInput.reading.status, RobotStatus::EndOfData);
+}
+
 TEST(Worker, PassesTheHandlersEventsOnWithTheirTick)
 {
     FakeRobot robot;
