@@ -16,7 +16,7 @@ namespace {
 constexpr double kRoundOffStep = 1e-14;
 // Quadratic convergence ends in steps of about 1e-16; a step that no longer shrinks below this
 // size is round-off noise too.
-constexpr double kStagnationStep = 1e-9;
+constexpr double kStagnationStep = 1e-12;
 // |det| of the Newton matrix relative to the product of its row norms (Hadamard bound) below which
 // it is treated as singular.
 constexpr double kSingularRatio = 1e-12;
@@ -83,6 +83,8 @@ ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVecto
     Eigen::Vector4d f;
     Eigen::Matrix4d df;
     double previousStep = std::numeric_limits<double>::infinity();
+    // det(df) = 16 q13 q23 q33 q42 det J near the root: its sign is the assembly mode.
+    bool positiveAtStart = true;
     for (int iteration = 1; iteration <= kForwardKinematicsMaxIterations; ++iteration) {
         evaluate(g, q, x, f, &df);
         if (!f.allFinite() || !df.allFinite()) {
@@ -93,6 +95,10 @@ ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVecto
         if (!(std::abs(lu.determinant()) > kSingularRatio * bound)) {
             return failure(ForwardKinematicsStatus::SingularJacobian, iteration - 1, lengthResidual(g, q, x));
         }
+        const bool positive = lu.determinant() > 0.0;
+        if (iteration == 1) {
+            positiveAtStart = positive;
+        }
         const Eigen::Vector4d step = lu.solve(-f);
         x += step;
         const double size = step.cwiseAbs().maxCoeff();
@@ -101,10 +107,13 @@ ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVecto
         }
         if (size <= kRoundOffStep || (size <= kStagnationStep && size >= previousStep)) {
             const double residual = lengthResidual(g, q, x);
-            if (residual <= kForwardKinematicsResidualMax) {
-                return {x, true, iteration, residual, ForwardKinematicsStatus::Converged};
+            if (residual > kForwardKinematicsResidualMax) {
+                return failure(ForwardKinematicsStatus::NotConverged, iteration, residual);
             }
-            return failure(ForwardKinematicsStatus::NotConverged, iteration, residual);
+            if (positive != positiveAtStart) {
+                return failure(ForwardKinematicsStatus::AssemblyModeChanged, iteration, residual);
+            }
+            return {x, true, iteration, residual, ForwardKinematicsStatus::Converged};
         }
         previousStep = size;
     }

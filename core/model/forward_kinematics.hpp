@@ -13,7 +13,9 @@ enum class ForwardKinematicsStatus {
     Converged,        // the step reached round-off and the residual is below kForwardKinematicsResidualMax
     NotConverged,     // no round-off convergence within kForwardKinematicsMaxIterations
     SingularJacobian, // the Newton matrix became singular (at or next to a Type II singularity)
-    NonFinite         // NaN or infinity in the input or during the iteration
+    NonFinite,        // NaN or infinity in the input or during the iteration
+    AssemblyModeChanged // a root was found across a Type II singularity (sign of det J differs from
+                        // the warm start's): another assembly mode, not the robot's pose
 };
 
 inline constexpr int kForwardKinematicsMaxIterations = 30;
@@ -31,6 +33,8 @@ struct ForwardKinematicsResult {
 // Newton-Raphson on f_i(X) = |l_i(X)|^2 - q_i3^2 (i = 1..3), f_4 = (x_m - d4)^2 + z_m^2 - q42^2 with
 // the analytic Jacobian, from warmStart (the previous sample, so that the assembly mode is kept).
 // Iterates until the step stops shrinking at round-off, at most kForwardKinematicsMaxIterations.
+// At a singular pose the root is double, Newton converges only linearly and the result is
+// NotConverged (or SingularJacobian); a jump to the mirror solution is AssemblyModeChanged.
 // Thread: real-time (no alloc, no lock, no throw).
 ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVector& q, const Pose& warmStart) noexcept;
 

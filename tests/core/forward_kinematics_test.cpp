@@ -92,6 +92,52 @@ TEST(ForwardKinematics, ReportsFailureForUnreachableLengths)
     EXPECT_TRUE(r.pose.array().isNaN().all());
 }
 
+// A Type II singular pose: det J changes sign in theta at x = 0.0166, z = 0.7076, psi = 0 (found by
+// bisection, so the test does not depend on a printed constant).
+Pose singularPose(const Geometry& g)
+{
+    const auto det = [&](double theta) { return actuatorJacobian(g, Pose(0.0166, 0.7076, theta, 0.0)).determinant(); };
+    double lo = -0.6, hi = -0.5;
+    EXPECT_LT(det(lo) * det(hi), 0.0);
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        ((det(mid) > 0.0) == (det(hi) > 0.0) ? hi : lo) = mid;
+    }
+    return Pose(0.0166, 0.7076, lo, 0.0);
+}
+
+TEST(ForwardKinematics, ReportsNonConvergenceAtSingularPose)
+{
+    const Geometry g = cf1();
+    const Pose singular = singularPose(g);
+    const ActuatorVector q = actuatorLengths(g, singular);
+    for (const double offset : {1e-1, 1e-2, 1e-3, 1e-4, 1e-6}) {
+        for (const double sign : {1.0, -1.0}) {
+            const ForwardKinematicsResult r = forwardKinematics(g, q, singular + Pose(0.3 * offset, -0.5 * offset, sign * offset, offset));
+            EXPECT_FALSE(r.converged) << "offset " << offset;
+            EXPECT_TRUE(r.pose.array().isNaN().all());
+        }
+    }
+    const ForwardKinematicsResult atPose = forwardKinematics(g, q, singular);
+    EXPECT_FALSE(atPose.converged);
+    EXPECT_EQ(atPose.status, ForwardKinematicsStatus::SingularJacobian);
+}
+
+TEST(ForwardKinematics, ReportsJumpAcrossSingularityNearSingularPose)
+{
+    const Geometry g = cf1();
+    const Pose near = singularPose(g) + Pose(0.0, 0.0, 0.01, 0.0);
+    const ActuatorVector q = actuatorLengths(g, near);
+    // From a warm start on the same side the pose is found ...
+    const ForwardKinematicsResult same = forwardKinematics(g, q, near + Pose(0.0, 0.0, 0.004, 0.0));
+    ASSERT_TRUE(same.converged);
+    EXPECT_LE((same.pose - near).cwiseAbs().maxCoeff(), 1e-10);
+    // ... from a warm start farther off, Newton lands in the mirror assembly mode, which is reported.
+    const ForwardKinematicsResult across = forwardKinematics(g, q, near + Pose(0.001, 0.001, 0.01, 0.01));
+    EXPECT_FALSE(across.converged);
+    EXPECT_EQ(across.status, ForwardKinematicsStatus::AssemblyModeChanged);
+}
+
 TEST(ForwardKinematics, DoesNotAllocate)
 {
     const Geometry g = cf1();
