@@ -2,3 +2,6 @@
 file(GLOB genu_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 add_executable(genu-cli ${genu_cli_sources})
 target_link_libraries(genu-cli PRIVATE genu_core genu_warnings)
+if(TARGET genu_database)
+  target_link_libraries(genu-cli PRIVATE genu_database)
+endif()
