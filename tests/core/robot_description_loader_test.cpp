@@ -22,6 +22,14 @@ std::string cf1Text()
     return std::string(builtinRobotDescriptionJson());
 }
 
+// The CF1 text without its relevant_parameters section (the last key), for tests that append their own.
+std::string cf1TextWithoutRelevantParameters()
+{
+    std::string text = cf1Text();
+    text.erase(text.rfind(",\n  \"relevant_parameters\""));
+    return text + "\n}\n";
+}
+
 // The CF1 text with the one occurrence of from replaced by to.
 std::string mutated(const std::string& from, const std::string& to)
 {
@@ -114,8 +122,8 @@ TEST(RobotDescriptionLoader, BuiltinCf1HasRobotModelLimitsAndDrives)
     EXPECT_DOUBLE_EQ(d.paperGains.kp[3], 65000.0);
     EXPECT_DOUBLE_EQ(d.labGains.kd[3], 17927.45);
     EXPECT_DOUBLE_EQ(d.homePose[1], 0.70);
-    EXPECT_TRUE(d.relevantParameters.empty());
-    ASSERT_EQ(d.proposed.size(), 5u);
+    EXPECT_EQ(d.relevantParameters.size(), 8u);
+    ASSERT_EQ(d.proposed.size(), 6u);
     EXPECT_EQ(d.proposed[1].keyPath, "/drives/*/reflected_inertia_kg");
 }
 
@@ -173,7 +181,7 @@ TEST(RobotDescriptionLoader, ReadsRelevantParameters)
     {"name": "mx_m", "leading": "mx_m", "terms": [{"parameter": "mx_m", "coefficient": 1.0}]}
   ]
 })";
-    std::string text = cf1Text();
+    std::string text = cf1TextWithoutRelevantParameters();
     text.replace(text.rfind('}'), 1, section);
     const RobotDescription d = parseRobotDescription(text);
     ASSERT_EQ(d.relevantParameters.size(), 2u);
@@ -272,7 +280,7 @@ TEST(RobotDescriptionLoader, AcceptsProposedPathsToElementsAndMembers)
 {
     const RobotDescription d =
         parseRobotDescription(mutated("\"/friction\"", "\"/bodies/*/com_m/2\": \"x\", \"/limits/strokes_m/3/1\": \"y\", \"/friction\""));
-    ASSERT_EQ(d.proposed.size(), 7u);
+    ASSERT_EQ(d.proposed.size(), 8u);
     EXPECT_EQ(d.proposed[3].keyPath, "/bodies/*/com_m/2");
 }
 
@@ -336,7 +344,7 @@ TEST(RobotDescriptionLoader, RejectsNonPositiveThresholdsAndScalings)
 TEST(RobotDescriptionLoader, RejectsBadRelevantParameters)
 {
     const auto withSection = [](const std::string& section) {
-        std::string text = cf1Text();
+        std::string text = cf1TextWithoutRelevantParameters();
         text.replace(text.rfind('}'), 1, ",\n  \"relevant_parameters\": " + section + "\n}");
         return text;
     };
