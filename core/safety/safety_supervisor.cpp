@@ -1,0 +1,497 @@
+#include "core/safety/safety_supervisor.hpp"
+
+#include "core/model/inverse_kinematics.hpp"
+#include "core/model/joint_limits.hpp"
+#include "core/model/singularity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace genu::safety {
+
+namespace {
+
+SafetyFault fromHardware(HardwareFault fault) noexcept
+{
+    switch (fault) {
+    case HardwareFault::Encoder: return SafetyFault::EncoderFault;
+    case HardwareFault::Drive: return SafetyFault::DriveFault;
+    case HardwareFault::CommandTimeout: return SafetyFault::CommandTimeout;
+    case HardwareFault::Device: return SafetyFault::DeviceError;
+    case HardwareFault::None: break;
+    }
+    return SafetyFault::None;
+}
+
+bool positiveFinite(double v) { return v > 0.0 && std::isfinite(v); }
+bool nonNegativeFinite(double v) { return v >= 0.0 && std::isfinite(v); }
+
+} // namespace
+
+const char* safetyStateName(SafetyState state) noexcept
+{
+    switch (state) {
+    case SafetyState::Idle: return "idle";
+    case SafetyState::Transferring: return "transferring";
+    case SafetyState::Running: return "running";
+    case SafetyState::Pausing: return "pausing";
+    case SafetyState::Paused: return "paused";
+    case SafetyState::Stopping: return "stopping";
+    case SafetyState::Stopped: return "stopped";
+    case SafetyState::EmergencyStopping: return "emergency-stopping";
+    case SafetyState::EmergencyStopped: return "emergency-stopped";
+    case SafetyState::Fault: return "fault";
+    case SafetyState::Completed: return "completed";
+    }
+    return "unknown";
+}
+
+const char* safetyFaultName(SafetyFault fault) noexcept
+{
+    switch (fault) {
+    case SafetyFault::None: return "none";
+    case SafetyFault::TrackingError: return "tracking-error";
+    case SafetyFault::ActuatorSpeed: return "actuator-speed";
+    case SafetyFault::Stroke: return "stroke";
+    case SafetyFault::SphericalCone: return "spherical-cone";
+    case SafetyFault::CentralUJoint: return "central-u-joint";
+    case SafetyFault::Singularity: return "singularity";
+    case SafetyFault::ForceSaturation: return "force-saturation";
+    case SafetyFault::DeadlineMisses: return "deadline-misses";
+    case SafetyFault::PoseLost: return "pose-lost";
+    case SafetyFault::EncoderFault: return "encoder-fault";
+    case SafetyFault::DriveFault: return "drive-fault";
+    case SafetyFault::CommandTimeout: return "command-timeout";
+    case SafetyFault::DeviceError: return "device-error";
+    }
+    return "unknown";
+}
+
+bool isHardwareFault(SafetyFault fault) noexcept
+{
+    return fault == SafetyFault::EncoderFault || fault == SafetyFault::DriveFault || fault == SafetyFault::CommandTimeout ||
+           fault == SafetyFault::DeviceError;
+}
+
+SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& description)
+{
+    SupervisorSettings settings;
+    settings.holdGains = description.paperGains;
+    return settings;
+}
+
+SafetySupervisor::SafetySupervisor(const model::RobotDescription& description, const SupervisorSettings& settings)
+    : geometry_(description.geometry), limits_(description.limits), settings_(settings), player_(description.geometry)
+{
+    const SupervisorSettings& s = settings;
+    if (!positiveFinite(s.trackingErrorMax) || !nonNegativeFinite(s.strokeWarningMargin) ||
+        !(s.singularityWarningFactor >= 1.0) || s.maxConsecutiveDeadlineMisses < 1 || s.saturationTripTicks < 1 ||
+        !nonNegativeFinite(s.stopDuration) || !nonNegativeFinite(s.pauseDuration) ||
+        !nonNegativeFinite(s.emergencyStopDuration) || !nonNegativeFinite(s.resumeDuration) ||
+        !positiveFinite(s.transferSpeed.linear) || !positiveFinite(s.transferSpeed.angular) ||
+        !nonNegativeFinite(s.transferMinimumDuration) || !nonNegativeFinite(s.resumeTransferThreshold) ||
+        !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() || (s.holdGains.kp.array() < 0.0).any() ||
+        (s.holdGains.kd.array() < 0.0).any()) {
+        throw std::invalid_argument("safety supervisor: settings out of range");
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        const model::Drive& drive = description.drives[static_cast<std::size_t>(i)];
+        forceMax_(i) = drive.forcePerVolt * drive.saturationVolts;
+    }
+}
+
+void SafetySupervisor::load(const trajectory::Trajectory& trajectory) noexcept
+{
+    trajectory_ = &trajectory;
+    player_.load(trajectory);
+    state_ = SafetyState::Idle;
+    fault_ = SafetyFault::None;
+    idleHoldSet_ = false;
+    lastStage_ = -1;
+}
+
+void SafetySupervisor::raise(const SafetyEvent& event) noexcept
+{
+    if (output_.eventCount < kMaxSafetyEvents) {
+        output_.events[static_cast<std::size_t>(output_.eventCount++)] = event;
+    }
+}
+
+void SafetySupervisor::enter(SafetyState state) noexcept
+{
+    if (state == state_) {
+        return;
+    }
+    state_ = state;
+    SafetyEvent e;
+    e.code = SafetyEventCode::StateChanged;
+    e.state = state;
+    e.fault = fault_;
+    raise(e);
+}
+
+void SafetySupervisor::reject(SafetyCommand command) noexcept
+{
+    SafetyEvent e;
+    e.code = SafetyEventCode::CommandRejected;
+    e.state = state_;
+    e.fault = fault_;
+    e.command = command;
+    raise(e);
+}
+
+bool SafetySupervisor::active() const noexcept
+{
+    return state_ == SafetyState::Transferring || state_ == SafetyState::Running || state_ == SafetyState::Pausing ||
+           state_ == SafetyState::Paused || state_ == SafetyState::Stopping;
+}
+
+void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measured) noexcept
+{
+    const auto& s = settings_;
+    auto requestReset = [&] {
+        resetRequested_ = true;
+        SafetyEvent e;
+        e.code = SafetyEventCode::ResetRequested;
+        e.state = state_;
+        raise(e);
+    };
+    switch (command) {
+    case SafetyCommand::None:
+        return;
+    case SafetyCommand::Start:
+        if ((state_ != SafetyState::Idle && state_ != SafetyState::Stopped && state_ != SafetyState::Completed) ||
+            trajectory_ == nullptr || trajectory_->empty() || !measured.poseValid) {
+            reject(command);
+            return;
+        }
+        player_.restart();
+        player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+        idleHoldSet_ = false;
+        lastStage_ = -1;
+        consecutiveMisses_ = saturatedTicks_ = 0;
+        requestReset();
+        enter(SafetyState::Transferring);
+        return;
+    case SafetyCommand::Pause:
+        if (state_ != SafetyState::Running) {
+            reject(command);
+            return;
+        }
+        player_.rampRate(0.0, s.pauseDuration);
+        enter(SafetyState::Pausing);
+        return;
+    case SafetyCommand::Resume: {
+        if (state_ != SafetyState::Paused && state_ != SafetyState::Pausing) {
+            reject(command);
+            return;
+        }
+        const double offset = (measured.q - player_.reference().q).cwiseAbs().maxCoeff();
+        if (measured.poseValid && offset > s.resumeTransferThreshold) {
+            player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+            enter(SafetyState::Transferring);
+        } else {
+            player_.rampRate(1.0, s.resumeDuration);
+            enter(SafetyState::Running);
+        }
+        return;
+    }
+    case SafetyCommand::Stop:
+        if (!active()) {
+            reject(command);
+            return;
+        }
+        player_.rampRate(0.0, s.stopDuration);
+        enter(SafetyState::Stopping);
+        return;
+    case SafetyCommand::EmergencyStop:
+        // Never refused: from motion it decelerates at once; at rest it latches the stopped state.
+        if (active()) {
+            player_.rampRate(0.0, s.emergencyStopDuration);
+            enter(SafetyState::EmergencyStopping);
+        } else if (state_ == SafetyState::Idle || state_ == SafetyState::Stopped || state_ == SafetyState::Completed) {
+            enter(SafetyState::EmergencyStopped);
+        }
+        return;
+    case SafetyCommand::Recover:
+        if ((state_ != SafetyState::Fault && state_ != SafetyState::EmergencyStopped) || hardwareFaultActive_ ||
+            !measured.poseValid || trajectory_ == nullptr) {
+            reject(command);
+            return;
+        }
+        fault_ = SafetyFault::None;
+        drivesEnabled_ = true;
+        consecutiveMisses_ = saturatedTicks_ = 0;
+        player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+        requestReset();
+        enter(SafetyState::Transferring);
+        return;
+    }
+}
+
+const Reference& SafetySupervisor::reference(SafetyCommand command, const MeasuredState& measured, double dt) noexcept
+{
+    output_.eventCount = 0;
+    resetRequested_ = false;
+    if (state_ == SafetyState::Idle && !idleHoldSet_) {
+        player_.hold(measured.pose, measured.q);
+        idleHoldSet_ = true;
+    }
+    apply(command, measured);
+    const Reference& r = player_.step(dt);
+    switch (state_) {
+    case SafetyState::Transferring:
+        if (player_.mode() == trajectory::PlayerMode::Path) {
+            enter(player_.atRest() ? SafetyState::Stopped : SafetyState::Running);
+        }
+        break;
+    case SafetyState::Running:
+        if (player_.finished()) {
+            enter(SafetyState::Completed);
+        }
+        break;
+    case SafetyState::Pausing:
+        if (player_.atRest()) {
+            enter(SafetyState::Paused);
+        }
+        break;
+    case SafetyState::Stopping:
+        if (player_.atRest()) {
+            enter(SafetyState::Stopped);
+        }
+        break;
+    case SafetyState::EmergencyStopping:
+        if (player_.atRest()) {
+            enter(SafetyState::EmergencyStopped);
+        }
+        break;
+    default:
+        break;
+    }
+    if (player_.mode() == trajectory::PlayerMode::Path && state_ != SafetyState::Idle && r.stage != lastStage_) {
+        lastStage_ = r.stage;
+        SafetyEvent e;
+        e.code = SafetyEventCode::StageChanged;
+        e.state = state_;
+        e.index = r.stage;
+        raise(e);
+    }
+    return r;
+}
+
+void SafetySupervisor::latch(SafetyFault fault, int index, double value, double limit, const MeasuredState& measured) noexcept
+{
+    fault_ = fault;
+    // Hold where the robot IS, never where a stale reference says it should be.
+    player_.hold(measured.poseValid ? measured.pose : player_.reference().pose, measured.q);
+    holdQ_ = measured.q;
+    saturatedTicks_ = 0;
+    SafetyEvent e;
+    e.code = SafetyEventCode::Fault;
+    e.fault = fault;
+    e.index = index;
+    e.value = value;
+    e.limit = limit;
+    e.state = SafetyState::Fault;
+    raise(e);
+    enter(SafetyState::Fault);
+    resetRequested_ = true;
+    SafetyEvent reset;
+    reset.code = SafetyEventCode::ResetRequested;
+    reset.state = SafetyState::Fault;
+    reset.fault = fault;
+    raise(reset);
+}
+
+SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept
+{
+    const MeasuredState& m = input.measured;
+    warning_ = false;
+    index = -1;
+    value = limit = 0.0;
+    if (!m.poseValid || !m.q.allFinite() || !m.qDot.allFinite() || !m.pose.allFinite()) {
+        return SafetyFault::PoseLost;
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        const model::Interval& stroke = limits_.strokes[static_cast<std::size_t>(i)];
+        const double q = m.q(i);
+        if (q < stroke.min || q > stroke.max) {
+            index = i;
+            value = q;
+            limit = q < stroke.min ? stroke.min : stroke.max;
+            return SafetyFault::Stroke;
+        }
+        if (q < stroke.min + settings_.strokeWarningMargin || q > stroke.max - settings_.strokeWarningMargin) {
+            warning_ = true;
+        }
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        const double speedMax = limits_.speedMax[static_cast<std::size_t>(i)];
+        if (std::abs(m.qDot(i)) > speedMax) {
+            index = i;
+            value = std::abs(m.qDot(i));
+            limit = speedMax;
+            return SafetyFault::ActuatorSpeed;
+        }
+    }
+    const ActuatorVector error = m.q - player_.reference().q;
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        if (std::abs(error(i)) > settings_.trackingErrorMax) {
+            index = i;
+            value = std::abs(error(i));
+            limit = settings_.trackingErrorMax;
+            return SafetyFault::TrackingError;
+        }
+    }
+    const model::LimitCheck joints = model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose));
+    for (int i = 0; i < 3; ++i) {
+        if ((joints.violations & (model::kCone1 << i)) != 0) {
+            index = i;
+            value = joints.coneAngles[static_cast<std::size_t>(i)];
+            limit = limits_.sphericalConeMax;
+            return SafetyFault::SphericalCone;
+        }
+    }
+    if ((joints.violations & model::kCentralUJoint) != 0) {
+        value = joints.centralUJointAngle;
+        limit = limits_.centralUJointMax;
+        return SafetyFault::CentralUJoint;
+    }
+    const model::SingularityIndices singularity = model::singularityIndices(geometry_, limits_, m.pose);
+    const double determinant = std::abs(singularity.determinant);
+    if (!(determinant >= limits_.determinantMin)) {
+        value = determinant;
+        limit = limits_.determinantMin;
+        return SafetyFault::Singularity;
+    }
+    if (!(singularity.otsAngleSmallest >= limits_.otsAngleMin)) {
+        const auto smallest = std::min_element(singularity.otsAngles.begin(), singularity.otsAngles.end());
+        index = static_cast<int>(smallest - singularity.otsAngles.begin());
+        value = singularity.otsAngleSmallest;
+        limit = limits_.otsAngleMin;
+        return SafetyFault::Singularity;
+    }
+    const double factor = settings_.singularityWarningFactor;
+    if (determinant < factor * limits_.determinantMin || singularity.otsAngleSmallest < factor * limits_.otsAngleMin) {
+        warning_ = true;
+    }
+    return SafetyFault::None;
+}
+
+ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const noexcept
+{
+    const MeasuredState& m = input.measured;
+    ActuatorVector tau = input.gravity + settings_.holdGains.kp.cwiseProduct(holdQ_ - m.q) -
+                         settings_.holdGains.kd.cwiseProduct(m.qDot);
+    if (!tau.allFinite()) {
+        // Without finite measurements the only hold left is the gravity compensation itself.
+        tau = input.gravity.allFinite() ? input.gravity : ActuatorVector(ActuatorVector::Zero());
+    }
+    return tau;
+}
+
+bool SafetySupervisor::clamp(ActuatorVector& tau) const noexcept
+{
+    bool saturated = false;
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        if (std::abs(tau(i)) > forceMax_(i)) {
+            tau(i) = std::copysign(forceMax_(i), tau(i));
+            saturated = true;
+        }
+    }
+    return saturated;
+}
+
+const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noexcept
+{
+    const MeasuredState& m = input.measured;
+    std::uint32_t flags = 0;
+
+    hardwareFaultActive_ = input.hardwareFault != HardwareFault::None;
+    if (hardwareFaultActive_ && !(state_ == SafetyState::Fault && isHardwareFault(fault_))) {
+        const SafetyFault fault = fromHardware(input.hardwareFault);
+        latch(fault, -1, 0.0, 0.0, m);
+        drivesEnabled_ = false;
+        SafetyEvent e;
+        e.code = SafetyEventCode::DrivesDisabled;
+        e.state = state_;
+        e.fault = fault;
+        raise(e);
+    }
+
+    if (input.deadlineMissed) {
+        flags |= telemetry::kFlagDeadlineMissed;
+        ++consecutiveMisses_;
+    } else {
+        consecutiveMisses_ = 0;
+    }
+    if (state_ != SafetyState::Fault && consecutiveMisses_ >= settings_.maxConsecutiveDeadlineMisses) {
+        latch(SafetyFault::DeadlineMisses, -1, consecutiveMisses_, settings_.maxConsecutiveDeadlineMisses, m);
+    }
+
+    if (state_ != SafetyState::Fault) {
+        int index = -1;
+        double value = 0.0, limit = 0.0;
+        const SafetyFault fault = checkLimits(input, index, value, limit);
+        if (fault != SafetyFault::None) {
+            latch(fault, index, value, limit, m);
+        }
+    } else {
+        warning_ = false;
+    }
+    if (warning_) {
+        flags |= telemetry::kFlagLimitWarning;
+        if (!warned_) {
+            SafetyEvent e;
+            e.code = SafetyEventCode::LimitWarning;
+            e.state = state_;
+            raise(e);
+        }
+    }
+    warned_ = warning_;
+
+    ActuatorVector tau = input.tau;
+    if (state_ != SafetyState::Fault && !tau.allFinite()) {
+        latch(SafetyFault::ForceSaturation, -1, 0.0, 0.0, m);
+    }
+    if (state_ == SafetyState::Fault) {
+        tau = drivesEnabled_ ? holdForces(input) : ActuatorVector(ActuatorVector::Zero());
+    }
+    ActuatorVector commanded = tau;
+    const bool saturated = clamp(tau);
+    if (saturated) {
+        flags |= telemetry::kFlagSaturated;
+    }
+    if (state_ != SafetyState::Fault) {
+        saturatedTicks_ = saturated ? saturatedTicks_ + 1 : 0;
+        if (saturatedTicks_ >= settings_.saturationTripTicks) {
+            Eigen::Index worst = 0;
+            (commanded.cwiseAbs().cwiseQuotient(forceMax_)).maxCoeff(&worst);
+            latch(SafetyFault::ForceSaturation, static_cast<int>(worst), std::abs(commanded(worst)), forceMax_(worst), m);
+            tau = holdForces(input);
+            clamp(tau);
+        }
+    }
+
+    SupervisorOutput& out = output_;
+    out.reference = player_.reference();
+    out.tau = tau;
+    out.state = state_;
+    out.fault = fault_;
+    if (state_ == SafetyState::Fault) {
+        flags |= telemetry::kFlagFault;
+    }
+    const bool holdingState = state_ == SafetyState::Idle || state_ == SafetyState::Paused ||
+                              state_ == SafetyState::Stopped || state_ == SafetyState::EmergencyStopped ||
+                              state_ == SafetyState::Fault || state_ == SafetyState::Completed;
+    if (holdingState || out.reference.holding) {
+        flags |= telemetry::kFlagHold;
+    }
+    out.flags = flags;
+    out.drivesEnabled = drivesEnabled_;
+    out.resetRequested = resetRequested_;
+    return out;
+}
+
+} // namespace genu::safety

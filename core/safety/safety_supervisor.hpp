@@ -1,0 +1,202 @@
+#pragma once
+
+// The safety supervisor of architecture.md ("Safety semantics"): it owns the reference the
+// controller tracks (through a TrajectoryPlayer) and checks every tick what the controller
+// commands and what the robot does.
+//   - Stop (therapist): decelerate along the path to rest, then hold (the controller's gravity
+//     compensation holds the leg). Pause: the same, and resume ramps the path back up.
+//   - Emergency stop: acts on the tick it arrives, decelerates along the path within
+//     emergencyStopDuration and holds. A hardware fault disables the drives (zero force, and an
+//     event saying so, so that the record shows the leg was left on the brakes).
+//   - Limits every tick: strokes, actuator speeds, the commanded force against the drive saturation
+//     (clamped; saturated for saturationTripTicks in a row is a fault), the tracking error, the
+//     Type II singularity indices (|det J|, OTS angle), the spherical-joint cones and the central U
+//     joint; missed deadlines are counted and several in a row is a fault.
+//   - A fault latches: the reference is replaced by a hold at the MEASURED pose and the supervisor
+//     commands its own hold, tau = G + Kp (q_hold - q) - Kd q_dot (saturated), since the
+//     controller's and estimator's state is not trusted any more; it asks for their reset.
+//   - Recovery re-plans from the measured pose: a minimum-jerk transfer back to the path's pose at
+//     the time the fault stopped it, then the path ramps up from rest. It asks for a reset again.
+//
+// One tick of the worker: reference(command, measured, dt) before the control law (the reference to
+// track), tick(input) after it (the possibly replaced reference and tau, the flags, the events).
+
+#include "core/model/coordinates.hpp"
+#include "core/model/robot_description.hpp"
+#include "core/telemetry/sample.hpp"
+#include "core/trajectory/motion_profile.hpp"
+#include "core/trajectory/trajectory_player.hpp"
+
+#include <array>
+#include <cstdint>
+
+namespace genu::safety {
+
+using model::ActuatorVector;
+using model::Pose;
+using trajectory::Reference;
+
+enum class SafetyState : std::uint8_t {
+    Idle,              // no exercise: holding where the robot was found
+    Transferring,      // re-planning: a smooth move from the measured pose to the path (start, resume, recovery)
+    Running,           // following the path
+    Pausing,           // decelerating along the path to a pause
+    Paused,            // holding on the path; resume continues
+    Stopping,          // decelerating along the path to a stop
+    Stopped,           // holding after a stop; start runs the exercise again from its start
+    EmergencyStopping, // decelerating fast along the path
+    EmergencyStopped,  // holding after an emergency stop; recover continues
+    Fault,             // a latched fault: the supervisor's own hold, or the drives disabled
+    Completed          // the path ended: holding its end pose
+};
+
+enum class SafetyCommand : std::uint8_t { None, Start, Pause, Resume, Stop, EmergencyStop, Recover };
+
+enum class SafetyFault : std::uint8_t {
+    None,
+    TrackingError,   // index: actuator; value |q - q_ref| (m)
+    ActuatorSpeed,   // index: actuator; value |q_dot| (m/s)
+    Stroke,          // index: actuator; value q (m)
+    SphericalCone,   // index: limb; value the angle (rad)
+    CentralUJoint,   // value theta + q41 (rad)
+    Singularity,     // value |det J| (index -1) or the smallest OTS angle (index: the pair, rad)
+    ForceSaturation, // index: actuator; value the commanded force (N)
+    DeadlineMisses,  // value: the misses in a row
+    PoseLost,        // forward kinematics gave no pose
+    EncoderFault,    // hardware: a counter froze, jumped or stopped answering
+    DriveFault,      // hardware: a drive reported an error
+    CommandTimeout,  // hardware: the backend received no command in time
+    DeviceError      // hardware: the card or its driver failed
+};
+
+// What the backend reports (mirrors the hardware layer's RobotFault without depending on it).
+enum class HardwareFault : std::uint8_t { None, Encoder, Drive, CommandTimeout, Device };
+
+enum class SafetyEventCode : std::uint8_t {
+    StateChanged,    // state: the new state
+    Fault,           // fault, index, value, limit
+    DrivesDisabled,  // fault: the hardware fault; the leg rests on the brakes
+    ResetRequested,  // the estimator and the controller must reset their state
+    LimitWarning,    // close to a stroke or singularity limit (once per approach)
+    CommandRejected, // command: not allowed in this state (or the hardware is still faulted)
+    StageChanged     // index: the new stage
+};
+
+struct SafetyEvent {
+    SafetyEventCode code = SafetyEventCode::StateChanged;
+    SafetyState state = SafetyState::Idle;
+    SafetyFault fault = SafetyFault::None;
+    SafetyCommand command = SafetyCommand::None;
+    int index = -1;
+    double value = 0.0;
+    double limit = 0.0;
+};
+
+inline constexpr int kMaxSafetyEvents = 8;
+
+const char* safetyStateName(SafetyState state) noexcept;
+const char* safetyFaultName(SafetyFault fault) noexcept;
+bool isHardwareFault(SafetyFault fault) noexcept;
+
+struct SupervisorSettings {
+    double trackingErrorMax = 0.010;        // m: |q - q_ref| beyond this on any actuator trips
+    double strokeWarningMargin = 0.005;     // m: closer than this to a stroke end warns
+    double singularityWarningFactor = 1.5;  // warn below this times Limits::determinantMin / otsAngleMin
+    int maxConsecutiveDeadlineMisses = 3;   // "several in a row is a fault"
+    int saturationTripTicks = 50;           // ticks in a row with a clamped command (0.5 s at 100 Hz)
+    double stopDuration = 1.0;              // s, deceleration along the path of a stop
+    double pauseDuration = 1.0;             // s, of a pause
+    double emergencyStopDuration = 0.2;     // s, of an emergency stop
+    double resumeDuration = 1.0;            // s, the path's ramp back to its planned speed
+    trajectory::SpeedLimits transferSpeed;  // of the re-planned move from the measured pose
+    double transferMinimumDuration = 0.5;   // s
+    double resumeTransferThreshold = 0.0005; // m: resuming further than this from the reference transfers first
+    model::Gains holdGains;                 // PD of the supervisor's own hold after a fault
+};
+
+// The defaults above with the description's paper gains for the hold.
+SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& description);
+
+// The robot as measured this tick.
+struct MeasuredState {
+    ActuatorVector q = ActuatorVector::Zero();    // m
+    ActuatorVector qDot = ActuatorVector::Zero(); // m/s
+    Pose pose = Pose::Zero();                     // forward kinematics of q
+    bool poseValid = true;                        // false when forward kinematics failed
+};
+
+struct SupervisorInput {
+    MeasuredState measured;
+    ActuatorVector tau = ActuatorVector::Zero();     // the controller's command (N)
+    ActuatorVector gravity = ActuatorVector::Zero(); // the gravity compensation the controller believes at q (N)
+    HardwareFault hardwareFault = HardwareFault::None;
+    bool deadlineMissed = false;                     // this tick started late
+};
+
+struct SupervisorOutput {
+    Reference reference;                         // what was tracked (replaced by the hold on a fault)
+    ActuatorVector tau = ActuatorVector::Zero(); // what to write to the drives (N)
+    SafetyState state = SafetyState::Idle;
+    SafetyFault fault = SafetyFault::None;       // latched, None when none
+    std::uint32_t flags = 0;                     // telemetry::SampleFlag bits
+    bool drivesEnabled = true;
+    bool resetRequested = false;                 // reset the estimator and the controller before the next tick
+    std::array<SafetyEvent, kMaxSafetyEvents> events{};
+    int eventCount = 0;
+};
+
+class SafetySupervisor {
+public:
+    // Copies what it needs from the description. Throws std::invalid_argument on bad settings.
+    SafetySupervisor(const model::RobotDescription& description, const SupervisorSettings& settings);
+
+    // The exercise to run on Start; it outlives the supervisor. State Idle.
+    void load(const trajectory::Trajectory& trajectory) noexcept;
+
+    // Applies the command, advances the reference by dt (s) and returns what the controller tracks.
+    // Thread: real-time (no alloc, no lock, no throw).
+    const Reference& reference(SafetyCommand command, const MeasuredState& measured, double dt) noexcept;
+
+    // Checks the tick and returns the (possibly replaced) reference and tau with flags and events.
+    // Thread: real-time (no alloc, no lock, no throw).
+    const SupervisorOutput& tick(const SupervisorInput& input) noexcept;
+
+    SafetyState state() const noexcept { return state_; }
+    SafetyFault fault() const noexcept { return fault_; }
+    const trajectory::TrajectoryPlayer& player() const noexcept { return player_; }
+
+private:
+    void apply(SafetyCommand command, const MeasuredState& measured) noexcept;
+    void enter(SafetyState state) noexcept;
+    void raise(const SafetyEvent& event) noexcept;
+    void reject(SafetyCommand command) noexcept;
+    void latch(SafetyFault fault, int index, double value, double limit, const MeasuredState& measured) noexcept;
+    // The first limit the measured state violates; None when within all. Sets warning_.
+    SafetyFault checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept;
+    ActuatorVector holdForces(const SupervisorInput& input) const noexcept;
+    bool clamp(ActuatorVector& tau) const noexcept;
+    bool active() const noexcept;
+
+    model::Geometry geometry_;
+    model::Limits limits_;
+    ActuatorVector forceMax_ = ActuatorVector::Zero(); // N, drive saturation
+    SupervisorSettings settings_;
+    trajectory::TrajectoryPlayer player_;
+    const trajectory::Trajectory* trajectory_ = nullptr;
+
+    SafetyState state_ = SafetyState::Idle;
+    SafetyFault fault_ = SafetyFault::None;
+    SupervisorOutput output_;
+    ActuatorVector holdQ_ = ActuatorVector::Zero();
+    bool drivesEnabled_ = true;
+    bool hardwareFaultActive_ = false;
+    bool resetRequested_ = false;
+    bool warning_ = false;
+    bool warned_ = false;
+    bool idleHoldSet_ = false;
+    int lastStage_ = -1;
+    int consecutiveMisses_ = 0;
+    int saturatedTicks_ = 0;
+};
+
+} // namespace genu::safety

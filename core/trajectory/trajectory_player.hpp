@@ -1,0 +1,94 @@
+#pragma once
+
+// Plays a Trajectory on the worker's ticks with a time scale: the path time advances at rate r times
+// real time, r = 1 as planned. Stops and pauses ramp r down to 0 (minimum jerk in r), so the robot
+// decelerates along the path itself rather than leaving it; resumes ramp r back up. Besides the
+// path the player can run a transfer (a minimum-jerk line from a measured pose back to the path's
+// pose at the current path time, after which the path ramps up from rest) and a fixed hold. Every
+// mode starts from the reference it replaces or from the measured pose, so the reference never
+// jumps (architecture.md, "Safety semantics": no jump to a stale reference).
+
+#include "core/model/robot_description.hpp"
+#include "core/trajectory/motion_profile.hpp"
+
+#include <cstdint>
+
+namespace genu::trajectory {
+
+// What the controller tracks this tick.
+struct Reference {
+    Pose pose = Pose::Zero();                     // X_ref
+    Pose poseRate = Pose::Zero();                 // X_ref_dot
+    ActuatorVector q = ActuatorVector::Zero();    // q_ref = IK(X_ref) (m)
+    ActuatorVector qDot = ActuatorVector::Zero(); // q_ref_dot = J X_ref_dot (m/s)
+    int stage = 0;
+    int repetition = 0;
+    bool holding = false; // at rest on purpose (a planned hold, a paused or stopped path, a fixed hold)
+};
+
+enum class PlayerMode : std::uint8_t { Path, Transfer, Hold };
+
+class TrajectoryPlayer {
+public:
+    explicit TrajectoryPlayer(const model::Geometry& geometry) : geometry_(geometry) {}
+
+    // The trajectory outlives the player (or the next load). Path time 0, rate 0: at its start, at rest.
+    void load(const Trajectory& trajectory) noexcept;
+
+    // Thread: real-time (no alloc, no lock, no throw) for everything below.
+    // Path time back to 0 at rate 0.
+    void restart() noexcept;
+    // Ramps the rate from its current value to target (>= 0) over duration (s); 0 = at once.
+    void rampRate(double target, double duration) noexcept;
+    // A minimum-jerk line from `from` to the path's pose at the current path time, no faster than
+    // limits and no shorter than minimumDuration (s); the line's own time runs at the player's rate.
+    // When it arrives, the path continues from rest, its rate ramping to 1 over resumeDuration when
+    // resume is true (otherwise it stays at rest).
+    void transferFrom(const Pose& from, const SpeedLimits& limits, double minimumDuration, double resumeDuration,
+                      bool resume) noexcept;
+    // Holds this pose and these actuator lengths (they may differ from IK(pose) when the pose is
+    // unknown); the path time stays where it is.
+    void hold(const Pose& pose, const ActuatorVector& q) noexcept;
+
+    // Advances by dt (s) and returns the reference.
+    const Reference& step(double dt) noexcept;
+    const Reference& reference() const noexcept { return reference_; }
+
+    PlayerMode mode() const noexcept { return mode_; }
+    double pathTime() const noexcept { return pathTime_; }
+    double rate() const noexcept { return rate_; }
+    // The rate has reached its target and that target is 0.
+    bool atRest() const noexcept { return rampDone() && rateTarget_ == 0.0; }
+    bool rampDone() const noexcept { return rampElapsed_ >= rampDuration_; }
+    // The path time reached the end of the trajectory.
+    bool finished() const noexcept;
+    bool loaded() const noexcept { return trajectory_ != nullptr; }
+
+private:
+    void evaluate() noexcept;
+    double advanceRate(double dt) noexcept; // returns the time advance scaled by the rate
+
+    model::Geometry geometry_;
+    const Trajectory* trajectory_ = nullptr;
+    PlayerMode mode_ = PlayerMode::Hold;
+    Reference reference_;
+
+    double pathTime_ = 0.0; // s
+    double rate_ = 0.0;
+    double rateStart_ = 0.0;
+    double rateTarget_ = 0.0;
+    double rampElapsed_ = 0.0;
+    double rampDuration_ = 0.0;
+
+    Pose transferFrom_ = Pose::Zero();
+    Pose transferTo_ = Pose::Zero();
+    double transferTime_ = 0.0;     // s, the line's own time
+    double transferDuration_ = 0.0; // s
+    double resumeDuration_ = 0.0;
+    bool resumeAfterTransfer_ = false;
+
+    Pose holdPose_ = Pose::Zero();
+    ActuatorVector holdQ_ = ActuatorVector::Zero();
+};
+
+} // namespace genu::trajectory

@@ -1,0 +1,465 @@
+#include "core/safety/safety_supervisor.hpp"
+
+#include "core/model/gravity_regressor.hpp"
+#include "core/model/inverse_kinematics.hpp"
+#include "core/model/robot_description_loader.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using namespace genu::safety;
+using genu::model::ActuatorVector;
+using genu::model::Pose;
+using genu::trajectory::PathSegment;
+using genu::trajectory::Trajectory;
+namespace telemetry = genu::telemetry;
+
+const Pose kHome(0.0, 0.70, 0.0, 0.0);
+const Pose kFar(0.06, 0.70, 0.0, 0.0);
+
+// The supervisor with a robot that follows its reference one tick late (what a well-tuned controller
+// on a healthy robot does), a PD+G controller, and switches to inject faults.
+struct Rig {
+    genu::model::RobotDescription d = genu::model::defaultRobotDescription();
+    genu::model::GravityParameters phi = genu::model::gravityParameters(d.bodies);
+    Trajectory trajectory;
+    SafetySupervisor supervisor{d, defaultSupervisorSettings(d)};
+    MeasuredState measured;
+    double dt = 0.01;
+    bool follow = true;            // the robot follows; false: the encoders freeze
+    HardwareFault hardware = HardwareFault::None;
+    bool missDeadline = false;
+    ActuatorVector tauOverride = ActuatorVector::Constant(NAN);
+    ActuatorVector lastTau = ActuatorVector::Zero();
+    ActuatorVector lastGravity = ActuatorVector::Zero();
+    ActuatorVector lastMeasuredQ = ActuatorVector::Zero();
+    ActuatorVector lastMeasuredQDot = ActuatorVector::Zero();
+
+    Rig()
+    {
+        trajectory.appendMove(PathSegment::line(kHome, kFar), {}, 0, 0);
+        trajectory.appendHold(1.0, 0, 0);
+        trajectory.appendMove(PathSegment::line(kFar, kHome), {}, 1, 0);
+        supervisor.load(trajectory);
+        setMeasured(kHome);
+    }
+
+    void setMeasured(const Pose& pose)
+    {
+        measured.pose = pose;
+        measured.q = genu::model::actuatorLengths(d.geometry, pose);
+        measured.qDot.setZero();
+    }
+
+    const SupervisorOutput& step(SafetyCommand command = SafetyCommand::None)
+    {
+        const genu::trajectory::Reference& r = supervisor.reference(command, measured, dt);
+        SupervisorInput in;
+        in.measured = measured;
+        in.gravity = genu::model::gravityForces(d.geometry, phi, measured.pose);
+        in.tau = in.gravity + d.paperGains.kp.cwiseProduct(r.q - measured.q) +
+                 d.paperGains.kd.cwiseProduct(r.qDot - measured.qDot);
+        if (tauOverride.allFinite()) {
+            in.tau = tauOverride;
+        }
+        in.hardwareFault = hardware;
+        in.deadlineMissed = missDeadline;
+        lastGravity = in.gravity;
+        lastMeasuredQ = measured.q;
+        lastMeasuredQDot = measured.qDot;
+        const SupervisorOutput& out = supervisor.tick(in);
+        lastTau = out.tau;
+        if (follow) {
+            const ActuatorVector previous = measured.q;
+            measured.q = out.reference.q;
+            measured.qDot = (measured.q - previous) / dt;
+            measured.pose = out.reference.pose;
+        } else {
+            measured.qDot.setZero();
+        }
+        return out;
+    }
+
+    // Runs until the state is reached (at most n ticks); true when reached.
+    bool runUntil(SafetyState state, int n = 5000)
+    {
+        for (int k = 0; k < n; ++k) {
+            if (step().state == state) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void startAndRunFor(double seconds)
+    {
+        step(SafetyCommand::Start);
+        for (int k = 0; k < static_cast<int>(seconds / dt); ++k) {
+            step();
+        }
+    }
+};
+
+bool hasEvent(const SupervisorOutput& out, SafetyEventCode code, SafetyFault fault = SafetyFault::None)
+{
+    for (int i = 0; i < out.eventCount; ++i) {
+        const SafetyEvent& e = out.events[static_cast<std::size_t>(i)];
+        if (e.code == code && (fault == SafetyFault::None || e.fault == fault)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// After a software fault: the supervisor's hold tau = G + Kp (q_hold - q) - Kd q_dot (saturated),
+// gravity compensation and damping, not zero.
+void expectHoldForces(const Rig& rig, const ActuatorVector& holdQ)
+{
+    const genu::model::Gains& g = rig.d.paperGains;
+    ActuatorVector expected =
+        rig.lastGravity + g.kp.cwiseProduct(holdQ - rig.lastMeasuredQ) - g.kd.cwiseProduct(rig.lastMeasuredQDot);
+    for (Eigen::Index i = 0; i < 4; ++i) {
+        const auto& drive = rig.d.drives[static_cast<std::size_t>(i)];
+        const double limit = drive.forcePerVolt * drive.saturationVolts;
+        expected(i) = std::clamp(expected(i), -limit, limit);
+    }
+    EXPECT_GT(rig.lastTau.norm(), 10.0);
+    EXPECT_LT((rig.lastTau - expected).cwiseAbs().maxCoeff(), 1e-9) << rig.lastTau.transpose() << " vs "
+                                                                      << expected.transpose();
+}
+
+TEST(SafetySupervisor, RunsAProtocolToCompletionThroughTransferAndStages)
+{
+    Rig rig;
+    const SupervisorOutput& first = rig.step(SafetyCommand::Start);
+    EXPECT_EQ(first.state, SafetyState::Transferring);
+    EXPECT_TRUE(first.resetRequested);
+    EXPECT_TRUE(rig.runUntil(SafetyState::Running));
+    int stageChanges = 0;
+    for (int k = 0; k < 5000 && rig.supervisor.state() != SafetyState::Completed; ++k) {
+        const SupervisorOutput& out = rig.step();
+        stageChanges += hasEvent(out, SafetyEventCode::StageChanged) ? 1 : 0;
+        EXPECT_EQ(out.flags & telemetry::kFlagFault, 0u);
+    }
+    EXPECT_EQ(rig.supervisor.state(), SafetyState::Completed);
+    EXPECT_EQ(stageChanges, 1); // stage 0 -> 1 (stage 0 was announced on the way into Running)
+    EXPECT_LT((rig.measured.pose - kHome).norm(), 1e-9);
+    EXPECT_NE(rig.step().flags & telemetry::kFlagHold, 0u);
+}
+
+TEST(SafetySupervisor, StopDeceleratesAlongThePathAndHoldsWithGravityCompensation)
+{
+    Rig rig;
+    rig.startAndRunFor(3.0); // mid-way along the first move
+    ASSERT_EQ(rig.supervisor.state(), SafetyState::Running);
+    const double speedBefore = rig.step().reference.poseRate(0);
+    ASSERT_GT(speedBefore, 0.005);
+    EXPECT_EQ(rig.step(SafetyCommand::Stop).state, SafetyState::Stopping);
+    double previousX = rig.measured.pose(0);
+    int ticks = 0;
+    while (rig.supervisor.state() == SafetyState::Stopping && ticks < 1000) {
+        const SupervisorOutput& out = rig.step();
+        ++ticks;
+        // Along the path (the line z = 0.70, theta = psi = 0), never backwards, never faster than planned.
+        EXPECT_NEAR(out.reference.pose(1), 0.70, 1e-12);
+        EXPECT_GE(out.reference.poseRate(0), 0.0);
+        EXPECT_LE(out.reference.poseRate(0), 0.020);
+        EXPECT_GE(out.reference.pose(0), previousX - 1e-12);
+        EXPECT_LT(std::abs(out.reference.pose(0) - previousX), 0.0003); // no jump
+        previousX = out.reference.pose(0);
+    }
+    EXPECT_EQ(rig.supervisor.state(), SafetyState::Stopped);
+    EXPECT_LE(ticks, static_cast<int>(1.0 / rig.dt) + 1);
+    const SupervisorOutput& held = rig.step();
+    EXPECT_EQ(held.reference.poseRate.norm(), 0.0);
+    EXPECT_NE(held.flags & telemetry::kFlagHold, 0u);
+    EXPECT_LT((rig.lastTau - rig.lastGravity).norm(), 1e-3); // the controller holds: gravity, not zero
+    EXPECT_GT(rig.lastTau.norm(), 10.0);
+    EXPECT_TRUE(held.drivesEnabled);
+}
+
+TEST(SafetySupervisor, PauseHoldsOnThePathAndResumeContinuesWhereItPaused)
+{
+    Rig rig;
+    rig.startAndRunFor(3.0);
+    rig.step(SafetyCommand::Pause);
+    ASSERT_TRUE(rig.runUntil(SafetyState::Paused, 200));
+    const double pausedAt = rig.supervisor.player().pathTime();
+    for (int k = 0; k < 300; ++k) {
+        EXPECT_EQ(rig.step().state, SafetyState::Paused);
+    }
+    EXPECT_EQ(rig.supervisor.player().pathTime(), pausedAt);
+    EXPECT_EQ(rig.step(SafetyCommand::Resume).state, SafetyState::Running);
+    rig.step();
+    EXPECT_GT(rig.supervisor.player().pathTime(), pausedAt);
+    EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
+    // Commands that make no sense here are refused, and say so.
+    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Pause), SafetyEventCode::CommandRejected));
+}
+
+TEST(SafetySupervisor, EmergencyStopActsOnTheSameTickStopsFastAndHolds)
+{
+    Rig rig;
+    rig.startAndRunFor(3.0);
+    const SupervisorOutput& out = rig.step(SafetyCommand::EmergencyStop);
+    EXPECT_EQ(out.state, SafetyState::EmergencyStopping);
+    int ticks = 0;
+    while (rig.supervisor.state() == SafetyState::EmergencyStopping && ticks < 1000) {
+        rig.step();
+        ++ticks;
+    }
+    EXPECT_EQ(rig.supervisor.state(), SafetyState::EmergencyStopped);
+    EXPECT_LE(ticks, static_cast<int>(0.2 / rig.dt) + 1);
+    const SupervisorOutput& held = rig.step();
+    EXPECT_EQ(held.reference.qDot.norm(), 0.0);
+    EXPECT_TRUE(held.drivesEnabled);
+    EXPECT_GT(rig.lastTau.norm(), 10.0); // holding the leg, not dropping it
+    // Resume is not enough after an emergency stop; recover re-plans and continues.
+    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Resume), SafetyEventCode::CommandRejected));
+    EXPECT_EQ(rig.step(SafetyCommand::Recover).state, SafetyState::Transferring);
+    EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
+}
+
+TEST(SafetySupervisor, EncoderFreezeTripsTheTrackingErrorAndHoldsAtTheMeasuredPose)
+{
+    Rig rig;
+    rig.startAndRunFor(3.0);
+    rig.follow = false; // the counters stop changing while the reference moves on
+    SafetyState state = SafetyState::Running;
+    const SupervisorOutput* out = nullptr;
+    for (int k = 0; k < 500 && state != SafetyState::Fault; ++k) {
+        out = &rig.step();
+        state = out->state;
+    }
+    ASSERT_EQ(state, SafetyState::Fault);
+    EXPECT_EQ(out->fault, SafetyFault::TrackingError);
+    EXPECT_TRUE(hasEvent(*out, SafetyEventCode::Fault, SafetyFault::TrackingError));
+    EXPECT_TRUE(out->resetRequested);
+    EXPECT_NE(out->flags & telemetry::kFlagFault, 0u);
+    EXPECT_TRUE(out->drivesEnabled);
+    // No jump to the stale reference: the hold is the measured pose.
+    EXPECT_EQ(out->reference.q, rig.lastMeasuredQ);
+    EXPECT_EQ(out->reference.qDot.norm(), 0.0);
+    const ActuatorVector holdQ = rig.lastMeasuredQ;
+    expectHoldForces(rig, holdQ);
+    for (int k = 0; k < 50; ++k) {
+        EXPECT_EQ(rig.step().reference.q, holdQ);
+        expectHoldForces(rig, holdQ);
+    }
+}
+
+TEST(SafetySupervisor, EncoderJumpTripsTheSpeedLimit)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.measured.q(1) += 0.005; // one count burst of 5 mm in a tick: 0.5 m/s
+    rig.measured.qDot(1) += 0.005 / rig.dt;
+    const SupervisorOutput& out = rig.step();
+    EXPECT_EQ(out.state, SafetyState::Fault);
+    EXPECT_EQ(out.fault, SafetyFault::ActuatorSpeed);
+    ASSERT_TRUE(hasEvent(out, SafetyEventCode::Fault, SafetyFault::ActuatorSpeed));
+    EXPECT_EQ(out.events[0].index, 1);
+    EXPECT_NEAR(out.events[0].value, 0.5, 0.05);
+    EXPECT_EQ(out.events[0].limit, 0.1);
+    EXPECT_EQ(out.reference.q, rig.lastMeasuredQ);
+    EXPECT_TRUE(out.drivesEnabled);
+    EXPECT_GT(rig.lastTau.norm(), 10.0);
+}
+
+TEST(SafetySupervisor, DriveFaultDisablesTheDrivesAndSaysSo)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.hardware = HardwareFault::Drive;
+    const SupervisorOutput& out = rig.step();
+    EXPECT_EQ(out.state, SafetyState::Fault);
+    EXPECT_EQ(out.fault, SafetyFault::DriveFault);
+    EXPECT_TRUE(hasEvent(out, SafetyEventCode::DrivesDisabled, SafetyFault::DriveFault));
+    EXPECT_FALSE(out.drivesEnabled);
+    EXPECT_EQ(out.tau.norm(), 0.0);
+    // While the backend is faulted, recovery is refused; once it is healthy, recovery re-plans.
+    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Recover), SafetyEventCode::CommandRejected));
+    EXPECT_EQ(rig.supervisor.state(), SafetyState::Fault);
+    rig.hardware = HardwareFault::None;
+    rig.step();
+    const SupervisorOutput& recovered = rig.step(SafetyCommand::Recover);
+    EXPECT_EQ(recovered.state, SafetyState::Transferring);
+    EXPECT_TRUE(recovered.drivesEnabled);
+    EXPECT_TRUE(recovered.resetRequested);
+    EXPECT_EQ(recovered.fault, SafetyFault::None);
+    EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
+}
+
+TEST(SafetySupervisor, CommandTimeoutIsAHardwareFaultWithDrivesDisabled)
+{
+    Rig rig;
+    rig.startAndRunFor(0.5);
+    rig.hardware = HardwareFault::CommandTimeout;
+    const SupervisorOutput& out = rig.step();
+    EXPECT_EQ(out.fault, SafetyFault::CommandTimeout);
+    EXPECT_TRUE(hasEvent(out, SafetyEventCode::DrivesDisabled));
+    EXPECT_FALSE(out.drivesEnabled);
+    EXPECT_EQ(out.tau.norm(), 0.0);
+    EXPECT_EQ(rig.step().tau.norm(), 0.0);
+}
+
+TEST(SafetySupervisor, SuddenExternalForceTripsTheTrackingErrorAndHolds)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    // A push moves q13 0.6 mm per tick off its reference: 0.06 m/s, below the speed limit.
+    rig.follow = false;
+    SafetyFault fault = SafetyFault::None;
+    for (int k = 0; k < 100 && fault == SafetyFault::None; ++k) {
+        rig.measured.q(0) -= 0.0006;
+        rig.measured.qDot(0) = -0.06;
+        fault = rig.step().fault;
+    }
+    EXPECT_EQ(fault, SafetyFault::TrackingError);
+    EXPECT_EQ(rig.supervisor.state(), SafetyState::Fault);
+    expectHoldForces(rig, rig.lastMeasuredQ);
+}
+
+TEST(SafetySupervisor, SeveralDeadlineMissesInARowAreAFault)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.missDeadline = true;
+    const SupervisorOutput& one = rig.step();
+    EXPECT_NE(one.flags & telemetry::kFlagDeadlineMissed, 0u);
+    EXPECT_EQ(one.state, SafetyState::Running);
+    rig.missDeadline = false;
+    rig.step(); // a good tick in between: the count restarts
+    rig.missDeadline = true;
+    rig.step();
+    EXPECT_EQ(rig.step().state, SafetyState::Running);
+    const SupervisorOutput& third = rig.step();
+    EXPECT_EQ(third.state, SafetyState::Fault);
+    EXPECT_EQ(third.fault, SafetyFault::DeadlineMisses);
+    EXPECT_EQ(third.reference.q, rig.lastMeasuredQ);
+    expectHoldForces(rig, rig.lastMeasuredQ);
+}
+
+TEST(SafetySupervisor, StrokeViolationIsAFault)
+{
+    Rig rig;
+    rig.startAndRunFor(0.5);
+    rig.follow = false;
+    rig.measured.q(3) = rig.d.limits.strokes[3].max + 1e-4; // the reference is far from it too
+    rig.measured.qDot.setZero();
+    const SupervisorOutput& out = rig.step();
+    EXPECT_EQ(out.fault, SafetyFault::Stroke);
+    EXPECT_EQ(out.events[0].index, 3);
+    expectHoldForces(rig, rig.lastMeasuredQ);
+}
+
+TEST(SafetySupervisor, NearSingularPoseIsAFault)
+{
+    Rig rig;
+    rig.startAndRunFor(0.5);
+    rig.follow = false;
+    rig.setMeasured(Pose(0.016600, 0.707600, 0.150447, 0.316777));
+    // Pretend the reference is there too, so that only the singularity trips.
+    SupervisorSettings settings = defaultSupervisorSettings(rig.d);
+    settings.trackingErrorMax = 1.0;
+    SafetySupervisor supervisor(rig.d, settings);
+    supervisor.load(rig.trajectory);
+    supervisor.reference(SafetyCommand::None, rig.measured, rig.dt);
+    SupervisorInput in;
+    in.measured = rig.measured;
+    in.gravity = genu::model::gravityForces(rig.d.geometry, rig.phi, rig.measured.pose);
+    in.tau = in.gravity;
+    const SupervisorOutput& out = supervisor.tick(in);
+    EXPECT_EQ(out.fault, SafetyFault::Singularity);
+    EXPECT_LT(out.events[0].value, 0.015);
+}
+
+TEST(SafetySupervisor, SaturatedCommandsAreClampedAndSustainedSaturationIsAFault)
+{
+    Rig rig;
+    rig.startAndRunFor(0.5);
+    rig.tauOverride = ActuatorVector(500.0, 0.0, 0.0, 0.0);
+    const SupervisorOutput& first = rig.step();
+    EXPECT_NE(first.flags & telemetry::kFlagSaturated, 0u);
+    EXPECT_NEAR(first.tau(0), 5.0 * 28.4628, 1e-9);
+    EXPECT_EQ(first.state, SafetyState::Running);
+    SafetyFault fault = SafetyFault::None;
+    int ticks = 1;
+    while (fault == SafetyFault::None && ticks < 200) {
+        fault = rig.step().fault;
+        ++ticks;
+    }
+    EXPECT_EQ(fault, SafetyFault::ForceSaturation);
+    EXPECT_EQ(ticks, 50);
+    expectHoldForces(rig, rig.lastMeasuredQ);
+}
+
+TEST(SafetySupervisor, RecoveryReplansFromTheMeasuredPoseWithoutAJump)
+{
+    Rig rig;
+    rig.startAndRunFor(1.5);
+    rig.follow = false;
+    rig.setMeasured(rig.measured.pose + Pose(0.0, -0.012, 0.0, 0.0)); // pushed away: a tracking-error fault
+    rig.step();
+    ASSERT_EQ(rig.supervisor.state(), SafetyState::Fault);
+    // The leg settles somewhere else while held; the stale path point is 12 mm away.
+    rig.follow = true;
+    for (int k = 0; k < 20; ++k) {
+        rig.step();
+    }
+    const ActuatorVector before = rig.measured.q;
+    const double faultPathTime = rig.supervisor.player().pathTime();
+    const SupervisorOutput& first = rig.step(SafetyCommand::Recover);
+    EXPECT_EQ(first.state, SafetyState::Transferring);
+    EXPECT_TRUE(first.resetRequested);
+    EXPECT_TRUE(hasEvent(first, SafetyEventCode::ResetRequested));
+    EXPECT_LT((first.reference.q - before).cwiseAbs().maxCoeff(), 1e-5); // starts from where the robot is
+    ActuatorVector previous = first.reference.q;
+    double largestStep = 0.0;
+    while (rig.supervisor.state() != SafetyState::Completed) {
+        const SupervisorOutput& out = rig.step();
+        largestStep = std::max(largestStep, (out.reference.q - previous).cwiseAbs().maxCoeff());
+        previous = out.reference.q;
+        ASSERT_NE(out.state, SafetyState::Fault);
+    }
+    // 20 mm/s at most of P: well under a millimetre per tick everywhere.
+    EXPECT_LT(largestStep, 0.0005);
+    EXPECT_GT(rig.supervisor.player().pathTime(), faultPathTime);
+}
+
+TEST(SafetySupervisor, TicksDoNotAllocate)
+{
+    Rig rig;
+    rig.step(SafetyCommand::Start);
+    rig.step();
+    genu::test::AllocationGuard guard;
+    for (int k = 0; k < 150; ++k) {
+        rig.step();
+    }
+    rig.step(SafetyCommand::Pause);
+    for (int k = 0; k < 150; ++k) {
+        rig.step();
+    }
+    rig.step(SafetyCommand::Resume);
+    rig.step(SafetyCommand::EmergencyStop);
+    for (int k = 0; k < 50; ++k) {
+        rig.step();
+    }
+    rig.step(SafetyCommand::Recover);
+    rig.hardware = HardwareFault::Encoder;
+    rig.step();
+    rig.hardware = HardwareFault::None;
+    rig.step();
+    rig.step(SafetyCommand::Recover);
+    for (int k = 0; k < 100; ++k) {
+        rig.step();
+    }
+    EXPECT_EQ(guard.allocations(), 0u);
+}
+
+} // namespace
