@@ -18,13 +18,38 @@ namespace {
 using Dual4 = Dual<4>;
 using PoseJacobian = Eigen::Matrix<double, 3, 4>; // d(3-vector)/dX
 
-// Axial vector of the skew-symmetric part of s (s = [w]x gives w).
-Eigen::Vector3d axial(const Eigen::Matrix3d& s) noexcept
+// Bodies whose rotation differs from another's by a constant factor have the same angular velocity:
+// each limb's cylinder and rod share their frame's axes, and the central rod's frame is the central
+// cylinder's turned by a constant rotation. Their angular terms are computed once, at the source.
+constexpr std::array<std::size_t, kBodyCount> kAngularSource{0, 0, 2, 2, 4, 4, 6, 6, 8};
+
+// Rotation matrix of a frame (row-major storage of body_frames.hpp) and its derivatives.
+template <class Part>
+Eigen::Matrix3d matrixOf(const std::array<Dual4, 9>& rotation, Part part) noexcept
 {
-    return 0.5 * Eigen::Vector3d(s(2, 1) - s(1, 2), s(0, 2) - s(2, 0), s(1, 0) - s(0, 1));
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            m(i, j) = part(rotation[static_cast<std::size_t>(3 * i + j)]);
+        }
+    }
+    return m;
 }
 
-// Per body: COM Jacobian J_c, angular-velocity Jacobian J_w, rotation and inertia in F; and J.
+// Axial vector of a . b^T when it is skew-symmetric (a = R_dot, b = R: the angular velocity).
+Eigen::Vector3d skewAxial(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) noexcept
+{
+    return Eigen::Vector3d(a.row(2).dot(b.row(1)), a.row(0).dot(b.row(2)), a.row(1).dot(b.row(0)));
+}
+
+// Axial vector of the skew-symmetric part of a . b^T.
+Eigen::Vector3d antisymmetricAxial(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) noexcept
+{
+    return 0.5 * Eigen::Vector3d(a.row(2).dot(b.row(1)) - a.row(1).dot(b.row(2)), a.row(0).dot(b.row(2)) - a.row(2).dot(b.row(0)),
+                                 a.row(1).dot(b.row(0)) - a.row(0).dot(b.row(1)));
+}
+
+// Per body: COM Jacobian J_c, angular-velocity Jacobian J_w, inertia in F; and J.
 struct Jacobians {
     std::array<PoseJacobian, kBodyCount> linear;
     std::array<PoseJacobian, kBodyCount> angular;
@@ -41,24 +66,19 @@ void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>
     const BodyFrames<Dual4> frames = bodyFrames<Dual4>(g, seed);
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         const BodyFrame<Dual4>& f = frames.body[b];
-        Eigen::Matrix3d r;
-        for (int i = 0; i < 3; ++i) {
-            for (int j = 0; j < 3; ++j) {
-                r(i, j) = f.rotation[static_cast<std::size_t>(3 * i + j)].value;
+        const Eigen::Matrix3d r = matrixOf(f.rotation, [](const Dual4& e) { return e.value; });
+        const Eigen::Vector3d& c = bodies[b].centreOfMass;
+        const bool source = kAngularSource[b] == b;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const Eigen::Matrix3d dr = matrixOf(f.rotation, [k](const Dual4& e) { return e.d[k]; });
+            const Eigen::Index column = static_cast<Eigen::Index>(k);
+            out.linear[b].col(column) = Eigen::Vector3d(f.origin[0].d[k], f.origin[1].d[k], f.origin[2].d[k]) + dr * c;
+            if (source) {
+                out.angular[b].col(column) = skewAxial(dr, r);
             }
         }
-        const Eigen::Vector3d& c = bodies[b].centreOfMass;
-        for (std::size_t k = 0; k < 4; ++k) {
-            Eigen::Matrix3d dr;
-            for (int i = 0; i < 3; ++i) {
-                for (int j = 0; j < 3; ++j) {
-                    dr(i, j) = f.rotation[static_cast<std::size_t>(3 * i + j)].d[k];
-                }
-            }
-            const Eigen::Vector3d dOrigin(f.origin[0].d[k], f.origin[1].d[k], f.origin[2].d[k]);
-            const Eigen::Index column = static_cast<Eigen::Index>(k);
-            out.linear[b].col(column) = dOrigin + dr * c;
-            out.angular[b].col(column) = axial(dr * r.transpose());
+        if (!source) {
+            out.angular[b] = out.angular[kAngularSource[b]];
         }
         out.worldInertia[b] = r * bodies[b].inertia * r.transpose();
     }
@@ -99,6 +119,7 @@ void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCou
                                   Jet(x[3], xDot[3], 0.0)};
     const BodyFrames<Jet> frames = bodyFrames<Jet>(g, seed);
     bias.setZero();
+    Eigen::Vector3d w = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         const BodyFrame<Jet>& f = frames.body[b];
         Eigen::Matrix3d r, r1, r2;
@@ -110,10 +131,13 @@ void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCou
                 r2(i, k) = e.d2;
             }
         }
+        if (kAngularSource[b] == b) {
+            // w^ = R' R^T; alpha^ = R'' R^T + R' R'^T, whose second term is symmetric.
+            w = skewAxial(r1, r);
+            alpha = antisymmetricAxial(r2, r);
+        }
         const InertialBody& body = bodies[b];
-        // w^ = R' R^T, alpha^ = R'' R^T + R' R'^T; a_c = o'' + R'' c.
-        const Eigen::Vector3d w = axial(r1 * r.transpose());
-        const Eigen::Vector3d alpha = axial(r2 * r.transpose() + r1 * r1.transpose());
+        // a_c = o'' + R'' c.
         const Eigen::Vector3d a = Eigen::Vector3d(f.origin[0].d2, f.origin[1].d2, f.origin[2].d2) + r2 * body.centreOfMass;
         const Eigen::Matrix3d& inertia = j.worldInertia[b];
         bias.noalias() += j.linear[b].transpose() * (body.mass * a);
