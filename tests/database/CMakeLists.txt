@@ -24,8 +24,9 @@ target_link_libraries(genu_database_tests PRIVATE genu_database genu_test_suppor
 target_compile_definitions(genu_database_tests PRIVATE
   GENU_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GENU_RECORDING_CHILD_PATH="$<TARGET_FILE:genu_database_recording_child>"
+  GENU_CLI_PATH="$<TARGET_FILE:genu-cli>"
   GENU_POSTGRES_BIN_DIR="${GENU_POSTGRES_BIN_DIR}")
-add_dependencies(genu_database_tests genu_database_recording_child)
+add_dependencies(genu_database_tests genu_database_recording_child genu-cli)
 
 # One CTest entry per driver rather than one per test: the PostgreSQL server is started once per
 # test process, not once per test.
