@@ -252,13 +252,23 @@ double DynamicModel::potentialEnergy(const Pose& x) const noexcept
 ForwardDynamicsResult DynamicModel::forwardDynamics(const DynamicState& state, const ActuatorVector& tau,
                                                     const PlatformWrench& wrench, FrictionLaw law) const noexcept
 {
-    const DynamicTerms t = terms(state.pose, state.poseRate);
-    const Eigen::PartialPivLU<Eigen::Matrix4d> lu(t.jacobian);
-    const ActuatorVector external = lu.transpose().solve(poseWrench(state.pose, wrench));
-    const ActuatorVector net = tau - t.coriolis - t.gravity - frictionForce(friction_, t.qDot, law) + external;
+    // Solved in pose space, which needs no inverse of J: multiplying the actuated equation by J^T,
+    //   (M_X + J^T D J) X_ddot = J^T (tau - F_f - D J_dot X_dot) + Q_ext - b_X - G_X,
+    // with D the reflected rotor inertia and Q_ext = J^T tau_ext the wrench's generalized force.
+    Jacobians j;
+    differentiate(geometry_, bodies_, state.pose, j);
+    Eigen::Vector4d bias, jacobianRateTerm;
+    velocityProducts(geometry_, bodies_, j, state.pose, state.poseRate, bias, jacobianRateTerm);
+    const ActuatorVector qDot = j.actuator * state.poseRate;
+    Eigen::Matrix4d mass = poseMassMatrix(bodies_, j);
+    mass.noalias() += j.actuator.transpose() * reflectedInertia_.asDiagonal() * j.actuator;
+    const ActuatorVector actuatorSide =
+        tau - frictionForce(friction_, qDot, law) - reflectedInertia_.cwiseProduct(jacobianRateTerm);
+    const Eigen::Vector4d rhs = j.actuator.transpose() * actuatorSide + poseWrench(state.pose, wrench) - bias -
+                                poseGravity(bodies_, j);
     ForwardDynamicsResult result;
-    result.qDDot = t.massMatrix.llt().solve(net);
-    result.poseAcceleration = lu.solve(result.qDDot - t.jacobianRateTerm);
+    result.poseAcceleration = mass.llt().solve(rhs);
+    result.qDDot = j.actuator * result.poseAcceleration + jacobianRateTerm;
     return result;
 }
 
