@@ -16,6 +16,7 @@ struct Command {
 // Every command, in the order `genu-cli --help` lists them. Each is defined in app/cli/<name>_command.cpp.
 Command demoCommand();
 Command identifyCommand();
+Command estimatorReplayCommand();
 Command dbInitCommand(); // clinic data: app/cli/db_command.cpp
 Command dbCheckCommand(); // clinic data: app/cli/db_command.cpp
 Command dbMigrateCommand(); // clinic data: app/cli/db_command.cpp
@@ -32,6 +33,7 @@ inline std::vector<Command> allCommands()
     return {
         demoCommand(),
         identifyCommand(),
+        estimatorReplayCommand(),
         dbInitCommand(),
         dbCheckCommand(),
         dbMigrateCommand(),
