@@ -46,6 +46,11 @@ ReducedModel::ReducedModel(const std::vector<model::RelevantParameter>& relevant
     estimatedCount_ = estimatedCount;
 }
 
+ReducedModel ReducedModel::fromDescription(const model::RobotDescription& robot, int estimatedCount)
+{
+    return ReducedModel(robot.relevantParameters, model::gravityParameters(robot.bodies), estimatedCount);
+}
+
 ReducedModel ReducedModel::withEstimatedCount(int estimatedCount) const
 {
     if (estimatedCount < 1 || estimatedCount > relevantCount()) {

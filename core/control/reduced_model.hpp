@@ -6,6 +6,7 @@
 // G_NE = K_NE theta_NE.
 
 #include "core/control/estimator.hpp"
+#include "core/model/gravity_regressor.hpp"
 #include "core/model/robot_description.hpp"
 
 #include <Eigen/Core>
@@ -16,9 +17,9 @@
 namespace genu::control {
 
 // K_G(q): the 4 x 36 gravity regressor of eq. 12 (N per parameter unit).
-using FullGravityRegressor = Eigen::Matrix<double, model::kActuatorCount, model::kGravityParameterCount>;
+using FullGravityRegressor = model::GravityRegressor;
 // Phi_G: the 36 gravitational parameters (kg, kg m).
-using FullGravityParameters = Eigen::Matrix<double, model::kGravityParameterCount, 1>;
+using FullGravityParameters = model::GravityParameters;
 // K_rel(q): 4 x NR, NR <= 8.
 using RelevantRegressor = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRelevantParameters>;
 
@@ -30,6 +31,8 @@ public:
     // 0..35 or a bad EP.
     ReducedModel(const std::vector<model::RelevantParameter>& relevant, const FullGravityParameters& phiG,
                  int estimatedCount);
+    // The description's relevant parameters, valued from its inertial data where not identified.
+    static ReducedModel fromDescription(const model::RobotDescription& robot, int estimatedCount);
 
     int relevantCount() const noexcept { return static_cast<int>(relevantValues_.size()); }
     int estimatedCount() const noexcept { return estimatedCount_; }

@@ -1,4 +1,5 @@
 #include "core/control/reduced_model.hpp"
+#include "core/model/robot_description_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,25 @@ TEST(ReducedModel, SplitAddsUpToTheRelevantGravityForEveryEstimatedCount)
         EXPECT_EQ(m.initialEstimate(), base.relevantValues().head(ep));
         EXPECT_EQ(m.fixedValues().size(), 8 - ep);
         EXPECT_LT((kE * m.initialEstimate() + gNE - total).cwiseAbs().maxCoeff(), 1e-12) << "EP = " << ep;
+    }
+}
+
+TEST(ReducedModel, BuiltFromTheDefaultDescriptionUsesItsInertialData)
+{
+    model::RobotDescription robot = model::defaultRobotDescription();
+    ASSERT_FALSE(robot.relevantParameters.empty());
+    for (auto& p : robot.relevantParameters) {
+        p.hasIdentifiedValue = false;
+    }
+    const ReducedModel m = ReducedModel::fromDescription(robot, 1);
+    const FullGravityParameters phi = model::gravityParameters(robot.bodies);
+    ASSERT_EQ(m.relevantCount(), static_cast<int>(robot.relevantParameters.size()));
+    for (int j = 0; j < m.relevantCount(); ++j) {
+        double expected = 0.0;
+        for (const auto& t : robot.relevantParameters[static_cast<std::size_t>(j)].terms) {
+            expected += t.coefficient * phi[t.parameter];
+        }
+        EXPECT_DOUBLE_EQ(m.relevantValues()[j], expected) << m.names()[static_cast<std::size_t>(j)];
     }
 }
 
