@@ -15,35 +15,17 @@ struct Command {
 
 // Every command, in the order `genu-cli --help` lists them. Each is defined in app/cli/<name>_command.cpp.
 Command demoCommand();
+Command modelCommand();
+Command kinematicsCommand();
 Command identifyCommand();
-Command estimatorReplayCommand();
-Command dbInitCommand(); // clinic data: app/cli/db_command.cpp
-Command dbCheckCommand(); // clinic data: app/cli/db_command.cpp
-Command dbMigrateCommand(); // clinic data: app/cli/db_command.cpp
-Command userAddCommand(); // clinic data: app/cli/db_command.cpp
-Command patientAddCommand(); // clinic data: app/cli/patient_command.cpp
-Command patientListCommand(); // clinic data: app/cli/patient_command.cpp
-Command protocolListCommand(); // clinic data: app/cli/protocol_command.cpp
-Command sessionListCommand(); // clinic data: app/cli/session_command.cpp
-Command sessionShowCommand(); // clinic data: app/cli/session_command.cpp
-Command sessionExportCommand(); // clinic data: app/cli/session_command.cpp
 
 inline std::vector<Command> allCommands()
 {
     return {
         demoCommand(),
+        modelCommand(),
+        kinematicsCommand(),
         identifyCommand(),
-        estimatorReplayCommand(),
-        dbInitCommand(),
-        dbCheckCommand(),
-        dbMigrateCommand(),
-        userAddCommand(),
-        patientAddCommand(),
-        patientListCommand(),
-        protocolListCommand(),
-        sessionListCommand(),
-        sessionShowCommand(),
-        sessionExportCommand(),
     };
 }
 

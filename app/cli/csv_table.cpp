@@ -3,6 +3,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli_error.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 
@@ -71,8 +72,10 @@ CsvTable readCsv(const std::string& path, std::size_t columns)
         }
         first = false;
         if (fields.size() != columns) {
-            throw badInput(path + ":" + std::to_string(lineNumber) + ": expected " + std::to_string(columns) +
-                           " columns, found " + std::to_string(fields.size()));
+            // The column named is the first one missing or the first one too many.
+            const std::size_t column = std::min(fields.size(), columns) + 1;
+            throw badInput(path + ":" + std::to_string(lineNumber) + ":" + std::to_string(column) + ": expected " +
+                           std::to_string(columns) + " columns, found " + std::to_string(fields.size()));
         }
         if (isHeader) {
             table.header = fields;
