@@ -18,6 +18,17 @@ Command demoCommand();
 Command modelCommand();
 Command kinematicsCommand();
 Command identifyCommand();
+Command estimatorReplayCommand();
+Command dbInitCommand(); // clinic data: app/cli/db_command.cpp
+Command dbCheckCommand(); // clinic data: app/cli/db_command.cpp
+Command dbMigrateCommand(); // clinic data: app/cli/db_command.cpp
+Command userAddCommand(); // clinic data: app/cli/db_command.cpp
+Command patientAddCommand(); // clinic data: app/cli/patient_command.cpp
+Command patientListCommand(); // clinic data: app/cli/patient_command.cpp
+Command protocolListCommand(); // clinic data: app/cli/protocol_command.cpp
+Command sessionListCommand(); // clinic data: app/cli/session_command.cpp
+Command sessionShowCommand(); // clinic data: app/cli/session_command.cpp
+Command sessionExportCommand(); // clinic data: app/cli/session_command.cpp
 
 inline std::vector<Command> allCommands()
 {
@@ -26,6 +37,17 @@ inline std::vector<Command> allCommands()
         modelCommand(),
         kinematicsCommand(),
         identifyCommand(),
+        estimatorReplayCommand(),
+        dbInitCommand(),
+        dbCheckCommand(),
+        dbMigrateCommand(),
+        userAddCommand(),
+        patientAddCommand(),
+        patientListCommand(),
+        protocolListCommand(),
+        sessionListCommand(),
+        sessionShowCommand(),
+        sessionExportCommand(),
     };
 }
 
