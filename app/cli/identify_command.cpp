@@ -1,19 +1,30 @@
-// genu-cli identify: offline identification (design/cli.md "identify"). This file holds the
-// `--regressor FILE --names ...` form: base parameters of any stacked regressor, and with a
-// right-hand side (--rhs) their least-squares values and the relevant parameters.
+// genu-cli identify: offline identification (design/cli.md "identify", algorithms.md steps 2-6).
+// Two forms: `--regressor FILE --names ...`, the base parameters of any stacked regressor (with a
+// right-hand side --rhs also their values and the relevant parameters); and the robot form, which
+// stacks K_G(q) over the nine TRR trajectories with T = K_G(q) Phi_G from the description's inertial
+// data (the twin's static gravity, without friction or dynamics; optional force noise).
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/csv_table.hpp"
+#include "app/cli/output_file.hpp"
+#include "app/cli/robot_option.hpp"
 
 #include "core/identification/base_parameters.hpp"
+#include "core/identification/identification_trajectories.hpp"
 #include "core/identification/relevant_parameters.hpp"
 #include "core/json/json_writer.hpp"
+#include "core/model/gravity_parameter_names.hpp"
+#include "core/model/gravity_regressor.hpp"
+#include "core/model/robot_description_loader.hpp"
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <optional>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -102,13 +113,189 @@ void writeTerms(json::JsonWriter& w, const identification::BaseParameter& p, con
 
 std::string baseName(std::size_t j) { return "B" + std::to_string(j + 1); }
 
+// What the identification works on: W (one column per named parameter), the priority order, and
+// optionally T; for the robot form also the description and its inertial data.
+struct IdentificationData {
+    Eigen::MatrixXd w;
+    std::vector<std::string> names;
+    std::vector<int> priority;
+    std::optional<Eigen::VectorXd> t;
+    std::string source;              // what errors about the data name (a file, or the trajectories)
+    std::string rhsSource;
+    std::optional<model::RobotDescription> robot;
+    std::optional<Eigen::VectorXd> phi; // Phi_G of the description (robot form)
+    std::string dataKind;
+};
+
+IdentificationData regressorData(const Arguments& args, const std::string& regressorPath)
+{
+    for (const char* robotOnly : {"robot", "trajectories", "noise", "seed", "sample-period", "write-robot"}) {
+        if (args.has(robotOnly)) {
+            throw badInput(std::string("option --") + robotOnly + " is for the robot form, not with --regressor");
+        }
+    }
+    IdentificationData data;
+    data.source = regressorPath;
+    data.dataKind = "regressor file";
+    const CsvTable table = readCsv(regressorPath, 0);
+    if (table.rows.empty()) {
+        throw badInput(regressorPath + ": no data rows");
+    }
+    const std::size_t columns = table.rows.front().size();
+    if (const auto given = args.value("names")) {
+        data.names = parseNames("names", *given);
+    } else if (!table.header.empty()) {
+        data.names = table.header;
+    } else {
+        throw badInput("missing option --names (or a header line in " + regressorPath + ")");
+    }
+    if (data.names.size() != columns) {
+        throw badInput(regressorPath + ":" + std::to_string(table.lineNumbers.front()) + ": the regressor has " +
+                       std::to_string(columns) + " columns but --names gives " + std::to_string(data.names.size()) + " names");
+    }
+    data.w.resize(static_cast<Eigen::Index>(table.rows.size()), static_cast<Eigen::Index>(columns));
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        for (std::size_t c = 0; c < columns; ++c) {
+            data.w(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = table.rows[r][c];
+        }
+    }
+    data.priority = priorityOrder(args, data.names);
+    if (const auto rhsPath = args.value("rhs")) {
+        const CsvTable rhs = readCsv(*rhsPath, 1);
+        if (rhs.rows.size() != table.rows.size()) {
+            throw badInput(*rhsPath + ": " + std::to_string(rhs.rows.size()) + " rows for a regressor of " +
+                           std::to_string(table.rows.size()) + " rows (" + regressorPath + ")");
+        }
+        Eigen::VectorXd t(static_cast<Eigen::Index>(rhs.rows.size()));
+        for (std::size_t r = 0; r < rhs.rows.size(); ++r) {
+            t(static_cast<Eigen::Index>(r)) = rhs.rows[r][0];
+        }
+        data.t = t;
+        data.rhsSource = *rhsPath;
+    }
+    return data;
+}
+
+// The poses of the nine trajectories, one every samplePeriod: the generated ones, or the lab's files
+// DIR/trrK_cart.txt (x z theta psi per row at 100 Hz).
+std::vector<model::Pose> trajectoryPoses(const std::string& which, double samplePeriod)
+{
+    std::vector<model::Pose> poses;
+    if (which == "default") {
+        identification::IdentificationTrajectoryOptions o;
+        o.samplePeriod = samplePeriod;
+        for (const auto& t : identification::identificationTrajectories(o)) {
+            poses.insert(poses.end(), t.poses.begin(), t.poses.end());
+        }
+        return poses;
+    }
+    const auto stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(samplePeriod / 0.01)));
+    for (int k = 1; k <= 9; ++k) {
+        const std::string path = which + "/trr" + std::to_string(k) + "_cart.txt";
+        const CsvTable table = readCsv(path, 4);
+        for (std::size_t r = 0; r < table.rows.size(); r += stride) {
+            const auto& row = table.rows[r];
+            poses.emplace_back(row[0], row[1], row[2], row[3]);
+        }
+    }
+    return poses;
+}
+
+IdentificationData robotData(const Arguments& args)
+{
+    for (const char* regressorOnly : {"names", "rhs", "priority"}) {
+        if (args.has(regressorOnly)) {
+            throw badInput(std::string("option --") + regressorOnly + " needs --regressor");
+        }
+    }
+    IdentificationData data;
+    data.robot = loadRobotOption(args);
+    const std::string which = args.valueOr("trajectories", "default");
+    const double samplePeriod = args.number("sample-period", 0.5);
+    if (!(samplePeriod >= 0.01 && samplePeriod <= 10.0)) {
+        throw badInput("option --sample-period: must be in [0.01, 10] s");
+    }
+    const double noise = args.number("noise", 0.0);
+    if (!(noise >= 0.0)) {
+        throw badInput("option --noise: must not be negative (N)");
+    }
+    const long seed = args.integer("seed", 1);
+    const std::vector<model::Pose> poses = trajectoryPoses(which, samplePeriod);
+    data.source = which == "default" ? std::string("the generated trajectories") : which;
+    data.rhsSource = data.source;
+    data.dataKind = "model gravity K_G(q) Phi_G of the robot description over the " +
+                    (which == "default" ? std::string("generated TRR trajectories") : "trajectories of " + which) +
+                    (noise > 0.0 ? ", with Gaussian force noise" : "") + " (no friction, no dynamics)";
+    for (const auto n : model::gravityParameterNames()) {
+        data.names.emplace_back(n);
+    }
+    data.priority = identification::robotPriorityOrder(data.names);
+    data.phi = Eigen::VectorXd(model::gravityParameters(data.robot->bodies));
+    data.w.resize(model::kActuatorCount * static_cast<Eigen::Index>(poses.size()), model::kGravityParameterCount);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        const model::GravityRegressor kg = model::gravityRegressor(data.robot->geometry, poses[k]);
+        if (!kg.allFinite()) {
+            throw CliError(ExitCode::ComputationFailed, data.source + ": the gravity regressor is not finite at pose " +
+                                                            std::to_string(k + 1) + " (a Type II singularity)");
+        }
+        data.w.middleRows(model::kActuatorCount * static_cast<Eigen::Index>(k), model::kActuatorCount) = kg;
+    }
+    Eigen::VectorXd t = data.w * *data.phi;
+    if (noise > 0.0) {
+        std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+        std::normal_distribution<double> n(0.0, noise);
+        for (Eigen::Index r = 0; r < t.size(); ++r) {
+            t(r) += n(rng);
+        }
+    }
+    data.t = t;
+    return data;
+}
+
+void writeParameter(json::JsonWriter& out, const std::string& name, const identification::BaseParameter& p,
+                    const IdentificationData& data, const std::optional<identification::LeastSquaresEstimate>& fit,
+                    Eigen::Index k)
+{
+    out.beginObject();
+    out.key("name").value(name);
+    writeTerms(out, p, data.names);
+    if (fit) {
+        out.key("value").value(fit->values(k));
+        out.key("standard_deviation").value(fit->standardDeviations(k));
+    }
+    if (data.phi) {
+        double v = 0.0;
+        for (const auto& term : p.terms) {
+            v += term.coefficient * (*data.phi)(term.parameter);
+        }
+        out.key("description_value").value(v);
+    }
+    out.endObject();
+}
+
+// The description with the identified relevant set (name = expression, identified values).
+void writeRobot(const std::string& path, model::RobotDescription robot, const BaseParameterSet& base,
+                const identification::RelevantSelection& selection, const identification::LeastSquaresEstimate& fit,
+                const std::vector<std::string>& names)
+{
+    robot.relevantParameters.clear();
+    for (std::size_t k = 0; k < selection.relevant.size(); ++k) {
+        const auto& p = base.parameters[static_cast<std::size_t>(selection.relevant[k])];
+        model::RelevantParameter r;
+        r.name = identification::formatExpression(p.terms, names);
+        r.leading = p.leading;
+        r.terms = p.terms;
+        r.hasIdentifiedValue = true;
+        r.identifiedValue = fit.values(static_cast<Eigen::Index>(k));
+        robot.relevantParameters.push_back(std::move(r));
+    }
+    OutputFile file(path);
+    file.stream() << model::robotDescriptionToJson(robot);
+    file.commit();
+}
+
 int runIdentify(const Arguments& args)
 {
-    const auto regressorPath = args.value("regressor");
-    if (!regressorPath) {
-        throw badInput("missing option --regressor: this version identifies a stacked regressor given as a file "
-                       "(genu-cli identify --regressor FILE --names a,b,...)");
-    }
     const double thresholdPercent = args.number("threshold", 95.0);
     if (!(thresholdPercent > 0.0 && thresholdPercent <= 100.0)) {
         throw badInput("option --threshold: must be in (0, 100] %");
@@ -122,73 +309,40 @@ int runIdentify(const Arguments& args)
             throw badInput(std::string("option --") + name + ": must be in (0, 1)");
         }
     }
-
-    const CsvTable table = readCsv(*regressorPath, 0);
-    if (table.rows.empty()) {
-        throw badInput(*regressorPath + ": no data rows");
-    }
-    const std::size_t columns = table.rows.front().size();
-    std::vector<std::string> names;
-    if (const auto given = args.value("names")) {
-        names = parseNames("names", *given);
-    } else if (!table.header.empty()) {
-        names = table.header;
-    } else {
-        throw badInput("missing option --names (or a header line in " + *regressorPath + ")");
-    }
-    if (names.size() != columns) {
-        throw badInput(*regressorPath + ":" + std::to_string(table.lineNumbers.front()) + ": the regressor has " +
-                       std::to_string(columns) + " columns but --names gives " + std::to_string(names.size()) + " names");
-    }
-    Eigen::MatrixXd w(static_cast<Eigen::Index>(table.rows.size()), static_cast<Eigen::Index>(columns));
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-        for (std::size_t c = 0; c < columns; ++c) {
-            w(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = table.rows[r][c];
-        }
-    }
-    const std::vector<int> priority = priorityOrder(args, names);
-
-    std::optional<Eigen::VectorXd> t;
-    if (const auto rhsPath = args.value("rhs")) {
-        const CsvTable rhs = readCsv(*rhsPath, 1);
-        if (rhs.rows.size() != table.rows.size()) {
-            throw badInput(*rhsPath + ": " + std::to_string(rhs.rows.size()) + " rows for a regressor of " +
-                           std::to_string(table.rows.size()) + " rows (" + *regressorPath + ")");
-        }
-        t = Eigen::VectorXd(static_cast<Eigen::Index>(rhs.rows.size()));
-        for (std::size_t r = 0; r < rhs.rows.size(); ++r) {
-            (*t)(static_cast<Eigen::Index>(r)) = rhs.rows[r][0];
-        }
-    }
+    const auto regressorPath = args.value("regressor");
+    const IdentificationData data = regressorPath ? regressorData(args, *regressorPath) : robotData(args);
+    const Eigen::MatrixXd& w = data.w;
+    const std::vector<std::string>& names = data.names;
 
     BaseParameterSet base;
     try {
-        base = identification::identifyBaseParameters(w, priority, options);
+        base = identification::identifyBaseParameters(w, data.priority, options);
     } catch (const std::invalid_argument& e) {
-        throw badInput(*regressorPath + ": " + e.what());
+        throw badInput(data.source + ": " + e.what());
     } catch (const std::runtime_error& e) {
-        throw CliError(ExitCode::ComputationFailed, *regressorPath + ": " + e.what());
+        throw CliError(ExitCode::ComputationFailed, data.source + ": " + e.what());
     }
 
     std::optional<identification::LeastSquaresEstimate> baseFit;
     std::optional<identification::RelevantSelection> selection;
     std::optional<identification::LeastSquaresEstimate> relevantFit;
-    if (t) {
+    if (data.t) {
         try {
-            baseFit = identification::estimateLeastSquares(base.baseRegressor, *t);
+            baseFit = identification::estimateLeastSquares(base.baseRegressor, *data.t);
             selection = identification::selectRelevantParameters(base.baseRegressor, baseFit->values, thresholdPercent / 100.0);
             Eigen::MatrixXd wRel(w.rows(), static_cast<Eigen::Index>(selection->relevant.size()));
             for (std::size_t k = 0; k < selection->relevant.size(); ++k) {
                 wRel.col(static_cast<Eigen::Index>(k)) = base.baseRegressor.col(selection->relevant[k]);
             }
-            relevantFit = identification::estimateLeastSquares(wRel, *t);
+            relevantFit = identification::estimateLeastSquares(wRel, *data.t);
         } catch (const std::invalid_argument& e) {
-            throw badInput(*args.value("rhs") + ": " + e.what());
+            throw badInput(data.rhsSource + ": " + e.what());
         }
     }
 
     json::JsonWriter out;
     out.beginObject();
+    out.key("data").value(data.dataKind);
     out.key("n_parameters").value(base.parameterCount);
     out.key("parameter_names").beginArray();
     for (const std::string& n : names) {
@@ -209,14 +363,7 @@ int runIdentify(const Arguments& args)
     out.key("rank_tolerance").value(options.rankTolerance);
     out.key("base").beginArray();
     for (std::size_t j = 0; j < base.parameters.size(); ++j) {
-        out.beginObject();
-        out.key("name").value(baseName(j));
-        writeTerms(out, base.parameters[j], names);
-        if (baseFit) {
-            out.key("value").value(baseFit->values(static_cast<Eigen::Index>(j)));
-            out.key("standard_deviation").value(baseFit->standardDeviations(static_cast<Eigen::Index>(j)));
-        }
-        out.endObject();
+        writeParameter(out, baseName(j), base.parameters[j], data, baseFit, static_cast<Eigen::Index>(j));
     }
     out.endArray();
     if (selection) {
@@ -241,12 +388,7 @@ int runIdentify(const Arguments& args)
         out.key("relevant").beginArray();
         for (std::size_t k = 0; k < selection->relevant.size(); ++k) {
             const auto j = static_cast<std::size_t>(selection->relevant[k]);
-            out.beginObject();
-            out.key("name").value(baseName(j));
-            writeTerms(out, base.parameters[j], names);
-            out.key("value").value(relevantFit->values(static_cast<Eigen::Index>(k)));
-            out.key("standard_deviation").value(relevantFit->standardDeviations(static_cast<Eigen::Index>(k)));
-            out.endObject();
+            writeParameter(out, baseName(j), base.parameters[j], data, relevantFit, static_cast<Eigen::Index>(k));
         }
         out.endArray();
         out.key("relevant_influence_percent").value(100.0 * selection->influence);
@@ -255,6 +397,9 @@ int runIdentify(const Arguments& args)
         out.key("residual_rms_base").value(baseFit->residualRms);
     }
     out.endObject();
+    if (const auto robotPath = args.value("write-robot")) {
+        writeRobot(*robotPath, *data.robot, base, *selection, *relevantFit, names);
+    }
     std::cout << out.str() << "\n";
     return 0;
 }
@@ -264,8 +409,14 @@ int runIdentify(const Arguments& args)
 Command identifyCommand()
 {
     return {{"identify",
-             "offline identification: base and relevant parameters of a stacked regressor",
+             "offline identification: base and relevant parameters (the robot's, or of any stacked regressor)",
              {
+                 robotOptionSpec(),
+                 {"trajectories", "DIR|default", "robot form: the nine trajectories, generated (default) or the lab's DIR/trrK_cart.txt"},
+                 {"sample-period", "S", "robot form: one pose every S seconds of the trajectories (default 0.5)"},
+                 {"noise", "SIGMA", "robot form: Gaussian noise on the forces T (N, default 0)"},
+                 {"seed", "N", "robot form: seed of the noise (default 1)"},
+                 {"write-robot", "FILE", "robot form: write the description with the identified relevant set to FILE"},
                  {"regressor", "FILE", "stacked regressor W as CSV, one row per equation, one column per parameter"},
                  {"names", "a,b,...", "the parameter name of each column (default: the file's header line)"},
                  {"priority", "robot|a,b,...", "order in which columns are offered as leading (default: the order of the names; "

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -168,7 +169,51 @@ TEST_F(IdentifyCommand, BadOptionsAreBadInput)
     EXPECT_EQ(runCli({"identify", "--regressor", regressor_, "--names", "a,b,c,d,e", "--priority", "a,b"}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--regressor", regressor_, "--names", "a,b,c,d,e", "--priority", "robot"}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--regressor", (dir_ / "missing.csv").string(), "--names", "a"}).exitCode, 2);
-    EXPECT_EQ(runCli({"identify", "--names", "a"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--names", "a"}).exitCode, 2) << "--names needs --regressor";
+    EXPECT_EQ(runCli({"identify", "--regressor", regressor_, "--names", "a,b,c,d,e", "--noise", "1"}).exitCode, 2);
+}
+
+TEST_F(IdentifyCommand, RobotFormReportsTheCf1BaseAndRelevantSets)
+{
+    const auto r = runCli({"identify"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"n_parameters\":36"), std::string::npos);
+    EXPECT_NE(r.out.find("\"null_parameters\":[\"m11\",\"m21\",\"m31\",\"m41\",\"my41\",\"mz42\"]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"n_nonnull\":30"), std::string::npos);
+    EXPECT_NE(r.out.find("\"rank\":15"), std::string::npos);
+    EXPECT_NE(r.out.find("\"expression\":\"mx_m - 0.300 m12 + 0.193 m22\""), std::string::npos) << r.out;
+    const auto relevant = r.out.find("\"relevant\":[");
+    ASSERT_NE(relevant, std::string::npos);
+    std::size_t count = 0;
+    for (auto at = r.out.find("\"leading\"", relevant); at != std::string::npos; at = r.out.find("\"leading\"", at + 1)) {
+        ++count;
+    }
+    EXPECT_EQ(count, 7u) << "7 relevant parameters at 95 % on the CAD data";
+}
+
+TEST_F(IdentifyCommand, WriteRobotGivesADescriptionWithTheIdentifiedRelevantSet)
+{
+    const std::string robot = (dir_ / "identified.json").string();
+    const auto r = runCli({"identify", "--noise", "0.5", "--write-robot", robot});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(robot);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\"relevant_parameters\""), std::string::npos);
+    EXPECT_NE(text.find("\"value\""), std::string::npos) << "identified values are written";
+    // The written file is a description the product reads back.
+    const auto again = runCli({"identify", "--robot", robot});
+    EXPECT_EQ(again.exitCode, 0) << again.err;
+}
+
+TEST_F(IdentifyCommand, RobotFormRejectsBadOptions)
+{
+    EXPECT_EQ(runCli({"identify", "--trajectories", (dir_ / "none").string()}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--noise=-1"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--sample-period", "0"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--rhs", "t.csv"}).exitCode, 2);
+    const std::string robot = (dir_ / "out.json").string();
+    EXPECT_EQ(runCli({"identify", "--threshold", "101", "--write-robot", robot}).exitCode, 2);
+    EXPECT_FALSE(std::filesystem::exists(robot)) << "no output file after bad input";
 }
 
 } // namespace
