@@ -74,6 +74,29 @@ TEST(ForwardKinematics, ReproducesFirstRowOfLabTrr1)
     EXPECT_LE((r.pose - expected).cwiseAbs().maxCoeff(), 2e-5);
 }
 
+// Rows of the lab's files (trrK_cart: x z theta psi, trrK_qinde: q13 q23 q33 q42; row 1/3 into each),
+// so that the check against the lab's own kinematics runs without the reference data too.
+TEST(ForwardKinematics, ReproducesRowsOfLabTrr2589BothWays)
+{
+    struct Row {
+        Pose pose;
+        ActuatorVector q;
+    };
+    const Row rows[] = {
+        {{0.046400, 0.700000, 0.161408, 0.000000}, {0.763159, 0.729780, 0.739053, 0.707625}},   // trr2 row 18801
+        {{0.000000, 0.670000, 0.000000, -0.276460}, {0.684115, 0.751092, 0.762863, 0.686586}},  // trr5 row 7425
+        {{0.021700, 0.719623, 0.111245, -0.086651}, {0.763498, 0.757488, 0.777565, 0.730970}},  // trr8 row 16831
+        {{0.150000, 0.670000, 0.349066, -0.181165}, {0.819523, 0.726354, 0.712662, 0.670000}},  // trr9 row 8047
+    };
+    const Geometry g = cf1();
+    for (const Row& row : rows) {
+        EXPECT_LE((actuatorLengths(g, row.pose) - row.q).cwiseAbs().maxCoeff(), 5e-6) << row.pose.transpose();
+        const ForwardKinematicsResult r = forwardKinematics(g, row.q, Pose(0.0, 0.70, 0.0, 0.0));
+        ASSERT_TRUE(r.converged) << row.pose.transpose();
+        EXPECT_LE((r.pose - row.pose).cwiseAbs().maxCoeff(), 2e-5) << row.pose.transpose();
+    }
+}
+
 TEST(ForwardKinematics, ReportsNonFiniteInput)
 {
     const double nan = std::nan("");
