@@ -9,18 +9,12 @@
 
 namespace genu::database {
 
-namespace {
-
-// Large backlogs (after an outage) are written in several transactions of at most this many samples.
-constexpr std::size_t kMaxSamplesPerTransaction = 20000;
-
-} // namespace
-
 SessionRecorder::SessionRecorder(ConnectionSettings settings, std::int64_t sessionId, telemetry::SampleSource& source,
                                  RecorderOptions options)
     : settings_(std::move(settings)), sessionId_(sessionId), source_(source), options_(options)
 {
     options_.samplesPerChunk = std::max<std::size_t>(options_.samplesPerChunk, 1);
+    options_.maxSamplesPerTransaction = std::max<std::size_t>(options_.maxSamplesPerTransaction, 1);
     scratch_.resize(4096);
 }
 
@@ -173,7 +167,7 @@ void SessionRecorder::raise(const std::string& message)
 void SessionRecorder::writePending()
 {
     while (!pending_.empty()) {
-        const std::size_t end = std::min(pending_.size(), kMaxSamplesPerTransaction);
+        const std::size_t end = std::min(pending_.size(), options_.maxSamplesPerTransaction);
         Transaction tx(*connection_, TransactionKind::Write);
         std::int64_t inserted = 0;
         for (std::size_t first = 0; first < end; first += options_.samplesPerChunk) {

@@ -24,6 +24,8 @@ struct RecorderOptions {
     // (architecture.md: 100-500 ms; the bound promised to the clinic is one second).
     std::chrono::milliseconds period{200};
     std::size_t samplesPerChunk = 256;
+    // A backlog (after an outage, or at stop) is written in transactions of at most this many.
+    std::size_t maxSamplesPerTransaction = 20000;
     // While the database is unwritable the samples wait in memory, up to this many (10 min at
     // 1 kHz); beyond it the recorder stops draining, the ring fills and the worker holds the
     // exercise (its overflow alarm): nothing is lost silently.

@@ -5,3 +5,6 @@ target_link_libraries(genu-bench PRIVATE genu_core benchmark::benchmark benchmar
 if(TARGET genu_hardware)
   target_link_libraries(genu-bench PRIVATE genu_hardware)
 endif()
+if(TARGET genu_database)
+  target_link_libraries(genu-bench PRIVATE genu_database)
+endif()
