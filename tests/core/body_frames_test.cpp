@@ -84,8 +84,9 @@ TEST(BodyFrames, FollowTheJointDefinitionsThroughTheLimbAngles)
 
 TEST(BodyFrames, DoesNotAllocate)
 {
+    const Geometry& g = cf1();
     genu::test::AllocationGuard guard;
-    const BodyFrames<double> frames = bodyFrames<double>(cf1(), {0.02, 0.7, 0.05, 0.02});
+    const BodyFrames<double> frames = bodyFrames<double>(g, {0.02, 0.7, 0.05, 0.02});
     EXPECT_EQ(guard.allocations(), 0u);
     EXPECT_TRUE(std::isfinite(frames.actuators[0]));
 }
