@@ -94,7 +94,8 @@ public:
     double kineticEnergy(const Pose& x, const Pose& xDot) const noexcept;
     double potentialEnergy(const Pose& x) const noexcept;
 
-    // q_ddot = M^-1 (tau - C q_dot - G - F_f + tau_ext) at the state.
+    // q_ddot = M^-1 (tau - C q_dot - G - F_f + tau_ext) at the state, and the matching X_ddot
+    // (solved in pose space, the same equation multiplied by J^T, so that no J^-1 is formed).
     // Thread: real-time (no alloc, no lock, no throw).
     ForwardDynamicsResult forwardDynamics(const DynamicState& state, const ActuatorVector& tau,
                                           const PlatformWrench& wrench, FrictionLaw law) const noexcept;
