@@ -74,13 +74,9 @@ void RecursiveLeastSquares::step(const EstimatorInput& in) noexcept
     innovationCholesky_.solveInPlace(gainTransposed);
     const Eigen::Vector4d residual = in.tau_E - K * theta_;
     theta_.noalias() += gainTransposed.transpose() * residual;
-    // Joseph form: A = I - G K; Sigma = A Lambda A^T + G V G^T.
-    ParameterMatrix a = ParameterMatrix::Identity(ep, ep);
-    a.noalias() -= gainTransposed.transpose() * K;
-    work_.noalias() = a * lambda_;
-    sigma_.noalias() = work_ * a.transpose();
-    p.noalias() = gainTransposed.transpose() * noiseCovariance_;
-    sigma_.noalias() += p * gainTransposed;
+    // Sigma = Lambda - G K Lambda = Lambda - G P^T (Lambda is symmetric).
+    sigma_ = lambda_;
+    sigma_.noalias() -= gainTransposed.transpose() * p.transpose();
     work_ = 0.5 * (sigma_ + sigma_.transpose());
     sigma_ = work_;
 }
