@@ -23,18 +23,6 @@ constexpr const char* kHeader = "q13,q23,q33,q42,xm,zm,theta,psi,det_jacobian,ot
 // Rows named one by one on stderr when forward kinematics fails; the rest are counted.
 constexpr int kNamedFailuresMax = 20;
 
-const char* failureText(model::ForwardKinematicsStatus status)
-{
-    switch (status) {
-    case model::ForwardKinematicsStatus::Converged: return "converged";
-    case model::ForwardKinematicsStatus::NotConverged: return "no convergence within 30 Newton steps";
-    case model::ForwardKinematicsStatus::SingularJacobian: return "singular Jacobian (Type II singularity)";
-    case model::ForwardKinematicsStatus::NonFinite: return "non-finite values";
-    case model::ForwardKinematicsStatus::AssemblyModeChanged: return "solution in another assembly mode than the previous row";
-    }
-    return "unknown status";
-}
-
 // Full double precision: 17 significant digits read back to the same value.
 void appendNumber(std::string& out, double v)
 {
@@ -97,7 +85,7 @@ int runKinematics(const Arguments& arguments)
         if (!fk.converged) {
             if (failures < kNamedFailuresMax) {
                 std::cerr << "genu-cli kinematics: " << input << ":" << table.lineNumbers[r]
-                          << ": forward kinematics failed: " << failureText(fk.status) << "\n";
+                          << ": forward kinematics failed: " << model::statusText(fk.status) << "\n";
             }
             ++failures;
             appendRow(out, values, fk.pose, nullptr);

@@ -20,18 +20,6 @@ namespace genu::cli {
 
 namespace {
 
-const char* statusText(model::ForwardKinematicsStatus status)
-{
-    switch (status) {
-    case model::ForwardKinematicsStatus::Converged: return "converged";
-    case model::ForwardKinematicsStatus::NotConverged: return "no convergence within 30 Newton steps";
-    case model::ForwardKinematicsStatus::SingularJacobian: return "singular Jacobian (Type II singularity)";
-    case model::ForwardKinematicsStatus::NonFinite: return "non-finite values";
-    case model::ForwardKinematicsStatus::AssemblyModeChanged: return "solution in another assembly mode";
-    }
-    return "unknown status";
-}
-
 double degrees(double radians) { return radians * 180.0 / M_PI; }
 
 std::string shortNumber(double v)
@@ -63,7 +51,7 @@ int runModel(const Arguments& arguments)
         fk = model::forwardKinematics(g, q, robot.homePose);
         if (!fk->converged) {
             throw CliError(ExitCode::ComputationFailed, std::string("forward kinematics from the home pose failed: ") +
-                                                            statusText(fk->status) + " (residual " +
+                                                            model::statusText(fk->status) + " (residual " +
                                                             shortNumber(fk->residual) + " m)");
         }
         x = fk->pose;

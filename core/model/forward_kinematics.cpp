@@ -73,6 +73,18 @@ ForwardKinematicsResult failure(ForwardKinematicsStatus status, int iterations, 
 
 } // namespace
 
+const char* statusText(ForwardKinematicsStatus status) noexcept
+{
+    switch (status) {
+    case ForwardKinematicsStatus::Converged: return "converged";
+    case ForwardKinematicsStatus::NotConverged: return "no convergence within 30 Newton steps";
+    case ForwardKinematicsStatus::SingularJacobian: return "singular Jacobian (Type II singularity)";
+    case ForwardKinematicsStatus::NonFinite: return "non-finite values";
+    case ForwardKinematicsStatus::AssemblyModeChanged: return "solution in another assembly mode than the warm start";
+    }
+    return "unknown status";
+}
+
 ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVector& q, const Pose& warmStart) noexcept
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();

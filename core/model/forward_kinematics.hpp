@@ -18,6 +18,9 @@ enum class ForwardKinematicsStatus {
                         // the warm start's): another assembly mode, not the robot's pose
 };
 
+// What a status means, in a few words (for messages).
+const char* statusText(ForwardKinematicsStatus status) noexcept;
+
 inline constexpr int kForwardKinematicsMaxIterations = 30;
 // A converged solution must reproduce q_ind to this (m); round-off gives about 1e-16.
 inline constexpr double kForwardKinematicsResidualMax = 1e-10;

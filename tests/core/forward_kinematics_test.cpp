@@ -173,3 +173,20 @@ TEST(ForwardKinematics, DoesNotAllocate)
 }
 
 } // namespace
+
+namespace {
+
+TEST(ForwardKinematics, EveryStatusHasItsOwnText)
+{
+    using genu::model::ForwardKinematicsStatus;
+    const ForwardKinematicsStatus all[] = {ForwardKinematicsStatus::Converged, ForwardKinematicsStatus::NotConverged,
+                                           ForwardKinematicsStatus::SingularJacobian, ForwardKinematicsStatus::NonFinite,
+                                           ForwardKinematicsStatus::AssemblyModeChanged};
+    for (const auto a : all) {
+        for (const auto b : all) {
+            EXPECT_EQ(std::string(genu::model::statusText(a)) == genu::model::statusText(b), a == b);
+        }
+    }
+}
+
+} // namespace
