@@ -19,6 +19,7 @@ Command modelCommand();
 Command kinematicsCommand();
 Command identifyCommand();
 Command estimatorReplayCommand();
+Command experimentCommand();
 Command dbInitCommand(); // clinic data: app/cli/db_command.cpp
 Command dbCheckCommand(); // clinic data: app/cli/db_command.cpp
 Command dbMigrateCommand(); // clinic data: app/cli/db_command.cpp
@@ -38,6 +39,7 @@ inline std::vector<Command> allCommands()
         kinematicsCommand(),
         identifyCommand(),
         estimatorReplayCommand(),
+        experimentCommand(),
         dbInitCommand(),
         dbCheckCommand(),
         dbMigrateCommand(),

@@ -1,0 +1,63 @@
+#pragma once
+
+// The controller as the worker's tick handler (architecture.md, "the path of one sample"), the same
+// code on the real and the virtual clock: measured q -> q_dot (backward difference over the measured
+// period) -> forward kinematics (warm start from the previous pose) -> the supervisor's reference ->
+// K_G(q) -> K_E, G_NE -> control law (eq. 22) and estimator update -> safety supervisor (clamp, or
+// its own hold after a fault) -> tau for RobotIo::write; it fills the Sample's fields and turns the
+// supervisor's events into worker events.
+
+#include "core/control/controller.hpp"
+#include "core/control/estimator.hpp"
+#include "core/control/reduced_model.hpp"
+#include "core/model/robot_description.hpp"
+#include "core/safety/safety_supervisor.hpp"
+#include "core/trajectory/motion_profile.hpp"
+#include "hardware/worker.hpp"
+
+#include <span>
+#include <vector>
+
+namespace genu::hardware {
+
+class ControlLoop final : public TickHandler {
+public:
+    // believed: the description the controller works with (geometry for kinematics and K_G).
+    // estimators: the configured estimators, the first one in control; SwitchEstimator picks by
+    // index. They and the trajectory outlive the loop. periodSeconds: the nominal control period
+    // (a tick started more than 1.5 periods after the previous one counts as a missed deadline).
+    // Throws std::invalid_argument (controller, supervisor settings, no estimator).
+    ControlLoop(const model::RobotDescription& believed, const control::ReducedModel& model,
+                const control::ControlSettings& control, std::vector<control::Estimator*> estimators,
+                const safety::SupervisorSettings& supervisor, const trajectory::Trajectory& trajectory,
+                double periodSeconds);
+
+    // Thread: real-time (no alloc, no lock, no throw).
+    void onTick(const TickInput& input, TickOutput& output) noexcept override;
+
+    const control::Controller& controller() const noexcept { return controller_; }
+    const safety::SafetySupervisor& supervisor() const noexcept { return supervisor_; }
+    const control::ControlOutput& lastControl() const noexcept { return lastControl_; }
+    const safety::SupervisorOutput& lastSupervision() const noexcept { return *lastSupervision_; }
+    const model::Pose& pose() const noexcept { return pose_; }
+    bool poseValid() const noexcept { return poseValid_; }
+
+private:
+    model::Geometry geometry_;
+    control::ReducedModel model_;
+    std::vector<control::Estimator*> estimators_;
+    control::Controller controller_;
+    safety::SafetySupervisor supervisor_;
+    double period_;
+
+    model::Pose pose_;
+    bool poseValid_ = true;
+    bool first_ = true;
+    model::ActuatorVector qPrevious_ = model::ActuatorVector::Zero();
+    control::ControlInput controlInput_;
+    control::ControlOutput lastControl_;
+    const safety::SupervisorOutput* lastSupervision_ = nullptr;
+    safety::SupervisorOutput idleSupervision_;
+};
+
+} // namespace genu::hardware

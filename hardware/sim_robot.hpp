@@ -1,0 +1,159 @@
+#pragma once
+
+// The digital twin (the `sim` backend, the default robot everywhere): a RobotIo whose plant is the
+// core's forward dynamics (M q_ddot + C q_dot + G + F_f = tau + tau_ext, DynamicModel) integrated
+// with RK4 at a physics rate of its own (>= 1 kHz, independent of the control period), with its
+// own "true" RobotDescription, so that the controller's model mismatch is real and configurable.
+// Around the plant, what robot-model.md ("Transmission, drives, sensing") says sits between the
+// software and the mechanics:
+//   - drives: volts = tau / forcePerVolt, saturated to +/- saturationVolts, quantized by the DAC
+//     (dacBits over the bipolar range, 0 V exact), then a first-order current loop (time constant
+//     currentLoopTimeConstant) from the commanded to the applied force;
+//   - encoders: counters of metresPerCount (floor, as a counter truncates);
+//   - brakes: applied while inactive or faulted (the platform does not move);
+//   - friction: the description's, smooth (Fc tanh(q_dot / v_eps) + Fv q_dot);
+//   - the patient: a leg as a rigid body on the platform, passive, or active with a scripted
+//     voluntary wrench; payloads placed and removed at scripted times;
+//   - injected faults: encoder freeze or jump, drive fault, command timeout, sudden external force.
+// The plant advances one control period at each read() after the first (the command written in
+// the previous tick acts over the period, zero-order held as a DAC holds it), so the same code is
+// deterministic on the virtual clock and paced by the worker on the real one.
+
+#include "core/model/dynamic_model.hpp"
+#include "core/model/robot_description.hpp"
+#include "hardware/robot_io.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace genu::hardware {
+
+// A rigid body fixed to the platform from `time` on (twin time, s); mass 0 removes it.
+struct ScheduledPayload {
+    double time = 0.0;
+    model::InertialBody body; // COM and inertia in M
+};
+
+// A scripted wrench on the platform: raised-cosine ramps of rampSeconds at both ends, so that a
+// voluntary effort starts and ends smoothly.
+struct ScriptedWrench {
+    double start = 0.0;    // s, twin time
+    double duration = 0.0; // s
+    double rampSeconds = 0.0;
+    model::PlatformWrench wrench; // at full strength
+};
+
+enum class SimFaultKind : std::uint8_t {
+    EncoderFreeze,  // the actuator's counter stops changing
+    EncoderJump,    // the actuator's counter jumps by `counts`
+    DriveFault,     // the actuator's drive loses its enable: no force from it
+    CommandTimeout, // writes stop reaching the drives (a lost link); the timeout then trips
+    ExternalForce,  // a sudden wrench on the platform for `duration` (a knock, a hand)
+};
+
+struct SimFault {
+    SimFaultKind kind = SimFaultKind::EncoderFreeze;
+    double time = 0.0;     // s, twin time it starts
+    int actuator = 0;      // 0..3 (encoder and drive faults)
+    std::int64_t counts = 0; // EncoderJump
+    double duration = 0.0; // ExternalForce (s)
+    model::PlatformWrench wrench; // ExternalForce
+    // Whether the backend itself notices and latches RobotFault (a drive's fault output, a counter's
+    // error flag). An unreported encoder fault only shows in the readings: the supervisor must find it.
+    bool reported = true;
+};
+
+struct SimRobotSettings {
+    model::RobotDescription truth;  // the plant's parameters (may differ from the controller's)
+    double physicsRateHz = 1000.0;  // RK4 steps per second; rounded to whole steps per control period
+    model::Pose initialPose = model::Pose::Zero(); // where the platform rests at configure()
+    double commandTimeoutSeconds = 0.05; // no write for longer: CommandTimeout
+    bool legPresent = false;
+    model::InertialBody leg;        // the patient's leg (with the boot) as one rigid body in M
+    std::vector<ScriptedWrench> voluntary; // an active patient's effort (empty: passive)
+    std::vector<ScheduledPayload> payloads; // by time
+    std::vector<SimFault> faults;   // by time
+};
+
+// A body combining two rigidly joined bodies of the same frame (COM and inertia about the combined COM).
+model::InertialBody combinedBody(const model::InertialBody& a, const model::InertialBody& b) noexcept;
+
+class SimRobot final : public RobotIo {
+public:
+    // Throws RobotIoError on invalid settings (description, rate, an actuator index).
+    explicit SimRobot(SimRobotSettings settings);
+
+    // Substeps = round(controlPeriod * physicsRateHz), at least 1. Resets the plant to the initial
+    // pose at rest, time 0, the schedules to their start, no fault. Throws RobotIoError.
+    void configure(double controlPeriodSeconds) override;
+    void activate() override;
+    void deactivate() noexcept override;
+
+    // Thread: real-time (no alloc, no lock, no throw).
+    RobotReading read() noexcept override;
+    // Thread: real-time (no alloc, no lock, no throw).
+    void write(const model::ActuatorVector& tau) noexcept override;
+    // Thread: real-time (no alloc, no lock, no throw).
+    void setHeartbeat(bool high) noexcept override;
+    // Thread: real-time (no alloc, no lock, no throw).
+    void onError() noexcept override;
+    RobotFault fault() const noexcept override { return fault_; }
+
+    // Places a payload now (mass 0 removes it), besides the schedule: an experiment driven by path time.
+    // Thread: real-time (no alloc, no lock, no throw).
+    void setPayload(const model::InertialBody& payload) noexcept;
+
+    // The truth, for tests and metrics.
+    double time() const noexcept { return time_; }
+    const model::DynamicState& state() const noexcept { return state_; }
+    model::ActuatorVector trueQ() const noexcept;
+    const model::ActuatorVector& appliedForce() const noexcept { return applied_; } // after the current loop (N)
+    const model::ActuatorVector& commandedVolts() const noexcept { return volts_; } // after saturation and DAC (V)
+    double payloadMass() const noexcept { return payload_.mass; }
+    // Moving mass m12 + m22 + m32 + m42 + m_m of the truth (kg), without payload or leg.
+    double movingMass() const noexcept { return movingMass_; }
+    bool brakesApplied() const noexcept { return !active_ || fault_ != RobotFault::None; }
+    bool heartbeat() const noexcept { return heartbeat_; }
+    int substeps() const noexcept { return substeps_; }
+    const model::DynamicModel& model() const noexcept { return model_; }
+
+private:
+    void advance() noexcept;
+    void applySchedules() noexcept;
+    void applyBodies() noexcept;
+    void latch(RobotFault fault) noexcept;
+    model::PlatformWrench scriptedWrench() const noexcept;
+
+    SimRobotSettings settings_;
+    model::DynamicModel model_;
+    double movingMass_ = 0.0;
+
+    double period_ = 0.0;
+    int substeps_ = 1;
+    double step_ = 0.0;
+    double lagFactor_[model::kActuatorCount] = {1.0, 1.0, 1.0, 1.0}; // 1 - exp(-h / T) per actuator
+
+    model::DynamicState state_;
+    model::ActuatorVector volts_ = model::ActuatorVector::Zero();   // held DAC output (V)
+    model::ActuatorVector applied_ = model::ActuatorVector::Zero(); // force after the current loop (N)
+    model::InertialBody payload_;
+    double time_ = 0.0;
+    double lastWrite_ = 0.0;
+    std::size_t nextPayload_ = 0;
+    std::size_t nextFault_ = 0;
+    std::int64_t frozenCounts_[model::kActuatorCount] = {0, 0, 0, 0};
+    std::int64_t countOffset_[model::kActuatorCount] = {0, 0, 0, 0};
+    bool frozen_[model::kActuatorCount] = {false, false, false, false};
+    bool driveFailed_[model::kActuatorCount] = {false, false, false, false};
+    bool linkLost_ = false;
+    double externalUntil_ = -1.0;
+    model::PlatformWrench external_;
+    RobotFault fault_ = RobotFault::None;
+    bool configured_ = false;
+    bool active_ = false;
+    bool heartbeat_ = false;
+    std::uint64_t reads_ = 0;
+};
+
+} // namespace genu::hardware
