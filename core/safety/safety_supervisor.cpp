@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace genu::safety {
 
@@ -66,6 +68,74 @@ const char* safetyFaultName(SafetyFault fault) noexcept
     case SafetyFault::DeviceError: return "device-error";
     }
     return "unknown";
+}
+
+const char* safetyCommandName(SafetyCommand command) noexcept
+{
+    switch (command) {
+    case SafetyCommand::None: return "none";
+    case SafetyCommand::Start: return "start";
+    case SafetyCommand::Pause: return "pause";
+    case SafetyCommand::Resume: return "resume";
+    case SafetyCommand::Stop: return "stop";
+    case SafetyCommand::EmergencyStop: return "emergency-stop";
+    case SafetyCommand::Recover: return "recover";
+    }
+    return "unknown";
+}
+
+std::string describeSafetyEvent(const SafetyEvent& e)
+{
+    static constexpr std::array<const char*, model::kActuatorCount> kActuators{"q13", "q23", "q33", "q42"};
+    auto number = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.4g", v);
+        return std::string(text);
+    };
+    auto actuator = [&](int i) {
+        return i >= 0 && i < model::kActuatorCount ? std::string(" on ") + kActuators[static_cast<std::size_t>(i)] : std::string();
+    };
+    switch (e.code) {
+    case SafetyEventCode::StateChanged:
+        return std::string("state ") + safetyStateName(e.state);
+    case SafetyEventCode::Fault: {
+        std::string text = std::string("fault ") + safetyFaultName(e.fault);
+        switch (e.fault) {
+        case SafetyFault::TrackingError:
+        case SafetyFault::Stroke:
+            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm, limit " + number(e.limit * 1e3) + " mm";
+        case SafetyFault::ActuatorSpeed:
+            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm/s > " + number(e.limit * 1e3) + " mm/s";
+        case SafetyFault::ForceSaturation:
+            return text + actuator(e.index) + ": " + number(e.value) + " N > " + number(e.limit) + " N";
+        case SafetyFault::SphericalCone:
+            return text + " of limb " + std::to_string(e.index + 1) + ": " + number(e.value / trajectory::kDegree) + " deg > " +
+                   number(e.limit / trajectory::kDegree) + " deg";
+        case SafetyFault::CentralUJoint:
+            return text + ": " + number(e.value / trajectory::kDegree) + " deg, limit " + number(e.limit / trajectory::kDegree) +
+                   " deg";
+        case SafetyFault::Singularity:
+            return e.index < 0 ? text + ": |det J| " + number(e.value) + " < " + number(e.limit)
+                               : text + ": OTS angle " + number(e.value / trajectory::kDegree) + " deg < " +
+                                     number(e.limit / trajectory::kDegree) + " deg";
+        case SafetyFault::DeadlineMisses:
+            return text + ": " + number(e.value) + " in a row";
+        default:
+            return text;
+        }
+    }
+    case SafetyEventCode::DrivesDisabled:
+        return std::string("drives disabled after ") + safetyFaultName(e.fault) + ": the leg rests on the brakes";
+    case SafetyEventCode::ResetRequested:
+        return "estimator and controller reset";
+    case SafetyEventCode::LimitWarning:
+        return "close to a stroke or singularity limit";
+    case SafetyEventCode::CommandRejected:
+        return std::string("command ") + safetyCommandName(e.command) + " refused in state " + safetyStateName(e.state);
+    case SafetyEventCode::StageChanged:
+        return "stage " + std::to_string(e.index);
+    }
+    return "unknown event";
 }
 
 bool isHardwareFault(SafetyFault fault) noexcept

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 namespace genu::safety {
 
@@ -96,7 +97,12 @@ inline constexpr int kMaxSafetyEvents = 8;
 
 const char* safetyStateName(SafetyState state) noexcept;
 const char* safetyFaultName(SafetyFault fault) noexcept;
+const char* safetyCommandName(SafetyCommand command) noexcept;
 bool isHardwareFault(SafetyFault fault) noexcept;
+
+// One readable line for the event log and the GUI, e.g. "fault tracking-error on q23: 10.4 mm > 10 mm".
+// Allocates: not for the real-time path (the GUI thread formats what the events ring carries).
+std::string describeSafetyEvent(const SafetyEvent& event);
 
 struct SupervisorSettings {
     double trackingErrorMax = 0.010;        // m: |q - q_ref| beyond this on any actuator trips

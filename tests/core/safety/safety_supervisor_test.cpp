@@ -432,6 +432,26 @@ TEST(SafetySupervisor, RecoveryReplansFromTheMeasuredPoseWithoutAJump)
     EXPECT_GT(rig.supervisor.player().pathTime(), faultPathTime);
 }
 
+TEST(SafetySupervisor, EventsReadAsOneLine)
+{
+    SafetyEvent fault;
+    fault.code = SafetyEventCode::Fault;
+    fault.fault = SafetyFault::TrackingError;
+    fault.index = 1;
+    fault.value = 0.0104;
+    fault.limit = 0.010;
+    EXPECT_EQ(describeSafetyEvent(fault), "fault tracking-error on q23: 10.4 mm, limit 10 mm");
+    SafetyEvent disabled;
+    disabled.code = SafetyEventCode::DrivesDisabled;
+    disabled.fault = SafetyFault::DriveFault;
+    EXPECT_EQ(describeSafetyEvent(disabled), "drives disabled after drive-fault: the leg rests on the brakes");
+    SafetyEvent rejected;
+    rejected.code = SafetyEventCode::CommandRejected;
+    rejected.command = SafetyCommand::Resume;
+    rejected.state = SafetyState::EmergencyStopped;
+    EXPECT_EQ(describeSafetyEvent(rejected), "command resume refused in state emergency-stopped");
+}
+
 TEST(SafetySupervisor, TicksDoNotAllocate)
 {
     Rig rig;
