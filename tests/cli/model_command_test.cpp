@@ -134,6 +134,15 @@ TEST(ModelCommand, UnreachableActuatorLengthsExitThree)
     EXPECT_NE(r.err.find("forward kinematics"), std::string::npos) << r.err;
 }
 
+TEST(ModelCommand, RobotFileGivesTheSameModelAsTheBuiltInDescription)
+{
+    const std::string file = std::string(GENU_SOURCE_DIR) + "/resources/robots/upv-3ups-rpu-cf1.json";
+    const genu::test::ProcessResult builtIn = runCli({"model", "--pose", "0.02,0.7,0.05,0.02"});
+    const genu::test::ProcessResult fromFile = runCli({"model", "--pose", "0.02,0.7,0.05,0.02", "--robot", file});
+    EXPECT_EQ(fromFile.exitCode, 0) << fromFile.err;
+    EXPECT_EQ(fromFile.out, builtIn.out);
+}
+
 TEST(ModelCommand, HelpListsOptions)
 {
     const genu::test::ProcessResult r = runCli({"model", "--help"});
