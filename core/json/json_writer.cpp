@@ -1,5 +1,6 @@
 #include "core/json/json_writer.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -88,9 +89,11 @@ JsonWriter& JsonWriter::value(double v)
         return null();
     }
     separator();
+    // std::to_chars ignores the process locale (Qt sets it; "%g" would write 0,4 under de_DE) and
+    // gives the shortest text that reads back to the same double.
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    out_ += buf;
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    out_.append(buf, end);
     return *this;
 }
 

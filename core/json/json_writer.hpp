@@ -7,7 +7,7 @@
 
 namespace genu::json {
 
-// Builds one JSON document as text, with doubles at full precision (17 significant digits) and
+// Builds one JSON document as text, with doubles in the shortest form that reads back exactly and
 // non-finite numbers written as null (JSON has no NaN). Usage:
 //   JsonWriter w; w.beginObject(); w.key("rank"); w.value(15); w.endObject(); w.str();
 class JsonWriter {
