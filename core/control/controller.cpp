@@ -43,6 +43,9 @@ Controller::Controller(const ReducedModel& model, const ControlSettings& setting
             f.smoothingVelocity < 0.0) {
             throw std::invalid_argument("controller: friction coefficients must be finite, smoothing velocity >= 0");
         }
+        if (settings.frictionLaw == model::FrictionLaw::Smooth && !(f.smoothingVelocity > 0.0)) {
+            throw std::invalid_argument("controller: the smooth friction law needs every smoothing velocity > 0");
+        }
     }
     if (!std::isfinite(settings.gainTransitionSeconds) || settings.gainTransitionSeconds < 0.0) {
         throw std::invalid_argument("controller: the gain transition time must be finite and >= 0");
@@ -84,15 +87,7 @@ Eigen::Vector4d Controller::currentKd() const noexcept
 
 Eigen::Vector4d Controller::friction(const Eigen::Vector4d& q_dot) const noexcept
 {
-    Eigen::Vector4d f;
-    for (int i = 0; i < 4; ++i) {
-        const model::Friction& p = settings_.friction[static_cast<std::size_t>(i)];
-        const double v = q_dot[i];
-        const double direction = p.smoothingVelocity > 0.0 ? std::tanh(v / p.smoothingVelocity)
-                                                           : static_cast<double>((v > 0.0) - (v < 0.0));
-        f[i] = p.coulomb * direction + p.viscous * v;
-    }
-    return f;
+    return model::frictionForce(settings_.friction, q_dot, settings_.frictionLaw);
 }
 
 const ControlOutput& Controller::tick(const ControlInput& in) noexcept

@@ -12,6 +12,7 @@
 
 #include "core/control/estimator.hpp"
 #include "core/control/reduced_model.hpp"
+#include "core/model/friction_model.hpp"
 #include "core/model/robot_description.hpp"
 
 #include <array>
@@ -26,9 +27,10 @@ struct ControlSettings {
     Eigen::Vector4d kp = Eigen::Vector4d::Zero();         // Kp per actuator (N/m), >= 0
     Eigen::Vector4d kd = Eigen::Vector4d::Zero();         // Kd per actuator (N s/m), >= 0
     Eigen::Vector4d forceLimit = Eigen::Vector4d::Zero(); // |tau_c| bound per actuator (N), > 0
-    // F_f(q_dot) the controller believes: Fc sign(q_dot) + Fv q_dot, or Fc tanh(q_dot / v_eps) +
-    // Fv q_dot when smoothingVelocity > 0.
+    // F_f(q_dot) the controller believes (model::frictionForce): Coulomb + viscous coefficients and
+    // the law, sign(q_dot) as identified by default.
     std::array<model::Friction, model::kActuatorCount> friction{};
+    model::FrictionLaw frictionLaw = model::FrictionLaw::Sign;
     FrictionFeedForward frictionFeedForward = FrictionFeedForward::Off;
     // Gains changed while running move linearly to the new values over this time (s), so that the
     // commanded force does not jump; 0 switches at once.

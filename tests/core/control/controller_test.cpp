@@ -87,6 +87,7 @@ TEST(Controller, FrictionFeedForwardIsASeparateSetting)
     for (auto& f : s.friction) {
         f = {20.0, 50.0, 0.01};
     }
+    s.frictionLaw = model::FrictionLaw::Smooth;
     Controller without(model, s, fixed);
     s.frictionFeedForward = FrictionFeedForward::On;
     Controller with(model, s, fixed);

@@ -246,6 +246,7 @@ public:
             with([](ControlSettings& s) { s.forceLimit[3] = 0.0; }),
             with([](ControlSettings& s) { s.gainTransitionSeconds = -1.0; }),
             with([](ControlSettings& s) { s.friction[0].smoothingVelocity = -1.0; }),
+            with([](ControlSettings& s) { s.frictionLaw = model::FrictionLaw::Smooth; }),
             [this, ep] {
                 std::vector<model::RelevantParameter> set = relevantSet();
                 set.resize(static_cast<std::size_t>(ep));
