@@ -30,6 +30,7 @@ Command protocolListCommand(); // clinic data: app/cli/protocol_command.cpp
 Command sessionListCommand(); // clinic data: app/cli/session_command.cpp
 Command sessionShowCommand(); // clinic data: app/cli/session_command.cpp
 Command sessionExportCommand(); // clinic data: app/cli/session_command.cpp
+Command hwCheckCommand(); // the DAQ backend: app/cli/hw_check_command.cpp
 
 inline std::vector<Command> allCommands()
 {
@@ -50,6 +51,7 @@ inline std::vector<Command> allCommands()
         sessionListCommand(),
         sessionShowCommand(),
         sessionExportCommand(),
+        hwCheckCommand(),
     };
 }
 

@@ -1,0 +1,122 @@
+// genu-cli hw check: opens the DAQ cards, reads the encoders and holds zero force with the brakes
+// engaged for a while, then leaves the drives at 0 V (docs/daq.md, the first check on the robot).
+#include "app/cli/cli_error.hpp"
+#include "app/cli/command.hpp"
+#include "app/cli/robot_option.hpp"
+#include "core/json/json_writer.hpp"
+#include "hardware/clock.hpp"
+#include "hardware/daq/comedi_device.hpp"
+#include "hardware/daq/daq_robot.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace genu::cli {
+
+namespace {
+
+constexpr const char* kDefaultConfiguration = "resources/hardware/upv-pci1720-pci1784.json";
+constexpr double kPeriodSeconds = 0.01; // the robot's control period (robot-model.md)
+
+void writeCounts(json::JsonWriter& w, const std::array<std::int64_t, 4>& counts)
+{
+    w.beginArray();
+    for (const std::int64_t count : counts) {
+        w.value(static_cast<long long>(count));
+    }
+    w.endArray();
+}
+
+int runHwCheck(const Arguments& arguments)
+{
+    const double seconds = arguments.number("seconds", 1.0);
+    if (!(seconds > 0.0) || seconds > 3600.0) {
+        throw badInput("option --seconds: expected a duration above 0 and at most 3600 s");
+    }
+    const std::string configurationPath = arguments.valueOr("config", kDefaultConfiguration);
+    hardware::DaqConfiguration configuration;
+    try {
+        configuration = hardware::readDaqConfiguration(configurationPath);
+    } catch (const hardware::RobotIoError& error) {
+        throw badInput(error.what());
+    }
+    const model::RobotDescription robot = loadRobotOption(arguments);
+
+    // One ComediDevice per device file: the counters and the digital outputs may share a card.
+    std::map<std::string, std::unique_ptr<hardware::ComediDevice>> devices;
+    for (const std::string& path :
+         {configuration.analogOutput.device, configuration.counter.device, configuration.digitalOutput.device}) {
+        if (devices.find(path) == devices.end()) {
+            devices.emplace(path, std::make_unique<hardware::ComediDevice>(path));
+        }
+    }
+    hardware::DaqRobot daq(configuration, robot.drives, *devices.at(configuration.analogOutput.device),
+                           *devices.at(configuration.counter.device), *devices.at(configuration.digitalOutput.device));
+    try {
+        daq.configure(kPeriodSeconds);
+    } catch (const hardware::RobotIoError& error) {
+        throw CliError(ExitCode::ComputationFailed, std::string("no usable DAQ card: ") + error.what());
+    }
+
+    const model::ActuatorVector qStart = daq.read().q;
+    const std::array<std::int64_t, 4> countsStart = daq.counts();
+    const auto ticks = static_cast<long long>(std::ceil(seconds / kPeriodSeconds));
+    hardware::RealClock clock;
+    const std::int64_t periodNs = static_cast<std::int64_t>(kPeriodSeconds * 1e9);
+    std::int64_t deadline = clock.nowNs();
+    hardware::RobotReading reading;
+    long long tick = 0;
+    for (; tick < ticks; ++tick) {
+        reading = daq.read();
+        daq.writeZeroForce();
+        daq.setHeartbeat(tick % 2 == 0);
+        if (daq.fault() != hardware::RobotFault::None) {
+            break;
+        }
+        deadline += periodNs;
+        clock.sleepUntilNs(deadline);
+    }
+    daq.deactivate();
+    if (daq.fault() != hardware::RobotFault::None) {
+        throw CliError(ExitCode::ComputationFailed,
+                       "the DAQ device failed at tick " + std::to_string(tick) +
+                           "; the drives were sent 0 V and the brakes stay engaged");
+    }
+
+    json::JsonWriter w;
+    w.beginObject();
+    w.key("devices").beginObject();
+    w.key("analog_output").value(configuration.analogOutput.device);
+    w.key("counter").value(configuration.counter.device);
+    w.key("digital_output").value(configuration.digitalOutput.device);
+    w.endObject();
+    w.key("seconds").value(seconds);
+    w.key("ticks").value(tick);
+    w.key("brakes").value("engaged");
+    w.key("command_volts").vector(model::ActuatorVector::Zero());
+    w.key("q_ind_start").vector(qStart);
+    w.key("counts_start");
+    writeCounts(w, countsStart);
+    w.key("q_ind").vector(reading.q);
+    w.key("counts");
+    writeCounts(w, daq.counts());
+    w.endObject();
+    std::cout << w.str() << "\n";
+    return 0;
+}
+
+} // namespace
+
+Command hwCheckCommand()
+{
+    return {{"hw check",
+             "open the DAQ cards, read the encoders and command zero force with the brakes engaged (JSON)",
+             {{"config", "FILE", std::string("DAQ wiring, signs and offsets (default ") + kDefaultConfiguration + ")"},
+              robotOptionSpec(),
+              {"seconds", "S", "how long to hold zero force (default 1)"}}},
+            runHwCheck};
+}
+
+} // namespace genu::cli
