@@ -1,5 +1,6 @@
-// genu-cli hw check: opens the DAQ cards, reads the encoders and holds zero force with the brakes
-// engaged for a while, then leaves the drives at 0 V (docs/daq.md, the first check on the robot).
+// genu-cli hw check: opens the DAQ cards, reads the encoders and holds zero force (or, for the sign
+// check, a small --force) with the brakes engaged for a while, then leaves the drives at 0 V
+// (docs/daq.md, the first checks on the robot).
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/robot_option.hpp"
@@ -19,6 +20,7 @@ namespace {
 
 constexpr const char* kDefaultConfiguration = "resources/hardware/upv-pci1720-pci1784.json";
 constexpr double kPeriodSeconds = 0.01; // the robot's control period (robot-model.md)
+constexpr double kSignCheckVolts = 1.0;  // the largest --force command, in drive volts
 
 void writeCounts(json::JsonWriter& w, const std::array<std::int64_t, 4>& counts)
 {
@@ -43,6 +45,20 @@ int runHwCheck(const Arguments& arguments)
         throw badInput(error.what());
     }
     const model::RobotDescription robot = loadRobotOption(arguments);
+    // The sign check of docs/daq.md: a small force the brakes certainly hold.
+    model::ActuatorVector force = model::ActuatorVector::Zero();
+    if (const auto values = arguments.numbers("force", 4)) {
+        force = model::ActuatorVector(values->data());
+    }
+    model::ActuatorVector volts;
+    for (Eigen::Index i = 0; i < 4; ++i) {
+        const auto a = static_cast<std::size_t>(i);
+        volts[i] = configuration.actuators[a].forceSign * force[i] / robot.drives[a].forcePerVolt;
+        if (!(std::abs(volts[i]) <= kSignCheckVolts)) {
+            throw badInput("option --force: item " + std::to_string(i + 1) + " needs " + std::to_string(volts[i]) +
+                           " V; the sign check allows at most 1 V per drive");
+        }
+    }
 
     // One ComediDevice per device file: the counters and the digital outputs may share a card.
     std::map<std::string, std::unique_ptr<hardware::ComediDevice>> devices;
@@ -70,7 +86,7 @@ int runHwCheck(const Arguments& arguments)
     long long tick = 0;
     for (; tick < ticks; ++tick) {
         reading = daq.read();
-        daq.writeZeroForce();
+        daq.writeWithBrakesEngaged(force);
         daq.setHeartbeat(tick % 2 == 0);
         if (daq.fault() != hardware::RobotFault::None) {
             break;
@@ -95,7 +111,8 @@ int runHwCheck(const Arguments& arguments)
     w.key("seconds").value(seconds);
     w.key("ticks").value(tick);
     w.key("brakes").value("engaged");
-    w.key("command_volts").vector(model::ActuatorVector::Zero());
+    w.key("force").vector(force);
+    w.key("command_volts").vector(volts);
     w.key("q_ind_start").vector(qStart);
     w.key("counts_start");
     writeCounts(w, countsStart);
@@ -115,7 +132,9 @@ Command hwCheckCommand()
              "open the DAQ cards, read the encoders and command zero force with the brakes engaged (JSON)",
              {{"config", "FILE", std::string("DAQ wiring, signs and offsets (default ") + kDefaultConfiguration + ")"},
               robotOptionSpec(),
-              {"seconds", "S", "how long to hold zero force (default 1)"}}},
+              {"seconds", "S", "how long to hold the command (default 1)"},
+              {"force", "f13,f23,f33,f42",
+               "sign check: forces (N, at most 1 V per drive) held against the engaged brakes (default 0)"}}},
             runHwCheck};
 }
 

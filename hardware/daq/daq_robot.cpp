@@ -172,18 +172,28 @@ std::uint32_t DaqRobot::dacCode(Eigen::Index i, double tau) const noexcept
 
 void DaqRobot::write(const model::ActuatorVector& tau) noexcept
 {
-    if (!active_ || fault_ != RobotFault::None) {
-        return;
+    if (active_ && fault_ == RobotFault::None) {
+        writeForces(tau);
     }
+}
+
+bool DaqRobot::writeWithBrakesEngaged(const model::ActuatorVector& tau) noexcept
+{
+    return configured_ && !active_ && fault_ == RobotFault::None && writeForces(tau);
+}
+
+bool DaqRobot::writeForces(const model::ActuatorVector& tau) noexcept
+{
     for (Eigen::Index i = 0; i < 4; ++i) {
         const auto a = static_cast<std::size_t>(i);
         if (!analogOutput_.analogWrite(configuration_.analogOutput.subdevice,
                                        configuration_.actuators[a].analogOutputChannel,
                                        configuration_.analogOutputRange, dacCode(i, tau[i]))) {
             latch(RobotFault::DeviceError);
-            return;
+            return false;
         }
     }
+    return true;
 }
 
 void DaqRobot::setHeartbeat(bool high) noexcept

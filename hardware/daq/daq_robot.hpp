@@ -55,8 +55,14 @@ public:
     // Writes 0 V to every drive; false when a write failed (the fault is then latched).
     // Thread: real-time (no alloc, no lock, no throw).
     bool writeZeroForce() noexcept;
+    // The sign check of docs/daq.md: commands tau (N, scaled and saturated as write() does) while the
+    // brakes hold the actuators. Does nothing and returns false unless configured, healthy and not
+    // active (so the brakes are engaged); false also when a write failed (the fault is then latched).
+    // Thread: real-time (no alloc, no lock, no throw).
+    bool writeWithBrakesEngaged(const model::ActuatorVector& tau) noexcept;
 
 private:
+    bool writeForces(const model::ActuatorVector& tau) noexcept;
     bool writeBrakes(bool released) noexcept;
     void enterSafeState() noexcept;
     void latch(RobotFault fault) noexcept;

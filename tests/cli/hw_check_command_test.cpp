@@ -84,3 +84,15 @@ TEST_F(HwCheck, BadDurationExitsTwoNamingTheOption)
 }
 
 } // namespace
+
+namespace {
+
+TEST_F(HwCheck, SignCheckForceAboveOneVoltExitsTwo)
+{
+    // 1 V is 28.4628 N on an external drive.
+    const auto result = runCli({"hw", "check", "--config", kShippedPath, "--force", "30,0,0,0"});
+    EXPECT_EQ(result.exitCode, 2) << result.err;
+    EXPECT_NE(result.err.find("option --force: item 1"), std::string::npos) << result.err;
+}
+
+} // namespace

@@ -308,3 +308,22 @@ TEST_F(DaqRobotTest, TickPathDoesNotAllocate)
 }
 
 } // namespace
+
+namespace {
+
+TEST_F(DaqRobotTest, SignCheckWritesOnlyWhileTheBrakesAreEngaged)
+{
+    robot_.configure(kPeriod);
+    EXPECT_TRUE(robot_.writeWithBrakesEngaged(ActuatorVector(28.4628, 0.0, 0.0, 0.0)));
+    EXPECT_EQ(device_.dac[2], code(1.0));
+    EXPECT_FALSE(device_.digital[kBrakeA]);
+    robot_.activate();
+    EXPECT_FALSE(robot_.writeWithBrakesEngaged(ActuatorVector(2 * 28.4628, 0.0, 0.0, 0.0)));
+    EXPECT_EQ(device_.dac[2], code(0.0)); // activate() wrote zero force, nothing since
+    robot_.deactivate();
+    device_.failAnalogWrite = true;
+    EXPECT_FALSE(robot_.writeWithBrakesEngaged(ActuatorVector::Zero()));
+    EXPECT_EQ(robot_.fault(), RobotFault::DeviceError);
+}
+
+} // namespace
