@@ -95,11 +95,20 @@ const char* experimentControllerName(ExperimentController c) noexcept
     return "pdg";
 }
 
+model::RobotDescription calibratedTwin(const model::RobotDescription& description)
+{
+    model::RobotDescription twin = description;
+    for (int i = 0; i < 3; ++i) {
+        twin.friction[static_cast<std::size_t>(i)].coulomb = kCalibratedExternalCoulomb;
+    }
+    return twin;
+}
+
 ExperimentOptions defaultExperimentOptions()
 {
     ExperimentOptions o;
     o.believed = model::defaultRobotDescription();
-    o.truth = o.believed;
+    o.truth = calibratedTwin(o.believed);
     return o;
 }
 
@@ -114,6 +123,7 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     SimRobotSettings twin;
     twin.truth = options.truth;
     twin.physicsRateHz = options.physicsRateHz;
+    twin.integrator = options.integrator;
     twin.initialPose = scenario.trajectory.startPose();
     std::mt19937_64 random(options.seed);
     const double countZ = options.truth.drives[3].metresPerCount;
@@ -122,8 +132,9 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     robot.configure(options.controlPeriodSeconds);
     robot.activate();
 
-    ControlLoop loop(options.believed, model, control, {estimator.get()},
-                     safety::defaultSupervisorSettings(options.believed), scenario.trajectory,
+    safety::SupervisorSettings supervision = safety::defaultSupervisorSettings(options.believed);
+    supervision.trackingErrorMax = options.trackingErrorMax;
+    ControlLoop loop(options.believed, model, control, {estimator.get()}, supervision, scenario.trajectory,
                      options.controlPeriodSeconds);
     VirtualClock clock;
     WorkerSettings ws;

@@ -7,6 +7,7 @@
 
 #include "core/model/robot_description.hpp"
 #include "core/trajectory/protocols.hpp"
+#include "hardware/sim_robot.hpp"
 
 #include <array>
 #include <cstdint>
@@ -29,15 +30,30 @@ struct ExperimentOptions {
     model::RobotDescription truth;    // the twin's
     double controlPeriodSeconds = 0.01;
     double physicsRateHz = 1000.0;
+    // Heun halves RK4's cost; on the payload scenario the two agree to a few micrometres of MAE.
+    SimIntegrator integrator = SimIntegrator::Heun;
     // The adaptive law (eq. 23-24): Gamma0 = adaptiveGain I, lambda1. The paper gives no values
     // ("trial and error"); the defaults give a mass-estimate time constant of about 2 s on CF1
     // (Gamma0 lambda1 sum_i Y_i^2 / Kp_i ~ 0.5 /s at the centre pose).
     double adaptiveGain = 10.0;
     double adaptiveLambda = 10.0;
+    // The supervisor's tracking-error trip (m): the paper's PD+G run carries an uncompensated 25 kg,
+    // which on the twin costs more than the clinical default of 10 mm on q23.
+    double trackingErrorMax = 0.03;
     bool keepTrace = false;
 };
 
-// The built-in CF1 description for both sides, the paper's gains: the defaults of genu-cli experiment.
+// The external limbs' Coulomb friction of the twin calibrated so that PD+G reproduces the paper's
+// PDG stage 1, 3 and 5 MAE on q23 (0.85 mm; docs/experiment.md). The description's proposed 25 N
+// alone costs 25 N / Kp = 4.3 mm of tracking error, five times what the real robot shows.
+inline constexpr double kCalibratedExternalCoulomb = 4.5; // N
+
+// The twin of genu-cli experiment: the description with its external limbs' Coulomb friction at
+// kCalibratedExternalCoulomb (the only calibrated value).
+model::RobotDescription calibratedTwin(const model::RobotDescription& description);
+
+// The built-in CF1 description for the controller, its calibrated twin for the plant, the paper's
+// gains: the defaults of genu-cli experiment.
 ExperimentOptions defaultExperimentOptions();
 
 struct TraceRow {

@@ -226,6 +226,30 @@ model::PlatformWrench SimRobot::scriptedWrench() const noexcept
     return w;
 }
 
+void SimRobot::integrate(const model::ActuatorVector& tau, const model::PlatformWrench& wrench) noexcept
+{
+    constexpr auto law = model::FrictionLaw::Smooth;
+    switch (settings_.integrator) {
+    case SimIntegrator::RungeKutta4:
+        state_ = model_.rungeKuttaStep(state_, tau, wrench, law, step_);
+        return;
+    case SimIntegrator::Heun: {
+        const model::Pose a1 = model_.forwardDynamics(state_, tau, wrench, law).poseAcceleration;
+        model::DynamicState predicted;
+        predicted.pose = state_.pose + step_ * state_.poseRate;
+        predicted.poseRate = state_.poseRate + step_ * a1;
+        const model::Pose a2 = model_.forwardDynamics(predicted, tau, wrench, law).poseAcceleration;
+        state_.pose += 0.5 * step_ * (state_.poseRate + predicted.poseRate);
+        state_.poseRate += 0.5 * step_ * (a1 + a2);
+        return;
+    }
+    case SimIntegrator::SemiImplicitEuler:
+        state_.poseRate += step_ * model_.forwardDynamics(state_, tau, wrench, law).poseAcceleration;
+        state_.pose += step_ * state_.poseRate;
+        return;
+    }
+}
+
 void SimRobot::advance() noexcept
 {
     for (int s = 0; s < substeps_; ++s) {
@@ -249,7 +273,7 @@ void SimRobot::advance() noexcept
             if (time_ < externalUntil_) {
                 tau += model_.externalForces(state_.pose, external_);
             }
-            state_ = model_.rungeKuttaStep(state_, tau, scriptedWrench(), model::FrictionLaw::Smooth, step_);
+            integrate(tau, scriptedWrench());
         }
         time_ += step_;
     }

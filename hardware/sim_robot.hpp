@@ -64,9 +64,16 @@ struct SimFault {
     bool reported = true;
 };
 
+// How the twin integrates the plant between physics steps. forwardDynamics is the cost: RK4 takes four
+// evaluations per step, Heun (explicit trapezoid, second order) two, semi-implicit Euler one. At
+// 1 kHz the plant's fastest pole (the smoothed friction's slope over the moving inertia, a few
+// hundred 1/s on CF1) stays well inside all three stability regions.
+enum class SimIntegrator : std::uint8_t { RungeKutta4, Heun, SemiImplicitEuler };
+
 struct SimRobotSettings {
     model::RobotDescription truth;  // the plant's parameters (may differ from the controller's)
-    double physicsRateHz = 1000.0;  // RK4 steps per second; rounded to whole steps per control period
+    double physicsRateHz = 1000.0;  // physics steps per second; rounded to whole steps per control period
+    SimIntegrator integrator = SimIntegrator::RungeKutta4;
     model::Pose initialPose = model::Pose::Zero(); // where the platform rests at configure()
     double commandTimeoutSeconds = 0.05; // no write for longer: CommandTimeout
     bool legPresent = false;
@@ -120,6 +127,7 @@ public:
 
 private:
     void advance() noexcept;
+    void integrate(const model::ActuatorVector& tau, const model::PlatformWrench& wrench) noexcept;
     void applySchedules() noexcept;
     void applyBodies() noexcept;
     void latch(RobotFault fault) noexcept;
