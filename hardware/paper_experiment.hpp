@@ -40,6 +40,7 @@ struct ExperimentOptions {
     // The supervisor's tracking-error trip (m): the paper's PD+G run carries an uncompensated 25 kg,
     // which on the twin costs more than the clinical default of 10 mm on q23.
     double trackingErrorMax = 0.03;
+
     bool keepTrace = false;
 };
 

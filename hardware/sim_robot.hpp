@@ -124,6 +124,7 @@ public:
     bool heartbeat() const noexcept { return heartbeat_; }
     int substeps() const noexcept { return substeps_; }
     const model::DynamicModel& model() const noexcept { return model_; }
+    const SimRobotSettings& settings() const noexcept { return settings_; }
 
 private:
     void advance() noexcept;
