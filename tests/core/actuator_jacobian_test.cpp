@@ -2,6 +2,7 @@
 
 #include "core/model/inverse_kinematics.hpp"
 #include "tests/support/allocation_guard.hpp"
+#include "tests/support/cf1_geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,18 +12,7 @@ namespace {
 
 using namespace genu::model;
 
-Geometry cf1()
-{
-    GeometryParameters p;
-    p.baseRadius = {0.4, 0.4, 0.4};
-    p.centralOffset = 0.15;
-    p.beta2 = M_PI / 2;
-    p.beta3 = M_PI / 4;
-    p.platformRadius = {0.3, 0.3, 0.3};
-    p.alpha2 = 50.0 * M_PI / 180.0;
-    p.alpha3 = M_PI / 2;
-    return geometryFromParameters(p);
-}
+using genu::test::cf1;
 
 TEST(ActuatorJacobian, MatchesCentralFiniteDifferencesOfInverseKinematics)
 {

@@ -3,6 +3,7 @@
 #include "core/model/actuator_jacobian.hpp"
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description.hpp"
+#include "tests/support/cf1_geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,18 +18,7 @@ using namespace genu;
 using identification::identificationTrajectories;
 using identification::IdentificationTrajectoryOptions;
 
-model::Geometry cf1()
-{
-    model::GeometryParameters p;
-    p.baseRadius = {0.4, 0.4, 0.4};
-    p.centralOffset = 0.15;
-    p.beta2 = M_PI / 2;
-    p.beta3 = M_PI / 4;
-    p.platformRadius = {0.3, 0.3, 0.3};
-    p.alpha2 = 50.0 * M_PI / 180.0;
-    p.alpha3 = M_PI / 2;
-    return model::geometryFromParameters(p);
-}
+using genu::test::cf1;
 
 // CF1's strokes (robot-model.md "Strokes").
 constexpr double kStrokeMin[4] = {0.6537, 0.6474, 0.6502, 0.549};

@@ -4,6 +4,7 @@
 #include "core/model/forward_kinematics.hpp"
 #include "core/model/inverse_kinematics.hpp"
 #include "tests/support/allocation_guard.hpp"
+#include "tests/support/cf1_geometry.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -14,18 +15,7 @@ namespace {
 
 using namespace genu::model;
 
-Geometry cf1()
-{
-    GeometryParameters p;
-    p.baseRadius = {0.4, 0.4, 0.4};
-    p.centralOffset = 0.15;
-    p.beta2 = M_PI / 2;
-    p.beta3 = M_PI / 4;
-    p.platformRadius = {0.3, 0.3, 0.3};
-    p.alpha2 = 50.0 * M_PI / 180.0;
-    p.alpha3 = M_PI / 2;
-    return geometryFromParameters(p);
-}
+using genu::test::cf1;
 
 const Pose kPoses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
 
