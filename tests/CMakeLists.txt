@@ -38,7 +38,8 @@ function(genu_add_test_suite name label dir)
     GENU_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GENU_CLI_PATH="$<TARGET_FILE:genu-cli>")
   if(arg_REFERENCE)
-    set(label "${label};reference")
+    # One label: gtest_discover_tests flattens a list-valued LABELS property.
+    set(label reference)
     message(STATUS "Genu: reference tests of ${name} registered (data at ${GENU_REFERENCE_DIR})")
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 120)
