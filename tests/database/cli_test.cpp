@@ -3,6 +3,7 @@
 #include "database/session_recorder.hpp"
 #include "tests/database/support/database_fixture.hpp"
 #include "tests/database/support/test_sample_source.hpp"
+#include "tests/support/process_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,16 +27,22 @@ protected:
                                                   : "postgresql://" + settings_.user + "@/" + settings_.database + "?host=" + settings_.host;
     }
 
-    test::ProcessResult cli(std::vector<std::string> args, const std::string& password)
+    // stdout and stderr together, as a person at a terminal reads them.
+    struct CliResult {
+        int exitCode = -1;
+        std::string output;
+    };
+
+    static CliResult cli(const std::vector<std::string>& args, const std::string& password)
     {
-        ::setenv("GENU_PASSWORD", password.c_str(), 1);
-        args.insert(args.begin(), GENU_CLI_PATH);
-        test::ProcessResult r = test::runProcess(args);
-        ::unsetenv("GENU_PASSWORD");
-        return r;
+        test::ProcessOptions options;
+        options.environment = {{"GENU_PASSWORD", password}};
+        return combined(test::runCli(args, options));
     }
 
-    static QJsonDocument json(const test::ProcessResult& r)
+    static CliResult combined(const test::ProcessResult& r) { return {r.exitCode, r.out + r.err}; }
+
+    static QJsonDocument json(const CliResult& r)
     {
         const auto newline = r.output.rfind('\n', r.output.size() - 2);
         const std::string last = newline == std::string::npos ? r.output : r.output.substr(newline + 1);
@@ -163,7 +170,7 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
 
 TEST_P(CliTest, MissingPasswordAndBadUrlsAreBadInput)
 {
-    test::ProcessResult r = test::runProcess({GENU_CLI_PATH, "patient", "list", "--db", url_, "--user", "x"});
+    CliResult r = combined(test::runCli({"patient", "list", "--db", url_, "--user", "x"}));
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.output.find("GENU_PASSWORD"), std::string::npos) << r.output;
     r = cli({"patient", "list", "--db", "postgresql://host:0/x", "--user", "x"}, "whatever-1234");

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "database/clinic_database.hpp"
-#include "tests/database/support/process_runner.hpp"
+#include "tests/support/temporary_directory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ protected:
     database::Actor login(database::ClinicDatabase& db, const std::string& name, const std::string& password);
     database::PatientRecord examplePatient(const std::string& mrn) const;
 
-    TemporaryDirectory dir_;
+    TemporaryDirectory dir_{"genu-db-test-"};
     database::ConnectionSettings settings_;
 };
 

@@ -1,7 +1,7 @@
 #include "tests/database/support/postgres_server.hpp"
 
 #include "database/connection.hpp"
-#include "tests/database/support/process_runner.hpp"
+#include "tests/support/process_runner.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -36,17 +36,20 @@ PostgresServer& PostgresServer::instance()
 
 std::string PostgresServer::run(const std::vector<std::string>& command, const std::string& what)
 {
-    std::vector<std::string> argv;
+    // PostgreSQL refuses to run as root: as root, run the tools as the postgres system user.
+    std::string program = command.front();
+    std::vector<std::string> args(command.begin() + 1, command.end());
     if (::geteuid() == 0) {
-        argv = {"runuser", "-u", "postgres", "--"};
+        args.insert(args.begin(), {"-u", "postgres", "--", program});
+        program = "/usr/sbin/runuser";
     }
-    argv.insert(argv.end(), command.begin(), command.end());
-    const ProcessResult r = runProcess(argv);
+    const ProcessResult r = runProcess(program, args);
+    const std::string output = r.out + r.err;
     if (r.exitCode != 0) {
         throw std::runtime_error("PostgreSQL test server: " + what + " failed (exit " + std::to_string(r.exitCode) + "): " +
-                                 r.output + (logFile_.empty() ? std::string() : "\nserver log:\n" + tail(logFile_)));
+                                 output + (logFile_.empty() ? std::string() : "\nserver log:\n" + tail(logFile_)));
     }
-    return r.output;
+    return output;
 }
 
 PostgresServer::PostgresServer()
