@@ -8,3 +8,8 @@ endif()
 if(TARGET genu_hardware)
   target_link_libraries(genu-cli PRIVATE genu_hardware)
 endif()
+
+# genu_app_common: data locations (XDG), the default database, the rotating program log.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/common/CMakeLists.txt")
+  add_subdirectory(common)
+endif()

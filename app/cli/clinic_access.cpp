@@ -1,6 +1,9 @@
 #include "app/cli/clinic_access.hpp"
 
+#include "app/common/clinic_settings.hpp"
+
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <termios.h>
@@ -11,7 +14,8 @@ namespace genu::cli {
 std::vector<OptionSpec> clinicOptions(std::vector<OptionSpec> more)
 {
     std::vector<OptionSpec> options{
-        {"db", "URL", "the clinic database: a SQLite file, or postgresql://[user[:password]@]host[:port]/database[?sslmode=...]"},
+        {"db", "URL", "the clinic database: a SQLite file, or postgresql://[user[:password]@]host[:port]/database[?sslmode=...] "
+                      "(default: database/url of Genu's settings, else $XDG_DATA_HOME/genu/genu.sqlite)"},
         {"user", "NAME", "your account (password from GENU_PASSWORD or a prompt)"},
     };
     options.insert(options.end(), more.begin(), more.end());
@@ -20,11 +24,24 @@ std::vector<OptionSpec> clinicOptions(std::vector<OptionSpec> more)
 
 database::ConnectionSettings databaseOption(const Arguments& args)
 {
+    const std::optional<std::string> given = args.value("db");
+    database::ConnectionSettings settings;
     try {
-        return database::ConnectionSettings::fromUrl(args.required("db"));
+        // Without --db, the database the GUI opens: the clinic's configured server or the user's file.
+        settings = database::ConnectionSettings::fromUrl(given ? *given : app::defaultDatabaseUrl());
     } catch (const database::DatabaseError& e) {
         throw badInput(std::string("--db: ") + e.what());
+    } catch (const std::runtime_error& e) {
+        throw badInput(std::string("no --db and no default database: ") + e.what());
     }
+    if (!given && settings.driver == database::Driver::Sqlite) {
+        try {
+            app::createPrivateDirectory(std::filesystem::path(settings.path).parent_path());
+        } catch (const std::runtime_error& e) {
+            throw CliError(ExitCode::ComputationFailed, e.what());
+        }
+    }
+    return settings;
 }
 
 std::string readPassword(const char* env, const std::string& prompt, bool confirm)

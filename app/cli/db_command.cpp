@@ -124,7 +124,8 @@ int runUserAdd(const Arguments& args)
 Command dbInitCommand()
 {
     return {{"db init", "create the clinic database schema and its administrator (password: GENU_PASSWORD or a prompt)",
-             {{"db", "URL", "the clinic database: a SQLite file (created owner-only), or postgresql://..."},
+             {{"db", "URL", "the clinic database: a SQLite file (created owner-only), or postgresql://... "
+                      "(default: database/url of Genu's settings, else $XDG_DATA_HOME/genu/genu.sqlite)"},
               {"admin", "NAME", "the administrator's account name"}}},
             runInit};
 }

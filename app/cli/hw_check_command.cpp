@@ -4,6 +4,7 @@
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/robot_option.hpp"
+#include "app/common/data_locations.hpp"
 #include "core/json/json_writer.hpp"
 #include "hardware/clock.hpp"
 #include "hardware/daq/comedi_device.hpp"
@@ -18,7 +19,8 @@ namespace genu::cli {
 
 namespace {
 
-constexpr const char* kDefaultConfiguration = "resources/hardware/upv-pci1720-pci1784.json";
+// Installed under <prefix>/share/genu/, else relative to a source checkout (app/common/data_locations.hpp).
+constexpr const char* kDefaultConfiguration = "hardware/upv-pci1720-pci1784.json";
 constexpr double kPeriodSeconds = 0.01; // the robot's control period (robot-model.md)
 constexpr double kSignCheckVolts = 1.0;  // the largest --force command, in drive volts
 
@@ -37,7 +39,7 @@ int runHwCheck(const Arguments& arguments)
     if (!(seconds > 0.0) || seconds > 3600.0) {
         throw badInput("option --seconds: expected a duration above 0 and at most 3600 s");
     }
-    const std::string configurationPath = arguments.valueOr("config", kDefaultConfiguration);
+    const std::string configurationPath = arguments.valueOr("config", app::shippedResource(kDefaultConfiguration).string());
     hardware::DaqConfiguration configuration;
     try {
         configuration = hardware::readDaqConfiguration(configurationPath);
@@ -130,7 +132,7 @@ Command hwCheckCommand()
 {
     return {{"hw check",
              "open the DAQ cards, read the encoders and command zero force with the brakes engaged (JSON)",
-             {{"config", "FILE", std::string("DAQ wiring, signs and offsets (default ") + kDefaultConfiguration + ")"},
+             {{"config", "FILE", "DAQ wiring, signs and offsets (default " + app::shippedResource(kDefaultConfiguration).string() + ")"},
               robotOptionSpec(),
               {"seconds", "S", "how long to hold the command (default 1)"},
               {"force", "f13,f23,f33,f42",

@@ -1,6 +1,7 @@
 // genu-cli: the headless interface of Genu (design/cli.md).
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
+#include "app/common/program_log.hpp"
 
 #include <exception>
 #include <iostream>
@@ -24,6 +25,8 @@ void printUsage(std::ostream& out, const std::vector<genu::cli::Command>& comman
 int main(int argc, char** argv)
 {
     using namespace genu::cli;
+    // Log lines go to stderr and to $XDG_STATE_HOME/genu/genu-cli.log (rotated).
+    genu::app::installProgramLog("genu-cli");
     const std::vector<std::string> args(argv + 1, argv + argc);
     const std::vector<Command> commands = allCommands();
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
