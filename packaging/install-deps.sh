@@ -16,6 +16,8 @@ packages=(
   qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev xvfb xauth
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # packaging (make package, the package test)
+  lintian librsvg2-bin appstream desktop-file-utils
 )
 
 missing=()
