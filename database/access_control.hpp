@@ -1,16 +1,16 @@
 #pragma once
 
+#include "core/clinical/role.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
 
 namespace genu::database {
 
-// The three roles of clinical.md "Accounts and access".
-enum class Role { Administrator, Therapist, Researcher };
-
-std::string roleName(Role role);
-std::optional<Role> roleFromName(const std::string& name);
+using clinical::Role;
+using clinical::roleFromName;
+using clinical::roleName;
 
 // What an operation needs. Checked in the repositories, so that every front end (GUI, CLI, scripts)
 // gets the same rules.

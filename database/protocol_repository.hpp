@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/clinical/protocol_version.hpp"
 #include "database/access_control.hpp"
 #include "database/audit_log.hpp"
 #include "database/connection.hpp"
@@ -9,22 +10,8 @@
 
 namespace genu::database {
 
-enum class ProtocolOrigin { Template, Clinic };
-
-// One immutable version of an exercise protocol (clinical.md "Exercise protocols"). parameters is
-// a JSON object (amplitudes, centre pose, speeds, repetitions, holds, warm-up, estimator settings).
-struct ProtocolVersion {
-    std::int64_t id = 0;          // protocol_versions.id: what a session records
-    std::string name;
-    int version = 0;
-    ProtocolOrigin origin = ProtocolOrigin::Clinic;
-    std::string exercise;         // flexion-extension, flexion-extension-rotations, tibial-rotation,
-                                  // ankle-rotation, lachman, pivot-shift
-    std::string mode;             // passive or active
-    std::string estimator;        // auto, wls or rls
-    std::string parameters;       // JSON object text
-    std::string createdAt;
-};
+using clinical::ProtocolOrigin;
+using clinical::ProtocolVersion;
 
 // Protocols: the shipped templates (resources/protocols/) are installed by installTemplates() after
 // every migration; clinics save their own protocols, each change a new version. A template is

@@ -18,9 +18,6 @@ namespace genu::database {
 
 namespace {
 
-const SessionStatus kStatuses[] = {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Stopped,
-                                   SessionStatus::Aborted, SessionStatus::Interrupted};
-
 void checkJsonObject(const std::string& field, const std::string& text, Presence presence)
 {
     checkTextField(field, text, kMaxFreeTextBytes * 16, presence);
@@ -68,33 +65,6 @@ void putRow(std::ostream& out, const telemetry::Sample& s, char separator, void 
 }
 
 } // namespace
-
-std::string statusName(SessionStatus status)
-{
-    switch (status) {
-    case SessionStatus::Running:
-        return "running";
-    case SessionStatus::Completed:
-        return "completed";
-    case SessionStatus::Stopped:
-        return "stopped";
-    case SessionStatus::Aborted:
-        return "aborted";
-    case SessionStatus::Interrupted:
-        return "interrupted";
-    }
-    return "interrupted";
-}
-
-std::optional<SessionStatus> statusFromName(const std::string& name)
-{
-    for (const SessionStatus s : kStatuses) {
-        if (statusName(s) == name) {
-            return s;
-        }
-    }
-    return std::nullopt;
-}
 
 std::int64_t SessionRepository::create(const Actor& actor, const SessionStart& start)
 {

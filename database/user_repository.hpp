@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/clinical/user_record.hpp"
 #include "database/access_control.hpp"
 #include "database/audit_log.hpp"
 #include "database/connection.hpp"
@@ -10,15 +11,7 @@
 
 namespace genu::database {
 
-struct UserRecord {
-    std::int64_t id = 0;
-    std::string name;
-    Role role = Role::Researcher;
-    bool active = true;
-    int failedLogins = 0;
-    std::string lockedUntil; // empty when not locked
-    std::string createdAt;
-};
+using clinical::UserRecord;
 
 // Accounts: the first-run administrator (no built-in default password), users with roles,
 // argon2id hashes, lockout after repeated failures. Every change and every login is audited.
