@@ -13,7 +13,7 @@ packages=(
   # database
   qt6-base-dev libqt6sql6-sqlite libqt6sql6-psql libsodium-dev sqlite3 postgresql
   # ui
-  qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev xvfb xauth
+  qt6-charts-dev libqt6opengl6-dev libxkbcommon-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev xvfb xauth
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # packaging (make package, the package test)

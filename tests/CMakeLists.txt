@@ -57,6 +57,9 @@ endif()
 if(TARGET genu_database)
   add_subdirectory(database)
 endif()
+if(TARGET genu_gui_app)
+  add_subdirectory(ui)
+endif()
 
 add_test(NAME layering.IncludesRespectLayers
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh" "${PROJECT_SOURCE_DIR}")
