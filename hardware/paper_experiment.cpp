@@ -98,17 +98,24 @@ const char* experimentControllerName(ExperimentController c) noexcept
 model::RobotDescription calibratedTwin(const model::RobotDescription& description)
 {
     model::RobotDescription twin = description;
-    for (int i = 0; i < 3; ++i) {
-        twin.friction[static_cast<std::size_t>(i)].coulomb = kCalibratedExternalCoulomb;
+    for (std::size_t i = 0; i < 3; ++i) {
+        twin.friction[i].coulomb = kCalibratedExternalCoulomb;
     }
+    twin.friction[3].coulomb = kCalibratedCentralCoulomb;
     return twin;
+}
+
+model::Pose paperExperimentCentre()
+{
+    return model::Pose(0.12, 0.72, 12.0 * trajectory::kDegree, 0.0);
 }
 
 ExperimentOptions defaultExperimentOptions()
 {
     ExperimentOptions o;
-    o.believed = model::defaultRobotDescription();
-    o.truth = calibratedTwin(o.believed);
+    o.believed = calibratedTwin(model::defaultRobotDescription());
+    o.truth = o.believed;
+    o.scenario.centre = paperExperimentCentre();
     return o;
 }
 

@@ -33,28 +33,40 @@ struct ExperimentOptions {
     // Heun halves RK4's cost; on the payload scenario the two agree to a few micrometres of MAE.
     SimIntegrator integrator = SimIntegrator::Heun;
     // The adaptive law (eq. 23-24): Gamma0 = adaptiveGain I, lambda1. The paper gives no values
-    // ("trial and error"); the defaults give a mass-estimate time constant of about 2 s on CF1
-    // (Gamma0 lambda1 sum_i Y_i^2 / Kp_i ~ 0.5 /s at the centre pose).
-    double adaptiveGain = 10.0;
+    // (its constants were tuned by a genetic algorithm); Gamma0 = 100 I is the smallest decade at
+    // which the adaptive controller tracks clearly better than PD+G in the payload-free stages, as
+    // the paper's does (0.32 against 0.85 mm); at 10 I it tracks like PD+G (docs/experiment.md).
+    double adaptiveGain = 100.0;
     double adaptiveLambda = 10.0;
-    // The supervisor's tracking-error trip (m): the paper's PD+G run carries an uncompensated 25 kg,
-    // which on the twin costs more than the clinical default of 10 mm on q23.
-    double trackingErrorMax = 0.03;
+    // The supervisor's tracking-error trip (m): the clinical default.
+    double trackingErrorMax = 0.010;
 
     bool keepTrace = false;
 };
 
-// The external limbs' Coulomb friction of the twin calibrated so that PD+G reproduces the paper's
-// PDG stage 1, 3 and 5 MAE on q23 (0.85 mm; docs/experiment.md). The description's proposed 25 N
-// alone costs 25 N / Kp = 4.3 mm of tracking error, five times what the real robot shows.
+// The calibration of docs/experiment.md, the only one: the Coulomb friction of the limbs, proposed
+// values in robot-model.md. External limbs: PD+G reproduces the paper's payload-free q23 MAE
+// (0.85 mm); the proposed 25 N alone costs 25 N / Kp = 4.3 mm. Central limb: the proposed 100 N
+// costs 100 N / 65000 N/m = 1.5 mm on q42, which keeps WLS's error gate (mean |e| > et = 1 mm) open
+// nearly every tick (30,000 solves in 580 s) where the paper's WLS "performs very few estimations".
 inline constexpr double kCalibratedExternalCoulomb = 4.5; // N
+inline constexpr double kCalibratedCentralCoulomb = 30.0; // N
 
-// The twin of genu-cli experiment: the description with its external limbs' Coulomb friction at
-// kCalibratedExternalCoulomb (the only calibrated value).
+// The description with the calibrated friction. The controller believes it as well (its friction
+// model is the identified one, algorithms.md "Offline identification" step 1); the twin differs
+// from the controller's belief only when a separate twin description is given.
 model::RobotDescription calibratedTwin(const model::RobotDescription& description);
 
-// The built-in CF1 description for the controller, its calibrated twin for the plant, the paper's
-// gains: the defaults of genu-cli experiment.
+// The centre of the scenario's motion and its holds, X = (x_m, z_m, theta, psi): not given by the
+// paper. A horizontal platform at the stroke-feasible heights of CF1 lies within 1.3 deg (OTS) of
+// the Type II singularity margin, and a stale 25 kg estimate when the payload comes off drives it
+// into the singularity (docs/experiment.md); here the central limb is near vertical (the payload
+// loads the external limbs as little as the paper's PD+G column implies) and theta = 12 deg keeps
+// the margin, as the lab's own identification trajectories at x = 0.1 m do (theta 11-20 deg).
+model::Pose paperExperimentCentre();
+
+// The built-in CF1 description with the calibrated friction for the controller and the twin, the
+// scenario centred at paperExperimentCentre(), the paper's gains: the defaults of genu-cli experiment.
 ExperimentOptions defaultExperimentOptions();
 
 struct TraceRow {

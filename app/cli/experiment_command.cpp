@@ -137,8 +137,8 @@ int runExperiment(const Arguments& args)
     }
     options.seed = static_cast<std::uint64_t>(seed);
     if (args.has("robot")) {
-        options.believed = loadRobotOption(args);
-        options.truth = hardware::calibratedTwin(options.believed);
+        options.believed = hardware::calibratedTwin(loadRobotOption(args));
+        options.truth = options.believed;
     }
     if (const std::optional<std::string> twin = args.value("twin")) {
         options.truth = loadRobotFile(*twin);
@@ -187,7 +187,7 @@ Command experimentCommand()
                  {"controller", "pdg|adaptive|wls|rls", "PD+G, adaptive (Bayard-Wen), WLS or RLS"},
                  {"ep", "N", "number of estimated relevant parameters EP, 1..8 (1: Phi_1)"},
                  {"seed", "N", "places the twin's start within one encoder count (default 1)"},
-                 {"robot", "FILE", "the controller's robot description (default: built-in CF1); the twin's is it with the calibrated friction"},
+                 {"robot", "FILE", "the robot description (default: built-in CF1), with the calibrated friction for the controller and the twin"},
                  {"twin", "FILE", "the twin's own (true) robot description, for a model mismatch"},
                  {"trace", "FILE", "per-tick signals as CSV (t, stage, q_ref, q, e, tau, theta1, phi1_true)"},
                  {"json", "", "JSON on stdout instead of the table"},

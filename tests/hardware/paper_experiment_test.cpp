@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace {
 
 using genu::hardware::ExperimentController;
@@ -51,3 +53,52 @@ TEST(PaperExperiment, LeastSquaresEstimatorsFollowThePayloadStepThatPdgDoesNot)
 }
 
 } // namespace
+
+// The whole 580 s scenario with each controller, once: every run reaches the end of the path, and the
+// twin shows the paper's findings (section 4.2, Tables 5 and 6).
+TEST(PaperExperiment, FullScenarioShowsThePapersFindingsForAllFourControllers)
+{
+    std::vector<ExperimentResult> runs;
+    for (ExperimentController c : {ExperimentController::PdG, ExperimentController::WindowLeastSquares,
+                                   ExperimentController::RecursiveLeastSquares, ExperimentController::Adaptive}) {
+        auto o = genu::hardware::defaultExperimentOptions();
+        o.controller = c;
+        runs.push_back(genu::hardware::runPaperExperiment(o));
+        const ExperimentResult& r = runs.back();
+        ASSERT_TRUE(r.completed) << r.controller << ": " << r.fault;
+        ASSERT_EQ(r.stages.size(), 5u) << r.controller;
+        EXPECT_GT(r.simulatedSeconds, 580.0) << r.controller;
+        EXPECT_EQ(r.deadlineMisses, 0u) << r.controller;
+    }
+    const ExperimentResult& pdg = runs[0];
+    const ExperimentResult& wls = runs[1];
+    const ExperimentResult& rls = runs[2];
+    const ExperimentResult& adaptive = runs[3];
+    constexpr std::size_t q23 = 1;
+
+    // PD+G's tracking degrades with the payload (stages 2 and 4 against the payload-free 1, 3, 5).
+    for (std::size_t loaded : {1u, 3u}) {
+        for (std::size_t free : {0u, 2u, 4u}) {
+            EXPECT_GT(pdg.stages[loaded].maeMm[q23], 2.0 * pdg.stages[free].maeMm[q23]) << loaded << " " << free;
+        }
+    }
+    // WLS, RLS and the adaptive controller hold it: clearly below PD+G's in stages 2 and 4.
+    for (const ExperimentResult* r : {&wls, &rls, &adaptive}) {
+        for (std::size_t loaded : {1u, 3u}) {
+            EXPECT_LT(r->stages[loaded].maeMm[q23], 0.6 * pdg.stages[loaded].maeMm[q23]) << r->controller << " " << loaded;
+        }
+        EXPECT_LT(r->maeMm[q23], pdg.maeMm[q23]) << r->controller;
+    }
+    // RLS estimates Phi_1 better than WLS; WLS's estimate varies least, the adaptive one most.
+    EXPECT_LT(rls.phi1Mae, wls.phi1Mae);
+    EXPECT_LT(wls.rvPhi1, rls.rvPhi1);
+    EXPECT_LT(rls.rvPhi1, adaptive.rvPhi1);
+    // WLS performs few estimations (a few hundred solves in 58,000 ticks).
+    EXPECT_LT(wls.estimatorSolves, 1000u);
+    // The adaptive controller's action varies most.
+    for (const ExperimentResult* r : {&pdg, &wls, &rls}) {
+        EXPECT_GT(adaptive.rvControlN[q23], r->rvControlN[q23]) << r->controller;
+    }
+    // PD+G never changes its estimate.
+    EXPECT_EQ(pdg.rvPhi1, 0.0);
+}
