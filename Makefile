@@ -2,7 +2,7 @@
 PRESET ?= default
 BUILD_DIR := $(if $(filter default,$(PRESET)),build,build-$(PRESET))
 
-.PHONY: run test deps configure build bench clean
+.PHONY: run test deps configure build bench package clean
 
 run: build
 	./$(BUILD_DIR)/app/genu-cli demo
@@ -21,6 +21,10 @@ build: configure
 
 bench: build
 	./$(BUILD_DIR)/tests/bench/genu-bench
+
+# The Debian package, from this build tree: $(BUILD_DIR)/genu_<version>_<arch>.deb (packaging/cpack.cmake).
+package: build
+	cmake --build --preset $(PRESET) --target package
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -60,6 +60,9 @@ endif()
 if(TARGET genu_gui_app)
   add_subdirectory(ui)
 endif()
+if(TARGET genu_app_common)
+  add_subdirectory(package)
+endif()
 
 add_test(NAME layering.IncludesRespectLayers
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh" "${PROJECT_SOURCE_DIR}")
