@@ -1,0 +1,37 @@
+#pragma once
+
+// What a patient's history plots per session (clinical.md "Trends"): read from the session's
+// record (legMassKg) and its summary JSON. A value a session did not record stays empty, so that a
+// trend skips it instead of drawing a zero.
+//
+// Summary keys read (SI unless the key names the unit): leg_mass_kg (through legMassKg);
+// tracking error: overall.mae_mm or tracking_mae_mm (per actuator: the largest is plotted);
+// range of motion: range_of_motion.{x_m, z_m, theta_rad, psi_rad} (peak-to-peak of the measured
+// pose); Lachman: lachman.displacement_m (the anterior translation reached).
+
+#include "core/clinical/session_record.hpp"
+
+#include <QDateTime>
+
+#include <optional>
+#include <vector>
+
+namespace genu::ui {
+
+struct SessionTrendPoint {
+    std::int64_t sessionId = 0;
+    QDateTime startedAt;                    // UTC
+    std::optional<double> legMassKg;
+    std::optional<double> trackingErrorMm;  // the largest actuator's mean absolute error
+    std::optional<double> rangeXMm;         // platform centre x, peak to peak
+    std::optional<double> rangeZMm;
+    std::optional<double> rangeThetaDeg;
+    std::optional<double> rangePsiDeg;
+    std::optional<double> lachmanMm;        // anterior displacement reached
+};
+
+SessionTrendPoint trendPointOf(const clinical::SessionRecord& session);
+// Oldest first, sessions without a start time left out.
+std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord>& sessions);
+
+} // namespace genu::ui
