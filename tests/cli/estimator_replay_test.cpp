@@ -3,17 +3,17 @@
 #include "core/control/window_least_squares.hpp"
 #include "tests/core/control/estimator_streams.hpp"
 #include "tests/support/process_runner.hpp"
+#include "tests/support/temporary_directory.hpp"
+#include "tests/support/text_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace genu::control {
 namespace {
@@ -22,17 +22,9 @@ namespace fs = std::filesystem;
 
 class EstimatorReplay : public ::testing::Test {
 protected:
-    void SetUp() override
-    {
-        dir_ = fs::temp_directory_path() /
-               ("genu-estimator-replay-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string path(const std::string& name) const { return dir_.file(name); }
 
-    fs::path dir_;
+    test::TemporaryDirectory dir_{"genu-estimator-replay-"};
 };
 
 // Writes the stream in the input format, 17 significant digits, so that the file holds exactly the
@@ -67,32 +59,6 @@ void writeStream(const std::string& file, const test::Stream& stream)
     }
 }
 
-std::vector<std::vector<double>> parseCsv(const std::string& text, std::string& header)
-{
-    std::istringstream in(text);
-    std::getline(in, header);
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::vector<double> row;
-        std::istringstream fields(line);
-        std::string field;
-        while (std::getline(fields, field, ',')) {
-            row.push_back(std::strtod(field.c_str(), nullptr));
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
-
-std::string readFile(const std::string& file)
-{
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 test::Stream sampleStream(int ep)
 {
     test::StreamOptions o;
@@ -116,7 +82,7 @@ TEST_F(EstimatorReplay, WlsReplayEqualsTheLibraryBitForBit)
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("\"solves\""), std::string::npos) << result.out;
     std::string header;
-    const auto rows = parseCsv(readFile(path("out.csv")), header);
+    const auto rows = test::parseNumericCsv(test::readTextFile(path("out.csv")), header);
     EXPECT_EQ(header, "t,theta1,theta2,theta3");
     ASSERT_EQ(rows.size(), stream.inputs.size());
 
@@ -144,7 +110,7 @@ TEST_F(EstimatorReplay, RlsReplayToStdoutEqualsTheLibraryBitForBit)
                                       "0.995", "--vt=0.002", "--v", "0.02", "--sigma0", "1e-4"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     std::string header;
-    const auto rows = parseCsv(result.out, header);
+    const auto rows = test::parseNumericCsv(result.out, header);
     EXPECT_EQ(header, "t,theta1,theta2");
     ASSERT_EQ(rows.size(), stream.inputs.size());
 

@@ -1,26 +1,20 @@
 // genu-cli hw check (app/cli/hw_check_command.cpp) on a machine without a DAQ card.
 #include "tests/support/process_runner.hpp"
+#include "tests/support/temporary_directory.hpp"
+#include "tests/support/text_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 namespace {
 
+using genu::test::readTextFile;
 using genu::test::runCli;
-namespace fs = std::filesystem;
+using genu::test::writeTextFile;
 
 const std::string kShippedPath = std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json";
-
-std::string readFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to)
 {
@@ -32,28 +26,15 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
 
 class HwCheck : public ::testing::Test {
 protected:
-    void SetUp() override
-    {
-        std::string pattern = (fs::temp_directory_path() / "genu-hw-check-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
+    std::string write(const std::string& name, const std::string& text) const { return writeTextFile(dir_.file(name), text); }
 
-    std::string write(const std::string& name, const std::string& text) const
-    {
-        const std::string path = (dir_ / name).string();
-        std::ofstream(path) << text;
-        return path;
-    }
-
-    fs::path dir_;
+    genu::test::TemporaryDirectory dir_{"genu-hw-check-"};
 };
 
 TEST_F(HwCheck, WithoutACardExitsThreeWithOneClearLine)
 {
-    const std::string missing = (dir_ / "comedi-missing").string();
-    std::string text = replaceAll(readFile(kShippedPath), "/dev/comedi0", missing);
+    const std::string missing = dir_.file("comedi-missing");
+    std::string text = replaceAll(readTextFile(kShippedPath), "/dev/comedi0", missing);
     text = replaceAll(text, "/dev/comedi1", missing);
     const std::string config = write("daq.json", text);
     const auto result = runCli({"hw", "check", "--config", config, "--seconds", "0.05"});
@@ -69,7 +50,7 @@ TEST_F(HwCheck, WithoutACardExitsThreeWithOneClearLine)
 TEST_F(HwCheck, BadConfigurationExitsTwoNamingFileAndKey)
 {
     const std::string config =
-        write("daq.json", replaceAll(readFile(kShippedPath), "\"encoder_sign\": 1", "\"encoder_sign\": 0"));
+        write("daq.json", replaceAll(readTextFile(kShippedPath), "\"encoder_sign\": 1", "\"encoder_sign\": 0"));
     const auto result = runCli({"hw", "check", "--config", config});
     EXPECT_EQ(result.exitCode, 2) << result.err;
     EXPECT_NE(result.err.find(config + ": /actuators/0/encoder_sign: expected 1 or -1"), std::string::npos)

@@ -1,6 +1,8 @@
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description_loader.hpp"
 #include "tests/support/process_runner.hpp"
+#include "tests/support/temporary_directory.hpp"
+#include "tests/support/text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,55 +10,25 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
+using genu::test::parseNumericCsv;
 using genu::test::runCli;
+using genu::test::writeTextFile;
 namespace fs = std::filesystem;
 
 const std::string kHeader = "q13,q23,q33,q42,xm,zm,theta,psi,det_jacobian,ots12,ots13,ots14,ots23,ots24,ots34";
 
 class KinematicsCommand : public ::testing::Test {
 protected:
-    void SetUp() override
-    {
-        std::string pattern = (fs::temp_directory_path() / "genu-kinematics-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
+    std::string write(const std::string& name, const std::string& text) const { return writeTextFile(dir_.file(name), text); }
+    std::string path(const std::string& name) const { return dir_.file(name); }
 
-    std::string write(const std::string& name, const std::string& text) const
-    {
-        const std::string path = (dir_ / name).string();
-        std::ofstream(path) << text;
-        return path;
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-    fs::path dir_;
+    genu::test::TemporaryDirectory dir_{"genu-kinematics-"};
 };
-
-std::vector<std::vector<double>> parseCsv(const std::string& text, std::string& header)
-{
-    std::istringstream in(text);
-    std::getline(in, header);
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::vector<double> row;
-        std::istringstream fields(line);
-        std::string field;
-        while (std::getline(fields, field, ',')) {
-            row.push_back(std::strtod(field.c_str(), nullptr));
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
 
 std::string full(double v)
 {
@@ -77,7 +49,7 @@ TEST_F(KinematicsCommand, PoseInputGivesInverseKinematicsAndIndices)
     const auto r = runCli({"kinematics", "--from", "pose", "--input", write("poses.txt", text)});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::string header;
-    const auto rows = parseCsv(r.out, header);
+    const auto rows = parseNumericCsv(r.out, header);
     EXPECT_EQ(header, kHeader);
     ASSERT_EQ(rows.size(), kPoses.size());
     const genu::model::Geometry g = genu::model::defaultRobotDescription().geometry;
@@ -108,10 +80,9 @@ TEST_F(KinematicsCommand, QindInputRecoversPosesRowAfterRowIntoOutputFile)
     const auto r = runCli({"kinematics", "--from=qind", "--input", write("qind.csv", text), "--output", output});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(r.out.empty());
-    std::ifstream in(output);
-    const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string written = genu::test::readTextFile(output);
     std::string header;
-    const auto rows = parseCsv(written, header);
+    const auto rows = parseNumericCsv(written, header);
     EXPECT_EQ(header, kHeader);
     ASSERT_EQ(rows.size(), kPoses.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -131,10 +102,9 @@ TEST_F(KinematicsCommand, NonConvergentRowIsNaNNamedOnStderrAndExitsThree)
     EXPECT_NE(r.err.find(input + ":2: forward kinematics failed"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(input + ":1:"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(input + ":3:"), std::string::npos) << r.err;
-    std::ifstream in(output);
-    const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string written = genu::test::readTextFile(output);
     std::string header;
-    const auto rows = parseCsv(written, header);
+    const auto rows = parseNumericCsv(written, header);
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_TRUE(std::isnan(rows[1][4]));
     EXPECT_TRUE(std::isnan(rows[1][8]));

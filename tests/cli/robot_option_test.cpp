@@ -1,53 +1,37 @@
 // genu-cli --robot FILE (app/cli/robot_option.hpp), exercised through `genu-cli model`.
 #include "tests/support/process_runner.hpp"
+#include "tests/support/temporary_directory.hpp"
+#include "tests/support/text_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 namespace {
 
+using genu::test::readTextFile;
 using genu::test::runCli;
-namespace fs = std::filesystem;
+using genu::test::writeTextFile;
 
 const std::string kCf1Path = std::string(GENU_SOURCE_DIR) + "/resources/robots/upv-3ups-rpu-cf1.json";
 
-std::string readFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 class RobotOption : public ::testing::Test {
 protected:
-    void SetUp() override
-    {
-        std::string pattern = (fs::temp_directory_path() / "genu-robot-option-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     // The CF1 file with its one occurrence of from replaced by to, written to the temporary folder.
     std::string writeMutated(const std::string& name, const std::string& from, const std::string& to) const
     {
-        std::string text = readFile(kCf1Path);
+        std::string text = readTextFile(kCf1Path);
         const std::size_t at = text.find(from);
         EXPECT_NE(at, std::string::npos) << from;
         if (at != std::string::npos) {
             text.replace(at, from.size(), to);
         }
-        const std::string path = (dir_ / name).string();
-        std::ofstream(path) << text;
-        return path;
+        return writeTextFile(dir_.file(name), text);
     }
 
-    fs::path dir_;
+    genu::test::TemporaryDirectory dir_{"genu-robot-option-"};
 };
 
 TEST_F(RobotOption, FileOfTheBuiltinRobotGivesTheDefaultOutput)
@@ -85,7 +69,7 @@ TEST_F(RobotOption, InvalidJsonExitsTwoNamingLineAndColumn)
     const auto r = runCli({"model", "--pose", "0,0.7,0,0", "--robot", path});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.out.empty()) << r.out;
-    const std::string text = readFile(path);
+    const std::string text = readTextFile(path);
     const std::size_t at = text.find("NaN");
     const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     const std::size_t column = at - text.rfind('\n', at);
@@ -96,11 +80,11 @@ TEST_F(RobotOption, InvalidJsonExitsTwoNamingLineAndColumn)
 
 TEST_F(RobotOption, MissingFileExitsTwo)
 {
-    const std::string path = (dir_ / "absent.json").string();
+    const std::string path = dir_.file("absent.json");
     const auto r = runCli({"model", "--pose", "0,0.7,0,0", "--robot", path});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find(path + ": cannot open"), std::string::npos) << r.err;
-    const auto directory = runCli({"model", "--pose", "0,0.7,0,0", "--robot", dir_.string()});
+    const auto directory = runCli({"model", "--pose", "0,0.7,0,0", "--robot", dir_.path()});
     EXPECT_EQ(directory.exitCode, 2);
     EXPECT_NE(directory.err.find("is a directory"), std::string::npos) << directory.err;
 }
