@@ -1,0 +1,307 @@
+#include "core/trajectory/protocol_plan.hpp"
+
+#include "core/json/json_value.hpp"
+#include "core/json/json_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace genu::trajectory;
+using genu::model::Pose;
+namespace json = genu::json;
+
+void write(json::JsonWriter& w, const json::Value& v)
+{
+    switch (v.type()) {
+    case json::Type::Null:
+        w.null();
+        break;
+    case json::Type::Boolean:
+        w.value(v.asBoolean());
+        break;
+    case json::Type::Number:
+        w.value(v.asNumber());
+        break;
+    case json::Type::String:
+        w.value(std::string_view(v.asString()));
+        break;
+    case json::Type::Array:
+        w.beginArray();
+        for (const json::Value& item : v.asArray()) {
+            write(w, item);
+        }
+        w.endArray();
+        break;
+    case json::Type::Object:
+        w.beginObject();
+        for (const json::Value::Member& m : v.asObject()) {
+            w.key(m.first);
+            write(w, m.second);
+        }
+        w.endObject();
+        break;
+    }
+}
+
+struct Template {
+    std::string file;
+    genu::clinical::ProtocolVersion version;
+    json::Value parameters;
+};
+
+std::vector<Template> shippedTemplates()
+{
+    std::vector<Template> templates;
+    const std::filesystem::path dir = std::filesystem::path(GENU_SOURCE_DIR) / "resources" / "protocols";
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".json") {
+            continue;
+        }
+        std::ifstream in(entry.path());
+        std::stringstream text;
+        text << in.rdbuf();
+        const json::Value document = json::parse(text.str());
+        Template t;
+        t.file = entry.path().filename().string();
+        t.version.name = document.find("name")->asString();
+        t.version.exercise = document.find("exercise")->asString();
+        t.version.mode = document.find("mode")->asString();
+        t.version.estimator = document.find("estimator")->asString();
+        t.parameters = *document.find("parameters");
+        json::JsonWriter w;
+        write(w, t.parameters);
+        t.version.parameters = w.str();
+        templates.push_back(std::move(t));
+    }
+    std::sort(templates.begin(), templates.end(), [](const Template& a, const Template& b) { return a.file < b.file; });
+    return templates;
+}
+
+double number(const json::Value& object, const char* key)
+{
+    return object.find(key)->asNumber();
+}
+
+Pose centrePose(const json::Value& parameters)
+{
+    const json::Value& c = *parameters.find("centre_pose");
+    return Pose(number(c, "x_m"), number(c, "z_m"), number(c, "theta_rad"), number(c, "psi_rad"));
+}
+
+int exerciseRepetitions(const Trajectory& t)
+{
+    int count = 0;
+    for (const Segment& s : t.segments()) {
+        if (s.stage == 1) {
+            count = std::max(count, s.repetition + 1);
+        }
+    }
+    return count;
+}
+
+std::string errorPath(const std::string& exercise, const std::string& mode, const std::string& estimator,
+                      const std::string& parameters)
+{
+    try {
+        planProtocol(exercise, mode, estimator, parameters);
+    } catch (const ProtocolPlanError& e) {
+        return e.path();
+    }
+    return "(no error)";
+}
+
+const std::string kFlexion = R"({"linear_speed_m_s": 0.02, "angular_speed_rad_s": 0.02, "repetitions": 2,
+  "centre_pose": {"x_m": 0.0, "z_m": 0.7, "theta_rad": 0.05, "psi_rad": 0.0},
+  "amplitude": {"x_m": 0.08, "z_m": 0.03}, "hold_at_ends_s": 1.0})";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+}
+
+TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitionsAndEstimator)
+{
+    const std::vector<Template> templates = shippedTemplates();
+    ASSERT_EQ(templates.size(), 6u);
+    for (const Template& t : templates) {
+        SCOPED_TRACE(t.file);
+        const ProtocolPlan plan = planProtocol(t.version);
+        EXPECT_EQ(plan.type, protocolTypeFromExercise(t.version.exercise));
+        EXPECT_STREQ(exerciseName(plan.type), t.version.exercise.c_str());
+        ASSERT_FALSE(plan.trajectory.empty());
+        EXPECT_LT((plan.trajectory.startPose() - plan.trajectory.endPose()).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_EQ(plan.trajectory.sample(0.0).poseRate.norm(), 0.0);
+        // Exercises start at centre_pose; the clinical tests' knee arc passes through it.
+        EXPECT_LT((plan.trajectory.startPose() - centrePose(t.parameters)).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_EQ(exerciseRepetitions(plan.trajectory), static_cast<int>(number(t.parameters, "repetitions")));
+        EXPECT_EQ(plan.mode, ExerciseMode::Passive);
+        EXPECT_EQ(plan.estimator.kind, PlannedEstimator::WindowLeastSquares);
+        EXPECT_EQ(plan.estimator.requested, t.version.estimator);
+        if (t.version.estimator == "auto") {
+            EXPECT_EQ(plan.estimator.reason, "passive exercise: window least squares");
+        }
+        const json::Value& wls = *t.parameters.find("estimator_parameters")->find("wls");
+        const json::Value& rls = *t.parameters.find("estimator_parameters")->find("rls");
+        EXPECT_EQ(plan.estimator.wls.windowSize, static_cast<int>(number(wls, "S")));
+        EXPECT_EQ(plan.estimator.wls.errorThreshold, number(wls, "et"));
+        EXPECT_EQ(plan.estimator.wls.convergenceThreshold, number(wls, "ct"));
+        EXPECT_EQ(plan.estimator.wls.conditionThreshold, number(wls, "nt"));
+        EXPECT_EQ(plan.estimator.wls.velocityThreshold, number(wls, "qpt"));
+        EXPECT_EQ(plan.estimator.rls.forgettingFactor, number(rls, "lambda"));
+        EXPECT_EQ(plan.estimator.rls.varianceThreshold, number(rls, "vt"));
+        EXPECT_EQ(plan.estimator.rls.noiseVariance, number(rls, "v"));
+        EXPECT_EQ(plan.estimator.rls.initialVariance, number(rls, "sigma0"));
+    }
+}
+
+TEST(ProtocolPlan, TemplateAmplitudesReachTheTrajectory)
+{
+    for (const Template& t : shippedTemplates()) {
+        SCOPED_TRACE(t.file);
+        const ProtocolPlan plan = planProtocol(t.version);
+        const Pose start = centrePose(t.parameters);
+        Pose low = start, high = start;
+        for (double time = 0.0; time <= plan.trajectory.duration(); time += 0.01) {
+            const Pose x = plan.trajectory.sample(time).pose;
+            low = low.cwiseMin(x);
+            high = high.cwiseMax(x);
+        }
+        const json::Value* amplitude = t.parameters.find("amplitude");
+        if (t.version.exercise == "ankle-rotation") {
+            EXPECT_NEAR(high(2) - start(2), number(*amplitude, "theta_rad"), 1e-9);
+            EXPECT_NEAR(start(2) - low(2), number(*amplitude, "theta_rad"), 1e-9);
+        } else if (t.version.exercise == "tibial-rotation") {
+            EXPECT_NEAR(high(3) - start(3), number(*amplitude, "psi_rad"), 1e-9);
+            EXPECT_NEAR(start(3) - low(3), number(*amplitude, "psi_rad"), 1e-9);
+        } else if (t.version.exercise.rfind("flexion-extension", 0) == 0) {
+            EXPECT_NEAR(high(0) - start(0), number(*amplitude, "x_m"), 1e-9);
+            EXPECT_NEAR(start(0) - low(0), number(*amplitude, "x_m"), 1e-9);
+            EXPECT_NEAR(high(1) - start(1), number(*amplitude, "z_m"), 1e-9);
+        } else if (t.version.exercise == "pivot-shift") {
+            EXPECT_NEAR(low(3), number(t.parameters, "internal_rotation_psi_rad"), 1e-9);
+            // theta follows the knee flexion along the arc.
+            EXPECT_NEAR(high(2) - start(2), number(t.parameters, "knee_flexion_end_rad"), 1e-9);
+        } else if (t.version.exercise == "lachman") {
+            const double travel = std::hypot(high(0) - low(0), high(1) - low(1));
+            EXPECT_NEAR(travel, number(t.parameters, "translation_m"), 1e-6);
+        }
+    }
+}
+
+TEST(ProtocolPlan, AutoChoosesRecursiveLeastSquaresForAnActiveExercise)
+{
+    const ProtocolPlan plan = planProtocol("flexion-extension", "active", "auto", kFlexion);
+    EXPECT_EQ(plan.mode, ExerciseMode::Active);
+    EXPECT_EQ(plan.estimator.kind, PlannedEstimator::RecursiveLeastSquares);
+    EXPECT_NE(plan.estimator.reason.find("active exercise"), std::string::npos);
+    EXPECT_EQ(std::get<FlexionExtensionParameters>(plan.parameters).common.mode, ExerciseMode::Active);
+}
+
+TEST(ProtocolPlan, AnOperatorOverrideReplacesTheProtocolsEstimator)
+{
+    const ProtocolPlan plan = planProtocol("flexion-extension", "passive", "auto", kFlexion, "rls");
+    EXPECT_EQ(plan.estimator.kind, PlannedEstimator::RecursiveLeastSquares);
+    EXPECT_EQ(plan.estimator.requested, "rls");
+    EXPECT_EQ(plan.estimator.reason, "the operator chose recursive least squares");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "ekf", kFlexion), "estimator");
+}
+
+TEST(ProtocolPlan, AbsentEstimatorParametersAreThePapers)
+{
+    const ProtocolPlan plan = planProtocol("flexion-extension", "passive", "wls", kFlexion);
+    const WindowLeastSquaresSettings wls;
+    const RecursiveLeastSquaresSettings rls;
+    EXPECT_EQ(plan.estimator.wls.windowSize, 400);
+    EXPECT_EQ(plan.estimator.wls.conditionThreshold, wls.conditionThreshold);
+    EXPECT_EQ(plan.estimator.rls.forgettingFactor, 0.999);
+    EXPECT_EQ(plan.estimator.rls.initialVariance, rls.initialVariance);
+    const FlexionExtensionParameters& f = std::get<FlexionExtensionParameters>(plan.parameters);
+    EXPECT_EQ(f.common.repetitions, 2);
+    EXPECT_EQ(f.common.holdAtEnds, 1.0);
+    EXPECT_DOUBLE_EQ(f.centreZ, 0.73);
+    EXPECT_EQ(f.semiAxisX, 0.08);
+}
+
+TEST(ProtocolPlan, ErrorsNameTheMissingOrOutOfRangeMember)
+{
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("x_m": 0.08, )", "")),
+              "parameters.amplitude.x_m");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("x_m": 0.08)", R"("x_m": -0.08)")),
+              "parameters.amplitude.x_m");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("z_m": 0.7, )", "")),
+              "parameters.centre_pose.z_m");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("repetitions": 2)", R"("repetitions": 1.5)")),
+              "parameters.repetitions");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                        replaced(kFlexion, R"("linear_speed_m_s": 0.02)", R"("linear_speed_m_s": 0.05)")),
+              "parameters.linear_speed_m_s");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                        replaced(kFlexion, R"("hold_at_ends_s": 1.0)", R"("hold_at_ends_s": "long")")),
+              "parameters.hold_at_ends_s");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                        replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                                 R"("estimator_parameters": {"rls": {"lambda": 1.5}})")),
+              "parameters.estimator_parameters.rls.lambda");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                        replaced(kFlexion, R"("hold_at_ends_s": 1.0)", R"("estimator_parameters": {"wls": {"S": 2}})")),
+              "parameters.estimator_parameters.wls.S");
+    EXPECT_EQ(errorPath("rowing", "passive", "auto", kFlexion), "exercise");
+    EXPECT_EQ(errorPath("flexion-extension", "sleepy", "auto", kFlexion), "mode");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", "[1, 2]"), "parameters");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", "{\"a\": "), "parameters");
+}
+
+TEST(ProtocolPlan, HighSpeedsNeedTheConfirmation)
+{
+    const std::string fast = replaced(kFlexion, R"("linear_speed_m_s": 0.02)",
+                                      R"("linear_speed_m_s": 0.03, "high_speed_confirmed": true)");
+    const ProtocolPlan plan = planProtocol("flexion-extension", "passive", "auto", fast);
+    EXPECT_EQ(std::get<FlexionExtensionParameters>(plan.parameters).common.speed.linear, 0.03);
+    // A clinic threshold below the clinical default binds too.
+    const std::string strict = replaced(kFlexion, R"("linear_speed_m_s": 0.02)",
+                                        R"("linear_speed_m_s": 0.02, "max_linear_speed_without_confirmation_m_s": 0.01)");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", strict), "parameters.linear_speed_m_s");
+}
+
+TEST(ProtocolPlan, ClinicalTestRangesAreCheckedByMember)
+{
+    const std::vector<Template> templates = shippedTemplates();
+    for (const Template& t : templates) {
+        if (t.version.exercise == "lachman") {
+            std::string p = t.version.parameters;
+            EXPECT_EQ(errorPath("lachman", "passive", "wls", replaced(p, R"("knee_flexion_rad":0.4363323129985824)",
+                                                                      R"("knee_flexion_rad":0.7)")),
+                      "parameters.knee_flexion_rad");
+            EXPECT_EQ(errorPath("lachman", "passive", "wls", replaced(p, R"("translation_m":0.006)", R"("translation_m":0.02)")),
+                      "parameters.translation_m");
+            EXPECT_EQ(errorPath("lachman", "passive", "wls", replaced(p, R"("linear_speed_m_s":0.003)",
+                                                                      R"("linear_speed_m_s":0.01)")),
+                      "parameters.linear_speed_m_s");
+        }
+        if (t.version.exercise == "pivot-shift") {
+            std::string p = t.version.parameters;
+            EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
+                                replaced(p, R"("anterior_offset_m":0.004)", R"("anterior_offset_m":0.009)")),
+                      "parameters.anterior_offset_m");
+            EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
+                                replaced(p, R"("internal_rotation_psi_rad":-0.17453292519943295)",
+                                         R"("internal_rotation_psi_rad":0.1)")),
+                      "parameters.internal_rotation_psi_rad");
+            EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
+                                replaced(p, R"("psi_rad":0)", R"("psi_rad":0.1)")),
+                      "parameters.centre_pose.psi_rad");
+        }
+    }
+}
+
+} // namespace
