@@ -5,8 +5,7 @@
 #include "app/cli/csv_table.hpp"
 #include "app/cli/output_file.hpp"
 
-#include "core/control/recursive_least_squares.hpp"
-#include "core/control/window_least_squares.hpp"
+#include "core/control/estimator_replay.hpp"
 #include "core/json/json_writer.hpp"
 
 #include <iomanip>
@@ -53,29 +52,26 @@ std::unique_ptr<control::Estimator> makeEstimator(const Arguments& args, const s
             throw badInput("option --" + name + ": does not apply to --method " + method);
         }
     }
-    try {
-        if (method == "wls") {
-            control::WindowLeastSquaresOptions o;
-            o.theta0 = theta0;
-            const long s = args.integer("S", o.windowSize);
-            if (s < ep || s > 10000000) {
-                throw badInput("option --S: the window size must be a whole number from EP (" + std::to_string(ep) +
-                               ") to 10000000, got " + args.valueOr("S", ""));
-            }
-            o.windowSize = static_cast<int>(s);
-            o.errorThreshold = nonNegative(args, "et", o.errorThreshold);
-            o.convergenceThreshold = nonNegative(args, "ct", o.convergenceThreshold);
-            o.conditionThreshold = args.number("nt", o.conditionThreshold);
-            if (o.conditionThreshold < 1.0) {
-                throw badInput("option --nt: the condition number threshold must be >= 1, got " + args.valueOr("nt", ""));
-            }
-            o.velocityThreshold = nonNegative(args, "qpt", o.velocityThreshold);
-            auto wls = std::make_unique<control::WindowLeastSquares>();
-            wls->configure(o);
-            return wls;
+    control::ReplayEstimatorSettings settings;
+    if (method == "wls") {
+        settings.kind = control::EstimatorKind::WindowLeastSquares;
+        control::WindowLeastSquaresOptions& o = settings.windowLeastSquares;
+        const long s = args.integer("S", o.windowSize);
+        if (s < ep || s > 10000000) {
+            throw badInput("option --S: the window size must be a whole number from EP (" + std::to_string(ep) +
+                           ") to 10000000, got " + args.valueOr("S", ""));
         }
-        control::RecursiveLeastSquaresOptions o;
-        o.theta0 = theta0;
+        o.windowSize = static_cast<int>(s);
+        o.errorThreshold = nonNegative(args, "et", o.errorThreshold);
+        o.convergenceThreshold = nonNegative(args, "ct", o.convergenceThreshold);
+        o.conditionThreshold = args.number("nt", o.conditionThreshold);
+        if (o.conditionThreshold < 1.0) {
+            throw badInput("option --nt: the condition number threshold must be >= 1, got " + args.valueOr("nt", ""));
+        }
+        o.velocityThreshold = nonNegative(args, "qpt", o.velocityThreshold);
+    } else {
+        settings.kind = control::EstimatorKind::RecursiveLeastSquares;
+        control::RecursiveLeastSquaresOptions& o = settings.recursiveLeastSquares;
         o.forgettingFactor = args.number("lambda", o.forgettingFactor);
         if (!(o.forgettingFactor > 0.0 && o.forgettingFactor <= 1.0)) {
             throw badInput("option --lambda: the forgetting factor must be in (0, 1], got " + args.valueOr("lambda", ""));
@@ -83,9 +79,9 @@ std::unique_ptr<control::Estimator> makeEstimator(const Arguments& args, const s
         o.varianceThreshold = nonNegative(args, "vt", o.varianceThreshold);
         o.noiseCovariance = positive(args, "v", 0.01) * Eigen::Matrix4d::Identity();
         o.initialCovariance = positive(args, "sigma0", 1e-5) * Eigen::MatrixXd::Identity(ep, ep);
-        auto rls = std::make_unique<control::RecursiveLeastSquares>();
-        rls->configure(o);
-        return rls;
+    }
+    try {
+        return control::makeReplayEstimator(settings, theta0);
     } catch (const std::invalid_argument& e) {
         throw badInput(e.what());
     }
@@ -126,27 +122,27 @@ int runEstimatorReplay(const Arguments& args)
         out << ",theta" << j;
     }
     out << "\n";
-    control::EstimatorInput in;
-    in.K_E.resize(4, ep);
-    double previousTime = table.rows.front()[0];
-    for (const std::vector<double>& row : table.rows) {
-        in.e = Eigen::Map<const Eigen::Vector4d>(row.data() + 1);
-        in.q_dot = Eigen::Map<const Eigen::Vector4d>(row.data() + 5);
-        in.tau_E = Eigen::Map<const Eigen::Vector4d>(row.data() + 9);
-        for (int r = 0; r < 4; ++r) {
-            for (int c = 0; c < ep; ++c) {
-                in.K_E(r, c) = row[kFixedColumns + static_cast<std::size_t>(r * ep + c)];
+    control::replayEstimator(
+        *estimator, table.rows.size(),
+        [&](std::size_t k, control::EstimatorInput& in) {
+            const std::vector<double>& row = table.rows[k];
+            in.e = Eigen::Map<const Eigen::Vector4d>(row.data() + 1);
+            in.q_dot = Eigen::Map<const Eigen::Vector4d>(row.data() + 5);
+            in.tau_E = Eigen::Map<const Eigen::Vector4d>(row.data() + 9);
+            for (int r = 0; r < 4; ++r) {
+                for (int c = 0; c < ep; ++c) {
+                    in.K_E(r, c) = row[kFixedColumns + static_cast<std::size_t>(r * ep + c)];
+                }
             }
-        }
-        in.dt = row[0] - previousTime;
-        previousTime = row[0];
-        estimator->step(in);
-        out << row[0];
-        for (Eigen::Index j = 0; j < ep; ++j) {
-            out << "," << estimator->estimate()[j];
-        }
-        out << "\n";
-    }
+            return row[0];
+        },
+        [&](std::size_t, double t, const control::Estimator& e) {
+            out << t;
+            for (Eigen::Index j = 0; j < ep; ++j) {
+                out << "," << e.estimate()[j];
+            }
+            out << "\n";
+        });
     if (file) {
         file->commit();
         const control::EstimatorCounters counters = estimator->counters();
