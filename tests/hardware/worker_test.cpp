@@ -96,12 +96,25 @@ std::vector<Sample> drainAll(SpscRing<Sample>& ring)
     return samples;
 }
 
-std::vector<Event> drainEvents(SpscRing<Event>& ring)
+// Ticks [from, until) of HANDLER take lateByNs longer on CLOCK.
+void delayTicks(RecordingHandler& handler, VirtualClock& clock, std::uint64_t from, std::uint64_t until,
+                std::int64_t lateByNs)
+{
+    handler.clock = &clock;
+    handler.lateFrom = from;
+    handler.lateUntil = until;
+    handler.lateByNs = lateByNs;
+}
+
+// Drains the ring; keeps the events of CODE, oldest first.
+std::vector<Event> eventsOf(SpscRing<Event>& ring, EventCode code)
 {
     std::vector<Event> events;
     Event event;
     while (ring.pop(event)) {
-        events.push_back(event);
+        if (event.code == code) {
+            events.push_back(event);
+        }
     }
     return events;
 }
@@ -184,16 +197,13 @@ TEST(Worker, EmergencyStopCommandReachesTheVeryNextTick)
     worker.runTicks(1);
     EXPECT_TRUE(handler.lastInput.commands.empty());
 
-    bool acknowledged = false;
-    for (const Event& event : drainEvents(worker.events())) {
-        if (event.code == EventCode::CommandReceived) {
-            acknowledged = true;
-            EXPECT_EQ(event.sequence, 42u);
-            EXPECT_EQ(event.tick, 7u);
-            EXPECT_EQ(event.value, static_cast<std::int64_t>(CommandType::EmergencyStop));
-        }
+    const std::vector<Event> received = eventsOf(worker.events(), EventCode::CommandReceived);
+    ASSERT_FALSE(received.empty());
+    for (const Event& event : received) {
+        EXPECT_EQ(event.sequence, 42u);
+        EXPECT_EQ(event.tick, 7u);
+        EXPECT_EQ(event.value, static_cast<std::int64_t>(CommandType::EmergencyStop));
     }
-    EXPECT_TRUE(acknowledged);
 }
 
 TEST(Worker, HandsCommandsOverInOrderAndKeepsTheExcessForTheNextTick)
@@ -265,11 +275,9 @@ TEST(Worker, PassesTheHandlersEventsOnWithTheirTick)
     worker.begin();
     worker.runTicks(7);
     std::vector<std::uint64_t> stageTicks;
-    for (const Event& event : drainEvents(worker.events())) {
-        if (event.code == EventCode::StageChanged) {
-            stageTicks.push_back(event.tick);
-            EXPECT_EQ(event.priority, EventPriority::Low);
-        }
+    for (const Event& event : eventsOf(worker.events(), EventCode::StageChanged)) {
+        stageTicks.push_back(event.tick);
+        EXPECT_EQ(event.priority, EventPriority::Low);
     }
     EXPECT_EQ(stageTicks, (std::vector<std::uint64_t>{0, 3, 6}));
 }
@@ -279,11 +287,8 @@ TEST(Worker, SeveralConsecutiveLateTicksLatchADeadlineFault)
     FakeRobot robot;
     VirtualClock clock;
     RecordingHandler handler;
-    handler.clock = &clock;
     // Ticks 5 and 6 take 1.2 periods: two misses in a row, below the limit of three.
-    handler.lateFrom = 5;
-    handler.lateUntil = 7;
-    handler.lateByNs = kPeriodNs * 12 / 10;
+    delayTicks(handler, clock, 5, 7, kPeriodNs * 12 / 10);
     Worker worker(robot, clock, handler);
     worker.begin();
     worker.runTicks(10);
@@ -308,12 +313,7 @@ TEST(Worker, SeveralConsecutiveLateTicksLatchADeadlineFault)
     EXPECT_NE(samples[23].flags & genu::telemetry::kFlagFault, 0u);
     EXPECT_EQ(samples[23].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
 
-    std::vector<Event> faults;
-    for (const Event& event : drainEvents(worker.events())) {
-        if (event.code == EventCode::DeadlineFault) {
-            faults.push_back(event);
-        }
-    }
+    const std::vector<Event> faults = eventsOf(worker.events(), EventCode::DeadlineFault);
     ASSERT_EQ(faults.size(), 1u);
     EXPECT_EQ(faults[0].tick, 22u);
     EXPECT_EQ(faults[0].priority, EventPriority::High);
@@ -335,10 +335,7 @@ TEST(Worker, ATickLongerThanTwoPeriodsSkipsThePassedReleases)
     FakeRobot robot;
     VirtualClock clock;
     RecordingHandler handler;
-    handler.clock = &clock;
-    handler.lateFrom = 3;
-    handler.lateUntil = 4;
-    handler.lateByNs = kPeriodNs * 35 / 10;
+    delayTicks(handler, clock, 3, 4, kPeriodNs * 35 / 10);
     Worker worker(robot, clock, handler);
     worker.begin();
     worker.runTicks(6);
@@ -374,15 +371,10 @@ TEST(Worker, ARecordingBacklogRaisesAnAlarmAndAsksForAHoldBeforeAnySampleIsLost)
     EXPECT_EQ(worker.samplesLost(), 0u);
     EXPECT_EQ(worker.faults(), 0u);
 
-    std::size_t backlogAlarms = 0;
-    for (const Event& event : drainEvents(worker.events())) {
-        if (event.code == EventCode::RecordingBacklog) {
-            ++backlogAlarms;
-            EXPECT_EQ(event.priority, EventPriority::Medium);
-            EXPECT_EQ(event.tick, capacity - margin);
-        }
-    }
-    EXPECT_EQ(backlogAlarms, 1u);
+    const std::vector<Event> backlogAlarms = eventsOf(worker.events(), EventCode::RecordingBacklog);
+    ASSERT_EQ(backlogAlarms.size(), 1u);
+    EXPECT_EQ(backlogAlarms[0].priority, EventPriority::Medium);
+    EXPECT_EQ(backlogAlarms[0].tick, capacity - margin);
     // The undrained events ring filled with stage changes; the alarm still found room.
     EXPECT_GT(worker.eventsDropped(), 0u);
 
@@ -393,11 +385,7 @@ TEST(Worker, ARecordingBacklogRaisesAnAlarmAndAsksForAHoldBeforeAnySampleIsLost)
     worker.runTicks(1);
     EXPECT_FALSE(worker.holdRequested());
     EXPECT_FALSE(handler.lastInput.holdRequested);
-    bool recovered = false;
-    for (const Event& event : drainEvents(worker.events())) {
-        recovered = recovered || event.code == EventCode::RecordingRecovered;
-    }
-    EXPECT_TRUE(recovered);
+    EXPECT_FALSE(eventsOf(worker.events(), EventCode::RecordingRecovered).empty());
 }
 
 TEST(Worker, ASampleThatCannotBeRecordedIsCountedLatchedAndAlarmedOnce)
@@ -412,15 +400,10 @@ TEST(Worker, ASampleThatCannotBeRecordedIsCountedLatchedAndAlarmedOnce)
     EXPECT_EQ(worker.samplesLost(), 5u);
     EXPECT_EQ(worker.recordedSamples().dropped(), 5u);
     EXPECT_NE(worker.faults() & kWorkerFaultRecording, 0u);
-    std::size_t lostAlarms = 0;
-    for (const Event& event : drainEvents(worker.events())) {
-        if (event.code == EventCode::RecordingLost) {
-            ++lostAlarms;
-            EXPECT_EQ(event.priority, EventPriority::High);
-            EXPECT_EQ(event.value, 1);
-        }
-    }
-    EXPECT_EQ(lostAlarms, 1u);
+    const std::vector<Event> lostAlarms = eventsOf(worker.events(), EventCode::RecordingLost);
+    ASSERT_EQ(lostAlarms.size(), 1u);
+    EXPECT_EQ(lostAlarms[0].priority, EventPriority::High);
+    EXPECT_EQ(lostAlarms[0].value, 1);
 }
 
 TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
@@ -437,12 +420,7 @@ TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
     EXPECT_EQ(robot.errors, 1u);
     EXPECT_EQ(worker.faults(), kWorkerFaultRobot);
     EXPECT_EQ(handler.lastInput.reading.status, RobotStatus::Faulted);
-    std::vector<Event> robotFaults;
-    for (const Event& event : drainEvents(worker.events())) {
-        if (event.code == EventCode::RobotFault) {
-            robotFaults.push_back(event);
-        }
-    }
+    const std::vector<Event> robotFaults = eventsOf(worker.events(), EventCode::RobotFault);
     ASSERT_EQ(robotFaults.size(), 1u);
     EXPECT_EQ(robotFaults[0].tick, 4u);
     EXPECT_EQ(robotFaults[0].value, static_cast<std::int64_t>(RobotFault::DriveFault));
