@@ -45,11 +45,12 @@ struct ExperimentOptions {
 };
 
 // The calibration of docs/experiment.md, the only one: the Coulomb friction of the limbs, proposed
-// values in robot-model.md. External limbs: PD+G reproduces the paper's payload-free q23 MAE
-// (0.85 mm); the proposed 25 N alone costs 25 N / Kp = 4.3 mm. Central limb: the proposed 100 N
+// values in robot-model.md. External limbs: the best fit of PD+G's q23 MAE in the payload-free
+// stages 1, 3, 5 to the paper's (0.85 0.85 0.83 mm; 4.5 N gives 0.84 0.72 0.72, 5.0 N 0.91 0.78
+// 0.78); the proposed 25 N alone costs 25 N / Kp = 4.3 mm. Central limb: the proposed 100 N
 // costs 100 N / 65000 N/m = 1.5 mm on q42, which keeps WLS's error gate (mean |e| > et = 1 mm) open
 // nearly every tick (30,000 solves in 580 s) where the paper's WLS "performs very few estimations".
-inline constexpr double kCalibratedExternalCoulomb = 4.5; // N
+inline constexpr double kCalibratedExternalCoulomb = 5.0; // N
 inline constexpr double kCalibratedCentralCoulomb = 30.0; // N
 
 // The description with the calibrated friction. The controller believes it as well (its friction
