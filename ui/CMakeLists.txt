@@ -10,3 +10,9 @@ endif()
 add_library(genu_ui STATIC ${genu_ui_sources})
 set_target_properties(genu_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_link_libraries(genu_ui PUBLIC genu_core Qt6::Widgets Qt6::Charts Qt6::PrintSupport Qt6::Svg PRIVATE genu_warnings)
+
+# Icons (SVG, crisp at any device pixel ratio) and the style sheet; ui::initialiseResources()
+# registers them (Q_INIT_RESOURCE, the library is static).
+target_sources(genu_ui PRIVATE "${PROJECT_SOURCE_DIR}/resources/ui/genu_ui.qrc")
+# The version the About page, the reports and `genu --version` show.
+target_compile_definitions(genu_ui PUBLIC GENU_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,45 @@
+#pragma once
+
+// A demonstration clinic in a temporary directory, for `genu --screenshot DIR` and for trying the
+// application without touching a real clinic: an administrator, two therapists and a researcher,
+// a few patients with realistic records and sessions run on the digital twin in fast mode.
+
+#include "database/clinic_database.hpp"
+
+#include <QSettings>
+#include <QTemporaryDir>
+
+#include <memory>
+#include <string>
+
+namespace genu::gui {
+
+class DemoClinic {
+public:
+    static constexpr const char* kAdministratorName = "admin";
+    static constexpr const char* kTherapistName = "laura.martinez";
+    static constexpr const char* kPassword = "demo-clinic-2026";
+
+    // Throws std::runtime_error when the temporary directory cannot be made, DatabaseError when
+    // the database cannot be seeded.
+    DemoClinic();
+
+    database::ClinicDatabase& db() noexcept { return *db_; }
+    const database::Actor& administrator() const noexcept { return administrator_; }
+    const database::Actor& therapist() const noexcept { return therapist_; }
+    // Settings of the demo (a temporary file), so that a screenshot run never changes the user's.
+    QSettings& settings() noexcept { return *settings_; }
+    std::string directory() const { return directory_.path().toStdString(); }
+
+private:
+    void addUsers();
+    void addPatients();
+
+    QTemporaryDir directory_;
+    std::unique_ptr<database::ClinicDatabase> db_;
+    std::unique_ptr<QSettings> settings_;
+    database::Actor administrator_;
+    database::Actor therapist_;
+};
+
+} // namespace genu::gui
