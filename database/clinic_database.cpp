@@ -2,7 +2,43 @@
 
 #include "database/migrations.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <unistd.h>
+
 namespace genu::database {
+
+namespace {
+
+// A copy of the SQLite file before its schema changes. VACUUM INTO writes it from this connection's
+// own read transaction, so a writer elsewhere cannot tear it; the file is created first, owner-only
+// like the database (it holds the same patient data), because VACUUM INTO needs a new or empty file.
+std::string backupBeforeMigration(Connection& connection, int fromVersion)
+{
+    const std::string base = connection.settings().path + ".schema-" + std::to_string(fromVersion) + ".backup";
+    std::string target = base;
+    std::error_code error; // a name the system refuses is reported by open() below
+    for (int n = 2; std::filesystem::exists(target, error); ++n) {
+        target = base + "-" + std::to_string(n);
+    }
+    const int fd = ::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, S_IRUSR | S_IWUSR);
+    if (fd < 0) {
+        throw DatabaseError(ErrorKind::ReadOnly, "cannot create the backup " + target + " before migrating: " + std::strerror(errno));
+    }
+    ::close(fd);
+    try {
+        Query q(connection, QStringLiteral("VACUUM INTO ?"));
+        q.bind(target).exec("backing the database up to " + target);
+    } catch (const DatabaseError&) {
+        std::filesystem::remove(target, error);
+        throw;
+    }
+    return target;
+}
+
+} // namespace
 
 ClinicDatabase::ClinicDatabase(const ConnectionSettings& settings, DatabaseOptions options)
     : ClinicDatabase(settings, options, OpenMode::Existing, Schema::Current)
@@ -69,6 +105,9 @@ MigrationReport ClinicDatabase::migrate(const ConnectionSettings& settings, cons
     }
     const Actor actor = db.users().authenticate(user, password);
     requirePermission(actor, Permission::MaintainDatabase, "migrate the database");
+    if (settings.driver == Driver::Sqlite && report.from < latestSchemaVersion()) {
+        report.backup = backupBeforeMigration(db.connection(), report.from);
+    }
     report.applied = database::migrate(db.connection(), latestSchemaVersion());
     report.to = schemaVersion(db.connection());
     report.templateVersionsAdded = db.protocols().installTemplates();

@@ -38,6 +38,7 @@ struct MigrationReport {
     int to = 0;
     std::vector<int> applied;
     int templateVersionsAdded = 0;
+    std::string backup; // SQLite: the copy made before the first migration; empty when none was needed
 };
 
 // The clinic database of one process (the GUI's or one CLI command's): one connection and the
@@ -51,7 +52,9 @@ public:
     // Refuses (AlreadyInitialised) a database that already has the Genu schema.
     static std::unique_ptr<ClinicDatabase> initialise(const ConnectionSettings& settings, const std::string& adminName,
                                                       const std::string& adminPassword, DatabaseOptions options = {});
-    // Upgrades an older schema: an administrator of the database logs in first (audited).
+    // Upgrades an older schema: an administrator of the database logs in first (audited). A SQLite
+    // file is first copied, consistently and owner-only, to <file>.schema-<from>.backup (-2, -3, ...
+    // when taken); no migration runs unless the copy succeeded. A server is backed up by its own tools.
     static MigrationReport migrate(const ConnectionSettings& settings, const std::string& user, const std::string& password,
                                    DatabaseOptions options = {});
 

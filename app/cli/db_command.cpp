@@ -95,6 +95,12 @@ int runMigrate(const Arguments& args)
         }
         w.endArray();
         w.key("template_versions_added").value(r.templateVersionsAdded);
+        w.key("backup");
+        if (r.backup.empty()) {
+            w.null();
+        } else {
+            w.value(r.backup);
+        }
         w.endObject();
         std::cout << w.str() << "\n";
         return 0;
