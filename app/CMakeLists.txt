@@ -7,6 +7,7 @@ file(GLOB genu_session_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/se
 if(genu_session_sources)
   add_library(genu_session STATIC ${genu_session_sources})
   target_link_libraries(genu_session PUBLIC genu_core genu_hardware genu_database PRIVATE genu_warnings)
+  target_compile_definitions(genu_session PRIVATE GENU_SESSION_VERSION="${PROJECT_VERSION}")
 endif()
 
 # genu-cli: the headless interface of design/cli.md. One file per command under app/cli/.
@@ -40,4 +41,11 @@ if(TARGET genu_ui)
     add_executable(genu "${CMAKE_CURRENT_SOURCE_DIR}/gui/main.cpp")
     target_link_libraries(genu PRIVATE genu_gui_app genu_warnings)
   endif()
+endif()
+
+# `genu-cli session export --format pdf` renders the GUI's session report (ui/reports through the
+# session history adapter of app/gui); a build without the GUI exports csv and json only.
+if(TARGET genu_gui_app)
+  target_link_libraries(genu-cli PRIVATE genu_gui_app)
+  target_compile_definitions(genu-cli PRIVATE GENU_CLI_HAS_REPORTS)
 endif()

@@ -30,6 +30,7 @@ Command protocolListCommand(); // clinic data: app/cli/protocol_command.cpp
 Command sessionListCommand(); // clinic data: app/cli/session_command.cpp
 Command sessionShowCommand(); // clinic data: app/cli/session_command.cpp
 Command sessionExportCommand(); // clinic data: app/cli/session_command.cpp
+Command sessionRunCommand(); // clinic data: app/cli/session_run_command.cpp
 Command hwCheckCommand(); // the DAQ backend: app/cli/hw_check_command.cpp
 
 inline std::vector<Command> allCommands()
@@ -51,6 +52,7 @@ inline std::vector<Command> allCommands()
         sessionListCommand(),
         sessionShowCommand(),
         sessionExportCommand(),
+        sessionRunCommand(),
         hwCheckCommand(),
     };
 }

@@ -1,0 +1,84 @@
+// genu-cli session run (cli.md "clinic data"): one therapy session, headless, recorded exactly as
+// the GUI records it (app/session/session_runner.hpp). Prints the summary JSON.
+#include "app/cli/clinic_access.hpp"
+#include "app/cli/command.hpp"
+#include "app/session/session_runner.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <map>
+
+namespace genu::cli {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void onInterrupt(int)
+{
+    interrupted.store(true);
+}
+
+std::string optionOf(const std::string& field)
+{
+    static const std::map<std::string, std::string> kOptions{
+        {"patient", "--patient"}, {"protocol", "--protocol"}, {"estimator", "--estimator"}, {"duration", "--duration"},
+        {"rate", "--rate"},       {"side", "--side"},         {"validation", "--protocol"}, {"leg_mass", "--patient"},
+    };
+    const auto it = kOptions.find(field);
+    return it != kOptions.end() ? it->second : "--protocol";
+}
+
+int runSession(const Arguments& args)
+{
+    args.choice("backend", {"sim"}, "sim");
+    if (args.flag("realtime") && args.flag("fast")) {
+        throw badInput("--realtime, --fast: choose one");
+    }
+    session::SessionRequest request;
+    request.patientMrn = args.required("patient");
+    request.protocolName = args.required("protocol");
+    request.estimator = args.has("estimator") ? args.choice("estimator", {"wls", "rls", "auto"}, "auto") : "";
+    request.side = args.valueOr("side", "");
+    request.rateHz = args.number("rate", 100.0);
+    request.durationS = args.number("duration");
+    request.clock = args.flag("fast") ? session::ClockMode::Fast : session::ClockMode::RealTime;
+    return withClinicErrors([&] {
+        ClinicLogin login = openClinic(args);
+        session::SessionRunner runner(*login.db, login.actor, login.db->connection().settings());
+        try {
+            runner.prepare(request);
+        } catch (const session::SessionError& e) {
+            throw badInput(optionOf(e.field()) + ": " + e.what());
+        }
+        std::signal(SIGINT, onInterrupt);
+        std::signal(SIGTERM, onInterrupt);
+        runner.start();
+        runner.run(&interrupted);
+        const session::SessionOutcome outcome = runner.finish();
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        std::cout << outcome.summary << "\n";
+        return 0;
+    });
+}
+
+} // namespace
+
+Command sessionRunCommand()
+{
+    return {{"session run", "one therapy session on the digital twin, recorded as the GUI records it; prints the summary",
+             clinicOptions({{"patient", "MRN", "the patient's record number"},
+                            {"protocol", "NAME", "the protocol (its newest version)"},
+                            {"backend", "sim", "the robot: sim, the digital twin (default)"},
+                            {"estimator", "wls|rls|auto", "override the protocol's estimator (auto: WLS passive, RLS active)"},
+                            {"side", "left|right", "the treated side (default: the patient's affected side)"},
+                            {"rate", "HZ", "control rate, 100..1000 Hz (default 100)"},
+                            {"duration", "S", "stop (controlled) after S seconds of session time"},
+                            {"realtime", "", "pace the worker by the clock (default)"},
+                            {"fast", "", "the virtual clock: as fast as the machine allows"}})},
+            runSession};
+}
+
+} // namespace genu::cli

@@ -1,0 +1,842 @@
+#include "app/session/session_runner.hpp"
+
+#include "core/control/recursive_least_squares.hpp"
+#include "core/control/window_least_squares.hpp"
+#include "core/json/json_value.hpp"
+#include "core/json/json_writer.hpp"
+#include "core/model/robot_description_loader.hpp"
+#include "database/clinic_database.hpp"
+#include "database/database_error.hpp"
+#include "database/session_recorder.hpp"
+#include "hardware/clock.hpp"
+#include "hardware/control_loop.hpp"
+#include "hardware/paper_experiment.hpp"
+#include "hardware/ring_sample_source.hpp"
+#include "hardware/sim_robot.hpp"
+#include "hardware/worker.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#ifndef GENU_SESSION_VERSION
+#define GENU_SESSION_VERSION "unknown"
+#endif
+
+namespace genu::session {
+
+namespace {
+
+using clinical::SessionStatus;
+using safety::SafetyState;
+
+constexpr double kMinimumRateHz = 100.0;
+constexpr double kMaximumRateHz = 1000.0;
+// Without a recorded body mass the leg is that of a 70 kg adult (the validation needs a load).
+constexpr double kReferenceBodyMassKg = 70.0;
+// An active patient's scripted effort on the twin: a push along the tibia every period.
+constexpr double kEffortPeriodS = 12.0;
+constexpr double kEffortDurationS = 4.0;
+constexpr double kEffortRampS = 1.0;
+constexpr double kEffortForceN = 15.0;
+constexpr std::uint64_t kFastTicksPerPoll = 50;
+
+bool restState(SafetyState s) noexcept
+{
+    return s == SafetyState::Completed || s == SafetyState::Stopped || s == SafetyState::EmergencyStopped ||
+           s == SafetyState::Fault;
+}
+
+bool clinicalTest(trajectory::ProtocolType type) noexcept
+{
+    return type == trajectory::ProtocolType::Lachman || type == trajectory::ProtocolType::PivotShift;
+}
+
+std::string stageName(trajectory::ProtocolType type, int stage)
+{
+    if (clinicalTest(type)) {
+        switch (stage) {
+        case 0: return "set-up";
+        case 1: return "test";
+        default: return "back to neutral";
+        }
+    }
+    return stage == 0 ? "warm-up" : "exercise";
+}
+
+std::string format(double value, int decimals)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    return buffer;
+}
+
+std::string stateText(SafetyState s)
+{
+    switch (s) {
+    case SafetyState::Transferring: return "moving to the path";
+    case SafetyState::Running: return "running";
+    case SafetyState::Pausing: return "pausing";
+    case SafetyState::Paused: return "paused (holding on the path)";
+    case SafetyState::Stopping: return "stopping";
+    case SafetyState::Stopped: return "stopped (holding)";
+    case SafetyState::EmergencyStopping: return "emergency stop";
+    case SafetyState::EmergencyStopped: return "emergency stopped (holding)";
+    case SafetyState::Fault: return "fault: the supervisor holds";
+    case SafetyState::Completed: return "protocol completed";
+    case SafetyState::Idle: return "idle";
+    }
+    return "idle";
+}
+
+void writeGains(json::JsonWriter& w, const control::ControlSettings& c)
+{
+    w.beginObject();
+    w.key("kp_n_per_m").vector(c.kp);
+    w.key("kd_n_s_per_m").vector(c.kd);
+    w.key("force_limit_n").vector(c.forceLimit);
+    w.key("gain_transition_s").value(c.gainTransitionSeconds);
+    w.endObject();
+}
+
+} // namespace
+
+SessionRunner::SessionRunner(database::ClinicDatabase& db, database::Actor actor, database::ConnectionSettings settings)
+    : db_(db), actor_(std::move(actor)), settings_(std::move(settings))
+{
+}
+
+SessionRunner::~SessionRunner()
+{
+    fastStop_.store(true, std::memory_order_release);
+    if (fastThread_.joinable()) {
+        fastThread_.join();
+    }
+    stopWorker();
+    if (recorder_) {
+        recorder_->stop();
+    }
+}
+
+const SessionPreparation& SessionRunner::preparation() const
+{
+    if (!preparation_) {
+        throw std::logic_error("session runner: prepare() first");
+    }
+    return *preparation_;
+}
+
+const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
+{
+    if (worker_) {
+        throw std::logic_error("session runner: a session is already running");
+    }
+    auto p = std::make_unique<SessionPreparation>();
+    if (!(request.rateHz >= kMinimumRateHz && request.rateHz <= kMaximumRateHz)) {
+        throw SessionError("rate", "the control rate must lie in [100, 1000] Hz, not " + format(request.rateHz, 1));
+    }
+    if (request.durationS && !(*request.durationS > 0.0 && std::isfinite(*request.durationS))) {
+        throw SessionError("duration", "the duration must be a positive number of seconds");
+    }
+    try {
+        p->patient = request.patientId > 0 ? db_.patients().getById(actor_, request.patientId)
+                                           : db_.patients().get(actor_, request.patientMrn);
+    } catch (const database::DatabaseError& e) {
+        if (e.kind() == database::ErrorKind::NotFound) {
+            throw SessionError("patient", e.what());
+        }
+        throw;
+    }
+    try {
+        p->protocol = request.protocolVersionId > 0 ? db_.protocols().byId(actor_, request.protocolVersionId)
+                                                    : db_.protocols().latest(actor_, request.protocolName);
+    } catch (const database::DatabaseError& e) {
+        if (e.kind() == database::ErrorKind::NotFound) {
+            throw SessionError("protocol", e.what());
+        }
+        throw;
+    }
+    p->side = request.side.empty() ? p->patient.affectedSide : request.side;
+    if (p->side != "left" && p->side != "right") {
+        throw SessionError("side", "the side must be left or right, not '" + p->side + "'");
+    }
+    try {
+        p->plan = trajectory::planProtocol(p->protocol, request.estimator);
+    } catch (const trajectory::ProtocolPlanError& e) {
+        throw SessionError(e.path() == "estimator" ? "estimator" : e.path(),
+                           "protocol '" + p->protocol.name + "' version " + std::to_string(p->protocol.version) + ": " +
+                               e.what());
+    }
+    p->robot = hardware::calibratedTwin(model::defaultRobotDescription());
+    p->truth = p->robot;
+    if (request.legMassKg) {
+        if (!(*request.legMassKg >= 0.0 && *request.legMassKg < 50.0)) {
+            throw SessionError("leg_mass", "the leg mass must lie in [0, 50) kg");
+        }
+        p->legMassKg = *request.legMassKg;
+    } else {
+        p->legMassKg = clinical::expectedLegMass(p->legModel, p->patient.bodyMassKg.value_or(kReferenceBodyMassKg));
+    }
+    trajectory::ValidationOptions validation;
+    validation.legMass = p->legMassKg;
+    validation.legCentreOfMass = p->legModel.centreOfMass;
+    p->validation = trajectory::validatePath(p->robot, p->plan.trajectory, validation);
+    if (!p->validation.ok) {
+        throw SessionError("validation", "protocol '" + p->protocol.name + "' is rejected for this patient (leg " +
+                                             format(p->legMassKg, 1) + " kg): " + p->validation.reason);
+    }
+    p->legMassScale = clinical::legMassScale(p->robot, p->legModel);
+    p->control = control::controlSettingsFromDescription(p->robot, p->robot.paperGains);
+    request_ = request;
+    period_ = 1.0 / request.rateHz;
+    preparation_ = std::move(p);
+    return *preparation_;
+}
+
+double SessionRunner::plannedDuration() const
+{
+    return preparation().plan.trajectory.duration();
+}
+
+std::string SessionRunner::startRecord() const
+{
+    const SessionPreparation& p = *preparation_;
+    const trajectory::EstimatorPlan& e = p.plan.estimator;
+    json::JsonWriter w;
+    w.beginObject();
+    w.key("estimator").value(trajectory::plannedEstimatorName(e.kind));
+    w.key("requested").value(e.requested);
+    w.key("reason").value(e.reason);
+    w.key("estimated_parameters").value(model_->estimatedCount());
+    w.key("parameter_names").beginArray();
+    for (const std::string& name : model_->names()) {
+        w.value(name);
+    }
+    w.endArray();
+    w.key("theta0").vector(Eigen::VectorXd(model_->initialEstimate()));
+    w.key("wls").beginObject();
+    w.key("S").value(e.wls.windowSize);
+    w.key("et").value(e.wls.errorThreshold);
+    w.key("ct").value(e.wls.convergenceThreshold);
+    w.key("nt").value(e.wls.conditionThreshold);
+    w.key("qpt").value(e.wls.velocityThreshold);
+    w.endObject();
+    w.key("rls").beginObject();
+    w.key("lambda").value(e.rls.forgettingFactor);
+    w.key("vt").value(e.rls.varianceThreshold);
+    w.key("v").value(e.rls.noiseVariance);
+    w.key("sigma0").value(e.rls.initialVariance);
+    w.endObject();
+    w.key("leg_mass_scale").beginObject();
+    w.key("offset").value(p.legMassScale.offset);
+    w.key("per_kg").value(p.legMassScale.perKg);
+    w.endObject();
+    w.key("leg_model").beginObject();
+    w.key("centre_of_mass_m").vector(p.legModel.centreOfMass);
+    w.key("expected_leg_mass_kg").value(p.legMassKg);
+    w.endObject();
+    w.key("backend").value("sim");
+    w.key("clock").value(request_.clock == ClockMode::Fast ? "fast" : "realtime");
+    w.endObject();
+    return w.str();
+}
+
+void SessionRunner::start(bool ownThread)
+{
+    const SessionPreparation& p = preparation();
+    if (worker_) {
+        throw std::logic_error("session runner: already started");
+    }
+    model_ = std::make_unique<control::ReducedModel>(control::ReducedModel::fromDescription(p.robot, 1));
+    const Eigen::VectorXd theta0 = model_->initialEstimate();
+    auto wls = std::make_unique<control::WindowLeastSquares>();
+    control::WindowLeastSquaresOptions w;
+    w.theta0 = theta0;
+    w.windowSize = p.plan.estimator.wls.windowSize;
+    w.errorThreshold = p.plan.estimator.wls.errorThreshold;
+    w.convergenceThreshold = p.plan.estimator.wls.convergenceThreshold;
+    w.conditionThreshold = p.plan.estimator.wls.conditionThreshold;
+    w.velocityThreshold = p.plan.estimator.wls.velocityThreshold;
+    wls->configure(w);
+    auto rls = std::make_unique<control::RecursiveLeastSquares>();
+    control::RecursiveLeastSquaresOptions r;
+    r.theta0 = theta0;
+    r.forgettingFactor = p.plan.estimator.rls.forgettingFactor;
+    r.varianceThreshold = p.plan.estimator.rls.varianceThreshold;
+    r.noiseCovariance = p.plan.estimator.rls.noiseVariance * Eigen::Matrix4d::Identity();
+    r.initialCovariance = p.plan.estimator.rls.initialVariance * Eigen::MatrixXd::Identity(theta0.size(), theta0.size());
+    rls->configure(r);
+    // The chosen one first (in control); the other stays configured for a bumpless switch.
+    if (p.plan.estimator.kind == trajectory::PlannedEstimator::WindowLeastSquares) {
+        estimators_.push_back(std::move(wls));
+        estimators_.push_back(std::move(rls));
+    } else {
+        estimators_.push_back(std::move(rls));
+        estimators_.push_back(std::move(wls));
+    }
+
+    hardware::SimRobotSettings twin;
+    twin.truth = p.truth;
+    twin.physicsRateHz = std::max(1000.0, request_.rateHz);
+    twin.integrator = hardware::SimIntegrator::Heun;
+    twin.initialPose = p.plan.trajectory.startPose();
+    twin.legPresent = p.legMassKg > 0.0;
+    twin.leg = clinical::legBody(p.legModel, p.legMassKg);
+    if (p.plan.mode == trajectory::ExerciseMode::Active) {
+        const double horizon = p.plan.trajectory.duration() + 60.0;
+        for (double t = kEffortPeriodS; t < horizon; t += kEffortPeriodS) {
+            hardware::ScriptedWrench effort;
+            effort.start = t;
+            effort.duration = kEffortDurationS;
+            effort.rampSeconds = kEffortRampS;
+            effort.wrench.force = Eigen::Vector3d(kEffortForceN, 0.0, 0.0);
+            effort.wrench.point = p.legModel.centreOfMass;
+            twin.voluntary.push_back(effort);
+        }
+    }
+    robot_ = std::make_unique<hardware::SimRobot>(std::move(twin));
+    robot_->configure(period_);
+    robot_->activate();
+
+    std::vector<control::Estimator*> estimators;
+    for (const auto& e : estimators_) {
+        estimators.push_back(e.get());
+    }
+    loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
+                                                    safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
+    handler_ = std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_);
+    realtime_ = request_.clock == ClockMode::RealTime;
+    if (realtime_) {
+        clock_ = std::make_unique<hardware::RealClock>();
+    } else {
+        clock_ = std::make_unique<hardware::VirtualClock>();
+    }
+    hardware::WorkerSettings ws;
+    ws.periodSeconds = period_;
+    ws.guiRingCapacity = 4096;
+    worker_ = std::make_unique<hardware::Worker>(*robot_, *clock_, *handler_, ws);
+
+    if (!request_.rehearsal) {
+        clinical::SessionStart start;
+        start.patientId = p.patient.id;
+        start.protocolVersionId = p.protocol.id;
+        start.side = p.side;
+        start.rateHz = request_.rateHz;
+        start.robotDescription = model::robotDescriptionToJson(p.robot);
+        start.softwareVersion = std::string("genu ") + GENU_SESSION_VERSION;
+        start.estimator = trajectory::plannedEstimatorName(p.plan.estimator.kind);
+        start.estimatorParameters = startRecord();
+        json::JsonWriter gains;
+        writeGains(gains, p.control);
+        start.gains = gains.str();
+        sessionId_ = db_.sessions().create(actor_, start);
+        recordingSource_ = std::make_unique<hardware::RingSampleSource>(worker_->recordedSamples());
+        database::RecorderOptions options;
+        if (!realtime_) {
+            // The virtual clock outruns the wall clock: drain more often so that the ring never
+            // nears the hold margin.
+            options.period = std::chrono::milliseconds(20);
+        }
+        recorder_ = std::make_unique<database::SessionRecorder>(settings_, *sessionId_, *recordingSource_, options);
+        recorder_->setAlarmHandler([this](const std::string& message) {
+            handler_->setRecorderAlarm(!message.empty());
+            std::lock_guard<std::mutex> lock(alarmMutex_);
+            recorderAlarm_ = message;
+            pendingRecorderMessages_.push_back(message);
+        });
+        recorder_->start();
+        LoggedEvent started;
+        started.kind = "event";
+        started.priority = "none";
+        started.code = "session";
+        started.text = "session started: " + p.protocol.name + " v" + std::to_string(p.protocol.version) + ", " +
+                       p.side + " side, " + p.plan.estimator.reason + ", leg " + format(p.legMassKg, 1) + " kg on the " +
+                       "digital twin, " + format(request_.rateHz, 0) + " Hz";
+        logEvent(started, actor_.name);
+    }
+
+    send(hardware::CommandType::Start);
+    if (realtime_) {
+        worker_->start(hardware::RealtimeOptions{});
+    } else {
+        worker_->begin();
+        if (ownThread) {
+            fastThread_ = std::thread([this] {
+                while (!fastStop_.load(std::memory_order_acquire)) {
+                    if (atRest()) {
+                        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                        continue;
+                    }
+                    tickFast(kFastTicksPerPoll);
+                    checkDuration();
+                }
+            });
+        }
+    }
+}
+
+std::uint64_t SessionRunner::send(hardware::CommandType type)
+{
+    if (!worker_) {
+        throw std::logic_error("session runner: not started");
+    }
+    std::lock_guard<std::mutex> lock(commandMutex_);
+    hardware::Command c;
+    c.type = type;
+    c.sequence = nextSequence_++;
+    const std::uint64_t tick = worker_->ticks();
+    if (!worker_->commands().push(c)) {
+        throw std::runtime_error("session runner: the worker's command queue is full");
+    }
+    if (type == hardware::CommandType::Stop || type == hardware::CommandType::EmergencyStop) {
+        stopRequested_.store(true, std::memory_order_release);
+    }
+    return tick;
+}
+
+std::uint64_t SessionRunner::pause()
+{
+    return send(hardware::CommandType::Pause);
+}
+
+std::uint64_t SessionRunner::resume()
+{
+    return send(hardware::CommandType::Resume);
+}
+
+std::uint64_t SessionRunner::stop()
+{
+    return send(hardware::CommandType::Stop);
+}
+
+std::uint64_t SessionRunner::emergencyStop()
+{
+    return send(hardware::CommandType::EmergencyStop);
+}
+
+void SessionRunner::annotate(const std::string& text)
+{
+    LoggedEvent e;
+    e.t = handler_ ? handler_->progress().t : 0.0;
+    e.tick = handler_ ? handler_->progress().tick : 0;
+    e.kind = "annotation";
+    e.priority = "none";
+    e.code = "annotation";
+    e.text = text;
+    logEvent(e, actor_.name);
+}
+
+void SessionRunner::acknowledge(std::uint32_t sequence)
+{
+    LoggedEvent e;
+    e.t = handler_ ? handler_->progress().t : 0.0;
+    e.kind = "event";
+    e.priority = "none";
+    e.code = "acknowledged";
+    e.text = "alarm #" + std::to_string(sequence) + " acknowledged by " + actor_.name;
+    logEvent(e, actor_.name);
+}
+
+void SessionRunner::logEvent(const LoggedEvent& event, const std::string&)
+{
+    if (!sessionId_) {
+        return;
+    }
+    try {
+        db_.sessions().addEvent(actor_, *sessionId_, std::max(0.0, event.t), event.kind, event.priority, event.text);
+    } catch (const database::DatabaseError&) {
+        // The database is unwritable: the recorder has raised the alarm and the exercise holds;
+        // the event stays in the session's summary (alarms) and in the GUI's list.
+    }
+}
+
+void SessionRunner::tickFast(std::uint64_t ticks)
+{
+    hardware::SpscRing<telemetry::Sample>& recorded = worker_->recordedSamples();
+    if (recorder_) {
+        // The recorder drains on its own period: wait for it rather than let the ring near the
+        // hold margin (which would pause the exercise for a backlog that real time never has).
+        while (recorded.freeSlots() < recorded.capacity() / 2 && !recorder_->alarm() &&
+               !fastStop_.load(std::memory_order_acquire)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+    } else {
+        telemetry::Sample discarded;
+        while (recorded.pop(discarded)) {
+        }
+    }
+    worker_->runTicks(ticks);
+}
+
+void SessionRunner::checkDuration()
+{
+    if (!request_.durationS || durationStopSent_ || !handler_) {
+        return;
+    }
+    if (handler_->progress().t >= *request_.durationS) {
+        durationStopSent_ = true;
+        send(hardware::CommandType::Stop);
+    }
+}
+
+SessionProgress SessionRunner::progress() const noexcept
+{
+    return handler_ ? handler_->progress() : SessionProgress{};
+}
+
+bool SessionRunner::atRest() const noexcept
+{
+    if (!handler_) {
+        return false;
+    }
+    const SessionProgress p = handler_->progress();
+    // A stop that arrived before the exercise began leaves the supervisor idle.
+    return restState(p.state) || (p.state == SafetyState::Idle && stopRequested_.load(std::memory_order_acquire) && p.tick > 2);
+}
+
+std::string SessionRunner::recorderAlarm() const
+{
+    std::lock_guard<std::mutex> lock(alarmMutex_);
+    return recorderAlarm_;
+}
+
+void SessionRunner::run(const std::atomic<bool>* interrupt)
+{
+    if (!worker_) {
+        throw std::logic_error("session runner: not started");
+    }
+    const bool ticking = !realtime_ && !fastThread_.joinable();
+    while (!atRest()) {
+        if (ticking) {
+            tickFast(kFastTicksPerPoll);
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        pollEvents();
+        checkDuration();
+        if (interrupt != nullptr && interrupt->load(std::memory_order_acquire) &&
+            !stopRequested_.load(std::memory_order_acquire)) {
+            stop();
+        }
+    }
+    pollEvents();
+}
+
+std::vector<LoggedEvent> SessionRunner::pollEvents()
+{
+    std::vector<LoggedEvent> out;
+    if (!worker_) {
+        return out;
+    }
+    const SessionPreparation& p = *preparation_;
+    if (realtime_ && !recorder_) {
+        telemetry::Sample discarded;
+        while (worker_->recordedSamples().pop(discarded)) {
+        }
+    }
+    hardware::Event event;
+    while (worker_->events().pop(event)) {
+        LoggedEvent e;
+        e.t = event.t;
+        e.tick = event.tick;
+        e.value = event.value;
+        e.kind = "alarm";
+        e.priority = hardware::eventPriorityName(event.priority);
+        switch (event.code) {
+        case hardware::EventCode::StageChanged:
+            e.kind = "stage";
+            e.priority = "none";
+            e.code = "stage";
+            e.text = "stage " + std::to_string(event.value) + ": " + stageName(p.plan.type, static_cast<int>(event.value));
+            break;
+        case hardware::EventCode::CommandReceived:
+            e.kind = "event";
+            e.priority = "none";
+            e.code = "command";
+            e.text = std::string("the worker received ") +
+                     hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) + " (#" +
+                     std::to_string(event.sequence) + ")";
+            break;
+        case hardware::EventCode::RecordingBacklog:
+            e.code = "recording_backlog";
+            e.text = "recording backlog: the exercise holds until the recorder catches up";
+            break;
+        case hardware::EventCode::RecordingRecovered:
+            e.kind = "event";
+            e.priority = "none";
+            e.code = "recording_recovered";
+            e.text = "the recorder caught up";
+            break;
+        case hardware::EventCode::RecordingLost:
+            e.code = "recording_lost";
+            e.text = "samples could not be recorded (" + std::to_string(event.value) + " so far)";
+            break;
+        case hardware::EventCode::DeadlineFault:
+            e.code = "deadline_fault";
+            e.text = std::to_string(event.value) + " control deadlines missed in a row";
+            break;
+        case hardware::EventCode::RobotFault:
+            e.code = "robot_fault";
+            e.text = "the robot backend reported a fault (" + std::to_string(event.value) + ")";
+            break;
+        case hardware::EventCode::SafetyLimit:
+            e.code = "safety_limit";
+            e.text = std::string("safety limit: ") + safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
+                     "; the supervisor holds the robot";
+            break;
+        }
+        e.sequence = e.kind == "alarm" ? nextAlarm_++ : event.sequence;
+        out.push_back(e);
+    }
+    std::vector<std::string> recorderMessages;
+    {
+        std::lock_guard<std::mutex> lock(alarmMutex_);
+        recorderMessages.swap(pendingRecorderMessages_);
+    }
+    const SessionProgress now = handler_->progress();
+    for (const std::string& message : recorderMessages) {
+        LoggedEvent e;
+        e.t = now.t;
+        e.tick = now.tick;
+        e.kind = message.empty() ? "event" : "alarm";
+        e.priority = message.empty() ? "none" : "high";
+        e.code = message.empty() ? "recorder_recovered" : "recorder_alarm";
+        e.text = message.empty() ? "the recorder writes again; resume when ready"
+                                 : "recording failed: " + message + "; the exercise holds";
+        e.sequence = message.empty() ? 0 : nextAlarm_++;
+        out.push_back(e);
+    }
+    if (now.state != loggedState_) {
+        loggedState_ = now.state;
+        LoggedEvent e;
+        e.t = now.t;
+        e.tick = now.tick;
+        e.kind = "event";
+        e.priority = "none";
+        e.code = std::string("state_") + safety::safetyStateName(now.state);
+        e.text = stateText(now.state);
+        out.push_back(e);
+    }
+    if (now.completedRepetitions > loggedRepetitions_) {
+        loggedRepetitions_ = now.completedRepetitions;
+        LoggedEvent e;
+        e.t = now.t;
+        e.tick = now.tick;
+        e.kind = "event";
+        e.priority = "none";
+        e.code = "repetition";
+        e.text = "repetition " + std::to_string(now.completedRepetitions) + " of " +
+                 std::to_string(handler_->exerciseRepetitions()) + " completed";
+        out.push_back(e);
+    }
+    for (const LoggedEvent& e : out) {
+        logEvent(e, {});
+    }
+    return out;
+}
+
+std::size_t SessionRunner::takeSamples(std::span<telemetry::Sample> out)
+{
+    if (!worker_) {
+        return 0;
+    }
+    hardware::SpscRing<telemetry::Sample>& ring = worker_->guiSamples();
+    // Only the newest out.size() are shown: older ones are display losses (the record is whole).
+    telemetry::Sample discarded;
+    while (ring.size() > out.size()) {
+        if (!ring.pop(discarded)) {
+            break;
+        }
+        displayDropped_.fetch_add(1, std::memory_order_relaxed);
+    }
+    return ring.popInto(out);
+}
+
+std::uint64_t SessionRunner::displayDropped() const noexcept
+{
+    const std::uint64_t ringDropped = worker_ ? static_cast<std::uint64_t>(worker_->guiSamples().dropped()) : 0;
+    return displayDropped_.load(std::memory_order_relaxed) + ringDropped;
+}
+
+void SessionRunner::stopWorker()
+{
+    if (worker_ && realtime_) {
+        worker_->stop();
+    }
+}
+
+SessionOutcome SessionRunner::finish()
+{
+    if (outcome_) {
+        return *outcome_;
+    }
+    if (!worker_) {
+        throw std::logic_error("session runner: not started");
+    }
+    if (!atRest()) {
+        if (!stopRequested_.load(std::memory_order_acquire)) {
+            send(hardware::CommandType::Stop);
+        }
+        if (fastThread_.joinable() || realtime_) {
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+            while (!atRest() && std::chrono::steady_clock::now() < deadline) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            }
+        } else {
+            const auto maxTicks = static_cast<std::uint64_t>(60.0 / period_);
+            for (std::uint64_t k = 0; k < maxTicks && !atRest(); k += kFastTicksPerPoll) {
+                tickFast(kFastTicksPerPoll);
+            }
+        }
+    }
+    fastStop_.store(true, std::memory_order_release);
+    if (fastThread_.joinable()) {
+        fastThread_.join();
+    }
+    stopWorker();
+    pollEvents();
+
+    const SafetyState state = handler_->progress().state;
+    SessionStatus status = SessionStatus::Stopped;
+    if (state == SafetyState::Completed) {
+        status = SessionStatus::Completed;
+    } else if (state == SafetyState::EmergencyStopped || state == SafetyState::EmergencyStopping ||
+               state == SafetyState::Fault || handler_->progress().emergency) {
+        status = SessionStatus::Aborted;
+    }
+    SessionOutcome outcome;
+    outcome.status = status;
+    outcome.sessionId = sessionId_;
+    if (recorder_) {
+        recorder_->stop();
+    }
+    outcome.summary = summaryJson(status);
+    if (sessionId_) {
+        db_.sessions().finish(actor_, *sessionId_, status, outcome.summary);
+    }
+    outcome_ = outcome;
+    return outcome;
+}
+
+std::string SessionRunner::summaryJson(SessionStatus status) const
+{
+    const SessionPreparation& p = *preparation_;
+    const SessionMetrics& m = handler_->metrics();
+    const SessionProgress progress = handler_->progress();
+    json::JsonWriter w;
+    w.beginObject();
+    if (sessionId_) {
+        w.key("session_id").value(static_cast<long long>(*sessionId_));
+    }
+    w.key("status").value(clinical::statusName(status));
+    w.key("patient").value(p.patient.mrn);
+    w.key("protocol").value(p.protocol.name);
+    w.key("protocol_version").value(p.protocol.version);
+    w.key("exercise").value(p.protocol.exercise);
+    w.key("mode").value(p.protocol.mode);
+    w.key("side").value(p.side);
+    w.key("estimator").value(trajectory::plannedEstimatorName(p.plan.estimator.kind));
+    w.key("estimator_reason").value(p.plan.estimator.reason);
+    w.key("rate_hz").value(1.0 / period_);
+    w.key("clock").value(realtime_ ? "realtime" : "fast");
+    w.key("duration_s").value(progress.t);
+    w.key("planned_duration_s").value(p.plan.trajectory.duration());
+    w.key("path_time_s").value(progress.pathTime);
+    w.key("repetitions").value(progress.completedRepetitions);
+    w.key("planned_repetitions").value(handler_->exerciseRepetitions());
+    w.key("stages").beginArray();
+    for (int i = 0; i < kMaxStages; ++i) {
+        const StageMetrics& s = m.stages[static_cast<std::size_t>(i)];
+        if (!s.seen) {
+            continue;
+        }
+        w.beginObject();
+        w.key("index").value(i);
+        w.key("name").value(stageName(p.plan.type, i));
+        w.key("t_start").value(s.tStart);
+        w.key("t_end").value(s.tEnd);
+        w.key("mae_mm").beginArray();
+        for (const auto& e : s.errorMm) {
+            w.value(e.meanAbsolute());
+        }
+        w.endArray();
+        w.endObject();
+    }
+    w.endArray();
+    w.key("overall").beginObject();
+    w.key("mae_mm").beginArray();
+    for (const auto& e : m.errorMm) {
+        w.value(e.meanAbsolute());
+    }
+    w.endArray();
+    w.key("std_mm").beginArray();
+    for (const auto& e : m.errorMm) {
+        w.value(e.standardDeviation());
+    }
+    w.endArray();
+    w.key("rv_control_n").beginArray();
+    for (const auto& c : m.controlN) {
+        w.value(c.relativeVariation());
+    }
+    w.endArray();
+    w.endObject();
+    w.key("leg_mass_expected_kg").value(p.legMassKg);
+    if (m.haveLast && m.last.estimatedCount > 0) {
+        w.key("phi1").value(m.last.thetaHat[0]);
+        w.key("leg_mass_kg").value(p.legMassScale.kilograms(m.last.thetaHat[0]));
+        w.key("leg_mass_sigma_kg").value(p.legMassScale.kilogramsSigma(m.last.sigma[0]));
+    } else {
+        w.key("leg_mass_kg").null();
+        w.key("leg_mass_sigma_kg").null();
+    }
+    w.key("leg_mass_scale").beginObject();
+    w.key("offset").value(p.legMassScale.offset);
+    w.key("per_kg").value(p.legMassScale.perKg);
+    w.endObject();
+    w.key("estimator_solves").value(static_cast<long long>(loop_->controller().estimator().counters().solves));
+    w.key("final_state").value(safety::safetyStateName(progress.state));
+    if (progress.state == SafetyState::Fault) {
+        w.key("fault").value(safety::safetyFaultName(loop_->supervisor().fault()));
+    }
+    w.key("alarms").beginObject();
+    w.key("deadline_misses").value(static_cast<long long>(progress.missedDeadlines));
+    w.key("worker_faults").value(static_cast<long long>(worker_->faults()));
+    w.key("samples_lost").value(static_cast<long long>(worker_->samplesLost()));
+    w.key("events_dropped").value(static_cast<long long>(worker_->eventsDropped()));
+    w.key("emergency_stop").value(progress.emergency);
+    if (recorder_) {
+        const database::RecorderStatistics r = recorder_->statistics();
+        w.key("recorder_failed_batches").value(static_cast<long long>(r.failedBatches));
+        w.key("samples_unwritten").value(static_cast<long long>(r.buffered));
+        w.key("recorder_alarm").value(recorderAlarm());
+    }
+    w.endObject();
+    if (recorder_) {
+        w.key("samples").value(static_cast<long long>(recorder_->statistics().written));
+    }
+    w.endObject();
+    return w.str();
+}
+
+clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& session)
+{
+    clinical::LegMassScale scale;
+    try {
+        const json::Value v = json::parse(session.estimatorParameters);
+        const json::Value* s = v.find("leg_mass_scale");
+        if (s == nullptr) {
+            return scale;
+        }
+        const json::Value* offset = s->find("offset");
+        const json::Value* perKg = s->find("per_kg");
+        if (offset != nullptr && offset->isNumber() && perKg != nullptr && perKg->isNumber() && perKg->asNumber() != 0.0) {
+            scale.offset = offset->asNumber();
+            scale.perKg = perKg->asNumber();
+        }
+    } catch (const json::ParseError&) {
+        return scale;
+    }
+    return scale;
+}
+
+} // namespace genu::session

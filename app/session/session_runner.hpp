@@ -1,0 +1,230 @@
+#pragma once
+
+// One therapy session, the same for `genu-cli session run` and the GUI's live view (clinical.md
+// "Running a session", "Everything recorded"; architecture.md "Threads and the path of one sample"):
+//   prepare(): the patient and the protocol version from the clinic database, the plan
+//     (core/trajectory/protocol_plan.hpp), the whole-path validation with the patient's expected
+//     leg on the platform (the reason when it is rejected), the estimator (chosen or auto);
+//   start(): the robot backend (the digital twin: the leg of the patient's mass on the platform,
+//     passive, or with a scripted voluntary effort for an active protocol), the estimators, the
+//     ControlLoop inside a SessionTickHandler, the Worker on a RealClock in its real-time thread or
+//     on a VirtualClock (fast: ticked by run() in the caller's thread, or by a thread of the runner),
+//     the session row with everything recorded, and the SessionRecorder draining the recording ring;
+//   pause/resume/stop/emergencyStop go through the worker's command ring; annotations and
+//     acknowledgements to the session's events; the worker's events are logged as they arrive;
+//   finish(): the worker and the recorder stopped, the status (completed, stopped, aborted) and the
+//     summary JSON (metrics as in `experiment`).
+// A recorder alarm (database unwritable) brings the exercise to a controlled hold.
+//
+// Threads: every member function is for one controlling thread (the GUI's, or the CLI's main
+// thread), except progress(), which any thread may call.
+
+#include "app/session/session_tick_handler.hpp"
+#include "core/clinical/leg_mass_model.hpp"
+#include "core/clinical/patient_record.hpp"
+#include "core/clinical/protocol_version.hpp"
+#include "core/clinical/session_record.hpp"
+#include "core/control/controller.hpp"
+#include "core/control/estimator.hpp"
+#include "core/control/reduced_model.hpp"
+#include "core/model/robot_description.hpp"
+#include "core/trajectory/path_validation.hpp"
+#include "core/trajectory/protocol_plan.hpp"
+#include "database/access_control.hpp"
+#include "database/connection_settings.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace genu::database {
+class ClinicDatabase;
+class SessionRecorder;
+} // namespace genu::database
+
+namespace genu::hardware {
+class Clock;
+class ControlLoop;
+class RingSampleSource;
+class SimRobot;
+class Worker;
+} // namespace genu::hardware
+
+namespace genu::session {
+
+enum class ClockMode {
+    RealTime, // the worker paced by CLOCK_MONOTONIC in its real-time thread
+    Fast,     // the virtual clock, as fast as the machine allows
+};
+
+// A request that cannot run: field() names what to fix ("patient", "protocol", "estimator",
+// "side", "duration", "rate", "validation", or a protocol parameter such as
+// "parameters.amplitude.x_m").
+class SessionError : public std::runtime_error {
+public:
+    SessionError(std::string field, const std::string& message)
+        : std::runtime_error(message), field_(std::move(field))
+    {
+    }
+    const std::string& field() const noexcept { return field_; }
+
+private:
+    std::string field_;
+};
+
+struct SessionRequest {
+    // The patient by id, else by record number.
+    std::int64_t patientId = 0;
+    std::string patientMrn;
+    // The protocol version by id, else the newest version of the protocol named.
+    std::int64_t protocolVersionId = 0;
+    std::string protocolName;
+    std::string side;           // left or right; empty: the patient's affected side
+    std::string estimator;      // auto, wls or rls; empty: the protocol's
+    double rateHz = 100.0;      // control rate, 100..1000 Hz
+    ClockMode clock = ClockMode::RealTime;
+    std::optional<double> durationS; // stop (controlled) after this much session time
+    // Rehearsal: the same protocol on the twin with this leg mass, nothing recorded.
+    bool rehearsal = false;
+    std::optional<double> legMassKg; // the leg on the twin; empty: expected from the body mass
+};
+
+// What prepare() found.
+struct SessionPreparation {
+    clinical::PatientRecord patient;
+    clinical::ProtocolVersion protocol;
+    trajectory::ProtocolPlan plan;
+    trajectory::ValidationResult validation;
+    std::string side;
+    double legMassKg = 0.0;          // the leg placed on the twin and assumed by the validation
+    clinical::LegMassScale legMassScale;
+    clinical::LegModel legModel;
+    model::RobotDescription robot;   // what the controller believes
+    model::RobotDescription truth;   // the twin's plant
+    control::ControlSettings control;
+};
+
+struct SessionOutcome {
+    std::optional<std::int64_t> sessionId; // none for a rehearsal
+    clinical::SessionStatus status = clinical::SessionStatus::Completed;
+    std::string summary; // JSON object
+};
+
+// A worker event or a runner event, as logged.
+struct LoggedEvent {
+    double t = 0.0;
+    std::uint64_t tick = 0;
+    std::string kind;     // event, alarm, stage, annotation
+    std::string priority; // none, low, medium, high
+    std::string code;     // stable name: stage, command, safety_limit, recording_backlog, ...
+    std::string text;
+    std::uint32_t sequence = 0; // alarms: what acknowledge() takes
+    std::int64_t value = 0;     // the worker event's value
+};
+
+class SessionRunner {
+public:
+    // db and actor outlive the runner; settings open the recorder's own connection.
+    SessionRunner(database::ClinicDatabase& db, database::Actor actor, database::ConnectionSettings settings);
+    ~SessionRunner();
+    SessionRunner(const SessionRunner&) = delete;
+    SessionRunner& operator=(const SessionRunner&) = delete;
+
+    // Loads and plans; throws SessionError (bad request, rejected path) or DatabaseError.
+    const SessionPreparation& prepare(const SessionRequest& request);
+    const SessionPreparation& preparation() const;
+    bool prepared() const noexcept { return preparation_ != nullptr; }
+
+    // Starts what prepare() planned. Fast sessions with ownThread tick on a thread of the runner
+    // (the GUI); without it run() ticks them in the caller's thread (the CLI).
+    void start(bool ownThread = false);
+    bool started() const noexcept { return worker_ != nullptr; }
+    std::optional<std::int64_t> sessionId() const noexcept { return sessionId_; }
+
+    // Commands through the worker's command ring; each returns the worker tick at which it was
+    // queued (the command acts at that tick or the next).
+    std::uint64_t pause();
+    std::uint64_t resume();
+    std::uint64_t stop();
+    std::uint64_t emergencyStop();
+    void annotate(const std::string& text);
+    void acknowledge(std::uint32_t sequence);
+
+    // Until the session is at rest (completed, stopped, emergency-stopped, faulted), logging events
+    // and stopping at the requested duration: ticks a fast session in this thread, or waits on a
+    // real-time one. When *interrupt turns true (a signal handler's flag) the session stops
+    // (controlled).
+    void run(const std::atomic<bool>* interrupt = nullptr);
+    // Drains the worker's events into the session's events; returns them (oldest first).
+    std::vector<LoggedEvent> pollEvents();
+    // The GUI ring's samples since the last call (at most out.size()).
+    std::size_t takeSamples(std::span<telemetry::Sample> out);
+    std::uint64_t displayDropped() const noexcept;
+
+    SessionProgress progress() const noexcept;
+    bool atRest() const noexcept;
+    // The recorder's alarm text, empty while it writes.
+    std::string recorderAlarm() const;
+    double periodSeconds() const noexcept { return period_; }
+    double plannedDuration() const;
+
+    // Stops the worker (after a controlled stop when it still moves) and the recorder, writes the
+    // status and summary. Idempotent after the first call.
+    SessionOutcome finish();
+
+private:
+    std::uint64_t send(hardware::CommandType type);
+    void tickFast(std::uint64_t ticks);
+    void checkDuration();
+    void logEvent(const LoggedEvent& event, const std::string& user);
+    void stopWorker();
+    std::string summaryJson(clinical::SessionStatus status) const;
+    std::string startRecord() const;
+
+    database::ClinicDatabase& db_;
+    database::Actor actor_;
+    database::ConnectionSettings settings_;
+    SessionRequest request_;
+    std::unique_ptr<SessionPreparation> preparation_;
+    double period_ = 0.01;
+
+    std::unique_ptr<control::ReducedModel> model_;
+    std::vector<std::unique_ptr<control::Estimator>> estimators_;
+    std::unique_ptr<hardware::SimRobot> robot_;
+    std::unique_ptr<hardware::Clock> clock_;
+    std::unique_ptr<hardware::ControlLoop> loop_;
+    std::unique_ptr<SessionTickHandler> handler_;
+    std::unique_ptr<hardware::Worker> worker_;
+    std::unique_ptr<hardware::RingSampleSource> recordingSource_;
+    std::unique_ptr<database::SessionRecorder> recorder_;
+    std::optional<std::int64_t> sessionId_;
+
+    std::mutex commandMutex_; // the command ring has one producer: whoever holds this
+    std::uint32_t nextSequence_ = 1;
+    bool realtime_ = false;
+    std::thread fastThread_;
+    std::atomic<bool> fastStop_{false};
+    bool durationStopSent_ = false;
+    std::atomic<bool> stopRequested_{false};
+    std::uint32_t nextAlarm_ = 1; // the sequence acknowledge() takes
+    safety::SafetyState loggedState_ = safety::SafetyState::Idle;
+    int loggedRepetitions_ = 0;
+    mutable std::mutex alarmMutex_;
+    std::string recorderAlarm_;
+    std::vector<std::string> pendingRecorderMessages_;
+    std::atomic<std::uint64_t> displayDropped_{0};
+    std::optional<SessionOutcome> outcome_;
+};
+
+// The leg-mass scale a session recorded (its estimator parameters' "leg_mass_scale"); the default
+// scale (offset 0, 1 per kg) for a session recorded without one.
+clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& session);
+
+} // namespace genu::session

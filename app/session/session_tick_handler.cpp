@@ -1,0 +1,144 @@
+#include "app/session/session_tick_handler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace genu::session {
+
+namespace {
+
+constexpr double kMillimetresPerMetre = 1000.0;
+constexpr int kExerciseStage = 1;
+
+bool moving(safety::SafetyState s) noexcept
+{
+    return s == safety::SafetyState::Running || s == safety::SafetyState::Transferring ||
+           s == safety::SafetyState::Pausing;
+}
+
+} // namespace
+
+SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory,
+                                       double periodSeconds)
+    : loop_(loop), trajectory_(trajectory), period_(periodSeconds)
+{
+    int lastRepetition = -1;
+    for (const trajectory::Segment& s : trajectory.segments()) {
+        stageCount_ = std::max(stageCount_, s.stage + 1);
+        if (s.stage != kExerciseStage) {
+            continue;
+        }
+        if (s.repetition != lastRepetition) {
+            repetitionEnds_.push_back(0.0);
+            lastRepetition = s.repetition;
+        }
+        repetitionEnds_.back() = s.startTime + s.duration;
+    }
+    stageCount_ = std::min(stageCount_, kMaxStages);
+}
+
+void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept
+{
+    const safety::SafetyState before = loop_.supervisor().state();
+    const bool hold = input.holdRequested || recorderAlarm_.load(std::memory_order_acquire);
+    if (!hold) {
+        pauseSent_ = false;
+    }
+    std::size_t n = 0;
+    for (const hardware::Command& c : input.commands) {
+        if (hold && (c.type == hardware::CommandType::Start || c.type == hardware::CommandType::Resume)) {
+            continue;
+        }
+        commands_[n++] = c;
+    }
+    if (hold && !pauseSent_ && moving(before) && n < commands_.size()) {
+        hardware::Command pause;
+        pause.type = hardware::CommandType::Pause;
+        commands_[n++] = pause;
+        pauseSent_ = true;
+    }
+    hardware::TickInput forwarded = input;
+    forwarded.commands = std::span<const hardware::Command>(commands_.data(), n);
+    loop_.onTick(forwarded, output);
+
+    const safety::SafetyState state = loop_.supervisor().state();
+    const trajectory::TrajectoryPlayer& player = loop_.supervisor().player();
+    const double pathTime = player.pathTime();
+    const trajectory::TrajectorySample planned = trajectory_.sample(pathTime);
+    int completed = 0;
+    while (completed < static_cast<int>(repetitionEnds_.size()) &&
+           repetitionEnds_[static_cast<std::size_t>(completed)] <= pathTime + 1e-9) {
+        ++completed;
+    }
+    if (state == safety::SafetyState::Running) {
+        accumulate(output, input.t);
+    }
+    metrics_.last = output.sample;
+    metrics_.last.tick = input.tick;
+    metrics_.last.t = input.t;
+    metrics_.haveLast = true;
+
+    const double jitter = input.tick > 0 ? std::abs(input.dt - period_) : 0.0;
+    if (input.t - jitterWindowStart_ >= 1.0) {
+        jitterMaxMs_.store(jitterWindowMax_ * 1e3, std::memory_order_relaxed);
+        jitterWindowMax_ = 0.0;
+        jitterWindowStart_ = input.t;
+    }
+    jitterWindowMax_ = std::max(jitterWindowMax_, jitter);
+    if (input.tick > 0 && input.dt > 1.5 * period_) {
+        missed_.fetch_add(1, std::memory_order_relaxed);
+    }
+    if ((state == safety::SafetyState::EmergencyStopping || state == safety::SafetyState::EmergencyStopped) &&
+        !emergency_.load(std::memory_order_relaxed)) {
+        emergencyTick_.store(input.tick, std::memory_order_relaxed);
+        emergency_.store(true, std::memory_order_release);
+    }
+    t_.store(input.t, std::memory_order_relaxed);
+    pathTime_.store(pathTime, std::memory_order_relaxed);
+    stage_.store(planned.stage, std::memory_order_relaxed);
+    repetition_.store(planned.repetition, std::memory_order_relaxed);
+    completed_.store(completed, std::memory_order_relaxed);
+    holding_.store(hold, std::memory_order_relaxed);
+    state_.store(static_cast<std::uint8_t>(state), std::memory_order_relaxed);
+    tick_.store(input.tick, std::memory_order_release);
+}
+
+void SessionTickHandler::accumulate(const hardware::TickOutput& output, double t) noexcept
+{
+    // The worker fills the sample's tau after the handler: the commanded forces are output.tau.
+    const telemetry::Sample& sample = output.sample;
+    ++metrics_.runningTicks;
+    const int stageIndex = std::clamp(static_cast<int>(sample.stage), 0, kMaxStages - 1);
+    StageMetrics& stage = metrics_.stages[static_cast<std::size_t>(stageIndex)];
+    if (!stage.seen) {
+        stage.seen = true;
+        stage.tStart = t;
+    }
+    stage.tEnd = t;
+    for (std::size_t j = 0; j < 4; ++j) {
+        const double eMm = sample.e[j] * kMillimetresPerMetre;
+        stage.errorMm[j].add(eMm);
+        metrics_.errorMm[j].add(eMm);
+        metrics_.controlN[j].add(output.tau[static_cast<Eigen::Index>(j)]);
+    }
+}
+
+SessionProgress SessionTickHandler::progress() const noexcept
+{
+    SessionProgress p;
+    p.tick = tick_.load(std::memory_order_acquire);
+    p.t = t_.load(std::memory_order_relaxed);
+    p.pathTime = pathTime_.load(std::memory_order_relaxed);
+    p.state = static_cast<safety::SafetyState>(state_.load(std::memory_order_relaxed));
+    p.stage = stage_.load(std::memory_order_relaxed);
+    p.repetition = repetition_.load(std::memory_order_relaxed);
+    p.completedRepetitions = completed_.load(std::memory_order_relaxed);
+    p.holdingForRecording = holding_.load(std::memory_order_relaxed);
+    p.jitterMaxMs = jitterMaxMs_.load(std::memory_order_relaxed);
+    p.missedDeadlines = missed_.load(std::memory_order_relaxed);
+    p.emergency = emergency_.load(std::memory_order_acquire);
+    p.emergencyTick = emergencyTick_.load(std::memory_order_relaxed);
+    return p;
+}
+
+} // namespace genu::session

@@ -1,0 +1,109 @@
+#pragma once
+
+// The worker's tick handler for a therapy session: the ControlLoop (used as it is), with what a
+// session adds around it on the real-time thread:
+//   - the recording hold (architecture.md "Safety semantics"): while the recording ring is nearly
+//     full (TickInput::holdRequested) or the recorder reports the database unwritable, a Pause is
+//     handed to the loop once and Start/Resume are held back, so that the exercise comes to a
+//     controlled hold and stays there until recording works again;
+//   - progress for the status line (stage, repetition, path time, supervisor state, loop health)
+//     in atomics, so any thread can read it without stopping the worker;
+//   - the session's metrics as `experiment` computes them (algorithms.md "Metrics"): MAE per stage
+//     and actuator while the path runs, RV of the control action, the last estimate.
+
+#include "core/metrics/tracking_metrics.hpp"
+#include "core/safety/safety_supervisor.hpp"
+#include "core/telemetry/sample.hpp"
+#include "core/trajectory/motion_profile.hpp"
+#include "hardware/control_loop.hpp"
+#include "hardware/worker.hpp"
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+namespace genu::session {
+
+inline constexpr int kMaxStages = 8;
+
+struct StageMetrics {
+    bool seen = false;
+    double tStart = 0.0;
+    double tEnd = 0.0;
+    std::array<metrics::SignalStatistics, 4> errorMm;
+};
+
+// Written by the worker thread; read after it stopped.
+struct SessionMetrics {
+    std::array<StageMetrics, kMaxStages> stages;
+    std::array<metrics::SignalStatistics, 4> errorMm;
+    std::array<metrics::VariationStatistics, 4> controlN;
+    std::uint64_t runningTicks = 0;
+    telemetry::Sample last; // the last tick's sample (estimate, sigma)
+    bool haveLast = false;
+};
+
+// Any thread, from atomics.
+struct SessionProgress {
+    std::uint64_t tick = 0;
+    double t = 0.0;          // s since the worker began
+    double pathTime = 0.0;   // s along the planned path
+    safety::SafetyState state = safety::SafetyState::Idle;
+    int stage = 0;
+    int repetition = 0;              // of the current stage, from 0
+    int completedRepetitions = 0;    // of the exercise stage (1)
+    bool holdingForRecording = false;
+    double jitterMaxMs = 0.0;        // largest |dt - period| of the last second
+    std::uint64_t missedDeadlines = 0;
+    bool emergency = false;          // an emergency stop was entered
+    std::uint64_t emergencyTick = 0; // the first tick of it
+};
+
+class SessionTickHandler final : public hardware::TickHandler {
+public:
+    // loop and trajectory outlive the handler.
+    SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory, double periodSeconds);
+
+    // Thread: real-time (no alloc, no lock, no throw).
+    void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override;
+
+    // Any thread: the recorder cannot write (true) or writes again (false).
+    void setRecorderAlarm(bool raised) noexcept { recorderAlarm_.store(raised, std::memory_order_release); }
+
+    SessionProgress progress() const noexcept;
+    // After the worker stopped.
+    const SessionMetrics& metrics() const noexcept { return metrics_; }
+    int exerciseRepetitions() const noexcept { return static_cast<int>(repetitionEnds_.size()); }
+    int stageCount() const noexcept { return stageCount_; }
+
+private:
+    void accumulate(const hardware::TickOutput& output, double t) noexcept;
+
+    hardware::ControlLoop& loop_;
+    const trajectory::Trajectory& trajectory_;
+    double period_;
+    std::vector<double> repetitionEnds_; // path time at which each exercise repetition ends
+    int stageCount_ = 0;
+    std::array<hardware::Command, hardware::kMaxCommandsPerTick + 1> commands_{};
+    bool pauseSent_ = false;
+    std::atomic<bool> recorderAlarm_{false};
+    SessionMetrics metrics_;
+    double jitterWindowMax_ = 0.0;
+    double jitterWindowStart_ = 0.0;
+
+    std::atomic<std::uint64_t> tick_{0};
+    std::atomic<double> t_{0.0};
+    std::atomic<double> pathTime_{0.0};
+    std::atomic<std::uint8_t> state_{0};
+    std::atomic<int> stage_{0};
+    std::atomic<int> repetition_{0};
+    std::atomic<int> completed_{0};
+    std::atomic<bool> holding_{false};
+    std::atomic<double> jitterMaxMs_{0.0};
+    std::atomic<std::uint64_t> missed_{0};
+    std::atomic<bool> emergency_{false};
+    std::atomic<std::uint64_t> emergencyTick_{0};
+};
+
+} // namespace genu::session
