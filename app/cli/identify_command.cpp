@@ -1,8 +1,10 @@
-// genu-cli identify: offline identification (design/cli.md "identify", algorithms.md steps 2-6).
+// genu-cli identify: offline identification (design/cli.md "identify", algorithms.md steps 1-6).
 // Two forms: `--regressor FILE --names ...`, the base parameters of any stacked regressor (with a
-// right-hand side --rhs also their values and the relevant parameters); and the robot form, which
-// stacks K_G(q) over the nine TRR trajectories with T = K_G(q) Phi_G from the description's inertial
-// data (the twin's static gravity, without friction or dynamics; optional force noise).
+// right-hand side --rhs also their values and the relevant parameters); and the robot form. The
+// robot form's data: by default the digital twin runs the friction protocol and the nine generated
+// TRR trajectories (or, with --trajectories DIR, the lab's); --data FILE takes a recorded run
+// (t, q13 q23 q33 q42, tau1..tau4 [, flags]); --exact takes the description's own gravity
+// K_G(q) Phi_G at the trajectory poses (exact data, no twin).
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/csv_table.hpp"
@@ -10,16 +12,21 @@
 #include "app/cli/robot_option.hpp"
 
 #include "core/identification/base_parameters.hpp"
+#include "core/identification/friction_identification.hpp"
+#include "core/identification/identification_data.hpp"
 #include "core/identification/identification_trajectories.hpp"
 #include "core/identification/relevant_parameters.hpp"
 #include "core/json/json_writer.hpp"
 #include "core/model/gravity_parameter_names.hpp"
 #include "core/model/gravity_regressor.hpp"
 #include "core/model/robot_description_loader.hpp"
+#include "hardware/identification_runs.hpp"
+#include "hardware/paper_experiment.hpp"
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -125,11 +132,16 @@ struct IdentificationData {
     std::optional<model::RobotDescription> robot;
     std::optional<Eigen::VectorXd> phi; // Phi_G of the description (robot form)
     std::string dataKind;
+    // Robot form with measured data: what the stacking kept, and the friction identified on the twin.
+    std::optional<identification::StackedData> stacked;
+    std::optional<std::array<identification::FrictionFit, model::kActuatorCount>> friction;
+    std::optional<model::RobotDescription> twin;
 };
 
 IdentificationData regressorData(const Arguments& args, const std::string& regressorPath)
 {
-    for (const char* robotOnly : {"robot", "trajectories", "noise", "seed", "sample-period", "write-robot"}) {
+    for (const char* robotOnly : {"robot", "trajectories", "noise", "seed", "sample-period", "write-robot", "data", "exact",
+                                   "twin", "repetitions", "downsample", "min-speed"}) {
         if (args.has(robotOnly)) {
             throw badInput(std::string("option --") + robotOnly + " is for the robot form, not with --regressor");
         }
@@ -201,6 +213,179 @@ std::vector<model::Pose> trajectoryPoses(const std::string& which, double sample
     return poses;
 }
 
+
+// The nine trajectories as pose sequences at 100 Hz: generated, or the lab's DIR/trrK_cart.txt.
+std::vector<std::vector<model::Pose>> trajectorySet(const std::string& which, int repetitions)
+{
+    std::vector<std::vector<model::Pose>> set;
+    if (which == "default") {
+        identification::IdentificationTrajectoryOptions o;
+        o.repetitions = repetitions;
+        for (auto& t : identification::identificationTrajectories(o)) {
+            set.push_back(std::move(t.poses));
+        }
+        return set;
+    }
+    for (int k = 1; k <= 9; ++k) {
+        const std::string path = which + "/trr" + std::to_string(k) + "_cart.txt";
+        const CsvTable table = readCsv(path, 4);
+        std::vector<model::Pose> poses;
+        for (const auto& row : table.rows) {
+            poses.emplace_back(row[0], row[1], row[2], row[3]);
+        }
+        set.push_back(std::move(poses));
+    }
+    return set;
+}
+
+void addNoise(identification::RecordedRun& run, double sigma, std::mt19937_64& rng)
+{
+    if (sigma <= 0.0) {
+        return;
+    }
+    std::normal_distribution<double> n(0.0, sigma);
+    for (auto& s : run) {
+        for (int i = 0; i < model::kActuatorCount; ++i) {
+            s.tau[i] += n(rng);
+        }
+    }
+}
+
+void append(identification::StackedData& all, const identification::StackedData& part)
+{
+    const Eigen::Index r0 = all.w.rows();
+    all.w.conservativeResize(r0 + part.w.rows(), model::kGravityParameterCount);
+    all.t.conservativeResize(r0 + part.t.size());
+    all.w.bottomRows(part.w.rows()) = part.w;
+    all.t.tail(part.t.size()) = part.t;
+    all.samples += part.samples;
+    all.samplesUsed += part.samplesUsed;
+    all.samplesWithoutPose += part.samplesWithoutPose;
+    all.samplesNearSingularity += part.samplesNearSingularity;
+}
+
+identification::StackingOptions stackingOptions(const Arguments& args)
+{
+    identification::StackingOptions o;
+    o.downsample = static_cast<int>(args.integer("downsample", o.downsample));
+    if (o.downsample < 1) {
+        throw badInput("option --downsample: must be >= 1");
+    }
+    o.minSpeed = args.number("min-speed", o.minSpeed);
+    if (!(o.minSpeed >= 0.0 && o.minSpeed < 1.0)) {
+        throw badInput("option --min-speed: must be in [0, 1) m/s");
+    }
+    return o;
+}
+
+// A recorded run: t, q13, q23, q33, q42, tau1..tau4 and optionally the SampleFlag bits.
+identification::RecordedRun readRecordedRun(const std::string& path)
+{
+    const CsvTable table = readCsv(path, 0);
+    if (table.rows.empty()) {
+        throw badInput(path + ": no data rows");
+    }
+    const std::size_t columns = table.rows.front().size();
+    if (columns != 9 && columns != 10) {
+        throw badInput(path + ":" + std::to_string(table.lineNumbers.front()) + ": " + std::to_string(columns) +
+                       " columns; a recorded run has 9 (t, q13, q23, q33, q42, tau1..tau4) or 10 (and flags)");
+    }
+    identification::RecordedRun run;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        const auto& row = table.rows[r];
+        identification::RecordedSample s;
+        s.t = row[0];
+        if (r > 0 && !(s.t > run.back().t)) {
+            throw badInput(path + ":" + std::to_string(table.lineNumbers[r]) + ":1: time does not increase");
+        }
+        for (int i = 0; i < model::kActuatorCount; ++i) {
+            s.q[i] = row[static_cast<std::size_t>(1 + i)];
+            s.tau[i] = row[static_cast<std::size_t>(5 + i)];
+        }
+        if (columns == 10) {
+            if (row[9] < 0.0 || row[9] != std::floor(row[9])) {
+                throw badInput(path + ":" + std::to_string(table.lineNumbers[r]) + ":10: flags must be a whole number >= 0");
+            }
+            s.flags = static_cast<std::uint32_t>(row[9]);
+        }
+        run.push_back(s);
+    }
+    return run;
+}
+
+// The twin's runs: the friction protocol, then every trajectory; T and W_G stacked with the
+// friction identified from the protocol.
+void twinData(const Arguments& args, IdentificationData& data, const std::string& which,
+              const identification::StackingOptions& stacking, double noise, std::mt19937_64& rng)
+{
+    const model::RobotDescription& believed = *data.robot;
+    data.twin = args.value("twin") ? loadRobotFile(*args.value("twin")) : hardware::calibratedTwin(believed);
+    const long repetitions = args.integer("repetitions", 1);
+    if (repetitions < 1 || repetitions > 10) {
+        throw badInput("option --repetitions: must be in 1..10");
+    }
+    hardware::SimRobotSettings settings;
+    settings.truth = *data.twin;
+    settings.integrator = hardware::SimIntegrator::Heun;
+    const hardware::TrackingGains gains = hardware::identificationGains(believed);
+    const auto failed = [&](const std::string& what, const std::exception& e) {
+        return CliError(ExitCode::ComputationFailed, what + ": " + e.what());
+    };
+
+    std::array<model::Friction, model::kActuatorCount> friction = believed.friction;
+    try {
+        const hardware::FrictionProtocol protocol = hardware::frictionProtocol(believed);
+        identification::RecordedRun run = hardware::runOnTwin(settings, believed, protocol.path, gains);
+        addNoise(run, noise, rng);
+        data.friction = identification::identifyFriction(believed.geometry, model::gravityParameters(believed.bodies), run,
+                                                         protocol.segments, protocol.path.pose.front(),
+                                                         stacking.velocityHalfWindow);
+    } catch (const std::exception& e) {
+        throw failed("the friction protocol on the twin", e);
+    }
+    for (std::size_t i = 0; i < friction.size(); ++i) {
+        friction[i].coulomb = (*data.friction)[i].coulomb;
+        friction[i].viscous = (*data.friction)[i].viscous;
+    }
+
+    const std::vector<std::vector<model::Pose>> set = trajectorySet(which, static_cast<int>(repetitions));
+    identification::StackedData all;
+    all.w.resize(0, model::kGravityParameterCount);
+    for (std::size_t k = 0; k < set.size(); ++k) {
+        const std::string name = "TRR" + std::to_string(k + 1) + (which == "default" ? "" : " (" + which + ")");
+        if (set[k].empty()) {
+            throw badInput(name + ": no poses");
+        }
+        try {
+            const hardware::ReferencePath path = hardware::poseReference(believed.geometry, set[k], 0.01);
+            identification::RecordedRun run = hardware::runOnTwin(settings, believed, path, gains);
+            addNoise(run, noise, rng);
+            append(all, identification::stackGravityData(believed.geometry, believed.limits, run, friction, believed.drives,
+                                                         path.pose.front(), stacking));
+        } catch (const std::exception& e) {
+            throw failed(name + " on the twin", e);
+        }
+    }
+    data.w = all.w;
+    data.t = all.t;
+    data.stacked = std::move(all);
+}
+
+void recordedData(IdentificationData& data, const std::string& path, const identification::StackingOptions& stacking,
+                  double noise, std::mt19937_64& rng)
+{
+    identification::RecordedRun run = readRecordedRun(path);
+    addNoise(run, noise, rng);
+    const model::RobotDescription& d = *data.robot;
+    try {
+        data.stacked = identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, stacking);
+    } catch (const std::invalid_argument& e) {
+        throw badInput(path + ": " + e.what());
+    }
+    data.w = data.stacked->w;
+    data.t = data.stacked->t;
+}
+
 IdentificationData robotData(const Arguments& args)
 {
     for (const char* regressorOnly : {"names", "rhs", "priority"}) {
@@ -208,29 +393,58 @@ IdentificationData robotData(const Arguments& args)
             throw badInput(std::string("option --") + regressorOnly + " needs --regressor");
         }
     }
+    const bool exact = args.flag("exact");
+    const auto dataPath = args.value("data");
+    if (dataPath && (args.has("trajectories") || exact || args.has("twin"))) {
+        throw badInput("option --data: recorded data replace the trajectories, the twin and --exact");
+    }
+    if (exact && args.has("twin")) {
+        throw badInput("option --exact: the description's own gravity, no twin (--twin)");
+    }
+    if (!exact && args.has("sample-period")) {
+        throw badInput("option --sample-period: only with --exact (twin and recorded data use every control tick)");
+    }
     IdentificationData data;
     data.robot = loadRobotOption(args);
     const std::string which = args.valueOr("trajectories", "default");
-    const double samplePeriod = args.number("sample-period", 0.5);
-    if (!(samplePeriod >= 0.01 && samplePeriod <= 10.0)) {
-        throw badInput("option --sample-period: must be in [0.01, 10] s");
-    }
     const double noise = args.number("noise", 0.0);
     if (!(noise >= 0.0)) {
         throw badInput("option --noise: must not be negative (N)");
     }
     const long seed = args.integer("seed", 1);
-    const std::vector<model::Pose> poses = trajectoryPoses(which, samplePeriod);
-    data.source = which == "default" ? std::string("the generated trajectories") : which;
-    data.rhsSource = data.source;
-    data.dataKind = "model gravity K_G(q) Phi_G of the robot description over the " +
-                    (which == "default" ? std::string("generated TRR trajectories") : "trajectories of " + which) +
-                    (noise > 0.0 ? ", with Gaussian force noise" : "") + " (no friction, no dynamics)";
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
     for (const auto n : model::gravityParameterNames()) {
         data.names.emplace_back(n);
     }
     data.priority = identification::robotPriorityOrder(data.names);
     data.phi = Eigen::VectorXd(model::gravityParameters(data.robot->bodies));
+    const std::string noiseText = noise > 0.0 ? ", with Gaussian force noise" : "";
+    if (dataPath) {
+        data.source = *dataPath;
+        data.rhsSource = *dataPath;
+        data.dataKind = "recorded run " + *dataPath + noiseText + ", friction of the description subtracted";
+        recordedData(data, *dataPath, stackingOptions(args), noise, rng);
+        return data;
+    }
+    if (!exact) {
+        data.source = which == "default" ? std::string("the generated trajectories") : which;
+        data.rhsSource = data.source;
+        data.dataKind = "digital twin: friction protocol and the " +
+                        (which == "default" ? std::string("generated TRR trajectories") : "trajectories of " + which) +
+                        ", measured q (encoders) and commanded tau" + noiseText;
+        twinData(args, data, which, stackingOptions(args), noise, rng);
+        return data;
+    }
+    const double samplePeriod = args.number("sample-period", 0.5);
+    if (!(samplePeriod >= 0.01 && samplePeriod <= 10.0)) {
+        throw badInput("option --sample-period: must be in [0.01, 10] s");
+    }
+    const std::vector<model::Pose> poses = trajectoryPoses(which, samplePeriod);
+    data.source = which == "default" ? std::string("the generated trajectories") : which;
+    data.rhsSource = data.source;
+    data.dataKind = "model gravity K_G(q) Phi_G of the robot description over the " +
+                    (which == "default" ? std::string("generated TRR trajectories") : "trajectories of " + which) +
+                    noiseText + " (no friction, no dynamics)";
     data.w.resize(model::kActuatorCount * static_cast<Eigen::Index>(poses.size()), model::kGravityParameterCount);
     for (std::size_t k = 0; k < poses.size(); ++k) {
         const model::GravityRegressor kg = model::gravityRegressor(data.robot->geometry, poses[k]);
@@ -241,12 +455,9 @@ IdentificationData robotData(const Arguments& args)
         data.w.middleRows(model::kActuatorCount * static_cast<Eigen::Index>(k), model::kActuatorCount) = kg;
     }
     Eigen::VectorXd t = data.w * *data.phi;
-    if (noise > 0.0) {
-        std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-        std::normal_distribution<double> n(0.0, noise);
-        for (Eigen::Index r = 0; r < t.size(); ++r) {
-            t(r) += n(rng);
-        }
+    std::normal_distribution<double> n(0.0, noise);
+    for (Eigen::Index r = 0; noise > 0.0 && r < t.size(); ++r) {
+        t(r) += n(rng);
     }
     data.t = t;
     return data;
@@ -276,8 +487,15 @@ void writeParameter(json::JsonWriter& out, const std::string& name, const identi
 // The description with the identified relevant set (name = expression, identified values).
 void writeRobot(const std::string& path, model::RobotDescription robot, const BaseParameterSet& base,
                 const identification::RelevantSelection& selection, const identification::LeastSquaresEstimate& fit,
-                const std::vector<std::string>& names)
+                const std::vector<std::string>& names,
+                const std::optional<std::array<identification::FrictionFit, model::kActuatorCount>>& friction)
 {
+    if (friction) {
+        for (std::size_t i = 0; i < robot.friction.size(); ++i) {
+            robot.friction[i].coulomb = (*friction)[i].coulomb;
+            robot.friction[i].viscous = (*friction)[i].viscous;
+        }
+    }
     robot.relevantParameters.clear();
     for (std::size_t k = 0; k < selection.relevant.size(); ++k) {
         const auto& p = base.parameters[static_cast<std::size_t>(selection.relevant[k])];
@@ -356,6 +574,33 @@ int runIdentify(const Arguments& args)
     out.endArray();
     out.key("n_nonnull").value(base.nonNullParameters.size());
     out.key("n_rows").value(static_cast<long long>(w.rows()));
+    if (data.stacked) {
+        out.key("samples").value(static_cast<long long>(data.stacked->samples));
+        out.key("samples_used").value(static_cast<long long>(data.stacked->samplesUsed));
+        out.key("samples_near_singularity").value(
+            static_cast<long long>(data.stacked->samplesNearSingularity + data.stacked->samplesWithoutPose));
+    }
+    if (data.friction) {
+        out.key("friction").beginArray();
+        for (std::size_t i = 0; i < data.friction->size(); ++i) {
+            const identification::FrictionFit& f = (*data.friction)[i];
+            out.beginObject();
+            out.key("actuator").value(static_cast<long long>(i + 1));
+            out.key("coulomb").value(f.coulomb);
+            out.key("coulomb_sd").value(f.coulombStandardDeviation);
+            out.key("viscous").value(f.viscous);
+            out.key("viscous_sd").value(f.viscousStandardDeviation);
+            out.key("offset").value(f.offset);
+            out.key("residual_rms").value(f.residualRms);
+            out.key("samples").value(static_cast<long long>(f.samples));
+            if (data.twin) {
+                out.key("twin_coulomb").value(data.twin->friction[i].coulomb);
+                out.key("twin_viscous").value(data.twin->friction[i].viscous);
+            }
+            out.endObject();
+        }
+        out.endArray();
+    }
     out.key("rank").value(base.rank);
     out.key("cond_full").value(base.conditionFull);
     out.key("cond_base").value(base.conditionBase);
@@ -398,7 +643,7 @@ int runIdentify(const Arguments& args)
     }
     out.endObject();
     if (const auto robotPath = args.value("write-robot")) {
-        writeRobot(*robotPath, *data.robot, base, *selection, *relevantFit, names);
+        writeRobot(*robotPath, *data.robot, base, *selection, *relevantFit, names, data.friction);
     }
     std::cout << out.str() << "\n";
     return 0;
@@ -412,11 +657,17 @@ Command identifyCommand()
              "offline identification: base and relevant parameters (the robot's, or of any stacked regressor)",
              {
                  robotOptionSpec(),
-                 {"trajectories", "DIR|default", "robot form: the nine trajectories, generated (default) or the lab's DIR/trrK_cart.txt"},
-                 {"sample-period", "S", "robot form: one pose every S seconds of the trajectories (default 0.5)"},
-                 {"noise", "SIGMA", "robot form: Gaussian noise on the forces T (N, default 0)"},
+                 {"trajectories", "DIR|default", "robot form: the nine trajectories run on the twin, generated (default) or the lab's DIR/trrK_cart.txt"},
+                 {"twin", "FILE", "robot form: the twin's own (true) description (default: the description with the calibrated friction of `experiment`)"},
+                 {"repetitions", "N", "robot form: forth-and-back runs of each generated trajectory on the twin (default 1)"},
+                 {"data", "FILE", "robot form: a recorded run instead of the twin: t,q13,q23,q33,q42,tau1,tau2,tau3,tau4[,flags]"},
+                 {"downsample", "N", "twin or recorded data: every N-th sample (default 2)"},
+                 {"min-speed", "M/S", "twin or recorded data: rows of actuators slower than this are left out (default 0.003)"},
+                 {"exact", "", "robot form: the description's own gravity K_G(q) Phi_G at the trajectory poses (exact data, no twin)"},
+                 {"sample-period", "S", "with --exact: one pose every S seconds of the trajectories (default 0.5)"},
+                 {"noise", "SIGMA", "robot form: Gaussian noise on the recorded forces (N, default 0)"},
                  {"seed", "N", "robot form: seed of the noise (default 1)"},
-                 {"write-robot", "FILE", "robot form: write the description with the identified relevant set to FILE"},
+                 {"write-robot", "FILE", "robot form: write the description with the identified relevant set (and friction) to FILE"},
                  {"regressor", "FILE", "stacked regressor W as CSV, one row per equation, one column per parameter"},
                  {"names", "a,b,...", "the parameter name of each column (default: the file's header line)"},
                  {"priority", "robot|a,b,...", "order in which columns are offered as leading (default: the order of the names; "

@@ -94,8 +94,10 @@ std::vector<IdentificationTrajectory> identificationTrajectories(const Identific
         {"TRR6", "flexion-like arc in x-z, theta 15 deg", arc(0.20, 0.0, 0.09, 0.758, 0.5, 15.0 * kDegree, 0.0)},
         {"TRR7", "flexion-like arc in x-z, theta 20 deg", arc(0.20, 0.08, 0.13, 0.753, 0.5, 20.0 * kDegree, 0.0)},
         {"TRR8", "arc in x-z with theta and psi linear in x",
+         // x stops at -0.12 m: towards -0.2 m with psi at +10 deg the OTS angle of limb 3 and the
+         // central limb falls to 2.9 deg, where a PD-tracked twin with its friction loses the path.
          [](double u) {
-             const double x = 0.20 - 0.40 * u;
+             const double x = 0.20 - 0.32 * u;
              const double a = (x + 0.20) / 0.40; // 0 at x = -0.2, 1 at x = 0.2
              return Pose(x, 0.72 - 1.2 * x * x, a * 11.5 * kDegree, (10.0 - 27.0 * a) * kDegree);
          }},
