@@ -160,6 +160,25 @@ run hw check --help >"$scratch/hw-help.txt" 2>&1 || true
 grep -q "$root/usr/share/genu/hardware/upv-pci1720-pci1784.json" "$scratch/hw-help.txt" \
   && pass "hw check defaults to the installed DAQ configuration" || fail "hw check --help: $(grep config "$scratch/hw-help.txt")"
 
+# The installed GUI starts: Qt, its platform plugin and every library load (offscreen, no display),
+# and, where it offers --screenshot, it renders its windows on a demo clinic.
+if [ "$with_gui" = 1 ]; then
+  gui() {
+    env -i PATH=/usr/bin:/bin HOME="$home" XDG_DATA_HOME="$home/data" XDG_STATE_HOME="$home/state" \
+      XDG_CONFIG_HOME="$home/config" XDG_RUNTIME_DIR="$scratch/runtime" QT_QPA_PLATFORM=offscreen \
+      timeout 120 "$root/usr/bin/genu" "$@"
+  }
+  mkdir -m 700 "$scratch/runtime"
+  gui --version >"$scratch/gui.out" 2>"$scratch/err" && grep -q "^genu $version" "$scratch/gui.out" \
+    && pass "genu --version starts the installed GUI" || fail "genu --version: $(cat "$scratch/gui.out" "$scratch/err")"
+  if gui --help 2>/dev/null | grep -q -- "--screenshot"; then
+    gui --screenshot "$scratch/screenshots" >/dev/null 2>"$scratch/err" || fail "genu --screenshot: $(cat "$scratch/err")"
+    shots=$(find "$scratch/screenshots" -name '*.png' 2>/dev/null | wc -l || true)
+    [ "$shots" -gt 0 ] && pass "genu --screenshot rendered $shots windows" || fail "genu --screenshot wrote no PNG"
+    [ -f "$home/state/genu/genu.log" ] && pass "GUI log at \$XDG_STATE_HOME/genu/genu.log" || fail "no genu.log in $home/state/genu"
+  fi
+fi
+
 # --- lintian: no error ----------------------------------------------------------------------------
 lintian_status=0
 lintian --fail-on error --display-level ">=warning" "$deb" >"$scratch/lintian.log" 2>&1 || lintian_status=$?
