@@ -29,17 +29,14 @@ if(TARGET genu)
   install(TARGETS genu RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
 
-# --- resources: /usr/share/genu/{robots,protocols,hardware,translations} --------------------------
-# The migrations and protocol templates are compiled into the programs as well; the JSON files are
-# what a researcher copies and edits (--robot FILE, hw check --config FILE).
+# --- resources: /usr/share/genu/{robots,protocols,hardware} -------------------------------------
+# The migrations, protocol templates, the built-in robot and the GUI's translations and icons are
+# compiled into the programs; the JSON files here are what a researcher copies and edits
+# (--robot FILE, hw check --config FILE) and what hw check finds by default.
 foreach(kind robots protocols hardware)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/resources/${kind}" DESTINATION "${genu_data_dir}"
           FILES_MATCHING PATTERN "*.json")
 endforeach()
-file(GLOB genu_translations CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/resources/translations/*.qm")
-if(genu_translations)
-  install(FILES ${genu_translations} DESTINATION "${genu_data_dir}/translations")
-endif()
 
 # --- documentation: compressed with gzip -9n (no name, no time stamp: the same bytes every build) --
 set(genu_package_outputs "")

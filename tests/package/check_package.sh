@@ -58,9 +58,6 @@ expected=(
   usr/share/genu/hardware/upv-pci1720-pci1784.json
 )
 for f in "$source"/resources/protocols/*.json; do expected+=("usr/share/genu/protocols/$(basename "$f")"); done
-for f in "$source"/resources/translations/*.qm; do
-  [ -e "$f" ] && expected+=("usr/share/genu/translations/$(basename "$f")")
-done
 icon_sizes=(16 22 24 32 48 64 128 256 512)
 if [ "$with_gui" = 1 ]; then
   expected+=(usr/bin/genu usr/share/man/man1/genu.1.gz usr/share/applications/es.upv.Genu.desktop
