@@ -1,0 +1,814 @@
+#include "ui/session/session_page.hpp"
+
+#include "ui/services/patient_service.hpp"
+#include "ui/services/service_error.hpp"
+#include "ui/session/alarm_banner.hpp"
+#include "ui/session/live_charts.hpp"
+#include "ui/shell/main_window.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPainter>
+#include <QPixmap>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace genu::ui {
+
+namespace {
+
+constexpr double kChartWindowS = 10.0;
+
+QString stateName(LiveState state)
+{
+    switch (state) {
+    case LiveState::Idle:
+        return SessionPage::tr("ready");
+    case LiveState::Running:
+        return SessionPage::tr("running");
+    case LiveState::Paused:
+        return SessionPage::tr("paused (holding)");
+    case LiveState::Stopping:
+        return SessionPage::tr("stopping");
+    case LiveState::Holding:
+        return SessionPage::tr("holding");
+    case LiveState::Faulted:
+        return SessionPage::tr("fault: holding");
+    case LiveState::Finished:
+        return SessionPage::tr("finished");
+    }
+    return {};
+}
+
+QString priorityName(AlarmPriority priority)
+{
+    switch (priority) {
+    case AlarmPriority::High:
+        return SessionPage::tr("HIGH");
+    case AlarmPriority::Medium:
+        return SessionPage::tr("MEDIUM");
+    case AlarmPriority::Low:
+        return SessionPage::tr("LOW");
+    case AlarmPriority::None:
+        break;
+    }
+    return {};
+}
+
+QIcon priorityIcon(AlarmPriority priority, int size)
+{
+    const QColor colour = alarmColour(priority);
+    if (!colour.isValid()) {
+        return {};
+    }
+    QPixmap square(size, size);
+    square.fill(Qt::transparent);
+    QPainter painter(&square);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setBrush(colour);
+    painter.setPen(Qt::NoPen);
+    painter.drawEllipse(QRectF(1.0, 1.0, size - 2.0, size - 2.0));
+    return QIcon(square);
+}
+
+QString patientLine(const clinical::PatientRecord& patient)
+{
+    if (patient.familyName.empty() && patient.givenName.empty()) {
+        return QString::fromStdString(patient.mrn);
+    }
+    return SessionPage::tr("%1 - %2, %3")
+        .arg(QString::fromStdString(patient.mrn), QString::fromStdString(patient.familyName), QString::fromStdString(patient.givenName));
+}
+
+QString protocolLine(const clinical::ProtocolVersion& protocol)
+{
+    return SessionPage::tr("%1 (v%2, %3, %4)")
+        .arg(QString::fromStdString(protocol.name))
+        .arg(protocol.version)
+        .arg(QString::fromStdString(protocol.exercise), QString::fromStdString(protocol.mode));
+}
+
+} // namespace
+
+SessionPage::SessionPage(LiveSession& live, PatientService& patients, ProtocolService& protocols, QWidget* parent)
+    : QWidget(parent), live_(live), patients_(patients), protocols_(protocols), buffer_(kFrameSamples)
+{
+    emergencyButton_ = new QPushButton(tr("EMERGENCY STOP"), this);
+    emergencyButton_->setObjectName(QStringLiteral("emergencyStop"));
+    emergencyButton_->setToolTip(tr("Stops the robot at once and holds it (%1)").arg(MainWindow::emergencyStopKeys().join(tr(" or "))));
+    emergencyButton_->setAccessibleName(tr("Emergency stop"));
+    emergencyButton_->setFocusPolicy(Qt::StrongFocus);
+    emergencyButton_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    // IEC red whatever the palette: the one control that must look the same on every screen.
+    emergencyButton_->setStyleSheet(QStringLiteral("QPushButton#emergencyStop { background-color: #c00000; color: white; "
+                                                   "font-weight: bold; font-size: x-large; padding: 0.5em 1.5em; "
+                                                   "border: 2px solid #600000; border-radius: 6px; }"
+                                                   "QPushButton#emergencyStop:pressed { background-color: #800000; }"
+                                                   "QPushButton#emergencyStop:focus { border: 3px solid #ffd400; }"));
+    connect(emergencyButton_, &QPushButton::clicked, this, &SessionPage::emergencyStop);
+    for (const QKeySequence& keys : {QKeySequence(Qt::Key_F12), QKeySequence(Qt::CTRL | Qt::Key_Space)}) {
+        auto* shortcut = new QShortcut(keys, this);
+        shortcut->setContext(Qt::ApplicationShortcut);
+        connect(shortcut, &QShortcut::activated, this, &SessionPage::emergencyStop);
+    }
+
+    message_ = new QLabel(this);
+    message_->setWordWrap(true);
+    message_->setVisible(false);
+    message_->setForegroundRole(QPalette::BrightText);
+
+    auto* header = new QHBoxLayout;
+    auto* title = new QLabel(tr("<b>Therapy session</b>"), this);
+    header->addWidget(title);
+    header->addWidget(message_, 1);
+    header->addWidget(emergencyButton_);
+
+    stack_ = new QStackedWidget(this);
+    stack_->addWidget(buildSetup());
+    stack_->addWidget(buildLive());
+    stack_->addWidget(buildSummary());
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(header);
+    layout->addWidget(stack_, 1);
+
+    frameTimer_.setInterval(kFrameIntervalMs);
+    frameTimer_.setTimerType(Qt::PreciseTimer);
+    connect(&frameTimer_, &QTimer::timeout, this, &SessionPage::takeFrame);
+}
+
+SessionPage::~SessionPage() = default;
+
+QWidget* SessionPage::buildSetup()
+{
+    auto* view = new QWidget(this);
+
+    auto* patientBox = new QGroupBox(tr("Patient"), view);
+    patientSearch_ = new QLineEdit(patientBox);
+    patientSearch_->setPlaceholderText(tr("Search by record number or name"));
+    patientSearch_->setClearButtonEnabled(true);
+    patientList_ = new QListWidget(patientBox);
+    patientList_->setAccessibleName(tr("Patients"));
+    auto* searchLabel = new QLabel(tr("&Search:"), patientBox);
+    searchLabel->setBuddy(patientSearch_);
+    auto* patientLayout = new QVBoxLayout(patientBox);
+    patientLayout->addWidget(searchLabel);
+    patientLayout->addWidget(patientSearch_);
+    patientLayout->addWidget(patientList_, 1);
+    connect(patientSearch_, &QLineEdit::textChanged, this, &SessionPage::searchPatients);
+    connect(patientList_, &QListWidget::currentRowChanged, this, &SessionPage::patientChosen);
+
+    auto* exerciseBox = new QGroupBox(tr("Exercise"), view);
+    protocolBox_ = new QComboBox(exerciseBox);
+    sideBox_ = new QComboBox(exerciseBox);
+    sideBox_->addItem(tr("left"), QStringLiteral("left"));
+    sideBox_->addItem(tr("right"), QStringLiteral("right"));
+    estimatorBox_ = new QComboBox(exerciseBox);
+    estimatorBox_->addItem(tr("automatic"), QStringLiteral("auto"));
+    estimatorBox_->addItem(tr("window least squares (WLS)"), QStringLiteral("wls"));
+    estimatorBox_->addItem(tr("recursive least squares (RLS)"), QStringLiteral("rls"));
+    estimatorReason_ = new QLabel(exerciseBox);
+    estimatorReason_->setWordWrap(true);
+    checkLabel_ = new QLabel(exerciseBox);
+    checkLabel_->setWordWrap(true);
+    rehearsal_ = new QCheckBox(tr("&Rehearse on the digital twin first (no patient on the robot)"), exerciseBox);
+    rehearsalMass_ = new QDoubleSpinBox(exerciseBox);
+    rehearsalMass_->setRange(0.0, 40.0);
+    rehearsalMass_->setDecimals(1);
+    rehearsalMass_->setSuffix(tr(" kg"));
+    rehearsalMass_->setEnabled(false);
+    massSource_ = new QLabel(exerciseBox);
+    massSource_->setWordWrap(true);
+    auto* form = new QFormLayout(exerciseBox);
+    form->addRow(tr("&Protocol:"), protocolBox_);
+    form->addRow(QString(), checkLabel_);
+    form->addRow(tr("Si&de:"), sideBox_);
+    form->addRow(tr("&Estimator:"), estimatorBox_);
+    form->addRow(QString(), estimatorReason_);
+    form->addRow(rehearsal_);
+    form->addRow(tr("Leg &mass on the twin:"), rehearsalMass_);
+    form->addRow(QString(), massSource_);
+    connect(protocolBox_, &QComboBox::currentIndexChanged, this, &SessionPage::checkProtocol);
+    connect(sideBox_, &QComboBox::currentIndexChanged, this, &SessionPage::invalidatePreflight);
+    connect(estimatorBox_, &QComboBox::currentIndexChanged, this, &SessionPage::checkProtocol);
+    connect(rehearsal_, &QCheckBox::toggled, this, [this](bool on) {
+        rehearsalMass_->setEnabled(on);
+        invalidatePreflight();
+    });
+    connect(rehearsalMass_, &QDoubleSpinBox::valueChanged, this, &SessionPage::invalidatePreflight);
+
+    auto* preflightBox = new QGroupBox(tr("Pre-flight check"), view);
+    preflightButton_ = new QPushButton(tr("Run pre-&flight check"), preflightBox);
+    preflightList_ = new QTreeWidget(preflightBox);
+    preflightList_->setColumnCount(3);
+    preflightList_->setHeaderLabels({tr("Result"), tr("Check"), tr("Detail")});
+    preflightList_->setRootIsDecorated(false);
+    preflightList_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    preflightList_->header()->setStretchLastSection(true);
+    startButton_ = new QPushButton(tr("S&tart session"), preflightBox);
+    startButton_->setEnabled(false);
+    startButton_->setDefault(true);
+    auto* preflightLayout = new QVBoxLayout(preflightBox);
+    preflightLayout->addWidget(preflightButton_);
+    preflightLayout->addWidget(preflightList_, 1);
+    preflightLayout->addWidget(startButton_);
+    connect(preflightButton_, &QPushButton::clicked, this, &SessionPage::runPreflight);
+    connect(startButton_, &QPushButton::clicked, this, &SessionPage::start);
+
+    auto* layout = new QHBoxLayout(view);
+    layout->addWidget(patientBox, 2);
+    auto* right = new QVBoxLayout;
+    right->addWidget(exerciseBox);
+    right->addWidget(preflightBox, 1);
+    layout->addLayout(right, 3);
+
+    setTabOrder(patientSearch_, patientList_);
+    setTabOrder(patientList_, protocolBox_);
+    setTabOrder(protocolBox_, sideBox_);
+    setTabOrder(sideBox_, estimatorBox_);
+    setTabOrder(estimatorBox_, rehearsal_);
+    setTabOrder(rehearsal_, rehearsalMass_);
+    setTabOrder(rehearsalMass_, preflightButton_);
+    setTabOrder(preflightButton_, preflightList_);
+    setTabOrder(preflightList_, startButton_);
+    return view;
+}
+
+QWidget* SessionPage::buildLive()
+{
+    auto* view = new QWidget(this);
+    stateLabel_ = new QLabel(view);
+    QFont bold = stateLabel_->font();
+    bold.setBold(true);
+    stateLabel_->setFont(bold);
+    progressLabel_ = new QLabel(view);
+    progress_ = new QProgressBar(view);
+    progress_->setRange(0, 1000);
+    progress_->setTextVisible(false);
+    estimatorLabel_ = new QLabel(view);
+    recordingLabel_ = new QLabel(view);
+    loopLabel_ = new QLabel(view);
+
+    auto* statusRow = new QHBoxLayout;
+    statusRow->addWidget(stateLabel_);
+    statusRow->addWidget(progressLabel_);
+    statusRow->addWidget(progress_, 1);
+    statusRow->addWidget(estimatorLabel_);
+    statusRow->addWidget(recordingLabel_);
+
+    alarm_ = new AlarmBanner(view);
+    connect(alarm_, &AlarmBanner::acknowledged, this, [this](const LiveEvent& event) {
+        try {
+            live_.acknowledge(event.sequence);
+        } catch (const ServiceError& error) {
+            showMessage(QString::fromUtf8(error.what()));
+        }
+        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("acknowledged: %1").arg(QString::fromStdString(event.text)));
+    });
+
+    pauseButton_ = new QPushButton(tr("&Pause"), view);
+    pauseButton_->setToolTip(tr("Controlled hold where the robot is"));
+    resumeButton_ = new QPushButton(tr("&Resume"), view);
+    stopButton_ = new QPushButton(tr("&Stop"), view);
+    stopButton_->setToolTip(tr("Decelerates along the path, holds, and ends the session"));
+    endButton_ = new QPushButton(tr("&End session"), view);
+    endButton_->setToolTip(tr("Ends a session that holds after a fault, and saves it"));
+    noteEdit_ = new QLineEdit(view);
+    noteEdit_->setPlaceholderText(tr("Annotation at the current time"));
+    noteButton_ = new QPushButton(tr("Add &note"), view);
+    auto* noteLabel = new QLabel(tr("N&ote:"), view);
+    noteLabel->setBuddy(noteEdit_);
+    connect(pauseButton_, &QPushButton::clicked, this, [this] {
+        live_.pause();
+        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("paused by the therapist"));
+    });
+    connect(resumeButton_, &QPushButton::clicked, this, [this] {
+        live_.resume();
+        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("resumed by the therapist"));
+    });
+    connect(stopButton_, &QPushButton::clicked, this, [this] {
+        live_.stop();
+        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("stop requested by the therapist"));
+    });
+    connect(endButton_, &QPushButton::clicked, this, &SessionPage::endSession);
+    const auto annotate = [this] {
+        const QString text = noteEdit_->text().trimmed();
+        if (text.isEmpty()) {
+            return;
+        }
+        live_.annotate(text.toStdString());
+        ++noteCount_;
+        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("note: %1").arg(text));
+        noteEdit_->clear();
+    };
+    connect(noteButton_, &QPushButton::clicked, this, annotate);
+    connect(noteEdit_, &QLineEdit::returnPressed, this, annotate);
+
+    auto* controls = new QHBoxLayout;
+    controls->addWidget(pauseButton_);
+    controls->addWidget(resumeButton_);
+    controls->addWidget(stopButton_);
+    controls->addWidget(endButton_);
+    controls->addSpacing(fontMetrics().averageCharWidth() * 4);
+    controls->addWidget(noteLabel);
+    controls->addWidget(noteEdit_, 1);
+    controls->addWidget(noteButton_);
+
+    charts_ = new LiveCharts(view);
+    eventLog_ = new QListWidget(view);
+    eventLog_->setAccessibleName(tr("Session events"));
+    auto* side = new QWidget(view);
+    auto* sideLayout = new QVBoxLayout(side);
+    sideLayout->setContentsMargins(0, 0, 0, 0);
+    auto* healthTitle = new QLabel(tr("<b>Loop health</b>"), side);
+    sideLayout->addWidget(healthTitle);
+    sideLayout->addWidget(loopLabel_);
+    sideLayout->addWidget(new QLabel(tr("<b>Events</b>"), side));
+    sideLayout->addWidget(eventLog_, 1);
+    loopLabel_->setWordWrap(true);
+    auto* split = new QSplitter(Qt::Horizontal, view);
+    split->addWidget(charts_);
+    split->addWidget(side);
+    split->setStretchFactor(0, 4);
+    split->setStretchFactor(1, 1);
+
+    auto* layout = new QVBoxLayout(view);
+    layout->addLayout(statusRow);
+    layout->addWidget(alarm_);
+    layout->addLayout(controls);
+    layout->addWidget(split, 1);
+    return view;
+}
+
+QWidget* SessionPage::buildSummary()
+{
+    auto* view = new QWidget(this);
+    summary_ = new QLabel(view);
+    summary_->setWordWrap(true);
+    summary_->setTextFormat(Qt::RichText);
+    summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+    newSessionButton_ = new QPushButton(tr("&New session"), view);
+    connect(newSessionButton_, &QPushButton::clicked, this, [this] {
+        stack_->setCurrentIndex(static_cast<int>(View::Setup));
+        invalidatePreflight();
+    });
+    auto* layout = new QVBoxLayout(view);
+    layout->addWidget(summary_, 1);
+    auto* buttons = new QHBoxLayout;
+    buttons->addStretch(1);
+    buttons->addWidget(newSessionButton_);
+    layout->addLayout(buttons);
+    return view;
+}
+
+SessionPage::View SessionPage::view() const
+{
+    return static_cast<View>(stack_->currentIndex());
+}
+
+void SessionPage::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (!active_ && view() == View::Setup) {
+        searchPatients();
+        refreshProtocols();
+    }
+}
+
+void SessionPage::showMessage(const QString& text)
+{
+    message_->setText(text);
+    message_->setVisible(!text.isEmpty());
+}
+
+void SessionPage::searchPatients()
+{
+    const std::optional<std::int64_t> selected = selectedPatientId();
+    clinical::PatientQuery query;
+    query.text = patientSearch_->text().trimmed().toStdString();
+    std::vector<clinical::PatientRecord> found;
+    try {
+        found = patients_.search(query);
+    } catch (const ServiceError& error) {
+        showMessage(QString::fromUtf8(error.what()));
+        return;
+    }
+    {
+        const QSignalBlocker blocker(patientList_);
+        patientList_->clear();
+        for (const clinical::PatientRecord& patient : found) {
+            auto* item = new QListWidgetItem(patientLine(patient), patientList_);
+            item->setData(Qt::UserRole, QVariant::fromValue<qint64>(patient.id));
+            if (selected && *selected == patient.id) {
+                patientList_->setCurrentItem(item);
+            }
+        }
+    }
+    if (selectedPatientId() != selected) {
+        patientChosen();
+    }
+}
+
+void SessionPage::patientChosen()
+{
+    if (const auto id = selectedPatientId()) {
+        try {
+            const clinical::PatientRecord patient = patients_.patient(*id);
+            const int side = sideBox_->findData(QString::fromStdString(patient.affectedSide));
+            if (side >= 0) {
+                sideBox_->setCurrentIndex(side);
+            }
+        } catch (const ServiceError& error) {
+            showMessage(QString::fromUtf8(error.what()));
+        }
+    }
+    checkProtocol();
+}
+
+void SessionPage::refreshProtocols()
+{
+    const std::optional<std::int64_t> selected = selectedProtocolId();
+    std::vector<clinical::ProtocolVersion> protocols;
+    try {
+        protocols = protocols_.list();
+    } catch (const ServiceError& error) {
+        showMessage(QString::fromUtf8(error.what()));
+        return;
+    }
+    {
+        const QSignalBlocker blocker(protocolBox_);
+        protocolBox_->clear();
+        for (const clinical::ProtocolVersion& protocol : protocols) {
+            protocolBox_->addItem(protocolLine(protocol), QVariant::fromValue<qint64>(protocol.id));
+            if (selected && *selected == protocol.id) {
+                protocolBox_->setCurrentIndex(protocolBox_->count() - 1);
+            }
+        }
+    }
+    if (selectedProtocolId() != selected) {
+        checkProtocol();
+    }
+}
+
+std::optional<std::int64_t> SessionPage::selectedPatientId() const
+{
+    const QListWidgetItem* item = patientList_->currentItem();
+    if (item == nullptr) {
+        return std::nullopt;
+    }
+    return item->data(Qt::UserRole).value<qint64>();
+}
+
+std::optional<std::int64_t> SessionPage::selectedProtocolId() const
+{
+    if (protocolBox_->currentIndex() < 0) {
+        return std::nullopt;
+    }
+    return protocolBox_->currentData().value<qint64>();
+}
+
+void SessionPage::prepareFor(qint64 patientId)
+{
+    if (active_) {
+        return; // a live session keeps the page; the patient waits until it is finished
+    }
+    stack_->setCurrentIndex(static_cast<int>(View::Setup));
+    patientSearch_->clear();
+    searchPatients();
+    refreshProtocols();
+    for (int row = 0; row < patientList_->count(); ++row) {
+        if (patientList_->item(row)->data(Qt::UserRole).value<qint64>() == patientId) {
+            patientList_->setCurrentRow(row);
+            break;
+        }
+    }
+}
+
+void SessionPage::checkProtocol()
+{
+    invalidatePreflight();
+    check_.reset();
+    checkLabel_->clear();
+    estimatorReason_->clear();
+    massSource_->clear();
+    const std::optional<std::int64_t> protocolId = selectedProtocolId();
+    if (!protocolId) {
+        return;
+    }
+    try {
+        const clinical::ProtocolVersion version = protocols_.version(*protocolId);
+        check_ = protocols_.check(version, selectedPatientId());
+    } catch (const ServiceError& error) {
+        checkLabel_->setText(QString::fromUtf8(error.what()));
+        return;
+    }
+    if (check_->ok) {
+        checkLabel_->setText(tr("Fits the robot for this patient: %1 repetitions, %2 s.")
+                                 .arg(check_->repetitions)
+                                 .arg(check_->durationS, 0, 'f', 0));
+    } else {
+        QStringList reasons;
+        for (const std::string& reason : check_->reasons) {
+            reasons << QString::fromStdString(reason).toHtmlEscaped();
+        }
+        checkLabel_->setText(tr("<b>Cannot run:</b> %1").arg(reasons.join(QStringLiteral("<br/>"))));
+    }
+    const QString automatic = tr("%1 - %2").arg(QString::fromStdString(check_->estimator).toUpper(),
+                                                QString::fromStdString(check_->estimatorReason));
+    if (estimatorBox_->currentData().toString() == QStringLiteral("auto")) {
+        estimatorReason_->setText(tr("Automatic choice: %1").arg(automatic));
+    } else {
+        estimatorReason_->setText(tr("Chosen by the therapist (the automatic choice would be %1)").arg(automatic));
+    }
+    {
+        const QSignalBlocker blocker(rehearsalMass_);
+        rehearsalMass_->setValue(check_->legMassKg);
+    }
+    massSource_->setText(tr("Leg mass %1 kg: %2").arg(check_->legMassKg, 0, 'f', 1).arg(QString::fromStdString(check_->legMassSource)));
+}
+
+LiveSetup SessionPage::currentSetup() const
+{
+    LiveSetup setup;
+    setup.patientId = selectedPatientId().value_or(0);
+    setup.protocolVersionId = selectedProtocolId().value_or(0);
+    setup.side = sideBox_->currentData().toString().toStdString();
+    setup.estimator = estimatorBox_->currentData().toString().toStdString();
+    setup.rehearsal = rehearsal_->isChecked();
+    if (setup.rehearsal) {
+        setup.rehearsalLegMassKg = rehearsalMass_->value();
+    }
+    setup.rateHz = rateHz_;
+    setup.clock = clock_;
+    return setup;
+}
+
+void SessionPage::invalidatePreflight()
+{
+    preflightPassed_ = false;
+    preflightList_->clear();
+    startButton_->setEnabled(false);
+    preflightButton_->setEnabled(selectedPatientId().has_value() && selectedProtocolId().has_value());
+}
+
+void SessionPage::runPreflight()
+{
+    invalidatePreflight();
+    showMessage({});
+    std::vector<PreflightCheck> checks;
+    try {
+        checks = live_.preflight(currentSetup());
+    } catch (const ServiceError& error) {
+        showMessage(QString::fromUtf8(error.what()));
+        return;
+    }
+    bool passed = !checks.empty();
+    const int iconSize = fontMetrics().height();
+    for (const PreflightCheck& check : checks) {
+        auto* item = new QTreeWidgetItem(preflightList_);
+        item->setText(0, check.passed ? tr("pass") : tr("FAIL"));
+        item->setIcon(0, priorityIcon(check.passed ? AlarmPriority::None : AlarmPriority::High, iconSize));
+        item->setText(1, QString::fromStdString(check.name));
+        item->setText(2, QString::fromStdString(check.detail));
+        item->setToolTip(2, QString::fromStdString(check.detail));
+        passed = passed && check.passed;
+    }
+    if (check_ && !check_->ok) {
+        passed = false;
+    }
+    preflightPassed_ = passed;
+    startButton_->setEnabled(passed);
+    if (passed) {
+        startButton_->setFocus();
+    }
+}
+
+void SessionPage::start()
+{
+    if (!preflightPassed_ || active_) {
+        return;
+    }
+    running_ = currentSetup();
+    try {
+        live_.start(running_);
+    } catch (const ServiceError& error) {
+        showMessage(QString::fromUtf8(error.what()));
+        invalidatePreflight();
+        return;
+    }
+    showMessage({});
+    const LiveStatus status = live_.status();
+    charts_->configure(running_.rateHz, kChartWindowS, status.forceLimitN, status.legMass,
+                       check_ ? check_->path : std::vector<PlannedPoint>{});
+    eventLog_->clear();
+    alarm_->clear();
+    samplesTaken_ = 0;
+    frames_ = 0;
+    squaredError_ = {};
+    peakForce_ = {};
+    summarySamples_ = 0;
+    lastSample_.reset();
+    alarmCount_ = 0;
+    noteCount_ = 0;
+    finishedId_.reset();
+    emergencyLogged_ = false;
+    active_ = true;
+    lastStatus_ = status;
+    logLine(0.0, AlarmPriority::None, running_.rehearsal ? tr("rehearsal started on the digital twin") : tr("session started"));
+    updateStatus(status);
+    stack_->setCurrentIndex(static_cast<int>(View::Live));
+    stopButton_->setFocus();
+    emit sessionActiveChanged(true);
+    frameTimer_.start();
+}
+
+void SessionPage::emergencyStop()
+{
+    live_.emergencyStop();
+    if (active_ && !emergencyLogged_) {
+        emergencyLogged_ = true;
+        logLine(lastStatus_.elapsedS, AlarmPriority::High, tr("EMERGENCY STOP by the therapist"));
+    }
+}
+
+void SessionPage::accumulate(std::size_t count) noexcept
+{
+    for (std::size_t k = 0; k < count; ++k) {
+        const telemetry::Sample& sample = buffer_[k];
+        for (std::size_t i = 0; i < 4; ++i) {
+            squaredError_[i] += sample.e[i] * sample.e[i];
+            peakForce_[i] = std::max(peakForce_[i], std::abs(sample.tau[i]));
+        }
+    }
+    summarySamples_ += count;
+    if (count > 0) {
+        lastSample_ = buffer_[count - 1];
+    }
+}
+
+void SessionPage::takeFrame()
+{
+    if (!active_) {
+        return;
+    }
+    ++frames_;
+    const LiveStatus status = live_.status();
+    charts_->setLegMassScale(status.legMass);
+    // A full buffer means more may wait: take again (bounded, so that a flood cannot hold the frame).
+    for (int round = 0; round < 4; ++round) {
+        const std::size_t count = live_.takeSamples(buffer_);
+        samplesTaken_ += count;
+        accumulate(count);
+        charts_->push(std::span<const telemetry::Sample>(buffer_.data(), count));
+        if (count < buffer_.size()) {
+            break;
+        }
+    }
+    for (const LiveEvent& event : live_.takeEvents()) {
+        logLine(event.t, event.priority, QString::fromStdString(event.text));
+        if (event.priority != AlarmPriority::None) {
+            ++alarmCount_;
+            alarm_->add(event);
+        }
+    }
+    updateStatus(status);
+    charts_->flush();
+    alarm_->animate();
+    if (status.state == LiveState::Finished) {
+        endSession();
+    }
+}
+
+void SessionPage::updateControls(LiveState state)
+{
+    pauseButton_->setEnabled(state == LiveState::Running);
+    resumeButton_->setEnabled(state == LiveState::Paused);
+    stopButton_->setEnabled(state == LiveState::Running || state == LiveState::Paused || state == LiveState::Holding);
+    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding || state == LiveState::Finished);
+}
+
+void SessionPage::updateStatus(const LiveStatus& status)
+{
+    lastStatus_ = status;
+    stateLabel_->setText(stateName(status.state));
+    progressLabel_->setText(tr("stage %1/%2, repetition %3/%4, %5 s left")
+                                .arg(status.stage + (status.stageCount > 0 ? 1 : 0))
+                                .arg(status.stageCount)
+                                .arg(status.repetition)
+                                .arg(status.repetitions)
+                                .arg(status.remainingS, 0, 'f', 0));
+    const double total = status.elapsedS + status.remainingS;
+    progress_->setValue(total > 0.0 ? static_cast<int>(std::lround(1000.0 * status.elapsedS / total)) : 0);
+    estimatorLabel_->setText(tr("estimator %1").arg(QString::fromStdString(status.estimator).toUpper()));
+    estimatorLabel_->setToolTip(QString::fromStdString(status.estimatorReason));
+    if (running_.rehearsal) {
+        recordingLabel_->setText(tr("rehearsal (not recorded)"));
+    } else if (!status.recorderAlarm.empty()) {
+        recordingLabel_->setText(tr("recording: %1").arg(QString::fromStdString(status.recorderAlarm)));
+    } else {
+        recordingLabel_->setText(status.recording ? tr("recording") : tr("not recording"));
+    }
+    loopLabel_->setText(tr("period %1 ms<br/>jitter (p99) %2 ms<br/>missed deadlines %3<br/>display drops %4")
+                            .arg(status.loop.periodMs, 0, 'f', 2)
+                            .arg(status.loop.jitterP99Ms, 0, 'f', 3)
+                            .arg(status.loop.missedDeadlines)
+                            .arg(status.loop.displayDropped));
+    updateControls(status.state);
+}
+
+void SessionPage::logLine(double t, AlarmPriority priority, const QString& text)
+{
+    const QString level = priorityName(priority);
+    const QString line = level.isEmpty() ? tr("%1 s  %2").arg(t, 0, 'f', 1).arg(text)
+                                         : tr("%1 s  [%2] %3").arg(t, 0, 'f', 1).arg(level, text);
+    auto* item = new QListWidgetItem(priorityIcon(priority, fontMetrics().height()), line, eventLog_);
+    item->setToolTip(text);
+    eventLog_->scrollToBottom();
+}
+
+void SessionPage::endSession()
+{
+    if (!active_) {
+        return;
+    }
+    frameTimer_.stop();
+    // What arrived since the last frame still belongs in the log and the summary.
+    const std::size_t count = live_.takeSamples(buffer_);
+    samplesTaken_ += count;
+    accumulate(count);
+    charts_->push(std::span<const telemetry::Sample>(buffer_.data(), count));
+    charts_->flush();
+    for (const LiveEvent& event : live_.takeEvents()) {
+        logLine(event.t, event.priority, QString::fromStdString(event.text));
+    }
+    const LiveStatus status = live_.status();
+    try {
+        finishedId_ = live_.finish();
+    } catch (const ServiceError& error) {
+        showMessage(QString::fromUtf8(error.what()));
+    }
+    active_ = false;
+    showSummary(status);
+    stack_->setCurrentIndex(static_cast<int>(View::Summary));
+    newSessionButton_->setFocus();
+    emit sessionActiveChanged(false);
+    if (finishedId_) {
+        emit sessionFinished(*finishedId_);
+    }
+}
+
+void SessionPage::showSummary(const LiveStatus& status)
+{
+    QString rows;
+    const auto row = [&rows](const QString& name, const QString& value) {
+        rows += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>").arg(name.toHtmlEscaped(), value.toHtmlEscaped());
+    };
+    if (finishedId_) {
+        row(tr("Session"), tr("#%1 (saved)").arg(*finishedId_));
+    } else {
+        row(tr("Session"), running_.rehearsal ? tr("rehearsal on the digital twin (not recorded)") : tr("not saved"));
+    }
+    row(tr("Ended"), stateName(status.state));
+    row(tr("Duration"), tr("%1 s").arg(status.elapsedS, 0, 'f', 1));
+    row(tr("Estimator"), QString::fromStdString(status.estimator).toUpper());
+    if (lastSample_ && lastSample_->estimatedCount > 0) {
+        row(tr("Leg mass (last estimate)"), tr("%1 kg +- %2 kg (95 %)")
+                                                 .arg(status.legMass.kilograms(lastSample_->thetaHat[0]), 0, 'f', 2)
+                                                 .arg(1.96 * status.legMass.kilogramsSigma(lastSample_->sigma[0]), 0, 'f', 2));
+    }
+    if (summarySamples_ > 0) {
+        QStringList rms;
+        QStringList peaks;
+        for (std::size_t i = 0; i < 4; ++i) {
+            rms << QString::number(1000.0 * std::sqrt(squaredError_[i] / static_cast<double>(summarySamples_)), 'f', 2);
+            peaks << (status.forceLimitN[i] > 0.0 ? tr("%1 of %2").arg(peakForce_[i], 0, 'f', 0).arg(status.forceLimitN[i], 0, 'f', 0)
+                                                  : QString::number(peakForce_[i], 'f', 0));
+        }
+        row(tr("Tracking error RMS per actuator (display)"), tr("%1 mm").arg(rms.join(QStringLiteral(", "))));
+        row(tr("Peak force per actuator (N)"), peaks.join(QStringLiteral(", ")));
+    }
+    row(tr("Missed deadlines"), QString::number(status.loop.missedDeadlines));
+    row(tr("Samples shown / dropped by the display"), tr("%1 / %2").arg(samplesTaken_).arg(status.loop.displayDropped));
+    row(tr("Alarms"), QString::number(alarmCount_));
+    row(tr("Annotations"), QString::number(noteCount_));
+    summary_->setText(tr("<h2>Session summary</h2><table cellspacing='6'>%1</table>").arg(rows));
+}
+
+} // namespace genu::ui
