@@ -45,10 +45,6 @@ void showEstimation(hardware::ExperimentController controller)
     // A shortened payload experiment: five stages, a payload of 25 kg then 15 kg placed and removed.
     options.scenario.exerciseDuration = 40.0;
     options.scenario.holdDuration = 10.0;
-    // Centred at theta = 5 deg: at the horizontal pose CF1's smallest OTS angle is only 3.5 deg, and
-    // lifting 25 kg off the platform at rest tilts it past the 2 deg singularity margin before the
-    // estimate has caught up (docs/experiment.md).
-    options.scenario.centre[2] = 5.0 * kDegree;
     const hardware::ExperimentResult r = hardware::runPaperExperiment(options);
     std::printf("\n%s on the digital twin (%.0f s simulated in %.2f s):\n", hardware::experimentControllerName(controller),
                 r.simulatedSeconds, r.wallSeconds);

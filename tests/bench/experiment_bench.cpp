@@ -158,7 +158,7 @@ void WorkerWithTwinJitter(benchmark::State& state)
     JitterFigures bare, worker;
     RealtimeReport granted;
     std::uint64_t lost = 0;
-    bool running = false;
+    std::string supervisor;
     std::array<telemetry::Sample, 512> batch{};
     std::array<Event, 64> events{};
     for (auto _ : state) {
@@ -185,7 +185,10 @@ void WorkerWithTwinJitter(benchmark::State& state)
         w.stop();
         lost = w.samplesLost();
         const safety::SafetyState s = rig.loop->supervisor().state();
-        running = s == safety::SafetyState::Running || s == safety::SafetyState::Transferring;
+        // Under load the bare loop misses deadlines too; several in a row are the supervisor's fault.
+        supervisor = s == safety::SafetyState::Fault ? std::string(", supervisor fault ") +
+                                                           safety::safetyFaultName(rig.loop->supervisor().fault())
+                                                     : std::string(", supervisor ") + safety::safetyStateName(s);
         worker = figures(w.statistics());
     }
     state.counters["bare_p50_us"] = bare.p50;
@@ -202,8 +205,7 @@ void WorkerWithTwinJitter(benchmark::State& state)
     state.counters["max_ratio"] = bare.max > 0.0 ? worker.max / bare.max : 0.0;
     state.counters["samples_lost"] = static_cast<double>(lost);
     state.counters["fifo"] = granted.fifo ? 1.0 : 0.0;
-    state.SetLabel(std::string("kernel ") + kernelPreemptionName(granted.kernel.preemption) +
-                   (running ? "" : ", supervisor left the path"));
+    state.SetLabel(std::string("kernel ") + kernelPreemptionName(granted.kernel.preemption) + supervisor);
 }
 
 BENCHMARK(ExperimentSpeed)
