@@ -104,11 +104,16 @@ set(CPACK_DEBIAN_PACKAGE_RELEASE "${GENU_DEBIAN_REVISION}")
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${GENU_PACKAGE_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-# Libraries the programs link come from dpkg-shlibdeps; the Qt SQL drivers are plugins loaded at run
-# time, which no linker records: SQLite is the default database, PostgreSQL a clinic's server.
+# Libraries the programs link come from dpkg-shlibdeps; Qt's plugins are loaded at run time, which no
+# linker records: the SQL drivers (SQLite the default database, PostgreSQL a clinic's server), SVG.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6sql6-sqlite")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libqt6sql6-psql, sqlite3")
+if(TARGET genu)
+  # The GUI's SVG icons need Qt's SVG image and icon-engine plugins; Wayland sessions its plugin.
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libqt6svg6")
+  string(APPEND CPACK_DEBIAN_PACKAGE_RECOMMENDS ", qt6-wayland")
+endif()
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "postgresql-client")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_SOURCE_GENERATOR "")

@@ -37,7 +37,9 @@ for dependency in libc6 libqt6core6 libqt6sql6 libsodium23 libqt6sql6-sqlite; do
     && pass "Depends on $dependency" || fail "Depends lacks $dependency: $depends"
 done
 if [ "$with_gui" = 1 ]; then
-  [[ "$depends" == *libqt6widgets6* ]] && pass "Depends on libqt6widgets6" || fail "Depends lacks libqt6widgets6: $depends"
+  for dependency in libqt6widgets6 libqt6svg6; do
+    [[ "$depends" == *"$dependency"* ]] && pass "Depends on $dependency" || fail "Depends lacks $dependency: $depends"
+  done
 fi
 
 # --- install into a scratch root (its own dpkg database) ----------------------------------------------
