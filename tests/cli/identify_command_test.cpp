@@ -205,11 +205,89 @@ TEST_F(IdentifyCommand, WriteRobotGivesADescriptionWithTheIdentifiedRelevantSet)
     EXPECT_EQ(again.exitCode, 0) << again.err;
 }
 
+TEST_F(IdentifyCommand, TwinRunReportsTheFrictionIdentifiedOnTheTwin)
+{
+    const auto r = runCli({"identify"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* field : {"\"friction\":[", "\"coulomb\":", "\"coulomb_sd\":", "\"viscous_sd\":", "\"twin_coulomb\":",
+                              "\"cond_full\":", "\"cond_base\":", "\"influence\":[", "\"cond_relevant\":",
+                              "\"residual_rms\":", "\"samples_used\":"}) {
+        EXPECT_NE(r.out.find(field), std::string::npos) << field;
+    }
+    // Each actuator's Coulomb friction within 5 % of the twin's.
+    for (std::size_t at = r.out.find("\"coulomb\":"); at != std::string::npos; at = r.out.find("\"coulomb\":", at + 1)) {
+        const double identified = std::stod(r.out.substr(at + 10));
+        const auto twin = r.out.find("\"twin_coulomb\":", at);
+        ASSERT_NE(twin, std::string::npos);
+        const double truth = std::stod(r.out.substr(twin + 15));
+        EXPECT_NEAR(identified, truth, 0.05 * truth);
+    }
+}
+
+TEST_F(IdentifyCommand, ExactFormUsesTheDescriptionsGravity)
+{
+    const auto r = runCli({"identify", "--exact"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"rank\":15"), std::string::npos);
+    EXPECT_EQ(r.out.find("\"friction\""), std::string::npos);
+}
+
+TEST_F(IdentifyCommand, RecordedDataWithBadValuesNameTheFileLineAndColumn)
+{
+    const std::string nan = write("nan.csv", "0,0.7,0.7,0.7,0.7,1,2,3,4\n0.01,0.7,nan,0.7,0.7,1,2,3,4\n");
+    auto r = runCli({"identify", "--data", nan});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find(nan + ":2:3"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+    const std::string shape = write("shape.csv", "0,0.7,0.7,0.7,0.7,1,2,3\n");
+    r = runCli({"identify", "--data", shape});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find(shape + ":1: 8 columns"), std::string::npos) << r.err;
+    const std::string time = write("time.csv", "0,0.7,0.7,0.7,0.7,1,2,3,4\n0,0.7,0.7,0.7,0.7,1,2,3,4\n");
+    r = runCli({"identify", "--data", time});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find(time + ":2:1: time does not increase"), std::string::npos) << r.err;
+}
+
+TEST_F(IdentifyCommand, RecordedDataTooShortOrStandingStillAreBadInput)
+{
+    // The home pose held still: no actuator moves, so no row is usable.
+    std::string still;
+    for (int k = 0; k < 200; ++k) {
+        still += std::to_string(0.01 * k) + ",0.707107,0.745754,0.755178,0.715891,21.8,33.9,-49.4,139.2\n";
+    }
+    const std::string path = write("still.csv", still);
+    auto r = runCli({"identify", "--data", path});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("too few rows"), std::string::npos) << r.err;
+    const std::string holds = write("holds.csv", "0,0.707107,0.745754,0.755178,0.715891,1,2,3,4,4\n"
+                                                 "0.01,0.708,0.746,0.756,0.716,1,2,3,4,4\n");
+    r = runCli({"identify", "--data", holds});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find(holds), std::string::npos) << r.err;
+}
+
+TEST_F(IdentifyCommand, IdentifiedRobotRunsThePaperExperimentWithRls)
+{
+    const std::string robot = (dir_ / "identified.json").string();
+    const auto identified = runCli({"identify", "--write-robot", robot});
+    ASSERT_EQ(identified.exitCode, 0) << identified.err;
+    const auto r = runCli({"experiment", "--scenario", "paper-payload", "--controller", "rls", "--robot", robot, "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"controller\":\"rls\""), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"stages\":["), std::string::npos) << r.out;
+}
+
 TEST_F(IdentifyCommand, RobotFormRejectsBadOptions)
 {
     EXPECT_EQ(runCli({"identify", "--trajectories", (dir_ / "none").string()}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--noise=-1"}).exitCode, 2);
-    EXPECT_EQ(runCli({"identify", "--sample-period", "0"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--exact", "--sample-period", "0"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--sample-period", "0.5"}).exitCode, 2) << "sample period only with --exact";
+    EXPECT_EQ(runCli({"identify", "--data", "x.csv", "--exact"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--repetitions", "0"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--downsample", "0"}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--rhs", "t.csv"}).exitCode, 2);
     const std::string robot = (dir_ / "out.json").string();
     EXPECT_EQ(runCli({"identify", "--threshold", "101", "--write-robot", robot}).exitCode, 2);
