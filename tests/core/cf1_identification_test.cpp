@@ -151,8 +151,13 @@ TEST_F(Cf1Identification, BuiltInDescriptionCarriesTheComputedRelevantSet)
         }
         return true;
     };
+    // The same seven, in any order: their ranking by contribution depends on the trajectories.
+    ASSERT_EQ(selection.relevant.size(), 7u);
     for (std::size_t k = 0; k < selection.relevant.size(); ++k) {
-        EXPECT_TRUE(sameTerms(file[k], base_->parameters[static_cast<std::size_t>(selection.relevant[k])])) << file[k].name;
+        const auto& computed = base_->parameters[static_cast<std::size_t>(selection.relevant[k])];
+        const auto inFile = std::find_if(file.begin(), file.begin() + 7,
+                                         [&](const model::RelevantParameter& r) { return sameTerms(r, computed); });
+        EXPECT_NE(inFile, file.begin() + 7) << "computed relevant parameter " << k;
         EXPECT_FALSE(file[k].hasIdentifiedValue) << "values come from the inertial data";
     }
     const auto eighth = std::find_if(base_->parameters.begin(), base_->parameters.end(),
