@@ -16,6 +16,8 @@ namespace {
 // The preview needs the shape, not every tick: about this many points over the whole protocol.
 constexpr double kPreviewPoints = 2000.0;
 constexpr double kPreviewMinimumStep = 0.02; // s
+// The body mass the session runner assumes for a patient without one (app/session/session_runner.cpp).
+constexpr double kReferenceBodyMassKg = 70.0;
 
 std::vector<ui::PlannedPoint> sampled(const trajectory::Trajectory& t)
 {
@@ -95,18 +97,18 @@ ui::ProtocolCheck ProtocolServiceAdapter::check(const clinical::ProtocolVersion&
                 }
             }
         }
+        // The same expected leg mass as the session runner validates with, so that a protocol
+        // valid here passes the session's pre-flight check.
+        const clinical::LegModel leg;
+        const double bodyMass = patient.bodyMassKg.value_or(kReferenceBodyMassKg);
+        result.legMassKg = clinical::expectedLegMass(leg, bodyMass);
+        char share[32];
+        std::snprintf(share, sizeof share, "%.1f %%", 100.0 * leg.bodyMassFraction);
+        result.legMassSource = kilograms(result.legMassKg) + ", " + share + " of " +
+                               (patient.bodyMassKg ? "the body mass (" + kilograms(bodyMass) + ")"
+                                                   : "a reference body of " + kilograms(bodyMass) + " (no body mass recorded)");
         if (lastEstimate) {
-            result.legMassKg = *lastEstimate;
-            result.legMassSource = "the last session's estimate, " + kilograms(*lastEstimate);
-        } else if (patient.bodyMassKg) {
-            const clinical::LegModel leg;
-            result.legMassKg = clinical::expectedLegMass(leg, *patient.bodyMassKg);
-            char share[32];
-            std::snprintf(share, sizeof share, "%.1f %%", 100.0 * leg.bodyMassFraction);
-            result.legMassSource = std::string(share) + " of the body mass (" + kilograms(*patient.bodyMassKg) + "), " +
-                                   kilograms(result.legMassKg);
-        } else {
-            result.legMassSource = "no body mass recorded: the empty platform";
+            result.legMassSource += "; the last session estimated " + kilograms(*lastEstimate);
         }
     } else {
         result.legMassSource = "no patient chosen: the empty platform";

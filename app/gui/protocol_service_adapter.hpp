@@ -13,8 +13,9 @@ namespace genu::gui {
 
 // ProtocolService over the protocol repository (as the signed-in user), the protocol planner
 // (core/trajectory/protocol_plan.hpp) and the whole-path validation (path_validation.hpp) with the
-// robot description the application runs with. The patient's expected leg mass is the last
-// session's estimate, else the leg model's share of the body mass (core/clinical/leg_mass_model.hpp).
+// robot description the application runs with. The patient's expected leg mass is the leg
+// model's share of the body mass (core/clinical/leg_mass_model.hpp), as the session runner checks it;
+// the last session's estimate is quoted beside it.
 class ProtocolServiceAdapter : public ui::ProtocolService {
 public:
     // robot: the description sessions run with now (the settings may change it between calls).

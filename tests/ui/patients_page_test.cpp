@@ -9,6 +9,7 @@
 #include "ui/patients/patient_history_view.hpp"
 #include "ui/patients/patient_table_model.hpp"
 #include "ui/patients/patients_page.hpp"
+#include "ui/patients/session_trends.hpp"
 #include "ui/services/service_error.hpp"
 #include "ui/services/session_history_service.hpp"
 
@@ -319,6 +320,44 @@ TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForRevi
     QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     ASSERT_GE(spy.count(), 1);
     EXPECT_EQ(spy.at(0).at(0).value<qint64>(), second);
+}
+
+TEST(SessionTrends, RangeOfMotionIsThePeakToPeakOfTheMeasuredPose)
+{
+    std::vector<telemetry::Sample> samples(3);
+    samples[0].pose = {0.01, 0.70, 0.00, -0.05};
+    samples[1].pose = {-0.09, 0.74, 0.10, 0.02};
+    samples[2].pose = {0.11, 0.71, -0.02, 0.00};
+    SessionTrendPoint point;
+    EXPECT_FALSE(hasRange(point));
+    measureRange(point, std::span<const telemetry::Sample>(samples.data(), 0));
+    EXPECT_FALSE(hasRange(point));
+    measureRange(point, samples);
+    ASSERT_TRUE(hasRange(point));
+    EXPECT_NEAR(point.rangeXMm.value_or(0.0), 200.0, 1e-9);
+    EXPECT_NEAR(point.rangeZMm.value_or(0.0), 40.0, 1e-9);
+    EXPECT_NEAR(point.rangeThetaDeg.value_or(0.0), 0.12 * 180.0 / 3.14159265358979323846, 1e-9);
+    EXPECT_NEAR(point.rangePsiDeg.value_or(0.0), 0.07 * 180.0 / 3.14159265358979323846, 1e-9);
+}
+
+TEST(SessionTrends, SummaryValuesAreReadInDisplayUnitsAndMissingOnesStayEmpty)
+{
+    clinical::SessionRecord s;
+    s.id = 7;
+    s.startedAt = "2026-03-01T10:00:00.000Z";
+    s.legMassKg = 4.5;
+    s.summary = R"({"overall": {"mae_mm": [0.5, 3.25, 1.0, 2.0]}, "lachman": {"displacement_m": 0.0072}})";
+    const SessionTrendPoint p = trendPointOf(s);
+    EXPECT_TRUE(p.startedAt.isValid());
+    EXPECT_DOUBLE_EQ(p.legMassKg.value_or(0.0), 4.5);
+    EXPECT_DOUBLE_EQ(p.trackingErrorMm.value_or(0.0), 3.25);
+    EXPECT_NEAR(p.lachmanMm.value_or(0.0), 7.2, 1e-12);
+    EXPECT_FALSE(hasRange(p));
+
+    s.summary.clear();
+    s.legMassKg.reset();
+    const SessionTrendPoint empty = trendPointOf(s);
+    EXPECT_FALSE(empty.legMassKg || empty.trackingErrorMm || empty.lachmanMm);
 }
 
 TEST_F(PatientsPageTest, AResearcherSeesPseudonymsAndCannotEdit)

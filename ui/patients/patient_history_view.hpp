@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/clinical/patient_record.hpp"
+#include "core/clinical/session_record.hpp"
 #include "ui/patients/session_trends.hpp"
 
 #include <QWidget>
@@ -40,7 +41,10 @@ signals:
     void backRequested();
 
 private:
+    void measureMissingRanges(const std::vector<clinical::SessionRecord>& sessions);
     void plotTrends();
+
+    static constexpr std::size_t kMaxSessionsMeasured = 12;
 
     SessionHistoryService& history_;
     clinical::PatientRecord patient_;

@@ -5,6 +5,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -71,6 +72,31 @@ SessionTrendPoint trendPointOf(const clinical::SessionRecord& session)
     p.rangePsiDeg = numberAt(range, "psi_rad", kDegreesPerRadian);
     p.lachmanMm = numberAt(summary.value(QLatin1String("lachman")).toObject(), "displacement_m", 1000.0);
     return p;
+}
+
+bool hasRange(const SessionTrendPoint& point) noexcept
+{
+    return point.rangeXMm || point.rangeZMm || point.rangeThetaDeg || point.rangePsiDeg;
+}
+
+void measureRange(SessionTrendPoint& point, std::span<const telemetry::Sample> samples)
+{
+    if (samples.empty()) {
+        return;
+    }
+    std::array<double, 4> low = samples.front().pose;
+    std::array<double, 4> high = low;
+    for (const telemetry::Sample& s : samples) {
+        for (std::size_t i = 0; i < 4; ++i) {
+            low[i] = std::min(low[i], s.pose[i]);
+            high[i] = std::max(high[i], s.pose[i]);
+        }
+    }
+    constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+    point.rangeXMm = (high[0] - low[0]) * 1000.0;
+    point.rangeZMm = (high[1] - low[1]) * 1000.0;
+    point.rangeThetaDeg = (high[2] - low[2]) * kDegreesPerRadian;
+    point.rangePsiDeg = (high[3] - low[3]) * kDegreesPerRadian;
 }
 
 std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord>& sessions)

@@ -7,13 +7,16 @@
 // Summary keys read (SI unless the key names the unit): leg_mass_kg (through legMassKg);
 // tracking error: overall.mae_mm or tracking_mae_mm (per actuator: the largest is plotted);
 // range of motion: range_of_motion.{x_m, z_m, theta_rad, psi_rad} (peak-to-peak of the measured
-// pose); Lachman: lachman.displacement_m (the anterior translation reached).
+// pose; when the summary has none, the history measures it from the recorded samples);
+// Lachman: lachman.displacement_m (the anterior translation reached).
 
 #include "core/clinical/session_record.hpp"
+#include "core/telemetry/sample.hpp"
 
 #include <QDateTime>
 
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace genu::ui {
@@ -31,6 +34,9 @@ struct SessionTrendPoint {
 };
 
 SessionTrendPoint trendPointOf(const clinical::SessionRecord& session);
+bool hasRange(const SessionTrendPoint& point) noexcept;
+// The peak-to-peak range of the measured pose over SAMPLES (no change when there are none).
+void measureRange(SessionTrendPoint& point, std::span<const telemetry::Sample> samples);
 // Oldest first, sessions without a start time left out.
 std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord>& sessions);
 

@@ -31,7 +31,7 @@ struct ProtocolCheck {
     // margin, speed, force) with where it happens, or a parameter the planner refused.
     std::vector<std::string> reasons;
     double legMassKg = 0.0;        // the expected leg mass the forces were checked with
-    std::string legMassSource;     // e.g. "last session's estimate", "6.1 % of the body mass"
+    std::string legMassSource;     // how it was found, e.g. "4.3 kg, 6.1 % of the body mass (70.0 kg)"
     std::string estimator;         // wls or rls: what a session of this version will run
     std::string estimatorReason;   // e.g. "passive exercise: window least squares"
     double durationS = 0.0;
