@@ -119,8 +119,6 @@ ProtocolEditor::ProtocolEditor(ProtocolService& protocols, PatientService& patie
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->addWidget(general);
     leftLayout->addWidget(fieldsHost_);
-    leftLayout->addWidget(highSpeed_);
-    leftLayout->addWidget(speedNote_);
     leftLayout->addStretch(1);
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
@@ -176,6 +174,7 @@ ProtocolEditor::ProtocolEditor(ProtocolService& protocols, PatientService& patie
     connect(cancel, &QPushButton::clicked, this, &ProtocolEditor::cancelled);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(message_, 1);
+    buttons->addStretch(1);
     buttons->addWidget(save_);
     buttons->addWidget(cancel);
 
@@ -233,6 +232,9 @@ void ProtocolEditor::startFrom(const clinical::ProtocolVersion& source)
 void ProtocolEditor::rebuildFields()
 {
     boxes_.clear();
+    // The speed confirmation lives on across protocols: out of the old speed group before it goes.
+    highSpeed_->setParent(this);
+    speedNote_->setParent(this);
     while (QLayoutItem* item = fieldsLayout_->takeAt(0)) {
         delete item->widget();
         delete item;
@@ -277,6 +279,8 @@ void ProtocolEditor::rebuildFields()
         forms[f.group]->addRow(label, box);
         boxes_.emplace_back(f, box);
     }
+    forms[ParameterGroup::Speed]->addRow(highSpeed_);
+    forms[ParameterGroup::Speed]->addRow(speedNote_);
     for (auto& [g, group] : groups) {
         if (forms[g]->rowCount() == 0) {
             group->hide();

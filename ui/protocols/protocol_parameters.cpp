@@ -3,7 +3,9 @@
 #include <QJsonArray>
 #include <QLocale>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 namespace genu::ui {
@@ -101,6 +103,14 @@ std::vector<ParameterField> ProtocolParameters::numericFields(const QJsonObject&
     std::vector<ParameterField> out;
     QStringList path;
     collect(parameters, path, out);
+    // QJsonObject keeps its keys sorted; the clinician reads them in the table's order (x, z, theta,
+    // psi; the centre before the amplitude), members the table does not know last.
+    auto rank = [](const ParameterField& f) {
+        const QString joined = f.path.join(QLatin1Char('/'));
+        const auto known = std::find_if(std::begin(kKnown), std::end(kKnown), [&](const Known& k) { return joined == QLatin1String(k.path); });
+        return static_cast<std::size_t>(known - std::begin(kKnown));
+    };
+    std::stable_sort(out.begin(), out.end(), [&](const ParameterField& a, const ParameterField& b) { return rank(a) < rank(b); });
     return out;
 }
 
