@@ -454,10 +454,10 @@ void SessionRunner::tickFast(std::uint64_t ticks)
 {
     hardware::SpscRing<telemetry::Sample>& recorded = worker_->recordedSamples();
     if (recorder_) {
-        // The recorder drains on its own period: wait for it rather than let the ring near the
-        // hold margin (which would pause the exercise for a backlog that real time never has).
-        while (recorded.freeSlots() < recorded.capacity() / 2 && !recorder_->alarm() &&
-               !fastStop_.load(std::memory_order_acquire)) {
+        // The recorder drains on its own period (into memory while the database refuses writes):
+        // wait for it rather than outrun it, which would fill the ring and lose samples that real
+        // time would never produce that fast.
+        while (recorded.freeSlots() < recorded.capacity() / 2 && !fastStop_.load(std::memory_order_acquire)) {
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
     } else {

@@ -174,6 +174,9 @@ public:
     std::string recorderAlarm() const;
     double periodSeconds() const noexcept { return period_; }
     double plannedDuration() const;
+    // The exercise stage's repetitions and the number of stages, once started.
+    int plannedRepetitions() const noexcept { return handler_ ? handler_->exerciseRepetitions() : 0; }
+    int stageCount() const noexcept { return handler_ ? handler_->stageCount() : 0; }
 
     // Stops the worker (after a controlled stop when it still moves) and the recorder, writes the
     // status and summary. Idempotent after the first call.

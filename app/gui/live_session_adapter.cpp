@@ -1,0 +1,233 @@
+#include "app/gui/live_session_adapter.hpp"
+
+#include "app/gui/service_call.hpp"
+#include "database/session_recorder.hpp"
+
+#include <algorithm>
+
+namespace genu::gui {
+
+namespace {
+
+using safety::SafetyState;
+
+ui::AlarmPriority priorityOf(const std::string& name)
+{
+    if (name == "high") {
+        return ui::AlarmPriority::High;
+    }
+    if (name == "medium") {
+        return ui::AlarmPriority::Medium;
+    }
+    if (name == "low") {
+        return ui::AlarmPriority::Low;
+    }
+    return ui::AlarmPriority::None;
+}
+
+ui::LiveState liveState(SafetyState s)
+{
+    switch (s) {
+    case SafetyState::Idle: return ui::LiveState::Idle;
+    case SafetyState::Transferring:
+    case SafetyState::Running: return ui::LiveState::Running;
+    case SafetyState::Pausing:
+    case SafetyState::Paused: return ui::LiveState::Paused;
+    case SafetyState::Stopping:
+    case SafetyState::EmergencyStopping: return ui::LiveState::Stopping;
+    case SafetyState::EmergencyStopped: return ui::LiveState::Holding;
+    case SafetyState::Fault: return ui::LiveState::Faulted;
+    // A stop finishes the session (LiveSession::stop); so does the protocol's end.
+    case SafetyState::Stopped:
+    case SafetyState::Completed: return ui::LiveState::Finished;
+    }
+    return ui::LiveState::Idle;
+}
+
+} // namespace
+
+WorkerLiveSession::WorkerLiveSession(database::ClinicDatabase& db, const SignedInActor& actor) : db_(db), actor_(actor) {}
+
+WorkerLiveSession::~WorkerLiveSession() = default;
+
+session::SessionRequest WorkerLiveSession::request(const ui::LiveSetup& setup) const
+{
+    session::SessionRequest r;
+    r.patientId = setup.patientId;
+    r.protocolVersionId = setup.protocolVersionId;
+    r.side = setup.side;
+    r.estimator = setup.estimator;
+    r.rateHz = setup.rateHz;
+    r.clock = setup.clock == ui::ClockMode::Fast ? session::ClockMode::Fast : session::ClockMode::RealTime;
+    r.rehearsal = setup.rehearsal;
+    if (setup.rehearsal) {
+        r.legMassKg = setup.rehearsalLegMassKg;
+    }
+    return r;
+}
+
+session::SessionRunner& WorkerLiveSession::active(const char* doing)
+{
+    if (!runner_ || !runner_->started() || finished_) {
+        throw ui::ServiceError(std::string(doing) + ": no session is running");
+    }
+    return *runner_;
+}
+
+std::vector<ui::PreflightCheck> WorkerLiveSession::preflight(const ui::LiveSetup& setup)
+{
+    std::vector<ui::PreflightCheck> checks;
+    checks.push_back({"robot connected", true, "the digital twin (sim backend), at rest at the protocol's start"});
+    session::SessionRunner probe(db_, actor_.actor(), db_.connection().settings());
+    try {
+        const session::SessionPreparation& p = probe.prepare(request(setup));
+        checks.push_back({"patient and protocol", true,
+                          p.patient.mrn + ", " + p.protocol.name + " v" + std::to_string(p.protocol.version) + ", " + p.side +
+                              " side"});
+        checks.push_back({"limits", true,
+                          "the whole path validates on the robot with a " + std::to_string(p.legMassKg).substr(0, 4) +
+                              " kg leg (" + std::to_string(static_cast<int>(p.plan.trajectory.duration())) + " s)"});
+        checks.push_back({"estimator ready", true, p.plan.estimator.reason});
+    } catch (const session::SessionError& e) {
+        const bool limits = e.field() == "validation";
+        checks.push_back({limits ? "limits" : "patient and protocol", false, e.what()});
+        return checks;
+    } catch (const database::DatabaseError& e) {
+        checks.push_back({"patient and protocol", false, e.what()});
+        return checks;
+    }
+    if (setup.rehearsal) {
+        checks.push_back({"recording ready", true, "rehearsal: nothing is recorded"});
+    } else {
+        const database::ConnectionSettings& s = db_.connection().settings();
+        checks.push_back({"recording ready", true,
+                          s.driver == database::Driver::Sqlite ? "the clinic database " + s.path
+                                                               : "the clinic server " + s.host + "/" + s.database});
+    }
+    return checks;
+}
+
+void WorkerLiveSession::start(const ui::LiveSetup& setup)
+{
+    if (runner_ && runner_->started() && !finished_) {
+        throw ui::ServiceError("a session is already running");
+    }
+    serviceCall("starting the session", [&] {
+        auto runner = std::make_unique<session::SessionRunner>(db_, actor_.actor(), db_.connection().settings());
+        try {
+            runner->prepare(request(setup));
+        } catch (const session::SessionError& e) {
+            throw ui::ServiceError(e.field(), e.what());
+        }
+        runner->start(true);
+        runner_ = std::move(runner);
+    });
+    finished_ = false;
+    rehearsal_ = setup.rehearsal;
+    finishedId_.reset();
+}
+
+void WorkerLiveSession::pause()
+{
+    serviceCall("pausing", [&] { active("pausing").pause(); });
+}
+
+void WorkerLiveSession::resume()
+{
+    serviceCall("resuming", [&] { active("resuming").resume(); });
+}
+
+void WorkerLiveSession::stop()
+{
+    serviceCall("stopping", [&] { active("stopping").stop(); });
+}
+
+void WorkerLiveSession::emergencyStop()
+{
+    // Always accepted while a worker runs: no exception may keep it from the worker.
+    if (runner_ && runner_->started() && !finished_) {
+        runner_->emergencyStop();
+    }
+}
+
+void WorkerLiveSession::acknowledge(std::uint32_t sequence)
+{
+    serviceCall("acknowledging the alarm", [&] { active("acknowledging").acknowledge(sequence); });
+}
+
+void WorkerLiveSession::annotate(const std::string& text)
+{
+    serviceCall("adding the annotation", [&] { active("annotating").annotate(text); });
+}
+
+std::size_t WorkerLiveSession::takeSamples(std::span<telemetry::Sample> out)
+{
+    return runner_ && !finished_ ? runner_->takeSamples(out) : 0;
+}
+
+std::vector<ui::LiveEvent> WorkerLiveSession::takeEvents()
+{
+    std::vector<ui::LiveEvent> out;
+    if (!runner_ || !runner_->started() || finished_) {
+        return out;
+    }
+    for (const session::LoggedEvent& e : serviceCall("reading the session's events", [&] { return runner_->pollEvents(); })) {
+        ui::LiveEvent live;
+        live.t = e.t;
+        live.priority = e.kind == "alarm" ? priorityOf(e.priority) : ui::AlarmPriority::None;
+        live.code = e.code;
+        live.text = e.text;
+        live.needsAcknowledgement = live.priority == ui::AlarmPriority::High || live.priority == ui::AlarmPriority::Medium;
+        live.sequence = e.sequence;
+        out.push_back(std::move(live));
+    }
+    return out;
+}
+
+ui::LiveStatus WorkerLiveSession::status() const
+{
+    ui::LiveStatus s;
+    if (!runner_ || !runner_->prepared()) {
+        return s;
+    }
+    const session::SessionPreparation& p = runner_->preparation();
+    const session::SessionProgress progress = runner_->progress();
+    s.state = finished_ ? ui::LiveState::Finished : (runner_->started() ? liveState(progress.state) : ui::LiveState::Idle);
+    s.sessionId = finished_ ? finishedId_ : runner_->sessionId();
+    s.estimator = trajectory::plannedEstimatorName(p.plan.estimator.kind);
+    s.estimatorReason = p.plan.estimator.reason;
+    s.stage = progress.stage;
+    s.stageCount = runner_->stageCount();
+    s.repetitions = runner_->plannedRepetitions();
+    s.repetition = std::min(progress.completedRepetitions + 1, std::max(s.repetitions, 1));
+    s.elapsedS = progress.t;
+    s.remainingS = std::max(0.0, p.plan.trajectory.duration() - progress.pathTime);
+    for (std::size_t i = 0; i < 4; ++i) {
+        s.forceLimitN[i] = p.control.forceLimit[static_cast<Eigen::Index>(i)];
+    }
+    s.legMass = p.legMassScale;
+    s.loop.periodMs = runner_->periodSeconds() * 1e3;
+    // The largest deviation of the last second: an upper bound of its 99th percentile.
+    s.loop.jitterP99Ms = progress.jitterMaxMs;
+    s.loop.missedDeadlines = progress.missedDeadlines;
+    s.loop.displayDropped = runner_->displayDropped();
+    s.recording = !rehearsal_ && runner_->sessionId().has_value() && !finished_;
+    s.recorderAlarm = runner_->recorderAlarm();
+    return s;
+}
+
+std::optional<std::int64_t> WorkerLiveSession::finish()
+{
+    if (!runner_ || !runner_->started()) {
+        throw ui::ServiceError("finishing: no session was started");
+    }
+    if (finished_) {
+        return finishedId_;
+    }
+    const session::SessionOutcome outcome = serviceCall("finishing the session", [&] { return runner_->finish(); });
+    finished_ = true;
+    finishedId_ = outcome.sessionId;
+    return finishedId_;
+}
+
+} // namespace genu::gui

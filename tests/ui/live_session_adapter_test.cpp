@@ -1,0 +1,227 @@
+// gui::WorkerLiveSession end to end: the session runner on the digital twin, recorded to a temporary
+// SQLite clinic, driven as the session page drives it.
+#include "app/gui/live_session_adapter.hpp"
+#include "tests/ui/clinic_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <QSqlDatabase>
+#include <QSqlQuery>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <functional>
+#include <thread>
+
+namespace genu::gui {
+namespace {
+
+using namespace std::chrono_literals;
+
+class LiveSessionAdapterTest : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        clinical::PatientRecord p;
+        p.mrn = "LIVE-1";
+        p.givenName = "Lea";
+        p.familyName = "Marín";
+        p.birthDate = "1979-03-14";
+        p.sex = "f";
+        p.affectedSide = "right";
+        p.diagnosis = "ACL reconstruction";
+        p.bodyMassKg = 62.0;
+        p.consent = true;
+        patientId_ = clinic_.db().patients().add(clinic_.therapist(), p);
+    }
+
+    ui::LiveSetup setup(const std::string& protocol, ui::ClockMode clock = ui::ClockMode::Fast)
+    {
+        ui::LiveSetup s;
+        s.patientId = patientId_;
+        s.protocolVersionId = clinic_.db().protocols().latest(clinic_.therapist(), protocol).id;
+        s.side = "right";
+        s.clock = clock;
+        return s;
+    }
+
+    // Polls (taking events and samples, as the page's frame timer does) until done() or a timeout.
+    bool waitFor(WorkerLiveSession& live, const std::function<bool(const ui::LiveStatus&)>& done,
+                 std::chrono::seconds timeout = 60s)
+    {
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
+        while (std::chrono::steady_clock::now() < deadline) {
+            for (const ui::LiveEvent& e : live.takeEvents()) {
+                events_.push_back(e);
+            }
+            samplesTaken_ += live.takeSamples(buffer_);
+            if (done(live.status())) {
+                return true;
+            }
+            std::this_thread::sleep_for(5ms);
+        }
+        return false;
+    }
+
+    bool sawEvent(const std::string& code, const std::string& text) const
+    {
+        return std::any_of(events_.begin(), events_.end(), [&](const ui::LiveEvent& e) {
+            return e.code == code && e.text.find(text) != std::string::npos;
+        });
+    }
+
+    static bool is(const ui::LiveStatus& s, ui::LiveState state) { return s.state == state; }
+
+    test::ClinicFixture clinic_;
+    std::int64_t patientId_ = 0;
+    std::vector<ui::LiveEvent> events_;
+    std::array<telemetry::Sample, 512> buffer_{};
+    std::size_t samplesTaken_ = 0;
+};
+
+TEST_F(LiveSessionAdapterTest, PreflightPassesForARunnableProtocolAndGivesTheReasonForARejectedOne)
+{
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    const std::vector<ui::PreflightCheck> checks = live.preflight(setup("Lachman test"));
+    ASSERT_GE(checks.size(), 4u);
+    for (const ui::PreflightCheck& c : checks) {
+        EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
+    }
+    const std::vector<ui::PreflightCheck> rejected = live.preflight(setup("Ankle rotation"));
+    ASSERT_FALSE(rejected.empty());
+    EXPECT_FALSE(rejected.back().passed);
+    EXPECT_EQ(rejected.back().name, "limits");
+    EXPECT_NE(rejected.back().detail.find("rejected for this patient"), std::string::npos) << rejected.back().detail;
+    EXPECT_THROW(live.start(setup("Ankle rotation")), ui::ServiceError);
+    EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
+}
+
+TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFinishesRecorded)
+{
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.start(setup("Flexion-extension with rotations"));
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 2.0; }));
+    const ui::LiveStatus running = live.status();
+    EXPECT_TRUE(running.recording);
+    EXPECT_EQ(running.estimator, "wls");
+    EXPECT_EQ(running.estimatorReason, "passive exercise: window least squares");
+    EXPECT_EQ(running.repetitions, 10);
+    EXPECT_EQ(running.stageCount, 2);
+    EXPECT_GT(running.remainingS, 0.0);
+    EXPECT_GT(running.forceLimitN[0], 0.0);
+    EXPECT_DOUBLE_EQ(running.loop.periodMs, 10.0);
+    EXPECT_GT(samplesTaken_, 0u);
+    const std::size_t n = live.takeSamples(buffer_);
+    for (std::size_t k = 1; k < n; ++k) {
+        EXPECT_EQ(buffer_[k].tick, buffer_[k - 1].tick + 1);
+    }
+
+    live.pause();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }));
+    live.annotate("patient reports mild discomfort");
+    live.resume();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
+    live.stop();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
+    // What arrived since the last frame, as the page's endSession() takes it.
+    for (const ui::LiveEvent& e : live.takeEvents()) {
+        events_.push_back(e);
+    }
+    EXPECT_TRUE(sawEvent("command", "pause"));
+    EXPECT_TRUE(sawEvent("command", "resume"));
+    EXPECT_TRUE(sawEvent("command", "stop"));
+    EXPECT_TRUE(sawEvent("stage", "stage 0: warm-up"));
+
+    const std::optional<std::int64_t> id = live.finish();
+    ASSERT_TRUE(id.has_value());
+    EXPECT_EQ(live.finish(), id);
+    EXPECT_EQ(live.status().state, ui::LiveState::Finished);
+    EXPECT_EQ(live.status().sessionId, id);
+    const clinical::SessionRecord record = clinic_.db().sessions().get(clinic_.therapist(), *id);
+    EXPECT_EQ(record.status, clinical::SessionStatus::Stopped);
+    // Every tick is recorded, including those the display did not take.
+    EXPECT_EQ(static_cast<std::uint64_t>(record.samples), live.runner()->progress().tick + 1);
+    EXPECT_GE(static_cast<std::uint64_t>(record.samples), samplesTaken_);
+    EXPECT_EQ(session::recordedLegMassScale(record).perKg, live.status().legMass.perKg);
+    const std::vector<clinical::SessionEvent> events = clinic_.db().sessions().events(clinic_.therapist(), *id);
+    EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const clinical::SessionEvent& e) {
+        return e.kind == "annotation" && e.text == "patient reports mild discomfort";
+    }));
+    EXPECT_THROW(live.pause(), ui::ServiceError);
+}
+
+TEST_F(LiveSessionAdapterTest, AnEmergencyStopReachesTheWorkerWithinOneTickOnTheRealClock)
+{
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.start(setup("Lachman test", ui::ClockMode::RealTime));
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 0.7; }, 20s));
+    const std::uint64_t queuedAt = live.runner()->emergencyStop();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding); }, 20s));
+    // The worker takes commands at the start of each tick: one queued while tick N runs acts at
+    // N + 1, and the supervisor enters the emergency stop in the tick the command arrives.
+    const session::SessionProgress p = live.runner()->progress();
+    ASSERT_TRUE(p.emergency);
+    EXPECT_GE(p.emergencyTick, queuedAt);
+    EXPECT_LE(p.emergencyTick, queuedAt + 1);
+    EXPECT_TRUE(sawEvent("command", "emergency"));
+    const std::optional<std::int64_t> id = live.finish();
+    ASSERT_TRUE(id.has_value());
+    EXPECT_EQ(clinic_.db().sessions().get(clinic_.therapist(), *id).status, clinical::SessionStatus::Aborted);
+}
+
+TEST_F(LiveSessionAdapterTest, TheAdaptersEmergencyStopHoldsAFastSessionAndAbortsIt)
+{
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.start(setup("Flexion-extension with rotations"));
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 1.0; }));
+    const std::uint64_t before = live.runner()->progress().tick;
+    live.emergencyStop();
+    const std::uint64_t after = live.runner()->progress().tick;
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding); }));
+    const session::SessionProgress p = live.runner()->progress();
+    EXPECT_GE(p.emergencyTick, before);
+    EXPECT_LE(p.emergencyTick, after + 2);
+    EXPECT_EQ(live.finish().has_value(), true);
+    EXPECT_EQ(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).front().status, clinical::SessionStatus::Aborted);
+}
+
+TEST_F(LiveSessionAdapterTest, ALockedDatabaseRaisesTheRecorderAlarmAndHoldsTheExerciseUntilItWritesAgain)
+{
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.start(setup("Flexion-extension with rotations"));
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 1.0; }));
+    {
+        // Another program holds the write lock longer than the recorder's busy timeout.
+        QSqlDatabase locker = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
+        locker.setDatabaseName(QString::fromStdString(clinic_.databasePath()));
+        ASSERT_TRUE(locker.open());
+        QSqlQuery lock(locker);
+        ASSERT_TRUE(lock.exec(QStringLiteral("BEGIN IMMEDIATE")));
+        ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return !s.recorderAlarm.empty(); }, 60s));
+        ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }, 20s));
+        EXPECT_TRUE(live.runner()->progress().holdingForRecording);
+        // No resume while the recorder cannot write.
+        live.resume();
+        EXPECT_FALSE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }, 1s));
+        ASSERT_TRUE(lock.exec(QStringLiteral("ROLLBACK")));
+        lock.finish();
+        locker.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("locker"));
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return s.recorderAlarm.empty(); }, 60s));
+    live.resume();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }, 20s));
+    live.stop();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
+    EXPECT_TRUE(sawEvent("recorder_alarm", "recording failed"));
+    EXPECT_EQ(live.runner()->progress().missedDeadlines, 0u);
+    const std::optional<std::int64_t> id = live.finish();
+    ASSERT_TRUE(id.has_value());
+    const clinical::SessionRecord record = clinic_.db().sessions().get(clinic_.therapist(), *id);
+    // What waited in memory during the outage was written once the lock was gone.
+    EXPECT_EQ(static_cast<std::uint64_t>(record.samples), live.runner()->progress().tick + 1);
+}
+
+} // namespace
+} // namespace genu::gui
