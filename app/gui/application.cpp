@@ -3,10 +3,20 @@
 #include "app/common/clinic_settings.hpp"
 #include "app/common/data_locations.hpp"
 #include "app/gui/demo_clinic.hpp"
+#include "hardware/realtime_thread.hpp"
+#include "ui/shell/audit_page.hpp"
 #include "ui/shell/first_run_dialog.hpp"
 #include "ui/shell/language.hpp"
 #include "ui/shell/login_dialog.hpp"
 #include "ui/shell/preferences.hpp"
+#include "ui/shell/settings_page.hpp"
+#include "ui/shell/users_page.hpp"
+
+#include <Eigen/Core>
+#include <comedilib.h>
+#include <dlfcn.h>
+#include <sodium.h>
+#include <spdlog/version.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -128,20 +138,57 @@ void Application::applyLook()
     ui::applyTheme(qt_, options_.theme.value_or(preferences.theme));
     ui::installLanguage(qt_, options_.language.isEmpty() ? preferences.language : options_.language);
     window_.setRobotBackend(robotBackendDescription());
+    inactivity_.setTimeout(std::chrono::minutes(preferences.lockMinutes));
+}
+
+void Application::applyPreferences(const ui::Preferences& preferences)
+{
+    if (!options_.theme) {
+        ui::applyTheme(qt_, preferences.theme);
+    }
+    inactivity_.setTimeout(std::chrono::minutes(preferences.lockMinutes));
 }
 
 void Application::wireWindow()
 {
     QObject::connect(&window_, &ui::MainWindow::signOutRequested, &window_, [this] { signOut(); });
+    QObject::connect(&window_, &ui::MainWindow::lockRequested, &window_, [this] { lock(); });
+    QObject::connect(&inactivity_, &ui::InactivityMonitor::idle, &window_, [this] { lock(); });
+}
+
+void Application::lock()
+{
+    if (!actor_.signedIn() || window_.isLocked()) {
+        return;
+    }
+    if (window_.lockInhibited()) {
+        inactivity_.restart(); // a live session on screen: ask again later
+        return;
+    }
+    inactivity_.stop();
+    auto* form = new ui::LoginDialog(accounts_, ui::LoginDialog::Mode::Unlock, QString::fromStdString(actor_.actor().name));
+    QObject::connect(form, &QDialog::accepted, &window_, [this, form] {
+        window_.hideLockScreen();
+        if (form->user()) {
+            window_.setSignedIn(QString::fromStdString(form->user()->name), form->user()->role);
+        }
+        inactivity_.restart();
+    });
+    QObject::connect(form, &QDialog::rejected, &window_, [this, form] {
+        if (form->signOutChosen()) {
+            signOut();
+        }
+    });
+    window_.showLockScreen(form);
 }
 
 QString Application::robotBackendDescription() const
 {
     const ui::Preferences preferences = ui::Preferences::load(settings_);
     if (preferences.backend == ui::RobotBackend::Daq) {
-        return QObject::tr("DAQ (%1)").arg(QDir::toNativeSeparators(preferences.daqConfiguration));
+        return tr("DAQ (%1)").arg(QDir::toNativeSeparators(preferences.daqConfiguration));
     }
-    return QObject::tr("digital twin");
+    return tr("digital twin");
 }
 
 int Application::run()
@@ -161,7 +208,7 @@ int Application::run()
             signedIn(*dialog.user());
         }
     } catch (const ui::ServiceError& error) {
-        QMessageBox::critical(nullptr, QObject::tr("Genu cannot open the clinic database"), QString::fromStdString(error.what()));
+        QMessageBox::critical(nullptr, tr("Genu cannot open the clinic database"), QString::fromStdString(error.what()));
         return 3;
     }
     window_.resize(1440, 900);
@@ -174,22 +221,82 @@ void Application::signedIn(const ui::SignedInUser& user)
     if (!pagesBuilt_) {
         pagesBuilt_ = true;
         addPages();
+        addShellPages();
     }
+    window_.hideLockScreen();
     window_.setSignedIn(QString::fromStdString(user.name), user.role);
+    inactivity_.restart();
 }
 
 void Application::signOut()
 {
     accounts_.signOut();
+    inactivity_.stop();
     window_.setSignedOut();
-    window_.hide();
-    ui::LoginDialog dialog(accounts_, ui::LoginDialog::Mode::SignIn);
-    if (dialog.exec() != QDialog::Accepted || !dialog.user()) {
-        qt_.quit();
-        return;
+    auto* form = new ui::LoginDialog(accounts_, ui::LoginDialog::Mode::SignIn);
+    QObject::connect(form, &QDialog::accepted, &window_, [this, form] {
+        if (form->user()) {
+            signedIn(*form->user());
+        }
+    });
+    QObject::connect(form, &QDialog::rejected, &qt_, &QApplication::quit);
+    window_.showLockScreen(form);
+}
+
+void Application::addShellPages()
+{
+    using clinical::Role;
+    auto* users = new ui::UsersPage(accounts_);
+    window_.addPage(QStringLiteral("users"), tr("Users"), users, {Role::Administrator});
+    auto* audit = new ui::AuditPage(accounts_);
+    window_.addPage(QStringLiteral("audit"), tr("Audit trail"), audit, {Role::Administrator});
+    auto* settings = new ui::SettingsPage(settings_, QString::fromStdString(connection_.settings().describe()));
+    window_.addPage(QStringLiteral("settings"), tr("Settings"), settings, {Role::Administrator});
+    QObject::connect(settings, &ui::SettingsPage::preferencesChanged, &window_,
+                     [this](const ui::Preferences& preferences) { applyPreferences(preferences); });
+    window_.addPage(QStringLiteral("about"), tr("About"), new ui::AboutPage(aboutFacts()), {});
+}
+
+ui::AboutFacts Application::aboutFacts()
+{
+    ui::AboutFacts facts;
+    facts.genuVersion = QStringLiteral(GENU_VERSION);
+    facts.components.emplace_back(QStringLiteral("Qt"), QString::fromLatin1(qVersion()));
+    facts.components.emplace_back(QStringLiteral("Eigen"),
+                                  QStringLiteral("%1.%2.%3").arg(EIGEN_WORLD_VERSION).arg(EIGEN_MAJOR_VERSION).arg(EIGEN_MINOR_VERSION));
+    facts.components.emplace_back(QStringLiteral("spdlog"),
+                                  QStringLiteral("%1.%2.%3").arg(SPDLOG_VER_MAJOR).arg(SPDLOG_VER_MINOR).arg(SPDLOG_VER_PATCH));
+    facts.components.emplace_back(QStringLiteral("libsodium"), QString::fromLatin1(sodium_version_string()));
+    try {
+        database::Connection& connection = connection_.database().connection();
+        const bool sqlite = connection.driver() == database::Driver::Sqlite;
+        database::Query version(connection, sqlite ? QStringLiteral("SELECT sqlite_version()") : QStringLiteral("SHOW server_version"));
+        version.exec("reading the database engine's version");
+        if (version.next()) {
+            facts.components.emplace_back(sqlite ? QStringLiteral("SQLite") : QStringLiteral("PostgreSQL"),
+                                          QString::fromStdString(version.text(0)));
+        }
+    } catch (const std::exception& error) {
+        facts.components.emplace_back(QStringLiteral("SQLite"), QString::fromStdString(error.what()));
     }
-    signedIn(*dialog.user());
-    window_.show();
+    // comedilib has no version call: its version is in the name of the shared object loaded.
+    Dl_info info{};
+    QString comedi = tr("not loaded");
+    if (dladdr(reinterpret_cast<void*>(&comedi_open), &info) != 0 && info.dli_fname != nullptr) {
+        std::error_code error;
+        const std::filesystem::path file = std::filesystem::canonical(info.dli_fname, error);
+        const std::string name = error ? std::string(info.dli_fname) : file.filename().string();
+        const std::string::size_type so = name.find(".so.");
+        comedi = so == std::string::npos ? QString::fromStdString(name) : QString::fromStdString(name.substr(so + 4));
+    }
+    facts.components.emplace_back(QStringLiteral("comedilib"), comedi);
+    const hardware::KernelInfo kernel = hardware::detectKernel();
+    facts.kernelRelease = QString::fromStdString(kernel.release);
+    facts.kernelPreemption = QString::fromLatin1(hardware::kernelPreemptionName(kernel.preemption));
+    facts.realtimeKernel = kernel.preemption == hardware::KernelPreemption::Realtime;
+    facts.robotBackend = robotBackendDescription();
+    facts.database = QString::fromStdString(connection_.settings().describe());
+    return facts;
 }
 
 void Application::signInAs(const database::Actor& actor)

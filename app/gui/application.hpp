@@ -7,9 +7,13 @@
 
 #include "app/gui/account_service_adapter.hpp"
 #include "app/gui/signed_in_actor.hpp"
+#include "ui/shell/about_page.hpp"
+#include "ui/shell/inactivity_monitor.hpp"
 #include "ui/shell/main_window.hpp"
+#include "ui/shell/preferences.hpp"
 #include "ui/shell/theme.hpp"
 
+#include <QCoreApplication>
 #include <QSettings>
 #include <QString>
 #include <QStringList>
@@ -50,6 +54,8 @@ QString applicationUsage();
 int renderScreenshots(QApplication& qt, const ApplicationOptions& options);
 
 class Application {
+    Q_DECLARE_TR_FUNCTIONS(genu::gui::Application)
+
 public:
     // SETTINGS: Genu's QSettings (app/common's identity); the application reads its preferences
     // from it and the settings page writes them.
@@ -71,7 +77,16 @@ public:
 
     // After a successful sign-in: builds the pages (the first time) and shows the user's pages.
     void signedIn(const ui::SignedInUser& user);
+    // Signs out and shows the sign-in form in the window (Quit there ends the program).
     void signOut();
+    // Puts the lock screen over the pages (after inactivity, or the Lock button); the signed-in
+    // user's password opens it again. Not while the session page inhibits the lock.
+    void lock();
+    ui::InactivityMonitor& inactivity() noexcept { return inactivity_; }
+    // Applies what the settings page saved: the theme and the inactivity lock at once.
+    void applyPreferences(const ui::Preferences& preferences);
+    // The facts of the About page (versions, kernel, backend, database).
+    ui::AboutFacts aboutFacts();
 
     ui::MainWindow& window() noexcept { return window_; }
     AccountServiceAdapter& accounts() noexcept { return accounts_; }
@@ -82,9 +97,10 @@ public:
 private:
     void applyLook();
     void wireWindow();
-    void buildPages();
     // The pages of every helper: each adds its block (adapters, page, addPage, connections).
     void addPages();
+    // The administrator's pages and About, after the clinical pages in the sidebar.
+    void addShellPages();
     QString robotBackendDescription() const;
 
     // Keeps an adapter alive as long as the application and returns it.
@@ -105,6 +121,7 @@ private:
     // Before the window: the pages it owns use the adapters, so the window goes first.
     std::vector<std::shared_ptr<void>> owned_;
     ui::MainWindow window_;
+    ui::InactivityMonitor inactivity_;
     bool pagesBuilt_ = false;
 };
 

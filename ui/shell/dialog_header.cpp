@@ -1,5 +1,6 @@
 #include "ui/shell/dialog_header.hpp"
 
+#include "ui/shell/page_header.hpp"
 #include "ui/shell/theme.hpp"
 
 #include <QHBoxLayout>
@@ -23,9 +24,8 @@ QWidget* dialogHeader(const QString& title, const QString& text, QWidget* parent
     auto* words = new QVBoxLayout();
     auto* heading = new QLabel(title, header);
     heading->setProperty("role", QStringLiteral("pageTitle"));
-    auto* paragraph = new QLabel(text, header);
+    auto* paragraph = new QuietLabel(text, header);
     paragraph->setWordWrap(true);
-    paragraph->setProperty("role", QStringLiteral("pageSubtitle"));
     words->addWidget(heading);
     words->addWidget(paragraph);
     words->addStretch(1);

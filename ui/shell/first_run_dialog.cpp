@@ -1,6 +1,7 @@
 #include "ui/shell/first_run_dialog.hpp"
 
 #include "ui/shell/dialog_header.hpp"
+#include "ui/shell/page_header.hpp"
 
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -28,13 +29,12 @@ FirstRunDialog::FirstRunDialog(AccountService& accounts, QWidget* parent) : QDia
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     name_ = new QLineEdit(this);
     name_->setObjectName(QStringLiteral("administratorName"));
-    name_->setPlaceholderText(tr("e.g. admin or maria.lopez"));
+    name_->setToolTip(tr("e.g. admin or maria.lopez"));
     nameError_ = new QLabel(this);
     password_ = new QLineEdit(this);
     password_->setObjectName(QStringLiteral("administratorPassword"));
     password_->setEchoMode(QLineEdit::Password);
-    rule_ = new QLabel(this);
-    rule_->setProperty("role", QStringLiteral("pageSubtitle"));
+    rule_ = new QuietLabel(QString(), this);
     passwordError_ = new QLabel(this);
     confirmation_ = new QLineEdit(this);
     confirmation_->setObjectName(QStringLiteral("administratorConfirmation"));

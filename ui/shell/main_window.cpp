@@ -1,9 +1,15 @@
 #include "ui/shell/main_window.hpp"
 
+#include "ui/shell/page_header.hpp"
+#include "ui/shell/theme.hpp"
+
 #include <QAction>
 #include <QEvent>
 #include <QFile>
+#include <QCoreApplication>
+#include <QFont>
 #include <QFrame>
+#include <QKeyEvent>
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
@@ -43,8 +49,11 @@ QString roleTitle(clinical::Role role)
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
+    initialiseResources();
     setObjectName(QStringLiteral("genuMainWindow"));
-    auto* central = new QWidget(this);
+    root_ = new QStackedWidget(this);
+    auto* central = new QWidget(root_);
+    content_ = central;
     auto* layout = new QHBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
@@ -57,10 +66,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     side->setContentsMargins(12, 16, 12, 12);
     side->setSpacing(8);
 
-    brand_ = new QLabel(sidebar);
-    brand_->setObjectName(QStringLiteral("genuBrand"));
-    brand_->setTextFormat(Qt::RichText);
-    side->addWidget(brand_);
+    auto* brandRow = new QHBoxLayout();
+    brandRow->setSpacing(10);
+    auto* logo = new QLabel(sidebar);
+    const int logoSide = fontMetrics().height() * 3;
+    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg")).pixmap(QSize(logoSide, logoSide), devicePixelRatioF()));
+    brandRow->addWidget(logo);
+    auto* brandWords = new QVBoxLayout();
+    brandWords->setSpacing(0);
+    auto* name = new QLabel(QStringLiteral("Genu"), sidebar);
+    name->setObjectName(QStringLiteral("genuBrand"));
+    QFont nameFont = name->font();
+    nameFont.setPointSizeF(nameFont.pointSizeF() * 1.6);
+    nameFont.setWeight(QFont::DemiBold);
+    name->setFont(nameFont);
+    brand_ = new QuietLabel(QString(), sidebar);
+    brandWords->addWidget(name);
+    brandWords->addWidget(brand_);
+    brandRow->addLayout(brandWords, 1);
+    side->addLayout(brandRow);
+    side->addSpacing(8);
 
     navigation_ = new QListWidget(sidebar);
     navigation_->setObjectName(QStringLiteral("genuNavigation"));
@@ -99,7 +124,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     stack_->setObjectName(QStringLiteral("genuPages"));
     layout->addWidget(sidebar);
     layout->addWidget(stack_, 1);
-    setCentralWidget(central);
+    lockHost_ = new QWidget(root_);
+    lockHost_->setObjectName(QStringLiteral("genuLockScreen"));
+    lockHost_->setAutoFillBackground(true);
+    auto* lockLayout = new QVBoxLayout(lockHost_);
+    lockLayout->setAlignment(Qt::AlignCenter);
+    root_->addWidget(central);
+    root_->addWidget(lockHost_);
+    setCentralWidget(root_);
 
     connect(navigation_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row < 0 || row >= static_cast<int>(entries_.size())) {
@@ -113,13 +145,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         emit pageShown(e.id);
     });
 
-    // Application-wide, so that the keys work while a dialog of the session page has the focus.
-    for (const QKeySequence& key : {QKeySequence(Qt::Key_F12), QKeySequence(Qt::CTRL | Qt::Key_Space)}) {
-        auto* shortcut = new QShortcut(key, this);
-        shortcut->setContext(Qt::ApplicationShortcut);
-        shortcut->setAutoRepeat(false);
-        connect(shortcut, &QShortcut::activated, this, &MainWindow::emergencyStopRequested);
-    }
+    // On the application, so that the keys work in modal dialogs too (shortcuts do not).
+    QCoreApplication::instance()->installEventFilter(this);
     // Ctrl+1..9 jump to the visible pages in sidebar order.
     for (int n = 1; n <= 9; ++n) {
         auto* shortcut = new QShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_0 + n)), this);
@@ -150,6 +177,57 @@ QStringList MainWindow::emergencyStopKeys()
 {
     return {QKeySequence(Qt::Key_F12).toString(QKeySequence::NativeText),
             QKeySequence(Qt::CTRL | Qt::Key_Space).toString(QKeySequence::NativeText)};
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::KeyPress) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        const bool f12 = key->key() == Qt::Key_F12 && (key->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier;
+        const bool ctrlSpace = key->key() == Qt::Key_Space && (key->modifiers() & ~Qt::KeypadModifier) == Qt::ControlModifier;
+        if (f12 || ctrlSpace) {
+            if (!key->isAutoRepeat()) {
+                emit emergencyStopRequested();
+            }
+            return true;
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::showLockScreen(QWidget* content)
+{
+    hideLockScreen();
+    lockContent_ = content;
+    // A dialog given as content becomes a plain child: the form sits on the lock screen itself.
+    content->setParent(lockHost_, Qt::Widget);
+    content->setProperty("role", QStringLiteral("card"));
+    content->setAutoFillBackground(true);
+    content->setBackgroundRole(QPalette::Base);
+    lockHost_->layout()->addWidget(content);
+    content->show();
+    root_->setCurrentWidget(lockHost_);
+    content->setFocus();
+}
+
+void MainWindow::hideLockScreen()
+{
+    if (lockContent_ != nullptr) {
+        lockContent_->hide();
+        lockContent_->deleteLater();
+        lockContent_ = nullptr;
+    }
+    root_->setCurrentWidget(content_);
+}
+
+bool MainWindow::isLocked() const
+{
+    return root_->currentWidget() == lockHost_;
+}
+
+void MainWindow::setLockInhibited(bool inhibited)
+{
+    lockInhibited_ = inhibited;
 }
 
 void MainWindow::addPage(const QString& id, const QString& title, QWidget* page, std::vector<clinical::Role> roles)
@@ -305,8 +383,7 @@ void MainWindow::updateStatus()
 void MainWindow::retranslate()
 {
     setWindowTitle(tr("Genu - knee rehabilitation"));
-    brand_->setText(QStringLiteral("<span style='font-size:large; font-weight:600'>Genu</span><br/><span>%1</span>")
-                        .arg(tr("Knee rehabilitation").toHtmlEscaped()));
+    brand_->setText(tr("Knee rehabilitation"));
     lockButton_->setText(tr("&Lock"));
     lockButton_->setToolTip(tr("Lock the screen; your password opens it again"));
     signOutButton_->setText(tr("Sign &out"));

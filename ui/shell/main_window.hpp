@@ -6,9 +6,14 @@
 // window shows only those of the signed-in role.
 //
 // Emergency stop: the session page owns the E-stop button. The window adds the keyboard path that
-// works on every page and in every dialog of the application: F12, and Ctrl+Space as a second key
-// that a flat hand finds. Both emit emergencyStopRequested(), which the session page connects to
-// its emergency stop.
+// works on every page, in every dialog (modal ones too) and on the lock screen: F12, and
+// Ctrl+Space as a second key that a flat hand finds. Both emit emergencyStopRequested(), which
+// the session page connects to its emergency stop. The keys are caught by an event filter on the
+// application, before any widget or modal dialog can take them.
+//
+// Lock: after inactivity (or the Lock button) the composition root puts a lock screen over the
+// sidebar and the pages, so that no patient data stays on an unattended screen. A page can inhibit
+// the automatic lock while it must stay visible (the session page during a live session).
 
 #include "core/clinical/role.hpp"
 
@@ -57,6 +62,17 @@ public:
     // The keys of the emergency stop, for the documentation and the session page's tooltip.
     static QStringList emergencyStopKeys();
 
+    // Shows CONTENT (a sign-in or unlock form; the window takes ownership) instead of the sidebar
+    // and the pages; hideLockScreen() deletes it and shows the pages again.
+    void showLockScreen(QWidget* content);
+    void hideLockScreen();
+    bool isLocked() const;
+    bool lockInhibited() const noexcept { return lockInhibited_; }
+
+public slots:
+    // The session page: true while a live session runs (the automatic lock waits until it ends).
+    void setLockInhibited(bool inhibited);
+
 signals:
     void emergencyStopRequested();
     void pageShown(const QString& id);
@@ -65,6 +81,7 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     struct Entry {
@@ -81,6 +98,11 @@ private:
     void retranslate();
 
     std::vector<Entry> entries_;
+    QStackedWidget* root_ = nullptr;
+    QWidget* content_ = nullptr;
+    QWidget* lockHost_ = nullptr;
+    QWidget* lockContent_ = nullptr;
+    bool lockInhibited_ = false;
     std::optional<clinical::Role> role_;
     QString userName_;
     QString backend_;

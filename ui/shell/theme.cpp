@@ -8,6 +8,7 @@
 static void initialiseGenuUiResources()
 {
     Q_INIT_RESOURCE(genu_ui);
+    Q_INIT_RESOURCE(genu_translations);
 }
 
 namespace genu::ui {
@@ -16,68 +17,39 @@ namespace {
 
 constexpr const char* kThemeProperty = "genuTheme";
 
+// The full QPalette constructor derives the roles it is not given (the hint text of empty fields
+// among them) from these, so that every role suits the theme.
+QPalette themePalette(const QColor& window, const QColor& base, const QColor& text, const QColor& button, const QColor& light,
+                      const QColor& mid, const QColor& dark, const QColor& accent, const QColor& onAccent, const QColor& alternate,
+                      const QColor& bright, const QColor& disabled)
+{
+    QPalette p(text, button, light, dark, mid, text, bright, base, window);
+    p.setColor(QPalette::AlternateBase, alternate);
+    p.setColor(QPalette::ToolTipBase, button);
+    p.setColor(QPalette::ToolTipText, text);
+    p.setColor(QPalette::Highlight, accent);
+    p.setColor(QPalette::HighlightedText, onAccent);
+    p.setColor(QPalette::Link, accent);
+    p.setColor(QPalette::Midlight, light.darker(108));
+    p.setColor(QPalette::Disabled, QPalette::Text, disabled);
+    p.setColor(QPalette::Disabled, QPalette::WindowText, disabled);
+    p.setColor(QPalette::Disabled, QPalette::ButtonText, disabled);
+    return p;
+}
+
 QPalette lightPalette()
 {
-    QPalette p;
-    const QColor window(0xf4, 0xf6, 0xf8);
-    const QColor base(0xff, 0xff, 0xff);
-    const QColor text(0x1d, 0x26, 0x30);
-    const QColor accent(0x0b, 0x6e, 0x99); // a clinical teal-blue
-    p.setColor(QPalette::Window, window);
-    p.setColor(QPalette::WindowText, text);
-    p.setColor(QPalette::Base, base);
-    p.setColor(QPalette::AlternateBase, QColor(0xee, 0xf2, 0xf5));
-    p.setColor(QPalette::ToolTipBase, base);
-    p.setColor(QPalette::ToolTipText, text);
-    p.setColor(QPalette::PlaceholderText, QColor(0x7a, 0x86, 0x91));
-    p.setColor(QPalette::Text, text);
-    p.setColor(QPalette::Button, QColor(0xe9, 0xed, 0xf1));
-    p.setColor(QPalette::ButtonText, text);
-    p.setColor(QPalette::BrightText, QColor(0xc6, 0x28, 0x28));
-    p.setColor(QPalette::Highlight, accent);
-    p.setColor(QPalette::HighlightedText, QColor(0xff, 0xff, 0xff));
-    p.setColor(QPalette::Link, accent);
-    p.setColor(QPalette::Light, QColor(0xff, 0xff, 0xff));
-    p.setColor(QPalette::Midlight, QColor(0xe1, 0xe6, 0xea));
-    p.setColor(QPalette::Mid, QColor(0xc3, 0xcb, 0xd2));
-    p.setColor(QPalette::Dark, QColor(0x9a, 0xa5, 0xae));
-    p.setColor(QPalette::Shadow, QColor(0x5a, 0x64, 0x6e));
-    p.setColor(QPalette::Disabled, QPalette::Text, QColor(0x9a, 0xa5, 0xae));
-    p.setColor(QPalette::Disabled, QPalette::WindowText, QColor(0x9a, 0xa5, 0xae));
-    p.setColor(QPalette::Disabled, QPalette::ButtonText, QColor(0x9a, 0xa5, 0xae));
-    return p;
+    // A clinical teal-blue accent on cool greys.
+    return themePalette(QColor(0xf4, 0xf6, 0xf8), QColor(0xff, 0xff, 0xff), QColor(0x1d, 0x26, 0x30), QColor(0xe9, 0xed, 0xf1),
+                        QColor(0xff, 0xff, 0xff), QColor(0xc3, 0xcb, 0xd2), QColor(0x9a, 0xa5, 0xae), QColor(0x0b, 0x6e, 0x99),
+                        QColor(0xff, 0xff, 0xff), QColor(0xee, 0xf2, 0xf5), QColor(0xc6, 0x28, 0x28), QColor(0x9a, 0xa5, 0xae));
 }
 
 QPalette darkPalette()
 {
-    QPalette p;
-    const QColor window(0x1e, 0x23, 0x29);
-    const QColor base(0x16, 0x1a, 0x1f);
-    const QColor text(0xe3, 0xe8, 0xed);
-    const QColor accent(0x3d, 0xa5, 0xd9);
-    p.setColor(QPalette::Window, window);
-    p.setColor(QPalette::WindowText, text);
-    p.setColor(QPalette::Base, base);
-    p.setColor(QPalette::AlternateBase, QColor(0x22, 0x28, 0x2f));
-    p.setColor(QPalette::ToolTipBase, QColor(0x2b, 0x32, 0x3a));
-    p.setColor(QPalette::ToolTipText, text);
-    p.setColor(QPalette::PlaceholderText, QColor(0x84, 0x8f, 0x9a));
-    p.setColor(QPalette::Text, text);
-    p.setColor(QPalette::Button, QColor(0x2b, 0x32, 0x3a));
-    p.setColor(QPalette::ButtonText, text);
-    p.setColor(QPalette::BrightText, QColor(0xff, 0x6b, 0x6b));
-    p.setColor(QPalette::Highlight, accent);
-    p.setColor(QPalette::HighlightedText, QColor(0x0d, 0x11, 0x15));
-    p.setColor(QPalette::Link, accent);
-    p.setColor(QPalette::Light, QColor(0x3a, 0x42, 0x4b));
-    p.setColor(QPalette::Midlight, QColor(0x33, 0x3a, 0x42));
-    p.setColor(QPalette::Mid, QColor(0x2a, 0x30, 0x37));
-    p.setColor(QPalette::Dark, QColor(0x12, 0x15, 0x19));
-    p.setColor(QPalette::Shadow, QColor(0x05, 0x06, 0x08));
-    p.setColor(QPalette::Disabled, QPalette::Text, QColor(0x6b, 0x75, 0x80));
-    p.setColor(QPalette::Disabled, QPalette::WindowText, QColor(0x6b, 0x75, 0x80));
-    p.setColor(QPalette::Disabled, QPalette::ButtonText, QColor(0x6b, 0x75, 0x80));
-    return p;
+    return themePalette(QColor(0x1e, 0x23, 0x29), QColor(0x16, 0x1a, 0x1f), QColor(0xe3, 0xe8, 0xed), QColor(0x2b, 0x32, 0x3a),
+                        QColor(0x3a, 0x42, 0x4b), QColor(0x2a, 0x30, 0x37), QColor(0x12, 0x15, 0x19), QColor(0x3d, 0xa5, 0xd9),
+                        QColor(0x0d, 0x11, 0x15), QColor(0x22, 0x28, 0x2f), QColor(0xff, 0x6b, 0x6b), QColor(0x6b, 0x75, 0x80));
 }
 
 } // namespace
@@ -122,21 +94,6 @@ Theme currentTheme()
     const QCoreApplication* application = QCoreApplication::instance();
     const QString name = application ? application->property(kThemeProperty).toString() : QString();
     return themeFromName(name).value_or(Theme::Light);
-}
-
-QColor alarmColour(AlarmPriority priority)
-{
-    switch (priority) {
-    case AlarmPriority::High:
-        return QColor(0xd3, 0x1f, 0x1f);
-    case AlarmPriority::Medium:
-        return QColor(0xf2, 0xc0, 0x1b);
-    case AlarmPriority::Low:
-        return QColor(0x1f, 0xb8, 0xd3);
-    case AlarmPriority::None:
-        break;
-    }
-    return QColor();
 }
 
 } // namespace genu::ui

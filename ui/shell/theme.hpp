@@ -2,9 +2,7 @@
 
 // The light and dark looks of the application: Qt's Fusion style with a palette of our own and a
 // small style sheet (resources/ui/genu.qss) that uses palette roles only, so that every page that
-// uses palette roles follows the theme. IEC 60601-1-8 alarm colours are the same in both.
-
-#include "ui/services/live_session.hpp"
+// uses palette roles follows the theme.
 
 #include <QColor>
 #include <QString>
@@ -22,9 +20,6 @@ std::optional<Theme> themeFromName(const QString& name);
 void applyTheme(QApplication& application, Theme theme);
 // The theme applyTheme last set (Light before any).
 Theme currentTheme();
-
-// Alarm colours of IEC 60601-1-8: high red, medium yellow, low cyan.
-QColor alarmColour(AlarmPriority priority);
 
 // Makes the icons, the style sheet and the translations compiled into genu_ui available (the
 // library is static: its resources need an explicit initialisation).
