@@ -62,7 +62,7 @@ model::RobotDescription calibratedTwin(const model::RobotDescription& descriptio
 // paper. A horizontal platform at the stroke-feasible heights of CF1 lies within 1.3 deg (OTS) of
 // the Type II singularity margin, and a stale 25 kg estimate when the payload comes off drives it
 // into the singularity (docs/experiment.md); here the central limb is near vertical (the payload
-// loads the external limbs as little as the paper's PD+G column implies) and theta = 12 deg keeps
+// loads the external limbs about as little as the paper's PD+G column implies) and theta = 12 deg keeps
 // the margin, as the lab's own identification trajectories at x = 0.1 m do (theta 11-20 deg).
 model::Pose paperExperimentCentre();
 
