@@ -329,15 +329,38 @@ TEST(SessionTrends, RangeOfMotionIsThePeakToPeakOfTheMeasuredPose)
     samples[1].pose = {-0.09, 0.74, 0.10, 0.02};
     samples[2].pose = {0.11, 0.71, -0.02, 0.00};
     SessionTrendPoint point;
+    EXPECT_TRUE(needsSamples(point));
+    measure(point, std::span<const telemetry::Sample>(samples.data(), 0));
     EXPECT_FALSE(hasRange(point));
-    measureRange(point, std::span<const telemetry::Sample>(samples.data(), 0));
-    EXPECT_FALSE(hasRange(point));
-    measureRange(point, samples);
+    measure(point, samples);
     ASSERT_TRUE(hasRange(point));
+    EXPECT_FALSE(needsSamples(point));
+    EXPECT_FALSE(point.lachmanMm.has_value()); // not a Lachman test
     EXPECT_NEAR(point.rangeXMm.value_or(0.0), 200.0, 1e-9);
     EXPECT_NEAR(point.rangeZMm.value_or(0.0), 40.0, 1e-9);
     EXPECT_NEAR(point.rangeThetaDeg.value_or(0.0), 0.12 * 180.0 / 3.14159265358979323846, 1e-9);
     EXPECT_NEAR(point.rangePsiDeg.value_or(0.0), 0.07 * 180.0 / 3.14159265358979323846, 1e-9);
+}
+
+TEST(SessionTrends, ALachmanDisplacementIsMeasuredInTheTestStage)
+{
+    std::vector<telemetry::Sample> samples(5);
+    samples[0].pose = {0.00, 0.70, 0.0, 0.0}; // set-up: moves 30 mm, not part of the test
+    samples[1].pose = {0.03, 0.70, 0.0, 0.0};
+    samples[1].stage = 1;
+    samples[2].pose = {0.033, 0.704, 0.0, 0.0};
+    samples[2].stage = 1;
+    samples[3].pose = {0.0318, 0.7024, 0.0, 0.0};
+    samples[3].stage = 1;
+    samples[4].pose = {0.00, 0.70, 0.0, 0.0};
+    samples[4].stage = 2;
+    SessionTrendPoint point;
+    point.lachman = true;
+    point.rangeXMm = 1.0; // the summary had the range: only the displacement is missing
+    ASSERT_TRUE(needsSamples(point));
+    measure(point, samples);
+    EXPECT_NEAR(point.lachmanMm.value_or(0.0), 5.0, 1e-9);
+    EXPECT_DOUBLE_EQ(point.rangeXMm.value_or(0.0), 1.0);
 }
 
 TEST(SessionTrends, SummaryValuesAreReadInDisplayUnitsAndMissingOnesStayEmpty)
@@ -346,12 +369,13 @@ TEST(SessionTrends, SummaryValuesAreReadInDisplayUnitsAndMissingOnesStayEmpty)
     s.id = 7;
     s.startedAt = "2026-03-01T10:00:00.000Z";
     s.legMassKg = 4.5;
-    s.summary = R"({"overall": {"mae_mm": [0.5, 3.25, 1.0, 2.0]}, "lachman": {"displacement_m": 0.0072}})";
+    s.summary = R"({"exercise": "lachman", "overall": {"mae_mm": [0.5, 3.25, 1.0, 2.0]}, "lachman": {"displacement_m": 0.0072}})";
     const SessionTrendPoint p = trendPointOf(s);
     EXPECT_TRUE(p.startedAt.isValid());
     EXPECT_DOUBLE_EQ(p.legMassKg.value_or(0.0), 4.5);
     EXPECT_DOUBLE_EQ(p.trackingErrorMm.value_or(0.0), 3.25);
     EXPECT_NEAR(p.lachmanMm.value_or(0.0), 7.2, 1e-12);
+    EXPECT_TRUE(p.lachman);
     EXPECT_FALSE(hasRange(p));
 
     s.summary.clear();

@@ -173,27 +173,27 @@ bool PatientHistoryView::showPatient(const clinical::PatientRecord& patient, boo
         message_->show();
     }
     trend_ = trendOf(sessions);
-    measureMissingRanges(sessions);
+    measureFromRecordings(sessions);
     model_->setSessions(std::move(sessions));
     table_->resizeColumnsToContents();
     plotTrends();
     return ok;
 }
 
-void PatientHistoryView::measureMissingRanges(const std::vector<clinical::SessionRecord>& sessions)
+void PatientHistoryView::measureFromRecordings(const std::vector<clinical::SessionRecord>& sessions)
 {
     // Newest first, and a bound on how many recordings are read, so that a long history opens quickly.
     std::size_t read = 0;
     for (auto point = trend_.rbegin(); point != trend_.rend() && read < kMaxSessionsMeasured; ++point) {
         const auto session = std::find_if(sessions.begin(), sessions.end(),
                                           [&](const clinical::SessionRecord& s) { return s.id == point->sessionId; });
-        if (hasRange(*point) || session == sessions.end() || session->samples == 0) {
+        if (!needsSamples(*point) || session == sessions.end() || session->samples == 0) {
             continue;
         }
         ++read;
         try {
             const std::vector<telemetry::Sample> samples = history_.samples(point->sessionId, {});
-            measureRange(*point, samples);
+            measure(*point, samples);
         } catch (const ServiceError&) {
             // A session whose signals cannot be read has no range in the trend; the table still lists it.
         }

@@ -41,7 +41,7 @@ signals:
     void backRequested();
 
 private:
-    void measureMissingRanges(const std::vector<clinical::SessionRecord>& sessions);
+    void measureFromRecordings(const std::vector<clinical::SessionRecord>& sessions);
     void plotTrends();
 
     static constexpr std::size_t kMaxSessionsMeasured = 12;

@@ -71,6 +71,7 @@ SessionTrendPoint trendPointOf(const clinical::SessionRecord& session)
     p.rangeThetaDeg = numberAt(range, "theta_rad", kDegreesPerRadian);
     p.rangePsiDeg = numberAt(range, "psi_rad", kDegreesPerRadian);
     p.lachmanMm = numberAt(summary.value(QLatin1String("lachman")).toObject(), "displacement_m", 1000.0);
+    p.lachman = summary.value(QLatin1String("exercise")).toString() == QLatin1String("lachman");
     return p;
 }
 
@@ -79,24 +80,49 @@ bool hasRange(const SessionTrendPoint& point) noexcept
     return point.rangeXMm || point.rangeZMm || point.rangeThetaDeg || point.rangePsiDeg;
 }
 
-void measureRange(SessionTrendPoint& point, std::span<const telemetry::Sample> samples)
+bool needsSamples(const SessionTrendPoint& point) noexcept
+{
+    return !hasRange(point) || (point.lachman && !point.lachmanMm);
+}
+
+void measure(SessionTrendPoint& point, std::span<const telemetry::Sample> samples)
 {
     if (samples.empty()) {
         return;
     }
-    std::array<double, 4> low = samples.front().pose;
-    std::array<double, 4> high = low;
-    for (const telemetry::Sample& s : samples) {
-        for (std::size_t i = 0; i < 4; ++i) {
-            low[i] = std::min(low[i], s.pose[i]);
-            high[i] = std::max(high[i], s.pose[i]);
+    if (!hasRange(point)) {
+        std::array<double, 4> low = samples.front().pose;
+        std::array<double, 4> high = low;
+        for (const telemetry::Sample& s : samples) {
+            for (std::size_t i = 0; i < 4; ++i) {
+                low[i] = std::min(low[i], s.pose[i]);
+                high[i] = std::max(high[i], s.pose[i]);
+            }
+        }
+        constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+        point.rangeXMm = (high[0] - low[0]) * 1000.0;
+        point.rangeZMm = (high[1] - low[1]) * 1000.0;
+        point.rangeThetaDeg = (high[2] - low[2]) * kDegreesPerRadian;
+        point.rangePsiDeg = (high[3] - low[3]) * kDegreesPerRadian;
+    }
+    if (point.lachman && !point.lachmanMm) {
+        // The test stage moves the platform along the anterior direction only (in the x-z plane).
+        constexpr std::int32_t kTestStage = 1;
+        const telemetry::Sample* start = nullptr;
+        double reached = 0.0;
+        for (const telemetry::Sample& s : samples) {
+            if (s.stage != kTestStage) {
+                continue;
+            }
+            if (start == nullptr) {
+                start = &s;
+            }
+            reached = std::max(reached, std::hypot(s.pose[0] - start->pose[0], s.pose[1] - start->pose[1]));
+        }
+        if (start != nullptr) {
+            point.lachmanMm = reached * 1000.0;
         }
     }
-    constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
-    point.rangeXMm = (high[0] - low[0]) * 1000.0;
-    point.rangeZMm = (high[1] - low[1]) * 1000.0;
-    point.rangeThetaDeg = (high[2] - low[2]) * kDegreesPerRadian;
-    point.rangePsiDeg = (high[3] - low[3]) * kDegreesPerRadian;
 }
 
 std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord>& sessions)

@@ -8,7 +8,8 @@
 // tracking error: overall.mae_mm or tracking_mae_mm (per actuator: the largest is plotted);
 // range of motion: range_of_motion.{x_m, z_m, theta_rad, psi_rad} (peak-to-peak of the measured
 // pose; when the summary has none, the history measures it from the recorded samples);
-// Lachman: lachman.displacement_m (the anterior translation reached).
+// Lachman: lachman.displacement_m (the anterior translation reached; when absent from a Lachman
+// session's summary, the largest x-z distance of the measured pose from where the test stage began).
 
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
@@ -31,12 +32,16 @@ struct SessionTrendPoint {
     std::optional<double> rangeThetaDeg;
     std::optional<double> rangePsiDeg;
     std::optional<double> lachmanMm;        // anterior displacement reached
+    bool lachman = false;                   // a Lachman test (summary.exercise)
 };
 
 SessionTrendPoint trendPointOf(const clinical::SessionRecord& session);
 bool hasRange(const SessionTrendPoint& point) noexcept;
-// The peak-to-peak range of the measured pose over SAMPLES (no change when there are none).
-void measureRange(SessionTrendPoint& point, std::span<const telemetry::Sample> samples);
+// Whether measure() would add anything from the recorded samples.
+bool needsSamples(const SessionTrendPoint& point) noexcept;
+// Fills what the summary lacked from the recorded SAMPLES: the peak-to-peak range of the measured
+// pose and, for a Lachman test, the displacement reached in its test stage (1). No change without samples.
+void measure(SessionTrendPoint& point, std::span<const telemetry::Sample> samples);
 // Oldest first, sessions without a start time left out.
 std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord>& sessions);
 
