@@ -188,7 +188,8 @@ public:
                      reflected_.cwiseProduct(path_.qDDot[k]) +
                      gains_.kp.cwiseProduct(qRef - q) + gains_.kd.cwiseProduct(qRefDot - qDot);
         telemetry::Sample& s = output.sample;
-        s.flags = path_.flags[k];
+        lost_ = lost_ || (q - qRef).cwiseAbs().maxCoeff() > gains_.trackingErrorMax;
+        s.flags = path_.flags[k] | (lost_ ? std::uint32_t{telemetry::kFlagFault} : 0u);
         s.stage = path_.segment[k];
         for (int i = 0; i < model::kActuatorCount; ++i) {
             const auto j = static_cast<std::size_t>(i);
@@ -214,6 +215,7 @@ private:
     model::ActuatorVector qPrevious_ = model::ActuatorVector::Zero();
     model::ActuatorVector qDot_ = model::ActuatorVector::Zero();
     bool first_ = true;
+    bool lost_ = false;
 };
 
 } // namespace
@@ -322,7 +324,9 @@ TrackingGains identificationGains(const model::RobotDescription& believed)
                                 model::Body::Platform}) {
         movingMass += believed.bodies[static_cast<std::size_t>(b)].mass;
     }
-    TrackingGains gains{believed.labGains.kp, believed.labGains.kd};
+    TrackingGains gains;
+    gains.kp = believed.labGains.kp;
+    gains.kd = believed.labGains.kd;
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const double inertia = believed.drives[static_cast<std::size_t>(i)].reflectedInertia + movingMass;
         gains.kd[i] = std::max(gains.kd[i], 2.0 * std::sqrt(gains.kp[i] * inertia));

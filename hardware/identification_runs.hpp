@@ -66,6 +66,10 @@ FrictionProtocol frictionProtocol(const model::RobotDescription& description, co
 struct TrackingGains {
     model::ActuatorVector kp = model::ActuatorVector::Zero(); // N/m
     model::ActuatorVector kd = model::ActuatorVector::Zero(); // N s/m
+    // A tracking error above this (m) on any actuator means the twin lost the path (next to a
+    // singularity it may even change assembly mode): that sample and every later one of the run are
+    // flagged kFlagFault, as the safety supervisor's tracking trip would end the exercise.
+    double trackingErrorMax = 0.01;
 };
 
 // The lab's PD+G stiffnesses (robot-model.md "Gains": about five times the paper's, so that the

@@ -20,6 +20,7 @@
 #include "core/model/gravity_parameter_names.hpp"
 #include "core/model/gravity_regressor.hpp"
 #include "core/model/robot_description_loader.hpp"
+#include "core/telemetry/sample.hpp"
 #include "hardware/identification_runs.hpp"
 #include "hardware/paper_experiment.hpp"
 
@@ -347,6 +348,12 @@ void twinData(const Arguments& args, IdentificationData& data, const std::string
         friction[i].coulomb = (*data.friction)[i].coulomb;
         friction[i].viscous = (*data.friction)[i].viscous;
     }
+    // The trajectories are tracked with the friction just identified: the description's may be far
+    // off (25 N against the calibrated twin's 5 N), and at a reversal next to CF1's singularity the
+    // difference, fed forward, pushes the platform along its weakly held direction until the twin
+    // loses the path (the lab's TRR8 at x = -0.2 m, psi = 10 deg).
+    model::RobotDescription tracked = believed;
+    tracked.friction = friction;
 
     const std::vector<std::vector<model::Pose>> set = trajectorySet(which, static_cast<int>(repetitions));
     identification::StackedData all;
@@ -358,7 +365,15 @@ void twinData(const Arguments& args, IdentificationData& data, const std::string
         }
         try {
             const hardware::ReferencePath path = hardware::poseReference(believed.geometry, set[k], 0.01);
-            identification::RecordedRun run = hardware::runOnTwin(settings, believed, path, gains);
+            identification::RecordedRun run = hardware::runOnTwin(settings, tracked, path, gains);
+            const auto lost = std::find_if(run.begin(), run.end(), [](const identification::RecordedSample& s) {
+                return (s.flags & telemetry::kFlagFault) != 0u;
+            });
+            if (lost != run.end()) {
+                std::cerr << name << ": the twin lost the path (tracking error above "
+                          << 1000.0 * gains.trackingErrorMax << " mm) at t = " << lost->t
+                          << " s; the rest of this trajectory is left out\n";
+            }
             addNoise(run, noise, rng);
             append(all, identification::stackGravityData(believed.geometry, believed.limits, run, friction, believed.drives,
                                                          path.pose.front(), stacking));

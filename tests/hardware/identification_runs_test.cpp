@@ -93,6 +93,56 @@ identification::StackedData trrOnTwin(const hardware::SimRobotSettings& twin, co
     return all;
 }
 
+TEST(IdentificationRuns, HoldReferenceRestsAtEveryPoseAndMovesBetweenThem)
+{
+    const model::RobotDescription d = model::defaultRobotDescription();
+    const std::vector<model::Pose> poses{model::Pose(0.0, 0.70, 0.1, 0.0), model::Pose(0.02, 0.71, 0.1, 0.0),
+                                         model::Pose(0.02, 0.71, 0.15, 0.05)};
+    const hardware::ReferencePath path = hardware::holdReference(d.geometry, poses, 0.01, 0.02, 1.0);
+    std::size_t holds = 0, runs = 0;
+    for (std::size_t k = 0; k < path.q.size(); ++k) {
+        if ((path.flags[k] & telemetry::kFlagHold) != 0u) {
+            ++holds;
+            EXPECT_EQ(path.qDot[k], model::ActuatorVector::Zero());
+        }
+        const bool holdStarts =
+            k > 0 && (path.flags[k] & telemetry::kFlagHold) != 0u && (path.flags[k - 1] & telemetry::kFlagHold) == 0u;
+        runs += holdStarts ? 1 : 0;
+    }
+    EXPECT_EQ(holds, 300u) << "three holds of 1 s at 100 Hz";
+    EXPECT_EQ(runs, 2u);
+    EXPECT_LT((path.pose.back() - poses.back()).norm(), 1e-12);
+    EXPECT_THROW((void)hardware::holdReference(d.geometry, {}, 0.01, 0.02, 1.0), std::invalid_argument);
+}
+
+TEST(IdentificationRuns, FrictionProtocolCoversEveryActuatorBothWaysAndRejectsBadOptions)
+{
+    const model::RobotDescription d = model::defaultRobotDescription();
+    const hardware::FrictionProtocol protocol = hardware::frictionProtocol(d);
+    ASSERT_EQ(protocol.segments.size(), 4u * 4u * 2u);
+    for (std::size_t s = 0; s < protocol.segments.size(); ++s) {
+        EXPECT_EQ(protocol.segments[s].actuator, static_cast<int>(s / 8));
+        EXPECT_EQ(protocol.segments[s].speed > 0.0, s % 2 == 0);
+    }
+    // Inside a segment, only its actuator moves, at the segment's speed.
+    for (std::size_t k = 0; k < protocol.path.q.size(); ++k) {
+        const int s = protocol.path.segment[k];
+        if (s >= 0) {
+            const auto& segment = protocol.segments[static_cast<std::size_t>(s)];
+            EXPECT_NEAR(protocol.path.qDot[k][segment.actuator], segment.speed, 1e-12);
+            EXPECT_NEAR(protocol.path.qDot[k].cwiseAbs().sum(), std::abs(segment.speed), 1e-12);
+        }
+    }
+    hardware::FrictionProtocolOptions o;
+    o.speeds = {0.01};
+    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument);
+    o.speeds = {0.01, 0.5};
+    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument) << "too fast for the stroke";
+    o = {};
+    o.amplitude = 0.2;
+    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument) << "leaves the stroke or the workspace";
+}
+
 struct Identified {
     identification::BaseParameterSet base;
     Eigen::VectorXd baseValues;        // least squares on W_base
