@@ -3,7 +3,7 @@
 #include "database/database_error.hpp"
 
 #include <bit>
-#include <cstring>
+#include <cstdint>
 
 namespace genu::database {
 
@@ -30,26 +30,46 @@ auto channelPointer(SampleType& s, std::size_t c) noexcept -> decltype(&s.t)
     return &s.sigma[c - telemetry::kMaxEstimated];
 }
 
-// Appends N values of WIDTH bytes each, byte-shuffled.
-void putShuffled(QByteArray& out, const unsigned char* values, std::size_t n, std::size_t width)
+// Writes N values of WIDTH bytes each (little-endian in the low bytes of VALUES) to DST,
+// byte-shuffled; with delta, each XORed with its predecessor first.
+void putShuffled(unsigned char* dst, const std::uint64_t* values, std::size_t n, std::size_t width, bool delta) noexcept
 {
-    const auto start = static_cast<std::size_t>(out.size());
-    out.resize(static_cast<qsizetype>(start + n * width));
-    auto* dst = reinterpret_cast<unsigned char*>(out.data()) + start;
-    for (std::size_t b = 0; b < width; ++b) {
-        for (std::size_t i = 0; i < n; ++i) {
-            dst[b * n + i] = values[i * width + b];
+    std::uint64_t previous = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t v = delta ? values[i] ^ previous : values[i];
+        previous = values[i];
+        for (std::size_t b = 0; b < width; ++b) {
+            dst[b * n + i] = static_cast<unsigned char>(v >> (8 * b));
         }
     }
 }
 
-void getShuffled(const unsigned char* src, unsigned char* values, std::size_t n, std::size_t width)
+void getShuffled(const unsigned char* src, std::uint64_t* values, std::size_t n, std::size_t width, bool delta) noexcept
 {
-    for (std::size_t b = 0; b < width; ++b) {
-        for (std::size_t i = 0; i < n; ++i) {
-            values[i * width + b] = src[b * n + i];
+    std::uint64_t previous = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t v = 0;
+        for (std::size_t b = 0; b < width; ++b) {
+            v |= static_cast<std::uint64_t>(src[b * n + i]) << (8 * b);
         }
+        values[i] = delta ? v ^ previous : v;
+        previous = values[i];
     }
+}
+
+std::uint64_t bits(double v) noexcept
+{
+    return std::bit_cast<std::uint64_t>(v);
+}
+
+std::uint64_t bits(std::int32_t v) noexcept
+{
+    return static_cast<std::uint32_t>(v);
+}
+
+std::uint64_t bits(std::uint32_t v) noexcept
+{
+    return v;
 }
 
 constexpr std::size_t kBytesPerSample = 8 + kRealChannels * 8 + 3 * 4;
@@ -91,66 +111,71 @@ const std::vector<std::string>& sampleColumnNames()
 QByteArray encodeSamples(std::span<const telemetry::Sample> samples)
 {
     const std::size_t n = samples.size();
-    QByteArray raw;
-    raw.reserve(static_cast<qsizetype>(n * kBytesPerSample));
-    std::vector<unsigned char> column(n * 8);
+    QByteArray raw(static_cast<qsizetype>(n * kBytesPerSample), Qt::Uninitialized);
+    auto* dst = reinterpret_cast<unsigned char*>(raw.data());
+    std::vector<std::uint64_t> column(n);
     for (std::size_t i = 0; i < n; ++i) {
-        std::memcpy(&column[i * 8], &samples[i].tick, 8);
+        column[i] = samples[i].tick;
     }
-    putShuffled(raw, column.data(), n, 8);
+    putShuffled(dst, column.data(), n, 8, true);
+    dst += n * 8;
     for (std::size_t c = 0; c < kRealChannels; ++c) {
         for (std::size_t i = 0; i < n; ++i) {
-            std::memcpy(&column[i * 8], channelPointer(samples[i], c), 8);
+            column[i] = bits(*channelPointer(samples[i], c));
         }
-        putShuffled(raw, column.data(), n, 8);
+        putShuffled(dst, column.data(), n, 8, true);
+        dst += n * 8;
     }
     for (int field = 0; field < 3; ++field) {
         for (std::size_t i = 0; i < n; ++i) {
             const telemetry::Sample& s = samples[i];
-            const void* src = field == 0 ? static_cast<const void*>(&s.estimatedCount)
-                            : field == 1 ? static_cast<const void*>(&s.stage)
-                                         : static_cast<const void*>(&s.flags);
-            std::memcpy(&column[i * 4], src, 4);
+            column[i] = field == 0 ? bits(s.estimatedCount) : field == 1 ? bits(s.stage) : bits(s.flags);
         }
-        putShuffled(raw, column.data(), n, 4);
+        putShuffled(dst, column.data(), n, 4, true);
+        dst += n * 4;
     }
     return qCompress(raw, 1);
 }
 
 std::vector<telemetry::Sample> decodeSamples(const QByteArray& data, int encoding, std::size_t count)
 {
-    if (encoding != kSampleEncoding) {
+    if (encoding != kSampleEncodingPlain && encoding != kSampleEncodingXorDelta) {
         throw DatabaseError(ErrorKind::Corrupt, "sample chunk in unknown encoding " + std::to_string(encoding));
     }
+    const bool delta = encoding == kSampleEncodingXorDelta;
     const QByteArray raw = qUncompress(data);
     if (static_cast<std::size_t>(raw.size()) != count * kBytesPerSample) {
         throw DatabaseError(ErrorKind::Corrupt, "sample chunk of " + std::to_string(count) + " samples has " +
                                                     std::to_string(raw.size()) + " bytes after decompression");
     }
     std::vector<telemetry::Sample> out(count);
-    std::vector<unsigned char> column(count * 8);
+    std::vector<std::uint64_t> column(count);
     const auto* src = reinterpret_cast<const unsigned char*>(raw.constData());
-    getShuffled(src, column.data(), count, 8);
+    getShuffled(src, column.data(), count, 8, delta);
     src += count * 8;
     for (std::size_t i = 0; i < count; ++i) {
-        std::memcpy(&out[i].tick, &column[i * 8], 8);
+        out[i].tick = column[i];
     }
     for (std::size_t c = 0; c < kRealChannels; ++c) {
-        getShuffled(src, column.data(), count, 8);
+        getShuffled(src, column.data(), count, 8, delta);
         src += count * 8;
         for (std::size_t i = 0; i < count; ++i) {
-            std::memcpy(channelPointer(out[i], c), &column[i * 8], 8);
+            *channelPointer(out[i], c) = std::bit_cast<double>(column[i]);
         }
     }
     for (int field = 0; field < 3; ++field) {
-        getShuffled(src, column.data(), count, 4);
+        getShuffled(src, column.data(), count, 4, delta);
         src += count * 4;
         for (std::size_t i = 0; i < count; ++i) {
             telemetry::Sample& s = out[i];
-            void* dst = field == 0 ? static_cast<void*>(&s.estimatedCount)
-                      : field == 1 ? static_cast<void*>(&s.stage)
-                                   : static_cast<void*>(&s.flags);
-            std::memcpy(dst, &column[i * 4], 4);
+            const auto low = static_cast<std::uint32_t>(column[i]);
+            if (field == 0) {
+                s.estimatedCount = static_cast<std::int32_t>(low);
+            } else if (field == 1) {
+                s.stage = static_cast<std::int32_t>(low);
+            } else {
+                s.flags = low;
+            }
         }
     }
     return out;
