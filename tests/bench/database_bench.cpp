@@ -1,19 +1,29 @@
-// Clinic-data figures of issue 6 on SQLite: recorder throughput for a 1 kHz session with every
-// channel (target >= 50x real time), database bytes per session-minute at 100 Hz and 1 kHz, and
-// the time to open a patient's history of 1,000 sessions (target < 100 ms). Baseline in the same
-// run: encoding the same samples without the database.
+// Clinic-data figures of issue 6: recorder throughput for a 1 kHz session with every channel
+// (target >= 50x real time on SQLite), database bytes per session-minute at 100 Hz and 1 kHz, on
+// SQLite and on PostgreSQL (a server the bench starts in a temporary directory, as the database
+// tests do, with fsync on: its figures include the commit's flush; skipped with the reason when
+// no PostgreSQL is installed), and the time to open a patient's history of 1,000 sessions (target
+// < 100 ms). Baseline in the same run: encoding the same samples without the database.
 #include "database/clinic_database.hpp"
+#include "database/connection.hpp"
 #include "database/sample_codec.hpp"
 #include "database/session_recorder.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
+#include <pwd.h>
+#include <stdexcept>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -65,11 +75,16 @@ struct BenchDatabase {
     database::Actor therapist;
     database::SessionStart start;
 
-    BenchDatabase()
+    // A new SQLite file in a temporary directory, or the given (empty) server database.
+    explicit BenchDatabase(std::optional<database::ConnectionSettings> server = std::nullopt)
     {
-        std::string pattern = (std::filesystem::temp_directory_path() / "genu-bench-db-XXXXXX").string();
-        dir = ::mkdtemp(pattern.data());
-        settings = database::ConnectionSettings::fromUrl(dir + "/bench.db");
+        if (server) {
+            settings = *server;
+        } else {
+            std::string pattern = (std::filesystem::temp_directory_path() / "genu-bench-db-XXXXXX").string();
+            dir = ::mkdtemp(pattern.data());
+            settings = database::ConnectionSettings::fromUrl(dir + "/bench.db");
+        }
         database::DatabaseOptions o;
         o.passwordCost = database::PasswordCost::Minimum;
         db = database::ClinicDatabase::initialise(settings, "admin", "admin-password-1", o);
@@ -95,15 +110,125 @@ struct BenchDatabase {
     ~BenchDatabase()
     {
         db.reset();
-        std::error_code ignored;
-        std::filesystem::remove_all(dir, ignored);
+        if (!dir.empty()) {
+            std::error_code ignored;
+            std::filesystem::remove_all(dir, ignored);
+        }
     }
+    bool sqlite() const noexcept { return settings.driver == database::Driver::Sqlite; }
+    // SQLite: the file and its WAL; PostgreSQL: the samples' table with its TOAST data and indexes.
     std::uintmax_t bytes() const
     {
+        if (!sqlite()) {
+            database::Query q(db->connection(), QStringLiteral("SELECT pg_total_relation_size('sample_chunks')"));
+            q.exec("measuring the samples table");
+            return q.next() ? static_cast<std::uintmax_t>(q.integer(0)) : 0;
+        }
         std::error_code ignored;
         return std::filesystem::file_size(settings.path, ignored) + std::filesystem::file_size(settings.path + "-wal", ignored);
     }
-    void checkpoint() { db->connection().execute(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"), "checkpoint"); }
+    void checkpoint()
+    {
+        if (sqlite()) {
+            db->connection().execute(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"), "checkpoint");
+        }
+    }
+};
+
+// A PostgreSQL server of the bench's own: initdb + pg_ctl of the newest PostgreSQL installed, in a
+// temporary directory, on a unix socket only, as the `postgres` user when run as root (PostgreSQL
+// refuses root). fsync stays on, as on a clinic's server.
+class BenchPostgres {
+public:
+    static BenchPostgres& instance()
+    {
+        static BenchPostgres server;
+        return server;
+    }
+    // Why there is no server, empty when it runs.
+    const std::string& unavailable() const noexcept { return unavailable_; }
+
+    database::ConnectionSettings createDatabase()
+    {
+        database::ConnectionSettings admin;
+        admin.driver = database::Driver::Postgresql;
+        admin.host = dir_;
+        admin.user = "genu";
+        admin.database = "postgres";
+        const std::string name = "genu_bench_" + std::to_string(++databases_);
+        {
+            database::Connection c(admin, database::OpenMode::Existing);
+            c.execute(QString::fromStdString("CREATE DATABASE " + name), "creating a bench database");
+        }
+        admin.database = name;
+        return admin;
+    }
+
+    ~BenchPostgres()
+    {
+        if (running_) {
+            run(bin_ + "/pg_ctl -D " + dir_ + "/data -w -m fast stop");
+        }
+        if (!dir_.empty()) {
+            std::error_code ignored;
+            std::filesystem::remove_all(dir_, ignored);
+        }
+    }
+
+private:
+    BenchPostgres()
+    {
+        std::vector<std::string> candidates;
+        std::error_code ignored;
+        for (const auto& entry : std::filesystem::directory_iterator("/usr/lib/postgresql", ignored)) {
+            if (std::filesystem::exists(entry.path() / "bin" / "initdb")) {
+                candidates.push_back((entry.path() / "bin").string());
+            }
+        }
+        if (candidates.empty()) {
+            unavailable_ = "no PostgreSQL server installed (/usr/lib/postgresql/*/bin/initdb)";
+            return;
+        }
+        std::sort(candidates.begin(), candidates.end(), [](const std::string& a, const std::string& b) {
+            return a.size() != b.size() ? a.size() < b.size() : a < b;
+        });
+        bin_ = candidates.back();
+        std::string pattern = "/tmp/genu-bench-pg-XXXXXX";
+        if (::mkdtemp(pattern.data()) == nullptr) {
+            unavailable_ = "cannot create a temporary directory";
+            return;
+        }
+        dir_ = pattern;
+        if (::geteuid() == 0) {
+            const passwd* pg = ::getpwnam("postgres");
+            if (pg == nullptr || ::chown(dir_.c_str(), pg->pw_uid, pg->pw_gid) != 0) {
+                unavailable_ = "running as root without a `postgres` user to run the server as";
+                return;
+            }
+        }
+        if (!run(bin_ + "/initdb -D " + dir_ + "/data -U genu -A trust -E UTF8 --no-locale")) {
+            unavailable_ = "initdb failed (" + dir_ + "/setup.log)";
+            return;
+        }
+        if (!run(bin_ + "/pg_ctl -D " + dir_ + "/data -l " + dir_ + "/server.log -w -t 60 -o \"-k " + dir_ +
+                 " -c listen_addresses=''\" start")) {
+            unavailable_ = "pg_ctl start failed (" + dir_ + "/server.log)";
+            return;
+        }
+        running_ = true;
+    }
+
+    bool run(const std::string& command) const
+    {
+        const std::string as = ::geteuid() == 0 ? "/usr/sbin/runuser -u postgres -- " : "";
+        return std::system((as + command + " >>" + dir_ + "/setup.log 2>&1").c_str()) == 0;
+    }
+
+    std::string bin_;
+    std::string dir_;
+    std::string unavailable_;
+    bool running_ = false;
+    int databases_ = 0;
 };
 
 // Baseline: the chunk encoding alone, for the same 200-sample batches.
@@ -120,15 +245,14 @@ void BM_SampleEncoding(benchmark::State& state)
 }
 BENCHMARK(BM_SampleEncoding)->Unit(benchmark::kMicrosecond);
 
-// One minute of a 1 kHz session (or 100 Hz) through the recorder (WAL, synchronous=FULL). Second
-// argument 1: written as live, one transaction per 200 ms batch (bound by the commit's fsync);
-// 0: a backlog, as after the recorder fell behind, in transactions of up to 20,000 samples (the
-// rate at which it catches up, i.e. its throughput).
-void BM_RecorderSqlite(benchmark::State& state)
+// One minute of a 1 kHz session (or 100 Hz) through the recorder. Second argument 1: written as
+// live, one transaction per 200 ms batch (bound by the commit's flush); 0: a backlog, as after the
+// recorder fell behind, in transactions of up to 20,000 samples (the rate at which it catches up,
+// i.e. its throughput).
+void recorderMinute(benchmark::State& state, BenchDatabase& b)
 {
     const double rateHz = static_cast<double>(state.range(0));
     const auto n = static_cast<std::uint64_t>(60.0 * rateHz);
-    BenchDatabase b;
     b.start.rateHz = rateHz;
     std::vector<telemetry::Sample> minute;
     for (std::uint64_t k = 0; k < n; ++k) {
@@ -154,7 +278,7 @@ void BM_RecorderSqlite(benchmark::State& state)
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (stats.written != n) {
             state.SkipWithError("the recorder did not write every sample");
-            break;
+            return;
         }
         b.checkpoint();
         bytesPerMinute += static_cast<double>(b.bytes() - before);
@@ -165,7 +289,28 @@ void BM_RecorderSqlite(benchmark::State& state)
     state.counters["realtime_factor"] = (samples / rateHz) / seconds;
     state.counters["bytes_per_session_minute"] = bytesPerMinute / static_cast<double>(sessions);
 }
+
+// SQLite: WAL, synchronous=FULL.
+void BM_RecorderSqlite(benchmark::State& state)
+{
+    BenchDatabase b;
+    recorderMinute(state, b);
+}
 BENCHMARK(BM_RecorderSqlite)->Args({100, 1})->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+void BM_RecorderPostgresql(benchmark::State& state)
+{
+    BenchPostgres& server = BenchPostgres::instance();
+    if (!server.unavailable().empty()) {
+        state.SkipWithError(("PostgreSQL: " + server.unavailable()).c_str());
+        for (auto _ : state) {
+        }
+        return;
+    }
+    BenchDatabase b(server.createDatabase());
+    recorderMinute(state, b);
+}
+BENCHMARK(BM_RecorderPostgresql)->Args({100, 1})->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // A patient's history: the session list of one patient with 1,000 sessions.
 void BM_PatientHistory1000Sessions(benchmark::State& state)
