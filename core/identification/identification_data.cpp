@@ -133,13 +133,14 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
     if (!(options.minSpeed >= 0.0)) {
         throw std::invalid_argument("the speed threshold must not be negative");
     }
+    if (!(options.maxAcceleration > 0.0)) {
+        throw std::invalid_argument("the acceleration bound must be positive");
+    }
     checkFinite(run);
     const std::vector<model::ActuatorVector> velocities = estimateVelocities(run, options.velocityHalfWindow);
-    const std::vector<model::ActuatorVector> accelerations =
-        options.subtractDriveInertia ? estimateAccelerations(run, options.velocityHalfWindow)
-                                     : std::vector<model::ActuatorVector>(run.size(), model::ActuatorVector::Zero());
+    const std::vector<model::ActuatorVector> accelerations = estimateAccelerations(run, options.velocityHalfWindow);
     model::ActuatorVector reflected = model::ActuatorVector::Zero();
-    for (int i = 0; i < model::kActuatorCount; ++i) {
+    for (int i = 0; options.subtractDriveInertia && i < model::kActuatorCount; ++i) {
         reflected[i] = drives[static_cast<std::size_t>(i)].reflectedInertia;
     }
     const std::vector<model::Pose> poses = estimatePoses(geometry, run, warmStart);
@@ -175,6 +176,10 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
                 continue;
             }
             if (!usable(k)) {
+                continue;
+            }
+            if (accelerations[k].cwiseAbs().maxCoeff() > options.maxAcceleration) {
+                ++data.samplesAccelerating;
                 continue;
             }
             if (counter++ % static_cast<std::size_t>(options.downsample) != 0) {

@@ -57,6 +57,10 @@ struct StackingOptions {
     // central drive's 500 kg turns 2 mm/s^2 of the TRR profiles into 1 N, a bias of about 1 % of the
     // moving mass). q_ddot by a local quadratic fit over the same window as the velocity.
     bool subtractDriveInertia = true;
+    // Samples where any actuator accelerates faster than this (m/s^2) are left out: the moving links'
+    // own inertia is not in the model, and a path that starts or stops abruptly (the lab's TRR files
+    // step from rest to 10 mm/s) makes the tracker's transient an inertial force of hundreds of N.
+    double maxAcceleration = 0.02;
 };
 
 struct StackedData {
@@ -66,6 +70,7 @@ struct StackedData {
     std::size_t samplesUsed = 0;// samples with at least one row kept
     std::size_t samplesWithoutPose = 0; // left out: forward kinematics did not converge (next to a singularity)
     std::size_t samplesNearSingularity = 0; // left out: near-singular by the limits' thresholds
+    std::size_t samplesAccelerating = 0;    // left out: above maxAcceleration
     std::vector<std::size_t> rowSample;   // sample index of each row
     std::vector<int> rowActuator;         // actuator of each row (0..3)
 };

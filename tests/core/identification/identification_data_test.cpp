@@ -150,6 +150,15 @@ TEST(IdentificationData, SelectionLeavesOutHoldsFaultsSlowActuatorsAndDownsample
     o.mode = identification::StackingMode::Static;
     EXPECT_EQ(identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o).samplesUsed, 1u)
         << "the last sample of the one hold";
+    // Accelerating samples (the moving links' inertia is not in the model) are left out.
+    identification::RecordedRun accelerating = rampRun(100, 0.01);
+    for (auto& s : accelerating) {
+        s.q[0] += 0.5 * 0.1 * s.t * s.t;
+    }
+    o.mode = identification::StackingMode::Moving;
+    const auto fast = identification::stackGravityData(d.geometry, d.limits, accelerating, d.friction, d.drives, d.homePose, o);
+    EXPECT_EQ(fast.samplesUsed, 0u);
+    EXPECT_EQ(fast.samplesAccelerating, 100u);
     // T = tau - F_f: the sign law at 10 mm/s.
     const double expected = 10.0 - (d.friction[0].coulomb + d.friction[0].viscous * 0.01);
     EXPECT_NEAR(all.t(0), expected, 1e-9);
