@@ -1,8 +1,16 @@
 // genu-cli session list | session show | session export (cli.md "clinic data"). `session run`
-// needs the real-time worker and comes with it.
+// needs the real-time worker and comes with it. The PDF report is the GUI's (ui/reports, through
+// the session history adapter), rendered offscreen.
 #include "app/cli/clinic_access.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/output_file.hpp"
+#ifdef GENU_CLI_HAS_REPORTS
+#include "app/common/clinic_settings.hpp"
+#include "app/gui/session_history_adapter.hpp"
+
+#include <QGuiApplication>
+#include <QSettings>
+#endif
 
 #include "core/json/json_writer.hpp"
 #include "database/json_text.hpp"
@@ -130,16 +138,41 @@ int runShow(const Arguments& args)
     });
 }
 
+#ifdef GENU_CLI_HAS_REPORTS
+// The report needs fonts, hence a QGuiApplication: the offscreen platform unless the caller chose one.
+int exportPdf(ClinicLogin& login, std::int64_t id, const database::TimeWindow& window, const std::string& output)
+{
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    int argc = 1;
+    char name[] = "genu-cli";
+    char* argv[] = {name, nullptr};
+    const QGuiApplication application(argc, argv);
+    // Fail on a missing session before anything is written.
+    login.db->sessions().get(login.actor, id);
+    gui::SignedInActor actor;
+    actor.signIn(login.actor);
+    const QSettings settings(QString::fromLatin1(app::kOrganizationName), QString::fromLatin1(app::kApplicationName));
+    gui::DatabaseSessionHistory history(*login.db, actor, settings.value(QString::fromLatin1(ui::kClinicNameSetting)).toString());
+    std::size_t pages = 0;
+    try {
+        pages = history.exportSession(id, ui::ExportFormat::Pdf, window, output);
+    } catch (const ui::ServiceError& e) {
+        throw badInput(e.what());
+    }
+    std::cerr << "genu-cli session export: report of session " << id << " (" << pages << " pages) written to " << output << "\n";
+    return 0;
+}
+#endif
+
 int runExport(const Arguments& args)
 {
     return withClinicErrors([&] {
         const std::int64_t id = sessionId(args);
         const std::string format = args.choice("format", {"csv", "json", "pdf"}, "");
         if (format.empty()) {
-            throw badInput("missing option --format (csv or json)");
-        }
-        if (format == "pdf") {
-            throw badInput("--format pdf: PDF reports are rendered by the GUI (genu); genu-cli exports csv and json");
+            throw badInput("missing option --format (csv, json or pdf)");
         }
         const std::string output = args.required("output");
         database::TimeWindow window{args.number("from"), args.number("to")};
@@ -147,6 +180,13 @@ int runExport(const Arguments& args)
             throw badInput("--from must not be after --to");
         }
         ClinicLogin login = openClinic(args);
+        if (format == "pdf") {
+#ifdef GENU_CLI_HAS_REPORTS
+            return exportPdf(login, id, window, output);
+#else
+            throw badInput("--format pdf: this genu-cli was built without the GUI libraries that render reports");
+#endif
+        }
         OutputFile file(output);
         const std::size_t rows = login.db->sessions().exportSession(
             login.actor, id, format == "csv" ? database::ExportFormat::Csv : database::ExportFormat::Json, window, file.stream());
@@ -175,9 +215,10 @@ Command sessionShowCommand()
 
 Command sessionExportCommand()
 {
-    return {{"session export", "export a session's signals (one row per tick) and events",
+    return {{"session export", "export a session's signals (one row per tick) and events, or its PDF report",
              clinicOptions({{"id", "N", "the session"},
-                            {"format", "csv|json", "CSV: header + one row per tick; JSON: session, events, columns, samples"},
+                            {"format", "csv|json|pdf", "CSV: header + one row per tick; JSON: session, events, columns, samples; "
+                                                       "PDF: the A4 session report"},
                             {"output", "FILE", "the output file (not left behind on failure)"},
                             {"from", "S", "start of the time window (s)"},
                             {"to", "S", "end of the time window (s)"}})},

@@ -3,6 +3,7 @@
 #include "app/common/clinic_settings.hpp"
 #include "app/common/data_locations.hpp"
 #include "app/gui/demo_clinic.hpp"
+#include "app/gui/session_history_adapter.hpp"
 #include "hardware/realtime_thread.hpp"
 #include "ui/shell/audit_page.hpp"
 #include "ui/shell/first_run_dialog.hpp"
@@ -11,6 +12,7 @@
 #include "ui/shell/preferences.hpp"
 #include "ui/shell/settings_page.hpp"
 #include "ui/shell/users_page.hpp"
+#include "ui/review/review_page.hpp"
 
 #include <Eigen/Core>
 #include <comedilib.h>
@@ -343,7 +345,7 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
         std::fprintf(stderr, "genu: --screenshot: cannot create the directory %s\n", directory.toLocal8Bit().constData());
         return 2;
     }
-    DemoClinic demo;
+    DemoClinic demo(options.screenshotSessions ? DemoContent::WithSessions : DemoContent::RecordsOnly);
     Application application(qt, demo.db(), demo.settings(), options);
     QStringList written;
     const auto write = [&](QWidget& widget, const QString& id) {
@@ -394,6 +396,14 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
 void Application::addPages()
 {
     [[maybe_unused]] database::ClinicDatabase& db = connection_.database();
+
+    // Review (review helper): recorded sessions, re-analysis and reports.
+    {
+        auto& history = keep(std::make_unique<DatabaseSessionHistory>(db, actor_, settings_.value(QString::fromLatin1(ui::kClinicNameSetting)).toString()));
+        auto* review = new ui::ReviewPage(history);
+        window_.addPage(QStringLiteral("review"), ui::ReviewPage::tr("Review"), review,
+                        {clinical::Role::Therapist, clinical::Role::Researcher});
+    }
 }
 
 } // namespace genu::gui

@@ -145,11 +145,6 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
         ++lines;
     }
     EXPECT_EQ(lines, 1 + 101);
-    const std::string pdf = dir_.file("session.pdf");
-    r = cli({"session", "export", "--db", url_, "--user", "therapist", "--id", id, "--format", "pdf", "--output", pdf},
-            test::kTherapistPassword);
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_FALSE(std::filesystem::exists(pdf));
     const std::string missing = dir_.file("none.json");
     r = cli({"session", "export", "--db", url_, "--user", "therapist", "--id", "999", "--format", "json", "--output", missing},
             test::kTherapistPassword);

@@ -1,0 +1,119 @@
+#pragma once
+
+// A session recorded the way the session runner records it (repository row, SessionRecorder
+// thread, events, finish), with samples whose every value is known: CF1 moving slowly around its
+// home pose, the force exactly the gravity of a leg 1.5 kg heavier in Phi_1 than the model's
+// (so that a replayed estimator has something to find), the recorded estimate held at the model's
+// value, stage 0 for the first half and 1 after, at 100 Hz.
+
+#include "core/control/reduced_model.hpp"
+#include "core/model/builtin_robot_description.hpp"
+#include "core/model/gravity_regressor.hpp"
+#include "core/model/inverse_kinematics.hpp"
+#include "core/model/robot_description_loader.hpp"
+#include "database/clinic_database.hpp"
+#include "database/session_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace genu::test {
+
+class VectorSampleSource : public telemetry::SampleSource {
+public:
+    explicit VectorSampleSource(std::vector<telemetry::Sample> samples) : samples_(std::move(samples)) {}
+    std::size_t drain(std::span<telemetry::Sample> out) noexcept override
+    {
+        const std::size_t n = std::min(out.size(), samples_.size() - next_);
+        std::copy_n(samples_.begin() + static_cast<std::ptrdiff_t>(next_), n, out.begin());
+        next_ += n;
+        return n;
+    }
+    std::size_t dropped() const noexcept override { return 0; }
+
+private:
+    std::vector<telemetry::Sample> samples_;
+    std::size_t next_ = 0;
+};
+
+inline constexpr double kRecordedRateHz = 100.0;
+// Phi_1 of the recorded plant above the model's (kg m).
+inline constexpr double kExtraFirstMoment = 1.5;
+
+inline std::vector<telemetry::Sample> recordedSamples(std::size_t count)
+{
+    const model::RobotDescription robot = model::parseRobotDescription(model::builtinRobotDescriptionJson());
+    const control::ReducedModel reduced = control::ReducedModel::fromDescription(robot, 1);
+    std::vector<telemetry::Sample> samples(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const double t = static_cast<double>(k) / kRecordedRateHz;
+        model::Pose pose = robot.homePose;
+        pose[0] += 0.03 * std::sin(0.7 * t);
+        pose[1] += 0.02 * std::sin(0.5 * t + 1.0);
+        pose[2] += 0.2 * std::sin(0.9 * t);
+        pose[3] += 0.1 * std::sin(0.3 * t + 0.5);
+        control::EstimatedRegressor K_E(4, 1);
+        Eigen::Vector4d gNe;
+        reduced.split(model::gravityRegressor(robot.geometry, pose), K_E, gNe);
+        const Eigen::Vector4d tau = K_E * (reduced.initialEstimate()[0] + kExtraFirstMoment) + gNe;
+        const model::ActuatorVector q = model::actuatorLengths(robot.geometry, pose);
+        telemetry::Sample& s = samples[k];
+        s.tick = k;
+        s.t = t;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const auto j = static_cast<Eigen::Index>(i);
+            s.pose[i] = pose[j];
+            s.tau[i] = tau[j];
+            s.q[i] = q[j];
+            s.e[i] = 0.001 * std::sin(t + static_cast<double>(i));
+            s.qRef[i] = q[j] - s.e[i];
+            s.qDot[i] = 0.01;
+        }
+        s.estimatedCount = 1;
+        s.thetaHat[0] = reduced.initialEstimate()[0];
+        s.sigma[0] = 0.01;
+        s.stage = k < count / 2 ? 0 : 1;
+    }
+    return samples;
+}
+
+// Records COUNT samples as a finished (completed) session of patient MRN; returns its id.
+inline std::int64_t recordSession(database::ClinicDatabase& db, const database::Actor& therapist,
+                                  const std::string& databasePath, const std::string& mrn, std::size_t count)
+{
+    clinical::PatientRecord p;
+    p.mrn = mrn;
+    p.givenName = "Ana";
+    p.familyName = "Ruiz";
+    p.birthDate = "1980-04-12";
+    p.sex = "f";
+    p.affectedSide = "right";
+    p.bodyMassKg = 68.0;
+    p.consent = true;
+    const std::int64_t patientId = db.patients().add(therapist, p);
+    clinical::SessionStart start;
+    start.patientId = patientId;
+    start.protocolVersionId = db.protocols().latest(therapist, "Tibial rotation").id;
+    start.side = "right";
+    start.rateHz = kRecordedRateHz;
+    start.robotDescription = std::string(model::builtinRobotDescriptionJson());
+    start.softwareVersion = "test";
+    start.estimator = "wls";
+    start.estimatorParameters = R"({"S": 400, "leg_mass_scale": {"offset": 0.5, "per_kg": 0.25}})";
+    start.gains = "{}";
+    const std::int64_t id = db.sessions().create(therapist, start);
+    VectorSampleSource source(recordedSamples(count));
+    database::SessionRecorder recorder(database::ConnectionSettings::fromUrl(databasePath), id, source);
+    recorder.start();
+    recorder.stop();
+    const double half = static_cast<double>(count / 2) / kRecordedRateHz;
+    db.sessions().addEvent(therapist, id, half, "stage", "none", "stage 1");
+    db.sessions().addEvent(therapist, id, 0.25 * half, "alarm", "high", "tracking error above 10 mm");
+    db.sessions().finish(therapist, id, clinical::SessionStatus::Completed, R"({"repetitions": 3, "leg_mass_kg": 4.1})");
+    return id;
+}
+
+} // namespace genu::test

@@ -1,0 +1,104 @@
+// The PDF session report through the adapter, as the review page and genu-cli export it: a valid
+// PDF of at least two pages, the patient identified for therapists and pseudonymised for
+// researchers, nothing left behind when the file cannot be written.
+#include "app/gui/session_history_adapter.hpp"
+#include "tests/ui/clinic_fixture.hpp"
+#include "tests/ui/recorded_session.hpp"
+#include "ui/reports/session_report.hpp"
+#include "ui/reports/session_summary.hpp"
+
+#include <QFile>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace genu::ui {
+namespace {
+
+QByteArray contents(const std::string& path)
+{
+    QFile f(QString::fromStdString(path));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// Page objects of the PDF: "/Type /Page" not followed by "s" (which would be the page tree).
+int pageObjects(const QByteArray& pdf)
+{
+    int n = 0;
+    for (qsizetype at = pdf.indexOf("/Type /Page"); at >= 0; at = pdf.indexOf("/Type /Page", at + 1)) {
+        n += pdf.mid(at + 11, 1) != "s" ? 1 : 0;
+    }
+    return n;
+}
+
+class SessionReportTest : public ::testing::Test {
+protected:
+    test::ClinicFixture clinic_;
+    gui::DatabaseSessionHistory history_{clinic_.db(), clinic_.actor(), QStringLiteral("Clínica Genu Valencia")};
+    std::int64_t sessionId_ = test::recordSession(clinic_.db(), clinic_.therapist(), clinic_.databasePath(), "MRN-P1", 3000);
+};
+
+TEST_F(SessionReportTest, ExportWritesAValidPdfOfSeveralPages)
+{
+    const std::string path = clinic_.directory().file("report.pdf");
+    const std::size_t pages = history_.exportSession(sessionId_, ExportFormat::Pdf, {}, path);
+    EXPECT_GE(pages, 2u);
+    const QByteArray pdf = contents(path);
+    ASSERT_TRUE(pdf.startsWith("%PDF-")) << pdf.left(16).toStdString();
+    EXPECT_TRUE(pdf.trimmed().endsWith("%%EOF"));
+    EXPECT_EQ(static_cast<std::size_t>(pageObjects(pdf)), pages);
+    EXPECT_GE(pageObjects(pdf), 2);
+    EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+}
+
+TEST_F(SessionReportTest, ReportDataIdentifiesThePatientForTherapistsOnly)
+{
+    SessionReportData data = history_.reportData(sessionId_, {});
+    EXPECT_FALSE(data.pseudonymised);
+    EXPECT_EQ(data.patient, QStringLiteral("Ruiz, Ana (MRN-P1)"));
+    EXPECT_EQ(data.samples.size(), 3000u);
+    EXPECT_EQ(data.events.size(), 2u);
+    EXPECT_TRUE(data.legMassNote.isEmpty());
+
+    clinic_.actor().signIn(clinic_.addUser("researcher", clinical::Role::Researcher));
+    data = history_.reportData(sessionId_, {5.0, 6.0});
+    EXPECT_TRUE(data.pseudonymised);
+    EXPECT_EQ(data.patient.toStdString().find("Ruiz"), std::string::npos);
+    EXPECT_EQ(data.patient.toStdString().find("MRN-P1"), std::string::npos);
+    EXPECT_EQ(data.samples.size(), 101u);
+    EXPECT_TRUE(data.events.empty()) << "the window holds neither the alarm at 3.75 s nor the stage at 15 s";
+    const std::string path = clinic_.directory().file("research.pdf");
+    EXPECT_GE(history_.exportSession(sessionId_, ExportFormat::Pdf, {5.0, 6.0}, path), 2u);
+    EXPECT_TRUE(contents(path).startsWith("%PDF-"));
+}
+
+TEST_F(SessionReportTest, AFailedExportLeavesNoFile)
+{
+    const std::string path = clinic_.directory().file("no-such-directory/report.pdf");
+    EXPECT_THROW(history_.exportSession(sessionId_, ExportFormat::Pdf, {}, path), ServiceError);
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_THROW(history_.exportSession(sessionId_ + 100, ExportFormat::Pdf, {}, clinic_.directory().file("none.pdf")), ServiceError);
+    EXPECT_FALSE(std::filesystem::exists(clinic_.directory().file("none.pdf")));
+}
+
+TEST_F(SessionReportTest, SummaryHasTheMetricsPerStageAndActuator)
+{
+    const SessionReportData data = history_.reportData(sessionId_, {});
+    const SessionSummary s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_NEAR(s.durationS, 29.99, 1e-9);
+    ASSERT_EQ(s.stages.size(), 2u);
+    EXPECT_EQ(s.stages[0].samples + s.stages[1].samples, 3000u);
+    EXPECT_EQ(s.repetitions, 3);
+    EXPECT_EQ(s.alarms, 1);
+    EXPECT_EQ(s.highAlarms, 1);
+    // e_j = 1 mm sin(t + j): mean |e| over many periods is 2/pi mm.
+    EXPECT_NEAR(s.maeMm[0], 2.0 / M_PI, 0.05);
+    ASSERT_TRUE(s.legMassKg.has_value());
+    EXPECT_DOUBLE_EQ(*s.legMassKg, data.legMassScale.kilograms(data.samples.back().thetaHat[0]));
+    ASSERT_TRUE(s.legMassSigmaKg.has_value());
+    EXPECT_DOUBLE_EQ(*s.legMassSigmaKg, 0.01 / 0.25);
+}
+
+} // namespace
+} // namespace genu::ui

@@ -1,0 +1,88 @@
+#include "ui/reports/session_summary.hpp"
+
+#include "core/metrics/tracking_metrics.hpp"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace genu::ui {
+
+namespace {
+
+std::optional<int> recordedRepetitions(const std::string& summaryJson)
+{
+    if (summaryJson.empty()) {
+        return std::nullopt;
+    }
+    const QJsonObject summary = QJsonDocument::fromJson(QByteArray::fromStdString(summaryJson)).object();
+    for (const char* key : {"repetitions", "completed_repetitions"}) {
+        const QJsonValue v = summary.value(QLatin1String(key));
+        if (v.isDouble()) {
+            return v.toInt();
+        }
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+SessionSummary summariseSession(const clinical::SessionRecord& session, std::span<const clinical::SessionEvent> events,
+                                std::span<const telemetry::Sample> samples, const clinical::LegMassScale& scale)
+{
+    SessionSummary out;
+    out.repetitions = recordedRepetitions(session.summary);
+    for (const clinical::SessionEvent& e : events) {
+        if (e.kind == "alarm") {
+            ++out.alarms;
+            out.highAlarms += e.priority == "high" ? 1 : 0;
+        }
+    }
+    if (samples.empty()) {
+        return out;
+    }
+    out.samples = samples.size();
+    out.durationS = samples.back().t - samples.front().t;
+    std::array<metrics::SignalStatistics, 4> error;
+    std::array<metrics::VariationStatistics, 4> action;
+    std::array<metrics::SignalStatistics, 4> stageError;
+    auto closeStage = [&] {
+        StageSummary& s = out.stages.back();
+        for (std::size_t j = 0; j < 4; ++j) {
+            s.maeMm[j] = 1000.0 * stageError[j].meanAbsolute();
+        }
+        stageError = {};
+    };
+    for (const telemetry::Sample& sample : samples) {
+        if (out.stages.empty() || out.stages.back().stage != sample.stage) {
+            if (!out.stages.empty()) {
+                closeStage();
+            }
+            out.stages.push_back({sample.stage, sample.t, sample.t, 0, {}});
+        }
+        StageSummary& stage = out.stages.back();
+        stage.to = sample.t;
+        ++stage.samples;
+        for (std::size_t j = 0; j < 4; ++j) {
+            error[j].add(sample.e[j]);
+            stageError[j].add(sample.e[j]);
+            action[j].add(sample.tau[j]);
+        }
+        out.saturatedSamples += (sample.flags & telemetry::kFlagSaturated) != 0 ? 1 : 0;
+    }
+    closeStage();
+    for (std::size_t j = 0; j < 4; ++j) {
+        out.maeMm[j] = 1000.0 * error[j].meanAbsolute();
+        out.stdMm[j] = 1000.0 * error[j].standardDeviation();
+        out.rvN[j] = action[j].relativeVariation();
+    }
+    const telemetry::Sample& last = samples.back();
+    if (last.estimatedCount > 0) {
+        out.legMassKg = scale.kilograms(last.thetaHat[0]);
+        if (last.sigma[0] > 0.0) {
+            out.legMassSigmaKg = scale.kilogramsSigma(last.sigma[0]);
+        }
+    }
+    return out;
+}
+
+} // namespace genu::ui

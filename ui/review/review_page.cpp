@@ -1,0 +1,846 @@
+#include "ui/review/review_page.hpp"
+
+#include "ui/charts/time_series_plot.hpp"
+#include "ui/reports/session_summary.hpp"
+#include "ui/services/service_error.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QRubberBand>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace genu::ui {
+
+namespace {
+
+QTableWidget* makeTable(const QString& objectName, const QStringList& headers)
+{
+    auto* table = new QTableWidget(0, static_cast<int>(headers.size()));
+    table->setObjectName(objectName);
+    table->setHorizontalHeaderLabels(headers);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table->setSelectionMode(QAbstractItemView::SingleSelection);
+    table->verticalHeader()->hide();
+    table->horizontalHeader()->setStretchLastSection(true);
+    table->setAlternatingRowColors(true);
+    return table;
+}
+
+void setRow(QTableWidget* table, int row, const QStringList& cells)
+{
+    for (int c = 0; c < cells.size(); ++c) {
+        table->setItem(row, c, new QTableWidgetItem(cells[c]));
+    }
+}
+
+QDoubleSpinBox* spin(double min, double max, double value, int decimals, const QString& suffix = {})
+{
+    auto* s = new QDoubleSpinBox;
+    s->setRange(min, max);
+    s->setDecimals(decimals);
+    s->setValue(value);
+    s->setSuffix(suffix);
+    s->setAccelerated(true);
+    return s;
+}
+
+QString number(double v, int decimals) { return QLocale().toString(v, 'f', decimals); }
+
+// IEC 60601-1-8 alarm colour for the markers of high-priority alarms; the palette's for the rest.
+const QColor kAlarmRed(200, 0, 0);
+
+} // namespace
+
+ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent) : QWidget(parent), history_(history)
+{
+    setObjectName(QStringLiteral("reviewPage"));
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    splitter->addWidget(buildListPanel());
+
+    auto* detail = new QWidget;
+    auto* detailLayout = new QVBoxLayout(detail);
+    title_ = new QLabel(tr("Choose a session from the list."));
+    title_->setObjectName(QStringLiteral("reviewTitle"));
+    QFont titleFont = title_->font();
+    titleFont.setBold(true);
+    titleFont.setPointSizeF(titleFont.pointSizeF() * 1.2);
+    title_->setFont(titleFont);
+    title_->setWordWrap(true);
+    message_ = new QLabel;
+    message_->setObjectName(QStringLiteral("reviewMessage"));
+    message_->setWordWrap(true);
+    message_->hide();
+    tabs_ = new QTabWidget;
+    tabs_->addTab(buildSummaryTab(), tr("S&ummary"));
+    tabs_->addTab(buildSignalsTab(), tr("Si&gnals"));
+    tabs_->addTab(buildEventsTab(), tr("E&vents and notes"));
+    tabs_->addTab(buildReanalysisTab(), tr("Re-a&nalysis"));
+    tabs_->setEnabled(false);
+    detailLayout->addWidget(title_);
+    detailLayout->addWidget(message_);
+    detailLayout->addWidget(tabs_, 1);
+    splitter->addWidget(detail);
+    splitter->setStretchFactor(0, 2);
+    splitter->setStretchFactor(1, 5);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(splitter);
+}
+
+QWidget* ReviewPage::buildListPanel()
+{
+    auto* panel = new QWidget;
+    auto* layout = new QVBoxLayout(panel);
+    patientFilter_ = new QLineEdit;
+    patientFilter_->setObjectName(QStringLiteral("reviewPatientFilter"));
+    patientFilter_->setPlaceholderText(tr("Record number or pseudonym"));
+    patientFilter_->setClearButtonEnabled(true);
+    statusFilter_ = new QComboBox;
+    statusFilter_->setObjectName(QStringLiteral("reviewStatusFilter"));
+    statusFilter_->addItem(tr("All"), QString());
+    for (const clinical::SessionStatus s : {clinical::SessionStatus::Completed, clinical::SessionStatus::Stopped,
+                                            clinical::SessionStatus::Aborted, clinical::SessionStatus::Interrupted,
+                                            clinical::SessionStatus::Running}) {
+        const QString name = QString::fromStdString(clinical::statusName(s));
+        statusFilter_->addItem(name, name);
+    }
+    auto* form = new QFormLayout;
+    auto* patientLabel = new QLabel(tr("&Patient:"));
+    patientLabel->setBuddy(patientFilter_);
+    auto* statusLabel = new QLabel(tr("S&tatus:"));
+    statusLabel->setBuddy(statusFilter_);
+    form->addRow(patientLabel, patientFilter_);
+    form->addRow(statusLabel, statusFilter_);
+    sessions_ = makeTable(QStringLiteral("reviewSessionTable"),
+                          {tr("Id"), tr("Patient"), tr("Protocol"), tr("Status"), tr("Started"), tr("Samples"), tr("Leg mass")});
+    sessions_->setSortingEnabled(false);
+    auto* refresh = new QPushButton(tr("Re&fresh"));
+    refresh->setObjectName(QStringLiteral("reviewRefresh"));
+    layout->addLayout(form);
+    layout->addWidget(sessions_, 1);
+    layout->addWidget(refresh);
+
+    connect(patientFilter_, &QLineEdit::textChanged, this, [this] { fillSessionTable(); });
+    connect(statusFilter_, &QComboBox::currentIndexChanged, this, [this] { fillSessionTable(); });
+    connect(refresh, &QPushButton::clicked, this, &ReviewPage::refresh);
+    connect(sessions_, &QTableWidget::itemSelectionChanged, this, [this] {
+        const auto selected = sessions_->selectedItems();
+        if (!selected.isEmpty()) {
+            const qint64 id = sessions_->item(selected.front()->row(), 0)->data(Qt::UserRole).toLongLong();
+            if (!sessionId_ || *sessionId_ != id) {
+                showSession(id);
+            }
+        }
+    });
+    return panel;
+}
+
+QWidget* ReviewPage::buildSummaryTab()
+{
+    auto* tab = new QWidget;
+    auto* layout = new QVBoxLayout(tab);
+    summary_ = makeTable(QStringLiteral("reviewSummary"), {tr("Quantity"), tr("Value")});
+    summary_->setSelectionMode(QAbstractItemView::NoSelection);
+    stages_ = makeTable(QStringLiteral("reviewStages"), {tr("Stage"), tr("From (s)"), tr("To (s)"), tr("MAE q13 (mm)"),
+                                                         tr("MAE q23 (mm)"), tr("MAE q33 (mm)"), tr("MAE q42 (mm)")});
+    stages_->setSelectionMode(QAbstractItemView::NoSelection);
+    layout->addWidget(summary_, 3);
+    layout->addWidget(new QLabel(tr("Tracking error per stage and actuator")));
+    layout->addWidget(stages_, 2);
+    return tab;
+}
+
+QWidget* ReviewPage::buildSignalsTab()
+{
+    auto* tab = new QWidget;
+    auto* layout = new QVBoxLayout(tab);
+    signalChoice_ = new QComboBox;
+    signalChoice_->setObjectName(QStringLiteral("reviewSignalChoice"));
+    signalChoice_->addItem(tr("Tracking error e = q - q_ref (mm)"), static_cast<int>(Signal::TrackingError));
+    signalChoice_->addItem(tr("Actuator force tau (N)"), static_cast<int>(Signal::Force));
+    signalChoice_->addItem(tr("Actuator length q and reference (m)"), static_cast<int>(Signal::Length));
+    signalChoice_->addItem(tr("Actuator velocity (m/s)"), static_cast<int>(Signal::Velocity));
+    signalChoice_->addItem(tr("Platform position x, z (m)"), static_cast<int>(Signal::Position));
+    signalChoice_->addItem(tr("Platform angles theta, psi (deg)"), static_cast<int>(Signal::Angles));
+    signalChoice_->addItem(tr("Estimated leg mass (kg)"), static_cast<int>(Signal::LegMass));
+    auto* signalLabel = new QLabel(tr("&Signal:"));
+    signalLabel->setBuddy(signalChoice_);
+    auto* reset = new QPushButton(tr("Show &all"));
+    reset->setObjectName(QStringLiteral("reviewResetZoom"));
+    reset->setToolTip(tr("Wheel or +/- zooms, drag or arrows pans, Shift+drag zooms to the span, Home shows all"));
+    auto* top = new QHBoxLayout;
+    top->addWidget(signalLabel);
+    top->addWidget(signalChoice_, 1);
+    top->addWidget(reset);
+
+    plot_ = createTimeSeriesPlot();
+    plot_->setObjectName(QStringLiteral("reviewPlot"));
+    plot_->setInteraction(PlotInteraction::ZoomPan);
+    plot_->setMinimumHeight(plot_->fontMetrics().height() * 16);
+
+    windowFrom_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
+    windowFrom_->setObjectName(QStringLiteral("reviewWindowFrom"));
+    windowTo_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
+    windowTo_->setObjectName(QStringLiteral("reviewWindowTo"));
+    auto* fromLabel = new QLabel(tr("Window &from:"));
+    fromLabel->setBuddy(windowFrom_);
+    auto* toLabel = new QLabel(tr("&to:"));
+    toLabel->setBuddy(windowTo_);
+    auto* useShown = new QPushButton(tr("Use s&hown range"));
+    useShown->setObjectName(QStringLiteral("reviewUseShown"));
+    auto* zoomToWindow = new QPushButton(tr("&Zoom to window"));
+    auto* csv = new QPushButton(tr("Export &CSV..."));
+    csv->setObjectName(QStringLiteral("reviewExportCsv"));
+    auto* json = new QPushButton(tr("Export &JSON..."));
+    json->setObjectName(QStringLiteral("reviewExportJson"));
+    auto* pdf = new QPushButton(tr("&Report (PDF)..."));
+    pdf->setObjectName(QStringLiteral("reviewExportPdf"));
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(fromLabel);
+    bottom->addWidget(windowFrom_);
+    bottom->addWidget(toLabel);
+    bottom->addWidget(windowTo_);
+    bottom->addWidget(useShown);
+    bottom->addWidget(zoomToWindow);
+    bottom->addStretch(1);
+    bottom->addWidget(csv);
+    bottom->addWidget(json);
+    bottom->addWidget(pdf);
+
+    layout->addLayout(top);
+    layout->addWidget(plot_, 1);
+    layout->addLayout(bottom);
+
+    connect(signalChoice_, &QComboBox::currentIndexChanged, this,
+            [this] { showSignal(static_cast<Signal>(signalChoice_->currentData().toInt())); });
+    connect(reset, &QPushButton::clicked, this, [this] {
+        plot_->fitX();
+        plot_->flush();
+        comparison_->fitX();
+        comparison_->flush();
+    });
+    connect(useShown, &QPushButton::clicked, this, [this] {
+        const auto [from, to] = plot_->xRange();
+        setExportWindow({from, to});
+    });
+    connect(zoomToWindow, &QPushButton::clicked, this, [this] {
+        if (windowTo_->value() > windowFrom_->value()) {
+            plot_->setXRange(windowFrom_->value(), windowTo_->value());
+            plot_->flush();
+        }
+    });
+    connect(csv, &QPushButton::clicked, this, [this] { chooseExport(ExportFormat::Csv); });
+    connect(json, &QPushButton::clicked, this, [this] { chooseExport(ExportFormat::Json); });
+    connect(pdf, &QPushButton::clicked, this, [this] { chooseExport(ExportFormat::Pdf); });
+    installRubberBand();
+    return tab;
+}
+
+QWidget* ReviewPage::buildEventsTab()
+{
+    auto* tab = new QWidget;
+    auto* layout = new QVBoxLayout(tab);
+    eventList_ = makeTable(QStringLiteral("reviewEventTable"), {tr("t (s)"), tr("Kind"), tr("Priority"), tr("Text"), tr("By")});
+    noteTime_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
+    noteTime_->setObjectName(QStringLiteral("reviewNoteTime"));
+    noteText_ = new QLineEdit;
+    noteText_->setObjectName(QStringLiteral("reviewNoteText"));
+    noteText_->setPlaceholderText(tr("What the therapist observed"));
+    auto* add = new QPushButton(tr("&Add note"));
+    add->setObjectName(QStringLiteral("reviewAddNote"));
+    auto* timeLabel = new QLabel(tr("Note &at:"));
+    timeLabel->setBuddy(noteTime_);
+    auto* row = new QHBoxLayout;
+    row->addWidget(timeLabel);
+    row->addWidget(noteTime_);
+    row->addWidget(noteText_, 1);
+    row->addWidget(add);
+    layout->addWidget(eventList_, 1);
+    layout->addLayout(row);
+    connect(add, &QPushButton::clicked, this, [this] { addNote(noteTime_->value(), noteText_->text()); });
+    connect(noteText_, &QLineEdit::returnPressed, add, &QPushButton::click);
+    // Double click: the plot centred on the event, 10 s wide.
+    connect(eventList_, &QTableWidget::cellDoubleClicked, this, [this](int r, int) {
+        const double t = eventList_->item(r, 0)->data(Qt::UserRole).toDouble();
+        plot_->setXRange(t - 5.0, t + 5.0);
+        plot_->flush();
+        tabs_->setCurrentIndex(1);
+    });
+    return tab;
+}
+
+QWidget* ReviewPage::buildReanalysisTab()
+{
+    auto* tab = new QWidget;
+    auto* layout = new QVBoxLayout(tab);
+    auto* settings = new QGroupBox(tr("Replay the recording through"));
+    auto* form = new QFormLayout(settings);
+    method_ = new QComboBox;
+    method_->setObjectName(QStringLiteral("reviewMethod"));
+    method_->addItem(tr("RLS (recursive least squares, Algorithm 2)"), static_cast<int>(control::EstimatorKind::RecursiveLeastSquares));
+    method_->addItem(tr("WLS (window least squares, Algorithm 1)"), static_cast<int>(control::EstimatorKind::WindowLeastSquares));
+    const control::RecursiveLeastSquaresOptions rls;
+    const control::WindowLeastSquaresOptions wls;
+    lambda_ = spin(0.5, 1.0, rls.forgettingFactor, 5);
+    varianceThreshold_ = spin(0.0, 1e3, rls.varianceThreshold, 5);
+    noise_ = spin(1e-6, 1e6, 0.01, 5, tr(" N^2"));
+    sigma0_ = spin(1e-9, 1e6, 1e-5, 9);
+    windowSize_ = new QSpinBox;
+    windowSize_->setRange(1, 10000000);
+    windowSize_->setValue(wls.windowSize);
+    errorThreshold_ = spin(0.0, 1.0, wls.errorThreshold, 5, tr(" m"));
+    convergenceThreshold_ = spin(0.0, 1e3, wls.convergenceThreshold, 5);
+    conditionThreshold_ = spin(1.0, 1e12, wls.conditionThreshold, 1);
+    velocityThreshold_ = spin(0.0, 10.0, wls.velocityThreshold, 5, tr(" m/s"));
+    auto addField = [&](const QString& label, QWidget* field, QList<QWidget*>& group) {
+        auto* l = new QLabel(label);
+        l->setBuddy(field);
+        form->addRow(l, field);
+        group << l << field;
+    };
+    QList<QWidget*> none;
+    addField(tr("&Method:"), method_, none);
+    addField(tr("Forgetting factor &lambda:"), lambda_, rlsFields_);
+    addField(tr("&Variance threshold vt:"), varianceThreshold_, rlsFields_);
+    addField(tr("&Noise covariance V = v I:"), noise_, rlsFields_);
+    addField(tr("&Initial covariance Sigma0 = s I:"), sigma0_, rlsFields_);
+    addField(tr("&Window size S:"), windowSize_, wlsFields_);
+    addField(tr("&Error threshold et:"), errorThreshold_, wlsFields_);
+    addField(tr("&Convergence threshold ct:"), convergenceThreshold_, wlsFields_);
+    addField(tr("Con&dition threshold nt:"), conditionThreshold_, wlsFields_);
+    addField(tr("Velocity threshold &qpt:"), velocityThreshold_, wlsFields_);
+    auto* run = new QPushButton(tr("&Replay"));
+    run->setObjectName(QStringLiteral("reviewReplay"));
+    form->addRow(run);
+    reanalysisResult_ = new QLabel;
+    reanalysisResult_->setObjectName(QStringLiteral("reviewReanalysisResult"));
+    reanalysisResult_->setWordWrap(true);
+    comparison_ = createTimeSeriesPlot();
+    comparison_->setObjectName(QStringLiteral("reviewComparisonPlot"));
+    comparison_->setTitle(tr("Leg mass: recorded estimate and re-analysis"));
+    comparison_->setAxisTitles(tr("t (s)"), tr("kg"));
+    comparison_->setInteraction(PlotInteraction::ZoomPan);
+    comparison_->setMinimumHeight(comparison_->fontMetrics().height() * 14);
+    comparison_->addSeries(tr("recorded"));
+    comparison_->addSeries(tr("re-analysis"));
+    comparison_->addBand(tr("re-analysis +- sigma"));
+    auto* top = new QHBoxLayout;
+    top->addWidget(settings);
+    top->addWidget(reanalysisResult_, 1);
+    layout->addLayout(top);
+    layout->addWidget(comparison_, 1);
+    connect(method_, &QComboBox::currentIndexChanged, this, [this] { updateReanalysisControls(); });
+    connect(run, &QPushButton::clicked, this, [this] { reanalyse(reanalysisSettings()); });
+    updateReanalysisControls();
+    return tab;
+}
+
+void ReviewPage::updateReanalysisControls()
+{
+    const bool rls = method_->currentData().toInt() == static_cast<int>(control::EstimatorKind::RecursiveLeastSquares);
+    for (QWidget* w : rlsFields_) {
+        w->setVisible(rls);
+    }
+    for (QWidget* w : wlsFields_) {
+        w->setVisible(!rls);
+    }
+}
+
+control::ReplayEstimatorSettings ReviewPage::reanalysisSettings() const
+{
+    control::ReplayEstimatorSettings s;
+    s.kind = static_cast<control::EstimatorKind>(method_->currentData().toInt());
+    s.recursiveLeastSquares.forgettingFactor = lambda_->value();
+    s.recursiveLeastSquares.varianceThreshold = varianceThreshold_->value();
+    s.recursiveLeastSquares.noiseCovariance = noise_->value() * Eigen::Matrix4d::Identity();
+    const int ep = samples_.empty() || samples_.front().estimatedCount < 1 ? 1 : samples_.front().estimatedCount;
+    s.recursiveLeastSquares.initialCovariance = sigma0_->value() * Eigen::MatrixXd::Identity(ep, ep);
+    s.windowLeastSquares.windowSize = windowSize_->value();
+    s.windowLeastSquares.errorThreshold = errorThreshold_->value();
+    s.windowLeastSquares.convergenceThreshold = convergenceThreshold_->value();
+    s.windowLeastSquares.conditionThreshold = conditionThreshold_->value();
+    s.windowLeastSquares.velocityThreshold = velocityThreshold_->value();
+    return s;
+}
+
+void ReviewPage::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (!listLoaded_) {
+        refresh();
+    }
+}
+
+void ReviewPage::refresh()
+{
+    try {
+        allSessions_ = history_.allSessions();
+        listLoaded_ = true;
+        fillSessionTable();
+    } catch (const ServiceError& e) {
+        showMessage(QString::fromUtf8(e.what()), true);
+    }
+}
+
+void ReviewPage::fillSessionTable()
+{
+    const QString patient = patientFilter_->text().trimmed();
+    const QString status = statusFilter_->currentData().toString();
+    const QSignalBlocker block(sessions_);
+    sessions_->setRowCount(0);
+    for (const clinical::SessionRecord& s : allSessions_) {
+        if ((!patient.isEmpty() && !QString::fromStdString(s.patient).contains(patient, Qt::CaseInsensitive)) ||
+            (!status.isEmpty() && QString::fromStdString(clinical::statusName(s.status)) != status)) {
+            continue;
+        }
+        const int row = sessions_->rowCount();
+        sessions_->insertRow(row);
+        setRow(sessions_, row,
+               {QString::number(s.id), QString::fromStdString(s.patient),
+                tr("%1 v%2").arg(QString::fromStdString(s.protocol)).arg(s.protocolVersion),
+                QString::fromStdString(clinical::statusName(s.status)), QString::fromStdString(s.startedAt), QString::number(s.samples),
+                s.legMassKg ? tr("%1 kg").arg(number(*s.legMassKg, 2)) : tr("-")});
+        sessions_->item(row, 0)->setData(Qt::UserRole, static_cast<qint64>(s.id));
+        if (sessionId_ && *sessionId_ == s.id) {
+            sessions_->selectRow(row);
+        }
+    }
+    sessions_->resizeColumnsToContents();
+}
+
+void ReviewPage::showSession(qint64 sessionId)
+{
+    try {
+        session_ = history_.session(sessionId);
+        samples_ = history_.samples(sessionId, {});
+        events_ = history_.events(sessionId);
+        scale_ = history_.legMassScale(sessionId);
+        const std::string note = history_.legMassScaleNote(sessionId);
+        sessionId_ = sessionId;
+        reanalysis_.reset();
+        reanalysisResult_->clear();
+        message_->hide();
+        if (!note.empty()) {
+            showMessage(tr("Leg-mass scale %1").arg(QString::fromStdString(note)), false);
+        }
+    } catch (const ServiceError& e) {
+        showMessage(QString::fromUtf8(e.what()), true);
+        return;
+    }
+    title_->setText(tr("Session %1: %2, %3 v%4, %5, %6")
+                        .arg(sessionId)
+                        .arg(QString::fromStdString(session_.patient), QString::fromStdString(session_.protocol))
+                        .arg(session_.protocolVersion)
+                        .arg(QString::fromStdString(clinical::statusName(session_.status)), QString::fromStdString(session_.startedAt)));
+    tabs_->setEnabled(true);
+    const double end = samples_.empty() ? 0.0 : samples_.back().t;
+    const double start = samples_.empty() ? 0.0 : samples_.front().t;
+    for (QDoubleSpinBox* s : {windowFrom_, windowTo_, noteTime_}) {
+        s->setRange(start, std::max(end, start));
+    }
+    windowFrom_->setValue(start);
+    windowTo_->setValue(end);
+    noteTime_->setValue(start);
+    fillSummary();
+    fillEvents();
+    plotSignal();
+    plotComparison();
+    if (!listLoaded_) {
+        refresh();
+    } else {
+        fillSessionTable();
+    }
+}
+
+void ReviewPage::fillSummary()
+{
+    const SessionSummary s = summariseSession(session_, events_, samples_, scale_);
+    QString legMass = tr("not estimated");
+    if (s.legMassKg) {
+        legMass = s.legMassSigmaKg ? tr("%1 kg +- %2 kg").arg(number(*s.legMassKg, 2), number(*s.legMassSigmaKg, 2))
+                                   : tr("%1 kg").arg(number(*s.legMassKg, 2));
+    }
+    auto perActuator = [](const std::array<double, 4>& v, int decimals) {
+        return QStringLiteral("%1 / %2 / %3 / %4").arg(number(v[0], decimals), number(v[1], decimals), number(v[2], decimals),
+                                                       number(v[3], decimals));
+    };
+    const std::vector<QStringList> rows{
+        {tr("Therapist"), QString::fromStdString(session_.therapist)},
+        {tr("Side"), QString::fromStdString(session_.side)},
+        {tr("Estimator"), QString::fromStdString(session_.estimator)},
+        {tr("Duration"), tr("%1 s").arg(number(s.durationS, 1))},
+        {tr("Samples"), QString::number(s.samples)},
+        {tr("Completed repetitions"), s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
+        {tr("Tracking MAE q13/q23/q33/q42"), tr("%1 mm").arg(perActuator(s.maeMm, 3))},
+        {tr("RV of the control action q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.rvN, 3))},
+        {tr("Final leg-mass estimate"), legMass},
+        {tr("Alarms"), tr("%1 (%2 high priority)").arg(s.alarms).arg(s.highAlarms)},
+        {tr("Saturated ticks"), QString::number(s.saturatedSamples)},
+    };
+    summary_->setRowCount(static_cast<int>(rows.size()));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        setRow(summary_, static_cast<int>(r), rows[r]);
+    }
+    summary_->resizeColumnToContents(0);
+    stages_->setRowCount(static_cast<int>(s.stages.size()));
+    for (std::size_t r = 0; r < s.stages.size(); ++r) {
+        const StageSummary& st = s.stages[r];
+        setRow(stages_, static_cast<int>(r),
+               {QString::number(st.stage), number(st.from, 2), number(st.to, 2), number(st.maeMm[0], 3), number(st.maeMm[1], 3),
+                number(st.maeMm[2], 3), number(st.maeMm[3], 3)});
+    }
+}
+
+void ReviewPage::fillEvents()
+{
+    eventList_->setRowCount(static_cast<int>(events_.size()));
+    std::vector<PlotMarker> markers;
+    for (std::size_t r = 0; r < events_.size(); ++r) {
+        const clinical::SessionEvent& e = events_[r];
+        const int row = static_cast<int>(r);
+        setRow(eventList_, row,
+               {number(e.t, 2), QString::fromStdString(e.kind), QString::fromStdString(e.priority), QString::fromStdString(e.text),
+                QString::fromStdString(e.user)});
+        eventList_->item(row, 0)->setData(Qt::UserRole, e.t);
+        markers.push_back({e.t, QString::fromStdString(e.text), e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
+    }
+    eventList_->resizeColumnsToContents();
+    plot_->setMarkers(markers);
+    comparison_->setMarkers(std::move(markers));
+}
+
+void ReviewPage::showSignal(Signal signal)
+{
+    signal_ = signal;
+    const int index = signalChoice_->findData(static_cast<int>(signal));
+    if (index != signalChoice_->currentIndex()) {
+        const QSignalBlocker block(signalChoice_);
+        signalChoice_->setCurrentIndex(index);
+    }
+    plotSignal();
+}
+
+void ReviewPage::plotSignal()
+{
+    // A fresh set of series for each signal: the plot interface adds series but never removes them.
+    const auto range = plot_->xRange();
+    const bool keepRange = plot_->xAxisMode() == XAxisMode::Fixed;
+    auto* fresh = createTimeSeriesPlot();
+    fresh->setObjectName(QStringLiteral("reviewPlot"));
+    fresh->setInteraction(PlotInteraction::ZoomPan);
+    fresh->setMinimumHeight(plot_->minimumHeight());
+    auto* layout = static_cast<QVBoxLayout*>(plot_->parentWidget()->layout());
+    layout->replaceWidget(plot_, fresh);
+    plot_->deleteLater();
+    plot_ = fresh;
+    installRubberBand();
+    connect(comparison_, &TimeSeriesPlot::xRangeChanged, plot_, [this](double min, double max) {
+        plot_->setXRange(min, max);
+        plot_->flush();
+    });
+    connect(plot_, &TimeSeriesPlot::xRangeChanged, comparison_, [this](double min, double max) {
+        comparison_->setXRange(min, max);
+        comparison_->flush();
+    });
+
+    const QStringList actuators{tr("q13"), tr("q23"), tr("q33"), tr("q42")};
+    std::vector<QPointF> points(samples_.size());
+    auto series = [&](const QString& name, auto value, Qt::PenStyle style = Qt::SolidLine) {
+        const int s = plot_->addSeries(name, QColor(), style);
+        for (std::size_t k = 0; k < samples_.size(); ++k) {
+            points[k] = QPointF(samples_[k].t, value(samples_[k]));
+        }
+        plot_->setData(s, points);
+    };
+    QString unit;
+    switch (signal_) {
+    case Signal::TrackingError:
+        unit = tr("mm");
+        for (std::size_t j = 0; j < 4; ++j) {
+            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return 1000.0 * s.e[j]; });
+        }
+        break;
+    case Signal::Force:
+        unit = tr("N");
+        for (std::size_t j = 0; j < 4; ++j) {
+            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.tau[j]; });
+        }
+        break;
+    case Signal::Length:
+        unit = tr("m");
+        for (std::size_t j = 0; j < 4; ++j) {
+            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.q[j]; });
+        }
+        for (std::size_t j = 0; j < 4; ++j) {
+            series(tr("%1 reference").arg(actuators[static_cast<int>(j)]), [j](const telemetry::Sample& s) { return s.qRef[j]; },
+                   Qt::DashLine);
+        }
+        break;
+    case Signal::Velocity:
+        unit = tr("m/s");
+        for (std::size_t j = 0; j < 4; ++j) {
+            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.qDot[j]; });
+        }
+        break;
+    case Signal::Position:
+        unit = tr("m");
+        series(tr("x"), [](const telemetry::Sample& s) { return s.pose[0]; });
+        series(tr("z"), [](const telemetry::Sample& s) { return s.pose[1]; });
+        break;
+    case Signal::Angles:
+        unit = tr("deg");
+        series(tr("theta"), [](const telemetry::Sample& s) { return s.pose[2] * 180.0 / M_PI; });
+        series(tr("psi"), [](const telemetry::Sample& s) { return s.pose[3] * 180.0 / M_PI; });
+        break;
+    case Signal::LegMass: {
+        unit = tr("kg");
+        series(tr("leg mass"), [this](const telemetry::Sample& s) { return scale_.kilograms(s.thetaHat[0]); });
+        const int band = plot_->addBand(tr("+- sigma"));
+        std::vector<QPointF> lower(samples_.size()), upper(samples_.size());
+        for (std::size_t k = 0; k < samples_.size(); ++k) {
+            const double m = scale_.kilograms(samples_[k].thetaHat[0]);
+            const double d = scale_.kilogramsSigma(samples_[k].sigma[0]);
+            lower[k] = QPointF(samples_[k].t, m - d);
+            upper[k] = QPointF(samples_[k].t, m + d);
+        }
+        plot_->setBandData(band, lower, upper);
+        break;
+    }
+    }
+    plot_->setTitle(signalChoice_->itemText(signalChoice_->findData(static_cast<int>(signal_))));
+    plot_->setAxisTitles(tr("t (s)"), unit);
+    std::vector<PlotMarker> markers;
+    for (const clinical::SessionEvent& e : events_) {
+        markers.push_back({e.t, QString::fromStdString(e.text), e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
+    }
+    plot_->setMarkers(std::move(markers));
+    if (keepRange && range.second > range.first) {
+        plot_->setXRange(range.first, range.second);
+    } else {
+        plot_->fitX();
+    }
+    plot_->flush();
+}
+
+void ReviewPage::plotComparison()
+{
+    std::vector<QPointF> recorded(samples_.size());
+    for (std::size_t k = 0; k < samples_.size(); ++k) {
+        recorded[k] = QPointF(samples_[k].t, scale_.kilograms(samples_[k].thetaHat[0]));
+    }
+    comparison_->setData(0, recorded);
+    std::vector<QPointF> replayed, lower, upper;
+    if (reanalysis_) {
+        const control::EstimateSeries& r = *reanalysis_;
+        for (std::size_t k = 0; k < r.t.size(); ++k) {
+            const double m = scale_.kilograms(r.theta[k][0]);
+            const double d = scale_.kilogramsSigma(r.sigma[k][0]);
+            replayed.emplace_back(r.t[k], m);
+            lower.emplace_back(r.t[k], m - d);
+            upper.emplace_back(r.t[k], m + d);
+        }
+    }
+    comparison_->setData(1, replayed);
+    comparison_->setBandData(0, lower, upper);
+    comparison_->fitX();
+    comparison_->flush();
+}
+
+void ReviewPage::reanalyse(const control::ReplayEstimatorSettings& settings)
+{
+    if (!sessionId_) {
+        return;
+    }
+    try {
+        reanalysis_ = history_.reanalyse(*sessionId_, settings);
+    } catch (const ServiceError& e) {
+        reanalysis_.reset();
+        reanalysisResult_->setText(tr("The replay failed: %1").arg(QString::fromUtf8(e.what())));
+        plotComparison();
+        return;
+    }
+    const control::EstimateSeries& r = *reanalysis_;
+    QString text = tr("%1 ticks replayed through %2: %3 accepted, %4 rejected, %5 solves.")
+                       .arg(r.t.size())
+                       .arg(QString::fromLatin1(control::estimatorKindName(settings.kind)))
+                       .arg(r.counters.accepted)
+                       .arg(r.counters.rejected)
+                       .arg(r.counters.solves);
+    if (!r.theta.empty() && !samples_.empty()) {
+        text += QLatin1Char(' ') + tr("Final leg mass: re-analysis %1 kg, recorded %2 kg.")
+                                      .arg(number(scale_.kilograms(r.theta.back()[0]), 2),
+                                           number(scale_.kilograms(samples_.back().thetaHat[0]), 2));
+    }
+    reanalysisResult_->setText(text);
+    plotComparison();
+}
+
+void ReviewPage::addNote(double t, const QString& text)
+{
+    if (!sessionId_ || text.trimmed().isEmpty()) {
+        showMessage(tr("Write the note first."), true);
+        return;
+    }
+    try {
+        history_.annotate(*sessionId_, t, text.trimmed().toStdString());
+        events_ = history_.events(*sessionId_);
+    } catch (const ServiceError& e) {
+        showMessage(QString::fromUtf8(e.what()), true);
+        return;
+    }
+    noteText_->clear();
+    fillEvents();
+    fillSummary();
+    showMessage(tr("Note added at %1 s.").arg(number(t, 2)), false);
+}
+
+void ReviewPage::setExportWindow(const clinical::TimeWindow& window)
+{
+    windowFrom_->setValue(window.from.value_or(windowFrom_->minimum()));
+    windowTo_->setValue(window.to.value_or(windowTo_->maximum()));
+}
+
+clinical::TimeWindow ReviewPage::exportWindow() const
+{
+    clinical::TimeWindow w;
+    if (windowFrom_->value() > windowFrom_->minimum()) {
+        w.from = windowFrom_->value();
+    }
+    if (windowTo_->value() < windowTo_->maximum()) {
+        w.to = windowTo_->value();
+    }
+    return w;
+}
+
+std::size_t ReviewPage::exportWindowTo(ExportFormat format, const QString& path)
+{
+    if (!sessionId_) {
+        throw ServiceError(tr("Choose a session first.").toStdString());
+    }
+    try {
+        const std::size_t n = history_.exportSession(*sessionId_, format, exportWindow(), path.toStdString());
+        showMessage(format == ExportFormat::Pdf ? tr("Report of %1 pages written to %2.").arg(n).arg(path)
+                                                : tr("%1 samples written to %2.").arg(n).arg(path),
+                    false);
+        return n;
+    } catch (const ServiceError& e) {
+        showMessage(QString::fromUtf8(e.what()), true);
+        throw;
+    }
+}
+
+void ReviewPage::chooseExport(ExportFormat format)
+{
+    const QString filter = format == ExportFormat::Csv ? tr("CSV (*.csv)") : format == ExportFormat::Json ? tr("JSON (*.json)") : tr("PDF (*.pdf)");
+    const QString suffix = format == ExportFormat::Csv ? QStringLiteral(".csv") : format == ExportFormat::Json ? QStringLiteral(".json") : QStringLiteral(".pdf");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export session %1").arg(sessionId_.value_or(0)),
+                                                      tr("session-%1%2").arg(sessionId_.value_or(0)).arg(suffix), filter);
+    if (path.isEmpty()) {
+        return;
+    }
+    try {
+        exportWindowTo(format, path);
+    } catch (const ServiceError&) {
+        // Shown in the message bar by exportWindowTo.
+        return;
+    }
+}
+
+void ReviewPage::showMessage(const QString& text, bool error)
+{
+    message_->setText(text);
+    message_->setForegroundRole(error ? QPalette::BrightText : QPalette::WindowText);
+    message_->setBackgroundRole(error ? QPalette::Highlight : QPalette::Window);
+    message_->setAutoFillBackground(error);
+    message_->show();
+}
+
+// Shift+drag zooms to the dragged span. The plot's chart view is a Qt Charts QChartView (the one
+// implementation of TimeSeriesPlot); without one the rubber band is simply not offered.
+void ReviewPage::installRubberBand()
+{
+    auto* view = plot_->findChild<QChartView*>();
+    plotViewport_ = view ? view->viewport() : nullptr;
+    rubberBand_ = nullptr;
+    if (plotViewport_) {
+        plotViewport_->installEventFilter(this);
+        rubberBand_ = new QRubberBand(QRubberBand::Rectangle, plotViewport_);
+    }
+}
+
+double ReviewPage::plotX(int viewportX) const
+{
+    auto* view = plot_->findChild<QChartView*>();
+    const QRectF area = view->chart()->plotArea();
+    const auto [min, max] = plot_->xRange();
+    const double fraction = std::clamp((viewportX - area.left()) / area.width(), 0.0, 1.0);
+    return min + fraction * (max - min);
+}
+
+bool ReviewPage::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched != plotViewport_ || !rubberBand_) {
+        return QWidget::eventFilter(watched, event);
+    }
+    auto* mouse = dynamic_cast<QMouseEvent*>(event);
+    if (!mouse || mouse->button() == Qt::RightButton) {
+        return QWidget::eventFilter(watched, event);
+    }
+    const bool shift = mouse->modifiers().testFlag(Qt::ShiftModifier);
+    const int x = static_cast<int>(mouse->position().x());
+    switch (event->type()) {
+    case QEvent::MouseButtonPress:
+        if (shift && mouse->button() == Qt::LeftButton) {
+            rubberFrom_ = x;
+            rubberBand_->setGeometry(QRect(x, 0, 1, plotViewport_->height()));
+            rubberBand_->show();
+            return true;
+        }
+        break;
+    case QEvent::MouseMove:
+        if (rubberBand_->isVisible()) {
+            rubberBand_->setGeometry(QRect(std::min(rubberFrom_, x), 0, std::abs(x - rubberFrom_) + 1, plotViewport_->height()));
+            return true;
+        }
+        break;
+    case QEvent::MouseButtonRelease:
+        if (rubberBand_->isVisible()) {
+            rubberBand_->hide();
+            if (std::abs(x - rubberFrom_) > 2) {
+                const double a = plotX(rubberFrom_);
+                const double b = plotX(x);
+                plot_->setXRange(std::min(a, b), std::max(a, b));
+                plot_->flush();
+                comparison_->setXRange(std::min(a, b), std::max(a, b));
+                comparison_->flush();
+            }
+            return true;
+        }
+        break;
+    default:
+        break;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace genu::ui
