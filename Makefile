@@ -4,8 +4,18 @@ BUILD_DIR := $(if $(filter default,$(PRESET)),build,build-$(PRESET))
 
 .PHONY: run test deps configure build bench package clean
 
+# The clinician application on the digital twin (genu --help for its options). Without a display it
+# says how to start it; `genu-cli demo` is the headless tour.
 run: build
-	./$(BUILD_DIR)/app/genu-cli demo
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+		./$(BUILD_DIR)/app/genu; \
+	else \
+		echo "make run: no display (neither DISPLAY nor WAYLAND_DISPLAY is set) for the clinician application."; \
+		echo "  On a desktop session:  ./$(BUILD_DIR)/app/genu"; \
+		echo "  Over SSH:              ssh -X host, then ./$(BUILD_DIR)/app/genu"; \
+		echo "  Pictures of every page: ./packaging/screenshots.sh DIR"; \
+		echo "  The headless tour:     ./$(BUILD_DIR)/app/genu-cli demo"; \
+	fi
 
 test: build
 	ctest --preset $(PRESET)

@@ -33,6 +33,7 @@ struct ApplicationOptions {
     QString language;                 // --lang en|es; empty: the settings' language
     std::optional<ui::Theme> theme;   // --theme light|dark; none: the settings' theme
     QString screenshotDirectory;      // --screenshot DIR: render every page with demo data and exit
+    bool screenshotSessions = true;   // the demo clinic with sessions (false: records only, quick)
     bool help = false;                // --help
     bool version = false;             // --version
 };

@@ -1,6 +1,10 @@
 #include "app/gui/demo_clinic.hpp"
 
+#include "app/session/session_runner.hpp"
+
 #include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <stdexcept>
 
@@ -39,7 +43,7 @@ clinical::PatientRecord patient(const char* mrn, const char* given, const char* 
 
 } // namespace
 
-DemoClinic::DemoClinic() : directory_(QDir::tempPath() + QStringLiteral("/genu-demo-XXXXXX"))
+DemoClinic::DemoClinic(DemoContent content) : directory_(QDir::tempPath() + QStringLiteral("/genu-demo-XXXXXX"))
 {
     if (!directory_.isValid()) {
         throw std::runtime_error("cannot create a temporary directory for the demo clinic: " + directory_.errorString().toStdString());
@@ -51,6 +55,9 @@ DemoClinic::DemoClinic() : directory_(QDir::tempPath() + QStringLiteral("/genu-d
     administrator_ = db_->users().authenticate(kAdministratorName, kPassword);
     addUsers();
     addPatients();
+    if (content == DemoContent::WithSessions) {
+        addSessions();
+    }
 }
 
 void DemoClinic::addUsers()
@@ -77,6 +84,61 @@ void DemoClinic::addPatients()
     };
     for (const clinical::PatientRecord& p : patients) {
         db_->patients().add(therapist_, p);
+    }
+}
+
+} // namespace genu::gui
+
+namespace genu::gui {
+
+void DemoClinic::addSessions()
+{
+    // Clinic protocols beside the templates, as a clinic makes them: the flexion-extension template
+    // over a shorter range for early rehabilitation, passive and active (the patient moves, the
+    // robot follows; RLS by the automatic choice).
+    const clinical::ProtocolVersion base = db_->protocols().latest(therapist_, "Flexion-extension with hip flexion");
+    QJsonObject parameters = QJsonDocument::fromJson(QByteArray::fromStdString(base.parameters)).object();
+    QJsonObject amplitude = parameters.value(QStringLiteral("amplitude")).toObject();
+    amplitude.insert(QStringLiteral("x_m"), 0.08);
+    amplitude.insert(QStringLiteral("z_m"), 0.03);
+    parameters.insert(QStringLiteral("amplitude"), amplitude);
+    parameters.insert(QStringLiteral("repetitions"), 4);
+    for (const char* mode : {"passive", "active"}) {
+        clinical::ProtocolVersion p = base;
+        p.name = std::string(mode) == "passive" ? "Early flexion-extension" : "Active flexion-extension";
+        p.mode = mode;
+        p.estimator = "auto";
+        p.parameters = QJsonDocument(parameters).toJson(QJsonDocument::Compact).toStdString();
+        db_->protocols().save(therapist_, p);
+    }
+
+    struct Run {
+        const char* mrn;
+        const char* protocol;
+        const char* note;
+    };
+    const Run runs[] = {
+        {"HCV-104233", "Early flexion-extension", "Relaxed throughout; no pain reported."},
+        {"HCV-104233", "Early flexion-extension", ""},
+        {"HCV-104233", "Active flexion-extension", "First active session: good effort in the last repetitions."},
+        {"HCV-099871", "Lachman test", "Compared with the contralateral knee last week."},
+        {"HCV-099871", "Early flexion-extension", ""},
+        {"HCV-110562", "Early flexion-extension", "Slight discomfort at full flexion."},
+        {"HCV-087410", "Active flexion-extension", ""},
+    };
+    for (const Run& run : runs) {
+        session::SessionRunner runner(*db_, therapist_, db_->connection().settings());
+        session::SessionRequest request;
+        request.patientMrn = run.mrn;
+        request.protocolName = run.protocol;
+        request.clock = session::ClockMode::Fast;
+        runner.prepare(request);
+        runner.start();
+        if (*run.note != '\0') {
+            runner.annotate(run.note);
+        }
+        runner.run();
+        runner.finish();
     }
 }
 

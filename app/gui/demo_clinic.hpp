@@ -14,6 +14,12 @@
 
 namespace genu::gui {
 
+// What the demo clinic holds besides its accounts and patients.
+enum class DemoContent {
+    RecordsOnly,  // no sessions: quick (tests)
+    WithSessions, // sessions run on the twin in fast mode (a few seconds each)
+};
+
 class DemoClinic {
 public:
     static constexpr const char* kAdministratorName = "admin";
@@ -22,7 +28,7 @@ public:
 
     // Throws std::runtime_error when the temporary directory cannot be made, DatabaseError when
     // the database cannot be seeded.
-    DemoClinic();
+    explicit DemoClinic(DemoContent content = DemoContent::WithSessions);
 
     database::ClinicDatabase& db() noexcept { return *db_; }
     const database::Actor& administrator() const noexcept { return administrator_; }
@@ -34,6 +40,9 @@ public:
 private:
     void addUsers();
     void addPatients();
+    // Sessions on the digital twin in fast mode through the session runner (the live view's and
+    // genu-cli's), recorded like clinical ones: passive and active exercises and a Lachman test.
+    void addSessions();
 
     QTemporaryDir directory_;
     std::unique_ptr<database::ClinicDatabase> db_;

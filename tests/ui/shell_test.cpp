@@ -455,6 +455,7 @@ TEST(Screenshots, WriteEveryPageAndTheDialogsAsPicturesWithContent)
     test::TemporaryDirectory directory;
     gui::ApplicationOptions options;
     options.screenshotDirectory = QString::fromStdString(directory.file("shots"));
+    options.screenshotSessions = false; // the sessions take the twin's time; the pages are what is tested
     ASSERT_EQ(gui::renderScreenshots(qtApplication(), options), 0);
     const QDir shots(options.screenshotDirectory);
     for (const QString& id : {QStringLiteral("first-run"), QStringLiteral("login"), QStringLiteral("users"), QStringLiteral("audit"),

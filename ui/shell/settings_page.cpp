@@ -115,6 +115,7 @@ SettingsPage::SettingsPage(QSettings& settings, const QString& database, QWidget
     save_->setProperty("role", QStringLiteral("primary"));
     auto* revert = new QPushButton(tr("Re&vert"), this);
     buttons->addWidget(message_, 1);
+    buttons->addStretch();
     buttons->addWidget(revert);
     buttons->addWidget(save_);
     layout->addLayout(buttons);
