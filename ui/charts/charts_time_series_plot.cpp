@@ -94,6 +94,40 @@ std::pair<double, double> extentOf(std::span<const QPointF> points, XOrder order
     return {low->x(), high->x()};
 }
 
+// A step of 1, 2 or 5 times a power of ten near span / intervals: the tick interval people read.
+double niceStep(double span, int intervals)
+{
+    if (!(span > 0.0) || !std::isfinite(span)) {
+        return 1.0;
+    }
+    const double raw = span / intervals;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    const double fraction = raw / magnitude;
+    const double nice = fraction < 1.5 ? 1.0 : fraction < 3.5 ? 2.0 : fraction < 7.5 ? 5.0 : 10.0;
+    return nice * magnitude;
+}
+
+// Sets the range with ticks at multiples of a nice step (anchored at 0), so that labels read 0, 0.5,
+// 1 and not 0.0317. Qt lays the ticks out on every change: the larger of the old and new steps goes
+// first, so that no intermediate state asks for thousands of ticks (or, with dynamic ticks at their
+// default interval of 0, for ever).
+void setRangeWithNiceTicks(QValueAxis* axis, double min, double max)
+{
+    const double step = niceStep(max - min, 5);
+    if (axis->tickType() != QValueAxis::TicksDynamic) {
+        axis->setTickInterval(step);
+        axis->setTickAnchor(0.0);
+        axis->setTickType(QValueAxis::TicksDynamic);
+    }
+    if (step >= axis->tickInterval()) {
+        axis->setTickInterval(step);
+        axis->setRange(min, max);
+    } else {
+        axis->setRange(min, max);
+        axis->setTickInterval(step);
+    }
+}
+
 } // namespace
 
 ChartsTimeSeriesPlot::ChartsTimeSeriesPlot(QWidget* parent) : TimeSeriesPlot(parent)
@@ -112,7 +146,8 @@ ChartsTimeSeriesPlot::ChartsTimeSeriesPlot(QWidget* parent) : TimeSeriesPlot(par
     yAxis_->setLabelFormat("%g");
     chart_->addAxis(xAxis_, Qt::AlignBottom);
     chart_->addAxis(yAxis_, Qt::AlignLeft);
-    xAxis_->setRange(0.0, window_);
+    setRangeWithNiceTicks(xAxis_, 0.0, window_);
+    setRangeWithNiceTicks(yAxis_, 0.0, 1.0);
 
     view_ = new ChartsPlotView(chart_, *this, this);
     view_->setRenderHint(QPainter::Antialiasing, true);
@@ -307,7 +342,7 @@ void ChartsTimeSeriesPlot::flush()
         refresh(band.upper);
     }
     if (range != shownX_) {
-        xAxis_->setRange(range.first, range.second);
+        setRangeWithNiceTicks(xAxis_, range.first, range.second);
         shownX_ = range;
     }
     shownColumns_ = columnCount;
@@ -320,7 +355,7 @@ void ChartsTimeSeriesPlot::updateYRange()
 {
     if (yMode_ == YAxisMode::Fixed) {
         if (yAxis_->min() != fixedY_.first || yAxis_->max() != fixedY_.second) {
-            yAxis_->setRange(fixedY_.first, fixedY_.second);
+            setRangeWithNiceTicks(yAxis_, fixedY_.first, fixedY_.second);
         }
         return;
     }
@@ -352,8 +387,10 @@ void ChartsTimeSeriesPlot::updateYRange()
     }
     const double span = high - low;
     const double margin = span > 0.0 ? 0.06 * span : std::max(std::abs(high) * 0.1, 1e-3);
-    const double wantedLow = low - margin;
-    const double wantedHigh = high + margin;
+    // Rounded out to the tick step, so that the axis ends on a labelled tick.
+    const double step = niceStep(high - low + 2.0 * margin, 5);
+    const double wantedLow = std::floor((low - margin) / step) * step;
+    const double wantedHigh = std::ceil((high + margin) / step) * step;
     // Hysteresis: the axis grows at once and shrinks only when the data fills less than half of it,
     // so that the labels do not jump every frame.
     const double shownLow = yAxis_->min();
@@ -362,7 +399,7 @@ void ChartsTimeSeriesPlot::updateYRange()
     if (inside && (wantedHigh - wantedLow) > 0.5 * (shownHigh - shownLow)) {
         return;
     }
-    yAxis_->setRange(wantedLow, wantedHigh);
+    setRangeWithNiceTicks(yAxis_, wantedLow, wantedHigh);
 }
 
 void ChartsTimeSeriesPlot::setXOrder(XOrder order)

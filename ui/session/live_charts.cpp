@@ -63,7 +63,8 @@ LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
     angle_->addSeries(tr("theta planned"), QColor::fromRgb(0x0072b2), Qt::DashLine);
     angle_->addSeries(tr("psi planned"), QColor::fromRgb(0xd55e00), Qt::DashLine);
 
-    auto* grid = new QGridLayout(this);
+    grid_ = new QGridLayout(this);
+    auto* grid = grid_;
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(tracking_, 0, 0);
     grid->addWidget(legMassPlot_, 0, 1);
@@ -99,6 +100,12 @@ void LiveCharts::configure(double rateHz, double windowS, const std::array<doubl
     path_->setData(0, plannedTrace_);
     setForceLimits(forceLimitN);
     clear();
+}
+
+void LiveCharts::setSidePanel(QWidget* panel)
+{
+    panel->setParent(this);
+    grid_->addWidget(panel, 1, 2);
 }
 
 void LiveCharts::setForceLimits(const std::array<double, 4>& forceLimitN)

@@ -13,6 +13,8 @@
 
 #include <QWidget>
 
+class QGridLayout;
+
 #include <array>
 #include <cstddef>
 #include <span>
@@ -34,6 +36,8 @@ public:
     void setLegMassScale(clinical::LegMassScale legMass) noexcept { legMass_ = legMass; }
     void setForceLimits(const std::array<double, 4>& forceLimitN);
     void clear();
+    // The widget in the grid's sixth cell (the page's loop health and event log).
+    void setSidePanel(QWidget* panel);
 
     // Thread: GUI. Appends samples to the windows (no allocation).
     void push(std::span<const telemetry::Sample> samples) noexcept;
@@ -49,6 +53,7 @@ public:
 private:
     void setReferenceUpTo(double t);
 
+    QGridLayout* grid_ = nullptr;
     TimeSeriesPlot* tracking_ = nullptr;
     TimeSeriesPlot* legMassPlot_ = nullptr;
     TimeSeriesPlot* force_ = nullptr;

@@ -21,7 +21,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QShortcut>
-#include <QSplitter>
 #include <QStackedWidget>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -114,7 +113,7 @@ SessionPage::SessionPage(LiveSession& live, PatientService& patients, ProtocolSe
     emergencyButton_->setToolTip(tr("Stops the robot at once and holds it (%1)").arg(MainWindow::emergencyStopKeys().join(tr(" or "))));
     emergencyButton_->setAccessibleName(tr("Emergency stop"));
     emergencyButton_->setFocusPolicy(Qt::StrongFocus);
-    emergencyButton_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    emergencyButton_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
     // IEC red whatever the palette: the one control that must look the same on every screen.
     emergencyButton_->setStyleSheet(QStringLiteral("QPushButton#emergencyStop { background-color: #c00000; color: white; "
                                                    "font-weight: bold; font-size: x-large; padding: 0.5em 1.5em; "
@@ -137,6 +136,7 @@ SessionPage::SessionPage(LiveSession& live, PatientService& patients, ProtocolSe
     auto* title = new QLabel(tr("<b>Therapy session</b>"), this);
     header->addWidget(title);
     header->addWidget(message_, 1);
+    header->addStretch(0);
     header->addWidget(emergencyButton_);
 
     stack_ = new QStackedWidget(this);
@@ -342,17 +342,14 @@ QWidget* SessionPage::buildLive()
     sideLayout->addWidget(new QLabel(tr("<b>Events</b>"), side));
     sideLayout->addWidget(eventLog_, 1);
     loopLabel_->setWordWrap(true);
-    auto* split = new QSplitter(Qt::Horizontal, view);
-    split->addWidget(charts_);
-    split->addWidget(side);
-    split->setStretchFactor(0, 4);
-    split->setStretchFactor(1, 1);
+    eventLog_->setWordWrap(true);
+    charts_->setSidePanel(side);
 
     auto* layout = new QVBoxLayout(view);
     layout->addLayout(statusRow);
     layout->addWidget(alarm_);
     layout->addLayout(controls);
-    layout->addWidget(split, 1);
+    layout->addWidget(charts_, 1);
     return view;
 }
 
@@ -615,7 +612,9 @@ void SessionPage::start()
     }
     showMessage({});
     const LiveStatus status = live_.status();
-    charts_->configure(running_.rateHz, kChartWindowS, status.forceLimitN, status.legMass,
+    // The windows hold 10 s at the rate the worker runs (its period, else what was asked for).
+    const double rateHz = std::max(running_.rateHz, status.loop.periodMs > 0.0 ? 1000.0 / status.loop.periodMs : 0.0);
+    charts_->configure(rateHz, kChartWindowS, status.forceLimitN, status.legMass,
                        check_ ? check_->path : std::vector<PlannedPoint>{});
     eventLog_->clear();
     alarm_->clear();
@@ -701,7 +700,9 @@ void SessionPage::updateControls(LiveState state)
     pauseButton_->setEnabled(state == LiveState::Running);
     resumeButton_->setEnabled(state == LiveState::Paused);
     stopButton_->setEnabled(state == LiveState::Running || state == LiveState::Paused || state == LiveState::Holding);
-    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding || state == LiveState::Finished);
+    // Idle while a session is active: the worker is no longer running (at rest): end it from here.
+    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding || state == LiveState::Finished ||
+                           state == LiveState::Idle);
 }
 
 void SessionPage::updateStatus(const LiveStatus& status)
