@@ -6,8 +6,17 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <future>
 
 namespace genu::database {
+
+namespace {
+
+// A transaction of at least this many chunks is encoded on two threads.
+constexpr std::size_t kParallelEncodingChunks = 8;
+
+} // namespace
+
 
 SessionRecorder::SessionRecorder(ConnectionSettings settings, std::int64_t sessionId, telemetry::SampleSource& source,
                                  RecorderOptions options)
@@ -168,10 +177,30 @@ void SessionRecorder::writePending()
 {
     while (!pending_.empty()) {
         const std::size_t end = std::min(pending_.size(), options_.maxSamplesPerTransaction);
+        // Encoding is most of the recorder's work: a backlog's chunks are encoded on two threads
+        // before the transaction (catching up after an outage or at stop is what the throughput
+        // figure measures); a live batch of a chunk or two stays on this thread.
+        const std::size_t per = options_.samplesPerChunk;
+        const std::size_t chunks = (end + per - 1) / per;
+        std::vector<QByteArray> encoded(chunks);
+        const auto encodeRange = [&](std::size_t from, std::size_t to) {
+            for (std::size_t j = from; j < to; ++j) {
+                const std::size_t first = j * per;
+                encoded[j] = encodeSamples(std::span<const telemetry::Sample>(pending_.data() + first,
+                                                                              std::min(end, first + per) - first));
+            }
+        };
+        if (chunks >= kParallelEncodingChunks) {
+            auto second = std::async(std::launch::async, encodeRange, chunks / 2, chunks);
+            encodeRange(0, chunks / 2);
+            second.get();
+        } else {
+            encodeRange(0, chunks);
+        }
         Transaction tx(*connection_, TransactionKind::Write);
         std::int64_t inserted = 0;
-        for (std::size_t first = 0; first < end; first += options_.samplesPerChunk) {
-            const std::size_t last = std::min(end, first + options_.samplesPerChunk);
+        for (std::size_t first = 0; first < end; first += per) {
+            const std::size_t last = std::min(end, first + per);
             const std::span<const telemetry::Sample> chunk(pending_.data() + first, last - first);
             // A batch that committed although its acknowledgement was lost is not written twice.
             Query q(*connection_, QStringLiteral("INSERT INTO sample_chunks (session_id, first_tick, last_tick, sample_count, "
@@ -179,7 +208,7 @@ void SessionRecorder::writePending()
                                                  "ON CONFLICT (session_id, first_tick) DO NOTHING"));
             q.bind(sessionId_).bind(static_cast<std::int64_t>(chunk.front().tick)).bind(static_cast<std::int64_t>(chunk.back().tick))
                 .bind(static_cast<std::int64_t>(chunk.size())).bind(chunk.front().t).bind(chunk.back().t).bind(kSampleEncoding)
-                .bind(encodeSamples(chunk)).exec("writing samples");
+                .bind(encoded[first / per]).exec("writing samples");
             if (q.rowsAffected() == 1) {
                 inserted += static_cast<std::int64_t>(chunk.size());
             }
