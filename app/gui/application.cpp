@@ -3,8 +3,14 @@
 #include "app/common/clinic_settings.hpp"
 #include "app/common/data_locations.hpp"
 #include "app/gui/demo_clinic.hpp"
+#include "app/gui/patient_service_adapter.hpp"
+#include "app/gui/protocol_service_adapter.hpp"
 #include "app/gui/session_history_adapter.hpp"
+#include "core/model/builtin_robot_description.hpp"
+#include "core/model/robot_description_loader.hpp"
 #include "hardware/realtime_thread.hpp"
+#include "ui/patients/patients_page.hpp"
+#include "ui/protocols/protocols_page.hpp"
 #include "ui/shell/audit_page.hpp"
 #include "ui/shell/first_run_dialog.hpp"
 #include "ui/shell/language.hpp"
@@ -24,6 +30,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QEventLoop>
+#include <QFile>
 #include <QTimer>
 #include <QMessageBox>
 
@@ -396,6 +403,41 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
 void Application::addPages()
 {
     [[maybe_unused]] database::ClinicDatabase& db = connection_.database();
+
+    // Patients and protocols (records helper): the adapters, the "patients" and "protocols" pages,
+    // and the patients page's navigation to the session and review pages (looked up when used, so
+    // that the order of the blocks does not matter).
+    {
+        auto& patientService = keep(std::make_unique<PatientServiceAdapter>(db.patients(), actor_));
+        auto robotDescription = [this] {
+            const QString path = ui::Preferences::load(settings_).robotDescription;
+            if (path.isEmpty()) {
+                return model::parseRobotDescription(model::builtinRobotDescriptionJson());
+            }
+            QFile file(path);
+            if (!file.open(QIODevice::ReadOnly)) {
+                throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " + file.errorString().toStdString());
+            }
+            return model::parseRobotDescription(file.readAll().toStdString());
+        };
+        auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(db.protocols(), db.patients(), db.sessions(),
+                                                                              robotDescription, actor_));
+        auto& patientHistory = keep(std::make_unique<DatabaseSessionHistory>(db, actor_));
+        auto* patientsPage = new ui::PatientsPage(patientService, patientHistory);
+        window_.addPage(QStringLiteral("patients"), tr("Patients"), patientsPage, {clinical::Role::Therapist, clinical::Role::Researcher});
+        window_.addPage(QStringLiteral("protocols"), tr("Protocols"), new ui::ProtocolsPage(protocolService, patientService),
+                        {clinical::Role::Therapist, clinical::Role::Researcher});
+        auto navigate = [this](const char* pageId, const char* slot, qint64 id) {
+            if (QWidget* page = window_.page(QString::fromLatin1(pageId))) {
+                QMetaObject::invokeMethod(page, slot, Q_ARG(qint64, id));
+                window_.showPage(QString::fromLatin1(pageId));
+            }
+        };
+        QObject::connect(patientsPage, &ui::PatientsPage::startSessionRequested, &window_,
+                         [navigate](qint64 patientId) { navigate("session", "prepareFor", patientId); });
+        QObject::connect(patientsPage, &ui::PatientsPage::reviewSessionRequested, &window_,
+                         [navigate](qint64 sessionId) { navigate("review", "showSession", sessionId); });
+    }
 
     // Review (review helper): recorded sessions, re-analysis and reports.
     {
