@@ -658,7 +658,21 @@ int runIdentify(const Arguments& args)
     }
     out.endObject();
     if (const auto robotPath = args.value("write-robot")) {
-        writeRobot(*robotPath, *data.robot, base, *selection, *relevantFit, names, data.friction);
+        // The controllers' reduced model takes at most telemetry::kMaxEstimated relevant parameters:
+        // a larger set is cut to its leading ones by contribution and refitted.
+        identification::RelevantSelection written = *selection;
+        identification::LeastSquaresEstimate writtenFit = *relevantFit;
+        if (written.relevant.size() > static_cast<std::size_t>(telemetry::kMaxEstimated)) {
+            written.relevant.resize(static_cast<std::size_t>(telemetry::kMaxEstimated));
+            Eigen::MatrixXd wCut(w.rows(), telemetry::kMaxEstimated);
+            for (std::size_t k = 0; k < written.relevant.size(); ++k) {
+                wCut.col(static_cast<Eigen::Index>(k)) = base.baseRegressor.col(written.relevant[k]);
+            }
+            writtenFit = identification::estimateLeastSquares(wCut, *data.t);
+            std::cerr << "identify: " << selection->relevant.size() << " relevant parameters; the description gets the leading "
+                      << telemetry::kMaxEstimated << " (the controllers' most), refitted\n";
+        }
+        writeRobot(*robotPath, *data.robot, base, written, writtenFit, names, data.friction);
     }
     std::cout << out.str() << "\n";
     return 0;

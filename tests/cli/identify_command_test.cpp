@@ -175,7 +175,7 @@ TEST_F(IdentifyCommand, BadOptionsAreBadInput)
 
 TEST_F(IdentifyCommand, RobotFormReportsTheCf1BaseAndRelevantSets)
 {
-    const auto r = runCli({"identify"});
+    const auto r = runCli({"identify", "--exact"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("\"n_parameters\":36"), std::string::npos);
     EXPECT_NE(r.out.find("\"null_parameters\":[\"m11\",\"m21\",\"m31\",\"m41\",\"my41\",\"mz42\"]"), std::string::npos) << r.out;
@@ -288,6 +288,7 @@ TEST_F(IdentifyCommand, RobotFormRejectsBadOptions)
     EXPECT_EQ(runCli({"identify", "--data", "x.csv", "--exact"}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--repetitions", "0"}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--downsample", "0"}).exitCode, 2);
+    EXPECT_EQ(runCli({"identify", "--min-speed=-1"}).exitCode, 2);
     EXPECT_EQ(runCli({"identify", "--rhs", "t.csv"}).exitCode, 2);
     const std::string robot = (dir_ / "out.json").string();
     EXPECT_EQ(runCli({"identify", "--threshold", "101", "--write-robot", robot}).exitCode, 2);
