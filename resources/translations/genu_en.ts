@@ -252,6 +252,14 @@
         <source>not loaded</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protocols</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::AboutPage</name>
@@ -1882,6 +1890,10 @@
         <source>session-%1%2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Review</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionPage</name>
@@ -2768,6 +2780,10 @@
     </message>
     <message>
         <source>Saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Empty: the built-in description of the UPV 3UPS+RPU robot (CF1 geometry).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -252,6 +252,14 @@
         <source>not loaded</source>
         <translation>no cargada</translation>
     </message>
+    <message>
+        <source>Patients</source>
+        <translation>Pacientes</translation>
+    </message>
+    <message>
+        <source>Protocols</source>
+        <translation>Protocolos</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::AboutPage</name>
@@ -1876,6 +1884,10 @@
         <source>session-%1%2</source>
         <translation>sesion-%1%2</translation>
     </message>
+    <message>
+        <source>Review</source>
+        <translation>Revisión</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionPage</name>
@@ -2763,6 +2775,10 @@
     <message>
         <source>Saved.</source>
         <translation>Guardado.</translation>
+    </message>
+    <message>
+        <source>Empty: the built-in description of the UPV 3UPS+RPU robot (CF1 geometry).</source>
+        <translation>Vacío: la descripción integrada del robot 3UPS+RPU de la UPV (geometría CF1).</translation>
     </message>
 </context>
 <context>

@@ -14,6 +14,7 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QListWidget>
+#include <QScrollArea>
 #include <QShortcut>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -141,7 +142,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         if (!allowed(e)) {
             return;
         }
-        stack_->setCurrentWidget(e.page);
+        stack_->setCurrentWidget(e.container);
         emit pageShown(e.id);
     });
 
@@ -237,8 +238,15 @@ void MainWindow::addPage(const QString& id, const QString& title, QWidget* page,
         return;
     }
     page->setObjectName(page->objectName().isEmpty() ? id + QStringLiteral("Page") : page->objectName());
-    entries_.push_back({id, title, page, std::move(roles)});
-    stack_->addWidget(page);
+    // A page wider or taller than the window (large fonts, a long translation) scrolls instead of
+    // growing the window past the screen.
+    auto* scroll = new QScrollArea(stack_);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setBackgroundRole(QPalette::Window);
+    scroll->setWidget(page);
+    entries_.push_back({id, title, page, scroll, std::move(roles)});
+    stack_->addWidget(scroll);
     auto* item = new QListWidgetItem(pageIcon(id), title, navigation_);
     item->setData(Qt::UserRole, id);
     item->setToolTip(title);
@@ -253,7 +261,7 @@ bool MainWindow::showPage(const QString& id)
                 return false;
             }
             navigation_->setCurrentRow(static_cast<int>(i));
-            stack_->setCurrentWidget(entries_[i].page);
+            stack_->setCurrentWidget(entries_[i].container);
             return true;
         }
     }
@@ -263,7 +271,7 @@ bool MainWindow::showPage(const QString& id)
 QString MainWindow::currentPageId() const
 {
     for (const Entry& e : entries_) {
-        if (e.page == stack_->currentWidget()) {
+        if (e.container == stack_->currentWidget()) {
             return e.id;
         }
     }

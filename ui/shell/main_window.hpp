@@ -88,6 +88,7 @@ private:
         QString id;
         QString title;
         QWidget* page = nullptr;
+        QWidget* container = nullptr; // what the stack shows: the page in a scroll area
         std::vector<clinical::Role> roles;
     };
 
