@@ -3,6 +3,7 @@
 #include "app/common/clinic_settings.hpp"
 #include "app/common/data_locations.hpp"
 #include "app/gui/demo_clinic.hpp"
+#include "app/gui/live_session_adapter.hpp"
 #include "app/gui/patient_service_adapter.hpp"
 #include "app/gui/protocol_service_adapter.hpp"
 #include "app/gui/session_history_adapter.hpp"
@@ -19,6 +20,7 @@
 #include "ui/shell/settings_page.hpp"
 #include "ui/shell/users_page.hpp"
 #include "ui/review/review_page.hpp"
+#include "ui/session/session_page.hpp"
 
 #include <Eigen/Core>
 #include <comedilib.h>
@@ -445,6 +447,36 @@ void Application::addPages()
         auto* review = new ui::ReviewPage(history);
         window_.addPage(QStringLiteral("review"), ui::ReviewPage::tr("Review"), review,
                         {clinical::Role::Therapist, clinical::Role::Researcher});
+    }
+
+    // Session (live helper): the live session over the session runner, the "session" page, the
+    // window's emergency-stop keys, the lock held off during a session, and the finished session
+    // opened in the review page.
+    {
+        auto& patientService = keep(std::make_unique<PatientServiceAdapter>(db.patients(), actor_));
+        auto robotDescription = [this] {
+            const QString path = ui::Preferences::load(settings_).robotDescription;
+            if (path.isEmpty()) {
+                return model::parseRobotDescription(model::builtinRobotDescriptionJson());
+            }
+            QFile file(path);
+            if (!file.open(QIODevice::ReadOnly)) {
+                throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " + file.errorString().toStdString());
+            }
+            return model::parseRobotDescription(file.readAll().toStdString());
+        };
+        auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(db.protocols(), db.patients(), db.sessions(),
+                                                                              robotDescription, actor_));
+        auto& live = keep(std::make_unique<WorkerLiveSession>(db, actor_));
+        auto* sessionPage = new ui::SessionPage(live, patientService, protocolService);
+        window_.addPage(QStringLiteral("session"), ui::SessionPage::tr("Session"), sessionPage, {clinical::Role::Therapist});
+        QObject::connect(&window_, &ui::MainWindow::emergencyStopRequested, sessionPage, &ui::SessionPage::emergencyStop);
+        QObject::connect(sessionPage, &ui::SessionPage::sessionActiveChanged, &window_, &ui::MainWindow::setLockInhibited);
+        QObject::connect(sessionPage, &ui::SessionPage::sessionFinished, &window_, [this](qint64 sessionId) {
+            if (QWidget* review = window_.page(QStringLiteral("review"))) {
+                QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, sessionId));
+            }
+        });
     }
 }
 
