@@ -1,6 +1,13 @@
 // The session page: setup and pre-flight, the live view under a 1 kHz sample stream, alarms, the
 // emergency stop, the summary. A synthetic LiveSession (samples computed from the wall clock, a
 // bounded display ring like the worker's) drives the page for the chart and keep-up tests.
+#include "app/gui/live_session_adapter.hpp"
+#include "app/gui/patient_service_adapter.hpp"
+#include "app/gui/protocol_service_adapter.hpp"
+#include "app/session/session_runner.hpp"
+#include "core/model/builtin_robot_description.hpp"
+#include "core/model/robot_description_loader.hpp"
+#include "tests/ui/clinic_fixture.hpp"
 #include "ui/charts/time_series_plot.hpp"
 #include "ui/services/live_session.hpp"
 #include "ui/services/patient_service.hpp"
@@ -24,8 +31,11 @@
 
 #include <gtest/gtest.h>
 
+#include <QElapsedTimer>
+
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 namespace genu::ui {
@@ -424,6 +434,101 @@ TEST(SessionPage, AFinishedSessionShowsItsSummaryAndEmitsItsId)
     EXPECT_FALSE(active.at(1).at(0).toBool());
     EXPECT_TRUE(p.page->summaryLabel()->text().contains("#42"));
     EXPECT_TRUE(p.page->summaryLabel()->text().contains("kg"));
+}
+
+// The page over the application's own adapters: a temporary clinic, the session runner, the twin.
+class SessionPageFlow : public ::testing::Test {
+protected:
+    SessionPageFlow()
+        : patients_(clinic_.db().patients(), clinic_.actor()),
+          protocols_(clinic_.db().protocols(), clinic_.db().patients(), clinic_.db().sessions(),
+                     [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); }, clinic_.actor()),
+          live_(clinic_.db(), clinic_.actor())
+    {
+        clinical::PatientRecord p;
+        p.mrn = "FLOW-1";
+        p.givenName = "Marta";
+        p.familyName = "Soler";
+        p.birthDate = "1984-06-02";
+        p.sex = "f";
+        p.affectedSide = "right";
+        p.diagnosis = "ACL reconstruction";
+        p.bodyMassKg = 62.0;
+        p.consent = true;
+        patientId_ = clinic_.db().patients().add(clinic_.therapist(), p);
+        page_ = std::make_unique<SessionPage>(live_, patients_, protocols_);
+        page_->resize(1400, 900);
+        page_->show();
+        QApplication::processEvents();
+    }
+
+    ~SessionPageFlow() override
+    {
+        if (page_->sessionActive()) {
+            page_->emergencyStop();
+            try {
+                live_.finish();
+            } catch (const ServiceError&) {
+                // The test has failed already; the clinic goes with the fixture.
+            }
+        }
+    }
+
+    void choose(const QString& protocol, ClockMode clock, double rateHz)
+    {
+        page_->setClockMode(clock);
+        page_->setRateHz(rateHz);
+        page_->prepareFor(patientId_);
+        const int index = page_->protocolBox()->findText(protocol, Qt::MatchStartsWith);
+        ASSERT_GE(index, 0) << protocol.toStdString();
+        page_->protocolBox()->setCurrentIndex(index);
+        QTest::mouseClick(page_->preflightButton(), Qt::LeftButton);
+        for (int i = 0; i < page_->preflightList()->topLevelItemCount(); ++i) {
+            const QTreeWidgetItem* item = page_->preflightList()->topLevelItem(i);
+            EXPECT_EQ(item->text(0), "pass") << item->text(1).toStdString() << ": " << item->text(2).toStdString();
+        }
+        ASSERT_TRUE(page_->startButton()->isEnabled()) << page_->messageLabel()->text().toStdString();
+    }
+
+    void start()
+    {
+        QTest::mouseClick(page_->startButton(), Qt::LeftButton);
+        ASSERT_TRUE(page_->sessionActive()) << page_->messageLabel()->text().toStdString();
+    }
+
+    // Lets the frame timer run until done() (or the timeout).
+    bool waitFor(const std::function<bool()>& done, int timeoutMs = 60'000)
+    {
+        QElapsedTimer clock;
+        clock.start();
+        while (!done()) {
+            if (clock.elapsed() > timeoutMs) {
+                return false;
+            }
+            QTest::qWait(20);
+        }
+        return true;
+    }
+
+    test::ClinicFixture clinic_;
+    gui::PatientServiceAdapter patients_;
+    gui::ProtocolServiceAdapter protocols_;
+    gui::WorkerLiveSession live_;
+    std::int64_t patientId_ = 0;
+    std::unique_ptr<SessionPage> page_;
+};
+
+const QString kFlexion = QStringLiteral("Flexion-extension with rotations");
+
+TEST_F(SessionPageFlow, TheGuiRingNeverOverflowsAt1kHz)
+{
+    choose(kFlexion, ClockMode::RealTime, 1000.0);
+    start();
+    QTest::qWait(3000);
+    page_->takeFrame();
+    EXPECT_GE(page_->samplesTaken(), 2000u);
+    EXPECT_EQ(live_.status().loop.displayDropped, 0u);
+    page_->emergencyStop();
 }
 
 } // namespace
