@@ -93,7 +93,6 @@ public:
     AccountServiceAdapter& accounts() noexcept { return accounts_; }
     SignedInActor& actor() noexcept { return actor_; }
     ClinicConnection& connection() noexcept { return connection_; }
-    bool pagesBuilt() const noexcept { return pagesBuilt_; }
 
 private:
     void applyLook();

@@ -19,7 +19,6 @@ public:
 
     // Zero turns the monitor off.
     void setTimeout(std::chrono::milliseconds timeout);
-    std::chrono::milliseconds timeout() const noexcept { return timeout_; }
     // Starts counting from now (after a sign-in or an unlock); stop() while nobody is signed in.
     void restart();
     void stop();

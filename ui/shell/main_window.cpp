@@ -332,11 +332,6 @@ void MainWindow::setRobotBackend(const QString& description)
     updateStatus();
 }
 
-QString MainWindow::robotBackend() const
-{
-    return backend_;
-}
-
 QString MainWindow::statusText() const
 {
     return userStatus_->text() + QStringLiteral(" | ") + backendStatus_->text();

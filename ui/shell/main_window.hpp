@@ -56,7 +56,6 @@ public:
     std::optional<clinical::Role> signedInRole() const noexcept { return role_; }
     // The robot backend the sessions run on, for the status bar ("digital twin", "DAQ: <file>").
     void setRobotBackend(const QString& description);
-    QString robotBackend() const;
     QString statusText() const;
 
     // The keys of the emergency stop, for the documentation and the session page's tooltip.

@@ -4,7 +4,6 @@
 // small style sheet (resources/ui/genu.qss) that uses palette roles only, so that every page that
 // uses palette roles follows the theme.
 
-#include <QColor>
 #include <QString>
 
 #include <optional>
