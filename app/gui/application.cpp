@@ -378,6 +378,9 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
     // Every page as a user who may see it: the therapist's pages first, then the administrator's.
     application.signInAs(demo.therapist());
     QStringList remaining = application.window().pageIds();
+    if (QWidget* review = application.window().page(QStringLiteral("review")); review != nullptr && demo.newestSession()) {
+        QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, *demo.newestSession()));
+    }
     for (const database::Actor& actor : {demo.therapist(), demo.administrator()}) {
         application.signInAs(actor);
         for (const QString& id : QStringList(remaining)) {

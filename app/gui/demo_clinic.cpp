@@ -138,7 +138,7 @@ void DemoClinic::addSessions()
             runner.annotate(run.note);
         }
         runner.run();
-        runner.finish();
+        newestSession_ = runner.finish().sessionId;
     }
 }
 

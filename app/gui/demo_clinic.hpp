@@ -9,7 +9,9 @@
 #include <QSettings>
 #include <QTemporaryDir>
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace genu::gui {
@@ -36,6 +38,8 @@ public:
     // Settings of the demo (a temporary file), so that a screenshot run never changes the user's.
     QSettings& settings() noexcept { return *settings_; }
     std::string directory() const { return directory_.path().toStdString(); }
+    // The newest recorded session (the review page's screenshot shows it); none without sessions.
+    std::optional<std::int64_t> newestSession() const noexcept { return newestSession_; }
 
 private:
     void addUsers();
@@ -49,6 +53,7 @@ private:
     std::unique_ptr<QSettings> settings_;
     database::Actor administrator_;
     database::Actor therapist_;
+    std::optional<std::int64_t> newestSession_;
 };
 
 } // namespace genu::gui
