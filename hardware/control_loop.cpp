@@ -56,6 +56,26 @@ ControlLoop::ControlLoop(const model::RobotDescription& believed, const control:
     lastSupervision_ = &idleSupervision_;
 }
 
+void ControlLoop::velocity(const RobotReading& reading, double dt) noexcept
+{
+    tickTime_ += dt;
+    const double time = reading.sampleTime >= 0.0 ? reading.sampleTime : tickTime_;
+    if (first_) {
+        first_ = false;
+        qDot_.setZero();
+    } else {
+        const double interval = time - timePrevious_;
+        if (interval >= kMinimumVelocityInterval * period_) {
+            qDot_ = (reading.q - qPrevious_) / interval;
+        } else if (interval >= 0.0) {
+            return;
+        }
+        // A stamp that went backwards (the backend was configured again) starts a new time base.
+    }
+    qPrevious_ = reading.q;
+    timePrevious_ = time;
+}
+
 void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
 {
     const double dt = input.dt > 0.0 ? input.dt : period_;
@@ -86,9 +106,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     const model::ActuatorVector& q = input.reading.q;
     safety::MeasuredState measured;
     measured.q = q;
-    measured.qDot = first_ ? model::ActuatorVector::Zero() : model::ActuatorVector((q - qPrevious_) / dt);
-    first_ = false;
-    qPrevious_ = q;
+    velocity(input.reading, dt);
+    measured.qDot = qDot_;
     const model::ForwardKinematicsResult fk = model::forwardKinematics(geometry_, q, pose_);
     poseValid_ = fk.converged;
     if (poseValid_) {

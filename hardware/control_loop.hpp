@@ -1,8 +1,8 @@
 #pragma once
 
 // The controller as the worker's tick handler (architecture.md, "the path of one sample"), the same
-// code on the real and the virtual clock: measured q -> q_dot (backward difference over the measured
-// period) -> forward kinematics (warm start from the previous pose) -> the supervisor's reference ->
+// code on the real and the virtual clock: measured q -> q_dot (backward difference of the backend's
+// stamped positions; see velocity()) -> forward kinematics (warm start from the previous pose) -> the supervisor's reference ->
 // K_G(q) -> K_E, G_NE -> control law (eq. 22) and estimator update -> safety supervisor (clamp, or
 // its own hold after a fault) -> tau for RobotIo::write; it fills the Sample's fields and turns the
 // supervisor's events into worker events.
@@ -42,7 +42,16 @@ public:
     const model::Pose& pose() const noexcept { return pose_; }
     bool poseValid() const noexcept { return poseValid_; }
 
+    // A sample closer than this fraction of the period to the previous one gives no velocity of its
+    // own: the previous estimate is kept and the next difference spans both intervals. After a stall
+    // the worker runs the next tick at once, and one encoder count over a few microseconds would
+    // read as metres per second.
+    static constexpr double kMinimumVelocityInterval = 0.5;
+
 private:
+    // Thread: real-time (no alloc, no lock, no throw).
+    void velocity(const RobotReading& reading, double dt) noexcept;
+
     model::Geometry geometry_;
     control::ReducedModel model_;
     std::vector<control::Estimator*> estimators_;
@@ -53,7 +62,10 @@ private:
     model::Pose pose_;
     bool poseValid_ = true;
     bool first_ = true;
-    model::ActuatorVector qPrevious_ = model::ActuatorVector::Zero();
+    model::ActuatorVector qPrevious_ = model::ActuatorVector::Zero(); // the sample q_dot differs from (m)
+    double timePrevious_ = 0.0; // its time (s): the backend's stamp, or the sum of tick intervals
+    double tickTime_ = 0.0;     // sum of the worker's measured tick intervals (s), for unstamped backends
+    model::ActuatorVector qDot_ = model::ActuatorVector::Zero(); // m/s
     control::ControlInput controlInput_;
     control::ControlOutput lastControl_;
     const safety::SupervisorOutput* lastSupervision_ = nullptr;

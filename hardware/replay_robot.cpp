@@ -111,12 +111,16 @@ RobotReading ReplayRobot::read() noexcept
     const double position = static_cast<double>(reads_) * controlPeriodSeconds_ / recordedPeriodSeconds_;
     const auto row = static_cast<std::size_t>(std::floor(position + 1e-9));
     ++reads_;
+    // Stamped with the row's recorded time: a row read twice (recorded slower than the control
+    // rate) is one sample, not a standstill followed by a jump.
     if (row >= rows_.size()) {
         reading.q = rows_.back();
+        reading.sampleTime = static_cast<double>(rows_.size() - 1) * recordedPeriodSeconds_;
         reading.status = RobotStatus::EndOfData;
         return reading;
     }
     reading.q = rows_[row];
+    reading.sampleTime = static_cast<double>(row) * recordedPeriodSeconds_;
     reading.status = active_ ? RobotStatus::Ok : RobotStatus::Inactive;
     return reading;
 }

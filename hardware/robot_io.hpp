@@ -30,6 +30,11 @@ enum class RobotStatus : std::uint8_t {
 // What read() returns each tick.
 struct RobotReading {
     model::ActuatorVector q = model::ActuatorVector::Zero(); // measured q_ind = (q13, q23, q33, q42) (m)
+    // When the backend sampled q (s), on the backend's own monotonic time base: only differences
+    // mean anything. Velocities are differences of stamped positions, so that a tick that starts
+    // late or early does not divide one interval's motion by another interval's length. Negative:
+    // not stamped (the reader falls back to its tick times).
+    double sampleTime = -1.0;
     RobotStatus status = RobotStatus::Inactive;
     RobotFault fault = RobotFault::None;
 };

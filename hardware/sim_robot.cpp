@@ -108,6 +108,9 @@ void SimRobot::configure(double controlPeriodSeconds)
     externalUntil_ = -1.0;
     fault_ = RobotFault::None;
     reads_ = 0;
+    stepsTaken_ = 0;
+    clockOriginNs_ = 0;
+    endStopDepth_.setZero();
     active_ = false;
     configured_ = true;
     applySchedules();
@@ -250,9 +253,9 @@ void SimRobot::integrate(const model::ActuatorVector& tau, const model::Platform
     }
 }
 
-void SimRobot::advance() noexcept
+void SimRobot::advance(int steps) noexcept
 {
-    for (int s = 0; s < substeps_; ++s) {
+    for (int s = 0; s < steps; ++s) {
         applySchedules();
         if (active_ && fault_ == RobotFault::None && time_ - lastWrite_ > settings_.commandTimeoutSeconds + kTimeTolerance) {
             latch(RobotFault::CommandTimeout);
@@ -269,14 +272,49 @@ void SimRobot::advance() noexcept
         if (brakesApplied()) {
             state_.poseRate.setZero();
         } else {
-            model::ActuatorVector tau = applied_;
+            model::ActuatorVector tau = applied_ + endStopForces(trueQ());
             if (time_ < externalUntil_) {
                 tau += model_.externalForces(state_.pose, external_);
             }
             integrate(tau, scriptedWrench());
         }
+        ++stepsTaken_;
         time_ += step_;
     }
+}
+
+model::ActuatorVector SimRobot::endStopForces(const model::ActuatorVector& q) noexcept
+{
+    model::ActuatorVector force = model::ActuatorVector::Zero();
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        const model::Interval& stroke = settings_.truth.limits.strokes[static_cast<std::size_t>(i)];
+        // Positive into the stop at either end; its rate from the previous step's depth.
+        const double depth = std::max(stroke.min - q[i], q[i] - stroke.max);
+        if (depth > 0.0) {
+            const double rate = endStopDepth_[i] > 0.0 ? (depth - endStopDepth_[i]) / step_ : 0.0;
+            const double push = std::max(0.0, kEndStopStiffness * depth + kEndStopDamping * rate);
+            force[i] = q[i] < stroke.min ? push : -push;
+        }
+        endStopDepth_[i] = std::max(depth, 0.0);
+    }
+    return force;
+}
+
+int SimRobot::stepsToTake() noexcept
+{
+    if (settings_.clock == nullptr) {
+        return reads_ == 0 ? 0 : substeps_;
+    }
+    const std::int64_t nowNs = settings_.clock->nowNs();
+    if (reads_ == 0) {
+        clockOriginNs_ = nowNs;
+        return 0;
+    }
+    const double elapsed = static_cast<double>(nowNs - clockOriginNs_) * 1e-9;
+    // The small tolerance keeps a clock exactly on a step boundary from landing one step short.
+    const auto due = static_cast<std::int64_t>(std::floor(elapsed / step_ + 1e-6)) - stepsTaken_;
+    const auto most = static_cast<std::int64_t>(std::ceil(kMaxCatchUpSeconds / step_));
+    return static_cast<int>(std::clamp<std::int64_t>(due, 0, most));
 }
 
 RobotReading SimRobot::read() noexcept
@@ -285,9 +323,8 @@ RobotReading SimRobot::read() noexcept
     if (!configured_) {
         return r;
     }
-    if (reads_++ > 0) {
-        advance();
-    }
+    advance(stepsToTake());
+    ++reads_;
     const model::ActuatorVector q = trueQ();
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const auto d = static_cast<std::size_t>(i);
@@ -296,6 +333,7 @@ RobotReading SimRobot::read() noexcept
             frozen_[d] ? frozenCounts_[d] : static_cast<std::int64_t>(std::floor(q[i] / mpc)) + countOffset_[d];
         r.q[i] = static_cast<double>(counts) * mpc;
     }
+    r.sampleTime = time_;
     r.fault = fault_;
     r.status = fault_ != RobotFault::None ? RobotStatus::Faulted : (active_ ? RobotStatus::Ok : RobotStatus::Inactive);
     return r;

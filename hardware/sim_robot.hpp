@@ -14,13 +14,19 @@
 //   - friction: the description's, smooth (Fc tanh(q_dot / v_eps) + Fv q_dot);
 //   - the patient: a leg as a rigid body on the platform, passive, or active with a scripted
 //     voluntary wrench; payloads placed and removed at scripted times;
+//   - mechanical end stops at the strokes (the description's limits): a stiff, damped spring that
+//     only pushes, so that a knock or a fall cannot take an actuator out of its stroke;
 //   - injected faults: encoder freeze or jump, drive fault, command timeout, sudden external force.
 // The plant advances one control period at each read() after the first (the command written in
-// the previous tick acts over the period, zero-order held as a DAC holds it), so the same code is
-// deterministic on the virtual clock and paced by the worker on the real one.
+// the previous tick acts over the period, zero-order held as a DAC holds it), so that a run is
+// deterministic whatever the clock. Given a clock (SimRobotSettings::clock, the real one in a live
+// session), it instead integrates, in whole physics steps, up to the clock's time of each read:
+// a late tick finds the platform where a real one would be after the stall. Either way each
+// reading is stamped with the twin time its encoders were sampled at (RobotReading::sampleTime).
 
 #include "core/model/dynamic_model.hpp"
 #include "core/model/robot_description.hpp"
+#include "hardware/clock.hpp"
 #include "hardware/robot_io.hpp"
 
 #include <cstddef>
@@ -81,6 +87,9 @@ struct SimRobotSettings {
     std::vector<ScriptedWrench> voluntary; // an active patient's effort (empty: passive)
     std::vector<ScheduledPayload> payloads; // by time
     std::vector<SimFault> faults;   // by time
+    // Null: one control period per read. Otherwise the physics follows this clock (from the first
+    // read on), at most kMaxCatchUpSeconds per read; it outlives the twin.
+    Clock* clock = nullptr;
 };
 
 // A body combining two rigidly joined bodies of the same frame (COM and inertia about the combined COM).
@@ -88,6 +97,16 @@ model::InertialBody combinedBody(const model::InertialBody& a, const model::Iner
 
 class SimRobot final : public RobotIo {
 public:
+    // The most physics one read() integrates when following a clock (s): a stall beyond it (a
+    // debugger) leaves the twin behind the clock rather than stall the tick; the command timeout
+    // has stopped the drives long before.
+    static constexpr double kMaxCatchUpSeconds = 0.25;
+    // The end stops: k (N/m) and c (N s/m) per metre and metre per second beyond a stroke end. With
+    // the external limbs' 8 kg of reflected inertia sqrt(k / m) h = 0.5 and c h / m = 0.6 at 1 kHz,
+    // inside the integrators' stability; 142 N of drive force sink 0.07 mm into a stop.
+    static constexpr double kEndStopStiffness = 2e6;
+    static constexpr double kEndStopDamping = 5e3;
+
     // Throws RobotIoError on invalid settings (description, rate, an actuator index).
     explicit SimRobot(SimRobotSettings settings);
 
@@ -127,9 +146,12 @@ public:
     const SimRobotSettings& settings() const noexcept { return settings_; }
 
 private:
-    void advance() noexcept;
+    void advance(int steps) noexcept;
+    int stepsToTake() noexcept;
     void integrate(const model::ActuatorVector& tau, const model::PlatformWrench& wrench) noexcept;
     void applySchedules() noexcept;
+    // The end stops' forces at the current state; q is q_ind there (m).
+    model::ActuatorVector endStopForces(const model::ActuatorVector& q) noexcept;
     void applyBodies() noexcept;
     void latch(RobotFault fault) noexcept;
     model::PlatformWrench scriptedWrench() const noexcept;
@@ -163,6 +185,9 @@ private:
     bool active_ = false;
     bool heartbeat_ = false;
     std::uint64_t reads_ = 0;
+    std::int64_t clockOriginNs_ = 0; // the clock's time at the first read (twin time 0)
+    std::int64_t stepsTaken_ = 0;    // physics steps since configure()
+    model::ActuatorVector endStopDepth_ = model::ActuatorVector::Zero(); // m beyond a stroke end, last step
 };
 
 } // namespace genu::hardware

@@ -294,6 +294,14 @@ void SessionRunner::start(bool ownThread)
             twin.voluntary.push_back(effort);
         }
     }
+    realtime_ = request_.clock == ClockMode::RealTime;
+    if (realtime_) {
+        clock_ = std::make_unique<hardware::RealClock>();
+    } else {
+        clock_ = std::make_unique<hardware::VirtualClock>();
+    }
+    // Live, the twin's physics follows the real clock: a stalled tick finds it where a robot would be.
+    twin.clock = realtime_ ? clock_.get() : nullptr;
     robot_ = std::make_unique<hardware::SimRobot>(std::move(twin));
     robot_->configure(period_);
     robot_->activate();
@@ -305,12 +313,6 @@ void SessionRunner::start(bool ownThread)
     loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
                                                     safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
     handler_ = std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_);
-    realtime_ = request_.clock == ClockMode::RealTime;
-    if (realtime_) {
-        clock_ = std::make_unique<hardware::RealClock>();
-    } else {
-        clock_ = std::make_unique<hardware::VirtualClock>();
-    }
     hardware::WorkerSettings ws;
     ws.periodSeconds = period_;
     ws.guiRingCapacity = 4096;

@@ -49,7 +49,8 @@ Eigen::Vector3d antisymmetricAxial(const Eigen::Matrix3d& a, const Eigen::Matrix
                                  a.row(1).dot(b.row(0)) - a.row(0).dot(b.row(1)));
 }
 
-// Per body: COM Jacobian J_c, angular-velocity Jacobian J_w, inertia in F; and J.
+// Per body: COM Jacobian J_c, angular-velocity Jacobian J_w; per angular source, the inertia in F of
+// all the bodies that share its angular velocity (zero elsewhere); and J.
 struct Jacobians {
     std::array<PoseJacobian, kBodyCount> linear;
     std::array<PoseJacobian, kBodyCount> angular;
@@ -58,29 +59,45 @@ struct Jacobians {
     Eigen::Vector4d q;        // q_ind
 };
 
-void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>& bodies, const Pose& x,
-                   Jacobians& out) noexcept
+// Whether body b's rotation is its source's (a limb's rod turns with its cylinder); otherwise it is
+// the source's times a constant rotation (the central rod), or b is a source.
+constexpr bool sharesRotation(std::size_t b) noexcept
+{
+    return kAngularSource[b] != b && b < bodyIndex(Body::CentralCylinder);
+}
+
+void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>& bodies,
+                   const std::array<Eigen::Matrix3d, kBodyCount>& sourceInertia, const Pose& x, Jacobians& out) noexcept
 {
     const std::array<Dual4, 4> seed{Dual4::variable(x[0], 0), Dual4::variable(x[1], 1), Dual4::variable(x[2], 2),
                                     Dual4::variable(x[3], 3)};
     const BodyFrames<Dual4> frames = bodyFrames<Dual4>(g, seed);
+    std::array<Eigen::Matrix3d, 4> dr; // dR/dX_k of the last body whose rotation was differentiated
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         const BodyFrame<Dual4>& f = frames.body[b];
-        const Eigen::Matrix3d r = matrixOf(f.rotation, [](const Dual4& e) { return e.value; });
         const Eigen::Vector3d& c = bodies[b].centreOfMass;
         const bool source = kAngularSource[b] == b;
-        for (std::size_t k = 0; k < 4; ++k) {
-            const Eigen::Matrix3d dr = matrixOf(f.rotation, [k](const Dual4& e) { return e.d[k]; });
-            const Eigen::Index column = static_cast<Eigen::Index>(k);
-            out.linear[b].col(column) = Eigen::Vector3d(f.origin[0].d[k], f.origin[1].d[k], f.origin[2].d[k]) + dr * c;
-            if (source) {
-                out.angular[b].col(column) = skewAxial(dr, r);
+        if (!sharesRotation(b)) {
+            for (std::size_t k = 0; k < 4; ++k) {
+                dr[k] = matrixOf(f.rotation, [k](const Dual4& e) { return e.d[k]; });
             }
         }
-        if (!source) {
+        Eigen::Matrix3d r;
+        if (source) {
+            r = matrixOf(f.rotation, [](const Dual4& e) { return e.value; });
+        }
+        for (std::size_t k = 0; k < 4; ++k) {
+            const Eigen::Index column = static_cast<Eigen::Index>(k);
+            out.linear[b].col(column) = Eigen::Vector3d(f.origin[0].d[k], f.origin[1].d[k], f.origin[2].d[k]) + dr[k] * c;
+            if (source) {
+                out.angular[b].col(column) = skewAxial(dr[k], r);
+            }
+        }
+        if (source) {
+            out.worldInertia[b] = r * sourceInertia[b] * r.transpose();
+        } else {
             out.angular[b] = out.angular[kAngularSource[b]];
         }
-        out.worldInertia[b] = r * bodies[b].inertia * r.transpose();
     }
     for (std::size_t i = 0; i < static_cast<std::size_t>(kActuatorCount); ++i) {
         const Dual4& q = frames.actuators[i];
@@ -89,13 +106,16 @@ void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>
     }
 }
 
-// M_X = sum_b m J_c^T J_c + J_w^T I_w J_w (kinetic energy 0.5 X_dot^T M_X X_dot of the nine bodies).
+// M_X = sum_b m J_c^T J_c + J_w^T I_w J_w (kinetic energy 0.5 X_dot^T M_X X_dot of the nine bodies),
+// the angular terms once per group of bodies sharing an angular velocity.
 Eigen::Matrix4d poseMassMatrix(const std::array<InertialBody, kBodyCount>& bodies, const Jacobians& j) noexcept
 {
     Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         m.noalias() += bodies[b].mass * j.linear[b].transpose() * j.linear[b];
-        m.noalias() += j.angular[b].transpose() * j.worldInertia[b] * j.angular[b];
+        if (kAngularSource[b] == b) {
+            m.noalias() += j.angular[b].transpose() * j.worldInertia[b] * j.angular[b];
+        }
     }
     return m;
 }
@@ -120,15 +140,17 @@ void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCou
     const BodyFrames<Jet> frames = bodyFrames<Jet>(g, seed);
     bias.setZero();
     Eigen::Vector3d w = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d r, r1, r2; // R, R', R'' of the last body whose rotation was read
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         const BodyFrame<Jet>& f = frames.body[b];
-        Eigen::Matrix3d r, r1, r2;
-        for (int i = 0; i < 3; ++i) {
-            for (int k = 0; k < 3; ++k) {
-                const Jet& e = f.rotation[static_cast<std::size_t>(3 * i + k)];
-                r(i, k) = e.value;
-                r1(i, k) = e.d1;
-                r2(i, k) = e.d2;
+        if (!sharesRotation(b)) {
+            for (int i = 0; i < 3; ++i) {
+                for (int k = 0; k < 3; ++k) {
+                    const Jet& e = f.rotation[static_cast<std::size_t>(3 * i + k)];
+                    r(i, k) = e.value;
+                    r1(i, k) = e.d1;
+                    r2(i, k) = e.d2;
+                }
             }
         }
         if (kAngularSource[b] == b) {
@@ -139,9 +161,12 @@ void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCou
         const InertialBody& body = bodies[b];
         // a_c = o'' + R'' c.
         const Eigen::Vector3d a = Eigen::Vector3d(f.origin[0].d2, f.origin[1].d2, f.origin[2].d2) + r2 * body.centreOfMass;
-        const Eigen::Matrix3d& inertia = j.worldInertia[b];
         bias.noalias() += j.linear[b].transpose() * (body.mass * a);
-        bias.noalias() += j.angular[b].transpose() * (inertia * alpha + w.cross(inertia * w));
+        if (kAngularSource[b] == b) {
+            // The group's I alpha + w x I w: linear in I, so summed over the group at once.
+            const Eigen::Matrix3d& inertia = j.worldInertia[b];
+            bias.noalias() += j.angular[b].transpose() * (inertia * alpha + w.cross(inertia * w));
+        }
     }
     for (std::size_t i = 0; i < static_cast<std::size_t>(kActuatorCount); ++i) {
         jacobianRateTerm[static_cast<Eigen::Index>(i)] = frames.actuators[i].d2;
@@ -170,6 +195,19 @@ DynamicModel::DynamicModel(const RobotDescription& description)
     for (int i = 0; i < kActuatorCount; ++i) {
         reflectedInertia_[i] = description.drives[static_cast<std::size_t>(i)].reflectedInertia;
     }
+    // K_b = R_s^T R_b is the same at every pose (body_frames.hpp); read it at the home pose.
+    const BodyFrames<double> frames =
+        bodyFrames<double>(geometry_, {description.homePose[0], description.homePose[1], description.homePose[2],
+                                       description.homePose[3]});
+    auto rotation = [&](std::size_t b) {
+        return Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frames.body[b].rotation.data()));
+    };
+    for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
+        frameOffset_[b] = sharesRotation(b) || kAngularSource[b] == b
+                              ? Eigen::Matrix3d(Eigen::Matrix3d::Identity())
+                              : Eigen::Matrix3d(rotation(kAngularSource[b]).transpose() * rotation(b));
+    }
+    updateBodies();
 }
 
 void DynamicModel::setPayload(const InertialBody& payload) noexcept
@@ -187,12 +225,20 @@ void DynamicModel::clearPayload() noexcept
 void DynamicModel::updateBodies() noexcept
 {
     gravityParameters_ = model::gravityParameters(bodies_);
+    // R_b I_b R_b^T = R_s (K_b I_b K_b^T) R_s^T with K_b = R_s^T R_b constant: one inertia per group.
+    for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
+        sourceInertia_[b].setZero();
+    }
+    for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
+        const Eigen::Matrix3d& k = frameOffset_[b];
+        sourceInertia_[kAngularSource[b]] += k * bodies_[b].inertia * k.transpose();
+    }
 }
 
 DynamicTerms DynamicModel::terms(const Pose& x, const Pose& xDot) const noexcept
 {
     Jacobians j;
-    differentiate(geometry_, bodies_, x, j);
+    differentiate(geometry_, bodies_, sourceInertia_, x, j);
     const Eigen::Matrix4d poseMass = poseMassMatrix(bodies_, j);
     Eigen::Vector4d bias, jacobianRateTerm;
     velocityProducts(geometry_, bodies_, j, x, xDot, bias, jacobianRateTerm);
@@ -214,7 +260,7 @@ DynamicTerms DynamicModel::terms(const Pose& x, const Pose& xDot) const noexcept
 Eigen::Matrix4d DynamicModel::massMatrix(const Pose& x) const noexcept
 {
     Jacobians j;
-    differentiate(geometry_, bodies_, x, j);
+    differentiate(geometry_, bodies_, sourceInertia_, x, j);
     const Eigen::Matrix4d inverse = j.actuator.inverse();
     Eigen::Matrix4d m = inverse.transpose() * poseMassMatrix(bodies_, j) * inverse;
     m.diagonal() += reflectedInertia_;
@@ -239,7 +285,7 @@ ActuatorVector DynamicModel::externalForces(const Pose& x, const PlatformWrench&
 double DynamicModel::kineticEnergy(const Pose& x, const Pose& xDot) const noexcept
 {
     Jacobians j;
-    differentiate(geometry_, bodies_, x, j);
+    differentiate(geometry_, bodies_, sourceInertia_, x, j);
     const Eigen::Vector4d qDot = j.actuator * xDot;
     return 0.5 * (xDot.dot(poseMassMatrix(bodies_, j) * xDot) + qDot.dot(reflectedInertia_.cwiseProduct(qDot)));
 }
@@ -256,7 +302,7 @@ ForwardDynamicsResult DynamicModel::forwardDynamics(const DynamicState& state, c
     //   (M_X + J^T D J) X_ddot = J^T (tau - F_f - D J_dot X_dot) + Q_ext - b_X - G_X,
     // with D the reflected rotor inertia and Q_ext = J^T tau_ext the wrench's generalized force.
     Jacobians j;
-    differentiate(geometry_, bodies_, state.pose, j);
+    differentiate(geometry_, bodies_, sourceInertia_, state.pose, j);
     Eigen::Vector4d bias, jacobianRateTerm;
     velocityProducts(geometry_, bodies_, j, state.pose, state.poseRate, bias, jacobianRateTerm);
     const ActuatorVector qDot = j.actuator * state.poseRate;

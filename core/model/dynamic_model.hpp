@@ -115,6 +115,11 @@ private:
     GravityParameters gravityParameters_;
     std::array<Friction, kActuatorCount> friction_;
     ActuatorVector reflectedInertia_; // kg, rotor + screw inertia seen at each actuator
+    // Bodies sharing an angular velocity (a limb's cylinder and rod; the central cylinder and rod)
+    // enter the angular terms once: the group's inertia in its source body's frame, at the source's
+    // index (zero elsewhere); K_b = R_source^T R_b, constant, maps body b's frame into it.
+    std::array<Eigen::Matrix3d, kBodyCount> frameOffset_;
+    std::array<Eigen::Matrix3d, kBodyCount> sourceInertia_;
 };
 
 } // namespace genu::model

@@ -66,6 +66,7 @@ const char* safetyFaultName(SafetyFault fault) noexcept
     case SafetyFault::DriveFault: return "drive-fault";
     case SafetyFault::CommandTimeout: return "command-timeout";
     case SafetyFault::DeviceError: return "device-error";
+    case SafetyFault::EncoderFrozen: return "encoder-frozen";
     }
     return "unknown";
 }
@@ -108,6 +109,9 @@ std::string describeSafetyEvent(const SafetyEvent& e)
             return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm/s > " + number(e.limit * 1e3) + " mm/s";
         case SafetyFault::ForceSaturation:
             return text + actuator(e.index) + ": " + number(e.value) + " N > " + number(e.limit) + " N";
+        case SafetyFault::EncoderFrozen:
+            return text + actuator(e.index) + ": the reading stood still while the drive's push changed by " +
+                   number(e.value) + " N > " + number(e.limit) + " N";
         case SafetyFault::SphericalCone:
             return text + " of limb " + std::to_string(e.index + 1) + ": " + number(e.value / trajectory::kDegree) + " deg > " +
                    number(e.limit / trajectory::kDegree) + " deg";
@@ -161,6 +165,7 @@ SafetySupervisor::SafetySupervisor(const model::RobotDescription& description, c
         !nonNegativeFinite(s.emergencyStopDuration) || !nonNegativeFinite(s.resumeDuration) ||
         !positiveFinite(s.transferSpeed.linear) || !positiveFinite(s.transferSpeed.angular) ||
         !nonNegativeFinite(s.transferMinimumDuration) || !nonNegativeFinite(s.resumeTransferThreshold) ||
+        !positiveFinite(s.encoderFrozenSeconds) || !positiveFinite(s.encoderFrozenForce) ||
         !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() || (s.holdGains.kp.array() < 0.0).any() ||
         (s.holdGains.kd.array() < 0.0).any()) {
         throw std::invalid_argument("safety supervisor: settings out of range");
@@ -168,6 +173,8 @@ SafetySupervisor::SafetySupervisor(const model::RobotDescription& description, c
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const model::Drive& drive = description.drives[static_cast<std::size_t>(i)];
         forceMax_(i) = drive.forcePerVolt * drive.saturationVolts;
+        frozenForceLimit_(i) =
+            s.encoderFrozenForce + 2.0 * std::abs(description.friction[static_cast<std::size_t>(i)].coulomb);
     }
 }
 
@@ -304,6 +311,7 @@ const Reference& SafetySupervisor::reference(SafetyCommand command, const Measur
 {
     output_.eventCount = 0;
     resetRequested_ = false;
+    dt_ = dt;
     if (state_ == SafetyState::Idle && !idleHoldSet_) {
         player_.hold(measured.pose, measured.q);
         idleHoldSet_ = true;
@@ -357,6 +365,7 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
     player_.hold(measured.poseValid ? measured.pose : player_.reference().pose, measured.q);
     holdQ_ = measured.q;
     saturatedTicks_ = 0;
+    encoderTracked_ = false;
     SafetyEvent e;
     e.code = SafetyEventCode::Fault;
     e.fault = fault;
@@ -446,7 +455,41 @@ SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& ind
     if (determinant < factor * limits_.determinantMin || singularity.otsAngleSmallest < factor * limits_.otsAngleMin) {
         warning_ = true;
     }
+    index = frozenEncoder(input, value, limit);
+    if (index >= 0) {
+        return SafetyFault::EncoderFrozen;
+    }
+    value = limit = 0.0;
     return SafetyFault::None;
+}
+
+int SafetySupervisor::frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept
+{
+    const ActuatorVector push = input.tau - input.gravity;
+    if (!encoderTracked_ || !push.allFinite()) {
+        encoderTracked_ = push.allFinite();
+        encoderQ_ = input.measured.q;
+        encoderPush_ = push;
+        encoderStill_.setZero();
+        return -1;
+    }
+    int frozen = -1;
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        if (input.measured.q(i) != encoderQ_(i)) {
+            encoderQ_(i) = input.measured.q(i);
+            encoderPush_(i) = push(i);
+            encoderStill_(i) = 0.0;
+            continue;
+        }
+        encoderStill_(i) += dt_;
+        const double change = std::abs(push(i) - encoderPush_(i));
+        if (frozen < 0 && encoderStill_(i) >= settings_.encoderFrozenSeconds && change > frozenForceLimit_(i)) {
+            frozen = i;
+            value = change;
+            limit = frozenForceLimit_(i);
+        }
+    }
+    return frozen;
 }
 
 ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const noexcept

@@ -11,7 +11,9 @@
 //   - Limits every tick: strokes, actuator speeds, the commanded force against the drive saturation
 //     (clamped; saturated for saturationTripTicks in a row is a fault), the tracking error, the
 //     Type II singularity indices (|det J|, OTS angle), the spherical-joint cones and the central U
-//     joint; missed deadlines are counted and several in a row is a fault.
+//     joint; missed deadlines are counted and several in a row is a fault; an encoder whose reading
+//     stands still while its drive's push beyond gravity keeps changing (a counter frozen without
+//     the backend noticing) is a fault.
 //   - A fault latches: the reference is replaced by a hold at the MEASURED pose and the supervisor
 //     commands its own hold, tau = G + Kp (q_hold - q) - Kd q_dot (saturated), since the
 //     controller's and estimator's state is not trusted any more; it asks for their reset.
@@ -67,7 +69,8 @@ enum class SafetyFault : std::uint8_t {
     EncoderFault,    // hardware: a counter froze, jumped or stopped answering
     DriveFault,      // hardware: a drive reported an error
     CommandTimeout,  // hardware: the backend received no command in time
-    DeviceError      // hardware: the card or its driver failed
+    DeviceError,     // hardware: the card or its driver failed
+    EncoderFrozen    // index: actuator; value how much its push changed while its reading stood still (N)
 };
 
 // What the backend reports (mirrors the hardware layer's RobotFault without depending on it).
@@ -118,6 +121,13 @@ struct SupervisorSettings {
     double transferMinimumDuration = 0.5;   // s
     double resumeTransferThreshold = 0.0005; // m: resuming further than this from the reference transfers first
     model::Gains holdGains;                 // PD of the supervisor's own hold after a fault
+    // Encoder plausibility: a reading unchanged for encoderFrozenSeconds while the commanded force
+    // beyond gravity (tau - G) changed by more than encoderFrozenForce + 2 Fc since it last changed
+    // (Fc the description's Coulomb friction: within +/- Fc the drive may change its push without
+    // moving anything) means a frozen counter. Holds keep a steady push, so they never trip it; a
+    // payload put on at rest moves the platform by many counts.
+    double encoderFrozenSeconds = 0.05;     // s
+    double encoderFrozenForce = 2.0;        // N
 };
 
 // The defaults above with the description's paper gains for the hold.
@@ -181,11 +191,14 @@ private:
     SafetyFault checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept;
     ActuatorVector holdForces(const SupervisorInput& input) const noexcept;
     bool clamp(ActuatorVector& tau) const noexcept;
+    // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none trips.
+    int frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept;
     bool active() const noexcept;
 
     model::Geometry geometry_;
     model::Limits limits_;
     ActuatorVector forceMax_ = ActuatorVector::Zero(); // N, drive saturation
+    ActuatorVector frozenForceLimit_ = ActuatorVector::Zero(); // N, encoderFrozenForce + 2 Fc per actuator
     SupervisorSettings settings_;
     trajectory::TrajectoryPlayer player_;
     const trajectory::Trajectory* trajectory_ = nullptr;
@@ -203,6 +216,12 @@ private:
     int lastStage_ = -1;
     int consecutiveMisses_ = 0;
     int saturatedTicks_ = 0;
+    double dt_ = 0.0; // s, this tick's period (from reference())
+    // Per actuator: the reading last seen to change, the push (tau - G) then, how long since (s).
+    bool encoderTracked_ = false;
+    ActuatorVector encoderQ_ = ActuatorVector::Zero();
+    ActuatorVector encoderPush_ = ActuatorVector::Zero();
+    ActuatorVector encoderStill_ = ActuatorVector::Zero();
 };
 
 } // namespace genu::safety

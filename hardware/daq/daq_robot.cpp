@@ -130,6 +130,7 @@ RobotReading DaqRobot::read() noexcept
         return reading;
     }
     if (fault_ == RobotFault::None) {
+        const std::int64_t beforeNs = clock_.nowNs();
         for (std::size_t i = 0; i < 4; ++i) {
             const DaqActuatorChannels& ch = configuration_.actuators[i];
             std::uint32_t raw = 0;
@@ -147,8 +148,13 @@ RobotReading DaqRobot::read() noexcept
             const auto k = static_cast<Eigen::Index>(i);
             q_[k] = ch.homeOffsetMetres + ch.encoderSign * static_cast<double>(counts_[i]) * drives_[i].metresPerCount;
         }
+        // A failed read keeps the previous stamp with the previous q.
+        if (fault_ == RobotFault::None) {
+            sampleTime_ = 0.5e-9 * static_cast<double>(beforeNs + clock_.nowNs());
+        }
     }
     reading.q = q_;
+    reading.sampleTime = sampleTime_;
     reading.fault = fault_;
     reading.status = fault_ != RobotFault::None ? RobotStatus::Faulted : active_ ? RobotStatus::Ok : RobotStatus::Inactive;
     return reading;

@@ -9,6 +9,7 @@
 
 #include "core/model/robot_description.hpp"
 #include "hardware/daq/daq_configuration.hpp"
+#include "hardware/clock.hpp"
 #include "hardware/daq/daq_device.hpp"
 #include "hardware/robot_io.hpp"
 
@@ -79,6 +80,8 @@ private:
     std::array<std::uint32_t, 4> lastRaw_{};
     std::array<std::int64_t, 4> counts_{};
     model::ActuatorVector q_ = model::ActuatorVector::Zero();
+    RealClock clock_;
+    double sampleTime_ = -1.0; // s on CLOCK_MONOTONIC: when q_ was read, the middle of the counter reads
     RobotFault fault_ = RobotFault::None;
     bool configured_ = false;
     bool active_ = false;

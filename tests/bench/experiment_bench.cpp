@@ -1,7 +1,9 @@
 // The paper's payload experiment on the digital twin (hardware/paper_experiment.hpp):
 //   - ExperimentSpeed: the whole 580 s scenario (1 kHz physics, 100 Hz control) per controller on the
 //     virtual clock; the figure is the ratio simulated seconds / wall seconds (and / CPU seconds),
-//     issue 4 asks >= 100x, target 500x.
+//     issue 4 asks >= 100x, target 500x. Integrator 1 is the experiment's Heun (two forward
+//     dynamics per physics step), 0 RK4 (four): PD+G with RK4 is the fixed-work baseline measured in
+//     the same run, so that machine load cancels in the ratio Heun / RK4.
 //   - WorkerWithTwinJitter: the worker in real-time mode running the ControlLoop (controller, RLS,
 //     supervisor) against the twin on the experiment's path, at 100 Hz and 1 kHz, next to a bare
 //     absolute-deadline sleep loop measured in the same benchmark run right before it; the figures
@@ -45,6 +47,7 @@ void ExperimentSpeed(benchmark::State& state)
 {
     ExperimentOptions options = defaultExperimentOptions();
     options.controller = static_cast<ExperimentController>(state.range(0));
+    options.integrator = static_cast<SimIntegrator>(state.range(1));
     ExperimentResult result;
     double cpuSeconds = 0.0;
     for (auto _ : state) {
@@ -53,7 +56,8 @@ void ExperimentSpeed(benchmark::State& state)
         cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         benchmark::DoNotOptimize(result.maeMm);
     }
-    state.SetLabel(result.controller + (result.completed ? "" : " NOT completed"));
+    state.SetLabel(result.controller + (options.integrator == SimIntegrator::Heun ? " heun" : " rk4") +
+                   (result.completed ? "" : " NOT completed"));
     state.counters["simulated_s"] = result.simulatedSeconds;
     state.counters["wall_s"] = result.wallSeconds;
     state.counters["cpu_s"] = cpuSeconds;
@@ -132,6 +136,7 @@ struct TwinRig {
         twin.physicsRateHz = options.physicsRateHz;
         twin.integrator = options.integrator;
         twin.initialPose = scenario.trajectory.startPose();
+        twin.clock = &twinClock; // as a live session: the physics follows the real clock
         robot = std::make_unique<SimRobot>(twin);
         robot->configure(period);
         robot->activate();
@@ -145,6 +150,7 @@ struct TwinRig {
     trajectory::Scenario scenario;
     control::ReducedModel model;
     control::RecursiveLeastSquares estimator;
+    RealClock twinClock;
     std::unique_ptr<SimRobot> robot;
     std::unique_ptr<ControlLoop> loop;
 };
@@ -209,8 +215,12 @@ void WorkerWithTwinJitter(benchmark::State& state)
 }
 
 BENCHMARK(ExperimentSpeed)
-    ->ArgName("controller")
-    ->DenseRange(0, 3)
+    ->ArgNames({"controller", "integrator"})
+    ->Args({0, static_cast<int>(SimIntegrator::RungeKutta4)})
+    ->Args({0, static_cast<int>(SimIntegrator::Heun)})
+    ->Args({1, static_cast<int>(SimIntegrator::Heun)})
+    ->Args({2, static_cast<int>(SimIntegrator::Heun)})
+    ->Args({3, static_cast<int>(SimIntegrator::Heun)})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

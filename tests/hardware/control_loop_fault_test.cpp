@@ -250,17 +250,25 @@ TEST(ControlLoopFault, ReportedEncoderFreezeDisablesTheDrives)
     expectDrivesDisabledAndRecoveryRefused(rig, SafetyFault::EncoderFault, RobotFault::EncoderFault);
 }
 
-TEST(ControlLoopFault, UnreportedEncoderFreezeTripsAMotionLimitAndTheSupervisorHolds)
+TEST(ControlLoopFault, UnreportedEncoderFreezeTripsTheEncoderPlausibilityCheckEarly)
 {
     TwinLoop rig(faultAt(SimFaultKind::EncoderFreeze, 1, false));
     runToTheFault(rig);
+    rig.runUntilTwinTime(kFaultTime);
+    const model::ActuatorVector atFreeze = rig.robot().trueQ();
     ASSERT_TRUE(rig.runUntilFault());
-    // q23's drive, blind, pushes ever harder as its reference moves on, and the platform moves along
-    // the direction only q23 sees: a seeing actuator (q13) passes its speed limit before q23's
-    // tracking error reaches 10 mm. (How far the platform got by then: docs/experiment.md.)
-    EXPECT_TRUE(rig.fault() == SafetyFault::ActuatorSpeed || rig.fault() == SafetyFault::TrackingError)
-        << safety::safetyFaultName(rig.fault());
-    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(rig.fault())));
+    // q23's drive, blind, pushes harder as its reference moves on while its reading stands still:
+    // the supervisor's plausibility check sees it before the platform has gone far (without it, a
+    // seeing actuator's speed limit tripped after about 1 s, q23 25 cm away: docs/experiment.md).
+    EXPECT_EQ(rig.fault(), SafetyFault::EncoderFrozen) << safety::safetyFaultName(rig.fault());
+    const auto& events = rig.supervision().events;
+    const auto latched = std::find_if(events.begin(), events.begin() + rig.supervision().eventCount,
+                                      [](const safety::SafetyEvent& e) { return e.code == safety::SafetyEventCode::Fault; });
+    ASSERT_NE(latched, events.begin() + rig.supervision().eventCount);
+    EXPECT_EQ(latched->index, 1); // q23
+    EXPECT_LT(rig.robot().time(), kFaultTime + 0.5);
+    EXPECT_LT((rig.robot().trueQ() - atFreeze).cwiseAbs().maxCoeff(), 1e-2); // 6 mm on the twin
+    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
     EXPECT_FALSE(rig.raised(EventCode::RobotFault)); // the backend never noticed
     expectHoldAtTheTripPose(rig, 200);
 }

@@ -1,13 +1,20 @@
 #include "hardware/control_loop.hpp"
 
 #include "core/control/fixed_estimator.hpp"
+#include "core/control/recursive_least_squares.hpp"
 #include "core/model/robot_description_loader.hpp"
 #include "core/trajectory/protocols.hpp"
 #include "hardware/clock.hpp"
+#include "hardware/paper_experiment.hpp"
 #include "hardware/sim_robot.hpp"
 #include "tests/support/allocation_guard.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace {
 
@@ -44,6 +51,171 @@ TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
     EXPECT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
     EXPECT_TRUE(loop.poseValid());
     EXPECT_LT(loop.lastControl().tau_PD.cwiseAbs().maxCoeff(), 200.0);
+}
+
+// The ControlLoop with a tick that stalls: after its handler returns, the clock has moved on by
+// stallNs, as when the machine preempts the worker for tens of milliseconds. The worker then gives
+// up the passed releases and runs the next tick at once and the one after it on the period grid,
+// a fraction of a period later.
+class StallingHandler final : public hardware::TickHandler {
+public:
+    StallingHandler(hardware::TickHandler& inner, hardware::VirtualClock& clock) : inner_(inner), clock_(clock) {}
+    void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override
+    {
+        inner_.onTick(input, output);
+        if (input.tick == stallTick) {
+            clock_.advanceNs(stallNs);
+        }
+    }
+    std::uint64_t stallTick = UINT64_MAX;
+    std::int64_t stallNs = 0;
+
+private:
+    hardware::TickHandler& inner_;
+    hardware::VirtualClock& clock_;
+};
+
+// The worker's real-time runs with the twin (genu-bench WorkerWithTwinJitter): the experiment's
+// controller (RLS) and supervisor on its path, the twin following the clock as in a live session,
+// or advancing a period per read.
+class StalledTwinRun {
+public:
+    StalledTwinRun(double period, bool twinFollowsClock, const std::vector<hardware::SimFault>& faults = {})
+        : description_(hardware::calibratedTwin(model::defaultRobotDescription())),
+          scenario_(makeScenario()),
+          model_(control::ReducedModel::fromDescription(description_, 1)),
+          period_(period)
+    {
+        control::RecursiveLeastSquaresOptions r;
+        r.theta0 = Eigen::VectorXd(model_.initialEstimate());
+        estimator_.configure(r);
+        hardware::SimRobotSettings twin;
+        twin.truth = description_;
+        twin.integrator = hardware::SimIntegrator::Heun;
+        twin.initialPose = scenario_.trajectory.startPose();
+        twin.faults = faults;
+        twin.clock = twinFollowsClock ? &clock_ : nullptr;
+        robot_ = std::make_unique<hardware::SimRobot>(twin);
+        robot_->configure(period);
+        robot_->activate();
+        loop_ = std::make_unique<hardware::ControlLoop>(
+            description_, model_, control::controlSettingsFromDescription(description_, description_.paperGains),
+            std::vector<control::Estimator*>{&estimator_}, safety::defaultSupervisorSettings(description_),
+            scenario_.trajectory, period);
+        handler_ = std::make_unique<StallingHandler>(*loop_, clock_);
+        hardware::WorkerSettings settings;
+        settings.periodSeconds = period;
+        worker_ = std::make_unique<hardware::Worker>(*robot_, clock_, *handler_, settings);
+        hardware::Command start;
+        start.type = hardware::CommandType::Start;
+        worker_->commands().push(start);
+        worker_->begin();
+    }
+
+    // Ticks for `seconds` of clock time or until a fault, draining the rings; returns the largest
+    // measured |q_dot| (m/s) of the samples.
+    double run(double seconds)
+    {
+        const std::int64_t end = clock_.nowNs() + static_cast<std::int64_t>(seconds * 1e9);
+        double fastest = 0.0;
+        telemetry::Sample s;
+        hardware::Event e;
+        while (clock_.nowNs() < end && state() != safety::SafetyState::Fault) {
+            worker_->runTicks(1);
+            while (worker_->guiSamples().pop(s)) {
+                for (double v : s.qDot) {
+                    fastest = std::max(fastest, std::abs(v));
+                }
+            }
+            while (worker_->recordedSamples().pop(s)) {
+            }
+            while (worker_->events().pop(e)) {
+            }
+        }
+        return fastest;
+    }
+
+    // The next tick stalls the machine for `periods` control periods.
+    void stallNextTick(double periods)
+    {
+        handler_->stallTick = worker_->ticks();
+        handler_->stallNs = static_cast<std::int64_t>(periods * period_ * 1e9);
+    }
+
+    safety::SafetyState state() const { return loop_->supervisor().state(); }
+    safety::SafetyFault fault() const { return loop_->supervisor().fault(); }
+    const hardware::Worker& worker() const { return *worker_; }
+    const hardware::SimRobot& robot() const { return *robot_; }
+
+private:
+    static trajectory::Scenario makeScenario()
+    {
+        trajectory::PaperExperimentParameters p;
+        p.centre = hardware::paperExperimentCentre();
+        return trajectory::paperExperiment(p);
+    }
+
+    model::RobotDescription description_;
+    trajectory::Scenario scenario_;
+    control::ReducedModel model_;
+    control::RecursiveLeastSquares estimator_;
+    double period_;
+    hardware::VirtualClock clock_;
+    std::unique_ptr<hardware::SimRobot> robot_;
+    std::unique_ptr<hardware::ControlLoop> loop_;
+    std::unique_ptr<StallingHandler> handler_;
+    std::unique_ptr<hardware::Worker> worker_;
+};
+
+// A 50 ms stall (4.99 periods at 100 Hz, 49.9 at 1 kHz: the tick after it runs at once and the one
+// after that a hundredth of a period later) no longer reads as a speed fault, whether the twin
+// follows the clock or advances a period per read. Before the readings were stamped, the second
+// tick divided a period's motion by a hundredth of a period and latched an actuator-speed fault.
+TEST(ControlLoop, MachineStallIsNoSpeedFault)
+{
+    for (const double period : {0.01, 0.001}) {
+        for (const bool followsClock : {true, false}) {
+            SCOPED_TRACE(testing::Message() << "period " << period << (followsClock ? " clock" : " per read"));
+            StalledTwinRun run(period, followsClock);
+            run.run(6.0); // transfer and onto the path, moving
+            ASSERT_EQ(run.state(), safety::SafetyState::Running);
+            const double before = run.run(1.0);
+            for (int k = 0; k < 3; ++k) {
+                run.stallNextTick(0.0499 / period);
+                const double after = run.run(1.0);
+                ASSERT_EQ(run.state(), safety::SafetyState::Running) << safety::safetyFaultName(run.fault());
+                // The path's own speeds, not a stall's artefact (the limit is 0.25 m/s and more).
+                EXPECT_LT(after, 2.0 * before + 0.005);
+            }
+            EXPECT_GE(run.worker().statistics().skippedReleases(), 3u);
+            if (followsClock) {
+                // The twin lived through the stalls: its time is the clock's, to a physics step.
+                EXPECT_NEAR(run.robot().time(), 6.0 + 4.0 + 0.0, 2e-3 + period);
+            }
+        }
+    }
+}
+
+// A real overspeed through the same stalls still trips: a knock on the platform during the stalled
+// interval accelerates it past the speed limit, and the stamped difference measures it.
+TEST(ControlLoop, OverspeedAcrossAStallStillTrips)
+{
+    hardware::SimFault knock;
+    knock.kind = hardware::SimFaultKind::ExternalForce;
+    knock.time = 6.0;
+    knock.duration = 0.5;
+    knock.wrench.force = Eigen::Vector3d(-80.0, 0.0, 0.0);
+    knock.reported = false;
+    for (const bool followsClock : {true, false}) {
+        SCOPED_TRACE(followsClock ? "clock" : "per read");
+        StalledTwinRun run(0.01, followsClock, {knock});
+        run.run(5.99);
+        ASSERT_EQ(run.state(), safety::SafetyState::Running);
+        run.stallNextTick(4.99);
+        run.run(0.5);
+        EXPECT_EQ(run.state(), safety::SafetyState::Fault);
+        EXPECT_EQ(run.fault(), safety::SafetyFault::ActuatorSpeed) << safety::safetyFaultName(run.fault());
+    }
 }
 
 } // namespace

@@ -3,12 +3,14 @@
 #include "core/model/actuator_jacobian.hpp"
 #include "core/model/gravity_regressor.hpp"
 #include "core/model/robot_description_loader.hpp"
+#include "hardware/clock.hpp"
 #include "tests/support/allocation_guard.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -275,6 +277,91 @@ TEST(SimRobot, ReadAndWriteDoNotAllocate)
     }
     EXPECT_EQ(guard.allocations(), 0u);
     EXPECT_EQ(robot.payloadMass(), 5.0);
+}
+
+// Without any force the platform falls until the end stops catch it: every actuator stays within a
+// few millimetres of its stroke (the platform still moves along what the stopped actuators allow).
+TEST(SimRobot, EndStopsCatchAFallAtTheStrokes)
+{
+    SimRobotSettings s = restingTwin();
+    s.integrator = genu::hardware::SimIntegrator::Heun;
+    SimRobot robot(s);
+    robot.configure(kPeriod);
+    robot.activate();
+    const auto& strokes = s.truth.limits.strokes;
+    bool reachedAStop = false;
+    for (int k = 0; k < 500; ++k) {
+        robot.read();
+        robot.write(ActuatorVector::Zero());
+        const ActuatorVector q = robot.trueQ();
+        ASSERT_TRUE(q.allFinite());
+        for (int i = 0; i < 4; ++i) {
+            const auto& stroke = strokes[static_cast<std::size_t>(i)];
+            EXPECT_GT(q[i], stroke.min - 5e-3) << i << " at tick " << k;
+            EXPECT_LT(q[i], stroke.max + 5e-3) << i << " at tick " << k;
+            reachedAStop = reachedAStop || q[i] < stroke.min || q[i] > stroke.max;
+        }
+    }
+    EXPECT_TRUE(reachedAStop);
+}
+
+// A knock far beyond what the drives resist (400 N backwards for 2 s against the gravity hold; 6 mm deep)
+// pushes the platform onto the end stops, not out of the workspace; released, it stays in it.
+TEST(SimRobot, EndStopsKeepAKnockedPlatformInTheWorkspace)
+{
+    SimFault f;
+    f.kind = SimFaultKind::ExternalForce;
+    f.time = 0.1;
+    f.duration = 2.0;
+    f.wrench.force = Eigen::Vector3d(-400.0, 0.0, 0.0);
+    SimRobotSettings s = restingTwin();
+    s.integrator = genu::hardware::SimIntegrator::Heun;
+    s.faults.push_back(f);
+    SimRobot robot(s);
+    robot.configure(kPeriod);
+    robot.activate();
+    const auto& strokes = s.truth.limits.strokes;
+    double deepest = 0.0;
+    for (int k = 0; k < 300; ++k) {
+        holdWithGravity(robot, 1);
+        const ActuatorVector q = robot.trueQ();
+        ASSERT_TRUE(q.allFinite());
+        for (int i = 0; i < 4; ++i) {
+            const auto& stroke = strokes[static_cast<std::size_t>(i)];
+            deepest = std::max(deepest, std::max(stroke.min - q[i], q[i] - stroke.max));
+        }
+    }
+    EXPECT_GT(deepest, 0.0); // it did reach a stop
+    EXPECT_LT(deepest, 1e-2);
+}
+
+// Following a clock, the twin integrates in whole physics steps to each read's clock time and
+// stamps the reading with it; without one it advances a control period per read.
+TEST(SimRobot, FollowsItsClockAndStampsEachReading)
+{
+    genu::hardware::VirtualClock clock(1'000'000'000);
+    SimRobotSettings s = restingTwin();
+    s.clock = &clock;
+    SimRobot robot(s);
+    robot.configure(kPeriod);
+    robot.activate();
+    EXPECT_DOUBLE_EQ(robot.read().sampleTime, 0.0);
+    clock.advanceNs(10'000'000);
+    EXPECT_NEAR(robot.read().sampleTime, 0.010, 1e-12);
+    clock.advanceNs(47'500'000); // a stall: 47 whole steps of 1 ms
+    EXPECT_NEAR(robot.read().sampleTime, 0.057, 1e-12);
+    EXPECT_NEAR(robot.time(), 0.057, 1e-12);
+    clock.advanceNs(100'000); // back to back: no step due yet
+    EXPECT_NEAR(robot.read().sampleTime, 0.057, 1e-12);
+    clock.advanceNs(2'000'000'000); // far behind: at most kMaxCatchUpSeconds per read
+    EXPECT_NEAR(robot.read().sampleTime, 0.057 + SimRobot::kMaxCatchUpSeconds, 1e-9);
+
+    SimRobot paced(restingTwin());
+    paced.configure(kPeriod);
+    paced.activate();
+    EXPECT_DOUBLE_EQ(paced.read().sampleTime, 0.0);
+    EXPECT_NEAR(paced.read().sampleTime, 0.01, 1e-12);
+    EXPECT_NEAR(paced.read().sampleTime, 0.02, 1e-12);
 }
 
 } // namespace
