@@ -26,6 +26,10 @@ protected:
         auto db = initialise();
         const Actor therapist = login(*db, "therapist", test::kTherapistPassword);
         db->patients().add(therapist, examplePatient("MRN-RUN"));
+        // The heaviest body mass the clinic records: its 15 kg leg overloads CF1's drives.
+        database::PatientRecord heavy = examplePatient("MRN-HEAVY");
+        heavy.bodyMassKg = 250.0;
+        db->patients().add(therapist, heavy);
     }
 
     struct Result {
@@ -152,8 +156,8 @@ TEST_P(SessionRunTest, BadRequestsExitTwoNamingTheOptionAndRecordNothing)
         {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--duration", "-1"}, "--duration"},
         {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--fast", "--realtime"}, "--realtime"},
         {{"--protocol", "Lachman test"}, "--patient"},
-        // CF1 cannot run the shipped ankle rotation at theta = -10 deg: the reason is given.
-        {{"--patient", "MRN-RUN", "--protocol", "Ankle rotation"}, "rejected for this patient"},
+        // CF1 cannot carry a 250 kg patient's leg through the pivot shift: the reason is given.
+        {{"--patient", "MRN-HEAVY", "--protocol", "Pivot shift (partial)"}, "rejected for this patient"},
     };
     for (const Case& c : cases) {
         std::vector<std::string> args{"session", "run"};
