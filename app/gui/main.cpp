@@ -16,7 +16,8 @@ int main(int argc, char** argv)
     QApplication::setOrganizationDomain(QString::fromUtf8(genu::app::kOrganizationDomain));
     QApplication::setApplicationName(QString::fromUtf8(genu::app::kApplicationName));
     QApplication::setApplicationVersion(QStringLiteral(GENU_VERSION));
-    QApplication::setDesktopFileName(QStringLiteral("genu"));
+    // The installed desktop entry's id, so that Wayland compositors match the window to its icon.
+    QApplication::setDesktopFileName(QStringLiteral("es.upv.Genu"));
 
     genu::gui::ApplicationOptions options;
     try {
