@@ -400,87 +400,63 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
     return remaining.isEmpty() ? 0 : 3;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The pages. Each page helper adds ONE block here: its adapters (kept alive with keep()), its page,
-// window_.addPage(id, title, page, roles), and its signal connections. The database is open and a
-// user is signed in when this runs; actor_ is who is signed in at any time (it changes on sign-out).
-// ---------------------------------------------------------------------------------------------
+// The clinical pages, built once after the first sign-in: the database is open by then, and the
+// adapters read actor_ on every call, so a later sign-in as someone else needs no rebuild.
 void Application::addPages()
 {
-    [[maybe_unused]] database::ClinicDatabase& db = connection_.database();
+    database::ClinicDatabase& db = connection_.database();
 
-    // Patients and protocols (records helper): the adapters, the "patients" and "protocols" pages,
-    // and the patients page's navigation to the session and review pages (looked up when used, so
-    // that the order of the blocks does not matter).
-    {
-        auto& patientService = keep(std::make_unique<PatientServiceAdapter>(db.patients(), actor_));
-        auto robotDescription = [this] {
-            const QString path = ui::Preferences::load(settings_).robotDescription;
-            if (path.isEmpty()) {
-                return model::parseRobotDescription(model::builtinRobotDescriptionJson());
-            }
-            QFile file(path);
-            if (!file.open(QIODevice::ReadOnly)) {
-                throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " + file.errorString().toStdString());
-            }
-            return model::parseRobotDescription(file.readAll().toStdString());
-        };
-        auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(db.protocols(), db.patients(), db.sessions(),
-                                                                              robotDescription, actor_));
-        auto& patientHistory = keep(std::make_unique<DatabaseSessionHistory>(db, actor_));
-        auto* patientsPage = new ui::PatientsPage(patientService, patientHistory);
-        window_.addPage(QStringLiteral("patients"), tr("Patients"), patientsPage, {clinical::Role::Therapist, clinical::Role::Researcher});
-        window_.addPage(QStringLiteral("protocols"), tr("Protocols"), new ui::ProtocolsPage(protocolService, patientService),
-                        {clinical::Role::Therapist, clinical::Role::Researcher});
-        auto navigate = [this](const char* pageId, const char* slot, qint64 id) {
-            if (QWidget* page = window_.page(QString::fromLatin1(pageId))) {
-                QMetaObject::invokeMethod(page, slot, Q_ARG(qint64, id));
-                window_.showPage(QString::fromLatin1(pageId));
-            }
-        };
-        QObject::connect(patientsPage, &ui::PatientsPage::startSessionRequested, &window_,
-                         [navigate](qint64 patientId) { navigate("session", "prepareFor", patientId); });
-        QObject::connect(patientsPage, &ui::PatientsPage::reviewSessionRequested, &window_,
-                         [navigate](qint64 sessionId) { navigate("review", "showSession", sessionId); });
-    }
+    // The services every page shares, one object each, all acting as the signed-in user.
+    auto robotDescription = [this] {
+        const QString path = ui::Preferences::load(settings_).robotDescription;
+        if (path.isEmpty()) {
+            return model::parseRobotDescription(model::builtinRobotDescriptionJson());
+        }
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) {
+            throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " + file.errorString().toStdString());
+        }
+        return model::parseRobotDescription(file.readAll().toStdString());
+    };
+    auto& patientService = keep(std::make_unique<PatientServiceAdapter>(db.patients(), actor_));
+    auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(db.protocols(), db.patients(), db.sessions(),
+                                                                          robotDescription, actor_));
+    auto& history = keep(std::make_unique<DatabaseSessionHistory>(
+        db, actor_, settings_.value(QString::fromLatin1(ui::kClinicNameSetting)).toString()));
+    auto& live = keep(std::make_unique<WorkerLiveSession>(db, actor_));
 
-    // Review (review helper): recorded sessions, re-analysis and reports.
-    {
-        auto& history = keep(std::make_unique<DatabaseSessionHistory>(db, actor_, settings_.value(QString::fromLatin1(ui::kClinicNameSetting)).toString()));
-        auto* review = new ui::ReviewPage(history);
-        window_.addPage(QStringLiteral("review"), ui::ReviewPage::tr("Review"), review,
-                        {clinical::Role::Therapist, clinical::Role::Researcher});
-    }
+    // Pages find each other by id when a navigation signal fires, so their order is the sidebar's.
+    auto navigate = [this](const char* pageId, const char* slot, qint64 id) {
+        if (QWidget* page = window_.page(QString::fromLatin1(pageId))) {
+            QMetaObject::invokeMethod(page, slot, Q_ARG(qint64, id));
+            window_.showPage(QString::fromLatin1(pageId));
+        }
+    };
 
-    // Session (live helper): the live session over the session runner, the "session" page, the
-    // window's emergency-stop keys, the lock held off during a session, and the finished session
-    // opened in the review page.
-    {
-        auto& patientService = keep(std::make_unique<PatientServiceAdapter>(db.patients(), actor_));
-        auto robotDescription = [this] {
-            const QString path = ui::Preferences::load(settings_).robotDescription;
-            if (path.isEmpty()) {
-                return model::parseRobotDescription(model::builtinRobotDescriptionJson());
-            }
-            QFile file(path);
-            if (!file.open(QIODevice::ReadOnly)) {
-                throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " + file.errorString().toStdString());
-            }
-            return model::parseRobotDescription(file.readAll().toStdString());
-        };
-        auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(db.protocols(), db.patients(), db.sessions(),
-                                                                              robotDescription, actor_));
-        auto& live = keep(std::make_unique<WorkerLiveSession>(db, actor_));
-        auto* sessionPage = new ui::SessionPage(live, patientService, protocolService);
-        window_.addPage(QStringLiteral("session"), ui::SessionPage::tr("Session"), sessionPage, {clinical::Role::Therapist});
-        QObject::connect(&window_, &ui::MainWindow::emergencyStopRequested, sessionPage, &ui::SessionPage::emergencyStop);
-        QObject::connect(sessionPage, &ui::SessionPage::sessionActiveChanged, &window_, &ui::MainWindow::setLockInhibited);
-        QObject::connect(sessionPage, &ui::SessionPage::sessionFinished, &window_, [this](qint64 sessionId) {
-            if (QWidget* review = window_.page(QStringLiteral("review"))) {
-                QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, sessionId));
-            }
-        });
-    }
+    auto* patientsPage = new ui::PatientsPage(patientService, history);
+    window_.addPage(QStringLiteral("patients"), tr("Patients"), patientsPage, {clinical::Role::Therapist, clinical::Role::Researcher});
+    QObject::connect(patientsPage, &ui::PatientsPage::startSessionRequested, &window_,
+                     [navigate](qint64 patientId) { navigate("session", "prepareFor", patientId); });
+    QObject::connect(patientsPage, &ui::PatientsPage::reviewSessionRequested, &window_,
+                     [navigate](qint64 sessionId) { navigate("review", "showSession", sessionId); });
+
+    window_.addPage(QStringLiteral("protocols"), tr("Protocols"), new ui::ProtocolsPage(protocolService, patientService),
+                    {clinical::Role::Therapist, clinical::Role::Researcher});
+
+    window_.addPage(QStringLiteral("review"), ui::ReviewPage::tr("Review"), new ui::ReviewPage(history),
+                    {clinical::Role::Therapist, clinical::Role::Researcher});
+
+    // The live session: the window's emergency-stop keys reach it, the inactivity lock waits while
+    // it runs, and a finished session opens in the review page.
+    auto* sessionPage = new ui::SessionPage(live, patientService, protocolService);
+    window_.addPage(QStringLiteral("session"), ui::SessionPage::tr("Session"), sessionPage, {clinical::Role::Therapist});
+    QObject::connect(&window_, &ui::MainWindow::emergencyStopRequested, sessionPage, &ui::SessionPage::emergencyStop);
+    QObject::connect(sessionPage, &ui::SessionPage::sessionActiveChanged, &window_, &ui::MainWindow::setLockInhibited);
+    QObject::connect(sessionPage, &ui::SessionPage::sessionFinished, &window_, [this](qint64 sessionId) {
+        if (QWidget* review = window_.page(QStringLiteral("review"))) {
+            QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, sessionId));
+        }
+    });
 }
 
 } // namespace genu::gui
