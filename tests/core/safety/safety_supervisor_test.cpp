@@ -225,7 +225,7 @@ TEST(SafetySupervisor, EmergencyStopActsOnTheSameTickStopsFastAndHolds)
     EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
 }
 
-TEST(SafetySupervisor, EncoderFreezeTripsTheTrackingErrorAndHoldsAtTheMeasuredPose)
+TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndHoldsAtTheMeasuredPose)
 {
     Rig rig;
     rig.startAndRunFor(3.0);
@@ -237,8 +237,10 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheTrackingErrorAndHoldsAtTheMeasuredPo
         state = out->state;
     }
     ASSERT_EQ(state, SafetyState::Fault);
-    EXPECT_EQ(out->fault, SafetyFault::TrackingError);
-    EXPECT_TRUE(hasEvent(*out, SafetyEventCode::Fault, SafetyFault::TrackingError));
+    // The encoder plausibility check sees the push change while the counters stand still, before
+    // the tracking error reaches its limit.
+    EXPECT_EQ(out->fault, SafetyFault::EncoderFrozen);
+    EXPECT_TRUE(hasEvent(*out, SafetyEventCode::Fault, SafetyFault::EncoderFrozen));
     EXPECT_TRUE(out->resetRequested);
     EXPECT_NE(out->flags & telemetry::kFlagFault, 0u);
     EXPECT_TRUE(out->drivesEnabled);
