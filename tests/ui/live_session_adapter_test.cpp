@@ -88,12 +88,16 @@ TEST_F(LiveSessionAdapterTest, PreflightPassesForARunnableProtocolAndGivesTheRea
     for (const ui::PreflightCheck& c : checks) {
         EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
     }
-    const std::vector<ui::PreflightCheck> rejected = live.preflight(setup("Ankle rotation"));
+    // A rehearsal with a 20 kg leg overloads CF1's drives in the pivot shift.
+    ui::LiveSetup overloaded = setup("Pivot shift (partial)");
+    overloaded.rehearsal = true;
+    overloaded.rehearsalLegMassKg = 20.0;
+    const std::vector<ui::PreflightCheck> rejected = live.preflight(overloaded);
     ASSERT_FALSE(rejected.empty());
     EXPECT_FALSE(rejected.back().passed);
     EXPECT_EQ(rejected.back().name, "limits");
     EXPECT_NE(rejected.back().detail.find("rejected for this patient"), std::string::npos) << rejected.back().detail;
-    EXPECT_THROW(live.start(setup("Ankle rotation")), ui::ServiceError);
+    EXPECT_THROW(live.start(overloaded), ui::ServiceError);
     EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
 }
 

@@ -99,7 +99,7 @@ TEST_F(ProtocolsPageTest, TheLibraryListsTheShippedTemplatesWithTheirParameters)
     const QList<QTreeWidgetItem*> amplitude = page_->parameterTree()->findItems(
         QStringLiteral("Amplitude x (half the travel)"), Qt::MatchExactly | Qt::MatchRecursive);
     ASSERT_EQ(amplitude.size(), 1);
-    EXPECT_EQ(amplitude[0]->text(1), QStringLiteral("120.0 mm"));
+    EXPECT_EQ(amplitude[0]->text(1), QStringLiteral("70.0 mm"));
     EXPECT_TRUE(child<QPushButton>("editButton")->text().contains(QStringLiteral("Copy")));
 }
 
@@ -207,8 +207,8 @@ TEST_F(ProtocolsPageTest, ValidationUsesThePatientsLegMassAndShowsTheEstimatorCh
     const std::int64_t heavy = patients_.add(p);
 
     ProtocolEditor* editor = edit(kFlexionExtension);
-    // The template's rear end (x = -160 mm) brings q23 to its force margin on CF1 even with a light
-    // leg; centred at x = 0 with 80 mm the path fits.
+    // Centred at x = 0 with 80 mm the path fits a light leg; its rear end (x = -80 mm) brings q23 to
+    // its force margin on CF1 with a heavy one.
     setBox("centre_pose/x_m", 0.0);
     setBox("amplitude/x_m", 80.0);
     QComboBox* patient = editor->patientBox();
