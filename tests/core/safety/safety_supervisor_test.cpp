@@ -384,7 +384,8 @@ TEST(SafetySupervisor, NearSingularPoseIsAFault)
 TEST(SafetySupervisor, SaturatedCommandsAreClampedAndSustainedSaturationIsAFault)
 {
     Rig rig;
-    rig.startAndRunFor(0.5);
+    // Moving: a 500 N push on a robot standing still is the encoder plausibility check's case.
+    rig.startAndRunFor(1.5);
     rig.tauOverride = ActuatorVector(500.0, 0.0, 0.0, 0.0);
     const SupervisorOutput& first = rig.step();
     EXPECT_NE(first.flags & telemetry::kFlagSaturated, 0u);
