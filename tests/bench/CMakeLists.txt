@@ -1,5 +1,8 @@
 # genu-bench: Google Benchmark. Each figure is reported next to a baseline measured in the same run.
 file(GLOB genu_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+if(NOT TARGET genu_gui_app)
+  list(REMOVE_ITEM genu_bench_sources "${CMAKE_CURRENT_SOURCE_DIR}/gui_load_bench.cpp")
+endif()
 add_executable(genu-bench ${genu_bench_sources})
 target_link_libraries(genu-bench PRIVATE genu_core benchmark::benchmark benchmark::benchmark_main genu_warnings)
 if(TARGET genu_hardware)
@@ -7,4 +10,8 @@ if(TARGET genu_hardware)
 endif()
 if(TARGET genu_database)
   target_link_libraries(genu-bench PRIVATE genu_database)
+endif()
+# The GUI's load during a live session runs the session page over the application's own adapters.
+if(TARGET genu_gui_app)
+  target_link_libraries(genu-bench PRIVATE genu_gui_app)
 endif()
