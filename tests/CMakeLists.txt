@@ -6,6 +6,7 @@ include(GoogleTest)
 file(GLOB genu_test_support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
 add_library(genu_test_support STATIC ${genu_test_support_sources})
 target_link_libraries(genu_test_support PUBLIC genu_core GTest::gtest PRIVATE genu_warnings)
+target_compile_definitions(genu_test_support PRIVATE GENU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Where the lab's reference data lives (../shared/reference beside the clone). Tests that read it are
 # registered only when it is there; a newcomer's clone alone still passes.

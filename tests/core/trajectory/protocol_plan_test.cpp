@@ -1,14 +1,12 @@
 #include "core/trajectory/protocol_plan.hpp"
 
 #include "core/json/json_value.hpp"
-#include "core/json/json_writer.hpp"
+
+#include "tests/support/shipped_protocols.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,72 +16,8 @@ using namespace genu::trajectory;
 using genu::model::Pose;
 namespace json = genu::json;
 
-void write(json::JsonWriter& w, const json::Value& v)
-{
-    switch (v.type()) {
-    case json::Type::Null:
-        w.null();
-        break;
-    case json::Type::Boolean:
-        w.value(v.asBoolean());
-        break;
-    case json::Type::Number:
-        w.value(v.asNumber());
-        break;
-    case json::Type::String:
-        w.value(std::string_view(v.asString()));
-        break;
-    case json::Type::Array:
-        w.beginArray();
-        for (const json::Value& item : v.asArray()) {
-            write(w, item);
-        }
-        w.endArray();
-        break;
-    case json::Type::Object:
-        w.beginObject();
-        for (const json::Value::Member& m : v.asObject()) {
-            w.key(m.first);
-            write(w, m.second);
-        }
-        w.endObject();
-        break;
-    }
-}
-
-struct Template {
-    std::string file;
-    genu::clinical::ProtocolVersion version;
-    json::Value parameters;
-};
-
-std::vector<Template> shippedTemplates()
-{
-    std::vector<Template> templates;
-    const std::filesystem::path dir = std::filesystem::path(GENU_SOURCE_DIR) / "resources" / "protocols";
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.path().extension() != ".json") {
-            continue;
-        }
-        std::ifstream in(entry.path());
-        std::stringstream text;
-        text << in.rdbuf();
-        const json::Value document = json::parse(text.str());
-        Template t;
-        t.file = entry.path().filename().string();
-        t.version.name = document.find("name")->asString();
-        t.version.exercise = document.find("exercise")->asString();
-        t.version.mode = document.find("mode")->asString();
-        t.version.estimator = document.find("estimator")->asString();
-        t.parameters = *document.find("parameters");
-        json::JsonWriter w;
-        write(w, t.parameters);
-        t.version.parameters = w.str();
-        templates.push_back(std::move(t));
-    }
-    std::sort(templates.begin(), templates.end(), [](const Template& a, const Template& b) { return a.file < b.file; });
-    return templates;
-}
+using genu::test::shippedProtocols;
+using Template = genu::test::ShippedProtocol;
 
 double number(const json::Value& object, const char* key)
 {
@@ -131,7 +65,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitionsAndEstimator)
 {
-    const std::vector<Template> templates = shippedTemplates();
+    const std::vector<Template> templates = shippedProtocols();
     ASSERT_EQ(templates.size(), 6u);
     for (const Template& t : templates) {
         SCOPED_TRACE(t.file);
@@ -166,7 +100,7 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
 
 TEST(ProtocolPlan, TemplateAmplitudesReachTheTrajectory)
 {
-    for (const Template& t : shippedTemplates()) {
+    for (const Template& t : shippedProtocols()) {
         SCOPED_TRACE(t.file);
         const ProtocolPlan plan = planProtocol(t.version);
         const Pose start = centrePose(t.parameters);
@@ -275,7 +209,7 @@ TEST(ProtocolPlan, HighSpeedsNeedTheConfirmation)
 
 TEST(ProtocolPlan, ClinicalTestRangesAreCheckedByMember)
 {
-    const std::vector<Template> templates = shippedTemplates();
+    const std::vector<Template> templates = shippedProtocols();
     for (const Template& t : templates) {
         if (t.version.exercise == "lachman") {
             std::string p = t.version.parameters;

@@ -5,18 +5,16 @@
 
 #include "core/clinical/leg_mass_model.hpp"
 #include "core/json/json_value.hpp"
-#include "core/json/json_writer.hpp"
 #include "core/model/builtin_robot_description.hpp"
 #include "core/model/robot_description_loader.hpp"
 #include "core/trajectory/path_validation.hpp"
 #include "core/trajectory/protocol_plan.hpp"
 
+#include "tests/support/shipped_protocols.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,70 +29,8 @@ namespace model = genu::model;
 // reference adult the runner assumes without a recorded body mass.
 const std::vector<double> kBodyMasses = {40.0, 70.0, 120.0};
 
-void write(json::JsonWriter& w, const json::Value& v)
-{
-    switch (v.type()) {
-    case json::Type::Null:
-        w.null();
-        break;
-    case json::Type::Boolean:
-        w.value(v.asBoolean());
-        break;
-    case json::Type::Number:
-        w.value(v.asNumber());
-        break;
-    case json::Type::String:
-        w.value(std::string_view(v.asString()));
-        break;
-    case json::Type::Array:
-        w.beginArray();
-        for (const json::Value& item : v.asArray()) {
-            write(w, item);
-        }
-        w.endArray();
-        break;
-    case json::Type::Object:
-        w.beginObject();
-        for (const json::Value::Member& m : v.asObject()) {
-            w.key(m.first);
-            write(w, m.second);
-        }
-        w.endObject();
-        break;
-    }
-}
-
-struct Template {
-    std::string file;
-    genu::clinical::ProtocolVersion version;
-};
-
-std::vector<Template> shippedTemplates()
-{
-    std::vector<Template> templates;
-    const std::filesystem::path dir = std::filesystem::path(GENU_SOURCE_DIR) / "resources" / "protocols";
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.path().extension() != ".json") {
-            continue;
-        }
-        std::ifstream in(entry.path());
-        std::stringstream text;
-        text << in.rdbuf();
-        const json::Value document = json::parse(text.str());
-        Template t;
-        t.file = entry.path().filename().string();
-        t.version.name = document.find("name")->asString();
-        t.version.exercise = document.find("exercise")->asString();
-        t.version.mode = document.find("mode")->asString();
-        t.version.estimator = document.find("estimator")->asString();
-        json::JsonWriter w;
-        write(w, *document.find("parameters"));
-        t.version.parameters = w.str();
-        templates.push_back(std::move(t));
-    }
-    std::sort(templates.begin(), templates.end(), [](const Template& a, const Template& b) { return a.file < b.file; });
-    return templates;
-}
+using genu::test::shippedProtocols;
+using Template = genu::test::ShippedProtocol;
 
 model::RobotDescription cf1()
 {
@@ -114,7 +50,7 @@ ValidationOptions runnerOptions(double bodyMassKg)
 TEST(ProtocolTemplates, EveryShippedTemplateValidatesOnCf1ForPatientsOf40To120Kg)
 {
     const model::RobotDescription robot = cf1();
-    const std::vector<Template> templates = shippedTemplates();
+    const std::vector<Template> templates = shippedProtocols();
     ASSERT_EQ(templates.size(), 6u);
     for (const Template& t : templates) {
         const ProtocolPlan plan = planProtocol(t.version);
@@ -132,7 +68,7 @@ TEST(ProtocolTemplates, EveryShippedTemplateKeepsAMarginToTheSingularityAndTheDr
     // expected forces a tenth below the share of the saturation the runner allows.
     model::RobotDescription robot = cf1();
     robot.limits.otsAngleMin *= 1.25;
-    const std::vector<Template> templates = shippedTemplates();
+    const std::vector<Template> templates = shippedProtocols();
     ASSERT_EQ(templates.size(), 6u);
     for (const Template& t : templates) {
         const ProtocolPlan plan = planProtocol(t.version);
@@ -148,7 +84,7 @@ TEST(ProtocolTemplates, EveryShippedTemplateKeepsAMarginToTheSingularityAndTheDr
 
 TEST(ProtocolTemplates, ShippedPivotShiftStaysPartialWithInternalRotationOffsetAndFlexionFromExtension)
 {
-    const std::vector<Template> templates = shippedTemplates();
+    const std::vector<Template> templates = shippedProtocols();
     const auto pivot = std::find_if(templates.begin(), templates.end(),
                                     [](const Template& t) { return t.version.exercise == "pivot-shift"; });
     ASSERT_NE(pivot, templates.end());
