@@ -22,6 +22,7 @@
 #include "hardware/realtime_thread.hpp"
 #include "hardware/sim_robot.hpp"
 #include "hardware/worker.hpp"
+#include "tests/bench/bare_deadline_loop.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -92,31 +93,10 @@ JitterFigures figures(const LoopStatistics& statistics)
     return f;
 }
 
-// Nothing but the absolute-deadline sleep on the same kind of thread, re-aligned like the worker when
-// it falls more than a period behind, so that both count missed deadlines alike.
 JitterFigures bareLoop(std::int64_t periodNs, std::int64_t runNs)
 {
     LoopStatistics statistics(periodNs);
-    RealtimeThread thread;
-    thread.start(
-        [&] {
-            RealClock clock;
-            std::int64_t release = clock.nowNs();
-            const std::int64_t end = release + runNs;
-            while (release < end) {
-                clock.sleepUntilNs(release);
-                const std::int64_t start = clock.nowNs();
-                statistics.record(release, start, clock.nowNs());
-                release += periodNs;
-                const std::int64_t behind = clock.nowNs() - release;
-                if (behind >= periodNs) {
-                    release += behind / periodNs * periodNs;
-                    statistics.recordSkippedReleases(static_cast<std::uint64_t>(behind / periodNs));
-                }
-            }
-        },
-        realtimeOptions());
-    thread.join();
+    bench::runBareDeadlineLoop(statistics, periodNs, runNs, realtimeOptions());
     return figures(statistics);
 }
 

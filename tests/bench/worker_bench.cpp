@@ -6,6 +6,7 @@
 #include "hardware/loop_statistics.hpp"
 #include "hardware/realtime_thread.hpp"
 #include "hardware/worker.hpp"
+#include "tests/bench/bare_deadline_loop.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -60,26 +61,7 @@ void BareSleepLoop(benchmark::State& state)
     RealtimeReport granted;
     for (auto _ : state) {
         statistics.clear();
-        RealtimeThread thread;
-        granted = thread.start(
-            [&] {
-                RealClock clock;
-                std::int64_t release = clock.nowNs();
-                const std::int64_t end = release + runNs;
-                while (release < end) {
-                    clock.sleepUntilNs(release);
-                    const std::int64_t start = clock.nowNs();
-                    statistics.record(release, start, clock.nowNs());
-                    release += periodNs;
-                    const std::int64_t behind = clock.nowNs() - release;
-                    if (behind >= periodNs) {
-                        release += behind / periodNs * periodNs;
-                        statistics.recordSkippedReleases(static_cast<std::uint64_t>(behind / periodNs));
-                    }
-                }
-            },
-            realtimeOptions());
-        thread.join();
+        granted = genu::bench::runBareDeadlineLoop(statistics, periodNs, runNs, realtimeOptions());
     }
     report(state, statistics, granted);
 }
