@@ -27,6 +27,21 @@ namespace genu::session {
 
 namespace {
 
+// A record the request names but the database does not have is the request's fault (the field
+// it came from); any other database failure stays what it is.
+template <typename Lookup>
+auto namingMissing(const char* field, Lookup lookup)
+{
+    try {
+        return lookup();
+    } catch (const database::DatabaseError& e) {
+        if (e.kind() == database::ErrorKind::NotFound) {
+            throw SessionError(field, e.what());
+        }
+        throw;
+    }
+}
+
 using clinical::SessionStatus;
 using safety::SafetyState;
 
@@ -138,24 +153,14 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
     if (request.durationS && !(*request.durationS > 0.0 && std::isfinite(*request.durationS))) {
         throw SessionError("duration", "the duration must be a positive number of seconds");
     }
-    try {
-        p->patient = request.patientId > 0 ? db_.patients().getById(actor_, request.patientId)
-                                           : db_.patients().get(actor_, request.patientMrn);
-    } catch (const database::DatabaseError& e) {
-        if (e.kind() == database::ErrorKind::NotFound) {
-            throw SessionError("patient", e.what());
-        }
-        throw;
-    }
-    try {
-        p->protocol = request.protocolVersionId > 0 ? db_.protocols().byId(actor_, request.protocolVersionId)
-                                                    : db_.protocols().latest(actor_, request.protocolName);
-    } catch (const database::DatabaseError& e) {
-        if (e.kind() == database::ErrorKind::NotFound) {
-            throw SessionError("protocol", e.what());
-        }
-        throw;
-    }
+    p->patient = namingMissing("patient", [&] {
+        return request.patientId > 0 ? db_.patients().getById(actor_, request.patientId)
+                                     : db_.patients().get(actor_, request.patientMrn);
+    });
+    p->protocol = namingMissing("protocol", [&] {
+        return request.protocolVersionId > 0 ? db_.protocols().byId(actor_, request.protocolVersionId)
+                                             : db_.protocols().latest(actor_, request.protocolName);
+    });
     p->side = request.side.empty() ? p->patient.affectedSide : request.side;
     if (p->side != "left" && p->side != "right") {
         throw SessionError("side", "the side must be left or right, not '" + p->side + "'");
