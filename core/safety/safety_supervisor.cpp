@@ -244,7 +244,7 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
             return;
         }
         player_.restart();
-        player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+        transferFrom(measured);
         idleHoldSet_ = false;
         lastStage_ = -1;
         consecutiveMisses_ = saturatedTicks_ = 0;
@@ -266,7 +266,7 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         }
         const double offset = (measured.q - player_.reference().q).cwiseAbs().maxCoeff();
         if (measured.poseValid && offset > s.resumeTransferThreshold) {
-            player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+            transferFrom(measured);
             enter(SafetyState::Transferring);
         } else {
             player_.rampRate(1.0, s.resumeDuration);
@@ -300,7 +300,7 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         fault_ = SafetyFault::None;
         drivesEnabled_ = true;
         consecutiveMisses_ = saturatedTicks_ = 0;
-        player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+        transferFrom(measured);
         requestReset();
         enter(SafetyState::Transferring);
         return;
@@ -356,6 +356,16 @@ const Reference& SafetySupervisor::reference(SafetyCommand command, const Measur
         raise(e);
     }
     return r;
+}
+
+void SafetySupervisor::transferFrom(const MeasuredState& measured) noexcept
+{
+    const auto& s = settings_;
+    player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+    // The new reference starts at the measured pose, so the PD push that held the robot off its old
+    // reference (against friction and the gravity model's error) vanishes in one tick while nothing
+    // moves: a legitimate step, not a frozen counter. The plausibility check starts again from it.
+    encoderTracked_ = false;
 }
 
 void SafetySupervisor::latch(SafetyFault fault, int index, double value, double limit, const MeasuredState& measured) noexcept

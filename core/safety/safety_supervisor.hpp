@@ -183,6 +183,8 @@ public:
 
 private:
     void apply(SafetyCommand command, const MeasuredState& measured) noexcept;
+    // Re-plans a smooth move from the measured pose to the path (start, resume, recovery).
+    void transferFrom(const MeasuredState& measured) noexcept;
     void enter(SafetyState state) noexcept;
     void raise(const SafetyEvent& event) noexcept;
     void reject(SafetyCommand command) noexcept;

@@ -46,9 +46,10 @@ protected:
         return s;
     }
 
-    // Polls (taking events and samples, as the page's frame timer does) until done() or a timeout.
-    bool waitFor(WorkerLiveSession& live, const std::function<bool(const ui::LiveStatus&)>& done,
-                 std::chrono::seconds timeout = 60s)
+    // Polls (taking events and samples, as the page's frame timer does) until done() or a timeout,
+    // which says where the session stood.
+    ::testing::AssertionResult waitFor(WorkerLiveSession& live, const std::function<bool(const ui::LiveStatus&)>& done,
+                                       std::chrono::seconds timeout = 60s)
     {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         while (std::chrono::steady_clock::now() < deadline) {
@@ -57,11 +58,20 @@ protected:
             }
             samplesTaken_ += live.takeSamples(buffer_);
             if (done(live.status())) {
-                return true;
+                return ::testing::AssertionSuccess();
             }
             std::this_thread::sleep_for(5ms);
         }
-        return false;
+        // Say where it stuck, so a failure on a loaded machine names its cause.
+        const session::SessionProgress p = live.runner() ? live.runner()->progress() : session::SessionProgress{};
+        std::string seen;
+        for (const ui::LiveEvent& e : events_) {
+            seen += "\n  " + std::to_string(e.t) + " " + e.code + ": " + e.text;
+        }
+        return ::testing::AssertionFailure() << "timed out in state " << static_cast<int>(live.status().state)
+                                             << " (supervisor " << static_cast<int>(p.state) << ", tick " << p.tick << ", t "
+                                             << p.t << " s, holding for recording " << p.holdingForRecording
+                                             << ") after the events:" << seen;
     }
 
     bool sawEvent(const std::string& code, const std::string& text) const

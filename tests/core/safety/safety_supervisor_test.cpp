@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace {
 
@@ -40,7 +41,9 @@ struct Rig {
     ActuatorVector lastMeasuredQ = ActuatorVector::Zero();
     ActuatorVector lastMeasuredQDot = ActuatorVector::Zero();
 
-    Rig()
+    Rig() : Rig(genu::model::defaultRobotDescription()) {}
+
+    explicit Rig(genu::model::RobotDescription description) : d(std::move(description))
     {
         trajectory.appendMove(PathSegment::line(kHome, kFar), {}, 0, 0);
         trajectory.appendHold(1.0, 0, 0);
@@ -253,6 +256,48 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndHoldsAtTheMeasuredPos
         EXPECT_EQ(rig.step().reference.q, holdQ);
         expectHoldForces(rig, holdQ);
     }
+}
+
+TEST(SafetySupervisor, ResumingOffThePathReplansWithoutTrippingTheEncoderCheck)
+{
+    // The digital twin's calibrated friction (docs/experiment.md): a small Coulomb band, so the check
+    // is at its most sensitive.
+    genu::model::RobotDescription d = genu::model::defaultRobotDescription();
+    for (std::size_t i = 0; i < 4; ++i) {
+        d.friction[i].coulomb = i == 3 ? 30.0 : 5.0;
+    }
+    Rig rig(d);
+    rig.startAndRunFor(0.5);
+    rig.step(SafetyCommand::Pause);
+    ASSERT_TRUE(rig.runUntil(SafetyState::Paused));
+    // The robot came to rest 6 mm off the held reference (friction and the gravity model's error
+    // against a soft PD) and stays there: a steady push with still counters.
+    rig.follow = false;
+    Pose sagged = rig.measured.pose;
+    sagged(0) += 0.006;
+    rig.setMeasured(sagged);
+    for (int k = 0; k < 20; ++k) {
+        ASSERT_EQ(rig.step().state, SafetyState::Paused);
+    }
+    // Resuming re-plans from the measured pose: the PD push drops in one tick while nothing moves
+    // yet. That is the transfer's own doing, not a frozen counter.
+    const ActuatorVector heldPush = rig.lastTau - rig.lastGravity;
+    ASSERT_EQ(rig.step(SafetyCommand::Resume).state, SafetyState::Transferring);
+    const ActuatorVector transferPush = rig.lastTau - rig.lastGravity;
+    // ... by more than the check allows on some actuator (so without the re-plan rule it would trip).
+    const SupervisorSettings settings = defaultSupervisorSettings(rig.d);
+    bool beyond = false;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const double allowed = settings.encoderFrozenForce + 2.0 * std::abs(rig.d.friction[i].coulomb);
+        beyond = beyond || std::abs(heldPush(static_cast<Eigen::Index>(i)) - transferPush(static_cast<Eigen::Index>(i))) > allowed;
+    }
+    ASSERT_TRUE(beyond) << heldPush.transpose() << " -> " << transferPush.transpose();
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(rig.step().state, SafetyState::Transferring) << safetyFaultName(rig.supervisor.fault());
+    }
+    rig.follow = true;
+    EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
+    EXPECT_EQ(rig.supervisor.fault(), SafetyFault::None);
 }
 
 TEST(SafetySupervisor, EncoderJumpTripsTheSpeedLimit)
