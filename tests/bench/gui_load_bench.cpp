@@ -18,9 +18,11 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QPushButton>
 #include <QStackedWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <benchmark/benchmark.h>
 
@@ -52,20 +54,18 @@ double threadCpuSeconds()
     return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// Runs the event loop for seconds, calling each every 100 ms.
+// Runs the event loop for seconds as the application's exec() does (blocking until the next event,
+// so an idle GUI costs nothing), calling each every 100 ms. (A processEvents() loop would spin and
+// measure itself.)
 template <typename Each>
 void runFor(double seconds, Each each)
 {
-    QElapsedTimer clock;
-    clock.start();
-    qint64 next = 0;
-    while (static_cast<double>(clock.elapsed()) < 1000.0 * seconds) {
-        QApplication::processEvents(QEventLoop::AllEvents, 5);
-        if (clock.elapsed() >= next) {
-            each();
-            next += 100;
-        }
-    }
+    QEventLoop loop;
+    QTimer every;
+    QObject::connect(&every, &QTimer::timeout, &loop, [&] { each(); });
+    every.start(100);
+    QTimer::singleShot(static_cast<int>(1000.0 * seconds), &loop, &QEventLoop::quit);
+    loop.exec();
 }
 
 enum class Interaction { None, Heavy };
