@@ -15,6 +15,7 @@
 #include "hardware/sim_robot.hpp"
 #include "hardware/worker.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -787,6 +788,21 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
     }
     w.endArray();
     w.endObject();
+    // What the patient history plots (clinical.md "Trends"), read back by ui/patients/session_trends.
+    if (const std::optional<std::array<double, 4>> range = m.motion.rangeOfMotion()) {
+        w.key("range_of_motion").beginObject();
+        w.key("x_m").value((*range)[0]);
+        w.key("z_m").value((*range)[1]);
+        w.key("theta_rad").value((*range)[2]);
+        w.key("psi_rad").value((*range)[3]);
+        w.endObject();
+    }
+    const std::optional<double> displacement = m.motion.lachmanDisplacement();
+    if (p.plan.type == trajectory::ProtocolType::Lachman && displacement) {
+        w.key("lachman").beginObject();
+        w.key("displacement_m").value(*displacement);
+        w.endObject();
+    }
     w.key("leg_mass_expected_kg").value(p.legMassKg);
     if (m.haveLast && m.last.estimatedCount > 0) {
         w.key("phi1").value(m.last.thetaHat[0]);

@@ -13,7 +13,8 @@
 //   pause/resume/stop/emergencyStop go through the worker's command ring; annotations and
 //     acknowledgements to the session's events; the worker's events are logged as they arrive;
 //   finish(): the worker and the recorder stopped, the status (completed, stopped, aborted) and the
-//     summary JSON (metrics as in `experiment`).
+//     summary JSON (metrics as in `experiment`, and the range of motion and, for a Lachman test,
+//     the anterior displacement that the patient history plots: core/clinical/motion_metrics.hpp).
 // A recorder alarm (database unwritable) brings the exercise to a controlled hold.
 //
 // Threads: every member function is for one controlling thread (the GUI's, or the CLI's main

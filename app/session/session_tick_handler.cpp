@@ -73,6 +73,8 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
     if (state == safety::SafetyState::Running) {
         accumulate(output, input.t);
     }
+    // The worker completes the sample after the handler (tick, t, q, tau, flags), not its pose or stage.
+    metrics_.motion.add(output.sample);
     metrics_.last = output.sample;
     metrics_.last.tick = input.tick;
     metrics_.last.t = input.t;

@@ -9,8 +9,12 @@
 //   - progress for the status line (stage, repetition, path time, supervisor state, loop health)
 //     in atomics, so any thread can read it without stopping the worker;
 //   - the session's metrics as `experiment` computes them (algorithms.md "Metrics"): MAE per stage
-//     and actuator while the path runs, RV of the control action, the last estimate.
+//     and actuator while the path runs, RV of the control action, the last estimate;
+//   - the motion achieved (core/clinical/motion_metrics.hpp) over every tick's sample, the same
+//     samples the recorder stores, so the summary's range of motion and Lachman displacement equal
+//     what the patient history would measure from the recording.
 
+#include "core/clinical/motion_metrics.hpp"
 #include "core/metrics/tracking_metrics.hpp"
 #include "core/safety/safety_supervisor.hpp"
 #include "core/telemetry/sample.hpp"
@@ -40,6 +44,7 @@ struct SessionMetrics {
     std::array<metrics::SignalStatistics, 4> errorMm;
     std::array<metrics::VariationStatistics, 4> controlN;
     std::uint64_t runningTicks = 0;
+    clinical::MotionMetrics motion; // every tick, whatever the supervisor's state
     telemetry::Sample last; // the last tick's sample (estimate, sigma)
     bool haveLast = false;
 };

@@ -1,5 +1,7 @@
 #include "ui/patients/session_trends.hpp"
 
+#include "core/clinical/motion_metrics.hpp"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -87,41 +89,19 @@ bool needsSamples(const SessionTrendPoint& point) noexcept
 
 void measure(SessionTrendPoint& point, std::span<const telemetry::Sample> samples)
 {
-    if (samples.empty()) {
-        return;
-    }
-    if (!hasRange(point)) {
-        std::array<double, 4> low = samples.front().pose;
-        std::array<double, 4> high = low;
-        for (const telemetry::Sample& s : samples) {
-            for (std::size_t i = 0; i < 4; ++i) {
-                low[i] = std::min(low[i], s.pose[i]);
-                high[i] = std::max(high[i], s.pose[i]);
-            }
-        }
+    // The definitions the session runner stores in newer summaries (core/clinical/motion_metrics.hpp).
+    const clinical::MotionMetrics motion = clinical::motionMetricsOf(samples);
+    const std::optional<std::array<double, 4>> range = motion.rangeOfMotion();
+    if (!hasRange(point) && range) {
         constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
-        point.rangeXMm = (high[0] - low[0]) * 1000.0;
-        point.rangeZMm = (high[1] - low[1]) * 1000.0;
-        point.rangeThetaDeg = (high[2] - low[2]) * kDegreesPerRadian;
-        point.rangePsiDeg = (high[3] - low[3]) * kDegreesPerRadian;
+        point.rangeXMm = (*range)[0] * 1000.0;
+        point.rangeZMm = (*range)[1] * 1000.0;
+        point.rangeThetaDeg = (*range)[2] * kDegreesPerRadian;
+        point.rangePsiDeg = (*range)[3] * kDegreesPerRadian;
     }
-    if (point.lachman && !point.lachmanMm) {
-        // The test stage moves the platform along the anterior direction only (in the x-z plane).
-        constexpr std::int32_t kTestStage = 1;
-        const telemetry::Sample* start = nullptr;
-        double reached = 0.0;
-        for (const telemetry::Sample& s : samples) {
-            if (s.stage != kTestStage) {
-                continue;
-            }
-            if (start == nullptr) {
-                start = &s;
-            }
-            reached = std::max(reached, std::hypot(s.pose[0] - start->pose[0], s.pose[1] - start->pose[1]));
-        }
-        if (start != nullptr) {
-            point.lachmanMm = reached * 1000.0;
-        }
+    const std::optional<double> displacement = motion.lachmanDisplacement();
+    if (point.lachman && !point.lachmanMm && displacement) {
+        point.lachmanMm = *displacement * 1000.0;
     }
 }
 
