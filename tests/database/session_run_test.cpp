@@ -95,6 +95,9 @@ TEST_P(SessionRunTest, AFastSessionIsRecordedCompletedWithItsSamplesEventsAndSum
     ASSERT_EQ(show.exitCode, 0) << show.err;
     const QJsonObject shown = object(show);
     EXPECT_EQ(shown.value("summary").toObject().value("repetitions").toInt(), 3);
+    // The motion the patient history plots, stored with the summary (core/clinical/motion_metrics.hpp).
+    EXPECT_GT(shown.value("summary").toObject().value("range_of_motion").toObject().value("x_m").toDouble(), 0.0);
+    EXPECT_GT(shown.value("summary").toObject().value("lachman").toObject().value("displacement_m").toDouble(), 0.0);
     EXPECT_EQ(shown.value("software_version").toString().left(5), "genu ");
     {
         // Everything recorded (clinical.md): the description the worker ran with, the gains.
