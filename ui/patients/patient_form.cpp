@@ -10,6 +10,7 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -25,6 +26,44 @@ namespace {
 
 // The date edit's minimum stands for "no date entered": the service then names the field.
 const QDate kNoDate(1800, 1, 1);
+// What the birth date shows once the user starts typing into "not entered" (the year is typed over).
+const QDate kTypingStart(2000, 1, 1);
+
+// Lets the birth date be typed as a newcomer types it. QDateEdit ignores digits typed over its
+// special value text ("not entered" stays and the date stays unset), and after a completed section
+// (the year's fourth digit) it moves on by itself, so that the "-" typed next skipped the month:
+// "1984-05-21" became 1984-01-05. The first digit replaces the special value with a date whose year
+// is selected, and a separator right after such a move is dropped.
+class DateTyping final : public QObject {
+public:
+    explicit DateTyping(QDateEdit* edit) : QObject(edit), edit_(edit) { edit->installEventFilter(this); }
+
+    bool eventFilter(QObject* watched, QEvent* event) override
+    {
+        if (watched != edit_ || event->type() != QEvent::KeyPress) {
+            return false;
+        }
+        const QString text = static_cast<QKeyEvent*>(event)->text();
+        const bool digit = text.size() == 1 && text[0].isDigit();
+        const bool separator = text == QLatin1String("-") || text == QLatin1String("/") || text == QLatin1String(".");
+        if (digit && edit_->date() == edit_->minimumDate()) {
+            edit_->setDate(kTypingStart);
+            edit_->setSelectedSection(QDateTimeEdit::YearSection);
+        }
+        if (separator && afterDigit_ && edit_->currentSection() != sectionAtDigit_) {
+            afterDigit_ = false;
+            return true;
+        }
+        afterDigit_ = digit;
+        sectionAtDigit_ = edit_->currentSection();
+        return false;
+    }
+
+private:
+    QDateEdit* edit_;
+    bool afterDigit_ = false;
+    QDateTimeEdit::Section sectionAtDigit_ = QDateTimeEdit::NoSection;
+};
 
 QDoubleSpinBox* numberBox(const QString& objectName, double maximum, int decimals, const QString& suffix)
 {
@@ -102,6 +141,7 @@ PatientForm::PatientForm(PatientService& patients, QWidget* parent) : QWidget(pa
     birth_->setCalendarPopup(true);
     birth_->setDateRange(kNoDate, QDate(2199, 12, 31));
     birth_->setSpecialValueText(tr("not entered"));
+    new DateTyping(birth_);
     sex_ = choiceBox(QStringLiteral("sexCombo"), PatientLabels::sexes(), true);
     side_ = choiceBox(QStringLiteral("sideCombo"), PatientLabels::sides(), true);
     diagnosis_ = new QLineEdit;

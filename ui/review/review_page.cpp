@@ -465,7 +465,11 @@ void ReviewPage::showSession(qint64 sessionId)
     fillEvents();
     plotSignal();
     plotComparison();
-    if (!listLoaded_) {
+    // A session recorded since the list was read (sessionFinished from the session page) is not in
+    // it yet: read the list again so that it shows and is selected.
+    const bool listed = std::any_of(allSessions_.begin(), allSessions_.end(),
+                                    [sessionId](const clinical::SessionRecord& s) { return s.id == sessionId; });
+    if (!listLoaded_ || !listed) {
         refresh();
     } else {
         fillSessionTable();
