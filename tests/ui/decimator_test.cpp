@@ -1,36 +1,20 @@
-// The min/max decimator, the live time window and the Qt Charts plot behind TimeSeriesPlot.
+// The min/max decimator and the live time window.
 #include "ui/charts/decimator.hpp"
-#include "ui/charts/time_series_plot.hpp"
 #include "ui/charts/time_window.hpp"
+#include "tests/ui/random_walk.hpp"
 
-#include <QApplication>
-#include <QTest>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
-#include <random>
 #include <vector>
 
 namespace genu::ui {
 namespace {
 
-std::vector<QPointF> randomWalk(std::size_t count, unsigned seed, double dt = 1e-3)
-{
-    std::mt19937 random(seed);
-    std::normal_distribution<double> step(0.0, 1.0);
-    std::uniform_real_distribution<double> jitter(0.0, 0.4 * dt);
-    std::vector<QPointF> points;
-    double y = 0.0;
-    for (std::size_t i = 0; i < count; ++i) {
-        y += step(random);
-        points.emplace_back(static_cast<double>(i) * dt + jitter(random), y);
-    }
-    return points;
-}
+using test::randomWalk;
 
 // The extremes of each column, computed the slow way.
 struct ColumnExtremes {
@@ -165,108 +149,6 @@ TEST(TimeWindow, KeepsTheNewestPointsContiguous)
     }
     window.clear();
     EXPECT_TRUE(window.empty());
-}
-
-TEST(TimeSeriesPlot, DrawsAtMostTwoPointsPerColumnOfTheFollowedWindow)
-{
-    std::unique_ptr<TimeSeriesPlot> plot(createTimeSeriesPlot());
-    plot->resize(800, 300);
-    plot->show();
-    QApplication::processEvents();
-    const int series = plot->addSeries("e");
-    plot->followLatest(10.0);
-    const auto points = randomWalk(30'000, 13); // 30 s at 1 kHz
-    plot->setData(series, points);
-    plot->flush();
-    QApplication::processEvents(); // the chart lays out its plot area: the columns are known now
-    plot->flush();
-    const auto [xMin, xMax] = plot->xRange();
-    EXPECT_NEAR(xMax, points.back().x(), 1e-9);
-    EXPECT_NEAR(xMax - xMin, 10.0, 1e-9);
-    const QList<QPointF> drawn = plot->drawnPoints(series);
-    EXPECT_LE(drawn.size(), 2 * plot->columns());
-    EXPECT_GT(drawn.size(), plot->columns() / 2);
-    const double column = (xMax - xMin) / plot->columns();
-    EXPECT_GE(drawn.back().x(), points.back().x() - column); // the newest column is drawn
-    EXPECT_GE(drawn.front().x(), xMin - 2e-3);               // the visible slice and one point before it
-    const auto [yMin, yMax] = plot->yRange();
-    for (const QPointF& point : drawn) {
-        if (point.x() >= xMin) {
-            EXPECT_GE(point.y(), yMin);
-            EXPECT_LE(point.y(), yMax);
-        }
-    }
-}
-
-TEST(TimeSeriesPlot, ZoomAndPanReDecimateAndTellLinkedPlots)
-{
-    std::unique_ptr<TimeSeriesPlot> plot(createTimeSeriesPlot());
-    plot->resize(600, 300);
-    plot->show();
-    QApplication::processEvents();
-    const int series = plot->addSeries("signal");
-    const auto points = randomWalk(20'000, 17);
-    plot->setData(series, points);
-    plot->fitX();
-    plot->setInteraction(PlotInteraction::ZoomPan);
-    plot->flush();
-    QApplication::processEvents();
-    plot->flush();
-    const auto [allMin, allMax] = plot->xRange();
-    EXPECT_NEAR(allMin, points.front().x(), 1e-12);
-    EXPECT_NEAR(allMax, points.back().x(), 1e-12);
-
-    std::vector<std::pair<double, double>> told;
-    QObject::connect(plot.get(), &TimeSeriesPlot::xRangeChanged, [&](double a, double b) { told.emplace_back(a, b); });
-    plot->setFocus();
-    QTest::keyClick(plot.get(), Qt::Key_Plus);
-    QTest::keyClick(plot.get(), Qt::Key_Plus);
-    ASSERT_EQ(told.size(), 2u);
-    EXPECT_EQ(plot->xAxisMode(), XAxisMode::Fixed);
-    const auto [zoomMin, zoomMax] = plot->xRange();
-    EXPECT_NEAR(zoomMax - zoomMin, 0.64 * (allMax - allMin), 1e-9);
-    // Zoomed in, the drawn points are denser in x: the whole 20 s would give fewer per second.
-    const QList<QPointF> drawn = plot->drawnPoints(series);
-    EXPECT_LE(drawn.size(), 2 * plot->columns());
-    const double column = (zoomMax - zoomMin) / plot->columns();
-    EXPECT_LE(drawn.front().x(), zoomMin + column);
-    EXPECT_GE(drawn.back().x(), zoomMax - column);
-    EXPECT_GT(drawn.size(), plot->columns()); // 13 s of 1 kHz samples fill every column
-
-    QTest::keyClick(plot.get(), Qt::Key_Right);
-    const auto [panMin, panMax] = plot->xRange();
-    EXPECT_NEAR(panMin - zoomMin, 0.1 * (zoomMax - zoomMin), 1e-9);
-    EXPECT_NEAR(panMax - panMin, zoomMax - zoomMin, 1e-9);
-    QTest::keyClick(plot.get(), Qt::Key_Home);
-    EXPECT_EQ(plot->xAxisMode(), XAxisMode::FitData);
-    EXPECT_EQ(told.size(), 4u);
-}
-
-TEST(TimeSeriesPlot, AutoRangeIncludesBandsAndLimitLinesUnlessExcluded)
-{
-    std::unique_ptr<TimeSeriesPlot> plot(createTimeSeriesPlot());
-    plot->resize(600, 300);
-    const int series = plot->addSeries("force");
-    const int band = plot->addBand("uncertainty");
-    std::vector<QPointF> line{{0.0, 1.0}, {1.0, 2.0}, {2.0, 1.5}};
-    std::vector<QPointF> lower{{0.0, -5.0}, {2.0, -5.0}};
-    std::vector<QPointF> upper{{0.0, 3.0}, {2.0, 3.0}};
-    plot->setData(series, line);
-    plot->setBandData(band, lower, upper);
-    plot->fitX();
-    plot->setLimitLines({LimitLine{40.0, "limit", {}}}, LimitsInRange::Included);
-    plot->flush();
-    EXPECT_LE(plot->yRange().first, -5.0);
-    EXPECT_GE(plot->yRange().second, 40.0);
-
-    plot->setLimitLines({LimitLine{40.0, "limit", {}}}, LimitsInRange::Excluded);
-    plot->flush();
-    EXPECT_LT(plot->yRange().second, 40.0);
-    EXPECT_GE(plot->yRange().second, 3.0);
-
-    plot->setYRange(-1.0, 1.0);
-    plot->flush();
-    EXPECT_EQ(plot->yRange(), std::make_pair(-1.0, 1.0));
 }
 
 } // namespace

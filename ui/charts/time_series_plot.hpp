@@ -2,7 +2,7 @@
 
 // The small plotting interface every page draws through (architecture.md, GUI ring): the chart
 // library sits behind it, so that moving from Qt Charts (Qt 6.4, deprecated from Qt 6.10) to Qt
-// Graphs touches one implementation file. A plot holds named series; the caller replaces a series'
+// Graphs touches one renderer file (ui/charts/decimating_plot.hpp holds what does not draw). A plot holds named series; the caller replaces a series'
 // points once per frame (setData) and the plot draws at most two points per pixel column of the
 // visible x range (min/max decimation, ui/charts/decimator.hpp), so a 10 s window at 1 kHz costs
 // the chart library what a screen width of points costs.
@@ -106,7 +106,15 @@ signals:
     void xRangeChanged(double min, double max);
 };
 
-// A plot of the chosen chart library (Qt Charts on Qt 6.4), owned by parent like any widget.
-TimeSeriesPlot* createTimeSeriesPlot(QWidget* parent = nullptr);
+// How often a plot's data changes, which decides what draws it (both behave the same through this
+// interface; tests/ui/time_series_plot_test.cpp runs its checks on both).
+enum class PlotRefresh {
+    OnChange, // when the user acts (review, history, preview): Qt Charts, with its layout and legend
+    PerFrame, // about 30 times a second (the live view): painted directly, a few ms per frame for five
+              // plots where Qt Charts strokes every series' hover shape on each replace()
+};
+
+// A plot owned by parent like any widget.
+TimeSeriesPlot* createTimeSeriesPlot(QWidget* parent = nullptr, PlotRefresh refresh = PlotRefresh::OnChange);
 
 } // namespace genu::ui

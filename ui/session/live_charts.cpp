@@ -27,27 +27,26 @@ std::span<const QPointF> upTo(const std::vector<QPointF>& points, double x)
 
 LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
 {
-    tracking_ = createTimeSeriesPlot(this);
+    tracking_ = createTimeSeriesPlot(this, PlotRefresh::PerFrame);
     tracking_->setTitle(tr("Tracking error per actuator"));
     tracking_->setAxisTitles(tr("time (s)"), tr("error (mm)"));
     for (int i = 0; i < 4; ++i) {
         tracking_->addSeries(tr("actuator %1").arg(i + 1));
     }
 
-    legMassPlot_ = createTimeSeriesPlot(this);
+    legMassPlot_ = createTimeSeriesPlot(this, PlotRefresh::PerFrame);
     legMassPlot_->setTitle(tr("Estimated leg mass"));
     legMassPlot_->setAxisTitles(tr("time (s)"), tr("mass (kg)"));
     legMassBand_ = legMassPlot_->addBand(tr("95 % band"), QColor::fromRgb(0x56b4e9));
     legMassPlot_->addSeries(tr("estimate"), QColor::fromRgb(0x0072b2));
 
-    force_ = createTimeSeriesPlot(this);
-    force_->setTitle(tr("Actuator forces and drive limits"));
-    force_->setAxisTitles(tr("time (s)"), tr("force (N)"));
+    force_ = createTimeSeriesPlot(this, PlotRefresh::PerFrame);
+    force_->setTitle(tr("Actuator forces against the drive limits"));
     for (int i = 0; i < 4; ++i) {
         force_->addSeries(tr("actuator %1").arg(i + 1));
     }
 
-    path_ = createTimeSeriesPlot(this);
+    path_ = createTimeSeriesPlot(this, PlotRefresh::PerFrame);
     path_->setTitle(tr("Platform centre: measured and planned"));
     path_->setAxisTitles(tr("x (mm)"), tr("z (mm)"));
     path_->setXOrder(XOrder::Unordered);
@@ -55,7 +54,7 @@ LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
     path_->addSeries(tr("planned"), {}, Qt::DashLine);
     path_->addSeries(tr("measured"));
 
-    angle_ = createTimeSeriesPlot(this);
+    angle_ = createTimeSeriesPlot(this, PlotRefresh::PerFrame);
     angle_->setTitle(tr("Angles: measured and planned"));
     angle_->setAxisTitles(tr("time (s)"), tr("angle (deg)"));
     angle_->addSeries(tr("theta"), QColor::fromRgb(0x0072b2));
@@ -110,19 +109,17 @@ void LiveCharts::setSidePanel(QWidget* panel)
 
 void LiveCharts::setForceLimits(const std::array<double, 4>& forceLimitN)
 {
-    std::vector<LimitLine> lines;
+    // Each force as a share of its own drive's limit: CF1's central drive may push ten times what
+    // the external ones may, so in newtons the external traces would lie flat under its limit line.
+    const bool known = std::all_of(forceLimitN.begin(), forceLimitN.end(), [](double limit) { return limit > 0.0; });
     for (std::size_t i = 0; i < forceLimitN.size(); ++i) {
-        const double limit = forceLimitN[i];
-        if (!(limit > 0.0)) {
-            continue;
-        }
-        const bool shared = std::all_of(forceLimitN.begin(), forceLimitN.end(), [&](double other) { return other == limit; });
-        const QString label = shared ? tr("drive limit") : tr("limit %1").arg(i + 1);
-        if (shared && !lines.empty()) {
-            break;
-        }
-        lines.push_back({limit, label, QColor::fromRgb(0xd55e00)});
-        lines.push_back({-limit, label, QColor::fromRgb(0xd55e00)});
+        forceScale_[i] = known ? 100.0 / forceLimitN[i] : 1.0;
+    }
+    force_->setAxisTitles(tr("time (s)"), known ? tr("load (% of drive limit)") : tr("force (N)"));
+    std::vector<LimitLine> lines;
+    if (known) {
+        lines.push_back({100.0, tr("drive limit"), QColor::fromRgb(0xd55e00)});
+        lines.push_back({-100.0, tr("drive limit"), QColor::fromRgb(0xd55e00)});
     }
     force_->setLimitLines(std::move(lines));
 }
@@ -145,7 +142,7 @@ void LiveCharts::push(std::span<const telemetry::Sample> samples) noexcept
         const double t = sample.t;
         for (std::size_t i = 0; i < 4; ++i) {
             error_[i].push(QPointF(t, sample.e[i] * kMillimetres));
-            tau_[i].push(QPointF(t, sample.tau[i]));
+            tau_[i].push(QPointF(t, sample.tau[i] * forceScale_[i]));
         }
         if (sample.estimatedCount > 0) {
             const double kg = legMass_.kilograms(sample.thetaHat[0]);

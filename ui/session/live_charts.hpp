@@ -62,7 +62,8 @@ private:
     int legMassBand_ = 0;
 
     std::array<TimeWindow, 4> error_;
-    std::array<TimeWindow, 4> tau_;
+    std::array<TimeWindow, 4> tau_;   // % of each drive's limit, or N while the limits are unknown
+    std::array<double, 4> forceScale_{1.0, 1.0, 1.0, 1.0}; // per N
     TimeWindow mass_;
     TimeWindow massLow_;
     TimeWindow massHigh_;
