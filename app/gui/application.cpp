@@ -29,6 +29,8 @@
 #include <spdlog/version.h>
 
 #include <QApplication>
+#include <QComboBox>
+#include <QPushButton>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QEventLoop>
@@ -388,6 +390,31 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
             if (application.renderPage(id, path)) {
                 written << path;
                 remaining.removeAll(id);
+            }
+        }
+    }
+    // The live view, the page a therapist watches most: a passive exercise on the twin, a few
+    // seconds in, as the first demo patient.
+    application.signInAs(demo.therapist());
+    auto* session = qobject_cast<ui::SessionPage*>(application.window().page(QStringLiteral("session")));
+    const std::vector<clinical::PatientRecord> patients = demo.db().patients().search(demo.therapist(), {});
+    if (session != nullptr && !patients.empty() && application.window().showPage(QStringLiteral("session"))) {
+        session->setClockMode(ui::ClockMode::RealTime);
+        session->prepareFor(patients.front().id);
+        session->protocolBox()->setCurrentIndex(
+            session->protocolBox()->findText(QStringLiteral("Flexion-extension with rotations"), Qt::MatchStartsWith));
+        session->preflightButton()->click();
+        if (session->startButton()->isEnabled()) {
+            session->startButton()->click();
+            settle(8000);
+            const QString path = QDir(directory).filePath(QStringLiteral("session-live.png"));
+            if (application.renderPage(QStringLiteral("session"), path)) {
+                written << path;
+            }
+            session->stopButton()->click();
+            settle(1500);
+            if (session->endButton()->isEnabled()) {
+                session->endButton()->click();
             }
         }
     }

@@ -342,7 +342,11 @@ QWidget* SessionPage::buildLive()
     sideLayout->addWidget(new QLabel(tr("<b>Events</b>"), side));
     sideLayout->addWidget(eventLog_, 1);
     loopLabel_->setWordWrap(true);
-    eventLog_->setWordWrap(true);
+    // One line per event, the whole text in its tooltip: wrapped items keep the height measured
+    // when they were added, and overprinted their neighbours once the page had been resized.
+    eventLog_->setWordWrap(false);
+    eventLog_->setTextElideMode(Qt::ElideRight);
+    eventLog_->setUniformItemSizes(true);
     charts_->setSidePanel(side);
 
     auto* layout = new QVBoxLayout(view);
