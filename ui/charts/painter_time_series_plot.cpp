@@ -21,6 +21,15 @@ QString tickLabel(double value)
     return QString::number(value, 'g', 6);
 }
 
+// An opaque colour a fraction of the way from one to the other. Grid lines drawn in a translucent
+// colour go through Qt's blending fills, which hand each line to a thread pool: most of a frame's
+// time went into waking and waiting for it.
+QColor mixed(const QColor& from, const QColor& to, double fraction)
+{
+    const auto channel = [&](int a, int b) { return static_cast<int>(std::lround(a + (b - a) * fraction)); };
+    return QColor(channel(from.red(), to.red()), channel(from.green(), to.green()), channel(from.blue(), to.blue()));
+}
+
 } // namespace
 
 PainterTimeSeriesPlot::PainterTimeSeriesPlot(QWidget* parent) : DecimatingPlot(parent)
@@ -155,10 +164,9 @@ void PainterTimeSeriesPlot::paintEvent(QPaintEvent*)
 void PainterTimeSeriesPlot::drawAxes(QPainter& painter) const
 {
     const QColor text = palette().color(QPalette::Text);
-    QColor grid = text;
-    grid.setAlpha(40);
-    QColor axisLine = text;
-    axisLine.setAlpha(120);
+    const QColor base = palette().color(QPalette::Base);
+    const QColor grid = mixed(base, text, 40.0 / 255.0);
+    const QColor axisLine = mixed(base, text, 120.0 / 255.0);
     const QFontMetricsF metrics(font());
     const double line = metrics.height();
     const double gap = std::ceil(line * 0.4);
