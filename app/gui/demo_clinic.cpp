@@ -93,9 +93,8 @@ namespace genu::gui {
 
 void DemoClinic::addSessions()
 {
-    // Clinic protocols beside the templates, as a clinic makes them: the flexion-extension template
-    // over a shorter range for early rehabilitation, passive and active (the patient moves, the
-    // robot follows; RLS by the automatic choice).
+    // A clinic protocol beside the templates, as a clinic makes one: the flexion-extension template
+    // over a shorter range for early rehabilitation. (The active exercise is a shipped template.)
     const clinical::ProtocolVersion base = db_->protocols().latest(therapist_, "Flexion-extension with hip flexion");
     QJsonObject parameters = QJsonDocument::fromJson(QByteArray::fromStdString(base.parameters)).object();
     QJsonObject amplitude = parameters.value(QStringLiteral("amplitude")).toObject();
@@ -103,14 +102,11 @@ void DemoClinic::addSessions()
     amplitude.insert(QStringLiteral("z_m"), 0.03);
     parameters.insert(QStringLiteral("amplitude"), amplitude);
     parameters.insert(QStringLiteral("repetitions"), 4);
-    for (const char* mode : {"passive", "active"}) {
-        clinical::ProtocolVersion p = base;
-        p.name = std::string(mode) == "passive" ? "Early flexion-extension" : "Active flexion-extension";
-        p.mode = mode;
-        p.estimator = "auto";
-        p.parameters = QJsonDocument(parameters).toJson(QJsonDocument::Compact).toStdString();
-        db_->protocols().save(therapist_, p);
-    }
+    clinical::ProtocolVersion early = base;
+    early.name = "Early flexion-extension";
+    early.estimator = "auto";
+    early.parameters = QJsonDocument(parameters).toJson(QJsonDocument::Compact).toStdString();
+    db_->protocols().save(therapist_, early);
 
     struct Run {
         const char* mrn;

@@ -98,7 +98,7 @@ TEST_P(MigrationTest, FromEachEarlierVersionKeepsDataAndReachesTheLatestSchema)
         EXPECT_EQ(report.from, start);
         EXPECT_EQ(report.to, latestSchemaVersion());
         EXPECT_EQ(static_cast<int>(report.applied.size()), latestSchemaVersion() - start);
-        EXPECT_GE(report.templateVersionsAdded, 6);
+        EXPECT_GE(report.templateVersionsAdded, 7);
         ClinicDatabase db(settings_, options());
         const Actor admin = db.users().authenticate("admin", test::kAdminPassword);
         EXPECT_EQ(admin.role, Role::Administrator);

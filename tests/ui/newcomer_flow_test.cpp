@@ -332,10 +332,6 @@ private:
         }
         lap("step 3 passive session recorded");
 
-        createActiveProtocol();
-        if (::testing::Test::HasFatalFailure()) {
-            return;
-        }
         startSessionFromPatients();
         if (::testing::Test::HasFatalFailure()) {
             return;
@@ -626,42 +622,6 @@ private:
         }
         EXPECT_TRUE(text.contains("stopped") || text.contains("finished")) << step << ": " << text.toStdString();
         return saved.captured(1).toLongLong();
-    }
-
-    void createActiveProtocol()
-    {
-        const std::string step = "step 4 (active protocol)";
-        // The shipped templates are passive: a clinic makes its active exercise as a copy of one.
-        navigate(step, "Protocols", "protocols");
-        if (::testing::Test::HasFatalFailure()) {
-            return;
-        }
-        QWidget* protocols = window().page("protocols");
-        auto* table = protocols->findChild<QTableView*>(QStringLiteral("protocolsTable"));
-        ASSERT_NE(table, nullptr) << step;
-        QModelIndex row;
-        for (int r = 0; r < table->model()->rowCount() && !row.isValid(); ++r) {
-            if (table->model()->index(r, 0).data().toString() == QLatin1String("Flexion-extension with hip flexion")) {
-                row = table->model()->index(r, 0);
-            }
-        }
-        ASSERT_TRUE(row.isValid()) << step << ": the library has no 'Flexion-extension with hip flexion'";
-        clickIndex(table, row);
-        QAbstractButton* copy = button(protocols, QStringLiteral("Copy and edit\u2026"));
-        ASSERT_TRUE(copy && copy->isEnabled()) << step << ": no enabled 'Copy and edit…' for the template";
-        click(copy);
-        auto* name = field<QLineEdit>(protocols, "Name:");
-        auto* mode = field<QComboBox>(protocols, "Mode:");
-        ASSERT_TRUE(name && mode && name->isVisible()) << step << ": the editor did not open with its name and mode";
-        type(name, QStringLiteral("Active flexion-extension"));
-        ASSERT_TRUE(choose(mode, "Active")) << step << ": the editor offers no active mode";
-        QAbstractButton* save = button(protocols, "Save version");
-        ASSERT_NE(save, nullptr) << step;
-        click(save);
-        auto* message = protocols->findChild<QLabel*>(QStringLiteral("pageMessage"));
-        ASSERT_TRUE(message && message->isVisible() && message->text().contains("Active flexion-extension"))
-            << step << ": the active protocol was not saved: "
-            << (protocols->findChild<QLabel*>(QStringLiteral("editorMessage")) ? protocols->findChild<QLabel*>(QStringLiteral("editorMessage"))->text().toStdString() : "");
     }
 
     void reviewAndExport(qint64 passive, qint64 active)
