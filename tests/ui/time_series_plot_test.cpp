@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -156,6 +157,43 @@ TEST_P(TimeSeriesPlotTest, PaintsTheSeriesInsideThePlotArea)
     EXPECT_GT(coloured, 300);
     EXPECT_GT(plot->columns(), 300);
     EXPECT_LE(plot->columns(), 600);
+}
+
+TEST_P(TimeSeriesPlotTest, AnEqualAspectGivesBothAxesTheSameScale)
+{
+    std::unique_ptr<TimeSeriesPlot> plot(createTimeSeriesPlot(nullptr, GetParam()));
+    plot->resize(400, 600); // taller than wide
+    const int path = plot->addSeries("path");
+    plot->setXOrder(XOrder::Unordered);
+    plot->fitX();
+    plot->setEqualAspect(true);
+    plot->show();
+    QApplication::processEvents();
+    // An ellipse 140 mm wide and 40 mm high.
+    std::vector<QPointF> ellipse;
+    for (int i = 0; i <= 360; ++i) {
+        const double a = i * 3.141592653589793 / 180.0;
+        ellipse.emplace_back(50.0 + 70.0 * std::cos(a), 720.0 + 20.0 * std::sin(a));
+    }
+    plot->setData(path, ellipse);
+    plot->flush();
+    QApplication::processEvents();
+    plot->flush();
+    const auto [x0, x1] = plot->xRange();
+    const auto [y0, y1] = plot->yRange();
+    EXPECT_LE(x0, -20.0);
+    EXPECT_GE(x1, 120.0);
+    EXPECT_LE(y0, 700.0);
+    EXPECT_GE(y1, 740.0);
+    // The same units per pixel both ways: the spans are in the ratio of the plot area's height to
+    // its width (about 3:2 in a 400 x 600 widget, axes and titles taken off), where the data alone
+    // would give 140:40.
+    const double ratio = (y1 - y0) / (x1 - x0);
+    EXPECT_GT(ratio, 1.2);
+    EXPECT_LT(ratio, 2.0);
+    plot->setEqualAspect(false);
+    plot->flush();
+    EXPECT_LT(plot->yRange().second - plot->yRange().first, 100.0); // back to the data's own range
 }
 
 INSTANTIATE_TEST_SUITE_P(Renderers, TimeSeriesPlotTest, ::testing::Values(PlotRefresh::OnChange, PlotRefresh::PerFrame),

@@ -176,9 +176,8 @@ void DecimatingPlot::flush()
     flushPending_ = false;
     const std::pair<double, double> range = wantedXRange();
     const int columnCount = columns();
-    const bool xMoved = range != shownX_;
-    const bool moved = xMoved || columnCount != shownColumns_;
-    shownX_ = range;
+    const bool moved = range != decimatedX_ || columnCount != shownColumns_;
+    decimatedX_ = range;
     shownColumns_ = columnCount;
     bool changed = moved;
     for (std::size_t i = 0; i < lines_.size(); ++i) {
@@ -197,18 +196,45 @@ void DecimatingPlot::flush()
             changed = true;
         }
     }
-    const bool yMoved = changed && updateYRange();
-    if (changed) {
-        rangesShown(xMoved, yMoved);
+    if (!changed) {
+        return;
+    }
+    const std::pair<double, double> xBefore = shownX_;
+    const std::pair<double, double> yBefore = shownY_;
+    shownX_ = range;
+    updateYRange();
+    if (equalAspect_) {
+        equaliseAspect();
+    }
+    rangesShown(shownX_ != xBefore, shownY_ != yBefore);
+}
+
+void DecimatingPlot::equaliseAspect()
+{
+    const QRectF area = plotArea();
+    const double xSpan = shownX_.second - shownX_.first;
+    const double ySpan = shownY_.second - shownY_.first;
+    if (!(area.width() > 1.0) || !(area.height() > 1.0) || !(xSpan > 0.0) || !(ySpan > 0.0)) {
+        return;
+    }
+    const double xPerPixel = xSpan / area.width();
+    const double yPerPixel = ySpan / area.height();
+    const auto widen = [](std::pair<double, double>& range, double span) {
+        const double centre = 0.5 * (range.first + range.second);
+        range = {centre - 0.5 * span, centre + 0.5 * span};
+    };
+    if (xPerPixel > yPerPixel) {
+        widen(shownY_, xPerPixel * area.height());
+    } else if (yPerPixel > xPerPixel) {
+        widen(shownX_, yPerPixel * area.width());
     }
 }
 
-bool DecimatingPlot::updateYRange()
+void DecimatingPlot::updateYRange()
 {
-    const std::pair<double, double> before = shownY_;
     if (yMode_ == YAxisMode::Fixed) {
         shownY_ = fixedY_;
-        return shownY_ != before;
+        return;
     }
     double low = std::numeric_limits<double>::infinity();
     double high = -low;
@@ -234,7 +260,7 @@ bool DecimatingPlot::updateYRange()
         }
     }
     if (!(low <= high)) {
-        return false;
+        return;
     }
     const double span = high - low;
     const double margin = span > 0.0 ? 0.06 * span : std::max(std::abs(high) * 0.1, 1e-3);
@@ -246,10 +272,9 @@ bool DecimatingPlot::updateYRange()
     // so that the labels do not jump every frame.
     const bool inside = wantedLow >= shownY_.first && wantedHigh <= shownY_.second;
     if (inside && (wantedHigh - wantedLow) > 0.5 * (shownY_.second - shownY_.first)) {
-        return false;
+        return;
     }
     shownY_ = {wantedLow, wantedHigh};
-    return shownY_ != before;
 }
 
 void DecimatingPlot::setXOrder(XOrder order)
@@ -296,6 +321,13 @@ void DecimatingPlot::setYRange(double min, double max)
 void DecimatingPlot::setYAuto()
 {
     yMode_ = YAxisMode::Auto;
+    shownColumns_ = 0;
+    scheduleFlush();
+}
+
+void DecimatingPlot::setEqualAspect(bool equal)
+{
+    equalAspect_ = equal;
     shownColumns_ = 0;
     scheduleFlush();
 }

@@ -56,6 +56,7 @@ public:
     void setYRange(double min, double max) override;
     void setYAuto() override;
     void setInteraction(PlotInteraction interaction) override;
+    void setEqualAspect(bool equal) override;
 
     XAxisMode xAxisMode() const override { return xMode_; }
     std::pair<double, double> xRange() const override { return shownX_; }
@@ -95,7 +96,8 @@ private:
     QColor nextColour();
     std::pair<double, double> wantedXRange() const;
     void decimate(PlotLine& line, double xMin, double xMax, int columns) const;
-    bool updateYRange();
+    void updateYRange();
+    void equaliseAspect();
     void userXRange(double min, double max);
     void zoomAround(double centreFraction, double factor);
     void pan(double fraction);
@@ -118,10 +120,12 @@ private:
     double window_ = 10.0;
     std::pair<double, double> fixedX_{0.0, 1.0};
     std::pair<double, double> fixedY_{0.0, 1.0};
-    std::pair<double, double> shownX_{0.0, 10.0};
+    std::pair<double, double> decimatedX_{0.0, 10.0}; // the range the lines were decimated to
+    std::pair<double, double> shownX_{0.0, 10.0};     // that range, widened for an equal aspect
     std::pair<double, double> shownY_{0.0, 1.0};
     int shownColumns_ = 0;
     int colourIndex_ = 0;
+    bool equalAspect_ = false;
     bool flushPending_ = false;
     bool panning_ = false;
     QPoint panFrom_;

@@ -92,6 +92,9 @@ public:
     virtual void setYRange(double min, double max) = 0;  // YAxisMode::Fixed
     virtual void setYAuto() = 0;                         // YAxisMode::Auto
     virtual void setInteraction(PlotInteraction interaction) = 0;
+    // One unit of x takes as many pixels as one unit of y (a path in the plane keeps its shape): the
+    // shorter of the two ranges widens about its centre.
+    virtual void setEqualAspect(bool equal) = 0;
 
     virtual XAxisMode xAxisMode() const = 0;
     virtual std::pair<double, double> xRange() const = 0; // what is shown now

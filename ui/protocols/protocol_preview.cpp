@@ -15,6 +15,7 @@ ProtocolPreview::ProtocolPreview(QWidget* parent) : QWidget(parent)
     pathPlot_->setTitle(tr("Platform centre, sagittal plane"));
     pathPlot_->setAxisTitles(tr("x (mm)"), tr("z (mm)"));
     pathPlot_->setXOrder(XOrder::Unordered);
+    pathPlot_->setEqualAspect(true);
     pathPlot_->addSeries(tr("planned path"));
     anglePlot_ = createTimeSeriesPlot();
     anglePlot_->setObjectName(QStringLiteral("anglePreview"));

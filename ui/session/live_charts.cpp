@@ -50,6 +50,7 @@ LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
     path_->setTitle(tr("Platform centre: measured and planned"));
     path_->setAxisTitles(tr("x (mm)"), tr("z (mm)"));
     path_->setXOrder(XOrder::Unordered);
+    path_->setEqualAspect(true);
     path_->fitX();
     path_->addSeries(tr("planned"), {}, Qt::DashLine);
     path_->addSeries(tr("measured"));
