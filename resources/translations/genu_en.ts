@@ -523,10 +523,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Actuator forces and drive limits</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>force (N)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -579,7 +575,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>limit %1</source>
+        <source>Actuator forces against the drive limits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>load (% of drive limit)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

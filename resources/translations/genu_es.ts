@@ -268,7 +268,7 @@
         <translation>Genu %1</translation>
     </message>
     <message>
-        <source>Knee rehabilitation and laxity assessment with the UPV 3UPS+RPU parallel robot: model-based control with an online estimate of the patient's leg mass, without a force sensor.</source>
+        <source>Knee rehabilitation and laxity assessment with the UPV 3UPS+RPU parallel robot: model-based control with an online estimate of the patient&apos;s leg mass, without a force sensor.</source>
         <translation>Rehabilitación de rodilla y evaluación de la laxitud con el robot paralelo 3UPS+RPU de la UPV: control basado en modelo con una estimación en línea de la masa de la pierna del paciente, sin sensor de fuerza.</translation>
     </message>
     <message>
@@ -304,7 +304,7 @@
         <translation>Base de datos de la clínica:</translation>
     </message>
     <message>
-        <source>Universitat Politècnica de València. The robot's hardware emergency stop is wired outside the software; the software emergency stop (F12 or Ctrl+Space) brings the robot to a controlled stop and holds it.</source>
+        <source>Universitat Politècnica de València. The robot&apos;s hardware emergency stop is wired outside the software; the software emergency stop (F12 or Ctrl+Space) brings the robot to a controlled stop and holds it.</source>
         <translation>Universitat Politècnica de València. La parada de emergencia física del robot está cableada fuera del software; la parada de emergencia del software (F12 o Ctrl+Espacio) detiene el robot de forma controlada y lo mantiene en posición.</translation>
     </message>
     <message>
@@ -328,7 +328,10 @@
     </message>
     <message numerus="yes">
         <source>  +%n more</source>
-        <translation><numerusform>  +%n más</numerusform><numerusform>  +%n más</numerusform></translation>
+        <translation>
+            <numerusform>  +%n más</numerusform>
+            <numerusform>  +%n más</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -520,10 +523,6 @@
         <translation>estimación</translation>
     </message>
     <message>
-        <source>Actuator forces and drive limits</source>
-        <translation>Fuerzas de los actuadores y límites de los accionamientos</translation>
-    </message>
-    <message>
         <source>force (N)</source>
         <translation>fuerza (N)</translation>
     </message>
@@ -576,8 +575,12 @@
         <translation>límite del accionamiento</translation>
     </message>
     <message>
-        <source>limit %1</source>
-        <translation>límite %1</translation>
+        <source>Actuator forces against the drive limits</source>
+        <translation>Fuerzas de los actuadores frente a los límites de los accionamientos</translation>
+    </message>
+    <message>
+        <source>load (% of drive limit)</source>
+        <translation>carga (% del límite del accionamiento)</translation>
     </message>
 </context>
 <context>
@@ -1027,7 +1030,10 @@
     </message>
     <message numerus="yes">
         <source>%n patient(s)</source>
-        <translation><numerusform>%n paciente</numerusform><numerusform>%n pacientes</numerusform></translation>
+        <translation>
+            <numerusform>%n paciente</numerusform>
+            <numerusform>%n pacientes</numerusform>
+        </translation>
     </message>
     <message>
         <source>Archive patient %1? The record and its sessions are kept; the list hides it unless archived patients are shown.</source>
@@ -2280,8 +2286,8 @@
         <translation>Anotaciones</translation>
     </message>
     <message>
-        <source>&lt;h2&gt;Session summary&lt;/h2&gt;&lt;table cellspacing='6'&gt;%1&lt;/table&gt;</source>
-        <translation>&lt;h2&gt;Resumen de la sesión&lt;/h2&gt;&lt;table cellspacing='6'&gt;%1&lt;/table&gt;</translation>
+        <source>&lt;h2&gt;Session summary&lt;/h2&gt;&lt;table cellspacing=&apos;6&apos;&gt;%1&lt;/table&gt;</source>
+        <translation>&lt;h2&gt;Resumen de la sesión&lt;/h2&gt;&lt;table cellspacing=&apos;6&apos;&gt;%1&lt;/table&gt;</translation>
     </message>
 </context>
 <context>
