@@ -3,6 +3,8 @@
 #include "app/gui/service_call.hpp"
 #include "database/session_recorder.hpp"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 
 namespace genu::gui {
@@ -10,6 +12,17 @@ namespace genu::gui {
 namespace {
 
 using safety::SafetyState;
+
+// The pre-flight table is read in the clinic's language (the context lupdate files it under).
+std::string translated(const char* text)
+{
+    return QCoreApplication::translate("genu::gui::WorkerLiveSession", text).toStdString();
+}
+
+std::string translated(const char* text, const std::string& argument)
+{
+    return QCoreApplication::translate("genu::gui::WorkerLiveSession", text).arg(QString::fromStdString(argument)).toStdString();
+}
 
 ui::AlarmPriority priorityOf(const std::string& name)
 {
@@ -77,32 +90,41 @@ session::SessionRunner& WorkerLiveSession::active(const char* doing)
 std::vector<ui::PreflightCheck> WorkerLiveSession::preflight(const ui::LiveSetup& setup)
 {
     std::vector<ui::PreflightCheck> checks;
-    checks.push_back({"robot connected", true, "the digital twin (sim backend), at rest at the protocol's start"});
+    checks.push_back({translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "robot connected")), true,
+                      translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
+                                                   "the digital twin (sim backend), at rest at the protocol's start"))});
+    const std::string patientAndProtocol = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "patient and protocol"));
+    const std::string limits = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "limits"));
     session::SessionRunner probe(db_, actor_.actor(), db_.connection().settings());
     try {
         const session::SessionPreparation& p = probe.prepare(request(setup));
-        checks.push_back({"patient and protocol", true,
-                          p.patient.mrn + ", " + p.protocol.name + " v" + std::to_string(p.protocol.version) + ", " + p.side +
-                              " side"});
-        checks.push_back({"limits", true,
-                          "the whole path validates on the robot with a " + std::to_string(p.legMassKg).substr(0, 4) +
-                              " kg leg (" + std::to_string(static_cast<int>(p.plan.trajectory.duration())) + " s)"});
-        checks.push_back({"estimator ready", true, p.plan.estimator.reason});
+        const QString chosen = QCoreApplication::translate("genu::gui::WorkerLiveSession", "%1, %2 v%3, %4 side")
+                                   .arg(QString::fromStdString(p.patient.mrn), QString::fromStdString(p.protocol.name))
+                                   .arg(p.protocol.version)
+                                   .arg(QString::fromStdString(p.side));
+        checks.push_back({patientAndProtocol, true, chosen.toStdString()});
+        const QString validated = QCoreApplication::translate("genu::gui::WorkerLiveSession",
+                                                              "the whole path validates on the robot with a %1 kg leg (%2 s)")
+                                      .arg(p.legMassKg, 0, 'f', 1)
+                                      .arg(static_cast<int>(p.plan.trajectory.duration()));
+        checks.push_back({limits, true, validated.toStdString()});
+        checks.push_back({translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "estimator ready")), true, p.plan.estimator.reason});
     } catch (const session::SessionError& e) {
-        const bool limits = e.field() == "validation";
-        checks.push_back({limits ? "limits" : "patient and protocol", false, e.what()});
+        checks.push_back({e.field() == "validation" ? limits : patientAndProtocol, false, e.what()});
         return checks;
     } catch (const database::DatabaseError& e) {
-        checks.push_back({"patient and protocol", false, e.what()});
+        checks.push_back({patientAndProtocol, false, e.what()});
         return checks;
     }
+    const std::string recording = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "recording ready"));
     if (setup.rehearsal) {
-        checks.push_back({"recording ready", true, "rehearsal: nothing is recorded"});
+        checks.push_back({recording, true, translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "rehearsal: nothing is recorded"))});
     } else {
         const database::ConnectionSettings& s = db_.connection().settings();
-        checks.push_back({"recording ready", true,
-                          s.driver == database::Driver::Sqlite ? "the clinic database " + s.path
-                                                               : "the clinic server " + s.host + "/" + s.database});
+        checks.push_back({recording, true,
+                          s.driver == database::Driver::Sqlite
+                              ? translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "the clinic database %1"), s.path)
+                              : translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "the clinic server %1"), s.host + "/" + s.database)});
     }
     return checks;
 }

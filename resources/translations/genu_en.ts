@@ -262,6 +262,53 @@
     </message>
 </context>
 <context>
+    <name>genu::gui::WorkerLiveSession</name>
+    <message>
+        <source>robot connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the digital twin (sim backend), at rest at the protocol&apos;s start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>patient and protocol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>limits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2 v%3, %4 side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the whole path validates on the robot with a %1 kg leg (%2 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimator ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rehearsal: nothing is recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the clinic database %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the clinic server %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>genu::ui::AboutPage</name>
     <message>
         <source>Genu %1</source>

@@ -262,6 +262,53 @@
     </message>
 </context>
 <context>
+    <name>genu::gui::WorkerLiveSession</name>
+    <message>
+        <source>robot connected</source>
+        <translation>robot conectado</translation>
+    </message>
+    <message>
+        <source>the digital twin (sim backend), at rest at the protocol&apos;s start</source>
+        <translation>el gemelo digital (backend sim), en reposo al inicio del protocolo</translation>
+    </message>
+    <message>
+        <source>patient and protocol</source>
+        <translation>paciente y protocolo</translation>
+    </message>
+    <message>
+        <source>limits</source>
+        <translation>límites</translation>
+    </message>
+    <message>
+        <source>%1, %2 v%3, %4 side</source>
+        <translation>%1, %2 v%3, lado %4</translation>
+    </message>
+    <message>
+        <source>the whole path validates on the robot with a %1 kg leg (%2 s)</source>
+        <translation>toda la trayectoria es válida en el robot con una pierna de %1 kg (%2 s)</translation>
+    </message>
+    <message>
+        <source>estimator ready</source>
+        <translation>estimador listo</translation>
+    </message>
+    <message>
+        <source>recording ready</source>
+        <translation>grabación lista</translation>
+    </message>
+    <message>
+        <source>rehearsal: nothing is recorded</source>
+        <translation>ensayo: no se graba nada</translation>
+    </message>
+    <message>
+        <source>the clinic database %1</source>
+        <translation>la base de datos de la clínica %1</translation>
+    </message>
+    <message>
+        <source>the clinic server %1</source>
+        <translation>el servidor de la clínica %1</translation>
+    </message>
+</context>
+<context>
     <name>genu::ui::AboutPage</name>
     <message>
         <source>Genu %1</source>
