@@ -7,20 +7,15 @@
 #include "app/common/data_locations.hpp"
 #include "core/json/json_writer.hpp"
 #include "hardware/clock.hpp"
-#include "hardware/daq/comedi_device.hpp"
-#include "hardware/daq/daq_robot.hpp"
+#include "hardware/daq/daq_rig.hpp"
 
 #include <cmath>
 #include <iostream>
-#include <map>
-#include <memory>
 
 namespace genu::cli {
 
 namespace {
 
-// Installed under <prefix>/share/genu/, else relative to a source checkout (app/common/data_locations.hpp).
-constexpr const char* kDefaultConfiguration = "hardware/upv-pci1720-pci1784.json";
 constexpr double kPeriodSeconds = 0.01; // the robot's control period (robot-model.md)
 constexpr double kSignCheckVolts = 1.0;  // the largest --force command, in drive volts
 
@@ -39,7 +34,7 @@ int runHwCheck(const Arguments& arguments)
     if (!(seconds > 0.0) || seconds > 3600.0) {
         throw badInput("option --seconds: expected a duration above 0 and at most 3600 s");
     }
-    const std::string configurationPath = arguments.valueOr("config", app::shippedResource(kDefaultConfiguration).string());
+    const std::string configurationPath = arguments.valueOr("config", app::shippedResource(app::kShippedDaqConfiguration).string());
     hardware::DaqConfiguration configuration;
     try {
         configuration = hardware::readDaqConfiguration(configurationPath);
@@ -62,16 +57,8 @@ int runHwCheck(const Arguments& arguments)
         }
     }
 
-    // One ComediDevice per device file: the counters and the digital outputs may share a card.
-    std::map<std::string, std::unique_ptr<hardware::ComediDevice>> devices;
-    for (const std::string& path :
-         {configuration.analogOutput.device, configuration.counter.device, configuration.digitalOutput.device}) {
-        if (devices.find(path) == devices.end()) {
-            devices.emplace(path, std::make_unique<hardware::ComediDevice>(path));
-        }
-    }
-    hardware::DaqRobot daq(configuration, robot.drives, *devices.at(configuration.analogOutput.device),
-                           *devices.at(configuration.counter.device), *devices.at(configuration.digitalOutput.device));
+    hardware::DaqRig rig(configuration, robot.drives);
+    hardware::DaqRobot& daq = rig.robot();
     try {
         daq.configure(kPeriodSeconds);
     } catch (const hardware::RobotIoError& error) {
@@ -132,7 +119,7 @@ Command hwCheckCommand()
 {
     return {{"hw check",
              "open the DAQ cards, read the encoders and command zero force with the brakes engaged (JSON)",
-             {{"config", "FILE", "DAQ wiring, signs and offsets (default " + app::shippedResource(kDefaultConfiguration).string() + ")"},
+             {{"config", "FILE", "DAQ wiring, signs and offsets (default " + app::shippedResource(app::kShippedDaqConfiguration).string() + ")"},
               robotOptionSpec(),
               {"seconds", "S", "how long to hold the command (default 1)"},
               {"force", "f13,f23,f33,f42",

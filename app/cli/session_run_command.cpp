@@ -2,6 +2,7 @@
 // the GUI records it (app/session/session_runner.hpp). Prints the summary JSON.
 #include "app/cli/clinic_access.hpp"
 #include "app/cli/command.hpp"
+#include "app/common/data_locations.hpp"
 #include "app/session/session_runner.hpp"
 
 #include <atomic>
@@ -25,6 +26,7 @@ std::string optionOf(const std::string& field)
     static const std::map<std::string, std::string> kOptions{
         {"patient", "--patient"}, {"protocol", "--protocol"}, {"estimator", "--estimator"}, {"duration", "--duration"},
         {"rate", "--rate"},       {"side", "--side"},         {"validation", "--protocol"}, {"leg_mass", "--patient"},
+        {"robot", "--backend"},
     };
     const auto it = kOptions.find(field);
     return it != kOptions.end() ? it->second : "--protocol";
@@ -32,7 +34,10 @@ std::string optionOf(const std::string& field)
 
 int runSession(const Arguments& args)
 {
-    args.choice("backend", {"sim"}, "sim");
+    const std::string backend = args.choice("backend", {"sim", "daq"}, "sim");
+    if (args.has("daq-config") && backend != "daq") {
+        throw badInput("--daq-config: only with --backend daq");
+    }
     if (args.flag("realtime") && args.flag("fast")) {
         throw badInput("--realtime, --fast: choose one");
     }
@@ -44,6 +49,9 @@ int runSession(const Arguments& args)
     request.rateHz = args.number("rate", 100.0);
     request.durationS = args.number("duration");
     request.clock = args.flag("fast") ? session::ClockMode::Fast : session::ClockMode::RealTime;
+    if (backend == "daq") {
+        request.daqConfiguration = args.valueOr("daq-config", app::shippedResource(app::kShippedDaqConfiguration).string());
+    }
     return withClinicErrors([&] {
         ClinicLogin login = openClinic(args);
         session::SessionRunner runner(*login.db, login.actor, login.db->connection().settings());
@@ -68,10 +76,11 @@ int runSession(const Arguments& args)
 
 Command sessionRunCommand()
 {
-    return {{"session run", "one therapy session on the digital twin, recorded as the GUI records it; prints the summary",
+    return {{"session run", "one therapy session on the digital twin or the robot, recorded as the GUI records it; prints the summary",
              clinicOptions({{"patient", "MRN", "the patient's record number"},
                             {"protocol", "NAME", "the protocol (its newest version)"},
-                            {"backend", "sim", "the robot: sim, the digital twin (default)"},
+                            {"backend", "sim|daq", "the robot: sim, the digital twin (default); daq, the real robot"},
+                            {"daq-config", "FILE", "with --backend daq: the DAQ channel map (default: the shipped one)"},
                             {"estimator", "wls|rls|auto", "override the protocol's estimator (auto: WLS passive, RLS active)"},
                             {"side", "left|right", "the treated side (default: the patient's affected side)"},
                             {"rate", "HZ", "control rate, 100..1000 Hz (default 100)"},

@@ -35,4 +35,8 @@ void createPrivateDirectory(const std::filesystem::path& directory);
 // there is one, else "resources/RELATIVE", relative to the working directory of a source checkout.
 std::filesystem::path shippedResource(const std::string& relative);
 
+// The lab's DAQ wiring (PCI-1720 outputs, PCI-1784 counters) that `hw check` and a session on the
+// real robot use unless told otherwise.
+inline constexpr const char* kShippedDaqConfiguration = "hardware/upv-pci1720-pci1784.json";
+
 } // namespace genu::app

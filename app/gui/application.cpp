@@ -451,6 +451,11 @@ void Application::addPages()
     auto& history = keep(std::make_unique<DatabaseSessionHistory>(
         db, actor_, settings_.value(QString::fromLatin1(ui::kClinicNameSetting)).toString()));
     auto& live = keep(std::make_unique<WorkerLiveSession>(db, actor_));
+    live.setRobot([this] {
+        const ui::Preferences preferences = ui::Preferences::load(settings_);
+        return preferences.backend == ui::RobotBackend::Daq ? QDir::toNativeSeparators(preferences.daqConfiguration).toStdString()
+                                                            : std::string();
+    });
 
     // Pages find each other by id when a navigation signal fires, so their order is the sidebar's.
     auto navigate = [this](const char* pageId, const char* slot, qint64 id) {

@@ -76,6 +76,7 @@ session::SessionRequest WorkerLiveSession::request(const ui::LiveSetup& setup) c
     if (setup.rehearsal) {
         r.legMassKg = setup.rehearsalLegMassKg;
     }
+    r.daqConfiguration = daqConfiguration_ ? daqConfiguration_() : std::string();
     return r;
 }
 
@@ -90,14 +91,20 @@ session::SessionRunner& WorkerLiveSession::active(const char* doing)
 std::vector<ui::PreflightCheck> WorkerLiveSession::preflight(const ui::LiveSetup& setup)
 {
     std::vector<ui::PreflightCheck> checks;
-    checks.push_back({translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "robot connected")), true,
-                      translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
-                                                   "the digital twin (sim backend), at rest at the protocol's start"))});
+    const session::SessionRequest wanted = request(setup);
+    const std::string robot = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "robot connected"));
+    const bool real = !wanted.daqConfiguration.empty() && !setup.rehearsal;
     const std::string patientAndProtocol = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "patient and protocol"));
     const std::string limits = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "limits"));
     session::SessionRunner probe(db_, actor_.actor(), db_.connection().settings());
     try {
-        const session::SessionPreparation& p = probe.prepare(request(setup));
+        const session::SessionPreparation& p = probe.prepare(wanted);
+        checks.push_back({robot, true,
+                          real ? translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
+                                                              "the robot's DAQ card answers on every channel (%1)"),
+                                            wanted.daqConfiguration)
+                               : translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
+                                                              "the digital twin (sim backend), at rest at the protocol's start"))});
         const QString chosen = QCoreApplication::translate("genu::gui::WorkerLiveSession", "%1, %2 v%3, %4 side")
                                    .arg(QString::fromStdString(p.patient.mrn), QString::fromStdString(p.protocol.name))
                                    .arg(p.protocol.version)
@@ -110,7 +117,7 @@ std::vector<ui::PreflightCheck> WorkerLiveSession::preflight(const ui::LiveSetup
         checks.push_back({limits, true, validated.toStdString()});
         checks.push_back({translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "estimator ready")), true, p.plan.estimator.reason});
     } catch (const session::SessionError& e) {
-        checks.push_back({e.field() == "validation" ? limits : patientAndProtocol, false, e.what()});
+        checks.push_back({e.field() == "validation" ? limits : e.field() == "robot" ? robot : patientAndProtocol, false, e.what()});
         return checks;
     } catch (const database::DatabaseError& e) {
         checks.push_back({patientAndProtocol, false, e.what()});

@@ -10,6 +10,7 @@
 #include "database/clinic_database.hpp"
 #include "ui/services/live_session.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -38,12 +39,18 @@ public:
     // composition (e.g. the worker tick at which a command was queued).
     session::SessionRunner* runner() noexcept { return runner_.get(); }
 
+    // Where sessions run: the DAQ configuration file of the real robot, or empty for the digital
+    // twin (the default). Asked at every pre-flight check and start, so a change in the settings
+    // applies to the next session.
+    void setRobot(std::function<std::string()> daqConfiguration) { daqConfiguration_ = std::move(daqConfiguration); }
+
 private:
     session::SessionRequest request(const ui::LiveSetup& setup) const;
     session::SessionRunner& active(const char* doing);
 
     database::ClinicDatabase& db_;
     const SignedInActor& actor_;
+    std::function<std::string()> daqConfiguration_;
     std::unique_ptr<session::SessionRunner> runner_;
     bool finished_ = false;
     bool rehearsal_ = false;

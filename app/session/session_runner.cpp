@@ -10,6 +10,7 @@
 #include "database/session_recorder.hpp"
 #include "hardware/clock.hpp"
 #include "hardware/control_loop.hpp"
+#include "hardware/daq/daq_rig.hpp"
 #include "hardware/paper_experiment.hpp"
 #include "hardware/ring_sample_source.hpp"
 #include "hardware/sim_robot.hpp"
@@ -193,10 +194,30 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
     }
     p->legMassScale = clinical::legMassScale(p->robot, p->legModel);
     p->control = control::controlSettingsFromDescription(p->robot, p->robot.paperGains);
+    daq_.reset();
+    if (!request.daqConfiguration.empty() && !request.rehearsal) {
+        daq_ = openRobot(request, p->robot);
+    }
     request_ = request;
     period_ = 1.0 / request.rateHz;
     preparation_ = std::move(p);
     return *preparation_;
+}
+
+std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(const SessionRequest& request, const model::RobotDescription& robot)
+{
+    // Before anything is recorded: a card that is missing, busy or wired otherwise than the
+    // configuration says stops the session here, with the device, subdevice and channel named.
+    if (request.clock != ClockMode::RealTime) {
+        throw SessionError("robot", "the real robot runs on the real clock only");
+    }
+    try {
+        auto rig = std::make_unique<hardware::DaqRig>(hardware::readDaqConfiguration(request.daqConfiguration), robot.drives);
+        rig->robot().configure(1.0 / request.rateHz);
+        return rig;
+    } catch (const hardware::RobotIoError& e) {
+        throw SessionError("robot", std::string("no usable DAQ card: ") + e.what());
+    }
 }
 
 double SessionRunner::plannedDuration() const
@@ -241,7 +262,7 @@ std::string SessionRunner::startRecord() const
     w.key("centre_of_mass_m").vector(p.legModel.centreOfMass);
     w.key("expected_leg_mass_kg").value(p.legMassKg);
     w.endObject();
-    w.key("backend").value("sim");
+    w.key("backend").value(daq_ ? "daq" : "sim");
     w.key("clock").value(request_.clock == ClockMode::Fast ? "fast" : "realtime");
     w.endObject();
     return w.str();
@@ -308,9 +329,19 @@ void SessionRunner::start(bool ownThread)
     }
     // Live, the twin's physics follows the real clock: a stalled tick finds it where a robot would be.
     twin.clock = realtime_ ? clock_.get() : nullptr;
-    robot_ = std::make_unique<hardware::SimRobot>(std::move(twin));
-    robot_->configure(period_);
-    robot_->activate();
+    if (daq_) {
+        try {
+            daq_->robot().activate();
+        } catch (const hardware::RobotIoError& e) {
+            throw SessionError("robot", std::string("the DAQ card refused the drives: ") + e.what());
+        }
+        robot_ = &daq_->robot();
+    } else {
+        twin_ = std::make_unique<hardware::SimRobot>(std::move(twin));
+        twin_->configure(period_);
+        twin_->activate();
+        robot_ = twin_.get();
+    }
 
     std::vector<control::Estimator*> estimators;
     for (const auto& e : estimators_) {

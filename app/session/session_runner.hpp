@@ -6,7 +6,8 @@
 //     (core/trajectory/protocol_plan.hpp), the whole-path validation with the patient's expected
 //     leg on the platform (the reason when it is rejected), the estimator (chosen or auto);
 //   start(): the robot backend (the digital twin: the leg of the patient's mass on the platform,
-//     passive, or with a scripted voluntary effort for an active protocol), the estimators, the
+//     passive, or with a scripted voluntary effort for an active protocol; or the real robot
+//     through its DAQ card, which prepare() has already opened and checked), the estimators, the
 //     ControlLoop inside a SessionTickHandler, the Worker on a RealClock in its real-time thread or
 //     on a VirtualClock (fast: ticked by run() in the caller's thread, or by a thread of the runner),
 //     the session row with everything recorded, and the SessionRecorder draining the recording ring;
@@ -54,6 +55,8 @@ namespace genu::hardware {
 class Clock;
 class ControlLoop;
 class RingSampleSource;
+class DaqRig;
+class RobotIo;
 class SimRobot;
 class Worker;
 } // namespace genu::hardware
@@ -95,6 +98,9 @@ struct SessionRequest {
     // Rehearsal: the same protocol on the twin with this leg mass, nothing recorded.
     bool rehearsal = false;
     std::optional<double> legMassKg; // the leg on the twin; empty: expected from the body mass
+    // The robot: empty, the digital twin; else the DAQ configuration file of the real robot
+    // (hardware/daq, docs/daq.md), on the real clock only. Rehearsals always run on the twin.
+    std::string daqConfiguration;
 };
 
 // What prepare() found.
@@ -201,7 +207,11 @@ private:
 
     std::unique_ptr<control::ReducedModel> model_;
     std::vector<std::unique_ptr<control::Estimator>> estimators_;
-    std::unique_ptr<hardware::SimRobot> robot_;
+    static std::unique_ptr<hardware::DaqRig> openRobot(const SessionRequest& request, const model::RobotDescription& robot);
+
+    std::unique_ptr<hardware::DaqRig> daq_;     // the real robot, opened and checked by prepare()
+    std::unique_ptr<hardware::SimRobot> twin_;  // else the digital twin, made by start()
+    hardware::RobotIo* robot_ = nullptr;        // whichever of the two the worker drives
     std::unique_ptr<hardware::Clock> clock_;
     std::unique_ptr<hardware::ControlLoop> loop_;
     std::unique_ptr<SessionTickHandler> handler_;

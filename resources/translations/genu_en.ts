@@ -307,6 +307,10 @@
         <source>the clinic server %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>the robot&apos;s DAQ card answers on every channel (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::AboutPage</name>

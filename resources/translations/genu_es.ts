@@ -307,6 +307,10 @@
         <source>the clinic server %1</source>
         <translation>el servidor de la clínica %1</translation>
     </message>
+    <message>
+        <source>the robot&apos;s DAQ card answers on every channel (%1)</source>
+        <translation>la tarjeta DAQ del robot responde en todos los canales (%1)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::AboutPage</name>

@@ -3,6 +3,7 @@
 #include "database/clinic_database.hpp"
 #include "tests/database/support/database_fixture.hpp"
 #include "tests/support/process_runner.hpp"
+#include "tests/support/text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -174,6 +175,31 @@ TEST_P(SessionRunTest, BadRequestsExitTwoNamingTheOptionAndRecordNothing)
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_TRUE(r.out.empty()) << r.out;
     }
+    EXPECT_EQ(sessions().size(), 0);
+}
+
+TEST_P(SessionRunTest, TheRealRobotWithoutItsCardIsRefusedBeforeAnythingIsRecorded)
+{
+    // The lab's wiring with device files no machine has: what a workstation without the card (or
+    // with the card's driver not loaded) meets.
+    std::string wiring = test::readTextFile(std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json");
+    for (const std::string device : {"/dev/comedi0", "/dev/comedi1"}) {
+        for (auto at = wiring.find(device); at != std::string::npos; at = wiring.find(device)) {
+            wiring.replace(at, device.size(), "/dev/genu-test-no-card");
+        }
+    }
+    const std::string configuration = test::writeTextFile(dir_.file("daq.json"), wiring);
+    const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--backend", "daq",
+                            "--daq-config", configuration, "--realtime"});
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_NE(run.err.find("--backend: no usable DAQ card"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("/dev/genu-test-no-card"), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+
+    const Result misplaced = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--daq-config",
+                                  configuration, "--fast"});
+    EXPECT_EQ(misplaced.exitCode, 2) << misplaced.err;
+    EXPECT_NE(misplaced.err.find("--daq-config: only with --backend daq"), std::string::npos) << misplaced.err;
     EXPECT_EQ(sessions().size(), 0);
 }
 

@@ -1,6 +1,7 @@
 // gui::WorkerLiveSession end to end: the session runner on the digital twin, recorded to a temporary
 // SQLite clinic, driven as the session page drives it.
 #include "app/gui/live_session_adapter.hpp"
+#include "tests/support/text_file.hpp"
 #include "tests/ui/clinic_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -109,6 +110,39 @@ TEST_F(LiveSessionAdapterTest, PreflightPassesForARunnableProtocolAndGivesTheRea
     EXPECT_NE(rejected.back().detail.find("rejected for this patient"), std::string::npos) << rejected.back().detail;
     EXPECT_THROW(live.start(overloaded), ui::ServiceError);
     EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
+}
+
+TEST_F(LiveSessionAdapterTest, TheRealRobotChosenInTheSettingsIsCheckedBeforeTheSessionAndRehearsalsStayOnTheTwin)
+{
+    // The lab's wiring with device files no machine has: a workstation without the card.
+    std::string wiring = test::readTextFile(std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json");
+    for (const std::string device : {"/dev/comedi0", "/dev/comedi1"}) {
+        for (auto at = wiring.find(device); at != std::string::npos; at = wiring.find(device)) {
+            wiring.replace(at, device.size(), "/dev/genu-test-no-card");
+        }
+    }
+    const std::string configuration = test::writeTextFile(clinic_.directory().file("daq.json"), wiring);
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.setRobot([&] { return configuration; });
+    ui::LiveSetup onTheRobot = setup("Lachman test", ui::ClockMode::RealTime);
+    const std::vector<ui::PreflightCheck> checks = live.preflight(onTheRobot);
+    ASSERT_FALSE(checks.empty());
+    EXPECT_EQ(checks.back().name, "robot connected");
+    EXPECT_FALSE(checks.back().passed);
+    EXPECT_NE(checks.back().detail.find("no usable DAQ card"), std::string::npos) << checks.back().detail;
+    EXPECT_NE(checks.back().detail.find("/dev/genu-test-no-card"), std::string::npos) << checks.back().detail;
+    EXPECT_THROW(live.start(onTheRobot), ui::ServiceError);
+    EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
+
+    // A rehearsal needs no card: it is the twin's, whatever the settings say.
+    ui::LiveSetup rehearsal = onTheRobot;
+    rehearsal.rehearsal = true;
+    rehearsal.rehearsalLegMassKg = 4.0;
+    const std::vector<ui::PreflightCheck> rehearsed = live.preflight(rehearsal);
+    for (const ui::PreflightCheck& c : rehearsed) {
+        EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
+    }
+    EXPECT_NE(rehearsed.front().detail.find("digital twin"), std::string::npos) << rehearsed.front().detail;
 }
 
 TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFinishesRecorded)
