@@ -627,11 +627,11 @@
     </message>
     <message>
         <source>Actuator forces against the drive limits</source>
-        <translation>Fuerzas de los actuadores frente a los límites de los accionamientos</translation>
+        <translation>Fuerzas frente a los límites</translation>
     </message>
     <message>
         <source>load (% of drive limit)</source>
-        <translation>carga (% del límite del accionamiento)</translation>
+        <translation>carga (% del límite)</translation>
     </message>
 </context>
 <context>

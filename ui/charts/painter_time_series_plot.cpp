@@ -172,8 +172,11 @@ void PainterTimeSeriesPlot::drawAxes(QPainter& painter) const
     const double gap = std::ceil(line * 0.4);
 
     painter.setPen(text);
+    // Titles longer than the room they have (a narrow plot, a longer language) end in an ellipsis
+    // rather than running off both edges.
     if (!title().isEmpty()) {
-        painter.drawText(QRectF(0.0, gap, width(), line), Qt::AlignHCenter | Qt::AlignVCenter, title());
+        painter.drawText(QRectF(0.0, gap, width(), line), Qt::AlignHCenter | Qt::AlignVCenter,
+                         metrics.elidedText(title(), Qt::ElideRight, width() - 2.0 * gap));
     }
     QPen gridPen(grid, 1.0);
     gridPen.setCosmetic(true);
@@ -204,13 +207,14 @@ void PainterTimeSeriesPlot::drawAxes(QPainter& painter) const
     painter.setPen(text);
     if (!xTitle().isEmpty()) {
         painter.drawText(QRectF(area_.left(), area_.bottom() + line + 2.0, area_.width(), line),
-                         Qt::AlignHCenter | Qt::AlignVCenter, xTitle());
+                         Qt::AlignHCenter | Qt::AlignVCenter, metrics.elidedText(xTitle(), Qt::ElideRight, area_.width()));
     }
     if (!yTitle().isEmpty()) {
         painter.save();
         painter.translate(gap, area_.center().y());
         painter.rotate(-90.0);
-        painter.drawText(QRectF(-area_.height() / 2.0, 0.0, area_.height(), line), Qt::AlignHCenter | Qt::AlignVCenter, yTitle());
+        painter.drawText(QRectF(-area_.height() / 2.0, 0.0, area_.height(), line), Qt::AlignHCenter | Qt::AlignVCenter,
+                         metrics.elidedText(yTitle(), Qt::ElideRight, area_.height()));
         painter.restore();
     }
 }
