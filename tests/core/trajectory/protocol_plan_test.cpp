@@ -66,7 +66,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitionsAndEstimator)
 {
     const std::vector<Template> templates = shippedProtocols();
-    ASSERT_EQ(templates.size(), 6u);
+    ASSERT_EQ(templates.size(), 7u);
+    int active = 0;
     for (const Template& t : templates) {
         SCOPED_TRACE(t.file);
         const ProtocolPlan plan = planProtocol(t.version);
@@ -78,11 +79,17 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
         // Exercises start at centre_pose; the clinical tests' knee arc passes through it.
         EXPECT_LT((plan.trajectory.startPose() - centrePose(t.parameters)).cwiseAbs().maxCoeff(), 1e-12);
         EXPECT_EQ(exerciseRepetitions(plan.trajectory), static_cast<int>(number(t.parameters, "repetitions")));
-        EXPECT_EQ(plan.mode, ExerciseMode::Passive);
-        EXPECT_EQ(plan.estimator.kind, PlannedEstimator::WindowLeastSquares);
+        // The automatic choice by mode: WLS for passive exercises, RLS for active ones.
+        const bool isActive = t.version.mode == "active";
+        active += isActive ? 1 : 0;
+        EXPECT_EQ(plan.mode, isActive ? ExerciseMode::Active : ExerciseMode::Passive);
         EXPECT_EQ(plan.estimator.requested, t.version.estimator);
         if (t.version.estimator == "auto") {
-            EXPECT_EQ(plan.estimator.reason, "passive exercise: window least squares");
+            EXPECT_EQ(plan.estimator.kind, isActive ? PlannedEstimator::RecursiveLeastSquares : PlannedEstimator::WindowLeastSquares);
+            EXPECT_EQ(plan.estimator.reason, isActive ? "active exercise: recursive least squares, which follows the patient's changing effort"
+                                                      : "passive exercise: window least squares");
+        } else {
+            EXPECT_EQ(plan.estimator.kind, PlannedEstimator::WindowLeastSquares); // the clinical tests ask for WLS
         }
         const json::Value& wls = *t.parameters.find("estimator_parameters")->find("wls");
         const json::Value& rls = *t.parameters.find("estimator_parameters")->find("rls");
@@ -96,6 +103,7 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
         EXPECT_EQ(plan.estimator.rls.noiseVariance, number(rls, "v"));
         EXPECT_EQ(plan.estimator.rls.initialVariance, number(rls, "sigma0"));
     }
+    EXPECT_EQ(active, 1); // the active flexion-extension
 }
 
 TEST(ProtocolPlan, TemplateAmplitudesReachTheTrajectory)
