@@ -1,5 +1,6 @@
 #include "app/gui/live_session_adapter.hpp"
 
+#include "app/gui/live_event_text.hpp"
 #include "app/gui/service_call.hpp"
 #include "database/session_recorder.hpp"
 
@@ -205,7 +206,7 @@ std::vector<ui::LiveEvent> WorkerLiveSession::takeEvents()
         live.t = e.t;
         live.priority = e.kind == "alarm" ? priorityOf(e.priority) : ui::AlarmPriority::None;
         live.code = e.code;
-        live.text = e.text;
+        live.text = liveEventText(e);
         live.needsAcknowledgement = live.priority == ui::AlarmPriority::High || live.priority == ui::AlarmPriority::Medium;
         live.sequence = e.sequence;
         out.push_back(std::move(live));

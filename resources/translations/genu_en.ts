@@ -262,6 +262,117 @@
     </message>
 </context>
 <context>
+    <name>genu::gui::LiveEventText</name>
+    <message>
+        <source>moving to the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pausing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paused (holding on the path)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped (holding)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency stopped (holding)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fault: the supervisor holds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>protocol completed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the recorder caught up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the recorder writes again; resume when ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording backlog: the exercise holds until the recorder catches up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>set-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>test</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>back to neutral</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>warm-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency-stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the worker received %1 (#%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>repetition %1 of %2 completed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>genu::gui::WorkerLiveSession</name>
     <message>
         <source>robot connected</source>

@@ -262,6 +262,117 @@
     </message>
 </context>
 <context>
+    <name>genu::gui::LiveEventText</name>
+    <message>
+        <source>moving to the path</source>
+        <translation>hacia la trayectoria</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>en marcha</translation>
+    </message>
+    <message>
+        <source>pausing</source>
+        <translation>pausando</translation>
+    </message>
+    <message>
+        <source>paused (holding on the path)</source>
+        <translation>en pausa (sujeto en la trayectoria)</translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation>deteniendo</translation>
+    </message>
+    <message>
+        <source>stopped (holding)</source>
+        <translation>detenido (sujeto)</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>parada de emergencia</translation>
+    </message>
+    <message>
+        <source>emergency stopped (holding)</source>
+        <translation>parado por emergencia (sujeto)</translation>
+    </message>
+    <message>
+        <source>fault: the supervisor holds</source>
+        <translation>fallo: el supervisor sujeta el robot</translation>
+    </message>
+    <message>
+        <source>protocol completed</source>
+        <translation>protocolo completado</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>en reposo</translation>
+    </message>
+    <message>
+        <source>the recorder caught up</source>
+        <translation>la grabación se ha puesto al día</translation>
+    </message>
+    <message>
+        <source>the recorder writes again; resume when ready</source>
+        <translation>la grabación vuelve a escribir; reanude cuando esté listo</translation>
+    </message>
+    <message>
+        <source>recording backlog: the exercise holds until the recorder catches up</source>
+        <translation>grabación retrasada: el ejercicio se detiene hasta que se ponga al día</translation>
+    </message>
+    <message>
+        <source>set-up</source>
+        <translation>preparación</translation>
+    </message>
+    <message>
+        <source>test</source>
+        <translation>prueba</translation>
+    </message>
+    <message>
+        <source>back to neutral</source>
+        <translation>vuelta a neutro</translation>
+    </message>
+    <message>
+        <source>warm-up</source>
+        <translation>calentamiento</translation>
+    </message>
+    <message>
+        <source>exercise</source>
+        <translation>ejercicio</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>inicio</translation>
+    </message>
+    <message>
+        <source>pause</source>
+        <translation>pausa</translation>
+    </message>
+    <message>
+        <source>resume</source>
+        <translation>reanudación</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>parada</translation>
+    </message>
+    <message>
+        <source>emergency-stop</source>
+        <translation>parada de emergencia</translation>
+    </message>
+    <message>
+        <source>the worker received %1 (#%2)</source>
+        <translation>el controlador recibió %1 (n.º %2)</translation>
+    </message>
+    <message>
+        <source>stage %1: %2</source>
+        <translation>etapa %1: %2</translation>
+    </message>
+    <message>
+        <source>repetition %1 of %2 completed</source>
+        <translation>repetición %1 de %2 completada</translation>
+    </message>
+</context>
+<context>
     <name>genu::gui::WorkerLiveSession</name>
     <message>
         <source>robot connected</source>
