@@ -3,7 +3,7 @@
 #include "database/clinic_database.hpp"
 #include "tests/database/support/database_fixture.hpp"
 #include "tests/support/process_runner.hpp"
-#include "tests/support/text_file.hpp"
+#include "tests/support/daq_wiring.hpp"
 
 #include <gtest/gtest.h>
 
@@ -180,20 +180,12 @@ TEST_P(SessionRunTest, BadRequestsExitTwoNamingTheOptionAndRecordNothing)
 
 TEST_P(SessionRunTest, TheRealRobotWithoutItsCardIsRefusedBeforeAnythingIsRecorded)
 {
-    // The lab's wiring with device files no machine has: what a workstation without the card (or
-    // with the card's driver not loaded) meets.
-    std::string wiring = test::readTextFile(std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json");
-    for (const std::string device : {"/dev/comedi0", "/dev/comedi1"}) {
-        for (auto at = wiring.find(device); at != std::string::npos; at = wiring.find(device)) {
-            wiring.replace(at, device.size(), "/dev/genu-test-no-card");
-        }
-    }
-    const std::string configuration = test::writeTextFile(dir_.file("daq.json"), wiring);
+    const std::string configuration = test::writeDaqWiringWithoutACard(GENU_SOURCE_DIR, dir_.file("daq.json"));
     const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--backend", "daq",
                             "--daq-config", configuration, "--realtime"});
     EXPECT_EQ(run.exitCode, 2) << run.err;
     EXPECT_NE(run.err.find("--backend: no usable DAQ card"), std::string::npos) << run.err;
-    EXPECT_NE(run.err.find("/dev/genu-test-no-card"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(test::kMissingDaqDevice), std::string::npos) << run.err;
     EXPECT_TRUE(run.out.empty()) << run.out;
 
     const Result misplaced = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--daq-config",

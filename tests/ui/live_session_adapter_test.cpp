@@ -1,7 +1,7 @@
 // gui::WorkerLiveSession end to end: the session runner on the digital twin, recorded to a temporary
 // SQLite clinic, driven as the session page drives it.
 #include "app/gui/live_session_adapter.hpp"
-#include "tests/support/text_file.hpp"
+#include "tests/support/daq_wiring.hpp"
 #include "tests/ui/clinic_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -114,14 +114,7 @@ TEST_F(LiveSessionAdapterTest, PreflightPassesForARunnableProtocolAndGivesTheRea
 
 TEST_F(LiveSessionAdapterTest, TheRealRobotChosenInTheSettingsIsCheckedBeforeTheSessionAndRehearsalsStayOnTheTwin)
 {
-    // The lab's wiring with device files no machine has: a workstation without the card.
-    std::string wiring = test::readTextFile(std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json");
-    for (const std::string device : {"/dev/comedi0", "/dev/comedi1"}) {
-        for (auto at = wiring.find(device); at != std::string::npos; at = wiring.find(device)) {
-            wiring.replace(at, device.size(), "/dev/genu-test-no-card");
-        }
-    }
-    const std::string configuration = test::writeTextFile(clinic_.directory().file("daq.json"), wiring);
+    const std::string configuration = test::writeDaqWiringWithoutACard(GENU_SOURCE_DIR, clinic_.directory().file("daq.json"));
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.setRobot([&] { return configuration; });
     ui::LiveSetup onTheRobot = setup("Lachman test", ui::ClockMode::RealTime);
@@ -130,7 +123,7 @@ TEST_F(LiveSessionAdapterTest, TheRealRobotChosenInTheSettingsIsCheckedBeforeThe
     EXPECT_EQ(checks.back().name, "robot connected");
     EXPECT_FALSE(checks.back().passed);
     EXPECT_NE(checks.back().detail.find("no usable DAQ card"), std::string::npos) << checks.back().detail;
-    EXPECT_NE(checks.back().detail.find("/dev/genu-test-no-card"), std::string::npos) << checks.back().detail;
+    EXPECT_NE(checks.back().detail.find(test::kMissingDaqDevice), std::string::npos) << checks.back().detail;
     EXPECT_THROW(live.start(onTheRobot), ui::ServiceError);
     EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
 
