@@ -75,7 +75,10 @@ ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent) : QWidge
 {
     setObjectName(QStringLiteral("reviewPage"));
     auto* splitter = new QSplitter(Qt::Horizontal);
-    splitter->addWidget(buildListPanel());
+    QWidget* list = buildListPanel();
+    // The list's own size hint is a few columns wide: keep room for the patient, protocol and status.
+    list->setMinimumWidth(fontMetrics().averageCharWidth() * 62);
+    splitter->addWidget(list);
 
     auto* detail = new QWidget;
     auto* detailLayout = new QVBoxLayout(detail);
@@ -215,21 +218,26 @@ QWidget* ReviewPage::buildSignalsTab()
     json->setObjectName(QStringLiteral("reviewExportJson"));
     auto* pdf = new QPushButton(tr("&Report (PDF)..."));
     pdf->setObjectName(QStringLiteral("reviewExportPdf"));
-    auto* bottom = new QHBoxLayout;
-    bottom->addWidget(fromLabel);
-    bottom->addWidget(windowFrom_);
-    bottom->addWidget(toLabel);
-    bottom->addWidget(windowTo_);
-    bottom->addWidget(useShown);
-    bottom->addWidget(zoomToWindow);
-    bottom->addStretch(1);
-    bottom->addWidget(csv);
-    bottom->addWidget(json);
-    bottom->addWidget(pdf);
+    // The window on one row, its exports on the next: in one row they made the page wider than a
+    // 1440 px screen leaves beside the session list.
+    auto* window = new QHBoxLayout;
+    window->addWidget(fromLabel);
+    window->addWidget(windowFrom_);
+    window->addWidget(toLabel);
+    window->addWidget(windowTo_);
+    window->addWidget(useShown);
+    window->addWidget(zoomToWindow);
+    window->addStretch(1);
+    auto* exports = new QHBoxLayout;
+    exports->addStretch(1);
+    exports->addWidget(csv);
+    exports->addWidget(json);
+    exports->addWidget(pdf);
 
     layout->addLayout(top);
     layout->addWidget(plot_, 1);
-    layout->addLayout(bottom);
+    layout->addLayout(window);
+    layout->addLayout(exports);
 
     connect(signalChoice_, &QComboBox::currentIndexChanged, this,
             [this] { showSignal(static_cast<Signal>(signalChoice_->currentData().toInt())); });
