@@ -1,5 +1,6 @@
 #include "core/control/window_least_squares.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -50,6 +51,7 @@ void WindowLeastSquares::configure(const WindowLeastSquaresOptions& options)
     shadowGram_.setZero(ep, ep);
     shadowMoment_.setZero(ep);
     candidateGram_.setZero(ep, ep);
+    inverseGram_.setZero(ep, ep);
     ParameterVector theta0 = options.theta0;
     reset(theta0);
 }
@@ -61,9 +63,12 @@ void WindowLeastSquares::reset(const ParameterVector& theta0) noexcept
     window_.clear();
     gram_.setZero();
     moment_.setZero();
+    forceSquares_ = 0.0;
     shadowGram_.setZero();
     shadowMoment_.setZero();
+    shadowForceSquares_ = 0.0;
     epochStart_ = window_.pushedCount();
+    uncertainty_.resize(0);
     lastCondition_ = 0.0;
     counters_ = {};
 }
@@ -76,14 +81,17 @@ void WindowLeastSquares::refreshSumsIfEpochComplete() noexcept
     if (window_.empty()) {
         gram_.setZero();
         moment_.setZero();
+        forceSquares_ = 0.0;
     } else if (window_.oldestSequence() == epochStart_) {
         gram_ = shadowGram_;
         moment_ = shadowMoment_;
+        forceSquares_ = shadowForceSquares_;
     } else {
         return;
     }
     shadowGram_.setZero();
     shadowMoment_.setZero();
+    shadowForceSquares_ = 0.0;
     epochStart_ = window_.pushedCount();
 }
 
@@ -92,6 +100,7 @@ void WindowLeastSquares::dropOldest() noexcept
     const auto K = window_.regressor(0);
     gram_.noalias() -= K.transpose() * K;
     moment_.noalias() -= K.transpose() * window_.force(0);
+    forceSquares_ -= window_.force(0).squaredNorm();
     window_.popFront();
     refreshSumsIfEpochComplete();
 }
@@ -103,7 +112,22 @@ void WindowLeastSquares::append(const EstimatedRegressor& K_E, const Eigen::Vect
     moment_.noalias() += K_E.transpose() * tau_E;
     shadowGram_.noalias() += K_E.transpose() * K_E;
     shadowMoment_.noalias() += K_E.transpose() * tau_E;
+    forceSquares_ += tau_E.squaredNorm();
+    shadowForceSquares_ += tau_E.squaredNorm();
     refreshSumsIfEpochComplete();
+}
+
+void WindowLeastSquares::updateUncertainty() noexcept
+{
+    // At the solution W^T W theta = W^T T, so RSS = T^T T - theta^T W^T T (clamped: round-off may
+    // take a near-perfect fit below zero).
+    const Eigen::Index ep = thetaNew_.size();
+    const double rows = 4.0 * static_cast<double>(window_.size());
+    const double residual = std::max(0.0, forceSquares_ - thetaNew_.dot(moment_));
+    const double variance = rows > static_cast<double>(ep) ? residual / (rows - static_cast<double>(ep)) : 0.0;
+    inverseGram_.setIdentity(ep, ep);
+    cholesky_.solveInPlace(inverseGram_);
+    uncertainty_ = (variance * inverseGram_.diagonal()).cwiseMax(0.0).cwiseSqrt();
 }
 
 void WindowLeastSquares::step(const EstimatorInput& in) noexcept
@@ -138,6 +162,7 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
                 cholesky_.compute(gram_);
                 if (cholesky_.info() == Eigen::Success) {
                     thetaNew_ = cholesky_.solve(moment_);
+                    updateUncertainty();
                 } else {
                     // Only a zero regressor with EP = 1 gets here (cond is 1 by definition): the
                     // pseudo-inverse of a zero matrix is zero.

@@ -41,6 +41,12 @@ public:
     void reset(const ParameterVector& theta0) noexcept override;
     void step(const EstimatorInput& input) noexcept override;
     const ParameterVector& estimate() const noexcept override { return thetaNew_; }
+    // The standard errors of the last solution: sqrt(s^2 [(W^T W)^-1]_jj), s^2 = RSS / (4S - EP)
+    // the residual variance of the window's fit. It counts the noise and the model error the fit
+    // leaves in the residual, not a bias the regressor absorbs (on the twin, unmodelled friction
+    // shifts the leg mass by about 1 kg with a standard error of 0.05 kg): the band is the
+    // estimate's spread, not a bound on its error. Empty before the first solution.
+    ParameterVector uncertainty() const noexcept override { return uncertainty_; }
     EstimatorCounters counters() const noexcept override { return counters_; }
 
     int windowCount() const noexcept { return window_.size(); }
@@ -55,6 +61,8 @@ private:
     // carry the round-off of every subtraction, and a new epoch begins. So the sums are rebuilt
     // once per window length of drops at O(EP^2) per tick, without a periodic O(S EP^2) spike.
     void refreshSumsIfEpochComplete() noexcept;
+    // The standard errors of the solution just computed (cholesky_ holds W^T W's factor).
+    void updateUncertainty() noexcept;
 
     WindowLeastSquaresOptions options_;
     SampleWindow window_;
@@ -62,12 +70,16 @@ private:
     ParameterVector thetaPrev_; // theta_k
     ParameterMatrix gram_;      // W^T W of the window
     ParameterVector moment_;    // W^T T of the window
+    double forceSquares_ = 0.0; // T^T T of the window (N^2)
     ParameterMatrix shadowGram_;
     ParameterVector shadowMoment_;
+    double shadowForceSquares_ = 0.0;
     std::uint64_t epochStart_ = 0; // sequence number of the first sample of the current epoch
     ParameterMatrix candidateGram_;
     Eigen::SelfAdjointEigenSolver<ParameterMatrix> eigenSolver_;
     Eigen::LLT<ParameterMatrix> cholesky_;
+    ParameterMatrix inverseGram_;
+    ParameterVector uncertainty_;
     double lastCondition_ = 0.0;
     EstimatorCounters counters_;
 };

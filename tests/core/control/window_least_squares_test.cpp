@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 namespace genu::control {
 namespace {
 
@@ -161,6 +164,50 @@ TEST(WindowLeastSquares, ReachesTheTrueParametersOnExactData)
         }
         ASSERT_GT(wls.counters().solves, 0u);
         EXPECT_LT((wls.estimate() - stream.truth.back()).cwiseAbs().maxCoeff(), 1e-8) << "EP = " << ep;
+    }
+}
+
+TEST(WindowLeastSquares, UncertaintyIsTheStandardErrorOfTheWindowsFit)
+{
+    for (const int ep : {1, 2, 4}) {
+        SCOPED_TRACE("EP = " + std::to_string(ep));
+        test::StreamOptions s;
+        s.parameterCount = ep;
+        s.ticks = 700;
+        s.noise = 0.5; // N on tau_E
+        const test::Stream stream = test::makeStream(s);
+        const int window = 100;
+        WindowLeastSquares wls;
+        wls.configure(options(ep, window));
+        EXPECT_EQ(wls.uncertainty().size(), 0); // no solution yet
+        for (const EstimatorInput& in : stream.inputs) {
+            wls.step(in);
+        }
+        // Every sample of this stream enters the window, so it holds the last S of them.
+        ASSERT_EQ(wls.counters().accepted, wls.counters().steps);
+        ASSERT_GT(wls.counters().solves, 0u);
+        const Eigen::Index rows = 4 * window;
+        Eigen::MatrixXd W(rows, ep);
+        Eigen::VectorXd T(rows);
+        for (int i = 0; i < window; ++i) {
+            const EstimatorInput& in = stream.inputs[stream.inputs.size() - static_cast<std::size_t>(window - i)];
+            W.middleRows(4 * i, 4) = in.K_E;
+            T.segment(4 * i, 4) = in.tau_E;
+        }
+        const Eigen::MatrixXd inverse = (W.transpose() * W).inverse();
+        const Eigen::VectorXd theta = inverse * W.transpose() * T;
+        const double variance = (T - W * theta).squaredNorm() / static_cast<double>(rows - ep);
+        const Eigen::VectorXd expected = (variance * inverse.diagonal()).cwiseSqrt();
+        ASSERT_EQ(wls.uncertainty().size(), ep);
+        for (int j = 0; j < ep; ++j) {
+            EXPECT_NEAR(wls.uncertainty()[j], expected[j], 1e-6 * expected[j]) << j;
+            // With only the noise as error, the truth lies within a few standard errors.
+            EXPECT_LT(std::abs(wls.estimate()[j] - stream.truth.back()[j]), 5.0 * wls.uncertainty()[j]) << j;
+        }
+        // The residual's scale is the noise's: 0.5 N per row.
+        EXPECT_NEAR(std::sqrt(variance), 0.5, 0.1);
+        wls.reset(Eigen::VectorXd::Zero(ep));
+        EXPECT_EQ(wls.uncertainty().size(), 0);
     }
 }
 
