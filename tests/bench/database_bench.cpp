@@ -8,6 +8,7 @@
 #include "database/connection.hpp"
 #include "database/sample_codec.hpp"
 #include "database/session_recorder.hpp"
+#include "tests/support/vector_sample_source.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -50,23 +51,6 @@ telemetry::Sample benchSample(std::uint64_t tick, double rateHz)
     return s;
 }
 
-// Hands out a pre-made session, as fast as the recorder drains it.
-class PrefilledSource : public telemetry::SampleSource {
-public:
-    explicit PrefilledSource(std::vector<telemetry::Sample> samples) : samples_(std::move(samples)) {}
-    std::size_t drain(std::span<telemetry::Sample> out) noexcept override
-    {
-        const std::size_t n = std::min(out.size(), samples_.size() - next_);
-        std::copy_n(samples_.begin() + static_cast<std::ptrdiff_t>(next_), n, out.begin());
-        next_ += n;
-        return n;
-    }
-    std::size_t dropped() const noexcept override { return 0; }
-
-private:
-    std::vector<telemetry::Sample> samples_;
-    std::size_t next_ = 0;
-};
 
 struct BenchDatabase {
     std::string dir;
@@ -265,7 +249,7 @@ void recorderMinute(benchmark::State& state, BenchDatabase& b)
         const std::int64_t id = b.db->sessions().create(b.therapist, b.start);
         b.checkpoint();
         const std::uintmax_t before = b.bytes();
-        PrefilledSource source(minute);
+        test::VectorSampleSource source(minute);
         database::RecorderOptions o;
         o.period = std::chrono::milliseconds(1);
         if (state.range(1) == 1) {

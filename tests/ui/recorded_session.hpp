@@ -13,6 +13,7 @@
 #include "core/model/robot_description_loader.hpp"
 #include "database/clinic_database.hpp"
 #include "database/session_recorder.hpp"
+#include "tests/support/vector_sample_source.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,23 +22,6 @@
 #include <vector>
 
 namespace genu::test {
-
-class VectorSampleSource : public telemetry::SampleSource {
-public:
-    explicit VectorSampleSource(std::vector<telemetry::Sample> samples) : samples_(std::move(samples)) {}
-    std::size_t drain(std::span<telemetry::Sample> out) noexcept override
-    {
-        const std::size_t n = std::min(out.size(), samples_.size() - next_);
-        std::copy_n(samples_.begin() + static_cast<std::ptrdiff_t>(next_), n, out.begin());
-        next_ += n;
-        return n;
-    }
-    std::size_t dropped() const noexcept override { return 0; }
-
-private:
-    std::vector<telemetry::Sample> samples_;
-    std::size_t next_ = 0;
-};
 
 inline constexpr double kRecordedRateHz = 100.0;
 // Phi_1 of the recorded plant above the model's (kg m).

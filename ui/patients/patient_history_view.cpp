@@ -5,10 +5,10 @@
 #include "ui/patients/session_table_model.hpp"
 #include "ui/services/service_error.hpp"
 #include "ui/services/session_history_service.hpp"
+#include "ui/widgets/record_table.hpp"
 
 #include <QGridLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
@@ -83,13 +83,7 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
     table_ = new QTableView;
     table_->setObjectName(QStringLiteral("sessionsTable"));
     table_->setModel(model_);
-    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->setAlternatingRowColors(true);
-    table_->verticalHeader()->hide();
-    table_->horizontalHeader()->setStretchLastSection(true);
-    table_->setTabKeyNavigation(false);
+    configureRecordTable(table_);
     auto reviewRow = [this](const QModelIndex& index) {
         if (const clinical::SessionRecord* s = model_->sessionAt(index.row())) {
             emit reviewSessionRequested(static_cast<qint64>(s->id));

@@ -6,12 +6,12 @@
 #include "ui/patients/patient_table_model.hpp"
 #include "ui/services/patient_service.hpp"
 #include "ui/services/service_error.hpp"
+#include "ui/widgets/record_table.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFrame>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
@@ -85,13 +85,7 @@ PatientsPage::PatientsPage(PatientService& patients, SessionHistoryService& hist
     table_ = new QTableView;
     table_->setObjectName(QStringLiteral("patientsTable"));
     table_->setModel(model_);
-    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->setAlternatingRowColors(true);
-    table_->setTabKeyNavigation(false);
-    table_->verticalHeader()->hide();
-    table_->horizontalHeader()->setStretchLastSection(true);
+    configureRecordTable(table_);
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &PatientsPage::updateButtons);
     connect(table_, &QTableView::doubleClicked, this, &PatientsPage::openSelectedHistory);
     connect(table_, &QTableView::activated, this, &PatientsPage::openSelectedHistory);

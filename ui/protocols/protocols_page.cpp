@@ -5,11 +5,11 @@
 #include "ui/protocols/protocol_table_model.hpp"
 #include "ui/services/protocol_service.hpp"
 #include "ui/services/service_error.hpp"
+#include "ui/widgets/record_table.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -33,13 +33,7 @@ ProtocolsPage::ProtocolsPage(ProtocolService& protocols, PatientService& patient
     table_ = new QTableView;
     table_->setObjectName(QStringLiteral("protocolsTable"));
     table_->setModel(model_);
-    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->setAlternatingRowColors(true);
-    table_->setTabKeyNavigation(false);
-    table_->verticalHeader()->hide();
-    table_->horizontalHeader()->setStretchLastSection(true);
+    configureRecordTable(table_);
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &ProtocolsPage::showCurrent);
     connect(table_, &QTableView::doubleClicked, this, &ProtocolsPage::editShown);
     auto* libraryLabel = new QLabel(tr("&Library (templates ship with Genu; clinic protocols are versioned):"));
