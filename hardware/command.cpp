@@ -12,7 +12,8 @@ const char* commandTypeName(CommandType type) noexcept
     case CommandType::EmergencyStop: return "emergency-stop";
     case CommandType::SetGains: return "set-gains";
     case CommandType::SwitchEstimator: return "switch-estimator";
-    case CommandType::ClearFault: return "clear-fault";
+    case CommandType::Acknowledge: return "acknowledge";
+    case CommandType::ResetEstimate: return "reset-estimate";
     }
     return "unknown";
 }

@@ -12,12 +12,13 @@ namespace genu::hardware {
 enum class CommandType : std::uint8_t {
     Start,           // begin the planned exercise
     Pause,           // hold where the robot is, with gravity compensation
-    Resume,          // continue after a pause, re-planned from the measured pose
+    Resume,          // continue after a pause or an acknowledged fault, re-planned from the measured pose
     Stop,            // decelerate along the path to rest, then hold
     EmergencyStop,   // controlled stop within one period budget, then hold
     SetGains,        // new Kp, Kd (reached gradually by the controller)
     SwitchEstimator, // hand control to another configured estimator
-    ClearFault,      // recover after a fault: reset estimator and controller, re-plan
+    Acknowledge,     // acknowledge a fault or an emergency stop: latches whose cause has gone clear; never moves
+    ResetEstimate,   // the therapist's reset of the leg estimate to its prior (only while holding)
 };
 
 const char* commandTypeName(CommandType type) noexcept;

@@ -3,6 +3,7 @@
 #include "core/model/forward_kinematics.hpp"
 #include "core/model/gravity_regressor.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace genu::hardware {
@@ -21,6 +22,20 @@ safety::HardwareFault hardwareFault(RobotFault fault) noexcept
     return safety::HardwareFault::Device;
 }
 
+CommandType commandTypeOf(safety::SafetyCommand c) noexcept
+{
+    switch (c) {
+    case safety::SafetyCommand::Start: return CommandType::Start;
+    case safety::SafetyCommand::Pause: return CommandType::Pause;
+    case safety::SafetyCommand::Resume: return CommandType::Resume;
+    case safety::SafetyCommand::Stop: return CommandType::Stop;
+    case safety::SafetyCommand::EmergencyStop: return CommandType::EmergencyStop;
+    case safety::SafetyCommand::Acknowledge:
+    case safety::SafetyCommand::None: break;
+    }
+    return CommandType::Acknowledge;
+}
+
 control::Estimator& firstEstimator(const std::vector<control::Estimator*>& estimators)
 {
     if (estimators.empty() || estimators.front() == nullptr) {
@@ -36,6 +51,7 @@ ControlLoop::ControlLoop(const model::RobotDescription& believed, const control:
                          const safety::SupervisorSettings& supervisor, const trajectory::Trajectory& trajectory,
                          double periodSeconds)
     : geometry_(believed.geometry),
+      dynamics_(believed),
       model_(model),
       estimators_(std::move(estimators)),
       controller_(model_, control, firstEstimator(estimators_)),
@@ -80,6 +96,7 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
 {
     const double dt = input.dt > 0.0 ? input.dt : period_;
     safety::SafetyCommand command = safety::SafetyCommand::None;
+    bool resetEstimate = false;
     for (const Command& c : input.commands) {
         switch (c.type) {
         case CommandType::Start: command = safety::SafetyCommand::Start; break;
@@ -87,7 +104,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         case CommandType::Resume: command = safety::SafetyCommand::Resume; break;
         case CommandType::Stop: command = safety::SafetyCommand::Stop; break;
         case CommandType::EmergencyStop: command = safety::SafetyCommand::EmergencyStop; break;
-        case CommandType::ClearFault: command = safety::SafetyCommand::Recover; break;
+        case CommandType::Acknowledge: command = safety::SafetyCommand::Acknowledge; break;
+        case CommandType::ResetEstimate: resetEstimate = true; break;
         case CommandType::SetGains:
             controller_.setGains(Eigen::Vector4d(c.kp.data()), Eigen::Vector4d(c.kd.data()));
             break;
@@ -100,6 +118,18 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         // An emergency stop in the same tick as anything else wins.
         if (c.type == CommandType::EmergencyStop) {
             break;
+        }
+    }
+    if (resetEstimate) {
+        // The estimate changes the compensation of a leg that rests on the platform: only while the
+        // robot holds still on purpose, and blended, never during motion or a fault.
+        if (safety::SafetySupervisor::holding(supervisor_.state())) {
+            controller_.resetEstimate();
+            output.raise(EventCode::EstimateReset);
+        } else {
+            output.raise(EventCode::CommandRefused,
+                         static_cast<std::int64_t>(CommandType::ResetEstimate) |
+                             (static_cast<std::int64_t>(supervisor_.state()) << 8));
         }
     }
 
@@ -121,23 +151,43 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     if (poseValid_) {
         controlInput_.K_G = model::gravityRegressor(geometry_, pose_);
     }
+    controlInput_.regressorCurrent = poseValid_;
     controlInput_.e = q - reference.q;
     controlInput_.e_dot = measured.qDot - reference.qDot;
     controlInput_.q_dot = measured.qDot;
     controlInput_.dt = dt;
-    lastControl_ = controller_.tick(controlInput_);
+    // M(q) q_ref_ddot + C(q, q_dot) q_dot, with the reference's acceleration (a difference of its
+    // smooth velocity: the measured one is two differences of quantized positions) and rate.
+    const model::ActuatorVector qRefDdot = haveReference_ ? model::ActuatorVector((reference.qDot - qRefDotPrevious_) / dt)
+                                                         : model::ActuatorVector(model::ActuatorVector::Zero());
+    qRefDotPrevious_ = reference.qDot;
+    haveReference_ = true;
+    if (poseValid_) {
+        const model::DynamicTerms terms = dynamics_.terms(pose_, reference.poseRate);
+        controlInput_.inertialForce = terms.massMatrix * qRefDdot + terms.coriolis;
+    }
+    controlInput_.weighing = supervisor_.player().mode() == trajectory::PlayerMode::Path &&
+                             supervisor_.player().pathTime() <= weighingEnd_;
+    lastControl_ = controller_.command(controlInput_);
 
     safety::SupervisorInput check;
     check.measured = measured;
     check.tau = lastControl_.tau_c;
     check.gravity = lastControl_.gravity;
     check.hardwareFault = hardwareFault(input.reading.fault);
-    check.deadlineMissed = input.tick > 0 && input.dt > 1.5 * period_;
+    check.interruptionSeconds = input.tick > 0 && input.dt > 1.5 * period_ ? input.dt - period_ : 0.0;
     const safety::SupervisorOutput& out = supervisor_.tick(check);
     lastSupervision_ = &out;
-    if (out.resetRequested) {
-        controller_.reset();
+    if (out.latched) {
+        controller_.holdTrustedEstimate();
     }
+    // Only a tick of normal running along the path (not one of its planned holds: algorithms.md),
+    // whose command reached the drives unclamped, teaches.
+    const bool learn = out.state == safety::SafetyState::Running &&
+                       (out.flags & telemetry::kFlagSaturated) == 0 && out.drivesEnabled &&
+                       input.reading.fault == RobotFault::None;
+    controller_.learn(out.tau, learn ? control::Learning::Learn : control::Learning::Freeze);
+    lastControl_ = controller_.lastOutput();
     output.tau = out.tau;
 
     telemetry::Sample& s = output.sample;
@@ -149,9 +199,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         s.e[k] = q[i] - tracked.q[i];
         s.pose[k] = pose_[i];
     }
-    const control::Estimator& estimator = controller_.estimator();
-    const control::ParameterVector& theta = estimator.estimate();
-    const control::ParameterVector sigma = estimator.uncertainty();
+    const control::ParameterVector& theta = controller_.estimate();
+    const control::ParameterVector& sigma = controller_.uncertainty();
     s.estimatedCount = static_cast<std::int32_t>(theta.size());
     for (Eigen::Index i = 0; i < theta.size() && i < telemetry::kMaxEstimated; ++i) {
         s.thetaHat[static_cast<std::size_t>(i)] = theta[i];
@@ -159,12 +208,30 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     }
     s.stage = tracked.stage;
     s.flags |= out.flags;
+    if (learn) {
+        s.flags |= telemetry::kFlagLearning;
+    }
+    if (controlInput_.weighing) {
+        s.flags |= telemetry::kFlagWeighing;
+    }
     for (int i = 0; i < out.eventCount; ++i) {
         const safety::SafetyEvent& e = out.events[static_cast<std::size_t>(i)];
-        if (e.code == safety::SafetyEventCode::StageChanged) {
-            output.raise(EventCode::StageChanged, e.index);
-        } else if (e.code == safety::SafetyEventCode::Fault) {
-            output.raise(EventCode::SafetyLimit, static_cast<std::int64_t>(e.fault));
+        switch (e.code) {
+        case safety::SafetyEventCode::StageChanged: output.raise(EventCode::StageChanged, e.index); break;
+        case safety::SafetyEventCode::Fault: output.raise(EventCode::SafetyLimit, static_cast<std::int64_t>(e.fault)); break;
+        case safety::SafetyEventCode::StallTolerated:
+            output.raise(EventCode::LoopStall, static_cast<std::int64_t>(std::llround(e.value * 1e6)));
+            break;
+        case safety::SafetyEventCode::Acknowledged:
+            output.raise(EventCode::Acknowledged, static_cast<std::int64_t>(e.fault));
+            break;
+        case safety::SafetyEventCode::CommandRejected:
+            output.raise(EventCode::CommandRefused,
+                         static_cast<std::int64_t>(commandTypeOf(e.command)) | (static_cast<std::int64_t>(e.state) << 8));
+            break;
+        case safety::SafetyEventCode::StateChanged:
+        case safety::SafetyEventCode::DrivesDisabled:
+        case safety::SafetyEventCode::LimitWarning: break;
         }
     }
 }

@@ -2,14 +2,18 @@
 
 // The controller as the worker's tick handler (architecture.md, "the path of one sample"), the same
 // code on the real and the virtual clock: measured q -> q_dot (backward difference of the backend's
-// stamped positions; see velocity()) -> forward kinematics (warm start from the previous pose) -> the supervisor's reference ->
-// K_G(q) -> K_E, G_NE -> control law (eq. 22) and estimator update -> safety supervisor (clamp, or
-// its own hold after a fault) -> tau for RobotIo::write; it fills the Sample's fields and turns the
-// supervisor's events into worker events.
+// stamped positions; see velocity()) -> forward kinematics (warm start from the previous pose) ->
+// the supervisor's reference -> K_G(q) -> K_E, G_NE -> control law (eq. 22) -> safety supervisor
+// (clamp, or its own hold after a fault) -> the estimator update from the force that reached the
+// drives, only in a tick the supervisor let run normally -> tau for RobotIo::write; it fills the
+// Sample's fields and turns the supervisor's events into worker events. A fault makes the
+// compensation fall back to the estimate trusted before it (Controller::holdTrustedEstimate);
+// nothing resets the estimate except the therapist's ResetEstimate, accepted only while holding.
 
 #include "core/control/controller.hpp"
 #include "core/control/estimator.hpp"
 #include "core/control/reduced_model.hpp"
+#include "core/model/dynamic_model.hpp"
 #include "core/model/robot_description.hpp"
 #include "core/safety/safety_supervisor.hpp"
 #include "core/trajectory/motion_profile.hpp"
@@ -25,12 +29,20 @@ public:
     // believed: the description the controller works with (geometry for kinematics and K_G).
     // estimators: the configured estimators, the first one in control; SwitchEstimator picks by
     // index. They and the trajectory outlive the loop. periodSeconds: the nominal control period
-    // (a tick started more than 1.5 periods after the previous one counts as a missed deadline).
+    // (a tick started more than 1.5 periods after the previous one was interrupted for the time
+    // beyond one period: the supervisor's stall policy judges it).
     // Throws std::invalid_argument (controller, supervisor settings, no estimator).
     ControlLoop(const model::RobotDescription& believed, const control::ReducedModel& model,
                 const control::ControlSettings& control, std::vector<control::Estimator*> estimators,
                 const safety::SupervisorSettings& supervisor, const trajectory::Trajectory& trajectory,
                 double periodSeconds);
+
+    // Ticks of the path up to this path time (s) weigh the leg (EstimatorInput::weighing); negative
+    // (the default): none.
+    void weighLegUntil(double pathTime) noexcept { weighingEnd_ = pathTime; }
+    // The leg the inertial model carries on the platform (the prior, not the estimate: inertia is a
+    // small term of tau_E and must not feed back on the estimate).
+    void carryLeg(const model::InertialBody& leg) noexcept { dynamics_.setPayload(leg); }
 
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const TickInput& input, TickOutput& output) noexcept override;
@@ -53,11 +65,13 @@ private:
     void velocity(const RobotReading& reading, double dt) noexcept;
 
     model::Geometry geometry_;
+    model::DynamicModel dynamics_; // the believed robot: the inertial force of tau_E
     control::ReducedModel model_;
     std::vector<control::Estimator*> estimators_;
     control::Controller controller_;
     safety::SafetySupervisor supervisor_;
     double period_;
+    double weighingEnd_ = -1.0;
 
     model::Pose pose_;
     bool poseValid_ = true;
@@ -66,6 +80,8 @@ private:
     double timePrevious_ = 0.0; // its time (s): the backend's stamp, or the sum of tick intervals
     double tickTime_ = 0.0;     // sum of the worker's measured tick intervals (s), for unstamped backends
     model::ActuatorVector qDot_ = model::ActuatorVector::Zero(); // m/s
+    model::ActuatorVector qRefDotPrevious_ = model::ActuatorVector::Zero(); // m/s
+    bool haveReference_ = false;
     control::ControlInput controlInput_;
     control::ControlOutput lastControl_;
     const safety::SupervisorOutput* lastSupervision_ = nullptr;

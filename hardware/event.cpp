@@ -10,9 +10,12 @@ const char* eventCodeName(EventCode code) noexcept
     case EventCode::RecordingBacklog: return "recording-backlog";
     case EventCode::RecordingRecovered: return "recording-recovered";
     case EventCode::RecordingLost: return "recording-lost";
-    case EventCode::DeadlineFault: return "deadline-fault";
     case EventCode::RobotFault: return "robot-fault";
     case EventCode::SafetyLimit: return "safety-limit";
+    case EventCode::LoopStall: return "loop-stall";
+    case EventCode::Acknowledged: return "acknowledged";
+    case EventCode::CommandRefused: return "command-refused";
+    case EventCode::EstimateReset: return "estimate-reset";
     }
     return "unknown";
 }
@@ -32,11 +35,14 @@ EventPriority defaultPriority(EventCode code) noexcept
     switch (code) {
     case EventCode::StageChanged:
     case EventCode::CommandReceived:
-    case EventCode::RecordingRecovered: return EventPriority::Low;
+    case EventCode::RecordingRecovered:
+    case EventCode::Acknowledged:
+    case EventCode::CommandRefused:
+    case EventCode::EstimateReset: return EventPriority::Low;
     case EventCode::RecordingBacklog:
+    case EventCode::LoopStall:
     case EventCode::SafetyLimit: return EventPriority::Medium;
     case EventCode::RecordingLost:
-    case EventCode::DeadlineFault:
     case EventCode::RobotFault: return EventPriority::High;
     }
     return EventPriority::High;

@@ -19,9 +19,12 @@ enum class EventCode : std::uint16_t {
     RecordingBacklog,     // the recording ring is nearly full: the exercise goes to a controlled hold
     RecordingRecovered,   // the recorder caught up
     RecordingLost,        // a sample could not be recorded (value: samples lost so far)
-    DeadlineFault,        // several consecutive missed deadlines (value: how many)
     RobotFault,           // the backend latched a fault (value: the RobotFault)
-    SafetyLimit,          // a limit of the safety supervisor (value: which)
+    SafetyLimit,          // a limit of the safety supervisor (value: which SafetyFault)
+    LoopStall,            // the loop was interrupted and the exercise went on (value: the interruption, us)
+    Acknowledged,         // a fault or emergency stop was acknowledged; holding (value: the SafetyFault, 0: e-stop)
+    CommandRefused,       // a command the state does not allow (value: CommandType | SafetyState << 8)
+    EstimateReset,        // the leg estimate went back to its prior (the therapist's command)
 };
 
 const char* eventCodeName(EventCode code) noexcept;

@@ -4,7 +4,9 @@
 // misses). Tick k is released at r_k = r_0 + k T; it starts at s_k (after the sleep) and has written
 // its command at w_k. Its deadline is the next release: it misses it when w_k > r_k + T, so a late
 // wake-up and a long computation both count. An overrun is a tick whose own work (w_k - s_k) took
-// longer than T.
+// longer than T. Missed deadlines are counted by elapsed time: a late tick counts one, and every
+// release the loop then gives up to re-align counts one more, so a stall of T counts about
+// T / period (architecture.md, "Safety semantics").
 
 #include "hardware/latency_histogram.hpp"
 
@@ -53,9 +55,13 @@ public:
     }
 
     // Releases given up because the loop fell more than a period behind (it re-aligns to the next
-    // future release instead of running a burst of catch-up ticks).
+    // future release instead of running a burst of catch-up ticks): each is a missed deadline.
     // Thread: real-time (no alloc, no lock, no throw).
-    void recordSkippedReleases(std::uint64_t count) noexcept { skippedReleases_ += count; }
+    void recordSkippedReleases(std::uint64_t count) noexcept
+    {
+        skippedReleases_ += count;
+        missedDeadlines_ += count;
+    }
 
     // Thread: real-time (no alloc, no lock, no throw).
     void clear() noexcept

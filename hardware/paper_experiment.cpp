@@ -17,6 +17,7 @@
 #include <chrono>
 #include <memory>
 #include <random>
+#include <limits>
 #include <stdexcept>
 
 namespace genu::hardware {
@@ -25,6 +26,7 @@ namespace {
 
 constexpr double kMillimetresPerMetre = 1000.0;
 constexpr double kPayloadCubeSide = 0.1; // m: the payloads are treated as compact blocks
+constexpr double kMaxPayloadKg = 50.0;    // what the adaptive law's mass may add to the robot's
 
 model::InertialBody payloadBody(const trajectory::PayloadChange& change)
 {
@@ -51,6 +53,12 @@ std::unique_ptr<control::Estimator> makeEstimator(const ExperimentOptions& o, co
         a.theta0 = theta0;
         a.gamma0 = o.adaptiveGain * Eigen::MatrixXd::Identity(theta0.size(), theta0.size());
         a.lambda1 = o.adaptiveLambda;
+        // Projection: the moving mass sum never below zero nor beyond what the platform can carry
+        // on top of the robot; the other parameters are first moments of either sign.
+        a.lower = Eigen::VectorXd::Constant(theta0.size(), -std::numeric_limits<double>::infinity());
+        a.upper = Eigen::VectorXd::Constant(theta0.size(), std::numeric_limits<double>::infinity());
+        a.lower[0] = 0.0;
+        a.upper[0] = theta0[0] + kMaxPayloadKg;
         e->configure(a);
         return e;
     }
@@ -102,6 +110,13 @@ model::RobotDescription calibratedTwin(const model::RobotDescription& descriptio
         twin.friction[i].coulomb = kCalibratedExternalCoulomb;
     }
     twin.friction[3].coulomb = kCalibratedCentralCoulomb;
+    // What the calibration vouches for: the external Coulomb to the 0.5 N that separated the fits to
+    // the paper's PD+G column, the rest (not calibrated) to a tenth of its value.
+    for (std::size_t i = 0; i < twin.friction.size(); ++i) {
+        model::Friction& f = twin.friction[i];
+        f.coulombUncertainty = i < 3 ? kCalibratedExternalCoulombUncertainty : kCalibrationShare * f.coulomb;
+        f.viscousUncertainty = kCalibrationShare * f.viscous;
+    }
     return twin;
 }
 
@@ -125,7 +140,12 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     const control::ReducedModel model = control::ReducedModel::fromDescription(options.believed, options.estimatedCount);
     std::unique_ptr<control::Estimator> estimator = makeEstimator(options, model);
     const control::ControlSettings control =
-        control::controlSettingsFromDescription(options.believed, options.believed.paperGains);
+        [&] {
+            control::ControlSettings s = control::controlSettingsFromDescription(options.believed, options.believed.paperGains);
+            // The paper's estimator input (eq. 27) learns from every tick, at rest too.
+            s.frictionZoneSpeed = 0.0;
+            return s;
+        }();
 
     SimRobotSettings twin;
     twin.truth = options.truth;

@@ -52,6 +52,8 @@ struct ExperimentOptions {
 // nearly every tick (30,000 solves in 580 s) where the paper's WLS "performs very few estimations".
 inline constexpr double kCalibratedExternalCoulomb = 5.0; // N
 inline constexpr double kCalibratedCentralCoulomb = 30.0; // N
+inline constexpr double kCalibratedExternalCoulombUncertainty = 0.5; // N (standard deviation)
+inline constexpr double kCalibrationShare = 0.1; // of the uncalibrated coefficients, as their standard deviation
 
 // The description with the calibrated friction. The controller believes it as well (its friction
 // model is the identified one, algorithms.md "Offline identification" step 1); the twin differs

@@ -39,10 +39,17 @@ std::size_t holdMargin(const WorkerSettings& settings)
     return slotsFor(settings.holdMarginSeconds, settings.periodSeconds);
 }
 
-void checkMisses(const WorkerSettings& settings)
+void checkStalls(const WorkerSettings& settings)
 {
-    if (settings.maxConsecutiveMisses == 0) {
-        throw std::invalid_argument("maxConsecutiveMisses must be at least 1");
+    if (settings.stallCount > settings.stalls.size()) {
+        throw std::invalid_argument("at most 16 injected stalls");
+    }
+    for (std::size_t i = 0; i < settings.stallCount; ++i) {
+        const InjectedStall& s = settings.stalls[i];
+        if (!(s.at >= 0.0) || !(s.durationSeconds > 0.0) || !std::isfinite(s.at + s.durationSeconds) ||
+            (i > 0 && s.at < settings.stalls[i - 1].at)) {
+            throw std::invalid_argument("injected stalls need times >= 0 in order and positive durations");
+        }
     }
 }
 
@@ -78,7 +85,7 @@ Worker::Worker(RobotIo& robot, Clock& clock, TickHandler& handler, const WorkerS
       recorded_(recordingCapacity(settings)), events_(settings.eventRingCapacity),
       eventReserveSlots_(events_.capacity() / 4), statistics_(periodNs_)
 {
-    checkMisses(settings);
+    checkStalls(settings);
 }
 
 Worker::~Worker() { stop(); }
@@ -89,6 +96,7 @@ void Worker::begin() noexcept
     releaseNs_ = beginNs_;
     previousStartNs_ = beginNs_ - periodNs_;
     tick_ = 0;
+    nextStall_ = 0;
     statistics_.clear();
     tickCount_.store(0, std::memory_order_release);
 }
@@ -97,6 +105,11 @@ void Worker::runTicks(std::uint64_t n) noexcept
 {
     for (std::uint64_t i = 0; i < n; ++i) {
         clock_.sleepUntilNs(releaseNs_);
+        if (nextStall_ < settings_.stallCount &&
+            static_cast<double>(releaseNs_ - beginNs_) / kNanosecondsPerSecond >= settings_.stalls[nextStall_].at) {
+            const double stall = settings_.stalls[nextStall_++].durationSeconds;
+            clock_.sleepUntilNs(clock_.nowNs() + static_cast<std::int64_t>(std::llround(stall * kNanosecondsPerSecond)));
+        }
         tick();
     }
 }
@@ -132,7 +145,7 @@ void Worker::latch(WorkerFault fault, EventCode code, std::int64_t value) noexce
 void Worker::clearFaults(const RobotReading& reading) noexcept
 {
     // A latch is released only when its cause has gone; the rest stay latched.
-    std::uint32_t cleared = kWorkerFaultDeadline;
+    std::uint32_t cleared = 0;
     if (reading.status != RobotStatus::Faulted) {
         cleared |= kWorkerFaultRobot;
     }
@@ -156,7 +169,7 @@ void Worker::tick() noexcept
 
     const RobotReading reading = robot_.read();
     for (std::size_t i = 0; i < commandCount; ++i) {
-        if (commandBuffer_[i].type == CommandType::ClearFault) {
+        if (commandBuffer_[i].type == CommandType::Acknowledge) {
             clearFaults(reading);
         }
     }
@@ -223,10 +236,6 @@ void Worker::tick() noexcept
     for (const Event& event : output_.events()) {
         push(event);
     }
-    if (statistics_.consecutiveMisses() >= settings_.maxConsecutiveMisses) {
-        latch(kWorkerFaultDeadline, EventCode::DeadlineFault, statistics_.consecutiveMisses());
-    }
-
     previousStartNs_ = startNs;
     ++tick_;
     tickCount_.store(tick_, std::memory_order_release);

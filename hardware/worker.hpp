@@ -29,13 +29,22 @@ namespace genu::hardware {
 inline constexpr std::size_t kMaxCommandsPerTick = 16; // more wait for the next tick
 inline constexpr std::size_t kMaxEventsPerTick = 8;    // a handler's events per tick
 
-// Faults the worker latches (bits of Worker::faults() and TickInput::faults) until a ClearFault
-// command finds their cause gone; the command reaches the handler in the same tick.
+// Faults the worker latches (bits of Worker::faults() and TickInput::faults) until an Acknowledge
+// command finds their cause gone; the command reaches the handler in the same tick. Late ticks
+// are not one of them: what a stall leads to is the supervisor's stall policy (one policy).
 enum WorkerFault : std::uint32_t {
-    kWorkerFaultDeadline = 1u << 0,  // maxConsecutiveMisses deadlines missed in a row
     kWorkerFaultRobot = 1u << 1,     // the backend reported a fault
     kWorkerFaultRecording = 1u << 2, // a sample could not be recorded
 };
+
+// A machine stall on demand (genu-cli --fault stall-MS): at the first tick released at or after
+// `at` (s since begin()), the worker does not run for `durationSeconds`, as if the kernel had not
+// scheduled it. On the virtual clock the clock jumps; on the real one the thread sleeps.
+struct InjectedStall {
+    double at = 0.0;
+    double durationSeconds = 0.0;
+};
+inline constexpr std::size_t kMaxInjectedStalls = 16;
 
 struct WorkerSettings {
     double periodSeconds = 0.01;     // control period: 100 Hz default, down to 0.001 (1 kHz)
@@ -48,7 +57,8 @@ struct WorkerSettings {
     std::size_t eventRingCapacity = 256;
     // Low-priority events (stage changes, acknowledgements) are not queued into the last quarter
     // of the events ring: a GUI that lags loses those, never an alarm.
-    std::uint32_t maxConsecutiveMisses = 3; // "several in a row is a fault"
+    std::array<InjectedStall, kMaxInjectedStalls> stalls{}; // the first stallCount, by time
+    std::size_t stallCount = 0;
 };
 
 // What the handler gets each tick.
@@ -152,7 +162,7 @@ public:
 private:
     void tick() noexcept;
     void latch(WorkerFault fault, EventCode code, std::int64_t value) noexcept;
-    // CommandType::ClearFault: the recovery the supervisor then carries out (re-plan, reset).
+    // CommandType::Acknowledge: the latches whose cause has gone.
     void clearFaults(const RobotReading& reading) noexcept;
     void publish(EventCode code, std::int64_t value, std::uint32_t sequence = 0) noexcept;
     void push(const Event& event) noexcept;
@@ -179,6 +189,7 @@ private:
     std::int64_t releaseNs_ = 0;
     std::int64_t previousStartNs_ = 0;
     std::uint64_t tick_ = 0;
+    std::size_t nextStall_ = 0;
     bool heartbeat_ = false;
     bool holdRequested_ = false;
     bool recordingFailing_ = false;

@@ -25,8 +25,8 @@ std::string optionOf(const std::string& field)
 {
     static const std::map<std::string, std::string> kOptions{
         {"patient", "--patient"}, {"protocol", "--protocol"}, {"estimator", "--estimator"}, {"duration", "--duration"},
-        {"rate", "--rate"},       {"side", "--side"},         {"validation", "--protocol"}, {"leg_mass", "--patient"},
-        {"robot", "--backend"},
+        {"rate", "--rate"},       {"side", "--side"},         {"validation", "--protocol"}, {"leg_mass", "--leg-mass"},
+        {"robot", "--backend"},   {"leg_com", "--leg-com"},
     };
     const auto it = kOptions.find(field);
     return it != kOptions.end() ? it->second : "--protocol";
@@ -49,6 +49,13 @@ int runSession(const Arguments& args)
     request.rateHz = args.number("rate", 100.0);
     request.durationS = args.number("duration");
     request.clock = args.flag("fast") ? session::ClockMode::Fast : session::ClockMode::RealTime;
+    if ((args.has("leg-mass") || args.has("leg-com")) && backend != "sim") {
+        throw badInput("--leg-mass, --leg-com: the twin's leg; only with --backend sim");
+    }
+    request.legMassKg = args.number("leg-mass");
+    if (const std::optional<std::vector<double>> com = args.numbers("leg-com", 3)) {
+        request.legCentreOfMass = Eigen::Vector3d((*com)[0], (*com)[1], (*com)[2]);
+    }
     if (backend == "daq") {
         request.daqConfiguration = args.valueOr("daq-config", app::shippedResource(app::kShippedDaqConfiguration).string());
     }
@@ -85,6 +92,8 @@ Command sessionRunCommand()
                             {"side", "left|right", "the treated side (default: the patient's affected side)"},
                             {"rate", "HZ", "control rate, 100..1000 Hz (default 100)"},
                             {"duration", "S", "stop (controlled) after S seconds of session time"},
+                            {"leg-mass", "KG", "the twin's leg (the truth; default: expected from the body mass)"},
+                            {"leg-com", "X,Y,Z", "the twin's leg's centre of mass, m in the platform frame (default 0.12,0,0.10)"},
                             {"realtime", "", "pace the worker by the clock (default)"},
                             {"fast", "", "the virtual clock: as fast as the machine allows"}})},
             runSession};

@@ -2,6 +2,8 @@
 
 #include "app/gui/live_event_text.hpp"
 #include "app/gui/service_call.hpp"
+#include "core/clinical/leg_mass_measurement.hpp"
+#include "core/clinical/recorded_leg_mass.hpp"
 #include "database/session_recorder.hpp"
 
 #include <QCoreApplication>
@@ -51,6 +53,7 @@ ui::LiveState liveState(SafetyState s)
     case SafetyState::EmergencyStopping: return ui::LiveState::Stopping;
     case SafetyState::EmergencyStopped: return ui::LiveState::Holding;
     case SafetyState::Fault: return ui::LiveState::Faulted;
+    case SafetyState::Held: return ui::LiveState::Held;
     // A stop finishes the session (LiveSession::stop); so does the protocol's end.
     case SafetyState::Stopped:
     case SafetyState::Completed: return ui::LiveState::Finished;
@@ -185,6 +188,11 @@ void WorkerLiveSession::acknowledge(std::uint32_t sequence)
     serviceCall("acknowledging the alarm", [&] { active("acknowledging").acknowledge(sequence); });
 }
 
+void WorkerLiveSession::resetEstimate()
+{
+    serviceCall("resetting the leg estimate", [&] { active("resetting the leg estimate").resetEstimate(); });
+}
+
 void WorkerLiveSession::annotate(const std::string& text)
 {
     serviceCall("adding the annotation", [&] { active("annotating").annotate(text); });
@@ -243,6 +251,14 @@ ui::LiveStatus WorkerLiveSession::status() const
     s.loop.displayDropped = runner_->displayDropped();
     s.recording = !rehearsal_ && runner_->sessionId().has_value() && !finished_;
     s.recorderAlarm = runner_->recorderAlarm();
+    s.weighing = progress.weighing && !finished_;
+    if (progress.legWeighed) {
+        s.legMassKg = progress.legMassKg;
+        s.legMassBandKg = clinical::LegMassMeasurementRule{}.band(progress.legMassSigmaKg);
+    }
+    if (finished_) {
+        s.legMassNote = legMassNote_;
+    }
     return s;
 }
 
@@ -256,6 +272,7 @@ std::optional<std::int64_t> WorkerLiveSession::finish()
     }
     const session::SessionOutcome outcome = serviceCall("finishing the session", [&] { return runner_->finish(); });
     finished_ = true;
+    legMassNote_ = clinical::recordedLegMass(outcome.summary).reason;
     finishedId_ = outcome.sessionId;
     return finishedId_;
 }

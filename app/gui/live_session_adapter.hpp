@@ -29,6 +29,7 @@ public:
     void stop() override;
     void emergencyStop() override;
     void acknowledge(std::uint32_t sequence) override;
+    void resetEstimate() override;
     void annotate(const std::string& text) override;
     std::size_t takeSamples(std::span<telemetry::Sample> out) override;
     std::vector<ui::LiveEvent> takeEvents() override;
@@ -53,6 +54,7 @@ private:
     std::function<std::string()> daqConfiguration_;
     std::unique_ptr<session::SessionRunner> runner_;
     bool finished_ = false;
+    std::string legMassNote_; // the finished session's reason for not measuring the leg
     bool rehearsal_ = false;
     std::optional<std::int64_t> finishedId_;
 };

@@ -167,7 +167,8 @@ control::EstimateSeries DatabaseSessionHistory::reanalyse(std::int64_t id, const
         const clinical::SessionRecord record = database_.sessions().get(actor, id);
         const model::RobotDescription robot = model::parseRobotDescription(record.robotDescription);
         const std::vector<telemetry::Sample> recorded = database_.sessions().samples(actor, id, {});
-        return control::replaySession(robot, recorded, settings);
+        const session::RecordedEstimation estimation = session::recordedEstimation(record, robot);
+        return control::replaySession(robot, estimation.model, estimation.leg, recorded, settings);
     });
 }
 

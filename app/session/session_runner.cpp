@@ -2,9 +2,11 @@
 
 #include "core/control/recursive_least_squares.hpp"
 #include "core/control/window_least_squares.hpp"
+#include "core/clinical/leg_mass_measurement.hpp"
 #include "core/json/json_value.hpp"
 #include "core/json/json_writer.hpp"
 #include "core/model/robot_description_loader.hpp"
+#include "core/trajectory/leg_weighing.hpp"
 #include "database/clinic_database.hpp"
 #include "database/database_error.hpp"
 #include "database/session_recorder.hpp"
@@ -16,6 +18,7 @@
 #include "hardware/sim_robot.hpp"
 #include "hardware/worker.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -56,12 +59,24 @@ constexpr double kEffortPeriodS = 12.0;
 constexpr double kEffortDurationS = 4.0;
 constexpr double kEffortRampS = 1.0;
 constexpr double kEffortForceN = 15.0;
+// Twin time before the path starts: the transfer from where the twin rests to the path's start.
+constexpr double kTransferAllowanceS = 2.0;
 constexpr std::uint64_t kFastTicksPerPoll = 50;
+// A centre of mass of the leg further than this from the platform centre is not a leg on the boot.
+constexpr double kLegReachM = 0.3;
 
+
+// Nothing moves and nothing will until someone acts: a headless run ends here, a session may.
 bool restState(SafetyState s) noexcept
 {
     return s == SafetyState::Completed || s == SafetyState::Stopped || s == SafetyState::EmergencyStopped ||
-           s == SafetyState::Fault;
+           s == SafetyState::Fault || s == SafetyState::Held;
+}
+
+// At rest for good: the exercise is over, only a new start would move it.
+bool finalState(SafetyState s) noexcept
+{
+    return s == SafetyState::Completed || s == SafetyState::Stopped;
 }
 
 bool clinicalTest(trajectory::ProtocolType type) noexcept
@@ -98,12 +113,75 @@ std::string stateText(SafetyState s)
     case SafetyState::Stopping: return "stopping";
     case SafetyState::Stopped: return "stopped (holding)";
     case SafetyState::EmergencyStopping: return "emergency stop";
-    case SafetyState::EmergencyStopped: return "emergency stopped (holding)";
-    case SafetyState::Fault: return "fault: the supervisor holds";
+    case SafetyState::EmergencyStopped: return "emergency stopped (holding); acknowledge to go on";
+    case SafetyState::Fault: return "fault: the supervisor holds; acknowledge the alarm";
+    case SafetyState::Held: return "held: resume re-plans from here, or end the session";
     case SafetyState::Completed: return "protocol completed";
     case SafetyState::Idle: return "idle";
     }
     return "idle";
+}
+
+// What the session says of the leg's mass (docs/leg-mass.md): the estimate at the end of the
+// weighing phase (stage 0, the patient relaxed), when it was measured there; never a number that
+// only the prior or an estimator that never solved gave.
+struct LegMassReport {
+    std::optional<double> massKg;
+    std::optional<double> sigmaKg;
+    std::array<std::optional<double>, 3> centreOfMass{}; // m, where the moments were estimated
+    std::string source;
+    std::string reason; // why not measured
+};
+
+LegMassReport legMassReport(const SessionPreparation& p, const SessionMetrics& m)
+{
+    LegMassReport r;
+    r.source = p.weighingPhaseAdded ? "weighing phase before the protocol" : "stage 0 (" + std::string(p.plan.type == trajectory::ProtocolType::Lachman || p.plan.type == trajectory::ProtocolType::PivotShift ? "set-up" : "warm-up") + ")";
+    const bool wls = p.plan.estimator.kind == trajectory::PlannedEstimator::WindowLeastSquares;
+    if (!p.leg.massIdentified) {
+        r.reason = "the weighing phase cannot weigh the leg: " + p.leg.reason;
+    } else if (!m.weighingStarted) {
+        r.reason = "the session ended before the leg was weighed";
+    } else if (wls && m.weighingSolves == 0) {
+        r.reason = "window least squares found no full, well-conditioned window of motion while weighing";
+    } else if (m.weighingLearningTicks < kWeighingWarmUpTicks) {
+        r.reason = "too little motion out of the friction zone while weighing (" +
+                   std::to_string(m.weighingLearningTicks) + " ticks)";
+    } else if (!m.haveWeighed) {
+        r.reason = "the estimator gave no band while weighing";
+    } else {
+        const double mass = p.legMassScale.kilograms(m.weighed.thetaHat[0]);
+        const double sigma = p.legMassScale.kilogramsSigma(m.weighed.sigma[0]);
+        const clinical::LegMassMeasurementRule rule;
+        if (!rule.measured(mass, sigma)) {
+            r.reason = "the 95 % band of +-" + format(rule.band(sigma), 2) + " kg is wider than the " +
+                       format(rule.bandLimit(mass), 2) + " kg a measurement may have";
+        } else {
+            r.massKg = mass;
+            r.sigmaKg = sigma;
+        }
+    }
+    if (r.massKg && p.leg.massIdentified) {
+        const control::LegParameterSet set = p.leg.parameters;
+        int index = 1;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (set.contains(static_cast<control::LegParameter>(axis + 1))) {
+                r.centreOfMass[static_cast<std::size_t>(axis)] = m.weighed.thetaHat[static_cast<std::size_t>(index)] / *r.massKg;
+                ++index;
+            }
+        }
+    }
+    return r;
+}
+
+control::FrictionUncertainty frictionUncertainty(const model::RobotDescription& robot)
+{
+    control::FrictionUncertainty u;
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        u.coulomb[i] = robot.friction[static_cast<std::size_t>(i)].coulombUncertainty;
+        u.viscous[i] = robot.friction[static_cast<std::size_t>(i)].viscousUncertainty;
+    }
+    return u;
 }
 
 void writeGains(json::JsonWriter& w, const control::ControlSettings& c)
@@ -181,18 +259,41 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
             throw SessionError("leg_mass", "the leg mass must lie in [0, 50) kg");
         }
         p->legMassKg = *request.legMassKg;
-    } else {
-        p->legMassKg = clinical::expectedLegMass(p->legModel, p->patient.bodyMassKg.value_or(kReferenceBodyMassKg));
     }
+    p->expectedLegMassKg = clinical::expectedLegMass(p->legModel, p->patient.bodyMassKg.value_or(kReferenceBodyMassKg));
+    if (!request.legMassKg) {
+        p->legMassKg = p->expectedLegMassKg;
+    }
+    p->legCentreOfMass = p->legModel.centreOfMass;
+    if (request.legCentreOfMass) {
+        if (!request.legCentreOfMass->allFinite() || request.legCentreOfMass->norm() > kLegReachM) {
+            throw SessionError("leg_com", "the leg's centre of mass must lie within 0.3 m of the platform centre");
+        }
+        p->legCentreOfMass = *request.legCentreOfMass;
+    }
+    // The leg is weighed in stage 0 (the warm-up, or a test's set-up); a path whose stage 0 cannot
+    // weigh it gets a short weighing phase of its own first (core/trajectory/leg_weighing.hpp).
+    control::LegIdentifiabilityOptions weighing;
+    weighing.until = trajectory::firstStageEnd(p->plan.trajectory);
+    p->leg = control::legIdentifiability(p->robot, p->plan.trajectory, weighing);
+    if (!p->leg.massIdentified) {
+        const double protocolDuration = p->plan.trajectory.duration();
+        p->plan.trajectory = trajectory::withLegWeighing(p->plan.trajectory);
+        p->weighingPhaseAdded = true;
+        weighing.until = p->plan.trajectory.duration() - protocolDuration;
+        p->leg = control::legIdentifiability(p->robot, p->plan.trajectory, weighing);
+    }
+    p->weighingEnd = weighing.until;
     trajectory::ValidationOptions validation;
     validation.legMass = p->legMassKg;
-    validation.legCentreOfMass = p->legModel.centreOfMass;
+    validation.legCentreOfMass = p->legCentreOfMass;
     p->validation = trajectory::validatePath(p->robot, p->plan.trajectory, validation);
     if (!p->validation.ok) {
         throw SessionError("validation", "protocol '" + p->protocol.name + "' is rejected for this patient (leg " +
                                              format(p->legMassKg, 1) + " kg): " + p->validation.reason);
     }
-    p->legMassScale = clinical::legMassScale(p->robot, p->legModel);
+    // The estimate is the leg itself (ReducedModel::forLeg): theta[0] is its mass in kg.
+    p->legMassScale = clinical::LegMassScale{0.0, 1.0};
     p->control = control::controlSettingsFromDescription(p->robot, p->robot.paperGains);
     daq_.reset();
     if (!request.daqConfiguration.empty() && !request.rehearsal) {
@@ -260,8 +361,17 @@ std::string SessionRunner::startRecord() const
     w.endObject();
     w.key("leg_model").beginObject();
     w.key("centre_of_mass_m").vector(p.legModel.centreOfMass);
-    w.key("expected_leg_mass_kg").value(p.legMassKg);
+    w.key("expected_leg_mass_kg").value(p.expectedLegMassKg);
     w.endObject();
+    // What recordedEstimation() rebuilds the session's estimation from (the re-analysis).
+    w.key("leg_parameters").beginArray();
+    for (int i = 0; i < control::kLegParameterCount; ++i) {
+        if (p.leg.parameters.contains(static_cast<control::LegParameter>(i))) {
+            w.value(control::legParameterName(static_cast<control::LegParameter>(i)));
+        }
+    }
+    w.endArray();
+    w.key("weighing_end_s").value(p.weighingEnd);
     w.key("backend").value(daq_ ? "daq" : "sim");
     w.key("clock").value(request_.clock == ClockMode::Fast ? "fast" : "realtime");
     w.endObject();
@@ -274,7 +384,12 @@ void SessionRunner::start(bool ownThread)
     if (worker_) {
         throw std::logic_error("session runner: already started");
     }
-    model_ = std::make_unique<control::ReducedModel>(control::ReducedModel::fromDescription(p.robot, 1));
+    // The estimate starts from the leg expected for this patient: the compensation carries it from
+    // the first tick (a heavy leg left to the estimator to find would fall on the drives).
+    control::LegLoad prior;
+    prior.mass = p.expectedLegMassKg;
+    prior.centreOfMass = p.legModel.centreOfMass;
+    model_ = std::make_unique<control::ReducedModel>(control::ReducedModel::forLeg(p.robot, p.leg.parameters, prior));
     const Eigen::VectorXd theta0 = model_->initialEstimate();
     auto wls = std::make_unique<control::WindowLeastSquares>();
     control::WindowLeastSquaresOptions w;
@@ -284,6 +399,7 @@ void SessionRunner::start(bool ownThread)
     w.convergenceThreshold = p.plan.estimator.wls.convergenceThreshold;
     w.conditionThreshold = p.plan.estimator.wls.conditionThreshold;
     w.velocityThreshold = p.plan.estimator.wls.velocityThreshold;
+    w.friction = frictionUncertainty(p.robot);
     wls->configure(w);
     auto rls = std::make_unique<control::RecursiveLeastSquares>();
     control::RecursiveLeastSquaresOptions r;
@@ -292,6 +408,7 @@ void SessionRunner::start(bool ownThread)
     r.varianceThreshold = p.plan.estimator.rls.varianceThreshold;
     r.noiseCovariance = p.plan.estimator.rls.noiseVariance * Eigen::Matrix4d::Identity();
     r.initialCovariance = p.plan.estimator.rls.initialVariance * Eigen::MatrixXd::Identity(theta0.size(), theta0.size());
+    r.friction = w.friction;
     rls->configure(r);
     // The chosen one first (in control); the other stays configured for a bumpless switch.
     if (p.plan.estimator.kind == trajectory::PlannedEstimator::WindowLeastSquares) {
@@ -308,10 +425,14 @@ void SessionRunner::start(bool ownThread)
     twin.integrator = hardware::SimIntegrator::Heun;
     twin.initialPose = p.plan.trajectory.startPose();
     twin.legPresent = p.legMassKg > 0.0;
-    twin.leg = clinical::legBody(p.legModel, p.legMassKg);
+    clinical::LegModel twinLeg = p.legModel;
+    twinLeg.centreOfMass = p.legCentreOfMass;
+    twin.leg = clinical::legBody(twinLeg, p.legMassKg);
     if (p.plan.mode == trajectory::ExerciseMode::Active) {
+        // The patient relaxes while the leg is weighed (stage 0) and works in the exercise.
         const double horizon = p.plan.trajectory.duration() + 60.0;
-        for (double t = kEffortPeriodS; t < horizon; t += kEffortPeriodS) {
+        const double relaxed = p.weighingEnd + kTransferAllowanceS;
+        for (double t = relaxed + kEffortPeriodS; t < horizon; t += kEffortPeriodS) {
             hardware::ScriptedWrench effort;
             effort.start = t;
             effort.duration = kEffortDurationS;
@@ -349,7 +470,9 @@ void SessionRunner::start(bool ownThread)
     }
     loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
                                                     safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
-    handler_ = std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_);
+    loop_->weighLegUntil(p.weighingEnd);
+    loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
+    handler_ = std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);
     hardware::WorkerSettings ws;
     ws.periodSeconds = period_;
     ws.guiRingCapacity = 4096;
@@ -402,8 +525,16 @@ void SessionRunner::start(bool ownThread)
         if (ownThread) {
             fastThread_ = std::thread([this] {
                 while (!fastStop_.load(std::memory_order_acquire)) {
-                    if (atRest()) {
+                    const SafetyState state = handler_->progress().state;
+                    if (finalState(state)) {
                         std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                        continue;
+                    }
+                    if (restState(state)) {
+                        // Holding for the therapist (a fault, an emergency stop, an acknowledged
+                        // one): the loop goes on holding the leg at the wall clock's pace.
+                        tickFast(1);
+                        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(period_ * 1e6)));
                         continue;
                     }
                     tickFast(kFastTicksPerPoll);
@@ -453,6 +584,11 @@ std::uint64_t SessionRunner::emergencyStop()
     return send(hardware::CommandType::EmergencyStop);
 }
 
+std::uint64_t SessionRunner::resetEstimate()
+{
+    return send(hardware::CommandType::ResetEstimate);
+}
+
 void SessionRunner::annotate(const std::string& text)
 {
     LoggedEvent e;
@@ -467,6 +603,9 @@ void SessionRunner::annotate(const std::string& text)
 
 void SessionRunner::acknowledge(std::uint32_t sequence)
 {
+    // The worker clears the latches whose cause has gone; a fault or an emergency stop becomes a
+    // hold. Nothing moves: moving again is resume().
+    send(hardware::CommandType::Acknowledge);
     LoggedEvent e;
     e.t = handler_ ? handler_->progress().t : 0.0;
     e.kind = "event";
@@ -610,9 +749,32 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             e.code = "recording_lost";
             e.text = "samples could not be recorded (" + std::to_string(event.value) + " so far)";
             break;
-        case hardware::EventCode::DeadlineFault:
-            e.code = "deadline_fault";
-            e.text = std::to_string(event.value) + " control deadlines missed in a row";
+        case hardware::EventCode::LoopStall:
+            e.code = "loop_stall";
+            e.text = "the control loop did not run for " + format(static_cast<double>(event.value) * 1e-3, 0) +
+                     " ms; the exercise goes on";
+            break;
+        case hardware::EventCode::Acknowledged:
+            e.kind = "event";
+            e.priority = "none";
+            e.code = "held";
+            e.text = "acknowledged: holding where the robot stopped; resume re-plans from here, or end the session";
+            break;
+        case hardware::EventCode::CommandRefused: {
+            e.kind = "event";
+            e.priority = "none";
+            e.code = "command_refused";
+            const auto refused = static_cast<hardware::CommandType>(event.value & 0xff);
+            const auto state = static_cast<SafetyState>((event.value >> 8) & 0xff);
+            e.text = std::string(hardware::commandTypeName(refused)) + " refused while " + stateText(state) +
+                     (state == SafetyState::Fault || state == SafetyState::EmergencyStopped ? ": acknowledge the alarm first" : "");
+            break;
+        }
+        case hardware::EventCode::EstimateReset:
+            e.kind = "event";
+            e.priority = "none";
+            e.code = "estimate_reset";
+            e.text = "the leg-mass estimate was reset to its prior by the therapist";
             break;
         case hardware::EventCode::RobotFault:
             e.code = "robot_fault";
@@ -835,19 +997,59 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
         w.endObject();
     }
     w.key("leg_mass_expected_kg").value(p.legMassKg);
-    if (m.haveLast && m.last.estimatedCount > 0) {
-        w.key("phi1").value(m.last.thetaHat[0]);
-        w.key("leg_mass_kg").value(p.legMassScale.kilograms(m.last.thetaHat[0]));
-        w.key("leg_mass_sigma_kg").value(p.legMassScale.kilogramsSigma(m.last.sigma[0]));
+    w.key("leg_parameters").beginArray();
+    for (const std::string& name : model_->estimatedNames()) {
+        w.value(name);
+    }
+    w.endArray();
+    w.key("leg_identifiability").beginObject();
+    w.key("mass_identified").value(p.leg.massIdentified);
+    w.key("condition").value(p.leg.condition);
+    w.key("mass_sensitivity_kg_per_n").value(p.leg.massSensitivity);
+    w.key("note").value(p.leg.reason);
+    w.endObject();
+    const LegMassReport leg = legMassReport(p, m);
+    if (leg.massKg) {
+        w.key("leg_mass_kg").value(*leg.massKg);
+        w.key("leg_mass_sigma_kg").value(*leg.sigmaKg);
+        w.key("leg_mass_band_kg").value(clinical::LegMassMeasurementRule{}.band(*leg.sigmaKg));
     } else {
         w.key("leg_mass_kg").null();
         w.key("leg_mass_sigma_kg").null();
+        w.key("leg_mass_band_kg").null();
+        w.key("leg_mass_reason").value(leg.reason);
+    }
+    w.key("leg_mass_source").value(leg.source);
+    w.key("leg_com_m").beginArray();
+    for (const std::optional<double>& c : leg.centreOfMass) {
+        if (c) {
+            w.value(*c);
+        } else {
+            w.null();
+        }
+    }
+    w.endArray();
+    if (m.haveLast && m.last.estimatedCount > 0) {
+        w.key("leg_mass_final_estimate_kg").value(m.last.thetaHat[0]);
+    }
+    if (!daq_) {
+        w.key("twin").beginObject();
+        w.key("leg_mass_kg").value(p.legMassKg);
+        w.key("leg_com_m").vector(p.legCentreOfMass);
+        w.endObject();
     }
     w.key("leg_mass_scale").beginObject();
     w.key("offset").value(p.legMassScale.offset);
     w.key("per_kg").value(p.legMassScale.perKg);
     w.endObject();
-    w.key("estimator_solves").value(static_cast<long long>(loop_->controller().estimator().counters().solves));
+    const control::EstimatorCounters counters = loop_->controller().estimator().counters();
+    w.key("estimator_solves").value(static_cast<long long>(counters.solves));
+    w.key("estimator_counters").beginObject();
+    w.key("learning_ticks").value(static_cast<long long>(loop_->controller().learningTicks()));
+    w.key("accepted").value(static_cast<long long>(counters.accepted));
+    w.key("rejected").value(static_cast<long long>(counters.rejected));
+    w.key("dropped").value(static_cast<long long>(counters.dropped));
+    w.endObject();
     w.key("final_state").value(safety::safetyStateName(progress.state));
     if (progress.state == SafetyState::Fault) {
         w.key("fault").value(safety::safetyFaultName(loop_->supervisor().fault()));
@@ -870,6 +1072,51 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
     }
     w.endObject();
     return w.str();
+}
+
+RecordedEstimation recordedEstimation(const clinical::SessionRecord& session, const model::RobotDescription& robot)
+{
+    const auto legacy = [&](int ep) {
+        return RecordedEstimation{control::ReducedModel::fromDescription(robot, std::clamp(ep, 1, control::kMaxRelevantParameters)),
+                                  model::InertialBody{}};
+    };
+    json::Value v;
+    try {
+        v = json::parse(session.estimatorParameters);
+    } catch (const json::ParseError&) {
+        return legacy(1);
+    }
+    const json::Value* count = v.find("estimated_parameters");
+    const int ep = count != nullptr && count->isNumber() ? static_cast<int>(count->asNumber()) : 1;
+    const json::Value* names = v.find("leg_parameters");
+    const json::Value* legModel = v.find("leg_model");
+    if (names == nullptr || !names->isArray() || legModel == nullptr) {
+        return legacy(ep);
+    }
+    control::LegParameterSet set;
+    for (const json::Value& name : names->asArray()) {
+        for (int i = 0; i < control::kLegParameterCount; ++i) {
+            const auto p = static_cast<control::LegParameter>(i);
+            if (name.isString() && name.asString() == control::legParameterName(p)) {
+                set = set.with(p);
+            }
+        }
+    }
+    clinical::LegModel leg;
+    double expected = 0.0;
+    if (const json::Value* c = legModel->find("centre_of_mass_m"); c != nullptr && c->isArray() && c->asArray().size() == 3) {
+        for (Eigen::Index k = 0; k < 3; ++k) {
+            const json::Value& x = c->asArray()[static_cast<std::size_t>(k)];
+            leg.centreOfMass[k] = x.isNumber() ? x.asNumber() : leg.centreOfMass[k];
+        }
+    }
+    if (const json::Value* m = legModel->find("expected_leg_mass_kg"); m != nullptr && m->isNumber()) {
+        expected = m->asNumber();
+    }
+    control::LegLoad prior;
+    prior.mass = expected;
+    prior.centreOfMass = leg.centreOfMass;
+    return RecordedEstimation{control::ReducedModel::forLeg(robot, set, prior), clinical::legBody(leg, expected)};
 }
 
 clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& session)

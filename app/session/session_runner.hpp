@@ -28,6 +28,7 @@
 #include "core/clinical/session_record.hpp"
 #include "core/control/controller.hpp"
 #include "core/control/estimator.hpp"
+#include "core/control/leg_identifiability.hpp"
 #include "core/control/reduced_model.hpp"
 #include "core/model/robot_description.hpp"
 #include "core/trajectory/path_validation.hpp"
@@ -98,6 +99,8 @@ struct SessionRequest {
     // Rehearsal: the same protocol on the twin with this leg mass, nothing recorded.
     bool rehearsal = false;
     std::optional<double> legMassKg; // the leg on the twin; empty: expected from the body mass
+    // Where the twin's leg has its centre of mass (m, platform frame); empty: the leg model's.
+    std::optional<Eigen::Vector3d> legCentreOfMass;
     // The robot: empty, the digital twin; else the DAQ configuration file of the real robot
     // (hardware/daq, docs/daq.md), on the real clock only. Rehearsals always run on the twin.
     std::string daqConfiguration;
@@ -111,8 +114,14 @@ struct SessionPreparation {
     trajectory::ValidationResult validation;
     std::string side;
     double legMassKg = 0.0;          // the leg placed on the twin and assumed by the validation
+    double expectedLegMassKg = 0.0;  // the patient's expected leg: the estimate's prior
+    Eigen::Vector3d legCentreOfMass = Eigen::Vector3d::Zero(); // of the twin's leg (m, in M)
     clinical::LegMassScale legMassScale;
     clinical::LegModel legModel;
+    // Which of the leg's platform parameters the planned path identifies (the estimated ones).
+    control::LegIdentifiability leg;
+    bool weighingPhaseAdded = false; // the plan starts with a weighing phase of its own
+    double weighingEnd = 0.0;        // path time (s) up to which the session weighs the leg
     model::RobotDescription robot;   // what the controller believes
     model::RobotDescription truth;   // the twin's plant
     control::ControlSettings control;
@@ -161,7 +170,11 @@ public:
     std::uint64_t resume();
     std::uint64_t stop();
     std::uint64_t emergencyStop();
+    // The therapist's reset of the leg estimate to its prior; the worker refuses it unless holding.
+    std::uint64_t resetEstimate();
     void annotate(const std::string& text);
+    // Logs the alarm's acknowledgement and acknowledges it to the worker: a fault whose cause has
+    // gone, or an emergency stop, becomes a hold (never a motion; resume() moves again).
     void acknowledge(std::uint32_t sequence);
 
     // Until the session is at rest (completed, stopped, emergency-stopped, faulted), logging events
@@ -236,6 +249,15 @@ private:
     std::atomic<std::uint64_t> displayDropped_{0};
     std::optional<SessionOutcome> outcome_;
 };
+
+// What a recorded session estimated, from its estimator parameters: the reduced model (the leg's
+// parameters it estimated, from its prior; a session recorded before the leg model, the first EP
+// relevant parameters) and the prior leg its dynamic model carried. For the re-analysis.
+struct RecordedEstimation {
+    control::ReducedModel model;
+    model::InertialBody leg;
+};
+RecordedEstimation recordedEstimation(const clinical::SessionRecord& session, const model::RobotDescription& robot);
 
 // The leg-mass scale a session recorded (its estimator parameters' "leg_mass_scale"); the default
 // scale (offset 0, 1 per kg) for a session recorded without one.

@@ -1,5 +1,7 @@
 #include "app/session/session_tick_handler.hpp"
 
+#include "core/clinical/leg_mass_measurement.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,8 +21,8 @@ bool moving(safety::SafetyState s) noexcept
 } // namespace
 
 SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory,
-                                       double periodSeconds)
-    : loop_(loop), trajectory_(trajectory), period_(periodSeconds)
+                                       double periodSeconds, clinical::LegMassScale legMassScale)
+    : loop_(loop), trajectory_(trajectory), period_(periodSeconds), legMassScale_(legMassScale)
 {
     int lastRepetition = -1;
     for (const trajectory::Segment& s : trajectory.segments()) {
@@ -72,6 +74,9 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
     }
     if (state == safety::SafetyState::Running) {
         accumulate(output, input.t);
+        if ((output.sample.flags & telemetry::kFlagWeighing) != 0) {
+            weigh(output.sample);
+        }
     }
     // The worker completes the sample after the handler (tick, t, q, tau, flags), not its pose or stage.
     metrics_.motion.add(output.sample);
@@ -95,6 +100,7 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
         emergencyTick_.store(input.tick, std::memory_order_relaxed);
         emergency_.store(true, std::memory_order_release);
     }
+    weighing_.store((output.sample.flags & telemetry::kFlagWeighing) != 0, std::memory_order_relaxed);
     t_.store(input.t, std::memory_order_relaxed);
     pathTime_.store(pathTime, std::memory_order_relaxed);
     stage_.store(planned.stage, std::memory_order_relaxed);
@@ -103,6 +109,31 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
     holding_.store(hold, std::memory_order_relaxed);
     state_.store(static_cast<std::uint8_t>(state), std::memory_order_relaxed);
     tick_.store(input.tick, std::memory_order_release);
+}
+
+void SessionTickHandler::weigh(const telemetry::Sample& sample) noexcept
+{
+    const std::uint64_t solves = loop_.controller().estimator().counters().solves;
+    if (!metrics_.weighingStarted) {
+        metrics_.weighingStarted = true;
+        solvesBeforeWeighing_ = solves;
+    }
+    metrics_.weighingSolves = solves - solvesBeforeWeighing_;
+    if ((sample.flags & telemetry::kFlagLearning) != 0) {
+        ++metrics_.weighingLearningTicks;
+    }
+    const bool banded = sample.estimatedCount > 0 && sample.sigma[0] > 0.0;
+    const bool window = loop_.controller().estimator().kind() == control::EstimatorKind::WindowLeastSquares;
+    if (metrics_.weighingLearningTicks >= kWeighingWarmUpTicks && banded &&
+        (!window || !metrics_.haveWeighed || sample.sigma[0] < metrics_.weighed.sigma[0])) {
+        metrics_.weighed = sample;
+        metrics_.haveWeighed = true;
+        const double mass = legMassScale_.kilograms(sample.thetaHat[0]);
+        const double sigma = legMassScale_.kilogramsSigma(sample.sigma[0]);
+        legMassKg_.store(mass, std::memory_order_relaxed);
+        legMassSigmaKg_.store(sigma, std::memory_order_relaxed);
+        legWeighed_.store(clinical::LegMassMeasurementRule{}.measured(mass, sigma), std::memory_order_release);
+    }
 }
 
 void SessionTickHandler::accumulate(const hardware::TickOutput& output, double t) noexcept
@@ -140,6 +171,10 @@ SessionProgress SessionTickHandler::progress() const noexcept
     p.missedDeadlines = missed_.load(std::memory_order_relaxed);
     p.emergency = emergency_.load(std::memory_order_acquire);
     p.emergencyTick = emergencyTick_.load(std::memory_order_relaxed);
+    p.weighing = weighing_.load(std::memory_order_relaxed);
+    p.legWeighed = legWeighed_.load(std::memory_order_acquire);
+    p.legMassKg = legMassKg_.load(std::memory_order_relaxed);
+    p.legMassSigmaKg = legMassSigmaKg_.load(std::memory_order_relaxed);
     return p;
 }
 

@@ -14,6 +14,7 @@
 //     samples the recorder stores, so the summary's range of motion and Lachman displacement equal
 //     what the patient history would measure from the recording.
 
+#include "core/clinical/leg_mass_scale.hpp"
 #include "core/clinical/motion_metrics.hpp"
 #include "core/metrics/tracking_metrics.hpp"
 #include "core/safety/safety_supervisor.hpp"
@@ -30,6 +31,8 @@
 namespace genu::session {
 
 inline constexpr int kMaxStages = 8;
+// Ticks of the weighing phase that must have taught before its estimate counts (3 s at 100 Hz).
+inline constexpr std::uint64_t kWeighingWarmUpTicks = 300;
 
 struct StageMetrics {
     bool seen = false;
@@ -47,6 +50,15 @@ struct SessionMetrics {
     clinical::MotionMetrics motion; // every tick, whatever the supervisor's state
     telemetry::Sample last; // the last tick's sample (estimate, sigma)
     bool haveLast = false;
+    // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing phase
+    // have taught: WLS, the solution with the narrowest leg-mass band (each window is a fit of its
+    // own, and one that covers both directions of a stroke is the better; the last may not); RLS,
+    // the last estimate of the phase (each estimate holds all the data before it).
+    telemetry::Sample weighed;
+    bool haveWeighed = false;
+    bool weighingStarted = false;
+    std::uint64_t weighingSolves = 0;        // the estimator's solves within the weighing phase (WLS)
+    std::uint64_t weighingLearningTicks = 0; // ticks of the weighing phase that taught the estimator
 };
 
 // Any thread, from atomics.
@@ -63,12 +75,18 @@ struct SessionProgress {
     std::uint64_t missedDeadlines = 0;
     bool emergency = false;          // an emergency stop was entered
     std::uint64_t emergencyTick = 0; // the first tick of it
+    bool weighing = false;           // the path is in its weighing phase
+    bool legWeighed = false;         // the weighing phase has measured the leg (clinical/leg_mass_measurement.hpp)
+    double legMassKg = 0.0;          // that measurement, while legWeighed
+    double legMassSigmaKg = 0.0;
 };
 
 class SessionTickHandler final : public hardware::TickHandler {
 public:
-    // loop and trajectory outlive the handler.
-    SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory, double periodSeconds);
+    // loop and trajectory outlive the handler. The leg is weighed in the ticks the loop flags
+    // kFlagWeighing; legMassScale turns theta[0] into kilograms.
+    SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory, double periodSeconds,
+                       clinical::LegMassScale legMassScale = {});
 
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override;
@@ -84,16 +102,20 @@ public:
 
 private:
     void accumulate(const hardware::TickOutput& output, double t) noexcept;
+    // Thread: real-time (no alloc, no lock, no throw).
+    void weigh(const telemetry::Sample& sample) noexcept;
 
     hardware::ControlLoop& loop_;
     const trajectory::Trajectory& trajectory_;
     double period_;
+    clinical::LegMassScale legMassScale_;
     std::vector<double> repetitionEnds_; // path time at which each exercise repetition ends
     int stageCount_ = 0;
     std::array<hardware::Command, hardware::kMaxCommandsPerTick + 1> commands_{};
     bool pauseSent_ = false;
     std::atomic<bool> recorderAlarm_{false};
     SessionMetrics metrics_;
+    std::uint64_t solvesBeforeWeighing_ = 0;
     double jitterWindowMax_ = 0.0;
     double jitterWindowStart_ = 0.0;
 
@@ -109,6 +131,10 @@ private:
     std::atomic<std::uint64_t> missed_{0};
     std::atomic<bool> emergency_{false};
     std::atomic<std::uint64_t> emergencyTick_{0};
+    std::atomic<bool> weighing_{false};
+    std::atomic<bool> legWeighed_{false};
+    std::atomic<double> legMassKg_{0.0};
+    std::atomic<double> legMassSigmaKg_{0.0};
 };
 
 } // namespace genu::session

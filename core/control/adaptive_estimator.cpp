@@ -1,6 +1,9 @@
 #include "core/control/adaptive_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace genu::control {
 
@@ -9,6 +12,22 @@ void AdaptiveEstimator::configure(const AdaptiveEstimatorOptions& options)
     const int ep = detail::validatedParameterCount(options.theta0, "adaptive estimator");
     detail::requirePositiveDefinite(options.gamma0, ep, "adaptive estimator: Gamma0");
     detail::requireNonNegative(options.lambda1, "adaptive estimator: lambda1");
+    const double inf = std::numeric_limits<double>::infinity();
+    const Eigen::VectorXd lower = options.lower.size() == 0 ? Eigen::VectorXd::Constant(ep, -inf) : options.lower;
+    const Eigen::VectorXd upper = options.upper.size() == 0 ? Eigen::VectorXd::Constant(ep, inf) : options.upper;
+    if (lower.size() != ep || upper.size() != ep || lower.hasNaN() || upper.hasNaN() ||
+        (lower.array() > upper.array()).any()) {
+        throw std::invalid_argument("adaptive estimator: the bounds must have EP entries, lower <= upper");
+    }
+    if ((options.theta0.array() < lower.array()).any() || (options.theta0.array() > upper.array()).any()) {
+        throw std::invalid_argument("adaptive estimator: theta0 must lie within the bounds");
+    }
+    if (!(options.maxStepSeconds > 0.0) || !std::isfinite(options.maxStepSeconds)) {
+        throw std::invalid_argument("adaptive estimator: the largest step must be a positive number of seconds");
+    }
+    lower_ = lower;
+    upper_ = upper;
+    maxStep_ = options.maxStepSeconds;
     gamma0_ = options.gamma0;
     lambda1_ = options.lambda1;
     theta_ = options.theta0;
@@ -18,8 +37,13 @@ void AdaptiveEstimator::configure(const AdaptiveEstimatorOptions& options)
 
 void AdaptiveEstimator::reset(const ParameterVector& theta0) noexcept
 {
-    theta_ = theta0;
+    restart(theta0);
     counters_ = {};
+}
+
+void AdaptiveEstimator::restart(const ParameterVector& theta) noexcept
+{
+    theta_ = theta.cwiseMax(lower_).cwiseMin(upper_);
 }
 
 void AdaptiveEstimator::step(const EstimatorInput& in) noexcept
@@ -32,7 +56,9 @@ void AdaptiveEstimator::step(const EstimatorInput& in) noexcept
     }
     const Eigen::Vector4d s1 = in.e_dot + lambda1_ * in.e;
     regressorTimesS1_.noalias() = in.K_E.transpose() * s1;
-    theta_.noalias() -= in.dt * (gamma0_ * regressorTimesS1_);
+    const double dt = std::min(in.dt, maxStep_);
+    theta_.noalias() -= dt * (gamma0_ * regressorTimesS1_);
+    theta_ = theta_.cwiseMax(lower_).cwiseMin(upper_);
     ++counters_.accepted;
 }
 

@@ -2,7 +2,10 @@
 
 // Bayard-Wen adaptive law (the paper's eq. 22-24) with Y = K_E:
 //   theta_hat <- theta_hat - dt Gamma0 Y^T s1,   s1 = e_dot + lambda1 e,
-// integrated with the measured period dt of each tick (algorithms.md, "Adaptive controller").
+// integrated with the measured period dt of each tick (algorithms.md, "Adaptive controller"), with
+// two guards the law itself lacks: dt is capped (after a stall one step must not integrate the whole
+// interruption at once), and theta is projected onto a box of plausible values after every step
+// (parameter projection: a mass never goes negative, nor beyond what the platform can carry).
 
 #include "core/control/estimator.hpp"
 
@@ -12,6 +15,10 @@ struct AdaptiveEstimatorOptions {
     Eigen::VectorXd theta0;  // initial estimate, EP x 1
     Eigen::MatrixXd gamma0;  // Gamma0: adaptation gain, EP x EP, symmetric positive definite (unit^2 / (N s))
     double lambda1 = 1.0;    // lambda1: weight of e in s1 (1/s), >= 0
+    // The box theta stays in (EP each; empty: unbounded). lower <= upper, and theta0 inside.
+    Eigen::VectorXd lower;
+    Eigen::VectorXd upper;
+    double maxStepSeconds = 0.02; // the largest dt one step integrates (s), > 0
 };
 
 class AdaptiveEstimator final : public Estimator {
@@ -22,6 +29,7 @@ public:
     EstimatorKind kind() const noexcept override { return EstimatorKind::Adaptive; }
     int parameterCount() const noexcept override { return static_cast<int>(theta_.size()); }
     void reset(const ParameterVector& theta0) noexcept override;
+    void restart(const ParameterVector& theta) noexcept override;
     void step(const EstimatorInput& input) noexcept override;
     const ParameterVector& estimate() const noexcept override { return theta_; }
     EstimatorCounters counters() const noexcept override { return counters_; }
@@ -29,6 +37,9 @@ public:
 private:
     ParameterMatrix gamma0_;
     double lambda1_ = 0.0;
+    ParameterVector lower_;
+    ParameterVector upper_;
+    double maxStep_ = 0.0;
     ParameterVector theta_;
     ParameterVector regressorTimesS1_; // Y^T s1, per-tick scratch
     EstimatorCounters counters_;

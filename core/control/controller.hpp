@@ -1,14 +1,27 @@
 #pragma once
 
 // The control law of the paper's eq. 22 with the gravity term split as in section 3
-// (design/algorithms.md, "Control law"):
-//   tau_PD = -Kp e - Kd e_dot
-//   tau_c  = tau_PD + K_E theta_hat_k + G_NE   (+ F_f(q_dot) only with the optional feed-forward),
-//            then saturated by the drive limits
-//   tau_E  = tau_c - G_NE - F_f(q_dot)  (eq. 27, before saturation; = tau_PD + K_E theta_hat_k - F_f
-//            without feed-forward)
-// One tick commands with the current estimate theta_hat_k, then steps the estimator with this tick's
-// (K_E, tau_E, e, q_dot) to get theta_hat_{k+1} for the next tick.
+// (design/algorithms.md, "Control law"), in two steps per tick:
+//   command():  tau_PD = -Kp e - Kd e_dot
+//               tau_c  = tau_PD + K_E theta_hat_k + G_NE   (+ F_f(q_dot) only with the optional
+//                        feed-forward), then saturated by the drive limits;
+//   learn():    after the safety supervisor, with the force that reached the drives,
+//               tau_E = tau_applied - G_NE - F_f(q_dot) - f_inertial   (eq. 27)
+//               steps the estimator to theta_hat_{k+1} for the next tick, or not: a tick that
+//               saturated, that the supervisor held, or whose regressor is stale teaches nothing.
+// Two refinements of eq. 27 keep out of the estimate what its model cannot explain: the force that
+// accelerates the robot (f_inertial = M(q) q_ref_ddot + C(q, q_dot) q_dot from the dynamic model,
+// the drives' reflected inertia included: known, and not gravity), and the rows of actuators inside
+// the friction zone (slower than frictionZoneSpeed, or moving against their reference), where
+// Coulomb friction changes sign or sticks and F_f(q_dot) is not the force friction takes: those
+// rows of K_E and tau_E are zero.
+//
+// The estimate in use. Normally the estimator's. On a fault, holdTrustedEstimate() moves the
+// compensation back to the estimate of trustHorizonSeconds before (from before the fault's cause:
+// a knock or a frozen counter teaches the estimator for some ticks before a limit trips), and
+// learning restarts from it when the supervisor runs again. resetEstimate() (a therapist's explicit
+// action) returns to the model's initial estimate. Both blend over estimateBlendSeconds, so the
+// commanded gravity never steps.
 
 #include "core/control/estimator.hpp"
 #include "core/control/reduced_model.hpp"
@@ -23,6 +36,9 @@ namespace genu::control {
 // The paper's law has no friction feed-forward; it is a separate, explicit setting.
 enum class FrictionFeedForward { Off, On };
 
+// Whether a tick may teach the estimator (decided by the caller from the supervisor's verdict).
+enum class Learning { Learn, Freeze };
+
 struct ControlSettings {
     Eigen::Vector4d kp = Eigen::Vector4d::Zero();         // Kp per actuator (N/m), >= 0
     Eigen::Vector4d kd = Eigen::Vector4d::Zero();         // Kd per actuator (N s/m), >= 0
@@ -35,7 +51,21 @@ struct ControlSettings {
     // Gains changed while running move linearly to the new values over this time (s), so that the
     // commanded force does not jump; 0 switches at once.
     double gainTransitionSeconds = 0.5;
+    // Below this speed (m/s) an actuator's row teaches nothing. Three times the 1 mm/s over which
+    // Coulomb friction turns (robot-model.md), and above the 2 mm/s one encoder count per 10 ms reads as.
+    double frictionZoneSpeed = 0.003;
+    // A fault falls back to the estimate in use this long before (s).
+    double trustHorizonSeconds = 0.5;
+    // The compensation reaches a trusted or reset estimate over this time (s).
+    double estimateBlendSeconds = 0.3;
 };
+
+// K_E and tau_E of eq. 27 as learn() hands them to the estimator (the friction zone's rows zeroed),
+// and q_dot: the one definition the controller and the offline replay of a recorded session share.
+// Thread: real-time (no alloc, no lock, no throw).
+void fillEstimatorForce(const ControlSettings& settings, const EstimatedRegressor& K_E, const Eigen::Vector4d& G_NE,
+                        const Eigen::Vector4d& tauApplied, const Eigen::Vector4d& qDot, const Eigen::Vector4d& qRefDot,
+                        const Eigen::Vector4d& inertialForce, EstimatorInput& out) noexcept;
 
 // Settings from a robot description: the given gains, the drive limits
 // (Drive::forcePerVolt * saturationVolts) and the description's friction.
@@ -44,69 +74,123 @@ ControlSettings controlSettingsFromDescription(const model::RobotDescription& ro
 // One tick's measurements.
 struct ControlInput {
     FullGravityRegressor K_G = FullGravityRegressor::Zero(); // K_G(q) at the measured pose
+    // False when this tick's pose could not be computed (forward kinematics failed): K_G is the last
+    // good one, fit to hold with and never to learn from.
+    bool regressorCurrent = true;
     Eigen::Vector4d e = Eigen::Vector4d::Zero();             // q - q_ref (m)
     Eigen::Vector4d e_dot = Eigen::Vector4d::Zero();         // q_dot - q_ref_dot (m/s)
     Eigen::Vector4d q_dot = Eigen::Vector4d::Zero();         // measured velocity (m/s)
+    // The force that accelerates the robot along the reference (N): f_inertial of tau_E.
+    Eigen::Vector4d inertialForce = Eigen::Vector4d::Zero();
     double dt = 0.0;                                         // measured period of this tick (s)
+    bool weighing = false;                                   // EstimatorInput::weighing
 };
 
 struct ControlOutput {
     Eigen::Vector4d tau_c = Eigen::Vector4d::Zero();       // commanded force after saturation (N)
     Eigen::Vector4d tau_PD = Eigen::Vector4d::Zero();      // PD part (N)
     Eigen::Vector4d gravity = Eigen::Vector4d::Zero();     // K_E theta_hat_k + G_NE (N)
-    Eigen::Vector4d tau_E = Eigen::Vector4d::Zero();       // what the estimator was given (N)
+    Eigen::Vector4d tau_E = Eigen::Vector4d::Zero();       // what the estimator was last given (N)
     bool saturated = false;                                // some actuator hit its force limit
 };
 
 class Controller {
 public:
-    // The estimator is configured by the caller and referenced, not owned; its current estimate is
-    // theta_hat, and theta_NE = Phi_rel(EP+1:NR) of the model. Throws std::invalid_argument on
-    // invalid settings or an estimator with more parameters than the model has relevant ones.
+    // The estimator is configured by the caller and referenced, not owned; its estimate is where
+    // theta_hat starts. Throws std::invalid_argument on invalid settings or an estimator whose EP is
+    // not the model's.
     Controller(const ReducedModel& model, const ControlSettings& settings, Estimator& estimator);
 
+    // The command of this tick with the estimate in use.
     // Thread: real-time (no alloc, no lock, no throw).
-    const ControlOutput& tick(const ControlInput& input) noexcept;
+    const ControlOutput& command(const ControlInput& input) noexcept;
+    // The estimator update of this tick, after command(): tauApplied is what reached the drives.
+    // Never learns from a saturated command or a stale regressor, whatever `learning` says.
+    // Thread: real-time (no alloc, no lock, no throw).
+    void learn(const Eigen::Vector4d& tauApplied, Learning learning) noexcept;
 
-    // Hands control to another configured estimator, restarted from the current estimate of the
-    // first EP' relevant parameters; the rest is held at its current value. The commanded gravity
-    // term is unchanged by the switch. Returns false (and changes nothing) when EP' is not 1..NR.
+    // Hands control to another configured estimator with the same EP, restarted from the estimate
+    // in use; the commanded gravity term is unchanged. Returns false (and changes nothing) otherwise.
     // Thread: real-time (no alloc, no lock, no throw).
     bool switchEstimator(Estimator& next) noexcept;
     // New gains, reached over gainTransitionSeconds. Returns false (and changes nothing) for a
     // negative or non-finite gain.
     // Thread: real-time (no alloc, no lock, no throw).
     bool setGains(const Eigen::Vector4d& kp, const Eigen::Vector4d& kd) noexcept;
-    // After a fault: the relevant parameters back to Phi_rel, the estimator restarted from them, the
-    // gains at their targets.
+    // A fault: the estimate of trustHorizonSeconds ago (the oldest kept when the run is younger),
+    // with its uncertainty, until learning resumes from it.
     // Thread: real-time (no alloc, no lock, no throw).
-    void reset() noexcept;
+    void holdTrustedEstimate() noexcept;
+    // The therapist's reset: the model's initial estimate, the estimator restarted from it.
+    // Thread: real-time (no alloc, no lock, no throw).
+    void resetEstimate() noexcept;
 
     const Estimator& estimator() const noexcept { return *estimator_; }
+    // The last command(), with the tau_E of the last learn().
+    const ControlOutput& lastOutput() const noexcept { return output_; }
     const ReducedModel& model() const noexcept { return model_; }
-    // [theta_hat; theta_NE]: the relevant parameters the next tick commands with (NR).
-    const ParameterVector& relevantEstimate() const noexcept { return phi_; }
+    // theta_hat in use: what the next tick's compensation uses (EP).
+    const ParameterVector& estimate() const noexcept { return theta_; }
+    // Its standard deviations (EP, zeros where none is known).
+    const ParameterVector& uncertainty() const noexcept { return sigma_; }
+    // True between holdTrustedEstimate() and the next learning tick.
+    bool holdingTrustedEstimate() const noexcept { return holdingTrusted_; }
     // Gains in force at the next tick.
     Eigen::Vector4d currentKp() const noexcept;
     Eigen::Vector4d currentKd() const noexcept;
     std::uint64_t saturatedTicks() const noexcept { return saturatedTicks_; }
+    std::uint64_t learningTicks() const noexcept { return learningTicks_; }
 
     // F_f(q_dot) of the settings (N).
     Eigen::Vector4d friction(const Eigen::Vector4d& q_dot) const noexcept;
 
 private:
+    static constexpr int kTrustSnapshots = 8;
+    struct Snapshot {
+        double time = 0.0;
+        ParameterVector theta;
+        ParameterVector sigma;
+    };
+
     double rampFraction() const noexcept;
+    void blendTowards(const ParameterVector& target) noexcept;
+    void advanceBlend(double dt) noexcept;
+    void takeSnapshot(const ParameterVector& theta, const ParameterVector& sigma) noexcept;
+    void copyEstimatorEstimate() noexcept;
 
     ReducedModel model_;
     ControlSettings settings_;
     Estimator* estimator_;
-    ParameterVector phi_;
+    ParameterVector theta_;       // in use
+    ParameterVector sigma_;
+    ParameterVector blendFrom_;   // where a blend started
+    ParameterVector blendTarget_; // where it goes: the trusted or reset estimate
+    double blendElapsed_ = 0.0;
+    bool blending_ = false;
+    bool holdingTrusted_ = false;
+    ParameterVector trustedSigma_;
     Eigen::Vector4d kpFrom_, kdFrom_, kpTo_, kdTo_;
     double rampElapsed_ = 0.0;
-    RelevantRegressor relevantRegressor_;
+    double time_ = 0.0;           // s, sum of the ticks' periods
+    std::array<Snapshot, kTrustSnapshots> snapshots_{};
+    int snapshotCount_ = 0;
+    int snapshotNext_ = 0;
+    double lastSnapshot_ = -1e300;
+    // This tick's measurements, kept for learn().
+    EstimatedRegressor K_E_;
+    Eigen::Vector4d G_NE_ = Eigen::Vector4d::Zero();
+    Eigen::Vector4d qDot_ = Eigen::Vector4d::Zero();
+    Eigen::Vector4d qRefDot_ = Eigen::Vector4d::Zero();
+    Eigen::Vector4d inertialForce_ = Eigen::Vector4d::Zero();
+    bool regressorCurrent_ = false;
+    bool weighing_ = false;
+    double dt_ = 0.0;
+    Eigen::Vector4d e_ = Eigen::Vector4d::Zero();
+    Eigen::Vector4d eDot_ = Eigen::Vector4d::Zero();
     EstimatorInput estimatorInput_;
     ControlOutput output_;
     std::uint64_t saturatedTicks_ = 0;
+    std::uint64_t learningTicks_ = 0;
 };
 
 } // namespace genu::control

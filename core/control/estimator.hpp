@@ -34,6 +34,9 @@ struct EstimatorInput {
     Eigen::Vector4d e_dot = Eigen::Vector4d::Zero();        // q_dot - q_ref_dot (m/s), for the adaptive law
     Eigen::Vector4d q_dot = Eigen::Vector4d::Zero();        // measured actuator velocities (m/s)
     double dt = 0.0;                                        // measured period of this tick (s)
+    // The tick belongs to the session's weighing phase (docs/leg-mass.md): WLS identifies whatever
+    // the tracking error, so that a leg the prior already compensates well is still measured.
+    bool weighing = false;
 };
 
 // Running counts since configure() or the last reset().
@@ -57,6 +60,12 @@ public:
     // from the current estimate.
     // Thread: real-time (no alloc, no lock, no throw).
     virtual void reset(const ParameterVector& theta0) noexcept = 0;
+    // Learning continues from theta (size EP), as from an estimate this estimator made: what it
+    // learned since is forgotten (WLS: the window), what it knows of its own accuracy is kept (WLS:
+    // the last solution's standard errors; RLS: Sigma and its noise variance), and so are the counters.
+    // After a fault the controller restarts from the estimate it trusts.
+    // Thread: real-time (no alloc, no lock, no throw).
+    virtual void restart(const ParameterVector& theta) noexcept = 0;
     // One tick: takes this tick's sample, leaves theta_hat_{k+1} in estimate().
     // Thread: real-time (no alloc, no lock, no throw).
     virtual void step(const EstimatorInput& input) noexcept = 0;

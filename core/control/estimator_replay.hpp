@@ -5,10 +5,12 @@
 // (design/cli.md "estimator-replay"; clinical.md "Re-analysis"). One loop serves both the CLI's
 // tick files and a recorded session's samples.
 
+#include "core/control/controller.hpp"
 #include "core/control/estimator.hpp"
 #include "core/control/recursive_least_squares.hpp"
 #include "core/control/reduced_model.hpp"
 #include "core/control/window_least_squares.hpp"
+#include "core/model/dynamic_model.hpp"
 #include "core/model/robot_description.hpp"
 #include "core/telemetry/sample.hpp"
 
@@ -42,25 +44,26 @@ struct ReplayEstimatorSettings {
 // another kind.
 std::unique_ptr<Estimator> makeReplayEstimator(const ReplayEstimatorSettings& settings, const Eigen::VectorXd& theta0);
 
-// What the controller handed its estimator on a recorded tick, rebuilt from the Sample: K_G at the
-// recorded pose split into K_E and G_NE by the reduced model, and eq. 27
-//   tau_E = tau - G_NE  (- F_f(q_dot), sign law, with the friction feed-forward).
-// The recorded tau is the force after saturation: on ticks flagged kFlagSaturated tau_E is the
-// clamped one, not the controller's (the worker's estimator saw the unclamped force).
+// What the controller handed its estimator on a recorded tick, rebuilt from the samples: K_G at the
+// recorded pose split by the session's reduced model, the force that accelerated the robot (the
+// dynamic model of the description with the session's prior leg on the platform, along the
+// reference, whose velocity and acceleration come from the recorded q_ref by backward differences),
+// and Controller's eq. 27 (fillEstimatorForce: the friction zone's rows zeroed). The live loop had
+// the reference's exact velocity; the replay's differences lag it by half a tick.
 class SampleEstimatorInput {
 public:
-    // Throws std::invalid_argument on a bad EP (as ReducedModel).
-    SampleEstimatorInput(const model::RobotDescription& robot, int estimatedCount, bool frictionFeedForward);
+    SampleEstimatorInput(const model::RobotDescription& robot, const ReducedModel& model, const model::InertialBody& leg);
 
-    int estimatedCount() const noexcept { return model_.estimatedCount(); }
     const ReducedModel& model() const noexcept { return model_; }
-    // Fills INPUT (K_E resized to 4 x EP) except dt.
-    void fill(const telemetry::Sample& sample, EstimatorInput& input) const noexcept;
+    // Fills INPUT (K_E resized to 4 x EP) from sample k, except dt; the earlier samples give the
+    // reference's derivatives.
+    void fill(std::span<const telemetry::Sample> samples, std::size_t k, EstimatorInput& input) const noexcept;
 
 private:
     model::RobotDescription robot_;
     ReducedModel model_;
-    bool frictionFeedForward_;
+    model::DynamicModel dynamics_;
+    ControlSettings settings_;
 };
 
 // An estimate over time: one entry per replayed tick.
@@ -72,11 +75,14 @@ struct EstimateSeries {
     EstimatorCounters counters;
 };
 
-// Replays a recorded session's SAMPLES through the estimator of SETTINGS. EP is the session's
-// (the samples' estimatedCount; 1 when it recorded none), and the replay starts from the estimate
-// the session started with (the first sample's thetaHat), so that the two are compared from the
-// same point. Throws std::invalid_argument when there are no samples or the settings are invalid.
-EstimateSeries replaySession(const model::RobotDescription& robot, std::span<const telemetry::Sample> samples,
-                             const ReplayEstimatorSettings& settings, bool frictionFeedForward = false);
+// Replays a recorded session's SAMPLES through the estimator of SETTINGS, on the session's reduced
+// model (what it estimated) with its prior leg. The replay starts from the estimate the session
+// started with (the first sample's thetaHat), steps only on the ticks the session learned from
+// (kFlagLearning; every tick of a session recorded before the flag existed), and weighs where the
+// session weighed (kFlagWeighing), so that the two are compared on the same data. Throws
+// std::invalid_argument when there are no samples, the settings are invalid, or the samples'
+// estimatedCount is not the model's.
+EstimateSeries replaySession(const model::RobotDescription& robot, const ReducedModel& model, const model::InertialBody& leg,
+                             std::span<const telemetry::Sample> samples, const ReplayEstimatorSettings& settings);
 
 } // namespace genu::control

@@ -17,6 +17,7 @@ public:
     EstimatorKind kind() const noexcept override { return EstimatorKind::Fixed; }
     int parameterCount() const noexcept override { return static_cast<int>(theta_.size()); }
     void reset(const ParameterVector& theta0) noexcept override;
+    void restart(const ParameterVector& theta) noexcept override { theta_ = theta; }
     void step(const EstimatorInput& input) noexcept override;
     const ParameterVector& estimate() const noexcept override { return theta_; }
     EstimatorCounters counters() const noexcept override { return counters_; }

@@ -23,6 +23,13 @@ void RecursiveLeastSquares::configure(const RecursiveLeastSquaresOptions& option
     forgettingFactor_ = options.forgettingFactor;
     varianceThreshold_ = options.varianceThreshold;
     noiseCovariance_ = options.noiseCovariance;
+    if (!options.friction.coulomb.allFinite() || !options.friction.viscous.allFinite() ||
+        options.friction.coulomb.minCoeff() < 0.0 || options.friction.viscous.minCoeff() < 0.0) {
+        throw std::invalid_argument("RLS: the friction uncertainties must be finite and >= 0");
+    }
+    friction_ = options.friction;
+    band_.configure(ep);
+    uncertainty_.setZero(ep);
     lambda_.setZero(ep, ep);
     work_.setZero(ep, ep);
     ParameterVector theta0 = options.theta0;
@@ -33,6 +40,8 @@ void RecursiveLeastSquares::reset(const ParameterVector& theta0) noexcept
 {
     theta_ = theta0;
     sigma_ = initialCovariance_;
+    band_.clear();
+    uncertainty_.resize(0);
     counters_ = {};
 }
 
@@ -59,6 +68,7 @@ void RecursiveLeastSquares::step(const EstimatorInput& in) noexcept
     lambda_ = sigma_ / forgettingFactor_;
     if (largestEigenvalueBelowThreshold(lambda_)) {
         ++counters_.accepted;
+        band_.scale(forgettingFactor_);
     } else {
         lambda_ = sigma_;
         ++counters_.rejected;
@@ -74,6 +84,10 @@ void RecursiveLeastSquares::step(const EstimatorInput& in) noexcept
     innovationCholesky_.solveInPlace(gainTransposed);
     const Eigen::Vector4d residual = in.tau_E - K * theta_;
     theta_.noalias() += gainTransposed.transpose() * residual;
+    band_.add(K, in.tau_E, in.q_dot);
+    if (!band_.standardDeviations(friction_, theta_, uncertainty_)) {
+        uncertainty_.resize(0);
+    }
     // Sigma = Lambda - G K Lambda = Lambda - G P^T (Lambda is symmetric).
     sigma_ = lambda_;
     sigma_.noalias() -= gainTransposed.transpose() * p.transpose();

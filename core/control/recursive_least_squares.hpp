@@ -9,7 +9,11 @@
 // only while its largest eigenvalue stays below vt lambda_f. Sigma is symmetrized after every update:
 // with the gate bounding it above and V > 0 bounding S_k below, that keeps it symmetric positive
 // definite over hours of ticks (tested over an hour at 1 kHz) at a third of the Joseph form's cost.
+// Sigma is the recursion's covariance for the configured V, not the estimate's uncertainty: the band
+// comes from the data (estimate_band.hpp), over the same rows weighted by the same forgetting, with
+// the residual before each update (algorithms.md, "RLS").
 
+#include "core/control/estimate_band.hpp"
 #include "core/control/estimator.hpp"
 
 #include <Eigen/Cholesky>
@@ -22,6 +26,7 @@ struct RecursiveLeastSquaresOptions {
     double varianceThreshold = 0.001; // vt: bound on the largest eigenvalue of Sigma / lambda_f, >= 0
     Eigen::Matrix4d noiseCovariance = 0.01 * Eigen::Matrix4d::Identity(); // V (N^2), positive definite
     Eigen::MatrixXd initialCovariance; // Sigma0, EP x EP positive definite; empty: 1e-5 I_EP
+    FrictionUncertainty friction;      // for the band
 };
 
 class RecursiveLeastSquares final : public Estimator {
@@ -32,10 +37,11 @@ public:
     EstimatorKind kind() const noexcept override { return EstimatorKind::RecursiveLeastSquares; }
     int parameterCount() const noexcept override { return static_cast<int>(theta_.size()); }
     void reset(const ParameterVector& theta0) noexcept override;
+    void restart(const ParameterVector& theta) noexcept override { theta_ = theta; }
     void step(const EstimatorInput& input) noexcept override;
     const ParameterVector& estimate() const noexcept override { return theta_; }
-    // sqrt(Sigma_ii): the clinician sees theta +/- 2 sqrt(Sigma_ii).
-    ParameterVector uncertainty() const noexcept override { return sigma_.diagonal().cwiseSqrt(); }
+    // The band's standard deviations (estimate_band.hpp); empty until the rows taught determine them.
+    ParameterVector uncertainty() const noexcept override { return uncertainty_; }
     EstimatorCounters counters() const noexcept override { return counters_; }
 
     const ParameterMatrix& covariance() const noexcept { return sigma_; }
@@ -54,6 +60,9 @@ private:
     ParameterMatrix work_;       // EP x EP scratch
     Eigen::LLT<ParameterMatrix> gateCholesky_;
     Eigen::LLT<Eigen::Matrix4d> innovationCholesky_;
+    FrictionUncertainty friction_;
+    BandSums band_;
+    ParameterVector uncertainty_;
     EstimatorCounters counters_;
 };
 

@@ -51,7 +51,8 @@ void WindowLeastSquares::configure(const WindowLeastSquaresOptions& options)
     shadowGram_.setZero(ep, ep);
     shadowMoment_.setZero(ep);
     candidateGram_.setZero(ep, ep);
-    inverseGram_.setZero(ep, ep);
+    band_.configure(ep);
+    uncertainty_.setZero(ep);
     ParameterVector theta0 = options.theta0;
     reset(theta0);
 }
@@ -63,14 +64,24 @@ void WindowLeastSquares::reset(const ParameterVector& theta0) noexcept
     window_.clear();
     gram_.setZero();
     moment_.setZero();
-    forceSquares_ = 0.0;
     shadowGram_.setZero();
     shadowMoment_.setZero();
-    shadowForceSquares_ = 0.0;
     epochStart_ = window_.pushedCount();
     uncertainty_.resize(0);
     lastCondition_ = 0.0;
+    windowCondition_ = std::numeric_limits<double>::infinity();
     counters_ = {};
+}
+
+void WindowLeastSquares::restart(const ParameterVector& theta) noexcept
+{
+    const ParameterVector uncertainty = uncertainty_;
+    const EstimatorCounters counters = counters_;
+    const double condition = lastCondition_;
+    reset(theta);
+    uncertainty_ = uncertainty;
+    counters_ = counters;
+    lastCondition_ = condition;
 }
 
 void WindowLeastSquares::refreshSumsIfEpochComplete() noexcept
@@ -81,17 +92,14 @@ void WindowLeastSquares::refreshSumsIfEpochComplete() noexcept
     if (window_.empty()) {
         gram_.setZero();
         moment_.setZero();
-        forceSquares_ = 0.0;
-    } else if (window_.oldestSequence() == epochStart_) {
+        } else if (window_.oldestSequence() == epochStart_) {
         gram_ = shadowGram_;
         moment_ = shadowMoment_;
-        forceSquares_ = shadowForceSquares_;
     } else {
         return;
     }
     shadowGram_.setZero();
     shadowMoment_.setZero();
-    shadowForceSquares_ = 0.0;
     epochStart_ = window_.pushedCount();
 }
 
@@ -100,34 +108,30 @@ void WindowLeastSquares::dropOldest() noexcept
     const auto K = window_.regressor(0);
     gram_.noalias() -= K.transpose() * K;
     moment_.noalias() -= K.transpose() * window_.force(0);
-    forceSquares_ -= window_.force(0).squaredNorm();
     window_.popFront();
     refreshSumsIfEpochComplete();
 }
 
-void WindowLeastSquares::append(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E) noexcept
+void WindowLeastSquares::append(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E, const Eigen::Vector4d& qDot) noexcept
 {
-    window_.pushBack(K_E, tau_E);
+    window_.pushBack(K_E, tau_E, qDot);
     gram_.noalias() += K_E.transpose() * K_E;
     moment_.noalias() += K_E.transpose() * tau_E;
     shadowGram_.noalias() += K_E.transpose() * K_E;
     shadowMoment_.noalias() += K_E.transpose() * tau_E;
-    forceSquares_ += tau_E.squaredNorm();
-    shadowForceSquares_ += tau_E.squaredNorm();
     refreshSumsIfEpochComplete();
 }
 
 void WindowLeastSquares::updateUncertainty() noexcept
 {
-    // At the solution W^T W theta = W^T T, so RSS = T^T T - theta^T W^T T (clamped: round-off may
-    // take a near-perfect fit below zero).
-    const Eigen::Index ep = thetaNew_.size();
-    const double rows = 4.0 * static_cast<double>(window_.size());
-    const double residual = std::max(0.0, forceSquares_ - thetaNew_.dot(moment_));
-    const double variance = rows > static_cast<double>(ep) ? residual / (rows - static_cast<double>(ep)) : 0.0;
-    inverseGram_.setIdentity(ep, ep);
-    cholesky_.solveInPlace(inverseGram_);
-    uncertainty_ = (variance * inverseGram_.diagonal()).cwiseMax(0.0).cwiseSqrt();
+    // One pass over the window at a solve (at most one per tick): the residuals of the new solution.
+    band_.clear();
+    for (int i = 0; i < window_.size(); ++i) {
+        band_.add(window_.regressor(i), window_.force(i), window_.velocity(i));
+    }
+    if (!band_.standardDeviations(options_.friction, thetaNew_, uncertainty_)) {
+        uncertainty_.resize(0);
+    }
 }
 
 void WindowLeastSquares::step(const EstimatorInput& in) noexcept
@@ -136,7 +140,7 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
     const double meanError = in.e.cwiseAbs().mean();
     const double convergence = (thetaNew_ - thetaPrev_).cwiseAbs().mean();
     thetaPrev_ = thetaNew_;
-    if (meanError > options_.errorThreshold || convergence > options_.convergenceThreshold) {
+    if (in.weighing || meanError > options_.errorThreshold || convergence > options_.convergenceThreshold) {
         // The candidate window's W^T W, without touching the window until it is accepted.
         candidateGram_ = gram_;
         candidateGram_.noalias() += in.K_E.transpose() * in.K_E;
@@ -152,21 +156,21 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
             lastCondition_ = conditionFromGramEigenvalues(eigenSolver_.eigenvalues(), 4 * Eigen::Index{candidateCount});
         }
         const double meanSpeed = in.q_dot.cwiseAbs().mean();
-        if (lastCondition_ < options_.conditionThreshold && meanSpeed > options_.velocityThreshold) {
+        const bool windowGood = windowCondition_ < options_.conditionThreshold;
+        if ((lastCondition_ < options_.conditionThreshold || !windowGood) && meanSpeed > options_.velocityThreshold) {
             if (window_.full()) {
                 dropOldest();
             }
-            append(in.K_E, in.tau_E);
+            append(in.K_E, in.tau_E, in.q_dot);
+            windowCondition_ = lastCondition_;
             ++counters_.accepted;
-            if (window_.full()) {
+            if (window_.full() && windowCondition_ < options_.conditionThreshold) {
+                // Only a window without information gets no factor (a zero regressor with EP = 1,
+                // whose cond is 1 by definition): the estimate stays where it was, never a step to 0.
                 cholesky_.compute(gram_);
                 if (cholesky_.info() == Eigen::Success) {
                     thetaNew_ = cholesky_.solve(moment_);
                     updateUncertainty();
-                } else {
-                    // Only a zero regressor with EP = 1 gets here (cond is 1 by definition): the
-                    // pseudo-inverse of a zero matrix is zero.
-                    thetaNew_.setZero();
                 }
                 ++counters_.solves;
             }
@@ -176,6 +180,8 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
     } else if (!window_.empty()) {
         dropOldest();
         ++counters_.dropped;
+        // The smaller window's cond is not computed: not known to be good (always 1 for EP = 1).
+        windowCondition_ = thetaNew_.size() == 1 ? 1.0 : std::numeric_limits<double>::infinity();
     }
 }
 

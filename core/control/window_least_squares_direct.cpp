@@ -25,7 +25,16 @@ void WindowLeastSquaresDirect::reset(const ParameterVector& theta0) noexcept
     thetaPrev_ = theta0;
     window_.clear();
     lastCondition_ = 0.0;
+    windowCondition_ = std::numeric_limits<double>::infinity();
     counters_ = {};
+}
+
+void WindowLeastSquaresDirect::restart(const ParameterVector& theta) noexcept
+{
+    thetaNew_ = theta;
+    thetaPrev_ = theta;
+    window_.clear();
+    windowCondition_ = std::numeric_limits<double>::infinity();
 }
 
 void WindowLeastSquaresDirect::step(const EstimatorInput& in) noexcept
@@ -34,10 +43,11 @@ void WindowLeastSquaresDirect::step(const EstimatorInput& in) noexcept
     const double meanError = in.e.cwiseAbs().mean();
     const double convergence = (thetaNew_ - thetaPrev_).cwiseAbs().mean();
     thetaPrev_ = thetaNew_;
-    if (!(meanError > options_.errorThreshold || convergence > options_.convergenceThreshold)) {
+    if (!(in.weighing || meanError > options_.errorThreshold || convergence > options_.convergenceThreshold)) {
         if (!window_.empty()) {
             window_.popFront();
             ++counters_.dropped;
+            windowCondition_ = thetaNew_.size() == 1 ? 1.0 : std::numeric_limits<double>::infinity();
         }
         return;
     }
@@ -65,24 +75,29 @@ void WindowLeastSquaresDirect::step(const EstimatorInput& in) noexcept
         lastCondition_ = smallest > 0.0 ? sigma[0] / smallest : std::numeric_limits<double>::infinity();
     }
     const double meanSpeed = in.q_dot.cwiseAbs().mean();
-    if (!(lastCondition_ < options_.conditionThreshold && meanSpeed > options_.velocityThreshold)) {
+    const bool windowGood = windowCondition_ < options_.conditionThreshold;
+    if (!((lastCondition_ < options_.conditionThreshold || !windowGood) && meanSpeed > options_.velocityThreshold)) {
         ++counters_.rejected;
         return;
     }
     if (window_.full()) {
         window_.popFront();
     }
-    window_.pushBack(in.K_E, in.tau_E);
+    window_.pushBack(in.K_E, in.tau_E, in.q_dot);
+    windowCondition_ = lastCondition_;
     ++counters_.accepted;
-    if (window_.full()) {
+    if (window_.full() && windowCondition_ < options_.conditionThreshold) {
         // pinv(W) T = V diag(1/sigma) U^T T over the singular values above Eigen's rank threshold.
         const double threshold = sigma[0] * static_cast<double>(stackedRegressor_.rows()) *
                                  std::numeric_limits<double>::epsilon();
-        projected_.noalias() = svd_.matrixU().transpose() * stackedForce_;
-        for (Eigen::Index j = 0; j < ep; ++j) {
-            projected_[j] = sigma[j] > threshold && sigma[j] > 0.0 ? projected_[j] / sigma[j] : 0.0;
+        // A window with no information (all singular values zero) solves nothing: the estimate stays.
+        if (sigma[0] > 0.0) {
+            projected_.noalias() = svd_.matrixU().transpose() * stackedForce_;
+            for (Eigen::Index j = 0; j < ep; ++j) {
+                projected_[j] = sigma[j] > threshold && sigma[j] > 0.0 ? projected_[j] / sigma[j] : 0.0;
+            }
+            thetaNew_.noalias() = svd_.matrixV() * projected_;
         }
-        thetaNew_.noalias() = svd_.matrixV() * projected_;
         ++counters_.solves;
     }
 }

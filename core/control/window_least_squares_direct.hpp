@@ -21,12 +21,14 @@ public:
     EstimatorKind kind() const noexcept override { return EstimatorKind::WindowLeastSquaresDirect; }
     int parameterCount() const noexcept override { return static_cast<int>(thetaNew_.size()); }
     void reset(const ParameterVector& theta0) noexcept override;
+    void restart(const ParameterVector& theta) noexcept override;
     void step(const EstimatorInput& input) noexcept override;
     const ParameterVector& estimate() const noexcept override { return thetaNew_; }
     EstimatorCounters counters() const noexcept override { return counters_; }
 
     int windowCount() const noexcept { return window_.size(); }
     double lastCondition() const noexcept { return lastCondition_; }
+    double windowCondition() const noexcept { return windowCondition_; }
 
 private:
     WindowLeastSquaresOptions options_;
@@ -41,6 +43,7 @@ private:
     Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
     ParameterVector projected_;        // U^T T
     double lastCondition_ = 0.0;
+    double windowCondition_ = 0.0; // as WindowLeastSquares: the rule for EP > 1
     EstimatorCounters counters_;
 };
 

@@ -88,6 +88,10 @@ struct Friction {
     double coulomb = 0.0;            // N
     double viscous = 0.0;            // N s/m
     double smoothingVelocity = 0.0;  // v_eps (m/s)
+    // Standard deviations of the two coefficients (N, N s/m): the identification's, or what a
+    // calibration can vouch for; the leg-mass band carries them (core/control/estimate_band.hpp).
+    double coulombUncertainty = 0.0;
+    double viscousUncertainty = 0.0;
 
     bool operator==(const Friction&) const = default;
 };
@@ -141,6 +145,9 @@ struct RobotDescription {
     Gains paperGains;                   // the paper's experiments (section 4)
     Gains labGains;                     // the lab's later PD+G configuration
     Eigen::Vector4d homePose = Eigen::Vector4d::Zero(); // X = (x_m, z_m, theta, psi)
+    // The drives' watchdog (s): without a new command for longer, the drives are disabled and the
+    // brakes applied (the twin emulates it; on the robot the external watchdog of the heartbeat).
+    double watchdogTimeoutSeconds = 0.25;
     std::vector<RelevantParameter> relevantParameters;
     std::string source;                 // where the data come from (free text)
     std::vector<ProposedValue> proposed; // in file order

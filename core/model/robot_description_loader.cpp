@@ -374,11 +374,17 @@ Drive readDrive(const Node& node)
 
 Friction readFriction(const Node& node)
 {
-    node.requireKeys({"coulomb_n", "viscous_n_s_per_m", "smoothing_velocity_m_s"});
+    node.requireKeys({"coulomb_n", "viscous_n_s_per_m", "smoothing_velocity_m_s"}, {"coulomb_sd_n", "viscous_sd_n_s_per_m"});
     Friction f;
     f.coulomb = node.member("coulomb_n").nonNegative();
     f.viscous = node.member("viscous_n_s_per_m").nonNegative();
     f.smoothingVelocity = node.member("smoothing_velocity_m_s").positive();
+    if (const std::optional<Node> sd = node.optionalMember("coulomb_sd_n")) {
+        f.coulombUncertainty = sd->nonNegative();
+    }
+    if (const std::optional<Node> sd = node.optionalMember("viscous_sd_n_s_per_m")) {
+        f.viscousUncertainty = sd->nonNegative();
+    }
     return f;
 }
 
@@ -467,7 +473,7 @@ RobotDescription readDescription(const json::Value& document)
     }
     root.requireKeys({"format", "format_version", "name", "configuration", "source", "geometry", "bodies", "limits", "drives",
                       "friction", "gains", "home_pose", "proposed"},
-                     {"relevant_parameters"});
+                     {"relevant_parameters", "watchdog_timeout_s"});
     RobotDescription d;
     d.name = root.member("name").nonEmptyString();
     d.configuration = root.member("configuration").nonEmptyString();
@@ -492,6 +498,10 @@ RobotDescription readDescription(const json::Value& document)
     d.paperGains = readGains(gains.member("paper"));
     d.labGains = readGains(gains.member("lab"));
     d.homePose = vector4(root.member("home_pose"), &Node::number);
+    // Optional: descriptions recorded before it existed had the twin's fixed timeout of 0.25 s.
+    if (const std::optional<Node> watchdog = root.optionalMember("watchdog_timeout_s")) {
+        d.watchdogTimeoutSeconds = watchdog->inRange(0.001, 10.0);
+    }
     d.proposed = readProposed(root.member("proposed"), document);
 
     if (const std::optional<Node> relevant = root.optionalMember("relevant_parameters")) {
@@ -718,6 +728,10 @@ std::string robotDescriptionToJson(const RobotDescription& d)
         w.key("coulomb_n").value(f.coulomb);
         w.key("viscous_n_s_per_m").value(f.viscous);
         w.key("smoothing_velocity_m_s").value(f.smoothingVelocity);
+        if (f.coulombUncertainty > 0.0 || f.viscousUncertainty > 0.0) {
+            w.key("coulomb_sd_n").value(f.coulombUncertainty);
+            w.key("viscous_sd_n_s_per_m").value(f.viscousUncertainty);
+        }
         w.endObject();
     }
     w.endArray();
@@ -727,6 +741,7 @@ std::string robotDescriptionToJson(const RobotDescription& d)
     writeGains(w, "lab", d.labGains);
     w.endObject();
     w.key("home_pose").vector(d.homePose);
+    w.key("watchdog_timeout_s").value(d.watchdogTimeoutSeconds);
 
     w.key("proposed").beginObject();
     for (const ProposedValue& p : d.proposed) {

@@ -29,6 +29,22 @@ SafetyFault fromHardware(HardwareFault fault) noexcept
 bool positiveFinite(double v) { return v > 0.0 && std::isfinite(v); }
 bool nonNegativeFinite(double v) { return v >= 0.0 && std::isfinite(v); }
 
+// States in which the path or a stop ramp moves the reference: an interruption leaves the leg unguided.
+bool moving(SafetyState s) noexcept
+{
+    return s == SafetyState::Transferring || s == SafetyState::Running || s == SafetyState::Pausing ||
+           s == SafetyState::Stopping || s == SafetyState::EmergencyStopping;
+}
+
+// Raised cosine from 1 to 0 over T.
+double fade(double t, double T) noexcept
+{
+    if (!(T > 0.0) || t >= T) {
+        return 0.0;
+    }
+    return 0.5 + 0.5 * std::cos(3.14159265358979323846 * t / T);
+}
+
 } // namespace
 
 const char* safetyStateName(SafetyState state) noexcept
@@ -45,6 +61,7 @@ const char* safetyStateName(SafetyState state) noexcept
     case SafetyState::EmergencyStopped: return "emergency-stopped";
     case SafetyState::Fault: return "fault";
     case SafetyState::Completed: return "completed";
+    case SafetyState::Held: return "held";
     }
     return "unknown";
 }
@@ -60,7 +77,7 @@ const char* safetyFaultName(SafetyFault fault) noexcept
     case SafetyFault::CentralUJoint: return "central-u-joint";
     case SafetyFault::Singularity: return "singularity";
     case SafetyFault::ForceSaturation: return "force-saturation";
-    case SafetyFault::DeadlineMisses: return "deadline-misses";
+    case SafetyFault::Stall: return "stall";
     case SafetyFault::PoseLost: return "pose-lost";
     case SafetyFault::EncoderFault: return "encoder-fault";
     case SafetyFault::DriveFault: return "drive-fault";
@@ -80,7 +97,7 @@ const char* safetyCommandName(SafetyCommand command) noexcept
     case SafetyCommand::Resume: return "resume";
     case SafetyCommand::Stop: return "stop";
     case SafetyCommand::EmergencyStop: return "emergency-stop";
-    case SafetyCommand::Recover: return "recover";
+    case SafetyCommand::Acknowledge: return "acknowledge";
     }
     return "unknown";
 }
@@ -122,16 +139,21 @@ std::string describeSafetyEvent(const SafetyEvent& e)
             return e.index < 0 ? text + ": |det J| " + number(e.value) + " < " + number(e.limit)
                                : text + ": OTS angle " + number(e.value / trajectory::kDegree) + " deg < " +
                                      number(e.limit / trajectory::kDegree) + " deg";
-        case SafetyFault::DeadlineMisses:
-            return text + ": " + number(e.value) + " in a row";
+        case SafetyFault::Stall:
+            return text + ": the loop did not run for " + number(e.value * 1e3) + " ms, tolerable " +
+                   number(e.limit * 1e3) + " ms";
         default:
             return text;
         }
     }
     case SafetyEventCode::DrivesDisabled:
         return std::string("drives disabled after ") + safetyFaultName(e.fault) + ": the leg rests on the brakes";
-    case SafetyEventCode::ResetRequested:
-        return "estimator and controller reset";
+    case SafetyEventCode::StallTolerated:
+        return "the loop did not run for " + number(e.value * 1e3) + " ms (tolerable " + number(e.limit * 1e3) +
+               " ms): the exercise goes on";
+    case SafetyEventCode::Acknowledged:
+        return std::string("acknowledged ") + (e.fault == SafetyFault::None ? "emergency stop" : safetyFaultName(e.fault)) +
+               ": holding; resume re-plans from here";
     case SafetyEventCode::LimitWarning:
         return "close to a stroke or singularity limit";
     case SafetyEventCode::CommandRejected:
@@ -152,6 +174,7 @@ SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& desc
 {
     SupervisorSettings settings;
     settings.holdGains = description.paperGains;
+    settings.watchdogSeconds = description.watchdogTimeoutSeconds;
     return settings;
 }
 
@@ -160,7 +183,9 @@ SafetySupervisor::SafetySupervisor(const model::RobotDescription& description, c
 {
     const SupervisorSettings& s = settings;
     if (!positiveFinite(s.trackingErrorMax) || !nonNegativeFinite(s.strokeWarningMargin) ||
-        !(s.singularityWarningFactor >= 1.0) || s.maxConsecutiveDeadlineMisses < 1 || s.saturationTripTicks < 1 ||
+        !(s.singularityWarningFactor >= 1.0) || s.saturationTripTicks < 1 || !positiveFinite(s.unguidedDriftMax) ||
+        !positiveFinite(s.minimumTolerableInterruption) || !positiveFinite(s.watchdogSeconds) ||
+        !(2.0 * s.minimumTolerableInterruption <= s.watchdogSeconds) || !nonNegativeFinite(s.holdBlendSeconds) ||
         !nonNegativeFinite(s.stopDuration) || !nonNegativeFinite(s.pauseDuration) ||
         !nonNegativeFinite(s.emergencyStopDuration) || !nonNegativeFinite(s.resumeDuration) ||
         !positiveFinite(s.transferSpeed.linear) || !positiveFinite(s.transferSpeed.angular) ||
@@ -186,6 +211,23 @@ void SafetySupervisor::load(const trajectory::Trajectory& trajectory) noexcept
     fault_ = SafetyFault::None;
     idleHoldSet_ = false;
     lastStage_ = -1;
+    // The fastest any actuator moves on the path (sampled every 20 ms) or in a re-planned transfer.
+    double peak = settings_.transferSpeed.linear;
+    for (double t = 0.0; t <= trajectory.duration(); t += 0.02) {
+        const trajectory::TrajectorySample s = trajectory.sample(t);
+        const trajectory::ActuatorReference r = trajectory::actuatorReference(geometry_, s.pose, s.poseRate);
+        if (r.qDot.allFinite()) {
+            peak = std::max(peak, r.qDot.cwiseAbs().maxCoeff());
+        }
+    }
+    tolerableInterruption_ = std::clamp(settings_.unguidedDriftMax / peak, settings_.minimumTolerableInterruption,
+                                        0.5 * settings_.watchdogSeconds);
+}
+
+bool SafetySupervisor::holding(SafetyState s) noexcept
+{
+    return s == SafetyState::Idle || s == SafetyState::Paused || s == SafetyState::Stopped ||
+           s == SafetyState::EmergencyStopped || s == SafetyState::Completed || s == SafetyState::Held;
 }
 
 void SafetySupervisor::raise(const SafetyEvent& event) noexcept
@@ -227,13 +269,6 @@ bool SafetySupervisor::active() const noexcept
 void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measured) noexcept
 {
     const auto& s = settings_;
-    auto requestReset = [&] {
-        resetRequested_ = true;
-        SafetyEvent e;
-        e.code = SafetyEventCode::ResetRequested;
-        e.state = state_;
-        raise(e);
-    };
     switch (command) {
     case SafetyCommand::None:
         return;
@@ -247,8 +282,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         transferFrom(measured);
         idleHoldSet_ = false;
         lastStage_ = -1;
-        consecutiveMisses_ = saturatedTicks_ = 0;
-        requestReset();
+        saturatedTicks_ = 0;
+        unguided_ = 0.0;
         enter(SafetyState::Transferring);
         return;
     case SafetyCommand::Pause:
@@ -260,6 +295,19 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         enter(SafetyState::Pausing);
         return;
     case SafetyCommand::Resume: {
+        if (state_ == SafetyState::Held) {
+            // Moving again after a fault or an emergency stop: only from a pose still within its
+            // limits, with healthy drives, and always re-planned from where the robot is.
+            if (hardwareFaultActive_ || !measured.poseValid || trajectory_ == nullptr || !poseWithinLimits(measured)) {
+                reject(command);
+                return;
+            }
+            saturatedTicks_ = 0;
+            unguided_ = 0.0;
+            transferFrom(measured);
+            enter(SafetyState::Transferring);
+            return;
+        }
         if (state_ != SafetyState::Paused && state_ != SafetyState::Pausing) {
             reject(command);
             return;
@@ -275,6 +323,10 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         return;
     }
     case SafetyCommand::Stop:
+        if (state_ == SafetyState::Held) {
+            enter(SafetyState::Stopped);
+            return;
+        }
         if (!active()) {
             reject(command);
             return;
@@ -287,30 +339,43 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         if (active()) {
             player_.rampRate(0.0, s.emergencyStopDuration);
             enter(SafetyState::EmergencyStopping);
-        } else if (state_ == SafetyState::Idle || state_ == SafetyState::Stopped || state_ == SafetyState::Completed) {
+        } else if (state_ == SafetyState::Idle || state_ == SafetyState::Stopped || state_ == SafetyState::Completed ||
+                   state_ == SafetyState::Held) {
             enter(SafetyState::EmergencyStopped);
         }
         return;
-    case SafetyCommand::Recover:
-        if ((state_ != SafetyState::Fault && state_ != SafetyState::EmergencyStopped) || hardwareFaultActive_ ||
-            !measured.poseValid || trajectory_ == nullptr) {
-            reject(command);
+    case SafetyCommand::Acknowledge: {
+        // Acknowledging an alarm that is not a fault or an emergency stop changes nothing here.
+        if (state_ != SafetyState::Fault && state_ != SafetyState::EmergencyStopped) {
             return;
+        }
+        if (state_ == SafetyState::Fault && hardwareFaultActive_) {
+            reject(command); // the cause is still there: the drives stay off
+            return;
+        }
+        SafetyEvent e;
+        e.code = SafetyEventCode::Acknowledged;
+        e.fault = fault_;
+        e.state = SafetyState::Held;
+        if (state_ == SafetyState::Fault) {
+            // The controller takes over the hold where the supervisor's holds: at the measured pose.
+            player_.hold(measured.poseValid ? measured.pose : player_.reference().pose, measured.q);
         }
         fault_ = SafetyFault::None;
         drivesEnabled_ = true;
-        consecutiveMisses_ = saturatedTicks_ = 0;
-        transferFrom(measured);
-        requestReset();
-        enter(SafetyState::Transferring);
+        saturatedTicks_ = 0;
+        encoderTracked_ = false;
+        raise(e);
+        enter(SafetyState::Held);
         return;
+    }
     }
 }
 
 const Reference& SafetySupervisor::reference(SafetyCommand command, const MeasuredState& measured, double dt) noexcept
 {
     output_.eventCount = 0;
-    resetRequested_ = false;
+    latchedThisTick_ = false;
     dt_ = dt;
     if (state_ == SafetyState::Idle && !idleHoldSet_) {
         player_.hold(measured.pose, measured.q);
@@ -374,7 +439,15 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
     // Hold where the robot IS, never where a stale reference says it should be.
     player_.hold(measured.poseValid ? measured.pose : player_.reference().pose, measured.q);
     holdQ_ = measured.q;
+    // The previous tick's push beyond gravity (this tick's measurement may be what tripped).
+    holdPush_ = lastTau_ - lastGravity_;
+    if (!holdPush_.allFinite()) {
+        holdPush_.setZero();
+    }
+    holdElapsed_ = 0.0;
+    latchedThisTick_ = true;
     saturatedTicks_ = 0;
+    unguided_ = 0.0;
     encoderTracked_ = false;
     SafetyEvent e;
     e.code = SafetyEventCode::Fault;
@@ -385,12 +458,46 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
     e.state = SafetyState::Fault;
     raise(e);
     enter(SafetyState::Fault);
-    resetRequested_ = true;
-    SafetyEvent reset;
-    reset.code = SafetyEventCode::ResetRequested;
-    reset.state = SafetyState::Fault;
-    reset.fault = fault;
-    raise(reset);
+}
+
+bool SafetySupervisor::poseWithinLimits(const MeasuredState& m) const noexcept
+{
+    if (!m.poseValid || !m.q.allFinite() || !m.pose.allFinite()) {
+        return false;
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        const model::Interval& stroke = limits_.strokes[static_cast<std::size_t>(i)];
+        if (m.q(i) < stroke.min || m.q(i) > stroke.max) {
+            return false;
+        }
+    }
+    if (model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose)).violations != 0) {
+        return false;
+    }
+    const model::SingularityIndices singularity = model::singularityIndices(geometry_, limits_, m.pose);
+    return std::abs(singularity.determinant) >= limits_.determinantMin && singularity.otsAngleSmallest >= limits_.otsAngleMin;
+}
+
+bool SafetySupervisor::applyStallPolicy(const SupervisorInput& input) noexcept
+{
+    const double interruption = input.interruptionSeconds;
+    if (!(interruption > 0.0)) {
+        unguided_ = 0.0;
+        return false;
+    }
+    // Consecutive interruptions add up: the leg was unguided through all of them.
+    unguided_ += interruption;
+    if (state_ != SafetyState::Fault && moving(state_) && unguided_ >= tolerableInterruption_) {
+        latch(SafetyFault::Stall, -1, unguided_, tolerableInterruption_, input.measured);
+        return true;
+    }
+    SafetyEvent e;
+    e.code = SafetyEventCode::StallTolerated;
+    e.state = state_;
+    e.value = interruption;
+    e.limit = tolerableInterruption_;
+    raise(e);
+    return false;
 }
 
 SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept
@@ -506,7 +613,8 @@ ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const 
 {
     const MeasuredState& m = input.measured;
     ActuatorVector tau = input.gravity + settings_.holdGains.kp.cwiseProduct(holdQ_ - m.q) -
-                         settings_.holdGains.kd.cwiseProduct(m.qDot);
+                         settings_.holdGains.kd.cwiseProduct(m.qDot) +
+                         fade(holdElapsed_, settings_.holdBlendSeconds) * holdPush_;
     if (!tau.allFinite()) {
         // Without finite measurements the only hold left is the gravity compensation itself.
         tau = input.gravity.allFinite() ? input.gravity : ActuatorVector(ActuatorVector::Zero());
@@ -543,15 +651,10 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         raise(e);
     }
 
-    if (input.deadlineMissed) {
+    if (input.interruptionSeconds > 0.0) {
         flags |= telemetry::kFlagDeadlineMissed;
-        ++consecutiveMisses_;
-    } else {
-        consecutiveMisses_ = 0;
     }
-    if (state_ != SafetyState::Fault && consecutiveMisses_ >= settings_.maxConsecutiveDeadlineMisses) {
-        latch(SafetyFault::DeadlineMisses, -1, consecutiveMisses_, settings_.maxConsecutiveDeadlineMisses, m);
-    }
+    applyStallPolicy(input);
 
     if (state_ != SafetyState::Fault) {
         int index = -1;
@@ -580,6 +683,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     }
     if (state_ == SafetyState::Fault) {
         tau = drivesEnabled_ ? holdForces(input) : ActuatorVector(ActuatorVector::Zero());
+        holdElapsed_ += dt_;
     }
     ActuatorVector commanded = tau;
     const bool saturated = clamp(tau);
@@ -593,6 +697,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
             (commanded.cwiseAbs().cwiseQuotient(forceMax_)).maxCoeff(&worst);
             latch(SafetyFault::ForceSaturation, static_cast<int>(worst), std::abs(commanded(worst)), forceMax_(worst), m);
             tau = holdForces(input);
+            holdElapsed_ += dt_;
             clamp(tau);
         }
     }
@@ -605,15 +710,14 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     if (state_ == SafetyState::Fault) {
         flags |= telemetry::kFlagFault;
     }
-    const bool holdingState = state_ == SafetyState::Idle || state_ == SafetyState::Paused ||
-                              state_ == SafetyState::Stopped || state_ == SafetyState::EmergencyStopped ||
-                              state_ == SafetyState::Fault || state_ == SafetyState::Completed;
-    if (holdingState || out.reference.holding) {
+    if (holding(state_) || state_ == SafetyState::Fault || out.reference.holding) {
         flags |= telemetry::kFlagHold;
     }
     out.flags = flags;
     out.drivesEnabled = drivesEnabled_;
-    out.resetRequested = resetRequested_;
+    out.latched = latchedThisTick_;
+    lastTau_ = tau;
+    lastGravity_ = input.gravity;
     return out;
 }
 

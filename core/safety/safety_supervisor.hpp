@@ -11,14 +11,24 @@
 //   - Limits every tick: strokes, actuator speeds, the commanded force against the drive saturation
 //     (clamped; saturated for saturationTripTicks in a row is a fault), the tracking error, the
 //     Type II singularity indices (|det J|, OTS angle), the spherical-joint cones and the central U
-//     joint; missed deadlines are counted and several in a row is a fault; an encoder whose reading
-//     stands still while its drive's push beyond gravity keeps changing (a counter frozen without
-//     the backend noticing) is a fault.
+//     joint; an encoder whose reading stands still while its drive's push beyond gravity keeps
+//     changing (a counter frozen without the backend noticing) is a fault.
+//   - The stall policy (docs/safety.md): an interruption of the loop (the time between two ticks
+//     beyond one period) is measured by its length. While the path moves, the leg moves unguided
+//     for that long at up to the path's peak actuator speed; an interruption shorter than
+//     tolerableInterruption() (unguidedDriftMax at that speed, and at most half the drives'
+//     watchdog) is an event and the exercise goes on, a longer one (or several in a row that add up
+//     to it) is a controlled hold; the drives' watchdog acts only beyond that.
 //   - A fault latches: the reference is replaced by a hold at the MEASURED pose and the supervisor
-//     commands its own hold, tau = G + Kp (q_hold - q) - Kd q_dot (saturated), since the
-//     controller's and estimator's state is not trusted any more; it asks for their reset.
-//   - Recovery re-plans from the measured pose: a minimum-jerk transfer back to the path's pose at
-//     the time the fault stopped it, then the path ramps up from rest. It asks for a reset again.
+//     commands its own hold, tau = G + Kp (q_hold - q) - Kd q_dot (saturated), with G the gravity
+//     compensation of the estimate the controller trusted before the fault. The PD push of the
+//     last tick before the trip is blended out over holdBlendSeconds, so the applied force does not
+//     step when the hold takes over from the controller.
+//   - Acknowledge never moves the robot: a fault whose cause has gone (or an emergency stop) becomes
+//     Held, the robot held where it is by the controller. Resume from Held re-plans from the
+//     measured pose, after checking that the pose is still within its limits and the drives healthy:
+//     a minimum-jerk transfer back to the path's pose at the time the fault stopped it, then the
+//     path ramps up from rest. Nothing here resets the estimate: that is the therapist's own command.
 //
 // One tick of the worker: reference(command, measured, dt) before the control law (the reference to
 // track), tick(input) after it (the possibly replaced reference and tau, the flags, the events).
@@ -48,12 +58,13 @@ enum class SafetyState : std::uint8_t {
     Stopping,          // decelerating along the path to a stop
     Stopped,           // holding after a stop; start runs the exercise again from its start
     EmergencyStopping, // decelerating fast along the path
-    EmergencyStopped,  // holding after an emergency stop; recover continues
+    EmergencyStopped,  // holding after an emergency stop; acknowledge it to go on
     Fault,             // a latched fault: the supervisor's own hold, or the drives disabled
-    Completed          // the path ended: holding its end pose
+    Completed,         // the path ended: holding its end pose
+    Held               // an acknowledged fault or emergency stop: holding where it stopped; resume re-plans
 };
 
-enum class SafetyCommand : std::uint8_t { None, Start, Pause, Resume, Stop, EmergencyStop, Recover };
+enum class SafetyCommand : std::uint8_t { None, Start, Pause, Resume, Stop, EmergencyStop, Acknowledge };
 
 enum class SafetyFault : std::uint8_t {
     None,
@@ -64,7 +75,7 @@ enum class SafetyFault : std::uint8_t {
     CentralUJoint,   // value theta + q41 (rad)
     Singularity,     // value |det J| (index -1) or the smallest OTS angle (index: the pair, rad)
     ForceSaturation, // index: actuator; value the commanded force (N)
-    DeadlineMisses,  // value: the misses in a row
+    Stall,           // value: the loop's interruption (s), limit the tolerable one
     PoseLost,        // forward kinematics gave no pose
     EncoderFault,    // hardware: a counter froze, jumped or stopped answering
     DriveFault,      // hardware: a drive reported an error
@@ -80,10 +91,11 @@ enum class SafetyEventCode : std::uint8_t {
     StateChanged,    // state: the new state
     Fault,           // fault, index, value, limit
     DrivesDisabled,  // fault: the hardware fault; the leg rests on the brakes
-    ResetRequested,  // the estimator and the controller must reset their state
     LimitWarning,    // close to a stroke or singularity limit (once per approach)
     CommandRejected, // command: not allowed in this state (or the hardware is still faulted)
-    StageChanged     // index: the new stage
+    StageChanged,    // index: the new stage
+    StallTolerated,  // value: the loop's interruption (s), limit the tolerable one: the exercise goes on
+    Acknowledged     // fault: what was acknowledged (None for an emergency stop); now Held
 };
 
 struct SafetyEvent {
@@ -111,8 +123,16 @@ struct SupervisorSettings {
     double trackingErrorMax = 0.010;        // m: |q - q_ref| beyond this on any actuator trips
     double strokeWarningMargin = 0.005;     // m: closer than this to a stroke end warns
     double singularityWarningFactor = 1.5;  // warn below this times Limits::determinantMin / otsAngleMin
-    int maxConsecutiveDeadlineMisses = 3;   // "several in a row is a fault"
     int saturationTripTicks = 50;           // ticks in a row with a clamped command (0.5 s at 100 Hz)
+    // The stall policy: how far the leg may move unguided while the loop does not run (m), and the
+    // shortest tolerable interruption whatever the path's speed (s).
+    double unguidedDriftMax = 0.002;
+    double minimumTolerableInterruption = 0.02;
+    // The drives' watchdog (s, RobotDescription::watchdogTimeoutSeconds): the tolerable interruption
+    // stays below half of it, so that the software holds long before the drives cut out.
+    double watchdogSeconds = 0.25;
+    // s: the last PD push fades out of the fault hold over this time (raised cosine).
+    double holdBlendSeconds = 0.2;
     double stopDuration = 1.0;              // s, deceleration along the path of a stop
     double pauseDuration = 1.0;             // s, of a pause
     double emergencyStopDuration = 0.2;     // s, of an emergency stop
@@ -130,7 +150,7 @@ struct SupervisorSettings {
     double encoderFrozenForce = 2.0;        // N
 };
 
-// The defaults above with the description's paper gains for the hold.
+// The defaults above with the description's paper gains for the hold and its watchdog.
 SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& description);
 
 // The robot as measured this tick.
@@ -146,7 +166,9 @@ struct SupervisorInput {
     ActuatorVector tau = ActuatorVector::Zero();     // the controller's command (N)
     ActuatorVector gravity = ActuatorVector::Zero(); // the gravity compensation the controller believes at q (N)
     HardwareFault hardwareFault = HardwareFault::None;
-    bool deadlineMissed = false;                     // this tick started late
+    // How long the loop was interrupted before this tick (s): the time since the previous tick
+    // beyond one period, 0 for a tick on time.
+    double interruptionSeconds = 0.0;
 };
 
 struct SupervisorOutput {
@@ -156,7 +178,7 @@ struct SupervisorOutput {
     SafetyFault fault = SafetyFault::None;       // latched, None when none
     std::uint32_t flags = 0;                     // telemetry::SampleFlag bits
     bool drivesEnabled = true;
-    bool resetRequested = false;                 // reset the estimator and the controller before the next tick
+    bool latched = false;                        // a fault latched this tick
     std::array<SafetyEvent, kMaxSafetyEvents> events{};
     int eventCount = 0;
 };
@@ -179,6 +201,11 @@ public:
 
     SafetyState state() const noexcept { return state_; }
     SafetyFault fault() const noexcept { return fault_; }
+    // The longest interruption the exercise rides through (s), from the loaded path's peak speed.
+    double tolerableInterruption() const noexcept { return tolerableInterruption_; }
+    // Whether `state` holds the robot still on purpose (no path motion): commands that change
+    // nothing about motion, such as resetting the estimate, are allowed there.
+    static bool holding(SafetyState state) noexcept;
     const trajectory::TrajectoryPlayer& player() const noexcept { return player_; }
 
 private:
@@ -192,6 +219,10 @@ private:
     // The first limit the measured state violates; None when within all. Sets warning_.
     SafetyFault checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept;
     ActuatorVector holdForces(const SupervisorInput& input) const noexcept;
+    // The measured pose within strokes, cones, the central U joint and the singularity margins.
+    bool poseWithinLimits(const MeasuredState& measured) const noexcept;
+    // The stall policy for this tick's interruption; true when it latched the hold.
+    bool applyStallPolicy(const SupervisorInput& input) noexcept;
     bool clamp(ActuatorVector& tau) const noexcept;
     // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none trips.
     int frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept;
@@ -211,14 +242,20 @@ private:
     ActuatorVector holdQ_ = ActuatorVector::Zero();
     bool drivesEnabled_ = true;
     bool hardwareFaultActive_ = false;
-    bool resetRequested_ = false;
+    bool latchedThisTick_ = false;
     bool warning_ = false;
     bool warned_ = false;
     bool idleHoldSet_ = false;
     int lastStage_ = -1;
-    int consecutiveMisses_ = 0;
     int saturatedTicks_ = 0;
     double dt_ = 0.0; // s, this tick's period (from reference())
+    double tolerableInterruption_ = 0.0; // s
+    double unguided_ = 0.0;              // s of interruption in a row, while moving
+    // The fault hold's blend: the last tick's PD push, faded out over holdBlendSeconds.
+    ActuatorVector holdPush_ = ActuatorVector::Zero();
+    double holdElapsed_ = 0.0;
+    ActuatorVector lastTau_ = ActuatorVector::Zero();     // what the previous tick wrote (N)
+    ActuatorVector lastGravity_ = ActuatorVector::Zero(); // its gravity compensation (N)
     // Per actuator: the reading last seen to change, the push (tau - G) then, how long since (s).
     bool encoderTracked_ = false;
     ActuatorVector encoderQ_ = ActuatorVector::Zero();

@@ -16,7 +16,8 @@ enum SampleFlag : std::uint32_t {
     kFlagHold = 1u << 2,            // holding (pause, stop, payload change)
     kFlagFault = 1u << 3,           // a fault is latched
     kFlagDeadlineMissed = 1u << 4,  // this tick started late
-    kFlagEstimatorSolved = 1u << 5, // the estimator produced a new estimate this tick (WLS solve)
+    kFlagLearning = 1u << 5,        // the estimator learned from this tick (normal running, unclamped)
+    kFlagWeighing = 1u << 6,        // the tick belongs to the session's weighing phase (docs/leg-mass.md)
 };
 
 // One control tick, as the worker publishes it to the GUI and to the recorder (architecture.md,

@@ -203,6 +203,13 @@ void Trajectory::append(const PathSegment& path, TimeLawKind law, double duratio
     segments_.push_back(segment);
 }
 
+void Trajectory::appendTrajectory(const Trajectory& other)
+{
+    for (const Segment& s : other.segments_) {
+        append(s.path, s.law, s.duration, s.stage, s.repetition, s.holding);
+    }
+}
+
 void Trajectory::appendMove(const PathSegment& path, const SpeedLimits& limits, int stage, int repetition)
 {
     append(path, TimeLawKind::MinimumJerk, moveDuration(path, limits, kMinimumMoveDuration), stage, repetition, false);

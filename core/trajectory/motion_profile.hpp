@@ -172,6 +172,9 @@ public:
     // Appends a hold at the end pose. Throws std::invalid_argument for an empty trajectory or a
     // negative duration; a zero duration appends nothing.
     void appendHold(double duration, int stage, int repetition);
+    // Appends every segment of other, in order (its stages and repetitions kept); other must start
+    // where this one ends. Throws std::invalid_argument otherwise.
+    void appendTrajectory(const Trajectory& other);
 
     double duration() const noexcept;
     bool empty() const noexcept { return segments_.empty(); }

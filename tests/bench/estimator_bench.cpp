@@ -144,7 +144,8 @@ void runControlTick(benchmark::State& state)
         in.e = q[k] - q[k - 1] + Eigen::Vector4d::Constant(0.002);
         in.e_dot = (q[k] - q[k - 1]) / in.dt;
         in.q_dot = in.e_dot;
-        const ControlOutput& out = controller.tick(in);
+        const ControlOutput& out = controller.command(in);
+        controller.learn(out.tau_c, genu::control::Learning::Learn);
         benchmark::DoNotOptimize(out.tau_c.data());
         k = k + 1 == q.size() ? 1 : k + 1;
     }

@@ -123,7 +123,7 @@ TEST(RobotDescriptionLoader, BuiltinCf1HasRobotModelLimitsAndDrives)
     EXPECT_DOUBLE_EQ(d.labGains.kd[3], 17927.45);
     EXPECT_DOUBLE_EQ(d.homePose[1], 0.70);
     EXPECT_EQ(d.relevantParameters.size(), 8u);
-    ASSERT_EQ(d.proposed.size(), 6u);
+    ASSERT_EQ(d.proposed.size(), 7u);
     EXPECT_EQ(d.proposed[1].keyPath, "/drives/*/reflected_inertia_kg");
 }
 
@@ -280,7 +280,7 @@ TEST(RobotDescriptionLoader, AcceptsProposedPathsToElementsAndMembers)
 {
     const RobotDescription d =
         parseRobotDescription(mutated("\"/friction\"", "\"/bodies/*/com_m/2\": \"x\", \"/limits/strokes_m/3/1\": \"y\", \"/friction\""));
-    ASSERT_EQ(d.proposed.size(), 8u);
+    ASSERT_EQ(d.proposed.size(), 9u);
     EXPECT_EQ(d.proposed[3].keyPath, "/bodies/*/com_m/2");
 }
 

@@ -164,7 +164,7 @@ void runToTheFault(TwinLoop& rig)
 }
 
 // A hardware fault the backend reports: the drives are disabled (zero force, the twin on its
-// brakes), the record says so, and recovery is refused while the backend is still faulted.
+// brakes), the record says so, and acknowledging is refused while the backend is still faulted.
 void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected, RobotFault robotFault)
 {
     ASSERT_TRUE(rig.runUntilFault());
@@ -179,18 +179,27 @@ void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected,
     }
     EXPECT_TRUE(rig.robot().brakesApplied());
     EXPECT_EQ(rig.robot().appliedForce(), model::ActuatorVector::Zero());
-    rig.send(hardware::CommandType::ClearFault);
+    rig.send(hardware::CommandType::Acknowledge);
+    rig.send(hardware::CommandType::Resume);
     for (int k = 0; k < 10; ++k) {
         rig.tick();
     }
     EXPECT_EQ(rig.state(), SafetyState::Fault);
+    EXPECT_TRUE(rig.raised(EventCode::CommandRefused));
     EXPECT_EQ(rig.supervision().tau, model::ActuatorVector::Zero());
 }
 
-// A limit trip: the supervisor's own hold at the pose measured when it tripped,
-// tau = G + Kp (q_hold - q) - Kd q_dot (saturated) with the controller's gravity, drives enabled.
+// A limit trip: the supervisor's own hold at the pose measured when it tripped, and once the last
+// PD push has faded out, tau = G + Kp (q_hold - q) - Kd q_dot (saturated) with the controller's
+// gravity, drives enabled.
 void expectHoldAtTheTripPose(TwinLoop& rig, int ticks)
 {
+    const auto blendTicks = static_cast<int>(safety::defaultSupervisorSettings(rig.description()).holdBlendSeconds / kPeriod);
+    for (int k = 0; k <= blendTicks; ++k) {
+        rig.tick();
+        ASSERT_EQ(rig.state(), SafetyState::Fault);
+        EXPECT_TRUE(rig.supervision().drivesEnabled);
+    }
     const model::ActuatorVector holdQ = rig.supervision().reference.q;
     const model::Gains& gains = rig.description().paperGains;
     model::ActuatorVector forceMax;
@@ -220,7 +229,10 @@ void expectHoldAtTheTripPose(TwinLoop& rig, int ticks)
 void expectRecoveryWithoutAJump(TwinLoop& rig)
 {
     const double faultPathTime = rig.loop().supervisor().player().pathTime();
-    rig.send(hardware::CommandType::ClearFault);
+    rig.send(hardware::CommandType::Acknowledge);
+    rig.tick();
+    ASSERT_EQ(rig.state(), SafetyState::Held);
+    rig.send(hardware::CommandType::Resume);
     rig.tick();
     ASSERT_EQ(rig.state(), SafetyState::Transferring);
     EXPECT_LT((rig.supervision().reference.q - rig.measuredQ()).cwiseAbs().maxCoeff(), 2e-4);

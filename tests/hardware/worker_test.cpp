@@ -282,52 +282,49 @@ TEST(Worker, PassesTheHandlersEventsOnWithTheirTick)
     EXPECT_EQ(stageTicks, (std::vector<std::uint64_t>{0, 3, 6}));
 }
 
-TEST(Worker, SeveralConsecutiveLateTicksLatchADeadlineFault)
+TEST(Worker, LateTicksAreFlaggedAndCountedButLatchNothing)
+{
+    // What a stall leads to is the supervisor's stall policy: the worker only measures it.
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    delayTicks(handler, clock, 5, 8, kPeriodNs * 12 / 10);
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(12);
+    EXPECT_EQ(worker.statistics().missedDeadlines(), 3u);
+    EXPECT_EQ(worker.statistics().maxConsecutiveMisses(), 3u);
+    EXPECT_EQ(worker.faults(), 0u);
+    const auto samples = drainAll(worker.recordedSamples());
+    ASSERT_EQ(samples.size(), 12u);
+    EXPECT_NE(samples[5].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
+    EXPECT_EQ(samples[8].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
+    EXPECT_EQ(samples[7].flags & genu::telemetry::kFlagFault, 0u);
+}
+
+TEST(Worker, AnInjectedStallStopsTheLoopForItsLengthAndCountsItByElapsedTime)
 {
     FakeRobot robot;
     VirtualClock clock;
     RecordingHandler handler;
-    // Ticks 5 and 6 take 1.2 periods: two misses in a row, below the limit of three.
-    delayTicks(handler, clock, 5, 7, kPeriodNs * 12 / 10);
-    Worker worker(robot, clock, handler);
+    WorkerSettings settings;
+    settings.stalls[0] = {0.05, 0.2};
+    settings.stallCount = 1;
+    Worker worker(robot, clock, handler, settings);
     worker.begin();
     worker.runTicks(10);
-    EXPECT_EQ(worker.statistics().missedDeadlines(), 2u);
-    EXPECT_EQ(worker.statistics().maxConsecutiveMisses(), 2u);
-    EXPECT_EQ(worker.faults(), 0u);
-
-    // Ticks 20..22 late: the third miss in a row (tick 22) latches the fault; tick 23 is told.
-    handler.lateFrom = 20;
-    handler.lateUntil = 23;
-    worker.runTicks(14);
-    EXPECT_EQ(worker.faults(), kWorkerFaultDeadline);
-    EXPECT_EQ(handler.lastInput.tick, 23u);
-    EXPECT_EQ(handler.lastInput.faults, kWorkerFaultDeadline);
-
     const auto samples = drainAll(worker.recordedSamples());
-    ASSERT_EQ(samples.size(), 24u);
-    EXPECT_NE(samples[5].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
-    EXPECT_EQ(samples[7].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
-    EXPECT_NE(samples[22].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
-    EXPECT_EQ(samples[22].flags & genu::telemetry::kFlagFault, 0u);
-    EXPECT_NE(samples[23].flags & genu::telemetry::kFlagFault, 0u);
-    EXPECT_EQ(samples[23].flags & genu::telemetry::kFlagDeadlineMissed, 0u);
-
-    const std::vector<Event> faults = eventsOf(worker.events(), EventCode::DeadlineFault);
-    ASSERT_EQ(faults.size(), 1u);
-    EXPECT_EQ(faults[0].tick, 22u);
-    EXPECT_EQ(faults[0].priority, EventPriority::High);
-    EXPECT_EQ(faults[0].value, 3);
-
-    // Latched until cleared; once the ticks are on time again ClearFault releases it at once.
-    worker.runTicks(5);
-    EXPECT_EQ(worker.faults(), kWorkerFaultDeadline);
-    Command clear;
-    clear.type = CommandType::ClearFault;
-    worker.commands().push(clear);
-    worker.runTicks(1);
-    EXPECT_EQ(handler.lastInput.faults, 0u);
+    ASSERT_EQ(samples.size(), 10u);
+    // Tick 5 (released at 50 ms) started 200 ms late: the handler saw the gap, and the 20 periods
+    // it lasted are 20 missed deadlines (the late tick and 19 releases given up).
+    EXPECT_NEAR(samples[5].t, 0.05, 1e-12);
+    EXPECT_NEAR(samples[6].t, 0.25, 1e-12);
+    EXPECT_EQ(worker.statistics().missedDeadlines(), 20u);
+    EXPECT_EQ(worker.statistics().skippedReleases(), 19u);
     EXPECT_EQ(worker.faults(), 0u);
+    settings.stalls[1] = {0.01, 0.1}; // out of order
+    settings.stallCount = 2;
+    EXPECT_THROW(Worker(robot, clock, handler, settings), std::invalid_argument);
 }
 
 TEST(Worker, ATickLongerThanTwoPeriodsSkipsThePassedReleases)
@@ -346,8 +343,9 @@ TEST(Worker, ATickLongerThanTwoPeriodsSkipsThePassedReleases)
     ASSERT_EQ(samples.size(), 6u);
     EXPECT_DOUBLE_EQ(samples[4].t, 0.06);
     EXPECT_DOUBLE_EQ(samples[5].t, 0.07);
-    // Only tick 3 missed: tick 4 started 0.5 T after its (re-aligned) release and met its deadline.
-    EXPECT_EQ(worker.statistics().missedDeadlines(), 1u);
+    // Tick 3 missed and so did the two releases given up; tick 4 started 0.5 T after its
+    // (re-aligned) release and met its deadline.
+    EXPECT_EQ(worker.statistics().missedDeadlines(), 3u);
     EXPECT_EQ(worker.statistics().overruns(), 1u);
 }
 
@@ -425,9 +423,9 @@ TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
     EXPECT_EQ(robotFaults[0].tick, 4u);
     EXPECT_EQ(robotFaults[0].value, static_cast<std::int64_t>(RobotFault::DriveFault));
 
-    // ClearFault cannot release it while the robot still reports the fault.
+    // Acknowledge cannot release it while the robot still reports the fault.
     Command clear;
-    clear.type = CommandType::ClearFault;
+    clear.type = CommandType::Acknowledge;
     worker.commands().push(clear);
     worker.runTicks(1);
     EXPECT_EQ(worker.faults(), kWorkerFaultRobot);
@@ -508,7 +506,8 @@ TEST(Worker, RejectsAPeriodOutsideOneMillisecondToOneSecond)
     settings.recordingSeconds = 30.0;
     EXPECT_THROW(Worker(robot, clock, handler, settings), std::invalid_argument);
     settings.recordingSeconds = 60.0;
-    settings.maxConsecutiveMisses = 0;
+    settings.stalls[0] = {0.1, -1.0};
+    settings.stallCount = 1;
     EXPECT_THROW(Worker(robot, clock, handler, settings), std::invalid_argument);
 }
 

@@ -613,9 +613,11 @@ private:
             ADD_FAILURE() << step << ": the summary does not say the session was saved: " << text.toStdString();
             return std::nullopt;
         }
+        // Stopped within seconds: a leg still being weighed is not measured, and the summary says why.
         const QRegularExpressionMatch kg =
-            QRegularExpression(QStringLiteral("Leg mass \\(last estimate\\)</b></td><td>([0-9.]+) kg")).match(text);
-        EXPECT_TRUE(kg.hasMatch()) << step << ": the summary gives no leg mass: " << text.toStdString();
+            QRegularExpression(QStringLiteral("Leg mass</b></td><td>leg ([0-9.]+) kg")).match(text);
+        const bool notYet = text.contains(QStringLiteral("leg mass not measured: "));
+        EXPECT_TRUE(kg.hasMatch() || notYet) << step << ": the summary gives no leg mass and no reason: " << text.toStdString();
         if (kg.hasMatch()) {
             const double value = kg.captured(1).toDouble();
             EXPECT_TRUE(value >= 1.0 && value <= 30.0) << step << ": the summary's leg mass " << value << " kg is implausible";

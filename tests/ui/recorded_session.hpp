@@ -1,10 +1,11 @@
 #pragma once
 
 // A session recorded the way the session runner records it (repository row, SessionRecorder
-// thread, events, finish), with samples whose every value is known: CF1 moving slowly around its
-// home pose, the force exactly the gravity of a leg 1.5 kg heavier in Phi_1 than the model's
-// (so that a replayed estimator has something to find), the recorded estimate held at the model's
-// value, stage 0 for the first half and 1 after, at 100 Hz.
+// thread, events, finish), with samples whose every value is known (tests/support/recorded_samples:
+// the force exactly what the model needs with Phi_1 1.5 kg m above the model's, so that a replayed
+// estimator has something to find; the recorded estimate held at the model's value; 1 mm of
+// tracking error; stage 0 for the first half and 1 after, at 100 Hz), recorded before the leg was
+// weighed (no leg parameters in its estimator parameters).
 
 #include "core/control/reduced_model.hpp"
 #include "core/model/builtin_robot_description.hpp"
@@ -13,6 +14,7 @@
 #include "core/model/robot_description_loader.hpp"
 #include "database/clinic_database.hpp"
 #include "database/session_recorder.hpp"
+#include "tests/support/recorded_samples.hpp"
 #include "tests/support/vector_sample_source.hpp"
 
 #include <algorithm>
@@ -30,36 +32,15 @@ inline constexpr double kExtraFirstMoment = 1.5;
 inline std::vector<telemetry::Sample> recordedSamples(std::size_t count)
 {
     const model::RobotDescription robot = model::parseRobotDescription(model::builtinRobotDescriptionJson());
-    const control::ReducedModel reduced = control::ReducedModel::fromDescription(robot, 1);
-    std::vector<telemetry::Sample> samples(count);
-    for (std::size_t k = 0; k < count; ++k) {
-        const double t = static_cast<double>(k) / kRecordedRateHz;
-        model::Pose pose = robot.homePose;
-        pose[0] += 0.03 * std::sin(0.7 * t);
-        pose[1] += 0.02 * std::sin(0.5 * t + 1.0);
-        pose[2] += 0.2 * std::sin(0.9 * t);
-        pose[3] += 0.1 * std::sin(0.3 * t + 0.5);
-        control::EstimatedRegressor K_E(4, 1);
-        Eigen::Vector4d gNe;
-        reduced.split(model::gravityRegressor(robot.geometry, pose), K_E, gNe);
-        const Eigen::Vector4d tau = K_E * (reduced.initialEstimate()[0] + kExtraFirstMoment) + gNe;
-        const model::ActuatorVector q = model::actuatorLengths(robot.geometry, pose);
-        telemetry::Sample& s = samples[k];
-        s.tick = k;
-        s.t = t;
-        for (std::size_t i = 0; i < 4; ++i) {
-            const auto j = static_cast<Eigen::Index>(i);
-            s.pose[i] = pose[j];
-            s.tau[i] = tau[j];
-            s.q[i] = q[j];
-            s.e[i] = 0.001 * std::sin(t + static_cast<double>(i));
-            s.qRef[i] = q[j] - s.e[i];
-            s.qDot[i] = 0.01;
-        }
-        s.estimatedCount = 1;
-        s.thetaHat[0] = reduced.initialEstimate()[0];
+    RecordedSamplesOptions o;
+    o.extra = kExtraFirstMoment;
+    o.count = count;
+    o.rateHz = kRecordedRateHz;
+    o.trackingErrorM = 0.001;
+    o.twoStages = true;
+    std::vector<telemetry::Sample> samples = test::recordedSamples(robot, control::ReducedModel::fromDescription(robot, 1), o);
+    for (telemetry::Sample& s : samples) {
         s.sigma[0] = 0.01;
-        s.stage = k < count / 2 ? 0 : 1;
     }
     return samples;
 }

@@ -168,7 +168,9 @@ public:
         }
     }
     void acknowledge(std::uint32_t sequence) override { acknowledged.push_back(sequence); }
+    void resetEstimate() override { ++estimateResets; }
     void annotate(const std::string& text) override { notes.push_back(text); }
+    int estimateResets = 0;
 
     std::uint64_t produced() const
     {
@@ -215,6 +217,11 @@ public:
         s.loop.periodMs = 1000.0 / rateHz;
         s.loop.displayDropped = dropped;
         s.recording = true;
+        // Weighed once started: what the status row and the summary show.
+        if (started) {
+            s.legMassKg = 4.21;
+            s.legMassBandKg = 0.12;
+        }
         return s;
     }
     std::optional<std::int64_t> finish() override
@@ -433,7 +440,7 @@ TEST(SessionPage, AFinishedSessionShowsItsSummaryAndEmitsItsId)
     ASSERT_EQ(active.count(), 2);
     EXPECT_FALSE(active.at(1).at(0).toBool());
     EXPECT_TRUE(p.page->summaryLabel()->text().contains("#42"));
-    EXPECT_TRUE(p.page->summaryLabel()->text().contains("kg"));
+    EXPECT_TRUE(p.page->summaryLabel()->text().contains("leg 4.21 kg +- 0.12 kg (weighed)")) << p.page->summaryLabel()->text().toStdString();
 }
 
 // The page over the application's own adapters: a temporary clinic, the session runner, the twin.

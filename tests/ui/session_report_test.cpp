@@ -94,10 +94,31 @@ TEST_F(SessionReportTest, SummaryHasTheMetricsPerStageAndActuator)
     EXPECT_EQ(s.highAlarms, 1);
     // e_j = 1 mm sin(t + j): mean |e| over many periods is 2/pi mm.
     EXPECT_NEAR(s.maeMm[0], 2.0 / M_PI, 0.05);
+    // Recorded before the leg was weighed: its last estimate, named as such.
+    EXPECT_FALSE(s.legMassWeighed);
     ASSERT_TRUE(s.legMassKg.has_value());
     EXPECT_DOUBLE_EQ(*s.legMassKg, data.legMassScale.kilograms(data.samples.back().thetaHat[0]));
-    ASSERT_TRUE(s.legMassSigmaKg.has_value());
-    EXPECT_DOUBLE_EQ(*s.legMassSigmaKg, 0.01 / 0.25);
+    ASSERT_TRUE(s.legMassBandKg.has_value());
+    EXPECT_DOUBLE_EQ(*s.legMassBandKg, 1.96 * 0.01 / 0.25);
+    EXPECT_TRUE(legMassText(s).endsWith(QStringLiteral("(last estimate)"))) << legMassText(s).toStdString();
+}
+
+TEST_F(SessionReportTest, ALegNotMeasuredSaysSoWithItsReasonAndNoNumber)
+{
+    SessionReportData data = history_.reportData(sessionId_, {});
+    data.session.summary = R"json({"leg_mass_kg": null, "leg_mass_band_kg": null, "leg_mass_source": "stage 0 (set-up)",
+                              "leg_mass_reason": "the session ended before the leg was weighed"})json";
+    const SessionSummary s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_TRUE(s.legMassWeighed);
+    EXPECT_FALSE(s.legMassKg.has_value());
+    EXPECT_EQ(legMassText(s), QStringLiteral("not measured: the session ended before the leg was weighed"));
+    data.session.summary = R"json({"leg_mass_kg": 4.27, "leg_mass_band_kg": 0.15, "leg_mass_source": "stage 0 (warm-up)"})json";
+    const SessionSummary weighed = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(legMassText(weighed), QStringLiteral("4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)"));
+    // The report writes what the summary says.
+    const std::string path = clinic_.directory().file("not-measured.pdf");
+    data.session.summary = R"json({"leg_mass_kg": null, "leg_mass_source": "stage 0", "leg_mass_reason": "no motion"})json";
+    EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
 }
 
 } // namespace

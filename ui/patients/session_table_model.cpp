@@ -99,7 +99,7 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const
     case Estimator:
         return QString::fromStdString(s->estimator).toUpper();
     case LegMass:
-        return s->legMassKg ? locale.toString(*s->legMassKg, 'f', 2) : QString();
+        return s->legMassKg ? locale.toString(*s->legMassKg, 'f', 2) : tr("not measured");
     case TrackingError: {
         const auto e = trendPointOf(*s).trackingErrorMm;
         return e ? locale.toString(*e, 'f', 2) : QString();

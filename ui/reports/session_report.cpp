@@ -227,16 +227,12 @@ private:
     void summaryTables(const SessionSummary& summary)
     {
         heading(tr("Summary"));
-        QString legMass = tr("-");
-        if (summary.legMassKg) {
-            legMass = summary.legMassSigmaKg ? tr("%1 kg +- %2 kg").arg(number(*summary.legMassKg, 2), number(*summary.legMassSigmaKg, 2))
-                                             : tr("%1 kg").arg(number(*summary.legMassKg, 2));
-        }
+        const QString legMass = legMassText(summary);
         std::vector<QStringList> rows{
             {tr("Duration"), tr("%1 s").arg(number(summary.durationS, 1))},
             {tr("Samples"), QString::number(summary.samples)},
             {tr("Completed repetitions"), summary.repetitions ? QString::number(*summary.repetitions) : tr("not recorded")},
-            {tr("Final leg-mass estimate"), legMass},
+            {tr("Leg mass"), legMass},
             {tr("Alarms"), tr("%1 (%2 high priority)").arg(summary.alarms).arg(summary.highAlarms)},
             {tr("Saturated ticks"), QString::number(summary.saturatedSamples)},
         };

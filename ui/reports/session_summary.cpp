@@ -1,7 +1,9 @@
 #include "ui/reports/session_summary.hpp"
 
+#include "core/clinical/recorded_leg_mass.hpp"
 #include "core/metrics/tracking_metrics.hpp"
 
+#include <QCoreApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -25,6 +27,19 @@ std::optional<int> recordedRepetitions(const std::string& summaryJson)
 }
 
 } // namespace
+
+QString legMassText(const SessionSummary& s)
+{
+    const auto tr = [](const char* text) { return QCoreApplication::translate("genu::ui::SessionSummary", text); };
+    const auto kg = [](double v) { return QString::number(v, 'f', 2); };
+    if (!s.legMassKg) {
+        return s.legMassWeighed ? tr("not measured: %1").arg(QString::fromStdString(s.legMassNote)) : tr("not measured");
+    }
+    const QString value = s.legMassBandKg ? tr("%1 kg +- %2 kg (95 %)").arg(kg(*s.legMassKg), kg(*s.legMassBandKg))
+                                          : tr("%1 kg").arg(kg(*s.legMassKg));
+    return s.legMassWeighed ? tr("%1, weighed in %2").arg(value, QString::fromStdString(s.legMassNote))
+                            : tr("%1 (last estimate)").arg(value);
+}
 
 SessionSummary summariseSession(const clinical::SessionRecord& session, std::span<const clinical::SessionEvent> events,
                                 std::span<const telemetry::Sample> samples, const clinical::LegMassScale& scale)
@@ -75,12 +90,18 @@ SessionSummary summariseSession(const clinical::SessionRecord& session, std::spa
         out.stdMm[j] = 1000.0 * error[j].standardDeviation();
         out.rvN[j] = action[j].relativeVariation();
     }
+    const clinical::RecordedLegMass recorded = clinical::recordedLegMass(session.summary);
+    if (recorded.weighed) {
+        out.legMassWeighed = true;
+        out.legMassKg = recorded.massKg;
+        out.legMassBandKg = recorded.bandKg;
+        out.legMassNote = recorded.massKg ? recorded.source : recorded.reason;
+        return out;
+    }
     const telemetry::Sample& last = samples.back();
-    if (last.estimatedCount > 0) {
+    if (last.estimatedCount > 0 && last.sigma[0] > 0.0) {
         out.legMassKg = scale.kilograms(last.thetaHat[0]);
-        if (last.sigma[0] > 0.0) {
-            out.legMassSigmaKg = scale.kilogramsSigma(last.sigma[0]);
-        }
+        out.legMassBandKg = 1.96 * scale.kilogramsSigma(last.sigma[0]);
     }
     return out;
 }

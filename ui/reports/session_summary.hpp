@@ -3,16 +3,21 @@
 // What a finished session amounts to (clinical.md "After the session"; algorithms.md "Metrics"),
 // computed from its recorded samples and events so that the review page and the report agree:
 // duration, repetitions, tracking MAE per stage and actuator, RV of the control action per
-// actuator, the final leg-mass estimate with its uncertainty, alarms by priority.
+// actuator, the leg's mass as the session weighed it (core/clinical/recorded_leg_mass.hpp; for
+// sessions recorded before the leg was weighed, their last estimate, named as such), alarms by
+// priority.
 
 #include "core/clinical/leg_mass_scale.hpp"
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
 
+#include <QString>
+
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace genu::ui {
@@ -33,12 +38,18 @@ struct SessionSummary {
     std::array<double, 4> maeMm{};     // over the whole session (mm)
     std::array<double, 4> stdMm{};     // standard deviation of e_j (mm)
     std::array<double, 4> rvN{};       // RV of the control action tau_j (N)
-    std::optional<double> legMassKg;   // the last sample's estimate of Phi_1, in kg
-    std::optional<double> legMassSigmaKg;
+    std::optional<double> legMassKg;     // the leg's mass as measured (kg); empty: not measured
+    std::optional<double> legMassBandKg; // its 95 % half-width
+    bool legMassWeighed = false;         // from a weighing phase; false: an older session's last estimate
+    std::string legMassNote;             // where it was weighed, or why it was not measured
     int alarms = 0;                    // events of kind alarm
     int highAlarms = 0;                // of them, high priority
     std::uint64_t saturatedSamples = 0;
 };
+
+// "4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)", "not measured: <reason>", or for an
+// older session "4.31 kg +- 0.20 kg (last estimate)". Translated (context genu::ui::SessionSummary).
+QString legMassText(const SessionSummary& summary);
 
 SessionSummary summariseSession(const clinical::SessionRecord& session, std::span<const clinical::SessionEvent> events,
                                 std::span<const telemetry::Sample> samples, const clinical::LegMassScale& scale);

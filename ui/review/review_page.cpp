@@ -427,7 +427,7 @@ void ReviewPage::fillSessionTable()
                {QString::number(s.id), QString::fromStdString(s.patient),
                 tr("%1 v%2").arg(QString::fromStdString(s.protocol)).arg(s.protocolVersion),
                 QString::fromStdString(clinical::statusName(s.status)), QString::fromStdString(s.startedAt), QString::number(s.samples),
-                s.legMassKg ? tr("%1 kg").arg(number(*s.legMassKg, 2)) : tr("-")});
+                s.legMassKg ? tr("%1 kg").arg(number(*s.legMassKg, 2)) : tr("not measured")});
         sessions_->item(row, 0)->setData(Qt::UserRole, static_cast<qint64>(s.id));
         if (sessionId_ && *sessionId_ == s.id) {
             sessions_->selectRow(row);
@@ -487,11 +487,7 @@ void ReviewPage::showSession(qint64 sessionId)
 void ReviewPage::fillSummary()
 {
     const SessionSummary s = summariseSession(session_, events_, samples_, scale_);
-    QString legMass = tr("not estimated");
-    if (s.legMassKg) {
-        legMass = s.legMassSigmaKg ? tr("%1 kg +- %2 kg").arg(number(*s.legMassKg, 2), number(*s.legMassSigmaKg, 2))
-                                   : tr("%1 kg").arg(number(*s.legMassKg, 2));
-    }
+    const QString legMass = legMassText(s);
     auto perActuator = [](const std::array<double, 4>& v, int decimals) {
         return QStringLiteral("%1 / %2 / %3 / %4").arg(number(v[0], decimals), number(v[1], decimals), number(v[2], decimals),
                                                        number(v[3], decimals));
@@ -505,7 +501,7 @@ void ReviewPage::fillSummary()
         {tr("Completed repetitions"), s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
         {tr("Tracking MAE q13/q23/q33/q42"), tr("%1 mm").arg(perActuator(s.maeMm, 3))},
         {tr("RV of the control action q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.rvN, 3))},
-        {tr("Final leg-mass estimate"), legMass},
+        {tr("Leg mass"), legMass},
         {tr("Alarms"), tr("%1 (%2 high priority)").arg(s.alarms).arg(s.highAlarms)},
         {tr("Saturated ticks"), QString::number(s.saturatedSamples)},
     };

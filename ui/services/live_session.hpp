@@ -19,7 +19,9 @@
 
 namespace genu::ui {
 
-enum class LiveState { Idle, Running, Paused, Stopping, Holding, Faulted, Finished };
+// Holding: after an emergency stop; Faulted: after a fault, the supervisor holds; Held: either one
+// acknowledged, the robot held where it stopped until a resume (re-planned from there) or the end.
+enum class LiveState { Idle, Running, Paused, Stopping, Holding, Faulted, Held, Finished };
 enum class AlarmPriority { None, Low, Medium, High }; // IEC 60601-1-8 colours in the view
 
 enum class ClockMode {
@@ -76,6 +78,12 @@ struct LiveStatus {
     LoopHealth loop;
     bool recording = false;
     std::string recorderAlarm;     // empty while recording is healthy
+    // The leg's mass as the session weighs it (docs/leg-mass.md): weighing while the weighing phase
+    // runs, then the measurement and its 95 % band, or nothing when it was not measured.
+    bool weighing = false;
+    std::optional<double> legMassKg;
+    std::optional<double> legMassBandKg;
+    std::string legMassNote;       // after the session: why the leg was not measured
 };
 
 class LiveSession {
@@ -92,7 +100,12 @@ public:
     virtual void resume() = 0;
     virtual void stop() = 0;           // decelerate along the path, hold, finish
     virtual void emergencyStop() = 0;  // reaches the worker within one tick
+    // Acknowledges the alarm; a fault whose cause has gone, or an emergency stop, becomes Held.
+    // Never moves the robot.
     virtual void acknowledge(std::uint32_t sequence) = 0;
+    // The leg-mass estimate back to its prior (while paused or held only; the worker refuses it
+    // otherwise and says so in the events).
+    virtual void resetEstimate() = 0;
     virtual void annotate(const std::string& text) = 0; // an event marker at the current time
 
     // GUI thread, once per frame: the samples that arrived since the last call, oldest first, at

@@ -46,13 +46,30 @@ QString stateName(LiveState state)
     case LiveState::Stopping:
         return SessionPage::tr("stopping");
     case LiveState::Holding:
-        return SessionPage::tr("holding");
+        return SessionPage::tr("emergency stop: holding; acknowledge the alarm");
     case LiveState::Faulted:
-        return SessionPage::tr("fault: holding");
+        return SessionPage::tr("fault: holding; acknowledge the alarm");
+    case LiveState::Held:
+        return SessionPage::tr("held: resume re-plans from here, or end the session");
     case LiveState::Finished:
         return SessionPage::tr("finished");
     }
     return {};
+}
+
+// What the session knows of the leg's mass: being weighed, weighed, or (after it) not measured.
+QString legMassStatus(const LiveStatus& s)
+{
+    if (s.legMassKg) {
+        return SessionPage::tr("leg %1 kg +- %2 kg (weighed)").arg(*s.legMassKg, 0, 'f', 2).arg(s.legMassBandKg.value_or(0.0), 0, 'f', 2);
+    }
+    if (s.weighing) {
+        return SessionPage::tr("weighing the leg");
+    }
+    if (!s.legMassNote.empty()) {
+        return SessionPage::tr("leg mass not measured: %1").arg(QString::fromStdString(s.legMassNote));
+    }
+    return SessionPage::tr("leg mass not measured");
 }
 
 QString priorityName(AlarmPriority priority)
@@ -262,6 +279,8 @@ QWidget* SessionPage::buildLive()
     progress_->setRange(0, 1000);
     progress_->setTextVisible(false);
     estimatorLabel_ = new QLabel(view);
+    legMassLabel_ = new QLabel(view);
+    legMassLabel_->setObjectName(QStringLiteral("legMassLabel"));
     recordingLabel_ = new QLabel(view);
     loopLabel_ = new QLabel(view);
 
@@ -270,6 +289,7 @@ QWidget* SessionPage::buildLive()
     statusRow->addWidget(progressLabel_);
     statusRow->addWidget(progress_, 1);
     statusRow->addWidget(estimatorLabel_);
+    statusRow->addWidget(legMassLabel_);
     statusRow->addWidget(recordingLabel_);
 
     alarm_ = new AlarmBanner(view);
@@ -285,6 +305,8 @@ QWidget* SessionPage::buildLive()
     pauseButton_ = new QPushButton(tr("&Pause"), view);
     pauseButton_->setToolTip(tr("Controlled hold where the robot is"));
     resumeButton_ = new QPushButton(tr("&Resume"), view);
+    resetEstimateButton_ = new QPushButton(tr("Reset leg &estimate"), view);
+    resetEstimateButton_->setToolTip(tr("Back to the expected leg mass (while paused or held); the estimator learns again"));
     stopButton_ = new QPushButton(tr("&Stop"), view);
     stopButton_->setToolTip(tr("Decelerates along the path, holds, and ends the session"));
     endButton_ = new QPushButton(tr("&End session"), view);
@@ -301,6 +323,15 @@ QWidget* SessionPage::buildLive()
     connect(resumeButton_, &QPushButton::clicked, this, [this] {
         live_.resume();
         logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("resumed by the therapist"));
+    });
+    connect(resetEstimateButton_, &QPushButton::clicked, this, [this] {
+        try {
+            live_.resetEstimate();
+        } catch (const ServiceError& error) {
+            showMessage(QString::fromUtf8(error.what()));
+            return;
+        }
+        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("leg estimate reset by the therapist"));
     });
     connect(stopButton_, &QPushButton::clicked, this, [this] {
         live_.stop();
@@ -323,6 +354,7 @@ QWidget* SessionPage::buildLive()
     auto* controls = new QHBoxLayout;
     controls->addWidget(pauseButton_);
     controls->addWidget(resumeButton_);
+    controls->addWidget(resetEstimateButton_);
     controls->addWidget(stopButton_);
     controls->addWidget(endButton_);
     controls->addSpacing(fontMetrics().averageCharWidth() * 4);
@@ -702,11 +734,14 @@ void SessionPage::takeFrame()
 void SessionPage::updateControls(LiveState state)
 {
     pauseButton_->setEnabled(state == LiveState::Running);
-    resumeButton_->setEnabled(state == LiveState::Paused);
-    stopButton_->setEnabled(state == LiveState::Running || state == LiveState::Paused || state == LiveState::Holding);
+    // After a fault or an emergency stop the alarm's acknowledgement comes first (it never moves the
+    // robot); only then does resume move it again.
+    resumeButton_->setEnabled(state == LiveState::Paused || state == LiveState::Held);
+    resetEstimateButton_->setEnabled(state == LiveState::Paused || state == LiveState::Held);
+    stopButton_->setEnabled(state == LiveState::Running || state == LiveState::Paused || state == LiveState::Held);
     // Idle while a session is active: the worker is no longer running (at rest): end it from here.
-    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding || state == LiveState::Finished ||
-                           state == LiveState::Idle);
+    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding || state == LiveState::Held ||
+                           state == LiveState::Finished || state == LiveState::Idle);
 }
 
 void SessionPage::updateStatus(const LiveStatus& status)
@@ -723,6 +758,7 @@ void SessionPage::updateStatus(const LiveStatus& status)
     progress_->setValue(total > 0.0 ? static_cast<int>(std::lround(1000.0 * status.elapsedS / total)) : 0);
     estimatorLabel_->setText(tr("estimator %1").arg(QString::fromStdString(status.estimator).toUpper()));
     estimatorLabel_->setToolTip(QString::fromStdString(status.estimatorReason));
+    legMassLabel_->setText(legMassStatus(status));
     if (running_.rehearsal) {
         recordingLabel_->setText(tr("rehearsal (not recorded)"));
     } else if (!status.recorderAlarm.empty()) {
@@ -763,9 +799,15 @@ void SessionPage::endSession()
     for (const LiveEvent& event : live_.takeEvents()) {
         logLine(event.t, event.priority, QString::fromStdString(event.text));
     }
-    const LiveStatus status = live_.status();
+    LiveStatus status = live_.status();
     try {
         finishedId_ = live_.finish();
+        // What the finished session says of the leg (measured, or why not) comes with its summary.
+        const LiveStatus finished = live_.status();
+        status.weighing = false;
+        status.legMassKg = finished.legMassKg;
+        status.legMassBandKg = finished.legMassBandKg;
+        status.legMassNote = finished.legMassNote;
     } catch (const ServiceError& error) {
         showMessage(QString::fromUtf8(error.what()));
     }
@@ -793,11 +835,7 @@ void SessionPage::showSummary(const LiveStatus& status)
     row(tr("Ended"), stateName(status.state));
     row(tr("Duration"), tr("%1 s").arg(status.elapsedS, 0, 'f', 1));
     row(tr("Estimator"), QString::fromStdString(status.estimator).toUpper());
-    if (lastSample_ && lastSample_->estimatedCount > 0) {
-        row(tr("Leg mass (last estimate)"), tr("%1 kg +- %2 kg (95 %)")
-                                                 .arg(status.legMass.kilograms(lastSample_->thetaHat[0]), 0, 'f', 2)
-                                                 .arg(1.96 * status.legMass.kilogramsSigma(lastSample_->sigma[0]), 0, 'f', 2));
-    }
+    row(tr("Leg mass"), legMassStatus(status));
     if (summarySamples_ > 0) {
         QStringList rms;
         QStringList peaks;

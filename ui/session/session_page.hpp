@@ -82,6 +82,7 @@ public:
     QPushButton* startButton() const noexcept { return startButton_; }
     QPushButton* pauseButton() const noexcept { return pauseButton_; }
     QPushButton* resumeButton() const noexcept { return resumeButton_; }
+    QPushButton* resetEstimateButton() const noexcept { return resetEstimateButton_; }
     QPushButton* stopButton() const noexcept { return stopButton_; }
     QPushButton* endButton() const noexcept { return endButton_; }
     QPushButton* emergencyStopButton() const noexcept { return emergencyButton_; }
@@ -155,11 +156,13 @@ private:
     QLabel* progressLabel_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* estimatorLabel_ = nullptr;
+    QLabel* legMassLabel_ = nullptr;
     QLabel* recordingLabel_ = nullptr;
     QLabel* loopLabel_ = nullptr;
     AlarmBanner* alarm_ = nullptr;
     QPushButton* pauseButton_ = nullptr;
     QPushButton* resumeButton_ = nullptr;
+    QPushButton* resetEstimateButton_ = nullptr;
     QPushButton* stopButton_ = nullptr;
     QPushButton* endButton_ = nullptr;
     QLineEdit* noteEdit_ = nullptr;

@@ -173,6 +173,13 @@ public:
             with([ep](AdaptiveEstimatorOptions& o) { o.gamma0 = -Eigen::MatrixXd::Identity(ep, ep); }),
             with([ep](AdaptiveEstimatorOptions& o) { o.gamma0 = Eigen::MatrixXd::Identity(ep + 1, ep + 1); }),
             with([](AdaptiveEstimatorOptions& o) { o.theta0 = Eigen::VectorXd(); }),
+            with([ep](AdaptiveEstimatorOptions& o) { o.lower = Eigen::VectorXd::Constant(ep + 1, -1.0); }),
+            with([ep](AdaptiveEstimatorOptions& o) { o.lower = Eigen::VectorXd::Constant(ep, 2.0); }), // theta0 = 1 below it
+            with([ep](AdaptiveEstimatorOptions& o) {
+                o.lower = Eigen::VectorXd::Constant(ep, 0.0);
+                o.upper = Eigen::VectorXd::Constant(ep, -1.0);
+            }),
+            with([](AdaptiveEstimatorOptions& o) { o.maxStepSeconds = 0.0; }),
         };
     }
     void step(const EstimatorInput& in) override { adaptive_.step(in); }
@@ -213,6 +220,7 @@ public:
         s.kp = Eigen::Vector4d::Constant(5800.0);
         s.kd = Eigen::Vector4d::Constant(400.0);
         s.forceLimit = Eigen::Vector4d::Constant(1e6);
+        s.frictionZoneSpeed = 0.0; // the streams' slow ticks teach, as a bare estimator's do
         return s;
     }
 
@@ -247,6 +255,9 @@ public:
             with([](ControlSettings& s) { s.gainTransitionSeconds = -1.0; }),
             with([](ControlSettings& s) { s.friction[0].smoothingVelocity = -1.0; }),
             with([](ControlSettings& s) { s.frictionLaw = model::FrictionLaw::Smooth; }),
+            with([](ControlSettings& s) { s.frictionZoneSpeed = -1.0; }),
+            with([](ControlSettings& s) { s.trustHorizonSeconds = std::nan(""); }),
+            with([](ControlSettings& s) { s.estimateBlendSeconds = -0.1; }),
             [this, ep] {
                 std::vector<model::RelevantParameter> set = relevantSet();
                 set.resize(static_cast<std::size_t>(ep));
@@ -270,25 +281,28 @@ public:
         input_.e_dot = in.e_dot;
         input_.q_dot = in.q_dot;
         input_.dt = in.dt;
-        const ControlOutput& out = controller_->tick(input_);
+        // One tick of normal running: the command reaches the drives unchanged and teaches.
+        const ControlOutput& out = controller_->command(input_);
+        controller_->learn(out.tau_c, Learning::Learn);
         correction_ = out.tau_PD;
         tau_c_ = out.tau_c;
-        // The command must be exactly the PD part plus K_rel [theta_hat; theta_NE].
-        RelevantRegressor K_rel;
-        model_->relevantRegressor(input_.K_G, K_rel);
-        gravityMismatch_ = std::max(gravityMismatch_, (out.gravity - K_rel * phiBefore_).cwiseAbs().maxCoeff());
-        phiBefore_ = controller_->relevantEstimate();
+        // The command must be exactly the PD part plus K_E theta_hat + G_NE with the estimate it had.
+        EstimatedRegressor K_E;
+        Eigen::Vector4d G_NE;
+        model_->split(input_.K_G, K_E, G_NE);
+        gravityMismatch_ = std::max(gravityMismatch_, (out.gravity - K_E * thetaBefore_ - G_NE).cwiseAbs().maxCoeff());
+        thetaBefore_ = controller_->estimate();
     }
-    ParameterVector estimate() const override { return controller_->relevantEstimate().head(rls_.parameterCount()); }
+    ParameterVector estimate() const override { return controller_->estimate(); }
     Eigen::Vector4d correction() const override { return correction_; }
     Eigen::VectorXd outputs() const override
     {
-        Eigen::VectorXd all(4 + controller_->relevantEstimate().size());
-        all << tau_c_, controller_->relevantEstimate();
+        Eigen::VectorXd all(4 + 2 * controller_->estimate().size());
+        all << tau_c_, controller_->estimate(), controller_->uncertainty();
         return all;
     }
     double gravityMismatch() const { return gravityMismatch_; }
-    void startChecks() { phiBefore_ = controller_->relevantEstimate(); gravityMismatch_ = 0.0; }
+    void startChecks() { thetaBefore_ = controller_->estimate(); gravityMismatch_ = 0.0; }
 
 private:
     std::unique_ptr<ReducedModel> model_;
@@ -297,7 +311,7 @@ private:
     ControlInput input_;
     Eigen::Vector4d correction_ = Eigen::Vector4d::Zero();
     Eigen::Vector4d tau_c_ = Eigen::Vector4d::Zero();
-    ParameterVector phiBefore_;
+    ParameterVector thetaBefore_;
     double gravityMismatch_ = 0.0;
 };
 
@@ -355,6 +369,29 @@ TEST_P(EstimatorConformance, ZeroErrorAndExactModelGiveNoCorrection)
         if (auto* c = dynamic_cast<ControllerSubject*>(subject.get())) {
             EXPECT_LT(c->gravityMismatch(), 1e-9);
         }
+    }
+}
+
+TEST_P(EstimatorConformance, ASampleWithoutInformationNeverMovesTheEstimate)
+{
+    // A zero regressor (the friction zone on every actuator, a motionless platform): no estimator
+    // may step its estimate for it, least of all to zero (a step in the gravity compensation).
+    for (const int ep : kParameterCounts) {
+        auto subject = makeSubject(GetParam());
+        const ParameterVector truth = test::trueParameters(ep);
+        subject->configure(Eigen::VectorXd(truth));
+        test::StreamOptions o;
+        o.parameterCount = ep;
+        o.ticks = 900;
+        const test::Stream stream = test::makeStream(o);
+        for (EstimatorInput in : stream.inputs) {
+            in.K_E.setZero();
+            in.tau_E.setZero();
+            in.e.setZero();
+            in.e_dot.setZero();
+            subject->step(in);
+        }
+        EXPECT_EQ(subject->estimate(), truth) << "EP = " << ep;
     }
 }
 

@@ -165,14 +165,64 @@ TEST(RecursiveLeastSquares, CovarianceStaysSymmetricPositiveDefiniteOverHoursAt1
     EXPECT_TRUE(rls.uncertainty().allFinite());
 }
 
-TEST(RecursiveLeastSquares, UncertaintyIsTheSquareRootOfTheCovarianceDiagonal)
+TEST(RecursiveLeastSquares, TheBandComesFromTheDataNotFromTheConfiguredNoise)
 {
-    RecursiveLeastSquares rls;
-    RecursiveLeastSquaresOptions o = options(Eigen::VectorXd::Zero(2));
-    o.initialCovariance = Eigen::Vector2d(4e-6, 9e-6).asDiagonal();
-    rls.configure(o);
-    EXPECT_NEAR(rls.uncertainty()[0], 2e-3, 1e-15);
-    EXPECT_NEAR(rls.uncertainty()[1], 3e-3, 1e-15);
+    // Sigma is the recursion's covariance for V = 0.01 N^2: it says a few grams whatever the data.
+    // The band follows the residuals: four times the noise, four times the band; and it covers the
+    // truth on noisy streams.
+    double band[2] = {0.0, 0.0};
+    double configured = 0.0; // sqrt(Sigma_00) at the end of the 0.5 N runs
+    int covered = 0;
+    const int seeds = 12;
+    for (int run = 0; run < 2; ++run) {
+        for (int seed = 1; seed <= seeds; ++seed) {
+            test::StreamOptions s;
+            s.parameterCount = 2;
+            s.ticks = 10000; // long enough for theta0's pull (Sigma0 = 1e-5 I, forgotten at 0.999) to fade
+            s.noise = run == 0 ? 0.5 : 2.0;
+            s.seed = static_cast<unsigned>(seed);
+            const test::Stream stream = test::makeStream(s);
+            RecursiveLeastSquares rls;
+            rls.configure(options(Eigen::VectorXd::Zero(2)));
+            EXPECT_EQ(rls.uncertainty().size(), 0); // nothing learned yet
+            for (const EstimatorInput& in : stream.inputs) {
+                rls.step(in);
+            }
+            ASSERT_EQ(rls.uncertainty().size(), 2);
+            band[run] += rls.uncertainty()[0] / seeds;
+            if (run == 0) {
+                configured += std::sqrt(rls.covariance()(0, 0)) / seeds;
+            }
+            covered += std::abs(rls.estimate()[0] - stream.truth.back()[0]) <= 1.96 * rls.uncertainty()[0] ? 1 : 0;
+        }
+    }
+    EXPECT_NEAR(band[1] / band[0], 4.0, 0.8);
+    EXPECT_GE(covered, static_cast<int>(0.9 * 2 * seeds));
+    // V = 0.01 N^2 configures a tenth of a newton of noise; the data have 0.5 N.
+    EXPECT_GT(band[0], 3.0 * configured);
+}
+
+TEST(RecursiveLeastSquares, AFrictionUncertaintyWidensTheBand)
+{
+    test::StreamOptions s;
+    s.parameterCount = 1;
+    s.ticks = 2000;
+    s.noise = 0.2;
+    const test::Stream stream = test::makeStream(s);
+    RecursiveLeastSquaresOptions o = options(Eigen::VectorXd::Zero(1));
+    RecursiveLeastSquares plain;
+    plain.configure(o);
+    o.friction.coulomb = Eigen::Vector4d::Constant(1.0);
+    RecursiveLeastSquares withFriction;
+    withFriction.configure(o);
+    o.friction.coulomb[0] = -1.0;
+    RecursiveLeastSquares bad;
+    EXPECT_THROW(bad.configure(o), std::invalid_argument);
+    for (const EstimatorInput& in : stream.inputs) {
+        plain.step(in);
+        withFriction.step(in);
+    }
+    EXPECT_GT(withFriction.uncertainty()[0], plain.uncertainty()[0]);
 }
 
 } // namespace

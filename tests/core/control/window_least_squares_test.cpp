@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 
 namespace genu::control {
@@ -167,7 +169,39 @@ TEST(WindowLeastSquares, ReachesTheTrueParametersOnExactData)
     }
 }
 
-TEST(WindowLeastSquares, UncertaintyIsTheStandardErrorOfTheWindowsFit)
+// The band of estimate_band.hpp computed here from its definition, over the S samples of the window.
+Eigen::VectorXd expectedBand(const std::vector<EstimatorInput>& window, const FrictionUncertainty& friction)
+{
+    const Eigen::Index ep = window.front().K_E.cols();
+    const auto rows = static_cast<Eigen::Index>(4 * window.size());
+    Eigen::MatrixXd W(rows, ep);
+    Eigen::VectorXd T(rows);
+    for (std::size_t i = 0; i < window.size(); ++i) {
+        W.middleRows(4 * static_cast<Eigen::Index>(i), 4) = window[i].K_E;
+        T.segment(4 * static_cast<Eigen::Index>(i), 4) = window[i].tau_E;
+    }
+    const Eigen::MatrixXd inverse = (W.transpose() * W).inverse();
+    const Eigen::VectorXd theta = inverse * W.transpose() * T;
+    const Eigen::VectorXd r = T - W * theta;
+    double lag = 0.0;
+    for (Eigen::Index k = 4; k < rows; ++k) {
+        lag += r[k] * r[k - 4];
+    }
+    const double rho = std::clamp(lag / r.squaredNorm(), 0.0, kMaximumResidualCorrelation);
+    const double variance = r.squaredNorm() / static_cast<double>(rows - ep) * (1.0 + rho) / (1.0 - rho);
+    Eigen::VectorXd band = variance * inverse.diagonal();
+    for (int i = 0; i < 4; ++i) {
+        Eigen::VectorXd c = Eigen::VectorXd::Zero(ep), v = Eigen::VectorXd::Zero(ep);
+        for (const EstimatorInput& in : window) {
+            c += (in.q_dot[i] > 0 ? 1.0 : -1.0) * in.K_E.row(i).transpose();
+            v += in.q_dot[i] * in.K_E.row(i).transpose();
+        }
+        band += (friction.coulomb[i] * inverse * c).cwiseAbs2() + (friction.viscous[i] * inverse * v).cwiseAbs2();
+    }
+    return band.cwiseSqrt();
+}
+
+TEST(WindowLeastSquares, TheBandIsTheWindowsResidualAndFrictionUncertaintyByTheirDefinition)
 {
     for (const int ep : {1, 2, 4}) {
         SCOPED_TRACE("EP = " + std::to_string(ep));
@@ -177,8 +211,11 @@ TEST(WindowLeastSquares, UncertaintyIsTheStandardErrorOfTheWindowsFit)
         s.noise = 0.5; // N on tau_E
         const test::Stream stream = test::makeStream(s);
         const int window = 100;
+        WindowLeastSquaresOptions o = options(ep, window);
+        o.friction.coulomb = Eigen::Vector4d(0.5, 0.5, 0.5, 3.0);
+        o.friction.viscous = Eigen::Vector4d(10.0, 10.0, 10.0, 150.0);
         WindowLeastSquares wls;
-        wls.configure(options(ep, window));
+        wls.configure(o);
         EXPECT_EQ(wls.uncertainty().size(), 0); // no solution yet
         for (const EstimatorInput& in : stream.inputs) {
             wls.step(in);
@@ -186,29 +223,73 @@ TEST(WindowLeastSquares, UncertaintyIsTheStandardErrorOfTheWindowsFit)
         // Every sample of this stream enters the window, so it holds the last S of them.
         ASSERT_EQ(wls.counters().accepted, wls.counters().steps);
         ASSERT_GT(wls.counters().solves, 0u);
-        const Eigen::Index rows = 4 * window;
-        Eigen::MatrixXd W(rows, ep);
-        Eigen::VectorXd T(rows);
-        for (int i = 0; i < window; ++i) {
-            const EstimatorInput& in = stream.inputs[stream.inputs.size() - static_cast<std::size_t>(window - i)];
-            W.middleRows(4 * i, 4) = in.K_E;
-            T.segment(4 * i, 4) = in.tau_E;
-        }
-        const Eigen::MatrixXd inverse = (W.transpose() * W).inverse();
-        const Eigen::VectorXd theta = inverse * W.transpose() * T;
-        const double variance = (T - W * theta).squaredNorm() / static_cast<double>(rows - ep);
-        const Eigen::VectorXd expected = (variance * inverse.diagonal()).cwiseSqrt();
+        const std::vector<EstimatorInput> last(stream.inputs.end() - window, stream.inputs.end());
+        const Eigen::VectorXd expected = expectedBand(last, o.friction);
         ASSERT_EQ(wls.uncertainty().size(), ep);
         for (int j = 0; j < ep; ++j) {
             EXPECT_NEAR(wls.uncertainty()[j], expected[j], 1e-6 * expected[j]) << j;
-            // With only the noise as error, the truth lies within a few standard errors.
-            EXPECT_LT(std::abs(wls.estimate()[j] - stream.truth.back()[j]), 5.0 * wls.uncertainty()[j]) << j;
+            // With only the noise as error, the truth lies within a few standard deviations.
+            EXPECT_LT(std::abs(wls.estimate()[j] - stream.truth.back()[j]), 3.0 * wls.uncertainty()[j]) << j;
         }
-        // The residual's scale is the noise's: 0.5 N per row.
-        EXPECT_NEAR(std::sqrt(variance), 0.5, 0.1);
         wls.reset(Eigen::VectorXd::Zero(ep));
         EXPECT_EQ(wls.uncertainty().size(), 0);
     }
+}
+
+TEST(WindowLeastSquares, TheFrictionTermCoversACoulombErrorOfOneStandardDeviation)
+{
+    // The window's samples all move one way: a Coulomb coefficient off by its standard deviation
+    // biases the fit, and the band must be at least that bias.
+    test::StreamOptions s;
+    s.parameterCount = 1;
+    s.ticks = 600;
+    test::Stream stream = test::makeStream(s);
+    const double coulombError = 3.0; // N on actuator 4
+    for (EstimatorInput& in : stream.inputs) {
+        in.q_dot[3] = 0.02;
+        in.tau_E[3] += coulombError;
+    }
+    WindowLeastSquaresOptions o = options(1, 200);
+    WindowLeastSquares withFriction;
+    o.friction.coulomb[3] = coulombError;
+    withFriction.configure(o);
+    WindowLeastSquares without;
+    o.friction.coulomb[3] = 0.0;
+    without.configure(o);
+    for (const EstimatorInput& in : stream.inputs) {
+        withFriction.step(in);
+        without.step(in);
+    }
+    const double bias = std::abs(withFriction.estimate()[0] - stream.truth.back()[0]);
+    ASSERT_GT(bias, 0.05);
+    EXPECT_GT(withFriction.uncertainty()[0], without.uncertainty()[0]);
+    EXPECT_GE(1.96 * withFriction.uncertainty()[0], bias * 0.999); // the band covers it
+}
+
+TEST(WindowLeastSquares, AutocorrelatedResidualsWidenTheBand)
+{
+    test::StreamOptions s;
+    s.parameterCount = 2;
+    s.ticks = 600;
+    test::Stream white = test::makeStream(s);
+    test::Stream smooth = white;
+    std::mt19937 random(7);
+    std::normal_distribution<double> gaussian(0.0, 0.5);
+    double drift = 0.0;
+    for (std::size_t k = 0; k < white.inputs.size(); ++k) {
+        white.inputs[k].tau_E[0] += gaussian(random);
+        drift = 0.98 * drift + 0.1 * gaussian(random); // AR(1), rho 0.98
+        smooth.inputs[k].tau_E[0] += drift;
+    }
+    WindowLeastSquares a, b;
+    a.configure(options(2, 200));
+    b.configure(options(2, 200));
+    for (std::size_t k = 0; k < white.inputs.size(); ++k) {
+        a.step(white.inputs[k]);
+        b.step(smooth.inputs[k]);
+    }
+    // The smooth residual is smaller sample by sample, yet the band is wider: fewer independent samples.
+    EXPECT_GT(b.uncertainty()[0], a.uncertainty()[0]);
 }
 
 EstimatorInput movingSample(double error, double speed)

@@ -97,8 +97,9 @@ TEST(SafetySupervisorDynamics, SuddenPushTripsAndTheHoldKeepsThePlatformWhereItW
     }
     EXPECT_GT(m.pose(1), 0.6); // still well above the base: the platform did not sag or fall
     EXPECT_EQ(last.reference.q, holdQ);
-    // Recovery re-plans from there and finishes the exercise without a fault.
-    const SupervisorOutput& recovering = loop.tick(SafetyCommand::Recover);
+    // Acknowledged, it holds there; resume re-plans from there and finishes the exercise without a fault.
+    ASSERT_EQ(loop.tick(SafetyCommand::Acknowledge).state, SafetyState::Held);
+    const SupervisorOutput& recovering = loop.tick(SafetyCommand::Resume);
     EXPECT_EQ(recovering.state, SafetyState::Transferring);
     SafetyState state = SafetyState::Transferring;
     for (int k = 0; k < 3000 && state != SafetyState::Completed; ++k) {

@@ -23,18 +23,27 @@ namespace telemetry = genu::telemetry;
 const Pose kHome(0.0, 0.70, 0.0, 0.0);
 const Pose kFar(0.06, 0.70, 0.0, 0.0);
 
+// The defaults without the hold's blend of the last PD push, so that hold forces are exactly
+// G + Kp (q_hold - q) - Kd q_dot (the blend has its own test).
+SupervisorSettings unblended(const genu::model::RobotDescription& d)
+{
+    SupervisorSettings s = defaultSupervisorSettings(d);
+    s.holdBlendSeconds = 0.0;
+    return s;
+}
+
 // The supervisor with a robot that follows its reference one tick late (what a well-tuned controller
 // on a healthy robot does), a PD+G controller, and switches to inject faults.
 struct Rig {
     genu::model::RobotDescription d = genu::model::defaultRobotDescription();
     genu::model::GravityParameters phi = genu::model::gravityParameters(d.bodies);
     Trajectory trajectory;
-    SafetySupervisor supervisor{d, defaultSupervisorSettings(d)};
+    SafetySupervisor supervisor{d, unblended(d)};
     MeasuredState measured;
     double dt = 0.01;
     bool follow = true;            // the robot follows; false: the encoders freeze
     HardwareFault hardware = HardwareFault::None;
-    bool missDeadline = false;
+    double interruption = 0.0; // s the loop did not run before the next tick
     ActuatorVector tauOverride = ActuatorVector::Constant(NAN);
     ActuatorVector lastTau = ActuatorVector::Zero();
     ActuatorVector lastGravity = ActuatorVector::Zero();
@@ -43,7 +52,10 @@ struct Rig {
 
     Rig() : Rig(genu::model::defaultRobotDescription()) {}
 
-    explicit Rig(genu::model::RobotDescription description) : d(std::move(description))
+    explicit Rig(genu::model::RobotDescription description) : Rig(description, unblended(description)) {}
+
+    Rig(genu::model::RobotDescription description, const SupervisorSettings& settings)
+        : d(std::move(description)), supervisor(d, settings)
     {
         trajectory.appendMove(PathSegment::line(kHome, kFar), {}, 0, 0);
         trajectory.appendHold(1.0, 0, 0);
@@ -71,7 +83,7 @@ struct Rig {
             in.tau = tauOverride;
         }
         in.hardwareFault = hardware;
-        in.deadlineMissed = missDeadline;
+        in.interruptionSeconds = interruption;
         lastGravity = in.gravity;
         lastMeasuredQ = measured.q;
         lastMeasuredQDot = measured.qDot;
@@ -141,7 +153,6 @@ TEST(SafetySupervisor, RunsAProtocolToCompletionThroughTransferAndStages)
     Rig rig;
     const SupervisorOutput& first = rig.step(SafetyCommand::Start);
     EXPECT_EQ(first.state, SafetyState::Transferring);
-    EXPECT_TRUE(first.resetRequested);
     EXPECT_TRUE(rig.runUntil(SafetyState::Running));
     int stageChanges = 0;
     for (int k = 0; k < 5000 && rig.supervisor.state() != SafetyState::Completed; ++k) {
@@ -222,9 +233,20 @@ TEST(SafetySupervisor, EmergencyStopActsOnTheSameTickStopsFastAndHolds)
     EXPECT_EQ(held.reference.qDot.norm(), 0.0);
     EXPECT_TRUE(held.drivesEnabled);
     EXPECT_GT(rig.lastTau.norm(), 10.0); // holding the leg, not dropping it
-    // Resume is not enough after an emergency stop; recover re-plans and continues.
+    // Resume alone is refused after an emergency stop; acknowledging holds without moving, and
+    // only then does resume re-plan and continue.
     EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Resume), SafetyEventCode::CommandRejected));
-    EXPECT_EQ(rig.step(SafetyCommand::Recover).state, SafetyState::Transferring);
+    const ActuatorVector before = rig.measured.q;
+    const SupervisorOutput& acknowledged = rig.step(SafetyCommand::Acknowledge);
+    EXPECT_EQ(acknowledged.state, SafetyState::Held);
+    EXPECT_TRUE(hasEvent(acknowledged, SafetyEventCode::Acknowledged));
+    for (int k = 0; k < 100; ++k) {
+        const SupervisorOutput& holding = rig.step();
+        ASSERT_EQ(holding.state, SafetyState::Held);
+        ASSERT_EQ(holding.reference.qDot.norm(), 0.0);
+        ASSERT_LT((holding.reference.q - before).cwiseAbs().maxCoeff(), 1e-12);
+    }
+    EXPECT_EQ(rig.step(SafetyCommand::Resume).state, SafetyState::Transferring);
     EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
 }
 
@@ -244,7 +266,7 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndHoldsAtTheMeasuredPos
     // the tracking error reaches its limit.
     EXPECT_EQ(out->fault, SafetyFault::EncoderFrozen);
     EXPECT_TRUE(hasEvent(*out, SafetyEventCode::Fault, SafetyFault::EncoderFrozen));
-    EXPECT_TRUE(out->resetRequested);
+    EXPECT_TRUE(out->latched);
     EXPECT_NE(out->flags & telemetry::kFlagFault, 0u);
     EXPECT_TRUE(out->drivesEnabled);
     // No jump to the stale reference: the hold is the measured pose.
@@ -329,16 +351,20 @@ TEST(SafetySupervisor, DriveFaultDisablesTheDrivesAndSaysSo)
     EXPECT_TRUE(hasEvent(out, SafetyEventCode::DrivesDisabled, SafetyFault::DriveFault));
     EXPECT_FALSE(out.drivesEnabled);
     EXPECT_EQ(out.tau.norm(), 0.0);
-    // While the backend is faulted, recovery is refused; once it is healthy, recovery re-plans.
-    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Recover), SafetyEventCode::CommandRejected));
+    // While the backend is faulted, the acknowledgement is refused and resume too; once it is
+    // healthy, acknowledging enables the drives into a hold and resume re-plans.
+    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Acknowledge), SafetyEventCode::CommandRejected));
+    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Resume), SafetyEventCode::CommandRejected));
     EXPECT_EQ(rig.supervisor.state(), SafetyState::Fault);
     rig.hardware = HardwareFault::None;
     rig.step();
-    const SupervisorOutput& recovered = rig.step(SafetyCommand::Recover);
+    const SupervisorOutput& acknowledged = rig.step(SafetyCommand::Acknowledge);
+    EXPECT_EQ(acknowledged.state, SafetyState::Held);
+    EXPECT_TRUE(acknowledged.drivesEnabled);
+    EXPECT_EQ(acknowledged.fault, SafetyFault::None);
+    EXPECT_EQ(acknowledged.reference.qDot.norm(), 0.0);
+    const SupervisorOutput& recovered = rig.step(SafetyCommand::Resume);
     EXPECT_EQ(recovered.state, SafetyState::Transferring);
-    EXPECT_TRUE(recovered.drivesEnabled);
-    EXPECT_TRUE(recovered.resetRequested);
-    EXPECT_EQ(recovered.fault, SafetyFault::None);
     EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
 }
 
@@ -372,24 +398,94 @@ TEST(SafetySupervisor, SuddenExternalForceTripsTheTrackingErrorAndHolds)
     expectHoldForces(rig, rig.lastMeasuredQ);
 }
 
-TEST(SafetySupervisor, SeveralDeadlineMissesInARowAreAFault)
+TEST(SafetySupervisor, TheTolerableInterruptionFollowsThePathsSpeedAndTheWatchdog)
+{
+    Rig rig;
+    // The rig's path moves at the clinical 20 mm/s: 2 mm of unguided drift take 0.1 s, under half
+    // of the 0.25 s watchdog.
+    const double peak = 0.020;
+    EXPECT_NEAR(rig.supervisor.tolerableInterruption(), 0.002 / peak, 0.03);
+    EXPECT_LE(rig.supervisor.tolerableInterruption(), 0.5 * rig.d.watchdogTimeoutSeconds);
+    genu::model::RobotDescription quickWatchdog = genu::model::defaultRobotDescription();
+    quickWatchdog.watchdogTimeoutSeconds = 0.06;
+    Rig strict(quickWatchdog);
+    EXPECT_DOUBLE_EQ(strict.supervisor.tolerableInterruption(), 0.03);
+}
+
+TEST(SafetySupervisor, AShortStallIsAnEventAndTheExerciseGoesOn)
 {
     Rig rig;
     rig.startAndRunFor(1.0);
-    rig.missDeadline = true;
-    const SupervisorOutput& one = rig.step();
-    EXPECT_NE(one.flags & telemetry::kFlagDeadlineMissed, 0u);
-    EXPECT_EQ(one.state, SafetyState::Running);
-    rig.missDeadline = false;
-    rig.step(); // a good tick in between: the count restarts
-    rig.missDeadline = true;
-    rig.step();
-    EXPECT_EQ(rig.step().state, SafetyState::Running);
-    const SupervisorOutput& third = rig.step();
-    EXPECT_EQ(third.state, SafetyState::Fault);
-    EXPECT_EQ(third.fault, SafetyFault::DeadlineMisses);
-    EXPECT_EQ(third.reference.q, rig.lastMeasuredQ);
+    ASSERT_EQ(rig.supervisor.state(), SafetyState::Running);
+    for (const double stall : {0.02, 0.06}) {
+        rig.interruption = stall;
+        const SupervisorOutput& out = rig.step();
+        EXPECT_NE(out.flags & telemetry::kFlagDeadlineMissed, 0u);
+        EXPECT_EQ(out.state, SafetyState::Running) << stall;
+        EXPECT_TRUE(hasEvent(out, SafetyEventCode::StallTolerated)) << stall;
+        EXPECT_DOUBLE_EQ(out.events[0].value, stall);
+        rig.interruption = 0.0;
+        rig.step(); // on time again: the unguided time starts from zero
+    }
+}
+
+TEST(SafetySupervisor, ALongStallOrShortOnesThatAddUpAreAControlledHold)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.interruption = 0.2;
+    const SupervisorOutput& out = rig.step();
+    EXPECT_EQ(out.state, SafetyState::Fault);
+    EXPECT_EQ(out.fault, SafetyFault::Stall);
+    EXPECT_TRUE(out.drivesEnabled); // a hold, not the watchdog's cut
+    EXPECT_EQ(out.reference.q, rig.lastMeasuredQ);
     expectHoldForces(rig, rig.lastMeasuredQ);
+
+    Rig repeated;
+    repeated.startAndRunFor(1.0);
+    repeated.interruption = 0.04;
+    EXPECT_EQ(repeated.step().state, SafetyState::Running);
+    EXPECT_EQ(repeated.step().state, SafetyState::Running);
+    EXPECT_EQ(repeated.step().fault, SafetyFault::Stall); // 120 ms unguided in a row
+}
+
+TEST(SafetySupervisor, AStallWhileHoldingStillIsOnlyAnEvent)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.step(SafetyCommand::Pause);
+    ASSERT_TRUE(rig.runUntil(SafetyState::Paused));
+    rig.interruption = 0.2;
+    const SupervisorOutput& out = rig.step();
+    EXPECT_EQ(out.state, SafetyState::Paused);
+    EXPECT_TRUE(hasEvent(out, SafetyEventCode::StallTolerated));
+}
+
+TEST(SafetySupervisor, TheFaultHoldFadesTheLastPushOutInsteadOfSteppingTheForce)
+{
+    const genu::model::RobotDescription d = genu::model::defaultRobotDescription();
+    Rig rig(d, defaultSupervisorSettings(d)); // with the 0.2 s blend
+    rig.startAndRunFor(1.0);
+    // A push holds q13 8 mm off its reference, against the PD: 46 N of push in the command.
+    rig.follow = false;
+    for (int k = 0; k < 8; ++k) {
+        rig.measured.q(0) -= 0.001;
+        rig.step();
+    }
+    ASSERT_EQ(rig.supervisor.state(), SafetyState::Running);
+    const ActuatorVector before = rig.lastTau;
+    rig.measured.q(0) -= 0.003; // 11 mm: the tracking error trips
+    ASSERT_EQ(rig.step().fault, SafetyFault::TrackingError);
+    double largestStep = (rig.lastTau - before).cwiseAbs().maxCoeff();
+    ActuatorVector previous = rig.lastTau;
+    for (int k = 0; k < 40; ++k) {
+        rig.step();
+        largestStep = std::max(largestStep, (rig.lastTau - previous).cwiseAbs().maxCoeff());
+        previous = rig.lastTau;
+    }
+    // Without the blend the hold at the measured pose would drop the PD's 60 N in one tick.
+    EXPECT_LT(largestStep, 10.0);
+    expectHoldForces(rig, rig.lastMeasuredQ); // faded out: the plain hold
 }
 
 TEST(SafetySupervisor, StrokeViolationIsAFault)
@@ -462,10 +558,10 @@ TEST(SafetySupervisor, RecoveryReplansFromTheMeasuredPoseWithoutAJump)
     }
     const ActuatorVector before = rig.measured.q;
     const double faultPathTime = rig.supervisor.player().pathTime();
-    const SupervisorOutput& first = rig.step(SafetyCommand::Recover);
+    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Resume), SafetyEventCode::CommandRejected)); // acknowledge first
+    ASSERT_EQ(rig.step(SafetyCommand::Acknowledge).state, SafetyState::Held);
+    const SupervisorOutput& first = rig.step(SafetyCommand::Resume);
     EXPECT_EQ(first.state, SafetyState::Transferring);
-    EXPECT_TRUE(first.resetRequested);
-    EXPECT_TRUE(hasEvent(first, SafetyEventCode::ResetRequested));
     EXPECT_LT((first.reference.q - before).cwiseAbs().maxCoeff(), 1e-5); // starts from where the robot is
     ActuatorVector previous = first.reference.q;
     double largestStep = 0.0;
@@ -518,12 +614,18 @@ TEST(SafetySupervisor, TicksDoNotAllocate)
     for (int k = 0; k < 50; ++k) {
         rig.step();
     }
-    rig.step(SafetyCommand::Recover);
+    rig.step(SafetyCommand::Acknowledge);
+    rig.step(SafetyCommand::Resume);
     rig.hardware = HardwareFault::Encoder;
     rig.step();
     rig.hardware = HardwareFault::None;
     rig.step();
-    rig.step(SafetyCommand::Recover);
+    rig.step(SafetyCommand::Acknowledge);
+    rig.interruption = 0.03;
+    rig.step(SafetyCommand::Resume);
+    rig.interruption = 0.3;
+    rig.step();
+    rig.interruption = 0.0;
     for (int k = 0; k < 100; ++k) {
         rig.step();
     }

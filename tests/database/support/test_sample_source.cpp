@@ -59,7 +59,7 @@ telemetry::Sample makeSample(std::uint64_t tick, double rateHz)
     s.sigma[0] = 0.01 / (1.0 + t);
     s.sigma[1] = 0.02;
     s.stage = static_cast<std::int32_t>(tick / 1000);
-    s.flags = (tick % 97 == 0) ? telemetry::kFlagEstimatorSolved : 0u;
+    s.flags = (tick % 97 == 0) ? telemetry::kFlagLearning : 0u;
     return s;
 }
 
