@@ -27,8 +27,9 @@ if(GENU_SANITIZE)
   target_link_options(genu_warnings INTERFACE -fsanitize=${GENU_SANITIZE})
 endif()
 
-# The real-time path must not allocate: Eigen reports any allocation made while a test forbids it.
-add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)
+# The real-time path must not allocate: the tests count every allocation, Eigen's included
+# (tests/support/allocation_guard.hpp). Not EIGEN_RUNTIME_NO_MALLOC: NDEBUG compiles its check out,
+# and where it survives it aborts instead of counting.
 
 add_subdirectory(core)
 # Layers arrive one issue at a time; each has its own CMakeLists.txt.

@@ -5,6 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <future>
 
@@ -94,6 +96,7 @@ std::vector<telemetry::Sample> SessionRecorder::unwritten() const
 
 void SessionRecorder::run(std::promise<void>& started)
 {
+    pthread_setname_np(pthread_self(), kRecorderThreadName);
     try {
         connection_ = std::make_unique<Connection>(settings_, OpenMode::Existing);
     } catch (...) {

@@ -19,6 +19,9 @@ namespace genu::database {
 
 class Connection;
 
+// The recorder thread's name, as `top -H`, perf and gdb show it (at most 15 bytes on Linux).
+inline constexpr char kRecorderThreadName[] = "genu-rec";
+
 struct RecorderOptions {
     // How often the ring is drained; a killed process loses at most about one period of samples
     // (architecture.md: 100-500 ms; the bound promised to the clinic is one second).

@@ -189,6 +189,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     controller_.learn(out.tau, learn ? control::Learning::Learn : control::Learning::Freeze);
     lastControl_ = controller_.lastOutput();
     output.tau = out.tau;
+    output.disableDrives = !out.drivesEnabled;
+    output.disableReason = static_cast<std::int64_t>(out.fault);
 
     telemetry::Sample& s = output.sample;
     const trajectory::Reference& tracked = out.reference;
@@ -218,7 +220,13 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         const safety::SafetyEvent& e = out.events[static_cast<std::size_t>(i)];
         switch (e.code) {
         case safety::SafetyEventCode::StageChanged: output.raise(EventCode::StageChanged, e.index); break;
-        case safety::SafetyEventCode::Fault: output.raise(EventCode::SafetyLimit, static_cast<std::int64_t>(e.fault)); break;
+        case safety::SafetyEventCode::Fault:
+            output.raise(EventCode::SafetyLimit, static_cast<std::int64_t>(e.fault));
+            if (e.fault == safety::SafetyFault::Stall) {
+                // The stall's length for the record, at the priority of the hold it led to.
+                output.raise(EventCode::LoopStall, EventPriority::High, std::llround(e.value * 1e6), 0);
+            }
+            break;
         case safety::SafetyEventCode::StallTolerated:
             output.raise(EventCode::LoopStall, static_cast<std::int64_t>(std::llround(e.value * 1e6)));
             break;

@@ -11,6 +11,7 @@ const char* eventCodeName(EventCode code) noexcept
     case EventCode::RecordingRecovered: return "recording-recovered";
     case EventCode::RecordingLost: return "recording-lost";
     case EventCode::RobotFault: return "robot-fault";
+    case EventCode::DrivesDisabled: return "drives-disabled";
     case EventCode::SafetyLimit: return "safety-limit";
     case EventCode::LoopStall: return "loop-stall";
     case EventCode::Acknowledged: return "acknowledged";
@@ -44,6 +45,7 @@ EventPriority defaultPriority(EventCode code) noexcept
     case EventCode::SafetyLimit: return EventPriority::Medium;
     case EventCode::RecordingLost:
     case EventCode::RobotFault: return EventPriority::High;
+    case EventCode::DrivesDisabled: return EventPriority::High;
     }
     return EventPriority::High;
 }

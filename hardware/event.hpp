@@ -25,6 +25,7 @@ enum class EventCode : std::uint16_t {
     Acknowledged,         // a fault or emergency stop was acknowledged; holding (value: the SafetyFault, 0: e-stop)
     CommandRefused,       // a command the state does not allow (value: CommandType | SafetyState << 8)
     EstimateReset,        // the leg estimate went back to its prior (the therapist's command)
+    DrivesDisabled,       // the supervisor turned the drives off, brakes on (value: which SafetyFault)
 };
 
 const char* eventCodeName(EventCode code) noexcept;

@@ -6,6 +6,7 @@
 #include "core/model/inverse_kinematics.hpp"
 #include "core/telemetry/sample.hpp"
 #include "hardware/clock.hpp"
+#include "hardware/thread_name.hpp"
 #include "hardware/worker.hpp"
 
 #include <algorithm>
@@ -359,6 +360,7 @@ identification::RecordedRun runOnTwin(const SimRobotSettings& settings, const mo
     worker.begin();
     telemetry::Sample sample;
     Event event;
+    const ScopedThreadName name(kRealtimeThreadName); // this thread runs the ticks
     for (std::size_t k = 0; k < path.q.size(); ++k) {
         worker.runTicks(1);
         while (worker.guiSamples().pop(sample)) {

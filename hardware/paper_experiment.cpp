@@ -12,6 +12,7 @@
 #include "hardware/clock.hpp"
 #include "hardware/control_loop.hpp"
 #include "hardware/sim_robot.hpp"
+#include "hardware/thread_name.hpp"
 #include "hardware/worker.hpp"
 
 #include <chrono>
@@ -55,10 +56,10 @@ std::unique_ptr<control::Estimator> makeEstimator(const ExperimentOptions& o, co
         a.lambda1 = o.adaptiveLambda;
         // Projection: the moving mass sum never below zero nor beyond what the platform can carry
         // on top of the robot; the other parameters are first moments of either sign.
-        a.lower = Eigen::VectorXd::Constant(theta0.size(), -std::numeric_limits<double>::infinity());
-        a.upper = Eigen::VectorXd::Constant(theta0.size(), std::numeric_limits<double>::infinity());
-        a.lower[0] = 0.0;
-        a.upper[0] = theta0[0] + kMaxPayloadKg;
+        a.bounds.lower = Eigen::VectorXd::Constant(theta0.size(), -std::numeric_limits<double>::infinity());
+        a.bounds.upper = Eigen::VectorXd::Constant(theta0.size(), std::numeric_limits<double>::infinity());
+        a.bounds.lower[0] = 0.0;
+        a.bounds.upper[0] = theta0[0] + kMaxPayloadKg;
         e->configure(a);
         return e;
     }
@@ -155,6 +156,19 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     std::mt19937_64 random(options.seed);
     const double countZ = options.truth.drives[3].metresPerCount;
     twin.initialPose[1] += std::uniform_real_distribution<double>(0.0, countZ)(random);
+    WorkerSettings ws;
+    ws.periodSeconds = options.controlPeriodSeconds;
+    ws.guiRingCapacity = 16;
+    for (const InjectedFault& f : options.faults) {
+        if (f.kind == InjectedFaultKind::DatabaseUnwritable) {
+            throw std::invalid_argument("--fault db-unwritable: only a recorded session (session run) has a database");
+        }
+    }
+    applyInjectedFaults(options.faults, twin, ws);
+    // The twin follows the virtual clock, so that an injected stall leaves the leg unguided for
+    // its length as a real one would.
+    VirtualClock clock;
+    twin.clock = &clock;
     SimRobot robot(std::move(twin));
     robot.configure(options.controlPeriodSeconds);
     robot.activate();
@@ -163,10 +177,6 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     supervision.trackingErrorMax = options.trackingErrorMax;
     ControlLoop loop(options.believed, model, control, {estimator.get()}, supervision, scenario.trajectory,
                      options.controlPeriodSeconds);
-    VirtualClock clock;
-    WorkerSettings ws;
-    ws.periodSeconds = options.controlPeriodSeconds;
-    ws.guiRingCapacity = 16;
     Worker worker(robot, clock, loop, ws);
     Command start;
     start.type = CommandType::Start;
@@ -192,6 +202,9 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     worker.begin();
     telemetry::Sample sample;
     Event event;
+    std::uint64_t holdTicksLeft = 0;
+    bool faulted = false;
+    const ScopedThreadName name(kRealtimeThreadName); // this thread runs the ticks
     for (std::uint64_t k = 0; k < maxTicks; ++k) {
         worker.runTicks(1);
         while (worker.guiSamples().pop(sample)) {
@@ -205,11 +218,21 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
                 TraceRow row;
                 row.t = sample.t;
                 row.stage = sample.stage;
+                row.state = state;
                 row.qRef = sample.qRef;
                 row.q = sample.q;
                 row.e = sample.e;
                 row.tau = sample.tau;
-                row.theta1 = sample.thetaHat[0];
+                const model::ActuatorVector qTrue = robot.trueQ();
+                for (std::size_t j = 0; j < 4; ++j) {
+                    row.qTrue[j] = qTrue[static_cast<Eigen::Index>(j)];
+                    row.tauApplied[j] = robot.appliedForce()[static_cast<Eigen::Index>(j)];
+                }
+                for (std::size_t j = 0; j < 4; ++j) {
+                    row.poseTrue[j] = robot.state().pose[static_cast<Eigen::Index>(j)];
+                }
+                row.theta = sample.thetaHat;
+                row.estimatedCount = sample.estimatedCount;
                 row.phi1True = phi1True;
                 result.trace.push_back(row);
             }
@@ -244,14 +267,22 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
                 robot.setPayload(payloadBody(scenario.payloads[nextPayload++]));
             }
         }
-        if (state == safety::SafetyState::Completed || state == safety::SafetyState::Fault) {
+        if (state == safety::SafetyState::Completed) {
+            break;
+        }
+        // A fault: the run holds on for a while, so that the trace shows what the hold does, then ends.
+        if (state == safety::SafetyState::Fault && !faulted) {
+            faulted = true;
+            holdTicksLeft = static_cast<std::uint64_t>(std::llround(options.holdAfterFaultSeconds / options.controlPeriodSeconds));
+        }
+        if (faulted && holdTicksLeft-- == 0) {
             break;
         }
     }
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
     const safety::SafetyState finalState = loop.supervisor().state();
-    result.completed = finalState == safety::SafetyState::Completed;
+    result.completed = finalState == safety::SafetyState::Completed && !faulted;
     if (!result.completed) {
         result.fault = safety::safetyFaultName(loop.supervisor().fault());
     }

@@ -6,7 +6,10 @@
 // their times, and the metrics of algorithms.md per stage and overall.
 
 #include "core/model/robot_description.hpp"
+#include "core/safety/safety_supervisor.hpp"
+#include "core/telemetry/sample.hpp"
 #include "core/trajectory/protocols.hpp"
+#include "hardware/fault_injection.hpp"
 #include "hardware/sim_robot.hpp"
 
 #include <array>
@@ -40,6 +43,10 @@ struct ExperimentOptions {
     double adaptiveLambda = 10.0;
     // The supervisor's tracking-error trip (m): the clinical default.
     double trackingErrorMax = 0.010;
+    // Faults injected into the twin or the worker (db-unwritable is not one of this run's). After a
+    // fault latches the run goes on holding for holdAfterFaultSeconds, then ends.
+    std::vector<InjectedFault> faults;
+    double holdAfterFaultSeconds = 2.0;
 
     bool keepTrace = false;
 };
@@ -75,8 +82,11 @@ ExperimentOptions defaultExperimentOptions();
 struct TraceRow {
     double t = 0.0;
     int stage = 0;
-    std::array<double, 4> qRef{}, q{}, e{}, tau{};
-    double theta1 = 0.0;
+    safety::SafetyState state = safety::SafetyState::Idle;
+    std::array<double, 4> qRef{}, q{}, qTrue{}, e{}, tau{}, tauApplied{};
+    std::array<double, 4> poseTrue{}; // the twin's X = (x_m, z_m, theta, psi)
+    std::array<double, telemetry::kMaxEstimated> theta{}; // the estimate the compensation used (first EP)
+    int estimatedCount = 0;
     double phi1True = 0.0;
 };
 

@@ -1,5 +1,7 @@
 #include "hardware/realtime_thread.hpp"
 
+#include "hardware/thread_name.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <sched.h>
@@ -70,6 +72,8 @@ RealtimeThread::~RealtimeThread() { join(); }
 
 void* RealtimeThread::trampoline(void* self) noexcept
 {
+    // Named before the body runs, so that its first tick is already findable by name.
+    setCurrentThreadName(kRealtimeThreadName);
     static_cast<RealtimeThread*>(self)->body_();
     return nullptr;
 }

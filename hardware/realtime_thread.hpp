@@ -60,8 +60,9 @@ public:
     RealtimeThread(const RealtimeThread&) = delete;
     RealtimeThread& operator=(const RealtimeThread&) = delete;
 
-    // Runs body on a new thread with what options ask for, as far as permitted; each refusal is a
-    // spdlog warning from this (the starting) thread, never from the new one. Throws
+    // Runs body on a new thread named kRealtimeThreadName (hardware/thread_name.hpp) with what
+    // options ask for, as far as permitted; each refusal is a spdlog warning from this (the
+    // starting) thread, never from the new one. Throws
     // std::system_error when no thread can be created at all, std::logic_error when one runs.
     RealtimeReport start(std::function<void()> body, const RealtimeOptions& options);
     // Waits for body to return; nothing when no thread runs.

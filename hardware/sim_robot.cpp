@@ -60,6 +60,9 @@ SimRobot::SimRobot(SimRobotSettings settings) : settings_(std::move(settings)), 
     if (!(settings_.physicsRateHz >= 1.0) || !std::isfinite(settings_.physicsRateHz)) {
         throw RobotIoError("sim: physics rate must be a finite number >= 1 Hz");
     }
+    if (settings_.commandTimeoutSeconds == 0.0) {
+        settings_.commandTimeoutSeconds = settings_.truth.watchdogTimeoutSeconds;
+    }
     if (!(settings_.commandTimeoutSeconds > 0.0)) {
         throw RobotIoError("sim: command timeout must be > 0 s");
     }

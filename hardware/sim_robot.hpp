@@ -81,7 +81,9 @@ struct SimRobotSettings {
     double physicsRateHz = 1000.0;  // physics steps per second; rounded to whole steps per control period
     SimIntegrator integrator = SimIntegrator::RungeKutta4;
     model::Pose initialPose = model::Pose::Zero(); // where the platform rests at configure()
-    double commandTimeoutSeconds = 0.05; // no write for longer: CommandTimeout
+    // The drives' watchdog: no write for longer latches CommandTimeout (drives off, brakes on);
+    // 0 takes the truth's RobotDescription::watchdogTimeoutSeconds.
+    double commandTimeoutSeconds = 0.0;
     bool legPresent = false;
     model::InertialBody leg;        // the patient's leg (with the boot) as one rigid body in M
     std::vector<ScriptedWrench> voluntary; // an active patient's effort (empty: passive)
@@ -100,7 +102,7 @@ public:
     // The most physics one read() integrates when following a clock (s): a stall beyond it (a
     // debugger) leaves the twin behind the clock rather than stall the tick; the command timeout
     // has stopped the drives long before.
-    static constexpr double kMaxCatchUpSeconds = 0.25;
+    static constexpr double kMaxCatchUpSeconds = 1.0;
     // The end stops: k (N/m) and c (N s/m) per metre and metre per second beyond a stroke end. With
     // the external limbs' 8 kg of reflected inertia sqrt(k / m) h = 0.5 and c h / m = 0.6 at 1 kHz,
     // inside the integrators' stability; 142 N of drive force sink 0.07 mm into a stop.

@@ -73,6 +73,8 @@ bool TickOutput::raise(EventCode code, EventPriority priority, std::int64_t valu
 void TickOutput::reset(std::uint64_t tick, double t) noexcept
 {
     tau.setZero();
+    disableDrives = false;
+    disableReason = 0;
     sample = telemetry::Sample{};
     sample.tick = tick;
     sample.t = t;
@@ -198,6 +200,11 @@ void Worker::tick() noexcept
     input.faults = faults();
     handler_.onTick(input, output_);
 
+    if (output_.disableDrives && (faults() & kWorkerFaultRobot) == 0) {
+        // The supervisor's decision (a blind counter), not the backend's: said as such.
+        robot_.onError();
+        latch(kWorkerFaultRobot, EventCode::DrivesDisabled, static_cast<std::int64_t>(output_.disableReason));
+    }
     robot_.write(output_.tau);
     heartbeat_ = !heartbeat_;
     robot_.setHeartbeat(heartbeat_);

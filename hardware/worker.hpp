@@ -78,6 +78,10 @@ struct TickInput {
 class TickOutput {
 public:
     model::ActuatorVector tau = model::ActuatorVector::Zero(); // commanded forces (N)
+    // The drives must go off now (the backend's onError(): zero force, brakes), for a fault the
+    // backend itself has not seen (a counter found frozen).
+    bool disableDrives = false;
+    std::int64_t disableReason = 0; // what turned them off (the supervisor's SafetyFault)
     telemetry::Sample sample;
 
     // Queues an event for the GUI with the code's default priority; false when this tick already

@@ -5,7 +5,12 @@ include(GoogleTest)
 # Shared test support: the allocation guard, numeric helpers, fixtures.
 file(GLOB genu_test_support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
 add_library(genu_test_support STATIC ${genu_test_support_sources})
-target_link_libraries(genu_test_support PUBLIC genu_core GTest::gtest PRIVATE genu_warnings)
+target_link_libraries(genu_test_support PUBLIC genu_core GTest::gtest ${CMAKE_DL_LIBS} PRIVATE genu_warnings)
+# The allocation counter defines malloc and operator new itself: the compiler must not turn the
+# code inside them into calls to the builtins they replace, nor expand the C library call that
+# proves the counting (strdup) into a malloc of its own.
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_functions.cpp"
+                            "${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_guard.cpp" PROPERTIES COMPILE_OPTIONS -fno-builtin)
 target_compile_definitions(genu_test_support PRIVATE GENU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Where the lab's reference data lives (../shared/reference beside the clone). Tests that read it are
@@ -57,6 +62,9 @@ if(TARGET genu_hardware)
 endif()
 if(TARGET genu_database)
   add_subdirectory(database)
+endif()
+if(TARGET genu_session)
+  add_subdirectory(session)
 endif()
 if(TARGET genu_gui_app)
   add_subdirectory(ui)

@@ -44,7 +44,7 @@ Arguments::Arguments(const CommandSpec& spec, const std::vector<std::string>& ar
         if (option == nullptr) {
             throw badInput("unknown option --" + name + " for '" + spec_.name + "' (see genu-cli " + spec_.name + " --help)");
         }
-        if (has(name)) {
+        if (has(name) && !option->repeatable) {
             throw badInput("option --" + name + " given twice");
         }
         std::string value;
@@ -92,6 +92,17 @@ std::optional<std::string> Arguments::value(const std::string& name) const
         }
     }
     return std::nullopt;
+}
+
+std::vector<std::string> Arguments::values(const std::string& name) const
+{
+    std::vector<std::string> out;
+    for (const auto& [n, v] : values_) {
+        if (n == name) {
+            out.push_back(v);
+        }
+    }
+    return out;
 }
 
 std::string Arguments::required(const std::string& name) const

@@ -11,6 +11,7 @@ struct OptionSpec {
     std::string name;        // without the leading dashes
     std::string valueName;   // empty for a flag, else what the value is (shown in --help)
     std::string help;
+    bool repeatable = false; // may be given several times (values() has them all)
 };
 
 struct CommandSpec {
@@ -28,6 +29,8 @@ public:
     bool has(const std::string& name) const;
     bool flag(const std::string& name) const { return has(name); }
     std::optional<std::string> value(const std::string& name) const;
+    // Every value of a repeatable option, in the order given.
+    std::vector<std::string> values(const std::string& name) const;
     std::string required(const std::string& name) const;
     std::string valueOr(const std::string& name, const std::string& fallback) const;
     double number(const std::string& name, double fallback) const;

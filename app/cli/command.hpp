@@ -20,6 +20,7 @@ Command kinematicsCommand();
 Command identifyCommand();
 Command estimatorReplayCommand();
 Command experimentCommand();
+Command faultCampaignCommand();
 Command dbInitCommand(); // clinic data: app/cli/db_command.cpp
 Command dbCheckCommand(); // clinic data: app/cli/db_command.cpp
 Command dbMigrateCommand(); // clinic data: app/cli/db_command.cpp
@@ -42,6 +43,7 @@ inline std::vector<Command> allCommands()
         identifyCommand(),
         estimatorReplayCommand(),
         experimentCommand(),
+        faultCampaignCommand(),
         dbInitCommand(),
         dbCheckCommand(),
         dbMigrateCommand(),

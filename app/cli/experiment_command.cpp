@@ -4,6 +4,7 @@
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/output_file.hpp"
+#include "app/cli/fault_option.hpp"
 #include "app/cli/robot_option.hpp"
 
 #include "core/json/json_writer.hpp"
@@ -98,19 +99,30 @@ void writeText(const hardware::ExperimentResult& r, std::ostream& out)
         << r.estimatorSolves << ", deadline misses " << r.deadlineMisses << "\n";
 }
 
-void writeTrace(const hardware::ExperimentResult& r, std::ostream& out)
+void writeTrace(const hardware::ExperimentResult& r, int estimatedCount, std::ostream& out)
 {
-    out << "t,stage,q_ref13,q_ref23,q_ref33,q_ref42,q13,q23,q33,q42,e13,e23,e33,e42,tau13,tau23,tau33,tau42,"
-           "theta1,phi1_true\n";
+    out << "t,stage,state";
+    for (const char* signal : {"q_ref", "q", "q_true", "e", "tau", "tau_applied"}) {
+        for (const char* actuator : {"13", "23", "33", "42"}) {
+            out << ',' << signal << actuator;
+        }
+    }
+    for (int j = 1; j <= estimatedCount; ++j) {
+        out << ",theta" << j;
+    }
+    out << ",phi1_true\n";
     out << std::setprecision(17);
     for (const hardware::TraceRow& row : r.trace) {
-        out << row.t << ',' << row.stage;
-        for (const auto* a : {&row.qRef, &row.q, &row.e, &row.tau}) {
+        out << row.t << ',' << row.stage << ',' << safety::safetyStateName(row.state);
+        for (const auto* a : {&row.qRef, &row.q, &row.qTrue, &row.e, &row.tau, &row.tauApplied}) {
             for (double v : *a) {
                 out << ',' << v;
             }
         }
-        out << ',' << row.theta1 << ',' << row.phi1True << '\n';
+        for (int j = 0; j < estimatedCount; ++j) {
+            out << ',' << row.theta[static_cast<std::size_t>(j)];
+        }
+        out << ',' << row.phi1True << '\n';
     }
 }
 
@@ -143,6 +155,7 @@ int runExperiment(const Arguments& args)
     if (const std::optional<std::string> twin = args.value("twin")) {
         options.truth = loadRobotFile(*twin);
     }
+    options.faults = faultOptions(args);
     const std::optional<std::string> tracePath = args.value("trace");
     options.keepTrace = tracePath.has_value();
     if (static_cast<int>(options.believed.relevantParameters.size()) < options.estimatedCount) {
@@ -161,7 +174,7 @@ int runExperiment(const Arguments& args)
         throw badInput(e.what());
     }
     if (trace) {
-        writeTrace(result, trace->stream());
+        writeTrace(result, options.estimatedCount, trace->stream());
         trace->commit();
     }
     if (args.flag("json")) {
@@ -171,7 +184,8 @@ int runExperiment(const Arguments& args)
     }
     if (!result.completed) {
         std::cerr << "experiment: the run stopped with the fault " << result.fault << "\n";
-        return static_cast<int>(ExitCode::ComputationFailed);
+        // An injected fault is what the run was asked to show, not a failed computation.
+        return options.faults.empty() ? static_cast<int>(ExitCode::ComputationFailed) : 0;
     }
     return 0;
 }
@@ -189,7 +203,8 @@ Command experimentCommand()
                  {"seed", "N", "places the twin's start within one encoder count (default 1)"},
                  {"robot", "FILE", "the robot description (default: built-in CF1), with the calibrated friction for the controller and the twin"},
                  {"twin", "FILE", "the twin's own (true) robot description, for a model mismatch"},
-                 {"trace", "FILE", "per-tick signals as CSV (t, stage, q_ref, q, e, tau, theta1, phi1_true)"},
+                 faultOptionSpec(),
+                 {"trace", "FILE", "per-tick signals as CSV (t, stage, state, q_ref, q, q_true, e, tau, tau_applied, theta1..EP, phi1_true)"},
                  {"json", "", "JSON on stdout instead of the table"},
              }},
             runExperiment};

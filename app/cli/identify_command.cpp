@@ -499,7 +499,11 @@ void writeParameter(json::JsonWriter& out, const std::string& name, const identi
     out.endObject();
 }
 
-// The description with the identified relevant set (name = expression, identified values).
+constexpr double kCoulombShare = 0.02;
+constexpr double kViscousShare = 0.2;
+
+// The description with the identified relevant set (name = expression, identified values) and
+// friction (with the uncertainty the leg-mass band carries).
 void writeRobot(const std::string& path, model::RobotDescription robot, const BaseParameterSet& base,
                 const identification::RelevantSelection& selection, const identification::LeastSquaresEstimate& fit,
                 const std::vector<std::string>& names,
@@ -507,8 +511,16 @@ void writeRobot(const std::string& path, model::RobotDescription robot, const Ba
 {
     if (friction) {
         for (std::size_t i = 0; i < robot.friction.size(); ++i) {
-            robot.friction[i].coulomb = (*friction)[i].coulomb;
-            robot.friction[i].viscous = (*friction)[i].viscous;
+            const identification::FrictionFit& fitted = (*friction)[i];
+            model::Friction& f = robot.friction[i];
+            f.coulomb = fitted.coulomb;
+            f.viscous = fitted.viscous;
+            // The fit's standard deviations see only the noise of thousands of samples (hundredths
+            // of a newton); on twins whose masses are 20-30 % off the description the fitted
+            // viscous term is off by up to a fifth and the Coulomb by a few tenths of a percent
+            // (docs/leg-mass.md). The leg-mass band carries what the fit can vouch for, not less.
+            f.coulombUncertainty = std::max(fitted.coulombStandardDeviation, kCoulombShare * std::abs(fitted.coulomb));
+            f.viscousUncertainty = std::max(fitted.viscousStandardDeviation, kViscousShare * std::abs(fitted.viscous));
         }
     }
     robot.relevantParameters.clear();

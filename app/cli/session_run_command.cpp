@@ -2,6 +2,8 @@
 // the GUI records it (app/session/session_runner.hpp). Prints the summary JSON.
 #include "app/cli/clinic_access.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/fault_option.hpp"
+#include "app/cli/robot_option.hpp"
 #include "app/common/data_locations.hpp"
 #include "app/session/session_runner.hpp"
 
@@ -26,7 +28,7 @@ std::string optionOf(const std::string& field)
     static const std::map<std::string, std::string> kOptions{
         {"patient", "--patient"}, {"protocol", "--protocol"}, {"estimator", "--estimator"}, {"duration", "--duration"},
         {"rate", "--rate"},       {"side", "--side"},         {"validation", "--protocol"}, {"leg_mass", "--leg-mass"},
-        {"robot", "--backend"},   {"leg_com", "--leg-com"},
+        {"robot", "--backend"},   {"leg_com", "--leg-com"}, {"fault", "--fault"},
     };
     const auto it = kOptions.find(field);
     return it != kOptions.end() ? it->second : "--protocol";
@@ -53,6 +55,19 @@ int runSession(const Arguments& args)
         throw badInput("--leg-mass, --leg-com: the twin's leg; only with --backend sim");
     }
     request.legMassKg = args.number("leg-mass");
+    request.faults = faultOptions(args);
+    if (!request.faults.empty() && !args.flag("fast")) {
+        throw badInput("--fault: only with --fast (the virtual clock): a fault on the real clock is the robot's own");
+    }
+    if (args.has("robot")) {
+        request.believedRobot = loadRobotOption(args);
+    }
+    if (const std::optional<std::string> twin = args.value("twin")) {
+        if (backend != "sim") {
+            throw badInput("--twin: the digital twin's plant; only with --backend sim");
+        }
+        request.twinRobot = loadRobotFile(*twin);
+    }
     if (const std::optional<std::vector<double>> com = args.numbers("leg-com", 3)) {
         request.legCentreOfMass = Eigen::Vector3d((*com)[0], (*com)[1], (*com)[2]);
     }
@@ -93,6 +108,9 @@ Command sessionRunCommand()
                             {"rate", "HZ", "control rate, 100..1000 Hz (default 100)"},
                             {"duration", "S", "stop (controlled) after S seconds of session time"},
                             {"leg-mass", "KG", "the twin's leg (the truth; default: expected from the body mass)"},
+                            {"robot", "FILE", "the controller's robot description (default: the built-in CF1 with the twin's calibrated friction)"},
+                            {"twin", "FILE", "the twin's own (true) robot description, for a model mismatch (default: --robot's)"},
+                            faultOptionSpec(),
                             {"leg-com", "X,Y,Z", "the twin's leg's centre of mass, m in the platform frame (default 0.12,0,0.10)"},
                             {"realtime", "", "pace the worker by the clock (default)"},
                             {"fast", "", "the virtual clock: as fast as the machine allows"}})},

@@ -10,18 +10,21 @@
 #include "database/clinic_database.hpp"
 #include "database/database_error.hpp"
 #include "database/session_recorder.hpp"
+#include "database/write_lock.hpp"
 #include "hardware/clock.hpp"
 #include "hardware/control_loop.hpp"
 #include "hardware/daq/daq_rig.hpp"
 #include "hardware/paper_experiment.hpp"
 #include "hardware/ring_sample_source.hpp"
 #include "hardware/sim_robot.hpp"
+#include "hardware/thread_name.hpp"
 #include "hardware/worker.hpp"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #ifndef GENU_SESSION_VERSION
@@ -62,8 +65,14 @@ constexpr double kEffortForceN = 15.0;
 // Twin time before the path starts: the transfer from where the twin rests to the path's start.
 constexpr double kTransferAllowanceS = 2.0;
 constexpr std::uint64_t kFastTicksPerPoll = 50;
+// run(), with nobody at the controls: how long a hold for an unwritable database may last (s).
+constexpr double kHeadlessRecordingHoldS = 10.0;
 // A centre of mass of the leg further than this from the platform centre is not a leg on the boot.
 constexpr double kLegReachM = 0.3;
+// The heaviest leg the estimators believe for a patient, in expected legs (body mass x the leg's
+// share): individuals differ from the share by a quarter or so, a boot, a cast or an oedema add to
+// it; twice is beyond all of them, and a solution beyond it is a window that saw too little.
+constexpr double kPlausibleLegFactor = 2.0;
 
 
 // Nothing moves and nothing will until someone acts: a headless run ends here, a session may.
@@ -252,8 +261,11 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
                            "protocol '" + p->protocol.name + "' version " + std::to_string(p->protocol.version) + ": " +
                                e.what());
     }
-    p->robot = hardware::calibratedTwin(model::defaultRobotDescription());
-    p->truth = p->robot;
+    p->robot = request.believedRobot ? *request.believedRobot : hardware::calibratedTwin(model::defaultRobotDescription());
+    p->truth = request.twinRobot ? *request.twinRobot : p->robot;
+    if (!request.faults.empty() && (request.clock != ClockMode::Fast || !request.daqConfiguration.empty())) {
+        throw SessionError("fault", "faults are injected on the digital twin and the virtual clock only");
+    }
     if (request.legMassKg) {
         if (!(*request.legMassKg >= 0.0 && *request.legMassKg < 50.0)) {
             throw SessionError("leg_mass", "the leg mass must lie in [0, 50) kg");
@@ -400,6 +412,7 @@ void SessionRunner::start(bool ownThread)
     w.conditionThreshold = p.plan.estimator.wls.conditionThreshold;
     w.velocityThreshold = p.plan.estimator.wls.velocityThreshold;
     w.friction = frictionUncertainty(p.robot);
+    w.bounds = control::legParameterBounds(p.leg.parameters, kPlausibleLegFactor * p.expectedLegMassKg, kLegReachM);
     wls->configure(w);
     auto rls = std::make_unique<control::RecursiveLeastSquares>();
     control::RecursiveLeastSquaresOptions r;
@@ -442,14 +455,23 @@ void SessionRunner::start(bool ownThread)
             twin.voluntary.push_back(effort);
         }
     }
+    workerSettings_ = hardware::WorkerSettings{};
+    workerSettings_.periodSeconds = period_;
+    workerSettings_.guiRingCapacity = 4096;
+    try {
+        hardware::applyInjectedFaults(request_.faults, twin, workerSettings_);
+    } catch (const std::invalid_argument& e) {
+        throw SessionError("fault", e.what());
+    }
     realtime_ = request_.clock == ClockMode::RealTime;
     if (realtime_) {
         clock_ = std::make_unique<hardware::RealClock>();
     } else {
         clock_ = std::make_unique<hardware::VirtualClock>();
     }
-    // Live, the twin's physics follows the real clock: a stalled tick finds it where a robot would be.
-    twin.clock = realtime_ ? clock_.get() : nullptr;
+    // The twin's physics follows the clock, real or virtual: a stalled tick (a real one, or one
+    // injected, when the virtual clock jumps) finds it where a robot would be after the stall.
+    twin.clock = clock_.get();
     if (daq_) {
         try {
             daq_->robot().activate();
@@ -473,10 +495,7 @@ void SessionRunner::start(bool ownThread)
     loop_->weighLegUntil(p.weighingEnd);
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
     handler_ = std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);
-    hardware::WorkerSettings ws;
-    ws.periodSeconds = period_;
-    ws.guiRingCapacity = 4096;
-    worker_ = std::make_unique<hardware::Worker>(*robot_, *clock_, *handler_, ws);
+    worker_ = std::make_unique<hardware::Worker>(*robot_, *clock_, *handler_, workerSettings_);
 
     if (!request_.rehearsal) {
         clinical::SessionStart start;
@@ -524,6 +543,7 @@ void SessionRunner::start(bool ownThread)
         worker_->begin();
         if (ownThread) {
             fastThread_ = std::thread([this] {
+                const hardware::ScopedThreadName name(hardware::kRealtimeThreadName); // it runs the ticks
                 while (!fastStop_.load(std::memory_order_acquire)) {
                     const SafetyState state = handler_->progress().state;
                     if (finalState(state)) {
@@ -646,6 +666,16 @@ void SessionRunner::tickFast(std::uint64_t ticks)
     worker_->runTicks(ticks);
 }
 
+void SessionRunner::injectDatabaseFaults()
+{
+    for (const hardware::InjectedFault& f : request_.faults) {
+        if (f.kind == hardware::InjectedFaultKind::DatabaseUnwritable && !writeLock_ && handler_->progress().t >= f.at) {
+            writeLock_ = std::make_unique<database::WriteLock>(settings_);
+            writeLock_->acquire();
+        }
+    }
+}
+
 void SessionRunner::checkDuration()
 {
     if (!request_.durationS || durationStopSent_ || !handler_) {
@@ -678,12 +708,31 @@ std::string SessionRunner::recorderAlarm() const
     return recorderAlarm_;
 }
 
+void SessionRunner::advance(std::uint64_t ticks)
+{
+    if (!worker_ || realtime_ || fastThread_.joinable()) {
+        throw std::logic_error("session runner: advance() is for a fast session ticked by its caller");
+    }
+    const hardware::ScopedThreadName name(hardware::kRealtimeThreadName);
+    for (std::uint64_t k = 0; k < ticks; ++k) {
+        tickFast(1);
+    }
+    pollEvents();
+    injectDatabaseFaults();
+}
+
 void SessionRunner::run(const std::atomic<bool>* interrupt)
 {
     if (!worker_) {
         throw std::logic_error("session runner: not started");
     }
     const bool ticking = !realtime_ && !fastThread_.joinable();
+    // The caller's thread runs the ticks of a fast session: named as the worker's own would be.
+    std::optional<hardware::ScopedThreadName> name;
+    if (ticking) {
+        name.emplace(hardware::kRealtimeThreadName);
+    }
+    double recordingHoldSince = std::numeric_limits<double>::quiet_NaN(); // NaN: no recording hold
     while (!atRest()) {
         if (ticking) {
             tickFast(kFastTicksPerPoll);
@@ -691,10 +740,23 @@ void SessionRunner::run(const std::atomic<bool>* interrupt)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         }
         pollEvents();
+        injectDatabaseFaults();
         checkDuration();
+        const SessionProgress now = handler_->progress();
         if (interrupt != nullptr && interrupt->load(std::memory_order_acquire) &&
             !stopRequested_.load(std::memory_order_acquire)) {
             stop();
+        }
+        // Headless, nobody can mend the database: a recording hold that lasts ends the session.
+        if (now.holdingForRecording && now.state == SafetyState::Paused) {
+            if (std::isnan(recordingHoldSince)) {
+                recordingHoldSince = now.t;
+            }
+            if (now.t - recordingHoldSince >= kHeadlessRecordingHoldS && !stopRequested_.load(std::memory_order_acquire)) {
+                stop();
+            }
+        } else {
+            recordingHoldSince = std::numeric_limits<double>::quiet_NaN();
         }
     }
     pollEvents();
@@ -751,8 +813,9 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             break;
         case hardware::EventCode::LoopStall:
             e.code = "loop_stall";
-            e.text = "the control loop did not run for " + format(static_cast<double>(event.value) * 1e-3, 0) +
-                     " ms; the exercise goes on";
+            e.text = "the control loop did not run for " + format(static_cast<double>(event.value) * 1e-3, 0) + " ms" +
+                     (event.priority == hardware::EventPriority::High ? "; the supervisor holds the robot"
+                                                                      : "; the exercise goes on");
             break;
         case hardware::EventCode::Acknowledged:
             e.kind = "event";
@@ -780,10 +843,19 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             e.code = "robot_fault";
             e.text = "the robot backend reported a fault (" + std::to_string(event.value) + ")";
             break;
+        case hardware::EventCode::DrivesDisabled:
+            e.code = "drives_disabled";
+            e.text = std::string("drives off, brakes on after ") +
+                     safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
+                     ": the leg rests on the brakes; end the session";
+            break;
         case hardware::EventCode::SafetyLimit:
+            faultsSeen_.push_back({event.t, safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value))});
             e.code = "safety_limit";
             e.text = std::string("safety limit: ") + safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
-                     "; the supervisor holds the robot";
+                     (static_cast<safety::SafetyFault>(event.value) == safety::SafetyFault::EncoderFrozen
+                          ? "; the drives go off"
+                          : "; the supervisor holds the robot");
             break;
         }
         e.sequence = e.kind == "alarm" ? nextAlarm_++ : event.sequence;
@@ -896,6 +968,8 @@ SessionOutcome SessionRunner::finish()
     }
     stopWorker();
     pollEvents();
+    // An injected unwritable database is writable again for the session's own last rows.
+    writeLock_.reset();
 
     const SafetyState state = handler_->progress().state;
     SessionStatus status = SessionStatus::Stopped;
@@ -1049,13 +1123,25 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
     w.key("accepted").value(static_cast<long long>(counters.accepted));
     w.key("rejected").value(static_cast<long long>(counters.rejected));
     w.key("dropped").value(static_cast<long long>(counters.dropped));
+    w.key("refused").value(static_cast<long long>(counters.refused));
     w.endObject();
     w.key("final_state").value(safety::safetyStateName(progress.state));
     if (progress.state == SafetyState::Fault) {
         w.key("fault").value(safety::safetyFaultName(loop_->supervisor().fault()));
     }
+    // Every fault the session latched, acknowledged or not.
+    w.key("faults").beginArray();
+    for (const auto& [t, name] : faultsSeen_) {
+        w.beginObject();
+        w.key("t").value(t);
+        w.key("fault").value(name);
+        w.endObject();
+    }
+    w.endArray();
     w.key("alarms").beginObject();
     w.key("deadline_misses").value(static_cast<long long>(progress.missedDeadlines));
+    // The stall policy this session ran under (docs/safety.md): shorter interruptions are events.
+    w.key("tolerable_interruption_s").value(loop_->supervisor().tolerableInterruption());
     w.key("worker_faults").value(static_cast<long long>(worker_->faults()));
     w.key("samples_lost").value(static_cast<long long>(worker_->samplesLost()));
     w.key("events_dropped").value(static_cast<long long>(worker_->eventsDropped()));

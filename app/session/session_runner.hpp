@@ -34,6 +34,8 @@
 #include "core/trajectory/path_validation.hpp"
 #include "core/trajectory/protocol_plan.hpp"
 #include "database/access_control.hpp"
+#include "hardware/worker.hpp"
+#include "hardware/fault_injection.hpp"
 #include "database/connection_settings.hpp"
 
 #include <atomic>
@@ -45,11 +47,13 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace genu::database {
 class ClinicDatabase;
 class SessionRecorder;
+class WriteLock;
 } // namespace genu::database
 
 namespace genu::hardware {
@@ -104,6 +108,12 @@ struct SessionRequest {
     // The robot: empty, the digital twin; else the DAQ configuration file of the real robot
     // (hardware/daq, docs/daq.md), on the real clock only. Rehearsals always run on the twin.
     std::string daqConfiguration;
+    // What the controller believes (empty: the built-in CF1 with the twin's calibrated friction) and
+    // the twin's own plant (empty: the same), for a model mismatch.
+    std::optional<model::RobotDescription> believedRobot;
+    std::optional<model::RobotDescription> twinRobot;
+    // Faults on demand (hardware/fault_injection.hpp), on the twin and the fast clock.
+    std::vector<hardware::InjectedFault> faults;
 };
 
 // What prepare() found.
@@ -202,10 +212,19 @@ public:
     // status and summary. Idempotent after the first call.
     SessionOutcome finish();
 
+    // A fast session started without a thread of its own, stepped by the caller (the fault
+    // campaign): `ticks` ticks, the rings drained as run() drains them, events logged. Then, in the
+    // same thread, what the twin and the controller hold (valid between advance() calls only).
+    void advance(std::uint64_t ticks);
+    const hardware::SimRobot* twin() const noexcept { return twin_.get(); }
+    const hardware::ControlLoop* loop() const noexcept { return loop_.get(); }
+
 private:
     std::uint64_t send(hardware::CommandType type);
     void tickFast(std::uint64_t ticks);
     void checkDuration();
+    // --fault db-unwritable: from its time on another connection holds the database's write lock.
+    void injectDatabaseFaults();
     void logEvent(const LoggedEvent& event, const std::string& user);
     void stopWorker();
     std::string summaryJson(clinical::SessionStatus status) const;
@@ -228,9 +247,11 @@ private:
     std::unique_ptr<hardware::Clock> clock_;
     std::unique_ptr<hardware::ControlLoop> loop_;
     std::unique_ptr<SessionTickHandler> handler_;
+    hardware::WorkerSettings workerSettings_;
     std::unique_ptr<hardware::Worker> worker_;
     std::unique_ptr<hardware::RingSampleSource> recordingSource_;
     std::unique_ptr<database::SessionRecorder> recorder_;
+    std::unique_ptr<database::WriteLock> writeLock_; // an injected unwritable database
     std::optional<std::int64_t> sessionId_;
 
     std::mutex commandMutex_; // the command ring has one producer: whoever holds this
@@ -248,6 +269,7 @@ private:
     std::vector<std::string> pendingRecorderMessages_;
     std::atomic<std::uint64_t> displayDropped_{0};
     std::optional<SessionOutcome> outcome_;
+    std::vector<std::pair<double, std::string>> faultsSeen_; // (t, fault name) of every latched fault
 };
 
 // What a recorded session estimated, from its estimator parameters: the reduced model (the leg's

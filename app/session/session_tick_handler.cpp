@@ -12,12 +12,6 @@ namespace {
 constexpr double kMillimetresPerMetre = 1000.0;
 constexpr int kExerciseStage = 1;
 
-bool moving(safety::SafetyState s) noexcept
-{
-    return s == safety::SafetyState::Running || s == safety::SafetyState::Transferring ||
-           s == safety::SafetyState::Pausing;
-}
-
 } // namespace
 
 SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory,
@@ -53,7 +47,9 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
         }
         commands_[n++] = c;
     }
-    if (hold && !pauseSent_ && moving(before) && n < commands_.size()) {
+    // Only running accepts a pause: a hold asked for during a transfer (a resume's re-planned move)
+    // pauses as soon as the transfer has reached the path.
+    if (hold && !pauseSent_ && before == safety::SafetyState::Running && n < commands_.size()) {
         hardware::Command pause;
         pause.type = hardware::CommandType::Pause;
         commands_[n++] = pause;
@@ -92,8 +88,10 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
         jitterWindowStart_ = input.t;
     }
     jitterWindowMax_ = std::max(jitterWindowMax_, jitter);
+    // Counted by elapsed time: a stall of T missed about T / period deadlines.
     if (input.tick > 0 && input.dt > 1.5 * period_) {
-        missed_.fetch_add(1, std::memory_order_relaxed);
+        const auto periods = static_cast<std::uint64_t>(std::llround(input.dt / period_));
+        missed_.fetch_add(periods - 1, std::memory_order_relaxed);
     }
     if ((state == safety::SafetyState::EmergencyStopping || state == safety::SafetyState::EmergencyStopped) &&
         !emergency_.load(std::memory_order_relaxed)) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace genu::control {
@@ -12,21 +11,10 @@ void AdaptiveEstimator::configure(const AdaptiveEstimatorOptions& options)
     const int ep = detail::validatedParameterCount(options.theta0, "adaptive estimator");
     detail::requirePositiveDefinite(options.gamma0, ep, "adaptive estimator: Gamma0");
     detail::requireNonNegative(options.lambda1, "adaptive estimator: lambda1");
-    const double inf = std::numeric_limits<double>::infinity();
-    const Eigen::VectorXd lower = options.lower.size() == 0 ? Eigen::VectorXd::Constant(ep, -inf) : options.lower;
-    const Eigen::VectorXd upper = options.upper.size() == 0 ? Eigen::VectorXd::Constant(ep, inf) : options.upper;
-    if (lower.size() != ep || upper.size() != ep || lower.hasNaN() || upper.hasNaN() ||
-        (lower.array() > upper.array()).any()) {
-        throw std::invalid_argument("adaptive estimator: the bounds must have EP entries, lower <= upper");
-    }
-    if ((options.theta0.array() < lower.array()).any() || (options.theta0.array() > upper.array()).any()) {
-        throw std::invalid_argument("adaptive estimator: theta0 must lie within the bounds");
-    }
+    detail::resolveBounds(options.bounds, options.theta0, "adaptive estimator", lower_, upper_);
     if (!(options.maxStepSeconds > 0.0) || !std::isfinite(options.maxStepSeconds)) {
         throw std::invalid_argument("adaptive estimator: the largest step must be a positive number of seconds");
     }
-    lower_ = lower;
-    upper_ = upper;
     maxStep_ = options.maxStepSeconds;
     gamma0_ = options.gamma0;
     lambda1_ = options.lambda1;

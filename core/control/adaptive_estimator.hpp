@@ -15,9 +15,7 @@ struct AdaptiveEstimatorOptions {
     Eigen::VectorXd theta0;  // initial estimate, EP x 1
     Eigen::MatrixXd gamma0;  // Gamma0: adaptation gain, EP x EP, symmetric positive definite (unit^2 / (N s))
     double lambda1 = 1.0;    // lambda1: weight of e in s1 (1/s), >= 0
-    // The box theta stays in (EP each; empty: unbounded). lower <= upper, and theta0 inside.
-    Eigen::VectorXd lower;
-    Eigen::VectorXd upper;
+    ParameterBounds bounds;  // the box theta stays in (theta0 inside)
     double maxStepSeconds = 0.02; // the largest dt one step integrates (s), > 0
 };
 

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,23 @@ void requirePositiveDefinite(const Eigen::MatrixXd& m, Eigen::Index size, const 
     if (llt.info() != Eigen::Success) {
         throw std::invalid_argument(std::string(what) + " must be positive definite");
     }
+}
+
+void resolveBounds(const ParameterBounds& bounds, const Eigen::VectorXd& theta0, const char* what, ParameterVector& lower,
+                   ParameterVector& upper)
+{
+    const Eigen::Index ep = theta0.size();
+    const double inf = std::numeric_limits<double>::infinity();
+    const Eigen::VectorXd l = bounds.lower.size() == 0 ? Eigen::VectorXd::Constant(ep, -inf) : bounds.lower;
+    const Eigen::VectorXd u = bounds.upper.size() == 0 ? Eigen::VectorXd::Constant(ep, inf) : bounds.upper;
+    if (l.size() != ep || u.size() != ep || l.hasNaN() || u.hasNaN() || (l.array() > u.array()).any()) {
+        throw std::invalid_argument(std::string(what) + ": the bounds must have EP entries, lower <= upper");
+    }
+    if ((theta0.array() < l.array()).any() || (theta0.array() > u.array()).any()) {
+        throw std::invalid_argument(std::string(what) + ": theta0 must lie within the bounds");
+    }
+    lower = l;
+    upper = u;
 }
 
 } // namespace detail

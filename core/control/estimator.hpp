@@ -26,6 +26,17 @@ enum class EstimatorKind { Fixed, Adaptive, WindowLeastSquares, WindowLeastSquar
 
 const char* estimatorKindName(EstimatorKind kind) noexcept;
 
+// The plausible values of what is estimated (EP each; both empty: unbounded): a mass never
+// negative nor beyond what the platform carries, a leg's first moments within its reach. The
+// adaptive law projects onto the box; WLS refuses a solution outside it, or one whose band spans
+// more than a quarter of it (the window saw too little to pin it down).
+struct ParameterBounds {
+    Eigen::VectorXd lower;
+    Eigen::VectorXd upper;
+
+    bool empty() const noexcept { return lower.size() == 0 && upper.size() == 0; }
+};
+
 // What one control tick hands the estimator (algorithms.md, "Control law" and "WLS").
 struct EstimatorInput {
     EstimatedRegressor K_E;                                 // 4 x EP regressor at the measured q
@@ -46,6 +57,7 @@ struct EstimatorCounters {
     std::uint64_t accepted = 0;  // WLS: samples taken into the window; RLS: ticks that applied lambda_f
     std::uint64_t rejected = 0;  // WLS: candidates refused by the condition or velocity gate; RLS: ticks held at lambda_f = 1
     std::uint64_t dropped = 0;   // WLS: oldest samples discarded while idle
+    std::uint64_t refused = 0;   // WLS: solutions refused by the bounds (ParameterBounds)
 };
 
 class Estimator {
@@ -80,6 +92,9 @@ namespace detail {
 int validatedParameterCount(const Eigen::VectorXd& theta0, const char* what);
 void requireNonNegative(double value, const char* what);
 void requirePositiveDefinite(const Eigen::MatrixXd& m, Eigen::Index size, const char* what);
+// The box of `bounds` (infinite where empty) with theta0 inside; throws std::invalid_argument.
+void resolveBounds(const ParameterBounds& bounds, const Eigen::VectorXd& theta0, const char* what, ParameterVector& lower,
+                   ParameterVector& upper);
 } // namespace detail
 
 } // namespace genu::control

@@ -34,4 +34,22 @@ std::string LegParameterSet::text() const
     return out;
 }
 
+ParameterBounds legParameterBounds(LegParameterSet estimated, double massMaxKg, double reachM)
+{
+    ParameterBounds b;
+    b.lower.resize(estimated.size());
+    b.upper.resize(estimated.size());
+    Eigen::Index next = 0;
+    for (int i = 0; i < kLegParameterCount; ++i) {
+        const auto p = static_cast<LegParameter>(i);
+        if (!estimated.contains(p)) {
+            continue;
+        }
+        b.lower[next] = p == LegParameter::Mass ? 0.0 : -massMaxKg * reachM;
+        b.upper[next] = p == LegParameter::Mass ? massMaxKg : massMaxKg * reachM;
+        ++next;
+    }
+    return b;
+}
+
 } // namespace genu::control

@@ -8,6 +8,8 @@
 // platform normal, which is why the mass comes out unbiased once the moments the motion excites are
 // estimated beside it (docs/leg-mass.md).
 
+#include "core/control/estimator.hpp"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -55,5 +57,9 @@ struct LegLoad {
         return p;
     }
 };
+
+// The estimators' bounds for the estimated leg parameters (in the set's order): a mass in
+// [0, massMaxKg], each first moment within massMaxKg x reachM of the platform centre.
+ParameterBounds legParameterBounds(LegParameterSet estimated, double massMaxKg, double reachM);
 
 } // namespace genu::control

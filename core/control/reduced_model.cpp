@@ -108,7 +108,11 @@ ReducedModel ReducedModel::forLeg(const model::RobotDescription& robot, LegParam
             m.fixedValues_.push_back(phiG[k]);
         }
     }
-    const ReducedModel inertial(robot.relevantParameters, phiG, 1);
+    std::vector<model::RelevantParameter> fromInertialData = robot.relevantParameters;
+    for (model::RelevantParameter& p : fromInertialData) {
+        p.hasIdentifiedValue = false;
+    }
+    const ReducedModel inertial(fromInertialData, phiG, 1);
     for (int j = 0; j < m.relevantCount(); ++j) {
         const double identifiedChange = m.relevantValues_[j] - inertial.relevantValues()[j];
         if (identifiedChange != 0.0) {

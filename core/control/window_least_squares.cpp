@@ -53,6 +53,9 @@ void WindowLeastSquares::configure(const WindowLeastSquaresOptions& options)
     candidateGram_.setZero(ep, ep);
     band_.configure(ep);
     uncertainty_.setZero(ep);
+    detail::resolveBounds(options.bounds, options.theta0, "WLS", lower_, upper_);
+    candidate_.setZero(ep);
+    candidateSigma_.setZero(ep);
     ParameterVector theta0 = options.theta0;
     reset(theta0);
 }
@@ -122,16 +125,36 @@ void WindowLeastSquares::append(const EstimatedRegressor& K_E, const Eigen::Vect
     refreshSumsIfEpochComplete();
 }
 
-void WindowLeastSquares::updateUncertainty() noexcept
+bool WindowLeastSquares::bandOf(const ParameterVector& theta, ParameterVector& sigma) noexcept
 {
-    // One pass over the window at a solve (at most one per tick): the residuals of the new solution.
+    // One pass over the window at a solve (at most one per tick): the residuals of the solution.
     band_.clear();
     for (int i = 0; i < window_.size(); ++i) {
         band_.add(window_.regressor(i), window_.force(i), window_.velocity(i));
     }
-    if (!band_.standardDeviations(options_.friction, thetaNew_, uncertainty_)) {
-        uncertainty_.resize(0);
+    return band_.standardDeviations(options_.friction, theta, sigma);
+}
+
+bool WindowLeastSquares::plausible(const ParameterVector& theta, const ParameterVector& sigma, bool banded) const noexcept
+{
+    if ((theta.array() < lower_.array()).any() || (theta.array() > upper_.array()).any()) {
+        return false;
     }
+    if (!banded) {
+        return true;
+    }
+    // A window that hardly excites a parameter solves it anywhere in a wide band (at a path's end
+    // where two actuators stand still: 12 +- 22 kg for a 4.5 kg leg): that is no measurement, and
+    // a step to it in the compensation is a step of force on the leg.
+    constexpr double kZ95 = 1.959963984540054;
+    constexpr double kSpanShare = 0.25;
+    for (Eigen::Index i = 0; i < theta.size(); ++i) {
+        const double span = upper_[i] - lower_[i];
+        if (std::isfinite(span) && 2.0 * kZ95 * sigma[i] > kSpanShare * span) {
+            return false;
+        }
+    }
+    return true;
 }
 
 void WindowLeastSquares::step(const EstimatorInput& in) noexcept
@@ -169,8 +192,18 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
                 // whose cond is 1 by definition): the estimate stays where it was, never a step to 0.
                 cholesky_.compute(gram_);
                 if (cholesky_.info() == Eigen::Success) {
-                    thetaNew_ = cholesky_.solve(moment_);
-                    updateUncertainty();
+                    candidate_ = cholesky_.solve(moment_);
+                    const bool banded = bandOf(candidate_, candidateSigma_);
+                    if (plausible(candidate_, candidateSigma_, banded)) {
+                        thetaNew_ = candidate_;
+                        if (banded) {
+                            uncertainty_ = candidateSigma_;
+                        } else {
+                            uncertainty_.resize(0);
+                        }
+                    } else {
+                        ++counters_.refused; // the estimate stays where it was
+                    }
                 }
                 ++counters_.solves;
             }

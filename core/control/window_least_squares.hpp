@@ -27,6 +27,7 @@ struct WindowLeastSquaresOptions {
     double conditionThreshold = 400.0;  // nt: a candidate window must have cond(W) < nt
     double velocityThreshold = 0.001;   // qpt: a sample needs mean |q_dot_i| > qpt (m/s)
     FrictionUncertainty friction;       // for the band (estimate_band.hpp)
+    ParameterBounds bounds;             // a solution outside them, or too uncertain for them, is refused
 };
 
 // Throws std::invalid_argument naming the first invalid option; returns EP.
@@ -67,11 +68,17 @@ private:
     // carry the round-off of every subtraction, and a new epoch begins. So the sums are rebuilt
     // once per window length of drops at O(EP^2) per tick, without a periodic O(S EP^2) spike.
     void refreshSumsIfEpochComplete() noexcept;
-    // The band of the solution just computed, from the window's samples.
-    void updateUncertainty() noexcept;
+    // The band of a solution of this window, from the window's samples; false when it has none.
+    bool bandOf(const ParameterVector& theta, ParameterVector& sigma) noexcept;
+    // Within the bounds, and pinned down to a band narrower than a quarter of their span.
+    bool plausible(const ParameterVector& theta, const ParameterVector& sigma, bool banded) const noexcept;
 
     WindowLeastSquaresOptions options_;
     SampleWindow window_;
+    ParameterVector lower_;     // the bounds (infinite where there are none)
+    ParameterVector upper_;
+    ParameterVector candidate_; // a solution before the bounds accept it
+    ParameterVector candidateSigma_;
     ParameterVector thetaNew_;  // theta_{k+1}
     ParameterVector thetaPrev_; // theta_k
     ParameterMatrix gram_;      // W^T W of the window

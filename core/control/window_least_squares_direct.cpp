@@ -2,12 +2,17 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace genu::control {
 
 void WindowLeastSquaresDirect::configure(const WindowLeastSquaresOptions& options)
 {
     const int ep = validateWindowLeastSquaresOptions(options, "WLS (direct)");
+    if (!options.bounds.empty()) {
+        // The reference is the algorithm as written; the bounds are WindowLeastSquares' guard.
+        throw std::invalid_argument("WLS (direct): the literal algorithm takes no bounds");
+    }
     options_ = options;
     window_.configure(options.windowSize, ep);
     const Eigen::Index rows = 4 * static_cast<Eigen::Index>(options.windowSize);

@@ -127,6 +127,10 @@ std::string describeSafetyEvent(const SafetyEvent& e)
         case SafetyFault::ForceSaturation:
             return text + actuator(e.index) + ": " + number(e.value) + " N > " + number(e.limit) + " N";
         case SafetyFault::EncoderFrozen:
+            if (e.limit < 1.0) { // the held-still rule: metres the others moved
+                return text + actuator(e.index) + ": the reading stood still while the others moved by " +
+                       number(e.value * 1e3) + " mm > " + number(e.limit * 1e3) + " mm";
+            }
             return text + actuator(e.index) + ": the reading stood still while the drive's push changed by " +
                    number(e.value) + " N > " + number(e.limit) + " N";
         case SafetyFault::SphericalCone:
@@ -186,11 +190,14 @@ SafetySupervisor::SafetySupervisor(const model::RobotDescription& description, c
         !(s.singularityWarningFactor >= 1.0) || s.saturationTripTicks < 1 || !positiveFinite(s.unguidedDriftMax) ||
         !positiveFinite(s.minimumTolerableInterruption) || !positiveFinite(s.watchdogSeconds) ||
         !(2.0 * s.minimumTolerableInterruption <= s.watchdogSeconds) || !nonNegativeFinite(s.holdBlendSeconds) ||
+        !nonNegativeFinite(s.holdSlewRate) ||
         !nonNegativeFinite(s.stopDuration) || !nonNegativeFinite(s.pauseDuration) ||
         !nonNegativeFinite(s.emergencyStopDuration) || !nonNegativeFinite(s.resumeDuration) ||
         !positiveFinite(s.transferSpeed.linear) || !positiveFinite(s.transferSpeed.angular) ||
         !nonNegativeFinite(s.transferMinimumDuration) || !nonNegativeFinite(s.resumeTransferThreshold) ||
         !positiveFinite(s.encoderFrozenSeconds) || !positiveFinite(s.encoderFrozenForce) ||
+        !(s.encoderSuspectShare > 0.0 && s.encoderSuspectShare <= 1.0) ||
+        !positiveFinite(s.encoderSuspectStillSeconds) || !(s.encoderSuspectMotion > 0.0 && s.encoderSuspectMotion < 1.0) ||
         !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() || (s.holdGains.kp.array() < 0.0).any() ||
         (s.holdGains.kd.array() < 0.0).any()) {
         throw std::invalid_argument("safety supervisor: settings out of range");
@@ -349,8 +356,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         if (state_ != SafetyState::Fault && state_ != SafetyState::EmergencyStopped) {
             return;
         }
-        if (state_ == SafetyState::Fault && hardwareFaultActive_) {
-            reject(command); // the cause is still there: the drives stay off
+        if (state_ == SafetyState::Fault && (hardwareFaultActive_ || fault_ == SafetyFault::EncoderFrozen)) {
+            reject(command); // the cause is still there (a blind counter stays blind): the drives stay off
             return;
         }
         SafetyEvent e;
@@ -588,18 +595,28 @@ int SafetySupervisor::frozenEncoder(const SupervisorInput& input, double& value,
         encoderQ_ = input.measured.q;
         encoderPush_ = push;
         encoderStill_.setZero();
+        encoderPushChange_.setZero();
+        encoderSnapshot_.colwise() = ActuatorVector(input.measured.q - player_.reference().q);
+        encoderLastError_ = encoderError_ = input.measured.q - player_.reference().q;
         return -1;
     }
+    encoderLastError_ = encoderError_;
+    encoderError_ = input.measured.q - player_.reference().q;
     int frozen = -1;
     for (int i = 0; i < model::kActuatorCount; ++i) {
         if (input.measured.q(i) != encoderQ_(i)) {
             encoderQ_(i) = input.measured.q(i);
             encoderPush_(i) = push(i);
             encoderStill_(i) = 0.0;
+            encoderPushChange_(i) = 0.0;
+            encoderSnapshot_.col(i) = input.measured.q - player_.reference().q;
             continue;
         }
         encoderStill_(i) += dt_;
-        const double change = std::abs(push(i) - encoderPush_(i));
+        // The largest change since the reading last moved: a reference that turns back brings the
+        // push back too, and must not hide that the counter never followed it.
+        encoderPushChange_(i) = std::max(encoderPushChange_(i), std::abs(push(i) - encoderPush_(i)));
+        const double change = encoderPushChange_(i);
         if (frozen < 0 && encoderStill_(i) >= settings_.encoderFrozenSeconds && change > frozenForceLimit_(i)) {
             frozen = i;
             value = change;
@@ -607,6 +624,36 @@ int SafetySupervisor::frozenEncoder(const SupervisorInput& input, double& value,
         }
     }
     return frozen;
+}
+
+int SafetySupervisor::suspectEncoder(double& value, double& limit) const noexcept
+{
+    if (!encoderTracked_) {
+        return -1;
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        const double suspicious = settings_.encoderSuspectShare * frozenForceLimit_(i);
+        if (encoderStill_(i) >= settings_.encoderFrozenSeconds && encoderPushChange_(i) > suspicious) {
+            value = encoderPushChange_(i);
+            limit = suspicious;
+            return i;
+        }
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        // How far the others had moved off their references since this counter last changed, up to
+        // the tick before this one (whose reading may be what tripped: a jump is not a drift).
+        // Along the path an actuator may stand still while the others follow theirs; held still,
+        // nothing but an unseen drift moves them.
+        ActuatorVector change = encoderLastError_ - encoderSnapshot_.col(i);
+        change(i) = 0.0;
+        const double elsewhere = change.cwiseAbs().maxCoeff();
+        if (encoderStill_(i) >= settings_.encoderSuspectStillSeconds && elsewhere > settings_.encoderSuspectMotion) {
+            value = elsewhere;
+            limit = settings_.encoderSuspectMotion;
+            return i;
+        }
+    }
+    return -1;
 }
 
 ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const noexcept
@@ -620,6 +667,20 @@ ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const 
         tau = input.gravity.allFinite() ? input.gravity : ActuatorVector(ActuatorVector::Zero());
     }
     return tau;
+}
+
+ActuatorVector SafetySupervisor::slewLimited(const ActuatorVector& tau) const noexcept
+{
+    // The take-over never steps the force the drives apply: a velocity that read a counter's jump,
+    // a stall's catch-up, the gravity of the trusted estimate all reach the drives at holdSlewRate.
+    // Only over the take-over: a PD whose force is rate-limited for good lags any motion it has to
+    // stop, and on the stiff central actuator (65 kN/m) a knock then grew into an oscillation and a
+    // runaway (200 mm on the twin) instead of a hold.
+    const double step = settings_.holdSlewRate * (dt_ > 0.0 ? dt_ : 0.0);
+    if (!lastTau_.allFinite() || !(step > 0.0) || holdElapsed_ >= settings_.holdBlendSeconds) {
+        return tau;
+    }
+    return tau.cwiseMax(lastTau_ - ActuatorVector::Constant(step)).cwiseMin(lastTau_ + ActuatorVector::Constant(step));
 }
 
 bool SafetySupervisor::clamp(ActuatorVector& tau) const noexcept
@@ -661,7 +722,25 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         double value = 0.0, limit = 0.0;
         const SafetyFault fault = checkLimits(input, index, value, limit);
         if (fault != SafetyFault::None) {
+            // A limit that trips while a counter has been still under a changing push is most
+            // likely that counter's doing (the robot moved where it could not see): the fault is
+            // the counter's, since a hold on a blind actuator runs away.
+            double suspectValue = 0.0, suspectLimit = 0.0;
+            const int suspect = fault == SafetyFault::EncoderFrozen ? -1 : suspectEncoder(suspectValue, suspectLimit);
             latch(fault, index, value, limit, m);
+            if (suspect >= 0) {
+                latch(SafetyFault::EncoderFrozen, suspect, suspectValue, suspectLimit, m);
+            }
+        }
+        // A counter found frozen leaves its actuator blind: a position hold cannot hold what it
+        // cannot see, so the drives go off and the brakes on, as for a reported encoder fault.
+        if (fault_ == SafetyFault::EncoderFrozen && drivesEnabled_) {
+            drivesEnabled_ = false;
+            SafetyEvent e;
+            e.code = SafetyEventCode::DrivesDisabled;
+            e.state = state_;
+            e.fault = fault_;
+            raise(e);
         }
     } else {
         warning_ = false;
@@ -682,7 +761,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         latch(SafetyFault::ForceSaturation, -1, 0.0, 0.0, m);
     }
     if (state_ == SafetyState::Fault) {
-        tau = drivesEnabled_ ? holdForces(input) : ActuatorVector(ActuatorVector::Zero());
+        tau = drivesEnabled_ ? slewLimited(holdForces(input)) : ActuatorVector(ActuatorVector::Zero());
         holdElapsed_ += dt_;
     }
     ActuatorVector commanded = tau;
@@ -696,7 +775,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
             Eigen::Index worst = 0;
             (commanded.cwiseAbs().cwiseQuotient(forceMax_)).maxCoeff(&worst);
             latch(SafetyFault::ForceSaturation, static_cast<int>(worst), std::abs(commanded(worst)), forceMax_(worst), m);
-            tau = holdForces(input);
+            tau = slewLimited(holdForces(input));
             holdElapsed_ += dt_;
             clamp(tau);
         }

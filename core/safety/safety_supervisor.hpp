@@ -19,11 +19,13 @@
 //     tolerableInterruption() (unguidedDriftMax at that speed, and at most half the drives'
 //     watchdog) is an event and the exercise goes on, a longer one (or several in a row that add up
 //     to it) is a controlled hold; the drives' watchdog acts only beyond that.
-//   - A fault latches: the reference is replaced by a hold at the MEASURED pose and the supervisor
+//   - A fault latches: the drives go off (brakes on) for a hardware fault and for a frozen counter
+//     (a blind actuator cannot be held by position); otherwise the reference is replaced by a hold at
+//     the MEASURED pose and the supervisor
 //     commands its own hold, tau = G + Kp (q_hold - q) - Kd q_dot (saturated), with G the gravity
 //     compensation of the estimate the controller trusted before the fault. The PD push of the
-//     last tick before the trip is blended out over holdBlendSeconds, so the applied force does not
-//     step when the hold takes over from the controller.
+//     last tick before the trip is blended out over holdBlendSeconds, and over that time the hold's
+//     force changes at most holdSlewRate, so the applied force does not step when the hold takes over.
 //   - Acknowledge never moves the robot: a fault whose cause has gone (or an emergency stop) becomes
 //     Held, the robot held where it is by the controller. Resume from Held re-plans from the
 //     measured pose, after checking that the pose is still within its limits and the drives healthy:
@@ -81,7 +83,8 @@ enum class SafetyFault : std::uint8_t {
     DriveFault,      // hardware: a drive reported an error
     CommandTimeout,  // hardware: the backend received no command in time
     DeviceError,     // hardware: the card or its driver failed
-    EncoderFrozen    // index: actuator; value how much its push changed while its reading stood still (N)
+    EncoderFrozen    // index: actuator; value how much its push changed while its reading stood still (N),
+                     // or (limit < 1) how far the others moved meanwhile (m)
 };
 
 // What the backend reports (mirrors the hardware layer's RobotFault without depending on it).
@@ -133,6 +136,9 @@ struct SupervisorSettings {
     double watchdogSeconds = 0.25;
     // s: the last PD push fades out of the fault hold over this time (raised cosine).
     double holdBlendSeconds = 0.2;
+    // N/s: over the take-over (holdBlendSeconds) the fault hold's force changes at most this fast
+    // on any actuator (10 N a tick at 100 Hz); after it the hold is a plain PD.
+    double holdSlewRate = 1000.0;
     double stopDuration = 1.0;              // s, deceleration along the path of a stop
     double pauseDuration = 1.0;             // s, of a pause
     double emergencyStopDuration = 0.2;     // s, of an emergency stop
@@ -148,6 +154,16 @@ struct SupervisorSettings {
     // payload put on at rest moves the platform by many counts.
     double encoderFrozenSeconds = 0.05;     // s
     double encoderFrozenForce = 2.0;        // N
+    // When another limit trips, a counter still for encoderFrozenSeconds under a push change of this
+    // share of its limit is taken as the cause: a frozen counter drives its actuator unseen until
+    // the motion trips a limit elsewhere, often before the push has grown to the full limit.
+    double encoderSuspectShare = 0.5;
+    // Held still, a frozen counter changes no push at all (the PD sees no error) while its actuator
+    // drifts unseen and the others follow: when another limit trips, a counter still for
+    // encoderSuspectStillSeconds while another actuator moved more than encoderSuspectMotion off
+    // its reference is taken as the cause too.
+    double encoderSuspectStillSeconds = 0.2; // s
+    double encoderSuspectMotion = 0.001;     // m
 };
 
 // The defaults above with the description's paper gains for the hold and its watchdog.
@@ -224,8 +240,11 @@ private:
     // The stall policy for this tick's interruption; true when it latched the hold.
     bool applyStallPolicy(const SupervisorInput& input) noexcept;
     bool clamp(ActuatorVector& tau) const noexcept;
+    ActuatorVector slewLimited(const ActuatorVector& tau) const noexcept;
     // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none trips.
     int frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept;
+    // The actuator whose counter is suspect by SupervisorSettings::encoderSuspectShare; -1 when none.
+    int suspectEncoder(double& value, double& limit) const noexcept;
     bool active() const noexcept;
 
     model::Geometry geometry_;
@@ -261,6 +280,10 @@ private:
     ActuatorVector encoderQ_ = ActuatorVector::Zero();
     ActuatorVector encoderPush_ = ActuatorVector::Zero();
     ActuatorVector encoderStill_ = ActuatorVector::Zero();
+    ActuatorVector encoderPushChange_ = ActuatorVector::Zero(); // the largest |push - push then| since (N)
+    Eigen::Matrix4d encoderSnapshot_ = Eigen::Matrix4d::Zero(); // column i: every q - q_ref when i's reading last changed (m)
+    ActuatorVector encoderError_ = ActuatorVector::Zero();     // this tick's q - q_ref (m)
+    ActuatorVector encoderLastError_ = ActuatorVector::Zero(); // the previous tick's
 };
 
 } // namespace genu::safety

@@ -6,8 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <pthread.h>
+
+#include <array>
 #include <atomic>
 #include <chrono>
+#include <mutex>
+#include <string>
 #include <thread>
 
 namespace genu::database {
@@ -181,6 +186,45 @@ TEST_P(SessionRecorderTest, FullMemoryBufferLeavesSamplesInTheRingInsteadOfDropp
     recorder.stop();
     EXPECT_EQ(source.dropped(), 0u);
     expectContiguous(5000);
+}
+
+// The recording ring as the recorder drains it, noting which thread drains.
+class NamingSampleSource final : public test::TestSampleSource {
+public:
+    std::size_t drain(std::span<telemetry::Sample> out) noexcept override
+    {
+        std::array<char, 16> name{};
+        pthread_getname_np(pthread_self(), name.data(), name.size());
+        {
+            const std::lock_guard lock(mutex_);
+            drainer_ = name;
+        }
+        return test::TestSampleSource::drain(out);
+    }
+    std::string drainer() const
+    {
+        const std::lock_guard lock(mutex_);
+        return std::string(drainer_.data());
+    }
+
+private:
+    mutable std::mutex mutex_;
+    std::array<char, 16> drainer_{};
+};
+
+// `top -H` and perf find the recorder by its name.
+TEST_P(SessionRecorderTest, NamesItsThreadGenuRec)
+{
+    NamingSampleSource source;
+    RecorderOptions o;
+    o.period = 20ms;
+    SessionRecorder recorder(settings_, sessionId_, source, o);
+    recorder.start();
+    source.push(test::makeSample(0, 1000.0));
+    EXPECT_TRUE(eventually([&] { return recorder.statistics().written == 1; }));
+    EXPECT_EQ(source.drainer(), "genu-rec");
+    EXPECT_STREQ(kRecorderThreadName, "genu-rec");
+    recorder.stop();
 }
 
 GENU_DATABASE_TEST_SUITE(SessionRecorderTest);

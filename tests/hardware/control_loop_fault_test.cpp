@@ -282,7 +282,26 @@ TEST(ControlLoopFault, UnreportedEncoderFreezeTripsTheEncoderPlausibilityCheckEa
     EXPECT_LT((rig.robot().trueQ() - atFreeze).cwiseAbs().maxCoeff(), 1e-2); // 6 mm on the twin
     EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
     EXPECT_FALSE(rig.raised(EventCode::RobotFault)); // the backend never noticed
-    expectHoldAtTheTripPose(rig, 200);
+    // A blind actuator cannot be held by position: the supervisor turns the drives off (brakes on)
+    // and says it was its decision.
+    EXPECT_TRUE(rig.raised(EventCode::DrivesDisabled, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
+    const model::ActuatorVector atTrip = rig.robot().trueQ();
+    for (int k = 0; k < 200; ++k) {
+        rig.tick();
+        ASSERT_EQ(rig.state(), SafetyState::Fault);
+        EXPECT_FALSE(rig.supervision().drivesEnabled);
+        EXPECT_EQ(rig.supervision().tau, model::ActuatorVector::Zero());
+    }
+    EXPECT_TRUE(rig.robot().brakesApplied());
+    EXPECT_LT((rig.robot().trueQ() - atTrip).cwiseAbs().maxCoeff(), 1e-3); // on the brakes
+    // The counter stays blind: acknowledging and resuming are refused, nothing moves.
+    rig.send(hardware::CommandType::Acknowledge);
+    rig.send(hardware::CommandType::Resume);
+    for (int k = 0; k < 10; ++k) {
+        rig.tick();
+    }
+    EXPECT_EQ(rig.state(), SafetyState::Fault);
+    EXPECT_TRUE(rig.raised(EventCode::CommandRefused));
 }
 
 TEST(ControlLoopFault, EncoderJumpTripsTheSpeedLimitHoldsAndRecoversWithoutAJump)

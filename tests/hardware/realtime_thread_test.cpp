@@ -1,11 +1,14 @@
 #include "hardware/realtime_thread.hpp"
 
+#include "hardware/thread_name.hpp"
+
 #include <gtest/gtest.h>
 
 #include <pthread.h>
 #include <sched.h>
 
 #include <atomic>
+#include <string>
 
 namespace {
 
@@ -64,6 +67,20 @@ TEST(RealtimeThread, RunsWithNormalSchedulingWhenAskedAndRefusesASecondStart)
     EXPECT_THROW(thread.start([] {}, options), std::logic_error);
     thread.join();
     EXPECT_TRUE(ran.load());
+}
+
+TEST(RealtimeThread, NamesItsThreadGenuRtBeforeTheBodyRuns)
+{
+    const std::string starter = genu::hardware::currentThreadName();
+    RealtimeThread thread;
+    std::string name;
+    RealtimeOptions options;
+    options.scheduling = Scheduling::Normal;
+    options.memory = MemoryLocking::Leave;
+    thread.start([&] { name = genu::hardware::currentThreadName(); }, options);
+    thread.join(); // orders the body's write before the read below
+    EXPECT_EQ(name, "genu-rt");
+    EXPECT_EQ(genu::hardware::currentThreadName(), starter); // the starting thread keeps its own
 }
 
 } // namespace

@@ -224,9 +224,12 @@ TEST(SimRobot, LostCommandsTripTheTimeout)
     f.kind = SimFaultKind::CommandTimeout;
     f.time = 0.1;
     SimRobot robot = faultedTwin(f);
-    holdWithGravity(robot, 10);
+    // The drives' watchdog is the description's: commands lost from 0.1 s trip it a watchdog later.
+    const int watchdogTicks =
+        static_cast<int>(std::ceil(genu::model::defaultRobotDescription().watchdogTimeoutSeconds / kPeriod));
+    holdWithGravity(robot, 10 + watchdogTicks - 2);
     EXPECT_EQ(robot.fault(), RobotFault::None);
-    holdWithGravity(robot, 10);
+    holdWithGravity(robot, 4);
     EXPECT_EQ(robot.read().fault, RobotFault::CommandTimeout);
     EXPECT_LT(robot.appliedForce().cwiseAbs().maxCoeff(), 1e-9);
 }

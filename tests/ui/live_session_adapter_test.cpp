@@ -227,6 +227,60 @@ TEST_F(LiveSessionAdapterTest, TheAdaptersEmergencyStopHoldsAFastSessionAndAbort
     EXPECT_EQ(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).front().status, clinical::SessionStatus::Aborted);
 }
 
+// Acknowledge is not restart (docs/safety.md), through the GUI adapter, the runner, the worker and
+// the loop: acknowledging the emergency stop's alarm holds the platform where it stopped (the
+// measured actuators and the reference stand still); only Resume moves it again.
+TEST_F(LiveSessionAdapterTest, AcknowledgingAnEmergencyStopNeverMovesTheRobotOnlyResumeDoes)
+{
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.start(setup("Flexion-extension with rotations"));
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 3.0; }));
+    live.emergencyStop();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding) && s.elapsedS > 0.0; }));
+    const std::uint64_t stoppedAt = live.runner()->progress().tick;
+    ASSERT_TRUE(waitFor(live, [&](const ui::LiveStatus&) { return live.runner()->progress().tick > stoppedAt + 100; }));
+    const auto alarm = std::find_if(events_.rbegin(), events_.rend(), [](const ui::LiveEvent& e) { return e.sequence != 0; });
+    ASSERT_NE(alarm, events_.rend()) << "the emergency stop raised no alarm to acknowledge";
+    std::vector<telemetry::Sample> held;
+    const std::uint64_t acknowledgedAt = live.runner()->progress().tick;
+    live.acknowledge(alarm->sequence);
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Held); }));
+    const auto collect = [&](std::uint64_t ticks) {
+        const std::uint64_t until = live.runner()->progress().tick + ticks;
+        while (live.runner()->progress().tick < until) {
+            const std::size_t n = live.takeSamples(buffer_);
+            held.insert(held.end(), buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(n));
+            std::this_thread::sleep_for(2ms);
+        }
+    };
+    collect(300); // 3 s held
+    std::erase_if(held, [&](const telemetry::Sample& x) { return x.tick < acknowledgedAt; });
+    ASSERT_GT(held.size(), 100u);
+    double moved = 0.0, referenceMoved = 0.0;
+    for (const telemetry::Sample& x : held) {
+        for (std::size_t i = 0; i < 4; ++i) {
+            moved = std::max(moved, std::abs(x.q[i] - held.front().q[i]));
+            referenceMoved = std::max(referenceMoved, std::abs(x.qRef[i] - held.front().qRef[i]));
+        }
+    }
+    // The reference stands still; the measured actuators only settle in the hold (a few counts).
+    EXPECT_LT(moved, 5e-4) << "the platform moved after the acknowledgement (m)";
+    EXPECT_EQ(referenceMoved, 0.0) << "the reference moved after the acknowledgement (m)";
+    EXPECT_EQ(live.status().state, ui::LiveState::Held);
+    live.resume();
+    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
+    held.clear();
+    collect(200);
+    double resumed = 0.0;
+    for (const telemetry::Sample& x : held) {
+        for (std::size_t i = 0; i < 4; ++i) {
+            resumed = std::max(resumed, std::abs(x.qRef[i] - held.front().qRef[i]));
+        }
+    }
+    EXPECT_GT(resumed, 1e-3) << "resume did not move the robot again";
+    EXPECT_TRUE(live.finish().has_value());
+}
+
 TEST_F(LiveSessionAdapterTest, ALockedDatabaseRaisesTheRecorderAlarmAndHoldsTheExerciseUntilItWritesAgain)
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());

@@ -119,8 +119,12 @@ public:
     ParameterVector estimate() const override { return rls_.estimate(); }
     Eigen::VectorXd outputs() const override
     {
-        Eigen::VectorXd all(2 * rls_.parameterCount());
-        all << rls_.estimate(), rls_.uncertainty();
+        // Without a band (too little data yet) the uncertainty is empty: the estimate alone.
+        const ParameterVector theta = rls_.estimate();
+        const ParameterVector sigma = rls_.uncertainty();
+        Eigen::VectorXd all(theta.size() + sigma.size());
+        all.head(theta.size()) = theta;
+        all.tail(sigma.size()) = sigma;
         return all;
     }
 
@@ -173,11 +177,11 @@ public:
             with([ep](AdaptiveEstimatorOptions& o) { o.gamma0 = -Eigen::MatrixXd::Identity(ep, ep); }),
             with([ep](AdaptiveEstimatorOptions& o) { o.gamma0 = Eigen::MatrixXd::Identity(ep + 1, ep + 1); }),
             with([](AdaptiveEstimatorOptions& o) { o.theta0 = Eigen::VectorXd(); }),
-            with([ep](AdaptiveEstimatorOptions& o) { o.lower = Eigen::VectorXd::Constant(ep + 1, -1.0); }),
-            with([ep](AdaptiveEstimatorOptions& o) { o.lower = Eigen::VectorXd::Constant(ep, 2.0); }), // theta0 = 1 below it
+            with([ep](AdaptiveEstimatorOptions& o) { o.bounds.lower = Eigen::VectorXd::Constant(ep + 1, -1.0); }),
+            with([ep](AdaptiveEstimatorOptions& o) { o.bounds.lower = Eigen::VectorXd::Constant(ep, 2.0); }), // theta0 = 1 below it
             with([ep](AdaptiveEstimatorOptions& o) {
-                o.lower = Eigen::VectorXd::Constant(ep, 0.0);
-                o.upper = Eigen::VectorXd::Constant(ep, -1.0);
+                o.bounds.lower = Eigen::VectorXd::Constant(ep, 0.0);
+                o.bounds.upper = Eigen::VectorXd::Constant(ep, -1.0);
             }),
             with([](AdaptiveEstimatorOptions& o) { o.maxStepSeconds = 0.0; }),
         };
@@ -281,6 +285,9 @@ public:
         input_.e_dot = in.e_dot;
         input_.q_dot = in.q_dot;
         input_.dt = in.dt;
+        if (thetaBefore_.size() != controller_->estimate().size()) {
+            thetaBefore_ = controller_->estimate(); // the first step after configure
+        }
         // One tick of normal running: the command reaches the drives unchanged and teaches.
         const ControlOutput& out = controller_->command(input_);
         controller_->learn(out.tau_c, Learning::Learn);
@@ -297,8 +304,12 @@ public:
     Eigen::Vector4d correction() const override { return correction_; }
     Eigen::VectorXd outputs() const override
     {
-        Eigen::VectorXd all(4 + 2 * controller_->estimate().size());
-        all << tau_c_, controller_->estimate(), controller_->uncertainty();
+        const ParameterVector theta = controller_->estimate();
+        const ParameterVector sigma = controller_->uncertainty(); // empty without a band
+        Eigen::VectorXd all(4 + theta.size() + sigma.size());
+        all.head(4) = tau_c_;
+        all.segment(4, theta.size()) = theta;
+        all.tail(sigma.size()) = sigma;
         return all;
     }
     double gravityMismatch() const { return gravityMismatch_; }

@@ -108,6 +108,33 @@ TEST(ReducedModel, BuiltFromTheDefaultDescriptionUsesItsInertialData)
     }
 }
 
+// The leg model's robot part is the whole inertial-data gravity with each identified relevant value
+// replacing its inertial-data value: the gravity it leaves over the leg's columns moves by exactly
+// the identified change (a leg model that ignored the identification would put the robot's own
+// mismatch into the leg's mass).
+TEST(ReducedModel, LegModelTakesTheIdentifiedRelevantValues)
+{
+    const model::RobotDescription cad = model::defaultRobotDescription();
+    model::RobotDescription identified = cad;
+    for (auto& p : identified.relevantParameters) {
+        p.hasIdentifiedValue = false;
+    }
+    model::RobotDescription inertial = identified;
+    identified.relevantParameters[0].hasIdentifiedValue = true;
+    identified.relevantParameters[0].identifiedValue = ReducedModel::fromDescription(inertial, 1).relevantValues()[0] + 1.5;
+    const LegLoad prior{4.0, Eigen::Vector3d(0.1, 0.0, 0.05)};
+    const ReducedModel a = ReducedModel::forLeg(inertial, LegParameterSet::massOnly(), prior);
+    const ReducedModel b = ReducedModel::forLeg(identified, LegParameterSet::massOnly(), prior);
+    const FullGravityRegressor kG = sampleRegressor();
+    EstimatedRegressor kEa, kEb;
+    Eigen::Vector4d gA, gB;
+    a.split(kG, kEa, gA);
+    b.split(kG, kEb, gB);
+    EXPECT_EQ(kEa, kEb);
+    const int leading = identified.relevantParameters[0].leading;
+    EXPECT_LT((gB - gA - 1.5 * kG.col(leading)).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(ReducedModel, RejectsInvalidSets)
 {
     const FullGravityParameters phi = samplePhi();

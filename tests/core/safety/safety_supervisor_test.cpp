@@ -23,12 +23,13 @@ namespace telemetry = genu::telemetry;
 const Pose kHome(0.0, 0.70, 0.0, 0.0);
 const Pose kFar(0.06, 0.70, 0.0, 0.0);
 
-// The defaults without the hold's blend of the last PD push, so that hold forces are exactly
-// G + Kp (q_hold - q) - Kd q_dot (the blend has its own test).
+// The defaults without the hold's blend of the last PD push and without its slew limit, so that
+// hold forces are exactly G + Kp (q_hold - q) - Kd q_dot (the blend and the slew have their own test).
 SupervisorSettings unblended(const genu::model::RobotDescription& d)
 {
     SupervisorSettings s = defaultSupervisorSettings(d);
     s.holdBlendSeconds = 0.0;
+    s.holdSlewRate = 0.0;
     return s;
 }
 
@@ -250,7 +251,7 @@ TEST(SafetySupervisor, EmergencyStopActsOnTheSameTickStopsFastAndHolds)
     EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
 }
 
-TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndHoldsAtTheMeasuredPose)
+TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndDisablesTheDrives)
 {
     Rig rig;
     rig.startAndRunFor(3.0);
@@ -268,16 +269,21 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndHoldsAtTheMeasuredPos
     EXPECT_TRUE(hasEvent(*out, SafetyEventCode::Fault, SafetyFault::EncoderFrozen));
     EXPECT_TRUE(out->latched);
     EXPECT_NE(out->flags & telemetry::kFlagFault, 0u);
-    EXPECT_TRUE(out->drivesEnabled);
-    // No jump to the stale reference: the hold is the measured pose.
-    EXPECT_EQ(out->reference.q, rig.lastMeasuredQ);
-    EXPECT_EQ(out->reference.qDot.norm(), 0.0);
-    const ActuatorVector holdQ = rig.lastMeasuredQ;
-    expectHoldForces(rig, holdQ);
+    // A blind actuator cannot be held by position (its push would grow without anything moving):
+    // the drives go off, the brakes on, as for a reported encoder fault.
+    EXPECT_FALSE(out->drivesEnabled);
+    EXPECT_TRUE(hasEvent(*out, SafetyEventCode::DrivesDisabled, SafetyFault::EncoderFrozen));
+    EXPECT_EQ(out->tau, ActuatorVector::Zero());
     for (int k = 0; k < 50; ++k) {
-        EXPECT_EQ(rig.step().reference.q, holdQ);
-        expectHoldForces(rig, holdQ);
+        const SupervisorOutput& held = rig.step();
+        EXPECT_FALSE(held.drivesEnabled);
+        EXPECT_EQ(held.tau, ActuatorVector::Zero());
     }
+    // The counter stays blind: acknowledging is refused and nothing moves.
+    const SupervisorOutput& acknowledged = rig.step(SafetyCommand::Acknowledge);
+    EXPECT_TRUE(hasEvent(acknowledged, SafetyEventCode::CommandRejected));
+    EXPECT_EQ(acknowledged.state, SafetyState::Fault);
+    EXPECT_FALSE(acknowledged.drivesEnabled);
 }
 
 TEST(SafetySupervisor, ResumingOffThePathReplansWithoutTrippingTheEncoderCheck)
@@ -483,8 +489,9 @@ TEST(SafetySupervisor, TheFaultHoldFadesTheLastPushOutInsteadOfSteppingTheForce)
         largestStep = std::max(largestStep, (rig.lastTau - previous).cwiseAbs().maxCoeff());
         previous = rig.lastTau;
     }
-    // Without the blend the hold at the measured pose would drop the PD's 60 N in one tick.
-    EXPECT_LT(largestStep, 10.0);
+    // Without the blend the hold at the measured pose would drop the PD's 60 N in one tick; the
+    // hold's slew limit (1000 N/s) caps every tick's change at 10 N whatever the blend leaves.
+    EXPECT_LE(largestStep, defaultSupervisorSettings(d).holdSlewRate * rig.dt + 1e-9);
     expectHoldForces(rig, rig.lastMeasuredQ); // faded out: the plain hold
 }
 

@@ -1,0 +1,230 @@
+// The leg mass against the twin's truth (issue 12, docs/leg-mass.md): on every shipped protocol, with
+// WLS and RLS, legs of 3-12 kg whose centres of mass lie up to 15 cm from the platform centre (a
+// fixed seed set), on the calibrated twin and on twins whose masses and friction are 20-30 % off the
+// controller's belief (the belief then identified on that twin with `genu-cli identify`, as a lab
+// commissions its robot). A measured leg mass is within 5 % or 0.2 kg (the larger) of the truth, its
+// band is never 0 and covers the truth in at least 90 % of the sessions (on the mismatched twins:
+// where it stands, kMismatchStanding, until the target is met there); a session that could not
+// measure it says so (null, with a reason); every protocol measures it with one estimator at least.
+// Headless rehearsals (nothing recorded) on the fast clock, in-process.
+
+#include "app/session/session_runner.hpp"
+#include "core/clinical/leg_mass_model.hpp"
+#include "core/json/json_value.hpp"
+#include "core/model/robot_description_loader.hpp"
+#include "database/clinic_database.hpp"
+#include "hardware/paper_experiment.hpp"
+#include "tests/session/test_clinic.hpp"
+#include "tests/support/process_runner.hpp"
+#include "tests/support/shipped_protocols.hpp"
+#include "tests/support/text_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace genu;
+
+constexpr std::uint64_t kSeeds[] = {11, 12, 13};
+// What a measured leg mass must meet: within the larger of relative and absoluteKg of the truth,
+// and bands that cover the truth in at least coverage of the sessions.
+struct Target {
+    double relative = 0.0;
+    double absoluteKg = 0.0;
+    double coverage = 0.0;
+};
+// Issue 12's target, met on the calibrated twin.
+constexpr Target kTarget{0.05, 0.2, 0.9};
+// On twins 20-30 % off the belief the target is not met yet (docs/leg-mass.md: errors up to 1.05 kg
+// on rotations and the active exercise, 22 of 27 bands covering); this is where it stands, so that
+// it cannot get worse unseen.
+constexpr Target kMismatchStanding{0.2, 0.5, 0.8};
+constexpr double kComReachM = 0.15;
+
+struct Leg {
+    double massKg = 0.0;
+    Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero();
+};
+
+// A leg of 3-12 kg, its centre of mass forward of and above the platform centre (where a boot puts
+// it), at most kComReachM away.
+Leg drawLeg(std::mt19937_64& random)
+{
+    std::uniform_real_distribution<double> mass(3.0, 12.0), x(0.0, 0.15), y(-0.06, 0.06), z(0.0, 0.12);
+    Leg leg;
+    leg.massKg = mass(random);
+    leg.centreOfMass = Eigen::Vector3d(x(random), y(random), z(random));
+    if (leg.centreOfMass.norm() > kComReachM) {
+        leg.centreOfMass *= kComReachM / leg.centreOfMass.norm();
+    }
+    return leg;
+}
+
+// The built-in robot with every body's mass (and inertia) and every friction coefficient scaled by
+// 1 +- (20..30 %), signs at random.
+model::RobotDescription mismatchedTwin(std::uint64_t seed)
+{
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> size(0.2, 0.3);
+    std::bernoulli_distribution sign(0.5);
+    const auto factor = [&] { return 1.0 + (sign(random) ? 1.0 : -1.0) * size(random); };
+    model::RobotDescription twin = model::defaultRobotDescription();
+    for (model::InertialBody& body : twin.bodies) {
+        const double s = factor();
+        body.mass *= s;
+        body.inertia *= s;
+    }
+    for (model::Friction& f : twin.friction) {
+        f.coulomb *= factor();
+        f.viscous *= factor();
+    }
+    twin.name += " (mismatched twin, seed " + std::to_string(seed) + ")";
+    return twin;
+}
+
+struct Outcome {
+    std::string protocol, estimator;
+    Leg leg;
+    std::optional<double> massKg, bandKg;
+    std::string reason;
+    std::string finalState;
+    std::string rejected; // the validation refused the protocol for this leg on this robot
+};
+
+class LegMassCoverage : public ::testing::Test {
+protected:
+    // The belief identified on a twin, as `genu-cli identify --twin --write-robot` writes it.
+    model::RobotDescription identifiedOn(const model::RobotDescription& twin)
+    {
+        const std::string twinPath = clinic_.file("twin.json");
+        const std::string robotPath = clinic_.file("identified.json");
+        test::writeTextFile(twinPath, model::robotDescriptionToJson(twin));
+        const test::ProcessResult r = test::runCli({"identify", "--twin", twinPath, "--write-robot", robotPath});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return model::parseRobotDescription(test::readTextFile(robotPath));
+    }
+
+    Outcome run(const std::string& protocol, const std::string& estimator, const Leg& leg,
+                const std::optional<model::RobotDescription>& believed, const std::optional<model::RobotDescription>& twin)
+    {
+        session::SessionRequest request;
+        // A patient whose expected leg (the estimate's prior) is a tenth lighter than the twin's.
+        request.patientMrn = clinic_.patientForLeg(leg.massKg, 1.1);
+        request.protocolName = protocol;
+        request.estimator = estimator;
+        request.clock = session::ClockMode::Fast;
+        request.rehearsal = true;
+        request.legMassKg = leg.massKg;
+        request.legCentreOfMass = leg.centreOfMass;
+        request.believedRobot = believed;
+        request.twinRobot = twin;
+        Outcome o;
+        o.protocol = protocol;
+        o.estimator = estimator;
+        o.leg = leg;
+        session::SessionRunner runner(clinic_.db(), clinic_.therapist(), clinic_.settings());
+        try {
+            runner.prepare(request);
+        } catch (const session::SessionError& e) {
+            // A heavy leg on a heavier robot may need more force than the drives have: refused
+            // before anything moves, as it should be, and not a leg-mass result.
+            o.rejected = e.what();
+            return o;
+        }
+        runner.start();
+        runner.run();
+        const session::SessionOutcome outcome = runner.finish();
+        const json::Value summary = json::parse(outcome.summary);
+        if (const json::Value* m = summary.find("leg_mass_kg"); m != nullptr && m->isNumber()) {
+            o.massKg = m->asNumber();
+        }
+        if (const json::Value* b = summary.find("leg_mass_band_kg"); b != nullptr && b->isNumber()) {
+            o.bandKg = b->asNumber();
+        }
+        if (const json::Value* r = summary.find("leg_mass_reason"); r != nullptr && r->isString()) {
+            o.reason = r->asString();
+        }
+        if (const json::Value* s = summary.find("final_state"); s != nullptr && s->isString()) {
+            o.finalState = s->asString();
+        }
+        return o;
+    }
+
+    // Every protocol, both estimators, every seed's leg; twinFor(seed) gives the (belief, twin) pair.
+    template <class TwinFor>
+    void checkAll(TwinFor twinFor, const Target& target)
+    {
+        std::vector<Outcome> outcomes;
+        for (const std::uint64_t seed : kSeeds) {
+            const auto [believed, twin] = twinFor(seed);
+            std::mt19937_64 random(seed);
+            for (const test::ShippedProtocol& p : test::shippedProtocols()) {
+                const Leg leg = drawLeg(random);
+                for (const char* estimator : {"wls", "rls"}) {
+                    outcomes.push_back(run(p.version.name, estimator, leg, believed, twin));
+                }
+            }
+        }
+        int measured = 0, covered = 0, rejected = 0;
+        std::map<std::string, int> measuredBy;
+        for (const Outcome& o : outcomes) {
+            const std::string what = o.protocol + ", " + o.estimator + ", leg " + std::to_string(o.leg.massKg) + " kg";
+            if (!o.rejected.empty()) {
+                ++rejected;
+                std::cout << what << ": refused: " << o.rejected << "\n";
+                continue;
+            }
+            if (!o.massKg) {
+                std::cout << what << ": not measured: " << o.reason << "\n";
+                EXPECT_FALSE(o.reason.empty()) << what << ": not measured and no reason";
+                EXPECT_FALSE(o.bandKg) << what;
+                continue;
+            }
+            ++measured;
+            ++measuredBy[o.protocol];
+            const double error = *o.massKg - o.leg.massKg;
+            const double tolerance = std::max(target.relative * o.leg.massKg, target.absoluteKg);
+            EXPECT_LE(std::abs(error), tolerance) << what << ": estimate " << *o.massKg;
+            ASSERT_TRUE(o.bandKg) << what;
+            EXPECT_GT(*o.bandKg, 0.0) << what;
+            covered += std::abs(error) <= *o.bandKg ? 1 : 0;
+            std::cout << what << ": " << *o.massKg << " +- " << *o.bandKg << " (" << o.finalState << ")\n";
+        }
+        for (const test::ShippedProtocol& p : test::shippedProtocols()) {
+            EXPECT_GE(measuredBy[p.version.name], 1) << p.version.name << ": the leg is never measured";
+        }
+        EXPECT_LE(rejected, static_cast<int>(outcomes.size()) / 10) << "most legs must be able to run";
+        ASSERT_GT(measured, 0);
+        EXPECT_GE(static_cast<double>(covered) / measured, target.coverage)
+            << covered << " of " << measured << " bands cover the twin's leg";
+    }
+
+    test::TestClinic clinic_;
+};
+
+using Pair = std::pair<std::optional<model::RobotDescription>, std::optional<model::RobotDescription>>;
+
+TEST_F(LegMassCoverage, OnTheCalibratedTwin)
+{
+    checkAll([](std::uint64_t) { return Pair{}; }, kTarget);
+}
+
+TEST_F(LegMassCoverage, OnTwinsTwentyToThirtyPercentOffTheBelief)
+{
+    checkAll(
+        [this](std::uint64_t seed) {
+            const model::RobotDescription twin = mismatchedTwin(seed);
+            return Pair{identifiedOn(twin), twin};
+        },
+        kMismatchStanding);
+}
+
+} // namespace
