@@ -9,6 +9,8 @@
 #include <QVariant>
 
 #include <atomic>
+#include <map>
+#include <mutex>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -21,6 +23,17 @@ namespace genu::database {
 namespace {
 
 std::atomic<unsigned> connectionCounter{0};
+
+// The SQLite files this process has open (or is opening), by device and inode, with how many
+// connections. SQLite's locks are POSIX advisory locks, which the kernel drops for the whole process
+// when ANY descriptor of the file is closed: a raw open()/close() of the file to check its header,
+// made while another connection of this process had it open, released that connection's lock; a
+// program that then closed its own last connection took the WAL for unused, checkpointed it and
+// deleted it under the first one, and the clinic's database was corrupt (a live session on the
+// twin beside short sessions of another genu-cli). So the raw check is made by the first
+// connection only, under the mutex, before any connection of this process has the file.
+std::mutex openFilesMutex;
+std::map<std::pair<dev_t, ino_t>, int> openFiles;
 
 std::string folderOf(const std::string& path)
 {
@@ -66,12 +79,14 @@ Connection::Connection(const ConnectionSettings& settings, OpenMode mode)
         const std::string driver = settings_.driver == Driver::Sqlite ? "QSQLITE" : "QPSQL";
         db_ = QSqlDatabase();
         QSqlDatabase::removeDatabase(name_);
+        unregisterFile();
         throw DatabaseError(ErrorKind::Connection, "the Qt SQL driver " + driver + " is not installed");
     }
     if (!db_.open()) {
         const QSqlError error = db_.lastError();
         db_ = QSqlDatabase();
         QSqlDatabase::removeDatabase(name_);
+        unregisterFile();
         throw DatabaseError(ErrorKind::Connection, "cannot connect to " + settings_.describe() + ": " + toStd(error.text()));
     }
     try {
@@ -88,6 +103,7 @@ Connection::Connection(const ConnectionSettings& settings, OpenMode mode)
         db_.close();
         db_ = QSqlDatabase();
         QSqlDatabase::removeDatabase(name_);
+        unregisterFile();
         throw;
     }
 }
@@ -97,11 +113,13 @@ Connection::~Connection()
     db_.close();
     db_ = QSqlDatabase();
     QSqlDatabase::removeDatabase(name_);
+    unregisterFile(); // after SQLite has closed its own descriptors
 }
 
-void Connection::checkSqliteFile(OpenMode mode) const
+void Connection::checkSqliteFile(OpenMode mode)
 {
     const std::string& path = settings_.path;
+    const std::lock_guard<std::mutex> guard(openFilesMutex);
     struct stat info {};
     if (::stat(path.c_str(), &info) != 0) {
         if (errno != ENOENT) {
@@ -118,13 +136,20 @@ void Connection::checkSqliteFile(OpenMode mode) const
             throw DatabaseError(err == ENOENT ? ErrorKind::Missing : ErrorKind::ReadOnly,
                                 "cannot create database file '" + path + "': " + std::strerror(err));
         }
-        ::close(fd);
+        struct stat created {};
+        const int statResult = ::fstat(fd, &created);
+        ::close(fd); // nobody has the new file open yet
+        if (statResult != 0) {
+            throw DatabaseError(ErrorKind::ReadOnly, "cannot read database file '" + path + "': " + std::strerror(errno));
+        }
+        registerFile(created.st_dev, created.st_ino);
         return;
     }
     if (!S_ISREG(info.st_mode)) {
         throw DatabaseError(ErrorKind::Corrupt, "'" + path + "' is not a database file");
     }
-    if (info.st_size > 0) {
+    const bool openHere = openFiles.count({info.st_dev, info.st_ino}) > 0;
+    if (info.st_size > 0 && !openHere) {
         char header[16] = {};
         const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
         if (fd < 0) {
@@ -141,6 +166,27 @@ void Connection::checkSqliteFile(OpenMode mode) const
         throw DatabaseError(ErrorKind::ReadOnly, "database file '" + path +
                                                      "' is read-only for this user (Genu needs write access to the file and its folder); it was left untouched");
     }
+    registerFile(info.st_dev, info.st_ino);
+}
+
+void Connection::registerFile(dev_t device, ino_t inode)
+{
+    file_ = {device, inode};
+    ++openFiles[file_];
+    registered_ = true;
+}
+
+void Connection::unregisterFile() noexcept
+{
+    if (!registered_) {
+        return;
+    }
+    const std::lock_guard<std::mutex> guard(openFilesMutex);
+    const auto it = openFiles.find(file_);
+    if (it != openFiles.end() && --it->second <= 0) {
+        openFiles.erase(it);
+    }
+    registered_ = false;
 }
 
 void Connection::configureSqlite()

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <sys/types.h>
+#include <utility>
 
 namespace genu::database {
 
@@ -43,12 +45,17 @@ public:
     [[noreturn]] void fail(const QSqlError& error, const std::string& context) const;
 
 private:
-    void checkSqliteFile(OpenMode mode) const;
+    // Checks the file and registers it as open in this process (connection.cpp says why).
+    void checkSqliteFile(OpenMode mode);
+    void registerFile(dev_t device, ino_t inode);
+    void unregisterFile() noexcept;
     void configureSqlite();
 
     ConnectionSettings settings_;
     QString name_;
     QSqlDatabase db_;
+    std::pair<dev_t, ino_t> file_{};
+    bool registered_ = false;
 };
 
 // A prepared statement with positional (?) parameters; every failure throws DatabaseError.

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -176,6 +177,45 @@ TEST_F(SqliteFileTest, LockedDatabaseIsReportedAfterTheBusyTimeout)
     EXPECT_EQ(openError(&message), ErrorKind::Locked);
     EXPECT_NE(message.find("locked by another program"), std::string::npos) << message;
     holder.execute(QStringLiteral("COMMIT"), "test");
+}
+
+// Whether another process sees a lock on the SQLite file's shared-lock bytes (F_GETLK reports
+// only other processes' locks, so a child asks).
+bool lockedForOthers(const std::string& path)
+{
+    const pid_t child = ::fork();
+    if (child == 0) {
+        const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+        struct flock probe {};
+        probe.l_type = F_WRLCK;
+        probe.l_whence = SEEK_SET;
+        probe.l_start = 0x40000002; // SQLite's SHARED_FIRST (PENDING_BYTE + 2)
+        probe.l_len = 510;          // SHARED_SIZE
+        const bool locked = fd >= 0 && ::fcntl(fd, F_GETLK, &probe) == 0 && probe.l_type != F_UNLCK;
+        ::_exit(locked ? 0 : 1);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// SQLite's locks are POSIX advisory locks, which the kernel drops for the whole process when any
+// descriptor of the file is closed. A second connection of the same process (the recorder's, a
+// session's) once read the file's header with open()/close() and so released the first one's lock;
+// another program then took the WAL for unused, checkpointed and deleted it under the first, and
+// the database was corrupt. The first connection's lock must survive a second opening and closing.
+TEST_F(SqliteFileTest, ASecondConnectionOfThisProcessKeepsTheFirstOnesLock)
+{
+    initialise();
+    Connection first(settings_, OpenMode::Existing);
+    first.execute(QStringLiteral("SELECT count(*) FROM sqlite_master"), "test");
+    ASSERT_TRUE(lockedForOthers(settings_.path)) << "an open WAL connection holds a shared lock on the file";
+    {
+        Connection second(settings_, OpenMode::Existing);
+        second.execute(QStringLiteral("SELECT count(*) FROM sqlite_master"), "test");
+        EXPECT_TRUE(lockedForOthers(settings_.path)) << "opening a second connection released the first's lock";
+    }
+    EXPECT_TRUE(lockedForOthers(settings_.path)) << "closing the second connection released the first's lock";
 }
 
 TEST_F(SqliteFileTest, WriterBusyElsewhereGivesLockedOnWriteNotCorruption)
