@@ -132,7 +132,7 @@ void writeJson(const session::CampaignOptions& o, const std::vector<session::Cam
 void writeTable(const std::vector<session::CampaignResult>& results)
 {
     struct Worst {
-        int runs = 0, held = 0, disabled = 0;
+        int runs = 0, held = 0, disabled = 0, recovered = 0;
         double hold = 0.0, displacement = 0.0, settled = 0.0, step = 0.0, stepAfter = 0.0, estimate = 0.0, recovery = 0.0;
         bool incomplete = false;
     };
@@ -149,6 +149,7 @@ void writeTable(const std::vector<session::CampaignResult>& results)
         w.stepAfter = std::max(w.stepAfter, r.forceStepAfterN.value_or(0.0));
         w.estimate = std::max(w.estimate, r.estimateHoldDeviationKg);
         w.recovery = std::max(w.recovery, r.estimateRecoveryDeviationKg.value_or(0.0));
+        w.recovered += r.estimateRecoveryDeviationKg ? 1 : 0;
         w.incomplete = w.incomplete || (r.recordComplete && !*r.recordComplete);
     }
     std::cout << "| state | fault | runs | held | drives off | time to hold (s) | displacement (mm) | settled (mm) | "
@@ -157,8 +158,13 @@ void writeTable(const std::vector<session::CampaignResult>& results)
     std::cout << std::fixed << std::setprecision(2);
     for (const auto& [key, w] : table) {
         std::cout << "| " << key.first << " | " << key.second << " | " << w.runs << " | " << w.held << " | " << w.disabled << " | "
-                  << w.hold << " | " << w.displacement << " | " << w.settled << " | " << w.step << " | " << w.stepAfter << " | " << w.estimate << " | " << w.recovery
-                  << " | " << (w.incomplete ? "INCOMPLETE" : "complete") << " |\n";
+                  << w.hold << " | " << w.displacement << " | " << w.settled << " | " << w.step << " | " << w.stepAfter << " | " << w.estimate << " | ";
+        if (w.recovered > 0) {
+            std::cout << w.recovery;
+        } else {
+            std::cout << "-"; // nothing could be resumed (drives off) or nothing held
+        }
+        std::cout << " | " << (w.incomplete ? "INCOMPLETE" : "complete") << " |\n";
     }
 }
 

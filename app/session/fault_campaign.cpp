@@ -98,17 +98,18 @@ void recoveryDeviation(const std::vector<Probe>& probes, double from, double est
     // From the resume through the re-planned move back onto the path to the first tick of running:
     // the estimate the compensation continues with. (Once running, the estimator learns again, and
     // moves towards the leg as it should: that is not the fault's doing.)
-    std::optional<double> deviation;
+    // None when the resume was refused (a hardware fault, a blind counter): nothing recovered.
+    double deviation = 0.0;
     for (const Probe& p : probes) {
         if (p.t < from || p.t > from + o.recoverySeconds) {
             continue;
         }
-        deviation = std::max(deviation.value_or(0.0), std::abs(p.estimate - estimateBefore));
+        deviation = std::max(deviation, std::abs(p.estimate - estimateBefore));
         if (p.state == SafetyState::Running) {
-            break;
+            r.estimateRecoveryDeviationKg = deviation;
+            return;
         }
     }
-    r.estimateRecoveryDeviationKg = deviation;
 }
 
 std::string patientFor(database::ClinicDatabase& db, const database::Actor& therapist, double legKg)
@@ -258,7 +259,6 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
     request.clock = ClockMode::Fast;
     request.legMassKg = cell.legKg;
     request.faults = {cell.fault};
-    const double injectedFirst = cell.state == CampaignState::Recovery ? cell.commandAt : cell.fault.at;
     if (cell.state == CampaignState::Recovery) {
         hardware::InjectedFault knock;
         knock.kind = hardware::InjectedFaultKind::Knock;
@@ -296,7 +296,8 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
         p.estimate = loop.controller().estimate()[0];
         p.drivesEnabled = loop.lastSupervision().drivesEnabled;
         probes.push_back(p);
-        if (now.t < injectedFirst) {
+        // The estimate before the cell's own fault (in recovery: after the knock's recovery).
+        if (now.t < cell.fault.at) {
             before = p.estimate;
         }
         // The commands that put the session in the cell's state.

@@ -115,6 +115,7 @@ void SessionTickHandler::weigh(const telemetry::Sample& sample) noexcept
     if (!metrics_.weighingStarted) {
         metrics_.weighingStarted = true;
         solvesBeforeWeighing_ = solves;
+        lastWeighingSolves_ = solves - loop_.controller().estimator().counters().refused;
     }
     metrics_.weighingSolves = solves - solvesBeforeWeighing_;
     if ((sample.flags & telemetry::kFlagLearning) != 0) {
@@ -122,12 +123,31 @@ void SessionTickHandler::weigh(const telemetry::Sample& sample) noexcept
     }
     const bool banded = sample.estimatedCount > 0 && sample.sigma[0] > 0.0;
     const bool window = loop_.controller().estimator().kind() == control::EstimatorKind::WindowLeastSquares;
-    if (metrics_.weighingLearningTicks >= kWeighingWarmUpTicks && banded &&
-        (!window || !metrics_.haveWeighed || sample.sigma[0] < metrics_.weighed.sigma[0])) {
+    // A refused solve keeps the previous estimate: not a window of its own.
+    const std::uint64_t accepted = solves - loop_.controller().estimator().counters().refused;
+    const bool newWindow = accepted != lastWeighingSolves_;
+    lastWeighingSolves_ = accepted;
+    if (metrics_.weighingLearningTicks >= kWeighingWarmUpTicks && banded && (!window || newWindow)) {
         metrics_.weighed = sample;
         metrics_.haveWeighed = true;
-        const double mass = legMassScale_.kilograms(sample.thetaHat[0]);
-        const double sigma = legMassScale_.kilogramsSigma(sample.sigma[0]);
+        if (window) {
+            // Every window of the phase, weighted by its band; the band of the result holds both
+            // the windows' own and how far they disagree (SessionMetrics says why).
+            const double x = sample.thetaHat[0];
+            const double w = 1.0 / (sample.sigma[0] * sample.sigma[0]);
+            windowSums_[0] += w;
+            windowSums_[1] += w * x;
+            windowSums_[2] += w * x * x;
+            ++windowCount_;
+            const double mean = windowSums_[1] / windowSums_[0];
+            const double spread = std::max(0.0, windowSums_[2] / windowSums_[0] - mean * mean);
+            const double within = static_cast<double>(windowCount_) / windowSums_[0];
+            metrics_.weighed.thetaHat[0] = mean;
+            metrics_.weighed.sigma[0] = std::sqrt(within + spread);
+            metrics_.weighingWindows = windowCount_;
+        }
+        const double mass = legMassScale_.kilograms(metrics_.weighed.thetaHat[0]);
+        const double sigma = legMassScale_.kilogramsSigma(metrics_.weighed.sigma[0]);
         legMassKg_.store(mass, std::memory_order_relaxed);
         legMassSigmaKg_.store(sigma, std::memory_order_relaxed);
         legWeighed_.store(clinical::LegMassMeasurementRule{}.measured(mass, sigma), std::memory_order_release);

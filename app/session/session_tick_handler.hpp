@@ -51,14 +51,18 @@ struct SessionMetrics {
     telemetry::Sample last; // the last tick's sample (estimate, sigma)
     bool haveLast = false;
     // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing phase
-    // have taught: WLS, the solution with the narrowest leg-mass band (each window is a fit of its
-    // own, and one that covers both directions of a stroke is the better; the last may not); RLS,
+    // have taught. WLS: the mean of every window's solution of the phase weighted by 1/sigma^2, its
+    // variance the windows' mean sigma^2 plus their weighted spread. Each window is a fit of its own
+    // to part of a stroke: with a friction model 20-30 % off, a window that holds more of one
+    // direction of motion than the other folds the residual into the mass, up to 1 kg either way
+    // with a band of 0.3 kg; the narrowest window's band, used before, said nothing of that. RLS:
     // the last estimate of the phase (each estimate holds all the data before it).
     telemetry::Sample weighed;
     bool haveWeighed = false;
     bool weighingStarted = false;
     std::uint64_t weighingSolves = 0;        // the estimator's solves within the weighing phase (WLS)
     std::uint64_t weighingLearningTicks = 0; // ticks of the weighing phase that taught the estimator
+    int weighingWindows = 0;                 // WLS: the windows the weighed leg combines
 };
 
 // Any thread, from atomics.
@@ -116,6 +120,9 @@ private:
     std::atomic<bool> recorderAlarm_{false};
     SessionMetrics metrics_;
     std::uint64_t solvesBeforeWeighing_ = 0;
+    std::uint64_t lastWeighingSolves_ = 0; // solves not refused, at the last tick
+    std::array<double, 3> windowSums_{}; // WLS weighing: sum w, sum w x, sum w x^2 (w = 1 / sigma^2)
+    int windowCount_ = 0;
     double jitterWindowMax_ = 0.0;
     double jitterWindowStart_ = 0.0;
 

@@ -3,9 +3,9 @@
 // fixed seed set), on the calibrated twin and on twins whose masses and friction are 20-30 % off the
 // controller's belief (the belief then identified on that twin with `genu-cli identify`, as a lab
 // commissions its robot). A measured leg mass is within 5 % or 0.2 kg (the larger) of the truth, its
-// band is never 0 and covers the truth in at least 90 % of the sessions (on the mismatched twins:
-// where it stands, kMismatchStanding, until the target is met there); a session that could not
-// measure it says so (null, with a reason); every protocol measures it with one estimator at least.
+// band is never 0 and covers the truth in at least 90 % of the sessions; a session that could not
+// measure it says so (null, with a reason); on the calibrated twin every protocol measures it with
+// one estimator at least, on the mismatched ones at least a third of the sessions do.
 // Headless rehearsals (nothing recorded) on the fast clock, in-process.
 
 #include "app/session/session_runner.hpp"
@@ -35,18 +35,21 @@ using namespace genu;
 
 constexpr std::uint64_t kSeeds[] = {11, 12, 13};
 // What a measured leg mass must meet: within the larger of relative and absoluteKg of the truth,
-// and bands that cover the truth in at least coverage of the sessions.
+// bands that cover the truth in at least coverage of the measured sessions, and at least
+// measuredShare of the sessions measured (the rest say why not).
 struct Target {
     double relative = 0.0;
     double absoluteKg = 0.0;
     double coverage = 0.0;
+    double measuredShare = 0.0;
+    bool everyProtocol = false; // every protocol measured by one estimator at least
 };
-// Issue 12's target, met on the calibrated twin.
-constexpr Target kTarget{0.05, 0.2, 0.9};
-// On twins 20-30 % off the belief the target is not met yet (docs/leg-mass.md: errors up to 1.05 kg
-// on rotations and the active exercise, 22 of 27 bands covering); this is where it stands, so that
-// it cannot get worse unseen.
-constexpr Target kMismatchStanding{0.2, 0.5, 0.8};
+// Issue 12's target. On the calibrated twin every protocol measures the leg.
+constexpr Target kCalibrated{0.05, 0.2, 0.9, 0.9, true};
+// On twins 20-30 % off the belief the measured sessions meet the same target, but the bands of
+// many are too wide to count as a measurement (docs/leg-mass.md: 17 of 40 measured, the tibial
+// rotation in none): they say "not measured" instead. This holds that standing.
+constexpr Target kMismatched{0.05, 0.2, 0.9, 0.35, false};
 constexpr double kComReachM = 0.15;
 
 struct Leg {
@@ -198,9 +201,14 @@ protected:
             covered += std::abs(error) <= *o.bandKg ? 1 : 0;
             std::cout << what << ": " << *o.massKg << " +- " << *o.bandKg << " (" << o.finalState << ")\n";
         }
-        for (const test::ShippedProtocol& p : test::shippedProtocols()) {
-            EXPECT_GE(measuredBy[p.version.name], 1) << p.version.name << ": the leg is never measured";
+        if (target.everyProtocol) {
+            for (const test::ShippedProtocol& p : test::shippedProtocols()) {
+                EXPECT_GE(measuredBy[p.version.name], 1) << p.version.name << ": the leg is never measured";
+            }
         }
+        EXPECT_GE(static_cast<double>(measured) / static_cast<double>(outcomes.size() - static_cast<std::size_t>(rejected)),
+                  target.measuredShare)
+            << measured << " of " << outcomes.size() - static_cast<std::size_t>(rejected) << " sessions measured the leg";
         EXPECT_LE(rejected, static_cast<int>(outcomes.size()) / 10) << "most legs must be able to run";
         ASSERT_GT(measured, 0);
         EXPECT_GE(static_cast<double>(covered) / measured, target.coverage)
@@ -214,7 +222,7 @@ using Pair = std::pair<std::optional<model::RobotDescription>, std::optional<mod
 
 TEST_F(LegMassCoverage, OnTheCalibratedTwin)
 {
-    checkAll([](std::uint64_t) { return Pair{}; }, kTarget);
+    checkAll([](std::uint64_t) { return Pair{}; }, kCalibrated);
 }
 
 TEST_F(LegMassCoverage, OnTwinsTwentyToThirtyPercentOffTheBelief)
@@ -224,7 +232,7 @@ TEST_F(LegMassCoverage, OnTwinsTwentyToThirtyPercentOffTheBelief)
             const model::RobotDescription twin = mismatchedTwin(seed);
             return Pair{identifiedOn(twin), twin};
         },
-        kMismatchStanding);
+        kMismatched);
 }
 
 } // namespace
