@@ -163,18 +163,15 @@ void runToTheFault(TwinLoop& rig)
     ASSERT_FALSE(rig.raised(EventCode::SafetyLimit));
 }
 
-// A hardware fault the backend reports: the drives are disabled (zero force, the twin on its
-// brakes), the record says so, and acknowledging is refused while the backend is still faulted.
-void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected, RobotFault robotFault)
+// Drives off after a fault: zero force for the next ticks, the twin on its brakes, and
+// acknowledging and resuming refused while the cause is still there.
+void expectDrivesOffAndRecoveryRefused(TwinLoop& rig, int ticks)
 {
-    ASSERT_TRUE(rig.runUntilFault());
-    EXPECT_EQ(rig.fault(), expected);
-    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(expected)));
-    EXPECT_TRUE(rig.raised(EventCode::RobotFault, static_cast<std::int64_t>(robotFault)));
     EXPECT_FALSE(rig.supervision().drivesEnabled);
-    for (int k = 0; k < 100; ++k) {
+    for (int k = 0; k < ticks; ++k) {
         rig.tick();
         ASSERT_EQ(rig.state(), SafetyState::Fault);
+        EXPECT_FALSE(rig.supervision().drivesEnabled);
         EXPECT_EQ(rig.supervision().tau, model::ActuatorVector::Zero());
     }
     EXPECT_TRUE(rig.robot().brakesApplied());
@@ -187,6 +184,17 @@ void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected,
     EXPECT_EQ(rig.state(), SafetyState::Fault);
     EXPECT_TRUE(rig.raised(EventCode::CommandRefused));
     EXPECT_EQ(rig.supervision().tau, model::ActuatorVector::Zero());
+}
+
+// A hardware fault the backend reports: the drives are disabled, the record says so, and
+// acknowledging is refused while the backend is still faulted.
+void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected, RobotFault robotFault)
+{
+    ASSERT_TRUE(rig.runUntilFault());
+    EXPECT_EQ(rig.fault(), expected);
+    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(expected)));
+    EXPECT_TRUE(rig.raised(EventCode::RobotFault, static_cast<std::int64_t>(robotFault)));
+    expectDrivesOffAndRecoveryRefused(rig, 100);
 }
 
 // A limit trip: the supervisor's own hold at the pose measured when it tripped, and once the last
@@ -285,23 +293,10 @@ TEST(ControlLoopFault, UnreportedEncoderFreezeTripsTheEncoderPlausibilityCheckEa
     // A blind actuator cannot be held by position: the supervisor turns the drives off (brakes on)
     // and says it was its decision.
     EXPECT_TRUE(rig.raised(EventCode::DrivesDisabled, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
-    const model::ActuatorVector atTrip = rig.robot().trueQ();
-    for (int k = 0; k < 200; ++k) {
-        rig.tick();
-        ASSERT_EQ(rig.state(), SafetyState::Fault);
-        EXPECT_FALSE(rig.supervision().drivesEnabled);
-        EXPECT_EQ(rig.supervision().tau, model::ActuatorVector::Zero());
-    }
-    EXPECT_TRUE(rig.robot().brakesApplied());
-    EXPECT_LT((rig.robot().trueQ() - atTrip).cwiseAbs().maxCoeff(), 1e-3); // on the brakes
     // The counter stays blind: acknowledging and resuming are refused, nothing moves.
-    rig.send(hardware::CommandType::Acknowledge);
-    rig.send(hardware::CommandType::Resume);
-    for (int k = 0; k < 10; ++k) {
-        rig.tick();
-    }
-    EXPECT_EQ(rig.state(), SafetyState::Fault);
-    EXPECT_TRUE(rig.raised(EventCode::CommandRefused));
+    const model::ActuatorVector atTrip = rig.robot().trueQ();
+    expectDrivesOffAndRecoveryRefused(rig, 200);
+    EXPECT_LT((rig.robot().trueQ() - atTrip).cwiseAbs().maxCoeff(), 1e-3); // on the brakes
 }
 
 TEST(ControlLoopFault, EncoderJumpTripsTheSpeedLimitHoldsAndRecoversWithoutAJump)
