@@ -169,6 +169,34 @@ TEST(WindowLeastSquares, ReachesTheTrueParametersOnExactData)
     }
 }
 
+// Bounds (the robot's and twice the patient's expected leg, in a session): a solution outside them is
+// refused and counted, and the estimate stays where it was instead of stepping to it; inside them
+// the same data are solved as before.
+TEST(WindowLeastSquares, RefusesASolutionOutsideItsBoundsAndKeepsTheEstimate)
+{
+    test::StreamOptions s;
+    s.ticks = 500;
+    const test::Stream stream = test::makeStream(s); // theta_1 = 14.14
+    WindowLeastSquaresOptions o = options(1, 400);
+    o.theta0 = Eigen::VectorXd::Constant(1, 5.0);
+    o.bounds.lower = Eigen::VectorXd::Constant(1, 0.0);
+    o.bounds.upper = Eigen::VectorXd::Constant(1, 10.0);
+    WindowLeastSquares refusing;
+    refusing.configure(o);
+    o.bounds.upper = Eigen::VectorXd::Constant(1, 20.0);
+    WindowLeastSquares accepting;
+    accepting.configure(o);
+    for (const EstimatorInput& in : stream.inputs) {
+        refusing.step(in);
+        accepting.step(in);
+    }
+    ASSERT_GT(refusing.counters().solves, 0u);
+    EXPECT_EQ(refusing.counters().refused, refusing.counters().solves);
+    EXPECT_EQ(refusing.estimate()[0], 5.0);
+    EXPECT_EQ(accepting.counters().refused, 0u);
+    EXPECT_NEAR(accepting.estimate()[0], stream.truth.back()[0], 1e-8);
+}
+
 // The band of estimate_band.hpp computed here from its definition, over the S samples of the window.
 Eigen::VectorXd expectedBand(const std::vector<EstimatorInput>& window, const FrictionUncertainty& friction)
 {
