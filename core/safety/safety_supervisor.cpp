@@ -656,6 +656,16 @@ int SafetySupervisor::suspectEncoder(double& value, double& limit) const noexcep
     return -1;
 }
 
+void SafetySupervisor::disableDrives() noexcept
+{
+    drivesEnabled_ = false;
+    SafetyEvent e;
+    e.code = SafetyEventCode::DrivesDisabled;
+    e.state = state_;
+    e.fault = fault_;
+    raise(e);
+}
+
 ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const noexcept
 {
     const MeasuredState& m = input.measured;
@@ -704,12 +714,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     if (hardwareFaultActive_ && !(state_ == SafetyState::Fault && isHardwareFault(fault_))) {
         const SafetyFault fault = fromHardware(input.hardwareFault);
         latch(fault, -1, 0.0, 0.0, m);
-        drivesEnabled_ = false;
-        SafetyEvent e;
-        e.code = SafetyEventCode::DrivesDisabled;
-        e.state = state_;
-        e.fault = fault;
-        raise(e);
+        disableDrives();
     }
 
     if (input.interruptionSeconds > 0.0) {
@@ -735,12 +740,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         // A counter found frozen leaves its actuator blind: a position hold cannot hold what it
         // cannot see, so the drives go off and the brakes on, as for a reported encoder fault.
         if (fault_ == SafetyFault::EncoderFrozen && drivesEnabled_) {
-            drivesEnabled_ = false;
-            SafetyEvent e;
-            e.code = SafetyEventCode::DrivesDisabled;
-            e.state = state_;
-            e.fault = fault_;
-            raise(e);
+            disableDrives();
         }
     } else {
         warning_ = false;

@@ -240,6 +240,8 @@ private:
     // The stall policy for this tick's interruption; true when it latched the hold.
     bool applyStallPolicy(const SupervisorInput& input) noexcept;
     bool clamp(ActuatorVector& tau) const noexcept;
+    // Drives off, brakes on, for the latched fault_, with its DrivesDisabled event.
+    void disableDrives() noexcept;
     ActuatorVector slewLimited(const ActuatorVector& tau) const noexcept;
     // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none trips.
     int frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept;
