@@ -6,7 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(GENU_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+# Warnings are fatal in the presets and CI (CMakePresets.json), not for whoever builds Genu with
+# another compiler or flags: a new warning there must not stop a packager's build.
+option(GENU_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(GENU_HARDENING "Build with the distribution's hardening flags (cmake/hardening.cmake)" ON)
 set(GENU_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 option(GENU_BUILD_TESTS "Build the tests and genu-bench" ON)
 
@@ -25,6 +28,8 @@ target_compile_options(genu_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 if(GENU_SANITIZE)
   target_compile_options(genu_warnings INTERFACE -fsanitize=${GENU_SANITIZE} -fno-omit-frame-pointer)
   target_link_options(genu_warnings INTERFACE -fsanitize=${GENU_SANITIZE})
+elseif(GENU_HARDENING)
+  include("${PROJECT_SOURCE_DIR}/cmake/hardening.cmake")
 endif()
 
 # The real-time path must not allocate: the tests count every allocation, Eigen's included

@@ -188,6 +188,13 @@ else
   pass "lintian: no errors"
 fi
 
+# --- lintian: hardened like a Debian package (cmake/hardening.cmake) ------------------------------
+# The hardening tags are info and pedantic level, below what the run above shows: ask for them.
+lintian --display-level ">=pedantic" --tags hardening-no-fortify-functions,hardening-no-relro,hardening-no-bindnow,hardening-no-pie "$deb" \
+  >"$scratch/lintian-hardening.log" 2>&1 || true
+hardening=$(grep -E "hardening-no-" "$scratch/lintian-hardening.log" || true)
+[ -z "$hardening" ] && pass "lintian: no hardening tags" || fail "lintian hardening tags: $hardening"
+
 # --- remove ---------------------------------------------------------------------------------------
 "${dpkg_root[@]}" -r genu >"$scratch/dpkg.log" 2>&1 || { cat "$scratch/dpkg.log" >&2; fail "dpkg -r"; }
 left=$(find "$root/usr" -type f 2>/dev/null | head -5 || true)
