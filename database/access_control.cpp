@@ -24,7 +24,7 @@ void requirePermission(const Actor& actor, Permission permission, const std::str
 {
     if (!allows(actor.role, permission)) {
         throw DatabaseError(ErrorKind::PermissionDenied,
-                            "user '" + actor.name + "' (" + roleName(actor.role) + ") may not " + what);
+            "user '" + actor.name + "' (" + roleName(actor.role) + ") may not " + what);
     }
 }
 

@@ -15,12 +15,12 @@ using clinical::roleName;
 // What an operation needs. Checked in the repositories, so that every front end (GUI, CLI, scripts)
 // gets the same rules.
 enum class Permission {
-    ManageAccounts,        // administrator: users, roles, lockouts
-    ViewAudit,             // administrator: read, export and verify the audit trail
-    MaintainDatabase,      // administrator: migrations
-    EditClinical,          // therapist: patients, protocols, sessions, annotations
-    ViewIdentified,        // therapist: patient names, record numbers, birth dates
-    ViewPseudonymised,     // therapist and researcher: sessions, signals, protocols without identity
+    ManageAccounts,    // administrator: users, roles, lockouts
+    ViewAudit,         // administrator: read, export and verify the audit trail
+    MaintainDatabase,  // administrator: migrations
+    EditClinical,      // therapist: patients, protocols, sessions, annotations
+    ViewIdentified,    // therapist: patient names, record numbers, birth dates
+    ViewPseudonymised, // therapist and researcher: sessions, signals, protocols without identity
 };
 
 bool allows(Role role, Permission permission) noexcept;

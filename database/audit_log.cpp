@@ -34,9 +34,9 @@ void field(std::string& out, const std::string& value)
     out += '\n';
 }
 
-const QString kSelectEntries = QStringLiteral(
-    "SELECT seq, at, user_id, user_name, action, object_type, object_id, detail, previous_hash, hash "
-    "FROM audit_log WHERE seq >= ? ORDER BY seq LIMIT ?");
+const QString kSelectEntries = QStringLiteral("SELECT seq, at, user_id, user_name, action, "
+                                              "object_type, object_id, detail, previous_hash, hash "
+                                              "FROM audit_log WHERE seq >= ? ORDER BY seq LIMIT ?");
 
 AuditEntry readEntry(const Query& q)
 {
@@ -73,16 +73,18 @@ std::string AuditLog::entryHash(const AuditEntry& e)
     return blake2bHex(text);
 }
 
-void AuditLog::append(const AuditSubject& who, const std::string& action, const std::string& objectType,
-                      const std::string& objectId, const std::string& detail)
+void AuditLog::append(const AuditSubject& who, const std::string& action,
+    const std::string& objectType, const std::string& objectId, const std::string& detail)
 {
     if (connection_.driver() == Driver::Postgresql) {
         // One writer at a time across workstations, so that the chain has no forks; held to commit.
-        connection_.execute(QStringLiteral("LOCK TABLE audit_log IN EXCLUSIVE MODE"), "locking the audit trail");
+        connection_.execute(
+            QStringLiteral("LOCK TABLE audit_log IN EXCLUSIVE MODE"), "locking the audit trail");
     }
     AuditEntry e;
     {
-        Query last(connection_, QStringLiteral("SELECT seq, hash FROM audit_log ORDER BY seq DESC LIMIT 1"));
+        Query last(connection_,
+            QStringLiteral("SELECT seq, hash FROM audit_log ORDER BY seq DESC LIMIT 1"));
         last.exec("reading the end of the audit trail");
         if (last.next()) {
             e.seq = last.integer(0) + 1;
@@ -100,10 +102,21 @@ void AuditLog::append(const AuditSubject& who, const std::string& action, const 
     e.objectId = printable(objectId);
     e.detail = printable(detail);
     e.hash = entryHash(e);
-    Query insert(connection_, QStringLiteral("INSERT INTO audit_log (seq, at, user_id, user_name, action, object_type, "
-                                             "object_id, detail, previous_hash, hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
-    insert.bind(e.seq).bind(e.at).bind(e.userId).bind(e.userName).bind(e.action).bind(e.objectType).bind(e.objectId)
-        .bind(e.detail).bind(e.previousHash).bind(e.hash).exec("appending to the audit trail");
+    Query insert(connection_,
+        QStringLiteral(
+            "INSERT INTO audit_log (seq, at, user_id, user_name, action, object_type, "
+            "object_id, detail, previous_hash, hash) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    insert.bind(e.seq)
+        .bind(e.at)
+        .bind(e.userId)
+        .bind(e.userName)
+        .bind(e.action)
+        .bind(e.objectType)
+        .bind(e.objectId)
+        .bind(e.detail)
+        .bind(e.previousHash)
+        .bind(e.hash)
+        .exec("appending to the audit trail");
 }
 
 std::vector<AuditEntry> AuditLog::entries(const Actor& actor, std::int64_t from, std::int64_t limit)
@@ -118,7 +131,8 @@ std::vector<AuditEntry> AuditLog::entries(const Actor& actor, std::int64_t from,
             out.push_back(readEntry(q));
         }
         q.finish();
-        append(AuditSubject::of(actor), "view", "audit", std::to_string(from), std::to_string(out.size()) + " entries");
+        append(AuditSubject::of(actor), "view", "audit", std::to_string(from),
+            std::to_string(out.size()) + " entries");
         tx.commit();
     }
     return out;
@@ -141,7 +155,8 @@ AuditVerification AuditLog::verifyChain()
             if (e.seq != expectedSeq) {
                 problem = "entry " + std::to_string(expectedSeq) + " is missing";
             } else if (e.previousHash != previous) {
-                problem = "entry " + std::to_string(e.seq) + " does not follow its predecessor (removed or reordered entries)";
+                problem = "entry " + std::to_string(e.seq) +
+                    " does not follow its predecessor (removed or reordered entries)";
             } else if (entryHash(e) != e.hash) {
                 problem = "entry " + std::to_string(e.seq) + " was changed after it was written";
             }
@@ -176,7 +191,8 @@ AuditVerification AuditLog::verify(const Actor& actor)
     requirePermission(actor, Permission::ViewAudit, "verify the audit trail");
     const AuditVerification result = verifyChain();
     Transaction tx(connection_, TransactionKind::Write);
-    append(AuditSubject::of(actor), "verify", "audit", "", result.intact ? "intact" : result.problem);
+    append(
+        AuditSubject::of(actor), "verify", "audit", "", result.intact ? "intact" : result.problem);
     tx.commit();
     return result;
 }

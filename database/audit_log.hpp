@@ -25,7 +25,8 @@ struct AuditEntry {
     std::string at;
     std::optional<std::int64_t> userId;
     std::string userName;
-    std::string action;     // e.g. "create", "update", "view", "export", "archive", "login", "login-failed"
+    std::string
+        action; // e.g. "create", "update", "view", "export", "archive", "login", "login-failed"
     std::string objectType; // e.g. "patient", "session", "user"
     std::string objectId;
     std::string detail;
@@ -45,12 +46,12 @@ struct AuditVerification {
 // from there on. Triggers refuse UPDATE and DELETE; the chain catches what bypasses them.
 class AuditLog {
 public:
-    explicit AuditLog(Connection& connection) : connection_(connection) {}
+    explicit AuditLog(Connection& connection) : connection_(connection) { }
 
     // Appends one entry. Call inside the caller's write transaction, so that the entry commits (or
     // rolls back) with the change it records.
     void append(const AuditSubject& who, const std::string& action, const std::string& objectType,
-                const std::string& objectId, const std::string& detail);
+        const std::string& objectId, const std::string& detail);
 
     // Administrator only. Reads from seq FROM on, at most LIMIT entries.
     std::vector<AuditEntry> entries(const Actor& actor, std::int64_t from, std::int64_t limit);
@@ -60,7 +61,8 @@ public:
     AuditVerification verifyChain();
 
     static std::string entryHash(const AuditEntry& entry);
-    static constexpr const char* kGenesisHash = "0000000000000000000000000000000000000000000000000000000000000000";
+    static constexpr const char* kGenesisHash =
+        "0000000000000000000000000000000000000000000000000000000000000000";
 
 private:
     Connection& connection_;

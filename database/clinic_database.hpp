@@ -21,12 +21,12 @@ struct DatabaseOptions {
 };
 
 struct CheckReport {
-    std::string integrity;      // "ok", or what the engine found
+    std::string integrity; // "ok", or what the engine found
     int schemaVersion = 0;
     int latestSchemaVersion = 0;
     AuditVerification audit;
-    std::vector<std::int64_t> interruptedNow;   // marked interrupted by this open
-    std::int64_t interruptedSessions = 0;       // all sessions with status interrupted
+    std::vector<std::int64_t> interruptedNow; // marked interrupted by this open
+    std::int64_t interruptedSessions = 0;     // all sessions with status interrupted
     std::int64_t runningSessions = 0;
     std::int64_t users = 0;
     std::int64_t patients = 0;
@@ -38,7 +38,8 @@ struct MigrationReport {
     int to = 0;
     std::vector<int> applied;
     int templateVersionsAdded = 0;
-    std::string backup; // SQLite: the copy made before the first migration; empty when none was needed
+    std::string
+        backup; // SQLite: the copy made before the first migration; empty when none was needed
 };
 
 // The clinic database of one process (the GUI's or one CLI command's): one connection and the
@@ -50,13 +51,15 @@ public:
 
     // First run: creates the schema, installs the protocol templates and creates the administrator.
     // Refuses (AlreadyInitialised) a database that already has the Genu schema.
-    static std::unique_ptr<ClinicDatabase> initialise(const ConnectionSettings& settings, const std::string& adminName,
-                                                      const std::string& adminPassword, DatabaseOptions options = {});
+    static std::unique_ptr<ClinicDatabase> initialise(const ConnectionSettings& settings,
+        const std::string& adminName, const std::string& adminPassword,
+        DatabaseOptions options = {});
     // Upgrades an older schema: an administrator of the database logs in first (audited). A SQLite
-    // file is first copied, consistently and owner-only, to <file>.schema-<from>.backup (-2, -3, ...
-    // when taken); no migration runs unless the copy succeeded. A server is backed up by its own tools.
-    static MigrationReport migrate(const ConnectionSettings& settings, const std::string& user, const std::string& password,
-                                   DatabaseOptions options = {});
+    // file is first copied, consistently and owner-only, to <file>.schema-<from>.backup (-2, -3,
+    // ... when taken); no migration runs unless the copy succeeded. A server is backed up by its
+    // own tools.
+    static MigrationReport migrate(const ConnectionSettings& settings, const std::string& user,
+        const std::string& password, DatabaseOptions options = {});
 
     Connection& connection() noexcept { return *connection_; }
     AuditLog& audit() noexcept { return audit_; }
@@ -64,14 +67,18 @@ public:
     PatientRepository& patients() noexcept { return patients_; }
     ProtocolRepository& protocols() noexcept { return protocols_; }
     SessionRepository& sessions() noexcept { return sessions_; }
-    const std::vector<std::int64_t>& interruptedOnOpen() const noexcept { return interruptedOnOpen_; }
+    const std::vector<std::int64_t>& interruptedOnOpen() const noexcept
+    {
+        return interruptedOnOpen_;
+    }
 
     // Administrator: engine integrity check, schema version, audit chain, sessions (audited).
     CheckReport check(const Actor& actor);
 
 private:
     enum class Schema { Current, Any };
-    ClinicDatabase(const ConnectionSettings& settings, DatabaseOptions options, OpenMode mode, Schema schema);
+    ClinicDatabase(
+        const ConnectionSettings& settings, DatabaseOptions options, OpenMode mode, Schema schema);
 
     std::unique_ptr<Connection> connection_;
     PasswordHasher hasher_;

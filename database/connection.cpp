@@ -25,11 +25,11 @@ namespace {
 std::atomic<unsigned> connectionCounter{0};
 
 // The SQLite files this process has open (or is opening), by device and inode, with how many
-// connections. SQLite's locks are POSIX advisory locks, which the kernel drops for the whole process
-// when ANY descriptor of the file is closed: a raw open()/close() of the file to check its header,
-// made while another connection of this process had it open, released that connection's lock; a
-// program that then closed its own last connection took the WAL for unused, checkpointed it and
-// deleted it under the first one, and the clinic's database was corrupt (a live session on the
+// connections. SQLite's locks are POSIX advisory locks, which the kernel drops for the whole
+// process when ANY descriptor of the file is closed: a raw open()/close() of the file to check its
+// header, made while another connection of this process had it open, released that connection's
+// lock; a program that then closed its own last connection took the WAL for unused, checkpointed it
+// and deleted it under the first one, and the clinic's database was corrupt (a live session on the
 // twin beside short sessions of another genu-cli). So the raw check is made by the first
 // connection only, under the mutex, before any connection of this process has the file.
 std::mutex openFilesMutex;
@@ -63,7 +63,8 @@ Connection::Connection(const ConnectionSettings& settings, OpenMode mode)
         checkSqliteFile(mode);
         db_ = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name_);
         db_.setDatabaseName(toQt(settings_.path));
-        db_.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(settings_.busyTimeoutMs));
+        db_.setConnectOptions(
+            QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(settings_.busyTimeoutMs));
     } else {
         db_ = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name_);
         db_.setHostName(toQt(settings_.host));
@@ -80,24 +81,29 @@ Connection::Connection(const ConnectionSettings& settings, OpenMode mode)
         db_ = QSqlDatabase();
         QSqlDatabase::removeDatabase(name_);
         unregisterFile();
-        throw DatabaseError(ErrorKind::Connection, "the Qt SQL driver " + driver + " is not installed");
+        throw DatabaseError(
+            ErrorKind::Connection, "the Qt SQL driver " + driver + " is not installed");
     }
     if (!db_.open()) {
         const QSqlError error = db_.lastError();
         db_ = QSqlDatabase();
         QSqlDatabase::removeDatabase(name_);
         unregisterFile();
-        throw DatabaseError(ErrorKind::Connection, "cannot connect to " + settings_.describe() + ": " + toStd(error.text()));
+        throw DatabaseError(ErrorKind::Connection,
+            "cannot connect to " + settings_.describe() + ": " + toStd(error.text()));
     }
     try {
         if (settings_.driver == Driver::Sqlite) {
             configureSqlite();
         } else {
-            // Every batch is durable once acknowledged (architecture.md), whatever the server default.
+            // Every batch is durable once acknowledged (architecture.md), whatever the server
+            // default.
             execute(QStringLiteral("SET synchronous_commit = on"), "configuring the session");
             execute(QStringLiteral("SET client_min_messages = warning"), "configuring the session");
-            // The same meaning as SQLite's busy timeout: wait this long for another writer, then Locked.
-            execute(QStringLiteral("SET lock_timeout = %1").arg(settings_.busyTimeoutMs), "configuring the session");
+            // The same meaning as SQLite's busy timeout: wait this long for another writer, then
+            // Locked.
+            execute(QStringLiteral("SET lock_timeout = %1").arg(settings_.busyTimeoutMs),
+                "configuring the session");
         }
     } catch (...) {
         db_.close();
@@ -120,27 +126,29 @@ void Connection::checkSqliteFile(OpenMode mode)
 {
     const std::string& path = settings_.path;
     const std::lock_guard<std::mutex> guard(openFilesMutex);
-    struct stat info {};
+    struct stat info { };
     if (::stat(path.c_str(), &info) != 0) {
         if (errno != ENOENT) {
-            throw DatabaseError(ErrorKind::Missing, "cannot read database file '" + path + "': " + std::strerror(errno));
+            throw DatabaseError(ErrorKind::Missing,
+                "cannot read database file '" + path + "': " + std::strerror(errno));
         }
         if (mode == OpenMode::Existing) {
-            throw DatabaseError(ErrorKind::Missing, "database file '" + path +
-                                                        "' does not exist (create it with `genu-cli db init`)");
+            throw DatabaseError(ErrorKind::Missing,
+                "database file '" + path + "' does not exist (create it with `genu-cli db init`)");
         }
         // Owner-only from the first byte: patient data must not be readable by other accounts.
         const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
         if (fd < 0) {
             const int err = errno;
             throw DatabaseError(err == ENOENT ? ErrorKind::Missing : ErrorKind::ReadOnly,
-                                "cannot create database file '" + path + "': " + std::strerror(err));
+                "cannot create database file '" + path + "': " + std::strerror(err));
         }
-        struct stat created {};
+        struct stat created { };
         const int statResult = ::fstat(fd, &created);
         ::close(fd); // nobody has the new file open yet
         if (statResult != 0) {
-            throw DatabaseError(ErrorKind::ReadOnly, "cannot read database file '" + path + "': " + std::strerror(errno));
+            throw DatabaseError(ErrorKind::ReadOnly,
+                "cannot read database file '" + path + "': " + std::strerror(errno));
         }
         registerFile(created.st_dev, created.st_ino);
         return;
@@ -153,18 +161,25 @@ void Connection::checkSqliteFile(OpenMode mode)
         char header[16] = {};
         const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
         if (fd < 0) {
-            throw DatabaseError(ErrorKind::ReadOnly, "cannot read database file '" + path + "': " + std::strerror(errno));
+            throw DatabaseError(ErrorKind::ReadOnly,
+                "cannot read database file '" + path + "': " + std::strerror(errno));
         }
         const ssize_t n = ::read(fd, header, sizeof header);
         ::close(fd);
-        if (n != static_cast<ssize_t>(sizeof header) || std::memcmp(header, "SQLite format 3", 16) != 0) {
-            throw DatabaseError(ErrorKind::Corrupt, "database file '" + path +
-                                                        "' is damaged or not a Genu database (no SQLite header); it was left untouched");
+        if (n != static_cast<ssize_t>(sizeof header) ||
+            std::memcmp(header, "SQLite format 3", 16) != 0) {
+            throw DatabaseError(ErrorKind::Corrupt,
+                "database file '" + path +
+                    "' is damaged or not a Genu database (no SQLite header); it was left "
+                    "untouched");
         }
     }
-    if (::access(path.c_str(), R_OK | W_OK) != 0 || ::access(folderOf(path).c_str(), W_OK | X_OK) != 0) {
-        throw DatabaseError(ErrorKind::ReadOnly, "database file '" + path +
-                                                     "' is read-only for this user (Genu needs write access to the file and its folder); it was left untouched");
+    if (::access(path.c_str(), R_OK | W_OK) != 0 ||
+        ::access(folderOf(path).c_str(), W_OK | X_OK) != 0) {
+        throw DatabaseError(ErrorKind::ReadOnly,
+            "database file '" + path +
+                "' is read-only for this user (Genu needs write access to the file and its "
+                "folder); it was left untouched");
     }
     registerFile(info.st_dev, info.st_ino);
 }
@@ -194,7 +209,8 @@ void Connection::configureSqlite()
     // A read first: damage, a foreign file or another program's exclusive lock show here, before
     // anything is written.
     QSqlQuery probe(db_);
-    if (!probe.exec(QStringLiteral("SELECT count(*), sum(name = 'schema_version') FROM sqlite_master"))) {
+    if (!probe.exec(
+            QStringLiteral("SELECT count(*), sum(name = 'schema_version') FROM sqlite_master"))) {
         fail(probe.lastError(), "reading database file '" + settings_.path + "'");
     }
     probe.next();
@@ -202,8 +218,9 @@ void Connection::configureSqlite()
     const bool genuSchema = probe.value(1).toLongLong() > 0;
     probe.finish();
     if (objects > 0 && !genuSchema) {
-        throw DatabaseError(ErrorKind::NotInitialised, "'" + settings_.path +
-                                                           "' is an SQLite file of another program (no Genu schema); it was left untouched");
+        throw DatabaseError(ErrorKind::NotInitialised,
+            "'" + settings_.path +
+                "' is an SQLite file of another program (no Genu schema); it was left untouched");
     }
     execute(QStringLiteral("PRAGMA foreign_keys = ON"), "enabling foreign keys");
     QSqlQuery mode(db_);
@@ -214,8 +231,9 @@ void Connection::configureSqlite()
     const QString journal = mode.value(0).toString();
     mode.finish();
     if (journal.compare(QStringLiteral("wal"), Qt::CaseInsensitive) != 0) {
-        throw DatabaseError(ErrorKind::Query, "database file '" + settings_.path + "' cannot use WAL mode (journal mode " +
-                                                  toStd(journal) + ")");
+        throw DatabaseError(ErrorKind::Query,
+            "database file '" + settings_.path + "' cannot use WAL mode (journal mode " +
+                toStd(journal) + ")");
     }
     execute(QStringLiteral("PRAGMA synchronous = FULL"), "setting synchronous = FULL");
 }
@@ -223,13 +241,15 @@ void Connection::configureSqlite()
 bool Connection::hasTable(const QString& name)
 {
     if (settings_.driver == Driver::Sqlite) {
-        Query q(*this, QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?"));
+        Query q(*this,
+            QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?"));
         q.bind(toStd(name)).exec("looking for table " + toStd(name));
         q.next();
         return q.integer(0) > 0;
     }
-    Query q(*this, QStringLiteral("SELECT count(*) FROM information_schema.tables "
-                                  "WHERE table_schema = current_schema() AND table_name = ?"));
+    Query q(*this,
+        QStringLiteral("SELECT count(*) FROM information_schema.tables "
+                       "WHERE table_schema = current_schema() AND table_name = ?"));
     q.bind(toStd(name)).exec("looking for table " + toStd(name));
     q.next();
     return q.integer(0) > 0;
@@ -268,14 +288,16 @@ void Connection::fail(const QSqlError& error, const std::string& context) const
             switch (primary) {
             case kSqliteBusy:
             case kSqliteLocked:
-                throw DatabaseError(ErrorKind::Locked, "database '" + where + "' is locked by another program (waited " +
-                                                           std::to_string(settings_.busyTimeoutMs) + " ms): " + context);
+                throw DatabaseError(ErrorKind::Locked,
+                    "database '" + where + "' is locked by another program (waited " +
+                        std::to_string(settings_.busyTimeoutMs) + " ms): " + context);
             case kSqliteReadOnly:
                 throw DatabaseError(ErrorKind::ReadOnly, message);
             case kSqliteCorrupt:
             case kSqliteNotADatabase:
-                throw DatabaseError(ErrorKind::Corrupt, "database file '" + where + "' is damaged: " + detail +
-                                                            " (while " + context + ")");
+                throw DatabaseError(ErrorKind::Corrupt,
+                    "database file '" + where + "' is damaged: " + detail + " (while " + context +
+                        ")");
             case kSqliteFull:
             case kSqliteIoError:
             case kSqliteCannotOpen:
@@ -287,7 +309,8 @@ void Connection::fail(const QSqlError& error, const std::string& context) const
         }
         throw DatabaseError(ErrorKind::Query, message);
     }
-    // PostgreSQL: SQLSTATE class 08 (connection), 57P0x (server shutting down), or a lost connection.
+    // PostgreSQL: SQLSTATE class 08 (connection), 57P0x (server shutting down), or a lost
+    // connection.
     if (error.type() == QSqlError::ConnectionError || code.startsWith(QStringLiteral("08")) ||
         code.startsWith(QStringLiteral("57P")) || !db_.isOpen()) {
         throw DatabaseError(ErrorKind::Connection, message);
@@ -301,7 +324,8 @@ void Connection::fail(const QSqlError& error, const std::string& context) const
     throw DatabaseError(ErrorKind::Query, message);
 }
 
-Query::Query(Connection& connection, const QString& sql) : connection_(connection), query_(connection.handle())
+Query::Query(Connection& connection, const QString& sql)
+    : connection_(connection), query_(connection.handle())
 {
     if (!query_.prepare(sql)) {
         connection_.fail(query_.lastError(), "preparing a statement");
@@ -334,7 +358,8 @@ Query& Query::bind(std::optional<double> value)
 
 Query& Query::bind(std::optional<std::int64_t> value)
 {
-    query_.addBindValue(value ? QVariant::fromValue<qlonglong>(*value) : QVariant(QMetaType::fromType<qlonglong>()));
+    query_.addBindValue(value ? QVariant::fromValue<qlonglong>(*value)
+                              : QVariant(QMetaType::fromType<qlonglong>()));
     return *this;
 }
 
@@ -358,10 +383,7 @@ Query& Query::exec(const std::string& context)
     return *this;
 }
 
-bool Query::next()
-{
-    return query_.next();
-}
+bool Query::next() { return query_.next(); }
 
 std::int64_t Query::execReturningId(const std::string& context)
 {
@@ -374,25 +396,13 @@ std::int64_t Query::execReturningId(const std::string& context)
     return id;
 }
 
-bool Query::isNull(int column) const
-{
-    return query_.isNull(column);
-}
+bool Query::isNull(int column) const { return query_.isNull(column); }
 
-std::string Query::text(int column) const
-{
-    return toStd(query_.value(column).toString());
-}
+std::string Query::text(int column) const { return toStd(query_.value(column).toString()); }
 
-std::int64_t Query::integer(int column) const
-{
-    return query_.value(column).toLongLong();
-}
+std::int64_t Query::integer(int column) const { return query_.value(column).toLongLong(); }
 
-double Query::real(int column) const
-{
-    return query_.value(column).toReal();
-}
+double Query::real(int column) const { return query_.value(column).toReal(); }
 
 std::optional<double> Query::optionalReal(int column) const
 {
@@ -402,15 +412,13 @@ std::optional<double> Query::optionalReal(int column) const
     return query_.value(column).toReal();
 }
 
-QByteArray Query::blob(int column) const
-{
-    return query_.value(column).toByteArray();
-}
+QByteArray Query::blob(int column) const { return query_.value(column).toByteArray(); }
 
 Transaction::Transaction(Connection& connection, TransactionKind kind) : connection_(connection)
 {
     const bool immediate = kind == TransactionKind::Write && connection.driver() == Driver::Sqlite;
-    connection_.execute(immediate ? QStringLiteral("BEGIN IMMEDIATE") : QStringLiteral("BEGIN"), "starting a transaction");
+    connection_.execute(immediate ? QStringLiteral("BEGIN IMMEDIATE") : QStringLiteral("BEGIN"),
+        "starting a transaction");
     active_ = true;
 }
 
@@ -428,9 +436,6 @@ void Transaction::commit()
     active_ = false;
 }
 
-std::string utcNow()
-{
-    return toStd(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
-}
+std::string utcNow() { return toStd(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)); }
 
 } // namespace genu::database

@@ -24,7 +24,8 @@ enum class OpenMode {
 // One connection to the clinic database, usable from the thread that made it (Qt SQL's rule; the
 // recorder makes its own). SQLite connections run in WAL mode with synchronous=FULL (a power cut
 // loses no acknowledged batch, architecture.md), foreign keys on and a busy timeout. Opening never
-// modifies a file it refuses: a missing, read-only, corrupt or foreign file is reported by kind first.
+// modifies a file it refuses: a missing, read-only, corrupt or foreign file is reported by kind
+// first.
 class Connection {
 public:
     Connection(const ConnectionSettings& settings, OpenMode mode);
@@ -40,8 +41,9 @@ public:
     // Runs one statement without parameters; throws DatabaseError with CONTEXT on failure.
     void execute(const QString& sql, const std::string& context);
 
-    // Turns a Qt SQL error into a DatabaseError of the right kind (busy -> Locked, corrupt -> Corrupt,
-    // read-only -> ReadOnly, lost connection -> Connection, constraint -> Query) and throws it.
+    // Turns a Qt SQL error into a DatabaseError of the right kind (busy -> Locked, corrupt ->
+    // Corrupt, read-only -> ReadOnly, lost connection -> Connection, constraint -> Query) and
+    // throws it.
     [[noreturn]] void fail(const QSqlError& error, const std::string& context) const;
 
 private:

@@ -17,11 +17,14 @@ std::string percentDecode(const std::string& text, const std::string& url)
         if (text[i] == '%') {
             int value = 0;
             if (i + 2 >= text.size()) {
-                throw DatabaseError(ErrorKind::Connection, "malformed database URL '" + url + "': bad % escape");
+                throw DatabaseError(
+                    ErrorKind::Connection, "malformed database URL '" + url + "': bad % escape");
             }
-            const auto [ptr, ec] = std::from_chars(text.data() + i + 1, text.data() + i + 3, value, 16);
+            const auto [ptr, ec] =
+                std::from_chars(text.data() + i + 1, text.data() + i + 3, value, 16);
             if (ec != std::errc() || ptr != text.data() + i + 3) {
-                throw DatabaseError(ErrorKind::Connection, "malformed database URL '" + url + "': bad % escape");
+                throw DatabaseError(
+                    ErrorKind::Connection, "malformed database URL '" + url + "': bad % escape");
             }
             out.push_back(static_cast<char>(value));
             i += 2;
@@ -75,12 +78,15 @@ ConnectionSettings ConnectionSettings::fromUrl(const std::string& url)
             s.user = percentDecode(userInfo, shown);
         }
     }
-    if (const auto colon = authority.rfind(':'); colon != std::string::npos && authority.find(']') == std::string::npos) {
+    if (const auto colon = authority.rfind(':');
+        colon != std::string::npos && authority.find(']') == std::string::npos) {
         const std::string port = authority.substr(colon + 1);
         authority = authority.substr(0, colon);
         const auto [ptr, ec] = std::from_chars(port.data(), port.data() + port.size(), s.port);
-        if (ec != std::errc() || ptr != port.data() + port.size() || s.port <= 0 || s.port > 65535) {
-            throw DatabaseError(ErrorKind::Connection, "malformed database URL '" + shown + "': bad port '" + port + "'");
+        if (ec != std::errc() || ptr != port.data() + port.size() || s.port <= 0 ||
+            s.port > 65535) {
+            throw DatabaseError(ErrorKind::Connection,
+                "malformed database URL '" + shown + "': bad port '" + port + "'");
         }
     }
     s.host = percentDecode(authority, shown);
@@ -97,19 +103,20 @@ ConnectionSettings ConnectionSettings::fromUrl(const std::string& url)
         }
         const auto eq = pair.find('=');
         if (eq == std::string::npos || eq == 0) {
-            throw DatabaseError(ErrorKind::Connection, "malformed database URL '" + shown + "': option '" + pair +
-                                                           "' is not key=value");
+            throw DatabaseError(ErrorKind::Connection,
+                "malformed database URL '" + shown + "': option '" + pair + "' is not key=value");
         }
         const std::string key = pair.substr(0, eq);
         const std::string value = percentDecode(pair.substr(eq + 1), shown);
         for (const char c : key) {
             if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') {
-                throw DatabaseError(ErrorKind::Connection, "malformed database URL '" + shown + "': bad option name '" + key + "'");
+                throw DatabaseError(ErrorKind::Connection,
+                    "malformed database URL '" + shown + "': bad option name '" + key + "'");
             }
         }
         if (value.find(';') != std::string::npos) {
-            throw DatabaseError(ErrorKind::Connection, "malformed database URL '" + shown + "': option '" + key +
-                                                           "' may not contain ';'");
+            throw DatabaseError(ErrorKind::Connection,
+                "malformed database URL '" + shown + "': option '" + key + "' may not contain ';'");
         }
         if (key == "host") {
             s.host = value;
@@ -124,7 +131,8 @@ ConnectionSettings ConnectionSettings::fromUrl(const std::string& url)
         }
     }
     if (s.database.empty()) {
-        throw DatabaseError(ErrorKind::Connection, "database URL '" + shown + "' names no database (postgresql://host/DATABASE)");
+        throw DatabaseError(ErrorKind::Connection,
+            "database URL '" + shown + "' names no database (postgresql://host/DATABASE)");
     }
     return s;
 }

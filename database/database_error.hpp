@@ -5,8 +5,8 @@
 
 namespace genu::database {
 
-// Why a database operation failed. The GUI and the CLI choose their reaction (and exit code) by kind;
-// the message is one line meant for the user and never contains a password.
+// Why a database operation failed. The GUI and the CLI choose their reaction (and exit code) by
+// kind; the message is one line meant for the user and never contains a password.
 enum class ErrorKind {
     Missing,              // the SQLite file does not exist
     Corrupt,              // not an SQLite file, or SQLite reports corruption

@@ -22,8 +22,10 @@ void initialiseSodium()
 } // namespace
 
 PasswordHasher::PasswordHasher(PasswordCost cost)
-    : opsLimit_(cost == PasswordCost::Interactive ? crypto_pwhash_OPSLIMIT_INTERACTIVE : crypto_pwhash_OPSLIMIT_MIN),
-      memLimit_(cost == PasswordCost::Interactive ? crypto_pwhash_MEMLIMIT_INTERACTIVE : crypto_pwhash_MEMLIMIT_MIN)
+    : opsLimit_(cost == PasswordCost::Interactive ? crypto_pwhash_OPSLIMIT_INTERACTIVE
+                                                  : crypto_pwhash_OPSLIMIT_MIN),
+      memLimit_(cost == PasswordCost::Interactive ? crypto_pwhash_MEMLIMIT_INTERACTIVE
+                                                  : crypto_pwhash_MEMLIMIT_MIN)
 {
     initialiseSodium();
 }
@@ -31,7 +33,8 @@ PasswordHasher::PasswordHasher(PasswordCost cost)
 std::string PasswordHasher::hash(const std::string& password) const
 {
     char out[crypto_pwhash_STRBYTES] = {};
-    if (crypto_pwhash_str_alg(out, password.data(), password.size(), opsLimit_, memLimit_, crypto_pwhash_ALG_ARGON2ID13) != 0) {
+    if (crypto_pwhash_str_alg(out, password.data(), password.size(), opsLimit_, memLimit_,
+            crypto_pwhash_ALG_ARGON2ID13) != 0) {
         throw std::runtime_error("argon2id hashing ran out of memory");
     }
     return std::string(out);
@@ -54,7 +57,8 @@ std::string blake2bHex(const std::string& data)
 {
     initialiseSodium();
     unsigned char digest[32];
-    crypto_generichash(digest, sizeof digest, reinterpret_cast<const unsigned char*>(data.data()), data.size(), nullptr, 0);
+    crypto_generichash(digest, sizeof digest, reinterpret_cast<const unsigned char*>(data.data()),
+        data.size(), nullptr, 0);
     char hex[sizeof digest * 2 + 1];
     sodium_bin2hex(hex, sizeof hex, digest, sizeof digest);
     return std::string(hex);

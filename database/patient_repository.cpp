@@ -13,7 +13,8 @@ namespace genu::database {
 namespace {
 
 const QString kColumns = QStringLiteral(
-    "id, mrn, given_name, family_name, birth_date, sex, affected_side, diagnosis, diagnosis_category, body_mass_kg, "
+    "id, mrn, given_name, family_name, birth_date, sex, affected_side, diagnosis, "
+    "diagnosis_category, body_mass_kg, "
     "height_m, tibia_length_m, foot_length_m, notes, consent, archived, created_at, updated_at");
 
 PatientRecord readPatient(const Query& q)
@@ -50,19 +51,22 @@ PatientRecord pseudonymised(PatientRecord p)
     return p;
 }
 
-void checkRange(const std::string& field, const std::optional<double>& value, double low, double high, const std::string& unit)
+void checkRange(const std::string& field, const std::optional<double>& value, double low,
+    double high, const std::string& unit)
 {
     if (!value) {
         return;
     }
     if (!std::isfinite(*value) || *value < low || *value > high) {
         char text[160];
-        std::snprintf(text, sizeof text, "%g %s is outside %g-%g %s", *value, unit.c_str(), low, high, unit.c_str());
+        std::snprintf(text, sizeof text, "%g %s is outside %g-%g %s", *value, unit.c_str(), low,
+            high, unit.c_str());
         throw validationError(field, text);
     }
 }
 
-void checkChoice(const std::string& field, const std::string& value, std::initializer_list<const char*> allowed)
+void checkChoice(
+    const std::string& field, const std::string& value, std::initializer_list<const char*> allowed)
 {
     std::string list;
     for (const char* a : allowed) {
@@ -71,7 +75,8 @@ void checkChoice(const std::string& field, const std::string& value, std::initia
         }
         list += (list.empty() ? "" : ", ") + std::string(a);
     }
-    throw validationError(field, "'" + (isValidUtf8(value) ? value : std::string("?")) + "' is not one of " + list);
+    throw validationError(
+        field, "'" + (isValidUtf8(value) ? value : std::string("?")) + "' is not one of " + list);
 }
 
 std::string likePattern(const std::string& text)
@@ -107,7 +112,8 @@ void validatePatient(const PatientRecord& p, const std::string& today)
     checkChoice("sex", p.sex, {"f", "m", "x"});
     checkChoice("side", p.affectedSide, {"left", "right"});
     checkTextField("diagnosis", p.diagnosis, kMaxFreeTextBytes, Presence::Optional);
-    checkChoice("diagnosis_category", p.diagnosisCategory, {"acl-deficient", "post-reconstruction", "other"});
+    checkChoice("diagnosis_category", p.diagnosisCategory,
+        {"acl-deficient", "post-reconstruction", "other"});
     checkRange("body_mass_kg", p.bodyMassKg, 20.0, 250.0, "kg");
     checkRange("height_m", p.heightM, 0.5, 2.5, "m");
     checkRange("tibia_length_m", p.tibiaLengthM, 0.15, 0.7, "m");
@@ -139,13 +145,28 @@ std::int64_t PatientRepository::add(const Actor& actor, const PatientRecord& p)
     Transaction tx(connection_, TransactionKind::Write);
     checkMrnFree(p.mrn, 0);
     const std::string now = utcNow();
-    Query q(connection_, QStringLiteral("INSERT INTO patients (mrn, given_name, family_name, birth_date, sex, affected_side, "
-                                        "diagnosis, diagnosis_category, body_mass_kg, height_m, tibia_length_m, foot_length_m, "
-                                        "notes, consent, archived, created_at, updated_at) "
-                                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 0, ?, ?) RETURNING id"));
-    q.bind(p.mrn).bind(p.givenName).bind(p.familyName).bind(p.birthDate).bind(p.sex).bind(p.affectedSide).bind(p.diagnosis)
-        .bind(p.diagnosisCategory).bind(p.bodyMassKg).bind(p.heightM).bind(p.tibiaLengthM).bind(p.footLengthM).bind(p.notes)
-        .bind(p.consent ? 1 : 0).bind(now).bind(now);
+    Query q(connection_,
+        QStringLiteral(
+            "INSERT INTO patients (mrn, given_name, family_name, birth_date, sex, affected_side, "
+            "diagnosis, diagnosis_category, body_mass_kg, height_m, tibia_length_m, foot_length_m, "
+            "notes, consent, archived, created_at, updated_at) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 0, ?, ?) RETURNING id"));
+    q.bind(p.mrn)
+        .bind(p.givenName)
+        .bind(p.familyName)
+        .bind(p.birthDate)
+        .bind(p.sex)
+        .bind(p.affectedSide)
+        .bind(p.diagnosis)
+        .bind(p.diagnosisCategory)
+        .bind(p.bodyMassKg)
+        .bind(p.heightM)
+        .bind(p.tibiaLengthM)
+        .bind(p.footLengthM)
+        .bind(p.notes)
+        .bind(p.consent ? 1 : 0)
+        .bind(now)
+        .bind(now);
     const std::int64_t id = q.execReturningId("adding a patient");
     audit_.append(AuditSubject::of(actor), "create", "patient", std::to_string(id), "mrn " + p.mrn);
     tx.commit();
@@ -158,16 +179,35 @@ void PatientRepository::update(const Actor& actor, const PatientRecord& p)
     validatePatient(p, utcNow().substr(0, 10));
     Transaction tx(connection_, TransactionKind::Write);
     checkMrnFree(p.mrn, p.id);
-    Query q(connection_, QStringLiteral("UPDATE patients SET mrn = ?, given_name = ?, family_name = ?, birth_date = ?, sex = ?, "
-                                        "affected_side = ?, diagnosis = ?, diagnosis_category = ?, body_mass_kg = ?, height_m = ?, "
-                                        "tibia_length_m = ?, foot_length_m = ?, notes = ?, consent = ?, updated_at = ? WHERE id = ?"));
-    q.bind(p.mrn).bind(p.givenName).bind(p.familyName).bind(p.birthDate).bind(p.sex).bind(p.affectedSide).bind(p.diagnosis)
-        .bind(p.diagnosisCategory).bind(p.bodyMassKg).bind(p.heightM).bind(p.tibiaLengthM).bind(p.footLengthM).bind(p.notes)
-        .bind(p.consent ? 1 : 0).bind(utcNow()).bind(p.id).exec("changing a patient");
+    Query q(connection_,
+        QStringLiteral("UPDATE patients SET mrn = ?, given_name = ?, family_name = ?, birth_date = "
+                       "?, sex = ?, "
+                       "affected_side = ?, diagnosis = ?, diagnosis_category = ?, body_mass_kg = "
+                       "?, height_m = ?, "
+                       "tibia_length_m = ?, foot_length_m = ?, notes = ?, consent = ?, updated_at "
+                       "= ? WHERE id = ?"));
+    q.bind(p.mrn)
+        .bind(p.givenName)
+        .bind(p.familyName)
+        .bind(p.birthDate)
+        .bind(p.sex)
+        .bind(p.affectedSide)
+        .bind(p.diagnosis)
+        .bind(p.diagnosisCategory)
+        .bind(p.bodyMassKg)
+        .bind(p.heightM)
+        .bind(p.tibiaLengthM)
+        .bind(p.footLengthM)
+        .bind(p.notes)
+        .bind(p.consent ? 1 : 0)
+        .bind(utcNow())
+        .bind(p.id)
+        .exec("changing a patient");
     if (q.rowsAffected() != 1) {
         throw DatabaseError(ErrorKind::NotFound, "no patient with id " + std::to_string(p.id));
     }
-    audit_.append(AuditSubject::of(actor), "update", "patient", std::to_string(p.id), "mrn " + p.mrn);
+    audit_.append(
+        AuditSubject::of(actor), "update", "patient", std::to_string(p.id), "mrn " + p.mrn);
     tx.commit();
 }
 
@@ -177,7 +217,8 @@ PatientRecord PatientRepository::getById(const Actor& actor, std::int64_t id)
     Transaction tx(connection_, TransactionKind::Write);
     PatientRecord p;
     {
-        Query q(connection_, QStringLiteral("SELECT ") + kColumns + QStringLiteral(" FROM patients WHERE id = ?"));
+        Query q(connection_,
+            QStringLiteral("SELECT ") + kColumns + QStringLiteral(" FROM patients WHERE id = ?"));
         q.bind(id).exec("reading a patient");
         if (!q.next()) {
             throw DatabaseError(ErrorKind::NotFound, "no patient with id " + std::to_string(id));
@@ -210,15 +251,18 @@ std::vector<PatientRecord> PatientRepository::search(const Actor& actor, const P
     const bool identified = allows(actor.role, Permission::ViewIdentified);
     checkTextField("search", query.text, kMaxNameBytes, Presence::Optional);
     if (!identified && !query.text.empty()) {
-        throw DatabaseError(ErrorKind::PermissionDenied, "user '" + actor.name + "' (" + roleName(actor.role) +
-                                                             ") may not search patients by name or record number");
+        throw DatabaseError(ErrorKind::PermissionDenied,
+            "user '" + actor.name + "' (" + roleName(actor.role) +
+                ") may not search patients by name or record number");
     }
-    QString sql = QStringLiteral("SELECT ") + kColumns + QStringLiteral(" FROM patients WHERE 1 = 1");
+    QString sql =
+        QStringLiteral("SELECT ") + kColumns + QStringLiteral(" FROM patients WHERE 1 = 1");
     if (!query.includeArchived) {
         sql += QStringLiteral(" AND archived = 0");
     }
     if (!query.text.empty()) {
-        sql += QStringLiteral(" AND (lower(mrn) LIKE lower(?) ESCAPE '\\' OR lower(given_name) LIKE lower(?) ESCAPE '\\' "
+        sql += QStringLiteral(" AND (lower(mrn) LIKE lower(?) ESCAPE '\\' OR lower(given_name) "
+                              "LIKE lower(?) ESCAPE '\\' "
                               "OR lower(family_name) LIKE lower(?) ESCAPE '\\')");
     }
     sql += QStringLiteral(" ORDER BY family_name, given_name, id");
@@ -235,8 +279,9 @@ std::vector<PatientRecord> PatientRepository::search(const Actor& actor, const P
             out.push_back(identified ? readPatient(q) : pseudonymised(readPatient(q)));
         }
     }
-    audit_.append(AuditSubject::of(actor), "view", "patient", "", "list: " + std::to_string(out.size()) + " patients" +
-                                                                        (query.text.empty() ? "" : ", search '" + query.text + "'"));
+    audit_.append(AuditSubject::of(actor), "view", "patient", "",
+        "list: " + std::to_string(out.size()) + " patients" +
+            (query.text.empty() ? "" : ", search '" + query.text + "'"));
     tx.commit();
     return out;
 }
@@ -245,7 +290,8 @@ void PatientRepository::archive(const Actor& actor, const std::string& mrn)
 {
     requirePermission(actor, Permission::EditClinical, "archive patients");
     Transaction tx(connection_, TransactionKind::Write);
-    Query q(connection_, QStringLiteral("UPDATE patients SET archived = 1, updated_at = ? WHERE mrn = ?"));
+    Query q(connection_,
+        QStringLiteral("UPDATE patients SET archived = 1, updated_at = ? WHERE mrn = ?"));
     q.bind(utcNow()).bind(mrn).exec("archiving a patient");
     if (q.rowsAffected() != 1) {
         throw DatabaseError(ErrorKind::NotFound, "no patient with record number '" + mrn + "'");

@@ -18,11 +18,15 @@ using clinical::PatientRecord;
 // diagnosis_category, body_mass_kg, height_m, tibia_length_m, foot_length_m, notes).
 void validatePatient(const PatientRecord& patient, const std::string& today);
 
-// Patients: therapists add, change, search and archive (never delete); researchers see pseudonymised
-// records only (record number "P<id>", no names, birth year only). Every call is audited.
+// Patients: therapists add, change, search and archive (never delete); researchers see
+// pseudonymised records only (record number "P<id>", no names, birth year only). Every call is
+// audited.
 class PatientRepository {
 public:
-    PatientRepository(Connection& connection, AuditLog& audit) : connection_(connection), audit_(audit) {}
+    PatientRepository(Connection& connection, AuditLog& audit)
+        : connection_(connection), audit_(audit)
+    {
+    }
 
     std::int64_t add(const Actor& actor, const PatientRecord& patient);
     void update(const Actor& actor, const PatientRecord& patient); // by patient.id

@@ -24,7 +24,8 @@ bool readStat(long pid, char& state, std::string& startTicks)
     if (!std::getline(in, line)) {
         return false;
     }
-    // The command name (field 2) may contain spaces and parentheses: fields restart after the last ')'.
+    // The command name (field 2) may contain spaces and parentheses: fields restart after the last
+    // ')'.
     const auto close = line.rfind(')');
     if (close == std::string::npos) {
         return false;

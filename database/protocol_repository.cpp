@@ -11,9 +11,10 @@ namespace genu::database {
 
 namespace {
 
-const QString kSelect = QStringLiteral(
-    "SELECT v.id, p.name, v.version, p.origin, v.exercise, v.mode, v.estimator, v.parameters, v.created_at "
-    "FROM protocol_versions v JOIN protocols p ON p.id = v.protocol_id ");
+const QString kSelect =
+    QStringLiteral("SELECT v.id, p.name, v.version, p.origin, v.exercise, v.mode, v.estimator, "
+                   "v.parameters, v.created_at "
+                   "FROM protocol_versions v JOIN protocols p ON p.id = v.protocol_id ");
 
 ProtocolVersion readVersion(const Query& q)
 {
@@ -34,12 +35,14 @@ ProtocolVersion readVersion(const Query& q)
 std::string canonicalObject(const std::string& field, const std::string& text)
 {
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(
+        QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
     if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-        throw validationError(field, "is not a JSON object" +
-                                         (error.error != QJsonParseError::NoError ? " (" + toStd(error.errorString()) +
-                                                                                        " at offset " + std::to_string(error.offset) + ")"
-                                                                                  : std::string()));
+        throw validationError(field,
+            "is not a JSON object" +
+                (error.error != QJsonParseError::NoError ? " (" + toStd(error.errorString()) +
+                            " at offset " + std::to_string(error.offset) + ")"
+                                                         : std::string()));
     }
     const QByteArray compact = doc.toJson(QJsonDocument::Compact);
     return std::string(compact.constData(), static_cast<std::size_t>(compact.size()));
@@ -50,15 +53,16 @@ std::string canonicalObject(const std::string& field, const std::string& text)
 void validateProtocol(const ProtocolVersion& p)
 {
     checkTextField("name", p.name, kMaxNameBytes, Presence::Required);
-    static const char* kExercises[] = {"flexion-extension", "flexion-extension-rotations", "tibial-rotation",
-                                       "ankle-rotation", "lachman", "pivot-shift"};
+    static const char* kExercises[] = {"flexion-extension", "flexion-extension-rotations",
+        "tibial-rotation", "ankle-rotation", "lachman", "pivot-shift"};
     bool known = false;
     for (const char* e : kExercises) {
         known = known || p.exercise == e;
     }
     if (!known) {
-        throw validationError("exercise", "'" + (isValidUtf8(p.exercise) ? p.exercise : std::string("?")) +
-                                              "' is not a known exercise");
+        throw validationError("exercise",
+            "'" + (isValidUtf8(p.exercise) ? p.exercise : std::string("?")) +
+                "' is not a known exercise");
     }
     if (p.mode != "passive" && p.mode != "active") {
         throw validationError("mode", "must be passive or active");
@@ -73,9 +77,11 @@ void validateProtocol(const ProtocolVersion& p)
 ProtocolVersion parseProtocolTemplate(const std::string& json)
 {
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray(json.data(), static_cast<qsizetype>(json.size())), &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(
+        QByteArray(json.data(), static_cast<qsizetype>(json.size())), &error);
     if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-        throw validationError("template", "is not a JSON object (" + toStd(error.errorString()) + ")");
+        throw validationError(
+            "template", "is not a JSON object (" + toStd(error.errorString()) + ")");
     }
     const QJsonObject o = doc.object();
     ProtocolVersion p;
@@ -84,19 +90,29 @@ ProtocolVersion parseProtocolTemplate(const std::string& json)
     p.exercise = toStd(o.value(QStringLiteral("exercise")).toString());
     p.mode = toStd(o.value(QStringLiteral("mode")).toString());
     p.estimator = toStd(o.value(QStringLiteral("estimator")).toString());
-    const QByteArray parameters = QJsonDocument(o.value(QStringLiteral("parameters")).toObject()).toJson(QJsonDocument::Compact);
+    const QByteArray parameters = QJsonDocument(o.value(QStringLiteral("parameters")).toObject())
+                                      .toJson(QJsonDocument::Compact);
     p.parameters = std::string(parameters.constData(), static_cast<std::size_t>(parameters.size()));
     validateProtocol(p);
     return p;
 }
 
-std::int64_t ProtocolRepository::addVersion(std::int64_t protocolId, int version, const ProtocolVersion& p,
-                                            std::optional<std::int64_t> createdBy)
+std::int64_t ProtocolRepository::addVersion(std::int64_t protocolId, int version,
+    const ProtocolVersion& p, std::optional<std::int64_t> createdBy)
 {
-    Query q(connection_, QStringLiteral("INSERT INTO protocol_versions (protocol_id, version, exercise, mode, estimator, "
-                                        "parameters, created_by, created_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"));
-    return q.bind(protocolId).bind(version).bind(p.exercise).bind(p.mode).bind(p.estimator)
-        .bind(canonicalObject("parameters", p.parameters)).bind(createdBy).bind(utcNow()).execReturningId("adding a protocol version");
+    Query q(connection_,
+        QStringLiteral(
+            "INSERT INTO protocol_versions (protocol_id, version, exercise, mode, estimator, "
+            "parameters, created_by, created_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"));
+    return q.bind(protocolId)
+        .bind(version)
+        .bind(p.exercise)
+        .bind(p.mode)
+        .bind(p.estimator)
+        .bind(canonicalObject("parameters", p.parameters))
+        .bind(createdBy)
+        .bind(utcNow())
+        .execReturningId("adding a protocol version");
 }
 
 int ProtocolRepository::installTemplates()
@@ -112,13 +128,17 @@ int ProtocolRepository::installTemplates()
         std::string mode;
         std::string estimator;
         {
-            Query q(connection_, QStringLiteral("SELECT p.id, p.origin, v.version, v.parameters, v.exercise, v.mode, v.estimator "
-                                                "FROM protocols p LEFT JOIN protocol_versions v ON v.protocol_id = p.id "
-                                                "WHERE p.name = ? ORDER BY v.version DESC LIMIT 1"));
+            Query q(connection_,
+                QStringLiteral(
+                    "SELECT p.id, p.origin, v.version, v.parameters, v.exercise, v.mode, "
+                    "v.estimator "
+                    "FROM protocols p LEFT JOIN protocol_versions v ON v.protocol_id = p.id "
+                    "WHERE p.name = ? ORDER BY v.version DESC LIMIT 1"));
             q.bind(t.name).exec("looking up a protocol template");
             if (q.next()) {
                 if (q.text(1) != "template") {
-                    throw DatabaseError(ErrorKind::Query, "a clinic protocol is named like the template '" + t.name + "'");
+                    throw DatabaseError(ErrorKind::Query,
+                        "a clinic protocol is named like the template '" + t.name + "'");
                 }
                 protocolId = q.integer(0);
                 version = static_cast<int>(q.integer(2));
@@ -128,16 +148,20 @@ int ProtocolRepository::installTemplates()
                 estimator = q.text(6);
             }
         }
-        if (protocolId && parameters == t.parameters && exercise == t.exercise && mode == t.mode && estimator == t.estimator) {
+        if (protocolId && parameters == t.parameters && exercise == t.exercise && mode == t.mode &&
+            estimator == t.estimator) {
             continue;
         }
         if (!protocolId) {
-            Query insert(connection_, QStringLiteral("INSERT INTO protocols (name, origin, created_at) VALUES (?, 'template', ?) RETURNING id"));
-            protocolId = insert.bind(t.name).bind(utcNow()).execReturningId("adding a protocol template");
+            Query insert(connection_,
+                QStringLiteral("INSERT INTO protocols (name, origin, created_at) VALUES (?, "
+                               "'template', ?) RETURNING id"));
+            protocolId =
+                insert.bind(t.name).bind(utcNow()).execReturningId("adding a protocol template");
         }
         const std::int64_t id = addVersion(*protocolId, version + 1, t, std::nullopt);
         audit_.append(AuditSubject::system(), "create", "protocol", std::to_string(id),
-                      "template '" + t.name + "' version " + std::to_string(version + 1));
+            "template '" + t.name + "' version " + std::to_string(version + 1));
         ++added;
     }
     tx.commit();
@@ -150,19 +174,23 @@ std::vector<ProtocolVersion> ProtocolRepository::list(const Actor& actor)
     std::vector<ProtocolVersion> out;
     Transaction tx(connection_, TransactionKind::Write);
     {
-        Query q(connection_, kSelect + QStringLiteral("WHERE v.version = (SELECT max(w.version) FROM protocol_versions w "
-                                                      "WHERE w.protocol_id = p.id) ORDER BY p.name"));
+        Query q(connection_,
+            kSelect +
+                QStringLiteral("WHERE v.version = (SELECT max(w.version) FROM protocol_versions w "
+                               "WHERE w.protocol_id = p.id) ORDER BY p.name"));
         q.exec("listing protocols");
         while (q.next()) {
             out.push_back(readVersion(q));
         }
     }
-    audit_.append(AuditSubject::of(actor), "view", "protocol", "", "list: " + std::to_string(out.size()) + " protocols");
+    audit_.append(AuditSubject::of(actor), "view", "protocol", "",
+        "list: " + std::to_string(out.size()) + " protocols");
     tx.commit();
     return out;
 }
 
-std::vector<ProtocolVersion> ProtocolRepository::versions(const Actor& actor, const std::string& name)
+std::vector<ProtocolVersion> ProtocolRepository::versions(
+    const Actor& actor, const std::string& name)
 {
     requirePermission(actor, Permission::ViewPseudonymised, "view protocols");
     std::vector<ProtocolVersion> out;
@@ -177,7 +205,8 @@ std::vector<ProtocolVersion> ProtocolRepository::versions(const Actor& actor, co
     if (out.empty()) {
         throw DatabaseError(ErrorKind::NotFound, "no protocol named '" + name + "'");
     }
-    audit_.append(AuditSubject::of(actor), "view", "protocol", name, std::to_string(out.size()) + " versions");
+    audit_.append(AuditSubject::of(actor), "view", "protocol", name,
+        std::to_string(out.size()) + " versions");
     tx.commit();
     return out;
 }
@@ -196,7 +225,8 @@ ProtocolVersion ProtocolRepository::byId(const Actor& actor, std::int64_t versio
         Query q(connection_, kSelect + QStringLiteral("WHERE v.id = ?"));
         q.bind(versionId).exec("reading a protocol version");
         if (!q.next()) {
-            throw DatabaseError(ErrorKind::NotFound, "no protocol version with id " + std::to_string(versionId));
+            throw DatabaseError(
+                ErrorKind::NotFound, "no protocol version with id " + std::to_string(versionId));
         }
         v = readVersion(q);
     }
@@ -213,19 +243,25 @@ ProtocolVersion ProtocolRepository::save(const Actor& actor, const ProtocolVersi
     std::optional<std::int64_t> protocolId;
     int version = 0;
     {
-        Query q(connection_, QStringLiteral("SELECT p.id, p.origin, coalesce(max(v.version), 0) FROM protocols p "
-                                            "LEFT JOIN protocol_versions v ON v.protocol_id = p.id WHERE p.name = ? GROUP BY p.id, p.origin"));
+        Query q(connection_,
+            QStringLiteral("SELECT p.id, p.origin, coalesce(max(v.version), 0) FROM protocols p "
+                           "LEFT JOIN protocol_versions v ON v.protocol_id = p.id WHERE p.name = ? "
+                           "GROUP BY p.id, p.origin"));
         q.bind(protocol.name).exec("looking up a protocol");
         if (q.next()) {
             if (q.text(1) == "template") {
-                throw validationError("name", "'" + protocol.name + "' is a shipped template; save your changes under a new name");
+                throw validationError("name",
+                    "'" + protocol.name +
+                        "' is a shipped template; save your changes under a new name");
             }
             protocolId = q.integer(0);
             version = static_cast<int>(q.integer(2));
         }
     }
     if (!protocolId) {
-        Query insert(connection_, QStringLiteral("INSERT INTO protocols (name, origin, created_at) VALUES (?, 'clinic', ?) RETURNING id"));
+        Query insert(connection_,
+            QStringLiteral("INSERT INTO protocols (name, origin, created_at) VALUES (?, 'clinic', "
+                           "?) RETURNING id"));
         protocolId = insert.bind(protocol.name).bind(utcNow()).execReturningId("adding a protocol");
     }
     ProtocolVersion saved = protocol;
@@ -234,7 +270,7 @@ ProtocolVersion ProtocolRepository::save(const Actor& actor, const ProtocolVersi
     saved.parameters = canonicalObject("parameters", protocol.parameters);
     saved.id = addVersion(*protocolId, saved.version, saved, actor.userId);
     audit_.append(AuditSubject::of(actor), "create", "protocol", std::to_string(saved.id),
-                  "'" + saved.name + "' version " + std::to_string(saved.version));
+        "'" + saved.name + "' version " + std::to_string(saved.version));
     tx.commit();
     return saved;
 }

@@ -18,7 +18,10 @@ using clinical::ProtocolVersion;
 // never changed by a clinic (save a copy under a new name).
 class ProtocolRepository {
 public:
-    ProtocolRepository(Connection& connection, AuditLog& audit) : connection_(connection), audit_(audit) {}
+    ProtocolRepository(Connection& connection, AuditLog& audit)
+        : connection_(connection), audit_(audit)
+    {
+    }
 
     // Adds missing templates and a new version of any template whose shipped text changed. Returns
     // how many versions were added. Call inside no transaction (it makes its own).
@@ -33,7 +36,8 @@ public:
     ProtocolVersion save(const Actor& actor, const ProtocolVersion& protocol);
 
 private:
-    std::int64_t addVersion(std::int64_t protocolId, int version, const ProtocolVersion& p, std::optional<std::int64_t> createdBy);
+    std::int64_t addVersion(std::int64_t protocolId, int version, const ProtocolVersion& p,
+        std::optional<std::int64_t> createdBy);
 
     Connection& connection_;
     AuditLog& audit_;

@@ -11,7 +11,8 @@ static_assert(std::endian::native == std::endian::little, "sample chunks are sto
 
 namespace {
 
-// Channel C of the real channels (order of sampleColumnNames() after tick), for const and mutable samples.
+// Channel C of the real channels (order of sampleColumnNames() after tick), for const and mutable
+// samples.
 template <class SampleType>
 auto channelPointer(SampleType& s, std::size_t c) noexcept -> decltype(&s.t)
 {
@@ -32,7 +33,8 @@ auto channelPointer(SampleType& s, std::size_t c) noexcept -> decltype(&s.t)
 
 // Writes N values of WIDTH bytes each (little-endian in the low bytes of VALUES) to DST,
 // byte-shuffled; with delta, each XORed with its predecessor first.
-void putShuffled(unsigned char* dst, const std::uint64_t* values, std::size_t n, std::size_t width, bool delta) noexcept
+void putShuffled(unsigned char* dst, const std::uint64_t* values, std::size_t n, std::size_t width,
+    bool delta) noexcept
 {
     std::uint64_t previous = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -44,7 +46,8 @@ void putShuffled(unsigned char* dst, const std::uint64_t* values, std::size_t n,
     }
 }
 
-void getShuffled(const unsigned char* src, std::uint64_t* values, std::size_t n, std::size_t width, bool delta) noexcept
+void getShuffled(const unsigned char* src, std::uint64_t* values, std::size_t n, std::size_t width,
+    bool delta) noexcept
 {
     std::uint64_t previous = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -57,20 +60,11 @@ void getShuffled(const unsigned char* src, std::uint64_t* values, std::size_t n,
     }
 }
 
-std::uint64_t bits(double v) noexcept
-{
-    return std::bit_cast<std::uint64_t>(v);
-}
+std::uint64_t bits(double v) noexcept { return std::bit_cast<std::uint64_t>(v); }
 
-std::uint64_t bits(std::int32_t v) noexcept
-{
-    return static_cast<std::uint32_t>(v);
-}
+std::uint64_t bits(std::int32_t v) noexcept { return static_cast<std::uint32_t>(v); }
 
-std::uint64_t bits(std::uint32_t v) noexcept
-{
-    return v;
-}
+std::uint64_t bits(std::uint32_t v) noexcept { return v; }
 
 constexpr std::size_t kBytesPerSample = 8 + kRealChannels * 8 + 3 * 4;
 
@@ -129,7 +123,9 @@ QByteArray encodeSamples(std::span<const telemetry::Sample> samples)
     for (int field = 0; field < 3; ++field) {
         for (std::size_t i = 0; i < n; ++i) {
             const telemetry::Sample& s = samples[i];
-            column[i] = field == 0 ? bits(s.estimatedCount) : field == 1 ? bits(s.stage) : bits(s.flags);
+            column[i] = field == 0 ? bits(s.estimatedCount)
+                : field == 1       ? bits(s.stage)
+                                   : bits(s.flags);
         }
         putShuffled(dst, column.data(), n, 4, true);
         dst += n * 4;
@@ -137,16 +133,19 @@ QByteArray encodeSamples(std::span<const telemetry::Sample> samples)
     return qCompress(raw, 1);
 }
 
-std::vector<telemetry::Sample> decodeSamples(const QByteArray& data, int encoding, std::size_t count)
+std::vector<telemetry::Sample> decodeSamples(
+    const QByteArray& data, int encoding, std::size_t count)
 {
     if (encoding != kSampleEncodingPlain && encoding != kSampleEncodingXorDelta) {
-        throw DatabaseError(ErrorKind::Corrupt, "sample chunk in unknown encoding " + std::to_string(encoding));
+        throw DatabaseError(
+            ErrorKind::Corrupt, "sample chunk in unknown encoding " + std::to_string(encoding));
     }
     const bool delta = encoding == kSampleEncodingXorDelta;
     const QByteArray raw = qUncompress(data);
     if (static_cast<std::size_t>(raw.size()) != count * kBytesPerSample) {
-        throw DatabaseError(ErrorKind::Corrupt, "sample chunk of " + std::to_string(count) + " samples has " +
-                                                    std::to_string(raw.size()) + " bytes after decompression");
+        throw DatabaseError(ErrorKind::Corrupt,
+            "sample chunk of " + std::to_string(count) + " samples has " +
+                std::to_string(raw.size()) + " bytes after decompression");
     }
     std::vector<telemetry::Sample> out(count);
     std::vector<std::uint64_t> column(count);

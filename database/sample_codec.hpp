@@ -23,7 +23,8 @@ inline constexpr int kSampleEncodingXorDelta = 2;
 inline constexpr int kSampleEncoding = kSampleEncodingXorDelta;
 QByteArray encodeSamples(std::span<const telemetry::Sample> samples);
 // Throws DatabaseError(Corrupt) when DATA is not a chunk of COUNT samples in ENCODING.
-std::vector<telemetry::Sample> decodeSamples(const QByteArray& data, int encoding, std::size_t count);
+std::vector<telemetry::Sample> decodeSamples(
+    const QByteArray& data, int encoding, std::size_t count);
 
 // The export columns: tick, t, q_ref1..4, q1..4, q_dot1..4, e1..4, tau1..4, x_m, z_m, theta, psi,
 // theta_hat1..8, sigma1..8, estimated_count, stage, flags.

@@ -19,9 +19,8 @@ constexpr std::size_t kParallelEncodingChunks = 8;
 
 } // namespace
 
-
-SessionRecorder::SessionRecorder(ConnectionSettings settings, std::int64_t sessionId, telemetry::SampleSource& source,
-                                 RecorderOptions options)
+SessionRecorder::SessionRecorder(ConnectionSettings settings, std::int64_t sessionId,
+    telemetry::SampleSource& source, RecorderOptions options)
     : settings_(std::move(settings)), sessionId_(sessionId), source_(source), options_(options)
 {
     options_.samplesPerChunk = std::max<std::size_t>(options_.samplesPerChunk, 1);
@@ -29,10 +28,7 @@ SessionRecorder::SessionRecorder(ConnectionSettings settings, std::int64_t sessi
     scratch_.resize(4096);
 }
 
-SessionRecorder::~SessionRecorder()
-{
-    stop();
-}
+SessionRecorder::~SessionRecorder() { stop(); }
 
 void SessionRecorder::setAlarmHandler(std::function<void(const std::string&)> handler)
 {
@@ -124,9 +120,11 @@ void SessionRecorder::cycle(bool final)
 {
     // Drain everything available (at stop: up to the memory bound), oldest first.
     while (pending_.size() < options_.maxBufferedSamples) {
-        const std::size_t room = std::min(scratch_.size(), options_.maxBufferedSamples - pending_.size());
+        const std::size_t room =
+            std::min(scratch_.size(), options_.maxBufferedSamples - pending_.size());
         const std::size_t n = source_.drain(std::span<telemetry::Sample>(scratch_.data(), room));
-        pending_.insert(pending_.end(), scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(n));
+        pending_.insert(
+            pending_.end(), scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(n));
         if (n < room) {
             break;
         }
@@ -139,11 +137,13 @@ void SessionRecorder::cycle(bool final)
         }
         if (!pending_.empty()) {
             writePending();
-        } else if (final || std::chrono::steady_clock::now() - lastHeartbeat_ >= options_.heartbeat) {
+        } else if (final ||
+            std::chrono::steady_clock::now() - lastHeartbeat_ >= options_.heartbeat) {
             writeHeartbeat();
         }
         if (alarm_.exchange(false)) {
-            spdlog::info("session {}: recording works again ({} samples written)", sessionId_, written_.load());
+            spdlog::info("session {}: recording works again ({} samples written)", sessionId_,
+                written_.load());
             if (alarmHandler_) {
                 alarmHandler_("");
             }
@@ -152,12 +152,12 @@ void SessionRecorder::cycle(bool final)
         failedBatches_.fetch_add(1);
         // A new connection next period: the old one may be dead (server restart) or stuck.
         connection_.reset();
-        raise(std::string("session ") + std::to_string(sessionId_) + ": cannot write samples: " + e.what() + "; " +
-              std::to_string(pending_.size()) + " samples kept in memory");
+        raise(std::string("session ") + std::to_string(sessionId_) + ": cannot write samples: " +
+            e.what() + "; " + std::to_string(pending_.size()) + " samples kept in memory");
     }
     if (full && pending_.size() >= options_.maxBufferedSamples) {
         raise("session " + std::to_string(sessionId_) + ": the recorder's memory buffer is full (" +
-              std::to_string(pending_.size()) + " samples); the recording ring is no longer drained");
+            std::to_string(pending_.size()) + " samples); the recording ring is no longer drained");
     }
     buffered_.store(pending_.size());
 }
@@ -189,8 +189,8 @@ void SessionRecorder::writePending()
         const auto encodeRange = [&](std::size_t from, std::size_t to) {
             for (std::size_t j = from; j < to; ++j) {
                 const std::size_t first = j * per;
-                encoded[j] = encodeSamples(std::span<const telemetry::Sample>(pending_.data() + first,
-                                                                              std::min(end, first + per) - first));
+                encoded[j] = encodeSamples(std::span<const telemetry::Sample>(
+                    pending_.data() + first, std::min(end, first + per) - first));
             }
         };
         if (chunks >= kParallelEncodingChunks) {
@@ -206,18 +206,32 @@ void SessionRecorder::writePending()
             const std::size_t last = std::min(end, first + per);
             const std::span<const telemetry::Sample> chunk(pending_.data() + first, last - first);
             // A batch that committed although its acknowledgement was lost is not written twice.
-            Query q(*connection_, QStringLiteral("INSERT INTO sample_chunks (session_id, first_tick, last_tick, sample_count, "
-                                                 "t_start, t_end, encoding, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?) "
-                                                 "ON CONFLICT (session_id, first_tick) DO NOTHING"));
-            q.bind(sessionId_).bind(static_cast<std::int64_t>(chunk.front().tick)).bind(static_cast<std::int64_t>(chunk.back().tick))
-                .bind(static_cast<std::int64_t>(chunk.size())).bind(chunk.front().t).bind(chunk.back().t).bind(kSampleEncoding)
-                .bind(encoded[first / per]).exec("writing samples");
+            Query q(*connection_,
+                QStringLiteral(
+                    "INSERT INTO sample_chunks (session_id, first_tick, last_tick, sample_count, "
+                    "t_start, t_end, encoding, data) VALUES (?, ?, ?, ?, ?, ?, ?, ?) "
+                    "ON CONFLICT (session_id, first_tick) DO NOTHING"));
+            q.bind(sessionId_)
+                .bind(static_cast<std::int64_t>(chunk.front().tick))
+                .bind(static_cast<std::int64_t>(chunk.back().tick))
+                .bind(static_cast<std::int64_t>(chunk.size()))
+                .bind(chunk.front().t)
+                .bind(chunk.back().t)
+                .bind(kSampleEncoding)
+                .bind(encoded[first / per])
+                .exec("writing samples");
             if (q.rowsAffected() == 1) {
                 inserted += static_cast<std::int64_t>(chunk.size());
             }
         }
-        Query s(*connection_, QStringLiteral("UPDATE sessions SET sample_count = sample_count + ?, last_t = ?, heartbeat_at = ? WHERE id = ?"));
-        s.bind(inserted).bind(pending_[end - 1].t).bind(utcNow()).bind(sessionId_).exec("updating the session's progress");
+        Query s(*connection_,
+            QStringLiteral("UPDATE sessions SET sample_count = sample_count + ?, last_t = ?, "
+                           "heartbeat_at = ? WHERE id = ?"));
+        s.bind(inserted)
+            .bind(pending_[end - 1].t)
+            .bind(utcNow())
+            .bind(sessionId_)
+            .exec("updating the session's progress");
         tx.commit();
         lastHeartbeat_ = std::chrono::steady_clock::now();
         written_.fetch_add(static_cast<std::uint64_t>(inserted));

@@ -39,10 +39,10 @@ struct RecorderOptions {
 };
 
 struct RecorderStatistics {
-    std::uint64_t written = 0;       // samples committed to the database
-    std::size_t buffered = 0;        // samples drained but not yet committed
-    std::size_t dropped = 0;         // samples the producer could not publish (SampleSource::dropped)
-    std::uint64_t batches = 0;       // committed transactions
+    std::uint64_t written = 0; // samples committed to the database
+    std::size_t buffered = 0;  // samples drained but not yet committed
+    std::size_t dropped = 0;   // samples the producer could not publish (SampleSource::dropped)
+    std::uint64_t batches = 0; // committed transactions
     std::uint64_t failedBatches = 0; // transactions that failed (retried next period)
 };
 
@@ -53,8 +53,8 @@ struct RecorderStatistics {
 // retries every period, reconnecting as needed.
 class SessionRecorder {
 public:
-    SessionRecorder(ConnectionSettings settings, std::int64_t sessionId, telemetry::SampleSource& source,
-                    RecorderOptions options = {});
+    SessionRecorder(ConnectionSettings settings, std::int64_t sessionId,
+        telemetry::SampleSource& source, RecorderOptions options = {});
     ~SessionRecorder();
     SessionRecorder(const SessionRecorder&) = delete;
     SessionRecorder& operator=(const SessionRecorder&) = delete;

@@ -25,7 +25,8 @@ void checkJsonObject(const std::string& field, const std::string& text, Presence
         return;
     }
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(
+        QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
     if (error.error != QJsonParseError::NoError || !doc.isObject()) {
         throw validationError(field, "is not a JSON object");
     }
@@ -52,7 +53,8 @@ void putJsonNumber(std::ostream& out, double v)
     putNumber(out, v);
 }
 
-void putRow(std::ostream& out, const telemetry::Sample& s, char separator, void (*number)(std::ostream&, double))
+void putRow(std::ostream& out, const telemetry::Sample& s, char separator,
+    void (*number)(std::ostream&, double))
 {
     double channels[kRealChannels];
     realChannels(s, channels);
@@ -75,7 +77,8 @@ std::int64_t SessionRepository::create(const Actor& actor, const SessionStart& s
     if (!std::isfinite(start.rateHz) || start.rateHz <= 0.0 || start.rateHz > 10000.0) {
         throw validationError("rate_hz", "must be in (0, 10000] Hz");
     }
-    checkTextField("robot_description", start.robotDescription, kMaxFreeTextBytes * 16, Presence::Required);
+    checkTextField(
+        "robot_description", start.robotDescription, kMaxFreeTextBytes * 16, Presence::Required);
     checkTextField("software_version", start.softwareVersion, kMaxNameBytes, Presence::Required);
     checkTextField("estimator", start.estimator, kMaxNameBytes, Presence::Required);
     checkJsonObject("estimator_parameters", start.estimatorParameters, Presence::Required);
@@ -85,7 +88,8 @@ std::int64_t SessionRepository::create(const Actor& actor, const SessionStart& s
         Query p(connection_, QStringLiteral("SELECT archived FROM patients WHERE id = ?"));
         p.bind(start.patientId).exec("looking up the patient");
         if (!p.next()) {
-            throw validationError("patient", "no patient with id " + std::to_string(start.patientId));
+            throw validationError(
+                "patient", "no patient with id " + std::to_string(start.patientId));
         }
         if (p.integer(0) != 0) {
             throw validationError("patient", "the patient is archived");
@@ -94,26 +98,43 @@ std::int64_t SessionRepository::create(const Actor& actor, const SessionStart& s
         v.bind(start.protocolVersionId).exec("looking up the protocol version");
         v.next();
         if (v.integer(0) == 0) {
-            throw validationError("protocol", "no protocol version with id " + std::to_string(start.protocolVersionId));
+            throw validationError("protocol",
+                "no protocol version with id " + std::to_string(start.protocolVersionId));
         }
     }
     const ProcessIdentity owner = ProcessIdentity::current();
     const std::string now = utcNow();
-    Query q(connection_, QStringLiteral("INSERT INTO sessions (patient_id, protocol_version_id, therapist_id, side, status, started_at, "
-                                        "rate_hz, robot_description, software_version, estimator, estimator_parameters, gains, "
-                                        "owner_host, owner_process, heartbeat_at) "
-                                        "VALUES (?, ?, ?, ?, 'running', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"));
-    q.bind(start.patientId).bind(start.protocolVersionId).bind(actor.userId).bind(start.side).bind(now).bind(start.rateHz)
-        .bind(start.robotDescription).bind(start.softwareVersion).bind(start.estimator).bind(start.estimatorParameters)
-        .bind(start.gains).bind(owner.host).bind(owner.process).bind(now);
+    Query q(connection_,
+        QStringLiteral(
+            "INSERT INTO sessions (patient_id, protocol_version_id, therapist_id, side, status, "
+            "started_at, "
+            "rate_hz, robot_description, software_version, estimator, estimator_parameters, gains, "
+            "owner_host, owner_process, heartbeat_at) "
+            "VALUES (?, ?, ?, ?, 'running', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"));
+    q.bind(start.patientId)
+        .bind(start.protocolVersionId)
+        .bind(actor.userId)
+        .bind(start.side)
+        .bind(now)
+        .bind(start.rateHz)
+        .bind(start.robotDescription)
+        .bind(start.softwareVersion)
+        .bind(start.estimator)
+        .bind(start.estimatorParameters)
+        .bind(start.gains)
+        .bind(owner.host)
+        .bind(owner.process)
+        .bind(now);
     const std::int64_t id = q.execReturningId("creating a session");
     audit_.append(AuditSubject::of(actor), "create", "session", std::to_string(id),
-                  "patient " + std::to_string(start.patientId) + ", protocol version " + std::to_string(start.protocolVersionId));
+        "patient " + std::to_string(start.patientId) + ", protocol version " +
+            std::to_string(start.protocolVersionId));
     tx.commit();
     return id;
 }
 
-void SessionRepository::finish(const Actor& actor, std::int64_t id, SessionStatus status, const std::string& summary)
+void SessionRepository::finish(
+    const Actor& actor, std::int64_t id, SessionStatus status, const std::string& summary)
 {
     requirePermission(actor, Permission::EditClinical, "finish sessions");
     if (status == SessionStatus::Running || status == SessionStatus::Interrupted) {
@@ -121,7 +142,9 @@ void SessionRepository::finish(const Actor& actor, std::int64_t id, SessionStatu
     }
     checkJsonObject("summary", summary, Presence::Optional);
     Transaction tx(connection_, TransactionKind::Write);
-    Query q(connection_, QStringLiteral("UPDATE sessions SET status = ?, ended_at = ?, summary = ? WHERE id = ? AND status = 'running'"));
+    Query q(connection_,
+        QStringLiteral("UPDATE sessions SET status = ?, ended_at = ?, summary = ? WHERE id = ? AND "
+                       "status = 'running'"));
     q.bind(statusName(status)).bind(utcNow());
     if (summary.empty()) {
         q.bindNull();
@@ -130,14 +153,16 @@ void SessionRepository::finish(const Actor& actor, std::int64_t id, SessionStatu
     }
     q.bind(id).exec("finishing a session");
     if (q.rowsAffected() != 1) {
-        throw DatabaseError(ErrorKind::NotFound, "no running session with id " + std::to_string(id));
+        throw DatabaseError(
+            ErrorKind::NotFound, "no running session with id " + std::to_string(id));
     }
-    audit_.append(AuditSubject::of(actor), "finish", "session", std::to_string(id), statusName(status));
+    audit_.append(
+        AuditSubject::of(actor), "finish", "session", std::to_string(id), statusName(status));
     tx.commit();
 }
 
-void SessionRepository::addEvent(const Actor& actor, std::int64_t id, double t, const std::string& kind,
-                                 const std::string& priority, const std::string& text)
+void SessionRepository::addEvent(const Actor& actor, std::int64_t id, double t,
+    const std::string& kind, const std::string& priority, const std::string& text)
 {
     requirePermission(actor, Permission::EditClinical, "annotate sessions");
     if (kind != "event" && kind != "alarm" && kind != "stage" && kind != "annotation") {
@@ -151,33 +176,45 @@ void SessionRepository::addEvent(const Actor& actor, std::int64_t id, double t, 
     }
     checkTextField("text", text, kMaxFreeTextBytes, Presence::Required);
     Transaction tx(connection_, TransactionKind::Write);
-    Query q(connection_, QStringLiteral("INSERT INTO session_events (session_id, t, kind, priority, text, user_id, created_at) "
-                                        "SELECT id, ?, ?, ?, ?, ?, ? FROM sessions WHERE id = ? RETURNING id"));
-    q.bind(t).bind(kind).bind(priority).bind(text).bind(actor.userId).bind(utcNow()).bind(id).exec("adding a session event");
+    Query q(connection_,
+        QStringLiteral(
+            "INSERT INTO session_events (session_id, t, kind, priority, text, user_id, created_at) "
+            "SELECT id, ?, ?, ?, ?, ?, ? FROM sessions WHERE id = ? RETURNING id"));
+    q.bind(t)
+        .bind(kind)
+        .bind(priority)
+        .bind(text)
+        .bind(actor.userId)
+        .bind(utcNow())
+        .bind(id)
+        .exec("adding a session event");
     if (!q.next()) {
         throw DatabaseError(ErrorKind::NotFound, "no session with id " + std::to_string(id));
     }
     const std::int64_t eventId = q.integer(0);
     q.finish();
-    audit_.append(AuditSubject::of(actor), "create", "session-event", std::to_string(eventId), "session " + std::to_string(id) + ", " + kind);
+    audit_.append(AuditSubject::of(actor), "create", "session-event", std::to_string(eventId),
+        "session " + std::to_string(id) + ", " + kind);
     tx.commit();
 }
 
-std::vector<SessionRecord> SessionRepository::select(const Actor& actor, const QString& where, const std::vector<std::string>& binds,
-                                                     std::optional<std::int64_t> id)
+std::vector<SessionRecord> SessionRepository::select(const Actor& actor, const QString& where,
+    const std::vector<std::string>& binds, std::optional<std::int64_t> id)
 {
     const bool identified = allows(actor.role, Permission::ViewIdentified);
     const bool details = id.has_value();
-    QString sql = QStringLiteral(
-        "SELECT s.id, s.patient_id, pa.mrn, pr.name, v.version, s.protocol_version_id, u.name, s.side, s.status, s.started_at, "
-        "s.ended_at, s.rate_hz, %1, s.software_version, s.estimator, %2, %3, s.summary, s.sample_count, s.last_t "
-        "FROM sessions s JOIN patients pa ON pa.id = s.patient_id "
-        "JOIN protocol_versions v ON v.id = s.protocol_version_id JOIN protocols pr ON pr.id = v.protocol_id "
-        "JOIN users u ON u.id = s.therapist_id ")
+    QString sql = QStringLiteral("SELECT s.id, s.patient_id, pa.mrn, pr.name, v.version, "
+                                 "s.protocol_version_id, u.name, s.side, s.status, s.started_at, "
+                                 "s.ended_at, s.rate_hz, %1, s.software_version, s.estimator, %2, "
+                                 "%3, s.summary, s.sample_count, s.last_t "
+                                 "FROM sessions s JOIN patients pa ON pa.id = s.patient_id "
+                                 "JOIN protocol_versions v ON v.id = s.protocol_version_id JOIN "
+                                 "protocols pr ON pr.id = v.protocol_id "
+                                 "JOIN users u ON u.id = s.therapist_id ")
                       .arg(details ? QStringLiteral("s.robot_description") : QStringLiteral("''"),
-                           details ? QStringLiteral("s.estimator_parameters") : QStringLiteral("''"),
-                           details ? QStringLiteral("s.gains") : QStringLiteral("''")) +
-                  where;
+                          details ? QStringLiteral("s.estimator_parameters") : QStringLiteral("''"),
+                          details ? QStringLiteral("s.gains") : QStringLiteral("''")) +
+        where;
     Query q(connection_, sql);
     for (const std::string& b : binds) {
         q.bind(b);
@@ -215,7 +252,8 @@ std::vector<SessionRecord> SessionRepository::select(const Actor& actor, const Q
     return out;
 }
 
-std::vector<SessionRecord> SessionRepository::list(const Actor& actor, const std::optional<std::string>& patientMrn)
+std::vector<SessionRecord> SessionRepository::list(
+    const Actor& actor, const std::optional<std::string>& patientMrn)
 {
     requirePermission(actor, Permission::ViewPseudonymised, "list sessions");
     if (patientMrn) {
@@ -224,12 +262,16 @@ std::vector<SessionRecord> SessionRepository::list(const Actor& actor, const std
     Transaction tx(connection_, TransactionKind::Write);
     std::vector<SessionRecord> out;
     if (patientMrn) {
-        out = select(actor, QStringLiteral("WHERE pa.mrn = ? ORDER BY s.started_at DESC, s.id DESC"), {*patientMrn}, std::nullopt);
+        out =
+            select(actor, QStringLiteral("WHERE pa.mrn = ? ORDER BY s.started_at DESC, s.id DESC"),
+                {*patientMrn}, std::nullopt);
     } else {
-        out = select(actor, QStringLiteral("ORDER BY s.started_at DESC, s.id DESC"), {}, std::nullopt);
+        out = select(
+            actor, QStringLiteral("ORDER BY s.started_at DESC, s.id DESC"), {}, std::nullopt);
     }
     audit_.append(AuditSubject::of(actor), "view", "session", "",
-                  "list: " + std::to_string(out.size()) + " sessions" + (patientMrn ? " of patient " + *patientMrn : std::string()));
+        "list: " + std::to_string(out.size()) + " sessions" +
+            (patientMrn ? " of patient " + *patientMrn : std::string()));
     tx.commit();
     return out;
 }
@@ -253,29 +295,40 @@ std::vector<SessionEvent> SessionRepository::events(const Actor& actor, std::int
     std::vector<SessionEvent> out;
     Transaction tx(connection_, TransactionKind::Write);
     {
-        Query q(connection_, QStringLiteral("SELECT e.id, e.t, e.kind, e.priority, e.text, u.name, e.created_at FROM session_events e "
-                                            "LEFT JOIN users u ON u.id = e.user_id WHERE e.session_id = ? ORDER BY e.t, e.id"));
+        Query q(connection_,
+            QStringLiteral(
+                "SELECT e.id, e.t, e.kind, e.priority, e.text, u.name, e.created_at FROM "
+                "session_events e "
+                "LEFT JOIN users u ON u.id = e.user_id WHERE e.session_id = ? ORDER BY e.t, e.id"));
         q.bind(id).exec("reading session events");
         while (q.next()) {
-            out.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), q.text(4), q.isNull(5) ? std::string() : q.text(5), q.text(6)});
+            out.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), q.text(4),
+                q.isNull(5) ? std::string() : q.text(5), q.text(6)});
         }
     }
-    audit_.append(AuditSubject::of(actor), "view", "session-event", std::to_string(id), std::to_string(out.size()) + " events");
+    audit_.append(AuditSubject::of(actor), "view", "session-event", std::to_string(id),
+        std::to_string(out.size()) + " events");
     tx.commit();
     return out;
 }
 
 void SessionRepository::forEachChunk(std::int64_t id, const TimeWindow& window,
-                                     const std::function<void(const telemetry::Sample&)>& visit)
+    const std::function<void(const telemetry::Sample&)>& visit)
 {
-    Query q(connection_, QStringLiteral("SELECT sample_count, encoding, data FROM sample_chunks WHERE session_id = ? "
-                                        "AND t_end >= ? AND t_start <= ? ORDER BY first_tick"));
+    Query q(connection_,
+        QStringLiteral(
+            "SELECT sample_count, encoding, data FROM sample_chunks WHERE session_id = ? "
+            "AND t_end >= ? AND t_start <= ? ORDER BY first_tick"));
     const double from = window.from.value_or(-HUGE_VAL);
     const double to = window.to.value_or(HUGE_VAL);
     // Finite bounds in SQL: an infinity does not survive PostgreSQL's text protocol as a number.
-    q.bind(id).bind(std::isfinite(from) ? from : -1e300).bind(std::isfinite(to) ? to : 1e300).exec("reading samples");
+    q.bind(id)
+        .bind(std::isfinite(from) ? from : -1e300)
+        .bind(std::isfinite(to) ? to : 1e300)
+        .exec("reading samples");
     while (q.next()) {
-        for (const telemetry::Sample& s : decodeSamples(q.blob(2), static_cast<int>(q.integer(1)), static_cast<std::size_t>(q.integer(0)))) {
+        for (const telemetry::Sample& s : decodeSamples(q.blob(2), static_cast<int>(q.integer(1)),
+                 static_cast<std::size_t>(q.integer(0)))) {
             if (s.t >= from && s.t <= to) {
                 visit(s);
             }
@@ -283,19 +336,21 @@ void SessionRepository::forEachChunk(std::int64_t id, const TimeWindow& window,
     }
 }
 
-std::vector<telemetry::Sample> SessionRepository::samples(const Actor& actor, std::int64_t id, const TimeWindow& window)
+std::vector<telemetry::Sample> SessionRepository::samples(
+    const Actor& actor, std::int64_t id, const TimeWindow& window)
 {
     requirePermission(actor, Permission::ViewPseudonymised, "view session signals");
     std::vector<telemetry::Sample> out;
     Transaction tx(connection_, TransactionKind::Write);
     forEachChunk(id, window, [&out](const telemetry::Sample& s) { out.push_back(s); });
-    audit_.append(AuditSubject::of(actor), "view", "session-samples", std::to_string(id), std::to_string(out.size()) + " samples");
+    audit_.append(AuditSubject::of(actor), "view", "session-samples", std::to_string(id),
+        std::to_string(out.size()) + " samples");
     tx.commit();
     return out;
 }
 
-std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id, ExportFormat format, const TimeWindow& window,
-                                             std::ostream& out)
+std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id,
+    ExportFormat format, const TimeWindow& window, std::ostream& out)
 {
     requirePermission(actor, Permission::ViewPseudonymised, "export sessions");
     Transaction tx(connection_, TransactionKind::Write);
@@ -319,11 +374,15 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
     } else {
         std::vector<SessionEvent> events;
         {
-            Query q(connection_, QStringLiteral("SELECT e.id, e.t, e.kind, e.priority, e.text, u.name, e.created_at FROM session_events e "
-                                                "LEFT JOIN users u ON u.id = e.user_id WHERE e.session_id = ? ORDER BY e.t, e.id"));
+            Query q(connection_,
+                QStringLiteral("SELECT e.id, e.t, e.kind, e.priority, e.text, u.name, e.created_at "
+                               "FROM session_events e "
+                               "LEFT JOIN users u ON u.id = e.user_id WHERE e.session_id = ? ORDER "
+                               "BY e.t, e.id"));
             q.bind(id).exec("reading session events");
             while (q.next()) {
-                events.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), q.text(4), q.isNull(5) ? std::string() : q.text(5), q.text(6)});
+                events.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), q.text(4),
+                    q.isNull(5) ? std::string() : q.text(5), q.text(6)});
             }
         }
         json::JsonWriter head;
@@ -357,8 +416,18 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
         json::JsonWriter ev;
         ev.beginArray();
         for (const SessionEvent& e : events) {
-            ev.beginObject().key("t").value(e.t).key("kind").value(e.kind).key("priority").value(e.priority).key("text").value(e.text)
-                .key("user").value(e.user).endObject();
+            ev.beginObject()
+                .key("t")
+                .value(e.t)
+                .key("kind")
+                .value(e.kind)
+                .key("priority")
+                .value(e.priority)
+                .key("text")
+                .value(e.text)
+                .key("user")
+                .value(e.user)
+                .endObject();
         }
         ev.endArray();
         json::JsonWriter cols;
@@ -367,7 +436,8 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
             cols.value(c);
         }
         cols.endArray();
-        out << "{\"session\":" << head.str() << ",\"events\":" << ev.str() << ",\"columns\":" << cols.str() << ",\"samples\":[";
+        out << "{\"session\":" << head.str() << ",\"events\":" << ev.str()
+            << ",\"columns\":" << cols.str() << ",\"samples\":[";
         forEachChunk(id, window, [&](const telemetry::Sample& s) {
             out << (rows ? ",[" : "[");
             putRow(out, s, ',', putJsonNumber);
@@ -377,7 +447,8 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
         out << "]}\n";
     }
     audit_.append(AuditSubject::of(actor), "export", "session", std::to_string(id),
-                  std::string(format == ExportFormat::Csv ? "csv" : "json") + ", " + std::to_string(rows) + " samples");
+        std::string(format == ExportFormat::Csv ? "csv" : "json") + ", " + std::to_string(rows) +
+            " samples");
     tx.commit();
     return rows;
 }
@@ -385,10 +456,14 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
 std::vector<std::int64_t> SessionRepository::markInterrupted(std::chrono::seconds heartbeatTimeout)
 {
     const ProcessIdentity self = ProcessIdentity::current();
-    const std::string stale = toStd(QDateTime::currentDateTimeUtc().addSecs(-heartbeatTimeout.count()).toString(Qt::ISODateWithMs));
+    const std::string stale = toStd(QDateTime::currentDateTimeUtc()
+                                        .addSecs(-heartbeatTimeout.count())
+                                        .toString(Qt::ISODateWithMs));
     std::vector<std::int64_t> dead;
     {
-        Query q(connection_, QStringLiteral("SELECT id, owner_host, owner_process, heartbeat_at FROM sessions WHERE status = 'running'"));
+        Query q(connection_,
+            QStringLiteral("SELECT id, owner_host, owner_process, heartbeat_at FROM sessions WHERE "
+                           "status = 'running'"));
         q.exec("looking for interrupted sessions");
         while (q.next()) {
             const bool sameHost = q.text(1) == self.host;
@@ -404,10 +479,13 @@ std::vector<std::int64_t> SessionRepository::markInterrupted(std::chrono::second
     Transaction tx(connection_, TransactionKind::Write);
     std::vector<std::int64_t> marked;
     for (const std::int64_t id : dead) {
-        Query u(connection_, QStringLiteral("UPDATE sessions SET status = 'interrupted', ended_at = heartbeat_at WHERE id = ? AND status = 'running'"));
+        Query u(connection_,
+            QStringLiteral("UPDATE sessions SET status = 'interrupted', ended_at = heartbeat_at "
+                           "WHERE id = ? AND status = 'running'"));
         u.bind(id).exec("marking a session interrupted");
         if (u.rowsAffected() == 1) {
-            audit_.append(AuditSubject::system(), "interrupt", "session", std::to_string(id), "its recording process is gone");
+            audit_.append(AuditSubject::system(), "interrupt", "session", std::to_string(id),
+                "its recording process is gone");
             marked.push_back(id);
         }
     }

@@ -29,23 +29,30 @@ enum class ExportFormat { Csv, Json };
 // and summary. Reads for therapists and (pseudonymised) researchers; every call audited.
 class SessionRepository {
 public:
-    SessionRepository(Connection& connection, AuditLog& audit) : connection_(connection), audit_(audit) {}
+    SessionRepository(Connection& connection, AuditLog& audit)
+        : connection_(connection), audit_(audit)
+    {
+    }
 
     std::int64_t create(const Actor& actor, const SessionStart& start);
     // STATUS is completed, stopped or aborted; SUMMARY a JSON object (or empty).
-    void finish(const Actor& actor, std::int64_t id, SessionStatus status, const std::string& summary);
-    void addEvent(const Actor& actor, std::int64_t id, double t, const std::string& kind, const std::string& priority,
-                  const std::string& text);
+    void finish(
+        const Actor& actor, std::int64_t id, SessionStatus status, const std::string& summary);
+    void addEvent(const Actor& actor, std::int64_t id, double t, const std::string& kind,
+        const std::string& priority, const std::string& text);
 
     // Newest first; PATIENT (a record number) restricts to one patient (therapists only).
-    std::vector<SessionRecord> list(const Actor& actor, const std::optional<std::string>& patientMrn);
+    std::vector<SessionRecord> list(
+        const Actor& actor, const std::optional<std::string>& patientMrn);
     SessionRecord get(const Actor& actor, std::int64_t id);
     std::vector<SessionEvent> events(const Actor& actor, std::int64_t id);
-    std::vector<telemetry::Sample> samples(const Actor& actor, std::int64_t id, const TimeWindow& window);
+    std::vector<telemetry::Sample> samples(
+        const Actor& actor, std::int64_t id, const TimeWindow& window);
     // CSV: one header line (sampleColumnNames()), one row per tick, 17 significant digits.
-    // JSON: {session{...}, events[...], columns[...], samples[[...], ...]}. Streams; returns the rows.
-    std::size_t exportSession(const Actor& actor, std::int64_t id, ExportFormat format, const TimeWindow& window,
-                              std::ostream& out);
+    // JSON: {session{...}, events[...], columns[...], samples[[...], ...]}. Streams; returns the
+    // rows.
+    std::size_t exportSession(const Actor& actor, std::int64_t id, ExportFormat format,
+        const TimeWindow& window, std::ostream& out);
 
     // Sessions left 'running' by a process that died: on this host the owner process is gone, on
     // another host no heartbeat for HEARTBEATTIMEOUT. Marks them interrupted (ended at the last
@@ -53,9 +60,10 @@ public:
     std::vector<std::int64_t> markInterrupted(std::chrono::seconds heartbeatTimeout);
 
 private:
-    std::vector<SessionRecord> select(const Actor& actor, const QString& where, const std::vector<std::string>& binds,
-                                      std::optional<std::int64_t> id);
-    void forEachChunk(std::int64_t id, const TimeWindow& window, const std::function<void(const telemetry::Sample&)>& visit);
+    std::vector<SessionRecord> select(const Actor& actor, const QString& where,
+        const std::vector<std::string>& binds, std::optional<std::int64_t> id);
+    void forEachChunk(std::int64_t id, const TimeWindow& window,
+        const std::function<void(const telemetry::Sample&)>& visit);
 
     Connection& connection_;
     AuditLog& audit_;

@@ -50,14 +50,16 @@ bool isValidUtf8(std::string_view text) noexcept
     return true;
 }
 
-void checkTextField(const std::string& field, std::string_view text, std::size_t maxBytes, Presence presence)
+void checkTextField(
+    const std::string& field, std::string_view text, std::size_t maxBytes, Presence presence)
 {
     if (presence == Presence::Required && text.empty()) {
         throw validationError(field, "is required");
     }
     if (text.size() > maxBytes) {
-        throw validationError(field, "is " + std::to_string(text.size()) + " bytes long; at most " +
-                                         std::to_string(maxBytes) + " are allowed");
+        throw validationError(field,
+            "is " + std::to_string(text.size()) + " bytes long; at most " +
+                std::to_string(maxBytes) + " are allowed");
     }
     if (!isValidUtf8(text)) {
         throw validationError(field, "is not valid UTF-8 text");
@@ -65,7 +67,8 @@ void checkTextField(const std::string& field, std::string_view text, std::size_t
     for (const char ch : text) {
         const auto c = static_cast<unsigned char>(ch);
         if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-            throw validationError(field, c == 0 ? "contains a NUL character" : "contains a control character");
+            throw validationError(
+                field, c == 0 ? "contains a NUL character" : "contains a control character");
         }
     }
 }

@@ -13,7 +13,8 @@ bool isValidUtf8(std::string_view text) noexcept;
 // Throws a Validation error naming FIELD when TEXT is not valid UTF-8, contains NUL or control
 // characters other than tab and newline, is longer than maxBytes, or is empty while required.
 enum class Presence { Required, Optional };
-void checkTextField(const std::string& field, std::string_view text, std::size_t maxBytes, Presence presence);
+void checkTextField(
+    const std::string& field, std::string_view text, std::size_t maxBytes, Presence presence);
 
 // Limits: names and identifiers are short; free text (diagnosis, notes, annotations) may be long.
 inline constexpr std::size_t kMaxNameBytes = 256;

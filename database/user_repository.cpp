@@ -13,7 +13,8 @@ namespace {
 
 std::string utcInMinutes(int minutes)
 {
-    return toStd(QDateTime::currentDateTimeUtc().addSecs(60LL * minutes).toString(Qt::ISODateWithMs));
+    return toStd(
+        QDateTime::currentDateTimeUtc().addSecs(60LL * minutes).toString(Qt::ISODateWithMs));
 }
 
 } // namespace
@@ -24,7 +25,8 @@ void checkUserName(const std::string& name)
     for (const char c : name) {
         const auto b = static_cast<unsigned char>(c);
         if (!(std::isalnum(b) || c == '.' || c == '_' || c == '-' || c == '@')) {
-            throw validationError("user", "may contain only letters, digits and . _ - @ (got '" + name + "')");
+            throw validationError(
+                "user", "may contain only letters, digits and . _ - @ (got '" + name + "')");
         }
     }
 }
@@ -49,9 +51,15 @@ std::int64_t UserRepository::insert(const std::string& name, Role role, const st
     }
     existing.finish();
     const std::string now = utcNow();
-    Query q(connection_, QStringLiteral("INSERT INTO users (name, role, password_hash, created_at, updated_at) "
-                                        "VALUES (?, ?, ?, ?, ?) RETURNING id"));
-    return q.bind(name).bind(roleName(role)).bind(hasher_.hash(password)).bind(now).bind(now).execReturningId("creating a user");
+    Query q(connection_,
+        QStringLiteral("INSERT INTO users (name, role, password_hash, created_at, updated_at) "
+                       "VALUES (?, ?, ?, ?, ?) RETURNING id"));
+    return q.bind(name)
+        .bind(roleName(role))
+        .bind(hasher_.hash(password))
+        .bind(now)
+        .bind(now)
+        .execReturningId("creating a user");
 }
 
 std::int64_t UserRepository::idOf(const std::string& name)
@@ -68,7 +76,8 @@ Actor UserRepository::createFirstAdministrator(const std::string& name, const st
 {
     Transaction tx(connection_, TransactionKind::Write);
     if (hasUsers()) {
-        throw DatabaseError(ErrorKind::AlreadyInitialised, "the database already has accounts; an administrator creates more");
+        throw DatabaseError(ErrorKind::AlreadyInitialised,
+            "the database already has accounts; an administrator creates more");
     }
     const std::int64_t id = insert(name, Role::Administrator, password);
     const Actor admin{id, name, Role::Administrator};
@@ -79,9 +88,12 @@ Actor UserRepository::createFirstAdministrator(const std::string& name, const st
 
 Actor UserRepository::authenticate(const std::string& name, const std::string& password)
 {
-    const std::string refused = "login refused for user '" + name + "': unknown user or wrong password";
+    const std::string refused =
+        "login refused for user '" + name + "': unknown user or wrong password";
     Transaction tx(connection_, TransactionKind::Write);
-    Query q(connection_, QStringLiteral("SELECT id, role, password_hash, failed_logins, locked_until, active FROM users WHERE name = ?"));
+    Query q(connection_,
+        QStringLiteral("SELECT id, role, password_hash, failed_logins, locked_until, active FROM "
+                       "users WHERE name = ?"));
     q.bind(name).exec("looking up a user");
     if (!q.next()) {
         q.finish();
@@ -98,20 +110,24 @@ Actor UserRepository::authenticate(const std::string& name, const std::string& p
     q.finish();
     const std::string now = utcNow();
     if (!lockedUntil.empty() && lockedUntil > now) {
-        audit_.append({id, name}, "login-refused", "user", name, "account locked until " + lockedUntil);
+        audit_.append(
+            {id, name}, "login-refused", "user", name, "account locked until " + lockedUntil);
         tx.commit();
-        throw DatabaseError(ErrorKind::AccountLocked, "account '" + name + "' is locked after " + std::to_string(kMaxFailedLogins) +
-                                                          " failed logins, until " + lockedUntil + " (or an administrator unlocks it)");
+        throw DatabaseError(ErrorKind::AccountLocked,
+            "account '" + name + "' is locked after " + std::to_string(kMaxFailedLogins) +
+                " failed logins, until " + lockedUntil + " (or an administrator unlocks it)");
     }
     if (!active || !role) {
         audit_.append({id, name}, "login-failed", "user", name, "inactive account");
         tx.commit();
-        throw DatabaseError(ErrorKind::AuthenticationFailed, "login refused for user '" + name + "': the account is deactivated");
+        throw DatabaseError(ErrorKind::AuthenticationFailed,
+            "login refused for user '" + name + "': the account is deactivated");
     }
     if (!hasher_.verify(hash, password)) {
         const int count = failed + 1;
         const bool lock = count >= kMaxFailedLogins;
-        Query update(connection_, QStringLiteral("UPDATE users SET failed_logins = ?, locked_until = ? WHERE id = ?"));
+        Query update(connection_,
+            QStringLiteral("UPDATE users SET failed_logins = ?, locked_until = ? WHERE id = ?"));
         update.bind(lock ? 0 : count);
         if (lock) {
             update.bind(utcInMinutes(kLockoutMinutes));
@@ -120,14 +136,15 @@ Actor UserRepository::authenticate(const std::string& name, const std::string& p
         }
         update.bind(id).exec("counting a failed login");
         audit_.append({id, name}, lock ? "lock" : "login-failed", "user", name,
-                      lock ? "locked after " + std::to_string(count) + " failed logins" : "wrong password");
+            lock ? "locked after " + std::to_string(count) + " failed logins" : "wrong password");
         tx.commit();
         throw DatabaseError(lock ? ErrorKind::AccountLocked : ErrorKind::AuthenticationFailed,
-                            lock ? "account '" + name + "' is now locked for " + std::to_string(kLockoutMinutes) +
-                                       " minutes after " + std::to_string(count) + " failed logins"
-                                 : refused);
+            lock ? "account '" + name + "' is now locked for " + std::to_string(kLockoutMinutes) +
+                    " minutes after " + std::to_string(count) + " failed logins"
+                 : refused);
     }
-    Query reset(connection_, QStringLiteral("UPDATE users SET failed_logins = 0, locked_until = NULL WHERE id = ?"));
+    Query reset(connection_,
+        QStringLiteral("UPDATE users SET failed_logins = 0, locked_until = NULL WHERE id = ?"));
     reset.bind(id).exec("recording a login");
     const Actor actor{id, name, *role};
     audit_.append(AuditSubject::of(actor), "login", "user", name, roleName(*role));
@@ -135,7 +152,8 @@ Actor UserRepository::authenticate(const std::string& name, const std::string& p
     return actor;
 }
 
-std::int64_t UserRepository::createUser(const Actor& actor, const std::string& name, Role role, const std::string& password)
+std::int64_t UserRepository::createUser(
+    const Actor& actor, const std::string& name, Role role, const std::string& password)
 {
     requirePermission(actor, Permission::ManageAccounts, "create accounts");
     Transaction tx(connection_, TransactionKind::Write);
@@ -145,7 +163,8 @@ std::int64_t UserRepository::createUser(const Actor& actor, const std::string& n
     return id;
 }
 
-void UserRepository::changePassword(const Actor& actor, const std::string& name, const std::string& newPassword)
+void UserRepository::changePassword(
+    const Actor& actor, const std::string& name, const std::string& newPassword)
 {
     if (actor.name != name) {
         requirePermission(actor, Permission::ManageAccounts, "change another user's password");
@@ -153,7 +172,8 @@ void UserRepository::changePassword(const Actor& actor, const std::string& name,
     checkPasswordStrength(newPassword);
     Transaction tx(connection_, TransactionKind::Write);
     const std::int64_t id = idOf(name);
-    Query q(connection_, QStringLiteral("UPDATE users SET password_hash = ?, updated_at = ? WHERE id = ?"));
+    Query q(connection_,
+        QStringLiteral("UPDATE users SET password_hash = ?, updated_at = ? WHERE id = ?"));
     q.bind(hasher_.hash(newPassword)).bind(utcNow()).bind(id).exec("changing a password");
     audit_.append(AuditSubject::of(actor), "update", "user", name, "password changed");
     tx.commit();
@@ -167,7 +187,8 @@ void UserRepository::setActive(const Actor& actor, const std::string& name, bool
     }
     Transaction tx(connection_, TransactionKind::Write);
     const std::int64_t id = idOf(name);
-    Query q(connection_, QStringLiteral("UPDATE users SET active = ?, updated_at = ? WHERE id = ?"));
+    Query q(
+        connection_, QStringLiteral("UPDATE users SET active = ?, updated_at = ? WHERE id = ?"));
     q.bind(active ? 1 : 0).bind(utcNow()).bind(id).exec("changing an account");
     audit_.append(AuditSubject::of(actor), active ? "activate" : "deactivate", "user", name, "");
     tx.commit();
@@ -178,7 +199,9 @@ void UserRepository::unlock(const Actor& actor, const std::string& name)
     requirePermission(actor, Permission::ManageAccounts, "unlock accounts");
     Transaction tx(connection_, TransactionKind::Write);
     const std::int64_t id = idOf(name);
-    Query q(connection_, QStringLiteral("UPDATE users SET failed_logins = 0, locked_until = NULL, updated_at = ? WHERE id = ?"));
+    Query q(connection_,
+        QStringLiteral("UPDATE users SET failed_logins = 0, locked_until = NULL, updated_at = ? "
+                       "WHERE id = ?"));
     q.bind(utcNow()).bind(id).exec("unlocking an account");
     audit_.append(AuditSubject::of(actor), "unlock", "user", name, "");
     tx.commit();
@@ -190,7 +213,9 @@ std::vector<UserRecord> UserRepository::list(const Actor& actor)
     std::vector<UserRecord> out;
     Transaction tx(connection_, TransactionKind::Write);
     {
-        Query q(connection_, QStringLiteral("SELECT id, name, role, active, failed_logins, locked_until, created_at FROM users ORDER BY name"));
+        Query q(connection_,
+            QStringLiteral("SELECT id, name, role, active, failed_logins, locked_until, created_at "
+                           "FROM users ORDER BY name"));
         q.exec("listing users");
         while (q.next()) {
             UserRecord u;
@@ -204,7 +229,8 @@ std::vector<UserRecord> UserRepository::list(const Actor& actor)
             out.push_back(u);
         }
     }
-    audit_.append(AuditSubject::of(actor), "view", "user", "", std::to_string(out.size()) + " accounts");
+    audit_.append(
+        AuditSubject::of(actor), "view", "user", "", std::to_string(out.size()) + " accounts");
     tx.commit();
     return out;
 }

@@ -33,9 +33,11 @@ public:
     // password). The same message for an unknown user and a wrong password.
     Actor authenticate(const std::string& name, const std::string& password);
 
-    std::int64_t createUser(const Actor& actor, const std::string& name, Role role, const std::string& password);
+    std::int64_t createUser(
+        const Actor& actor, const std::string& name, Role role, const std::string& password);
     // An administrator for anyone; every user for their own account.
-    void changePassword(const Actor& actor, const std::string& name, const std::string& newPassword);
+    void changePassword(
+        const Actor& actor, const std::string& name, const std::string& newPassword);
     void setActive(const Actor& actor, const std::string& name, bool active);
     void unlock(const Actor& actor, const std::string& name);
     std::vector<UserRecord> list(const Actor& actor);

@@ -18,7 +18,8 @@ void WriteLock::acquire()
         connection_->execute(QStringLiteral("BEGIN IMMEDIATE"), "taking the write lock");
     } else {
         connection_->execute(QStringLiteral("BEGIN"), "taking the write lock");
-        connection_->execute(QStringLiteral("LOCK TABLE sample_chunks IN EXCLUSIVE MODE"), "taking the write lock");
+        connection_->execute(
+            QStringLiteral("LOCK TABLE sample_chunks IN EXCLUSIVE MODE"), "taking the write lock");
     }
     held_ = true;
 }

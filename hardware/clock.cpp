@@ -24,8 +24,7 @@ void RealClock::sleepUntilNs(std::int64_t deadlineNs) noexcept
     deadline.tv_sec = static_cast<time_t>(deadlineNs / kNanosecondsPerSecond);
     deadline.tv_nsec = static_cast<long>(deadlineNs % kNanosecondsPerSecond);
     // A signal interrupts the sleep; the deadline is absolute, so sleeping again is exact.
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
-    }
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) { }
 }
 
 } // namespace genu::hardware

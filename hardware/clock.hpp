@@ -31,7 +31,7 @@ public:
 // takes that long), so a run is deterministic and as fast as the computation allows.
 class VirtualClock final : public Clock {
 public:
-    explicit VirtualClock(std::int64_t startNs = 0) noexcept : nowNs_(startNs) {}
+    explicit VirtualClock(std::int64_t startNs = 0) noexcept : nowNs_(startNs) { }
 
     std::int64_t nowNs() noexcept override { return nowNs_; }
     void sleepUntilNs(std::int64_t deadlineNs) noexcept override

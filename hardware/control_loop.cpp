@@ -13,11 +13,16 @@ namespace {
 safety::HardwareFault hardwareFault(RobotFault fault) noexcept
 {
     switch (fault) {
-    case RobotFault::None: return safety::HardwareFault::None;
-    case RobotFault::EncoderFault: return safety::HardwareFault::Encoder;
-    case RobotFault::DriveFault: return safety::HardwareFault::Drive;
-    case RobotFault::CommandTimeout: return safety::HardwareFault::CommandTimeout;
-    case RobotFault::DeviceError: return safety::HardwareFault::Device;
+    case RobotFault::None:
+        return safety::HardwareFault::None;
+    case RobotFault::EncoderFault:
+        return safety::HardwareFault::Encoder;
+    case RobotFault::DriveFault:
+        return safety::HardwareFault::Drive;
+    case RobotFault::CommandTimeout:
+        return safety::HardwareFault::CommandTimeout;
+    case RobotFault::DeviceError:
+        return safety::HardwareFault::Device;
     }
     return safety::HardwareFault::Device;
 }
@@ -25,13 +30,19 @@ safety::HardwareFault hardwareFault(RobotFault fault) noexcept
 CommandType commandTypeOf(safety::SafetyCommand c) noexcept
 {
     switch (c) {
-    case safety::SafetyCommand::Start: return CommandType::Start;
-    case safety::SafetyCommand::Pause: return CommandType::Pause;
-    case safety::SafetyCommand::Resume: return CommandType::Resume;
-    case safety::SafetyCommand::Stop: return CommandType::Stop;
-    case safety::SafetyCommand::EmergencyStop: return CommandType::EmergencyStop;
+    case safety::SafetyCommand::Start:
+        return CommandType::Start;
+    case safety::SafetyCommand::Pause:
+        return CommandType::Pause;
+    case safety::SafetyCommand::Resume:
+        return CommandType::Resume;
+    case safety::SafetyCommand::Stop:
+        return CommandType::Stop;
+    case safety::SafetyCommand::EmergencyStop:
+        return CommandType::EmergencyStop;
     case safety::SafetyCommand::Acknowledge:
-    case safety::SafetyCommand::None: break;
+    case safety::SafetyCommand::None:
+        break;
     }
     return CommandType::Acknowledge;
 }
@@ -46,18 +57,13 @@ control::Estimator& firstEstimator(const std::vector<control::Estimator*>& estim
 
 } // namespace
 
-ControlLoop::ControlLoop(const model::RobotDescription& believed, const control::ReducedModel& model,
-                         const control::ControlSettings& control, std::vector<control::Estimator*> estimators,
-                         const safety::SupervisorSettings& supervisor, const trajectory::Trajectory& trajectory,
-                         double periodSeconds)
-    : geometry_(believed.geometry),
-      dynamics_(believed),
-      model_(model),
-      estimators_(std::move(estimators)),
-      controller_(model_, control, firstEstimator(estimators_)),
-      supervisor_(believed, supervisor),
-      period_(periodSeconds),
-      pose_(believed.homePose)
+ControlLoop::ControlLoop(const model::RobotDescription& believed,
+    const control::ReducedModel& model, const control::ControlSettings& control,
+    std::vector<control::Estimator*> estimators, const safety::SupervisorSettings& supervisor,
+    const trajectory::Trajectory& trajectory, double periodSeconds)
+    : geometry_(believed.geometry), dynamics_(believed), model_(model),
+      estimators_(std::move(estimators)), controller_(model_, control, firstEstimator(estimators_)),
+      supervisor_(believed, supervisor), period_(periodSeconds), pose_(believed.homePose)
 {
     if (!(periodSeconds > 0.0)) {
         throw std::invalid_argument("control loop: the period must be > 0 s");
@@ -99,13 +105,27 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     bool resetEstimate = false;
     for (const Command& c : input.commands) {
         switch (c.type) {
-        case CommandType::Start: command = safety::SafetyCommand::Start; break;
-        case CommandType::Pause: command = safety::SafetyCommand::Pause; break;
-        case CommandType::Resume: command = safety::SafetyCommand::Resume; break;
-        case CommandType::Stop: command = safety::SafetyCommand::Stop; break;
-        case CommandType::EmergencyStop: command = safety::SafetyCommand::EmergencyStop; break;
-        case CommandType::Acknowledge: command = safety::SafetyCommand::Acknowledge; break;
-        case CommandType::ResetEstimate: resetEstimate = true; break;
+        case CommandType::Start:
+            command = safety::SafetyCommand::Start;
+            break;
+        case CommandType::Pause:
+            command = safety::SafetyCommand::Pause;
+            break;
+        case CommandType::Resume:
+            command = safety::SafetyCommand::Resume;
+            break;
+        case CommandType::Stop:
+            command = safety::SafetyCommand::Stop;
+            break;
+        case CommandType::EmergencyStop:
+            command = safety::SafetyCommand::EmergencyStop;
+            break;
+        case CommandType::Acknowledge:
+            command = safety::SafetyCommand::Acknowledge;
+            break;
+        case CommandType::ResetEstimate:
+            resetEstimate = true;
+            break;
         case CommandType::SetGains:
             controller_.setGains(Eigen::Vector4d(c.kp.data()), Eigen::Vector4d(c.kd.data()));
             break;
@@ -128,8 +148,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
             output.raise(EventCode::EstimateReset);
         } else {
             output.raise(EventCode::CommandRefused,
-                         static_cast<std::int64_t>(CommandType::ResetEstimate) |
-                             (static_cast<std::int64_t>(supervisor_.state()) << 8));
+                static_cast<std::int64_t>(CommandType::ResetEstimate) |
+                    (static_cast<std::int64_t>(supervisor_.state()) << 8));
         }
     }
 
@@ -158,8 +178,9 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     controlInput_.dt = dt;
     // M(q) q_ref_ddot + C(q, q_dot) q_dot, with the reference's acceleration (a difference of its
     // smooth velocity: the measured one is two differences of quantized positions) and rate.
-    const model::ActuatorVector qRefDdot = haveReference_ ? model::ActuatorVector((reference.qDot - qRefDotPrevious_) / dt)
-                                                         : model::ActuatorVector(model::ActuatorVector::Zero());
+    const model::ActuatorVector qRefDdot = haveReference_
+        ? model::ActuatorVector((reference.qDot - qRefDotPrevious_) / dt)
+        : model::ActuatorVector(model::ActuatorVector::Zero());
     qRefDotPrevious_ = reference.qDot;
     haveReference_ = true;
     if (poseValid_) {
@@ -167,7 +188,7 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         controlInput_.inertialForce = terms.massMatrix * qRefDdot + terms.coriolis;
     }
     controlInput_.weighing = supervisor_.player().mode() == trajectory::PlayerMode::Path &&
-                             supervisor_.player().pathTime() <= weighingEnd_;
+        supervisor_.player().pathTime() <= weighingEnd_;
     lastControl_ = controller_.command(controlInput_);
 
     safety::SupervisorInput check;
@@ -175,7 +196,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     check.tau = lastControl_.tau_c;
     check.gravity = lastControl_.gravity;
     check.hardwareFault = hardwareFault(input.reading.fault);
-    check.interruptionSeconds = input.tick > 0 && input.dt > 1.5 * period_ ? input.dt - period_ : 0.0;
+    check.interruptionSeconds =
+        input.tick > 0 && input.dt > 1.5 * period_ ? input.dt - period_ : 0.0;
     const safety::SupervisorOutput& out = supervisor_.tick(check);
     lastSupervision_ = &out;
     if (out.latched) {
@@ -184,8 +206,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     // Only a tick of normal running along the path (not one of its planned holds: algorithms.md),
     // whose command reached the drives unclamped, teaches.
     const bool learn = out.state == safety::SafetyState::Running &&
-                       (out.flags & telemetry::kFlagSaturated) == 0 && out.drivesEnabled &&
-                       input.reading.fault == RobotFault::None;
+        (out.flags & telemetry::kFlagSaturated) == 0 && out.drivesEnabled &&
+        input.reading.fault == RobotFault::None;
     controller_.learn(out.tau, learn ? control::Learning::Learn : control::Learning::Freeze);
     lastControl_ = controller_.lastOutput();
     output.tau = out.tau;
@@ -219,27 +241,33 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     for (int i = 0; i < out.eventCount; ++i) {
         const safety::SafetyEvent& e = out.events[static_cast<std::size_t>(i)];
         switch (e.code) {
-        case safety::SafetyEventCode::StageChanged: output.raise(EventCode::StageChanged, e.index); break;
+        case safety::SafetyEventCode::StageChanged:
+            output.raise(EventCode::StageChanged, e.index);
+            break;
         case safety::SafetyEventCode::Fault:
             output.raise(EventCode::SafetyLimit, static_cast<std::int64_t>(e.fault));
             if (e.fault == safety::SafetyFault::Stall) {
                 // The stall's length for the record, at the priority of the hold it led to.
-                output.raise(EventCode::LoopStall, EventPriority::High, std::llround(e.value * 1e6), 0);
+                output.raise(
+                    EventCode::LoopStall, EventPriority::High, std::llround(e.value * 1e6), 0);
             }
             break;
         case safety::SafetyEventCode::StallTolerated:
-            output.raise(EventCode::LoopStall, static_cast<std::int64_t>(std::llround(e.value * 1e6)));
+            output.raise(
+                EventCode::LoopStall, static_cast<std::int64_t>(std::llround(e.value * 1e6)));
             break;
         case safety::SafetyEventCode::Acknowledged:
             output.raise(EventCode::Acknowledged, static_cast<std::int64_t>(e.fault));
             break;
         case safety::SafetyEventCode::CommandRejected:
             output.raise(EventCode::CommandRefused,
-                         static_cast<std::int64_t>(commandTypeOf(e.command)) | (static_cast<std::int64_t>(e.state) << 8));
+                static_cast<std::int64_t>(commandTypeOf(e.command)) |
+                    (static_cast<std::int64_t>(e.state) << 8));
             break;
         case safety::SafetyEventCode::StateChanged:
         case safety::SafetyEventCode::DrivesDisabled:
-        case safety::SafetyEventCode::LimitWarning: break;
+        case safety::SafetyEventCode::LimitWarning:
+            break;
         }
     }
 }

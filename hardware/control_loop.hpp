@@ -33,9 +33,9 @@ public:
     // beyond one period: the supervisor's stall policy judges it).
     // Throws std::invalid_argument (controller, supervisor settings, no estimator).
     ControlLoop(const model::RobotDescription& believed, const control::ReducedModel& model,
-                const control::ControlSettings& control, std::vector<control::Estimator*> estimators,
-                const safety::SupervisorSettings& supervisor, const trajectory::Trajectory& trajectory,
-                double periodSeconds);
+        const control::ControlSettings& control, std::vector<control::Estimator*> estimators,
+        const safety::SupervisorSettings& supervisor, const trajectory::Trajectory& trajectory,
+        double periodSeconds);
 
     // Ticks of the path up to this path time (s) weigh the leg (EstimatorInput::weighing); negative
     // (the default): none.
@@ -55,9 +55,9 @@ public:
     bool poseValid() const noexcept { return poseValid_; }
 
     // A sample closer than this fraction of the period to the previous one gives no velocity of its
-    // own: the previous estimate is kept and the next difference spans both intervals. After a stall
-    // the worker runs the next tick at once, and one encoder count over a few microseconds would
-    // read as metres per second.
+    // own: the previous estimate is kept and the next difference spans both intervals. After a
+    // stall the worker runs the next tick at once, and one encoder count over a few microseconds
+    // would read as metres per second.
     static constexpr double kMinimumVelocityInterval = 0.5;
 
 private:
@@ -76,10 +76,12 @@ private:
     model::Pose pose_;
     bool poseValid_ = true;
     bool first_ = true;
-    model::ActuatorVector qPrevious_ = model::ActuatorVector::Zero(); // the sample q_dot differs from (m)
+    model::ActuatorVector qPrevious_ =
+        model::ActuatorVector::Zero(); // the sample q_dot differs from (m)
     double timePrevious_ = 0.0; // its time (s): the backend's stamp, or the sum of tick intervals
-    double tickTime_ = 0.0;     // sum of the worker's measured tick intervals (s), for unstamped backends
-    model::ActuatorVector qDot_ = model::ActuatorVector::Zero(); // m/s
+    double tickTime_ =
+        0.0; // sum of the worker's measured tick intervals (s), for unstamped backends
+    model::ActuatorVector qDot_ = model::ActuatorVector::Zero();            // m/s
     model::ActuatorVector qRefDotPrevious_ = model::ActuatorVector::Zero(); // m/s
     bool haveReference_ = false;
     control::ControlInput controlInput_;

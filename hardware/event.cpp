@@ -5,18 +5,30 @@ namespace genu::hardware {
 const char* eventCodeName(EventCode code) noexcept
 {
     switch (code) {
-    case EventCode::StageChanged: return "stage-changed";
-    case EventCode::CommandReceived: return "command-received";
-    case EventCode::RecordingBacklog: return "recording-backlog";
-    case EventCode::RecordingRecovered: return "recording-recovered";
-    case EventCode::RecordingLost: return "recording-lost";
-    case EventCode::RobotFault: return "robot-fault";
-    case EventCode::DrivesDisabled: return "drives-disabled";
-    case EventCode::SafetyLimit: return "safety-limit";
-    case EventCode::LoopStall: return "loop-stall";
-    case EventCode::Acknowledged: return "acknowledged";
-    case EventCode::CommandRefused: return "command-refused";
-    case EventCode::EstimateReset: return "estimate-reset";
+    case EventCode::StageChanged:
+        return "stage-changed";
+    case EventCode::CommandReceived:
+        return "command-received";
+    case EventCode::RecordingBacklog:
+        return "recording-backlog";
+    case EventCode::RecordingRecovered:
+        return "recording-recovered";
+    case EventCode::RecordingLost:
+        return "recording-lost";
+    case EventCode::RobotFault:
+        return "robot-fault";
+    case EventCode::DrivesDisabled:
+        return "drives-disabled";
+    case EventCode::SafetyLimit:
+        return "safety-limit";
+    case EventCode::LoopStall:
+        return "loop-stall";
+    case EventCode::Acknowledged:
+        return "acknowledged";
+    case EventCode::CommandRefused:
+        return "command-refused";
+    case EventCode::EstimateReset:
+        return "estimate-reset";
     }
     return "unknown";
 }
@@ -24,9 +36,12 @@ const char* eventCodeName(EventCode code) noexcept
 const char* eventPriorityName(EventPriority priority) noexcept
 {
     switch (priority) {
-    case EventPriority::Low: return "low";
-    case EventPriority::Medium: return "medium";
-    case EventPriority::High: return "high";
+    case EventPriority::Low:
+        return "low";
+    case EventPriority::Medium:
+        return "medium";
+    case EventPriority::High:
+        return "high";
     }
     return "unknown";
 }
@@ -39,13 +54,17 @@ EventPriority defaultPriority(EventCode code) noexcept
     case EventCode::RecordingRecovered:
     case EventCode::Acknowledged:
     case EventCode::CommandRefused:
-    case EventCode::EstimateReset: return EventPriority::Low;
+    case EventCode::EstimateReset:
+        return EventPriority::Low;
     case EventCode::RecordingBacklog:
     case EventCode::LoopStall:
-    case EventCode::SafetyLimit: return EventPriority::Medium;
+    case EventCode::SafetyLimit:
+        return EventPriority::Medium;
     case EventCode::RecordingLost:
-    case EventCode::RobotFault: return EventPriority::High;
-    case EventCode::DrivesDisabled: return EventPriority::High;
+    case EventCode::RobotFault:
+        return EventPriority::High;
+    case EventCode::DrivesDisabled:
+        return EventPriority::High;
     }
     return EventPriority::High;
 }

@@ -1,8 +1,8 @@
 #pragma once
 
 // What the worker tells the GUI, through the events ring (worker -> GUI): alarms, faults, stage
-// changes. The GUI thread logs and shows them; faults are also latched in the worker's atomics, so a
-// full events ring cannot hide one.
+// changes. The GUI thread logs and shows them; faults are also latched in the worker's atomics, so
+// a full events ring cannot hide one.
 
 #include <cstdint>
 #include <type_traits>
@@ -14,18 +14,19 @@ namespace genu::hardware {
 enum class EventPriority : std::uint8_t { Low, Medium, High };
 
 enum class EventCode : std::uint16_t {
-    StageChanged,         // value: the new stage index
-    CommandReceived,      // value: the CommandType, sequence: the command's
-    RecordingBacklog,     // the recording ring is nearly full: the exercise goes to a controlled hold
-    RecordingRecovered,   // the recorder caught up
-    RecordingLost,        // a sample could not be recorded (value: samples lost so far)
-    RobotFault,           // the backend latched a fault (value: the RobotFault)
-    SafetyLimit,          // a limit of the safety supervisor (value: which SafetyFault)
-    LoopStall,            // the loop was interrupted and the exercise went on (value: the interruption, us)
-    Acknowledged,         // a fault or emergency stop was acknowledged; holding (value: the SafetyFault, 0: e-stop)
-    CommandRefused,       // a command the state does not allow (value: CommandType | SafetyState << 8)
-    EstimateReset,        // the leg estimate went back to its prior (the therapist's command)
-    DrivesDisabled,       // the supervisor turned the drives off, brakes on (value: which SafetyFault)
+    StageChanged,       // value: the new stage index
+    CommandReceived,    // value: the CommandType, sequence: the command's
+    RecordingBacklog,   // the recording ring is nearly full: the exercise goes to a controlled hold
+    RecordingRecovered, // the recorder caught up
+    RecordingLost,      // a sample could not be recorded (value: samples lost so far)
+    RobotFault,         // the backend latched a fault (value: the RobotFault)
+    SafetyLimit,        // a limit of the safety supervisor (value: which SafetyFault)
+    LoopStall,    // the loop was interrupted and the exercise went on (value: the interruption, us)
+    Acknowledged, // a fault or emergency stop was acknowledged; holding (value: the SafetyFault, 0:
+                  // e-stop)
+    CommandRefused, // a command the state does not allow (value: CommandType | SafetyState << 8)
+    EstimateReset,  // the leg estimate went back to its prior (the therapist's command)
+    DrivesDisabled, // the supervisor turned the drives off, brakes on (value: which SafetyFault)
 };
 
 const char* eventCodeName(EventCode code) noexcept;

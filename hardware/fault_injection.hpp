@@ -4,8 +4,8 @@
 // so that anyone can see what a fault does (design/cli.md). Each kind maps onto the twin's own
 // injected faults (sim_robot.hpp) or the worker's stalls (worker.hpp):
 //   encoder-freeze             q23's counter stops; the card reports it (the drives are disabled)
-//   encoder-freeze-unreported  the same without the report: the supervisor's plausibility check finds it
-//   encoder-jump               q33's counter jumps 250 counts (5 mm) without a report
+//   encoder-freeze-unreported  the same without the report: the supervisor's plausibility check
+//   finds it encoder-jump               q33's counter jumps 250 counts (5 mm) without a report
 //   drive-fault                q42's drive loses its enable and reports it
 //   command-loss               writes stop reaching the drives: the drives' watchdog trips
 //   knock                      a 200 N push backwards on the platform for 50 ms (a bump: 10 N s)
@@ -45,11 +45,13 @@ const char* injectedFaultName(InjectedFaultKind kind) noexcept;
 // The whole text, "stall-200" for a stall.
 std::string injectedFaultText(const InjectedFault& fault);
 
-// "KIND@SECONDS". Throws std::invalid_argument saying what is wrong (the kind, the time, the stall's length).
+// "KIND@SECONDS". Throws std::invalid_argument saying what is wrong (the kind, the time, the
+// stall's length).
 InjectedFault parseInjectedFault(std::string_view text);
 
 // The twin's faults and the worker's stalls of `faults`; db-unwritable is the caller's (the
 // recorder). Throws std::invalid_argument past kMaxInjectedStalls stalls.
-void applyInjectedFaults(std::span<const InjectedFault> faults, SimRobotSettings& twin, WorkerSettings& worker);
+void applyInjectedFaults(
+    std::span<const InjectedFault> faults, SimRobotSettings& twin, WorkerSettings& worker);
 
 } // namespace genu::hardware

@@ -30,7 +30,7 @@ void checkPeriod(double period)
 
 // Appends one tick of the reference.
 void push(ReferencePath& path, const model::ActuatorVector& q, const model::ActuatorVector& qDot,
-          const model::ActuatorVector& qDDot, const model::Pose& pose, std::uint32_t flags, int segment)
+    const model::ActuatorVector& qDDot, const model::Pose& pose, std::uint32_t flags, int segment)
 {
     path.q.push_back(q);
     path.qDot.push_back(qDot);
@@ -45,7 +45,8 @@ void hold(ReferencePath& path, const model::Geometry& g, const model::Pose& pose
     const auto ticks = static_cast<int>(std::lround(seconds / path.period));
     const model::ActuatorVector q = model::actuatorLengths(g, pose);
     for (int k = 0; k < ticks; ++k) {
-        push(path, q, model::ActuatorVector::Zero(), model::ActuatorVector::Zero(), pose, telemetry::kFlagHold, -1);
+        push(path, q, model::ActuatorVector::Zero(), model::ActuatorVector::Zero(), pose,
+            telemetry::kFlagHold, -1);
     }
 }
 
@@ -64,7 +65,8 @@ public:
     {
         const auto ticks = static_cast<int>(std::lround(seconds / path_.period));
         for (int k = 0; k < ticks; ++k) {
-            push(path_, q_, model::ActuatorVector::Zero(), model::ActuatorVector::Zero(), pose_, telemetry::kFlagHold, -1);
+            push(path_, q_, model::ActuatorVector::Zero(), model::ActuatorVector::Zero(), pose_,
+                telemetry::kFlagHold, -1);
         }
     }
 
@@ -84,7 +86,8 @@ public:
             const double w = std::numbers::pi / duration;
             const double sDot = 0.5 * w * std::sin(w * t);
             const double sDDot = 0.5 * w * w * std::cos(w * t);
-            step(i, from + s * (target - from), sDot * (target - from), sDDot * (target - from), -1);
+            step(
+                i, from + s * (target - from), sDot * (target - from), sDDot * (target - from), -1);
         }
     }
 
@@ -98,8 +101,9 @@ public:
         const double rampTime = v / a;
         const double rampDistance = 0.5 * v * rampTime;
         if (2.0 * rampDistance >= distance) {
-            throw std::invalid_argument("friction protocol: the stroke of " + std::to_string(distance) +
-                                        " m is too short to reach " + std::to_string(v) + " m/s at the acceleration given");
+            throw std::invalid_argument("friction protocol: the stroke of " +
+                std::to_string(distance) + " m is too short to reach " + std::to_string(v) +
+                " m/s at the acceleration given");
         }
         const double cruiseTime = (distance - 2.0 * rampDistance) / v;
         const double duration = 2.0 * rampTime + cruiseTime;
@@ -132,13 +136,17 @@ private:
     {
         const model::Interval& stroke = description_.limits.strokes[static_cast<std::size_t>(i)];
         if (qi < stroke.min || qi > stroke.max) {
-            throw std::invalid_argument("friction protocol: actuator " + std::to_string(i + 1) + " would leave its stroke");
+            throw std::invalid_argument(
+                "friction protocol: actuator " + std::to_string(i + 1) + " would leave its stroke");
         }
         q_[i] = qi;
-        const model::ForwardKinematicsResult fk = model::forwardKinematics(description_.geometry, q_, pose_);
+        const model::ForwardKinematicsResult fk =
+            model::forwardKinematics(description_.geometry, q_, pose_);
         if (!fk.converged) {
-            throw std::invalid_argument(std::string("friction protocol: forward kinematics fail along the run of actuator ") +
-                                        std::to_string(i + 1) + " (" + model::statusText(fk.status) + ")");
+            throw std::invalid_argument(
+                std::string(
+                    "friction protocol: forward kinematics fail along the run of actuator ") +
+                std::to_string(i + 1) + " (" + model::statusText(fk.status) + ")");
         }
         pose_ = fk.pose;
         model::ActuatorVector qDot = model::ActuatorVector::Zero();
@@ -157,9 +165,10 @@ private:
 // The tracker: PD around the believed gravity and friction at the reference.
 class ReferenceTracker final : public TickHandler {
 public:
-    ReferenceTracker(const model::RobotDescription& believed, const ReferencePath& path, const TrackingGains& gains)
-        : geometry_(believed.geometry), phi_(model::gravityParameters(believed.bodies)), friction_(believed.friction),
-          path_(path), gains_(gains)
+    ReferenceTracker(const model::RobotDescription& believed, const ReferencePath& path,
+        const TrackingGains& gains)
+        : geometry_(believed.geometry), phi_(model::gravityParameters(believed.bodies)),
+          friction_(believed.friction), path_(path), gains_(gains)
     {
         for (int i = 0; i < model::kActuatorCount; ++i) {
             const model::Drive& d = believed.drives[static_cast<std::size_t>(i)];
@@ -171,11 +180,13 @@ public:
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const TickInput& input, TickOutput& output) noexcept override
     {
-        const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(input.tick), path_.q.size() - 1);
+        const std::size_t k =
+            std::min<std::size_t>(static_cast<std::size_t>(input.tick), path_.q.size() - 1);
         const model::ActuatorVector& q = input.reading.q;
         const double dt = input.dt > 0.0 ? input.dt : path_.period;
-        // Backward difference through a first-order filter (time constant ~2.3 periods): one encoder
-        // count per tick is 2 mm/s on the external limbs, which Kd would turn into force noise.
+        // Backward difference through a first-order filter (time constant ~2.3 periods): one
+        // encoder count per tick is 2 mm/s on the external limbs, which Kd would turn into force
+        // noise.
         if (!first_) {
             qDot_ += kVelocityFilter * ((q - qPrevious_) / dt - qDot_);
         }
@@ -185,9 +196,9 @@ public:
         const model::ActuatorVector& qRef = path_.q[k];
         const model::ActuatorVector& qRefDot = path_.qDot[k];
         output.tau = model::gravityForces(geometry_, phi_, path_.pose[k]) +
-                     model::frictionForce(friction_, qRefDot, model::FrictionLaw::Smooth) +
-                     reflected_.cwiseProduct(path_.qDDot[k]) +
-                     gains_.kp.cwiseProduct(qRef - q) + gains_.kd.cwiseProduct(qRefDot - qDot);
+            model::frictionForce(friction_, qRefDot, model::FrictionLaw::Smooth) +
+            reflected_.cwiseProduct(path_.qDDot[k]) + gains_.kp.cwiseProduct(qRef - q) +
+            gains_.kd.cwiseProduct(qRefDot - qDot);
         telemetry::Sample& s = output.sample;
         lost_ = lost_ || (q - qRef).cwiseAbs().maxCoeff() > gains_.trackingErrorMax;
         s.flags = path_.flags[k] | (lost_ ? std::uint32_t{telemetry::kFlagFault} : 0u);
@@ -221,8 +232,8 @@ private:
 
 } // namespace
 
-ReferencePath poseReference(const model::Geometry& geometry, const std::vector<model::Pose>& poses, double period,
-                            double settleSeconds)
+ReferencePath poseReference(const model::Geometry& geometry, const std::vector<model::Pose>& poses,
+    double period, double settleSeconds)
 {
     checkPeriod(period);
     if (poses.empty()) {
@@ -249,12 +260,13 @@ ReferencePath poseReference(const model::Geometry& geometry, const std::vector<m
     return path;
 }
 
-ReferencePath holdReference(const model::Geometry& geometry, const std::vector<model::Pose>& poses, double period,
-                            double transferSpeed, double holdSeconds)
+ReferencePath holdReference(const model::Geometry& geometry, const std::vector<model::Pose>& poses,
+    double period, double transferSpeed, double holdSeconds)
 {
     checkPeriod(period);
     if (poses.empty() || !(transferSpeed > 0.0) || !(holdSeconds > 0.0)) {
-        throw std::invalid_argument("identification run: holds need poses, a positive transfer speed and hold time");
+        throw std::invalid_argument(
+            "identification run: holds need poses, a positive transfer speed and hold time");
     }
     ReferencePath path;
     path.period = period;
@@ -262,15 +274,16 @@ ReferencePath holdReference(const model::Geometry& geometry, const std::vector<m
     for (std::size_t p = 1; p < poses.size(); ++p) {
         const model::Pose from = poses[p - 1];
         const model::Pose d = poses[p] - from;
-        const double peak = std::max({std::hypot(d[0], d[1]) / transferSpeed, std::abs(d[2]) / kTransferAngularSpeed,
-                                      std::abs(d[3]) / kTransferAngularSpeed});
+        const double peak = std::max({std::hypot(d[0], d[1]) / transferSpeed,
+            std::abs(d[2]) / kTransferAngularSpeed, std::abs(d[3]) / kTransferAngularSpeed});
         const double duration = std::max(0.5 * std::numbers::pi * peak, period);
         const auto ticks = static_cast<int>(std::ceil(duration / period));
         model::ActuatorVector previous = model::actuatorLengths(geometry, from);
         model::ActuatorVector previousRate = model::ActuatorVector::Zero();
         for (int k = 1; k <= ticks; ++k) {
             const double t = std::min(k * period, duration);
-            const model::Pose x = from + 0.5 * (1.0 - std::cos(std::numbers::pi * t / duration)) * d;
+            const model::Pose x =
+                from + 0.5 * (1.0 - std::cos(std::numbers::pi * t / duration)) * d;
             const model::ActuatorVector q = model::actuatorLengths(geometry, x);
             const model::ActuatorVector rate = (q - previous) / period;
             push(path, q, rate, (rate - previousRate) / period, x, 0, -1);
@@ -282,13 +295,14 @@ ReferencePath holdReference(const model::Geometry& geometry, const std::vector<m
     return path;
 }
 
-FrictionProtocol frictionProtocol(const model::RobotDescription& description, const FrictionProtocolOptions& options,
-                                  double period)
+FrictionProtocol frictionProtocol(const model::RobotDescription& description,
+    const FrictionProtocolOptions& options, double period)
 {
     checkPeriod(period);
     if (options.speeds.size() < 2 || !(options.amplitude > 0.0) || !(options.acceleration > 0.0) ||
         !(options.holdSeconds >= 0.0) || !(options.settleSeconds >= 0.0)) {
-        throw std::invalid_argument("friction protocol: needs two speeds or more, a positive amplitude and acceleration");
+        throw std::invalid_argument(
+            "friction protocol: needs two speeds or more, a positive amplitude and acceleration");
     }
     for (const double v : options.speeds) {
         if (!(v > 0.0)) {
@@ -306,8 +320,8 @@ FrictionProtocol frictionProtocol(const model::RobotDescription& description, co
         for (const double v : options.speeds) {
             for (const double direction : {1.0, -1.0}) {
                 protocol.segments.push_back({i, direction * v});
-                builder.run(i, q0 + direction * options.amplitude, v, options.acceleration, options.settleSeconds,
-                            static_cast<int>(protocol.segments.size()) - 1);
+                builder.run(i, q0 + direction * options.amplitude, v, options.acceleration,
+                    options.settleSeconds, static_cast<int>(protocol.segments.size()) - 1);
                 builder.holdHere(options.holdSeconds);
             }
         }
@@ -321,26 +335,27 @@ FrictionProtocol frictionProtocol(const model::RobotDescription& description, co
 TrackingGains identificationGains(const model::RobotDescription& believed)
 {
     double movingMass = 0.0;
-    for (const model::Body b : {model::Body::Rod1, model::Body::Rod2, model::Body::Rod3, model::Body::CentralRod,
-                                model::Body::Platform}) {
+    for (const model::Body b : {model::Body::Rod1, model::Body::Rod2, model::Body::Rod3,
+             model::Body::CentralRod, model::Body::Platform}) {
         movingMass += believed.bodies[static_cast<std::size_t>(b)].mass;
     }
     TrackingGains gains;
     gains.kp = believed.labGains.kp;
     gains.kd = believed.labGains.kd;
     for (int i = 0; i < model::kActuatorCount; ++i) {
-        const double inertia = believed.drives[static_cast<std::size_t>(i)].reflectedInertia + movingMass;
+        const double inertia =
+            believed.drives[static_cast<std::size_t>(i)].reflectedInertia + movingMass;
         gains.kd[i] = std::max(gains.kd[i], 2.0 * std::sqrt(gains.kp[i] * inertia));
     }
     return gains;
 }
 
-identification::RecordedRun runOnTwin(const SimRobotSettings& settings, const model::RobotDescription& believed,
-                                      const ReferencePath& path, const TrackingGains& gains)
+identification::RecordedRun runOnTwin(const SimRobotSettings& settings,
+    const model::RobotDescription& believed, const ReferencePath& path, const TrackingGains& gains)
 {
     if (path.q.empty() || path.qDot.size() != path.q.size() || path.qDDot.size() != path.q.size() ||
-        path.pose.size() != path.q.size() ||
-        path.flags.size() != path.q.size() || path.segment.size() != path.q.size()) {
+        path.pose.size() != path.q.size() || path.flags.size() != path.q.size() ||
+        path.segment.size() != path.q.size()) {
         throw std::invalid_argument("identification run: inconsistent reference");
     }
     SimRobotSettings twin = settings;
@@ -363,10 +378,8 @@ identification::RecordedRun runOnTwin(const SimRobotSettings& settings, const mo
     const ScopedThreadName name(kRealtimeThreadName); // this thread runs the ticks
     for (std::size_t k = 0; k < path.q.size(); ++k) {
         worker.runTicks(1);
-        while (worker.guiSamples().pop(sample)) {
-        }
-        while (worker.events().pop(event)) {
-        }
+        while (worker.guiSamples().pop(sample)) { }
+        while (worker.events().pop(event)) { }
         while (worker.recordedSamples().pop(sample)) {
             identification::RecordedSample r;
             r.t = sample.t;
@@ -379,7 +392,8 @@ identification::RecordedRun runOnTwin(const SimRobotSettings& settings, const mo
             run.push_back(r);
         }
         if (robot.fault() != RobotFault::None) {
-            throw RobotIoError("sim: the twin faulted at t = " + std::to_string(robot.time()) + " s of the identification run");
+            throw RobotIoError("sim: the twin faulted at t = " + std::to_string(robot.time()) +
+                " s of the identification run");
         }
     }
     return run;

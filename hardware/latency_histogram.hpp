@@ -1,8 +1,8 @@
 #pragma once
 
 // A histogram of non-negative durations with fixed bins, filled on the real-time path (no
-// allocation: the bins live in the object). Percentiles come from the bins, so they are exact to one
-// bin width; the maximum is kept exactly.
+// allocation: the bins live in the object). Percentiles come from the bins, so they are exact to
+// one bin width; the maximum is kept exactly.
 
 #include <algorithm>
 #include <array>
@@ -29,7 +29,8 @@ public:
     void record(std::int64_t durationNs) noexcept
     {
         const std::int64_t d = std::max<std::int64_t>(durationNs, 0);
-        const auto bin = static_cast<std::size_t>(std::min<std::int64_t>(d / binWidthNs_, kBinCount - 1));
+        const auto bin =
+            static_cast<std::size_t>(std::min<std::int64_t>(d / binWidthNs_, kBinCount - 1));
         ++bins_[bin];
         ++count_;
         sumNs_ += static_cast<double>(d);
@@ -48,8 +49,14 @@ public:
     std::uint64_t count() const noexcept { return count_; }
     std::int64_t binWidthNs() const noexcept { return binWidthNs_; }
     std::int64_t maxNs() const noexcept { return maxNs_; }
-    double meanNs() const noexcept { return count_ == 0 ? 0.0 : sumNs_ / static_cast<double>(count_); }
-    std::uint64_t binCount(std::size_t bin) const noexcept { return bin < kBinCount ? bins_[bin] : 0; }
+    double meanNs() const noexcept
+    {
+        return count_ == 0 ? 0.0 : sumNs_ / static_cast<double>(count_);
+    }
+    std::uint64_t binCount(std::size_t bin) const noexcept
+    {
+        return bin < kBinCount ? bins_[bin] : 0;
+    }
 
     // The smallest bin upper edge below which at least the fraction p (0..1) of the durations lie,
     // never above the exact maximum; 0 when empty.
@@ -66,7 +73,9 @@ public:
             cumulative += bins_[i];
             if (cumulative >= wanted) {
                 // The last bin is open-ended: only the maximum bounds it.
-                return i + 1 == kBinCount ? maxNs_ : std::min(static_cast<std::int64_t>(i + 1) * binWidthNs_, maxNs_);
+                return i + 1 == kBinCount
+                    ? maxNs_
+                    : std::min(static_cast<std::int64_t>(i + 1) * binWidthNs_, maxNs_);
             }
         }
         return maxNs_;

@@ -1,12 +1,12 @@
 #pragma once
 
 // Timing of the worker loop (architecture.md: period, jitter histogram, overruns, consecutive
-// misses). Tick k is released at r_k = r_0 + k T; it starts at s_k (after the sleep) and has written
-// its command at w_k. Its deadline is the next release: it misses it when w_k > r_k + T, so a late
-// wake-up and a long computation both count. An overrun is a tick whose own work (w_k - s_k) took
-// longer than T. Missed deadlines are counted by elapsed time: a late tick counts one, and every
-// release the loop then gives up to re-align counts one more, so a stall of T counts about
-// T / period (architecture.md, "Safety semantics").
+// misses). Tick k is released at r_k = r_0 + k T; it starts at s_k (after the sleep) and has
+// written its command at w_k. Its deadline is the next release: it misses it when w_k > r_k + T, so
+// a late wake-up and a long computation both count. An overrun is a tick whose own work (w_k - s_k)
+// took longer than T. Missed deadlines are counted by elapsed time: a late tick counts one, and
+// every release the loop then gives up to re-align counts one more, so a stall of T counts about T
+// / period (architecture.md, "Safety semantics").
 
 #include "hardware/latency_histogram.hpp"
 
@@ -19,7 +19,8 @@ namespace genu::hardware {
 class LoopStatistics {
 public:
     explicit LoopStatistics(std::int64_t periodNs, std::int64_t binWidthNs = 1000)
-        : periodNs_(periodNs), periodJitter_(binWidthNs), wakeLatency_(binWidthNs), tickDuration_(binWidthNs)
+        : periodNs_(periodNs), periodJitter_(binWidthNs), wakeLatency_(binWidthNs),
+          tickDuration_(binWidthNs)
     {
         if (periodNs <= 0) {
             throw std::invalid_argument("LoopStatistics period must be positive");

@@ -27,18 +27,20 @@ namespace {
 
 constexpr double kMillimetresPerMetre = 1000.0;
 constexpr double kPayloadCubeSide = 0.1; // m: the payloads are treated as compact blocks
-constexpr double kMaxPayloadKg = 50.0;    // what the adaptive law's mass may add to the robot's
+constexpr double kMaxPayloadKg = 50.0;   // what the adaptive law's mass may add to the robot's
 
 model::InertialBody payloadBody(const trajectory::PayloadChange& change)
 {
     model::InertialBody b;
     b.mass = change.mass;
     b.centreOfMass = change.centreOfMass;
-    b.inertia = Eigen::Matrix3d::Identity() * (change.mass * kPayloadCubeSide * kPayloadCubeSide / 6.0);
+    b.inertia =
+        Eigen::Matrix3d::Identity() * (change.mass * kPayloadCubeSide * kPayloadCubeSide / 6.0);
     return b;
 }
 
-std::unique_ptr<control::Estimator> makeEstimator(const ExperimentOptions& o, const control::ReducedModel& model)
+std::unique_ptr<control::Estimator> makeEstimator(
+    const ExperimentOptions& o, const control::ReducedModel& model)
 {
     const control::ParameterVector initial = model.initialEstimate();
     const Eigen::VectorXd theta0 = initial;
@@ -56,8 +58,10 @@ std::unique_ptr<control::Estimator> makeEstimator(const ExperimentOptions& o, co
         a.lambda1 = o.adaptiveLambda;
         // Projection: the moving mass sum never below zero nor beyond what the platform can carry
         // on top of the robot; the other parameters are first moments of either sign.
-        a.bounds.lower = Eigen::VectorXd::Constant(theta0.size(), -std::numeric_limits<double>::infinity());
-        a.bounds.upper = Eigen::VectorXd::Constant(theta0.size(), std::numeric_limits<double>::infinity());
+        a.bounds.lower =
+            Eigen::VectorXd::Constant(theta0.size(), -std::numeric_limits<double>::infinity());
+        a.bounds.upper =
+            Eigen::VectorXd::Constant(theta0.size(), std::numeric_limits<double>::infinity());
         a.bounds.lower[0] = 0.0;
         a.bounds.upper[0] = theta0[0] + kMaxPayloadKg;
         e->configure(a);
@@ -96,10 +100,14 @@ struct StageAccumulator {
 const char* experimentControllerName(ExperimentController c) noexcept
 {
     switch (c) {
-    case ExperimentController::PdG: return "pdg";
-    case ExperimentController::Adaptive: return "adaptive";
-    case ExperimentController::WindowLeastSquares: return "wls";
-    case ExperimentController::RecursiveLeastSquares: return "rls";
+    case ExperimentController::PdG:
+        return "pdg";
+    case ExperimentController::Adaptive:
+        return "adaptive";
+    case ExperimentController::WindowLeastSquares:
+        return "wls";
+    case ExperimentController::RecursiveLeastSquares:
+        return "rls";
     }
     return "pdg";
 }
@@ -111,11 +119,12 @@ model::RobotDescription calibratedTwin(const model::RobotDescription& descriptio
         twin.friction[i].coulomb = kCalibratedExternalCoulomb;
     }
     twin.friction[3].coulomb = kCalibratedCentralCoulomb;
-    // What the calibration vouches for: the external Coulomb to the 0.5 N that separated the fits to
-    // the paper's PD+G column, the rest (not calibrated) to a tenth of its value.
+    // What the calibration vouches for: the external Coulomb to the 0.5 N that separated the fits
+    // to the paper's PD+G column, the rest (not calibrated) to a tenth of its value.
     for (std::size_t i = 0; i < twin.friction.size(); ++i) {
         model::Friction& f = twin.friction[i];
-        f.coulombUncertainty = i < 3 ? kCalibratedExternalCoulombUncertainty : kCalibrationShare * f.coulomb;
+        f.coulombUncertainty =
+            i < 3 ? kCalibratedExternalCoulombUncertainty : kCalibrationShare * f.coulomb;
         f.viscousUncertainty = kCalibrationShare * f.viscous;
     }
     return twin;
@@ -138,15 +147,16 @@ ExperimentOptions defaultExperimentOptions()
 ExperimentResult runPaperExperiment(const ExperimentOptions& options)
 {
     const trajectory::Scenario scenario = trajectory::paperExperiment(options.scenario);
-    const control::ReducedModel model = control::ReducedModel::fromDescription(options.believed, options.estimatedCount);
+    const control::ReducedModel model =
+        control::ReducedModel::fromDescription(options.believed, options.estimatedCount);
     std::unique_ptr<control::Estimator> estimator = makeEstimator(options, model);
-    const control::ControlSettings control =
-        [&] {
-            control::ControlSettings s = control::controlSettingsFromDescription(options.believed, options.believed.paperGains);
-            // The paper's estimator input (eq. 27) learns from every tick, at rest too.
-            s.frictionZoneSpeed = 0.0;
-            return s;
-        }();
+    const control::ControlSettings control = [&] {
+        control::ControlSettings s =
+            control::controlSettingsFromDescription(options.believed, options.believed.paperGains);
+        // The paper's estimator input (eq. 27) learns from every tick, at rest too.
+        s.frictionZoneSpeed = 0.0;
+        return s;
+    }();
 
     SimRobotSettings twin;
     twin.truth = options.truth;
@@ -161,7 +171,8 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     ws.guiRingCapacity = 16;
     for (const InjectedFault& f : options.faults) {
         if (f.kind == InjectedFaultKind::DatabaseUnwritable) {
-            throw std::invalid_argument("--fault db-unwritable: only a recorded session (session run) has a database");
+            throw std::invalid_argument(
+                "--fault db-unwritable: only a recorded session (session run) has a database");
         }
     }
     applyInjectedFaults(options.faults, twin, ws);
@@ -175,8 +186,8 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
 
     safety::SupervisorSettings supervision = safety::defaultSupervisorSettings(options.believed);
     supervision.trackingErrorMax = options.trackingErrorMax;
-    ControlLoop loop(options.believed, model, control, {estimator.get()}, supervision, scenario.trajectory,
-                     options.controlPeriodSeconds);
+    ControlLoop loop(options.believed, model, control, {estimator.get()}, supervision,
+        scenario.trajectory, options.controlPeriodSeconds);
     Worker worker(robot, clock, loop, ws);
     Command start;
     start.type = CommandType::Start;
@@ -187,7 +198,8 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     result.scenario = "paper-payload";
     const double duration = scenario.trajectory.duration();
     if (options.keepTrace) {
-        result.trace.reserve(static_cast<std::size_t>(duration / options.controlPeriodSeconds) + 1000);
+        result.trace.reserve(
+            static_cast<std::size_t>(duration / options.controlPeriodSeconds) + 1000);
     }
     std::vector<StageAccumulator> stages;
     std::array<metrics::SignalStatistics, 4> error;
@@ -196,7 +208,8 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     metrics::VariationStatistics phi1Variation;
     std::size_t nextPayload = 0;
     // The transfer to the path's start and the ramp onto it take a few seconds at most.
-    const auto maxTicks = static_cast<std::uint64_t>((duration + 60.0) / options.controlPeriodSeconds);
+    const auto maxTicks =
+        static_cast<std::uint64_t>((duration + 60.0) / options.controlPeriodSeconds);
 
     const auto wallStart = std::chrono::steady_clock::now();
     worker.begin();
@@ -207,10 +220,8 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     const ScopedThreadName name(kRealtimeThreadName); // this thread runs the ticks
     for (std::uint64_t k = 0; k < maxTicks; ++k) {
         worker.runTicks(1);
-        while (worker.guiSamples().pop(sample)) {
-        }
-        while (worker.events().pop(event)) {
-        }
+        while (worker.guiSamples().pop(sample)) { }
+        while (worker.events().pop(event)) { }
         const safety::SafetyState state = loop.supervisor().state();
         const double phi1True = robot.movingMass() + robot.payloadMass();
         while (worker.recordedSamples().pop(sample)) {
@@ -260,26 +271,31 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
             phi1Error.add(dPhi);
             phi1Variation.add(sample.thetaHat[0]);
         }
-        // Payloads go on when the path reaches their time (the path lags the clock by the transfer).
+        // Payloads go on when the path reaches their time (the path lags the clock by the
+        // transfer).
         if (state == safety::SafetyState::Running) {
             const double pathTime = loop.supervisor().player().pathTime();
-            while (nextPayload < scenario.payloads.size() && scenario.payloads[nextPayload].time <= pathTime + 1e-9) {
+            while (nextPayload < scenario.payloads.size() &&
+                scenario.payloads[nextPayload].time <= pathTime + 1e-9) {
                 robot.setPayload(payloadBody(scenario.payloads[nextPayload++]));
             }
         }
         if (state == safety::SafetyState::Completed) {
             break;
         }
-        // A fault: the run holds on for a while, so that the trace shows what the hold does, then ends.
+        // A fault: the run holds on for a while, so that the trace shows what the hold does, then
+        // ends.
         if (state == safety::SafetyState::Fault && !faulted) {
             faulted = true;
-            holdTicksLeft = static_cast<std::uint64_t>(std::llround(options.holdAfterFaultSeconds / options.controlPeriodSeconds));
+            holdTicksLeft = static_cast<std::uint64_t>(
+                std::llround(options.holdAfterFaultSeconds / options.controlPeriodSeconds));
         }
         if (faulted && holdTicksLeft-- == 0) {
             break;
         }
     }
-    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    result.wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
     const safety::SafetyState finalState = loop.supervisor().state();
     result.completed = finalState == safety::SafetyState::Completed && !faulted;

@@ -19,15 +19,20 @@
 
 namespace genu::hardware {
 
-enum class ExperimentController : std::uint8_t { PdG, Adaptive, WindowLeastSquares, RecursiveLeastSquares };
+enum class ExperimentController : std::uint8_t {
+    PdG,
+    Adaptive,
+    WindowLeastSquares,
+    RecursiveLeastSquares
+};
 
 // "pdg", "adaptive", "wls", "rls".
 const char* experimentControllerName(ExperimentController c) noexcept;
 
 struct ExperimentOptions {
     ExperimentController controller = ExperimentController::PdG;
-    int estimatedCount = 1;      // EP
-    std::uint64_t seed = 1;      // places the twin's start within one encoder count (quantization phase)
+    int estimatedCount = 1; // EP
+    std::uint64_t seed = 1; // places the twin's start within one encoder count (quantization phase)
     trajectory::PaperExperimentParameters scenario;
     model::RobotDescription believed; // the controller's description
     model::RobotDescription truth;    // the twin's
@@ -57,10 +62,11 @@ struct ExperimentOptions {
 // 0.78); the proposed 25 N alone costs 25 N / Kp = 4.3 mm. Central limb: the proposed 100 N
 // costs 100 N / 65000 N/m = 1.5 mm on q42, which keeps WLS's error gate (mean |e| > et = 1 mm) open
 // nearly every tick (30,000 solves in 580 s) where the paper's WLS "performs very few estimations".
-inline constexpr double kCalibratedExternalCoulomb = 5.0; // N
-inline constexpr double kCalibratedCentralCoulomb = 30.0; // N
+inline constexpr double kCalibratedExternalCoulomb = 5.0;            // N
+inline constexpr double kCalibratedCentralCoulomb = 30.0;            // N
 inline constexpr double kCalibratedExternalCoulombUncertainty = 0.5; // N (standard deviation)
-inline constexpr double kCalibrationShare = 0.1; // of the uncalibrated coefficients, as their standard deviation
+inline constexpr double kCalibrationShare =
+    0.1; // of the uncalibrated coefficients, as their standard deviation
 
 // The description with the calibrated friction. The controller believes it as well (its friction
 // model is the identified one, algorithms.md "Offline identification" step 1); the twin differs
@@ -71,12 +77,13 @@ model::RobotDescription calibratedTwin(const model::RobotDescription& descriptio
 // paper. A horizontal platform at the stroke-feasible heights of CF1 lies within 1.3 deg (OTS) of
 // the Type II singularity margin, and a stale 25 kg estimate when the payload comes off drives it
 // into the singularity (docs/experiment.md); here the central limb is near vertical (the payload
-// loads the external limbs about as little as the paper's PD+G column implies) and theta = 12 deg keeps
-// the margin, as the lab's own identification trajectories at x = 0.1 m do (theta 11-20 deg).
+// loads the external limbs about as little as the paper's PD+G column implies) and theta = 12 deg
+// keeps the margin, as the lab's own identification trajectories at x = 0.1 m do (theta 11-20 deg).
 model::Pose paperExperimentCentre();
 
 // The built-in CF1 description with the calibrated friction for the controller and the twin, the
-// scenario centred at paperExperimentCentre(), the paper's gains: the defaults of genu-cli experiment.
+// scenario centred at paperExperimentCentre(), the paper's gains: the defaults of genu-cli
+// experiment.
 ExperimentOptions defaultExperimentOptions();
 
 struct TraceRow {
@@ -85,7 +92,8 @@ struct TraceRow {
     safety::SafetyState state = safety::SafetyState::Idle;
     std::array<double, 4> qRef{}, q{}, qTrue{}, e{}, tau{}, tauApplied{};
     std::array<double, 4> poseTrue{}; // the twin's X = (x_m, z_m, theta, psi)
-    std::array<double, telemetry::kMaxEstimated> theta{}; // the estimate the compensation used (first EP)
+    std::array<double, telemetry::kMaxEstimated>
+        theta{}; // the estimate the compensation used (first EP)
     int estimatedCount = 0;
     double phi1True = 0.0;
 };
@@ -95,8 +103,8 @@ struct StageResult {
     double tStart = 0.0, tEnd = 0.0; // s, first and last tick of the stage
     double payloadKg = 0.0;          // on the platform during the stage's exercise
     std::array<double, 4> maeMm{};
-    double phi1True = 0.0;           // kg, during the stage's exercise
-    double phi1Mae = 0.0;            // kg
+    double phi1True = 0.0; // kg, during the stage's exercise
+    double phi1Mae = 0.0;  // kg
 };
 
 struct ExperimentResult {
@@ -110,9 +118,9 @@ struct ExperimentResult {
     double simulatedSeconds = 0.0;
     double wallSeconds = 0.0;
     std::uint64_t deadlineMisses = 0;
-    bool completed = false;          // the supervisor reached the end of the path without a fault
-    std::string fault;               // the supervisor's fault when not completed
-    std::vector<TraceRow> trace;     // keepTrace only
+    bool completed = false;      // the supervisor reached the end of the path without a fault
+    std::string fault;           // the supervisor's fault when not completed
+    std::vector<TraceRow> trace; // keepTrace only
 };
 
 // Throws std::invalid_argument on invalid options (EP, descriptions, controller settings).

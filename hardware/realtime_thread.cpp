@@ -19,16 +19,22 @@ namespace genu::hardware {
 const char* kernelPreemptionName(KernelPreemption preemption) noexcept
 {
     switch (preemption) {
-    case KernelPreemption::None: return "none";
-    case KernelPreemption::Voluntary: return "voluntary";
-    case KernelPreemption::Preemptible: return "preempt";
-    case KernelPreemption::Dynamic: return "preempt-dynamic";
-    case KernelPreemption::Realtime: return "preempt-rt";
+    case KernelPreemption::None:
+        return "none";
+    case KernelPreemption::Voluntary:
+        return "voluntary";
+    case KernelPreemption::Preemptible:
+        return "preempt";
+    case KernelPreemption::Dynamic:
+        return "preempt-dynamic";
+    case KernelPreemption::Realtime:
+        return "preempt-rt";
     }
     return "unknown";
 }
 
-KernelPreemption kernelPreemptionFrom(std::string_view unameVersion, std::string_view sysKernelRealtime) noexcept
+KernelPreemption kernelPreemptionFrom(
+    std::string_view unameVersion, std::string_view sysKernelRealtime) noexcept
 {
     // /sys/kernel/realtime exists (and holds 1) only on PREEMPT_RT kernels; older RT patches say
     // "PREEMPT RT" in the version string instead.
@@ -86,8 +92,9 @@ RealtimeReport RealtimeThread::start(std::function<void()> body, const RealtimeO
     RealtimeReport report;
     report.kernel = detectKernel();
     if (report.kernel.preemption != KernelPreemption::Realtime) {
-        spdlog::info("real-time worker: kernel {} ({}) is not PREEMPT_RT; fine for development and the twin",
-                     report.kernel.release, kernelPreemptionName(report.kernel.preemption));
+        spdlog::info(
+            "real-time worker: kernel {} ({}) is not PREEMPT_RT; fine for development and the twin",
+            report.kernel.release, kernelPreemptionName(report.kernel.preemption));
     }
 
     if (options.memory == MemoryLocking::LockAll) {
@@ -96,7 +103,7 @@ RealtimeReport RealtimeThread::start(std::function<void()> body, const RealtimeO
         } else {
             spdlog::warn("real-time worker: mlockall failed ({}); page faults may delay ticks "
                          "(raise RLIMIT_MEMLOCK or grant CAP_IPC_LOCK)",
-                         std::strerror(errno));
+                std::strerror(errno));
         }
     }
 
@@ -116,9 +123,10 @@ RealtimeReport RealtimeThread::start(std::function<void()> body, const RealtimeO
             report.fifo = true;
             report.priority = options.priority;
         } else {
-            spdlog::warn("real-time worker: SCHED_FIFO priority {} refused ({}); running with normal "
-                         "scheduling (raise RLIMIT_RTPRIO or grant CAP_SYS_NICE)",
-                         options.priority, std::strerror(error));
+            spdlog::warn(
+                "real-time worker: SCHED_FIFO priority {} refused ({}); running with normal "
+                "scheduling (raise RLIMIT_RTPRIO or grant CAP_SYS_NICE)",
+                options.priority, std::strerror(error));
             pthread_attr_setinheritsched(&attributes, PTHREAD_INHERIT_SCHED);
         }
     }
@@ -127,7 +135,8 @@ RealtimeReport RealtimeThread::start(std::function<void()> body, const RealtimeO
     }
     pthread_attr_destroy(&attributes);
     if (error != 0) {
-        throw std::system_error(error, std::generic_category(), "RealtimeThread::start: pthread_create");
+        throw std::system_error(
+            error, std::generic_category(), "RealtimeThread::start: pthread_create");
     }
     started_ = true;
     return report;

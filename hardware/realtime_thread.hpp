@@ -1,8 +1,8 @@
 #pragma once
 
 // The real-time worker's thread: SCHED_FIFO and locked memory when the system allows it, a warning
-// (not a failure) when it does not, and which kernel we run on (architecture.md: development and the
-// twin are fine on a normal kernel; the clinical workstation runs PREEMPT_RT and says so).
+// (not a failure) when it does not, and which kernel we run on (architecture.md: development and
+// the twin are fine on a normal kernel; the clinical workstation runs PREEMPT_RT and says so).
 
 #include <pthread.h>
 
@@ -24,7 +24,8 @@ enum class KernelPreemption {
 const char* kernelPreemptionName(KernelPreemption preemption) noexcept;
 
 // From `uname -v` and the contents of /sys/kernel/realtime (empty when the file does not exist).
-KernelPreemption kernelPreemptionFrom(std::string_view unameVersion, std::string_view sysKernelRealtime) noexcept;
+KernelPreemption kernelPreemptionFrom(
+    std::string_view unameVersion, std::string_view sysKernelRealtime) noexcept;
 
 struct KernelInfo {
     KernelPreemption preemption = KernelPreemption::None;

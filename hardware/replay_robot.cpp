@@ -10,9 +10,11 @@ namespace genu::hardware {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, std::size_t line, std::size_t column, const std::string& what)
+[[noreturn]] void fail(
+    const std::string& path, std::size_t line, std::size_t column, const std::string& what)
 {
-    throw RobotIoError(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what);
+    throw RobotIoError(
+        path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what);
 }
 
 } // namespace
@@ -40,13 +42,14 @@ std::vector<model::ActuatorVector> readEncoderRecording(const std::string& path)
             }
             const auto column = static_cast<std::size_t>(cursor - text.c_str()) + 1;
             if (*cursor == '\0' || *cursor == '\r') {
-                fail(path, lineNumber, column, "expected 4 values (q13 q23 q33 q42, m), found " + std::to_string(i));
+                fail(path, lineNumber, column,
+                    "expected 4 values (q13 q23 q33 q42, m), found " + std::to_string(i));
             }
             char* end = nullptr;
             errno = 0;
             const double value = std::strtod(cursor, &end);
-            if (end == cursor || (*end != ' ' && *end != '\t' && *end != '\r' && *end != '\0') || errno == ERANGE ||
-                !std::isfinite(value)) {
+            if (end == cursor || (*end != ' ' && *end != '\t' && *end != '\r' && *end != '\0') ||
+                errno == ERANGE || !std::isfinite(value)) {
                 fail(path, lineNumber, column, "not a finite number");
             }
             q[i] = value;
@@ -57,7 +60,7 @@ std::vector<model::ActuatorVector> readEncoderRecording(const std::string& path)
         }
         if (*cursor != '\0') {
             fail(path, lineNumber, static_cast<std::size_t>(cursor - text.c_str()) + 1,
-                 "more than 4 values in a row");
+                "more than 4 values in a row");
         }
         rows.push_back(q);
     }
@@ -65,8 +68,9 @@ std::vector<model::ActuatorVector> readEncoderRecording(const std::string& path)
 }
 
 ReplayRobot::ReplayRobot(std::vector<model::ActuatorVector> rows, double recordedPeriodSeconds,
-                         std::size_t commandLogCapacity)
-    : rows_(std::move(rows)), recordedPeriodSeconds_(recordedPeriodSeconds), commandLogCapacity_(commandLogCapacity)
+    std::size_t commandLogCapacity)
+    : rows_(std::move(rows)), recordedPeriodSeconds_(recordedPeriodSeconds),
+      commandLogCapacity_(commandLogCapacity)
 {
 }
 
@@ -108,7 +112,8 @@ RobotReading ReplayRobot::read() noexcept
         return reading;
     }
     // The small tolerance keeps k * T_control / T_recorded = 3 from landing on 2.9999999.
-    const double position = static_cast<double>(reads_) * controlPeriodSeconds_ / recordedPeriodSeconds_;
+    const double position =
+        static_cast<double>(reads_) * controlPeriodSeconds_ / recordedPeriodSeconds_;
     const auto row = static_cast<std::size_t>(std::floor(position + 1e-9));
     ++reads_;
     // Stamped with the row's recorded time: a row read twice (recorded slower than the control

@@ -1,9 +1,9 @@
 #pragma once
 
 // A RobotIo backend that plays recorded encoder data: rows of q_ind at a fixed period (for example
-// the lab's trrK_qinde.txt at 100 Hz). Commands move nothing; the last force and heartbeat are kept,
-// and every written force is logged up to a capacity fixed at configure(), for tests and dry runs of
-// a controller against a recorded motion.
+// the lab's trrK_qinde.txt at 100 Hz). Commands move nothing; the last force and heartbeat are
+// kept, and every written force is logged up to a capacity fixed at configure(), for tests and dry
+// runs of a controller against a recorded motion.
 
 #include "hardware/robot_io.hpp"
 
@@ -22,7 +22,7 @@ class ReplayRobot final : public RobotIo {
 public:
     // rows[k] was measured at k * recordedPeriodSeconds.
     ReplayRobot(std::vector<model::ActuatorVector> rows, double recordedPeriodSeconds,
-                std::size_t commandLogCapacity = 0);
+        std::size_t commandLogCapacity = 0);
 
     // Throws RobotIoError when there are no rows or a period is not positive.
     void configure(double controlPeriodSeconds) override;

@@ -11,10 +11,16 @@ namespace genu::hardware {
 class RingSampleSource final : public telemetry::SampleSource {
 public:
     // The ring outlives this adapter; the adapter's owner is the ring's only consumer.
-    explicit RingSampleSource(SpscRing<telemetry::Sample>& ring) noexcept : ring_(ring) {}
+    explicit RingSampleSource(SpscRing<telemetry::Sample>& ring) noexcept : ring_(ring) { }
 
-    std::size_t drain(std::span<telemetry::Sample> out) noexcept override { return ring_.popInto(out); }
-    std::size_t dropped() const noexcept override { return static_cast<std::size_t>(ring_.dropped()); }
+    std::size_t drain(std::span<telemetry::Sample> out) noexcept override
+    {
+        return ring_.popInto(out);
+    }
+    std::size_t dropped() const noexcept override
+    {
+        return static_cast<std::size_t>(ring_.dropped());
+    }
 
 private:
     SpscRing<telemetry::Sample>& ring_;

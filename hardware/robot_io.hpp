@@ -29,7 +29,8 @@ enum class RobotStatus : std::uint8_t {
 
 // What read() returns each tick.
 struct RobotReading {
-    model::ActuatorVector q = model::ActuatorVector::Zero(); // measured q_ind = (q13, q23, q33, q42) (m)
+    model::ActuatorVector q =
+        model::ActuatorVector::Zero(); // measured q_ind = (q13, q23, q33, q42) (m)
     // When the backend sampled q (s), on the backend's own monotonic time base: only differences
     // mean anything. Velocities are differences of stamped positions, so that a tick that starts
     // late or early does not divide one interval's motion by another interval's length. Negative:
@@ -61,8 +62,8 @@ public:
     // The encoders, converted to metres.
     // Thread: real-time (no alloc, no lock, no throw).
     virtual RobotReading read() noexcept = 0;
-    // Commanded actuator forces tau (N), converted and saturated to the drives' range by the backend.
-    // Thread: real-time (no alloc, no lock, no throw).
+    // Commanded actuator forces tau (N), converted and saturated to the drives' range by the
+    // backend. Thread: real-time (no alloc, no lock, no throw).
     virtual void write(const model::ActuatorVector& tau) noexcept = 0;
     // The digital output an external watchdog monitors: the worker toggles it every tick so that
     // drive power is removed when the loop stops (architecture.md, "Safety semantics").

@@ -37,7 +37,8 @@ double ramp(double t, double rampSeconds) noexcept
 
 } // namespace
 
-model::InertialBody combinedBody(const model::InertialBody& a, const model::InertialBody& b) noexcept
+model::InertialBody combinedBody(
+    const model::InertialBody& a, const model::InertialBody& b) noexcept
 {
     model::InertialBody c;
     c.mass = a.mass + b.mass;
@@ -49,13 +50,14 @@ model::InertialBody combinedBody(const model::InertialBody& a, const model::Iner
     auto shifted = [&](const model::InertialBody& body) {
         const Eigen::Vector3d d = body.centreOfMass - c.centreOfMass;
         return Eigen::Matrix3d(body.inertia +
-                               body.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+            body.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
     };
     c.inertia = shifted(a) + shifted(b);
     return c;
 }
 
-SimRobot::SimRobot(SimRobotSettings settings) : settings_(std::move(settings)), model_(settings_.truth)
+SimRobot::SimRobot(SimRobotSettings settings)
+    : settings_(std::move(settings)), model_(settings_.truth)
 {
     if (!(settings_.physicsRateHz >= 1.0) || !std::isfinite(settings_.physicsRateHz)) {
         throw RobotIoError("sim: physics rate must be a finite number >= 1 Hz");
@@ -67,14 +69,15 @@ SimRobot::SimRobot(SimRobotSettings settings) : settings_(std::move(settings)), 
         throw RobotIoError("sim: command timeout must be > 0 s");
     }
     for (const model::Drive& d : settings_.truth.drives) {
-        if (!(d.forcePerVolt > 0.0) || !(d.saturationVolts > 0.0) || !(d.metresPerCount > 0.0) || d.dacBits < 1 ||
-            d.dacBits > 32 || d.currentLoopTimeConstant < 0.0) {
+        if (!(d.forcePerVolt > 0.0) || !(d.saturationVolts > 0.0) || !(d.metresPerCount > 0.0) ||
+            d.dacBits < 1 || d.dacBits > 32 || d.currentLoopTimeConstant < 0.0) {
             throw RobotIoError("sim: invalid drive data in the twin's description");
         }
     }
     for (const SimFault& f : settings_.faults) {
         if (f.actuator < 0 || f.actuator >= model::kActuatorCount) {
-            throw RobotIoError("sim: fault actuator must be 0..3, got " + std::to_string(f.actuator));
+            throw RobotIoError(
+                "sim: fault actuator must be 0..3, got " + std::to_string(f.actuator));
         }
     }
     auto byTime = [](const auto& x, const auto& y) { return x.time < y.time; };
@@ -89,10 +92,12 @@ void SimRobot::configure(double controlPeriodSeconds)
         throw RobotIoError("sim: control period must be > 0 s");
     }
     period_ = controlPeriodSeconds;
-    substeps_ = std::max(1, static_cast<int>(std::lround(controlPeriodSeconds * settings_.physicsRateHz)));
+    substeps_ =
+        std::max(1, static_cast<int>(std::lround(controlPeriodSeconds * settings_.physicsRateHz)));
     step_ = period_ / substeps_;
     for (int i = 0; i < model::kActuatorCount; ++i) {
-        const double tc = settings_.truth.drives[static_cast<std::size_t>(i)].currentLoopTimeConstant;
+        const double tc =
+            settings_.truth.drives[static_cast<std::size_t>(i)].currentLoopTimeConstant;
         lagFactor_[i] = tc > 0.0 ? 1.0 - std::exp(-step_ / tc) : 1.0;
     }
     state_.pose = settings_.initialPose;
@@ -169,23 +174,25 @@ void SimRobot::setPayload(const model::InertialBody& payload) noexcept
 void SimRobot::applySchedules() noexcept
 {
     bool bodiesChanged = false;
-    while (nextPayload_ < settings_.payloads.size() && settings_.payloads[nextPayload_].time <= time_ + kTimeTolerance) {
+    while (nextPayload_ < settings_.payloads.size() &&
+        settings_.payloads[nextPayload_].time <= time_ + kTimeTolerance) {
         payload_ = settings_.payloads[nextPayload_++].body;
         bodiesChanged = true;
     }
     if (bodiesChanged) {
         applyBodies();
     }
-    while (nextFault_ < settings_.faults.size() && settings_.faults[nextFault_].time <= time_ + kTimeTolerance) {
+    while (nextFault_ < settings_.faults.size() &&
+        settings_.faults[nextFault_].time <= time_ + kTimeTolerance) {
         const SimFault& f = settings_.faults[nextFault_++];
         const auto i = static_cast<std::size_t>(f.actuator);
         switch (f.kind) {
         case SimFaultKind::EncoderFreeze:
             if (!frozen_[i]) {
                 const model::ActuatorVector q = trueQ();
-                frozenCounts_[i] = static_cast<std::int64_t>(
-                                       std::floor(q[f.actuator] / settings_.truth.drives[i].metresPerCount)) +
-                                   countOffset_[i];
+                frozenCounts_[i] = static_cast<std::int64_t>(std::floor(
+                                       q[f.actuator] / settings_.truth.drives[i].metresPerCount)) +
+                    countOffset_[i];
             }
             frozen_[i] = true;
             if (f.reported) {
@@ -223,8 +230,10 @@ model::PlatformWrench SimRobot::scriptedWrench() const noexcept
         if (local < 0.0 || local > s.duration) {
             continue;
         }
-        const double k = std::min(ramp(local, s.rampSeconds), ramp(s.duration - local, s.rampSeconds));
-        // Voluntary efforts act at the leg's contact point: the first script's point stands for all.
+        const double k =
+            std::min(ramp(local, s.rampSeconds), ramp(s.duration - local, s.rampSeconds));
+        // Voluntary efforts act at the leg's contact point: the first script's point stands for
+        // all.
         w.point = s.wrench.point;
         w.force += k * s.wrench.force;
         w.torque += k * s.wrench.torque;
@@ -232,7 +241,8 @@ model::PlatformWrench SimRobot::scriptedWrench() const noexcept
     return w;
 }
 
-void SimRobot::integrate(const model::ActuatorVector& tau, const model::PlatformWrench& wrench) noexcept
+void SimRobot::integrate(
+    const model::ActuatorVector& tau, const model::PlatformWrench& wrench) noexcept
 {
     constexpr auto law = model::FrictionLaw::Smooth;
     switch (settings_.integrator) {
@@ -250,7 +260,8 @@ void SimRobot::integrate(const model::ActuatorVector& tau, const model::Platform
         return;
     }
     case SimIntegrator::SemiImplicitEuler:
-        state_.poseRate += step_ * model_.forwardDynamics(state_, tau, wrench, law).poseAcceleration;
+        state_.poseRate +=
+            step_ * model_.forwardDynamics(state_, tau, wrench, law).poseAcceleration;
         state_.pose += step_ * state_.poseRate;
         return;
     }
@@ -260,7 +271,8 @@ void SimRobot::advance(int steps) noexcept
 {
     for (int s = 0; s < steps; ++s) {
         applySchedules();
-        if (active_ && fault_ == RobotFault::None && time_ - lastWrite_ > settings_.commandTimeoutSeconds + kTimeTolerance) {
+        if (active_ && fault_ == RobotFault::None &&
+            time_ - lastWrite_ > settings_.commandTimeoutSeconds + kTimeTolerance) {
             latch(RobotFault::CommandTimeout);
         }
         const bool enabled = active_ && fault_ == RobotFault::None;
@@ -332,13 +344,15 @@ RobotReading SimRobot::read() noexcept
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const auto d = static_cast<std::size_t>(i);
         const double mpc = settings_.truth.drives[d].metresPerCount;
-        const std::int64_t counts =
-            frozen_[d] ? frozenCounts_[d] : static_cast<std::int64_t>(std::floor(q[i] / mpc)) + countOffset_[d];
+        const std::int64_t counts = frozen_[d]
+            ? frozenCounts_[d]
+            : static_cast<std::int64_t>(std::floor(q[i] / mpc)) + countOffset_[d];
         r.q[i] = static_cast<double>(counts) * mpc;
     }
     r.sampleTime = time_;
     r.fault = fault_;
-    r.status = fault_ != RobotFault::None ? RobotStatus::Faulted : (active_ ? RobotStatus::Ok : RobotStatus::Inactive);
+    r.status = fault_ != RobotFault::None ? RobotStatus::Faulted
+                                          : (active_ ? RobotStatus::Ok : RobotStatus::Inactive);
     return r;
 }
 
@@ -359,10 +373,7 @@ void SimRobot::write(const model::ActuatorVector& tau) noexcept
     }
 }
 
-void SimRobot::setHeartbeat(bool high) noexcept
-{
-    heartbeat_ = high;
-}
+void SimRobot::setHeartbeat(bool high) noexcept { heartbeat_ = high; }
 
 void SimRobot::onError() noexcept
 {

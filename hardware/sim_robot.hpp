@@ -60,42 +60,46 @@ enum class SimFaultKind : std::uint8_t {
 
 struct SimFault {
     SimFaultKind kind = SimFaultKind::EncoderFreeze;
-    double time = 0.0;     // s, twin time it starts
-    int actuator = 0;      // 0..3 (encoder and drive faults)
-    std::int64_t counts = 0; // EncoderJump
-    double duration = 0.0; // ExternalForce (s)
+    double time = 0.0;            // s, twin time it starts
+    int actuator = 0;             // 0..3 (encoder and drive faults)
+    std::int64_t counts = 0;      // EncoderJump
+    double duration = 0.0;        // ExternalForce (s)
     model::PlatformWrench wrench; // ExternalForce
-    // Whether the backend itself notices and latches RobotFault (a drive's fault output, a counter's
-    // error flag). An unreported encoder fault only shows in the readings: the supervisor must find it.
+    // Whether the backend itself notices and latches RobotFault (a drive's fault output, a
+    // counter's error flag). An unreported encoder fault only shows in the readings: the supervisor
+    // must find it.
     bool reported = true;
 };
 
-// How the twin integrates the plant between physics steps. forwardDynamics is the cost: RK4 takes four
-// evaluations per step, Heun (explicit trapezoid, second order) two, semi-implicit Euler one. At
-// 1 kHz the plant's fastest pole (the smoothed friction's slope over the moving inertia, a few
+// How the twin integrates the plant between physics steps. forwardDynamics is the cost: RK4 takes
+// four evaluations per step, Heun (explicit trapezoid, second order) two, semi-implicit Euler one.
+// At 1 kHz the plant's fastest pole (the smoothed friction's slope over the moving inertia, a few
 // hundred 1/s on CF1) stays well inside all three stability regions.
 enum class SimIntegrator : std::uint8_t { RungeKutta4, Heun, SemiImplicitEuler };
 
 struct SimRobotSettings {
-    model::RobotDescription truth;  // the plant's parameters (may differ from the controller's)
-    double physicsRateHz = 1000.0;  // physics steps per second; rounded to whole steps per control period
+    model::RobotDescription truth; // the plant's parameters (may differ from the controller's)
+    double physicsRateHz =
+        1000.0; // physics steps per second; rounded to whole steps per control period
     SimIntegrator integrator = SimIntegrator::RungeKutta4;
     model::Pose initialPose = model::Pose::Zero(); // where the platform rests at configure()
     // The drives' watchdog: no write for longer latches CommandTimeout (drives off, brakes on);
     // 0 takes the truth's RobotDescription::watchdogTimeoutSeconds.
     double commandTimeoutSeconds = 0.0;
     bool legPresent = false;
-    model::InertialBody leg;        // the patient's leg (with the boot) as one rigid body in M
-    std::vector<ScriptedWrench> voluntary; // an active patient's effort (empty: passive)
+    model::InertialBody leg; // the patient's leg (with the boot) as one rigid body in M
+    std::vector<ScriptedWrench> voluntary;  // an active patient's effort (empty: passive)
     std::vector<ScheduledPayload> payloads; // by time
-    std::vector<SimFault> faults;   // by time
+    std::vector<SimFault> faults;           // by time
     // Null: one control period per read. Otherwise the physics follows this clock (from the first
     // read on), at most kMaxCatchUpSeconds per read; it outlives the twin.
     Clock* clock = nullptr;
 };
 
-// A body combining two rigidly joined bodies of the same frame (COM and inertia about the combined COM).
-model::InertialBody combinedBody(const model::InertialBody& a, const model::InertialBody& b) noexcept;
+// A body combining two rigidly joined bodies of the same frame (COM and inertia about the combined
+// COM).
+model::InertialBody combinedBody(
+    const model::InertialBody& a, const model::InertialBody& b) noexcept;
 
 class SimRobot final : public RobotIo {
 public:
@@ -128,16 +132,22 @@ public:
     void onError() noexcept override;
     RobotFault fault() const noexcept override { return fault_; }
 
-    // Places a payload now (mass 0 removes it), besides the schedule: an experiment driven by path time.
-    // Thread: real-time (no alloc, no lock, no throw).
+    // Places a payload now (mass 0 removes it), besides the schedule: an experiment driven by path
+    // time. Thread: real-time (no alloc, no lock, no throw).
     void setPayload(const model::InertialBody& payload) noexcept;
 
     // The truth, for tests and metrics.
     double time() const noexcept { return time_; }
     const model::DynamicState& state() const noexcept { return state_; }
     model::ActuatorVector trueQ() const noexcept;
-    const model::ActuatorVector& appliedForce() const noexcept { return applied_; } // after the current loop (N)
-    const model::ActuatorVector& commandedVolts() const noexcept { return volts_; } // after saturation and DAC (V)
+    const model::ActuatorVector& appliedForce() const noexcept
+    {
+        return applied_;
+    } // after the current loop (N)
+    const model::ActuatorVector& commandedVolts() const noexcept
+    {
+        return volts_;
+    } // after saturation and DAC (V)
     double payloadMass() const noexcept { return payload_.mass; }
     // Moving mass m12 + m22 + m32 + m42 + m_m of the truth (kg), without payload or leg.
     double movingMass() const noexcept { return movingMass_; }
@@ -168,8 +178,9 @@ private:
     double lagFactor_[model::kActuatorCount] = {1.0, 1.0, 1.0, 1.0}; // 1 - exp(-h / T) per actuator
 
     model::DynamicState state_;
-    model::ActuatorVector volts_ = model::ActuatorVector::Zero();   // held DAC output (V)
-    model::ActuatorVector applied_ = model::ActuatorVector::Zero(); // force after the current loop (N)
+    model::ActuatorVector volts_ = model::ActuatorVector::Zero(); // held DAC output (V)
+    model::ActuatorVector applied_ =
+        model::ActuatorVector::Zero(); // force after the current loop (N)
     model::InertialBody payload_;
     double time_ = 0.0;
     double lastWrite_ = 0.0;
@@ -189,7 +200,8 @@ private:
     std::uint64_t reads_ = 0;
     std::int64_t clockOriginNs_ = 0; // the clock's time at the first read (twin time 0)
     std::int64_t stepsTaken_ = 0;    // physics steps since configure()
-    model::ActuatorVector endStopDepth_ = model::ActuatorVector::Zero(); // m beyond a stroke end, last step
+    model::ActuatorVector endStopDepth_ =
+        model::ActuatorVector::Zero(); // m beyond a stroke end, last step
 };
 
 } // namespace genu::hardware

@@ -19,8 +19,7 @@ namespace genu::hardware {
 // between compiler versions (the layout would then depend on the compiler).
 inline constexpr std::size_t kCacheLineBytes = 64;
 
-template <typename T>
-class SpscRing {
+template <typename T> class SpscRing {
     static_assert(std::is_trivially_copyable_v<T>, "items cross threads by value");
 
 public:
@@ -44,7 +43,8 @@ public:
             producerTailCache_ = tail_.load(std::memory_order_acquire);
             if (head - producerTailCache_ >= capacity_) {
                 // Only the producer writes the counter; the consumer reads it.
-                dropped_.store(dropped_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+                dropped_.store(
+                    dropped_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
                 return false;
             }
         }
@@ -58,7 +58,8 @@ public:
     // Thread: real-time (no alloc, no lock, no throw).
     std::size_t freeSlots() const noexcept
     {
-        const std::uint64_t used = head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire);
+        const std::uint64_t used =
+            head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire);
         return capacity_ - static_cast<std::size_t>(used);
     }
 

@@ -33,8 +33,10 @@ std::size_t recordingCapacity(const WorkerSettings& settings)
 
 std::size_t holdMargin(const WorkerSettings& settings)
 {
-    if (!(settings.holdMarginSeconds > 0.0) || 2.0 * settings.holdMarginSeconds >= settings.recordingSeconds) {
-        throw std::invalid_argument("the recording hold margin must be positive and below half the ring");
+    if (!(settings.holdMarginSeconds > 0.0) ||
+        2.0 * settings.holdMarginSeconds >= settings.recordingSeconds) {
+        throw std::invalid_argument(
+            "the recording hold margin must be positive and below half the ring");
     }
     return slotsFor(settings.holdMarginSeconds, settings.periodSeconds);
 }
@@ -46,16 +48,19 @@ void checkStalls(const WorkerSettings& settings)
     }
     for (std::size_t i = 0; i < settings.stallCount; ++i) {
         const InjectedStall& s = settings.stalls[i];
-        if (!(s.at >= 0.0) || !(s.durationSeconds > 0.0) || !std::isfinite(s.at + s.durationSeconds) ||
+        if (!(s.at >= 0.0) || !(s.durationSeconds > 0.0) ||
+            !std::isfinite(s.at + s.durationSeconds) ||
             (i > 0 && s.at < settings.stalls[i - 1].at)) {
-            throw std::invalid_argument("injected stalls need times >= 0 in order and positive durations");
+            throw std::invalid_argument(
+                "injected stalls need times >= 0 in order and positive durations");
         }
     }
 }
 
 } // namespace
 
-bool TickOutput::raise(EventCode code, EventPriority priority, std::int64_t value, std::uint32_t sequence) noexcept
+bool TickOutput::raise(
+    EventCode code, EventPriority priority, std::int64_t value, std::uint32_t sequence) noexcept
 {
     if (eventCount_ == events_.size()) {
         return false;
@@ -82,8 +87,9 @@ void TickOutput::reset(std::uint64_t tick, double t) noexcept
 }
 
 Worker::Worker(RobotIo& robot, Clock& clock, TickHandler& handler, const WorkerSettings& settings)
-    : robot_(robot), clock_(clock), handler_(handler), settings_(settings), periodNs_(periodFromSettings(settings)),
-      holdMarginSlots_(holdMargin(settings)), commands_(settings.commandRingCapacity), gui_(settings.guiRingCapacity),
+    : robot_(robot), clock_(clock), handler_(handler), settings_(settings),
+      periodNs_(periodFromSettings(settings)), holdMarginSlots_(holdMargin(settings)),
+      commands_(settings.commandRingCapacity), gui_(settings.guiRingCapacity),
       recorded_(recordingCapacity(settings)), events_(settings.eventRingCapacity),
       eventReserveSlots_(events_.capacity() / 4), statistics_(periodNs_)
 {
@@ -108,9 +114,11 @@ void Worker::runTicks(std::uint64_t n) noexcept
     for (std::uint64_t i = 0; i < n; ++i) {
         clock_.sleepUntilNs(releaseNs_);
         if (nextStall_ < settings_.stallCount &&
-            static_cast<double>(releaseNs_ - beginNs_) / kNanosecondsPerSecond >= settings_.stalls[nextStall_].at) {
+            static_cast<double>(releaseNs_ - beginNs_) / kNanosecondsPerSecond >=
+                settings_.stalls[nextStall_].at) {
             const double stall = settings_.stalls[nextStall_++].durationSeconds;
-            clock_.sleepUntilNs(clock_.nowNs() + static_cast<std::int64_t>(std::llround(stall * kNanosecondsPerSecond)));
+            clock_.sleepUntilNs(clock_.nowNs() +
+                static_cast<std::int64_t>(std::llround(stall * kNanosecondsPerSecond)));
         }
         tick();
     }
@@ -130,8 +138,9 @@ void Worker::publish(EventCode code, std::int64_t value, std::uint32_t sequence)
 
 void Worker::push(const Event& event) noexcept
 {
-    const bool kept = (event.priority != EventPriority::Low || events_.freeSlots() > eventReserveSlots_) &&
-                      events_.push(event);
+    const bool kept =
+        (event.priority != EventPriority::Low || events_.freeSlots() > eventReserveSlots_) &&
+        events_.push(event);
     if (!kept) {
         eventsDropped_.fetch_add(1, std::memory_order_acq_rel);
     }
@@ -166,7 +175,7 @@ void Worker::tick() noexcept
     const std::size_t commandCount = commands_.popInto(std::span<Command>(commandBuffer_));
     for (std::size_t i = 0; i < commandCount; ++i) {
         publish(EventCode::CommandReceived, static_cast<std::int64_t>(commandBuffer_[i].type),
-                commandBuffer_[i].sequence);
+            commandBuffer_[i].sequence);
     }
 
     const RobotReading reading = robot_.read();
@@ -203,7 +212,8 @@ void Worker::tick() noexcept
     if (output_.disableDrives && (faults() & kWorkerFaultRobot) == 0) {
         // The supervisor's decision (a blind counter), not the backend's: said as such.
         robot_.onError();
-        latch(kWorkerFaultRobot, EventCode::DrivesDisabled, static_cast<std::int64_t>(output_.disableReason));
+        latch(kWorkerFaultRobot, EventCode::DrivesDisabled,
+            static_cast<std::int64_t>(output_.disableReason));
     }
     robot_.write(output_.tau);
     heartbeat_ = !heartbeat_;
@@ -247,8 +257,8 @@ void Worker::tick() noexcept
     ++tick_;
     tickCount_.store(tick_, std::memory_order_release);
 
-    // More than a whole period behind: give up the releases that have passed rather than run a burst
-    // of back-to-back catch-up ticks; the skipped ones are counted.
+    // More than a whole period behind: give up the releases that have passed rather than run a
+    // burst of back-to-back catch-up ticks; the skipped ones are counted.
     releaseNs_ += periodNs_;
     const std::int64_t behindNs = clock_.nowNs() - releaseNs_;
     if (behindNs >= periodNs_) {

@@ -47,12 +47,12 @@ struct InjectedStall {
 inline constexpr std::size_t kMaxInjectedStalls = 16;
 
 struct WorkerSettings {
-    double periodSeconds = 0.01;     // control period: 100 Hz default, down to 0.001 (1 kHz)
-    double recordingSeconds = 60.0;  // the recording ring holds at least this long
+    double periodSeconds = 0.01;    // control period: 100 Hz default, down to 0.001 (1 kHz)
+    double recordingSeconds = 60.0; // the recording ring holds at least this long
     // No more free space than this in the recording ring asks for a controlled hold (the alarm),
     // so that the hold itself is still recorded; twice this much free again lifts the request.
     double holdMarginSeconds = 5.0;
-    std::size_t guiRingCapacity = 1024;     // the plot is a view: drops are counted, not alarmed
+    std::size_t guiRingCapacity = 1024; // the plot is a view: drops are counted, not alarmed
     std::size_t commandRingCapacity = 64;
     std::size_t eventRingCapacity = 256;
     // Low-priority events (stage changes, acknowledgements) are not queued into the last quarter
@@ -92,7 +92,8 @@ public:
         return raise(code, defaultPriority(code), value, sequence);
     }
     // Thread: real-time (no alloc, no lock, no throw).
-    bool raise(EventCode code, EventPriority priority, std::int64_t value, std::uint32_t sequence) noexcept;
+    bool raise(EventCode code, EventPriority priority, std::int64_t value,
+        std::uint32_t sequence) noexcept;
 
     std::span<const Event> events() const noexcept { return {events_.data(), eventCount_}; }
     // Thread: real-time (no alloc, no lock, no throw).
@@ -111,11 +112,13 @@ public:
 };
 
 // A handler from a callable void(const TickInput&, TickOutput&) noexcept (tests, benchmarks).
-template <typename Function>
-class TickFunction final : public TickHandler {
+template <typename Function> class TickFunction final : public TickHandler {
 public:
-    explicit TickFunction(Function function) : function_(std::move(function)) {}
-    void onTick(const TickInput& input, TickOutput& output) noexcept override { function_(input, output); }
+    explicit TickFunction(Function function) : function_(std::move(function)) { }
+    void onTick(const TickInput& input, TickOutput& output) noexcept override
+    {
+        function_(input, output);
+    }
 
 private:
     Function function_;
@@ -132,10 +135,13 @@ public:
     Worker& operator=(const Worker&) = delete;
 
     // Channel endpoints; each has one producer and one consumer thread.
-    SpscRing<Command>& commands() noexcept { return commands_; }              // GUI -> worker
-    SpscRing<telemetry::Sample>& guiSamples() noexcept { return gui_; }       // worker -> GUI
-    SpscRing<telemetry::Sample>& recordedSamples() noexcept { return recorded_; } // worker -> recorder
-    SpscRing<Event>& events() noexcept { return events_; }                    // worker -> GUI
+    SpscRing<Command>& commands() noexcept { return commands_; }        // GUI -> worker
+    SpscRing<telemetry::Sample>& guiSamples() noexcept { return gui_; } // worker -> GUI
+    SpscRing<telemetry::Sample>& recordedSamples() noexcept
+    {
+        return recorded_;
+    }                                                      // worker -> recorder
+    SpscRing<Event>& events() noexcept { return events_; } // worker -> GUI
 
     // Headless runs: tick 0 is released now; statistics and counters restart.
     // Thread: real-time (no alloc, no lock, no throw).
@@ -153,9 +159,16 @@ public:
     // Any thread.
     std::uint64_t ticks() const noexcept { return tickCount_.load(std::memory_order_acquire); }
     std::uint32_t faults() const noexcept { return faults_.load(std::memory_order_acquire); }
-    std::uint64_t samplesLost() const noexcept { return samplesLost_.load(std::memory_order_acquire); }
-    // Events the GUI never got: refused by a full ring, or low-priority ones kept out of its reserve.
-    std::uint64_t eventsDropped() const noexcept { return eventsDropped_.load(std::memory_order_acquire); }
+    std::uint64_t samplesLost() const noexcept
+    {
+        return samplesLost_.load(std::memory_order_acquire);
+    }
+    // Events the GUI never got: refused by a full ring, or low-priority ones kept out of its
+    // reserve.
+    std::uint64_t eventsDropped() const noexcept
+    {
+        return eventsDropped_.load(std::memory_order_acquire);
+    }
 
     // The worker thread's own: read after stop(), or between runTicks() calls.
     const LoopStatistics& statistics() const noexcept { return statistics_; }

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  g++ cmake ninja-build ccache pkg-config make git
+  g++ cmake ninja-build ccache pkg-config make git clang-format
   # core
   libeigen3-dev
   # hardware

@@ -77,4 +77,18 @@ add_test(NAME layering.IncludesRespectLayers
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(layering.IncludesRespectLayers PROPERTIES LABELS layering)
 
+# The house style (.clang-format), with the clang-format it was written for: Debian 12's, 14.
+find_program(GENU_CLANG_FORMAT NAMES clang-format-14 clang-format)
+set(genu_clang_format_version "")
+if(GENU_CLANG_FORMAT)
+  execute_process(COMMAND "${GENU_CLANG_FORMAT}" --version OUTPUT_VARIABLE genu_clang_format_version)
+endif()
+if(genu_clang_format_version MATCHES "version 14\\.")
+  add_test(NAME format.FilesAsClangFormatWritesThem
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh" "${PROJECT_SOURCE_DIR}" "${GENU_CLANG_FORMAT}")
+  set_tests_properties(format.FilesAsClangFormatWritesThem PROPERTIES LABELS format)
+else()
+  message(STATUS "Genu: left out the format test: it needs clang-format 14 (found: '${GENU_CLANG_FORMAT}')")
+endif()
+
 add_subdirectory(bench)

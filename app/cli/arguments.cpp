@@ -32,7 +32,8 @@ Arguments::Arguments(const CommandSpec& spec, const std::vector<std::string>& ar
             continue;
         }
         if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-            throw badInput("unexpected argument '" + arg + "' for '" + spec_.name + "' (options start with --; see --help)");
+            throw badInput("unexpected argument '" + arg + "' for '" + spec_.name +
+                "' (options start with --; see --help)");
         }
         std::string name = arg.substr(2);
         std::optional<std::string> inlineValue;
@@ -42,7 +43,8 @@ Arguments::Arguments(const CommandSpec& spec, const std::vector<std::string>& ar
         }
         const OptionSpec* option = find(name);
         if (option == nullptr) {
-            throw badInput("unknown option --" + name + " for '" + spec_.name + "' (see genu-cli " + spec_.name + " --help)");
+            throw badInput("unknown option --" + name + " for '" + spec_.name + "' (see genu-cli " +
+                spec_.name + " --help)");
         }
         if (has(name) && !option->repeatable) {
             throw badInput("option --" + name + " given twice");
@@ -163,8 +165,8 @@ std::optional<std::vector<double>> Arguments::numbers(const std::string& name, i
     while (std::getline(stream, item, ',')) {
         const auto v = parseFiniteDouble(item);
         if (!v) {
-            throw badInput("option --" + name + ": item " + std::to_string(out.size() + 1) + " ('" + item +
-                           "') is not a finite number");
+            throw badInput("option --" + name + ": item " + std::to_string(out.size() + 1) + " ('" +
+                item + "') is not a finite number");
         }
         out.push_back(*v);
     }
@@ -173,14 +175,14 @@ std::optional<std::vector<double>> Arguments::numbers(const std::string& name, i
     }
     if ((count >= 0 && out.size() != static_cast<std::size_t>(count)) || out.empty()) {
         throw badInput("option --" + name + ": expected " +
-                       (count >= 0 ? std::to_string(count) : std::string("at least 1")) +
-                       " comma-separated numbers, got " + std::to_string(out.size()));
+            (count >= 0 ? std::to_string(count) : std::string("at least 1")) +
+            " comma-separated numbers, got " + std::to_string(out.size()));
     }
     return out;
 }
 
 std::string Arguments::choice(const std::string& name, const std::vector<std::string>& allowed,
-                              const std::string& fallback) const
+    const std::string& fallback) const
 {
     const std::string v = valueOr(name, fallback);
     for (const std::string& a : allowed) {
@@ -197,7 +199,8 @@ std::string Arguments::choice(const std::string& name, const std::vector<std::st
 
 std::string Arguments::helpText(const CommandSpec& spec)
 {
-    std::string out = "usage: genu-cli " + spec.name + " [options]\n" + spec.synopsis + "\n\noptions:\n";
+    std::string out =
+        "usage: genu-cli " + spec.name + " [options]\n" + spec.synopsis + "\n\noptions:\n";
     for (const OptionSpec& o : spec.options) {
         std::string left = "  --" + o.name + (o.valueName.empty() ? "" : " " + o.valueName);
         if (left.size() < 30) {

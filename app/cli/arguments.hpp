@@ -8,15 +8,15 @@ namespace genu::cli {
 
 // One option a command accepts. Options take `--name value` or `--name=value`; flags take neither.
 struct OptionSpec {
-    std::string name;        // without the leading dashes
-    std::string valueName;   // empty for a flag, else what the value is (shown in --help)
+    std::string name;      // without the leading dashes
+    std::string valueName; // empty for a flag, else what the value is (shown in --help)
     std::string help;
     bool repeatable = false; // may be given several times (values() has them all)
 };
 
 struct CommandSpec {
-    std::string name;        // e.g. "model" or "hw check"
-    std::string synopsis;    // one line
+    std::string name;     // e.g. "model" or "hw check"
+    std::string synopsis; // one line
     std::vector<OptionSpec> options;
 };
 
@@ -39,7 +39,8 @@ public:
     // A comma-separated list of finite numbers; count < 0 accepts any length >= 1.
     std::optional<std::vector<double>> numbers(const std::string& name, int count) const;
     // One of the listed words.
-    std::string choice(const std::string& name, const std::vector<std::string>& allowed, const std::string& fallback) const;
+    std::string choice(const std::string& name, const std::vector<std::string>& allowed,
+        const std::string& fallback) const;
 
     // The help text of the command (usage line and options).
     static std::string helpText(const CommandSpec& spec);

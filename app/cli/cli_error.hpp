@@ -11,7 +11,9 @@ enum class ExitCode : int { Ok = 0, Failure = 1, BadInput = 2, ComputationFailed
 // Thrown by a command; main() prints the message as one line on stderr and exits with the code.
 class CliError : public std::runtime_error {
 public:
-    CliError(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+    CliError(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code)
+    {
+    }
     ExitCode code() const noexcept { return code_; }
 
 private:
@@ -19,6 +21,9 @@ private:
 };
 
 // Bad input (exit 2): an option, a file, a line and column.
-inline CliError badInput(const std::string& message) { return CliError(ExitCode::BadInput, message); }
+inline CliError badInput(const std::string& message)
+{
+    return CliError(ExitCode::BadInput, message);
+}
 
 } // namespace genu::cli

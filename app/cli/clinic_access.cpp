@@ -14,8 +14,10 @@ namespace genu::cli {
 std::vector<OptionSpec> clinicOptions(std::vector<OptionSpec> more)
 {
     std::vector<OptionSpec> options{
-        {"db", "URL", "the clinic database: a SQLite file, or postgresql://[user[:password]@]host[:port]/database[?sslmode=...] "
-                      "(default: database/url of Genu's settings, else $XDG_DATA_HOME/genu/genu.sqlite)"},
+        {"db", "URL",
+            "the clinic database: a SQLite file, or "
+            "postgresql://[user[:password]@]host[:port]/database[?sslmode=...] "
+            "(default: database/url of Genu's settings, else $XDG_DATA_HOME/genu/genu.sqlite)"},
         {"user", "NAME", "your account (password from GENU_PASSWORD or a prompt)"},
     };
     options.insert(options.end(), more.begin(), more.end());
@@ -27,8 +29,10 @@ database::ConnectionSettings databaseOption(const Arguments& args)
     const std::optional<std::string> given = args.value("db");
     database::ConnectionSettings settings;
     try {
-        // Without --db, the database the GUI opens: the clinic's configured server or the user's file.
-        settings = database::ConnectionSettings::fromUrl(given ? *given : app::defaultDatabaseUrl());
+        // Without --db, the database the GUI opens: the clinic's configured server or the user's
+        // file.
+        settings =
+            database::ConnectionSettings::fromUrl(given ? *given : app::defaultDatabaseUrl());
     } catch (const database::DatabaseError& e) {
         throw badInput(std::string("--db: ") + e.what());
     } catch (const std::runtime_error& e) {
@@ -80,7 +84,8 @@ ClinicLogin openClinic(const Arguments& args)
 {
     const database::ConnectionSettings settings = databaseOption(args);
     const std::string user = args.required("user");
-    const std::string password = readPassword("GENU_PASSWORD", "Password for " + user + ": ", false);
+    const std::string password =
+        readPassword("GENU_PASSWORD", "Password for " + user + ": ", false);
     ClinicLogin login;
     login.db = std::make_unique<database::ClinicDatabase>(settings);
     login.actor = login.db->users().authenticate(user, password);
@@ -94,10 +99,20 @@ int withClinicErrors(const std::function<int()>& body)
     } catch (const database::DatabaseError& e) {
         using database::ErrorKind;
         static const std::map<std::string, std::string> kOptions{
-            {"mrn", "--mrn"},       {"given", "--given"},     {"family", "--family"},       {"birth", "--birth"},
-            {"sex", "--sex"},       {"side", "--side"},       {"body_mass_kg", "--mass"},   {"diagnosis", "--diagnosis"},
-            {"diagnosis_category", "--category"}, {"height_m", "--height"}, {"user", "--user"},
-            {"password", "password (GENU_PASSWORD)"}, {"search", "--search"}, {"name", "--name"},
+            {"mrn", "--mrn"},
+            {"given", "--given"},
+            {"family", "--family"},
+            {"birth", "--birth"},
+            {"sex", "--sex"},
+            {"side", "--side"},
+            {"body_mass_kg", "--mass"},
+            {"diagnosis", "--diagnosis"},
+            {"diagnosis_category", "--category"},
+            {"height_m", "--height"},
+            {"user", "--user"},
+            {"password", "password (GENU_PASSWORD)"},
+            {"search", "--search"},
+            {"name", "--name"},
         };
         std::string message = e.what();
         if (e.kind() == ErrorKind::Validation) {

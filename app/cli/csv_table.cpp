@@ -66,7 +66,8 @@ CsvTable readCsv(const std::string& path, std::size_t columns)
             continue;
         }
         const bool isHeader = first && !parseFiniteDouble(fields[0]).has_value() &&
-                              !fields[0].empty() && (std::isalpha(static_cast<unsigned char>(fields[0][0])) || fields[0][0] == '_');
+            !fields[0].empty() &&
+            (std::isalpha(static_cast<unsigned char>(fields[0][0])) || fields[0][0] == '_');
         if (first && columns == 0) {
             columns = fields.size();
         }
@@ -74,8 +75,9 @@ CsvTable readCsv(const std::string& path, std::size_t columns)
         if (fields.size() != columns) {
             // The column named is the first one missing or the first one too many.
             const std::size_t column = std::min(fields.size(), columns) + 1;
-            throw badInput(path + ":" + std::to_string(lineNumber) + ":" + std::to_string(column) + ": expected " +
-                           std::to_string(columns) + " columns, found " + std::to_string(fields.size()));
+            throw badInput(path + ":" + std::to_string(lineNumber) + ":" + std::to_string(column) +
+                ": expected " + std::to_string(columns) + " columns, found " +
+                std::to_string(fields.size()));
         }
         if (isHeader) {
             table.header = fields;
@@ -86,8 +88,8 @@ CsvTable readCsv(const std::string& path, std::size_t columns)
         for (std::size_t c = 0; c < fields.size(); ++c) {
             const auto v = parseFiniteDouble(fields[c]);
             if (!v) {
-                throw badInput(path + ":" + std::to_string(lineNumber) + ":" + std::to_string(c + 1) + ": '" +
-                               fields[c] + "' is not a finite number");
+                throw badInput(path + ":" + std::to_string(lineNumber) + ":" +
+                    std::to_string(c + 1) + ": '" + fields[c] + "' is not a finite number");
             }
             row.push_back(*v);
         }

@@ -17,7 +17,8 @@ int runInit(const Arguments& args)
         const database::ConnectionSettings settings = databaseOption(args);
         const std::string admin = args.required("admin");
         database::checkUserName(admin);
-        const std::string password = readPassword("GENU_PASSWORD", "New password for " + admin + ": ", true);
+        const std::string password =
+            readPassword("GENU_PASSWORD", "New password for " + admin + ": ", true);
         auto db = database::ClinicDatabase::initialise(settings, admin, password);
         database::Query count(db->connection(), QStringLiteral("SELECT count(*) FROM protocols"));
         count.exec("counting protocol templates");
@@ -69,7 +70,9 @@ int runCheck(const Arguments& args)
         w.endObject();
         std::cout << w.str() << "\n";
         if (r.integrity != "ok" || !r.audit.intact) {
-            std::cerr << "genu-cli db check: " << (r.integrity != "ok" ? "integrity: " + r.integrity : "audit trail: " + r.audit.problem)
+            std::cerr << "genu-cli db check: "
+                      << (r.integrity != "ok" ? "integrity: " + r.integrity
+                                              : "audit trail: " + r.audit.problem)
                       << "\n";
             return static_cast<int>(ExitCode::ComputationFailed);
         }
@@ -82,8 +85,10 @@ int runMigrate(const Arguments& args)
     return withClinicErrors([&] {
         const database::ConnectionSettings settings = databaseOption(args);
         const std::string user = args.required("user");
-        const std::string password = readPassword("GENU_PASSWORD", "Password for " + user + ": ", false);
-        const database::MigrationReport r = database::ClinicDatabase::migrate(settings, user, password);
+        const std::string password =
+            readPassword("GENU_PASSWORD", "Password for " + user + ": ", false);
+        const database::MigrationReport r =
+            database::ClinicDatabase::migrate(settings, user, password);
         json::JsonWriter w;
         w.beginObject();
         w.key("database").value(settings.describe());
@@ -110,16 +115,26 @@ int runMigrate(const Arguments& args)
 int runUserAdd(const Arguments& args)
 {
     return withClinicErrors([&] {
-        const std::string role = args.choice("role", {"administrator", "therapist", "researcher"}, "");
+        const std::string role =
+            args.choice("role", {"administrator", "therapist", "researcher"}, "");
         if (role.empty()) {
             throw badInput("--role is required (administrator, therapist or researcher)");
         }
         const std::string name = args.required("name");
         ClinicLogin login = openClinic(args);
-        const std::string password = readPassword("GENU_NEW_PASSWORD", "New password for " + name + ": ", true);
-        const std::int64_t id = login.db->users().createUser(login.actor, name, *database::roleFromName(role), password);
+        const std::string password =
+            readPassword("GENU_NEW_PASSWORD", "New password for " + name + ": ", true);
+        const std::int64_t id = login.db->users().createUser(
+            login.actor, name, *database::roleFromName(role), password);
         json::JsonWriter w;
-        w.beginObject().key("id").value(static_cast<long long>(id)).key("name").value(name).key("role").value(role).endObject();
+        w.beginObject()
+            .key("id")
+            .value(static_cast<long long>(id))
+            .key("name")
+            .value(name)
+            .key("role")
+            .value(role)
+            .endObject();
         std::cout << w.str() << "\n";
         return 0;
     });
@@ -129,30 +144,40 @@ int runUserAdd(const Arguments& args)
 
 Command dbInitCommand()
 {
-    return {{"db init", "create the clinic database schema and its administrator (password: GENU_PASSWORD or a prompt)",
-             {{"db", "URL", "the clinic database: a SQLite file (created owner-only), or postgresql://... "
-                      "(default: database/url of Genu's settings, else $XDG_DATA_HOME/genu/genu.sqlite)"},
-              {"admin", "NAME", "the administrator's account name"}}},
-            runInit};
+    return {{"db init",
+                "create the clinic database schema and its administrator (password: GENU_PASSWORD "
+                "or a prompt)",
+                {{"db", "URL",
+                     "the clinic database: a SQLite file (created owner-only), or postgresql://... "
+                     "(default: database/url of Genu's settings, else "
+                     "$XDG_DATA_HOME/genu/genu.sqlite)"},
+                    {"admin", "NAME", "the administrator's account name"}}},
+        runInit};
 }
 
 Command dbCheckCommand()
 {
-    return {{"db check", "integrity, schema version, audit-trail chain and interrupted sessions (administrator)", clinicOptions({})},
-            runCheck};
+    return {
+        {"db check",
+            "integrity, schema version, audit-trail chain and interrupted sessions (administrator)",
+            clinicOptions({})},
+        runCheck};
 }
 
 Command dbMigrateCommand()
 {
-    return {{"db migrate", "upgrade the schema to this Genu's version (administrator)", clinicOptions({})}, runMigrate};
+    return {{"db migrate", "upgrade the schema to this Genu's version (administrator)",
+                clinicOptions({})},
+        runMigrate};
 }
 
 Command userAddCommand()
 {
-    return {{"user add", "create an account (administrator; its password: GENU_NEW_PASSWORD or a prompt)",
-             clinicOptions({{"name", "NAME", "the new account"},
-                            {"role", "ROLE", "administrator, therapist or researcher"}})},
-            runUserAdd};
+    return {{"user add",
+                "create an account (administrator; its password: GENU_NEW_PASSWORD or a prompt)",
+                clinicOptions({{"name", "NAME", "the new account"},
+                    {"role", "ROLE", "administrator, therapist or researcher"}})},
+        runUserAdd};
 }
 
 } // namespace genu::cli

@@ -42,8 +42,8 @@ double positive(const Arguments& args, const std::string& name, double fallback)
     return v;
 }
 
-std::unique_ptr<control::Estimator> makeEstimator(const Arguments& args, const std::string& method,
-                                                  const Eigen::VectorXd& theta0)
+std::unique_ptr<control::Estimator> makeEstimator(
+    const Arguments& args, const std::string& method, const Eigen::VectorXd& theta0)
 {
     const int ep = static_cast<int>(theta0.size());
     const std::vector<std::string>& foreign = method == "wls" ? kRlsOptions : kWlsOptions;
@@ -58,15 +58,16 @@ std::unique_ptr<control::Estimator> makeEstimator(const Arguments& args, const s
         control::WindowLeastSquaresOptions& o = settings.windowLeastSquares;
         const long s = args.integer("S", o.windowSize);
         if (s < ep || s > 10000000) {
-            throw badInput("option --S: the window size must be a whole number from EP (" + std::to_string(ep) +
-                           ") to 10000000, got " + args.valueOr("S", ""));
+            throw badInput("option --S: the window size must be a whole number from EP (" +
+                std::to_string(ep) + ") to 10000000, got " + args.valueOr("S", ""));
         }
         o.windowSize = static_cast<int>(s);
         o.errorThreshold = nonNegative(args, "et", o.errorThreshold);
         o.convergenceThreshold = nonNegative(args, "ct", o.convergenceThreshold);
         o.conditionThreshold = args.number("nt", o.conditionThreshold);
         if (o.conditionThreshold < 1.0) {
-            throw badInput("option --nt: the condition number threshold must be >= 1, got " + args.valueOr("nt", ""));
+            throw badInput("option --nt: the condition number threshold must be >= 1, got " +
+                args.valueOr("nt", ""));
         }
         o.velocityThreshold = nonNegative(args, "qpt", o.velocityThreshold);
     } else {
@@ -74,7 +75,8 @@ std::unique_ptr<control::Estimator> makeEstimator(const Arguments& args, const s
         control::RecursiveLeastSquaresOptions& o = settings.recursiveLeastSquares;
         o.forgettingFactor = args.number("lambda", o.forgettingFactor);
         if (!(o.forgettingFactor > 0.0 && o.forgettingFactor <= 1.0)) {
-            throw badInput("option --lambda: the forgetting factor must be in (0, 1], got " + args.valueOr("lambda", ""));
+            throw badInput("option --lambda: the forgetting factor must be in (0, 1], got " +
+                args.valueOr("lambda", ""));
         }
         o.varianceThreshold = nonNegative(args, "vt", o.varianceThreshold);
         o.noiseCovariance = positive(args, "v", 0.01) * Eigen::Matrix4d::Identity();
@@ -97,14 +99,15 @@ int runEstimatorReplay(const Arguments& args)
     }
     const std::size_t columns = table.rows.front().size();
     if (columns < kFixedColumns + 4 || (columns - kFixedColumns) % 4 != 0) {
-        throw badInput(input + ":" + std::to_string(table.lineNumbers.front()) + ": " + std::to_string(columns) +
-                       " columns; expected 13 + 4 EP (t, e1..e4, qd1..qd4, tauE1..tauE4, K_E row-major)");
+        throw badInput(input + ":" + std::to_string(table.lineNumbers.front()) + ": " +
+            std::to_string(columns) +
+            " columns; expected 13 + 4 EP (t, e1..e4, qd1..qd4, tauE1..tauE4, K_E row-major)");
     }
     const auto ep = static_cast<int>((columns - kFixedColumns) / 4);
     if (ep > control::kMaxEstimatedParameters) {
-        throw badInput(input + ":" + std::to_string(table.lineNumbers.front()) + ": " + std::to_string(columns) +
-                       " columns give EP = " + std::to_string(ep) + "; at most " +
-                       std::to_string(control::kMaxEstimatedParameters) + " parameters are estimated");
+        throw badInput(input + ":" + std::to_string(table.lineNumbers.front()) + ": " +
+            std::to_string(columns) + " columns give EP = " + std::to_string(ep) + "; at most " +
+            std::to_string(control::kMaxEstimatedParameters) + " parameters are estimated");
     }
     Eigen::VectorXd theta0 = Eigen::VectorXd::Zero(ep);
     if (const auto given = args.numbers("theta0", ep)) {
@@ -172,25 +175,30 @@ int runEstimatorReplay(const Arguments& args)
 
 Command estimatorReplayCommand()
 {
-    return {{"estimator-replay",
-             "replay WLS or RLS over recorded control ticks (CSV: t, e1..e4, qd1..qd4, tauE1..tauE4, K_E)",
-             {
-                 {"method", "wls|rls", "the estimator (algorithms.md)"},
-                 {"input", "FILE", "one row per tick: t, e1..e4, qd1..qd4, tauE1..tauE4, K11..K1EP, ..., K41..K4EP"},
-                 {"output", "FILE", "CSV t,theta1..thetaEP (17 significant digits); default: stdout, and a JSON "
-                                    "summary on stdout when given"},
-                 {"theta0", "v1,...", "initial estimate, EP values (default 0)"},
-                 {"S", "N", "WLS window size (400)"},
-                 {"et", "X", "WLS error threshold, m (0.001)"},
-                 {"ct", "X", "WLS convergence threshold (0.001)"},
-                 {"nt", "X", "WLS condition number threshold (400)"},
-                 {"qpt", "X", "WLS velocity threshold, m/s (0.001)"},
-                 {"lambda", "X", "RLS forgetting factor in (0, 1] (0.999)"},
-                 {"vt", "X", "RLS variance threshold (0.001)"},
-                 {"v", "X", "RLS noise covariance V = v I4 (0.01)"},
-                 {"sigma0", "X", "RLS initial covariance Sigma0 = sigma0 I (1e-5)"},
-             }},
-            runEstimatorReplay};
+    return {
+        {"estimator-replay",
+            "replay WLS or RLS over recorded control ticks (CSV: t, e1..e4, qd1..qd4, "
+            "tauE1..tauE4, K_E)",
+            {
+                {"method", "wls|rls", "the estimator (algorithms.md)"},
+                {"input", "FILE",
+                    "one row per tick: t, e1..e4, qd1..qd4, tauE1..tauE4, K11..K1EP, ..., "
+                    "K41..K4EP"},
+                {"output", "FILE",
+                    "CSV t,theta1..thetaEP (17 significant digits); default: stdout, and a JSON "
+                    "summary on stdout when given"},
+                {"theta0", "v1,...", "initial estimate, EP values (default 0)"},
+                {"S", "N", "WLS window size (400)"},
+                {"et", "X", "WLS error threshold, m (0.001)"},
+                {"ct", "X", "WLS convergence threshold (0.001)"},
+                {"nt", "X", "WLS condition number threshold (400)"},
+                {"qpt", "X", "WLS velocity threshold, m/s (0.001)"},
+                {"lambda", "X", "RLS forgetting factor in (0, 1] (0.999)"},
+                {"vt", "X", "RLS variance threshold (0.001)"},
+                {"v", "X", "RLS noise covariance V = v I4 (0.01)"},
+                {"sigma0", "X", "RLS initial covariance Sigma0 = sigma0 I (1e-5)"},
+            }},
+        runEstimatorReplay};
 }
 
 } // namespace genu::cli

@@ -84,19 +84,20 @@ void writeJson(const hardware::ExperimentResult& r, std::ostream& out)
 
 void writeText(const hardware::ExperimentResult& r, std::ostream& out)
 {
-    out << "experiment " << r.scenario << ", controller " << r.controller << (r.completed ? "" : ", NOT completed")
-        << "\n";
+    out << "experiment " << r.scenario << ", controller " << r.controller
+        << (r.completed ? "" : ", NOT completed") << "\n";
     out << std::fixed << std::setprecision(3);
     out << "stage  t_start   t_end  payload_kg  mae_q23_mm  phi1_true  phi1_mae\n";
     for (const hardware::StageResult& s : r.stages) {
-        out << std::setw(5) << s.index << std::setw(9) << s.tStart << std::setw(8) << s.tEnd << std::setw(12)
-            << s.payloadKg << std::setw(12) << s.maeMm[1] << std::setw(11) << s.phi1True << std::setw(10) << s.phi1Mae
-            << "\n";
+        out << std::setw(5) << s.index << std::setw(9) << s.tStart << std::setw(8) << s.tEnd
+            << std::setw(12) << s.payloadKg << std::setw(12) << s.maeMm[1] << std::setw(11)
+            << s.phi1True << std::setw(10) << s.phi1Mae << "\n";
     }
-    out << "overall q23: mae " << r.maeMm[1] << " mm, std " << r.stdMm[1] << " mm, rv " << r.rvControlN[1]
-        << " N; phi1 mae " << r.phi1Mae << " kg, rv " << r.rvPhi1 << " kg\n";
-    out << "simulated " << r.simulatedSeconds << " s in " << r.wallSeconds << " s wall, estimator solves "
-        << r.estimatorSolves << ", deadline misses " << r.deadlineMisses << "\n";
+    out << "overall q23: mae " << r.maeMm[1] << " mm, std " << r.stdMm[1] << " mm, rv "
+        << r.rvControlN[1] << " N; phi1 mae " << r.phi1Mae << " kg, rv " << r.rvPhi1 << " kg\n";
+    out << "simulated " << r.simulatedSeconds << " s in " << r.wallSeconds
+        << " s wall, estimator solves " << r.estimatorSolves << ", deadline misses "
+        << r.deadlineMisses << "\n";
 }
 
 void writeTrace(const hardware::ExperimentResult& r, int estimatedCount, std::ostream& out)
@@ -160,7 +161,7 @@ int runExperiment(const Arguments& args)
     options.keepTrace = tracePath.has_value();
     if (static_cast<int>(options.believed.relevantParameters.size()) < options.estimatedCount) {
         throw badInput("option --ep: the description has only " +
-                       std::to_string(options.believed.relevantParameters.size()) + " relevant parameters");
+            std::to_string(options.believed.relevantParameters.size()) + " relevant parameters");
     }
     std::optional<OutputFile> trace;
     if (tracePath) {
@@ -194,20 +195,26 @@ int runExperiment(const Arguments& args)
 
 Command experimentCommand()
 {
-    return {{"experiment",
-             "the paper's payload experiment (580 s, five stages) on the digital twin, as fast as the machine allows",
-             {
-                 {"scenario", "NAME", "paper-payload (algorithms.md)"},
-                 {"controller", "pdg|adaptive|wls|rls", "PD+G, adaptive (Bayard-Wen), WLS or RLS"},
-                 {"ep", "N", "number of estimated relevant parameters EP, 1..8 (1: Phi_1)"},
-                 {"seed", "N", "places the twin's start within one encoder count (default 1)"},
-                 {"robot", "FILE", "the robot description (default: built-in CF1), with the calibrated friction for the controller and the twin"},
-                 {"twin", "FILE", "the twin's own (true) robot description, for a model mismatch"},
-                 faultOptionSpec(),
-                 {"trace", "FILE", "per-tick signals as CSV (t, stage, state, q_ref, q, q_true, e, tau, tau_applied, theta1..EP, phi1_true)"},
-                 {"json", "", "JSON on stdout instead of the table"},
-             }},
-            runExperiment};
+    return {
+        {"experiment",
+            "the paper's payload experiment (580 s, five stages) on the digital twin, as fast as "
+            "the machine allows",
+            {
+                {"scenario", "NAME", "paper-payload (algorithms.md)"},
+                {"controller", "pdg|adaptive|wls|rls", "PD+G, adaptive (Bayard-Wen), WLS or RLS"},
+                {"ep", "N", "number of estimated relevant parameters EP, 1..8 (1: Phi_1)"},
+                {"seed", "N", "places the twin's start within one encoder count (default 1)"},
+                {"robot", "FILE",
+                    "the robot description (default: built-in CF1), with the calibrated friction "
+                    "for the controller and the twin"},
+                {"twin", "FILE", "the twin's own (true) robot description, for a model mismatch"},
+                faultOptionSpec(),
+                {"trace", "FILE",
+                    "per-tick signals as CSV (t, stage, state, q_ref, q, q_true, e, tau, "
+                    "tau_applied, theta1..EP, phi1_true)"},
+                {"json", "", "JSON on stdout instead of the table"},
+            }},
+        runExperiment};
 }
 
 } // namespace genu::cli

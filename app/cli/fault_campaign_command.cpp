@@ -1,6 +1,7 @@
 // genu-cli fault-campaign (docs/safety.md): every fault kind in every supervisor state, measured on
-// the twin's truth (app/session/fault_campaign.hpp). The sessions are recorded in a temporary clinic
-// of their own, removed afterwards. JSON (--json): {seed, runs:[...], worst:{...}}; else a table.
+// the twin's truth (app/session/fault_campaign.hpp). The sessions are recorded in a temporary
+// clinic of their own, removed afterwards. JSON (--json): {seed, runs:[...], worst:{...}}; else a
+// table.
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/session/fault_campaign.hpp"
@@ -18,17 +19,21 @@ namespace genu::cli {
 
 namespace {
 
-// A clinic in a fresh temporary directory: the administrator, a therapist; removed with the directory.
+// A clinic in a fresh temporary directory: the administrator, a therapist; removed with the
+// directory.
 class TemporaryClinic {
 public:
     TemporaryClinic()
     {
-        std::string pattern = (std::filesystem::temp_directory_path() / "genu-campaign-XXXXXX").string();
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "genu-campaign-XXXXXX").string();
         if (::mkdtemp(pattern.data()) == nullptr) {
-            throw CliError(ExitCode::ComputationFailed, "fault-campaign: cannot create a temporary directory");
+            throw CliError(
+                ExitCode::ComputationFailed, "fault-campaign: cannot create a temporary directory");
         }
         directory_ = pattern;
-        settings_ = database::ConnectionSettings::fromUrl((directory_ / "campaign.sqlite").string());
+        settings_ =
+            database::ConnectionSettings::fromUrl((directory_ / "campaign.sqlite").string());
         // The only other writer is the campaign's own db-unwritable lock: waiting the default 5 s
         // for it at every write would make each such run last minutes of wall time, and the hold
         // it leads to is the same one recorder period after the refused write.
@@ -65,7 +70,8 @@ private:
 hardware::InjectedFaultKind kindOption(const std::string& text)
 {
     try {
-        return hardware::parseInjectedFault(text + (text.rfind("stall", 0) == 0 ? "-200@0" : "@0")).kind;
+        return hardware::parseInjectedFault(text + (text.rfind("stall", 0) == 0 ? "-200@0" : "@0"))
+            .kind;
     } catch (const std::invalid_argument& e) {
         throw badInput(std::string("option --kind: ") + e.what());
     }
@@ -78,7 +84,8 @@ session::CampaignState stateOption(const std::string& text)
             return static_cast<session::CampaignState>(s);
         }
     }
-    throw badInput("option --state: '" + text + "' (transfer, running, running-loaded, pause, resume, e-stop, recovery)");
+    throw badInput("option --state: '" + text +
+        "' (transfer, running, running-loaded, pause, resume, e-stop, recovery)");
 }
 
 void optional(json::JsonWriter& w, const char* key, const std::optional<double>& v)
@@ -90,7 +97,8 @@ void optional(json::JsonWriter& w, const char* key, const std::optional<double>&
     }
 }
 
-void writeJson(const session::CampaignOptions& o, const std::vector<session::CampaignResult>& results)
+void writeJson(
+    const session::CampaignOptions& o, const std::vector<session::CampaignResult>& results)
 {
     json::JsonWriter w;
     w.beginObject();
@@ -133,12 +141,14 @@ void writeTable(const std::vector<session::CampaignResult>& results)
 {
     struct Worst {
         int runs = 0, held = 0, disabled = 0, recovered = 0;
-        double hold = 0.0, displacement = 0.0, settled = 0.0, step = 0.0, stepAfter = 0.0, estimate = 0.0, recovery = 0.0;
+        double hold = 0.0, displacement = 0.0, settled = 0.0, step = 0.0, stepAfter = 0.0,
+               estimate = 0.0, recovery = 0.0;
         bool incomplete = false;
     };
     std::map<std::pair<std::string, std::string>, Worst> table;
     for (const session::CampaignResult& r : results) {
-        Worst& w = table[{session::campaignStateName(r.cell.state), hardware::injectedFaultName(r.cell.fault.kind)}];
+        Worst& w = table[{session::campaignStateName(r.cell.state),
+            hardware::injectedFaultName(r.cell.fault.kind)}];
         ++w.runs;
         w.held += r.held ? 1 : 0;
         w.disabled += r.drivesDisabled ? 1 : 0;
@@ -152,13 +162,17 @@ void writeTable(const std::vector<session::CampaignResult>& results)
         w.recovered += r.estimateRecoveryDeviationKg ? 1 : 0;
         w.incomplete = w.incomplete || (r.recordComplete && !*r.recordComplete);
     }
-    std::cout << "| state | fault | runs | held | drives off | time to hold (s) | displacement (mm) | settled (mm) | "
-                 "force step at take-over (N) | force step after (N) | estimate in hold (kg) | after recovery (kg) | records |\n"
+    std::cout << "| state | fault | runs | held | drives off | time to hold (s) | displacement "
+                 "(mm) | settled (mm) | "
+                 "force step at take-over (N) | force step after (N) | estimate in hold (kg) | "
+                 "after recovery (kg) | records |\n"
                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::cout << std::fixed << std::setprecision(2);
     for (const auto& [key, w] : table) {
-        std::cout << "| " << key.first << " | " << key.second << " | " << w.runs << " | " << w.held << " | " << w.disabled << " | "
-                  << w.hold << " | " << w.displacement << " | " << w.settled << " | " << w.step << " | " << w.stepAfter << " | " << w.estimate << " | ";
+        std::cout << "| " << key.first << " | " << key.second << " | " << w.runs << " | " << w.held
+                  << " | " << w.disabled << " | " << w.hold << " | " << w.displacement << " | "
+                  << w.settled << " | " << w.step << " | " << w.stepAfter << " | " << w.estimate
+                  << " | ";
         if (w.recovered > 0) {
             std::cout << w.recovery;
         } else {
@@ -201,14 +215,17 @@ int runCampaign(const Arguments& args)
     std::vector<session::CampaignResult> results;
     for (const session::CampaignCell& cell : session::campaignCells(o, shipped)) {
         try {
-            results.push_back(session::runCampaignCell(clinic.db(), clinic.therapist(), clinic.settings(), cell, o));
+            results.push_back(session::runCampaignCell(
+                clinic.db(), clinic.therapist(), clinic.settings(), cell, o));
         } catch (const std::exception& e) {
-            throw CliError(ExitCode::ComputationFailed, "fault-campaign: " + cell.protocol + ", " +
-                                                            session::campaignStateName(cell.state) + ", " +
-                                                            hardware::injectedFaultText(cell.fault) + ": " + e.what());
+            throw CliError(ExitCode::ComputationFailed,
+                "fault-campaign: " + cell.protocol + ", " + session::campaignStateName(cell.state) +
+                    ", " + hardware::injectedFaultText(cell.fault) + ": " + e.what());
         }
-        std::cerr << "fault-campaign: " << results.size() << " " << cell.protocol << " " << session::campaignStateName(cell.state)
-                  << " " << hardware::injectedFaultText(cell.fault) << ": " << results.back().latched << "\n";
+        std::cerr << "fault-campaign: " << results.size() << " " << cell.protocol << " "
+                  << session::campaignStateName(cell.state) << " "
+                  << hardware::injectedFaultText(cell.fault) << ": " << results.back().latched
+                  << "\n";
     }
     if (args.flag("json")) {
         writeJson(o, results);
@@ -222,17 +239,22 @@ int runCampaign(const Arguments& args)
 
 Command faultCampaignCommand()
 {
-    return {{"fault-campaign",
-             "every fault kind in every supervisor state on the twin, each run measured (docs/safety.md)",
-             {
-                 {"seed", "N", "random times and legs (default 1)"},
-                 {"protocol", "NAME", "only this shipped protocol (repeatable; default: all)", true},
-                 {"kind", "KIND", "only this fault kind (repeatable; default: all)", true},
-                 {"state", "NAME", "only this state: transfer, running, running-loaded, pause, resume, e-stop, recovery (repeatable)", true},
-                 {"estimator", "wls|rls", "only this estimator (default: both)"},
-                 {"json", "", "JSON on stdout instead of the table"},
-             }},
-            runCampaign};
+    return {
+        {"fault-campaign",
+            "every fault kind in every supervisor state on the twin, each run measured "
+            "(docs/safety.md)",
+            {
+                {"seed", "N", "random times and legs (default 1)"},
+                {"protocol", "NAME", "only this shipped protocol (repeatable; default: all)", true},
+                {"kind", "KIND", "only this fault kind (repeatable; default: all)", true},
+                {"state", "NAME",
+                    "only this state: transfer, running, running-loaded, pause, resume, e-stop, "
+                    "recovery (repeatable)",
+                    true},
+                {"estimator", "wls|rls", "only this estimator (default: both)"},
+                {"json", "", "JSON on stdout instead of the table"},
+            }},
+        runCampaign};
 }
 
 } // namespace genu::cli

@@ -9,9 +9,10 @@ namespace genu::cli {
 OptionSpec faultOptionSpec()
 {
     return {"fault", "KIND@S",
-            "inject a fault at S seconds (repeatable): encoder-freeze, encoder-freeze-unreported, encoder-jump, "
-            "drive-fault, command-loss, knock, stall-MS, db-unwritable (session run)",
-            true};
+        "inject a fault at S seconds (repeatable): encoder-freeze, encoder-freeze-unreported, "
+        "encoder-jump, "
+        "drive-fault, command-loss, knock, stall-MS, db-unwritable (session run)",
+        true};
 }
 
 std::vector<hardware::InjectedFault> faultOptions(const Arguments& arguments)

@@ -17,7 +17,7 @@ namespace genu::cli {
 namespace {
 
 constexpr double kPeriodSeconds = 0.01; // the robot's control period (robot-model.md)
-constexpr double kSignCheckVolts = 1.0;  // the largest --force command, in drive volts
+constexpr double kSignCheckVolts = 1.0; // the largest --force command, in drive volts
 
 void writeCounts(json::JsonWriter& w, const std::array<std::int64_t, 4>& counts)
 {
@@ -34,7 +34,8 @@ int runHwCheck(const Arguments& arguments)
     if (!(seconds > 0.0) || seconds > 3600.0) {
         throw badInput("option --seconds: expected a duration above 0 and at most 3600 s");
     }
-    const std::string configurationPath = arguments.valueOr("config", app::shippedResource(app::kShippedDaqConfiguration).string());
+    const std::string configurationPath =
+        arguments.valueOr("config", app::shippedResource(app::kShippedDaqConfiguration).string());
     hardware::DaqConfiguration configuration;
     try {
         configuration = hardware::readDaqConfiguration(configurationPath);
@@ -52,8 +53,8 @@ int runHwCheck(const Arguments& arguments)
         const auto a = static_cast<std::size_t>(i);
         volts[i] = configuration.actuators[a].forceSign * force[i] / robot.drives[a].forcePerVolt;
         if (!(std::abs(volts[i]) <= kSignCheckVolts)) {
-            throw badInput("option --force: item " + std::to_string(i + 1) + " needs " + std::to_string(volts[i]) +
-                           " V; the sign check allows at most 1 V per drive");
+            throw badInput("option --force: item " + std::to_string(i + 1) + " needs " +
+                std::to_string(volts[i]) + " V; the sign check allows at most 1 V per drive");
         }
     }
 
@@ -62,7 +63,8 @@ int runHwCheck(const Arguments& arguments)
     try {
         daq.configure(kPeriodSeconds);
     } catch (const hardware::RobotIoError& error) {
-        throw CliError(ExitCode::ComputationFailed, std::string("no usable DAQ card: ") + error.what());
+        throw CliError(
+            ExitCode::ComputationFailed, std::string("no usable DAQ card: ") + error.what());
     }
 
     const model::ActuatorVector qStart = daq.read().q;
@@ -86,8 +88,8 @@ int runHwCheck(const Arguments& arguments)
     daq.deactivate();
     if (daq.fault() != hardware::RobotFault::None) {
         throw CliError(ExitCode::ComputationFailed,
-                       "the DAQ device failed at tick " + std::to_string(tick) +
-                           "; the drives were sent 0 V and the brakes stay engaged");
+            "the DAQ device failed at tick " + std::to_string(tick) +
+                "; the drives were sent 0 V and the brakes stay engaged");
     }
 
     json::JsonWriter w;
@@ -118,13 +120,16 @@ int runHwCheck(const Arguments& arguments)
 Command hwCheckCommand()
 {
     return {{"hw check",
-             "open the DAQ cards, read the encoders and command zero force with the brakes engaged (JSON)",
-             {{"config", "FILE", "DAQ wiring, signs and offsets (default " + app::shippedResource(app::kShippedDaqConfiguration).string() + ")"},
-              robotOptionSpec(),
-              {"seconds", "S", "how long to hold the command (default 1)"},
-              {"force", "f13,f23,f33,f42",
-               "sign check: forces (N, at most 1 V per drive) held against the engaged brakes (default 0)"}}},
-            runHwCheck};
+                "open the DAQ cards, read the encoders and command zero force with the brakes "
+                "engaged (JSON)",
+                {{"config", "FILE",
+                     "DAQ wiring, signs and offsets (default " +
+                         app::shippedResource(app::kShippedDaqConfiguration).string() + ")"},
+                    robotOptionSpec(), {"seconds", "S", "how long to hold the command (default 1)"},
+                    {"force", "f13,f23,f33,f42",
+                        "sign check: forces (N, at most 1 V per drive) held against the engaged "
+                        "brakes (default 0)"}}},
+        runHwCheck};
 }
 
 } // namespace genu::cli

@@ -51,9 +51,11 @@ std::vector<std::string> parseNames(const std::string& option, const std::string
     auto finish = [&] {
         const auto first = current.find_first_not_of(" \t");
         const auto last = current.find_last_not_of(" \t");
-        const std::string name = first == std::string::npos ? std::string() : current.substr(first, last - first + 1);
+        const std::string name =
+            first == std::string::npos ? std::string() : current.substr(first, last - first + 1);
         if (name.empty()) {
-            throw badInput("option --" + option + ": name " + std::to_string(names.size() + 1) + " is empty");
+            throw badInput(
+                "option --" + option + ": name " + std::to_string(names.size() + 1) + " is empty");
         }
         if (std::find(names.begin(), names.end(), name) != names.end()) {
             throw badInput("option --" + option + ": the name '" + name + "' appears twice");
@@ -91,8 +93,8 @@ std::vector<int> priorityOrder(const Arguments& args, const std::vector<std::str
     }
     const std::vector<std::string> given = parseNames("priority", *text);
     if (given.size() != names.size()) {
-        throw badInput("option --priority: " + std::to_string(given.size()) + " names for " + std::to_string(names.size()) +
-                       " parameters (every parameter once, or 'robot')");
+        throw badInput("option --priority: " + std::to_string(given.size()) + " names for " +
+            std::to_string(names.size()) + " parameters (every parameter once, or 'robot')");
     }
     std::vector<int> order;
     for (const std::string& name : given) {
@@ -105,7 +107,8 @@ std::vector<int> priorityOrder(const Arguments& args, const std::vector<std::str
     return order;
 }
 
-void writeTerms(json::JsonWriter& w, const identification::BaseParameter& p, const std::vector<std::string>& names)
+void writeTerms(json::JsonWriter& w, const identification::BaseParameter& p,
+    const std::vector<std::string>& names)
 {
     w.key("leading").value(names[static_cast<std::size_t>(p.leading)]);
     w.key("expression").value(identification::formatExpression(p.terms, names));
@@ -128,12 +131,13 @@ struct IdentificationData {
     std::vector<std::string> names;
     std::vector<int> priority;
     std::optional<Eigen::VectorXd> t;
-    std::string source;              // what errors about the data name (a file, or the trajectories)
+    std::string source; // what errors about the data name (a file, or the trajectories)
     std::string rhsSource;
     std::optional<model::RobotDescription> robot;
     std::optional<Eigen::VectorXd> phi; // Phi_G of the description (robot form)
     std::string dataKind;
-    // Robot form with measured data: what the stacking kept, and the friction identified on the twin.
+    // Robot form with measured data: what the stacking kept, and the friction identified on the
+    // twin.
     std::optional<identification::StackedData> stacked;
     std::optional<std::array<identification::FrictionFit, model::kActuatorCount>> friction;
     std::optional<model::RobotDescription> twin;
@@ -141,10 +145,11 @@ struct IdentificationData {
 
 IdentificationData regressorData(const Arguments& args, const std::string& regressorPath)
 {
-    for (const char* robotOnly : {"robot", "trajectories", "noise", "seed", "sample-period", "write-robot", "data", "exact",
-                                   "twin", "repetitions", "downsample", "min-speed"}) {
+    for (const char* robotOnly : {"robot", "trajectories", "noise", "seed", "sample-period",
+             "write-robot", "data", "exact", "twin", "repetitions", "downsample", "min-speed"}) {
         if (args.has(robotOnly)) {
-            throw badInput(std::string("option --") + robotOnly + " is for the robot form, not with --regressor");
+            throw badInput(std::string("option --") + robotOnly +
+                " is for the robot form, not with --regressor");
         }
     }
     IdentificationData data;
@@ -163,8 +168,9 @@ IdentificationData regressorData(const Arguments& args, const std::string& regre
         throw badInput("missing option --names (or a header line in " + regressorPath + ")");
     }
     if (data.names.size() != columns) {
-        throw badInput(regressorPath + ":" + std::to_string(table.lineNumbers.front()) + ": the regressor has " +
-                       std::to_string(columns) + " columns but --names gives " + std::to_string(data.names.size()) + " names");
+        throw badInput(regressorPath + ":" + std::to_string(table.lineNumbers.front()) +
+            ": the regressor has " + std::to_string(columns) + " columns but --names gives " +
+            std::to_string(data.names.size()) + " names");
     }
     data.w.resize(static_cast<Eigen::Index>(table.rows.size()), static_cast<Eigen::Index>(columns));
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -176,8 +182,9 @@ IdentificationData regressorData(const Arguments& args, const std::string& regre
     if (const auto rhsPath = args.value("rhs")) {
         const CsvTable rhs = readCsv(*rhsPath, 1);
         if (rhs.rows.size() != table.rows.size()) {
-            throw badInput(*rhsPath + ": " + std::to_string(rhs.rows.size()) + " rows for a regressor of " +
-                           std::to_string(table.rows.size()) + " rows (" + regressorPath + ")");
+            throw badInput(*rhsPath + ": " + std::to_string(rhs.rows.size()) +
+                " rows for a regressor of " + std::to_string(table.rows.size()) + " rows (" +
+                regressorPath + ")");
         }
         Eigen::VectorXd t(static_cast<Eigen::Index>(rhs.rows.size()));
         for (std::size_t r = 0; r < rhs.rows.size(); ++r) {
@@ -189,8 +196,8 @@ IdentificationData regressorData(const Arguments& args, const std::string& regre
     return data;
 }
 
-// The poses of the nine trajectories, one every samplePeriod: the generated ones, or the lab's files
-// DIR/trrK_cart.txt (x z theta psi per row at 100 Hz).
+// The poses of the nine trajectories, one every samplePeriod: the generated ones, or the lab's
+// files DIR/trrK_cart.txt (x z theta psi per row at 100 Hz).
 std::vector<model::Pose> trajectoryPoses(const std::string& which, double samplePeriod)
 {
     std::vector<model::Pose> poses;
@@ -202,7 +209,8 @@ std::vector<model::Pose> trajectoryPoses(const std::string& which, double sample
         }
         return poses;
     }
-    const auto stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(samplePeriod / 0.01)));
+    const auto stride =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(samplePeriod / 0.01)));
     for (int k = 1; k <= 9; ++k) {
         const std::string path = which + "/trr" + std::to_string(k) + "_cart.txt";
         const CsvTable table = readCsv(path, 4);
@@ -213,7 +221,6 @@ std::vector<model::Pose> trajectoryPoses(const std::string& which, double sample
     }
     return poses;
 }
-
 
 // The nine trajectories as pose sequences at 100 Hz: generated, or the lab's DIR/trrK_cart.txt.
 std::vector<std::vector<model::Pose>> trajectorySet(const std::string& which, int repetitions)
@@ -288,8 +295,9 @@ identification::RecordedRun readRecordedRun(const std::string& path)
     }
     const std::size_t columns = table.rows.front().size();
     if (columns != 9 && columns != 10) {
-        throw badInput(path + ":" + std::to_string(table.lineNumbers.front()) + ": " + std::to_string(columns) +
-                       " columns; a recorded run has 9 (t, q13, q23, q33, q42, tau1..tau4) or 10 (and flags)");
+        throw badInput(path + ":" + std::to_string(table.lineNumbers.front()) + ": " +
+            std::to_string(columns) +
+            " columns; a recorded run has 9 (t, q13, q23, q33, q42, tau1..tau4) or 10 (and flags)");
     }
     identification::RecordedRun run;
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -297,7 +305,8 @@ identification::RecordedRun readRecordedRun(const std::string& path)
         identification::RecordedSample s;
         s.t = row[0];
         if (r > 0 && !(s.t > run.back().t)) {
-            throw badInput(path + ":" + std::to_string(table.lineNumbers[r]) + ":1: time does not increase");
+            throw badInput(
+                path + ":" + std::to_string(table.lineNumbers[r]) + ":1: time does not increase");
         }
         for (int i = 0; i < model::kActuatorCount; ++i) {
             s.q[i] = row[static_cast<std::size_t>(1 + i)];
@@ -305,7 +314,8 @@ identification::RecordedRun readRecordedRun(const std::string& path)
         }
         if (columns == 10) {
             if (row[9] < 0.0 || row[9] != std::floor(row[9])) {
-                throw badInput(path + ":" + std::to_string(table.lineNumbers[r]) + ":10: flags must be a whole number >= 0");
+                throw badInput(path + ":" + std::to_string(table.lineNumbers[r]) +
+                    ":10: flags must be a whole number >= 0");
             }
             s.flags = static_cast<std::uint32_t>(row[9]);
         }
@@ -317,10 +327,11 @@ identification::RecordedRun readRecordedRun(const std::string& path)
 // The twin's runs: the friction protocol, then every trajectory; T and W_G stacked with the
 // friction identified from the protocol.
 void twinData(const Arguments& args, IdentificationData& data, const std::string& which,
-              const identification::StackingOptions& stacking, double noise, std::mt19937_64& rng)
+    const identification::StackingOptions& stacking, double noise, std::mt19937_64& rng)
 {
     const model::RobotDescription& believed = *data.robot;
-    data.twin = args.value("twin") ? loadRobotFile(*args.value("twin")) : hardware::calibratedTwin(believed);
+    data.twin = args.value("twin") ? loadRobotFile(*args.value("twin"))
+                                   : hardware::calibratedTwin(believed);
     const long repetitions = args.integer("repetitions", 1);
     if (repetitions < 1 || repetitions > 10) {
         throw badInput("option --repetitions: must be in 1..10");
@@ -336,11 +347,12 @@ void twinData(const Arguments& args, IdentificationData& data, const std::string
     std::array<model::Friction, model::kActuatorCount> friction = believed.friction;
     try {
         const hardware::FrictionProtocol protocol = hardware::frictionProtocol(believed);
-        identification::RecordedRun run = hardware::runOnTwin(settings, believed, protocol.path, gains);
+        identification::RecordedRun run =
+            hardware::runOnTwin(settings, believed, protocol.path, gains);
         addNoise(run, noise, rng);
-        data.friction = identification::identifyFriction(believed.geometry, model::gravityParameters(believed.bodies), run,
-                                                         protocol.segments, protocol.path.pose.front(),
-                                                         stacking.velocityHalfWindow);
+        data.friction = identification::identifyFriction(believed.geometry,
+            model::gravityParameters(believed.bodies), run, protocol.segments,
+            protocol.path.pose.front(), stacking.velocityHalfWindow);
     } catch (const std::exception& e) {
         throw failed("the friction protocol on the twin", e);
     }
@@ -355,28 +367,33 @@ void twinData(const Arguments& args, IdentificationData& data, const std::string
     model::RobotDescription tracked = believed;
     tracked.friction = friction;
 
-    const std::vector<std::vector<model::Pose>> set = trajectorySet(which, static_cast<int>(repetitions));
+    const std::vector<std::vector<model::Pose>> set =
+        trajectorySet(which, static_cast<int>(repetitions));
     identification::StackedData all;
     all.w.resize(0, model::kGravityParameterCount);
     for (std::size_t k = 0; k < set.size(); ++k) {
-        const std::string name = "TRR" + std::to_string(k + 1) + (which == "default" ? "" : " (" + which + ")");
+        const std::string name =
+            "TRR" + std::to_string(k + 1) + (which == "default" ? "" : " (" + which + ")");
         if (set[k].empty()) {
             throw badInput(name + ": no poses");
         }
         try {
-            const hardware::ReferencePath path = hardware::poseReference(believed.geometry, set[k], 0.01);
+            const hardware::ReferencePath path =
+                hardware::poseReference(believed.geometry, set[k], 0.01);
             identification::RecordedRun run = hardware::runOnTwin(settings, tracked, path, gains);
-            const auto lost = std::find_if(run.begin(), run.end(), [](const identification::RecordedSample& s) {
-                return (s.flags & telemetry::kFlagFault) != 0u;
-            });
+            const auto lost =
+                std::find_if(run.begin(), run.end(), [](const identification::RecordedSample& s) {
+                    return (s.flags & telemetry::kFlagFault) != 0u;
+                });
             if (lost != run.end()) {
                 std::cerr << name << ": the twin lost the path (tracking error above "
                           << 1000.0 * gains.trackingErrorMax << " mm) at t = " << lost->t
                           << " s; the rest of this trajectory is left out\n";
             }
             addNoise(run, noise, rng);
-            append(all, identification::stackGravityData(believed.geometry, believed.limits, run, friction, believed.drives,
-                                                         path.pose.front(), stacking));
+            append(all,
+                identification::stackGravityData(believed.geometry, believed.limits, run, friction,
+                    believed.drives, path.pose.front(), stacking));
         } catch (const std::exception& e) {
             throw failed(name + " on the twin", e);
         }
@@ -386,14 +403,15 @@ void twinData(const Arguments& args, IdentificationData& data, const std::string
     data.stacked = std::move(all);
 }
 
-void recordedData(IdentificationData& data, const std::string& path, const identification::StackingOptions& stacking,
-                  double noise, std::mt19937_64& rng)
+void recordedData(IdentificationData& data, const std::string& path,
+    const identification::StackingOptions& stacking, double noise, std::mt19937_64& rng)
 {
     identification::RecordedRun run = readRecordedRun(path);
     addNoise(run, noise, rng);
     const model::RobotDescription& d = *data.robot;
     try {
-        data.stacked = identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, stacking);
+        data.stacked = identification::stackGravityData(
+            d.geometry, d.limits, run, d.friction, d.drives, d.homePose, stacking);
     } catch (const std::invalid_argument& e) {
         throw badInput(path + ": " + e.what());
     }
@@ -411,13 +429,15 @@ IdentificationData robotData(const Arguments& args)
     const bool exact = args.flag("exact");
     const auto dataPath = args.value("data");
     if (dataPath && (args.has("trajectories") || exact || args.has("twin"))) {
-        throw badInput("option --data: recorded data replace the trajectories, the twin and --exact");
+        throw badInput(
+            "option --data: recorded data replace the trajectories, the twin and --exact");
     }
     if (exact && args.has("twin")) {
         throw badInput("option --exact: the description's own gravity, no twin (--twin)");
     }
     if (!exact && args.has("sample-period")) {
-        throw badInput("option --sample-period: only with --exact (twin and recorded data use every control tick)");
+        throw badInput("option --sample-period: only with --exact (twin and recorded data use "
+                       "every control tick)");
     }
     IdentificationData data;
     data.robot = loadRobotOption(args);
@@ -437,7 +457,8 @@ IdentificationData robotData(const Arguments& args)
     if (dataPath) {
         data.source = *dataPath;
         data.rhsSource = *dataPath;
-        data.dataKind = "recorded run " + *dataPath + noiseText + ", friction of the description subtracted";
+        data.dataKind =
+            "recorded run " + *dataPath + noiseText + ", friction of the description subtracted";
         recordedData(data, *dataPath, stackingOptions(args), noise, rng);
         return data;
     }
@@ -445,8 +466,9 @@ IdentificationData robotData(const Arguments& args)
         data.source = which == "default" ? std::string("the generated trajectories") : which;
         data.rhsSource = data.source;
         data.dataKind = "digital twin: friction protocol and the " +
-                        (which == "default" ? std::string("generated TRR trajectories") : "trajectories of " + which) +
-                        ", measured q (encoders) and commanded tau" + noiseText;
+            (which == "default" ? std::string("generated TRR trajectories")
+                                : "trajectories of " + which) +
+            ", measured q (encoders) and commanded tau" + noiseText;
         twinData(args, data, which, stackingOptions(args), noise, rng);
         return data;
     }
@@ -458,16 +480,20 @@ IdentificationData robotData(const Arguments& args)
     data.source = which == "default" ? std::string("the generated trajectories") : which;
     data.rhsSource = data.source;
     data.dataKind = "model gravity K_G(q) Phi_G of the robot description over the " +
-                    (which == "default" ? std::string("generated TRR trajectories") : "trajectories of " + which) +
-                    noiseText + " (no friction, no dynamics)";
-    data.w.resize(model::kActuatorCount * static_cast<Eigen::Index>(poses.size()), model::kGravityParameterCount);
+        (which == "default" ? std::string("generated TRR trajectories")
+                            : "trajectories of " + which) +
+        noiseText + " (no friction, no dynamics)";
+    data.w.resize(model::kActuatorCount * static_cast<Eigen::Index>(poses.size()),
+        model::kGravityParameterCount);
     for (std::size_t k = 0; k < poses.size(); ++k) {
         const model::GravityRegressor kg = model::gravityRegressor(data.robot->geometry, poses[k]);
         if (!kg.allFinite()) {
-            throw CliError(ExitCode::ComputationFailed, data.source + ": the gravity regressor is not finite at pose " +
-                                                            std::to_string(k + 1) + " (a Type II singularity)");
+            throw CliError(ExitCode::ComputationFailed,
+                data.source + ": the gravity regressor is not finite at pose " +
+                    std::to_string(k + 1) + " (a Type II singularity)");
         }
-        data.w.middleRows(model::kActuatorCount * static_cast<Eigen::Index>(k), model::kActuatorCount) = kg;
+        data.w.middleRows(
+            model::kActuatorCount * static_cast<Eigen::Index>(k), model::kActuatorCount) = kg;
     }
     Eigen::VectorXd t = data.w * *data.phi;
     std::normal_distribution<double> n(0.0, noise);
@@ -478,9 +504,9 @@ IdentificationData robotData(const Arguments& args)
     return data;
 }
 
-void writeParameter(json::JsonWriter& out, const std::string& name, const identification::BaseParameter& p,
-                    const IdentificationData& data, const std::optional<identification::LeastSquaresEstimate>& fit,
-                    Eigen::Index k)
+void writeParameter(json::JsonWriter& out, const std::string& name,
+    const identification::BaseParameter& p, const IdentificationData& data,
+    const std::optional<identification::LeastSquaresEstimate>& fit, Eigen::Index k)
 {
     out.beginObject();
     out.key("name").value(name);
@@ -504,10 +530,10 @@ constexpr double kViscousShare = 0.2;
 
 // The description with the identified relevant set (name = expression, identified values) and
 // friction (with the uncertainty the leg-mass band carries).
-void writeRobot(const std::string& path, model::RobotDescription robot, const BaseParameterSet& base,
-                const identification::RelevantSelection& selection, const identification::LeastSquaresEstimate& fit,
-                const std::vector<std::string>& names,
-                const std::optional<std::array<identification::FrictionFit, model::kActuatorCount>>& friction)
+void writeRobot(const std::string& path, model::RobotDescription robot,
+    const BaseParameterSet& base, const identification::RelevantSelection& selection,
+    const identification::LeastSquaresEstimate& fit, const std::vector<std::string>& names,
+    const std::optional<std::array<identification::FrictionFit, model::kActuatorCount>>& friction)
 {
     if (friction) {
         for (std::size_t i = 0; i < robot.friction.size(); ++i) {
@@ -519,8 +545,10 @@ void writeRobot(const std::string& path, model::RobotDescription robot, const Ba
             // of a newton); on twins whose masses are 20-30 % off the description the fitted
             // viscous term is off by up to a fifth and the Coulomb by a few tenths of a percent
             // (docs/leg-mass.md). The leg-mass band carries what the fit can vouch for, not less.
-            f.coulombUncertainty = std::max(fitted.coulombStandardDeviation, kCoulombShare * std::abs(fitted.coulomb));
-            f.viscousUncertainty = std::max(fitted.viscousStandardDeviation, kViscousShare * std::abs(fitted.viscous));
+            f.coulombUncertainty =
+                std::max(fitted.coulombStandardDeviation, kCoulombShare * std::abs(fitted.coulomb));
+            f.viscousUncertainty =
+                std::max(fitted.viscousStandardDeviation, kViscousShare * std::abs(fitted.viscous));
         }
     }
     robot.relevantParameters.clear();
@@ -549,13 +577,14 @@ int runIdentify(const Arguments& args)
     options.nullColumnTolerance = args.number("null-tolerance", options.nullColumnTolerance);
     options.rankTolerance = args.number("rank-tolerance", options.rankTolerance);
     for (const auto& [name, value] : {std::pair{"null-tolerance", options.nullColumnTolerance},
-                                      std::pair{"rank-tolerance", options.rankTolerance}}) {
+             std::pair{"rank-tolerance", options.rankTolerance}}) {
         if (!(value > 0.0 && value < 1.0)) {
             throw badInput(std::string("option --") + name + ": must be in (0, 1)");
         }
     }
     const auto regressorPath = args.value("regressor");
-    const IdentificationData data = regressorPath ? regressorData(args, *regressorPath) : robotData(args);
+    const IdentificationData data =
+        regressorPath ? regressorData(args, *regressorPath) : robotData(args);
     const Eigen::MatrixXd& w = data.w;
     const std::vector<std::string>& names = data.names;
 
@@ -574,10 +603,12 @@ int runIdentify(const Arguments& args)
     if (data.t) {
         try {
             baseFit = identification::estimateLeastSquares(base.baseRegressor, *data.t);
-            selection = identification::selectRelevantParameters(base.baseRegressor, baseFit->values, thresholdPercent / 100.0);
+            selection = identification::selectRelevantParameters(
+                base.baseRegressor, baseFit->values, thresholdPercent / 100.0);
             Eigen::MatrixXd wRel(w.rows(), static_cast<Eigen::Index>(selection->relevant.size()));
             for (std::size_t k = 0; k < selection->relevant.size(); ++k) {
-                wRel.col(static_cast<Eigen::Index>(k)) = base.baseRegressor.col(selection->relevant[k]);
+                wRel.col(static_cast<Eigen::Index>(k)) =
+                    base.baseRegressor.col(selection->relevant[k]);
             }
             relevantFit = identification::estimateLeastSquares(wRel, *data.t);
         } catch (const std::invalid_argument& e) {
@@ -604,8 +635,9 @@ int runIdentify(const Arguments& args)
     if (data.stacked) {
         out.key("samples").value(static_cast<long long>(data.stacked->samples));
         out.key("samples_used").value(static_cast<long long>(data.stacked->samplesUsed));
-        out.key("samples_near_singularity").value(
-            static_cast<long long>(data.stacked->samplesNearSingularity + data.stacked->samplesWithoutPose));
+        out.key("samples_near_singularity")
+            .value(static_cast<long long>(
+                data.stacked->samplesNearSingularity + data.stacked->samplesWithoutPose));
     }
     if (data.friction) {
         out.key("friction").beginArray();
@@ -635,7 +667,8 @@ int runIdentify(const Arguments& args)
     out.key("rank_tolerance").value(options.rankTolerance);
     out.key("base").beginArray();
     for (std::size_t j = 0; j < base.parameters.size(); ++j) {
-        writeParameter(out, baseName(j), base.parameters[j], data, baseFit, static_cast<Eigen::Index>(j));
+        writeParameter(
+            out, baseName(j), base.parameters[j], data, baseFit, static_cast<Eigen::Index>(j));
     }
     out.endArray();
     if (selection) {
@@ -660,7 +693,8 @@ int runIdentify(const Arguments& args)
         out.key("relevant").beginArray();
         for (std::size_t k = 0; k < selection->relevant.size(); ++k) {
             const auto j = static_cast<std::size_t>(selection->relevant[k]);
-            writeParameter(out, baseName(j), base.parameters[j], data, relevantFit, static_cast<Eigen::Index>(k));
+            writeParameter(out, baseName(j), base.parameters[j], data, relevantFit,
+                static_cast<Eigen::Index>(k));
         }
         out.endArray();
         out.key("relevant_influence_percent").value(100.0 * selection->influence);
@@ -670,18 +704,20 @@ int runIdentify(const Arguments& args)
     }
     out.endObject();
     if (const auto robotPath = args.value("write-robot")) {
-        // The controllers' reduced model takes at most telemetry::kMaxEstimated relevant parameters:
-        // a larger set is cut to its leading ones by contribution and refitted.
+        // The controllers' reduced model takes at most telemetry::kMaxEstimated relevant
+        // parameters: a larger set is cut to its leading ones by contribution and refitted.
         identification::RelevantSelection written = *selection;
         identification::LeastSquaresEstimate writtenFit = *relevantFit;
         if (written.relevant.size() > static_cast<std::size_t>(telemetry::kMaxEstimated)) {
             written.relevant.resize(static_cast<std::size_t>(telemetry::kMaxEstimated));
             Eigen::MatrixXd wCut(w.rows(), telemetry::kMaxEstimated);
             for (std::size_t k = 0; k < written.relevant.size(); ++k) {
-                wCut.col(static_cast<Eigen::Index>(k)) = base.baseRegressor.col(written.relevant[k]);
+                wCut.col(static_cast<Eigen::Index>(k)) =
+                    base.baseRegressor.col(written.relevant[k]);
             }
             writtenFit = identification::estimateLeastSquares(wCut, *data.t);
-            std::cerr << "identify: " << selection->relevant.size() << " relevant parameters; the description gets the leading "
+            std::cerr << "identify: " << selection->relevant.size()
+                      << " relevant parameters; the description gets the leading "
                       << telemetry::kMaxEstimated << " (the controllers' most), refitted\n";
         }
         writeRobot(*robotPath, *data.robot, base, written, writtenFit, names, data.friction);
@@ -694,32 +730,59 @@ int runIdentify(const Arguments& args)
 
 Command identifyCommand()
 {
-    return {{"identify",
-             "offline identification: base and relevant parameters (the robot's, or of any stacked regressor)",
-             {
-                 robotOptionSpec(),
-                 {"trajectories", "DIR|default", "robot form: the nine trajectories run on the twin, generated (default) or the lab's DIR/trrK_cart.txt"},
-                 {"twin", "FILE", "robot form: the twin's own (true) description (default: the description with the calibrated friction of `experiment`)"},
-                 {"repetitions", "N", "robot form: forth-and-back runs of each generated trajectory on the twin (default 1)"},
-                 {"data", "FILE", "robot form: a recorded run instead of the twin: t,q13,q23,q33,q42,tau1,tau2,tau3,tau4[,flags]"},
-                 {"downsample", "N", "twin or recorded data: every N-th sample (default 2)"},
-                 {"min-speed", "M/S", "twin or recorded data: rows of actuators slower than this are left out (default 0.003)"},
-                 {"exact", "", "robot form: the description's own gravity K_G(q) Phi_G at the trajectory poses (exact data, no twin)"},
-                 {"sample-period", "S", "with --exact: one pose every S seconds of the trajectories (default 0.5)"},
-                 {"noise", "SIGMA", "robot form: Gaussian noise on the recorded forces (N, default 0)"},
-                 {"seed", "N", "robot form: seed of the noise (default 1)"},
-                 {"write-robot", "FILE", "robot form: write the description with the identified relevant set (and friction) to FILE"},
-                 {"regressor", "FILE", "stacked regressor W as CSV, one row per equation, one column per parameter"},
-                 {"names", "a,b,...", "the parameter name of each column (default: the file's header line)"},
-                 {"priority", "robot|a,b,...", "order in which columns are offered as leading (default: the order of the names; "
-                                               "robot: algorithms.md's order of the 36 gravitational parameters)"},
-                 {"rhs", "FILE", "right-hand side T (one column, one row per regressor row): base values, relevant set, residual"},
-                 {"threshold", "PERCENT", "cumulative contribution the relevant set must reach (default 95)"},
-                 {"null-tolerance", "X", "a column is null below X times the largest column norm (default 1e-10)"},
-                 {"rank-tolerance", "X", "singular values below X times the largest do not count (default 1e-9)"},
-                 {"json", "", "JSON output (the default and only format)"},
-             }},
-            runIdentify};
+    return {
+        {"identify",
+            "offline identification: base and relevant parameters (the robot's, or of any stacked "
+            "regressor)",
+            {
+                robotOptionSpec(),
+                {"trajectories", "DIR|default",
+                    "robot form: the nine trajectories run on the twin, generated (default) or the "
+                    "lab's DIR/trrK_cart.txt"},
+                {"twin", "FILE",
+                    "robot form: the twin's own (true) description (default: the description with "
+                    "the calibrated friction of `experiment`)"},
+                {"repetitions", "N",
+                    "robot form: forth-and-back runs of each generated trajectory on the twin "
+                    "(default 1)"},
+                {"data", "FILE",
+                    "robot form: a recorded run instead of the twin: "
+                    "t,q13,q23,q33,q42,tau1,tau2,tau3,tau4[,flags]"},
+                {"downsample", "N", "twin or recorded data: every N-th sample (default 2)"},
+                {"min-speed", "M/S",
+                    "twin or recorded data: rows of actuators slower than this are left out "
+                    "(default 0.003)"},
+                {"exact", "",
+                    "robot form: the description's own gravity K_G(q) Phi_G at the trajectory "
+                    "poses (exact data, no twin)"},
+                {"sample-period", "S",
+                    "with --exact: one pose every S seconds of the trajectories (default 0.5)"},
+                {"noise", "SIGMA",
+                    "robot form: Gaussian noise on the recorded forces (N, default 0)"},
+                {"seed", "N", "robot form: seed of the noise (default 1)"},
+                {"write-robot", "FILE",
+                    "robot form: write the description with the identified relevant set (and "
+                    "friction) to FILE"},
+                {"regressor", "FILE",
+                    "stacked regressor W as CSV, one row per equation, one column per parameter"},
+                {"names", "a,b,...",
+                    "the parameter name of each column (default: the file's header line)"},
+                {"priority", "robot|a,b,...",
+                    "order in which columns are offered as leading (default: the order of the "
+                    "names; "
+                    "robot: algorithms.md's order of the 36 gravitational parameters)"},
+                {"rhs", "FILE",
+                    "right-hand side T (one column, one row per regressor row): base values, "
+                    "relevant set, residual"},
+                {"threshold", "PERCENT",
+                    "cumulative contribution the relevant set must reach (default 95)"},
+                {"null-tolerance", "X",
+                    "a column is null below X times the largest column norm (default 1e-10)"},
+                {"rank-tolerance", "X",
+                    "singular values below X times the largest do not count (default 1e-9)"},
+                {"json", "", "JSON output (the default and only format)"},
+            }},
+        runIdentify};
 }
 
 } // namespace genu::cli

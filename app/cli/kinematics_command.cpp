@@ -1,4 +1,5 @@
-// genu-cli kinematics: inverse or forward kinematics of a whole CSV file (design/cli.md, "kinematics").
+// genu-cli kinematics: inverse or forward kinematics of a whole CSV file (design/cli.md,
+// "kinematics").
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/csv_table.hpp"
@@ -19,7 +20,8 @@ namespace genu::cli {
 
 namespace {
 
-constexpr const char* kHeader = "q13,q23,q33,q42,xm,zm,theta,psi,det_jacobian,ots12,ots13,ots14,ots23,ots24,ots34";
+constexpr const char* kHeader =
+    "q13,q23,q33,q42,xm,zm,theta,psi,det_jacobian,ots12,ots13,ots14,ots23,ots24,ots34";
 // Rows named one by one on stderr when forward kinematics fails; the rest are counted.
 constexpr int kNamedFailuresMax = 20;
 
@@ -35,7 +37,8 @@ void appendNumber(std::string& out, double v)
     out += text;
 }
 
-void appendRow(std::string& out, const model::ActuatorVector& q, const model::Pose& x, const model::SingularityIndices* s)
+void appendRow(std::string& out, const model::ActuatorVector& q, const model::Pose& x,
+    const model::SingularityIndices* s)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     double values[15];
@@ -85,7 +88,8 @@ int runKinematics(const Arguments& arguments)
         if (!fk.converged) {
             if (failures < kNamedFailuresMax) {
                 std::cerr << "genu-cli kinematics: " << input << ":" << table.lineNumbers[r]
-                          << ": forward kinematics failed: " << model::statusText(fk.status) << "\n";
+                          << ": forward kinematics failed: " << model::statusText(fk.status)
+                          << "\n";
             }
             ++failures;
             appendRow(out, values, fk.pose, nullptr);
@@ -103,10 +107,11 @@ int runKinematics(const Arguments& arguments)
     }
     if (failures > 0) {
         if (failures > kNamedFailuresMax) {
-            std::cerr << "genu-cli kinematics: ... and " << failures - kNamedFailuresMax << " more rows\n";
+            std::cerr << "genu-cli kinematics: ... and " << failures - kNamedFailuresMax
+                      << " more rows\n";
         }
-        std::cerr << "genu-cli kinematics: forward kinematics failed on " << failures << " of " << table.rows.size()
-                  << " rows (written as NaN)\n";
+        std::cerr << "genu-cli kinematics: forward kinematics failed on " << failures << " of "
+                  << table.rows.size() << " rows (written as NaN)\n";
         return static_cast<int>(ExitCode::ComputationFailed);
     }
     return 0;
@@ -117,12 +122,12 @@ int runKinematics(const Arguments& arguments)
 Command kinematicsCommand()
 {
     return {{"kinematics",
-             "inverse or forward kinematics of a CSV file, with det J and the OTS angles (CSV)",
-             {{"from", "qind|pose", "what the input columns are: q13,q23,q33,q42 (m) or xm,zm,theta,psi (m, rad)"},
-              {"input", "FILE", "CSV, 4 columns, optional header, '#' comments"},
-              {"output", "FILE", "output CSV (default: stdout)"},
-              robotOptionSpec()}},
-            runKinematics};
+                "inverse or forward kinematics of a CSV file, with det J and the OTS angles (CSV)",
+                {{"from", "qind|pose",
+                     "what the input columns are: q13,q23,q33,q42 (m) or xm,zm,theta,psi (m, rad)"},
+                    {"input", "FILE", "CSV, 4 columns, optional header, '#' comments"},
+                    {"output", "FILE", "output CSV (default: stdout)"}, robotOptionSpec()}},
+        runKinematics};
 }
 
 } // namespace genu::cli

@@ -12,7 +12,8 @@ namespace {
 
 void printUsage(std::ostream& out, const std::vector<genu::cli::Command>& commands)
 {
-    out << "usage: genu-cli <command> [options]   (genu-cli <command> --help for its options)\n\ncommands:\n";
+    out << "usage: genu-cli <command> [options]   (genu-cli <command> --help for its "
+           "options)\n\ncommands:\n";
     for (const auto& c : commands) {
         std::string name = "  " + c.spec.name;
         name.resize(24, ' ');
@@ -54,7 +55,8 @@ int main(int argc, char** argv)
         return static_cast<int>(ExitCode::BadInput);
     }
     try {
-        const Arguments parsed(chosen->spec, std::vector<std::string>(args.begin() + static_cast<long>(words), args.end()));
+        const Arguments parsed(chosen->spec,
+            std::vector<std::string>(args.begin() + static_cast<long>(words), args.end()));
         if (parsed.helpRequested()) {
             std::cout << Arguments::helpText(chosen->spec);
             return 0;

@@ -1,4 +1,5 @@
-// genu-cli model: the robot model at one pose or one set of actuator lengths (design/cli.md, "model").
+// genu-cli model: the robot model at one pose or one set of actuator lengths (design/cli.md,
+// "model").
 #include "app/cli/cli_error.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/robot_option.hpp"
@@ -34,7 +35,8 @@ int runModel(const Arguments& arguments)
     const std::optional<std::vector<double>> qind = arguments.numbers("qind", 4);
     const std::optional<std::vector<double>> pose = arguments.numbers("pose", 4);
     if (qind.has_value() == pose.has_value()) {
-        throw badInput(qind ? "give either --qind or --pose, not both" : "missing option --qind or --pose");
+        throw badInput(
+            qind ? "give either --qind or --pose, not both" : "missing option --qind or --pose");
     }
     const model::RobotDescription robot = loadRobotOption(arguments);
     const model::Geometry& g = robot.geometry;
@@ -45,14 +47,16 @@ int runModel(const Arguments& arguments)
         const model::ActuatorVector q(qind->data());
         for (int i = 0; i < 4; ++i) {
             if (!(q[i] > 0.0)) {
-                throw badInput("option --qind: item " + std::to_string(i + 1) + " is a length and must be positive");
+                throw badInput("option --qind: item " + std::to_string(i + 1) +
+                    " is a length and must be positive");
             }
         }
         fk = model::forwardKinematics(g, q, robot.homePose);
         if (!fk->converged) {
-            throw CliError(ExitCode::ComputationFailed, std::string("forward kinematics from the home pose failed: ") +
-                                                            model::statusText(fk->status) + " (residual " +
-                                                            shortNumber(fk->residual) + " m)");
+            throw CliError(ExitCode::ComputationFailed,
+                std::string("forward kinematics from the home pose failed: ") +
+                    model::statusText(fk->status) + " (residual " + shortNumber(fk->residual) +
+                    " m)");
         }
         x = fk->pose;
     } else {
@@ -116,12 +120,12 @@ int runModel(const Arguments& arguments)
 
 Command modelCommand()
 {
-    return {{"model",
-             "the robot model at one pose or one set of actuator lengths (JSON)",
-             {{"qind", "q13,q23,q33,q42", "actuator lengths (m); the pose comes from forward kinematics"},
-              {"pose", "xm,zm,theta,psi", "platform pose (m, m, rad, rad)"},
-              robotOptionSpec()}},
-            runModel};
+    return {
+        {"model", "the robot model at one pose or one set of actuator lengths (JSON)",
+            {{"qind", "q13,q23,q33,q42",
+                 "actuator lengths (m); the pose comes from forward kinematics"},
+                {"pose", "xm,zm,theta,psi", "platform pose (m, m, rad, rad)"}, robotOptionSpec()}},
+        runModel};
 }
 
 } // namespace genu::cli

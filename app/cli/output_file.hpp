@@ -5,8 +5,8 @@
 
 namespace genu::cli {
 
-// Writes to PATH.partial and renames it to PATH on commit(); a command that fails (or throws) before
-// commit() leaves no partial output file behind.
+// Writes to PATH.partial and renames it to PATH on commit(); a command that fails (or throws)
+// before commit() leaves no partial output file behind.
 class OutputFile {
 public:
     explicit OutputFile(std::string path);

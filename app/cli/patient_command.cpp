@@ -28,7 +28,8 @@ int runAdd(const Arguments& args)
             throw badInput("missing option --side (left or right)");
         }
         p.diagnosis = args.valueOr("diagnosis", "");
-        p.diagnosisCategory = args.choice("category", {"acl-deficient", "post-reconstruction", "other"}, "other");
+        p.diagnosisCategory =
+            args.choice("category", {"acl-deficient", "post-reconstruction", "other"}, "other");
         p.bodyMassKg = args.number("mass");
         p.heightM = args.number("height");
         p.tibiaLengthM = args.number("tibia");
@@ -38,7 +39,12 @@ int runAdd(const Arguments& args)
         ClinicLogin login = openClinic(args);
         const std::int64_t id = login.db->patients().add(login.actor, p);
         json::JsonWriter w;
-        w.beginObject().key("id").value(static_cast<long long>(id)).key("mrn").value(p.mrn).endObject();
+        w.beginObject()
+            .key("id")
+            .value(static_cast<long long>(id))
+            .key("mrn")
+            .value(p.mrn)
+            .endObject();
         std::cout << w.str() << "\n";
         return 0;
     });
@@ -58,7 +64,8 @@ int runList(const Arguments& args)
 {
     return withClinicErrors([&] {
         ClinicLogin login = openClinic(args);
-        const auto patients = login.db->patients().search(login.actor, {args.valueOr("search", ""), args.flag("archived")});
+        const auto patients = login.db->patients().search(
+            login.actor, {args.valueOr("search", ""), args.flag("archived")});
         if (args.flag("json")) {
             json::JsonWriter w;
             w.beginArray();
@@ -84,11 +91,13 @@ int runList(const Arguments& args)
             std::cout << w.str() << "\n";
             return 0;
         }
-        std::printf("%-16s %-20s %-20s %-10s %-3s %-5s %s\n", "mrn", "family", "given", "birth", "sex", "side", "mass_kg");
+        std::printf("%-16s %-20s %-20s %-10s %-3s %-5s %s\n", "mrn", "family", "given", "birth",
+            "sex", "side", "mass_kg");
         for (const database::PatientRecord& p : patients) {
-            std::printf("%-16s %-20s %-20s %-10s %-3s %-5s %s%s\n", p.mrn.c_str(), p.familyName.c_str(), p.givenName.c_str(),
-                        p.birthDate.c_str(), p.sex.c_str(), p.affectedSide.c_str(),
-                        p.bodyMassKg ? std::to_string(*p.bodyMassKg).c_str() : "-", p.archived ? "  (archived)" : "");
+            std::printf("%-16s %-20s %-20s %-10s %-3s %-5s %s%s\n", p.mrn.c_str(),
+                p.familyName.c_str(), p.givenName.c_str(), p.birthDate.c_str(), p.sex.c_str(),
+                p.affectedSide.c_str(), p.bodyMassKg ? std::to_string(*p.bodyMassKg).c_str() : "-",
+                p.archived ? "  (archived)" : "");
         }
         return 0;
     });
@@ -98,31 +107,27 @@ int runList(const Arguments& args)
 
 Command patientAddCommand()
 {
-    return {{"patient add", "add a patient (therapist)",
-             clinicOptions({{"mrn", "MRN", "medical record number (unique)"},
-                            {"given", "NAME", "given name"},
-                            {"family", "NAME", "family name"},
-                            {"birth", "YYYY-MM-DD", "birth date"},
-                            {"sex", "f|m|x", "sex"},
-                            {"side", "left|right", "affected side"},
-                            {"mass", "KG", "body mass, 20-250 kg"},
-                            {"height", "M", "height (m)"},
-                            {"tibia", "M", "tibia length (m)"},
-                            {"foot", "M", "foot length (m)"},
-                            {"diagnosis", "TEXT", "diagnosis (free text)"},
-                            {"category", "CATEGORY", "acl-deficient, post-reconstruction or other (default)"},
-                            {"notes", "TEXT", "notes"},
-                            {"consent", "", "the patient consented to data use"}})},
-            runAdd};
+    return {
+        {"patient add", "add a patient (therapist)",
+            clinicOptions({{"mrn", "MRN", "medical record number (unique)"},
+                {"given", "NAME", "given name"}, {"family", "NAME", "family name"},
+                {"birth", "YYYY-MM-DD", "birth date"}, {"sex", "f|m|x", "sex"},
+                {"side", "left|right", "affected side"}, {"mass", "KG", "body mass, 20-250 kg"},
+                {"height", "M", "height (m)"}, {"tibia", "M", "tibia length (m)"},
+                {"foot", "M", "foot length (m)"}, {"diagnosis", "TEXT", "diagnosis (free text)"},
+                {"category", "CATEGORY", "acl-deficient, post-reconstruction or other (default)"},
+                {"notes", "TEXT", "notes"}, {"consent", "", "the patient consented to data use"}})},
+        runAdd};
 }
 
 Command patientListCommand()
 {
     return {{"patient list", "list patients (researchers see pseudonyms)",
-             clinicOptions({{"search", "TEXT", "only patients whose record number or names contain TEXT"},
-                            {"archived", "", "include archived patients"},
-                            {"json", "", "JSON: [{mrn, given, family, birth, side, ...}]"}})},
-            runList};
+                clinicOptions(
+                    {{"search", "TEXT", "only patients whose record number or names contain TEXT"},
+                        {"archived", "", "include archived patients"},
+                        {"json", "", "JSON: [{mrn, given, family, birth, side, ...}]"}})},
+        runList};
 }
 
 } // namespace genu::cli

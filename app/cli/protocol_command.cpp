@@ -27,7 +27,8 @@ int runList(const Arguments& args)
                 w.key("exercise").value(p.exercise);
                 w.key("mode").value(p.mode);
                 w.key("estimator").value(p.estimator);
-                w.key("origin").value(p.origin == database::ProtocolOrigin::Template ? "template" : "clinic");
+                w.key("origin").value(
+                    p.origin == database::ProtocolOrigin::Template ? "template" : "clinic");
                 w.key("id").value(static_cast<long long>(p.id));
                 w.key("parameters");
                 database::writeJsonText(w, p.parameters);
@@ -37,10 +38,12 @@ int runList(const Arguments& args)
             std::cout << w.str() << "\n";
             return 0;
         }
-        std::printf("%-40s %-7s %-28s %-8s %-9s %s\n", "name", "version", "exercise", "mode", "estimator", "origin");
+        std::printf("%-40s %-7s %-28s %-8s %-9s %s\n", "name", "version", "exercise", "mode",
+            "estimator", "origin");
         for (const database::ProtocolVersion& p : protocols) {
-            std::printf("%-40s %-7d %-28s %-8s %-9s %s\n", p.name.c_str(), p.version, p.exercise.c_str(), p.mode.c_str(),
-                        p.estimator.c_str(), p.origin == database::ProtocolOrigin::Template ? "template" : "clinic");
+            std::printf("%-40s %-7d %-28s %-8s %-9s %s\n", p.name.c_str(), p.version,
+                p.exercise.c_str(), p.mode.c_str(), p.estimator.c_str(),
+                p.origin == database::ProtocolOrigin::Template ? "template" : "clinic");
         }
         return 0;
     });
@@ -50,9 +53,11 @@ int runList(const Arguments& args)
 
 Command protocolListCommand()
 {
-    return {{"protocol list", "list exercise protocols, newest version of each",
-             clinicOptions({{"json", "", "JSON: [{name, version, exercise, mode, estimator, origin, id, parameters}]"}})},
-            runList};
+    return {
+        {"protocol list", "list exercise protocols, newest version of each",
+            clinicOptions({{"json", "",
+                "JSON: [{name, version, exercise, mode, estimator, origin, id, parameters}]"}})},
+        runList};
 }
 
 } // namespace genu::cli

@@ -11,7 +11,8 @@ namespace genu::cli {
 
 OptionSpec robotOptionSpec()
 {
-    return {"robot", "FILE", "robot description (JSON, format genu-robot-description); default: the built-in CF1"};
+    return {"robot", "FILE",
+        "robot description (JSON, format genu-robot-description); default: the built-in CF1"};
 }
 
 model::RobotDescription loadRobotFile(const std::string& path)
@@ -37,8 +38,10 @@ model::RobotDescription loadRobotFile(const std::string& path)
         return model::parseRobotDescription(text);
     } catch (const model::DescriptionError& e) {
         if (e.line() > 0) {
-            const std::string where = e.keyPath().empty() ? std::string() : " (at " + e.keyPath() + ")";
-            throw badInput(path + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.problem() + where);
+            const std::string where =
+                e.keyPath().empty() ? std::string() : " (at " + e.keyPath() + ")";
+            throw badInput(path + ":" + std::to_string(e.line()) + ":" +
+                std::to_string(e.column()) + ": " + e.problem() + where);
         }
         throw badInput(path + ": " + e.what());
     }

@@ -82,12 +82,13 @@ int runList(const Arguments& args)
             std::cout << w.str() << "\n";
             return 0;
         }
-        std::printf("%-6s %-16s %-36s %-11s %-24s %8s %s\n", "id", "patient", "protocol", "status", "started_at", "samples",
-                    "leg_mass_kg");
+        std::printf("%-6s %-16s %-36s %-11s %-24s %8s %s\n", "id", "patient", "protocol", "status",
+            "started_at", "samples", "leg_mass_kg");
         for (const database::SessionRecord& s : sessions) {
-            std::printf("%-6lld %-16s %-36s %-11s %-24s %8lld %s\n", static_cast<long long>(s.id), s.patient.c_str(),
-                        s.protocol.c_str(), database::statusName(s.status).c_str(), s.startedAt.c_str(),
-                        static_cast<long long>(s.samples), s.legMassKg ? std::to_string(*s.legMassKg).c_str() : "-");
+            std::printf("%-6lld %-16s %-36s %-11s %-24s %8lld %s\n", static_cast<long long>(s.id),
+                s.patient.c_str(), s.protocol.c_str(), database::statusName(s.status).c_str(),
+                s.startedAt.c_str(), static_cast<long long>(s.samples),
+                s.legMassKg ? std::to_string(*s.legMassKg).c_str() : "-");
         }
         return 0;
     });
@@ -116,8 +117,18 @@ int runShow(const Arguments& args)
         database::writeJsonText(w, s.summary);
         w.key("events").beginArray();
         for (const database::SessionEvent& e : events) {
-            w.beginObject().key("t").value(e.t).key("kind").value(e.kind).key("priority").value(e.priority).key("text").value(e.text)
-                .key("user").value(e.user).endObject();
+            w.beginObject()
+                .key("t")
+                .value(e.t)
+                .key("kind")
+                .value(e.kind)
+                .key("priority")
+                .value(e.priority)
+                .key("text")
+                .value(e.text)
+                .key("user")
+                .value(e.user)
+                .endObject();
         }
         w.endArray();
         w.endObject();
@@ -125,22 +136,26 @@ int runShow(const Arguments& args)
             std::cout << w.str() << "\n";
             return 0;
         }
-        std::printf("session %lld: %s, patient %s, protocol %s v%d, %s\n", static_cast<long long>(s.id),
-                    database::statusName(s.status).c_str(), s.patient.c_str(), s.protocol.c_str(), s.protocolVersion, s.side.c_str());
-        std::printf("  started %s, ended %s, %lld samples at %g Hz, estimator %s, therapist %s\n", s.startedAt.c_str(),
-                    s.endedAt.empty() ? "-" : s.endedAt.c_str(), static_cast<long long>(s.samples), s.rateHz, s.estimator.c_str(),
-                    s.therapist.c_str());
+        std::printf("session %lld: %s, patient %s, protocol %s v%d, %s\n",
+            static_cast<long long>(s.id), database::statusName(s.status).c_str(), s.patient.c_str(),
+            s.protocol.c_str(), s.protocolVersion, s.side.c_str());
+        std::printf("  started %s, ended %s, %lld samples at %g Hz, estimator %s, therapist %s\n",
+            s.startedAt.c_str(), s.endedAt.empty() ? "-" : s.endedAt.c_str(),
+            static_cast<long long>(s.samples), s.rateHz, s.estimator.c_str(), s.therapist.c_str());
         std::printf("  summary: %s\n", s.summary.empty() ? "-" : s.summary.c_str());
         for (const database::SessionEvent& e : events) {
-            std::printf("  %10.3f s  %-10s %-6s %s\n", e.t, e.kind.c_str(), e.priority.c_str(), e.text.c_str());
+            std::printf("  %10.3f s  %-10s %-6s %s\n", e.t, e.kind.c_str(), e.priority.c_str(),
+                e.text.c_str());
         }
         return 0;
     });
 }
 
 #ifdef GENU_CLI_HAS_REPORTS
-// The report needs fonts, hence a QGuiApplication: the offscreen platform unless the caller chose one.
-int exportPdf(ClinicLogin& login, std::int64_t id, const database::TimeWindow& window, const std::string& output)
+// The report needs fonts, hence a QGuiApplication: the offscreen platform unless the caller chose
+// one.
+int exportPdf(ClinicLogin& login, std::int64_t id, const database::TimeWindow& window,
+    const std::string& output)
 {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -153,15 +168,18 @@ int exportPdf(ClinicLogin& login, std::int64_t id, const database::TimeWindow& w
     login.db->sessions().get(login.actor, id);
     gui::SignedInActor actor;
     actor.signIn(login.actor);
-    const QSettings settings(QString::fromLatin1(app::kOrganizationName), QString::fromLatin1(app::kApplicationName));
-    gui::DatabaseSessionHistory history(*login.db, actor, settings.value(QString::fromLatin1(ui::kClinicNameSetting)).toString());
+    const QSettings settings(
+        QString::fromLatin1(app::kOrganizationName), QString::fromLatin1(app::kApplicationName));
+    gui::DatabaseSessionHistory history(
+        *login.db, actor, settings.value(QString::fromLatin1(ui::kClinicNameSetting)).toString());
     std::size_t pages = 0;
     try {
         pages = history.exportSession(id, ui::ExportFormat::Pdf, window, output);
     } catch (const ui::ServiceError& e) {
         throw badInput(e.what());
     }
-    std::cerr << "genu-cli session export: report of session " << id << " (" << pages << " pages) written to " << output << "\n";
+    std::cerr << "genu-cli session export: report of session " << id << " (" << pages
+              << " pages) written to " << output << "\n";
     return 0;
 }
 #endif
@@ -184,14 +202,17 @@ int runExport(const Arguments& args)
 #ifdef GENU_CLI_HAS_REPORTS
             return exportPdf(login, id, window, output);
 #else
-            throw badInput("--format pdf: this genu-cli was built without the GUI libraries that render reports");
+            throw badInput("--format pdf: this genu-cli was built without the GUI libraries that "
+                           "render reports");
 #endif
         }
         OutputFile file(output);
-        const std::size_t rows = login.db->sessions().exportSession(
-            login.actor, id, format == "csv" ? database::ExportFormat::Csv : database::ExportFormat::Json, window, file.stream());
+        const std::size_t rows = login.db->sessions().exportSession(login.actor, id,
+            format == "csv" ? database::ExportFormat::Csv : database::ExportFormat::Json, window,
+            file.stream());
         file.commit();
-        std::cerr << "genu-cli session export: " << rows << " samples of session " << id << " written to " << output << "\n";
+        std::cerr << "genu-cli session export: " << rows << " samples of session " << id
+                  << " written to " << output << "\n";
         return 0;
     });
 }
@@ -201,28 +222,32 @@ int runExport(const Arguments& args)
 Command sessionListCommand()
 {
     return {{"session list", "list sessions, newest first",
-             clinicOptions({{"patient", "MRN", "only this patient's sessions (therapist)"},
-                            {"json", "", "JSON: [{id, patient, protocol, status, started_at, ended_at, samples, estimator, leg_mass_kg}]"}})},
-            runList};
+                clinicOptions({{"patient", "MRN", "only this patient's sessions (therapist)"},
+                    {"json", "",
+                        "JSON: [{id, patient, protocol, status, started_at, ended_at, samples, "
+                        "estimator, leg_mass_kg}]"}})},
+        runList};
 }
 
 Command sessionShowCommand()
 {
     return {{"session show", "one session: what it ran with, its summary metrics and events",
-             clinicOptions({{"id", "N", "the session"}, {"json", "", "JSON output"}})},
-            runShow};
+                clinicOptions({{"id", "N", "the session"}, {"json", "", "JSON output"}})},
+        runShow};
 }
 
 Command sessionExportCommand()
 {
-    return {{"session export", "export a session's signals (one row per tick) and events, or its PDF report",
-             clinicOptions({{"id", "N", "the session"},
-                            {"format", "csv|json|pdf", "CSV: header + one row per tick; JSON: session, events, columns, samples; "
-                                                       "PDF: the A4 session report"},
-                            {"output", "FILE", "the output file (not left behind on failure)"},
-                            {"from", "S", "start of the time window (s)"},
-                            {"to", "S", "end of the time window (s)"}})},
-            runExport};
+    return {{"session export",
+                "export a session's signals (one row per tick) and events, or its PDF report",
+                clinicOptions({{"id", "N", "the session"},
+                    {"format", "csv|json|pdf",
+                        "CSV: header + one row per tick; JSON: session, events, columns, samples; "
+                        "PDF: the A4 session report"},
+                    {"output", "FILE", "the output file (not left behind on failure)"},
+                    {"from", "S", "start of the time window (s)"},
+                    {"to", "S", "end of the time window (s)"}})},
+        runExport};
 }
 
 } // namespace genu::cli

@@ -18,17 +18,22 @@ namespace {
 
 std::atomic<bool> interrupted{false};
 
-extern "C" void onInterrupt(int)
-{
-    interrupted.store(true);
-}
+extern "C" void onInterrupt(int) { interrupted.store(true); }
 
 std::string optionOf(const std::string& field)
 {
     static const std::map<std::string, std::string> kOptions{
-        {"patient", "--patient"}, {"protocol", "--protocol"}, {"estimator", "--estimator"}, {"duration", "--duration"},
-        {"rate", "--rate"},       {"side", "--side"},         {"validation", "--protocol"}, {"leg_mass", "--leg-mass"},
-        {"robot", "--backend"},   {"leg_com", "--leg-com"}, {"fault", "--fault"},
+        {"patient", "--patient"},
+        {"protocol", "--protocol"},
+        {"estimator", "--estimator"},
+        {"duration", "--duration"},
+        {"rate", "--rate"},
+        {"side", "--side"},
+        {"validation", "--protocol"},
+        {"leg_mass", "--leg-mass"},
+        {"robot", "--backend"},
+        {"leg_com", "--leg-com"},
+        {"fault", "--fault"},
     };
     const auto it = kOptions.find(field);
     return it != kOptions.end() ? it->second : "--protocol";
@@ -46,7 +51,8 @@ int runSession(const Arguments& args)
     session::SessionRequest request;
     request.patientMrn = args.required("patient");
     request.protocolName = args.required("protocol");
-    request.estimator = args.has("estimator") ? args.choice("estimator", {"wls", "rls", "auto"}, "auto") : "";
+    request.estimator =
+        args.has("estimator") ? args.choice("estimator", {"wls", "rls", "auto"}, "auto") : "";
     request.side = args.valueOr("side", "");
     request.rateHz = args.number("rate", 100.0);
     request.durationS = args.number("duration");
@@ -57,7 +63,8 @@ int runSession(const Arguments& args)
     request.legMassKg = args.number("leg-mass");
     request.faults = faultOptions(args);
     if (!request.faults.empty() && !args.flag("fast")) {
-        throw badInput("--fault: only with --fast (the virtual clock): a fault on the real clock is the robot's own");
+        throw badInput("--fault: only with --fast (the virtual clock): a fault on the real clock "
+                       "is the robot's own");
     }
     if (args.has("robot")) {
         request.believedRobot = loadRobotOption(args);
@@ -72,7 +79,8 @@ int runSession(const Arguments& args)
         request.legCentreOfMass = Eigen::Vector3d((*com)[0], (*com)[1], (*com)[2]);
     }
     if (backend == "daq") {
-        request.daqConfiguration = args.valueOr("daq-config", app::shippedResource(app::kShippedDaqConfiguration).string());
+        request.daqConfiguration = args.valueOr(
+            "daq-config", app::shippedResource(app::kShippedDaqConfiguration).string());
     }
     return withClinicErrors([&] {
         ClinicLogin login = openClinic(args);
@@ -98,23 +106,36 @@ int runSession(const Arguments& args)
 
 Command sessionRunCommand()
 {
-    return {{"session run", "one therapy session on the digital twin or the robot, recorded as the GUI records it; prints the summary",
-             clinicOptions({{"patient", "MRN", "the patient's record number"},
-                            {"protocol", "NAME", "the protocol (its newest version)"},
-                            {"backend", "sim|daq", "the robot: sim, the digital twin (default); daq, the real robot"},
-                            {"daq-config", "FILE", "with --backend daq: the DAQ channel map (default: the shipped one)"},
-                            {"estimator", "wls|rls|auto", "override the protocol's estimator (auto: WLS passive, RLS active)"},
-                            {"side", "left|right", "the treated side (default: the patient's affected side)"},
-                            {"rate", "HZ", "control rate, 100..1000 Hz (default 100)"},
-                            {"duration", "S", "stop (controlled) after S seconds of session time"},
-                            {"leg-mass", "KG", "the twin's leg (the truth; default: expected from the body mass)"},
-                            {"robot", "FILE", "the controller's robot description (default: the built-in CF1 with the twin's calibrated friction)"},
-                            {"twin", "FILE", "the twin's own (true) robot description, for a model mismatch (default: --robot's)"},
-                            faultOptionSpec(),
-                            {"leg-com", "X,Y,Z", "the twin's leg's centre of mass, m in the platform frame (default 0.12,0,0.10)"},
-                            {"realtime", "", "pace the worker by the clock (default)"},
-                            {"fast", "", "the virtual clock: as fast as the machine allows"}})},
-            runSession};
+    return {
+        {"session run",
+            "one therapy session on the digital twin or the robot, recorded as the GUI records it; "
+            "prints the summary",
+            clinicOptions({{"patient", "MRN", "the patient's record number"},
+                {"protocol", "NAME", "the protocol (its newest version)"},
+                {"backend", "sim|daq",
+                    "the robot: sim, the digital twin (default); daq, the real robot"},
+                {"daq-config", "FILE",
+                    "with --backend daq: the DAQ channel map (default: the shipped one)"},
+                {"estimator", "wls|rls|auto",
+                    "override the protocol's estimator (auto: WLS passive, RLS active)"},
+                {"side", "left|right", "the treated side (default: the patient's affected side)"},
+                {"rate", "HZ", "control rate, 100..1000 Hz (default 100)"},
+                {"duration", "S", "stop (controlled) after S seconds of session time"},
+                {"leg-mass", "KG",
+                    "the twin's leg (the truth; default: expected from the body mass)"},
+                {"robot", "FILE",
+                    "the controller's robot description (default: the built-in CF1 with the twin's "
+                    "calibrated friction)"},
+                {"twin", "FILE",
+                    "the twin's own (true) robot description, for a model mismatch (default: "
+                    "--robot's)"},
+                faultOptionSpec(),
+                {"leg-com", "X,Y,Z",
+                    "the twin's leg's centre of mass, m in the platform frame (default "
+                    "0.12,0,0.10)"},
+                {"realtime", "", "pace the worker by the clock (default)"},
+                {"fast", "", "the virtual clock: as fast as the machine allows"}})},
+        runSession};
 }
 
 } // namespace genu::cli

@@ -7,7 +7,8 @@ namespace genu::app {
 
 std::string defaultDatabaseUrl(const QSettings& settings, const DataLocations& locations)
 {
-    const std::string configured = settings.value(QString::fromUtf8(kDatabaseUrlKey)).toString().trimmed().toStdString();
+    const std::string configured =
+        settings.value(QString::fromUtf8(kDatabaseUrlKey)).toString().trimmed().toStdString();
     if (!configured.empty()) {
         return configured;
     }
@@ -16,7 +17,8 @@ std::string defaultDatabaseUrl(const QSettings& settings, const DataLocations& l
 
 std::string defaultDatabaseUrl()
 {
-    const QSettings settings(QString::fromUtf8(kOrganizationName), QString::fromUtf8(kApplicationName));
+    const QSettings settings(
+        QString::fromUtf8(kOrganizationName), QString::fromUtf8(kApplicationName));
     return defaultDatabaseUrl(settings, dataLocations());
 }
 

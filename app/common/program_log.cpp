@@ -13,7 +13,8 @@ namespace genu::app {
 
 namespace {
 
-std::filesystem::path install(const std::string& program, const std::optional<DataLocations>& locations)
+std::filesystem::path install(
+    const std::string& program, const std::optional<DataLocations>& locations)
 {
     std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
     std::filesystem::path file;
@@ -21,7 +22,8 @@ std::filesystem::path install(const std::string& program, const std::optional<Da
         try {
             createPrivateDirectory(locations->logDirectory());
             const std::filesystem::path path = locations->logDirectory() / (program + ".log");
-            sinks.push_back(std::make_shared<spdlog::sinks::rotating_file_sink_mt>(path.string(), kLogFileBytes, kLogFiles));
+            sinks.push_back(std::make_shared<spdlog::sinks::rotating_file_sink_mt>(
+                path.string(), kLogFileBytes, kLogFiles));
             file = path;
         } catch (const std::exception&) {
             file.clear();

@@ -21,7 +21,8 @@ ui::SignedInUser userOf(const database::Actor& actor)
 // already locked, and the lockout length when this attempt locked it.
 std::string lockedUntil(const std::string& message)
 {
-    static const QRegularExpression iso(QStringLiteral("\\d{4}-\\d{2}-\\d{2}T\\d{2}:\\d{2}:\\d{2}(\\.\\d+)?Z"));
+    static const QRegularExpression iso(
+        QStringLiteral("\\d{4}-\\d{2}-\\d{2}T\\d{2}:\\d{2}:\\d{2}(\\.\\d+)?Z"));
     const QRegularExpressionMatch match = iso.match(QString::fromStdString(message));
     if (match.hasMatch()) {
         return match.captured(0).toStdString();
@@ -35,7 +36,8 @@ std::string lockedUntil(const std::string& message)
 QByteArray csvField(const std::string& text)
 {
     QByteArray field = QByteArray::fromStdString(text);
-    if (field.contains(',') || field.contains('"') || field.contains('\n') || field.contains('\r')) {
+    if (field.contains(',') || field.contains('"') || field.contains('\n') ||
+        field.contains('\r')) {
         field.replace("\"", "\"\"");
         field = '"' + field + '"';
     }
@@ -44,7 +46,8 @@ QByteArray csvField(const std::string& text)
 
 } // namespace
 
-ClinicConnection::ClinicConnection(database::ConnectionSettings settings, database::DatabaseOptions options)
+ClinicConnection::ClinicConnection(
+    database::ConnectionSettings settings, database::DatabaseOptions options)
     : settings_(std::move(settings)), options_(options)
 {
 }
@@ -62,7 +65,8 @@ bool ClinicConnection::open()
     try {
         owned_ = std::make_unique<database::ClinicDatabase>(settings_, options_);
     } catch (const database::DatabaseError& error) {
-        if (error.kind() == database::ErrorKind::Missing || error.kind() == database::ErrorKind::NotInitialised) {
+        if (error.kind() == database::ErrorKind::Missing ||
+            error.kind() == database::ErrorKind::NotInitialised) {
             return false;
         }
         throw;
@@ -100,16 +104,19 @@ bool AccountServiceAdapter::needsFirstAdministrator()
     });
 }
 
-ui::SignedInUser AccountServiceAdapter::createFirstAdministrator(const std::string& name, const std::string& password)
+ui::SignedInUser AccountServiceAdapter::createFirstAdministrator(
+    const std::string& name, const std::string& password)
 {
     return serviceCall("creating the administrator", [&] {
         if (!connection_.open()) {
             connection_.initialise(name, password);
-            const database::Actor actor = connection_.database().users().authenticate(name, password);
+            const database::Actor actor =
+                connection_.database().users().authenticate(name, password);
             actor_.signIn(actor);
             return userOf(actor);
         }
-        const database::Actor actor = connection_.database().users().createFirstAdministrator(name, password);
+        const database::Actor actor =
+            connection_.database().users().createFirstAdministrator(name, password);
         actor_.signIn(actor);
         return userOf(actor);
     });
@@ -123,11 +130,15 @@ ui::SignedInUser AccountServiceAdapter::signIn(const std::string& name, const st
         return userOf(actor);
     } catch (const database::DatabaseError& error) {
         if (error.kind() == database::ErrorKind::AccountLocked) {
-            throw ui::SignInError(ui::SignInRefusal::Locked, error.what(), lockedUntil(error.what()));
+            throw ui::SignInError(
+                ui::SignInRefusal::Locked, error.what(), lockedUntil(error.what()));
         }
         if (error.kind() == database::ErrorKind::AuthenticationFailed) {
-            const bool deactivated = std::string(error.what()).find("deactivated") != std::string::npos;
-            throw ui::SignInError(deactivated ? ui::SignInRefusal::Deactivated : ui::SignInRefusal::WrongCredentials, error.what());
+            const bool deactivated =
+                std::string(error.what()).find("deactivated") != std::string::npos;
+            throw ui::SignInError(
+                deactivated ? ui::SignInRefusal::Deactivated : ui::SignInRefusal::WrongCredentials,
+                error.what());
         }
         throw ui::ServiceError(error.field(), error.what());
     } catch (const ui::ServiceError&) {
@@ -137,10 +148,7 @@ ui::SignedInUser AccountServiceAdapter::signIn(const std::string& name, const st
     }
 }
 
-void AccountServiceAdapter::signOut()
-{
-    actor_.signOut();
-}
+void AccountServiceAdapter::signOut() { actor_.signOut(); }
 
 std::optional<ui::SignedInUser> AccountServiceAdapter::currentUser() const
 {
@@ -157,36 +165,44 @@ void AccountServiceAdapter::checkPasswordStrength(const std::string& password)
 
 std::vector<clinical::UserRecord> AccountServiceAdapter::users()
 {
-    return serviceCall("listing the users", [&] { return connection_.database().users().list(actor_.actor()); });
+    return serviceCall(
+        "listing the users", [&] { return connection_.database().users().list(actor_.actor()); });
 }
 
-void AccountServiceAdapter::createUser(const std::string& name, clinical::Role role, const std::string& password)
+void AccountServiceAdapter::createUser(
+    const std::string& name, clinical::Role role, const std::string& password)
 {
-    serviceCall("creating a user", [&] { connection_.database().users().createUser(actor_.actor(), name, role, password); });
+    serviceCall("creating a user",
+        [&] { connection_.database().users().createUser(actor_.actor(), name, role, password); });
 }
 
 void AccountServiceAdapter::setActive(const std::string& name, bool active)
 {
     serviceCall(active ? "activating a user" : "deactivating a user",
-                [&] { connection_.database().users().setActive(actor_.actor(), name, active); });
+        [&] { connection_.database().users().setActive(actor_.actor(), name, active); });
 }
 
 void AccountServiceAdapter::unlock(const std::string& name)
 {
-    serviceCall("unlocking a user", [&] { connection_.database().users().unlock(actor_.actor(), name); });
+    serviceCall(
+        "unlocking a user", [&] { connection_.database().users().unlock(actor_.actor(), name); });
 }
 
 void AccountServiceAdapter::resetPassword(const std::string& name, const std::string& newPassword)
 {
-    serviceCall("setting a password", [&] { connection_.database().users().changePassword(actor_.actor(), name, newPassword); });
+    serviceCall("setting a password",
+        [&] { connection_.database().users().changePassword(actor_.actor(), name, newPassword); });
 }
 
-std::vector<ui::AuditRecord> AccountServiceAdapter::auditTrail(std::int64_t from, std::int64_t limit)
+std::vector<ui::AuditRecord> AccountServiceAdapter::auditTrail(
+    std::int64_t from, std::int64_t limit)
 {
     return serviceCall("reading the audit trail", [&] {
         std::vector<ui::AuditRecord> records;
-        for (const database::AuditEntry& e : connection_.database().audit().entries(actor_.actor(), from, limit)) {
-            records.push_back({e.seq, e.at, e.userName, e.action, e.objectType, e.objectId, e.detail, e.hash});
+        for (const database::AuditEntry& e :
+            connection_.database().audit().entries(actor_.actor(), from, limit)) {
+            records.push_back(
+                {e.seq, e.at, e.userName, e.action, e.objectType, e.objectId, e.detail, e.hash});
         }
         return records;
     });
@@ -200,28 +216,33 @@ ui::AuditCheck AccountServiceAdapter::verifyAuditTrail()
     });
 }
 
-std::size_t AccountServiceAdapter::exportAuditTrail(const std::vector<ui::AuditRecord>& entries, const std::string& path)
+std::size_t AccountServiceAdapter::exportAuditTrail(
+    const std::vector<ui::AuditRecord>& entries, const std::string& path)
 {
     return serviceCall("exporting the audit trail", [&] {
         const database::Actor& actor = actor_.actor();
-        database::requirePermission(actor, database::Permission::ViewAudit, "export the audit trail");
+        database::requirePermission(
+            actor, database::Permission::ViewAudit, "export the audit trail");
         database::ClinicDatabase& db = connection_.database();
         // The export is recorded in the same transaction, committed only once the file is complete.
         database::Transaction tx(db.connection(), database::TransactionKind::Write);
         db.audit().append(database::AuditSubject::of(actor), "export", "audit", "",
-                          std::to_string(entries.size()) + " entries to " + path);
+            std::to_string(entries.size()) + " entries to " + path);
         QSaveFile file(QString::fromStdString(path));
         if (!file.open(QIODevice::WriteOnly)) {
-            throw ui::ServiceError("path", "cannot write " + path + ": " + file.errorString().toStdString());
+            throw ui::ServiceError(
+                "path", "cannot write " + path + ": " + file.errorString().toStdString());
         }
         file.write("seq,at,user,action,object_type,object_id,detail,hash\n");
         for (const ui::AuditRecord& e : entries) {
-            file.write(QByteArray::number(static_cast<qlonglong>(e.seq)) + ',' + csvField(e.at) + ',' + csvField(e.userName) + ',' +
-                       csvField(e.action) + ',' + csvField(e.objectType) + ',' + csvField(e.objectId) + ',' + csvField(e.detail) +
-                       ',' + csvField(e.hash) + '\n');
+            file.write(QByteArray::number(static_cast<qlonglong>(e.seq)) + ',' + csvField(e.at) +
+                ',' + csvField(e.userName) + ',' + csvField(e.action) + ',' +
+                csvField(e.objectType) + ',' + csvField(e.objectId) + ',' + csvField(e.detail) +
+                ',' + csvField(e.hash) + '\n');
         }
         if (!file.commit()) {
-            throw ui::ServiceError("path", "cannot write " + path + ": " + file.errorString().toStdString());
+            throw ui::ServiceError(
+                "path", "cannot write " + path + ": " + file.errorString().toStdString());
         }
         tx.commit();
         return entries.size();

@@ -18,7 +18,8 @@ public:
     explicit ClinicConnection(database::ClinicDatabase& database);
 
     // Opens the database when it exists with the current schema. Returns false when it is missing
-    // or has no schema (first run); throws DatabaseError for anything else (damaged, locked, outdated).
+    // or has no schema (first run); throws DatabaseError for anything else (damaged, locked,
+    // outdated).
     bool open();
     bool isOpen() const noexcept { return database_ != nullptr; }
     // Throws ServiceError when the database is not open.
@@ -42,21 +43,24 @@ public:
     AccountServiceAdapter(ClinicConnection& connection, SignedInActor& actor);
 
     bool needsFirstAdministrator() override;
-    ui::SignedInUser createFirstAdministrator(const std::string& name, const std::string& password) override;
+    ui::SignedInUser createFirstAdministrator(
+        const std::string& name, const std::string& password) override;
     ui::SignedInUser signIn(const std::string& name, const std::string& password) override;
     void signOut() override;
     std::optional<ui::SignedInUser> currentUser() const override;
     void checkPasswordStrength(const std::string& password) override;
 
     std::vector<clinical::UserRecord> users() override;
-    void createUser(const std::string& name, clinical::Role role, const std::string& password) override;
+    void createUser(
+        const std::string& name, clinical::Role role, const std::string& password) override;
     void setActive(const std::string& name, bool active) override;
     void unlock(const std::string& name) override;
     void resetPassword(const std::string& name, const std::string& newPassword) override;
 
     std::vector<ui::AuditRecord> auditTrail(std::int64_t from, std::int64_t limit) override;
     ui::AuditCheck verifyAuditTrail() override;
-    std::size_t exportAuditTrail(const std::vector<ui::AuditRecord>& entries, const std::string& path) override;
+    std::size_t exportAuditTrail(
+        const std::vector<ui::AuditRecord>& entries, const std::string& path) override;
 
 private:
     ClinicConnection& connection_;

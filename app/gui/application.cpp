@@ -48,19 +48,27 @@ namespace {
 std::vector<QCommandLineOption> optionList()
 {
     return {
-        {QStringLiteral("db"), QStringLiteral("The clinic database: a SQLite file or postgresql://... (default: the settings' database/url, "
-                                              "else ~/.local/share/genu/genu.sqlite)."),
-         QStringLiteral("URL")},
-        {QStringLiteral("lang"), QStringLiteral("The language of the interface: en or es (default: the settings')."), QStringLiteral("LANG")},
-        {QStringLiteral("theme"), QStringLiteral("light or dark (default: the settings')."), QStringLiteral("THEME")},
+        {QStringLiteral("db"),
+            QStringLiteral("The clinic database: a SQLite file or postgresql://... (default: the "
+                           "settings' database/url, "
+                           "else ~/.local/share/genu/genu.sqlite)."),
+            QStringLiteral("URL")},
+        {QStringLiteral("lang"),
+            QStringLiteral("The language of the interface: en or es (default: the settings')."),
+            QStringLiteral("LANG")},
+        {QStringLiteral("theme"), QStringLiteral("light or dark (default: the settings')."),
+            QStringLiteral("THEME")},
         {QStringLiteral("screenshot"),
-         QStringLiteral("Render every page with a demo clinic to DIR/<page>.png (1440x900) and exit."), QStringLiteral("DIR")},
+            QStringLiteral(
+                "Render every page with a demo clinic to DIR/<page>.png (1440x900) and exit."),
+            QStringLiteral("DIR")},
     };
 }
 
 void addOptions(QCommandLineParser& parser)
 {
-    parser.setApplicationDescription(QStringLiteral("Genu: the clinician application of the UPV knee-rehabilitation robot."));
+    parser.setApplicationDescription(
+        QStringLiteral("Genu: the clinician application of the UPV knee-rehabilitation robot."));
     parser.addHelpOption();
     parser.addVersionOption();
     for (const QCommandLineOption& option : optionList()) {
@@ -91,7 +99,8 @@ ApplicationOptions parseApplicationOptions(const QStringList& arguments)
         throw OptionError(parser.errorText().toStdString());
     }
     if (!parser.positionalArguments().isEmpty()) {
-        throw OptionError("unexpected argument '" + parser.positionalArguments().front().toStdString() + "'");
+        throw OptionError(
+            "unexpected argument '" + parser.positionalArguments().front().toStdString() + "'");
     }
     ApplicationOptions options;
     options.help = parser.isSet(QStringLiteral("help"));
@@ -103,13 +112,15 @@ ApplicationOptions parseApplicationOptions(const QStringList& arguments)
     if (parser.isSet(QStringLiteral("lang"))) {
         options.language = parser.value(QStringLiteral("lang"));
         if (!ui::availableLanguages().contains(options.language)) {
-            throw OptionError("--lang: expected en or es, got '" + options.language.toStdString() + "'");
+            throw OptionError(
+                "--lang: expected en or es, got '" + options.language.toStdString() + "'");
         }
     }
     if (parser.isSet(QStringLiteral("theme"))) {
         options.theme = ui::themeFromName(parser.value(QStringLiteral("theme")));
         if (!options.theme) {
-            throw OptionError("--theme: expected light or dark, got '" + parser.value(QStringLiteral("theme")).toStdString() + "'");
+            throw OptionError("--theme: expected light or dark, got '" +
+                parser.value(QStringLiteral("theme")).toStdString() + "'");
         }
     }
     if (parser.isSet(QStringLiteral("screenshot"))) {
@@ -125,19 +136,23 @@ QString applicationUsage()
 {
     QCommandLineParser parser;
     addOptions(parser);
-    return parser.helpText() + QStringLiteral("\nEmergency stop on every page: F12 or Ctrl+Space.\n");
+    return parser.helpText() +
+        QStringLiteral("\nEmergency stop on every page: F12 or Ctrl+Space.\n");
 }
 
 Application::Application(QApplication& qt, ApplicationOptions options, QSettings& settings)
     : qt_(qt), options_(std::move(options)), settings_(settings),
-      connection_(connectionFor(options_.databaseUrl), database::DatabaseOptions{}), accounts_(connection_, actor_)
+      connection_(connectionFor(options_.databaseUrl), database::DatabaseOptions{}),
+      accounts_(connection_, actor_)
 {
     applyLook();
     wireWindow();
 }
 
-Application::Application(QApplication& qt, database::ClinicDatabase& database, QSettings& settings, ApplicationOptions options)
-    : qt_(qt), options_(std::move(options)), settings_(settings), connection_(database), accounts_(connection_, actor_)
+Application::Application(QApplication& qt, database::ClinicDatabase& database, QSettings& settings,
+    ApplicationOptions options)
+    : qt_(qt), options_(std::move(options)), settings_(settings), connection_(database),
+      accounts_(connection_, actor_)
 {
     applyLook();
     wireWindow();
@@ -149,7 +164,8 @@ void Application::applyLook()
 {
     const ui::Preferences preferences = ui::Preferences::load(settings_);
     ui::applyTheme(qt_, options_.theme.value_or(preferences.theme));
-    ui::installLanguage(qt_, options_.language.isEmpty() ? preferences.language : options_.language);
+    ui::installLanguage(
+        qt_, options_.language.isEmpty() ? preferences.language : options_.language);
     window_.setRobotBackend(robotBackendDescription());
     inactivity_.setTimeout(std::chrono::minutes(preferences.lockMinutes));
 }
@@ -179,7 +195,8 @@ void Application::lock()
         return;
     }
     inactivity_.stop();
-    auto* form = new ui::LoginDialog(accounts_, ui::LoginDialog::Mode::Unlock, QString::fromStdString(actor_.actor().name));
+    auto* form = new ui::LoginDialog(
+        accounts_, ui::LoginDialog::Mode::Unlock, QString::fromStdString(actor_.actor().name));
     QObject::connect(form, &QDialog::accepted, &window_, [this, form] {
         window_.hideLockScreen();
         if (form->user()) {
@@ -221,7 +238,8 @@ int Application::run()
             signedIn(*dialog.user());
         }
     } catch (const ui::ServiceError& error) {
-        QMessageBox::critical(nullptr, tr("Genu cannot open the clinic database"), QString::fromStdString(error.what()));
+        QMessageBox::critical(nullptr, tr("Genu cannot open the clinic database"),
+            QString::fromStdString(error.what()));
         return 3;
     }
     window_.resize(1440, 900);
@@ -263,10 +281,11 @@ void Application::addShellPages()
     window_.addPage(QStringLiteral("users"), tr("Users"), users, {Role::Administrator});
     auto* audit = new ui::AuditPage(accounts_);
     window_.addPage(QStringLiteral("audit"), tr("Audit trail"), audit, {Role::Administrator});
-    auto* settings = new ui::SettingsPage(settings_, QString::fromStdString(connection_.settings().describe()));
+    auto* settings =
+        new ui::SettingsPage(settings_, QString::fromStdString(connection_.settings().describe()));
     window_.addPage(QStringLiteral("settings"), tr("Settings"), settings, {Role::Administrator});
     QObject::connect(settings, &ui::SettingsPage::preferencesChanged, &window_,
-                     [this](const ui::Preferences& preferences) { applyPreferences(preferences); });
+        [this](const ui::Preferences& preferences) { applyPreferences(preferences); });
     window_.addPage(QStringLiteral("about"), tr("About"), new ui::AboutPage(aboutFacts()), {});
 }
 
@@ -276,21 +295,32 @@ ui::AboutFacts Application::aboutFacts()
     facts.genuVersion = QStringLiteral(GENU_VERSION);
     facts.components.emplace_back(QStringLiteral("Qt"), QString::fromLatin1(qVersion()));
     facts.components.emplace_back(QStringLiteral("Eigen"),
-                                  QStringLiteral("%1.%2.%3").arg(EIGEN_WORLD_VERSION).arg(EIGEN_MAJOR_VERSION).arg(EIGEN_MINOR_VERSION));
+        QStringLiteral("%1.%2.%3")
+            .arg(EIGEN_WORLD_VERSION)
+            .arg(EIGEN_MAJOR_VERSION)
+            .arg(EIGEN_MINOR_VERSION));
     facts.components.emplace_back(QStringLiteral("spdlog"),
-                                  QStringLiteral("%1.%2.%3").arg(SPDLOG_VER_MAJOR).arg(SPDLOG_VER_MINOR).arg(SPDLOG_VER_PATCH));
-    facts.components.emplace_back(QStringLiteral("libsodium"), QString::fromLatin1(sodium_version_string()));
+        QStringLiteral("%1.%2.%3")
+            .arg(SPDLOG_VER_MAJOR)
+            .arg(SPDLOG_VER_MINOR)
+            .arg(SPDLOG_VER_PATCH));
+    facts.components.emplace_back(
+        QStringLiteral("libsodium"), QString::fromLatin1(sodium_version_string()));
     try {
         database::Connection& connection = connection_.database().connection();
         const bool sqlite = connection.driver() == database::Driver::Sqlite;
-        database::Query version(connection, sqlite ? QStringLiteral("SELECT sqlite_version()") : QStringLiteral("SHOW server_version"));
+        database::Query version(connection,
+            sqlite ? QStringLiteral("SELECT sqlite_version()")
+                   : QStringLiteral("SHOW server_version"));
         version.exec("reading the database engine's version");
         if (version.next()) {
-            facts.components.emplace_back(sqlite ? QStringLiteral("SQLite") : QStringLiteral("PostgreSQL"),
-                                          QString::fromStdString(version.text(0)));
+            facts.components.emplace_back(
+                sqlite ? QStringLiteral("SQLite") : QStringLiteral("PostgreSQL"),
+                QString::fromStdString(version.text(0)));
         }
     } catch (const std::exception& error) {
-        facts.components.emplace_back(QStringLiteral("SQLite"), QString::fromStdString(error.what()));
+        facts.components.emplace_back(
+            QStringLiteral("SQLite"), QString::fromStdString(error.what()));
     }
     // comedilib has no version call: its version is in the name of the shared object loaded.
     Dl_info info{};
@@ -300,7 +330,8 @@ ui::AboutFacts Application::aboutFacts()
         const std::filesystem::path file = std::filesystem::canonical(info.dli_fname, error);
         const std::string name = error ? std::string(info.dli_fname) : file.filename().string();
         const std::string::size_type so = name.find(".so.");
-        comedi = so == std::string::npos ? QString::fromStdString(name) : QString::fromStdString(name.substr(so + 4));
+        comedi = so == std::string::npos ? QString::fromStdString(name)
+                                         : QString::fromStdString(name.substr(so + 4));
     }
     facts.components.emplace_back(QStringLiteral("comedilib"), comedi);
     const hardware::KernelInfo kernel = hardware::detectKernel();
@@ -353,10 +384,12 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
 {
     const QString directory = options.screenshotDirectory;
     if (!QDir().mkpath(directory)) {
-        std::fprintf(stderr, "genu: --screenshot: cannot create the directory %s\n", directory.toLocal8Bit().constData());
+        std::fprintf(stderr, "genu: --screenshot: cannot create the directory %s\n",
+            directory.toLocal8Bit().constData());
         return 2;
     }
-    DemoClinic demo(options.screenshotSessions ? DemoContent::WithSessions : DemoContent::RecordsOnly);
+    DemoClinic demo(
+        options.screenshotSessions ? DemoContent::WithSessions : DemoContent::RecordsOnly);
     Application application(qt, demo.db(), demo.settings(), options);
     QStringList written;
     const auto write = [&](QWidget& widget, const QString& id) {
@@ -372,7 +405,8 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
         write(firstRun, QStringLiteral("first-run"));
     }
     {
-        ui::LoginDialog login(application.accounts(), ui::LoginDialog::Mode::SignIn, QString::fromUtf8(DemoClinic::kTherapistName));
+        ui::LoginDialog login(application.accounts(), ui::LoginDialog::Mode::SignIn,
+            QString::fromUtf8(DemoClinic::kTherapistName));
         login.setAttribute(Qt::WA_DontShowOnScreen);
         login.show();
         write(login, QStringLiteral("login"));
@@ -380,7 +414,8 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
     // Every page as a user who may see it: the therapist's pages first, then the administrator's.
     application.signInAs(demo.therapist());
     QStringList remaining = application.window().pageIds();
-    if (QWidget* review = application.window().page(QStringLiteral("review")); review != nullptr && demo.newestSession()) {
+    if (QWidget* review = application.window().page(QStringLiteral("review"));
+        review != nullptr && demo.newestSession()) {
         QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, *demo.newestSession()));
     }
     for (const database::Actor& actor : {demo.therapist(), demo.administrator()}) {
@@ -396,13 +431,16 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
     // The live view, the page a therapist watches most: a passive exercise on the twin, a few
     // seconds in, as the first demo patient.
     application.signInAs(demo.therapist());
-    auto* session = qobject_cast<ui::SessionPage*>(application.window().page(QStringLiteral("session")));
-    const std::vector<clinical::PatientRecord> patients = demo.db().patients().search(demo.therapist(), {});
-    if (session != nullptr && !patients.empty() && application.window().showPage(QStringLiteral("session"))) {
+    auto* session =
+        qobject_cast<ui::SessionPage*>(application.window().page(QStringLiteral("session")));
+    const std::vector<clinical::PatientRecord> patients =
+        demo.db().patients().search(demo.therapist(), {});
+    if (session != nullptr && !patients.empty() &&
+        application.window().showPage(QStringLiteral("session"))) {
         session->setClockMode(ui::ClockMode::RealTime);
         session->prepareFor(patients.front().id);
-        session->protocolBox()->setCurrentIndex(
-            session->protocolBox()->findText(QStringLiteral("Flexion-extension with rotations"), Qt::MatchStartsWith));
+        session->protocolBox()->setCurrentIndex(session->protocolBox()->findText(
+            QStringLiteral("Flexion-extension with rotations"), Qt::MatchStartsWith));
         session->preflightButton()->click();
         if (session->startButton()->isEnabled()) {
             session->startButton()->click();
@@ -422,7 +460,8 @@ int renderScreenshots(QApplication& qt, const ApplicationOptions& options)
         std::printf("%s\n", QDir::toNativeSeparators(path).toLocal8Bit().constData());
     }
     for (const QString& id : remaining) {
-        std::fprintf(stderr, "genu: --screenshot: page '%s' was not rendered\n", id.toLocal8Bit().constData());
+        std::fprintf(stderr, "genu: --screenshot: page '%s' was not rendered\n",
+            id.toLocal8Bit().constData());
     }
     return remaining.isEmpty() ? 0 : 3;
 }
@@ -441,20 +480,22 @@ void Application::addPages()
         }
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) {
-            throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " + file.errorString().toStdString());
+            throw std::runtime_error(QDir::toNativeSeparators(path).toStdString() + ": " +
+                file.errorString().toStdString());
         }
         return model::parseRobotDescription(file.readAll().toStdString());
     };
     auto& patientService = keep(std::make_unique<PatientServiceAdapter>(db.patients(), actor_));
-    auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(db.protocols(), db.patients(), db.sessions(),
-                                                                          robotDescription, actor_));
+    auto& protocolService = keep(std::make_unique<ProtocolServiceAdapter>(
+        db.protocols(), db.patients(), db.sessions(), robotDescription, actor_));
     auto& history = keep(std::make_unique<DatabaseSessionHistory>(
         db, actor_, settings_.value(QString::fromLatin1(ui::kClinicNameSetting)).toString()));
     auto& live = keep(std::make_unique<WorkerLiveSession>(db, actor_));
     live.setRobot([this] {
         const ui::Preferences preferences = ui::Preferences::load(settings_);
-        return preferences.backend == ui::RobotBackend::Daq ? QDir::toNativeSeparators(preferences.daqConfiguration).toStdString()
-                                                            : std::string();
+        return preferences.backend == ui::RobotBackend::Daq
+            ? QDir::toNativeSeparators(preferences.daqConfiguration).toStdString()
+            : std::string();
     });
 
     // Pages find each other by id when a navigation signal fires, so their order is the sidebar's.
@@ -466,29 +507,35 @@ void Application::addPages()
     };
 
     auto* patientsPage = new ui::PatientsPage(patientService, history);
-    window_.addPage(QStringLiteral("patients"), tr("Patients"), patientsPage, {clinical::Role::Therapist, clinical::Role::Researcher});
+    window_.addPage(QStringLiteral("patients"), tr("Patients"), patientsPage,
+        {clinical::Role::Therapist, clinical::Role::Researcher});
     QObject::connect(patientsPage, &ui::PatientsPage::startSessionRequested, &window_,
-                     [navigate](qint64 patientId) { navigate("session", "prepareFor", patientId); });
+        [navigate](qint64 patientId) { navigate("session", "prepareFor", patientId); });
     QObject::connect(patientsPage, &ui::PatientsPage::reviewSessionRequested, &window_,
-                     [navigate](qint64 sessionId) { navigate("review", "showSession", sessionId); });
+        [navigate](qint64 sessionId) { navigate("review", "showSession", sessionId); });
 
-    window_.addPage(QStringLiteral("protocols"), tr("Protocols"), new ui::ProtocolsPage(protocolService, patientService),
-                    {clinical::Role::Therapist, clinical::Role::Researcher});
+    window_.addPage(QStringLiteral("protocols"), tr("Protocols"),
+        new ui::ProtocolsPage(protocolService, patientService),
+        {clinical::Role::Therapist, clinical::Role::Researcher});
 
-    window_.addPage(QStringLiteral("review"), ui::ReviewPage::tr("Review"), new ui::ReviewPage(history),
-                    {clinical::Role::Therapist, clinical::Role::Researcher});
+    window_.addPage(QStringLiteral("review"), ui::ReviewPage::tr("Review"),
+        new ui::ReviewPage(history), {clinical::Role::Therapist, clinical::Role::Researcher});
 
     // The live session: the window's emergency-stop keys reach it, the inactivity lock waits while
     // it runs, and a finished session opens in the review page.
     auto* sessionPage = new ui::SessionPage(live, patientService, protocolService);
-    window_.addPage(QStringLiteral("session"), ui::SessionPage::tr("Session"), sessionPage, {clinical::Role::Therapist});
-    QObject::connect(&window_, &ui::MainWindow::emergencyStopRequested, sessionPage, &ui::SessionPage::emergencyStop);
-    QObject::connect(sessionPage, &ui::SessionPage::sessionActiveChanged, &window_, &ui::MainWindow::setLockInhibited);
-    QObject::connect(sessionPage, &ui::SessionPage::sessionFinished, &window_, [this](qint64 sessionId) {
-        if (QWidget* review = window_.page(QStringLiteral("review"))) {
-            QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, sessionId));
-        }
-    });
+    window_.addPage(QStringLiteral("session"), ui::SessionPage::tr("Session"), sessionPage,
+        {clinical::Role::Therapist});
+    QObject::connect(&window_, &ui::MainWindow::emergencyStopRequested, sessionPage,
+        &ui::SessionPage::emergencyStop);
+    QObject::connect(sessionPage, &ui::SessionPage::sessionActiveChanged, &window_,
+        &ui::MainWindow::setLockInhibited);
+    QObject::connect(
+        sessionPage, &ui::SessionPage::sessionFinished, &window_, [this](qint64 sessionId) {
+            if (QWidget* review = window_.page(QStringLiteral("review"))) {
+                QMetaObject::invokeMethod(review, "showSession", Q_ARG(qint64, sessionId));
+            }
+        });
 }
 
 } // namespace genu::gui

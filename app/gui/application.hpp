@@ -29,13 +29,13 @@ class QApplication;
 namespace genu::gui {
 
 struct ApplicationOptions {
-    std::string databaseUrl;          // --db URL; empty: app/common's default
-    QString language;                 // --lang en|es; empty: the settings' language
-    std::optional<ui::Theme> theme;   // --theme light|dark; none: the settings' theme
-    QString screenshotDirectory;      // --screenshot DIR: render every page with demo data and exit
-    bool screenshotSessions = true;   // the demo clinic with sessions (false: records only, quick)
-    bool help = false;                // --help
-    bool version = false;             // --version
+    std::string databaseUrl;        // --db URL; empty: app/common's default
+    QString language;               // --lang en|es; empty: the settings' language
+    std::optional<ui::Theme> theme; // --theme light|dark; none: the settings' theme
+    QString screenshotDirectory;    // --screenshot DIR: render every page with demo data and exit
+    bool screenshotSessions = true; // the demo clinic with sessions (false: records only, quick)
+    bool help = false;              // --help
+    bool version = false;           // --version
 };
 
 // Thrown for a bad command line; the message names the option.
@@ -49,9 +49,9 @@ public:
 ApplicationOptions parseApplicationOptions(const QStringList& arguments);
 QString applicationUsage();
 
-// `genu --screenshot DIR`: seeds a demo clinic in a temporary directory and renders every registered
-// page to DIR/<id>.png at 1440x900, with the first-run and sign-in dialogs (first-run.png,
-// login.png). Prints the files written on standard output; returns the exit code.
+// `genu --screenshot DIR`: seeds a demo clinic in a temporary directory and renders every
+// registered page to DIR/<id>.png at 1440x900, with the first-run and sign-in dialogs
+// (first-run.png, login.png). Prints the files written on standard output; returns the exit code.
 int renderScreenshots(QApplication& qt, const ApplicationOptions& options);
 
 class Application {
@@ -62,7 +62,8 @@ public:
     // from it and the settings page writes them.
     Application(QApplication& qt, ApplicationOptions options, QSettings& settings);
     // Over a database that is already open (tests, the demo clinic); the caller owns it.
-    Application(QApplication& qt, database::ClinicDatabase& database, QSettings& settings, ApplicationOptions options = {});
+    Application(QApplication& qt, database::ClinicDatabase& database, QSettings& settings,
+        ApplicationOptions options = {});
     ~Application();
     Application(const Application&) = delete;
     Application& operator=(const Application&) = delete;
@@ -104,8 +105,7 @@ private:
     QString robotBackendDescription() const;
 
     // Keeps an adapter alive as long as the application and returns it.
-    template <typename T>
-    T& keep(std::unique_ptr<T> object)
+    template <typename T> T& keep(std::unique_ptr<T> object)
     {
         T& reference = *object;
         owned_.push_back(std::shared_ptr<void>(std::move(object)));

@@ -19,9 +19,10 @@ database::DatabaseOptions demoOptions()
     return options;
 }
 
-clinical::PatientRecord patient(const char* mrn, const char* given, const char* family, const char* birth, const char* sex,
-                                const char* side, const char* category, const char* diagnosis, double massKg, double heightM,
-                                double tibiaM, double footM, const char* notes)
+clinical::PatientRecord patient(const char* mrn, const char* given, const char* family,
+    const char* birth, const char* sex, const char* side, const char* category,
+    const char* diagnosis, double massKg, double heightM, double tibiaM, double footM,
+    const char* notes)
 {
     clinical::PatientRecord p;
     p.mrn = mrn;
@@ -43,15 +44,19 @@ clinical::PatientRecord patient(const char* mrn, const char* given, const char* 
 
 } // namespace
 
-DemoClinic::DemoClinic(DemoContent content) : directory_(QDir::tempPath() + QStringLiteral("/genu-demo-XXXXXX"))
+DemoClinic::DemoClinic(DemoContent content)
+    : directory_(QDir::tempPath() + QStringLiteral("/genu-demo-XXXXXX"))
 {
     if (!directory_.isValid()) {
-        throw std::runtime_error("cannot create a temporary directory for the demo clinic: " + directory_.errorString().toStdString());
+        throw std::runtime_error("cannot create a temporary directory for the demo clinic: " +
+            directory_.errorString().toStdString());
     }
-    settings_ = std::make_unique<QSettings>(directory_.filePath(QStringLiteral("Genu.conf")), QSettings::IniFormat);
+    settings_ = std::make_unique<QSettings>(
+        directory_.filePath(QStringLiteral("Genu.conf")), QSettings::IniFormat);
     db_ = database::ClinicDatabase::initialise(
-        database::ConnectionSettings::fromUrl(directory_.filePath(QStringLiteral("demo.sqlite")).toStdString()), kAdministratorName,
-        kPassword, demoOptions());
+        database::ConnectionSettings::fromUrl(
+            directory_.filePath(QStringLiteral("demo.sqlite")).toStdString()),
+        kAdministratorName, kPassword, demoOptions());
     administrator_ = db_->users().authenticate(kAdministratorName, kPassword);
     addUsers();
     addPatients();
@@ -71,16 +76,20 @@ void DemoClinic::addUsers()
 void DemoClinic::addPatients()
 {
     const clinical::PatientRecord patients[] = {
-        patient("HCV-104233", "Lucía", "Fernández Gil", "1994-03-17", "f", "right", "post-reconstruction",
-                "ACL reconstruction (hamstring graft), week 6", 61.5, 1.68, 0.39, 0.24, "Cleared for active flexion-extension."),
+        patient("HCV-104233", "Lucía", "Fernández Gil", "1994-03-17", "f", "right",
+            "post-reconstruction", "ACL reconstruction (hamstring graft), week 6", 61.5, 1.68, 0.39,
+            0.24, "Cleared for active flexion-extension."),
         patient("HCV-099871", "Marcos", "Sanchis Roig", "1988-11-02", "m", "left", "acl-deficient",
-                "ACL rupture, conservative treatment; laxity follow-up", 82.0, 1.81, 0.44, 0.27, ""),
+            "ACL rupture, conservative treatment; laxity follow-up", 82.0, 1.81, 0.44, 0.27, ""),
         patient("HCV-110562", "Elena", "Navarro Puig", "1971-06-25", "f", "left", "other",
-                "Total knee arthroplasty, range-of-motion programme", 74.3, 1.62, 0.38, 0.24, "Prefers morning sessions."),
-        patient("HCV-087410", "Pau", "Ortega Llorens", "2003-01-09", "m", "right", "post-reconstruction",
-                "ACL reconstruction (patellar tendon graft), week 12", 70.8, 1.77, 0.43, 0.26, ""),
+            "Total knee arthroplasty, range-of-motion programme", 74.3, 1.62, 0.38, 0.24,
+            "Prefers morning sessions."),
+        patient("HCV-087410", "Pau", "Ortega Llorens", "2003-01-09", "m", "right",
+            "post-reconstruction", "ACL reconstruction (patellar tendon graft), week 12", 70.8,
+            1.77, 0.43, 0.26, ""),
         patient("HCV-120045", "Carmen", "Vidal Soler", "1965-09-30", "f", "right", "other",
-                "Post-operative stiffness after tibial plateau fracture", 68.0, 1.59, 0.37, 0.23, "Hypertension: check before sessions."),
+            "Post-operative stiffness after tibial plateau fracture", 68.0, 1.59, 0.37, 0.23,
+            "Hypertension: check before sessions."),
     };
     for (const clinical::PatientRecord& p : patients) {
         db_->patients().add(therapist_, p);
@@ -95,8 +104,10 @@ void DemoClinic::addSessions()
 {
     // A clinic protocol beside the templates, as a clinic makes one: the flexion-extension template
     // over a shorter range for early rehabilitation. (The active exercise is a shipped template.)
-    const clinical::ProtocolVersion base = db_->protocols().latest(therapist_, "Flexion-extension with hip flexion");
-    QJsonObject parameters = QJsonDocument::fromJson(QByteArray::fromStdString(base.parameters)).object();
+    const clinical::ProtocolVersion base =
+        db_->protocols().latest(therapist_, "Flexion-extension with hip flexion");
+    QJsonObject parameters =
+        QJsonDocument::fromJson(QByteArray::fromStdString(base.parameters)).object();
     QJsonObject amplitude = parameters.value(QStringLiteral("amplitude")).toObject();
     amplitude.insert(QStringLiteral("x_m"), 0.08);
     amplitude.insert(QStringLiteral("z_m"), 0.03);
@@ -116,7 +127,8 @@ void DemoClinic::addSessions()
     const Run runs[] = {
         {"HCV-104233", "Early flexion-extension", "Relaxed throughout; no pain reported."},
         {"HCV-104233", "Early flexion-extension", ""},
-        {"HCV-104233", "Active flexion-extension", "First active session: good effort in the last repetitions."},
+        {"HCV-104233", "Active flexion-extension",
+            "First active session: good effort in the last repetitions."},
         {"HCV-099871", "Lachman test", "Compared with the contralateral knee last week."},
         {"HCV-099871", "Early flexion-extension", ""},
         {"HCV-110562", "Early flexion-extension", "Slight discomfort at full flexion."},

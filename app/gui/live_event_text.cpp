@@ -27,7 +27,8 @@ constexpr const char* kContext = "genu::gui::LiveEventText";
     QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "idle"),
     QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "the recorder caught up"),
     QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "the recorder writes again; resume when ready"),
-    QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "recording backlog: the exercise holds until the recorder catches up"),
+    QT_TRANSLATE_NOOP("genu::gui::LiveEventText",
+        "recording backlog: the exercise holds until the recorder catches up"),
     // stage names
     QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "set-up"),
     QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "test"),
@@ -52,15 +53,18 @@ QString translated(const std::string& text)
 std::string liveEventText(const session::LoggedEvent& event)
 {
     if (event.code == "command") {
-        const char* name = hardware::commandTypeName(static_cast<hardware::CommandType>(event.value));
-        return QCoreApplication::translate("genu::gui::LiveEventText", "the worker received %1 (#%2)")
+        const char* name =
+            hardware::commandTypeName(static_cast<hardware::CommandType>(event.value));
+        return QCoreApplication::translate(
+            "genu::gui::LiveEventText", "the worker received %1 (#%2)")
             .arg(translated(name))
             .arg(event.sequence)
             .toStdString();
     }
     if (event.code == "stage") {
         const std::size_t colon = event.text.find(": ");
-        const std::string name = colon == std::string::npos ? event.text : event.text.substr(colon + 2);
+        const std::string name =
+            colon == std::string::npos ? event.text : event.text.substr(colon + 2);
         return QCoreApplication::translate("genu::gui::LiveEventText", "stage %1: %2")
             .arg(event.value)
             .arg(translated(name))
@@ -70,11 +74,16 @@ std::string liveEventText(const session::LoggedEvent& event)
         int done = 0;
         int of = 0;
         if (std::sscanf(event.text.c_str(), "repetition %d of %d", &done, &of) == 2) {
-            return QCoreApplication::translate("genu::gui::LiveEventText", "repetition %1 of %2 completed").arg(done).arg(of).toStdString();
+            return QCoreApplication::translate(
+                "genu::gui::LiveEventText", "repetition %1 of %2 completed")
+                .arg(done)
+                .arg(of)
+                .toStdString();
         }
         return event.text;
     }
-    // The fixed texts translate as they are; texts with details (alarms, annotations) stay as written.
+    // The fixed texts translate as they are; texts with details (alarms, annotations) stay as
+    // written.
     return translated(event.text).toStdString();
 }
 

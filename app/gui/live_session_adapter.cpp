@@ -24,7 +24,9 @@ std::string translated(const char* text)
 
 std::string translated(const char* text, const std::string& argument)
 {
-    return QCoreApplication::translate("genu::gui::WorkerLiveSession", text).arg(QString::fromStdString(argument)).toStdString();
+    return QCoreApplication::translate("genu::gui::WorkerLiveSession", text)
+        .arg(QString::fromStdString(argument))
+        .toStdString();
 }
 
 ui::AlarmPriority priorityOf(const std::string& name)
@@ -44,26 +46,37 @@ ui::AlarmPriority priorityOf(const std::string& name)
 ui::LiveState liveState(SafetyState s)
 {
     switch (s) {
-    case SafetyState::Idle: return ui::LiveState::Idle;
+    case SafetyState::Idle:
+        return ui::LiveState::Idle;
     case SafetyState::Transferring:
-    case SafetyState::Running: return ui::LiveState::Running;
+    case SafetyState::Running:
+        return ui::LiveState::Running;
     case SafetyState::Pausing:
-    case SafetyState::Paused: return ui::LiveState::Paused;
+    case SafetyState::Paused:
+        return ui::LiveState::Paused;
     case SafetyState::Stopping:
-    case SafetyState::EmergencyStopping: return ui::LiveState::Stopping;
-    case SafetyState::EmergencyStopped: return ui::LiveState::Holding;
-    case SafetyState::Fault: return ui::LiveState::Faulted;
-    case SafetyState::Held: return ui::LiveState::Held;
+    case SafetyState::EmergencyStopping:
+        return ui::LiveState::Stopping;
+    case SafetyState::EmergencyStopped:
+        return ui::LiveState::Holding;
+    case SafetyState::Fault:
+        return ui::LiveState::Faulted;
+    case SafetyState::Held:
+        return ui::LiveState::Held;
     // A stop finishes the session (LiveSession::stop); so does the protocol's end.
     case SafetyState::Stopped:
-    case SafetyState::Completed: return ui::LiveState::Finished;
+    case SafetyState::Completed:
+        return ui::LiveState::Finished;
     }
     return ui::LiveState::Idle;
 }
 
 } // namespace
 
-WorkerLiveSession::WorkerLiveSession(database::ClinicDatabase& db, const SignedInActor& actor) : db_(db), actor_(actor) {}
+WorkerLiveSession::WorkerLiveSession(database::ClinicDatabase& db, const SignedInActor& actor)
+    : db_(db), actor_(actor)
+{
+}
 
 WorkerLiveSession::~WorkerLiveSession() = default;
 
@@ -75,7 +88,8 @@ session::SessionRequest WorkerLiveSession::request(const ui::LiveSetup& setup) c
     r.side = setup.side;
     r.estimator = setup.estimator;
     r.rateHz = setup.rateHz;
-    r.clock = setup.clock == ui::ClockMode::Fast ? session::ClockMode::Fast : session::ClockMode::RealTime;
+    r.clock = setup.clock == ui::ClockMode::Fast ? session::ClockMode::Fast
+                                                 : session::ClockMode::RealTime;
     r.rehearsal = setup.rehearsal;
     if (setup.rehearsal) {
         r.legMassKg = setup.rehearsalLegMassKg;
@@ -96,46 +110,62 @@ std::vector<ui::PreflightCheck> WorkerLiveSession::preflight(const ui::LiveSetup
 {
     std::vector<ui::PreflightCheck> checks;
     const session::SessionRequest wanted = request(setup);
-    const std::string robot = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "robot connected"));
+    const std::string robot =
+        translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "robot connected"));
     const bool real = !wanted.daqConfiguration.empty() && !setup.rehearsal;
-    const std::string patientAndProtocol = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "patient and protocol"));
-    const std::string limits = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "limits"));
+    const std::string patientAndProtocol =
+        translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "patient and protocol"));
+    const std::string limits =
+        translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "limits"));
     session::SessionRunner probe(db_, actor_.actor(), db_.connection().settings());
     try {
         const session::SessionPreparation& p = probe.prepare(wanted);
         checks.push_back({robot, true,
-                          real ? translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
-                                                              "the robot's DAQ card answers on every channel (%1)"),
-                                            wanted.daqConfiguration)
-                               : translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
-                                                              "the digital twin (sim backend), at rest at the protocol's start"))});
-        const QString chosen = QCoreApplication::translate("genu::gui::WorkerLiveSession", "%1, %2 v%3, %4 side")
-                                   .arg(QString::fromStdString(p.patient.mrn), QString::fromStdString(p.protocol.name))
-                                   .arg(p.protocol.version)
-                                   .arg(QString::fromStdString(p.side));
+            real ? translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
+                                  "the robot's DAQ card answers on every channel (%1)"),
+                       wanted.daqConfiguration)
+                 : translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession",
+                       "the digital twin (sim backend), at rest at the protocol's start"))});
+        const QString chosen =
+            QCoreApplication::translate("genu::gui::WorkerLiveSession", "%1, %2 v%3, %4 side")
+                .arg(QString::fromStdString(p.patient.mrn), QString::fromStdString(p.protocol.name))
+                .arg(p.protocol.version)
+                .arg(QString::fromStdString(p.side));
         checks.push_back({patientAndProtocol, true, chosen.toStdString()});
         const QString validated = QCoreApplication::translate("genu::gui::WorkerLiveSession",
-                                                              "the whole path validates on the robot with a %1 kg leg (%2 s)")
+            "the whole path validates on the robot with a %1 kg leg (%2 s)")
                                       .arg(p.legMassKg, 0, 'f', 1)
                                       .arg(static_cast<int>(p.plan.trajectory.duration()));
         checks.push_back({limits, true, validated.toStdString()});
-        checks.push_back({translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "estimator ready")), true, p.plan.estimator.reason});
+        checks.push_back(
+            {translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "estimator ready")), true,
+                p.plan.estimator.reason});
     } catch (const session::SessionError& e) {
-        checks.push_back({e.field() == "validation" ? limits : e.field() == "robot" ? robot : patientAndProtocol, false, e.what()});
+        checks.push_back({e.field() == "validation" ? limits
+                : e.field() == "robot"              ? robot
+                                                    : patientAndProtocol,
+            false, e.what()});
         return checks;
     } catch (const database::DatabaseError& e) {
         checks.push_back({patientAndProtocol, false, e.what()});
         return checks;
     }
-    const std::string recording = translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "recording ready"));
+    const std::string recording =
+        translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "recording ready"));
     if (setup.rehearsal) {
-        checks.push_back({recording, true, translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "rehearsal: nothing is recorded"))});
+        checks.push_back({recording, true,
+            translated(QT_TRANSLATE_NOOP(
+                "genu::gui::WorkerLiveSession", "rehearsal: nothing is recorded"))});
     } else {
         const database::ConnectionSettings& s = db_.connection().settings();
         checks.push_back({recording, true,
-                          s.driver == database::Driver::Sqlite
-                              ? translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "the clinic database %1"), s.path)
-                              : translated(QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "the clinic server %1"), s.host + "/" + s.database)});
+            s.driver == database::Driver::Sqlite
+                ? translated(
+                      QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "the clinic database %1"),
+                      s.path)
+                : translated(
+                      QT_TRANSLATE_NOOP("genu::gui::WorkerLiveSession", "the clinic server %1"),
+                      s.host + "/" + s.database)});
     }
     return checks;
 }
@@ -146,7 +176,8 @@ void WorkerLiveSession::start(const ui::LiveSetup& setup)
         throw ui::ServiceError("a session is already running");
     }
     serviceCall("starting the session", [&] {
-        auto runner = std::make_unique<session::SessionRunner>(db_, actor_.actor(), db_.connection().settings());
+        auto runner = std::make_unique<session::SessionRunner>(
+            db_, actor_.actor(), db_.connection().settings());
         try {
             runner->prepare(request(setup));
         } catch (const session::SessionError& e) {
@@ -190,7 +221,8 @@ void WorkerLiveSession::acknowledge(std::uint32_t sequence)
 
 void WorkerLiveSession::resetEstimate()
 {
-    serviceCall("resetting the leg estimate", [&] { active("resetting the leg estimate").resetEstimate(); });
+    serviceCall("resetting the leg estimate",
+        [&] { active("resetting the leg estimate").resetEstimate(); });
 }
 
 void WorkerLiveSession::annotate(const std::string& text)
@@ -209,13 +241,15 @@ std::vector<ui::LiveEvent> WorkerLiveSession::takeEvents()
     if (!runner_ || !runner_->started() || finished_) {
         return out;
     }
-    for (const session::LoggedEvent& e : serviceCall("reading the session's events", [&] { return runner_->pollEvents(); })) {
+    for (const session::LoggedEvent& e :
+        serviceCall("reading the session's events", [&] { return runner_->pollEvents(); })) {
         ui::LiveEvent live;
         live.t = e.t;
         live.priority = e.kind == "alarm" ? priorityOf(e.priority) : ui::AlarmPriority::None;
         live.code = e.code;
         live.text = liveEventText(e);
-        live.needsAcknowledgement = live.priority == ui::AlarmPriority::High || live.priority == ui::AlarmPriority::Medium;
+        live.needsAcknowledgement =
+            live.priority == ui::AlarmPriority::High || live.priority == ui::AlarmPriority::Medium;
         live.sequence = e.sequence;
         out.push_back(std::move(live));
     }
@@ -230,7 +264,8 @@ ui::LiveStatus WorkerLiveSession::status() const
     }
     const session::SessionPreparation& p = runner_->preparation();
     const session::SessionProgress progress = runner_->progress();
-    s.state = finished_ ? ui::LiveState::Finished : (runner_->started() ? liveState(progress.state) : ui::LiveState::Idle);
+    s.state = finished_ ? ui::LiveState::Finished
+                        : (runner_->started() ? liveState(progress.state) : ui::LiveState::Idle);
     s.sessionId = finished_ ? finishedId_ : runner_->sessionId();
     s.estimator = trajectory::plannedEstimatorName(p.plan.estimator.kind);
     s.estimatorReason = p.plan.estimator.reason;
@@ -270,7 +305,8 @@ std::optional<std::int64_t> WorkerLiveSession::finish()
     if (finished_) {
         return finishedId_;
     }
-    const session::SessionOutcome outcome = serviceCall("finishing the session", [&] { return runner_->finish(); });
+    const session::SessionOutcome outcome =
+        serviceCall("finishing the session", [&] { return runner_->finish(); });
     finished_ = true;
     legMassNote_ = clinical::recordedLegMass(outcome.summary).reason;
     finishedId_ = outcome.sessionId;

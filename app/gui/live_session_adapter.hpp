@@ -43,7 +43,10 @@ public:
     // Where sessions run: the DAQ configuration file of the real robot, or empty for the digital
     // twin (the default). Asked at every pre-flight check and start, so a change in the settings
     // applies to the next session.
-    void setRobot(std::function<std::string()> daqConfiguration) { daqConfiguration_ = std::move(daqConfiguration); }
+    void setRobot(std::function<std::string()> daqConfiguration)
+    {
+        daqConfiguration_ = std::move(daqConfiguration);
+    }
 
 private:
     session::SessionRequest request(const ui::LiveSetup& setup) const;

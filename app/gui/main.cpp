@@ -39,7 +39,8 @@ int main(int argc, char** argv)
         if (!options.screenshotDirectory.isEmpty()) {
             return genu::gui::renderScreenshots(qt, options);
         }
-        QSettings settings(QString::fromUtf8(genu::app::kOrganizationName), QString::fromUtf8(genu::app::kApplicationName));
+        QSettings settings(QString::fromUtf8(genu::app::kOrganizationName),
+            QString::fromUtf8(genu::app::kApplicationName));
         genu::gui::Application application(qt, options, settings);
         return application.run();
     } catch (const std::exception& error) {

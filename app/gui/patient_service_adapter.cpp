@@ -4,9 +4,11 @@
 
 namespace genu::gui {
 
-std::vector<clinical::PatientRecord> PatientServiceAdapter::search(const clinical::PatientQuery& query)
+std::vector<clinical::PatientRecord> PatientServiceAdapter::search(
+    const clinical::PatientQuery& query)
 {
-    return serviceCall("searching patients", [&] { return patients_.search(actor_.actor(), query); });
+    return serviceCall(
+        "searching patients", [&] { return patients_.search(actor_.actor(), query); });
 }
 
 clinical::PatientRecord PatientServiceAdapter::patient(std::int64_t id)
@@ -34,7 +36,8 @@ void PatientServiceAdapter::archive(std::int64_t id)
 
 bool PatientServiceAdapter::mayEdit() const
 {
-    return actor_.signedIn() && database::allows(actor_.actor().role, database::Permission::EditClinical);
+    return actor_.signedIn() &&
+        database::allows(actor_.actor().role, database::Permission::EditClinical);
 }
 
 } // namespace genu::gui

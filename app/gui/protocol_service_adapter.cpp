@@ -16,7 +16,8 @@ namespace {
 // The preview needs the shape, not every tick: about this many points over the whole protocol.
 constexpr double kPreviewPoints = 2000.0;
 constexpr double kPreviewMinimumStep = 0.02; // s
-// The body mass the session runner assumes for a patient without one (app/session/session_runner.cpp).
+// The body mass the session runner assumes for a patient without one
+// (app/session/session_runner.cpp).
 constexpr double kReferenceBodyMassKg = 70.0;
 
 std::vector<ui::PlannedPoint> sampled(const trajectory::Trajectory& t)
@@ -43,10 +44,11 @@ std::string kilograms(double kg)
 
 } // namespace
 
-ProtocolServiceAdapter::ProtocolServiceAdapter(database::ProtocolRepository& protocols, database::PatientRepository& patients,
-                                               database::SessionRepository& sessions,
-                                               std::function<model::RobotDescription()> robot, const SignedInActor& actor)
-    : protocols_(protocols), patients_(patients), sessions_(sessions), robot_(std::move(robot)), actor_(actor)
+ProtocolServiceAdapter::ProtocolServiceAdapter(database::ProtocolRepository& protocols,
+    database::PatientRepository& patients, database::SessionRepository& sessions,
+    std::function<model::RobotDescription()> robot, const SignedInActor& actor)
+    : protocols_(protocols), patients_(patients), sessions_(sessions), robot_(std::move(robot)),
+      actor_(actor)
 {
 }
 
@@ -57,12 +59,14 @@ std::vector<clinical::ProtocolVersion> ProtocolServiceAdapter::list()
 
 std::vector<clinical::ProtocolVersion> ProtocolServiceAdapter::versions(const std::string& name)
 {
-    return serviceCall("listing protocol versions", [&] { return protocols_.versions(actor_.actor(), name); });
+    return serviceCall(
+        "listing protocol versions", [&] { return protocols_.versions(actor_.actor(), name); });
 }
 
 clinical::ProtocolVersion ProtocolServiceAdapter::version(std::int64_t versionId)
 {
-    return serviceCall("reading a protocol", [&] { return protocols_.byId(actor_.actor(), versionId); });
+    return serviceCall(
+        "reading a protocol", [&] { return protocols_.byId(actor_.actor(), versionId); });
 }
 
 clinical::ProtocolVersion ProtocolServiceAdapter::save(const clinical::ProtocolVersion& protocol)
@@ -79,17 +83,19 @@ clinical::ProtocolVersion ProtocolServiceAdapter::save(const clinical::ProtocolV
     });
 }
 
-ui::ProtocolCheck ProtocolServiceAdapter::check(const clinical::ProtocolVersion& protocol, std::optional<std::int64_t> patientId)
+ui::ProtocolCheck ProtocolServiceAdapter::check(
+    const clinical::ProtocolVersion& protocol, std::optional<std::int64_t> patientId)
 {
     ui::ProtocolCheck result;
     if (patientId) {
         const database::Actor& actor = actor_.actor();
-        const clinical::PatientRecord patient =
-            serviceCall("reading the patient", [&] { return patients_.getById(actor, *patientId); });
+        const clinical::PatientRecord patient = serviceCall(
+            "reading the patient", [&] { return patients_.getById(actor, *patientId); });
         std::optional<double> lastEstimate;
         if (database::allows(actor.role, database::Permission::ViewIdentified)) {
             const std::vector<clinical::SessionRecord> sessions =
-                serviceCall("reading the patient's sessions", [&] { return sessions_.list(actor, patient.mrn); });
+                serviceCall("reading the patient's sessions",
+                    [&] { return sessions_.list(actor, patient.mrn); });
             for (const clinical::SessionRecord& s : sessions) { // newest first
                 if (s.legMassKg && *s.legMassKg > 0.0) {
                     lastEstimate = s.legMassKg;
@@ -105,8 +111,9 @@ ui::ProtocolCheck ProtocolServiceAdapter::check(const clinical::ProtocolVersion&
         char share[32];
         std::snprintf(share, sizeof share, "%.1f %%", 100.0 * leg.bodyMassFraction);
         result.legMassSource = kilograms(result.legMassKg) + ", " + share + " of " +
-                               (patient.bodyMassKg ? "the body mass (" + kilograms(bodyMass) + ")"
-                                                   : "a reference body of " + kilograms(bodyMass) + " (no body mass recorded)");
+            (patient.bodyMassKg
+                    ? "the body mass (" + kilograms(bodyMass) + ")"
+                    : "a reference body of " + kilograms(bodyMass) + " (no body mass recorded)");
         if (lastEstimate) {
             result.legMassSource += "; the last session estimated " + kilograms(*lastEstimate);
         }
@@ -127,12 +134,13 @@ ui::ProtocolCheck ProtocolServiceAdapter::check(const clinical::ProtocolVersion&
     std::visit([&](const auto& p) { result.repetitions = p.common.repetitions; }, plan.parameters);
     result.path = sampled(plan.trajectory);
 
-    const model::RobotDescription robot = serviceCall("reading the robot description", [&] { return robot_(); });
+    const model::RobotDescription robot =
+        serviceCall("reading the robot description", [&] { return robot_(); });
     trajectory::ValidationOptions options;
     options.legMass = result.legMassKg;
     options.legCentreOfMass = clinical::LegModel{}.centreOfMass;
-    const trajectory::ValidationResult validation =
-        serviceCall("validating the path", [&] { return trajectory::validatePath(robot, plan.trajectory, options); });
+    const trajectory::ValidationResult validation = serviceCall("validating the path",
+        [&] { return trajectory::validatePath(robot, plan.trajectory, options); });
     result.ok = validation.ok;
     if (!validation.ok) {
         result.reasons.push_back(validation.reason);
@@ -142,7 +150,8 @@ ui::ProtocolCheck ProtocolServiceAdapter::check(const clinical::ProtocolVersion&
 
 bool ProtocolServiceAdapter::mayEdit() const
 {
-    return actor_.signedIn() && database::allows(actor_.actor().role, database::Permission::EditClinical);
+    return actor_.signedIn() &&
+        database::allows(actor_.actor().role, database::Permission::EditClinical);
 }
 
 } // namespace genu::gui

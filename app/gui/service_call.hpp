@@ -12,8 +12,7 @@ namespace genu::gui {
 // Runs one repository call for a service adapter and turns what it throws into the ServiceError the
 // pages show: a database error keeps its field (validation) and its one-line message; anything
 // else says what was being done.
-template <typename Function>
-decltype(auto) serviceCall(const char* doing, Function&& function)
+template <typename Function> decltype(auto) serviceCall(const char* doing, Function&& function)
 {
     try {
         return std::forward<Function>(function)();

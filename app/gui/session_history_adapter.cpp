@@ -23,8 +23,7 @@ bool within(const clinical::TimeWindow& window, double t)
 }
 
 // Writes through WRITE to PATH.partial, then renames it to PATH; nothing is left on failure.
-template <typename Write>
-std::size_t writeWhole(const std::string& path, Write&& write)
+template <typename Write> std::size_t writeWhole(const std::string& path, Write&& write)
 {
     const std::string partial = path + ".partial";
     std::size_t written = 0;
@@ -57,44 +56,53 @@ clinical::LegMassScale sessionLegMassScale(const clinical::SessionRecord& sessio
 
 std::string sessionLegMassScaleNote(const clinical::SessionRecord& session)
 {
-    const QJsonObject parameters = QJsonDocument::fromJson(QByteArray::fromStdString(session.estimatorParameters)).object();
+    const QJsonObject parameters =
+        QJsonDocument::fromJson(QByteArray::fromStdString(session.estimatorParameters)).object();
     if (parameters.value(QStringLiteral("leg_mass_scale")).isObject()) {
         return {};
     }
     return QCoreApplication::translate("genu::gui::DatabaseSessionHistory",
-                                       "not recorded with this session: the leg mass is the first estimated parameter "
-                                       "as it is (offset 0, 1 per kg)")
+        "not recorded with this session: the leg mass is the first estimated parameter "
+        "as it is (offset 0, 1 per kg)")
         .toStdString();
 }
 
-DatabaseSessionHistory::DatabaseSessionHistory(database::ClinicDatabase& database, const SignedInActor& actor, QString clinicName)
+DatabaseSessionHistory::DatabaseSessionHistory(
+    database::ClinicDatabase& database, const SignedInActor& actor, QString clinicName)
     : database_(database), actor_(actor), clinicName_(std::move(clinicName))
 {
 }
 
-std::vector<clinical::SessionRecord> DatabaseSessionHistory::sessionsOfPatient(const std::string& mrn)
+std::vector<clinical::SessionRecord> DatabaseSessionHistory::sessionsOfPatient(
+    const std::string& mrn)
 {
-    return serviceCall("listing the patient's sessions", [&] { return database_.sessions().list(actor_.actor(), mrn); });
+    return serviceCall("listing the patient's sessions",
+        [&] { return database_.sessions().list(actor_.actor(), mrn); });
 }
 
 std::vector<clinical::SessionRecord> DatabaseSessionHistory::allSessions()
 {
-    return serviceCall("listing sessions", [&] { return database_.sessions().list(actor_.actor(), std::nullopt); });
+    return serviceCall("listing sessions",
+        [&] { return database_.sessions().list(actor_.actor(), std::nullopt); });
 }
 
 clinical::SessionRecord DatabaseSessionHistory::session(std::int64_t id)
 {
-    return serviceCall("reading a session", [&] { return database_.sessions().get(actor_.actor(), id); });
+    return serviceCall(
+        "reading a session", [&] { return database_.sessions().get(actor_.actor(), id); });
 }
 
 std::vector<clinical::SessionEvent> DatabaseSessionHistory::events(std::int64_t id)
 {
-    return serviceCall("reading the session's events", [&] { return database_.sessions().events(actor_.actor(), id); });
+    return serviceCall("reading the session's events",
+        [&] { return database_.sessions().events(actor_.actor(), id); });
 }
 
-std::vector<telemetry::Sample> DatabaseSessionHistory::samples(std::int64_t id, const clinical::TimeWindow& window)
+std::vector<telemetry::Sample> DatabaseSessionHistory::samples(
+    std::int64_t id, const clinical::TimeWindow& window)
 {
-    return serviceCall("reading the session's signals", [&] { return database_.sessions().samples(actor_.actor(), id, window); });
+    return serviceCall("reading the session's signals",
+        [&] { return database_.sessions().samples(actor_.actor(), id, window); });
 }
 
 clinical::LegMassScale DatabaseSessionHistory::legMassScale(std::int64_t id)
@@ -109,10 +117,12 @@ std::string DatabaseSessionHistory::legMassScaleNote(std::int64_t id)
 
 void DatabaseSessionHistory::annotate(std::int64_t id, double t, const std::string& text)
 {
-    serviceCall("adding a note", [&] { database_.sessions().addEvent(actor_.actor(), id, t, "annotation", "none", text); });
+    serviceCall("adding a note",
+        [&] { database_.sessions().addEvent(actor_.actor(), id, t, "annotation", "none", text); });
 }
 
-ui::SessionReportData DatabaseSessionHistory::reportData(std::int64_t id, const clinical::TimeWindow& window)
+ui::SessionReportData DatabaseSessionHistory::reportData(
+    std::int64_t id, const clinical::TimeWindow& window)
 {
     return serviceCall("preparing the report", [&] {
         const database::Actor& actor = actor_.actor();
@@ -123,9 +133,12 @@ ui::SessionReportData DatabaseSessionHistory::reportData(std::int64_t id, const 
         if (data.pseudonymised) {
             data.patient = QString::fromStdString(data.session.patient);
         } else {
-            const clinical::PatientRecord p = database_.patients().getById(actor, data.session.patientId);
-            data.patient = QStringLiteral("%1, %2 (%3)").arg(QString::fromStdString(p.familyName), QString::fromStdString(p.givenName),
-                                                            QString::fromStdString(p.mrn));
+            const clinical::PatientRecord p =
+                database_.patients().getById(actor, data.session.patientId);
+            data.patient =
+                QStringLiteral("%1, %2 (%3)")
+                    .arg(QString::fromStdString(p.familyName), QString::fromStdString(p.givenName),
+                        QString::fromStdString(p.mrn));
         }
         for (clinical::SessionEvent& e : database_.sessions().events(actor, id)) {
             if (e.kind == "annotation" || within(window, e.t)) {
@@ -141,26 +154,28 @@ ui::SessionReportData DatabaseSessionHistory::reportData(std::int64_t id, const 
     });
 }
 
-std::size_t DatabaseSessionHistory::exportSession(std::int64_t id, ui::ExportFormat format, const clinical::TimeWindow& window,
-                                                  const std::string& path)
+std::size_t DatabaseSessionHistory::exportSession(std::int64_t id, ui::ExportFormat format,
+    const clinical::TimeWindow& window, const std::string& path)
 {
     if (format == ui::ExportFormat::Pdf) {
         const ui::SessionReportData data = reportData(id, window);
         return serviceCall("writing the report", [&] {
-            return static_cast<std::size_t>(ui::SessionReport::write(data, QString::fromStdString(path)));
+            return static_cast<std::size_t>(
+                ui::SessionReport::write(data, QString::fromStdString(path)));
         });
     }
     return serviceCall("exporting the session", [&] {
         return writeWhole(path, [&](std::ostream& out) {
             return database_.sessions().exportSession(actor_.actor(), id,
-                                                      format == ui::ExportFormat::Csv ? database::ExportFormat::Csv
-                                                                                      : database::ExportFormat::Json,
-                                                      window, out);
+                format == ui::ExportFormat::Csv ? database::ExportFormat::Csv
+                                                : database::ExportFormat::Json,
+                window, out);
         });
     });
 }
 
-control::EstimateSeries DatabaseSessionHistory::reanalyse(std::int64_t id, const control::ReplayEstimatorSettings& settings)
+control::EstimateSeries DatabaseSessionHistory::reanalyse(
+    std::int64_t id, const control::ReplayEstimatorSettings& settings)
 {
     return serviceCall("re-analysing the session", [&] {
         const database::Actor& actor = actor_.actor();

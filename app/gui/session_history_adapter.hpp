@@ -16,19 +16,22 @@ namespace genu::gui {
 class DatabaseSessionHistory : public ui::SessionHistoryService {
 public:
     // CLINICNAME heads the PDF report (empty: the report's default).
-    DatabaseSessionHistory(database::ClinicDatabase& database, const SignedInActor& actor, QString clinicName = {});
+    DatabaseSessionHistory(
+        database::ClinicDatabase& database, const SignedInActor& actor, QString clinicName = {});
 
     std::vector<clinical::SessionRecord> sessionsOfPatient(const std::string& mrn) override;
     std::vector<clinical::SessionRecord> allSessions() override;
     clinical::SessionRecord session(std::int64_t id) override;
     std::vector<clinical::SessionEvent> events(std::int64_t id) override;
-    std::vector<telemetry::Sample> samples(std::int64_t id, const clinical::TimeWindow& window) override;
+    std::vector<telemetry::Sample> samples(
+        std::int64_t id, const clinical::TimeWindow& window) override;
     clinical::LegMassScale legMassScale(std::int64_t id) override;
     std::string legMassScaleNote(std::int64_t id) override;
     void annotate(std::int64_t id, double t, const std::string& text) override;
-    std::size_t exportSession(std::int64_t id, ui::ExportFormat format, const clinical::TimeWindow& window,
-                              const std::string& path) override;
-    control::EstimateSeries reanalyse(std::int64_t id, const control::ReplayEstimatorSettings& settings) override;
+    std::size_t exportSession(std::int64_t id, ui::ExportFormat format,
+        const clinical::TimeWindow& window, const std::string& path) override;
+    control::EstimateSeries reanalyse(
+        std::int64_t id, const control::ReplayEstimatorSettings& settings) override;
 
     // What the PDF report of the session's WINDOW shows: the patient identified for therapists,
     // pseudonymised for researchers; the events of the window and every annotation.

@@ -19,17 +19,17 @@ namespace {
 
 using safety::SafetyState;
 
-constexpr double kTransferFaultAt = 0.25;       // s: inside the 0.5 s move onto the path
-constexpr double kStateAfterCommandS = 1.5;     // s: a pause is held, an e-stop has begun, ...
+constexpr double kTransferFaultAt = 0.25;   // s: inside the 0.5 s move onto the path
+constexpr double kStateAfterCommandS = 1.5; // s: a pause is held, an e-stop has begun, ...
 constexpr double kResumeAfterPauseS = 2.0;
-constexpr double kFaultAfterResumeS = 0.2;      // inside the resume's re-planned move
+constexpr double kFaultAfterResumeS = 0.2;        // inside the resume's re-planned move
 constexpr double kFaultAfterEmergencyStopS = 0.1; // inside the 0.2 s stop
-constexpr double kAcknowledgeAfterS = 2.5;      // recovery: after the first fault (a knock)
+constexpr double kAcknowledgeAfterS = 2.5;        // recovery: after the first fault (a knock)
 constexpr double kResumeAfterAcknowledgeS = 0.5;
 constexpr double kFaultAfterRecoveryS = 0.2;    // inside the recovery's re-planned move
 constexpr double kExperimentLoadedFrom = 150.0; // s of the paper experiment: stage 2, 25 kg on
 constexpr double kExperimentLoadedTo = 200.0;
-constexpr double kRecordingPace = 4.0;          // x real time, once the database is unwritable
+constexpr double kRecordingPace = 4.0; // x real time, once the database is unwritable
 
 // One tick, as the campaign sees the twin and the controller.
 struct Probe {
@@ -37,7 +37,8 @@ struct Probe {
     SafetyState state = SafetyState::Idle;
     bool recordingHold = false;
     Eigen::Vector2d centre = Eigen::Vector2d::Zero(); // true (x_m, z_m)
-    model::ActuatorVector applied = model::ActuatorVector::Zero(); // the force command the drives received
+    model::ActuatorVector applied =
+        model::ActuatorVector::Zero(); // the force command the drives received
     double estimate = 0.0;
     bool drivesEnabled = true;
 };
@@ -59,13 +60,12 @@ double uniform(std::mt19937_64& random, double from, double to)
 
 // The metrics of one run from its probes: the injection at injectedAt, the hold window after the
 // hold began, and (from recoverFrom on, when given) the running after a resume.
-void analyse(const std::vector<Probe>& probes, double injectedAt, double estimateBefore, const CampaignOptions& o,
-             CampaignResult& r)
+void analyse(const std::vector<Probe>& probes, double injectedAt, double estimateBefore,
+    const CampaignOptions& o, CampaignResult& r)
 {
     r.estimateBeforeKg = estimateBefore;
-    const auto trip = std::find_if(probes.begin(), probes.end(), [&](const Probe& p) {
-        return p.t >= injectedAt - 1e-9 && holding(p, r.cell.fault.kind);
-    });
+    const auto trip = std::find_if(probes.begin(), probes.end(),
+        [&](const Probe& p) { return p.t >= injectedAt - 1e-9 && holding(p, r.cell.fault.kind); });
     if (trip == probes.end()) {
         return;
     }
@@ -78,12 +78,14 @@ void analyse(const std::vector<Probe>& probes, double injectedAt, double estimat
         if (it->t >= trip->t + o.holdWindowSeconds - o.settledSeconds) {
             r.settledDisplacementMm = std::max(r.settledDisplacementMm, displacement);
         }
-        r.estimateHoldDeviationKg = std::max(r.estimateHoldDeviationKg, std::abs(it->estimate - estimateBefore));
+        r.estimateHoldDeviationKg =
+            std::max(r.estimateHoldDeviationKg, std::abs(it->estimate - estimateBefore));
         r.drivesDisabled = r.drivesDisabled || !it->drivesEnabled;
         if (it != probes.begin()) {
             // The take-over: the ticks the supervisor slews (holdElapsed < holdBlendSeconds).
             double& largest = it->t < trip->t + o.takeOverSeconds - 1e-9 ? step : stepAfter;
-            largest = std::max(largest, (it->applied - std::prev(it)->applied).cwiseAbs().maxCoeff());
+            largest =
+                std::max(largest, (it->applied - std::prev(it)->applied).cwiseAbs().maxCoeff());
         }
     }
     if (!r.drivesDisabled) {
@@ -92,8 +94,8 @@ void analyse(const std::vector<Probe>& probes, double injectedAt, double estimat
     }
 }
 
-void recoveryDeviation(const std::vector<Probe>& probes, double from, double estimateBefore, const CampaignOptions& o,
-                       CampaignResult& r)
+void recoveryDeviation(const std::vector<Probe>& probes, double from, double estimateBefore,
+    const CampaignOptions& o, CampaignResult& r)
 {
     // From the resume through the re-planned move back onto the path to the first tick of running:
     // the estimate the compensation continues with. (Once running, the estimator learns again, and
@@ -165,7 +167,8 @@ CampaignResult runExperimentCell(const CampaignCell& cell, const CampaignOptions
     }
     analyse(probes, cell.fault.at, before, o, r);
     // The experiment's hardware faults disable the drives (their force is zero by design).
-    for (const char* hardware : {"encoder-fault", "drive-fault", "command-timeout", "device-error"}) {
+    for (const char* hardware :
+        {"encoder-fault", "drive-fault", "command-timeout", "device-error"}) {
         if (r.latched == hardware) {
             r.drivesDisabled = true;
             r.forceStepN.reset();
@@ -180,37 +183,49 @@ CampaignResult runExperimentCell(const CampaignCell& cell, const CampaignOptions
 const char* campaignStateName(CampaignState state) noexcept
 {
     switch (state) {
-    case CampaignState::Transfer: return "transfer";
-    case CampaignState::Running: return "running";
-    case CampaignState::RunningLoaded: return "running-loaded";
-    case CampaignState::Pause: return "pause";
-    case CampaignState::Resume: return "resume";
-    case CampaignState::EmergencyStop: return "e-stop";
-    case CampaignState::Recovery: return "recovery";
+    case CampaignState::Transfer:
+        return "transfer";
+    case CampaignState::Running:
+        return "running";
+    case CampaignState::RunningLoaded:
+        return "running-loaded";
+    case CampaignState::Pause:
+        return "pause";
+    case CampaignState::Resume:
+        return "resume";
+    case CampaignState::EmergencyStop:
+        return "e-stop";
+    case CampaignState::Recovery:
+        return "recovery";
     }
     return "unknown";
 }
 
-std::vector<CampaignCell> campaignCells(const CampaignOptions& o, const std::vector<std::string>& shippedProtocols)
+std::vector<CampaignCell> campaignCells(
+    const CampaignOptions& o, const std::vector<std::string>& shippedProtocols)
 {
     using Kind = hardware::InjectedFaultKind;
     std::vector<Kind> kinds = o.kinds;
     if (kinds.empty()) {
-        kinds = {Kind::EncoderFreeze, Kind::EncoderFreezeUnreported, Kind::EncoderJump, Kind::DriveFault,
-                 Kind::CommandLoss,   Kind::Knock,                   Kind::Stall,       Kind::DatabaseUnwritable};
+        kinds = {Kind::EncoderFreeze, Kind::EncoderFreezeUnreported, Kind::EncoderJump,
+            Kind::DriveFault, Kind::CommandLoss, Kind::Knock, Kind::Stall,
+            Kind::DatabaseUnwritable};
     }
     std::vector<CampaignState> states = o.states;
     if (states.empty()) {
-        states = {CampaignState::Transfer, CampaignState::Running,       CampaignState::RunningLoaded, CampaignState::Pause,
-                  CampaignState::Resume,   CampaignState::EmergencyStop, CampaignState::Recovery};
+        states = {CampaignState::Transfer, CampaignState::Running, CampaignState::RunningLoaded,
+            CampaignState::Pause, CampaignState::Resume, CampaignState::EmergencyStop,
+            CampaignState::Recovery};
     }
-    const std::vector<std::string>& protocols = o.protocols.empty() ? shippedProtocols : o.protocols;
+    const std::vector<std::string>& protocols =
+        o.protocols.empty() ? shippedProtocols : o.protocols;
     std::mt19937_64 random(o.seed);
     constexpr std::array<double, 3> kStalls{0.02, 0.06, 0.2};
     std::vector<CampaignCell> cells;
     for (CampaignState state : states) {
-        const std::vector<std::string> where =
-            state == CampaignState::RunningLoaded ? std::vector<std::string>{"paper-payload"} : protocols;
+        const std::vector<std::string> where = state == CampaignState::RunningLoaded
+            ? std::vector<std::string>{"paper-payload"}
+            : protocols;
         for (const std::string& protocol : where) {
             for (const std::string& estimator : o.estimators) {
                 for (Kind kind : kinds) {
@@ -222,18 +237,32 @@ std::vector<CampaignCell> campaignCells(const CampaignOptions& o, const std::vec
                     c.estimator = estimator;
                     c.state = state;
                     c.fault.kind = kind;
-                    c.fault.stallSeconds = kStalls[std::uniform_int_distribution<std::size_t>(0, kStalls.size() - 1)(random)];
+                    c.fault.stallSeconds = kStalls[std::uniform_int_distribution<std::size_t>(
+                        0, kStalls.size() - 1)(random)];
                     c.legKg = uniform(random, 3.0, 8.0);
                     c.commandAt = uniform(random, 20.0, 30.0);
                     switch (state) {
-                    case CampaignState::Transfer: c.fault.at = kTransferFaultAt; break;
-                    case CampaignState::Running: c.fault.at = c.commandAt; break;
-                    case CampaignState::RunningLoaded: c.fault.at = uniform(random, kExperimentLoadedFrom, kExperimentLoadedTo); break;
-                    case CampaignState::Pause: c.fault.at = c.commandAt + kStateAfterCommandS; break;
-                    case CampaignState::Resume: c.fault.at = c.commandAt + kResumeAfterPauseS + kFaultAfterResumeS; break;
-                    case CampaignState::EmergencyStop: c.fault.at = c.commandAt + kFaultAfterEmergencyStopS; break;
+                    case CampaignState::Transfer:
+                        c.fault.at = kTransferFaultAt;
+                        break;
+                    case CampaignState::Running:
+                        c.fault.at = c.commandAt;
+                        break;
+                    case CampaignState::RunningLoaded:
+                        c.fault.at = uniform(random, kExperimentLoadedFrom, kExperimentLoadedTo);
+                        break;
+                    case CampaignState::Pause:
+                        c.fault.at = c.commandAt + kStateAfterCommandS;
+                        break;
+                    case CampaignState::Resume:
+                        c.fault.at = c.commandAt + kResumeAfterPauseS + kFaultAfterResumeS;
+                        break;
+                    case CampaignState::EmergencyStop:
+                        c.fault.at = c.commandAt + kFaultAfterEmergencyStopS;
+                        break;
                     case CampaignState::Recovery:
-                        c.fault.at = c.commandAt + kAcknowledgeAfterS + kResumeAfterAcknowledgeS + kFaultAfterRecoveryS;
+                        c.fault.at = c.commandAt + kAcknowledgeAfterS + kResumeAfterAcknowledgeS +
+                            kFaultAfterRecoveryS;
                         break;
                     }
                     cells.push_back(c);
@@ -245,7 +274,8 @@ std::vector<CampaignCell> campaignCells(const CampaignOptions& o, const std::vec
 }
 
 CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Actor& therapist,
-                               const database::ConnectionSettings& settings, const CampaignCell& cell, const CampaignOptions& o)
+    const database::ConnectionSettings& settings, const CampaignCell& cell,
+    const CampaignOptions& o)
 {
     if (cell.state == CampaignState::RunningLoaded) {
         return runExperimentCell(cell, o);
@@ -273,13 +303,15 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
     std::vector<Probe> probes;
     probes.reserve(static_cast<std::size_t>(end / period) + 10);
     double before = 0.0;
-    bool paused = false, resumed = false, stopped = false, acknowledged = false, recoveryResumed = false;
+    bool paused = false, resumed = false, stopped = false, acknowledged = false,
+         recoveryResumed = false;
     bool afterAcknowledged = false, afterResumed = false;
     std::optional<double> holdStart;
     std::optional<double> recoveryFrom;
     while (true) {
         runner.advance(1);
-        if (cell.fault.kind == hardware::InjectedFaultKind::DatabaseUnwritable && runner.progress().t >= cell.fault.at) {
+        if (cell.fault.kind == hardware::InjectedFaultKind::DatabaseUnwritable &&
+            runner.progress().t >= cell.fault.at) {
             // The recorder drains on the wall clock: pace the session at a few times real time, so
             // that its refused writes (and the hold they lead to) come at a session time the
             // machine's speed does not decide.
@@ -301,12 +333,14 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
             before = p.estimate;
         }
         // The commands that put the session in the cell's state.
-        const bool pauses = cell.state == CampaignState::Pause || cell.state == CampaignState::Resume;
+        const bool pauses =
+            cell.state == CampaignState::Pause || cell.state == CampaignState::Resume;
         if (pauses && !paused && now.t >= cell.commandAt) {
             runner.pause();
             paused = true;
         }
-        if (cell.state == CampaignState::Resume && !resumed && now.t >= cell.commandAt + kResumeAfterPauseS) {
+        if (cell.state == CampaignState::Resume && !resumed &&
+            now.t >= cell.commandAt + kResumeAfterPauseS) {
             runner.resume();
             resumed = true;
         }
@@ -314,7 +348,8 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
             runner.emergencyStop();
             stopped = true;
         }
-        if (cell.state == CampaignState::Recovery && !acknowledged && now.t >= cell.commandAt + kAcknowledgeAfterS) {
+        if (cell.state == CampaignState::Recovery && !acknowledged &&
+            now.t >= cell.commandAt + kAcknowledgeAfterS) {
             runner.acknowledge(0);
             acknowledged = true;
         }
@@ -323,23 +358,26 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
             runner.resume();
             recoveryResumed = true;
         }
-        // After the cell's own fault has held for the window: acknowledge, resume, and see the estimate on.
+        // After the cell's own fault has held for the window: acknowledge, resume, and see the
+        // estimate on.
         if (!holdStart && now.t >= cell.fault.at && holding(p, cell.fault.kind)) {
             holdStart = now.t;
             r.latched = cell.fault.kind == hardware::InjectedFaultKind::DatabaseUnwritable
-                            ? "recording-hold"
-                            : safety::safetyFaultName(loop.supervisor().fault());
+                ? "recording-hold"
+                : safety::safetyFaultName(loop.supervisor().fault());
         }
         if (holdStart && !afterAcknowledged && now.t >= *holdStart + o.holdWindowSeconds) {
             runner.acknowledge(0);
             afterAcknowledged = true;
         }
-        if (holdStart && afterAcknowledged && !afterResumed && now.t >= *holdStart + o.holdWindowSeconds + 0.5) {
+        if (holdStart && afterAcknowledged && !afterResumed &&
+            now.t >= *holdStart + o.holdWindowSeconds + 0.5) {
             runner.resume();
             afterResumed = true;
             recoveryFrom = now.t;
         }
-        if (now.t >= end || now.state == SafetyState::Completed || now.state == SafetyState::Stopped) {
+        if (now.t >= end || now.state == SafetyState::Completed ||
+            now.state == SafetyState::Stopped) {
             break;
         }
     }
@@ -350,7 +388,9 @@ CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Act
     const SessionOutcome outcome = runner.finish();
     if (outcome.sessionId) {
         const clinical::SessionRecord record = db.sessions().get(therapist, *outcome.sessionId);
-        r.recordComplete = record.samples == static_cast<std::int64_t>(runner.progress().tick + 1) && !record.summary.empty();
+        r.recordComplete =
+            record.samples == static_cast<std::int64_t>(runner.progress().tick + 1) &&
+            !record.summary.empty();
     }
     return r;
 }

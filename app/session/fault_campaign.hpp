@@ -3,8 +3,8 @@
 // The fault campaign (genu-cli fault-campaign; docs/safety.md): every fault kind of
 // hardware/fault_injection.hpp injected in every supervisor state a patient meets it in, at random
 // times, on the shipped protocols with a 3-8 kg leg (recorded sessions on the digital twin, fast
-// clock) and at the loaded peak of the paper's experiment (25 kg on the platform), each run measured
-// on the twin's truth:
+// clock) and at the loaded peak of the paper's experiment (25 kg on the platform), each run
+// measured on the twin's truth:
 //   - whether and what it latched, and the time from the injection to the hold;
 //   - the largest displacement of the platform's centre from where it was when the hold began,
 //     over the next holdWindowSeconds (the true pose, not the measured one);
@@ -34,12 +34,20 @@
 
 namespace genu::session {
 
-enum class CampaignState : std::uint8_t { Transfer, Running, RunningLoaded, Pause, Resume, EmergencyStop, Recovery };
+enum class CampaignState : std::uint8_t {
+    Transfer,
+    Running,
+    RunningLoaded,
+    Pause,
+    Resume,
+    EmergencyStop,
+    Recovery
+};
 const char* campaignStateName(CampaignState state) noexcept;
 
 struct CampaignCell {
-    std::string protocol;   // a shipped protocol's name, or "paper-payload" (RunningLoaded)
-    std::string estimator;  // wls or rls
+    std::string protocol;  // a shipped protocol's name, or "paper-payload" (RunningLoaded)
+    std::string estimator; // wls or rls
     CampaignState state = CampaignState::Running;
     hardware::InjectedFault fault;
     double commandAt = 0.0; // s: the pause, e-stop or first fault that puts the session in `state`
@@ -48,40 +56,42 @@ struct CampaignCell {
 
 struct CampaignResult {
     CampaignCell cell;
-    std::string latched = "none";   // the supervisor's fault, "recording-hold" for the recorder's, "none"
-    bool held = false;              // a hold followed the injection
+    std::string latched =
+        "none";        // the supervisor's fault, "recording-hold" for the recorder's, "none"
+    bool held = false; // a hold followed the injection
     bool drivesDisabled = false;
     std::optional<double> timeToHoldS;
-    double displacementMm = 0.0;    // of the platform's centre, true pose, from the hold's start
-    double settledDisplacementMm = 0.0; // the same over the window's last settledSeconds
+    double displacementMm = 0.0; // of the platform's centre, true pose, from the hold's start
+    double settledDisplacementMm = 0.0;    // the same over the window's last settledSeconds
     std::optional<double> forceStepN;      // over the take-over; none when the drives were disabled
     std::optional<double> forceStepAfterN; // over the rest of the hold window
     double estimateBeforeKg = 0.0;
     double estimateHoldDeviationKg = 0.0;
     std::optional<double> estimateRecoveryDeviationKg; // none when nothing could be resumed
-    std::optional<bool> recordComplete;               // sessions only
+    std::optional<bool> recordComplete;                // sessions only
     std::string note;
 };
 
 struct CampaignOptions {
     std::uint64_t seed = 1;
-    std::vector<std::string> protocols;              // empty: every shipped protocol
-    std::vector<hardware::InjectedFaultKind> kinds;  // empty: every kind
-    std::vector<CampaignState> states;               // empty: every state
+    std::vector<std::string> protocols;             // empty: every shipped protocol
+    std::vector<hardware::InjectedFaultKind> kinds; // empty: every kind
+    std::vector<CampaignState> states;              // empty: every state
     std::vector<std::string> estimators{"wls", "rls"};
     double holdWindowSeconds = 2.0;
     double recoverySeconds = 5.0;
-    double settledSeconds = 1.0; // the end of the window where a push has long ended
+    double settledSeconds = 1.0;  // the end of the window where a push has long ended
     double takeOverSeconds = 0.2; // the supervisor's holdBlendSeconds: the hold's take-over
 };
 
 // The cells of a campaign (random times and legs from the seed); no run yet.
-std::vector<CampaignCell> campaignCells(const CampaignOptions& options, const std::vector<std::string>& shippedProtocols);
+std::vector<CampaignCell> campaignCells(
+    const CampaignOptions& options, const std::vector<std::string>& shippedProtocols);
 
 // Runs one cell: a session recorded in db (as the actor; settings open the recorder's connection)
 // on the twin, or the paper experiment for RunningLoaded. Throws what SessionRunner throws.
 CampaignResult runCampaignCell(database::ClinicDatabase& db, const database::Actor& therapist,
-                               const database::ConnectionSettings& settings, const CampaignCell& cell,
-                               const CampaignOptions& options);
+    const database::ConnectionSettings& settings, const CampaignCell& cell,
+    const CampaignOptions& options);
 
 } // namespace genu::session

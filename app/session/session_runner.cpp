@@ -37,8 +37,7 @@ namespace {
 
 // A record the request names but the database does not have is the request's fault (the field
 // it came from); any other database failure stays what it is.
-template <typename Lookup>
-auto namingMissing(const char* field, Lookup lookup)
+template <typename Lookup> auto namingMissing(const char* field, Lookup lookup)
 {
     try {
         return lookup();
@@ -74,12 +73,11 @@ constexpr double kLegReachM = 0.3;
 // it; twice is beyond all of them, and a solution beyond it is a window that saw too little.
 constexpr double kPlausibleLegFactor = 2.0;
 
-
 // Nothing moves and nothing will until someone acts: a headless run ends here, a session may.
 bool restState(SafetyState s) noexcept
 {
-    return s == SafetyState::Completed || s == SafetyState::Stopped || s == SafetyState::EmergencyStopped ||
-           s == SafetyState::Fault || s == SafetyState::Held;
+    return s == SafetyState::Completed || s == SafetyState::Stopped ||
+        s == SafetyState::EmergencyStopped || s == SafetyState::Fault || s == SafetyState::Held;
 }
 
 // At rest for good: the exercise is over, only a new start would move it.
@@ -90,16 +88,20 @@ bool finalState(SafetyState s) noexcept
 
 bool clinicalTest(trajectory::ProtocolType type) noexcept
 {
-    return type == trajectory::ProtocolType::Lachman || type == trajectory::ProtocolType::PivotShift;
+    return type == trajectory::ProtocolType::Lachman ||
+        type == trajectory::ProtocolType::PivotShift;
 }
 
 std::string stageName(trajectory::ProtocolType type, int stage)
 {
     if (clinicalTest(type)) {
         switch (stage) {
-        case 0: return "set-up";
-        case 1: return "test";
-        default: return "back to neutral";
+        case 0:
+            return "set-up";
+        case 1:
+            return "test";
+        default:
+            return "back to neutral";
         }
     }
     return stage == 0 ? "warm-up" : "exercise";
@@ -115,18 +117,30 @@ std::string format(double value, int decimals)
 std::string stateText(SafetyState s)
 {
     switch (s) {
-    case SafetyState::Transferring: return "moving to the path";
-    case SafetyState::Running: return "running";
-    case SafetyState::Pausing: return "pausing";
-    case SafetyState::Paused: return "paused (holding on the path)";
-    case SafetyState::Stopping: return "stopping";
-    case SafetyState::Stopped: return "stopped (holding)";
-    case SafetyState::EmergencyStopping: return "emergency stop";
-    case SafetyState::EmergencyStopped: return "emergency stopped (holding); acknowledge to go on";
-    case SafetyState::Fault: return "fault: the supervisor holds; acknowledge the alarm";
-    case SafetyState::Held: return "held: resume re-plans from here, or end the session";
-    case SafetyState::Completed: return "protocol completed";
-    case SafetyState::Idle: return "idle";
+    case SafetyState::Transferring:
+        return "moving to the path";
+    case SafetyState::Running:
+        return "running";
+    case SafetyState::Pausing:
+        return "pausing";
+    case SafetyState::Paused:
+        return "paused (holding on the path)";
+    case SafetyState::Stopping:
+        return "stopping";
+    case SafetyState::Stopped:
+        return "stopped (holding)";
+    case SafetyState::EmergencyStopping:
+        return "emergency stop";
+    case SafetyState::EmergencyStopped:
+        return "emergency stopped (holding); acknowledge to go on";
+    case SafetyState::Fault:
+        return "fault: the supervisor holds; acknowledge the alarm";
+    case SafetyState::Held:
+        return "held: resume re-plans from here, or end the session";
+    case SafetyState::Completed:
+        return "protocol completed";
+    case SafetyState::Idle:
+        return "idle";
     }
     return "idle";
 }
@@ -145,17 +159,24 @@ struct LegMassReport {
 LegMassReport legMassReport(const SessionPreparation& p, const SessionMetrics& m)
 {
     LegMassReport r;
-    r.source = p.weighingPhaseAdded ? "weighing phase before the protocol" : "stage 0 (" + std::string(p.plan.type == trajectory::ProtocolType::Lachman || p.plan.type == trajectory::ProtocolType::PivotShift ? "set-up" : "warm-up") + ")";
+    r.source = p.weighingPhaseAdded ? "weighing phase before the protocol"
+                                    : "stage 0 (" +
+            std::string(p.plan.type == trajectory::ProtocolType::Lachman ||
+                        p.plan.type == trajectory::ProtocolType::PivotShift
+                    ? "set-up"
+                    : "warm-up") +
+            ")";
     const bool wls = p.plan.estimator.kind == trajectory::PlannedEstimator::WindowLeastSquares;
     if (!p.leg.massIdentified) {
         r.reason = "the weighing phase cannot weigh the leg: " + p.leg.reason;
     } else if (!m.weighingStarted) {
         r.reason = "the session ended before the leg was weighed";
     } else if (wls && m.weighingSolves == 0) {
-        r.reason = "window least squares found no full, well-conditioned window of motion while weighing";
+        r.reason =
+            "window least squares found no full, well-conditioned window of motion while weighing";
     } else if (m.weighingLearningTicks < kWeighingWarmUpTicks) {
         r.reason = "too little motion out of the friction zone while weighing (" +
-                   std::to_string(m.weighingLearningTicks) + " ticks)";
+            std::to_string(m.weighingLearningTicks) + " ticks)";
     } else if (!m.haveWeighed) {
         r.reason = "the estimator gave no band while weighing";
     } else {
@@ -163,8 +184,9 @@ LegMassReport legMassReport(const SessionPreparation& p, const SessionMetrics& m
         const double sigma = p.legMassScale.kilogramsSigma(m.weighed.sigma[0]);
         const clinical::LegMassMeasurementRule rule;
         if (!rule.measured(mass, sigma)) {
-            r.reason = "the 95 % band of +-" + format(rule.band(sigma), 2) + " kg is wider than the " +
-                       format(rule.bandLimit(mass), 2) + " kg a measurement may have";
+            r.reason = "the 95 % band of +-" + format(rule.band(sigma), 2) +
+                " kg is wider than the " + format(rule.bandLimit(mass), 2) +
+                " kg a measurement may have";
         } else {
             r.massKg = mass;
             r.sigmaKg = sigma;
@@ -175,7 +197,8 @@ LegMassReport legMassReport(const SessionPreparation& p, const SessionMetrics& m
         int index = 1;
         for (int axis = 0; axis < 3; ++axis) {
             if (set.contains(static_cast<control::LegParameter>(axis + 1))) {
-                r.centreOfMass[static_cast<std::size_t>(axis)] = m.weighed.thetaHat[static_cast<std::size_t>(index)] / *r.massKg;
+                r.centreOfMass[static_cast<std::size_t>(axis)] =
+                    m.weighed.thetaHat[static_cast<std::size_t>(index)] / *r.massKg;
                 ++index;
             }
         }
@@ -205,7 +228,8 @@ void writeGains(json::JsonWriter& w, const control::ControlSettings& c)
 
 } // namespace
 
-SessionRunner::SessionRunner(database::ClinicDatabase& db, database::Actor actor, database::ConnectionSettings settings)
+SessionRunner::SessionRunner(
+    database::ClinicDatabase& db, database::Actor actor, database::ConnectionSettings settings)
     : db_(db), actor_(std::move(actor)), settings_(std::move(settings))
 {
 }
@@ -237,7 +261,8 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
     }
     auto p = std::make_unique<SessionPreparation>();
     if (!(request.rateHz >= kMinimumRateHz && request.rateHz <= kMaximumRateHz)) {
-        throw SessionError("rate", "the control rate must lie in [100, 1000] Hz, not " + format(request.rateHz, 1));
+        throw SessionError("rate",
+            "the control rate must lie in [100, 1000] Hz, not " + format(request.rateHz, 1));
     }
     if (request.durationS && !(*request.durationS > 0.0 && std::isfinite(*request.durationS))) {
         throw SessionError("duration", "the duration must be a positive number of seconds");
@@ -247,8 +272,9 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
                                      : db_.patients().get(actor_, request.patientMrn);
     });
     p->protocol = namingMissing("protocol", [&] {
-        return request.protocolVersionId > 0 ? db_.protocols().byId(actor_, request.protocolVersionId)
-                                             : db_.protocols().latest(actor_, request.protocolName);
+        return request.protocolVersionId > 0
+            ? db_.protocols().byId(actor_, request.protocolVersionId)
+            : db_.protocols().latest(actor_, request.protocolName);
     });
     p->side = request.side.empty() ? p->patient.affectedSide : request.side;
     if (p->side != "left" && p->side != "right") {
@@ -258,13 +284,16 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
         p->plan = trajectory::planProtocol(p->protocol, request.estimator);
     } catch (const trajectory::ProtocolPlanError& e) {
         throw SessionError(e.path() == "estimator" ? "estimator" : e.path(),
-                           "protocol '" + p->protocol.name + "' version " + std::to_string(p->protocol.version) + ": " +
-                               e.what());
+            "protocol '" + p->protocol.name + "' version " + std::to_string(p->protocol.version) +
+                ": " + e.what());
     }
-    p->robot = request.believedRobot ? *request.believedRobot : hardware::calibratedTwin(model::defaultRobotDescription());
+    p->robot = request.believedRobot ? *request.believedRobot
+                                     : hardware::calibratedTwin(model::defaultRobotDescription());
     p->truth = request.twinRobot ? *request.twinRobot : p->robot;
-    if (!request.faults.empty() && (request.clock != ClockMode::Fast || !request.daqConfiguration.empty())) {
-        throw SessionError("fault", "faults are injected on the digital twin and the virtual clock only");
+    if (!request.faults.empty() &&
+        (request.clock != ClockMode::Fast || !request.daqConfiguration.empty())) {
+        throw SessionError(
+            "fault", "faults are injected on the digital twin and the virtual clock only");
     }
     if (request.legMassKg) {
         if (!(*request.legMassKg >= 0.0 && *request.legMassKg < 50.0)) {
@@ -272,14 +301,16 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
         }
         p->legMassKg = *request.legMassKg;
     }
-    p->expectedLegMassKg = clinical::expectedLegMass(p->legModel, p->patient.bodyMassKg.value_or(kReferenceBodyMassKg));
+    p->expectedLegMassKg = clinical::expectedLegMass(
+        p->legModel, p->patient.bodyMassKg.value_or(kReferenceBodyMassKg));
     if (!request.legMassKg) {
         p->legMassKg = p->expectedLegMassKg;
     }
     p->legCentreOfMass = p->legModel.centreOfMass;
     if (request.legCentreOfMass) {
         if (!request.legCentreOfMass->allFinite() || request.legCentreOfMass->norm() > kLegReachM) {
-            throw SessionError("leg_com", "the leg's centre of mass must lie within 0.3 m of the platform centre");
+            throw SessionError(
+                "leg_com", "the leg's centre of mass must lie within 0.3 m of the platform centre");
         }
         p->legCentreOfMass = *request.legCentreOfMass;
     }
@@ -301,8 +332,9 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
     validation.legCentreOfMass = p->legCentreOfMass;
     p->validation = trajectory::validatePath(p->robot, p->plan.trajectory, validation);
     if (!p->validation.ok) {
-        throw SessionError("validation", "protocol '" + p->protocol.name + "' is rejected for this patient (leg " +
-                                             format(p->legMassKg, 1) + " kg): " + p->validation.reason);
+        throw SessionError("validation",
+            "protocol '" + p->protocol.name + "' is rejected for this patient (leg " +
+                format(p->legMassKg, 1) + " kg): " + p->validation.reason);
     }
     // The estimate is the leg itself (ReducedModel::forLeg): theta[0] is its mass in kg.
     p->legMassScale = clinical::LegMassScale{0.0, 1.0};
@@ -317,7 +349,8 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
     return *preparation_;
 }
 
-std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(const SessionRequest& request, const model::RobotDescription& robot)
+std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(
+    const SessionRequest& request, const model::RobotDescription& robot)
 {
     // Before anything is recorded: a card that is missing, busy or wired otherwise than the
     // configuration says stops the session here, with the device, subdevice and channel named.
@@ -325,7 +358,8 @@ std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(const SessionRequest&
         throw SessionError("robot", "the real robot runs on the real clock only");
     }
     try {
-        auto rig = std::make_unique<hardware::DaqRig>(hardware::readDaqConfiguration(request.daqConfiguration), robot.drives);
+        auto rig = std::make_unique<hardware::DaqRig>(
+            hardware::readDaqConfiguration(request.daqConfiguration), robot.drives);
         rig->robot().configure(1.0 / request.rateHz);
         return rig;
     } catch (const hardware::RobotIoError& e) {
@@ -333,10 +367,7 @@ std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(const SessionRequest&
     }
 }
 
-double SessionRunner::plannedDuration() const
-{
-    return preparation().plan.trajectory.duration();
-}
+double SessionRunner::plannedDuration() const { return preparation().plan.trajectory.duration(); }
 
 std::string SessionRunner::startRecord() const
 {
@@ -401,7 +432,8 @@ void SessionRunner::start(bool ownThread)
     control::LegLoad prior;
     prior.mass = p.expectedLegMassKg;
     prior.centreOfMass = p.legModel.centreOfMass;
-    model_ = std::make_unique<control::ReducedModel>(control::ReducedModel::forLeg(p.robot, p.leg.parameters, prior));
+    model_ = std::make_unique<control::ReducedModel>(
+        control::ReducedModel::forLeg(p.robot, p.leg.parameters, prior));
     const Eigen::VectorXd theta0 = model_->initialEstimate();
     auto wls = std::make_unique<control::WindowLeastSquares>();
     control::WindowLeastSquaresOptions w;
@@ -412,7 +444,8 @@ void SessionRunner::start(bool ownThread)
     w.conditionThreshold = p.plan.estimator.wls.conditionThreshold;
     w.velocityThreshold = p.plan.estimator.wls.velocityThreshold;
     w.friction = frictionUncertainty(p.robot);
-    w.bounds = control::legParameterBounds(p.leg.parameters, kPlausibleLegFactor * p.expectedLegMassKg, kLegReachM);
+    w.bounds = control::legParameterBounds(
+        p.leg.parameters, kPlausibleLegFactor * p.expectedLegMassKg, kLegReachM);
     wls->configure(w);
     auto rls = std::make_unique<control::RecursiveLeastSquares>();
     control::RecursiveLeastSquaresOptions r;
@@ -420,7 +453,8 @@ void SessionRunner::start(bool ownThread)
     r.forgettingFactor = p.plan.estimator.rls.forgettingFactor;
     r.varianceThreshold = p.plan.estimator.rls.varianceThreshold;
     r.noiseCovariance = p.plan.estimator.rls.noiseVariance * Eigen::Matrix4d::Identity();
-    r.initialCovariance = p.plan.estimator.rls.initialVariance * Eigen::MatrixXd::Identity(theta0.size(), theta0.size());
+    r.initialCovariance = p.plan.estimator.rls.initialVariance *
+        Eigen::MatrixXd::Identity(theta0.size(), theta0.size());
     r.friction = w.friction;
     rls->configure(r);
     // The chosen one first (in control); the other stays configured for a bumpless switch.
@@ -476,7 +510,8 @@ void SessionRunner::start(bool ownThread)
         try {
             daq_->robot().activate();
         } catch (const hardware::RobotIoError& e) {
-            throw SessionError("robot", std::string("the DAQ card refused the drives: ") + e.what());
+            throw SessionError(
+                "robot", std::string("the DAQ card refused the drives: ") + e.what());
         }
         robot_ = &daq_->robot();
     } else {
@@ -491,10 +526,11 @@ void SessionRunner::start(bool ownThread)
         estimators.push_back(e.get());
     }
     loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
-                                                    safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
+        safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
     loop_->weighLegUntil(p.weighingEnd);
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
-    handler_ = std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);
+    handler_ =
+        std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);
     worker_ = std::make_unique<hardware::Worker>(*robot_, *clock_, *handler_, workerSettings_);
 
     if (!request_.rehearsal) {
@@ -518,7 +554,8 @@ void SessionRunner::start(bool ownThread)
             // nears the hold margin.
             options.period = std::chrono::milliseconds(20);
         }
-        recorder_ = std::make_unique<database::SessionRecorder>(settings_, *sessionId_, *recordingSource_, options);
+        recorder_ = std::make_unique<database::SessionRecorder>(
+            settings_, *sessionId_, *recordingSource_, options);
         recorder_->setAlarmHandler([this](const std::string& message) {
             handler_->setRecorderAlarm(!message.empty());
             std::lock_guard<std::mutex> lock(alarmMutex_);
@@ -530,9 +567,10 @@ void SessionRunner::start(bool ownThread)
         started.kind = "event";
         started.priority = "none";
         started.code = "session";
-        started.text = "session started: " + p.protocol.name + " v" + std::to_string(p.protocol.version) + ", " +
-                       p.side + " side, " + p.plan.estimator.reason + ", leg " + format(p.legMassKg, 1) + " kg on the " +
-                       "digital twin, " + format(request_.rateHz, 0) + " Hz";
+        started.text = "session started: " + p.protocol.name + " v" +
+            std::to_string(p.protocol.version) + ", " + p.side + " side, " +
+            p.plan.estimator.reason + ", leg " + format(p.legMassKg, 1) + " kg on the " +
+            "digital twin, " + format(request_.rateHz, 0) + " Hz";
         logEvent(started, actor_.name);
     }
 
@@ -543,7 +581,8 @@ void SessionRunner::start(bool ownThread)
         worker_->begin();
         if (ownThread) {
             fastThread_ = std::thread([this] {
-                const hardware::ScopedThreadName name(hardware::kRealtimeThreadName); // it runs the ticks
+                const hardware::ScopedThreadName name(
+                    hardware::kRealtimeThreadName); // it runs the ticks
                 while (!fastStop_.load(std::memory_order_acquire)) {
                     const SafetyState state = handler_->progress().state;
                     if (finalState(state)) {
@@ -554,7 +593,8 @@ void SessionRunner::start(bool ownThread)
                         // Holding for the therapist (a fault, an emergency stop, an acknowledged
                         // one): the loop goes on holding the leg at the wall clock's pace.
                         tickFast(1);
-                        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(period_ * 1e6)));
+                        std::this_thread::sleep_for(
+                            std::chrono::microseconds(static_cast<long>(period_ * 1e6)));
                         continue;
                     }
                     tickFast(kFastTicksPerPoll);
@@ -584,30 +624,15 @@ std::uint64_t SessionRunner::send(hardware::CommandType type)
     return tick;
 }
 
-std::uint64_t SessionRunner::pause()
-{
-    return send(hardware::CommandType::Pause);
-}
+std::uint64_t SessionRunner::pause() { return send(hardware::CommandType::Pause); }
 
-std::uint64_t SessionRunner::resume()
-{
-    return send(hardware::CommandType::Resume);
-}
+std::uint64_t SessionRunner::resume() { return send(hardware::CommandType::Resume); }
 
-std::uint64_t SessionRunner::stop()
-{
-    return send(hardware::CommandType::Stop);
-}
+std::uint64_t SessionRunner::stop() { return send(hardware::CommandType::Stop); }
 
-std::uint64_t SessionRunner::emergencyStop()
-{
-    return send(hardware::CommandType::EmergencyStop);
-}
+std::uint64_t SessionRunner::emergencyStop() { return send(hardware::CommandType::EmergencyStop); }
 
-std::uint64_t SessionRunner::resetEstimate()
-{
-    return send(hardware::CommandType::ResetEstimate);
-}
+std::uint64_t SessionRunner::resetEstimate() { return send(hardware::CommandType::ResetEstimate); }
 
 void SessionRunner::annotate(const std::string& text)
 {
@@ -641,7 +666,8 @@ void SessionRunner::logEvent(const LoggedEvent& event, const std::string&)
         return;
     }
     try {
-        db_.sessions().addEvent(actor_, *sessionId_, std::max(0.0, event.t), event.kind, event.priority, event.text);
+        db_.sessions().addEvent(
+            actor_, *sessionId_, std::max(0.0, event.t), event.kind, event.priority, event.text);
     } catch (const database::DatabaseError&) {
         // The database is unwritable: the recorder has raised the alarm and the exercise holds;
         // the event stays in the session's summary (alarms) and in the GUI's list.
@@ -655,13 +681,13 @@ void SessionRunner::tickFast(std::uint64_t ticks)
         // The recorder drains on its own period (into memory while the database refuses writes):
         // wait for it rather than outrun it, which would fill the ring and lose samples that real
         // time would never produce that fast.
-        while (recorded.freeSlots() < recorded.capacity() / 2 && !fastStop_.load(std::memory_order_acquire)) {
+        while (recorded.freeSlots() < recorded.capacity() / 2 &&
+            !fastStop_.load(std::memory_order_acquire)) {
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
     } else {
         telemetry::Sample discarded;
-        while (recorded.pop(discarded)) {
-        }
+        while (recorded.pop(discarded)) { }
     }
     worker_->runTicks(ticks);
 }
@@ -669,7 +695,8 @@ void SessionRunner::tickFast(std::uint64_t ticks)
 void SessionRunner::injectDatabaseFaults()
 {
     for (const hardware::InjectedFault& f : request_.faults) {
-        if (f.kind == hardware::InjectedFaultKind::DatabaseUnwritable && !writeLock_ && handler_->progress().t >= f.at) {
+        if (f.kind == hardware::InjectedFaultKind::DatabaseUnwritable && !writeLock_ &&
+            handler_->progress().t >= f.at) {
             writeLock_ = std::make_unique<database::WriteLock>(settings_);
             writeLock_->acquire();
         }
@@ -699,7 +726,9 @@ bool SessionRunner::atRest() const noexcept
     }
     const SessionProgress p = handler_->progress();
     // A stop that arrived before the exercise began leaves the supervisor idle.
-    return restState(p.state) || (p.state == SafetyState::Idle && stopRequested_.load(std::memory_order_acquire) && p.tick > 2);
+    return restState(p.state) ||
+        (p.state == SafetyState::Idle && stopRequested_.load(std::memory_order_acquire) &&
+            p.tick > 2);
 }
 
 std::string SessionRunner::recorderAlarm() const
@@ -711,7 +740,8 @@ std::string SessionRunner::recorderAlarm() const
 void SessionRunner::advance(std::uint64_t ticks)
 {
     if (!worker_ || realtime_ || fastThread_.joinable()) {
-        throw std::logic_error("session runner: advance() is for a fast session ticked by its caller");
+        throw std::logic_error(
+            "session runner: advance() is for a fast session ticked by its caller");
     }
     const hardware::ScopedThreadName name(hardware::kRealtimeThreadName);
     for (std::uint64_t k = 0; k < ticks; ++k) {
@@ -752,7 +782,8 @@ void SessionRunner::run(const std::atomic<bool>* interrupt)
             if (std::isnan(recordingHoldSince)) {
                 recordingHoldSince = now.t;
             }
-            if (now.t - recordingHoldSince >= kHeadlessRecordingHoldS && !stopRequested_.load(std::memory_order_acquire)) {
+            if (now.t - recordingHoldSince >= kHeadlessRecordingHoldS &&
+                !stopRequested_.load(std::memory_order_acquire)) {
                 stop();
             }
         } else {
@@ -771,8 +802,7 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
     const SessionPreparation& p = *preparation_;
     if (realtime_ && !recorder_) {
         telemetry::Sample discarded;
-        while (worker_->recordedSamples().pop(discarded)) {
-        }
+        while (worker_->recordedSamples().pop(discarded)) { }
     }
     hardware::Event event;
     while (worker_->events().pop(event)) {
@@ -787,15 +817,16 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             e.kind = "stage";
             e.priority = "none";
             e.code = "stage";
-            e.text = "stage " + std::to_string(event.value) + ": " + stageName(p.plan.type, static_cast<int>(event.value));
+            e.text = "stage " + std::to_string(event.value) + ": " +
+                stageName(p.plan.type, static_cast<int>(event.value));
             break;
         case hardware::EventCode::CommandReceived:
             e.kind = "event";
             e.priority = "none";
             e.code = "command";
             e.text = std::string("the worker received ") +
-                     hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) + " (#" +
-                     std::to_string(event.sequence) + ")";
+                hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) + " (#" +
+                std::to_string(event.sequence) + ")";
             break;
         case hardware::EventCode::RecordingBacklog:
             e.code = "recording_backlog";
@@ -813,15 +844,18 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             break;
         case hardware::EventCode::LoopStall:
             e.code = "loop_stall";
-            e.text = "the control loop did not run for " + format(static_cast<double>(event.value) * 1e-3, 0) + " ms" +
-                     (event.priority == hardware::EventPriority::High ? "; the supervisor holds the robot"
-                                                                      : "; the exercise goes on");
+            e.text = "the control loop did not run for " +
+                format(static_cast<double>(event.value) * 1e-3, 0) + " ms" +
+                (event.priority == hardware::EventPriority::High
+                        ? "; the supervisor holds the robot"
+                        : "; the exercise goes on");
             break;
         case hardware::EventCode::Acknowledged:
             e.kind = "event";
             e.priority = "none";
             e.code = "held";
-            e.text = "acknowledged: holding where the robot stopped; resume re-plans from here, or end the session";
+            e.text = "acknowledged: holding where the robot stopped; resume re-plans from here, or "
+                     "end the session";
             break;
         case hardware::EventCode::CommandRefused: {
             e.kind = "event";
@@ -829,8 +863,11 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             e.code = "command_refused";
             const auto refused = static_cast<hardware::CommandType>(event.value & 0xff);
             const auto state = static_cast<SafetyState>((event.value >> 8) & 0xff);
-            e.text = std::string(hardware::commandTypeName(refused)) + " refused while " + stateText(state) +
-                     (state == SafetyState::Fault || state == SafetyState::EmergencyStopped ? ": acknowledge the alarm first" : "");
+            e.text = std::string(hardware::commandTypeName(refused)) + " refused while " +
+                stateText(state) +
+                (state == SafetyState::Fault || state == SafetyState::EmergencyStopped
+                        ? ": acknowledge the alarm first"
+                        : "");
             break;
         }
         case hardware::EventCode::EstimateReset:
@@ -846,16 +883,18 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         case hardware::EventCode::DrivesDisabled:
             e.code = "drives_disabled";
             e.text = std::string("drives off, brakes on after ") +
-                     safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
-                     ": the leg rests on the brakes; end the session";
+                safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
+                ": the leg rests on the brakes; end the session";
             break;
         case hardware::EventCode::SafetyLimit:
-            faultsSeen_.push_back({event.t, safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value))});
+            faultsSeen_.push_back(
+                {event.t, safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value))});
             e.code = "safety_limit";
-            e.text = std::string("safety limit: ") + safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
-                     (static_cast<safety::SafetyFault>(event.value) == safety::SafetyFault::EncoderFrozen
-                          ? "; the drives go off"
-                          : "; the supervisor holds the robot");
+            e.text = std::string("safety limit: ") +
+                safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
+                (static_cast<safety::SafetyFault>(event.value) == safety::SafetyFault::EncoderFrozen
+                        ? "; the drives go off"
+                        : "; the supervisor holds the robot");
             break;
         }
         e.sequence = e.kind == "alarm" ? nextAlarm_++ : event.sequence;
@@ -899,7 +938,7 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         e.priority = "none";
         e.code = "repetition";
         e.text = "repetition " + std::to_string(now.completedRepetitions) + " of " +
-                 std::to_string(handler_->exerciseRepetitions()) + " completed";
+            std::to_string(handler_->exerciseRepetitions()) + " completed";
         out.push_back(e);
     }
     for (const LoggedEvent& e : out) {
@@ -927,7 +966,8 @@ std::size_t SessionRunner::takeSamples(std::span<telemetry::Sample> out)
 
 std::uint64_t SessionRunner::displayDropped() const noexcept
 {
-    const std::uint64_t ringDropped = worker_ ? static_cast<std::uint64_t>(worker_->guiSamples().dropped()) : 0;
+    const std::uint64_t ringDropped =
+        worker_ ? static_cast<std::uint64_t>(worker_->guiSamples().dropped()) : 0;
     return displayDropped_.load(std::memory_order_relaxed) + ringDropped;
 }
 
@@ -976,7 +1016,7 @@ SessionOutcome SessionRunner::finish()
     if (state == SafetyState::Completed) {
         status = SessionStatus::Completed;
     } else if (state == SafetyState::EmergencyStopped || state == SafetyState::EmergencyStopping ||
-               state == SafetyState::Fault || handler_->progress().emergency) {
+        state == SafetyState::Fault || handler_->progress().emergency) {
         status = SessionStatus::Aborted;
     }
     SessionOutcome outcome;
@@ -1055,7 +1095,8 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
     }
     w.endArray();
     w.endObject();
-    // What the patient history plots (clinical.md "Trends"), read back by ui/patients/session_trends.
+    // What the patient history plots (clinical.md "Trends"), read back by
+    // ui/patients/session_trends.
     if (const std::optional<std::array<double, 4>> range = m.motion.rangeOfMotion()) {
         w.key("range_of_motion").beginObject();
         w.key("x_m").value((*range)[0]);
@@ -1160,11 +1201,13 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
     return w.str();
 }
 
-RecordedEstimation recordedEstimation(const clinical::SessionRecord& session, const model::RobotDescription& robot)
+RecordedEstimation recordedEstimation(
+    const clinical::SessionRecord& session, const model::RobotDescription& robot)
 {
     const auto legacy = [&](int ep) {
-        return RecordedEstimation{control::ReducedModel::fromDescription(robot, std::clamp(ep, 1, control::kMaxRelevantParameters)),
-                                  model::InertialBody{}};
+        return RecordedEstimation{control::ReducedModel::fromDescription(
+                                      robot, std::clamp(ep, 1, control::kMaxRelevantParameters)),
+            model::InertialBody{}};
     };
     json::Value v;
     try {
@@ -1190,19 +1233,22 @@ RecordedEstimation recordedEstimation(const clinical::SessionRecord& session, co
     }
     clinical::LegModel leg;
     double expected = 0.0;
-    if (const json::Value* c = legModel->find("centre_of_mass_m"); c != nullptr && c->isArray() && c->asArray().size() == 3) {
+    if (const json::Value* c = legModel->find("centre_of_mass_m");
+        c != nullptr && c->isArray() && c->asArray().size() == 3) {
         for (Eigen::Index k = 0; k < 3; ++k) {
             const json::Value& x = c->asArray()[static_cast<std::size_t>(k)];
             leg.centreOfMass[k] = x.isNumber() ? x.asNumber() : leg.centreOfMass[k];
         }
     }
-    if (const json::Value* m = legModel->find("expected_leg_mass_kg"); m != nullptr && m->isNumber()) {
+    if (const json::Value* m = legModel->find("expected_leg_mass_kg");
+        m != nullptr && m->isNumber()) {
         expected = m->asNumber();
     }
     control::LegLoad prior;
     prior.mass = expected;
     prior.centreOfMass = leg.centreOfMass;
-    return RecordedEstimation{control::ReducedModel::forLeg(robot, set, prior), clinical::legBody(leg, expected)};
+    return RecordedEstimation{
+        control::ReducedModel::forLeg(robot, set, prior), clinical::legBody(leg, expected)};
 }
 
 clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& session)
@@ -1216,7 +1262,8 @@ clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& sessi
         }
         const json::Value* offset = s->find("offset");
         const json::Value* perKg = s->find("per_kg");
-        if (offset != nullptr && offset->isNumber() && perKg != nullptr && perKg->isNumber() && perKg->asNumber() != 0.0) {
+        if (offset != nullptr && offset->isNumber() && perKg != nullptr && perKg->isNumber() &&
+            perKg->asNumber() != 0.0) {
             scale.offset = offset->asNumber();
             scale.perKg = perKg->asNumber();
         }

@@ -1,7 +1,8 @@
 #pragma once
 
 // One therapy session, the same for `genu-cli session run` and the GUI's live view (clinical.md
-// "Running a session", "Everything recorded"; architecture.md "Threads and the path of one sample"):
+// "Running a session", "Everything recorded"; architecture.md "Threads and the path of one
+// sample"):
 //   prepare(): the patient and the protocol version from the clinic database, the plan
 //     (core/trajectory/protocol_plan.hpp), the whole-path validation with the patient's expected
 //     leg on the platform (the reason when it is rejected), the estimator (chosen or auto);
@@ -9,8 +10,9 @@
 //     passive, or with a scripted voluntary effort for an active protocol; or the real robot
 //     through its DAQ card, which prepare() has already opened and checked), the estimators, the
 //     ControlLoop inside a SessionTickHandler, the Worker on a RealClock in its real-time thread or
-//     on a VirtualClock (fast: ticked by run() in the caller's thread, or by a thread of the runner),
-//     the session row with everything recorded, and the SessionRecorder draining the recording ring;
+//     on a VirtualClock (fast: ticked by run() in the caller's thread, or by a thread of the
+//     runner), the session row with everything recorded, and the SessionRecorder draining the
+//     recording ring;
 //   pause/resume/stop/emergencyStop go through the worker's command ring; annotations and
 //     acknowledgements to the session's events; the worker's events are logged as they arrive;
 //   finish(): the worker and the recorder stopped, the status (completed, stopped, aborted) and the
@@ -95,9 +97,9 @@ struct SessionRequest {
     // The protocol version by id, else the newest version of the protocol named.
     std::int64_t protocolVersionId = 0;
     std::string protocolName;
-    std::string side;           // left or right; empty: the patient's affected side
-    std::string estimator;      // auto, wls or rls; empty: the protocol's
-    double rateHz = 100.0;      // control rate, 100..1000 Hz
+    std::string side;      // left or right; empty: the patient's affected side
+    std::string estimator; // auto, wls or rls; empty: the protocol's
+    double rateHz = 100.0; // control rate, 100..1000 Hz
     ClockMode clock = ClockMode::RealTime;
     std::optional<double> durationS; // stop (controlled) after this much session time
     // Rehearsal: the same protocol on the twin with this leg mass, nothing recorded.
@@ -108,8 +110,8 @@ struct SessionRequest {
     // The robot: empty, the digital twin; else the DAQ configuration file of the real robot
     // (hardware/daq, docs/daq.md), on the real clock only. Rehearsals always run on the twin.
     std::string daqConfiguration;
-    // What the controller believes (empty: the built-in CF1 with the twin's calibrated friction) and
-    // the twin's own plant (empty: the same), for a model mismatch.
+    // What the controller believes (empty: the built-in CF1 with the twin's calibrated friction)
+    // and the twin's own plant (empty: the same), for a model mismatch.
     std::optional<model::RobotDescription> believedRobot;
     std::optional<model::RobotDescription> twinRobot;
     // Faults on demand (hardware/fault_injection.hpp), on the twin and the fast clock.
@@ -123,8 +125,8 @@ struct SessionPreparation {
     trajectory::ProtocolPlan plan;
     trajectory::ValidationResult validation;
     std::string side;
-    double legMassKg = 0.0;          // the leg placed on the twin and assumed by the validation
-    double expectedLegMassKg = 0.0;  // the patient's expected leg: the estimate's prior
+    double legMassKg = 0.0;         // the leg placed on the twin and assumed by the validation
+    double expectedLegMassKg = 0.0; // the patient's expected leg: the estimate's prior
     Eigen::Vector3d legCentreOfMass = Eigen::Vector3d::Zero(); // of the twin's leg (m, in M)
     clinical::LegMassScale legMassScale;
     clinical::LegModel legModel;
@@ -158,7 +160,8 @@ struct LoggedEvent {
 class SessionRunner {
 public:
     // db and actor outlive the runner; settings open the recorder's own connection.
-    SessionRunner(database::ClinicDatabase& db, database::Actor actor, database::ConnectionSettings settings);
+    SessionRunner(
+        database::ClinicDatabase& db, database::Actor actor, database::ConnectionSettings settings);
     ~SessionRunner();
     SessionRunner(const SessionRunner&) = delete;
     SessionRunner& operator=(const SessionRunner&) = delete;
@@ -205,7 +208,10 @@ public:
     double periodSeconds() const noexcept { return period_; }
     double plannedDuration() const;
     // The exercise stage's repetitions and the number of stages, once started.
-    int plannedRepetitions() const noexcept { return handler_ ? handler_->exerciseRepetitions() : 0; }
+    int plannedRepetitions() const noexcept
+    {
+        return handler_ ? handler_->exerciseRepetitions() : 0;
+    }
     int stageCount() const noexcept { return handler_ ? handler_->stageCount() : 0; }
 
     // Stops the worker (after a controlled stop when it still moves) and the recorder, writes the
@@ -239,11 +245,12 @@ private:
 
     std::unique_ptr<control::ReducedModel> model_;
     std::vector<std::unique_ptr<control::Estimator>> estimators_;
-    static std::unique_ptr<hardware::DaqRig> openRobot(const SessionRequest& request, const model::RobotDescription& robot);
+    static std::unique_ptr<hardware::DaqRig> openRobot(
+        const SessionRequest& request, const model::RobotDescription& robot);
 
-    std::unique_ptr<hardware::DaqRig> daq_;     // the real robot, opened and checked by prepare()
-    std::unique_ptr<hardware::SimRobot> twin_;  // else the digital twin, made by start()
-    hardware::RobotIo* robot_ = nullptr;        // whichever of the two the worker drives
+    std::unique_ptr<hardware::DaqRig> daq_;    // the real robot, opened and checked by prepare()
+    std::unique_ptr<hardware::SimRobot> twin_; // else the digital twin, made by start()
+    hardware::RobotIo* robot_ = nullptr;       // whichever of the two the worker drives
     std::unique_ptr<hardware::Clock> clock_;
     std::unique_ptr<hardware::ControlLoop> loop_;
     std::unique_ptr<SessionTickHandler> handler_;
@@ -269,7 +276,8 @@ private:
     std::vector<std::string> pendingRecorderMessages_;
     std::atomic<std::uint64_t> displayDropped_{0};
     std::optional<SessionOutcome> outcome_;
-    std::vector<std::pair<double, std::string>> faultsSeen_; // (t, fault name) of every latched fault
+    std::vector<std::pair<double, std::string>>
+        faultsSeen_; // (t, fault name) of every latched fault
 };
 
 // What a recorded session estimated, from its estimator parameters: the reduced model (the leg's
@@ -279,7 +287,8 @@ struct RecordedEstimation {
     control::ReducedModel model;
     model::InertialBody leg;
 };
-RecordedEstimation recordedEstimation(const clinical::SessionRecord& session, const model::RobotDescription& robot);
+RecordedEstimation recordedEstimation(
+    const clinical::SessionRecord& session, const model::RobotDescription& robot);
 
 // The leg-mass scale a session recorded (its estimator parameters' "leg_mass_scale"); the default
 // scale (offset 0, 1 per kg) for a session recorded without one.

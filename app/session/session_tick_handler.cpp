@@ -14,8 +14,9 @@ constexpr int kExerciseStage = 1;
 
 } // namespace
 
-SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory,
-                                       double periodSeconds, clinical::LegMassScale legMassScale)
+SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop,
+    const trajectory::Trajectory& trajectory, double periodSeconds,
+    clinical::LegMassScale legMassScale)
     : loop_(loop), trajectory_(trajectory), period_(periodSeconds), legMassScale_(legMassScale)
 {
     int lastRepetition = -1;
@@ -33,7 +34,8 @@ SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop, const trajec
     stageCount_ = std::min(stageCount_, kMaxStages);
 }
 
-void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept
+void SessionTickHandler::onTick(
+    const hardware::TickInput& input, hardware::TickOutput& output) noexcept
 {
     const safety::SafetyState before = loop_.supervisor().state();
     const bool hold = input.holdRequested || recorderAlarm_.load(std::memory_order_acquire);
@@ -42,7 +44,8 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
     }
     std::size_t n = 0;
     for (const hardware::Command& c : input.commands) {
-        if (hold && (c.type == hardware::CommandType::Start || c.type == hardware::CommandType::Resume)) {
+        if (hold &&
+            (c.type == hardware::CommandType::Start || c.type == hardware::CommandType::Resume)) {
             continue;
         }
         commands_[n++] = c;
@@ -65,7 +68,7 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
     const trajectory::TrajectorySample planned = trajectory_.sample(pathTime);
     int completed = 0;
     while (completed < static_cast<int>(repetitionEnds_.size()) &&
-           repetitionEnds_[static_cast<std::size_t>(completed)] <= pathTime + 1e-9) {
+        repetitionEnds_[static_cast<std::size_t>(completed)] <= pathTime + 1e-9) {
         ++completed;
     }
     if (state == safety::SafetyState::Running) {
@@ -74,7 +77,8 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
             weigh(output.sample);
         }
     }
-    // The worker completes the sample after the handler (tick, t, q, tau, flags), not its pose or stage.
+    // The worker completes the sample after the handler (tick, t, q, tau, flags), not its pose or
+    // stage.
     metrics_.motion.add(output.sample);
     metrics_.last = output.sample;
     metrics_.last.tick = input.tick;
@@ -93,12 +97,14 @@ void SessionTickHandler::onTick(const hardware::TickInput& input, hardware::Tick
         const auto periods = static_cast<std::uint64_t>(std::llround(input.dt / period_));
         missed_.fetch_add(periods - 1, std::memory_order_relaxed);
     }
-    if ((state == safety::SafetyState::EmergencyStopping || state == safety::SafetyState::EmergencyStopped) &&
+    if ((state == safety::SafetyState::EmergencyStopping ||
+            state == safety::SafetyState::EmergencyStopped) &&
         !emergency_.load(std::memory_order_relaxed)) {
         emergencyTick_.store(input.tick, std::memory_order_relaxed);
         emergency_.store(true, std::memory_order_release);
     }
-    weighing_.store((output.sample.flags & telemetry::kFlagWeighing) != 0, std::memory_order_relaxed);
+    weighing_.store(
+        (output.sample.flags & telemetry::kFlagWeighing) != 0, std::memory_order_relaxed);
     t_.store(input.t, std::memory_order_relaxed);
     pathTime_.store(pathTime, std::memory_order_relaxed);
     stage_.store(planned.stage, std::memory_order_relaxed);
@@ -122,12 +128,14 @@ void SessionTickHandler::weigh(const telemetry::Sample& sample) noexcept
         ++metrics_.weighingLearningTicks;
     }
     const bool banded = sample.estimatedCount > 0 && sample.sigma[0] > 0.0;
-    const bool window = loop_.controller().estimator().kind() == control::EstimatorKind::WindowLeastSquares;
+    const bool window =
+        loop_.controller().estimator().kind() == control::EstimatorKind::WindowLeastSquares;
     // A refused solve keeps the previous estimate: not a window of its own.
     const std::uint64_t accepted = solves - loop_.controller().estimator().counters().refused;
     const bool newWindow = accepted != lastWeighingSolves_;
     lastWeighingSolves_ = accepted;
-    if (metrics_.weighingLearningTicks >= kWeighingWarmUpTicks && banded && (!window || newWindow)) {
+    if (metrics_.weighingLearningTicks >= kWeighingWarmUpTicks && banded &&
+        (!window || newWindow)) {
         metrics_.weighed = sample;
         metrics_.haveWeighed = true;
         if (window) {
@@ -150,7 +158,8 @@ void SessionTickHandler::weigh(const telemetry::Sample& sample) noexcept
         const double sigma = legMassScale_.kilogramsSigma(metrics_.weighed.sigma[0]);
         legMassKg_.store(mass, std::memory_order_relaxed);
         legMassSigmaKg_.store(sigma, std::memory_order_relaxed);
-        legWeighed_.store(clinical::LegMassMeasurementRule{}.measured(mass, sigma), std::memory_order_release);
+        legWeighed_.store(
+            clinical::LegMassMeasurementRule{}.measured(mass, sigma), std::memory_order_release);
     }
 }
 

@@ -48,40 +48,42 @@ struct SessionMetrics {
     std::array<metrics::VariationStatistics, 4> controlN;
     std::uint64_t runningTicks = 0;
     clinical::MotionMetrics motion; // every tick, whatever the supervisor's state
-    telemetry::Sample last; // the last tick's sample (estimate, sigma)
+    telemetry::Sample last;         // the last tick's sample (estimate, sigma)
     bool haveLast = false;
-    // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing phase
-    // have taught. WLS: the mean of every window's solution of the phase weighted by 1/sigma^2, its
-    // variance the windows' mean sigma^2 plus their weighted spread. Each window is a fit of its own
-    // to part of a stroke: with a friction model 20-30 % off, a window that holds more of one
-    // direction of motion than the other folds the residual into the mass, up to 1 kg either way
-    // with a band of 0.3 kg; the narrowest window's band, used before, said nothing of that. RLS:
-    // the last estimate of the phase (each estimate holds all the data before it).
+    // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing
+    // phase have taught. WLS: the mean of every window's solution of the phase weighted by
+    // 1/sigma^2, its variance the windows' mean sigma^2 plus their weighted spread. Each window is
+    // a fit of its own to part of a stroke: with a friction model 20-30 % off, a window that holds
+    // more of one direction of motion than the other folds the residual into the mass, up to 1 kg
+    // either way with a band of 0.3 kg; the narrowest window's band, used before, said nothing of
+    // that. RLS: the last estimate of the phase (each estimate holds all the data before it).
     telemetry::Sample weighed;
     bool haveWeighed = false;
     bool weighingStarted = false;
-    std::uint64_t weighingSolves = 0;        // the estimator's solves within the weighing phase (WLS)
-    std::uint64_t weighingLearningTicks = 0; // ticks of the weighing phase that taught the estimator
-    int weighingWindows = 0;                 // WLS: the windows the weighed leg combines
+    std::uint64_t weighingSolves = 0; // the estimator's solves within the weighing phase (WLS)
+    std::uint64_t weighingLearningTicks =
+        0;                   // ticks of the weighing phase that taught the estimator
+    int weighingWindows = 0; // WLS: the windows the weighed leg combines
 };
 
 // Any thread, from atomics.
 struct SessionProgress {
     std::uint64_t tick = 0;
-    double t = 0.0;          // s since the worker began
-    double pathTime = 0.0;   // s along the planned path
+    double t = 0.0;        // s since the worker began
+    double pathTime = 0.0; // s along the planned path
     safety::SafetyState state = safety::SafetyState::Idle;
     int stage = 0;
-    int repetition = 0;              // of the current stage, from 0
-    int completedRepetitions = 0;    // of the exercise stage (1)
+    int repetition = 0;           // of the current stage, from 0
+    int completedRepetitions = 0; // of the exercise stage (1)
     bool holdingForRecording = false;
-    double jitterMaxMs = 0.0;        // largest |dt - period| of the last second
+    double jitterMaxMs = 0.0; // largest |dt - period| of the last second
     std::uint64_t missedDeadlines = 0;
     bool emergency = false;          // an emergency stop was entered
     std::uint64_t emergencyTick = 0; // the first tick of it
     bool weighing = false;           // the path is in its weighing phase
-    bool legWeighed = false;         // the weighing phase has measured the leg (clinical/leg_mass_measurement.hpp)
-    double legMassKg = 0.0;          // that measurement, while legWeighed
+    bool legWeighed =
+        false; // the weighing phase has measured the leg (clinical/leg_mass_measurement.hpp)
+    double legMassKg = 0.0; // that measurement, while legWeighed
     double legMassSigmaKg = 0.0;
 };
 
@@ -89,14 +91,17 @@ class SessionTickHandler final : public hardware::TickHandler {
 public:
     // loop and trajectory outlive the handler. The leg is weighed in the ticks the loop flags
     // kFlagWeighing; legMassScale turns theta[0] into kilograms.
-    SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory, double periodSeconds,
-                       clinical::LegMassScale legMassScale = {});
+    SessionTickHandler(hardware::ControlLoop& loop, const trajectory::Trajectory& trajectory,
+        double periodSeconds, clinical::LegMassScale legMassScale = {});
 
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override;
 
     // Any thread: the recorder cannot write (true) or writes again (false).
-    void setRecorderAlarm(bool raised) noexcept { recorderAlarm_.store(raised, std::memory_order_release); }
+    void setRecorderAlarm(bool raised) noexcept
+    {
+        recorderAlarm_.store(raised, std::memory_order_release);
+    }
 
     SessionProgress progress() const noexcept;
     // After the worker stopped.
@@ -121,7 +126,8 @@ private:
     SessionMetrics metrics_;
     std::uint64_t solvesBeforeWeighing_ = 0;
     std::uint64_t lastWeighingSolves_ = 0; // solves not refused, at the last tick
-    std::array<double, 3> windowSums_{}; // WLS weighing: sum w, sum w x, sum w x^2 (w = 1 / sigma^2)
+    std::array<double, 3>
+        windowSums_{}; // WLS weighing: sum w, sum w x, sum w x^2 (w = 1 / sigma^2)
     int windowCount_ = 0;
     double jitterWindowMax_ = 0.0;
     double jitterWindowStart_ = 0.0;

@@ -11,7 +11,7 @@
 namespace genu::clinical {
 
 struct LegMassMeasurementRule {
-    double coverage = 1.96;       // half-width of the band in standard deviations (95 %)
+    double coverage = 1.96; // half-width of the band in standard deviations (95 %)
     double bandLimitKg = 0.5;
     double bandLimitShare = 0.15;
 

@@ -16,7 +16,8 @@ double termSum(const model::RelevantParameter& p, const model::GravityParameters
     double value = 0.0;
     for (const model::ParameterTerm& term : p.terms) {
         if (term.parameter < 0 || term.parameter >= model::kGravityParameterCount) {
-            throw std::invalid_argument("leg mass scale: relevant parameter '" + p.name + "' has a term outside 0..35");
+            throw std::invalid_argument(
+                "leg mass scale: relevant parameter '" + p.name + "' has a term outside 0..35");
         }
         value += term.coefficient * phiG[term.parameter];
     }
@@ -38,14 +39,16 @@ model::InertialBody legBody(const LegModel& leg, double legMassKg)
     model::InertialBody body;
     body.mass = legMassKg;
     body.centreOfMass = leg.centreOfMass;
-    body.inertia = legMassKg * leg.radiusOfGyration * leg.radiusOfGyration * Eigen::Matrix3d::Identity();
+    body.inertia =
+        legMassKg * leg.radiusOfGyration * leg.radiusOfGyration * Eigen::Matrix3d::Identity();
     return body;
 }
 
 LegMassScale legMassScale(const model::RobotDescription& robot, const LegModel& leg)
 {
     if (robot.relevantParameters.empty()) {
-        throw std::invalid_argument("leg mass scale: the robot description has no relevant parameters");
+        throw std::invalid_argument(
+            "leg mass scale: the robot description has no relevant parameters");
     }
     const model::RelevantParameter& first = robot.relevantParameters.front();
     const model::GravityParameters empty = model::gravityParameters(robot.bodies);
@@ -60,7 +63,7 @@ LegMassScale legMassScale(const model::RobotDescription& robot, const LegModel& 
     scale.offset = first.hasIdentifiedValue ? first.identifiedValue : without;
     if (!(std::abs(scale.perKg) > 1e-9) || !std::isfinite(scale.perKg + scale.offset)) {
         throw std::invalid_argument("leg mass scale: " + first.name +
-                                    " does not change with a mass at the leg's centre of mass");
+            " does not change with a mass at the leg's centre of mass");
     }
     return scale;
 }

@@ -20,7 +20,8 @@ struct LegModel {
     // Share of the body mass that rests on the platform: shank and foot (Winter, Biomechanics and
     // Motor Control of Human Movement, table 4.1: 0.0465 + 0.0145).
     double bodyMassFraction = 0.061;
-    // Radius of gyration of the leg about its centre of mass (m): a 0.4 m cylinder of 0.05 m radius.
+    // Radius of gyration of the leg about its centre of mass (m): a 0.4 m cylinder of 0.05 m
+    // radius.
     double radiusOfGyration = 0.12;
 };
 

@@ -23,7 +23,8 @@ void MotionMetrics::add(const telemetry::Sample& sample) noexcept
         testStarted_ = true;
         testStart_ = {sample.pose[0], sample.pose[1]};
     }
-    displacement_ = std::max(displacement_, std::hypot(sample.pose[0] - testStart_[0], sample.pose[1] - testStart_[1]));
+    displacement_ = std::max(
+        displacement_, std::hypot(sample.pose[0] - testStart_[0], sample.pose[1] - testStart_[1]));
 }
 
 std::optional<std::array<double, 4>> MotionMetrics::rangeOfMotion() const noexcept

@@ -6,7 +6,8 @@
 // samples of sessions whose summary predates it.
 //   range of motion: per pose coordinate (x_m, z_m, theta_rad, psi_rad), the largest minus the
 //     smallest value over every sample;
-//   Lachman anterior displacement (m): the largest x-z distance of the measured pose from the pose of
+//   Lachman anterior displacement (m): the largest x-z distance of the measured pose from the pose
+//   of
 //     the first sample of the test stage, over the samples of that stage (the test moves the
 //     platform along the anterior direction only, in the x-z plane).
 
@@ -29,7 +30,8 @@ public:
     void add(const telemetry::Sample& sample) noexcept;
 
     std::size_t sampleCount() const noexcept { return count_; }
-    // Peak to peak of the measured pose (x m, z m, theta rad, psi rad); none before the first sample.
+    // Peak to peak of the measured pose (x m, z m, theta rad, psi rad); none before the first
+    // sample.
     std::optional<std::array<double, 4>> rangeOfMotion() const noexcept;
     // The anterior displacement reached in the test stage (m); none when no sample was in it.
     std::optional<double> lachmanDisplacement() const noexcept;

@@ -8,14 +8,14 @@ namespace genu::clinical {
 
 // A patient record (clinical.md "Patients"). Lengths in metres, mass in kg.
 struct PatientRecord {
-    std::int64_t id = 0;          // set by the repository
-    std::string mrn;              // medical record number, unique
+    std::int64_t id = 0; // set by the repository
+    std::string mrn;     // medical record number, unique
     std::string givenName;
     std::string familyName;
-    std::string birthDate;        // YYYY-MM-DD
-    std::string sex;              // f, m or x
-    std::string affectedSide;     // left or right
-    std::string diagnosis;        // free text
+    std::string birthDate;                   // YYYY-MM-DD
+    std::string sex;                         // f, m or x
+    std::string affectedSide;                // left or right
+    std::string diagnosis;                   // free text
     std::string diagnosisCategory = "other"; // acl-deficient, post-reconstruction, other
     std::optional<double> bodyMassKg;
     std::optional<double> heightM;
@@ -29,7 +29,7 @@ struct PatientRecord {
 };
 
 struct PatientQuery {
-    std::string text;             // matches record number, given or family name (case-insensitive)
+    std::string text; // matches record number, given or family name (case-insensitive)
     bool includeArchived = false;
 };
 

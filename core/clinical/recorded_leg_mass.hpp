@@ -12,11 +12,11 @@
 namespace genu::clinical {
 
 struct RecordedLegMass {
-    bool weighed = false;           // the summary says how the leg was weighed
-    std::optional<double> massKg;   // the measurement; empty: not measured
-    std::optional<double> bandKg;   // its 95 % half-width
-    std::string source;             // where it was weighed, e.g. "stage 0 (warm-up)"
-    std::string reason;             // why it was not measured
+    bool weighed = false;         // the summary says how the leg was weighed
+    std::optional<double> massKg; // the measurement; empty: not measured
+    std::optional<double> bandKg; // its 95 % half-width
+    std::string source;           // where it was weighed, e.g. "stage 0 (warm-up)"
+    std::string reason;           // why it was not measured
 };
 
 // Never throws: a summary that is not JSON, or lacks the keys, reads as not weighed.

@@ -4,8 +4,8 @@ namespace genu::clinical {
 
 namespace {
 
-const SessionStatus kStatuses[] = {SessionStatus::Running, SessionStatus::Completed, SessionStatus::Stopped,
-                                   SessionStatus::Aborted, SessionStatus::Interrupted};
+const SessionStatus kStatuses[] = {SessionStatus::Running, SessionStatus::Completed,
+    SessionStatus::Stopped, SessionStatus::Aborted, SessionStatus::Interrupted};
 
 } // namespace
 

@@ -14,19 +14,19 @@ std::optional<SessionStatus> statusFromName(const std::string& name);
 struct SessionStart {
     std::int64_t patientId = 0;
     std::int64_t protocolVersionId = 0;
-    std::string side;                  // left or right
-    double rateHz = 100.0;             // control rate
-    std::string robotDescription;      // the description JSON the worker ran with
+    std::string side;             // left or right
+    double rateHz = 100.0;        // control rate
+    std::string robotDescription; // the description JSON the worker ran with
     std::string softwareVersion;
-    std::string estimator;             // wls, rls, or none
-    std::string estimatorParameters;   // JSON object
-    std::string gains;                 // JSON object
+    std::string estimator;           // wls, rls, or none
+    std::string estimatorParameters; // JSON object
+    std::string gains;               // JSON object
 };
 
 struct SessionRecord {
     std::int64_t id = 0;
     std::int64_t patientId = 0;
-    std::string patient;               // record number, or the pseudonym for researchers
+    std::string patient; // record number, or the pseudonym for researchers
     std::string protocol;
     int protocolVersion = 0;
     std::int64_t protocolVersionId = 0;
@@ -34,26 +34,26 @@ struct SessionRecord {
     std::string side;
     SessionStatus status = SessionStatus::Running;
     std::string startedAt;
-    std::string endedAt;               // empty while running
+    std::string endedAt; // empty while running
     double rateHz = 0.0;
     std::string robotDescription;
     std::string softwareVersion;
     std::string estimator;
     std::string estimatorParameters;
     std::string gains;
-    std::string summary;               // JSON object (metrics as in `experiment`), empty until finished
+    std::string summary; // JSON object (metrics as in `experiment`), empty until finished
     std::int64_t samples = 0;
     std::optional<double> lastT;
-    std::optional<double> legMassKg;   // summary.leg_mass_kg when present
+    std::optional<double> legMassKg; // summary.leg_mass_kg when present
 };
 
 struct SessionEvent {
     std::int64_t id = 0;
     double t = 0.0;
-    std::string kind;                  // event, alarm, stage, annotation
-    std::string priority;              // none, low, medium, high
+    std::string kind;     // event, alarm, stage, annotation
+    std::string priority; // none, low, medium, high
     std::string text;
-    std::string user;                  // empty for the worker's own events
+    std::string user; // empty for the worker's own events
     std::string createdAt;
 };
 

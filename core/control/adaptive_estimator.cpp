@@ -13,7 +13,8 @@ void AdaptiveEstimator::configure(const AdaptiveEstimatorOptions& options)
     detail::requireNonNegative(options.lambda1, "adaptive estimator: lambda1");
     detail::resolveBounds(options.bounds, options.theta0, "adaptive estimator", lower_, upper_);
     if (!(options.maxStepSeconds > 0.0) || !std::isfinite(options.maxStepSeconds)) {
-        throw std::invalid_argument("adaptive estimator: the largest step must be a positive number of seconds");
+        throw std::invalid_argument(
+            "adaptive estimator: the largest step must be a positive number of seconds");
     }
     maxStep_ = options.maxStepSeconds;
     gamma0_ = options.gamma0;

@@ -3,19 +3,20 @@
 // Bayard-Wen adaptive law (the paper's eq. 22-24) with Y = K_E:
 //   theta_hat <- theta_hat - dt Gamma0 Y^T s1,   s1 = e_dot + lambda1 e,
 // integrated with the measured period dt of each tick (algorithms.md, "Adaptive controller"), with
-// two guards the law itself lacks: dt is capped (after a stall one step must not integrate the whole
-// interruption at once), and theta is projected onto a box of plausible values after every step
-// (parameter projection: a mass never goes negative, nor beyond what the platform can carry).
+// two guards the law itself lacks: dt is capped (after a stall one step must not integrate the
+// whole interruption at once), and theta is projected onto a box of plausible values after every
+// step (parameter projection: a mass never goes negative, nor beyond what the platform can carry).
 
 #include "core/control/estimator.hpp"
 
 namespace genu::control {
 
 struct AdaptiveEstimatorOptions {
-    Eigen::VectorXd theta0;  // initial estimate, EP x 1
-    Eigen::MatrixXd gamma0;  // Gamma0: adaptation gain, EP x EP, symmetric positive definite (unit^2 / (N s))
-    double lambda1 = 1.0;    // lambda1: weight of e in s1 (1/s), >= 0
-    ParameterBounds bounds;  // the box theta stays in (theta0 inside)
+    Eigen::VectorXd theta0; // initial estimate, EP x 1
+    Eigen::MatrixXd
+        gamma0; // Gamma0: adaptation gain, EP x EP, symmetric positive definite (unit^2 / (N s))
+    double lambda1 = 1.0;         // lambda1: weight of e in s1 (1/s), >= 0
+    ParameterBounds bounds;       // the box theta stays in (theta0 inside)
     double maxStepSeconds = 0.02; // the largest dt one step integrates (s), > 0
 };
 

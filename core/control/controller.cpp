@@ -18,7 +18,8 @@ bool nonNegativeFinite(double v) noexcept { return std::isfinite(v) && v >= 0.0;
 
 } // namespace
 
-ControlSettings controlSettingsFromDescription(const model::RobotDescription& robot, const model::Gains& gains)
+ControlSettings controlSettingsFromDescription(
+    const model::RobotDescription& robot, const model::Gains& gains)
 {
     ControlSettings s;
     s.kp = gains.kp;
@@ -31,16 +32,18 @@ ControlSettings controlSettingsFromDescription(const model::RobotDescription& ro
     return s;
 }
 
-void fillEstimatorForce(const ControlSettings& settings, const EstimatedRegressor& K_E, const Eigen::Vector4d& G_NE,
-                        const Eigen::Vector4d& tauApplied, const Eigen::Vector4d& qDot, const Eigen::Vector4d& qRefDot,
-                        const Eigen::Vector4d& inertialForce, EstimatorInput& out) noexcept
+void fillEstimatorForce(const ControlSettings& settings, const EstimatedRegressor& K_E,
+    const Eigen::Vector4d& G_NE, const Eigen::Vector4d& tauApplied, const Eigen::Vector4d& qDot,
+    const Eigen::Vector4d& qRefDot, const Eigen::Vector4d& inertialForce,
+    EstimatorInput& out) noexcept
 {
     out.K_E = K_E;
     // With or without the feed-forward the believed friction is taken out: the drives paid it.
-    out.tau_E = tauApplied - G_NE - model::frictionForce(settings.friction, qDot, settings.frictionLaw) - inertialForce;
+    out.tau_E = tauApplied - G_NE -
+        model::frictionForce(settings.friction, qDot, settings.frictionLaw) - inertialForce;
     for (int i = 0; i < model::kActuatorCount; ++i) {
-        const bool inZone = std::abs(qDot[i]) < settings.frictionZoneSpeed || std::abs(qRefDot[i]) < settings.frictionZoneSpeed ||
-                            qDot[i] * qRefDot[i] < 0.0;
+        const bool inZone = std::abs(qDot[i]) < settings.frictionZoneSpeed ||
+            std::abs(qRefDot[i]) < settings.frictionZoneSpeed || qDot[i] * qRefDot[i] < 0.0;
         if (inZone) {
             out.K_E.row(i).setZero();
             out.tau_E[i] = 0.0;
@@ -49,7 +52,8 @@ void fillEstimatorForce(const ControlSettings& settings, const EstimatedRegresso
     out.q_dot = qDot;
 }
 
-Controller::Controller(const ReducedModel& model, const ControlSettings& settings, Estimator& estimator)
+Controller::Controller(
+    const ReducedModel& model, const ControlSettings& settings, Estimator& estimator)
     : model_(model), settings_(settings), estimator_(&estimator)
 {
     if (!validGains(settings.kp, settings.kd)) {
@@ -60,25 +64,29 @@ Controller::Controller(const ReducedModel& model, const ControlSettings& setting
                                     "(forcePerVolt * saturationVolts of the drives)");
     }
     for (const model::Friction& f : settings.friction) {
-        if (!std::isfinite(f.coulomb) || !std::isfinite(f.viscous) || !std::isfinite(f.smoothingVelocity) ||
-            f.smoothingVelocity < 0.0) {
-            throw std::invalid_argument("controller: friction coefficients must be finite, smoothing velocity >= 0");
+        if (!std::isfinite(f.coulomb) || !std::isfinite(f.viscous) ||
+            !std::isfinite(f.smoothingVelocity) || f.smoothingVelocity < 0.0) {
+            throw std::invalid_argument(
+                "controller: friction coefficients must be finite, smoothing velocity >= 0");
         }
         if (settings.frictionLaw == model::FrictionLaw::Smooth && !(f.smoothingVelocity > 0.0)) {
-            throw std::invalid_argument("controller: the smooth friction law needs every smoothing velocity > 0");
+            throw std::invalid_argument(
+                "controller: the smooth friction law needs every smoothing velocity > 0");
         }
     }
     if (!nonNegativeFinite(settings.gainTransitionSeconds)) {
         throw std::invalid_argument("controller: the gain transition time must be finite and >= 0");
     }
-    if (!nonNegativeFinite(settings.frictionZoneSpeed) || !nonNegativeFinite(settings.trustHorizonSeconds) ||
+    if (!nonNegativeFinite(settings.frictionZoneSpeed) ||
+        !nonNegativeFinite(settings.trustHorizonSeconds) ||
         !nonNegativeFinite(settings.estimateBlendSeconds)) {
-        throw std::invalid_argument("controller: friction zone, trust horizon and estimate blend must be finite and >= 0");
+        throw std::invalid_argument(
+            "controller: friction zone, trust horizon and estimate blend must be finite and >= 0");
     }
     const int ep = estimator.parameterCount();
     if (ep != model.estimatedCount()) {
         throw std::invalid_argument("controller: the estimator has " + std::to_string(ep) +
-                                    " parameters; the model estimates " + std::to_string(model.estimatedCount()));
+            " parameters; the model estimates " + std::to_string(model.estimatedCount()));
     }
     theta_ = estimator.estimate();
     sigma_.setZero(ep);
@@ -98,7 +106,8 @@ Controller::Controller(const ReducedModel& model, const ControlSettings& setting
 
 double Controller::rampFraction() const noexcept
 {
-    if (!(settings_.gainTransitionSeconds > 0.0) || rampElapsed_ >= settings_.gainTransitionSeconds) {
+    if (!(settings_.gainTransitionSeconds > 0.0) ||
+        rampElapsed_ >= settings_.gainTransitionSeconds) {
         return 1.0;
     }
     return rampElapsed_ / settings_.gainTransitionSeconds;
@@ -161,7 +170,8 @@ const ControlOutput& Controller::command(const ControlInput& in) noexcept
     const double dt = std::isfinite(in.dt) && in.dt > 0.0 ? in.dt : 0.0;
     time_ += dt;
     advanceBlend(dt);
-    // Snapshots every quarter of the horizon: the trusted estimate is at most that much older than it.
+    // Snapshots every quarter of the horizon: the trusted estimate is at most that much older than
+    // it.
     if (time_ - lastSnapshot_ >= 0.25 * settings_.trustHorizonSeconds) {
         takeSnapshot(theta_, sigma_);
     }
@@ -171,7 +181,8 @@ const ControlOutput& Controller::command(const ControlInput& in) noexcept
     weighing_ = in.weighing;
     qDot_ = in.q_dot;
     qRefDot_ = in.q_dot - in.e_dot;
-    inertialForce_ = in.inertialForce.allFinite() ? in.inertialForce : Eigen::Vector4d(Eigen::Vector4d::Zero());
+    inertialForce_ =
+        in.inertialForce.allFinite() ? in.inertialForce : Eigen::Vector4d(Eigen::Vector4d::Zero());
     e_ = in.e;
     eDot_ = in.e_dot;
     dt_ = in.dt;
@@ -207,7 +218,8 @@ void Controller::copyEstimatorEstimate() noexcept
 
 void Controller::learn(const Eigen::Vector4d& tauApplied, Learning learning) noexcept
 {
-    if (learning == Learning::Freeze || output_.saturated || !regressorCurrent_ || !tauApplied.allFinite()) {
+    if (learning == Learning::Freeze || output_.saturated || !regressorCurrent_ ||
+        !tauApplied.allFinite()) {
         return;
     }
     if (holdingTrusted_ || blending_) {
@@ -218,7 +230,8 @@ void Controller::learn(const Eigen::Vector4d& tauApplied, Learning learning) noe
         estimator_->restart(theta_);
         holdingTrusted_ = false;
     }
-    fillEstimatorForce(settings_, K_E_, G_NE_, tauApplied, qDot_, qRefDot_, inertialForce_, estimatorInput_);
+    fillEstimatorForce(
+        settings_, K_E_, G_NE_, tauApplied, qDot_, qRefDot_, inertialForce_, estimatorInput_);
     estimatorInput_.e = e_;
     estimatorInput_.e_dot = eDot_;
     estimatorInput_.q_dot = qDot_;
@@ -235,7 +248,8 @@ void Controller::holdTrustedEstimate() noexcept
     if (holdingTrusted_) {
         return;
     }
-    // The newest snapshot at least a horizon old; the oldest kept when the run is younger than that.
+    // The newest snapshot at least a horizon old; the oldest kept when the run is younger than
+    // that.
     const Snapshot* trusted = nullptr;
     const Snapshot* oldest = nullptr;
     for (int k = 0; k < snapshotCount_; ++k) {
@@ -243,7 +257,8 @@ void Controller::holdTrustedEstimate() noexcept
         if (oldest == nullptr || s.time < oldest->time) {
             oldest = &s;
         }
-        if (s.time <= time_ - settings_.trustHorizonSeconds && (trusted == nullptr || s.time > trusted->time)) {
+        if (s.time <= time_ - settings_.trustHorizonSeconds &&
+            (trusted == nullptr || s.time > trusted->time)) {
             trusted = &s;
         }
     }

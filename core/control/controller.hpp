@@ -52,7 +52,8 @@ struct ControlSettings {
     // commanded force does not jump; 0 switches at once.
     double gainTransitionSeconds = 0.5;
     // Below this speed (m/s) an actuator's row teaches nothing. Three times the 1 mm/s over which
-    // Coulomb friction turns (robot-model.md), and above the 2 mm/s one encoder count per 10 ms reads as.
+    // Coulomb friction turns (robot-model.md), and above the 2 mm/s one encoder count per 10 ms
+    // reads as.
     double frictionZoneSpeed = 0.003;
     // A fault falls back to the estimate in use this long before (s).
     double trustHorizonSeconds = 0.5;
@@ -63,42 +64,44 @@ struct ControlSettings {
 // K_E and tau_E of eq. 27 as learn() hands them to the estimator (the friction zone's rows zeroed),
 // and q_dot: the one definition the controller and the offline replay of a recorded session share.
 // Thread: real-time (no alloc, no lock, no throw).
-void fillEstimatorForce(const ControlSettings& settings, const EstimatedRegressor& K_E, const Eigen::Vector4d& G_NE,
-                        const Eigen::Vector4d& tauApplied, const Eigen::Vector4d& qDot, const Eigen::Vector4d& qRefDot,
-                        const Eigen::Vector4d& inertialForce, EstimatorInput& out) noexcept;
+void fillEstimatorForce(const ControlSettings& settings, const EstimatedRegressor& K_E,
+    const Eigen::Vector4d& G_NE, const Eigen::Vector4d& tauApplied, const Eigen::Vector4d& qDot,
+    const Eigen::Vector4d& qRefDot, const Eigen::Vector4d& inertialForce,
+    EstimatorInput& out) noexcept;
 
 // Settings from a robot description: the given gains, the drive limits
 // (Drive::forcePerVolt * saturationVolts) and the description's friction.
-ControlSettings controlSettingsFromDescription(const model::RobotDescription& robot, const model::Gains& gains);
+ControlSettings controlSettingsFromDescription(
+    const model::RobotDescription& robot, const model::Gains& gains);
 
 // One tick's measurements.
 struct ControlInput {
     FullGravityRegressor K_G = FullGravityRegressor::Zero(); // K_G(q) at the measured pose
-    // False when this tick's pose could not be computed (forward kinematics failed): K_G is the last
-    // good one, fit to hold with and never to learn from.
+    // False when this tick's pose could not be computed (forward kinematics failed): K_G is the
+    // last good one, fit to hold with and never to learn from.
     bool regressorCurrent = true;
-    Eigen::Vector4d e = Eigen::Vector4d::Zero();             // q - q_ref (m)
-    Eigen::Vector4d e_dot = Eigen::Vector4d::Zero();         // q_dot - q_ref_dot (m/s)
-    Eigen::Vector4d q_dot = Eigen::Vector4d::Zero();         // measured velocity (m/s)
+    Eigen::Vector4d e = Eigen::Vector4d::Zero();     // q - q_ref (m)
+    Eigen::Vector4d e_dot = Eigen::Vector4d::Zero(); // q_dot - q_ref_dot (m/s)
+    Eigen::Vector4d q_dot = Eigen::Vector4d::Zero(); // measured velocity (m/s)
     // The force that accelerates the robot along the reference (N): f_inertial of tau_E.
     Eigen::Vector4d inertialForce = Eigen::Vector4d::Zero();
-    double dt = 0.0;                                         // measured period of this tick (s)
-    bool weighing = false;                                   // EstimatorInput::weighing
+    double dt = 0.0;       // measured period of this tick (s)
+    bool weighing = false; // EstimatorInput::weighing
 };
 
 struct ControlOutput {
-    Eigen::Vector4d tau_c = Eigen::Vector4d::Zero();       // commanded force after saturation (N)
-    Eigen::Vector4d tau_PD = Eigen::Vector4d::Zero();      // PD part (N)
-    Eigen::Vector4d gravity = Eigen::Vector4d::Zero();     // K_E theta_hat_k + G_NE (N)
-    Eigen::Vector4d tau_E = Eigen::Vector4d::Zero();       // what the estimator was last given (N)
-    bool saturated = false;                                // some actuator hit its force limit
+    Eigen::Vector4d tau_c = Eigen::Vector4d::Zero();   // commanded force after saturation (N)
+    Eigen::Vector4d tau_PD = Eigen::Vector4d::Zero();  // PD part (N)
+    Eigen::Vector4d gravity = Eigen::Vector4d::Zero(); // K_E theta_hat_k + G_NE (N)
+    Eigen::Vector4d tau_E = Eigen::Vector4d::Zero();   // what the estimator was last given (N)
+    bool saturated = false;                            // some actuator hit its force limit
 };
 
 class Controller {
 public:
     // The estimator is configured by the caller and referenced, not owned; its estimate is where
-    // theta_hat starts. Throws std::invalid_argument on invalid settings or an estimator whose EP is
-    // not the model's.
+    // theta_hat starts. Throws std::invalid_argument on invalid settings or an estimator whose EP
+    // is not the model's.
     Controller(const ReducedModel& model, const ControlSettings& settings, Estimator& estimator);
 
     // The command of this tick with the estimate in use.
@@ -110,8 +113,8 @@ public:
     void learn(const Eigen::Vector4d& tauApplied, Learning learning) noexcept;
 
     // Hands control to another configured estimator with the same EP, restarted from the estimate
-    // in use; the commanded gravity term is unchanged. Returns false (and changes nothing) otherwise.
-    // Thread: real-time (no alloc, no lock, no throw).
+    // in use; the commanded gravity term is unchanged. Returns false (and changes nothing)
+    // otherwise. Thread: real-time (no alloc, no lock, no throw).
     bool switchEstimator(Estimator& next) noexcept;
     // New gains, reached over gainTransitionSeconds. Returns false (and changes nothing) for a
     // negative or non-finite gain.
@@ -161,7 +164,7 @@ private:
     ReducedModel model_;
     ControlSettings settings_;
     Estimator* estimator_;
-    ParameterVector theta_;       // in use
+    ParameterVector theta_; // in use
     ParameterVector sigma_;
     ParameterVector blendFrom_;   // where a blend started
     ParameterVector blendTarget_; // where it goes: the trusted or reset estimate
@@ -171,7 +174,7 @@ private:
     ParameterVector trustedSigma_;
     Eigen::Vector4d kpFrom_, kdFrom_, kpTo_, kdTo_;
     double rampElapsed_ = 0.0;
-    double time_ = 0.0;           // s, sum of the ticks' periods
+    double time_ = 0.0; // s, sum of the ticks' periods
     std::array<Snapshot, kTrustSnapshots> snapshots_{};
     int snapshotCount_ = 0;
     int snapshotNext_ = 0;

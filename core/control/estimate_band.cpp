@@ -53,7 +53,8 @@ void BandSums::scale(double factor) noexcept
     lagRows_ *= factor;
 }
 
-void BandSums::add(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E, const Eigen::Vector4d& qDot) noexcept
+void BandSums::add(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E,
+    const Eigen::Vector4d& qDot) noexcept
 {
     for (int i = 0; i < 4; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -89,7 +90,8 @@ double BandSums::residualVariance(const ParameterVector& theta) const noexcept
     if (!(dof > 0.0)) {
         return 0.0;
     }
-    // sum (tau - K theta)^2 = sum tau^2 - 2 theta^T sum K^T tau + theta^T G theta (clamped: round-off).
+    // sum (tau - K theta)^2 = sum tau^2 - 2 theta^T sum K^T tau + theta^T G theta (clamped:
+    // round-off).
     const double squares = squares_ - 2.0 * theta.dot(moment_) + theta.dot(gram_ * theta);
     return std::max(0.0, squares) / dof;
 }
@@ -101,15 +103,18 @@ double BandSums::residualCorrelation(const ParameterVector& theta) const noexcep
         return 0.0;
     }
     // sum r_t r_{t-1} over consecutive rows, against sum r_t^2 (the same series one row longer).
-    const double lag = lagSquares_ - theta.dot(lagMomentNow_) - theta.dot(lagMomentBefore_) + theta.dot(lagGram_ * theta);
+    const double lag = lagSquares_ - theta.dot(lagMomentNow_) - theta.dot(lagMomentBefore_) +
+        theta.dot(lagGram_ * theta);
     return std::clamp(lag / squares, 0.0, kMaximumResidualCorrelation);
 }
 
-bool BandSums::standardDeviations(const FrictionUncertainty& friction, const ParameterVector& theta, ParameterVector& out) noexcept
+bool BandSums::standardDeviations(const FrictionUncertainty& friction, const ParameterVector& theta,
+    ParameterVector& out) noexcept
 {
     const Eigen::Index ep = gram_.rows();
     cholesky_.compute(gram_);
-    if (cholesky_.info() != Eigen::Success || !(rows_ > static_cast<double>(ep)) || theta.size() != ep) {
+    if (cholesky_.info() != Eigen::Success || !(rows_ > static_cast<double>(ep)) ||
+        theta.size() != ep) {
         return false;
     }
     const double rho = residualCorrelation(theta);

@@ -29,10 +29,12 @@ struct FrictionUncertainty {
     Eigen::Vector4d viscous = Eigen::Vector4d::Zero();
 };
 
-// The autocorrelation is kept below this: beyond it a window holds less than one independent sample.
+// The autocorrelation is kept below this: beyond it a window holds less than one independent
+// sample.
 inline constexpr double kMaximumResidualCorrelation = 0.995;
 
-// Running sums of the band (EP columns). add() a taught sample's rows, scale() by a forgetting factor.
+// Running sums of the band (EP columns). add() a taught sample's rows, scale() by a forgetting
+// factor.
 class BandSums {
 public:
     // Allocates.
@@ -41,7 +43,8 @@ public:
     void clear() noexcept;
     void scale(double factor) noexcept;
     // One tick's rows: those with a zero regressor row taught nothing and count for nothing.
-    void add(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E, const Eigen::Vector4d& qDot) noexcept;
+    void add(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E,
+        const Eigen::Vector4d& qDot) noexcept;
 
     const ParameterMatrix& gram() const noexcept { return gram_; }
     double rows() const noexcept { return rows_; }
@@ -49,13 +52,15 @@ public:
     double residualVariance(const ParameterVector& theta) const noexcept;
     double residualCorrelation(const ParameterVector& theta) const noexcept;
 
-    // sigma of every parameter of theta into out (size EP); false (out untouched) when G is singular.
-    bool standardDeviations(const FrictionUncertainty& friction, const ParameterVector& theta, ParameterVector& out) noexcept;
+    // sigma of every parameter of theta into out (size EP); false (out untouched) when G is
+    // singular.
+    bool standardDeviations(const FrictionUncertainty& friction, const ParameterVector& theta,
+        ParameterVector& out) noexcept;
 
 private:
-    ParameterMatrix gram_;         // sum K^T K
-    ParameterVector moment_;       // sum K^T tau
-    double squares_ = 0.0;         // sum tau^2
+    ParameterMatrix gram_;   // sum K^T K
+    ParameterVector moment_; // sum K^T tau
+    double squares_ = 0.0;   // sum tau^2
     // Lag-1 sums over consecutive rows of one actuator: sum tau_t tau_{t-1}, sum K_t^T tau_{t-1},
     // sum K_{t-1}^T tau_t, sum K_t^T K_{t-1}.
     double lagSquares_ = 0.0;
@@ -66,7 +71,9 @@ private:
     std::array<ParameterVector, 4> viscous_{};
     double rows_ = 0.0;
     double lagRows_ = 0.0;
-    std::array<Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxEstimatedParameters>, 4> previousRow_{};
+    std::array<
+        Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxEstimatedParameters>, 4>
+        previousRow_{};
     Eigen::Vector4d previousForce_ = Eigen::Vector4d::Zero();
     std::array<bool, 4> havePrevious_{};
     Eigen::LLT<ParameterMatrix> cholesky_;

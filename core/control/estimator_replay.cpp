@@ -10,7 +10,8 @@
 
 namespace genu::control {
 
-void replayEstimator(Estimator& estimator, std::size_t ticks, const ReplayReader& read, const ReplayVisitor& visit)
+void replayEstimator(
+    Estimator& estimator, std::size_t ticks, const ReplayReader& read, const ReplayVisitor& visit)
 {
     EstimatorInput input;
     input.K_E.resize(4, estimator.parameterCount());
@@ -24,7 +25,8 @@ void replayEstimator(Estimator& estimator, std::size_t ticks, const ReplayReader
     }
 }
 
-std::unique_ptr<Estimator> makeReplayEstimator(const ReplayEstimatorSettings& settings, const Eigen::VectorXd& theta0)
+std::unique_ptr<Estimator> makeReplayEstimator(
+    const ReplayEstimatorSettings& settings, const Eigen::VectorXd& theta0)
 {
     if (settings.kind == EstimatorKind::WindowLeastSquares) {
         WindowLeastSquaresOptions o = settings.windowLeastSquares;
@@ -40,17 +42,20 @@ std::unique_ptr<Estimator> makeReplayEstimator(const ReplayEstimatorSettings& se
         rls->configure(o);
         return rls;
     }
-    throw std::invalid_argument(std::string("replay: the estimator must be wls or rls, not ") + estimatorKindName(settings.kind));
+    throw std::invalid_argument(std::string("replay: the estimator must be wls or rls, not ") +
+        estimatorKindName(settings.kind));
 }
 
-SampleEstimatorInput::SampleEstimatorInput(const model::RobotDescription& robot, const ReducedModel& model,
-                                           const model::InertialBody& leg)
-    : robot_(robot), model_(model), dynamics_(robot), settings_(controlSettingsFromDescription(robot, robot.paperGains))
+SampleEstimatorInput::SampleEstimatorInput(
+    const model::RobotDescription& robot, const ReducedModel& model, const model::InertialBody& leg)
+    : robot_(robot), model_(model), dynamics_(robot),
+      settings_(controlSettingsFromDescription(robot, robot.paperGains))
 {
     dynamics_.setPayload(leg);
 }
 
-void SampleEstimatorInput::fill(std::span<const telemetry::Sample> samples, std::size_t k, EstimatorInput& input) const noexcept
+void SampleEstimatorInput::fill(
+    std::span<const telemetry::Sample> samples, std::size_t k, EstimatorInput& input) const noexcept
 {
     const telemetry::Sample& s = samples[k];
     const model::Pose pose(s.pose.data());
@@ -59,12 +64,14 @@ void SampleEstimatorInput::fill(std::span<const telemetry::Sample> samples, std:
     const auto qRef = [&](std::size_t i) { return model::ActuatorVector(samples[i].qRef.data()); };
     const auto rate = [&](std::size_t i) {
         const double dt = i > 0 ? samples[i].t - samples[i - 1].t : 0.0;
-        return dt > 0.0 ? model::ActuatorVector((qRef(i) - qRef(i - 1)) / dt) : model::ActuatorVector(model::ActuatorVector::Zero());
+        return dt > 0.0 ? model::ActuatorVector((qRef(i) - qRef(i - 1)) / dt)
+                        : model::ActuatorVector(model::ActuatorVector::Zero());
     };
     const model::ActuatorVector qRefDot = rate(k);
     const double dt = k > 0 ? s.t - samples[k - 1].t : 0.0;
-    const model::ActuatorVector qRefDdot =
-        dt > 0.0 ? model::ActuatorVector((qRefDot - rate(k - 1)) / dt) : model::ActuatorVector(model::ActuatorVector::Zero());
+    const model::ActuatorVector qRefDdot = dt > 0.0
+        ? model::ActuatorVector((qRefDot - rate(k - 1)) / dt)
+        : model::ActuatorVector(model::ActuatorVector::Zero());
     Eigen::Vector4d gNe;
     const model::GravityRegressor K_G = model::gravityRegressor(robot_.geometry, pose);
     EstimatedRegressor K_E;
@@ -74,14 +81,16 @@ void SampleEstimatorInput::fill(std::span<const telemetry::Sample> samples, std:
     const model::Pose poseRate = atRest.jacobian.partialPivLu().solve(qRefDot);
     const model::DynamicTerms terms = dynamics_.terms(pose, poseRate);
     const Eigen::Vector4d inertial = terms.massMatrix * qRefDdot + terms.coriolis;
-    fillEstimatorForce(settings_, K_E, gNe, Eigen::Vector4d(s.tau.data()), qDot, qRefDot, inertial, input);
+    fillEstimatorForce(
+        settings_, K_E, gNe, Eigen::Vector4d(s.tau.data()), qDot, qRefDot, inertial, input);
     input.e = Eigen::Vector4d(s.e.data());
     input.e_dot = qDot - qRefDot;
     input.weighing = (s.flags & telemetry::kFlagWeighing) != 0;
 }
 
-EstimateSeries replaySession(const model::RobotDescription& robot, const ReducedModel& model, const model::InertialBody& leg,
-                             std::span<const telemetry::Sample> samples, const ReplayEstimatorSettings& settings)
+EstimateSeries replaySession(const model::RobotDescription& robot, const ReducedModel& model,
+    const model::InertialBody& leg, std::span<const telemetry::Sample> samples,
+    const ReplayEstimatorSettings& settings)
 {
     if (samples.empty()) {
         throw std::invalid_argument("replay: the session has no samples");
@@ -89,8 +98,8 @@ EstimateSeries replaySession(const model::RobotDescription& robot, const Reduced
     const telemetry::Sample& first = samples.front();
     const int ep = model.estimatedCount();
     if (first.estimatedCount > 0 && first.estimatedCount != ep) {
-        throw std::invalid_argument("replay: the session estimated " + std::to_string(first.estimatedCount) +
-                                    " parameters, the model " + std::to_string(ep));
+        throw std::invalid_argument("replay: the session estimated " +
+            std::to_string(first.estimatedCount) + " parameters, the model " + std::to_string(ep));
     }
     Eigen::VectorXd theta0 = Eigen::VectorXd(model.initialEstimate());
     if (first.estimatedCount > 0) {
@@ -101,7 +110,7 @@ EstimateSeries replaySession(const model::RobotDescription& robot, const Reduced
     const SampleEstimatorInput rebuild(robot, model, leg);
     const std::unique_ptr<Estimator> estimator = makeReplayEstimator(settings, theta0);
     const bool flagged = std::any_of(samples.begin(), samples.end(),
-                                     [](const telemetry::Sample& s) { return (s.flags & telemetry::kFlagLearning) != 0; });
+        [](const telemetry::Sample& s) { return (s.flags & telemetry::kFlagLearning) != 0; });
 
     EstimateSeries series;
     series.parameterCount = ep;

@@ -1,7 +1,7 @@
 #pragma once
 
-// Offline replay of an online estimator (WLS, Algorithm 1, or RLS, Algorithm 2) over recorded control
-// ticks: the same step() sequence the controller makes, with dt from consecutive tick times
+// Offline replay of an online estimator (WLS, Algorithm 1, or RLS, Algorithm 2) over recorded
+// control ticks: the same step() sequence the controller makes, with dt from consecutive tick times
 // (design/cli.md "estimator-replay"; clinical.md "Re-analysis"). One loop serves both the CLI's
 // tick files and a recorded session's samples.
 
@@ -30,11 +30,13 @@ using ReplayVisitor = std::function<void(std::size_t k, double t, const Estimato
 
 // Steps ESTIMATOR over TICKS recorded ticks in order. dt of a tick is its time minus the previous
 // tick's (0 for the first), as the worker measures it.
-void replayEstimator(Estimator& estimator, std::size_t ticks, const ReplayReader& read, const ReplayVisitor& visit);
+void replayEstimator(
+    Estimator& estimator, std::size_t ticks, const ReplayReader& read, const ReplayVisitor& visit);
 
 // Which estimator a replay runs, and with what (algorithms.md defaults).
 struct ReplayEstimatorSettings {
-    EstimatorKind kind = EstimatorKind::RecursiveLeastSquares; // WindowLeastSquares or RecursiveLeastSquares
+    EstimatorKind kind =
+        EstimatorKind::RecursiveLeastSquares; // WindowLeastSquares or RecursiveLeastSquares
     WindowLeastSquaresOptions windowLeastSquares;
     RecursiveLeastSquaresOptions recursiveLeastSquares;
 };
@@ -42,7 +44,8 @@ struct ReplayEstimatorSettings {
 // The configured estimator, started from THETA0 (which replaces the options' theta0; RLS's empty
 // initial covariance becomes 1e-5 I_EP). Throws std::invalid_argument on invalid options or
 // another kind.
-std::unique_ptr<Estimator> makeReplayEstimator(const ReplayEstimatorSettings& settings, const Eigen::VectorXd& theta0);
+std::unique_ptr<Estimator> makeReplayEstimator(
+    const ReplayEstimatorSettings& settings, const Eigen::VectorXd& theta0);
 
 // What the controller handed its estimator on a recorded tick, rebuilt from the samples: K_G at the
 // recorded pose split by the session's reduced model, the force that accelerated the robot (the
@@ -52,12 +55,14 @@ std::unique_ptr<Estimator> makeReplayEstimator(const ReplayEstimatorSettings& se
 // the reference's exact velocity; the replay's differences lag it by half a tick.
 class SampleEstimatorInput {
 public:
-    SampleEstimatorInput(const model::RobotDescription& robot, const ReducedModel& model, const model::InertialBody& leg);
+    SampleEstimatorInput(const model::RobotDescription& robot, const ReducedModel& model,
+        const model::InertialBody& leg);
 
     const ReducedModel& model() const noexcept { return model_; }
     // Fills INPUT (K_E resized to 4 x EP) from sample k, except dt; the earlier samples give the
     // reference's derivatives.
-    void fill(std::span<const telemetry::Sample> samples, std::size_t k, EstimatorInput& input) const noexcept;
+    void fill(std::span<const telemetry::Sample> samples, std::size_t k,
+        EstimatorInput& input) const noexcept;
 
 private:
     model::RobotDescription robot_;
@@ -68,10 +73,12 @@ private:
 
 // An estimate over time: one entry per replayed tick.
 struct EstimateSeries {
-    int parameterCount = 0;                                         // EP
-    std::vector<double> t;                                          // s
-    std::vector<std::array<double, telemetry::kMaxEstimated>> theta; // theta_hat_{k+1} (first EP entries)
-    std::vector<std::array<double, telemetry::kMaxEstimated>> sigma; // its standard deviation, 0 where none
+    int parameterCount = 0; // EP
+    std::vector<double> t;  // s
+    std::vector<std::array<double, telemetry::kMaxEstimated>>
+        theta; // theta_hat_{k+1} (first EP entries)
+    std::vector<std::array<double, telemetry::kMaxEstimated>>
+        sigma; // its standard deviation, 0 where none
     EstimatorCounters counters;
 };
 
@@ -82,7 +89,8 @@ struct EstimateSeries {
 // session weighed (kFlagWeighing), so that the two are compared on the same data. Throws
 // std::invalid_argument when there are no samples, the settings are invalid, or the samples'
 // estimatedCount is not the model's.
-EstimateSeries replaySession(const model::RobotDescription& robot, const ReducedModel& model, const model::InertialBody& leg,
-                             std::span<const telemetry::Sample> samples, const ReplayEstimatorSettings& settings);
+EstimateSeries replaySession(const model::RobotDescription& robot, const ReducedModel& model,
+    const model::InertialBody& leg, std::span<const telemetry::Sample> samples,
+    const ReplayEstimatorSettings& settings);
 
 } // namespace genu::control

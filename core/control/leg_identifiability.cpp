@@ -43,8 +43,8 @@ std::string formatted(double v)
 
 } // namespace
 
-LegIdentifiability legIdentifiability(const model::RobotDescription& robot, const trajectory::Trajectory& path,
-                                      const LegIdentifiabilityOptions& o)
+LegIdentifiability legIdentifiability(const model::RobotDescription& robot,
+    const trajectory::Trajectory& path, const LegIdentifiabilityOptions& o)
 {
     LegIdentifiability out;
     out.parameters = LegParameterSet::massOnly();
@@ -52,7 +52,8 @@ LegIdentifiability legIdentifiability(const model::RobotDescription& robot, cons
     const double duration = std::min(path.duration(), o.until);
     for (double t = 0.0; t <= duration; t += o.samplePeriod) {
         const trajectory::TrajectorySample s = path.sample(t);
-        const trajectory::ActuatorReference r = trajectory::actuatorReference(robot.geometry, s.pose, s.poseRate);
+        const trajectory::ActuatorReference r =
+            trajectory::actuatorReference(robot.geometry, s.pose, s.poseRate);
         const model::GravityRegressor K_G = model::gravityRegressor(robot.geometry, s.pose);
         if (!r.qDot.allFinite() || !K_G.allFinite()) {
             continue;
@@ -63,7 +64,8 @@ LegIdentifiability legIdentifiability(const model::RobotDescription& robot, cons
             }
             Eigen::Matrix<double, 1, kLegParameterCount> row;
             for (int p = 0; p < kLegParameterCount; ++p) {
-                row[p] = K_G(i, platformColumn(static_cast<LegParameter>(p))) * (p == 0 ? 1.0 : o.lever);
+                row[p] =
+                    K_G(i, platformColumn(static_cast<LegParameter>(p))) * (p == 0 ? 1.0 : o.lever);
             }
             rows.push_back(row);
         }
@@ -76,7 +78,7 @@ LegIdentifiability legIdentifiability(const model::RobotDescription& robot, cons
     const double massNorm = out.rows > 0 ? w.col(0).norm() : 0.0;
     if (!(massNorm > 0.0)) {
         out.reason = "no actuator moves faster than " + formatted(o.frictionZoneSpeed * 1e3) +
-                     " mm/s on this path: nothing weighs the leg";
+            " mm/s on this path: nothing weighs the leg";
         return out;
     }
     out.massIdentified = true;
@@ -117,21 +119,24 @@ LegIdentifiability legIdentifiability(const model::RobotDescription& robot, cons
         out.massSensitivity = weights.cwiseAbs().sum();
         for (int p = 1; p < kLegParameterCount; ++p) {
             if (!out.parameters.contains(static_cast<LegParameter>(p))) {
-                out.leakage = std::max(out.leakage, std::abs(weights.dot(w.col(p))) * o.centreOfMassSpread / o.lever);
+                out.leakage = std::max(
+                    out.leakage, std::abs(weights.dot(w.col(p))) * o.centreOfMassSpread / o.lever);
             }
         }
     }
     if (out.leakage > o.leakageMax) {
         out.massIdentified = false;
         out.reason = "a centre of mass " + formatted(o.centreOfMassSpread * 1e2) +
-                     " cm from the leg model's, along a moment this motion cannot estimate, would move the mass by " +
-                     formatted(out.leakage * 1e2) + " %";
+            " cm from the leg model's, along a moment this motion cannot estimate, would move the "
+            "mass by " +
+            formatted(out.leakage * 1e2) + " %";
         return out;
     }
     if (!(out.massSensitivity <= o.massSensitivityMax)) {
         out.massIdentified = false;
-        out.reason = "the moving actuators carry too little of the leg: 1 N of friction moves the mass by " +
-                     formatted(out.massSensitivity) + " kg";
+        out.reason =
+            "the moving actuators carry too little of the leg: 1 N of friction moves the mass by " +
+            formatted(out.massSensitivity) + " kg";
         return out;
     }
     for (int p = 1; p < kLegParameterCount; ++p) {
@@ -140,8 +145,9 @@ LegIdentifiability legIdentifiability(const model::RobotDescription& robot, cons
             continue;
         }
         leftOut += std::string(leftOut.empty() ? "" : "; ") + legParameterName(lp) +
-                   (w.col(p).norm() < o.minimumShare * massNorm ? " barely loads the moving actuators"
-                                                                : " moves with the estimated ones (collinear)");
+            (w.col(p).norm() < o.minimumShare * massNorm
+                    ? " barely loads the moving actuators"
+                    : " moves with the estimated ones (collinear)");
     }
     out.reason = leftOut.empty() ? "every leg parameter identified" : leftOut;
     return out;

@@ -5,10 +5,14 @@ namespace genu::control {
 const char* legParameterName(LegParameter p) noexcept
 {
     switch (p) {
-    case LegParameter::Mass: return "mass";
-    case LegParameter::FirstMomentX: return "first_moment_x";
-    case LegParameter::FirstMomentY: return "first_moment_y";
-    case LegParameter::FirstMomentZ: return "first_moment_z";
+    case LegParameter::Mass:
+        return "mass";
+    case LegParameter::FirstMomentX:
+        return "first_moment_x";
+    case LegParameter::FirstMomentY:
+        return "first_moment_y";
+    case LegParameter::FirstMomentZ:
+        return "first_moment_z";
     }
     return "unknown";
 }

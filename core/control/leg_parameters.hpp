@@ -1,12 +1,12 @@
 #pragma once
 
-// The patient's leg as the gravity model sees it. A rigid body fixed to the platform changes exactly
-// the platform's four gravitational parameters of the paper's eq. 13 (m_m, mx_m, my_m, mz_m: its mass
-// and the three first moments m c of its centre of mass c in M), so the leg's gravity at the
-// actuators is K_P(q) phi_leg, with K_P the four platform columns of K_G. In pose coordinates the
-// mass alone carries the vertical force and the first moments only the moments about y and the
-// platform normal, which is why the mass comes out unbiased once the moments the motion excites are
-// estimated beside it (docs/leg-mass.md).
+// The patient's leg as the gravity model sees it. A rigid body fixed to the platform changes
+// exactly the platform's four gravitational parameters of the paper's eq. 13 (m_m, mx_m, my_m,
+// mz_m: its mass and the three first moments m c of its centre of mass c in M), so the leg's
+// gravity at the actuators is K_P(q) phi_leg, with K_P the four platform columns of K_G. In pose
+// coordinates the mass alone carries the vertical force and the first moments only the moments
+// about y and the platform normal, which is why the mass comes out unbiased once the moments the
+// motion excites are estimated beside it (docs/leg-mass.md).
 
 #include "core/control/estimator.hpp"
 
@@ -24,7 +24,8 @@ inline constexpr int kLegParameterCount = 4;
 // "mass", "first_moment_x", ... as the session summary names them.
 const char* legParameterName(LegParameter p) noexcept;
 
-// Which of the four a session estimates; the mass always, the moments where the motion excites them.
+// Which of the four a session estimates; the mass always, the moments where the motion excites
+// them.
 class LegParameterSet {
 public:
     LegParameterSet() noexcept = default; // the mass only
@@ -39,7 +40,7 @@ public:
     bool operator==(const LegParameterSet&) const = default;
 
 private:
-    explicit LegParameterSet(unsigned bits) noexcept : bits_(bits | 1u) {}
+    explicit LegParameterSet(unsigned bits) noexcept : bits_(bits | 1u) { }
     static unsigned bit(LegParameter p) noexcept { return 1u << static_cast<unsigned>(p); }
     unsigned bits_ = 1u;
 };

@@ -10,14 +10,15 @@ void RecursiveLeastSquares::configure(const RecursiveLeastSquaresOptions& option
     const int ep = detail::validatedParameterCount(options.theta0, "RLS");
     if (!(options.forgettingFactor > 0.0 && options.forgettingFactor <= 1.0)) {
         throw std::invalid_argument("RLS: the forgetting factor lambda_f must be in (0, 1], got " +
-                                    std::to_string(options.forgettingFactor));
+            std::to_string(options.forgettingFactor));
     }
     detail::requireNonNegative(options.varianceThreshold, "RLS: variance threshold vt");
     detail::requirePositiveDefinite(options.noiseCovariance, 4, "RLS: noise covariance V");
     if (options.initialCovariance.size() == 0) {
         initialCovariance_ = 1e-5 * ParameterMatrix::Identity(ep, ep);
     } else {
-        detail::requirePositiveDefinite(options.initialCovariance, ep, "RLS: initial covariance Sigma0");
+        detail::requirePositiveDefinite(
+            options.initialCovariance, ep, "RLS: initial covariance Sigma0");
         initialCovariance_ = options.initialCovariance;
     }
     forgettingFactor_ = options.forgettingFactor;
@@ -80,7 +81,8 @@ void RecursiveLeastSquares::step(const EstimatorInput& in) noexcept
     Eigen::Matrix4d innovation = noiseCovariance_;
     innovation.noalias() += K * p;
     innovationCholesky_.compute(innovation);
-    Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxEstimatedParameters> gainTransposed = p.transpose();
+    Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxEstimatedParameters> gainTransposed =
+        p.transpose();
     innovationCholesky_.solveInPlace(gainTransposed);
     const Eigen::Vector4d residual = in.tau_E - K * theta_;
     theta_.noalias() += gainTransposed.transpose() * residual;

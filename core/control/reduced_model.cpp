@@ -12,40 +12,41 @@ constexpr int kPlatformOffset = 4 * static_cast<int>(model::Body::Platform);
 void requireEstimatedCount(int estimatedCount, int relevantCount)
 {
     if (estimatedCount < 1 || estimatedCount > relevantCount) {
-        throw std::invalid_argument("reduced model: the number of estimated parameters EP must be 1.." +
-                                    std::to_string(relevantCount) + ", got " + std::to_string(estimatedCount));
+        throw std::invalid_argument(
+            "reduced model: the number of estimated parameters EP must be 1.." +
+            std::to_string(relevantCount) + ", got " + std::to_string(estimatedCount));
     }
 }
 
 } // namespace
 
-int platformColumn(LegParameter p) noexcept
-{
-    return kPlatformOffset + static_cast<int>(p);
-}
+int platformColumn(LegParameter p) noexcept { return kPlatformOffset + static_cast<int>(p); }
 
-ReducedModel::ReducedModel(const std::vector<model::RelevantParameter>& relevant, const FullGravityParameters& phiG,
-                           int estimatedCount)
+ReducedModel::ReducedModel(const std::vector<model::RelevantParameter>& relevant,
+    const FullGravityParameters& phiG, int estimatedCount)
 {
     const auto count = relevant.size();
     if (count == 0 || count > static_cast<std::size_t>(kMaxRelevantParameters)) {
         throw std::invalid_argument("reduced model: the number of relevant parameters must be 1.." +
-                                    std::to_string(kMaxRelevantParameters) + ", got " + std::to_string(count));
+            std::to_string(kMaxRelevantParameters) + ", got " + std::to_string(count));
     }
     requireEstimatedCount(estimatedCount, static_cast<int>(count));
-    const auto inRange = [](int index) { return index >= 0 && index < model::kGravityParameterCount; };
+    const auto inRange = [](int index) {
+        return index >= 0 && index < model::kGravityParameterCount;
+    };
     relevantValues_.resize(static_cast<Eigen::Index>(count));
     for (std::size_t i = 0; i < count; ++i) {
         const model::RelevantParameter& p = relevant[i];
         if (!inRange(p.leading)) {
-            throw std::invalid_argument("reduced model: relevant parameter '" + p.name + "' has leading parameter " +
-                                        std::to_string(p.leading) + ", outside 0..35");
+            throw std::invalid_argument("reduced model: relevant parameter '" + p.name +
+                "' has leading parameter " + std::to_string(p.leading) + ", outside 0..35");
         }
         double value = 0.0;
         for (const model::ParameterTerm& term : p.terms) {
             if (!inRange(term.parameter)) {
-                throw std::invalid_argument("reduced model: relevant parameter '" + p.name + "' has a term on parameter " +
-                                            std::to_string(term.parameter) + ", outside 0..35");
+                throw std::invalid_argument("reduced model: relevant parameter '" + p.name +
+                    "' has a term on parameter " + std::to_string(term.parameter) +
+                    ", outside 0..35");
             }
             value += term.coefficient * phiG[term.parameter];
         }
@@ -53,7 +54,8 @@ ReducedModel::ReducedModel(const std::vector<model::RelevantParameter>& relevant
             value = p.identifiedValue;
         }
         if (!std::isfinite(value)) {
-            throw std::invalid_argument("reduced model: relevant parameter '" + p.name + "' has a non-finite value");
+            throw std::invalid_argument(
+                "reduced model: relevant parameter '" + p.name + "' has a non-finite value");
         }
         names_.push_back(p.name);
         leading_.push_back(p.leading);
@@ -84,23 +86,26 @@ void ReducedModel::estimateFirstRelevant(int estimatedCount)
 
 ReducedModel ReducedModel::fromDescription(const model::RobotDescription& robot, int estimatedCount)
 {
-    return ReducedModel(robot.relevantParameters, model::gravityParameters(robot.bodies), estimatedCount);
+    return ReducedModel(
+        robot.relevantParameters, model::gravityParameters(robot.bodies), estimatedCount);
 }
 
-ReducedModel ReducedModel::forLeg(const model::RobotDescription& robot, LegParameterSet estimated, const LegLoad& prior)
+ReducedModel ReducedModel::forLeg(
+    const model::RobotDescription& robot, LegParameterSet estimated, const LegLoad& prior)
 {
     if (!(prior.mass >= 0.0) || !std::isfinite(prior.mass) || !prior.centreOfMass.allFinite()) {
-        throw std::invalid_argument("reduced model: the leg's prior mass must be >= 0 and its centre of mass finite");
+        throw std::invalid_argument(
+            "reduced model: the leg's prior mass must be >= 0 and its centre of mass finite");
     }
     ReducedModel m = fromDescription(robot, 1);
     m.estimatedNames_.clear();
     m.estimatedColumns_.clear();
     m.fixedColumns_.clear();
     m.fixedValues_.clear();
-    // The robot is not estimated here, so its gravity is the most exact model there is: every one of
-    // the 36 parameters from the inertial data, with the identified relevant parameters replacing
-    // their inertial-data values (the relevant set alone leaves a few newtons out, which the leg's
-    // mass would take up).
+    // The robot is not estimated here, so its gravity is the most exact model there is: every one
+    // of the 36 parameters from the inertial data, with the identified relevant parameters
+    // replacing their inertial-data values (the relevant set alone leaves a few newtons out, which
+    // the leg's mass would take up).
     const FullGravityParameters phiG = model::gravityParameters(robot.bodies);
     for (int k = 0; k < model::kGravityParameterCount; ++k) {
         if (phiG[k] != 0.0) {
@@ -149,7 +154,8 @@ ReducedModel ReducedModel::withEstimatedCount(int estimatedCount) const
     return copy;
 }
 
-void ReducedModel::relevantRegressor(const FullGravityRegressor& K_G, RelevantRegressor& K_rel) const noexcept
+void ReducedModel::relevantRegressor(
+    const FullGravityRegressor& K_G, RelevantRegressor& K_rel) const noexcept
 {
     K_rel.resize(4, relevantCount());
     for (Eigen::Index j = 0; j < K_rel.cols(); ++j) {
@@ -157,7 +163,8 @@ void ReducedModel::relevantRegressor(const FullGravityRegressor& K_G, RelevantRe
     }
 }
 
-void ReducedModel::split(const FullGravityRegressor& K_G, EstimatedRegressor& K_E, Eigen::Vector4d& G_NE) const noexcept
+void ReducedModel::split(
+    const FullGravityRegressor& K_G, EstimatedRegressor& K_E, Eigen::Vector4d& G_NE) const noexcept
 {
     K_E.resize(4, estimatedCount());
     for (Eigen::Index j = 0; j < K_E.cols(); ++j) {

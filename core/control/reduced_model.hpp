@@ -1,9 +1,9 @@
 #pragma once
 
-// The controller's reduced gravity model (the paper's section 3, eq. 21-22): the relevant parameters
-// Phi_rel (at most 8), their regressor K_rel(q) (the K_G columns of their leading parameters), and the
-// split of the gravity term into the EP estimated parameters (K_E, theta) and the fixed rest
-// (G_NE = K_NE theta_NE). Two ways to choose the estimated ones:
+// The controller's reduced gravity model (the paper's section 3, eq. 21-22): the relevant
+// parameters Phi_rel (at most 8), their regressor K_rel(q) (the K_G columns of their leading
+// parameters), and the split of the gravity term into the EP estimated parameters (K_E, theta) and
+// the fixed rest (G_NE = K_NE theta_NE). Two ways to choose the estimated ones:
 //   - the paper's (fromDescription): the first EP relevant parameters, the rest fixed;
 //   - the leg's (forLeg, leg_parameters.hpp): the robot fixed (its full gravity model, with the
 //     identified relevant parameters where there are some), and the leg's part of the platform's
@@ -37,17 +37,18 @@ class ReducedModel {
 public:
     // relevant: the description's relevant parameters, most relevant first. A parameter without an
     // identified value takes sum(coefficient * phiG[parameter]) over its terms. estimatedCount: EP,
-    // 1..relevant.size(): the first EP are estimated. Throws std::invalid_argument on an empty or too
-    // long list, an index outside 0..35 or a bad EP.
-    ReducedModel(const std::vector<model::RelevantParameter>& relevant, const FullGravityParameters& phiG,
-                 int estimatedCount);
+    // 1..relevant.size(): the first EP are estimated. Throws std::invalid_argument on an empty or
+    // too long list, an index outside 0..35 or a bad EP.
+    ReducedModel(const std::vector<model::RelevantParameter>& relevant,
+        const FullGravityParameters& phiG, int estimatedCount);
     // The description's relevant parameters, valued from its inertial data where not identified.
     static ReducedModel fromDescription(const model::RobotDescription& robot, int estimatedCount);
     // The robot fixed: K_G Phi_G of its inertial data plus, for each identified relevant parameter,
     // its leading column times (identified - inertial value). The leg's parameters of `estimated`
     // estimated from the prior's values, the other leg parameters fixed at them. Throws as
     // fromDescription.
-    static ReducedModel forLeg(const model::RobotDescription& robot, LegParameterSet estimated, const LegLoad& prior);
+    static ReducedModel forLeg(
+        const model::RobotDescription& robot, LegParameterSet estimated, const LegLoad& prior);
 
     int relevantCount() const noexcept { return static_cast<int>(relevantValues_.size()); }
     int estimatedCount() const noexcept { return static_cast<int>(initial_.size()); }
@@ -70,10 +71,12 @@ public:
 
     // K_rel(q) from K_G(q).
     // Thread: real-time (no alloc, no lock, no throw).
-    void relevantRegressor(const FullGravityRegressor& K_G, RelevantRegressor& K_rel) const noexcept;
+    void relevantRegressor(
+        const FullGravityRegressor& K_G, RelevantRegressor& K_rel) const noexcept;
     // K_E (4 x EP) and G_NE = K_NE theta_NE (N) from K_G(q).
     // Thread: real-time (no alloc, no lock, no throw).
-    void split(const FullGravityRegressor& K_G, EstimatedRegressor& K_E, Eigen::Vector4d& G_NE) const noexcept;
+    void split(const FullGravityRegressor& K_G, EstimatedRegressor& K_E,
+        Eigen::Vector4d& G_NE) const noexcept;
 
 private:
     ReducedModel() = default;

@@ -13,7 +13,8 @@ void SampleWindow::configure(int capacity, int parameterCount)
     pushed_ = 0;
 }
 
-void SampleWindow::pushBack(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E, const Eigen::Vector4d& qDot) noexcept
+void SampleWindow::pushBack(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E,
+    const Eigen::Vector4d& qDot) noexcept
 {
     const Eigen::Index s = slot(size_);
     regressors_.middleRows<4>(4 * s) = K_E;

@@ -21,13 +21,21 @@ public:
     // Number of samples ever pushed: the sequence number of the next one.
     std::uint64_t pushedCount() const noexcept { return pushed_; }
     // Sequence number of the oldest sample (valid when not empty).
-    std::uint64_t oldestSequence() const noexcept { return pushed_ - static_cast<std::uint64_t>(size_); }
+    std::uint64_t oldestSequence() const noexcept
+    {
+        return pushed_ - static_cast<std::uint64_t>(size_);
+    }
 
     // Thread: real-time (no alloc, no lock, no throw).
-    void clear() noexcept { head_ = 0; size_ = 0; }
+    void clear() noexcept
+    {
+        head_ = 0;
+        size_ = 0;
+    }
     // Precondition: not full.
     // Thread: real-time (no alloc, no lock, no throw).
-    void pushBack(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E, const Eigen::Vector4d& qDot) noexcept;
+    void pushBack(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E,
+        const Eigen::Vector4d& qDot) noexcept;
     // Precondition: not empty.
     // Thread: real-time (no alloc, no lock, no throw).
     void popFront() noexcept;
@@ -38,7 +46,10 @@ public:
     auto velocity(int i) const noexcept { return velocities_.segment<4>(4 * slot(i)); }
 
 private:
-    Eigen::Index slot(int i) const noexcept { return static_cast<Eigen::Index>((head_ + i) % capacity_); }
+    Eigen::Index slot(int i) const noexcept
+    {
+        return static_cast<Eigen::Index>((head_ + i) % capacity_);
+    }
 
     Eigen::MatrixXd regressors_; // 4 S x EP, sample at slot s in rows 4s..4s+3
     Eigen::VectorXd forces_;     // 4 S

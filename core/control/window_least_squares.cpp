@@ -12,16 +12,18 @@ int validateWindowLeastSquaresOptions(const WindowLeastSquaresOptions& o, const 
 {
     const int ep = detail::validatedParameterCount(o.theta0, what);
     if (o.windowSize < ep) {
-        throw std::invalid_argument(std::string(what) + ": the window size S (" + std::to_string(o.windowSize) +
-                                    ") must be at least EP (" + std::to_string(ep) + ")");
+        throw std::invalid_argument(std::string(what) + ": the window size S (" +
+            std::to_string(o.windowSize) + ") must be at least EP (" + std::to_string(ep) + ")");
     }
     const std::string prefix = std::string(what) + ": ";
     detail::requireNonNegative(o.errorThreshold, (prefix + "error threshold et").c_str());
-    detail::requireNonNegative(o.convergenceThreshold, (prefix + "convergence threshold ct").c_str());
+    detail::requireNonNegative(
+        o.convergenceThreshold, (prefix + "convergence threshold ct").c_str());
     detail::requireNonNegative(o.velocityThreshold, (prefix + "velocity threshold qpt").c_str());
     if (!std::isfinite(o.conditionThreshold) || o.conditionThreshold < 1.0) {
-        throw std::invalid_argument(prefix + "condition number threshold nt must be finite and >= 1, got " +
-                                    std::to_string(o.conditionThreshold));
+        throw std::invalid_argument(prefix +
+            "condition number threshold nt must be finite and >= 1, got " +
+            std::to_string(o.conditionThreshold));
     }
     return ep;
 }
@@ -89,13 +91,13 @@ void WindowLeastSquares::restart(const ParameterVector& theta) noexcept
 
 void WindowLeastSquares::refreshSumsIfEpochComplete() noexcept
 {
-    // Invariant: the shadow sums cover the samples pushed since epochStart_, all still in the window
-    // (oldestSequence() <= epochStart_). When the oldest sample is the epoch's first, they cover the
-    // whole window.
+    // Invariant: the shadow sums cover the samples pushed since epochStart_, all still in the
+    // window (oldestSequence() <= epochStart_). When the oldest sample is the epoch's first, they
+    // cover the whole window.
     if (window_.empty()) {
         gram_.setZero();
         moment_.setZero();
-        } else if (window_.oldestSequence() == epochStart_) {
+    } else if (window_.oldestSequence() == epochStart_) {
         gram_ = shadowGram_;
         moment_ = shadowMoment_;
     } else {
@@ -115,7 +117,8 @@ void WindowLeastSquares::dropOldest() noexcept
     refreshSumsIfEpochComplete();
 }
 
-void WindowLeastSquares::append(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E, const Eigen::Vector4d& qDot) noexcept
+void WindowLeastSquares::append(const EstimatedRegressor& K_E, const Eigen::Vector4d& tau_E,
+    const Eigen::Vector4d& qDot) noexcept
 {
     window_.pushBack(K_E, tau_E, qDot);
     gram_.noalias() += K_E.transpose() * K_E;
@@ -135,7 +138,8 @@ bool WindowLeastSquares::bandOf(const ParameterVector& theta, ParameterVector& s
     return band_.standardDeviations(options_.friction, theta, sigma);
 }
 
-bool WindowLeastSquares::plausible(const ParameterVector& theta, const ParameterVector& sigma, bool banded) const noexcept
+bool WindowLeastSquares::plausible(
+    const ParameterVector& theta, const ParameterVector& sigma, bool banded) const noexcept
 {
     if ((theta.array() < lower_.array()).any() || (theta.array() > upper_.array()).any()) {
         return false;
@@ -163,7 +167,8 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
     const double meanError = in.e.cwiseAbs().mean();
     const double convergence = (thetaNew_ - thetaPrev_).cwiseAbs().mean();
     thetaPrev_ = thetaNew_;
-    if (in.weighing || meanError > options_.errorThreshold || convergence > options_.convergenceThreshold) {
+    if (in.weighing || meanError > options_.errorThreshold ||
+        convergence > options_.convergenceThreshold) {
         // The candidate window's W^T W, without touching the window until it is accepted.
         candidateGram_ = gram_;
         candidateGram_.noalias() += in.K_E.transpose() * in.K_E;
@@ -176,11 +181,13 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
             lastCondition_ = 1.0;
         } else {
             eigenSolver_.compute(candidateGram_, Eigen::EigenvaluesOnly);
-            lastCondition_ = conditionFromGramEigenvalues(eigenSolver_.eigenvalues(), 4 * Eigen::Index{candidateCount});
+            lastCondition_ = conditionFromGramEigenvalues(
+                eigenSolver_.eigenvalues(), 4 * Eigen::Index{candidateCount});
         }
         const double meanSpeed = in.q_dot.cwiseAbs().mean();
         const bool windowGood = windowCondition_ < options_.conditionThreshold;
-        if ((lastCondition_ < options_.conditionThreshold || !windowGood) && meanSpeed > options_.velocityThreshold) {
+        if ((lastCondition_ < options_.conditionThreshold || !windowGood) &&
+            meanSpeed > options_.velocityThreshold) {
             if (window_.full()) {
                 dropOldest();
             }
@@ -189,7 +196,8 @@ void WindowLeastSquares::step(const EstimatorInput& in) noexcept
             ++counters_.accepted;
             if (window_.full() && windowCondition_ < options_.conditionThreshold) {
                 // Only a window without information gets no factor (a zero regressor with EP = 1,
-                // whose cond is 1 by definition): the estimate stays where it was, never a step to 0.
+                // whose cond is 1 by definition): the estimate stays where it was, never a step to
+                // 0.
                 cholesky_.compute(gram_);
                 if (cholesky_.info() == Eigen::Success) {
                     candidate_ = cholesky_.solve(moment_);

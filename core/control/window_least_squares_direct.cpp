@@ -48,11 +48,13 @@ void WindowLeastSquaresDirect::step(const EstimatorInput& in) noexcept
     const double meanError = in.e.cwiseAbs().mean();
     const double convergence = (thetaNew_ - thetaPrev_).cwiseAbs().mean();
     thetaPrev_ = thetaNew_;
-    if (!(in.weighing || meanError > options_.errorThreshold || convergence > options_.convergenceThreshold)) {
+    if (!(in.weighing || meanError > options_.errorThreshold ||
+            convergence > options_.convergenceThreshold)) {
         if (!window_.empty()) {
             window_.popFront();
             ++counters_.dropped;
-            windowCondition_ = thetaNew_.size() == 1 ? 1.0 : std::numeric_limits<double>::infinity();
+            windowCondition_ =
+                thetaNew_.size() == 1 ? 1.0 : std::numeric_limits<double>::infinity();
         }
         return;
     }
@@ -77,11 +79,13 @@ void WindowLeastSquaresDirect::step(const EstimatorInput& in) noexcept
         lastCondition_ = 1.0;
     } else {
         const double smallest = sigma[std::min(stackedRows, ep) - 1];
-        lastCondition_ = smallest > 0.0 ? sigma[0] / smallest : std::numeric_limits<double>::infinity();
+        lastCondition_ =
+            smallest > 0.0 ? sigma[0] / smallest : std::numeric_limits<double>::infinity();
     }
     const double meanSpeed = in.q_dot.cwiseAbs().mean();
     const bool windowGood = windowCondition_ < options_.conditionThreshold;
-    if (!((lastCondition_ < options_.conditionThreshold || !windowGood) && meanSpeed > options_.velocityThreshold)) {
+    if (!((lastCondition_ < options_.conditionThreshold || !windowGood) &&
+            meanSpeed > options_.velocityThreshold)) {
         ++counters_.rejected;
         return;
     }
@@ -94,12 +98,14 @@ void WindowLeastSquaresDirect::step(const EstimatorInput& in) noexcept
     if (window_.full() && windowCondition_ < options_.conditionThreshold) {
         // pinv(W) T = V diag(1/sigma) U^T T over the singular values above Eigen's rank threshold.
         const double threshold = sigma[0] * static_cast<double>(stackedRegressor_.rows()) *
-                                 std::numeric_limits<double>::epsilon();
-        // A window with no information (all singular values zero) solves nothing: the estimate stays.
+            std::numeric_limits<double>::epsilon();
+        // A window with no information (all singular values zero) solves nothing: the estimate
+        // stays.
         if (sigma[0] > 0.0) {
             projected_.noalias() = svd_.matrixU().transpose() * stackedForce_;
             for (Eigen::Index j = 0; j < ep; ++j) {
-                projected_[j] = sigma[j] > threshold && sigma[j] > 0.0 ? projected_[j] / sigma[j] : 0.0;
+                projected_[j] =
+                    sigma[j] > threshold && sigma[j] > 0.0 ? projected_[j] / sigma[j] : 0.0;
             }
             thetaNew_.noalias() = svd_.matrixV() * projected_;
         }

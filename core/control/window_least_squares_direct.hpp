@@ -41,7 +41,7 @@ private:
     Eigen::MatrixXd stackedRegressor_; // W, 4S x EP
     Eigen::VectorXd stackedForce_;     // T, 4S
     Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-    ParameterVector projected_;        // U^T T
+    ParameterVector projected_; // U^T T
     double lastCondition_ = 0.0;
     double windowCondition_ = 0.0; // as WindowLeastSquares: the rule for EP > 1
     EstimatorCounters counters_;

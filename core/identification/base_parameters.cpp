@@ -28,14 +28,15 @@ void checkRegressor(const Eigen::MatrixXd& w, const std::vector<int>& priority)
         throw std::invalid_argument("the regressor has no columns");
     }
     if (w.rows() < w.cols()) {
-        throw std::invalid_argument("too few rows: the regressor has " + std::to_string(w.rows()) + " rows for " +
-                                    std::to_string(w.cols()) + " parameters (at least as many rows as parameters needed)");
+        throw std::invalid_argument("too few rows: the regressor has " + std::to_string(w.rows()) +
+            " rows for " + std::to_string(w.cols()) +
+            " parameters (at least as many rows as parameters needed)");
     }
     for (Eigen::Index c = 0; c < w.cols(); ++c) {
         for (Eigen::Index r = 0; r < w.rows(); ++r) {
             if (!std::isfinite(w(r, c))) {
-                throw std::invalid_argument("the regressor has a non-finite value at row " + std::to_string(r + 1) +
-                                            ", column " + std::to_string(c + 1));
+                throw std::invalid_argument("the regressor has a non-finite value at row " +
+                    std::to_string(r + 1) + ", column " + std::to_string(c + 1));
             }
         }
     }
@@ -46,8 +47,8 @@ void checkRegressor(const Eigen::MatrixXd& w, const std::vector<int>& priority)
         permutation = sorted[k] == static_cast<int>(k);
     }
     if (!permutation) {
-        throw std::invalid_argument("the priority order is not a permutation of the " + std::to_string(w.cols()) +
-                                    " regressor columns");
+        throw std::invalid_argument("the priority order is not a permutation of the " +
+            std::to_string(w.cols()) + " regressor columns");
     }
 }
 
@@ -84,8 +85,8 @@ double conditionNumber(const Eigen::MatrixXd& m)
     return s(0) / s(s.size() - 1);
 }
 
-BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vector<int>& priority,
-                                        const BaseParameterOptions& options)
+BaseParameterSet identifyBaseParameters(
+    const Eigen::MatrixXd& w, const std::vector<int>& priority, const BaseParameterOptions& options)
 {
     checkRegressor(w, priority);
     BaseParameterSet result;
@@ -94,10 +95,12 @@ BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vec
     const Eigen::VectorXd norms = w.colwise().norm().transpose();
     const double maxNorm = norms.maxCoeff();
     if (maxNorm == 0.0) {
-        throw std::invalid_argument("singular data: every column of the regressor is zero, no parameter has an effect");
+        throw std::invalid_argument(
+            "singular data: every column of the regressor is zero, no parameter has an effect");
     }
     for (Eigen::Index c = 0; c < w.cols(); ++c) {
-        (norms(c) <= options.nullColumnTolerance * maxNorm ? result.nullParameters : result.nonNullParameters)
+        (norms(c) <= options.nullColumnTolerance * maxNorm ? result.nullParameters
+                                                           : result.nonNullParameters)
             .push_back(static_cast<int>(c));
     }
 
@@ -107,8 +110,9 @@ BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vec
     result.conditionFull = sigma(sigma.size() - 1) > 0.0 ? sigma(0) / sigma(sigma.size() - 1)
                                                          : std::numeric_limits<double>::infinity();
 
-    // Priority selection: Gram-Schmidt with one re-orthogonalization pass (twice is enough, Giraud et
-    // al. 2005) on the stacked columns, so that round-off does not make a dependent column look new.
+    // Priority selection: Gram-Schmidt with one re-orthogonalization pass (twice is enough, Giraud
+    // et al. 2005) on the stacked columns, so that round-off does not make a dependent column look
+    // new.
     std::vector<int> leading;
     Eigen::MatrixXd basis(w.rows(), result.rank);
     Eigen::Index basisSize = 0;
@@ -123,17 +127,19 @@ BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vec
         const double residual = v.norm();
         if (residual > options.rankTolerance * norms(c)) {
             if (basisSize == result.rank) {
-                throw std::runtime_error("the rank is numerically ambiguous: the SVD gives " + std::to_string(result.rank) +
-                                         " but more columns are independent in the priority order (rank tolerance " +
-                                         formatCoefficient(options.rankTolerance) + ")");
+                throw std::runtime_error("the rank is numerically ambiguous: the SVD gives " +
+                    std::to_string(result.rank) +
+                    " but more columns are independent in the priority order (rank tolerance " +
+                    formatCoefficient(options.rankTolerance) + ")");
             }
             basis.col(basisSize++) = v / residual;
             leading.push_back(c);
         }
     }
     if (basisSize != result.rank) {
-        throw std::runtime_error("the rank is numerically ambiguous: the SVD gives " + std::to_string(result.rank) +
-                                 " but the priority order finds " + std::to_string(basisSize) + " independent columns");
+        throw std::runtime_error("the rank is numerically ambiguous: the SVD gives " +
+            std::to_string(result.rank) + " but the priority order finds " +
+            std::to_string(basisSize) + " independent columns");
     }
 
     result.baseRegressor = selectColumns(w, leading);
@@ -147,8 +153,9 @@ BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vec
     }
     // beta = W_base \ W_dependent (least squares; W_base has full column rank).
     const Eigen::MatrixXd beta = dependent.empty()
-                                     ? Eigen::MatrixXd(result.rank, 0)
-                                     : Eigen::MatrixXd(result.baseRegressor.colPivHouseholderQr().solve(selectColumns(w, dependent)));
+        ? Eigen::MatrixXd(result.rank, 0)
+        : Eigen::MatrixXd(
+              result.baseRegressor.colPivHouseholderQr().solve(selectColumns(w, dependent)));
 
     for (std::size_t j = 0; j < leading.size(); ++j) {
         BaseParameter p;
@@ -156,7 +163,8 @@ BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vec
         p.terms.push_back({leading[j], 1.0});
         for (std::size_t d = 0; d < dependent.size(); ++d) {
             const double b = beta(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(d));
-            if (std::abs(b) * norms(leading[j]) > options.coefficientTolerance * norms(dependent[d])) {
+            if (std::abs(b) * norms(leading[j]) >
+                options.coefficientTolerance * norms(dependent[d])) {
                 p.terms.push_back({dependent[d], b});
             }
         }
@@ -168,8 +176,8 @@ BaseParameterSet identifyBaseParameters(const Eigen::MatrixXd& w, const std::vec
 Eigen::VectorXd baseParameterValues(const BaseParameterSet& base, const Eigen::VectorXd& phi)
 {
     if (phi.size() != base.parameterCount) {
-        throw std::invalid_argument("the parameter vector has " + std::to_string(phi.size()) + " values for " +
-                                    std::to_string(base.parameterCount) + " parameters");
+        throw std::invalid_argument("the parameter vector has " + std::to_string(phi.size()) +
+            " values for " + std::to_string(base.parameterCount) + " parameters");
     }
     Eigen::VectorXd values(static_cast<Eigen::Index>(base.parameters.size()));
     for (std::size_t j = 0; j < base.parameters.size(); ++j) {
@@ -182,7 +190,8 @@ Eigen::VectorXd baseParameterValues(const BaseParameterSet& base, const Eigen::V
     return values;
 }
 
-std::string formatExpression(const std::vector<model::ParameterTerm>& terms, const std::vector<std::string>& names)
+std::string formatExpression(
+    const std::vector<model::ParameterTerm>& terms, const std::vector<std::string>& names)
 {
     std::string out;
     for (const model::ParameterTerm& t : terms) {
@@ -216,14 +225,16 @@ std::vector<int> robotPriorityOrder(const std::vector<std::string>& names)
         }
     }
     if (names.size() != order.size()) {
-        throw std::invalid_argument("the robot's priority order needs its " + std::to_string(order.size()) +
-                                    " gravitational parameter names, got " + std::to_string(names.size()));
+        throw std::invalid_argument("the robot's priority order needs its " +
+            std::to_string(order.size()) + " gravitational parameter names, got " +
+            std::to_string(names.size()));
     }
     std::vector<int> columns;
     for (const std::string& name : order) {
         const auto it = std::find(names.begin(), names.end(), name);
         if (it == names.end()) {
-            throw std::invalid_argument("the robot's priority order needs the parameter '" + name + "'");
+            throw std::invalid_argument(
+                "the robot's priority order needs the parameter '" + name + "'");
         }
         columns.push_back(static_cast<int>(it - names.begin()));
     }

@@ -11,13 +11,14 @@ namespace genu::identification {
 FrictionFit fitFriction(const std::vector<double>& velocities, const std::vector<double>& forces)
 {
     if (velocities.size() != forces.size()) {
-        throw std::invalid_argument("friction fit: " + std::to_string(velocities.size()) + " velocities for " +
-                                    std::to_string(forces.size()) + " forces");
+        throw std::invalid_argument("friction fit: " + std::to_string(velocities.size()) +
+            " velocities for " + std::to_string(forces.size()) + " forces");
     }
     bool forward = false, backward = false;
     for (std::size_t k = 0; k < velocities.size(); ++k) {
         if (!std::isfinite(velocities[k]) || !std::isfinite(forces[k])) {
-            throw std::invalid_argument("friction fit: sample " + std::to_string(k + 1) + " is not finite");
+            throw std::invalid_argument(
+                "friction fit: sample " + std::to_string(k + 1) + " is not finite");
         }
         forward = forward || velocities[k] > 0.0;
         backward = backward || velocities[k] < 0.0;
@@ -39,7 +40,8 @@ FrictionFit fitFriction(const std::vector<double>& velocities, const std::vector
     try {
         e = estimateLeastSquares(x, f);
     } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument(std::string("friction fit: ") + error.what() + " (needs at least two speeds)");
+        throw std::invalid_argument(
+            std::string("friction fit: ") + error.what() + " (needs at least two speeds)");
     }
     FrictionFit fit;
     fit.coulomb = e.values(0);
@@ -53,12 +55,12 @@ FrictionFit fitFriction(const std::vector<double>& velocities, const std::vector
 }
 
 std::array<FrictionFit, model::kActuatorCount> identifyFriction(const model::Geometry& geometry,
-                                                                const model::GravityParameters& phi,
-                                                                const RecordedRun& run,
-                                                                const std::vector<FrictionSegment>& segments,
-                                                                const model::Pose& warmStart, int velocityHalfWindow)
+    const model::GravityParameters& phi, const RecordedRun& run,
+    const std::vector<FrictionSegment>& segments, const model::Pose& warmStart,
+    int velocityHalfWindow)
 {
-    const std::vector<model::ActuatorVector> velocities = estimateVelocities(run, velocityHalfWindow);
+    const std::vector<model::ActuatorVector> velocities =
+        estimateVelocities(run, velocityHalfWindow);
     const std::vector<model::Pose> poses = estimatePoses(geometry, run, warmStart);
     std::array<std::vector<double>, model::kActuatorCount> v, f;
     for (std::size_t k = 0; k < run.size(); ++k) {
@@ -67,12 +69,13 @@ std::array<FrictionFit, model::kActuatorCount> identifyFriction(const model::Geo
             continue;
         }
         if (static_cast<std::size_t>(s) >= segments.size()) {
-            throw std::invalid_argument("friction run: sample " + std::to_string(k + 1) + " names segment " +
-                                        std::to_string(s) + " of " + std::to_string(segments.size()));
+            throw std::invalid_argument("friction run: sample " + std::to_string(k + 1) +
+                " names segment " + std::to_string(s) + " of " + std::to_string(segments.size()));
         }
         const int i = segments[static_cast<std::size_t>(s)].actuator;
         if (i < 0 || i >= model::kActuatorCount) {
-            throw std::invalid_argument("friction run: segment " + std::to_string(s) + " has no actuator 0..3");
+            throw std::invalid_argument(
+                "friction run: segment " + std::to_string(s) + " has no actuator 0..3");
         }
         if (!poses[k].allFinite()) {
             continue;

@@ -25,12 +25,12 @@ struct FrictionSegment {
 };
 
 struct FrictionFit {
-    double coulomb = 0.0;            // Fc (N)
-    double viscous = 0.0;            // Fv (N s/m)
-    double offset = 0.0;             // b (N): mean gravity-model error over the runs
+    double coulomb = 0.0; // Fc (N)
+    double viscous = 0.0; // Fv (N s/m)
+    double offset = 0.0;  // b (N): mean gravity-model error over the runs
     double coulombStandardDeviation = 0.0;
     double viscousStandardDeviation = 0.0;
-    double residualRms = 0.0;        // N
+    double residualRms = 0.0; // N
     std::size_t samples = 0;
 };
 
@@ -42,12 +42,11 @@ FrictionFit fitFriction(const std::vector<double>& velocities, const std::vector
 // The whole protocol: for every sample of the run inside a segment, actuator segment.actuator's
 // velocity (estimated from the measured q, options.velocityHalfWindow) and F_f = tau - G(q) with G
 // from phi (the gravity model believed, e.g. the CAD data) at the pose from forward kinematics.
-// Returns one fit per actuator. Throws std::invalid_argument when an actuator has no usable segment.
+// Returns one fit per actuator. Throws std::invalid_argument when an actuator has no usable
+// segment.
 std::array<FrictionFit, model::kActuatorCount> identifyFriction(const model::Geometry& geometry,
-                                                                const model::GravityParameters& phi,
-                                                                const RecordedRun& run,
-                                                                const std::vector<FrictionSegment>& segments,
-                                                                const model::Pose& warmStart,
-                                                                int velocityHalfWindow = 10);
+    const model::GravityParameters& phi, const RecordedRun& run,
+    const std::vector<FrictionSegment>& segments, const model::Pose& warmStart,
+    int velocityHalfWindow = 10);
 
 } // namespace genu::identification

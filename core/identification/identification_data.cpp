@@ -31,7 +31,7 @@ void checkFinite(const RecordedRun& run)
 bool excluded(const RecordedSample& s, const StackingOptions& o)
 {
     return (o.excludeFaults && (s.flags & telemetry::kFlagFault) != 0u) ||
-           (o.excludeSaturated && (s.flags & telemetry::kFlagSaturated) != 0u);
+        (o.excludeSaturated && (s.flags & telemetry::kFlagSaturated) != 0u);
 }
 
 } // namespace
@@ -105,13 +105,15 @@ std::vector<model::ActuatorVector> estimateAccelerations(const RecordedRun& run,
     return a;
 }
 
-std::vector<model::Pose> estimatePoses(const model::Geometry& geometry, const RecordedRun& run, const model::Pose& warmStart)
+std::vector<model::Pose> estimatePoses(
+    const model::Geometry& geometry, const RecordedRun& run, const model::Pose& warmStart)
 {
     std::vector<model::Pose> poses;
     poses.reserve(run.size());
     model::Pose previous = warmStart;
     for (std::size_t k = 0; k < run.size(); ++k) {
-        const model::ForwardKinematicsResult fk = model::forwardKinematics(geometry, run[k].q, previous);
+        const model::ForwardKinematicsResult fk =
+            model::forwardKinematics(geometry, run[k].q, previous);
         if (fk.converged) {
             previous = fk.pose;
             poses.push_back(fk.pose);
@@ -122,10 +124,10 @@ std::vector<model::Pose> estimatePoses(const model::Geometry& geometry, const Re
     return poses;
 }
 
-StackedData stackGravityData(const model::Geometry& geometry, const model::Limits& limits, const RecordedRun& run,
-                             const std::array<model::Friction, model::kActuatorCount>& friction,
-                             const std::array<model::Drive, model::kActuatorCount>& drives,
-                             const model::Pose& warmStart, const StackingOptions& options)
+StackedData stackGravityData(const model::Geometry& geometry, const model::Limits& limits,
+    const RecordedRun& run, const std::array<model::Friction, model::kActuatorCount>& friction,
+    const std::array<model::Drive, model::kActuatorCount>& drives, const model::Pose& warmStart,
+    const StackingOptions& options)
 {
     if (options.downsample < 1) {
         throw std::invalid_argument("downsampling must keep every n-th sample with n >= 1");
@@ -137,8 +139,10 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
         throw std::invalid_argument("the acceleration bound must be positive");
     }
     checkFinite(run);
-    const std::vector<model::ActuatorVector> velocities = estimateVelocities(run, options.velocityHalfWindow);
-    const std::vector<model::ActuatorVector> accelerations = estimateAccelerations(run, options.velocityHalfWindow);
+    const std::vector<model::ActuatorVector> velocities =
+        estimateVelocities(run, options.velocityHalfWindow);
+    const std::vector<model::ActuatorVector> accelerations =
+        estimateAccelerations(run, options.velocityHalfWindow);
     model::ActuatorVector reflected = model::ActuatorVector::Zero();
     for (int i = 0; options.subtractDriveInertia && i < model::kActuatorCount; ++i) {
         reflected[i] = drives[static_cast<std::size_t>(i)].reflectedInertia;
@@ -153,7 +157,8 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
             ++data.samplesWithoutPose;
             return false;
         }
-        if (options.excludeSingular && model::singularityIndices(geometry, limits, poses[k]).singular) {
+        if (options.excludeSingular &&
+            model::singularityIndices(geometry, limits, poses[k]).singular) {
             ++data.samplesNearSingularity;
             return false;
         }
@@ -172,7 +177,8 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
         std::size_t counter = 0;
         for (std::size_t k = 0; k < run.size(); ++k) {
             const RecordedSample& s = run[k];
-            if (excluded(s, options) || (options.excludeHolds && (s.flags & telemetry::kFlagHold) != 0u)) {
+            if (excluded(s, options) ||
+                (options.excludeHolds && (s.flags & telemetry::kFlagHold) != 0u)) {
                 continue;
             }
             if (!usable(k)) {
@@ -185,8 +191,9 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
             if (counter++ % static_cast<std::size_t>(options.downsample) != 0) {
                 continue;
             }
-            const model::ActuatorVector f = model::frictionForce(friction, velocities[k], options.frictionLaw) +
-                                            reflected.cwiseProduct(accelerations[k]);
+            const model::ActuatorVector f =
+                model::frictionForce(friction, velocities[k], options.frictionLaw) +
+                reflected.cwiseProduct(accelerations[k]);
             for (int i = 0; i < model::kActuatorCount; ++i) {
                 if (std::abs(velocities[k][i]) >= options.minSpeed) {
                     keep(k, i, f[i]);
@@ -196,7 +203,8 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
     } else {
         for (std::size_t k = 0; k < run.size(); ++k) {
             const bool hold = (run[k].flags & telemetry::kFlagHold) != 0u;
-            const bool lastOfHold = hold && (k + 1 == run.size() || (run[k + 1].flags & telemetry::kFlagHold) == 0u);
+            const bool lastOfHold =
+                hold && (k + 1 == run.size() || (run[k + 1].flags & telemetry::kFlagHold) == 0u);
             if (lastOfHold && !excluded(run[k], options) && usable(k)) {
                 for (int i = 0; i < model::kActuatorCount; ++i) {
                     keep(k, i, 0.0);
@@ -216,7 +224,8 @@ StackedData stackGravityData(const model::Geometry& geometry, const model::Limit
         if (k != lastSample) {
             kg = model::gravityRegressor(geometry, poses[k]);
             if (!kg.allFinite()) {
-                throw std::runtime_error(sampleName(k) + ": the gravity regressor is not finite (a Type II singularity)");
+                throw std::runtime_error(sampleName(k) +
+                    ": the gravity regressor is not finite (a Type II singularity)");
             }
             lastSample = k;
             ++data.samplesUsed;

@@ -5,8 +5,8 @@
 // section 2.6 stacks its data over these). The lab's files stay outside the product; these paths
 // have the same kind of motion, in the same region of CF1's workspace, at the clinical speeds.
 // Each path is a chain of segments between rest points, run forth and back several times; along a
-// segment the path parameter follows s(t) = (1 - cos(pi t / T)) / 2, so that the platform starts and
-// stops at rest and its peak speed is the nominal speed. Offline code: allocates.
+// segment the path parameter follows s(t) = (1 - cos(pi t / T)) / 2, so that the platform starts
+// and stops at rest and its peak speed is the nominal speed. Offline code: allocates.
 
 #include "core/model/coordinates.hpp"
 
@@ -23,17 +23,19 @@ struct IdentificationTrajectoryOptions {
 };
 
 struct IdentificationTrajectory {
-    std::string name;                // "TRR1" .. "TRR9"
-    std::string motion;              // what moves, e.g. "x translation"
-    std::vector<model::Pose> poses;  // X = (x_m, z_m, theta, psi), one per sample period, from t = 0
+    std::string name;               // "TRR1" .. "TRR9"
+    std::string motion;             // what moves, e.g. "x translation"
+    std::vector<model::Pose> poses; // X = (x_m, z_m, theta, psi), one per sample period, from t = 0
 };
 
 // The nine trajectories, TRR1 .. TRR9 in that order:
 //   TRR1 x translation (z 0.70 m);  TRR2 x with theta linear in x (-8 .. 20 deg);
 //   TRR3 z translation at x 0.11 m, theta 18 deg;  TRR4 z translation at psi -20 deg;
 //   TRR5 psi (tibial rotation, -25 .. 5 deg);  TRR6, TRR7 flexion-like arcs in x-z at theta 15 and
-//   20 deg;  TRR8 an arc in x-z with theta and psi linear in x;  TRR9 psi at x 0.15 m, theta 20 deg.
+//   20 deg;  TRR8 an arc in x-z with theta and psi linear in x;  TRR9 psi at x 0.15 m, theta 20
+//   deg.
 // Throws std::invalid_argument for a non-positive period, speed or repetition count.
-std::vector<IdentificationTrajectory> identificationTrajectories(const IdentificationTrajectoryOptions& options = {});
+std::vector<IdentificationTrajectory> identificationTrajectories(
+    const IdentificationTrajectoryOptions& options = {});
 
 } // namespace genu::identification

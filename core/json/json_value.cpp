@@ -64,19 +64,25 @@ const Value* Value::find(std::string_view key) const noexcept
 std::string_view typeName(Type type) noexcept
 {
     switch (type) {
-    case Type::Null: return "null";
-    case Type::Boolean: return "boolean";
-    case Type::Number: return "number";
-    case Type::String: return "string";
-    case Type::Array: return "array";
-    case Type::Object: return "object";
+    case Type::Null:
+        return "null";
+    case Type::Boolean:
+        return "boolean";
+    case Type::Number:
+        return "number";
+    case Type::String:
+        return "string";
+    case Type::Array:
+        return "array";
+    case Type::Object:
+        return "object";
     }
     return "value";
 }
 
 ParseError::ParseError(int line, int column, std::string path, std::string problem)
-    : std::runtime_error("line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + problem +
-                         (path.empty() ? std::string() : " (at " + path + ")")),
+    : std::runtime_error("line " + std::to_string(line) + ", column " + std::to_string(column) +
+          ": " + problem + (path.empty() ? std::string() : " (at " + path + ")")),
       line_(line), column_(column), path_(std::move(path)), problem_(std::move(problem))
 {
 }
@@ -100,7 +106,8 @@ std::string escapePointerToken(std::string_view token)
 namespace {
 
 constexpr int kMaxDepth = 256;
-// Objects up to this size are checked for duplicate keys by a linear scan; larger ones by a hash set.
+// Objects up to this size are checked for duplicate keys by a linear scan; larger ones by a hash
+// set.
 constexpr std::size_t kLinearDuplicateScan = 16;
 
 void appendUtf8(std::string& out, std::uint32_t cp)
@@ -256,7 +263,8 @@ private:
                 fail("unexpected end of the document: expected a key");
             }
             if (peek() != '"') {
-                fail(peek() == '}' ? "trailing comma before '}'" : "expected a key (a string), found " + describeChar(peek()));
+                fail(peek() == '}' ? "trailing comma before '}'"
+                                   : "expected a key (a string), found " + describeChar(peek()));
             }
             const int keyLine = line_;
             const int keyColumn = column_;
@@ -283,7 +291,8 @@ private:
         }
     }
 
-    static bool isDuplicate(const Value::Object& members, std::unordered_set<std::string>& seen, const std::string& key)
+    static bool isDuplicate(
+        const Value::Object& members, std::unordered_set<std::string>& seen, const std::string& key)
     {
         if (members.size() < kLinearDuplicateScan) {
             for (const Value::Member& m : members) {
@@ -336,8 +345,8 @@ private:
         std::size_t end = pos_;
         while (end < text_.size()) {
             const char c = text_[end];
-            const bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-                              c == '.' || c == '+' || c == '-';
+            const bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '+' || c == '-';
             if (!word) {
                 break;
             }
@@ -353,7 +362,8 @@ private:
         } else if (word == "false") {
             v = Value(false);
         } else if (word != "null") {
-            fail("invalid literal '" + std::string(word) + "' (JSON has true, false, null and finite numbers)");
+            fail("invalid literal '" + std::string(word) +
+                "' (JSON has true, false, null and finite numbers)");
         }
         while (pos_ < end) {
             advance();
@@ -406,8 +416,10 @@ private:
         return Value(numberFromText(text_.substr(start, pos_ - start)));
     }
 
-    // The grammar is already checked; from_chars is locale-independent. Out of range: overflow gives
-    // +-infinity and underflow +-0, told apart by the decimal exponent of the first significant digit.
+    // The grammar is already checked; from_chars is locale-independent. Out of range: overflow
+    // gives
+    // +-infinity and underflow +-0, told apart by the decimal exponent of the first significant
+    // digit.
     static double numberFromText(std::string_view s)
     {
         double result = 0.0;
@@ -431,16 +443,19 @@ private:
                 exponent = -exponent;
             }
         }
-        const std::string_view mantissa = s.substr(negative ? 1 : 0, (e == std::string_view::npos ? s.size() : e) - (negative ? 1 : 0));
+        const std::string_view mantissa = s.substr(
+            negative ? 1 : 0, (e == std::string_view::npos ? s.size() : e) - (negative ? 1 : 0));
         const std::size_t point = mantissa.find('.');
         const std::size_t integerDigits = point == std::string_view::npos ? mantissa.size() : point;
         const std::size_t first = mantissa.find_first_not_of("0.");
-        long position = 0; // decimal exponent of the first significant digit, before the exponent part
+        long position =
+            0; // decimal exponent of the first significant digit, before the exponent part
         if (first != std::string_view::npos) {
             position = first < integerDigits ? static_cast<long>(integerDigits - first) - 1
                                              : -static_cast<long>(first - integerDigits);
         }
-        const double magnitude = exponent + position > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+        const double magnitude =
+            exponent + position > 0 ? std::numeric_limits<double>::infinity() : 0.0;
         return negative ? -magnitude : magnitude;
     }
 
@@ -486,16 +501,34 @@ private:
         const char c = peek();
         advance();
         switch (c) {
-        case '"': out += '"'; return;
-        case '\\': out += '\\'; return;
-        case '/': out += '/'; return;
-        case 'b': out += '\b'; return;
-        case 'f': out += '\f'; return;
-        case 'n': out += '\n'; return;
-        case 'r': out += '\r'; return;
-        case 't': out += '\t'; return;
-        case 'u': break;
-        default: failAt(line, column, "invalid escape \\" + std::string(1, c));
+        case '"':
+            out += '"';
+            return;
+        case '\\':
+            out += '\\';
+            return;
+        case '/':
+            out += '/';
+            return;
+        case 'b':
+            out += '\b';
+            return;
+        case 'f':
+            out += '\f';
+            return;
+        case 'n':
+            out += '\n';
+            return;
+        case 'r':
+            out += '\r';
+            return;
+        case 't':
+            out += '\t';
+            return;
+        case 'u':
+            break;
+        default:
+            failAt(line, column, "invalid escape \\" + std::string(1, c));
         }
         std::uint32_t cp = hex4();
         if (cp >= 0xDC00 && cp <= 0xDFFF) {
@@ -516,7 +549,8 @@ private:
         appendUtf8(out, cp);
     }
 
-    // Copies one UTF-8 encoded character, rejecting overlong forms, surrogates and values above U+10FFFF.
+    // Copies one UTF-8 encoded character, rejecting overlong forms, surrogates and values above
+    // U+10FFFF.
     void utf8Character(std::string& out)
     {
         const auto lead = static_cast<unsigned char>(peek());
@@ -540,7 +574,8 @@ private:
         for (int i = 1; i < length; ++i) {
             const auto b = static_cast<unsigned char>(text_[pos_ + static_cast<std::size_t>(i)]);
             if ((b & 0xC0) != 0x80) {
-                fail("invalid UTF-8 (" + describeChar(static_cast<char>(b)) + " is not a continuation byte)");
+                fail("invalid UTF-8 (" + describeChar(static_cast<char>(b)) +
+                    " is not a continuation byte)");
             }
             cp = (cp << 6) | (b & 0x3Fu);
         }
@@ -590,9 +625,6 @@ private:
 
 } // namespace
 
-Value parse(std::string_view text)
-{
-    return Parser(text).document();
-}
+Value parse(std::string_view text) { return Parser(text).document(); }
 
 } // namespace genu::json

@@ -23,14 +23,14 @@ public:
     using Object = std::vector<Member>;
 
     Value() = default; // null
-    explicit Value(bool b) : data_(b) {}
-    explicit Value(double n) : data_(n) {}
-    explicit Value(int n) : data_(static_cast<double>(n)) {}
-    explicit Value(std::string s) : data_(std::move(s)) {}
+    explicit Value(bool b) : data_(b) { }
+    explicit Value(double n) : data_(n) { }
+    explicit Value(int n) : data_(static_cast<double>(n)) { }
+    explicit Value(std::string s) : data_(std::move(s)) { }
     // Without this, a string literal would convert to bool.
-    explicit Value(const char* s) : data_(std::string(s)) {}
-    explicit Value(Array a) : data_(std::move(a)) {}
-    explicit Value(Object o) : data_(std::move(o)) {}
+    explicit Value(const char* s) : data_(std::string(s)) { }
+    explicit Value(Array a) : data_(std::move(a)) { }
+    explicit Value(Object o) : data_(std::move(o)) { }
 
     Type type() const noexcept { return static_cast<Type>(data_.index()); }
     bool isNull() const noexcept { return type() == Type::Null; }
@@ -89,8 +89,8 @@ private:
 
 // Parses one JSON document (UTF-8; a leading byte order mark is skipped). Strict: no comments,
 // trailing commas, duplicate keys, NaN/Infinity, unescaped control characters, invalid UTF-8,
-// unpaired surrogates, or anything but whitespace after the value. Nesting is limited to 256 levels.
-// Throws ParseError.
+// unpaired surrogates, or anything but whitespace after the value. Nesting is limited to 256
+// levels. Throws ParseError.
 Value parse(std::string_view text);
 
 // One reference token of a JSON pointer: '~' -> "~0", '/' -> "~1" (RFC 6901).

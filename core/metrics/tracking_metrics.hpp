@@ -3,7 +3,8 @@
 // The paper's metrics (section 4; algorithms.md, "Metrics"), accumulated tick by tick so that a
 // 580 s run needs no stored history:
 //   MAE = (1/n) sum |x_k|,  std = sqrt((1/n) sum (x_k - mean)^2)  (population, Welford's update),
-//   RV  = (1/n) sum_{k=2..n} |x_k - x_{k-1}|  (relative variation of a signal: of the control action
+//   RV  = (1/n) sum_{k=2..n} |x_k - x_{k-1}|  (relative variation of a signal: of the control
+//   action
 //         tau_j in N, of the estimate of Phi_1 in kg).
 
 #include <cstdint>

@@ -9,7 +9,8 @@ namespace genu::model {
 Eigen::Matrix4d actuatorJacobian(const Geometry& g, const Pose& x) noexcept
 {
     const std::array<double, 9> r = platformRotation(x[2], x[3]);
-    const Eigen::Matrix3d rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+    const Eigen::Matrix3d rotation =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
     const Eigen::Vector3d p(x[0], 0.0, x[1]);
     const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
     const Eigen::Vector3d n = rotation.col(2); // platform normal R z

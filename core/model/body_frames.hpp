@@ -1,13 +1,14 @@
 #pragma once
 
-// Frames of the nine rigid bodies as functions of the platform pose X = (x_m, z_m, theta, psi), with
-// the frame definitions of robot-model.md ("Joints (derived)"), in which the lab's inertial data are
-// given. Templated on the scalar so that the dynamics differentiate it exactly (Dual<4> for the
-// Jacobians, Jet for the velocity-product terms); the paper's eq. 3-8 are then written through them.
+// Frames of the nine rigid bodies as functions of the platform pose X = (x_m, z_m, theta, psi),
+// with the frame definitions of robot-model.md ("Joints (derived)"), in which the lab's inertial
+// data are given. Templated on the scalar so that the dynamics differentiate it exactly (Dual<4>
+// for the Jacobians, Jet for the velocity-product terms); the paper's eq. 3-8 are then written
+// through them.
 //
 // The limb angles are not formed explicitly: with l_i = P + R b_i - A_i, h = |(l_ix, l_iz)| and
-// q_i3 = |l_i|, cos q_i1 = l_ix / h, sin q_i1 = l_iz / h, cos q_i2 = -l_iy / q_i3, sin q_i2 = h / q_i3
-// (the same angles inverseKinematicsAll gives through atan2), which saves the trigonometry.
+// q_i3 = |l_i|, cos q_i1 = l_ix / h, sin q_i1 = l_iz / h, cos q_i2 = -l_iy / q_i3, sin q_i2 = h /
+// q_i3 (the same angles inverseKinematicsAll gives through atan2), which saves the trigonometry.
 
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description.hpp"
@@ -18,14 +19,12 @@
 
 namespace genu::model {
 
-template <class Scalar>
-struct BodyFrame {
+template <class Scalar> struct BodyFrame {
     std::array<Scalar, 3> origin{};   // origin of the link frame in F (m)
     std::array<Scalar, 9> rotation{}; // row-major 3x3, columns = the link axes expressed in F
 };
 
-template <class Scalar>
-struct BodyFrames {
+template <class Scalar> struct BodyFrames {
     std::array<BodyFrame<Scalar>, kBodyCount> body{}; // indexed by Body
     std::array<Scalar, kActuatorCount> actuators{};   // q_ind = (q13, q23, q33, q42) (m)
 };
@@ -57,9 +56,7 @@ BodyFrames<Scalar> bodyFrames(const Geometry& g, const std::array<Scalar, 4>& x)
         const Scalar c2 = -ly / length, s2 = h / length;
         const Scalar ux = lx / length, uy = ly / length, uz = lz / length;
         // Columns x_L = (c1 c2, s2, s1 c2), y_L = (-s1, 0, c1), z_L = u_i.
-        const std::array<Scalar, 9> limb{c1 * c2, -s1, ux,
-                                         s2,      zero, uy,
-                                         s1 * c2, c1,  uz};
+        const std::array<Scalar, 9> limb{c1 * c2, -s1, ux, s2, zero, uy, s1 * c2, c1, uz};
         BodyFrame<Scalar>& cylinder = out.body[2 * i];
         cylinder.origin = {Scalar(a.x()), Scalar(a.y()), Scalar(a.z())};
         cylinder.rotation = limb;
@@ -77,15 +74,12 @@ BodyFrames<Scalar> bodyFrames(const Geometry& g, const std::array<Scalar, 4>& x)
     // Body 41 at A4: x = (cos q41, 0, sin q41) = (wz, 0, -wx), y = (0, 1, 0), z = w.
     BodyFrame<Scalar>& cylinder = out.body[bodyIndex(Body::CentralCylinder)];
     cylinder.origin = {Scalar(g.centralOffset), zero, zero};
-    cylinder.rotation = {wz,   zero, wx,
-                         zero, one,  zero,
-                         -wx,  zero, wz};
-    // Body 42 at P: y = -w (the rod points back toward A4), z = (0, 1, 0), x = y x z = (wz, 0, -wx).
+    cylinder.rotation = {wz, zero, wx, zero, one, zero, -wx, zero, wz};
+    // Body 42 at P: y = -w (the rod points back toward A4), z = (0, 1, 0), x = y x z = (wz, 0,
+    // -wx).
     BodyFrame<Scalar>& rod = out.body[bodyIndex(Body::CentralRod)];
     rod.origin = {x[0], zero, x[1]};
-    rod.rotation = {wz,   -wx,  zero,
-                    zero, zero, one,
-                    -wx,  -wz,  zero};
+    rod.rotation = {wz, -wx, zero, zero, zero, one, -wx, -wz, zero};
     BodyFrame<Scalar>& platform = out.body[bodyIndex(Body::Platform)];
     platform.origin = {x[0], zero, x[1]};
     platform.rotation = r;

@@ -16,8 +16,21 @@ inline constexpr int kSecondaryCount = 11;
 
 // Index of each generalized coordinate in Coordinates (robot-model.md, "Frames and coordinates").
 enum Coordinate : int {
-    kQ11 = 0, kQ12, kQ21, kQ22, kQ31, kQ32, kQ41, kXm, kZm, kTheta, kPsi, // secondary q_s
-    kQ13, kQ23, kQ33, kQ42                                                // actuated q_ind
+    kQ11 = 0,
+    kQ12,
+    kQ21,
+    kQ22,
+    kQ31,
+    kQ32,
+    kQ41,
+    kXm,
+    kZm,
+    kTheta,
+    kPsi, // secondary q_s
+    kQ13,
+    kQ23,
+    kQ33,
+    kQ42 // actuated q_ind
 };
 
 } // namespace genu::model

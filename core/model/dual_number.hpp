@@ -14,13 +14,13 @@
 
 namespace genu::model {
 
-template <int N>
-struct Dual {
+template <int N> struct Dual {
     double value = 0.0;
     std::array<double, N> d{}; // partial derivatives d value / d input_k
 
     constexpr Dual() = default;
-    constexpr Dual(double v) : value(v) {} // NOLINT(google-explicit-constructor): constants mix freely
+    constexpr Dual(double v)
+        : value(v) { } // NOLINT(google-explicit-constructor): constants mix freely
 
     // The k-th independent variable with value v (seed of the differentiation).
     static constexpr Dual variable(double v, int k)
@@ -33,42 +33,58 @@ struct Dual {
     friend constexpr Dual operator-(const Dual& a)
     {
         Dual r(-a.value);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = -a.d[ix(k)];
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = -a.d[ix(k)];
         return r;
     }
     friend constexpr Dual operator+(const Dual& a, const Dual& b)
     {
         Dual r(a.value + b.value);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = a.d[ix(k)] + b.d[ix(k)];
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = a.d[ix(k)] + b.d[ix(k)];
         return r;
     }
     friend constexpr Dual operator-(const Dual& a, const Dual& b)
     {
         Dual r(a.value - b.value);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = a.d[ix(k)] - b.d[ix(k)];
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = a.d[ix(k)] - b.d[ix(k)];
         return r;
     }
     friend constexpr Dual operator*(const Dual& a, const Dual& b)
     {
         Dual r(a.value * b.value);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = a.d[ix(k)] * b.value + a.value * b.d[ix(k)];
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = a.d[ix(k)] * b.value + a.value * b.d[ix(k)];
         return r;
     }
     friend constexpr Dual operator/(const Dual& a, const Dual& b)
     {
         const double inv = 1.0 / b.value;
         Dual r(a.value * inv);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = (a.d[ix(k)] - r.value * b.d[ix(k)]) * inv;
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = (a.d[ix(k)] - r.value * b.d[ix(k)]) * inv;
         return r;
     }
-    friend constexpr Dual operator+(const Dual& a, double b) { Dual r = a; r.value += b; return r; }
+    friend constexpr Dual operator+(const Dual& a, double b)
+    {
+        Dual r = a;
+        r.value += b;
+        return r;
+    }
     friend constexpr Dual operator+(double a, const Dual& b) { return b + a; }
-    friend constexpr Dual operator-(const Dual& a, double b) { Dual r = a; r.value -= b; return r; }
+    friend constexpr Dual operator-(const Dual& a, double b)
+    {
+        Dual r = a;
+        r.value -= b;
+        return r;
+    }
     friend constexpr Dual operator-(double a, const Dual& b) { return -b + a; }
     friend constexpr Dual operator*(const Dual& a, double b)
     {
         Dual r(a.value * b);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = a.d[ix(k)] * b;
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = a.d[ix(k)] * b;
         return r;
     }
     friend constexpr Dual operator*(double a, const Dual& b) { return b * a; }
@@ -78,7 +94,8 @@ struct Dual {
         const double inv = 1.0 / b.value;
         const double v = a * inv;
         Dual r(v);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = -v * inv * b.d[ix(k)];
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = -v * inv * b.d[ix(k)];
         return r;
     }
     Dual& operator+=(const Dual& b) { return *this = *this + b; }
@@ -89,7 +106,8 @@ struct Dual {
     static constexpr Dual chain(const Dual& a, double f, double derivative)
     {
         Dual r(f);
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = derivative * a.d[ix(k)];
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = derivative * a.d[ix(k)];
         return r;
     }
 
@@ -105,7 +123,8 @@ struct Dual {
         // d atan2(y, x) = (x dy - y dx) / (x^2 + y^2)
         const double inv = 1.0 / (x.value * x.value + y.value * y.value);
         Dual r(std::atan2(y.value, x.value));
-        for (int k = 0; k < N; ++k) r.d[ix(k)] = (x.value * y.d[ix(k)] - y.value * x.d[ix(k)]) * inv;
+        for (int k = 0; k < N; ++k)
+            r.d[ix(k)] = (x.value * y.d[ix(k)] - y.value * x.d[ix(k)]) * inv;
         return r;
     }
 
@@ -121,16 +140,23 @@ struct Jet {
     double d2 = 0.0;
 
     constexpr Jet() = default;
-    constexpr Jet(double v) : value(v) {} // NOLINT(google-explicit-constructor): constants mix freely
-    constexpr Jet(double v, double first, double second) : value(v), d1(first), d2(second) {}
+    constexpr Jet(double v)
+        : value(v) { } // NOLINT(google-explicit-constructor): constants mix freely
+    constexpr Jet(double v, double first, double second) : value(v), d1(first), d2(second) { }
 
     friend constexpr Jet operator-(const Jet& a) { return {-a.value, -a.d1, -a.d2}; }
-    friend constexpr Jet operator+(const Jet& a, const Jet& b) { return {a.value + b.value, a.d1 + b.d1, a.d2 + b.d2}; }
-    friend constexpr Jet operator-(const Jet& a, const Jet& b) { return {a.value - b.value, a.d1 - b.d1, a.d2 - b.d2}; }
+    friend constexpr Jet operator+(const Jet& a, const Jet& b)
+    {
+        return {a.value + b.value, a.d1 + b.d1, a.d2 + b.d2};
+    }
+    friend constexpr Jet operator-(const Jet& a, const Jet& b)
+    {
+        return {a.value - b.value, a.d1 - b.d1, a.d2 - b.d2};
+    }
     friend constexpr Jet operator*(const Jet& a, const Jet& b)
     {
         return {a.value * b.value, a.d1 * b.value + a.value * b.d1,
-                a.d2 * b.value + 2.0 * a.d1 * b.d1 + a.value * b.d2};
+            a.d2 * b.value + 2.0 * a.d1 * b.d1 + a.value * b.d2};
     }
     friend constexpr Jet operator/(const Jet& a, const Jet& b)
     {
@@ -145,8 +171,14 @@ struct Jet {
     friend constexpr Jet operator+(double a, const Jet& b) { return {a + b.value, b.d1, b.d2}; }
     friend constexpr Jet operator-(const Jet& a, double b) { return {a.value - b, a.d1, a.d2}; }
     friend constexpr Jet operator-(double a, const Jet& b) { return {a - b.value, -b.d1, -b.d2}; }
-    friend constexpr Jet operator*(const Jet& a, double b) { return {a.value * b, a.d1 * b, a.d2 * b}; }
-    friend constexpr Jet operator*(double a, const Jet& b) { return {a * b.value, a * b.d1, a * b.d2}; }
+    friend constexpr Jet operator*(const Jet& a, double b)
+    {
+        return {a.value * b, a.d1 * b, a.d2 * b};
+    }
+    friend constexpr Jet operator*(double a, const Jet& b)
+    {
+        return {a * b.value, a * b.d1, a * b.d2};
+    }
     friend constexpr Jet operator/(const Jet& a, double b) { return a * (1.0 / b); }
     friend constexpr Jet operator/(double a, const Jet& b) { return Jet(a) / b; }
     Jet& operator+=(const Jet& b) { return *this = *this + b; }

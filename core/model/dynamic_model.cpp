@@ -45,12 +45,14 @@ Eigen::Vector3d skewAxial(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) no
 // Axial vector of the skew-symmetric part of a . b^T.
 Eigen::Vector3d antisymmetricAxial(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) noexcept
 {
-    return 0.5 * Eigen::Vector3d(a.row(2).dot(b.row(1)) - a.row(1).dot(b.row(2)), a.row(0).dot(b.row(2)) - a.row(2).dot(b.row(0)),
-                                 a.row(1).dot(b.row(0)) - a.row(0).dot(b.row(1)));
+    return 0.5 *
+        Eigen::Vector3d(a.row(2).dot(b.row(1)) - a.row(1).dot(b.row(2)),
+            a.row(0).dot(b.row(2)) - a.row(2).dot(b.row(0)),
+            a.row(1).dot(b.row(0)) - a.row(0).dot(b.row(1)));
 }
 
-// Per body: COM Jacobian J_c, angular-velocity Jacobian J_w; per angular source, the inertia in F of
-// all the bodies that share its angular velocity (zero elsewhere); and J.
+// Per body: COM Jacobian J_c, angular-velocity Jacobian J_w; per angular source, the inertia in F
+// of all the bodies that share its angular velocity (zero elsewhere); and J.
 struct Jacobians {
     std::array<PoseJacobian, kBodyCount> linear;
     std::array<PoseJacobian, kBodyCount> angular;
@@ -67,10 +69,11 @@ constexpr bool sharesRotation(std::size_t b) noexcept
 }
 
 void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>& bodies,
-                   const std::array<Eigen::Matrix3d, kBodyCount>& sourceInertia, const Pose& x, Jacobians& out) noexcept
+    const std::array<Eigen::Matrix3d, kBodyCount>& sourceInertia, const Pose& x,
+    Jacobians& out) noexcept
 {
-    const std::array<Dual4, 4> seed{Dual4::variable(x[0], 0), Dual4::variable(x[1], 1), Dual4::variable(x[2], 2),
-                                    Dual4::variable(x[3], 3)};
+    const std::array<Dual4, 4> seed{Dual4::variable(x[0], 0), Dual4::variable(x[1], 1),
+        Dual4::variable(x[2], 2), Dual4::variable(x[3], 3)};
     const BodyFrames<Dual4> frames = bodyFrames<Dual4>(g, seed);
     std::array<Eigen::Matrix3d, 4> dr; // dR/dX_k of the last body whose rotation was differentiated
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
@@ -88,7 +91,8 @@ void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>
         }
         for (std::size_t k = 0; k < 4; ++k) {
             const Eigen::Index column = static_cast<Eigen::Index>(k);
-            out.linear[b].col(column) = Eigen::Vector3d(f.origin[0].d[k], f.origin[1].d[k], f.origin[2].d[k]) + dr[k] * c;
+            out.linear[b].col(column) =
+                Eigen::Vector3d(f.origin[0].d[k], f.origin[1].d[k], f.origin[2].d[k]) + dr[k] * c;
             if (source) {
                 out.angular[b].col(column) = skewAxial(dr[k], r);
             }
@@ -106,9 +110,10 @@ void differentiate(const Geometry& g, const std::array<InertialBody, kBodyCount>
     }
 }
 
-// M_X = sum_b m J_c^T J_c + J_w^T I_w J_w (kinetic energy 0.5 X_dot^T M_X X_dot of the nine bodies),
-// the angular terms once per group of bodies sharing an angular velocity.
-Eigen::Matrix4d poseMassMatrix(const std::array<InertialBody, kBodyCount>& bodies, const Jacobians& j) noexcept
+// M_X = sum_b m J_c^T J_c + J_w^T I_w J_w (kinetic energy 0.5 X_dot^T M_X X_dot of the nine
+// bodies), the angular terms once per group of bodies sharing an angular velocity.
+Eigen::Matrix4d poseMassMatrix(
+    const std::array<InertialBody, kBodyCount>& bodies, const Jacobians& j) noexcept
 {
     Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
@@ -121,7 +126,8 @@ Eigen::Matrix4d poseMassMatrix(const std::array<InertialBody, kBodyCount>& bodie
 }
 
 // dU/dX = g sum_b m J_c(z row)^T.
-Eigen::Vector4d poseGravity(const std::array<InertialBody, kBodyCount>& bodies, const Jacobians& j) noexcept
+Eigen::Vector4d poseGravity(
+    const std::array<InertialBody, kBodyCount>& bodies, const Jacobians& j) noexcept
 {
     Eigen::Vector4d gx = Eigen::Vector4d::Zero();
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
@@ -132,11 +138,12 @@ Eigen::Vector4d poseGravity(const std::array<InertialBody, kBodyCount>& bodies, 
 
 // Velocity-product generalized force b_X and J_dot X_dot, from one Jet pass along X + t X_dot
 // (X_ddot = 0, so the second derivatives are exactly the velocity-product accelerations).
-void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCount>& bodies, const Jacobians& j,
-                      const Pose& x, const Pose& xDot, Eigen::Vector4d& bias, Eigen::Vector4d& jacobianRateTerm) noexcept
+void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCount>& bodies,
+    const Jacobians& j, const Pose& x, const Pose& xDot, Eigen::Vector4d& bias,
+    Eigen::Vector4d& jacobianRateTerm) noexcept
 {
-    const std::array<Jet, 4> seed{Jet(x[0], xDot[0], 0.0), Jet(x[1], xDot[1], 0.0), Jet(x[2], xDot[2], 0.0),
-                                  Jet(x[3], xDot[3], 0.0)};
+    const std::array<Jet, 4> seed{Jet(x[0], xDot[0], 0.0), Jet(x[1], xDot[1], 0.0),
+        Jet(x[2], xDot[2], 0.0), Jet(x[3], xDot[3], 0.0)};
     const BodyFrames<Jet> frames = bodyFrames<Jet>(g, seed);
     bias.setZero();
     Eigen::Vector3d w = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
@@ -160,7 +167,8 @@ void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCou
         }
         const InertialBody& body = bodies[b];
         // a_c = o'' + R'' c.
-        const Eigen::Vector3d a = Eigen::Vector3d(f.origin[0].d2, f.origin[1].d2, f.origin[2].d2) + r2 * body.centreOfMass;
+        const Eigen::Vector3d a = Eigen::Vector3d(f.origin[0].d2, f.origin[1].d2, f.origin[2].d2) +
+            r2 * body.centreOfMass;
         bias.noalias() += j.linear[b].transpose() * (body.mass * a);
         if (kAngularSource[b] == b) {
             // The group's I alpha + w x I w: linear in I, so summed over the group at once.
@@ -173,11 +181,13 @@ void velocityProducts(const Geometry& g, const std::array<InertialBody, kBodyCou
     }
 }
 
-// Generalized force in X of a wrench on the platform: v_point = v_P + w x r, w = theta_dot y + psi_dot n.
+// Generalized force in X of a wrench on the platform: v_point = v_P + w x r, w = theta_dot y +
+// psi_dot n.
 Eigen::Vector4d poseWrench(const Pose& x, const PlatformWrench& wrench) noexcept
 {
     const std::array<double, 9> rm = platformRotation(x[2], x[3]);
-    const Eigen::Matrix3d r = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rm.data());
+    const Eigen::Matrix3d r =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rm.data());
     const Eigen::Vector3d moment = wrench.torque + (r * wrench.point).cross(wrench.force);
     const Eigen::Vector3d normal(std::sin(x[2]), 0.0, std::cos(x[2]));
     return Eigen::Vector4d(wrench.force.x(), wrench.force.z(), moment.y(), moment.dot(normal));
@@ -188,24 +198,24 @@ Eigen::Vector4d poseWrench(const Pose& x, const PlatformWrench& wrench) noexcept
 DynamicModel::DynamicModel(const RobotDescription& description)
     : geometry_(description.geometry),
       platformWithoutPayload_(description.bodies[bodyIndex(Body::Platform)]),
-      bodies_(description.bodies),
-      gravityParameters_(model::gravityParameters(description.bodies)),
+      bodies_(description.bodies), gravityParameters_(model::gravityParameters(description.bodies)),
       friction_(description.friction)
 {
     for (int i = 0; i < kActuatorCount; ++i) {
         reflectedInertia_[i] = description.drives[static_cast<std::size_t>(i)].reflectedInertia;
     }
     // K_b = R_s^T R_b is the same at every pose (body_frames.hpp); read it at the home pose.
-    const BodyFrames<double> frames =
-        bodyFrames<double>(geometry_, {description.homePose[0], description.homePose[1], description.homePose[2],
-                                       description.homePose[3]});
+    const BodyFrames<double> frames = bodyFrames<double>(geometry_,
+        {description.homePose[0], description.homePose[1], description.homePose[2],
+            description.homePose[3]});
     auto rotation = [&](std::size_t b) {
-        return Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frames.body[b].rotation.data()));
+        return Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+            frames.body[b].rotation.data()));
     };
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         frameOffset_[b] = sharesRotation(b) || kAngularSource[b] == b
-                              ? Eigen::Matrix3d(Eigen::Matrix3d::Identity())
-                              : Eigen::Matrix3d(rotation(kAngularSource[b]).transpose() * rotation(b));
+            ? Eigen::Matrix3d(Eigen::Matrix3d::Identity())
+            : Eigen::Matrix3d(rotation(kAngularSource[b]).transpose() * rotation(b));
     }
     updateBodies();
 }
@@ -225,7 +235,8 @@ void DynamicModel::clearPayload() noexcept
 void DynamicModel::updateBodies() noexcept
 {
     gravityParameters_ = model::gravityParameters(bodies_);
-    // R_b I_b R_b^T = R_s (K_b I_b K_b^T) R_s^T with K_b = R_s^T R_b constant: one inertia per group.
+    // R_b I_b R_b^T = R_s (K_b I_b K_b^T) R_s^T with K_b = R_s^T R_b constant: one inertia per
+    // group.
     for (std::size_t b = 0; b < static_cast<std::size_t>(kBodyCount); ++b) {
         sourceInertia_[b].setZero();
     }
@@ -272,12 +283,14 @@ ActuatorVector DynamicModel::gravity(const Pose& x) const noexcept
     return gravityForces(geometry_, gravityParameters_, x);
 }
 
-ActuatorVector DynamicModel::frictionForces(const ActuatorVector& qDot, FrictionLaw law) const noexcept
+ActuatorVector DynamicModel::frictionForces(
+    const ActuatorVector& qDot, FrictionLaw law) const noexcept
 {
     return frictionForce(friction_, qDot, law);
 }
 
-ActuatorVector DynamicModel::externalForces(const Pose& x, const PlatformWrench& wrench) const noexcept
+ActuatorVector DynamicModel::externalForces(
+    const Pose& x, const PlatformWrench& wrench) const noexcept
 {
     return actuatorJacobian(geometry_, x).transpose().partialPivLu().solve(poseWrench(x, wrench));
 }
@@ -287,7 +300,9 @@ double DynamicModel::kineticEnergy(const Pose& x, const Pose& xDot) const noexce
     Jacobians j;
     differentiate(geometry_, bodies_, sourceInertia_, x, j);
     const Eigen::Vector4d qDot = j.actuator * xDot;
-    return 0.5 * (xDot.dot(poseMassMatrix(bodies_, j) * xDot) + qDot.dot(reflectedInertia_.cwiseProduct(qDot)));
+    return 0.5 *
+        (xDot.dot(poseMassMatrix(bodies_, j) * xDot) +
+            qDot.dot(reflectedInertia_.cwiseProduct(qDot)));
 }
 
 double DynamicModel::potentialEnergy(const Pose& x) const noexcept
@@ -295,8 +310,8 @@ double DynamicModel::potentialEnergy(const Pose& x) const noexcept
     return model::potentialEnergy(geometry_, gravityParameters_, x);
 }
 
-ForwardDynamicsResult DynamicModel::forwardDynamics(const DynamicState& state, const ActuatorVector& tau,
-                                                    const PlatformWrench& wrench, FrictionLaw law) const noexcept
+ForwardDynamicsResult DynamicModel::forwardDynamics(const DynamicState& state,
+    const ActuatorVector& tau, const PlatformWrench& wrench, FrictionLaw law) const noexcept
 {
     // Solved in pose space, which needs no inverse of J: multiplying the actuated equation by J^T,
     //   (M_X + J^T D J) X_ddot = J^T (tau - F_f - D J_dot X_dot) + Q_ext - b_X - G_X,
@@ -308,10 +323,10 @@ ForwardDynamicsResult DynamicModel::forwardDynamics(const DynamicState& state, c
     const ActuatorVector qDot = j.actuator * state.poseRate;
     Eigen::Matrix4d mass = poseMassMatrix(bodies_, j);
     mass.noalias() += j.actuator.transpose() * reflectedInertia_.asDiagonal() * j.actuator;
-    const ActuatorVector actuatorSide =
-        tau - frictionForce(friction_, qDot, law) - reflectedInertia_.cwiseProduct(jacobianRateTerm);
-    const Eigen::Vector4d rhs = j.actuator.transpose() * actuatorSide + poseWrench(state.pose, wrench) - bias -
-                                poseGravity(bodies_, j);
+    const ActuatorVector actuatorSide = tau - frictionForce(friction_, qDot, law) -
+        reflectedInertia_.cwiseProduct(jacobianRateTerm);
+    const Eigen::Vector4d rhs = j.actuator.transpose() * actuatorSide +
+        poseWrench(state.pose, wrench) - bias - poseGravity(bodies_, j);
     ForwardDynamicsResult result;
     result.poseAcceleration = mass.llt().solve(rhs);
     result.qDDot = j.actuator * result.poseAcceleration + jacobianRateTerm;
@@ -319,7 +334,7 @@ ForwardDynamicsResult DynamicModel::forwardDynamics(const DynamicState& state, c
 }
 
 DynamicState DynamicModel::rungeKuttaStep(const DynamicState& state, const ActuatorVector& tau,
-                                          const PlatformWrench& wrench, FrictionLaw law, double dt) const noexcept
+    const PlatformWrench& wrench, FrictionLaw law, double dt) const noexcept
 {
     auto acceleration = [&](const Pose& x, const Pose& v) {
         return forwardDynamics(DynamicState{x, v}, tau, wrench, law).poseAcceleration;

@@ -2,13 +2,15 @@
 
 // Rigid-body dynamics of the 3UPS+RPU robot in the actuated coordinates (the paper's eq. 3-8):
 //   M(q) q_ddot + C(q, q_dot) q_dot + G(q) + F_f(q_dot) = tau + tau_ext.
-// The nine bodies' frames are functions of the platform pose X (body_frames.hpp), so the closed chain
-// is handled by writing the Lagrangian in X and mapping with q_dot = J X_dot (J = dq_ind/dX; the
-// projection R*^T of eq. 6 is, in these coordinates, J^-T):
+// The nine bodies' frames are functions of the platform pose X (body_frames.hpp), so the closed
+// chain is handled by writing the Lagrangian in X and mapping with q_dot = J X_dot (J = dq_ind/dX;
+// the projection R*^T of eq. 6 is, in these coordinates, J^-T):
 //   M   = J^-T M_X J^-1 + diag(reflected rotor inertia),  M_X = sum_b m J_c^T J_c + J_w^T I_w J_w,
-//   C q_dot = J^-T (b_X - M_X J^-1 J_dot X_dot),           b_X = sum_b J_c^T m a_c + J_w^T (I_w alpha + w x I_w w),
-// with a_c, alpha the bodies' accelerations at X_ddot = 0 (velocity products only), and G = J^-T dU/dX.
-// Jacobians come from one Dual<4> pass, the velocity products from one Jet pass along X_dot: exact.
+//   C q_dot = J^-T (b_X - M_X J^-1 J_dot X_dot),           b_X = sum_b J_c^T m a_c + J_w^T (I_w
+//   alpha + w x I_w w),
+// with a_c, alpha the bodies' accelerations at X_ddot = 0 (velocity products only), and G = J^-T
+// dU/dX. Jacobians come from one Dual<4> pass, the velocity products from one Jet pass along X_dot:
+// exact.
 //
 // The model is evaluated at a pose (with its rate). From measured q_ind, get X by forwardKinematics
 // (warm start) and X_dot = J^-1 q_dot. The simulation state is (X, X_dot), which keeps the assembly
@@ -41,18 +43,18 @@ struct DynamicState {
 
 // Every term of the model at (X, X_dot), in actuated coordinates.
 struct DynamicTerms {
-    ActuatorVector q;                 // q_ind (m)
-    ActuatorVector qDot;              // q_ind_dot = J X_dot (m/s)
-    Eigen::Matrix4d jacobian;         // J = dq_ind/dX
-    ActuatorVector jacobianRateTerm;  // J_dot X_dot (m/s^2): q_ddot = J X_ddot + J_dot X_dot
-    Eigen::Matrix4d massMatrix;       // M (kg), reflected rotor inertia included
-    ActuatorVector coriolis;          // C(q, q_dot) q_dot (N)
-    ActuatorVector gravity;           // G (N)
+    ActuatorVector q;                // q_ind (m)
+    ActuatorVector qDot;             // q_ind_dot = J X_dot (m/s)
+    Eigen::Matrix4d jacobian;        // J = dq_ind/dX
+    ActuatorVector jacobianRateTerm; // J_dot X_dot (m/s^2): q_ddot = J X_ddot + J_dot X_dot
+    Eigen::Matrix4d massMatrix;      // M (kg), reflected rotor inertia included
+    ActuatorVector coriolis;         // C(q, q_dot) q_dot (N)
+    ActuatorVector gravity;          // G (N)
 };
 
 struct ForwardDynamicsResult {
-    ActuatorVector qDDot;      // q_ind_ddot (m/s^2)
-    Pose poseAcceleration;     // X_ddot = J^-1 (q_ddot - J_dot X_dot)
+    ActuatorVector qDDot;  // q_ind_ddot (m/s^2)
+    Pose poseAcceleration; // X_ddot = J^-1 (q_ddot - J_dot X_dot)
 };
 
 class DynamicModel {
@@ -85,12 +87,12 @@ public:
     // F_f (N) at q_dot with the description's friction data.
     // Thread: real-time (no alloc, no lock, no throw).
     ActuatorVector frictionForces(const ActuatorVector& qDot, FrictionLaw law) const noexcept;
-    // tau_ext = J^-T (J_point^T force + J_w^T torque): the actuator forces equivalent to the wrench.
-    // Thread: real-time (no alloc, no lock, no throw).
+    // tau_ext = J^-T (J_point^T force + J_w^T torque): the actuator forces equivalent to the
+    // wrench. Thread: real-time (no alloc, no lock, no throw).
     ActuatorVector externalForces(const Pose& x, const PlatformWrench& wrench) const noexcept;
 
-    // Kinetic energy 0.5 q_dot^T M q_dot (J), rotors included; potential energy U (J, zero at z = 0).
-    // Thread: real-time (no alloc, no lock, no throw).
+    // Kinetic energy 0.5 q_dot^T M q_dot (J), rotors included; potential energy U (J, zero at z =
+    // 0). Thread: real-time (no alloc, no lock, no throw).
     double kineticEnergy(const Pose& x, const Pose& xDot) const noexcept;
     double potentialEnergy(const Pose& x) const noexcept;
 
@@ -98,13 +100,13 @@ public:
     // (solved in pose space, the same equation multiplied by J^T, so that no J^-1 is formed).
     // Thread: real-time (no alloc, no lock, no throw).
     ForwardDynamicsResult forwardDynamics(const DynamicState& state, const ActuatorVector& tau,
-                                          const PlatformWrench& wrench, FrictionLaw law) const noexcept;
+        const PlatformWrench& wrench, FrictionLaw law) const noexcept;
 
-    // One classical Runge-Kutta (4th order) step of dt (s) in (X, X_dot), with tau and the wrench held
-    // over the step (zero-order hold, as a drive holds its command between control ticks).
+    // One classical Runge-Kutta (4th order) step of dt (s) in (X, X_dot), with tau and the wrench
+    // held over the step (zero-order hold, as a drive holds its command between control ticks).
     // Thread: real-time (no alloc, no lock, no throw).
-    DynamicState rungeKuttaStep(const DynamicState& state, const ActuatorVector& tau, const PlatformWrench& wrench,
-                                FrictionLaw law, double dt) const noexcept;
+    DynamicState rungeKuttaStep(const DynamicState& state, const ActuatorVector& tau,
+        const PlatformWrench& wrench, FrictionLaw law, double dt) const noexcept;
 
 private:
     void updateBodies() noexcept;

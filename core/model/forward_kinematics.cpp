@@ -22,10 +22,12 @@ constexpr double kStagnationStep = 1e-12;
 constexpr double kSingularRatio = 1e-12;
 
 // f(X) and, when df is given, df/dX.
-void evaluate(const Geometry& g, const ActuatorVector& q, const Pose& x, Eigen::Vector4d& f, Eigen::Matrix4d* df) noexcept
+void evaluate(const Geometry& g, const ActuatorVector& q, const Pose& x, Eigen::Vector4d& f,
+    Eigen::Matrix4d* df) noexcept
 {
     const std::array<double, 9> r = platformRotation(x[2], x[3]);
-    const Eigen::Matrix3d rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+    const Eigen::Matrix3d rotation =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
     const Eigen::Vector3d p(x[0], 0.0, x[1]);
     for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -65,7 +67,8 @@ double lengthResidual(const Geometry& g, const ActuatorVector& q, const Pose& x)
     return worst;
 }
 
-ForwardKinematicsResult failure(ForwardKinematicsStatus status, int iterations, double residual) noexcept
+ForwardKinematicsResult failure(
+    ForwardKinematicsStatus status, int iterations, double residual) noexcept
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {Pose::Constant(nan), false, iterations, residual, status};
@@ -76,16 +79,22 @@ ForwardKinematicsResult failure(ForwardKinematicsStatus status, int iterations, 
 const char* statusText(ForwardKinematicsStatus status) noexcept
 {
     switch (status) {
-    case ForwardKinematicsStatus::Converged: return "converged";
-    case ForwardKinematicsStatus::NotConverged: return "no convergence within 30 Newton steps";
-    case ForwardKinematicsStatus::SingularJacobian: return "singular Jacobian (Type II singularity)";
-    case ForwardKinematicsStatus::NonFinite: return "non-finite values";
-    case ForwardKinematicsStatus::AssemblyModeChanged: return "solution in another assembly mode than the warm start";
+    case ForwardKinematicsStatus::Converged:
+        return "converged";
+    case ForwardKinematicsStatus::NotConverged:
+        return "no convergence within 30 Newton steps";
+    case ForwardKinematicsStatus::SingularJacobian:
+        return "singular Jacobian (Type II singularity)";
+    case ForwardKinematicsStatus::NonFinite:
+        return "non-finite values";
+    case ForwardKinematicsStatus::AssemblyModeChanged:
+        return "solution in another assembly mode than the warm start";
     }
     return "unknown status";
 }
 
-ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVector& q, const Pose& warmStart) noexcept
+ForwardKinematicsResult forwardKinematics(
+    const Geometry& g, const ActuatorVector& q, const Pose& warmStart) noexcept
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (!q.allFinite() || !warmStart.allFinite() || (q.array() <= 0.0).any()) {
@@ -105,7 +114,8 @@ ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVecto
         const Eigen::PartialPivLU<Eigen::Matrix4d> lu(df);
         const double bound = df.rowwise().norm().prod();
         if (!(std::abs(lu.determinant()) > kSingularRatio * bound)) {
-            return failure(ForwardKinematicsStatus::SingularJacobian, iteration - 1, lengthResidual(g, q, x));
+            return failure(
+                ForwardKinematicsStatus::SingularJacobian, iteration - 1, lengthResidual(g, q, x));
         }
         const bool positive = lu.determinant() > 0.0;
         if (iteration == 1) {
@@ -129,7 +139,8 @@ ForwardKinematicsResult forwardKinematics(const Geometry& g, const ActuatorVecto
         }
         previousStep = size;
     }
-    return failure(ForwardKinematicsStatus::NotConverged, kForwardKinematicsMaxIterations, lengthResidual(g, q, x));
+    return failure(ForwardKinematicsStatus::NotConverged, kForwardKinematicsMaxIterations,
+        lengthResidual(g, q, x));
 }
 
 } // namespace genu::model

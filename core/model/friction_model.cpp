@@ -21,8 +21,8 @@ double coulombShape(double velocity, double smoothingVelocity, FrictionLaw law) 
 
 } // namespace
 
-FrictionRegressor frictionRegressor(const std::array<Friction, kActuatorCount>& friction, const ActuatorVector& qDot,
-                                    FrictionLaw law) noexcept
+FrictionRegressor frictionRegressor(const std::array<Friction, kActuatorCount>& friction,
+    const ActuatorVector& qDot, FrictionLaw law) noexcept
 {
     FrictionRegressor k = FrictionRegressor::Zero();
     if (law == FrictionLaw::None) {
@@ -36,8 +36,8 @@ FrictionRegressor frictionRegressor(const std::array<Friction, kActuatorCount>& 
     return k;
 }
 
-ActuatorVector frictionForce(const std::array<Friction, kActuatorCount>& friction, const ActuatorVector& qDot,
-                             FrictionLaw law) noexcept
+ActuatorVector frictionForce(const std::array<Friction, kActuatorCount>& friction,
+    const ActuatorVector& qDot, FrictionLaw law) noexcept
 {
     ActuatorVector force = ActuatorVector::Zero();
     if (law == FrictionLaw::None) {
@@ -45,7 +45,8 @@ ActuatorVector frictionForce(const std::array<Friction, kActuatorCount>& frictio
     }
     for (int i = 0; i < kActuatorCount; ++i) {
         const Friction& f = friction[static_cast<std::size_t>(i)];
-        force[i] = f.coulomb * coulombShape(qDot[i], f.smoothingVelocity, law) + f.viscous * qDot[i];
+        force[i] =
+            f.coulomb * coulombShape(qDot[i], f.smoothingVelocity, law) + f.viscous * qDot[i];
     }
     return force;
 }

@@ -28,15 +28,16 @@ using FrictionParameters = Eigen::Matrix<double, kFrictionParameterCount, 1>;
 
 // F_f (N) at the actuator velocities qDot (m/s).
 // Thread: real-time (no alloc, no lock, no throw).
-ActuatorVector frictionForce(const std::array<Friction, kActuatorCount>& friction, const ActuatorVector& qDot,
-                             FrictionLaw law) noexcept;
+ActuatorVector frictionForce(const std::array<Friction, kActuatorCount>& friction,
+    const ActuatorVector& qDot, FrictionLaw law) noexcept;
 
 // K_f(q_dot) for the law (None gives zeros). Smooth uses each actuator's v_eps from friction.
 // Thread: real-time (no alloc, no lock, no throw).
-FrictionRegressor frictionRegressor(const std::array<Friction, kActuatorCount>& friction, const ActuatorVector& qDot,
-                                    FrictionLaw law) noexcept;
+FrictionRegressor frictionRegressor(const std::array<Friction, kActuatorCount>& friction,
+    const ActuatorVector& qDot, FrictionLaw law) noexcept;
 
 // Phi_f of a description's friction data, in the order of FrictionRegressor.
-FrictionParameters frictionParameters(const std::array<Friction, kActuatorCount>& friction) noexcept;
+FrictionParameters frictionParameters(
+    const std::array<Friction, kActuatorCount>& friction) noexcept;
 
 } // namespace genu::model

@@ -13,7 +13,8 @@ using Dual4 = Dual<4>;
 
 std::array<Dual4, 4> seed(const Pose& x) noexcept
 {
-    return {Dual4::variable(x[0], 0), Dual4::variable(x[1], 1), Dual4::variable(x[2], 2), Dual4::variable(x[3], 3)};
+    return {Dual4::variable(x[0], 0), Dual4::variable(x[1], 1), Dual4::variable(x[2], 2),
+        Dual4::variable(x[3], 3)};
 }
 
 Eigen::Vector4d gradient(const Dual4& f) noexcept
@@ -22,14 +23,16 @@ Eigen::Vector4d gradient(const Dual4& f) noexcept
 }
 
 // K_X and J from one differentiated evaluation of the body frames.
-void evaluate(const Geometry& g, const Pose& x, GravityRegressor& poseRegressor, Eigen::Matrix4d& jacobian) noexcept
+void evaluate(const Geometry& g, const Pose& x, GravityRegressor& poseRegressor,
+    Eigen::Matrix4d& jacobian) noexcept
 {
     const BodyFrames<Dual4> frames = bodyFrames<Dual4>(g, seed(x));
     for (int b = 0; b < kBodyCount; ++b) {
         const BodyFrame<Dual4>& f = frames.body[static_cast<std::size_t>(b)];
         poseRegressor.col(4 * b) = kGravity * gradient(f.origin[2]);
         for (int k = 0; k < 3; ++k) {
-            poseRegressor.col(4 * b + 1 + k) = kGravity * gradient(f.rotation[static_cast<std::size_t>(6 + k)]);
+            poseRegressor.col(4 * b + 1 + k) =
+                kGravity * gradient(f.rotation[static_cast<std::size_t>(6 + k)]);
         }
     }
     for (int i = 0; i < kActuatorCount; ++i) {
@@ -75,7 +78,8 @@ GravityTerms gravityTerms(const Geometry& g, const GravityParameters& phi, const
     return terms;
 }
 
-ActuatorVector gravityForces(const Geometry& g, const GravityParameters& phi, const Pose& x) noexcept
+ActuatorVector gravityForces(
+    const Geometry& g, const GravityParameters& phi, const Pose& x) noexcept
 {
     GravityRegressor poseRegressor;
     Eigen::Matrix4d jacobian;
@@ -91,7 +95,8 @@ double potentialEnergy(const Geometry& g, const GravityParameters& phi, const Po
     for (int b = 0; b < kBodyCount; ++b) {
         const BodyFrame<double>& f = frames.body[static_cast<std::size_t>(b)];
         const Eigen::Index k = 4 * b;
-        u += phi[k] * f.origin[2] + f.rotation[6] * phi[k + 1] + f.rotation[7] * phi[k + 2] + f.rotation[8] * phi[k + 3];
+        u += phi[k] * f.origin[2] + f.rotation[6] * phi[k + 1] + f.rotation[7] * phi[k + 2] +
+            f.rotation[8] * phi[k + 3];
     }
     return kGravity * u;
 }

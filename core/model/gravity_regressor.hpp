@@ -3,10 +3,10 @@
 // Gravitational term of the dynamic model, linear in the 36 parameters of the paper's eq. 13:
 // G(q) = K_G(q) Phi_G (eq. 12). The potential energy is
 //   U(X) = g sum_b ( m_b o_b,z + R_b(2,:) . (m_b c_b) )   (J; zero at z = 0, gravity (0, 0, -g)),
-// with o_b, R_b the link frame of body b (body_frames.hpp) and c_b its centre of mass in that frame,
-// so U is linear in Phi_G and G = dU/dq_ind = J^-T dU/dX column by column (q_ind_dot = J X_dot).
-// The derivatives are exact (forward-mode automatic differentiation, dual_number.hpp).
-// With the frames of robot-model.md, the columns of m11, m21, m31, m41, my41 and mz42 are identically
+// with o_b, R_b the link frame of body b (body_frames.hpp) and c_b its centre of mass in that
+// frame, so U is linear in Phi_G and G = dU/dq_ind = J^-T dU/dX column by column (q_ind_dot = J
+// X_dot). The derivatives are exact (forward-mode automatic differentiation, dual_number.hpp). With
+// the frames of robot-model.md, the columns of m11, m21, m31, m41, my41 and mz42 are identically
 // zero: those quantities never move vertically.
 
 #include "core/model/coordinates.hpp"
@@ -49,7 +49,8 @@ GravityTerms gravityTerms(const Geometry& g, const GravityParameters& phi, const
 
 // G = K_G Phi_G (N).
 // Thread: real-time (no alloc, no lock, no throw).
-ActuatorVector gravityForces(const Geometry& g, const GravityParameters& phi, const Pose& x) noexcept;
+ActuatorVector gravityForces(
+    const Geometry& g, const GravityParameters& phi, const Pose& x) noexcept;
 
 // U(X) (J), zero at z = 0.
 // Thread: real-time (no alloc, no lock, no throw).

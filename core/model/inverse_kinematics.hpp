@@ -19,15 +19,14 @@ std::array<Scalar, 9> platformRotation(const Scalar& theta, const Scalar& psi)
     using std::cos;
     using std::sin;
     const Scalar ct = cos(theta), st = sin(theta), cp = cos(psi), sp = sin(psi);
-    return {ct * cp, -ct * sp, st,
-            sp,      cp,       Scalar(0.0),
-            -st * cp, st * sp, ct};
+    return {ct * cp, -ct * sp, st, sp, cp, Scalar(0.0), -st * cp, st * sp, ct};
 }
 
 // All 15 generalized coordinates (order of Coordinate) from the pose x = (x_m, z_m, theta, psi).
 // Thread: real-time (no alloc, no lock, no throw).
 template <class Scalar>
-std::array<Scalar, kCoordinateCount> inverseKinematicsAll(const Geometry& g, const std::array<Scalar, 4>& x)
+std::array<Scalar, kCoordinateCount> inverseKinematicsAll(
+    const Geometry& g, const std::array<Scalar, 4>& x)
 {
     using std::atan2;
     using std::sqrt;
@@ -41,8 +40,8 @@ std::array<Scalar, kCoordinateCount> inverseKinematicsAll(const Geometry& g, con
         const Scalar ly = r[3] * b.x() + r[4] * b.y() + r[5] * b.z() - a.y();
         const Scalar lz = x[1] + r[6] * b.x() + r[7] * b.y() + r[8] * b.z() - a.z();
         const Scalar horizontal = sqrt(lx * lx + lz * lz);
-        q[static_cast<std::size_t>(2 * i)] = atan2(lz, lx);              // q_i1
-        q[static_cast<std::size_t>(2 * i + 1)] = atan2(horizontal, -ly); // q_i2
+        q[static_cast<std::size_t>(2 * i)] = atan2(lz, lx);                        // q_i1
+        q[static_cast<std::size_t>(2 * i + 1)] = atan2(horizontal, -ly);           // q_i2
         q[static_cast<std::size_t>(kQ13 + i)] = sqrt(lx * lx + ly * ly + lz * lz); // q_i3
     }
     const Scalar dx = g.centralOffset - x[0];

@@ -53,7 +53,8 @@ LimitCheck checkLimits(const Limits& limits, const Coordinates& q) noexcept
     for (int i = 0; i < 3; ++i) {
         const double q1 = q[2 * i], q2 = q[2 * i + 1];
         // Limb unit vector u_i from the base U-joint angles (robot-model.md, "Joints").
-        const Eigen::Vector3d u(std::cos(q1) * std::sin(q2), -std::cos(q2), std::sin(q1) * std::sin(q2));
+        const Eigen::Vector3d u(
+            std::cos(q1) * std::sin(q2), -std::cos(q2), std::sin(q1) * std::sin(q2));
         const double angle = std::atan2(u.cross(n).norm(), u.dot(n));
         check.coneAngles[static_cast<std::size_t>(i)] = angle;
         if (!(angle <= limits.sphericalConeMax)) {
@@ -81,19 +82,20 @@ std::vector<std::string> describeViolations(const LimitCheck& check, const Limit
         const Interval& stroke = limits.strokes[static_cast<std::size_t>(i)];
         const double v = check.actuators[i];
         const bool above = v > stroke.max;
-        lines.push_back(std::string(kActuatorNames[static_cast<std::size_t>(i)]) + " stroke: " + number(v) +
-                        (above ? " > " : " < ") + number(above ? stroke.max : stroke.min) + " m");
+        lines.push_back(std::string(kActuatorNames[static_cast<std::size_t>(i)]) + " stroke: " +
+            number(v) + (above ? " > " : " < ") + number(above ? stroke.max : stroke.min) + " m");
     }
     for (int i = 0; i < 3; ++i) {
         if ((check.violations & (kCone1 << i)) != 0) {
-            lines.push_back("spherical joint " + std::to_string(i + 1) + " cone: " +
-                            shortNumber(degrees(check.coneAngles[static_cast<std::size_t>(i)])) + " > " +
-                            shortNumber(degrees(limits.sphericalConeMax)) + " deg");
+            lines.push_back("spherical joint " + std::to_string(i + 1) +
+                " cone: " + shortNumber(degrees(check.coneAngles[static_cast<std::size_t>(i)])) +
+                " > " + shortNumber(degrees(limits.sphericalConeMax)) + " deg");
         }
     }
     if ((check.violations & kCentralUJoint) != 0) {
-        lines.push_back("central U joint: |theta + q41| = " + shortNumber(degrees(std::abs(check.centralUJointAngle))) +
-                        " > " + shortNumber(degrees(limits.centralUJointMax)) + " deg");
+        lines.push_back("central U joint: |theta + q41| = " +
+            shortNumber(degrees(std::abs(check.centralUJointAngle))) + " > " +
+            shortNumber(degrees(limits.centralUJointMax)) + " deg");
     }
     return lines;
 }

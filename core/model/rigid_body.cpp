@@ -20,7 +20,7 @@ InertialBody combineRigidBodies(const InertialBody& a, const InertialBody& b) no
         sum.centreOfMass = (a.mass * a.centreOfMass + b.mass * b.centreOfMass) / sum.mass;
     }
     sum.inertia = a.inertia + pointInertia(a.mass, a.centreOfMass - sum.centreOfMass) + b.inertia +
-                  pointInertia(b.mass, b.centreOfMass - sum.centreOfMass);
+        pointInertia(b.mass, b.centreOfMass - sum.centreOfMass);
     return sum;
 }
 

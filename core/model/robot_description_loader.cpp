@@ -28,12 +28,13 @@ namespace {
 constexpr std::string_view kFormat = "genu-robot-description";
 constexpr int kFormatVersion = 1;
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
-// Inertia checks allow this fraction of the trace: the lab publishes inertia rounded to 1e-5 kg m^2,
-// which can push a thin rod's principal moments just across the triangle inequality.
+// Inertia checks allow this fraction of the trace: the lab publishes inertia rounded to 1e-5 kg
+// m^2, which can push a thin rod's principal moments just across the triangle inequality.
 constexpr double kInertiaTolerance = 1e-4;
 
 // Keys of the nine bodies in the paper's order (enum Body).
-constexpr std::array<std::string_view, kBodyCount> kBodyKeys{"11", "12", "21", "22", "31", "32", "41", "42", "m"};
+constexpr std::array<std::string_view, kBodyCount> kBodyKeys{
+    "11", "12", "21", "22", "31", "32", "41", "42", "m"};
 
 // Shortest text that reads back to v (locale-independent).
 std::string formatNumber(double v)
@@ -43,10 +44,7 @@ std::string formatNumber(double v)
     return std::string(buffer, result.ptr);
 }
 
-std::string quoted(std::string_view s)
-{
-    return "\"" + std::string(s) + "\"";
-}
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 std::string keyList(std::initializer_list<std::string_view> keys)
 {
@@ -61,12 +59,15 @@ std::string keyList(std::initializer_list<std::string_view> keys)
 // A JSON value together with its key path, with typed, validating accessors.
 class Node {
 public:
-    Node(const json::Value& value, std::string path) : value_(&value), path_(std::move(path)) {}
+    Node(const json::Value& value, std::string path) : value_(&value), path_(std::move(path)) { }
 
     const json::Value& value() const noexcept { return *value_; }
     const std::string& path() const noexcept { return path_; }
 
-    [[noreturn]] void fail(const std::string& problem) const { throw DescriptionError(path_, problem); }
+    [[noreturn]] void fail(const std::string& problem) const
+    {
+        throw DescriptionError(path_, problem);
+    }
 
     void requireType(json::Type type) const
     {
@@ -76,18 +77,21 @@ public:
     }
 
     // Checks that this object has exactly the required keys, plus any of the optional ones.
-    void requireKeys(std::initializer_list<std::string_view> required, std::initializer_list<std::string_view> optional = {}) const
+    void requireKeys(std::initializer_list<std::string_view> required,
+        std::initializer_list<std::string_view> optional = {}) const
     {
         requireType(json::Type::Object);
         for (const json::Value::Member& m : value_->asObject()) {
-            const bool known = std::find(required.begin(), required.end(), m.first) != required.end() ||
-                               std::find(optional.begin(), optional.end(), m.first) != optional.end();
+            const bool known =
+                std::find(required.begin(), required.end(), m.first) != required.end() ||
+                std::find(optional.begin(), optional.end(), m.first) != optional.end();
             if (!known) {
                 std::string expected = keyList(required);
                 if (optional.size() > 0) {
                     expected += " (optional: " + keyList(optional) + ")";
                 }
-                throw DescriptionError(childPath(m.first), "unknown key (expected one of: " + expected + ")");
+                throw DescriptionError(
+                    childPath(m.first), "unknown key (expected one of: " + expected + ")");
             }
         }
         for (const std::string_view k : required) {
@@ -123,7 +127,8 @@ public:
         requireType(json::Type::Array);
         const json::Value::Array& a = value_->asArray();
         if (count >= 0 && a.size() != static_cast<std::size_t>(count)) {
-            fail("expected " + std::to_string(count) + " elements, found " + std::to_string(a.size()));
+            fail("expected " + std::to_string(count) + " elements, found " +
+                std::to_string(a.size()));
         }
         std::vector<Node> out;
         out.reserve(a.size());
@@ -166,7 +171,8 @@ public:
     {
         const double v = number();
         if (!(v > low && (highOpen ? v < high : v <= high))) {
-            fail("must be in (" + formatNumber(low) + ", " + formatNumber(high) + (highOpen ? ")" : "]") + ", found " + formatNumber(v));
+            fail("must be in (" + formatNumber(low) + ", " + formatNumber(high) +
+                (highOpen ? ")" : "]") + ", found " + formatNumber(v));
         }
         return v;
     }
@@ -178,7 +184,8 @@ public:
             fail("expected an integer, found " + formatNumber(v));
         }
         if (v < low || v > high) {
-            fail("must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], found " + formatNumber(v));
+            fail("must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], found " +
+                formatNumber(v));
         }
         return static_cast<int>(v);
     }
@@ -198,7 +205,10 @@ public:
         return s;
     }
 
-    std::string childPath(std::string_view key) const { return path_ + "/" + json::escapePointerToken(key); }
+    std::string childPath(std::string_view key) const
+    {
+        return path_ + "/" + json::escapePointerToken(key);
+    }
 
 private:
     static std::string withArticle(json::Type type)
@@ -258,17 +268,22 @@ bool pointerExists(const json::Value& v, std::string_view pointer)
         return true;
     }
     const std::size_t next = pointer.find('/', 1);
-    const std::string_view raw = pointer.substr(1, next == std::string_view::npos ? std::string_view::npos : next - 1);
-    const std::string_view rest = next == std::string_view::npos ? std::string_view() : pointer.substr(next);
+    const std::string_view raw =
+        pointer.substr(1, next == std::string_view::npos ? std::string_view::npos : next - 1);
+    const std::string_view rest =
+        next == std::string_view::npos ? std::string_view() : pointer.substr(next);
     if (raw == "*") {
         if (v.isArray()) {
             const json::Value::Array& a = v.asArray();
-            return !a.empty() && std::all_of(a.begin(), a.end(), [&](const json::Value& e) { return pointerExists(e, rest); });
+            return !a.empty() && std::all_of(a.begin(), a.end(), [&](const json::Value& e) {
+                return pointerExists(e, rest);
+            });
         }
         if (v.isObject()) {
             const json::Value::Object& o = v.asObject();
-            return !o.empty() &&
-                   std::all_of(o.begin(), o.end(), [&](const json::Value::Member& m) { return pointerExists(m.second, rest); });
+            return !o.empty() && std::all_of(o.begin(), o.end(), [&](const json::Value::Member& m) {
+                return pointerExists(m.second, rest);
+            });
         }
         return false;
     }
@@ -282,7 +297,8 @@ bool pointerExists(const json::Value& v, std::string_view pointer)
     }
     if (v.isArray()) {
         const json::Value::Array& a = v.asArray();
-        const bool digits = !token->empty() && std::all_of(token->begin(), token->end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool digits = !token->empty() &&
+            std::all_of(token->begin(), token->end(), [](char c) { return c >= '0' && c <= '9'; });
         if (!digits || (token->size() > 1 && token->front() == '0') || token->size() > 9) {
             return false;
         }
@@ -294,7 +310,8 @@ bool pointerExists(const json::Value& v, std::string_view pointer)
 
 GeometryParameters readGeometry(const Node& node)
 {
-    node.requireKeys({"base_radius_m", "central_offset_m", "beta2_deg", "beta3_deg", "platform_radius_m", "alpha2_deg", "alpha3_deg"});
+    node.requireKeys({"base_radius_m", "central_offset_m", "beta2_deg", "beta3_deg",
+        "platform_radius_m", "alpha2_deg", "alpha3_deg"});
     GeometryParameters p;
     p.baseRadius = numbers<3>(node.member("base_radius_m"), &Node::positive);
     p.centralOffset = node.member("central_offset_m").number();
@@ -311,12 +328,14 @@ void checkInertia(const Node& node, const Eigen::Matrix3d& inertia)
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia, Eigen::EigenvaluesOnly);
     const Eigen::Vector3d moments = solver.eigenvalues(); // ascending
     const double tolerance = kInertiaTolerance * std::max(inertia.trace(), 0.0) + 1e-12;
-    const std::string list = formatNumber(moments[0]) + ", " + formatNumber(moments[1]) + ", " + formatNumber(moments[2]);
+    const std::string list = formatNumber(moments[0]) + ", " + formatNumber(moments[1]) + ", " +
+        formatNumber(moments[2]);
     if (moments[0] < -tolerance) {
         node.fail("inertia not positive semi-definite (principal moments " + list + ")");
     }
     if (moments[0] + moments[1] < moments[2] - tolerance) {
-        node.fail("principal moments " + list + " violate the triangle inequality (the two smaller must sum to at least the largest)");
+        node.fail("principal moments " + list +
+            " violate the triangle inequality (the two smaller must sum to at least the largest)");
     }
 }
 
@@ -340,13 +359,15 @@ InertialBody readBody(const Node& node)
 
 Limits readLimits(const Node& node)
 {
-    node.requireKeys({"strokes_m", "spherical_cone_deg", "central_u_joint_deg", "determinant_min", "ots_angle_min_deg", "speed_max_m_s"});
+    node.requireKeys({"strokes_m", "spherical_cone_deg", "central_u_joint_deg", "determinant_min",
+        "ots_angle_min_deg", "speed_max_m_s"});
     Limits l;
     const std::vector<Node> strokes = node.member("strokes_m").elements(kActuatorCount);
     for (std::size_t k = 0; k < strokes.size(); ++k) {
         const std::array<double, 2> s = numbers<2>(strokes[k], &Node::positive);
         if (s[0] >= s[1]) {
-            strokes[k].fail("inverted stroke: min " + formatNumber(s[0]) + " >= max " + formatNumber(s[1]));
+            strokes[k].fail(
+                "inverted stroke: min " + formatNumber(s[0]) + " >= max " + formatNumber(s[1]));
         }
         l.strokes[k] = {s[0], s[1]};
     }
@@ -361,7 +382,8 @@ Limits readLimits(const Node& node)
 
 Drive readDrive(const Node& node)
 {
-    node.requireKeys({"force_per_volt_n", "saturation_v", "metres_per_count", "reflected_inertia_kg", "current_loop_time_constant_s", "dac_bits"});
+    node.requireKeys({"force_per_volt_n", "saturation_v", "metres_per_count",
+        "reflected_inertia_kg", "current_loop_time_constant_s", "dac_bits"});
     Drive d;
     d.forcePerVolt = node.member("force_per_volt_n").positive();
     d.saturationVolts = node.member("saturation_v").positive();
@@ -374,7 +396,8 @@ Drive readDrive(const Node& node)
 
 Friction readFriction(const Node& node)
 {
-    node.requireKeys({"coulomb_n", "viscous_n_s_per_m", "smoothing_velocity_m_s"}, {"coulomb_sd_n", "viscous_sd_n_s_per_m"});
+    node.requireKeys({"coulomb_n", "viscous_n_s_per_m", "smoothing_velocity_m_s"},
+        {"coulomb_sd_n", "viscous_sd_n_s_per_m"});
     Friction f;
     f.coulomb = node.member("coulomb_n").nonNegative();
     f.viscous = node.member("viscous_n_s_per_m").nonNegative();
@@ -402,7 +425,8 @@ int parameterIndex(const Node& node)
     const std::string name = node.string();
     const int index = gravityParameterIndex(name);
     if (index < 0) {
-        node.fail("unknown gravitational parameter " + quoted(name) + " (expected m11, mx11, ..., mz42, m_m, mx_m, my_m, mz_m)");
+        node.fail("unknown gravitational parameter " + quoted(name) +
+            " (expected m11, mx11, ..., mz42, m_m, mx_m, my_m, mz_m)");
     }
     return index;
 }
@@ -425,12 +449,14 @@ RelevantParameter readRelevantParameter(const Node& node)
         ParameterTerm term{parameterIndex(parameter), t.member("coefficient").number()};
         for (const ParameterTerm& earlier : r.terms) {
             if (earlier.parameter == term.parameter) {
-                parameter.fail("parameter " + quoted(parameter.string()) + " appears twice in the terms");
+                parameter.fail(
+                    "parameter " + quoted(parameter.string()) + " appears twice in the terms");
             }
         }
         r.terms.push_back(term);
     }
-    const bool leadingInTerms = std::any_of(r.terms.begin(), r.terms.end(), [&](const ParameterTerm& t) { return t.parameter == r.leading; });
+    const bool leadingInTerms = std::any_of(r.terms.begin(), r.terms.end(),
+        [&](const ParameterTerm& t) { return t.parameter == r.leading; });
     if (!leadingInTerms) {
         leading.fail("leading parameter " + quoted(leading.string()) + " is not one of the terms");
     }
@@ -465,15 +491,18 @@ RobotDescription readDescription(const json::Value& document)
     // The format is checked before the keys: another format or version may have other keys.
     const Node format = root.member("format");
     if (format.string() != kFormat) {
-        format.fail("unsupported format " + quoted(format.string()) + " (expected " + quoted(kFormat) + ")");
+        format.fail("unsupported format " + quoted(format.string()) + " (expected " +
+            quoted(kFormat) + ")");
     }
     const Node version = root.member("format_version");
     if (const double v = version.number(); v != kFormatVersion) {
-        version.fail("unsupported format version " + formatNumber(v) + " (this build reads version " + std::to_string(kFormatVersion) + ")");
+        version.fail("unsupported format version " + formatNumber(v) +
+            " (this build reads version " + std::to_string(kFormatVersion) + ")");
     }
-    root.requireKeys({"format", "format_version", "name", "configuration", "source", "geometry", "bodies", "limits", "drives",
-                      "friction", "gains", "home_pose", "proposed"},
-                     {"relevant_parameters", "watchdog_timeout_s"});
+    root.requireKeys(
+        {"format", "format_version", "name", "configuration", "source", "geometry", "bodies",
+            "limits", "drives", "friction", "gains", "home_pose", "proposed"},
+        {"relevant_parameters", "watchdog_timeout_s"});
     RobotDescription d;
     d.name = root.member("name").nonEmptyString();
     d.configuration = root.member("configuration").nonEmptyString();
@@ -482,7 +511,8 @@ RobotDescription readDescription(const json::Value& document)
     d.geometry = geometryFromParameters(d.geometryParameters);
 
     const Node bodies = root.member("bodies");
-    bodies.requireKeys({kBodyKeys[0], kBodyKeys[1], kBodyKeys[2], kBodyKeys[3], kBodyKeys[4], kBodyKeys[5], kBodyKeys[6], kBodyKeys[7], kBodyKeys[8]});
+    bodies.requireKeys({kBodyKeys[0], kBodyKeys[1], kBodyKeys[2], kBodyKeys[3], kBodyKeys[4],
+        kBodyKeys[5], kBodyKeys[6], kBodyKeys[7], kBodyKeys[8]});
     for (std::size_t b = 0; b < kBodyKeys.size(); ++b) {
         d.bodies[b] = readBody(bodies.member(kBodyKeys[b]));
     }
@@ -509,7 +539,8 @@ RobotDescription readDescription(const json::Value& document)
             RelevantParameter p = readRelevantParameter(r);
             for (const RelevantParameter& earlier : d.relevantParameters) {
                 if (earlier.name == p.name) {
-                    r.member("name").fail("relevant parameter " + quoted(p.name) + " is defined twice");
+                    r.member("name").fail(
+                        "relevant parameter " + quoted(p.name) + " is defined twice");
                 }
             }
             d.relevantParameters.push_back(std::move(p));
@@ -529,7 +560,8 @@ double degreesFor(double radiansValue)
     double down = estimate;
     for (int step = 0; step < 16; ++step) {
         for (const double candidate : {up, down}) {
-            if (candidate * kRadiansPerDegree == radiansValue && formatNumber(candidate).size() < bestLength) {
+            if (candidate * kRadiansPerDegree == radiansValue &&
+                formatNumber(candidate).size() < bestLength) {
                 best = candidate;
                 bestLength = formatNumber(candidate).size();
             }
@@ -540,7 +572,8 @@ double degreesFor(double radiansValue)
     return best;
 }
 
-void writeNumbers(json::JsonWriter& w, std::string_view key, const double* values, std::size_t count)
+void writeNumbers(
+    json::JsonWriter& w, std::string_view key, const double* values, std::size_t count)
 {
     w.key(key).beginArray();
     for (std::size_t i = 0; i < count; ++i) {
@@ -558,8 +591,8 @@ void writeGains(json::JsonWriter& w, std::string_view key, const Gains& g)
 }
 
 // Re-indents the writer's compact text: two spaces per level, objects one member per line, arrays
-// of numbers or strings on one line. Numbers are rewritten in their shortest exact form (0.4, not the
-// writer's 17 digits 0.40000000000000002): the file is meant to be read and edited by people.
+// of numbers or strings on one line. Numbers are rewritten in their shortest exact form (0.4, not
+// the writer's 17 digits 0.40000000000000002): the file is meant to be read and edited by people.
 std::string indent(const std::string& compact)
 {
     std::string out;
@@ -602,7 +635,8 @@ std::string indent(const std::string& compact)
             }
             out.append(compact, start, i - start + 1);
         } else if (c == '{' || c == '[') {
-            const bool empty = i + 1 < compact.size() && (compact[i + 1] == '}' || compact[i + 1] == ']');
+            const bool empty =
+                i + 1 < compact.size() && (compact[i + 1] == '}' || compact[i + 1] == ']');
             const bool multi = !empty && (c == '{' || !simpleArray(i));
             multiline.push_back(multi);
             out += c;
@@ -631,7 +665,9 @@ std::string indent(const std::string& compact)
             const std::string_view token = std::string_view(compact).substr(i, end - i);
             double v = 0.0;
             const auto parsed = std::from_chars(token.data(), token.data() + token.size(), v);
-            out += parsed.ec == std::errc() && parsed.ptr == token.data() + token.size() ? formatNumber(v) : std::string(token);
+            out += parsed.ec == std::errc() && parsed.ptr == token.data() + token.size()
+                ? formatNumber(v)
+                : std::string(token);
             i = end - 1;
         } else {
             out += c;

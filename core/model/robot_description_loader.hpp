@@ -36,7 +36,8 @@ private:
 //           {mass_kg >= 0, com_m[3], inertia_kg_m2[6] = Ixx Ixy Ixz Iyy Iyz Izz about the COM}
 //           with the inertia symmetric positive semi-definite and its principal moments obeying
 //           the triangle inequality (both to 1e-4 of the trace: published data are rounded)
-//   limits: strokes_m[4][2] (0 < min < max), spherical_cone_deg and central_u_joint_deg in (0, 180],
+//   limits: strokes_m[4][2] (0 < min < max), spherical_cone_deg and central_u_joint_deg in (0,
+//   180],
 //           determinant_min > 0, ots_angle_min_deg in (0, 90), speed_max_m_s[4] > 0
 //   drives[4]: force_per_volt_n, saturation_v, metres_per_count > 0; reflected_inertia_kg,
 //           current_loop_time_constant_s >= 0; dac_bits integer in [1, 32]
@@ -56,8 +57,8 @@ RobotDescription parseRobotDescription(std::string_view jsonText);
 RobotDescription defaultRobotDescription();
 
 // The description as an indented file that parseRobotDescription() reads back to an equal value:
-// parseRobotDescription(robotDescriptionToJson(d)) == d for every d it returned (and for any d whose
-// angles were made as degrees * pi/180; other radians may come back 1 ulp apart).
+// parseRobotDescription(robotDescriptionToJson(d)) == d for every d it returned (and for any d
+// whose angles were made as degrees * pi/180; other radians may come back 1 ulp apart).
 std::string robotDescriptionToJson(const RobotDescription& description);
 
 } // namespace genu::model

@@ -48,7 +48,8 @@ ClosureVector closureResidual(const Geometry& g, const Coordinates& q) noexcept
     for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);
         const LimbDirection d = limbDirection(q[2 * i], q[2 * i + 1]);
-        phi.segment<3>(3 * i) = g.baseJoints[k] + q[kQ13 + i] * d.u - p - rotation * g.platformJoints[k];
+        phi.segment<3>(3 * i) =
+            g.baseJoints[k] + q[kQ13 + i] * d.u - p - rotation * g.platformJoints[k];
     }
     phi[9] = q[kXm] - g.centralOffset + q[kQ42] * std::sin(q[kQ41]);
     phi[10] = q[kZm] - q[kQ42] * std::cos(q[kQ41]);
@@ -86,7 +87,8 @@ ClosureJacobians closureJacobians(const Geometry& g, const Coordinates& q) noexc
     return j;
 }
 
-ClosureVector closureVelocityProducts(const Geometry& g, const Coordinates& q, const Coordinates& qDot) noexcept
+ClosureVector closureVelocityProducts(
+    const Geometry& g, const Coordinates& q, const Coordinates& qDot) noexcept
 {
     ClosureVector gamma;
     const Eigen::Matrix3d rotation = rotationOf(q);
@@ -94,8 +96,9 @@ ClosureVector closureVelocityProducts(const Geometry& g, const Coordinates& q, c
     const Eigen::Vector3d n = rotation.col(2);
     const double thetaDot = qDot[kTheta], psiDot = qDot[kPsi];
     const Eigen::Vector3d w = thetaDot * y + psiDot * n;
-    // d2(R b)/dt2 = w_dot x R b + w x (w x R b) with w_dot = theta_ddot y + psi_ddot n + psi_dot n_dot,
-    // n_dot = theta_dot y x n: the velocity-product part of w_dot is psi_dot theta_dot (y x n).
+    // d2(R b)/dt2 = w_dot x R b + w x (w x R b) with w_dot = theta_ddot y + psi_ddot n + psi_dot
+    // n_dot, n_dot = theta_dot y x n: the velocity-product part of w_dot is psi_dot theta_dot (y x
+    // n).
     const Eigen::Vector3d wDotProducts = psiDot * thetaDot * y.cross(n);
     for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -103,7 +106,8 @@ ClosureVector closureVelocityProducts(const Geometry& g, const Coordinates& q, c
         const Eigen::Vector3d rb = rotation * g.platformJoints[k];
         const double q1d = qDot[2 * i], q2d = qDot[2 * i + 1], q3d = qDot[kQ13 + i];
         const Eigen::Vector3d uDot = d.du1 * q1d + d.du2 * q2d;
-        const Eigen::Vector3d uProducts = d.du11 * (q1d * q1d) + d.du12 * (2.0 * q1d * q2d) + d.du22 * (q2d * q2d);
+        const Eigen::Vector3d uProducts =
+            d.du11 * (q1d * q1d) + d.du12 * (2.0 * q1d * q2d) + d.du22 * (q2d * q2d);
         const Eigen::Vector3d rbProducts = wDotProducts.cross(rb) + w.cross(w.cross(rb));
         gamma.segment<3>(3 * i) = 2.0 * q3d * uDot + q[kQ13 + i] * uProducts - rbProducts;
     }
@@ -114,12 +118,14 @@ ClosureVector closureVelocityProducts(const Geometry& g, const Coordinates& q, c
     return gamma;
 }
 
-VelocityModel velocityModel(const Geometry& g, const Coordinates& q, const ActuatorVector& qIndDot) noexcept
+VelocityModel velocityModel(
+    const Geometry& g, const Coordinates& q, const ActuatorVector& qIndDot) noexcept
 {
     VelocityModel model;
     const ClosureJacobians j = closureJacobians(g, q);
     const Eigen::PartialPivLU<DependentJacobian> lu(j.dependent);
-    model.regular = std::abs(lu.determinant()) > kSingularRatio * j.dependent.rowwise().norm().prod();
+    model.regular =
+        std::abs(lu.determinant()) > kSingularRatio * j.dependent.rowwise().norm().prod();
     model.map.topRows<kSecondaryCount>() = -lu.solve(j.independent);
     model.map.bottomRows<kActuatorCount>().setIdentity();
     model.velocity = model.map * qIndDot;

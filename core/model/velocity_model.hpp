@@ -41,19 +41,21 @@ ClosureJacobians closureJacobians(const Geometry& g, const Coordinates& q) noexc
 
 // gamma(q, q_dot) = sum_jk d2Phi/(dq_j dq_k) q_dot_j q_dot_k (m/s^2).
 // Thread: real-time (no alloc, no lock, no throw).
-ClosureVector closureVelocityProducts(const Geometry& g, const Coordinates& q, const Coordinates& qDot) noexcept;
+ClosureVector closureVelocityProducts(
+    const Geometry& g, const Coordinates& q, const Coordinates& qDot) noexcept;
 
 struct VelocityModel {
-    VelocityMap map = VelocityMap::Zero();            // R*: q_dot = R* q_ind_dot
-    Coordinates velocity = Coordinates::Zero();       // q_dot = R* q_ind_dot (m/s, rad/s)
-    Coordinates bias = Coordinates::Zero();           // q_ddot when q_ind_ddot = 0 (m/s^2, rad/s^2)
-    bool regular = false;                             // DepJ invertible (away from a passive-chain singularity)
+    VelocityMap map = VelocityMap::Zero();      // R*: q_dot = R* q_ind_dot
+    Coordinates velocity = Coordinates::Zero(); // q_dot = R* q_ind_dot (m/s, rad/s)
+    Coordinates bias = Coordinates::Zero();     // q_ddot when q_ind_ddot = 0 (m/s^2, rad/s^2)
+    bool regular = false; // DepJ invertible (away from a passive-chain singularity)
 };
 
 // R*, q_dot and the acceleration bias at (q, q_ind_dot), from one factorisation of DepJ:
 // all 15 accelerations are map * q_ind_ddot + bias.
 // Thread: real-time (no alloc, no lock, no throw).
-VelocityModel velocityModel(const Geometry& g, const Coordinates& q, const ActuatorVector& qIndDot) noexcept;
+VelocityModel velocityModel(
+    const Geometry& g, const Coordinates& q, const ActuatorVector& qIndDot) noexcept;
 
 // R* alone.
 // Thread: real-time (no alloc, no lock, no throw).

@@ -17,11 +17,16 @@ namespace {
 SafetyFault fromHardware(HardwareFault fault) noexcept
 {
     switch (fault) {
-    case HardwareFault::Encoder: return SafetyFault::EncoderFault;
-    case HardwareFault::Drive: return SafetyFault::DriveFault;
-    case HardwareFault::CommandTimeout: return SafetyFault::CommandTimeout;
-    case HardwareFault::Device: return SafetyFault::DeviceError;
-    case HardwareFault::None: break;
+    case HardwareFault::Encoder:
+        return SafetyFault::EncoderFault;
+    case HardwareFault::Drive:
+        return SafetyFault::DriveFault;
+    case HardwareFault::CommandTimeout:
+        return SafetyFault::CommandTimeout;
+    case HardwareFault::Device:
+        return SafetyFault::DeviceError;
+    case HardwareFault::None:
+        break;
     }
     return SafetyFault::None;
 }
@@ -29,11 +34,13 @@ SafetyFault fromHardware(HardwareFault fault) noexcept
 bool positiveFinite(double v) { return v > 0.0 && std::isfinite(v); }
 bool nonNegativeFinite(double v) { return v >= 0.0 && std::isfinite(v); }
 
-// States in which the path or a stop ramp moves the reference: an interruption leaves the leg unguided.
+// States in which the path or a stop ramp moves the reference: an interruption leaves the leg
+// unguided.
 bool moving(SafetyState s) noexcept
 {
-    return s == SafetyState::Transferring || s == SafetyState::Running || s == SafetyState::Pausing ||
-           s == SafetyState::Stopping || s == SafetyState::EmergencyStopping;
+    return s == SafetyState::Transferring || s == SafetyState::Running ||
+        s == SafetyState::Pausing || s == SafetyState::Stopping ||
+        s == SafetyState::EmergencyStopping;
 }
 
 // Raised cosine from 1 to 0 over T.
@@ -50,18 +57,30 @@ double fade(double t, double T) noexcept
 const char* safetyStateName(SafetyState state) noexcept
 {
     switch (state) {
-    case SafetyState::Idle: return "idle";
-    case SafetyState::Transferring: return "transferring";
-    case SafetyState::Running: return "running";
-    case SafetyState::Pausing: return "pausing";
-    case SafetyState::Paused: return "paused";
-    case SafetyState::Stopping: return "stopping";
-    case SafetyState::Stopped: return "stopped";
-    case SafetyState::EmergencyStopping: return "emergency-stopping";
-    case SafetyState::EmergencyStopped: return "emergency-stopped";
-    case SafetyState::Fault: return "fault";
-    case SafetyState::Completed: return "completed";
-    case SafetyState::Held: return "held";
+    case SafetyState::Idle:
+        return "idle";
+    case SafetyState::Transferring:
+        return "transferring";
+    case SafetyState::Running:
+        return "running";
+    case SafetyState::Pausing:
+        return "pausing";
+    case SafetyState::Paused:
+        return "paused";
+    case SafetyState::Stopping:
+        return "stopping";
+    case SafetyState::Stopped:
+        return "stopped";
+    case SafetyState::EmergencyStopping:
+        return "emergency-stopping";
+    case SafetyState::EmergencyStopped:
+        return "emergency-stopped";
+    case SafetyState::Fault:
+        return "fault";
+    case SafetyState::Completed:
+        return "completed";
+    case SafetyState::Held:
+        return "held";
     }
     return "unknown";
 }
@@ -69,21 +88,36 @@ const char* safetyStateName(SafetyState state) noexcept
 const char* safetyFaultName(SafetyFault fault) noexcept
 {
     switch (fault) {
-    case SafetyFault::None: return "none";
-    case SafetyFault::TrackingError: return "tracking-error";
-    case SafetyFault::ActuatorSpeed: return "actuator-speed";
-    case SafetyFault::Stroke: return "stroke";
-    case SafetyFault::SphericalCone: return "spherical-cone";
-    case SafetyFault::CentralUJoint: return "central-u-joint";
-    case SafetyFault::Singularity: return "singularity";
-    case SafetyFault::ForceSaturation: return "force-saturation";
-    case SafetyFault::Stall: return "stall";
-    case SafetyFault::PoseLost: return "pose-lost";
-    case SafetyFault::EncoderFault: return "encoder-fault";
-    case SafetyFault::DriveFault: return "drive-fault";
-    case SafetyFault::CommandTimeout: return "command-timeout";
-    case SafetyFault::DeviceError: return "device-error";
-    case SafetyFault::EncoderFrozen: return "encoder-frozen";
+    case SafetyFault::None:
+        return "none";
+    case SafetyFault::TrackingError:
+        return "tracking-error";
+    case SafetyFault::ActuatorSpeed:
+        return "actuator-speed";
+    case SafetyFault::Stroke:
+        return "stroke";
+    case SafetyFault::SphericalCone:
+        return "spherical-cone";
+    case SafetyFault::CentralUJoint:
+        return "central-u-joint";
+    case SafetyFault::Singularity:
+        return "singularity";
+    case SafetyFault::ForceSaturation:
+        return "force-saturation";
+    case SafetyFault::Stall:
+        return "stall";
+    case SafetyFault::PoseLost:
+        return "pose-lost";
+    case SafetyFault::EncoderFault:
+        return "encoder-fault";
+    case SafetyFault::DriveFault:
+        return "drive-fault";
+    case SafetyFault::CommandTimeout:
+        return "command-timeout";
+    case SafetyFault::DeviceError:
+        return "device-error";
+    case SafetyFault::EncoderFrozen:
+        return "encoder-frozen";
     }
     return "unknown";
 }
@@ -91,27 +125,37 @@ const char* safetyFaultName(SafetyFault fault) noexcept
 const char* safetyCommandName(SafetyCommand command) noexcept
 {
     switch (command) {
-    case SafetyCommand::None: return "none";
-    case SafetyCommand::Start: return "start";
-    case SafetyCommand::Pause: return "pause";
-    case SafetyCommand::Resume: return "resume";
-    case SafetyCommand::Stop: return "stop";
-    case SafetyCommand::EmergencyStop: return "emergency-stop";
-    case SafetyCommand::Acknowledge: return "acknowledge";
+    case SafetyCommand::None:
+        return "none";
+    case SafetyCommand::Start:
+        return "start";
+    case SafetyCommand::Pause:
+        return "pause";
+    case SafetyCommand::Resume:
+        return "resume";
+    case SafetyCommand::Stop:
+        return "stop";
+    case SafetyCommand::EmergencyStop:
+        return "emergency-stop";
+    case SafetyCommand::Acknowledge:
+        return "acknowledge";
     }
     return "unknown";
 }
 
 std::string describeSafetyEvent(const SafetyEvent& e)
 {
-    static constexpr std::array<const char*, model::kActuatorCount> kActuators{"q13", "q23", "q33", "q42"};
+    static constexpr std::array<const char*, model::kActuatorCount> kActuators{
+        "q13", "q23", "q33", "q42"};
     auto number = [](double v) {
         char text[32];
         std::snprintf(text, sizeof text, "%.4g", v);
         return std::string(text);
     };
     auto actuator = [&](int i) {
-        return i >= 0 && i < model::kActuatorCount ? std::string(" on ") + kActuators[static_cast<std::size_t>(i)] : std::string();
+        return i >= 0 && i < model::kActuatorCount
+            ? std::string(" on ") + kActuators[static_cast<std::size_t>(i)]
+            : std::string();
     };
     switch (e.code) {
     case SafetyEventCode::StateChanged:
@@ -121,47 +165,56 @@ std::string describeSafetyEvent(const SafetyEvent& e)
         switch (e.fault) {
         case SafetyFault::TrackingError:
         case SafetyFault::Stroke:
-            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm, limit " + number(e.limit * 1e3) + " mm";
+            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm, limit " +
+                number(e.limit * 1e3) + " mm";
         case SafetyFault::ActuatorSpeed:
-            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm/s > " + number(e.limit * 1e3) + " mm/s";
+            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm/s > " +
+                number(e.limit * 1e3) + " mm/s";
         case SafetyFault::ForceSaturation:
-            return text + actuator(e.index) + ": " + number(e.value) + " N > " + number(e.limit) + " N";
+            return text + actuator(e.index) + ": " + number(e.value) + " N > " + number(e.limit) +
+                " N";
         case SafetyFault::EncoderFrozen:
             if (e.limit < 1.0) { // the held-still rule: metres the others moved
-                return text + actuator(e.index) + ": the reading stood still while the others moved by " +
-                       number(e.value * 1e3) + " mm > " + number(e.limit * 1e3) + " mm";
+                return text + actuator(e.index) +
+                    ": the reading stood still while the others moved by " + number(e.value * 1e3) +
+                    " mm > " + number(e.limit * 1e3) + " mm";
             }
-            return text + actuator(e.index) + ": the reading stood still while the drive's push changed by " +
-                   number(e.value) + " N > " + number(e.limit) + " N";
+            return text + actuator(e.index) +
+                ": the reading stood still while the drive's push changed by " + number(e.value) +
+                " N > " + number(e.limit) + " N";
         case SafetyFault::SphericalCone:
-            return text + " of limb " + std::to_string(e.index + 1) + ": " + number(e.value / trajectory::kDegree) + " deg > " +
-                   number(e.limit / trajectory::kDegree) + " deg";
+            return text + " of limb " + std::to_string(e.index + 1) + ": " +
+                number(e.value / trajectory::kDegree) + " deg > " +
+                number(e.limit / trajectory::kDegree) + " deg";
         case SafetyFault::CentralUJoint:
-            return text + ": " + number(e.value / trajectory::kDegree) + " deg, limit " + number(e.limit / trajectory::kDegree) +
-                   " deg";
+            return text + ": " + number(e.value / trajectory::kDegree) + " deg, limit " +
+                number(e.limit / trajectory::kDegree) + " deg";
         case SafetyFault::Singularity:
             return e.index < 0 ? text + ": |det J| " + number(e.value) + " < " + number(e.limit)
-                               : text + ": OTS angle " + number(e.value / trajectory::kDegree) + " deg < " +
-                                     number(e.limit / trajectory::kDegree) + " deg";
+                               : text + ": OTS angle " + number(e.value / trajectory::kDegree) +
+                    " deg < " + number(e.limit / trajectory::kDegree) + " deg";
         case SafetyFault::Stall:
-            return text + ": the loop did not run for " + number(e.value * 1e3) + " ms, tolerable " +
-                   number(e.limit * 1e3) + " ms";
+            return text + ": the loop did not run for " + number(e.value * 1e3) +
+                " ms, tolerable " + number(e.limit * 1e3) + " ms";
         default:
             return text;
         }
     }
     case SafetyEventCode::DrivesDisabled:
-        return std::string("drives disabled after ") + safetyFaultName(e.fault) + ": the leg rests on the brakes";
+        return std::string("drives disabled after ") + safetyFaultName(e.fault) +
+            ": the leg rests on the brakes";
     case SafetyEventCode::StallTolerated:
-        return "the loop did not run for " + number(e.value * 1e3) + " ms (tolerable " + number(e.limit * 1e3) +
-               " ms): the exercise goes on";
+        return "the loop did not run for " + number(e.value * 1e3) + " ms (tolerable " +
+            number(e.limit * 1e3) + " ms): the exercise goes on";
     case SafetyEventCode::Acknowledged:
-        return std::string("acknowledged ") + (e.fault == SafetyFault::None ? "emergency stop" : safetyFaultName(e.fault)) +
-               ": holding; resume re-plans from here";
+        return std::string("acknowledged ") +
+            (e.fault == SafetyFault::None ? "emergency stop" : safetyFaultName(e.fault)) +
+            ": holding; resume re-plans from here";
     case SafetyEventCode::LimitWarning:
         return "close to a stroke or singularity limit";
     case SafetyEventCode::CommandRejected:
-        return std::string("command ") + safetyCommandName(e.command) + " refused in state " + safetyStateName(e.state);
+        return std::string("command ") + safetyCommandName(e.command) + " refused in state " +
+            safetyStateName(e.state);
     case SafetyEventCode::StageChanged:
         return "stage " + std::to_string(e.index);
     }
@@ -170,8 +223,8 @@ std::string describeSafetyEvent(const SafetyEvent& e)
 
 bool isHardwareFault(SafetyFault fault) noexcept
 {
-    return fault == SafetyFault::EncoderFault || fault == SafetyFault::DriveFault || fault == SafetyFault::CommandTimeout ||
-           fault == SafetyFault::DeviceError;
+    return fault == SafetyFault::EncoderFault || fault == SafetyFault::DriveFault ||
+        fault == SafetyFault::CommandTimeout || fault == SafetyFault::DeviceError;
 }
 
 SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& description)
@@ -182,31 +235,36 @@ SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& desc
     return settings;
 }
 
-SafetySupervisor::SafetySupervisor(const model::RobotDescription& description, const SupervisorSettings& settings)
-    : geometry_(description.geometry), limits_(description.limits), settings_(settings), player_(description.geometry)
+SafetySupervisor::SafetySupervisor(
+    const model::RobotDescription& description, const SupervisorSettings& settings)
+    : geometry_(description.geometry), limits_(description.limits), settings_(settings),
+      player_(description.geometry)
 {
     const SupervisorSettings& s = settings;
     if (!positiveFinite(s.trackingErrorMax) || !nonNegativeFinite(s.strokeWarningMargin) ||
-        !(s.singularityWarningFactor >= 1.0) || s.saturationTripTicks < 1 || !positiveFinite(s.unguidedDriftMax) ||
-        !positiveFinite(s.minimumTolerableInterruption) || !positiveFinite(s.watchdogSeconds) ||
-        !(2.0 * s.minimumTolerableInterruption <= s.watchdogSeconds) || !nonNegativeFinite(s.holdBlendSeconds) ||
-        !nonNegativeFinite(s.holdSlewRate) ||
+        !(s.singularityWarningFactor >= 1.0) || s.saturationTripTicks < 1 ||
+        !positiveFinite(s.unguidedDriftMax) || !positiveFinite(s.minimumTolerableInterruption) ||
+        !positiveFinite(s.watchdogSeconds) ||
+        !(2.0 * s.minimumTolerableInterruption <= s.watchdogSeconds) ||
+        !nonNegativeFinite(s.holdBlendSeconds) || !nonNegativeFinite(s.holdSlewRate) ||
         !nonNegativeFinite(s.stopDuration) || !nonNegativeFinite(s.pauseDuration) ||
         !nonNegativeFinite(s.emergencyStopDuration) || !nonNegativeFinite(s.resumeDuration) ||
         !positiveFinite(s.transferSpeed.linear) || !positiveFinite(s.transferSpeed.angular) ||
-        !nonNegativeFinite(s.transferMinimumDuration) || !nonNegativeFinite(s.resumeTransferThreshold) ||
-        !positiveFinite(s.encoderFrozenSeconds) || !positiveFinite(s.encoderFrozenForce) ||
+        !nonNegativeFinite(s.transferMinimumDuration) ||
+        !nonNegativeFinite(s.resumeTransferThreshold) || !positiveFinite(s.encoderFrozenSeconds) ||
+        !positiveFinite(s.encoderFrozenForce) ||
         !(s.encoderSuspectShare > 0.0 && s.encoderSuspectShare <= 1.0) ||
-        !positiveFinite(s.encoderSuspectStillSeconds) || !(s.encoderSuspectMotion > 0.0 && s.encoderSuspectMotion < 1.0) ||
-        !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() || (s.holdGains.kp.array() < 0.0).any() ||
-        (s.holdGains.kd.array() < 0.0).any()) {
+        !positiveFinite(s.encoderSuspectStillSeconds) ||
+        !(s.encoderSuspectMotion > 0.0 && s.encoderSuspectMotion < 1.0) ||
+        !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() ||
+        (s.holdGains.kp.array() < 0.0).any() || (s.holdGains.kd.array() < 0.0).any()) {
         throw std::invalid_argument("safety supervisor: settings out of range");
     }
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const model::Drive& drive = description.drives[static_cast<std::size_t>(i)];
         forceMax_(i) = drive.forcePerVolt * drive.saturationVolts;
-        frozenForceLimit_(i) =
-            s.encoderFrozenForce + 2.0 * std::abs(description.friction[static_cast<std::size_t>(i)].coulomb);
+        frozenForceLimit_(i) = s.encoderFrozenForce +
+            2.0 * std::abs(description.friction[static_cast<std::size_t>(i)].coulomb);
     }
 }
 
@@ -222,19 +280,20 @@ void SafetySupervisor::load(const trajectory::Trajectory& trajectory) noexcept
     double peak = settings_.transferSpeed.linear;
     for (double t = 0.0; t <= trajectory.duration(); t += 0.02) {
         const trajectory::TrajectorySample s = trajectory.sample(t);
-        const trajectory::ActuatorReference r = trajectory::actuatorReference(geometry_, s.pose, s.poseRate);
+        const trajectory::ActuatorReference r =
+            trajectory::actuatorReference(geometry_, s.pose, s.poseRate);
         if (r.qDot.allFinite()) {
             peak = std::max(peak, r.qDot.cwiseAbs().maxCoeff());
         }
     }
-    tolerableInterruption_ = std::clamp(settings_.unguidedDriftMax / peak, settings_.minimumTolerableInterruption,
-                                        0.5 * settings_.watchdogSeconds);
+    tolerableInterruption_ = std::clamp(settings_.unguidedDriftMax / peak,
+        settings_.minimumTolerableInterruption, 0.5 * settings_.watchdogSeconds);
 }
 
 bool SafetySupervisor::holding(SafetyState s) noexcept
 {
     return s == SafetyState::Idle || s == SafetyState::Paused || s == SafetyState::Stopped ||
-           s == SafetyState::EmergencyStopped || s == SafetyState::Completed || s == SafetyState::Held;
+        s == SafetyState::EmergencyStopped || s == SafetyState::Completed || s == SafetyState::Held;
 }
 
 void SafetySupervisor::raise(const SafetyEvent& event) noexcept
@@ -269,8 +328,9 @@ void SafetySupervisor::reject(SafetyCommand command) noexcept
 
 bool SafetySupervisor::active() const noexcept
 {
-    return state_ == SafetyState::Transferring || state_ == SafetyState::Running || state_ == SafetyState::Pausing ||
-           state_ == SafetyState::Paused || state_ == SafetyState::Stopping;
+    return state_ == SafetyState::Transferring || state_ == SafetyState::Running ||
+        state_ == SafetyState::Pausing || state_ == SafetyState::Paused ||
+        state_ == SafetyState::Stopping;
 }
 
 void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measured) noexcept
@@ -280,7 +340,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
     case SafetyCommand::None:
         return;
     case SafetyCommand::Start:
-        if ((state_ != SafetyState::Idle && state_ != SafetyState::Stopped && state_ != SafetyState::Completed) ||
+        if ((state_ != SafetyState::Idle && state_ != SafetyState::Stopped &&
+                state_ != SafetyState::Completed) ||
             trajectory_ == nullptr || trajectory_->empty() || !measured.poseValid) {
             reject(command);
             return;
@@ -305,7 +366,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         if (state_ == SafetyState::Held) {
             // Moving again after a fault or an emergency stop: only from a pose still within its
             // limits, with healthy drives, and always re-planned from where the robot is.
-            if (hardwareFaultActive_ || !measured.poseValid || trajectory_ == nullptr || !poseWithinLimits(measured)) {
+            if (hardwareFaultActive_ || !measured.poseValid || trajectory_ == nullptr ||
+                !poseWithinLimits(measured)) {
                 reject(command);
                 return;
             }
@@ -346,8 +408,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         if (active()) {
             player_.rampRate(0.0, s.emergencyStopDuration);
             enter(SafetyState::EmergencyStopping);
-        } else if (state_ == SafetyState::Idle || state_ == SafetyState::Stopped || state_ == SafetyState::Completed ||
-                   state_ == SafetyState::Held) {
+        } else if (state_ == SafetyState::Idle || state_ == SafetyState::Stopped ||
+            state_ == SafetyState::Completed || state_ == SafetyState::Held) {
             enter(SafetyState::EmergencyStopped);
         }
         return;
@@ -356,8 +418,10 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         if (state_ != SafetyState::Fault && state_ != SafetyState::EmergencyStopped) {
             return;
         }
-        if (state_ == SafetyState::Fault && (hardwareFaultActive_ || fault_ == SafetyFault::EncoderFrozen)) {
-            reject(command); // the cause is still there (a blind counter stays blind): the drives stay off
+        if (state_ == SafetyState::Fault &&
+            (hardwareFaultActive_ || fault_ == SafetyFault::EncoderFrozen)) {
+            reject(command); // the cause is still there (a blind counter stays blind): the drives
+                             // stay off
             return;
         }
         SafetyEvent e;
@@ -365,7 +429,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         e.fault = fault_;
         e.state = SafetyState::Held;
         if (state_ == SafetyState::Fault) {
-            // The controller takes over the hold where the supervisor's holds: at the measured pose.
+            // The controller takes over the hold where the supervisor's holds: at the measured
+            // pose.
             player_.hold(measured.poseValid ? measured.pose : player_.reference().pose, measured.q);
         }
         fault_ = SafetyFault::None;
@@ -379,7 +444,8 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
     }
 }
 
-const Reference& SafetySupervisor::reference(SafetyCommand command, const MeasuredState& measured, double dt) noexcept
+const Reference& SafetySupervisor::reference(
+    SafetyCommand command, const MeasuredState& measured, double dt) noexcept
 {
     output_.eventCount = 0;
     latchedThisTick_ = false;
@@ -419,7 +485,8 @@ const Reference& SafetySupervisor::reference(SafetyCommand command, const Measur
     default:
         break;
     }
-    if (player_.mode() == trajectory::PlayerMode::Path && state_ != SafetyState::Idle && r.stage != lastStage_) {
+    if (player_.mode() == trajectory::PlayerMode::Path && state_ != SafetyState::Idle &&
+        r.stage != lastStage_) {
         lastStage_ = r.stage;
         SafetyEvent e;
         e.code = SafetyEventCode::StageChanged;
@@ -433,14 +500,16 @@ const Reference& SafetySupervisor::reference(SafetyCommand command, const Measur
 void SafetySupervisor::transferFrom(const MeasuredState& measured) noexcept
 {
     const auto& s = settings_;
-    player_.transferFrom(measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
+    player_.transferFrom(
+        measured.pose, s.transferSpeed, s.transferMinimumDuration, s.resumeDuration, true);
     // The new reference starts at the measured pose, so the PD push that held the robot off its old
     // reference (against friction and the gravity model's error) vanishes in one tick while nothing
     // moves: a legitimate step, not a frozen counter. The plausibility check starts again from it.
     encoderTracked_ = false;
 }
 
-void SafetySupervisor::latch(SafetyFault fault, int index, double value, double limit, const MeasuredState& measured) noexcept
+void SafetySupervisor::latch(SafetyFault fault, int index, double value, double limit,
+    const MeasuredState& measured) noexcept
 {
     fault_ = fault;
     // Hold where the robot IS, never where a stale reference says it should be.
@@ -481,8 +550,10 @@ bool SafetySupervisor::poseWithinLimits(const MeasuredState& m) const noexcept
     if (model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose)).violations != 0) {
         return false;
     }
-    const model::SingularityIndices singularity = model::singularityIndices(geometry_, limits_, m.pose);
-    return std::abs(singularity.determinant) >= limits_.determinantMin && singularity.otsAngleSmallest >= limits_.otsAngleMin;
+    const model::SingularityIndices singularity =
+        model::singularityIndices(geometry_, limits_, m.pose);
+    return std::abs(singularity.determinant) >= limits_.determinantMin &&
+        singularity.otsAngleSmallest >= limits_.otsAngleMin;
 }
 
 bool SafetySupervisor::applyStallPolicy(const SupervisorInput& input) noexcept
@@ -507,7 +578,8 @@ bool SafetySupervisor::applyStallPolicy(const SupervisorInput& input) noexcept
     return false;
 }
 
-SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept
+SafetyFault SafetySupervisor::checkLimits(
+    const SupervisorInput& input, int& index, double& value, double& limit) noexcept
 {
     const MeasuredState& m = input.measured;
     warning_ = false;
@@ -525,7 +597,8 @@ SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& ind
             limit = q < stroke.min ? stroke.min : stroke.max;
             return SafetyFault::Stroke;
         }
-        if (q < stroke.min + settings_.strokeWarningMargin || q > stroke.max - settings_.strokeWarningMargin) {
+        if (q < stroke.min + settings_.strokeWarningMargin ||
+            q > stroke.max - settings_.strokeWarningMargin) {
             warning_ = true;
         }
     }
@@ -547,7 +620,8 @@ SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& ind
             return SafetyFault::TrackingError;
         }
     }
-    const model::LimitCheck joints = model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose));
+    const model::LimitCheck joints =
+        model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose));
     for (int i = 0; i < 3; ++i) {
         if ((joints.violations & (model::kCone1 << i)) != 0) {
             index = i;
@@ -561,7 +635,8 @@ SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& ind
         limit = limits_.centralUJointMax;
         return SafetyFault::CentralUJoint;
     }
-    const model::SingularityIndices singularity = model::singularityIndices(geometry_, limits_, m.pose);
+    const model::SingularityIndices singularity =
+        model::singularityIndices(geometry_, limits_, m.pose);
     const double determinant = std::abs(singularity.determinant);
     if (!(determinant >= limits_.determinantMin)) {
         value = determinant;
@@ -569,14 +644,16 @@ SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& ind
         return SafetyFault::Singularity;
     }
     if (!(singularity.otsAngleSmallest >= limits_.otsAngleMin)) {
-        const auto smallest = std::min_element(singularity.otsAngles.begin(), singularity.otsAngles.end());
+        const auto smallest =
+            std::min_element(singularity.otsAngles.begin(), singularity.otsAngles.end());
         index = static_cast<int>(smallest - singularity.otsAngles.begin());
         value = singularity.otsAngleSmallest;
         limit = limits_.otsAngleMin;
         return SafetyFault::Singularity;
     }
     const double factor = settings_.singularityWarningFactor;
-    if (determinant < factor * limits_.determinantMin || singularity.otsAngleSmallest < factor * limits_.otsAngleMin) {
+    if (determinant < factor * limits_.determinantMin ||
+        singularity.otsAngleSmallest < factor * limits_.otsAngleMin) {
         warning_ = true;
     }
     index = frozenEncoder(input, value, limit);
@@ -587,7 +664,8 @@ SafetyFault SafetySupervisor::checkLimits(const SupervisorInput& input, int& ind
     return SafetyFault::None;
 }
 
-int SafetySupervisor::frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept
+int SafetySupervisor::frozenEncoder(
+    const SupervisorInput& input, double& value, double& limit) noexcept
 {
     const ActuatorVector push = input.tau - input.gravity;
     if (!encoderTracked_ || !push.allFinite()) {
@@ -615,9 +693,11 @@ int SafetySupervisor::frozenEncoder(const SupervisorInput& input, double& value,
         encoderStill_(i) += dt_;
         // The largest change since the reading last moved: a reference that turns back brings the
         // push back too, and must not hide that the counter never followed it.
-        encoderPushChange_(i) = std::max(encoderPushChange_(i), std::abs(push(i) - encoderPush_(i)));
+        encoderPushChange_(i) =
+            std::max(encoderPushChange_(i), std::abs(push(i) - encoderPush_(i)));
         const double change = encoderPushChange_(i);
-        if (frozen < 0 && encoderStill_(i) >= settings_.encoderFrozenSeconds && change > frozenForceLimit_(i)) {
+        if (frozen < 0 && encoderStill_(i) >= settings_.encoderFrozenSeconds &&
+            change > frozenForceLimit_(i)) {
             frozen = i;
             value = change;
             limit = frozenForceLimit_(i);
@@ -633,7 +713,8 @@ int SafetySupervisor::suspectEncoder(double& value, double& limit) const noexcep
     }
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const double suspicious = settings_.encoderSuspectShare * frozenForceLimit_(i);
-        if (encoderStill_(i) >= settings_.encoderFrozenSeconds && encoderPushChange_(i) > suspicious) {
+        if (encoderStill_(i) >= settings_.encoderFrozenSeconds &&
+            encoderPushChange_(i) > suspicious) {
             value = encoderPushChange_(i);
             limit = suspicious;
             return i;
@@ -647,7 +728,8 @@ int SafetySupervisor::suspectEncoder(double& value, double& limit) const noexcep
         ActuatorVector change = encoderLastError_ - encoderSnapshot_.col(i);
         change(i) = 0.0;
         const double elsewhere = change.cwiseAbs().maxCoeff();
-        if (encoderStill_(i) >= settings_.encoderSuspectStillSeconds && elsewhere > settings_.encoderSuspectMotion) {
+        if (encoderStill_(i) >= settings_.encoderSuspectStillSeconds &&
+            elsewhere > settings_.encoderSuspectMotion) {
             value = elsewhere;
             limit = settings_.encoderSuspectMotion;
             return i;
@@ -670,8 +752,8 @@ ActuatorVector SafetySupervisor::holdForces(const SupervisorInput& input) const 
 {
     const MeasuredState& m = input.measured;
     ActuatorVector tau = input.gravity + settings_.holdGains.kp.cwiseProduct(holdQ_ - m.q) -
-                         settings_.holdGains.kd.cwiseProduct(m.qDot) +
-                         fade(holdElapsed_, settings_.holdBlendSeconds) * holdPush_;
+        settings_.holdGains.kd.cwiseProduct(m.qDot) +
+        fade(holdElapsed_, settings_.holdBlendSeconds) * holdPush_;
     if (!tau.allFinite()) {
         // Without finite measurements the only hold left is the gravity compensation itself.
         tau = input.gravity.allFinite() ? input.gravity : ActuatorVector(ActuatorVector::Zero());
@@ -690,7 +772,8 @@ ActuatorVector SafetySupervisor::slewLimited(const ActuatorVector& tau) const no
     if (!lastTau_.allFinite() || !(step > 0.0) || holdElapsed_ >= settings_.holdBlendSeconds) {
         return tau;
     }
-    return tau.cwiseMax(lastTau_ - ActuatorVector::Constant(step)).cwiseMin(lastTau_ + ActuatorVector::Constant(step));
+    return tau.cwiseMax(lastTau_ - ActuatorVector::Constant(step))
+        .cwiseMin(lastTau_ + ActuatorVector::Constant(step));
 }
 
 bool SafetySupervisor::clamp(ActuatorVector& tau) const noexcept
@@ -731,7 +814,9 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
             // likely that counter's doing (the robot moved where it could not see): the fault is
             // the counter's, since a hold on a blind actuator runs away.
             double suspectValue = 0.0, suspectLimit = 0.0;
-            const int suspect = fault == SafetyFault::EncoderFrozen ? -1 : suspectEncoder(suspectValue, suspectLimit);
+            const int suspect = fault == SafetyFault::EncoderFrozen
+                ? -1
+                : suspectEncoder(suspectValue, suspectLimit);
             latch(fault, index, value, limit, m);
             if (suspect >= 0) {
                 latch(SafetyFault::EncoderFrozen, suspect, suspectValue, suspectLimit, m);
@@ -761,7 +846,8 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         latch(SafetyFault::ForceSaturation, -1, 0.0, 0.0, m);
     }
     if (state_ == SafetyState::Fault) {
-        tau = drivesEnabled_ ? slewLimited(holdForces(input)) : ActuatorVector(ActuatorVector::Zero());
+        tau = drivesEnabled_ ? slewLimited(holdForces(input))
+                             : ActuatorVector(ActuatorVector::Zero());
         holdElapsed_ += dt_;
     }
     ActuatorVector commanded = tau;
@@ -774,7 +860,8 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         if (saturatedTicks_ >= settings_.saturationTripTicks) {
             Eigen::Index worst = 0;
             (commanded.cwiseAbs().cwiseQuotient(forceMax_)).maxCoeff(&worst);
-            latch(SafetyFault::ForceSaturation, static_cast<int>(worst), std::abs(commanded(worst)), forceMax_(worst), m);
+            latch(SafetyFault::ForceSaturation, static_cast<int>(worst), std::abs(commanded(worst)),
+                forceMax_(worst), m);
             tau = slewLimited(holdForces(input));
             holdElapsed_ += dt_;
             clamp(tau);

@@ -20,17 +20,19 @@
 //     watchdog) is an event and the exercise goes on, a longer one (or several in a row that add up
 //     to it) is a controlled hold; the drives' watchdog acts only beyond that.
 //   - A fault latches: the drives go off (brakes on) for a hardware fault and for a frozen counter
-//     (a blind actuator cannot be held by position); otherwise the reference is replaced by a hold at
-//     the MEASURED pose and the supervisor
-//     commands its own hold, tau = G + Kp (q_hold - q) - Kd q_dot (saturated), with G the gravity
-//     compensation of the estimate the controller trusted before the fault. The PD push of the
-//     last tick before the trip is blended out over holdBlendSeconds, and over that time the hold's
-//     force changes at most holdSlewRate, so the applied force does not step when the hold takes over.
-//   - Acknowledge never moves the robot: a fault whose cause has gone (or an emergency stop) becomes
+//     (a blind actuator cannot be held by position); otherwise the reference is replaced by a hold
+//     at the MEASURED pose and the supervisor commands its own hold, tau = G + Kp (q_hold - q) - Kd
+//     q_dot (saturated), with G the gravity compensation of the estimate the controller trusted
+//     before the fault. The PD push of the last tick before the trip is blended out over
+//     holdBlendSeconds, and over that time the hold's force changes at most holdSlewRate, so the
+//     applied force does not step when the hold takes over.
+//   - Acknowledge never moves the robot: a fault whose cause has gone (or an emergency stop)
+//   becomes
 //     Held, the robot held where it is by the controller. Resume from Held re-plans from the
-//     measured pose, after checking that the pose is still within its limits and the drives healthy:
-//     a minimum-jerk transfer back to the path's pose at the time the fault stopped it, then the
-//     path ramps up from rest. Nothing here resets the estimate: that is the therapist's own command.
+//     measured pose, after checking that the pose is still within its limits and the drives
+//     healthy: a minimum-jerk transfer back to the path's pose at the time the fault stopped it,
+//     then the path ramps up from rest. Nothing here resets the estimate: that is the therapist's
+//     own command.
 //
 // One tick of the worker: reference(command, measured, dt) before the control law (the reference to
 // track), tick(input) after it (the possibly replaced reference and tau, the flags, the events).
@@ -52,21 +54,30 @@ using model::Pose;
 using trajectory::Reference;
 
 enum class SafetyState : std::uint8_t {
-    Idle,              // no exercise: holding where the robot was found
-    Transferring,      // re-planning: a smooth move from the measured pose to the path (start, resume, recovery)
-    Running,           // following the path
-    Pausing,           // decelerating along the path to a pause
-    Paused,            // holding on the path; resume continues
-    Stopping,          // decelerating along the path to a stop
-    Stopped,           // holding after a stop; start runs the exercise again from its start
+    Idle,         // no exercise: holding where the robot was found
+    Transferring, // re-planning: a smooth move from the measured pose to the path (start, resume,
+                  // recovery)
+    Running,      // following the path
+    Pausing,      // decelerating along the path to a pause
+    Paused,       // holding on the path; resume continues
+    Stopping,     // decelerating along the path to a stop
+    Stopped,      // holding after a stop; start runs the exercise again from its start
     EmergencyStopping, // decelerating fast along the path
     EmergencyStopped,  // holding after an emergency stop; acknowledge it to go on
     Fault,             // a latched fault: the supervisor's own hold, or the drives disabled
     Completed,         // the path ended: holding its end pose
-    Held               // an acknowledged fault or emergency stop: holding where it stopped; resume re-plans
+    Held // an acknowledged fault or emergency stop: holding where it stopped; resume re-plans
 };
 
-enum class SafetyCommand : std::uint8_t { None, Start, Pause, Resume, Stop, EmergencyStop, Acknowledge };
+enum class SafetyCommand : std::uint8_t {
+    None,
+    Start,
+    Pause,
+    Resume,
+    Stop,
+    EmergencyStop,
+    Acknowledge
+};
 
 enum class SafetyFault : std::uint8_t {
     None,
@@ -83,8 +94,8 @@ enum class SafetyFault : std::uint8_t {
     DriveFault,      // hardware: a drive reported an error
     CommandTimeout,  // hardware: the backend received no command in time
     DeviceError,     // hardware: the card or its driver failed
-    EncoderFrozen    // index: actuator; value how much its push changed while its reading stood still (N),
-                     // or (limit < 1) how far the others moved meanwhile (m)
+    EncoderFrozen // index: actuator; value how much its push changed while its reading stood still
+                  // (N), or (limit < 1) how far the others moved meanwhile (m)
 };
 
 // What the backend reports (mirrors the hardware layer's RobotFault without depending on it).
@@ -97,7 +108,8 @@ enum class SafetyEventCode : std::uint8_t {
     LimitWarning,    // close to a stroke or singularity limit (once per approach)
     CommandRejected, // command: not allowed in this state (or the hardware is still faulted)
     StageChanged,    // index: the new stage
-    StallTolerated,  // value: the loop's interruption (s), limit the tolerable one: the exercise goes on
+    StallTolerated,  // value: the loop's interruption (s), limit the tolerable one: the exercise
+                     // goes on
     Acknowledged     // fault: what was acknowledged (None for an emergency stop); now Held
 };
 
@@ -118,45 +130,48 @@ const char* safetyFaultName(SafetyFault fault) noexcept;
 const char* safetyCommandName(SafetyCommand command) noexcept;
 bool isHardwareFault(SafetyFault fault) noexcept;
 
-// One readable line for the event log and the GUI, e.g. "fault tracking-error on q23: 10.4 mm > 10 mm".
-// Allocates: not for the real-time path (the GUI thread formats what the events ring carries).
+// One readable line for the event log and the GUI, e.g. "fault tracking-error on q23: 10.4 mm > 10
+// mm". Allocates: not for the real-time path (the GUI thread formats what the events ring carries).
 std::string describeSafetyEvent(const SafetyEvent& event);
 
 struct SupervisorSettings {
-    double trackingErrorMax = 0.010;        // m: |q - q_ref| beyond this on any actuator trips
-    double strokeWarningMargin = 0.005;     // m: closer than this to a stroke end warns
-    double singularityWarningFactor = 1.5;  // warn below this times Limits::determinantMin / otsAngleMin
-    int saturationTripTicks = 50;           // ticks in a row with a clamped command (0.5 s at 100 Hz)
+    double trackingErrorMax = 0.010;    // m: |q - q_ref| beyond this on any actuator trips
+    double strokeWarningMargin = 0.005; // m: closer than this to a stroke end warns
+    double singularityWarningFactor =
+        1.5;                      // warn below this times Limits::determinantMin / otsAngleMin
+    int saturationTripTicks = 50; // ticks in a row with a clamped command (0.5 s at 100 Hz)
     // The stall policy: how far the leg may move unguided while the loop does not run (m), and the
     // shortest tolerable interruption whatever the path's speed (s).
     double unguidedDriftMax = 0.002;
     double minimumTolerableInterruption = 0.02;
-    // The drives' watchdog (s, RobotDescription::watchdogTimeoutSeconds): the tolerable interruption
-    // stays below half of it, so that the software holds long before the drives cut out.
+    // The drives' watchdog (s, RobotDescription::watchdogTimeoutSeconds): the tolerable
+    // interruption stays below half of it, so that the software holds long before the drives cut
+    // out.
     double watchdogSeconds = 0.25;
     // s: the last PD push fades out of the fault hold over this time (raised cosine).
     double holdBlendSeconds = 0.2;
     // N/s: over the take-over (holdBlendSeconds) the fault hold's force changes at most this fast
     // on any actuator (10 N a tick at 100 Hz); after it the hold is a plain PD.
     double holdSlewRate = 1000.0;
-    double stopDuration = 1.0;              // s, deceleration along the path of a stop
-    double pauseDuration = 1.0;             // s, of a pause
-    double emergencyStopDuration = 0.2;     // s, of an emergency stop
-    double resumeDuration = 1.0;            // s, the path's ramp back to its planned speed
-    trajectory::SpeedLimits transferSpeed;  // of the re-planned move from the measured pose
-    double transferMinimumDuration = 0.5;   // s
-    double resumeTransferThreshold = 0.0005; // m: resuming further than this from the reference transfers first
-    model::Gains holdGains;                 // PD of the supervisor's own hold after a fault
+    double stopDuration = 1.0;             // s, deceleration along the path of a stop
+    double pauseDuration = 1.0;            // s, of a pause
+    double emergencyStopDuration = 0.2;    // s, of an emergency stop
+    double resumeDuration = 1.0;           // s, the path's ramp back to its planned speed
+    trajectory::SpeedLimits transferSpeed; // of the re-planned move from the measured pose
+    double transferMinimumDuration = 0.5;  // s
+    double resumeTransferThreshold =
+        0.0005;             // m: resuming further than this from the reference transfers first
+    model::Gains holdGains; // PD of the supervisor's own hold after a fault
     // Encoder plausibility: a reading unchanged for encoderFrozenSeconds while the commanded force
     // beyond gravity (tau - G) changed by more than encoderFrozenForce + 2 Fc since it last changed
     // (Fc the description's Coulomb friction: within +/- Fc the drive may change its push without
     // moving anything) means a frozen counter. Holds keep a steady push, so they never trip it; a
     // payload put on at rest moves the platform by many counts.
-    double encoderFrozenSeconds = 0.05;     // s
-    double encoderFrozenForce = 2.0;        // N
-    // When another limit trips, a counter still for encoderFrozenSeconds under a push change of this
-    // share of its limit is taken as the cause: a frozen counter drives its actuator unseen until
-    // the motion trips a limit elsewhere, often before the push has grown to the full limit.
+    double encoderFrozenSeconds = 0.05; // s
+    double encoderFrozenForce = 2.0;    // N
+    // When another limit trips, a counter still for encoderFrozenSeconds under a push change of
+    // this share of its limit is taken as the cause: a frozen counter drives its actuator unseen
+    // until the motion trips a limit elsewhere, often before the push has grown to the full limit.
     double encoderSuspectShare = 0.5;
     // Held still, a frozen counter changes no push at all (the PD sees no error) while its actuator
     // drifts unseen and the others follow: when another limit trips, a counter still for
@@ -179,8 +194,9 @@ struct MeasuredState {
 
 struct SupervisorInput {
     MeasuredState measured;
-    ActuatorVector tau = ActuatorVector::Zero();     // the controller's command (N)
-    ActuatorVector gravity = ActuatorVector::Zero(); // the gravity compensation the controller believes at q (N)
+    ActuatorVector tau = ActuatorVector::Zero(); // the controller's command (N)
+    ActuatorVector gravity =
+        ActuatorVector::Zero(); // the gravity compensation the controller believes at q (N)
     HardwareFault hardwareFault = HardwareFault::None;
     // How long the loop was interrupted before this tick (s): the time since the previous tick
     // beyond one period, 0 for a tick on time.
@@ -188,13 +204,13 @@ struct SupervisorInput {
 };
 
 struct SupervisorOutput {
-    Reference reference;                         // what was tracked (replaced by the hold on a fault)
+    Reference reference; // what was tracked (replaced by the hold on a fault)
     ActuatorVector tau = ActuatorVector::Zero(); // what to write to the drives (N)
     SafetyState state = SafetyState::Idle;
-    SafetyFault fault = SafetyFault::None;       // latched, None when none
-    std::uint32_t flags = 0;                     // telemetry::SampleFlag bits
+    SafetyFault fault = SafetyFault::None; // latched, None when none
+    std::uint32_t flags = 0;               // telemetry::SampleFlag bits
     bool drivesEnabled = true;
-    bool latched = false;                        // a fault latched this tick
+    bool latched = false; // a fault latched this tick
     std::array<SafetyEvent, kMaxSafetyEvents> events{};
     int eventCount = 0;
 };
@@ -202,14 +218,16 @@ struct SupervisorOutput {
 class SafetySupervisor {
 public:
     // Copies what it needs from the description. Throws std::invalid_argument on bad settings.
-    SafetySupervisor(const model::RobotDescription& description, const SupervisorSettings& settings);
+    SafetySupervisor(
+        const model::RobotDescription& description, const SupervisorSettings& settings);
 
     // The exercise to run on Start; it outlives the supervisor. State Idle.
     void load(const trajectory::Trajectory& trajectory) noexcept;
 
     // Applies the command, advances the reference by dt (s) and returns what the controller tracks.
     // Thread: real-time (no alloc, no lock, no throw).
-    const Reference& reference(SafetyCommand command, const MeasuredState& measured, double dt) noexcept;
+    const Reference& reference(
+        SafetyCommand command, const MeasuredState& measured, double dt) noexcept;
 
     // Checks the tick and returns the (possibly replaced) reference and tau with flags and events.
     // Thread: real-time (no alloc, no lock, no throw).
@@ -231,9 +249,11 @@ private:
     void enter(SafetyState state) noexcept;
     void raise(const SafetyEvent& event) noexcept;
     void reject(SafetyCommand command) noexcept;
-    void latch(SafetyFault fault, int index, double value, double limit, const MeasuredState& measured) noexcept;
+    void latch(SafetyFault fault, int index, double value, double limit,
+        const MeasuredState& measured) noexcept;
     // The first limit the measured state violates; None when within all. Sets warning_.
-    SafetyFault checkLimits(const SupervisorInput& input, int& index, double& value, double& limit) noexcept;
+    SafetyFault checkLimits(
+        const SupervisorInput& input, int& index, double& value, double& limit) noexcept;
     ActuatorVector holdForces(const SupervisorInput& input) const noexcept;
     // The measured pose within strokes, cones, the central U joint and the singularity margins.
     bool poseWithinLimits(const MeasuredState& measured) const noexcept;
@@ -243,16 +263,19 @@ private:
     // Drives off, brakes on, for the latched fault_, with its DrivesDisabled event.
     void disableDrives() noexcept;
     ActuatorVector slewLimited(const ActuatorVector& tau) const noexcept;
-    // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none trips.
+    // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none
+    // trips.
     int frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept;
-    // The actuator whose counter is suspect by SupervisorSettings::encoderSuspectShare; -1 when none.
+    // The actuator whose counter is suspect by SupervisorSettings::encoderSuspectShare; -1 when
+    // none.
     int suspectEncoder(double& value, double& limit) const noexcept;
     bool active() const noexcept;
 
     model::Geometry geometry_;
     model::Limits limits_;
     ActuatorVector forceMax_ = ActuatorVector::Zero(); // N, drive saturation
-    ActuatorVector frozenForceLimit_ = ActuatorVector::Zero(); // N, encoderFrozenForce + 2 Fc per actuator
+    ActuatorVector frozenForceLimit_ =
+        ActuatorVector::Zero(); // N, encoderFrozenForce + 2 Fc per actuator
     SupervisorSettings settings_;
     trajectory::TrajectoryPlayer player_;
     const trajectory::Trajectory* trajectory_ = nullptr;
@@ -269,7 +292,7 @@ private:
     bool idleHoldSet_ = false;
     int lastStage_ = -1;
     int saturatedTicks_ = 0;
-    double dt_ = 0.0; // s, this tick's period (from reference())
+    double dt_ = 0.0;                    // s, this tick's period (from reference())
     double tolerableInterruption_ = 0.0; // s
     double unguided_ = 0.0;              // s of interruption in a row, while moving
     // The fault hold's blend: the last tick's PD push, faded out over holdBlendSeconds.
@@ -282,8 +305,10 @@ private:
     ActuatorVector encoderQ_ = ActuatorVector::Zero();
     ActuatorVector encoderPush_ = ActuatorVector::Zero();
     ActuatorVector encoderStill_ = ActuatorVector::Zero();
-    ActuatorVector encoderPushChange_ = ActuatorVector::Zero(); // the largest |push - push then| since (N)
-    Eigen::Matrix4d encoderSnapshot_ = Eigen::Matrix4d::Zero(); // column i: every q - q_ref when i's reading last changed (m)
+    ActuatorVector encoderPushChange_ =
+        ActuatorVector::Zero(); // the largest |push - push then| since (N)
+    Eigen::Matrix4d encoderSnapshot_ =
+        Eigen::Matrix4d::Zero(); // column i: every q - q_ref when i's reading last changed (m)
     ActuatorVector encoderError_ = ActuatorVector::Zero();     // this tick's q - q_ref (m)
     ActuatorVector encoderLastError_ = ActuatorVector::Zero(); // the previous tick's
 };

@@ -12,7 +12,7 @@
 namespace genu::trajectory {
 
 struct LegWeighingOptions {
-    double rise = 0.020;   // m
+    double rise = 0.020; // m
     int cycles = 2;
     // Half the clinical 20 mm/s: the minimum-jerk moves then accelerate at 8 mm/s^2, so that the
     // drives' 500 kg of reflected inertia on the central limb push less than 5 N (the estimator
@@ -21,10 +21,12 @@ struct LegWeighingOptions {
     double restSeconds = 0.5; // at the bottom before the protocol's own path
 };
 
-// The weighing phase followed by `path`. Throws std::invalid_argument for an empty path or bad options.
+// The weighing phase followed by `path`. Throws std::invalid_argument for an empty path or bad
+// options.
 Trajectory withLegWeighing(const Trajectory& path, const LegWeighingOptions& options = {});
 
-// Seconds from the path's start to the end of its stage 0 (the whole path when it has no other stage).
+// Seconds from the path's start to the end of its stage 0 (the whole path when it has no other
+// stage).
 double firstStageEnd(const Trajectory& path) noexcept;
 
 } // namespace genu::trajectory

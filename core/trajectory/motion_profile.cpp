@@ -98,8 +98,9 @@ PathPoint PathSegment::at(double s) const noexcept
         const double a = e.angleStart + s * span;
         const double c = std::cos(a), sn = std::sin(a);
         point.pose = Pose(e.centreX + e.semiAxisX * c, e.centreZ + e.semiAxisZ * sn,
-                          e.thetaCentre + e.thetaAmplitude * c, e.psiCentre + e.psiAmplitude * c);
-        point.tangent = span * Pose(-e.semiAxisX * sn, e.semiAxisZ * c, -e.thetaAmplitude * sn, -e.psiAmplitude * sn);
+            e.thetaCentre + e.thetaAmplitude * c, e.psiCentre + e.psiAmplitude * c);
+        point.tangent = span *
+            Pose(-e.semiAxisX * sn, e.semiAxisZ * c, -e.thetaAmplitude * sn, -e.psiAmplitude * sn);
         break;
     }
     case PathShape::KneeArc: {
@@ -111,15 +112,16 @@ PathPoint PathSegment::at(double s) const noexcept
         const double psi = k.psiStart + s * dPsi;
         const double offset = k.anteriorStart + s * dOffset;
         const double theta = k.theta0 + phi;
-        const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(psi), sp = std::sin(psi);
+        const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(psi),
+                     sp = std::sin(psi);
         // Anterior direction in the x-z plane and its derivative along s (theta' = phi').
         const double ax = ct * cp, az = -st * cp;
         const double axDot = -st * cp * dPhi - ct * sp * dPsi;
         const double azDot = -ct * cp * dPhi + st * sp * dPsi;
         point.pose = Pose(k.kneeX + k.shankLength * std::sin(phi) + offset * ax,
-                          k.kneeZ - k.shankLength * std::cos(phi) + offset * az, theta, psi);
+            k.kneeZ - k.shankLength * std::cos(phi) + offset * az, theta, psi);
         point.tangent = Pose(k.shankLength * std::cos(phi) * dPhi + dOffset * ax + offset * axDot,
-                             k.shankLength * std::sin(phi) * dPhi + dOffset * az + offset * azDot, dPhi, dPsi);
+            k.shankLength * std::sin(phi) * dPhi + dOffset * az + offset * azDot, dPhi, dPsi);
         break;
     }
     case PathShape::Sinusoid:
@@ -176,11 +178,13 @@ double moveDuration(const PathSegment& path, const SpeedLimits& limits, double m
         throw std::invalid_argument("speed limits must be positive");
     }
     const PathRates rates = peakPathRates(path);
-    const double duration = kMinimumJerkPeakRate * std::max(rates.linear / limits.linear, rates.angular / limits.angular);
+    const double duration = kMinimumJerkPeakRate *
+        std::max(rates.linear / limits.linear, rates.angular / limits.angular);
     return std::max(duration, minimumDuration);
 }
 
-ActuatorReference actuatorReference(const model::Geometry& geometry, const Pose& pose, const Pose& poseRate) noexcept
+ActuatorReference actuatorReference(
+    const model::Geometry& geometry, const Pose& pose, const Pose& poseRate) noexcept
 {
     ActuatorReference reference;
     reference.q = model::actuatorLengths(geometry, pose);
@@ -188,12 +192,14 @@ ActuatorReference actuatorReference(const model::Geometry& geometry, const Pose&
     return reference;
 }
 
-void Trajectory::append(const PathSegment& path, TimeLawKind law, double duration, int stage, int repetition, bool holding)
+void Trajectory::append(const PathSegment& path, TimeLawKind law, double duration, int stage,
+    int repetition, bool holding)
 {
     if (!segments_.empty()) {
         const Pose gap = path.startPose() - endPose();
         if (gap.cwiseAbs().maxCoeff() > kContinuityTolerance) {
-            throw std::invalid_argument("trajectory: a segment must start where the previous one ends");
+            throw std::invalid_argument(
+                "trajectory: a segment must start where the previous one ends");
         }
     }
     if (!path.startPose().allFinite() || !path.endPose().allFinite()) {
@@ -210,9 +216,11 @@ void Trajectory::appendTrajectory(const Trajectory& other)
     }
 }
 
-void Trajectory::appendMove(const PathSegment& path, const SpeedLimits& limits, int stage, int repetition)
+void Trajectory::appendMove(
+    const PathSegment& path, const SpeedLimits& limits, int stage, int repetition)
 {
-    append(path, TimeLawKind::MinimumJerk, moveDuration(path, limits, kMinimumMoveDuration), stage, repetition, false);
+    append(path, TimeLawKind::MinimumJerk, moveDuration(path, limits, kMinimumMoveDuration), stage,
+        repetition, false);
 }
 
 void Trajectory::appendTimed(const PathSegment& path, double duration, int stage, int repetition)
@@ -226,7 +234,8 @@ void Trajectory::appendTimed(const PathSegment& path, double duration, int stage
 void Trajectory::appendHold(double duration, int stage, int repetition)
 {
     if (segments_.empty()) {
-        throw std::invalid_argument("trajectory: a hold needs a pose to hold (append a move first)");
+        throw std::invalid_argument(
+            "trajectory: a hold needs a pose to hold (append a move first)");
     }
     if (!(duration >= 0.0) || !std::isfinite(duration)) {
         throw std::invalid_argument("trajectory: a hold needs a non-negative duration");
@@ -275,7 +284,7 @@ TrajectorySample Trajectory::sample(double t) const noexcept
     }
     // The last segment starting at or before t.
     const auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
-                                     [](double time, const Segment& s) { return time < s.startTime; });
+        [](double time, const Segment& s) { return time < s.startTime; });
     const Segment& segment = *(it - 1);
     const double u = segment.duration > 0.0 ? (t - segment.startTime) / segment.duration : 1.0;
     double s = u;
@@ -295,7 +304,8 @@ TrajectorySample Trajectory::sample(double t) const noexcept
     }
     const PathPoint point = segment.path.at(s);
     out.pose = point.pose;
-    out.poseRate = segment.duration > 0.0 ? Pose(point.tangent * (rate / segment.duration)) : Pose(Pose::Zero());
+    out.poseRate = segment.duration > 0.0 ? Pose(point.tangent * (rate / segment.duration))
+                                          : Pose(Pose::Zero());
     out.stage = segment.stage;
     out.repetition = segment.repetition;
     out.segment = static_cast<int>(it - 1 - segments_.begin());

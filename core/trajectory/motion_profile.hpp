@@ -1,12 +1,13 @@
 #pragma once
 
 // Smooth, velocity-limited motion profiles for the exercise protocols (clinical.md, "Exercise
-// protocols"; robot-model.md, "Clinical tests" and the knee arc). A Trajectory is a chain of segments,
-// each a geometric path X(s), s in [0, 1], run with a time law s(t): minimum jerk for moves (rest to
-// rest, zero acceleration at both ends, so the reference never jumps in position, speed or
-// acceleration), constant for holds, linear for time-driven motions (the paper's sinusoids, section
-// 4.1). A move's duration is the shortest one whose peak speeds respect the segment's SpeedLimits.
-// The reference is sampled on demand: sample(t) is what the worker calls every tick.
+// protocols"; robot-model.md, "Clinical tests" and the knee arc). A Trajectory is a chain of
+// segments, each a geometric path X(s), s in [0, 1], run with a time law s(t): minimum jerk for
+// moves (rest to rest, zero acceleration at both ends, so the reference never jumps in position,
+// speed or acceleration), constant for holds, linear for time-driven motions (the paper's
+// sinusoids, section 4.1). A move's duration is the shortest one whose peak speeds respect the
+// segment's SpeedLimits. The reference is sampled on demand: sample(t) is what the worker calls
+// every tick.
 
 #include "core/model/coordinates.hpp"
 #include "core/model/robot_description.hpp"
@@ -27,7 +28,8 @@ struct SpeedLimits {
     double angular = 2.0 * kDegree; // rad/s (clinical default 2 deg/s)
 };
 
-// Minimum-jerk time law s(u) = 10u^3 - 15u^4 + 6u^5, u in [0, 1]; rate = ds/du, acceleration = d2s/du2.
+// Minimum-jerk time law s(u) = 10u^3 - 15u^4 + 6u^5, u in [0, 1]; rate = ds/du, acceleration =
+// d2s/du2.
 struct TimeLaw {
     double s = 0.0;
     double rate = 0.0;
@@ -35,7 +37,8 @@ struct TimeLaw {
 };
 // u is clamped to [0, 1].
 TimeLaw minimumJerk(double u) noexcept;
-// The largest ds/du of minimumJerk (at u = 1/2): a move of duration T has peak speed 1.875 |dX/ds| / T.
+// The largest ds/du of minimumJerk (at u = 1/2): a move of duration T has peak speed 1.875 |dX/ds|
+// / T.
 inline constexpr double kMinimumJerkPeakRate = 1.875;
 
 // A point of a path: X(s) and dX/ds.
@@ -50,29 +53,29 @@ struct PathPoint {
 // (angleStart = pi, angleEnd = 2 pi is the lower half, left to right: the foot's path in a knee
 // flexion-extension combined with hip flexion, the paper's Table 1.)
 struct EllipseArc {
-    double centreX = 0.0, centreZ = 0.0;     // m
-    double semiAxisX = 0.0, semiAxisZ = 0.0; // m
-    double angleStart = 0.0, angleEnd = 0.0; // rad
+    double centreX = 0.0, centreZ = 0.0;            // m
+    double semiAxisX = 0.0, semiAxisZ = 0.0;        // m
+    double angleStart = 0.0, angleEnd = 0.0;        // rad
     double thetaCentre = 0.0, thetaAmplitude = 0.0; // rad
     double psiCentre = 0.0, psiAmplitude = 0.0;     // rad
 };
 
 // The knee arc of robot-model.md: P = K + L (sin phi, 0, -cos phi) + d a_xz, theta = theta0 + phi,
-// with phi, psi and the anterior offset d linear along the path. a = R x_M is the anterior direction
-// of the tibia; P stays in the plane y = 0, so the offset uses its x-z part (cos theta cos psi,
-// -sin theta cos psi).
+// with phi, psi and the anterior offset d linear along the path. a = R x_M is the anterior
+// direction of the tibia; P stays in the plane y = 0, so the offset uses its x-z part (cos theta
+// cos psi, -sin theta cos psi).
 struct KneeArc {
-    double kneeX = 0.0, kneeZ = 0.0; // K (m)
-    double shankLength = 0.55;       // L (m)
-    double theta0 = 0.0;             // theta at phi = 0 (rad)
+    double kneeX = 0.0, kneeZ = 0.0;               // K (m)
+    double shankLength = 0.55;                     // L (m)
+    double theta0 = 0.0;                           // theta at phi = 0 (rad)
     double phiStart = 0.0, phiEnd = 0.0;           // knee flexion along the arc (rad)
     double psiStart = 0.0, psiEnd = 0.0;           // rad
     double anteriorStart = 0.0, anteriorEnd = 0.0; // d (m)
 };
 
-// X(t) = centre + w(t) amplitude .* sin(angularFrequency t + phase) over the segment's duration, with
-// w a minimum-jerk envelope rising over envelopeRamp at the start and falling over it at the end, so
-// that the motion starts and ends at rest at the centre.
+// X(t) = centre + w(t) amplitude .* sin(angularFrequency t + phase) over the segment's duration,
+// with w a minimum-jerk envelope rising over envelopeRamp at the start and falling over it at the
+// end, so that the motion starts and ends at rest at the centre.
 struct Sinusoid {
     Pose centre = Pose::Zero();
     Pose amplitude = Pose::Zero();        // m, m, rad, rad
@@ -133,7 +136,7 @@ struct Segment {
     double duration = 0.0;  // s
     int stage = 0;
     int repetition = 0;
-    bool holding = false;   // a hold (flagged kFlagHold in the Sample)
+    bool holding = false; // a hold (flagged kFlagHold in the Sample)
 };
 
 // The reference at one instant.
@@ -154,7 +157,8 @@ struct ActuatorReference {
 };
 
 // Thread: real-time (no alloc, no lock, no throw).
-ActuatorReference actuatorReference(const model::Geometry& geometry, const Pose& pose, const Pose& poseRate) noexcept;
+ActuatorReference actuatorReference(
+    const model::Geometry& geometry, const Pose& pose, const Pose& poseRate) noexcept;
 
 class Trajectory {
 public:
@@ -188,7 +192,8 @@ public:
     TrajectorySample sample(double t) const noexcept;
 
 private:
-    void append(const PathSegment& path, TimeLawKind law, double duration, int stage, int repetition, bool holding);
+    void append(const PathSegment& path, TimeLawKind law, double duration, int stage,
+        int repetition, bool holding);
 
     std::vector<Segment> segments_;
 };

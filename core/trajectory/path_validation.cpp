@@ -27,15 +27,17 @@ std::string format(const char* pattern, double v)
 
 std::string where(const ValidationResult& r)
 {
-    return " at t = " + format("%.3f", r.time) + " s (stage " + std::to_string(r.stage) + ", repetition " +
-           std::to_string(r.repetition) + "; x " + format("%.4f", r.pose(0)) + " m, z " + format("%.4f", r.pose(1)) +
-           " m, theta " + format("%.2f", r.pose(2) / kDegree) + " deg, psi " + format("%.2f", r.pose(3) / kDegree) + " deg)";
+    return " at t = " + format("%.3f", r.time) + " s (stage " + std::to_string(r.stage) +
+        ", repetition " + std::to_string(r.repetition) + "; x " + format("%.4f", r.pose(0)) +
+        " m, z " + format("%.4f", r.pose(1)) + " m, theta " + format("%.2f", r.pose(2) / kDegree) +
+        " deg, psi " + format("%.2f", r.pose(3) / kDegree) + " deg)";
 }
 
 // value op limit with unit, angles shown in degrees.
 std::string comparison(double value, const char* op, double limit, const char* unit, double scale)
 {
-    return format("%.6g", value / scale) + " " + unit + " " + op + " " + format("%.6g", limit / scale) + " " + unit;
+    return format("%.6g", value / scale) + " " + unit + " " + op + " " +
+        format("%.6g", limit / scale) + " " + unit;
 }
 
 constexpr int kPlatformOffset = 4 * static_cast<int>(model::Body::Platform);
@@ -79,8 +81,8 @@ struct Checker {
                 r.index = i;
                 r.value = v;
                 r.limit = above ? stroke.max : stroke.min;
-                r.reason = std::string(kActuatorNames[static_cast<std::size_t>(i)]) + " stroke: " +
-                           comparison(v, above ? ">" : "<", r.limit, "m", 1.0);
+                r.reason = std::string(kActuatorNames[static_cast<std::size_t>(i)]) +
+                    " stroke: " + comparison(v, above ? ">" : "<", r.limit, "m", 1.0);
                 return true;
             }
         }
@@ -91,7 +93,7 @@ struct Checker {
                 r.value = limitCheck.coneAngles[static_cast<std::size_t>(i)];
                 r.limit = limits.sphericalConeMax;
                 r.reason = "spherical-joint cone of limb " + std::to_string(i + 1) + ": " +
-                           comparison(r.value, ">", r.limit, "deg", kDegree);
+                    comparison(r.value, ">", r.limit, "deg", kDegree);
                 return true;
             }
         }
@@ -99,7 +101,8 @@ struct Checker {
             r.check = ValidationCheck::CentralUJoint;
             r.value = limitCheck.centralUJointAngle;
             r.limit = limits.centralUJointMax;
-            r.reason = "central U joint |theta + q41|: " + comparison(std::abs(r.value), ">", r.limit, "deg", kDegree);
+            r.reason = "central U joint |theta + q41|: " +
+                comparison(std::abs(r.value), ">", r.limit, "deg", kDegree);
             return true;
         }
         const Eigen::Matrix4d jacobian = model::actuatorJacobian(d.geometry, s.pose);
@@ -108,11 +111,13 @@ struct Checker {
             r.check = ValidationCheck::Determinant;
             r.value = std::abs(singularity.determinant);
             r.limit = limits.determinantMin;
-            r.reason = "Type II singularity margin |det J|: " + comparison(r.value, "<", r.limit, "", 1.0);
+            r.reason =
+                "Type II singularity margin |det J|: " + comparison(r.value, "<", r.limit, "", 1.0);
             return true;
         }
         if (!(singularity.otsAngleSmallest >= limits.otsAngleMin)) {
-            const auto smallest = std::min_element(singularity.otsAngles.begin(), singularity.otsAngles.end());
+            const auto smallest =
+                std::min_element(singularity.otsAngles.begin(), singularity.otsAngles.end());
             const int pair = static_cast<int>(smallest - singularity.otsAngles.begin());
             const auto& actuators = model::kOtsPairs[static_cast<std::size_t>(pair)];
             r.check = ValidationCheck::OtsAngle;
@@ -120,9 +125,9 @@ struct Checker {
             r.value = singularity.otsAngleSmallest;
             r.limit = limits.otsAngleMin;
             r.reason = "Type II singularity margin, OTS angle of " +
-                       std::string(kActuatorNames[static_cast<std::size_t>(actuators[0])]) + " and " +
-                       kActuatorNames[static_cast<std::size_t>(actuators[1])] + ": " +
-                       comparison(r.value, "<", r.limit, "deg", kDegree);
+                std::string(kActuatorNames[static_cast<std::size_t>(actuators[0])]) + " and " +
+                kActuatorNames[static_cast<std::size_t>(actuators[1])] + ": " +
+                comparison(r.value, "<", r.limit, "deg", kDegree);
             return true;
         }
         const ActuatorVector qDot = jacobian * s.poseRate;
@@ -133,8 +138,8 @@ struct Checker {
                 r.index = i;
                 r.value = std::abs(qDot(i));
                 r.limit = limit;
-                r.reason = std::string(kActuatorNames[static_cast<std::size_t>(i)]) + " speed: " +
-                           comparison(r.value * 1e3, ">", limit * 1e3, "mm/s", 1.0);
+                r.reason = std::string(kActuatorNames[static_cast<std::size_t>(i)]) +
+                    " speed: " + comparison(r.value * 1e3, ">", limit * 1e3, "mm/s", 1.0);
                 return true;
             }
         }
@@ -150,10 +155,11 @@ struct Checker {
                 r.index = i;
                 r.value = std::abs(force(i));
                 r.limit = limit;
-                r.reason = std::string(kActuatorNames[static_cast<std::size_t>(i)]) + " expected force (gravity" +
-                           (options.includeFriction ? " and friction" : "") + " with " + format("%.4g", options.legMass) +
-                           " kg of leg): " + comparison(r.value, ">", limit, "N", 1.0) + " (" +
-                           format("%.0f", 100.0 * options.forceShare) + " % of the drive's saturation)";
+                r.reason = std::string(kActuatorNames[static_cast<std::size_t>(i)]) +
+                    " expected force (gravity" + (options.includeFriction ? " and friction" : "") +
+                    " with " + format("%.4g", options.legMass) +
+                    " kg of leg): " + comparison(r.value, ">", limit, "N", 1.0) + " (" +
+                    format("%.0f", 100.0 * options.forceShare) + " % of the drive's saturation)";
                 return true;
             }
         }
@@ -166,21 +172,31 @@ struct Checker {
 const char* validationCheckName(ValidationCheck check) noexcept
 {
     switch (check) {
-    case ValidationCheck::None: return "none";
-    case ValidationCheck::NonFinite: return "non-finite";
-    case ValidationCheck::Stroke: return "stroke";
-    case ValidationCheck::SphericalCone: return "spherical-cone";
-    case ValidationCheck::CentralUJoint: return "central-u-joint";
-    case ValidationCheck::Determinant: return "singularity-determinant";
-    case ValidationCheck::OtsAngle: return "singularity-ots-angle";
-    case ValidationCheck::ActuatorSpeed: return "actuator-speed";
-    case ValidationCheck::ActuatorForce: return "actuator-force";
+    case ValidationCheck::None:
+        return "none";
+    case ValidationCheck::NonFinite:
+        return "non-finite";
+    case ValidationCheck::Stroke:
+        return "stroke";
+    case ValidationCheck::SphericalCone:
+        return "spherical-cone";
+    case ValidationCheck::CentralUJoint:
+        return "central-u-joint";
+    case ValidationCheck::Determinant:
+        return "singularity-determinant";
+    case ValidationCheck::OtsAngle:
+        return "singularity-ots-angle";
+    case ValidationCheck::ActuatorSpeed:
+        return "actuator-speed";
+    case ValidationCheck::ActuatorForce:
+        return "actuator-force";
     }
     return "unknown";
 }
 
-ValidationResult validatePath(const model::RobotDescription& description, const Trajectory& trajectory,
-                              const ValidationOptions& options, const std::vector<PayloadChange>& payloads)
+ValidationResult validatePath(const model::RobotDescription& description,
+    const Trajectory& trajectory, const ValidationOptions& options,
+    const std::vector<PayloadChange>& payloads)
 {
     if (!(options.samplePeriod > 0.0) || !std::isfinite(options.samplePeriod)) {
         throw std::invalid_argument("validation: the sample period must be positive");
@@ -188,8 +204,10 @@ ValidationResult validatePath(const model::RobotDescription& description, const 
     if (!(options.forceShare > 0.0 && options.forceShare <= 1.0)) {
         throw std::invalid_argument("validation: the force share must lie in (0, 1]");
     }
-    if (!(options.legMass >= 0.0) || !std::isfinite(options.legMass) || !options.legCentreOfMass.allFinite()) {
-        throw std::invalid_argument("validation: the leg mass must be non-negative and its centre of mass finite");
+    if (!(options.legMass >= 0.0) || !std::isfinite(options.legMass) ||
+        !options.legCentreOfMass.allFinite()) {
+        throw std::invalid_argument(
+            "validation: the leg mass must be non-negative and its centre of mass finite");
     }
     ValidationResult result;
     if (trajectory.empty()) {
@@ -229,8 +247,8 @@ ValidationResult validatePath(const model::RobotDescription& description, const 
     return result;
 }
 
-ValidationResult validateScenario(const model::RobotDescription& description, const Scenario& scenario,
-                                  const ValidationOptions& options)
+ValidationResult validateScenario(const model::RobotDescription& description,
+    const Scenario& scenario, const ValidationOptions& options)
 {
     return validatePath(description, scenario.trajectory, options, scenario.payloads);
 }

@@ -32,7 +32,8 @@ std::string number(double value)
 // the member it is about.
 class Reader {
 public:
-    Reader(const json::Value& object, std::string path) : object_(object), path_(std::move(path)) {}
+    Reader(const json::Value& object, std::string path)
+        : object_(object), path_(std::move(path)) { }
 
     const std::string& path() const noexcept { return path_; }
     std::string pathOf(std::string_view key) const { return path_ + "." + std::string(key); }
@@ -68,15 +69,21 @@ public:
         return *v;
     }
 
-    double numberOr(std::string_view key, double fallback) const { return optionalNumber(key).value_or(fallback); }
+    double numberOr(std::string_view key, double fallback) const
+    {
+        return optionalNumber(key).value_or(fallback);
+    }
 
-    // A number in [low, high] (inclusive, with a relative tolerance for values written in decimals).
-    double inRange(std::string_view key, double value, double low, double high, double unit, const char* unitName) const
+    // A number in [low, high] (inclusive, with a relative tolerance for values written in
+    // decimals).
+    double inRange(std::string_view key, double value, double low, double high, double unit,
+        const char* unitName) const
     {
         const double slack = 1e-9 * std::max(std::abs(low), std::abs(high));
         if (!(value >= low - slack && value <= high + slack)) {
-            fail(key, "must lie in [" + number(low / unit) + ", " + number(high / unit) + "] " + unitName + ", not " +
-                          number(value / unit));
+            fail(key,
+                "must lie in [" + number(low / unit) + ", " + number(high / unit) + "] " +
+                    unitName + ", not " + number(value / unit));
         }
         return value;
     }
@@ -99,12 +106,15 @@ public:
 
     int count(std::string_view key, int fallback, int minimum, bool required) const
     {
-        const std::optional<double> v = required ? std::optional<double>(requiredNumber(key)) : optionalNumber(key);
+        const std::optional<double> v =
+            required ? std::optional<double>(requiredNumber(key)) : optionalNumber(key);
         if (!v) {
             return fallback;
         }
         if (*v != std::floor(*v) || *v < minimum || *v > 10000.0) {
-            fail(key, "must be a whole number in [" + std::to_string(minimum) + ", 10000], not " + number(*v));
+            fail(key,
+                "must be a whole number in [" + std::to_string(minimum) + ", 10000], not " +
+                    number(*v));
         }
         return static_cast<int>(*v);
     }
@@ -152,8 +162,8 @@ private:
 Pose readPose(const Reader& parameters)
 {
     const Reader centre = parameters.requiredObject("centre_pose");
-    return Pose(centre.requiredNumber("x_m"), centre.requiredNumber("z_m"), centre.requiredNumber("theta_rad"),
-                centre.requiredNumber("psi_rad"));
+    return Pose(centre.requiredNumber("x_m"), centre.requiredNumber("z_m"),
+        centre.requiredNumber("theta_rad"), centre.requiredNumber("psi_rad"));
 }
 
 ProtocolCommon readCommon(const Reader& p, ExerciseMode mode, int defaultWarmUp)
@@ -163,27 +173,30 @@ ProtocolCommon readCommon(const Reader& p, ExerciseMode mode, int defaultWarmUp)
     c.speed.linear = p.positive("linear_speed_m_s", p.requiredNumber("linear_speed_m_s"));
     c.speed.angular = p.positive("angular_speed_rad_s", p.requiredNumber("angular_speed_rad_s"));
     const double maxLinear = p.inRange("max_linear_speed_without_confirmation_m_s",
-                                       p.numberOr("max_linear_speed_without_confirmation_m_s", kClinicalLinearSpeed), 0.0,
-                                       kClinicalLinearSpeed, 1e-3, "mm/s");
+        p.numberOr("max_linear_speed_without_confirmation_m_s", kClinicalLinearSpeed), 0.0,
+        kClinicalLinearSpeed, 1e-3, "mm/s");
     const double maxAngular = p.inRange("max_angular_speed_without_confirmation_rad_s",
-                                        p.numberOr("max_angular_speed_without_confirmation_rad_s", kClinicalAngularSpeed),
-                                        0.0, kClinicalAngularSpeed, kDegree, "deg/s");
+        p.numberOr("max_angular_speed_without_confirmation_rad_s", kClinicalAngularSpeed), 0.0,
+        kClinicalAngularSpeed, kDegree, "deg/s");
     c.highSpeedConfirmed = p.booleanOr("high_speed_confirmed", false);
     if (!c.highSpeedConfirmed) {
         if (c.speed.linear > maxLinear * (1.0 + 1e-12)) {
-            p.fail("linear_speed_m_s", number(c.speed.linear * 1e3) + " mm/s is above " + number(maxLinear * 1e3) +
-                                           " mm/s and needs high_speed_confirmed");
+            p.fail("linear_speed_m_s",
+                number(c.speed.linear * 1e3) + " mm/s is above " + number(maxLinear * 1e3) +
+                    " mm/s and needs high_speed_confirmed");
         }
         if (c.speed.angular > maxAngular * (1.0 + 1e-12)) {
-            p.fail("angular_speed_rad_s", number(c.speed.angular / kDegree) + " deg/s is above " +
-                                              number(maxAngular / kDegree) + " deg/s and needs high_speed_confirmed");
+            p.fail("angular_speed_rad_s",
+                number(c.speed.angular / kDegree) + " deg/s is above " +
+                    number(maxAngular / kDegree) + " deg/s and needs high_speed_confirmed");
         }
     }
     c.repetitions = p.count("repetitions", c.repetitions, 1, true);
     c.warmUpRepetitions = p.count("warm_up_repetitions", defaultWarmUp, 0, false);
     c.warmUpAmplitude = p.numberOr("warm_up_amplitude", c.warmUpAmplitude);
     if (!(c.warmUpAmplitude > 0.0 && c.warmUpAmplitude <= 1.0)) {
-        p.fail("warm_up_amplitude", "must be a fraction in (0, 1], not " + number(c.warmUpAmplitude));
+        p.fail(
+            "warm_up_amplitude", "must be a fraction in (0, 1], not " + number(c.warmUpAmplitude));
     }
     return c;
 }
@@ -195,15 +208,18 @@ double holdAtEnds(const Reader& p, const char* key, double fallback)
 
 FlexionExtensionParameters readFlexionExtension(const Reader& p, ExerciseMode mode, bool rotations)
 {
-    FlexionExtensionParameters f = rotations ? flexionExtensionWithRotationsDefaults() : FlexionExtensionParameters{};
+    FlexionExtensionParameters f =
+        rotations ? flexionExtensionWithRotationsDefaults() : FlexionExtensionParameters{};
     f.common = readCommon(p, mode, f.common.warmUpRepetitions);
     f.common.holdAtEnds = holdAtEnds(p, "hold_at_ends_s", f.common.holdAtEnds);
     const Pose start = readPose(p);
     const Reader amplitude = p.requiredObject("amplitude");
     f.semiAxisX = amplitude.positive("x_m", amplitude.requiredNumber("x_m"));
     f.semiAxisZ = amplitude.positive("z_m", amplitude.requiredNumber("z_m"));
-    f.thetaFollowing = rotations ? amplitude.requiredNumber("theta_rad") : amplitude.numberOr("theta_rad", 0.0);
-    f.psiFollowing = rotations ? amplitude.requiredNumber("psi_rad") : amplitude.numberOr("psi_rad", 0.0);
+    f.thetaFollowing =
+        rotations ? amplitude.requiredNumber("theta_rad") : amplitude.numberOr("theta_rad", 0.0);
+    f.psiFollowing =
+        rotations ? amplitude.requiredNumber("psi_rad") : amplitude.numberOr("psi_rad", 0.0);
     // The start (bottom of the ellipse) is the rest pose; theta and psi follow x, which is at the
     // centre there.
     f.centreX = start(0);
@@ -252,11 +268,12 @@ AnkleRotationParameters readAnkleRotation(const Reader& p, ExerciseMode mode)
 KneeArcParameters arcThrough(const Reader& p, const Pose& start, double phi, double defaultLength)
 {
     if (start(3) != 0.0) {
-        throw ProtocolPlanError(p.pathOf("centre_pose") + ".psi_rad", "the clinical tests start at psi = 0, not " +
-                                                                         number(start(3)) + " rad");
+        throw ProtocolPlanError(p.pathOf("centre_pose") + ".psi_rad",
+            "the clinical tests start at psi = 0, not " + number(start(3)) + " rad");
     }
     KneeArcParameters arc;
-    arc.shankLength = p.inRange("knee_arc_length_m", p.numberOr("knee_arc_length_m", defaultLength), 0.40, 0.70, 1.0, "m");
+    arc.shankLength = p.inRange(
+        "knee_arc_length_m", p.numberOr("knee_arc_length_m", defaultLength), 0.40, 0.70, 1.0, "m");
     arc.kneeX = start(0) - arc.shankLength * std::sin(phi);
     arc.kneeZ = start(1) + arc.shankLength * std::cos(phi);
     arc.theta0 = start(2) - phi;
@@ -267,8 +284,8 @@ LachmanParameters readLachman(const Reader& p, ExerciseMode mode)
 {
     LachmanParameters l;
     l.common = readCommon(p, mode, 0);
-    l.flexion = p.inRange("knee_flexion_rad", p.requiredNumber("knee_flexion_rad"), 20.0 * kDegree, 30.0 * kDegree,
-                          kDegree, "deg");
+    l.flexion = p.inRange("knee_flexion_rad", p.requiredNumber("knee_flexion_rad"), 20.0 * kDegree,
+        30.0 * kDegree, kDegree, "deg");
     double low = 0.003;
     double high = 0.010;
     if (const json::Value* range = p.find("translation_range_m")) {
@@ -280,12 +297,15 @@ LachmanParameters readLachman(const Reader& p, ExerciseMode mode)
         low = range->asArray()[0].asNumber();
         high = range->asArray()[1].asNumber();
         if (!(low >= 0.003 - 1e-12 && high <= 0.010 + 1e-12 && low < high)) {
-            p.fail(key, "must lie within [3, 10] mm with low < high, not [" + number(low * 1e3) + ", " +
-                            number(high * 1e3) + "] mm");
+            p.fail(key,
+                "must lie within [3, 10] mm with low < high, not [" + number(low * 1e3) + ", " +
+                    number(high * 1e3) + "] mm");
         }
     }
-    l.translation = p.inRange("translation_m", p.requiredNumber("translation_m"), low, high, 1e-3, "mm");
-    l.translationSpeed = p.inRange("linear_speed_m_s", l.common.speed.linear, 0.002, 0.005, 1e-3, "mm/s");
+    l.translation =
+        p.inRange("translation_m", p.requiredNumber("translation_m"), low, high, 1e-3, "mm");
+    l.translationSpeed =
+        p.inRange("linear_speed_m_s", l.common.speed.linear, 0.002, 0.005, 1e-3, "mm/s");
     l.holdAtTranslation = holdAtEnds(p, "hold_s", l.holdAtTranslation);
     l.common.holdAtEnds = l.holdAtTranslation;
     l.arc = arcThrough(p, readPose(p), l.flexion, l.arc.shankLength);
@@ -297,13 +317,14 @@ PivotShiftParameters readPivotShift(const Reader& p, ExerciseMode mode)
     PivotShiftParameters s;
     s.common = readCommon(p, mode, 0);
     s.common.holdAtEnds = holdAtEnds(p, "hold_s", s.common.holdAtEnds);
-    s.internalRotation = -p.inRange("internal_rotation_psi_rad", p.requiredNumber("internal_rotation_psi_rad"),
-                                    -20.0 * kDegree, 0.0, kDegree, "deg");
-    s.anteriorOffset = p.inRange("anterior_offset_m", p.requiredNumber("anterior_offset_m"), 0.003, 0.005, 1e-3, "mm");
-    s.flexionStart = p.inRange("knee_flexion_start_rad", p.requiredNumber("knee_flexion_start_rad"), 0.0, 40.0 * kDegree,
-                               kDegree, "deg");
-    s.flexionEnd = p.inRange("knee_flexion_end_rad", p.requiredNumber("knee_flexion_end_rad"), 0.0, 40.0 * kDegree,
-                             kDegree, "deg");
+    s.internalRotation = -p.inRange("internal_rotation_psi_rad",
+        p.requiredNumber("internal_rotation_psi_rad"), -20.0 * kDegree, 0.0, kDegree, "deg");
+    s.anteriorOffset = p.inRange(
+        "anterior_offset_m", p.requiredNumber("anterior_offset_m"), 0.003, 0.005, 1e-3, "mm");
+    s.flexionStart = p.inRange("knee_flexion_start_rad", p.requiredNumber("knee_flexion_start_rad"),
+        0.0, 40.0 * kDegree, kDegree, "deg");
+    s.flexionEnd = p.inRange("knee_flexion_end_rad", p.requiredNumber("knee_flexion_end_rad"), 0.0,
+        40.0 * kDegree, kDegree, "deg");
     if (!(s.flexionEnd > s.flexionStart)) {
         p.fail("knee_flexion_end_rad", "must be larger than knee_flexion_start_rad");
     }
@@ -314,7 +335,8 @@ PivotShiftParameters readPivotShift(const Reader& p, ExerciseMode mode)
     return s;
 }
 
-EstimatorPlan readEstimator(const Reader& p, std::string_view requested, bool byOperator, ExerciseMode mode)
+EstimatorPlan readEstimator(
+    const Reader& p, std::string_view requested, bool byOperator, ExerciseMode mode)
 {
     EstimatorPlan e;
     e.requested = std::string(requested);
@@ -324,18 +346,20 @@ EstimatorPlan readEstimator(const Reader& p, std::string_view requested, bool by
             e.reason = "passive exercise: window least squares";
         } else {
             e.kind = PlannedEstimator::RecursiveLeastSquares;
-            e.reason = "active exercise: recursive least squares, which follows the patient's changing effort";
+            e.reason = "active exercise: recursive least squares, which follows the patient's "
+                       "changing effort";
         }
     } else if (requested == "wls") {
         e.kind = PlannedEstimator::WindowLeastSquares;
         e.reason = std::string(byOperator ? "the operator" : "the protocol") +
-                   " chose window least squares";
+            " chose window least squares";
     } else if (requested == "rls") {
         e.kind = PlannedEstimator::RecursiveLeastSquares;
         e.reason = std::string(byOperator ? "the operator" : "the protocol") +
-                   " chose recursive least squares";
+            " chose recursive least squares";
     } else {
-        throw ProtocolPlanError("estimator", "must be auto, wls or rls, not '" + std::string(requested) + "'");
+        throw ProtocolPlanError(
+            "estimator", "must be auto, wls or rls, not '" + std::string(requested) + "'");
     }
     const std::optional<Reader> settings = p.optionalObject("estimator_parameters");
     if (!settings) {
@@ -344,12 +368,14 @@ EstimatorPlan readEstimator(const Reader& p, std::string_view requested, bool by
     if (const std::optional<Reader> w = settings->optionalObject("wls")) {
         e.wls.windowSize = w->count("S", e.wls.windowSize, 8, false);
         e.wls.errorThreshold = w->nonNegative("et", w->numberOr("et", e.wls.errorThreshold));
-        e.wls.convergenceThreshold = w->nonNegative("ct", w->numberOr("ct", e.wls.convergenceThreshold));
+        e.wls.convergenceThreshold =
+            w->nonNegative("ct", w->numberOr("ct", e.wls.convergenceThreshold));
         e.wls.conditionThreshold = w->numberOr("nt", e.wls.conditionThreshold);
         if (!(e.wls.conditionThreshold >= 1.0)) {
             w->fail("nt", "must be at least 1, not " + number(e.wls.conditionThreshold));
         }
-        e.wls.velocityThreshold = w->nonNegative("qpt", w->numberOr("qpt", e.wls.velocityThreshold));
+        e.wls.velocityThreshold =
+            w->nonNegative("qpt", w->numberOr("qpt", e.wls.velocityThreshold));
     }
     if (const std::optional<Reader> r = settings->optionalObject("rls")) {
         e.rls.forgettingFactor = r->numberOr("lambda", e.rls.forgettingFactor);
@@ -397,9 +423,10 @@ ProtocolType protocolTypeFromExercise(std::string_view exercise)
     if (exercise == "pivot-shift") {
         return ProtocolType::PivotShift;
     }
-    throw ProtocolPlanError("exercise", "unknown exercise '" + std::string(exercise) +
-                                            "' (flexion-extension, flexion-extension-rotations, tibial-rotation, "
-                                            "ankle-rotation, lachman, pivot-shift)");
+    throw ProtocolPlanError("exercise",
+        "unknown exercise '" + std::string(exercise) +
+            "' (flexion-extension, flexion-extension-rotations, tibial-rotation, "
+            "ankle-rotation, lachman, pivot-shift)");
 }
 
 const char* exerciseName(ProtocolType type) noexcept
@@ -421,8 +448,8 @@ const char* exerciseName(ProtocolType type) noexcept
     return "flexion-extension";
 }
 
-ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode, std::string_view estimator,
-                          std::string_view parametersJson, std::string_view estimatorOverride)
+ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode,
+    std::string_view estimator, std::string_view parametersJson, std::string_view estimatorOverride)
 {
     ProtocolPlan plan;
     plan.type = protocolTypeFromExercise(exercise);
@@ -431,24 +458,27 @@ ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode, std:
     } else if (mode == "active") {
         plan.mode = ExerciseMode::Active;
     } else {
-        throw ProtocolPlanError("mode", "must be passive or active, not '" + std::string(mode) + "'");
+        throw ProtocolPlanError(
+            "mode", "must be passive or active, not '" + std::string(mode) + "'");
     }
     json::Value document;
     try {
         document = json::parse(parametersJson);
     } catch (const json::ParseError& e) {
-        throw ProtocolPlanError("parameters", "not valid JSON at line " + std::to_string(e.line()) + ", column " +
-                                                  std::to_string(e.column()) + ": " + e.problem());
+        throw ProtocolPlanError("parameters",
+            "not valid JSON at line " + std::to_string(e.line()) + ", column " +
+                std::to_string(e.column()) + ": " + e.problem());
     }
     if (!document.isObject()) {
-        throw ProtocolPlanError("parameters", "must be an object, not " + std::string(json::typeName(document.type())));
+        throw ProtocolPlanError(
+            "parameters", "must be an object, not " + std::string(json::typeName(document.type())));
     }
     const Reader p(document, "parameters");
     switch (plan.type) {
     case ProtocolType::FlexionExtension:
     case ProtocolType::FlexionExtensionWithRotations: {
-        const FlexionExtensionParameters f =
-            readFlexionExtension(p, plan.mode, plan.type == ProtocolType::FlexionExtensionWithRotations);
+        const FlexionExtensionParameters f = readFlexionExtension(
+            p, plan.mode, plan.type == ProtocolType::FlexionExtensionWithRotations);
         plan.trajectory = build(f, flexionExtension);
         plan.parameters = f;
         break;
@@ -479,13 +509,16 @@ ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode, std:
     }
     }
     const bool byOperator = !estimatorOverride.empty();
-    plan.estimator = readEstimator(p, byOperator ? estimatorOverride : estimator, byOperator, plan.mode);
+    plan.estimator =
+        readEstimator(p, byOperator ? estimatorOverride : estimator, byOperator, plan.mode);
     return plan;
 }
 
-ProtocolPlan planProtocol(const clinical::ProtocolVersion& version, std::string_view estimatorOverride)
+ProtocolPlan planProtocol(
+    const clinical::ProtocolVersion& version, std::string_view estimatorOverride)
 {
-    return planProtocol(version.exercise, version.mode, version.estimator, version.parameters, estimatorOverride);
+    return planProtocol(
+        version.exercise, version.mode, version.estimator, version.parameters, estimatorOverride);
 }
 
 } // namespace genu::trajectory

@@ -12,8 +12,9 @@
 //                                                          most the clinical 20 mm/s, 2 deg/s)
 //   high_speed_confirmed                                   the therapist confirmed faster speeds
 //   repetitions (required), warm_up_repetitions, warm_up_amplitude (fraction)
-//   centre_pose {x_m, z_m, theta_rad, psi_rad}             where the exercise starts and rests (required)
-//   estimator_parameters {wls {S, et, ct, nt, qpt}, rls {lambda, vt, v, sigma0}}   (paper defaults)
+//   centre_pose {x_m, z_m, theta_rad, psi_rad}             where the exercise starts and rests
+//   (required) estimator_parameters {wls {S, et, ct, nt, qpt}, rls {lambda, vt, v, sigma0}} (paper
+//   defaults)
 // per exercise:
 //   flexion-extension, flexion-extension-rotations: amplitude {x_m, z_m, theta_rad, psi_rad}: half
 //     the x travel, the rise of the ends above the start, theta and psi at the ends (rotations: the
@@ -57,11 +58,11 @@ const char* plannedEstimatorName(PlannedEstimator estimator) noexcept;
 
 // Algorithm 1's settings (window_least_squares.hpp); defaults are the paper's.
 struct WindowLeastSquaresSettings {
-    int windowSize = 400;                 // S (samples)
-    double errorThreshold = 0.001;        // et (m)
-    double convergenceThreshold = 0.001;  // ct
-    double conditionThreshold = 400.0;    // nt
-    double velocityThreshold = 0.001;     // qpt (m/s)
+    int windowSize = 400;                // S (samples)
+    double errorThreshold = 0.001;       // et (m)
+    double convergenceThreshold = 0.001; // ct
+    double conditionThreshold = 400.0;   // nt
+    double velocityThreshold = 0.001;    // qpt (m/s)
 };
 
 // Algorithm 2's settings (recursive_least_squares.hpp); defaults are the paper's.
@@ -80,8 +81,8 @@ struct EstimatorPlan {
     RecursiveLeastSquaresSettings rls;
 };
 
-using ProtocolParameters = std::variant<FlexionExtensionParameters, KneeRotationParameters, AnkleRotationParameters,
-                                        LachmanParameters, PivotShiftParameters>;
+using ProtocolParameters = std::variant<FlexionExtensionParameters, KneeRotationParameters,
+    AnkleRotationParameters, LachmanParameters, PivotShiftParameters>;
 
 struct ProtocolPlan {
     ProtocolType type = ProtocolType::FlexionExtension;
@@ -98,8 +99,10 @@ const char* exerciseName(ProtocolType type) noexcept;
 
 // estimatorOverride: empty to use the version's estimator, else auto, wls or rls (the operator's
 // choice, e.g. genu-cli session run --estimator). Throws ProtocolPlanError.
-ProtocolPlan planProtocol(const clinical::ProtocolVersion& version, std::string_view estimatorOverride = {});
-ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode, std::string_view estimator,
-                          std::string_view parametersJson, std::string_view estimatorOverride = {});
+ProtocolPlan planProtocol(
+    const clinical::ProtocolVersion& version, std::string_view estimatorOverride = {});
+ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode,
+    std::string_view estimator, std::string_view parametersJson,
+    std::string_view estimatorOverride = {});
 
 } // namespace genu::trajectory

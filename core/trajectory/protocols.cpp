@@ -24,12 +24,14 @@ void requireFinitePositive(const std::string& protocol, const char* name, double
     }
 }
 
-void requireRange(const std::string& protocol, const char* name, double value, double low, double high, double unit,
-                  const char* unitName)
+void requireRange(const std::string& protocol, const char* name, double value, double low,
+    double high, double unit, const char* unitName)
 {
     if (!(value >= low && value <= high)) {
-        reject(protocol, std::string(name) + " must lie in [" + std::to_string(low / unit) + ", " +
-                             std::to_string(high / unit) + "] " + unitName + ", not " + std::to_string(value / unit));
+        reject(protocol,
+            std::string(name) + " must lie in [" + std::to_string(low / unit) + ", " +
+                std::to_string(high / unit) + "] " + unitName + ", not " +
+                std::to_string(value / unit));
     }
 }
 
@@ -38,8 +40,10 @@ void checkCommon(const std::string& protocol, const ProtocolCommon& c)
     requireFinitePositive(protocol, "the linear speed", c.speed.linear);
     requireFinitePositive(protocol, "the angular speed", c.speed.angular);
     if (!c.highSpeedConfirmed &&
-        (c.speed.linear > kClinicalLinearSpeed * (1.0 + 1e-12) || c.speed.angular > kClinicalAngularSpeed * (1.0 + 1e-12))) {
-        reject(protocol, "speeds above 20 mm/s or 2 deg/s need an explicit confirmation (highSpeedConfirmed)");
+        (c.speed.linear > kClinicalLinearSpeed * (1.0 + 1e-12) ||
+            c.speed.angular > kClinicalAngularSpeed * (1.0 + 1e-12))) {
+        reject(protocol,
+            "speeds above 20 mm/s or 2 deg/s need an explicit confirmation (highSpeedConfirmed)");
     }
     if (c.repetitions < 1) {
         reject(protocol, "at least one repetition is needed");
@@ -57,8 +61,8 @@ void checkCommon(const std::string& protocol, const ProtocolCommon& c)
 
 // A there-and-back repetition between rest points: centre -> first -> second -> centre, holding at
 // first and second.
-void appendSwing(Trajectory& t, const Pose& centre, const Pose& first, const Pose& second, const ProtocolCommon& c,
-                 int stage, int repetition)
+void appendSwing(Trajectory& t, const Pose& centre, const Pose& first, const Pose& second,
+    const ProtocolCommon& c, int stage, int repetition)
 {
     t.appendMove(PathSegment::line(centre, first), c.speed, stage, repetition);
     t.appendHold(c.holdAtEnds, stage, repetition);
@@ -69,18 +73,20 @@ void appendSwing(Trajectory& t, const Pose& centre, const Pose& first, const Pos
 
 // Runs the warm-up (stage 0, scaled amplitude) and the exercise (stage 1) of a swing about centre
 // along direction offsets toward first and second.
-void appendSwings(Trajectory& t, const Pose& centre, const Pose& toFirst, const Pose& toSecond, const ProtocolCommon& c)
+void appendSwings(Trajectory& t, const Pose& centre, const Pose& toFirst, const Pose& toSecond,
+    const ProtocolCommon& c)
 {
     for (int r = 0; r < c.warmUpRepetitions; ++r) {
-        appendSwing(t, centre, centre + c.warmUpAmplitude * toFirst, centre + c.warmUpAmplitude * toSecond, c, 0, r);
+        appendSwing(t, centre, centre + c.warmUpAmplitude * toFirst,
+            centre + c.warmUpAmplitude * toSecond, c, 0, r);
     }
     for (int r = 0; r < c.repetitions; ++r) {
         appendSwing(t, centre, centre + toFirst, centre + toSecond, c, 1, r);
     }
 }
 
-KneeArc kneeArcAt(const KneeArcParameters& a, double phiStart, double phiEnd, double psiStart, double psiEnd,
-                  double offsetStart, double offsetEnd)
+KneeArc kneeArcAt(const KneeArcParameters& a, double phiStart, double phiEnd, double psiStart,
+    double psiEnd, double offsetStart, double offsetEnd)
 {
     KneeArc k;
     k.kneeX = a.kneeX;
@@ -120,7 +126,8 @@ Trajectory flexionExtension(const FlexionExtensionParameters& p)
     checkCommon(name, p.common);
     requireFinitePositive(name, "the x semi-axis", p.semiAxisX);
     requireFinitePositive(name, "the z semi-axis", p.semiAxisZ);
-    if (!std::isfinite(p.centreX + p.centreZ + p.thetaCentre + p.thetaFollowing + p.psiCentre + p.psiFollowing)) {
+    if (!std::isfinite(p.centreX + p.centreZ + p.thetaCentre + p.thetaFollowing + p.psiCentre +
+            p.psiFollowing)) {
         reject(name, "the centre and the following angles must be finite");
     }
     EllipseArc base;
@@ -168,7 +175,8 @@ Trajectory kneeRotation(const KneeRotationParameters& p)
         reject(name, "the pose must be finite");
     }
     Trajectory t;
-    appendSwings(t, centre, Pose(0.0, 0.0, 0.0, -p.internalRotation), Pose(0.0, 0.0, 0.0, p.externalRotation), p.common);
+    appendSwings(t, centre, Pose(0.0, 0.0, 0.0, -p.internalRotation),
+        Pose(0.0, 0.0, 0.0, p.externalRotation), p.common);
     return t;
 }
 
@@ -183,7 +191,8 @@ Trajectory ankleRotation(const AnkleRotationParameters& p)
         reject(name, "the pose must be finite");
     }
     Trajectory t;
-    appendSwings(t, centre, Pose(0.0, 0.0, p.dorsalFlexion, 0.0), Pose(0.0, 0.0, -p.plantarFlexion, 0.0), p.common);
+    appendSwings(t, centre, Pose(0.0, 0.0, p.dorsalFlexion, 0.0),
+        Pose(0.0, 0.0, -p.plantarFlexion, 0.0), p.common);
     return t;
 }
 
@@ -192,7 +201,8 @@ Trajectory lachman(const LachmanParameters& p)
     const std::string name = "lachman";
     checkCommon(name, p.common);
     checkArc(name, p.arc);
-    requireRange(name, "the knee flexion", p.flexion, 20.0 * kDegree, 30.0 * kDegree, kDegree, "deg");
+    requireRange(
+        name, "the knee flexion", p.flexion, 20.0 * kDegree, 30.0 * kDegree, kDegree, "deg");
     requireRange(name, "the anterior translation", p.translation, 0.003, 0.010, 1e-3, "mm");
     requireRange(name, "the translation speed", p.translationSpeed, 0.002, 0.005, 1e-3, "mm/s");
     if (!(p.holdAtTranslation >= 0.0) || !std::isfinite(p.holdAtTranslation)) {
@@ -201,11 +211,13 @@ Trajectory lachman(const LachmanParameters& p)
     const SpeedLimits translationSpeed{p.translationSpeed, p.common.speed.angular};
     Trajectory t;
     for (int r = 0; r < p.common.repetitions; ++r) {
-        t.appendMove(PathSegment::kneeArc(kneeArcAt(p.arc, p.flexion, p.flexion, 0.0, 0.0, 0.0, p.translation)),
-                     translationSpeed, 1, r);
+        t.appendMove(PathSegment::kneeArc(
+                         kneeArcAt(p.arc, p.flexion, p.flexion, 0.0, 0.0, 0.0, p.translation)),
+            translationSpeed, 1, r);
         t.appendHold(p.holdAtTranslation, 1, r);
-        t.appendMove(PathSegment::kneeArc(kneeArcAt(p.arc, p.flexion, p.flexion, 0.0, 0.0, p.translation, 0.0)),
-                     translationSpeed, 1, r);
+        t.appendMove(PathSegment::kneeArc(
+                         kneeArcAt(p.arc, p.flexion, p.flexion, 0.0, 0.0, p.translation, 0.0)),
+            translationSpeed, 1, r);
         t.appendHold(p.common.holdAtEnds, 1, r);
     }
     return t;
@@ -219,35 +231,43 @@ Trajectory pivotShift(const PivotShiftParameters& p)
     if (p.common.speed.angular > kClinicalAngularSpeed * (1.0 + 1e-12)) {
         reject(name, "the knee flexes at 2 deg/s at most");
     }
-    requireRange(name, "the internal rotation", p.internalRotation, 0.0, 20.0 * kDegree, kDegree, "deg");
+    requireRange(
+        name, "the internal rotation", p.internalRotation, 0.0, 20.0 * kDegree, kDegree, "deg");
     requireRange(name, "the anterior offset", p.anteriorOffset, 0.003, 0.005, 1e-3, "mm");
-    if (!(p.flexionEnd > p.flexionStart) || !std::isfinite(p.flexionStart) || !std::isfinite(p.flexionEnd)) {
+    if (!(p.flexionEnd > p.flexionStart) || !std::isfinite(p.flexionStart) ||
+        !std::isfinite(p.flexionEnd)) {
         reject(name, "the flexion must increase from its start to its end");
     }
     const double psi = -p.internalRotation;
     const double d = p.anteriorOffset;
     Trajectory t;
-    t.appendMove(PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionStart, p.flexionStart, 0.0, psi, 0.0, d)), p.common.speed,
-                 0, 0);
+    t.appendMove(
+        PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionStart, p.flexionStart, 0.0, psi, 0.0, d)),
+        p.common.speed, 0, 0);
     for (int r = 0; r < p.common.repetitions; ++r) {
-        t.appendMove(PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionStart, p.flexionEnd, psi, psi, d, d)), p.common.speed,
-                     1, r);
+        t.appendMove(
+            PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionStart, p.flexionEnd, psi, psi, d, d)),
+            p.common.speed, 1, r);
         t.appendHold(p.common.holdAtEnds, 1, r);
-        t.appendMove(PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionEnd, p.flexionStart, psi, psi, d, d)), p.common.speed,
-                     1, r);
+        t.appendMove(
+            PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionEnd, p.flexionStart, psi, psi, d, d)),
+            p.common.speed, 1, r);
         t.appendHold(p.common.holdAtEnds, 1, r);
     }
-    t.appendMove(PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionStart, p.flexionStart, psi, 0.0, d, 0.0)), p.common.speed,
-                 2, 0);
+    t.appendMove(
+        PathSegment::kneeArc(kneeArcAt(p.arc, p.flexionStart, p.flexionStart, psi, 0.0, d, 0.0)),
+        p.common.speed, 2, 0);
     return t;
 }
 
 std::vector<ProtocolTemplate> protocolTemplates()
 {
     std::vector<ProtocolTemplate> templates;
-    templates.push_back({ProtocolType::FlexionExtension, "flexion-extension", flexionExtension({})});
-    templates.push_back({ProtocolType::FlexionExtensionWithRotations, "flexion-extension-with-rotations",
-                         flexionExtension(flexionExtensionWithRotationsDefaults())});
+    templates.push_back(
+        {ProtocolType::FlexionExtension, "flexion-extension", flexionExtension({})});
+    templates.push_back(
+        {ProtocolType::FlexionExtensionWithRotations, "flexion-extension-with-rotations",
+            flexionExtension(flexionExtensionWithRotationsDefaults())});
     templates.push_back({ProtocolType::KneeRotation, "knee-rotation", kneeRotation({})});
     templates.push_back({ProtocolType::AnkleRotation, "ankle-rotation", ankleRotation({})});
     templates.push_back({ProtocolType::Lachman, "lachman", lachman({})});
@@ -290,7 +310,8 @@ Scenario paperExperiment(const PaperExperimentParameters& p)
     const std::array<double, 4> masses{p.firstPayload, 0.0, p.secondPayload, 0.0};
     for (int stage = 2; stage <= 5; ++stage) {
         const double changeTime = scenario.trajectory.duration();
-        scenario.payloads.push_back({changeTime, masses[static_cast<std::size_t>(stage - 2)], p.payloadCentreOfMass});
+        scenario.payloads.push_back(
+            {changeTime, masses[static_cast<std::size_t>(stage - 2)], p.payloadCentreOfMass});
         scenario.trajectory.appendHold(p.holdDuration, stage, 0);
         scenario.trajectory.appendTimed(exercise, p.exerciseDuration, stage, 0);
     }

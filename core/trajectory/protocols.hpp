@@ -1,11 +1,12 @@
 #pragma once
 
-// The exercise protocols of clinical.md ("Exercise protocols") and the paper's Table 1, the clinical
-// tests of robot-model.md ("Clinical tests": Lachman, partial pivot shift, the knee arc), and the
-// paper's payload experiment (section 4.1; algorithms.md) as a scenario with a payload schedule.
-// Every number is a parameter; the defaults are the design's and were checked to validate on CF1
-// (path_validation.hpp). Builders allocate and throw std::invalid_argument for bad parameters:
-// a speed above the clinical defaults without highSpeedConfirmed, a clinical test outside its range.
+// The exercise protocols of clinical.md ("Exercise protocols") and the paper's Table 1, the
+// clinical tests of robot-model.md ("Clinical tests": Lachman, partial pivot shift, the knee arc),
+// and the paper's payload experiment (section 4.1; algorithms.md) as a scenario with a payload
+// schedule. Every number is a parameter; the defaults are the design's and were checked to validate
+// on CF1 (path_validation.hpp). Builders allocate and throw std::invalid_argument for bad
+// parameters: a speed above the clinical defaults without highSpeedConfirmed, a clinical test
+// outside its range.
 //
 // Stages: 0 = warm-up (reduced amplitude), 1 = the exercise, for the exercises; the clinical tests
 // use 0 = set-up, 1 = the test, 2 = back to neutral; the scenario uses the paper's stages 1..5.
@@ -30,9 +31,9 @@ struct ProtocolCommon {
     SpeedLimits speed;               // peak speeds of every move
     bool highSpeedConfirmed = false; // the therapist confirmed a speed above the clinical defaults
     int repetitions = 3;
-    double holdAtEnds = 2.0;         // s, rest at each end of a repetition
-    int warmUpRepetitions = 1;       // run first at warmUpAmplitude of the amplitude
-    double warmUpAmplitude = 0.5;    // fraction in (0, 1]
+    double holdAtEnds = 2.0;                   // s, rest at each end of a repetition
+    int warmUpRepetitions = 1;                 // run first at warmUpAmplitude of the amplitude
+    double warmUpAmplitude = 0.5;              // fraction in (0, 1]
     ExerciseMode mode = ExerciseMode::Passive; // recorded with the session; chooses the estimator
 };
 
@@ -43,10 +44,10 @@ struct ProtocolCommon {
 // and knee rotations.
 struct FlexionExtensionParameters {
     ProtocolCommon common;
-    double centreX = 0.03;   // m, centre of the ellipse
-    double centreZ = 0.76;   // m
-    double semiAxisX = 0.10; // m, half of the x travel
-    double semiAxisZ = 0.05; // m, rise of the ends above the bottom
+    double centreX = 0.03;                 // m, centre of the ellipse
+    double centreZ = 0.76;                 // m
+    double semiAxisX = 0.10;               // m, half of the x travel
+    double semiAxisZ = 0.05;               // m, rise of the ends above the bottom
     double thetaCentre = 5.0 * kDegree;    // rad
     double thetaFollowing = 8.0 * kDegree; // rad at the ends
     double psiCentre = 0.0;                // rad
@@ -54,22 +55,23 @@ struct FlexionExtensionParameters {
 };
 FlexionExtensionParameters flexionExtensionWithRotationsDefaults();
 
-// Partial internal-external knee (tibial) rotation: psi from psiCentre to psiCentre - internal, then
-// to psiCentre + external, then back, at a constant pose otherwise. Internal rotation is negative psi.
+// Partial internal-external knee (tibial) rotation: psi from psiCentre to psiCentre - internal,
+// then to psiCentre + external, then back, at a constant pose otherwise. Internal rotation is
+// negative psi.
 struct KneeRotationParameters {
     ProtocolCommon common;
     double x = 0.0, z = 0.70, theta = 5.0 * kDegree; // m, m, rad
-    double psiCentre = 0.0;                // rad
-    double internalRotation = 12.0 * kDegree; // rad
+    double psiCentre = 0.0;                          // rad
+    double internalRotation = 12.0 * kDegree;        // rad
     // CF1's OTS margin closes at positive psi (about 7.5 deg at theta 0, 11 deg at theta 5 deg).
-    double externalRotation = 8.0 * kDegree;  // rad
+    double externalRotation = 8.0 * kDegree; // rad
 };
 
 // Ankle rotation: theta from thetaCentre to thetaCentre + dorsal, to thetaCentre - plantar, back.
 struct AnkleRotationParameters {
     ProtocolCommon common;
     double x = 0.0, z = 0.70, psi = 0.0; // m, m, rad
-    double thetaCentre = 5.0 * kDegree;  // rad (at theta below about -9 deg CF1's OTS margin closes)
+    double thetaCentre = 5.0 * kDegree; // rad (at theta below about -9 deg CF1's OTS margin closes)
     double dorsalFlexion = 10.0 * kDegree;  // rad
     double plantarFlexion = 10.0 * kDegree; // rad
 };
@@ -85,25 +87,26 @@ inline ProtocolCommon clinicalTestCommon()
 // Where the knee arc lies for the clinical tests (robot-model.md: P = K + L (sin phi, 0, -cos phi),
 // theta = theta0 + phi, L = 0.52-0.6 m). phi = 0 is the extended knee.
 struct KneeArcParameters {
-    double kneeX = -0.12;     // K (m)
-    double kneeZ = 1.26;      // m
-    double shankLength = 0.55; // L (m)
+    double kneeX = -0.12;            // K (m)
+    double kneeZ = 1.26;             // m
+    double shankLength = 0.55;       // L (m)
     double theta0 = -10.0 * kDegree; // rad
 };
 
-// Lachman: knee at 20-30 deg flexion; translate along the anterior direction a = R x_M by 3-10 mm at
-// 2-5 mm/s, hold, return; repeated. The force-displacement curve comes from the control effort.
+// Lachman: knee at 20-30 deg flexion; translate along the anterior direction a = R x_M by 3-10 mm
+// at 2-5 mm/s, hold, return; repeated. The force-displacement curve comes from the control effort.
 struct LachmanParameters {
     ProtocolCommon common = clinicalTestCommon();
     KneeArcParameters arc;
-    double flexion = 25.0 * kDegree;    // rad, in [20, 30] deg
-    double translation = 0.006;         // m, in [3, 10] mm
-    double translationSpeed = 0.003;    // m/s, in [2, 5] mm/s
-    double holdAtTranslation = 2.0;     // s
+    double flexion = 25.0 * kDegree; // rad, in [20, 30] deg
+    double translation = 0.006;      // m, in [3, 10] mm
+    double translationSpeed = 0.003; // m/s, in [2, 5] mm/s
+    double holdAtTranslation = 2.0;  // s
 };
 
 // Partial pivot shift (this robot cannot apply valgus): internal tibial rotation, a small anterior
-// offset, then flex the knee along the knee arc from flexionStart to flexionEnd at <= 2 deg/s and back.
+// offset, then flex the knee along the knee arc from flexionStart to flexionEnd at <= 2 deg/s and
+// back.
 struct PivotShiftParameters {
     ProtocolCommon common = clinicalTestCommon();
     KneeArcParameters arc;
@@ -112,7 +115,7 @@ struct PivotShiftParameters {
     double flexionStart = 0.0;                // rad
     // robot-model.md says 0-40 deg; along this arc CF1 reaches 30 deg (40 deg leaves the q13 stroke
     // or, lower down, the OTS margin): validation rejects 40 deg with its reason.
-    double flexionEnd = 30.0 * kDegree;       // rad
+    double flexionEnd = 30.0 * kDegree; // rad
 };
 
 Trajectory flexionExtension(const FlexionExtensionParameters& p);
@@ -141,8 +144,8 @@ std::vector<ProtocolTemplate> protocolTemplates();
 
 // A payload fixed to the platform from time on (mass 0: removed), COM in M.
 struct PayloadChange {
-    double time = 0.0;  // s
-    double mass = 0.0;  // kg
+    double time = 0.0;                                      // s
+    double mass = 0.0;                                      // kg
     Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero(); // m, in M
 };
 
@@ -166,12 +169,12 @@ struct PaperExperimentParameters {
     // With 25 kg on CF1 the external drives (142 N) bound the motion: at these amplitudes gravity
     // stays within 90 % of their range (path_validation_test.cpp); larger x or theta leave it.
     Pose amplitude = Pose(0.03, 0.03, 2.0 * kDegree, 3.0 * kDegree); // m, m, rad, rad
-    double kneePeriod = 20.0;    // s, period of x and theta (knee flexion-extension)
+    double kneePeriod = 20.0;        // s, period of x and theta (knee flexion-extension)
     double exerciseDuration = 100.0; // s, each stage's motion
-    double holdDuration = 20.0;   // s, the hold before stages 2..5
-    double envelopeRamp = 10.0;   // s, the motion's amplitude ramps up and down at each stage's ends
-    double firstPayload = 25.0;   // kg (stage 2)
-    double secondPayload = 15.0;  // kg (stage 4)
+    double holdDuration = 20.0;      // s, the hold before stages 2..5
+    double envelopeRamp = 10.0;  // s, the motion's amplitude ramps up and down at each stage's ends
+    double firstPayload = 25.0;  // kg (stage 2)
+    double secondPayload = 15.0; // kg (stage 4)
     Eigen::Vector3d payloadCentreOfMass = Eigen::Vector3d(0.0, 0.0, 0.05); // m, in M
 };
 Scenario paperExperiment(const PaperExperimentParameters& p = {});

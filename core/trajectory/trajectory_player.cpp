@@ -39,18 +39,20 @@ void TrajectoryPlayer::rampRate(double target, double duration) noexcept
     }
 }
 
-void TrajectoryPlayer::transferFrom(const Pose& from, const SpeedLimits& limits, double minimumDuration,
-                                    double resumeDuration, bool resume) noexcept
+void TrajectoryPlayer::transferFrom(const Pose& from, const SpeedLimits& limits,
+    double minimumDuration, double resumeDuration, bool resume) noexcept
 {
     const Pose to = trajectory_ != nullptr ? trajectory_->sample(pathTime_).pose : from;
     const Pose delta = to - from;
     // Peak speed of a minimum-jerk line: 1.875 |delta| / T (motion_profile.hpp).
     const double linear = std::hypot(delta(0), delta(1)) / std::max(limits.linear, 1e-9);
-    const double angular = std::max(std::abs(delta(2)), std::abs(delta(3))) / std::max(limits.angular, 1e-9);
+    const double angular =
+        std::max(std::abs(delta(2)), std::abs(delta(3))) / std::max(limits.angular, 1e-9);
     transferFrom_ = from;
     transferTo_ = to;
     transferTime_ = 0.0;
-    transferDuration_ = std::max(kMinimumJerkPeakRate * std::max(linear, angular), std::max(minimumDuration, 1e-3));
+    transferDuration_ =
+        std::max(kMinimumJerkPeakRate * std::max(linear, angular), std::max(minimumDuration, 1e-3));
     resumeDuration_ = resumeDuration;
     resumeAfterTransfer_ = resume;
     mode_ = PlayerMode::Transfer;

@@ -1,12 +1,12 @@
 #pragma once
 
-// Plays a Trajectory on the worker's ticks with a time scale: the path time advances at rate r times
-// real time, r = 1 as planned. Stops and pauses ramp r down to 0 (minimum jerk in r), so the robot
-// decelerates along the path itself rather than leaving it; resumes ramp r back up. Besides the
-// path the player can run a transfer (a minimum-jerk line from a measured pose back to the path's
-// pose at the current path time, after which the path ramps up from rest) and a fixed hold. Every
-// mode starts from the reference it replaces or from the measured pose, so the reference never
-// jumps (architecture.md, "Safety semantics": no jump to a stale reference).
+// Plays a Trajectory on the worker's ticks with a time scale: the path time advances at rate r
+// times real time, r = 1 as planned. Stops and pauses ramp r down to 0 (minimum jerk in r), so the
+// robot decelerates along the path itself rather than leaving it; resumes ramp r back up. Besides
+// the path the player can run a transfer (a minimum-jerk line from a measured pose back to the
+// path's pose at the current path time, after which the path ramps up from rest) and a fixed hold.
+// Every mode starts from the reference it replaces or from the measured pose, so the reference
+// never jumps (architecture.md, "Safety semantics": no jump to a stale reference).
 
 #include "core/model/robot_description.hpp"
 #include "core/trajectory/motion_profile.hpp"
@@ -23,16 +23,18 @@ struct Reference {
     ActuatorVector qDot = ActuatorVector::Zero(); // q_ref_dot = J X_ref_dot (m/s)
     int stage = 0;
     int repetition = 0;
-    bool holding = false; // at rest on purpose (a planned hold, a paused or stopped path, a fixed hold)
+    bool holding =
+        false; // at rest on purpose (a planned hold, a paused or stopped path, a fixed hold)
 };
 
 enum class PlayerMode : std::uint8_t { Path, Transfer, Hold };
 
 class TrajectoryPlayer {
 public:
-    explicit TrajectoryPlayer(const model::Geometry& geometry) : geometry_(geometry) {}
+    explicit TrajectoryPlayer(const model::Geometry& geometry) : geometry_(geometry) { }
 
-    // The trajectory outlives the player (or the next load). Path time 0, rate 0: at its start, at rest.
+    // The trajectory outlives the player (or the next load). Path time 0, rate 0: at its start, at
+    // rest.
     void load(const Trajectory& trajectory) noexcept;
 
     // Thread: real-time (no alloc, no lock, no throw) for everything below.
@@ -41,11 +43,11 @@ public:
     // Ramps the rate from its current value to target (>= 0) over duration (s); 0 = at once.
     void rampRate(double target, double duration) noexcept;
     // A minimum-jerk line from `from` to the path's pose at the current path time, no faster than
-    // limits and no shorter than minimumDuration (s); the line's own time runs at the player's rate.
-    // When it arrives, the path continues from rest, its rate ramping to 1 over resumeDuration when
-    // resume is true (otherwise it stays at rest).
-    void transferFrom(const Pose& from, const SpeedLimits& limits, double minimumDuration, double resumeDuration,
-                      bool resume) noexcept;
+    // limits and no shorter than minimumDuration (s); the line's own time runs at the player's
+    // rate. When it arrives, the path continues from rest, its rate ramping to 1 over
+    // resumeDuration when resume is true (otherwise it stays at rest).
+    void transferFrom(const Pose& from, const SpeedLimits& limits, double minimumDuration,
+        double resumeDuration, bool resume) noexcept;
     // Holds this pose and these actuator lengths (they may differ from IK(pose) when the pose is
     // unknown); the path time stays where it is.
     void hold(const Pose& pose, const ActuatorVector& q) noexcept;

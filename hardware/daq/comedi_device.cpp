@@ -40,7 +40,7 @@ bool hasKind(DaqSubdeviceKind kind, int type) noexcept
 
 } // namespace
 
-ComediDevice::ComediDevice(std::string path) : path_(std::move(path)) {}
+ComediDevice::ComediDevice(std::string path) : path_(std::move(path)) { }
 
 ComediDevice::~ComediDevice() { close(); }
 
@@ -71,15 +71,16 @@ void ComediDevice::checkChannel(DaqSubdeviceKind kind, unsigned subdevice, unsig
     }
     const int subdevices = comedi_get_n_subdevices(device_);
     if (subdevices < 0 || subdevice >= static_cast<unsigned>(subdevices)) {
-        throw RobotIoError(where + ": no such subdevice (the device has " + std::to_string(subdevices) + ")");
+        throw RobotIoError(
+            where + ": no such subdevice (the device has " + std::to_string(subdevices) + ")");
     }
     if (!hasKind(kind, comedi_get_subdevice_type(device_, subdevice))) {
         throw RobotIoError(where + ": not " + kindName(kind) + " subdevice");
     }
     const int channels = comedi_get_n_channels(device_, subdevice);
     if (channels < 0 || channel >= static_cast<unsigned>(channels)) {
-        throw RobotIoError(where + ": no channel " + std::to_string(channel) + " (the subdevice has " +
-                           std::to_string(channels) + ")");
+        throw RobotIoError(where + ": no channel " + std::to_string(channel) +
+            " (the subdevice has " + std::to_string(channels) + ")");
     }
 }
 
@@ -88,8 +89,8 @@ std::uint32_t ComediDevice::maxdata(DaqSubdeviceKind kind, unsigned subdevice, u
     checkChannel(kind, subdevice, channel);
     const lsampl_t value = comedi_get_maxdata(device_, subdevice, channel);
     if (value == 0) {
-        throw RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) + " channel " + std::to_string(channel) +
-                           ": no maxdata: " + lastComediError());
+        throw RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) + " channel " +
+            std::to_string(channel) + ": no maxdata: " + lastComediError());
     }
     return value;
 }
@@ -99,7 +100,7 @@ VoltageRange ComediDevice::analogOutputRange(unsigned subdevice, unsigned channe
     checkChannel(DaqSubdeviceKind::AnalogOutput, subdevice, channel);
     const comedi_range* span = comedi_get_range(device_, subdevice, channel, range);
     const std::string where = path_ + ": subdevice " + std::to_string(subdevice) + " channel " +
-                              std::to_string(channel) + " range " + std::to_string(range);
+        std::to_string(channel) + " range " + std::to_string(range);
     if (span == nullptr) {
         throw RobotIoError(where + ": no such range: " + lastComediError());
     }
@@ -114,20 +115,23 @@ void ComediDevice::configureDigitalOutput(unsigned subdevice, unsigned channel)
     checkChannel(DaqSubdeviceKind::DigitalOutput, subdevice, channel);
     if (comedi_get_subdevice_type(device_, subdevice) == COMEDI_SUBD_DIO &&
         comedi_dio_config(device_, subdevice, channel, COMEDI_OUTPUT) < 0) {
-        throw RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) + " channel " + std::to_string(channel) +
-                           ": cannot make it an output: " + lastComediError());
+        throw RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) + " channel " +
+            std::to_string(channel) + ": cannot make it an output: " + lastComediError());
     }
 }
 
-bool ComediDevice::analogWrite(unsigned subdevice, unsigned channel, unsigned range, std::uint32_t raw) noexcept
+bool ComediDevice::analogWrite(
+    unsigned subdevice, unsigned channel, unsigned range, std::uint32_t raw) noexcept
 {
-    return device_ != nullptr && comedi_data_write(device_, subdevice, channel, range, AREF_GROUND, raw) >= 0;
+    return device_ != nullptr &&
+        comedi_data_write(device_, subdevice, channel, range, AREF_GROUND, raw) >= 0;
 }
 
 bool ComediDevice::counterRead(unsigned subdevice, unsigned channel, std::uint32_t& raw) noexcept
 {
     lsampl_t value = 0;
-    if (device_ == nullptr || comedi_data_read(device_, subdevice, channel, 0, AREF_GROUND, &value) < 0) {
+    if (device_ == nullptr ||
+        comedi_data_read(device_, subdevice, channel, 0, AREF_GROUND, &value) < 0) {
         return false;
     }
     raw = value;

@@ -31,7 +31,8 @@ public:
     void configureDigitalOutput(unsigned subdevice, unsigned channel) override;
 
     // Thread: real-time (no alloc, no lock, no throw).
-    bool analogWrite(unsigned subdevice, unsigned channel, unsigned range, std::uint32_t raw) noexcept override;
+    bool analogWrite(
+        unsigned subdevice, unsigned channel, unsigned range, std::uint32_t raw) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
     bool counterRead(unsigned subdevice, unsigned channel, std::uint32_t& raw) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).

@@ -18,14 +18,16 @@ constexpr const char* kActuatorNames[4] = {"q13", "q23", "q33", "q42"};
 // Reads one document, naming the file and the JSON pointer of the value in every error.
 class Reader {
 public:
-    explicit Reader(const std::string& name) : name_(name) {}
+    explicit Reader(const std::string& name) : name_(name) { }
 
     [[noreturn]] void fail(const std::string& path, const std::string& problem) const
     {
-        throw RobotIoError(name_ + ": " + (path.empty() ? std::string("/") : path) + ": " + problem);
+        throw RobotIoError(
+            name_ + ": " + (path.empty() ? std::string("/") : path) + ": " + problem);
     }
 
-    const json::Value& member(const json::Value& object, const std::string& path, const char* key) const
+    const json::Value& member(
+        const json::Value& object, const std::string& path, const char* key) const
     {
         if (!object.isObject()) {
             fail(path, "expected an object");
@@ -86,7 +88,8 @@ public:
     {
         const std::string path = std::string("/subdevices/") + key;
         const json::Value& value = member(subdevices, "/subdevices", key);
-        return {text(member(value, path, "device"), path + "/device"), index(member(value, path, "subdevice"), path + "/subdevice")};
+        return {text(member(value, path, "device"), path + "/device"),
+            index(member(value, path, "subdevice"), path + "/subdevice")};
     }
 
 private:
@@ -101,8 +104,8 @@ DaqConfiguration parseDaqConfiguration(std::string_view text, const std::string&
     try {
         document = json::parse(text);
     } catch (const json::ParseError& error) {
-        throw RobotIoError(name + ":" + std::to_string(error.line()) + ":" + std::to_string(error.column()) + ": " +
-                           error.problem());
+        throw RobotIoError(name + ":" + std::to_string(error.line()) + ":" +
+            std::to_string(error.column()) + ": " + error.problem());
     }
     const Reader r(name);
     if (!document.isObject()) {
@@ -120,9 +123,9 @@ DaqConfiguration parseDaqConfiguration(std::string_view text, const std::string&
     c.analogOutput = r.address(subdevices, "analog_output");
     c.counter = r.address(subdevices, "counter");
     c.digitalOutput = r.address(subdevices, "digital_output");
-    c.analogOutputRange =
-        r.index(r.member(r.member(subdevices, "/subdevices", "analog_output"), "/subdevices/analog_output", "range"),
-                "/subdevices/analog_output/range");
+    c.analogOutputRange = r.index(r.member(r.member(subdevices, "/subdevices", "analog_output"),
+                                      "/subdevices/analog_output", "range"),
+        "/subdevices/analog_output/range");
 
     const json::Value& actuators = r.member(document, "", "actuators");
     if (!actuators.isArray() || actuators.asArray().size() != 4) {
@@ -135,11 +138,15 @@ DaqConfiguration parseDaqConfiguration(std::string_view text, const std::string&
         const std::string path = "/actuators/" + std::to_string(i);
         const std::string actuatorName = r.text(r.member(a, path, "name"), path + "/name");
         if (actuatorName != kActuatorNames[i]) {
-            r.fail(path + "/name", std::string("expected \"") + kActuatorNames[i] + "\" (the order is q13, q23, q33, q42)");
+            r.fail(path + "/name",
+                std::string("expected \"") + kActuatorNames[i] +
+                    "\" (the order is q13, q23, q33, q42)");
         }
         DaqActuatorChannels& ch = c.actuators[i];
-        ch.analogOutputChannel = r.index(r.member(a, path, "analog_output_channel"), path + "/analog_output_channel");
-        ch.counterChannel = r.index(r.member(a, path, "counter_channel"), path + "/counter_channel");
+        ch.analogOutputChannel =
+            r.index(r.member(a, path, "analog_output_channel"), path + "/analog_output_channel");
+        ch.counterChannel =
+            r.index(r.member(a, path, "counter_channel"), path + "/counter_channel");
         ch.forceSign = r.sign(r.member(a, path, "force_sign"), path + "/force_sign");
         ch.encoderSign = r.sign(r.member(a, path, "encoder_sign"), path + "/encoder_sign");
         ch.homeOffsetMetres = r.number(r.member(a, path, "home_offset_m"), path + "/home_offset_m");
@@ -165,7 +172,8 @@ DaqConfiguration parseDaqConfiguration(std::string_view text, const std::string&
         }
         c.brakeChannels.push_back(channel);
     }
-    c.brakeReleaseLevel = r.boolean(r.member(brakes, "/brakes", "release_level"), "/brakes/release_level");
+    c.brakeReleaseLevel =
+        r.boolean(r.member(brakes, "/brakes", "release_level"), "/brakes/release_level");
     c.heartbeatChannel = r.index(r.member(document, "", "heartbeat_channel"), "/heartbeat_channel");
     if (digital.count(c.heartbeatChannel) != 0) {
         r.fail("/heartbeat_channel", "channel also used by a brake");

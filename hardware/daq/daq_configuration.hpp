@@ -14,7 +14,7 @@ namespace genu::hardware {
 
 // One comedi subdevice on one device file.
 struct DaqSubdeviceAddress {
-    std::string device;   // e.g. /dev/comedi0
+    std::string device; // e.g. /dev/comedi0
     unsigned subdevice = 0;
 };
 

@@ -39,13 +39,15 @@ public:
     // kind and has the channel. Throws RobotIoError naming path, subdevice and channel.
     virtual std::uint32_t maxdata(DaqSubdeviceKind kind, unsigned subdevice, unsigned channel) = 0;
     // The voltage span of range number `range` of an analog output channel. Throws RobotIoError.
-    virtual VoltageRange analogOutputRange(unsigned subdevice, unsigned channel, unsigned range) = 0;
+    virtual VoltageRange analogOutputRange(
+        unsigned subdevice, unsigned channel, unsigned range) = 0;
     // Makes a digital channel an output (a no-op on output-only subdevices). Throws RobotIoError.
     virtual void configureDigitalOutput(unsigned subdevice, unsigned channel) = 0;
 
     // Each returns false when the device or its driver failed.
     // Thread: real-time (no alloc, no lock, no throw).
-    virtual bool analogWrite(unsigned subdevice, unsigned channel, unsigned range, std::uint32_t raw) noexcept = 0;
+    virtual bool analogWrite(
+        unsigned subdevice, unsigned channel, unsigned range, std::uint32_t raw) noexcept = 0;
     // Thread: real-time (no alloc, no lock, no throw).
     virtual bool counterRead(unsigned subdevice, unsigned channel, std::uint32_t& raw) noexcept = 0;
     // Thread: real-time (no alloc, no lock, no throw).

@@ -9,12 +9,14 @@ DaqRig::DaqRig(const DaqConfiguration& configuration, const std::array<model::Dr
     ComediDevice& analogOutput = device(configuration.analogOutput.device);
     ComediDevice& counter = device(configuration.counter.device);
     ComediDevice& digitalOutput = device(configuration.digitalOutput.device);
-    robot_ = std::make_unique<DaqRobot>(configuration, drives, analogOutput, counter, digitalOutput);
+    robot_ =
+        std::make_unique<DaqRobot>(configuration, drives, analogOutput, counter, digitalOutput);
 }
 
 ComediDevice& DaqRig::device(const std::string& path)
 {
-    const auto found = std::find_if(devices_.begin(), devices_.end(), [&](const auto& d) { return d->path() == path; });
+    const auto found = std::find_if(
+        devices_.begin(), devices_.end(), [&](const auto& d) { return d->path() == path; });
     if (found != devices_.end()) {
         return **found;
     }

@@ -16,15 +16,17 @@ constexpr const char* kActuatorNames[4] = {"q13", "q23", "q33", "q42"};
 std::int64_t signedCount(std::uint32_t raw, std::uint64_t modulus) noexcept
 {
     const auto value = static_cast<std::int64_t>(raw);
-    return static_cast<std::uint64_t>(raw) >= modulus / 2 ? value - static_cast<std::int64_t>(modulus) : value;
+    return static_cast<std::uint64_t>(raw) >= modulus / 2
+        ? value - static_cast<std::int64_t>(modulus)
+        : value;
 }
 
 } // namespace
 
 DaqRobot::DaqRobot(DaqConfiguration configuration, const std::array<model::Drive, 4>& drives,
-                   DaqDevice& analogOutput, DaqDevice& counter, DaqDevice& digitalOutput)
-    : configuration_(std::move(configuration)), drives_(drives), analogOutput_(analogOutput), counter_(counter),
-      digitalOutput_(digitalOutput)
+    DaqDevice& analogOutput, DaqDevice& counter, DaqDevice& digitalOutput)
+    : configuration_(std::move(configuration)), drives_(drives), analogOutput_(analogOutput),
+      counter_(counter), digitalOutput_(digitalOutput)
 {
 }
 
@@ -46,7 +48,7 @@ void DaqRobot::configure(double controlPeriodSeconds)
         const model::Drive& d = drives_[i];
         if (!(d.forcePerVolt > 0.0) || !(d.metresPerCount > 0.0) || !(d.saturationVolts > 0.0)) {
             throw RobotIoError(std::string("daq: drive ") + kActuatorNames[i] +
-                               ": force per volt, metres per count and saturation voltage must be positive");
+                ": force per volt, metres per count and saturation voltage must be positive");
         }
     }
     analogOutput_.open();
@@ -56,20 +58,23 @@ void DaqRobot::configure(double controlPeriodSeconds)
     const DaqConfiguration& c = configuration_;
     for (std::size_t i = 0; i < 4; ++i) {
         const DaqActuatorChannels& ch = c.actuators[i];
-        dacMaxdata_[i] = analogOutput_.maxdata(DaqSubdeviceKind::AnalogOutput, c.analogOutput.subdevice,
-                                               ch.analogOutputChannel);
-        dacRange_[i] = analogOutput_.analogOutputRange(c.analogOutput.subdevice, ch.analogOutputChannel,
-                                                       c.analogOutputRange);
+        dacMaxdata_[i] = analogOutput_.maxdata(
+            DaqSubdeviceKind::AnalogOutput, c.analogOutput.subdevice, ch.analogOutputChannel);
+        dacRange_[i] = analogOutput_.analogOutputRange(
+            c.analogOutput.subdevice, ch.analogOutputChannel, c.analogOutputRange);
         const double saturation = drives_[i].saturationVolts;
         if (!(dacRange_[i].minVolts <= -saturation && dacRange_[i].maxVolts >= saturation)) {
-            throw RobotIoError(analogOutput_.path() + ": subdevice " + std::to_string(c.analogOutput.subdevice) +
-                               " channel " + std::to_string(ch.analogOutputChannel) + " range " +
-                               std::to_string(c.analogOutputRange) + " (" + std::to_string(dacRange_[i].minVolts) +
-                               " to " + std::to_string(dacRange_[i].maxVolts) + " V) does not cover the drive's +/-" +
-                               std::to_string(saturation) + " V of " + kActuatorNames[i]);
+            throw RobotIoError(analogOutput_.path() + ": subdevice " +
+                std::to_string(c.analogOutput.subdevice) + " channel " +
+                std::to_string(ch.analogOutputChannel) + " range " +
+                std::to_string(c.analogOutputRange) + " (" + std::to_string(dacRange_[i].minVolts) +
+                " to " + std::to_string(dacRange_[i].maxVolts) +
+                " V) does not cover the drive's +/-" + std::to_string(saturation) + " V of " +
+                kActuatorNames[i]);
         }
-        counterModulus_[i] =
-            static_cast<std::uint64_t>(counter_.maxdata(DaqSubdeviceKind::Counter, c.counter.subdevice, ch.counterChannel)) + 1;
+        counterModulus_[i] = static_cast<std::uint64_t>(counter_.maxdata(DaqSubdeviceKind::Counter,
+                                 c.counter.subdevice, ch.counterChannel)) +
+            1;
     }
     for (const unsigned channel : c.brakeChannels) {
         digitalOutput_.configureDigitalOutput(c.digitalOutput.subdevice, channel);
@@ -80,21 +85,24 @@ void DaqRobot::configure(double controlPeriodSeconds)
     configured_ = true;
     if (!writeZeroForce() || !writeBrakes(false)) {
         configured_ = false;
-        throw RobotIoError(analogOutput_.path() + ": cannot bring the drives to 0 V with the brakes engaged");
+        throw RobotIoError(
+            analogOutput_.path() + ": cannot bring the drives to 0 V with the brakes engaged");
     }
     for (std::size_t i = 0; i < 4; ++i) {
         std::uint32_t raw = 0;
         if (!counter_.counterRead(c.counter.subdevice, c.actuators[i].counterChannel, raw)) {
             configured_ = false;
-            throw RobotIoError(counter_.path() + ": subdevice " + std::to_string(c.counter.subdevice) + " channel " +
-                               std::to_string(c.actuators[i].counterChannel) + ": cannot read the counter of " +
-                               kActuatorNames[i]);
+            throw RobotIoError(counter_.path() + ": subdevice " +
+                std::to_string(c.counter.subdevice) + " channel " +
+                std::to_string(c.actuators[i].counterChannel) + ": cannot read the counter of " +
+                kActuatorNames[i]);
         }
         lastRaw_[i] = raw;
         counts_[i] = signedCount(raw, counterModulus_[i]);
         const auto k = static_cast<Eigen::Index>(i);
         q_[k] = c.actuators[i].homeOffsetMetres +
-                c.actuators[i].encoderSign * static_cast<double>(counts_[i]) * drives_[i].metresPerCount;
+            c.actuators[i].encoderSign * static_cast<double>(counts_[i]) *
+                drives_[i].metresPerCount;
     }
 }
 
@@ -138,15 +146,17 @@ RobotReading DaqRobot::read() noexcept
                 latch(RobotFault::DeviceError);
                 break;
             }
-            // The step since the last read, taken the short way round the counter's range, so that a
-            // counter narrower than 64 bits may wrap any number of times.
+            // The step since the last read, taken the short way round the counter's range, so that
+            // a counter narrower than 64 bits may wrap any number of times.
             const std::uint64_t modulus = counterModulus_[i];
-            const std::uint64_t forward = (static_cast<std::uint64_t>(raw) + modulus - lastRaw_[i]) % modulus;
+            const std::uint64_t forward =
+                (static_cast<std::uint64_t>(raw) + modulus - lastRaw_[i]) % modulus;
             const auto step = static_cast<std::int64_t>(forward);
             counts_[i] += forward >= modulus / 2 ? step - static_cast<std::int64_t>(modulus) : step;
             lastRaw_[i] = raw;
             const auto k = static_cast<Eigen::Index>(i);
-            q_[k] = ch.homeOffsetMetres + ch.encoderSign * static_cast<double>(counts_[i]) * drives_[i].metresPerCount;
+            q_[k] = ch.homeOffsetMetres +
+                ch.encoderSign * static_cast<double>(counts_[i]) * drives_[i].metresPerCount;
         }
         // A failed read keeps the previous stamp with the previous q.
         if (fault_ == RobotFault::None) {
@@ -156,7 +166,9 @@ RobotReading DaqRobot::read() noexcept
     reading.q = q_;
     reading.sampleTime = sampleTime_;
     reading.fault = fault_;
-    reading.status = fault_ != RobotFault::None ? RobotStatus::Faulted : active_ ? RobotStatus::Ok : RobotStatus::Inactive;
+    reading.status = fault_ != RobotFault::None ? RobotStatus::Faulted
+        : active_                               ? RobotStatus::Ok
+                                                : RobotStatus::Inactive;
     return reading;
 }
 
@@ -165,10 +177,12 @@ std::uint32_t DaqRobot::dacCode(Eigen::Index i, double tau) const noexcept
     const auto a = static_cast<std::size_t>(i);
     const double saturation = drives_[a].saturationVolts;
     const double volts =
-        std::clamp(configuration_.actuators[a].forceSign * tau / drives_[a].forcePerVolt, -saturation, saturation);
+        std::clamp(configuration_.actuators[a].forceSign * tau / drives_[a].forcePerVolt,
+            -saturation, saturation);
     const VoltageRange& range = dacRange_[a];
     const double maxdata = static_cast<double>(dacMaxdata_[a]);
-    const double code = std::round((volts - range.minVolts) / (range.maxVolts - range.minVolts) * maxdata);
+    const double code =
+        std::round((volts - range.minVolts) / (range.maxVolts - range.minVolts) * maxdata);
     // NaN forces (a broken controller) become 0 V rather than an undefined conversion.
     if (std::isnan(code)) {
         return dacCode(i, 0.0);
@@ -193,8 +207,8 @@ bool DaqRobot::writeForces(const model::ActuatorVector& tau) noexcept
     for (Eigen::Index i = 0; i < 4; ++i) {
         const auto a = static_cast<std::size_t>(i);
         if (!analogOutput_.analogWrite(configuration_.analogOutput.subdevice,
-                                       configuration_.actuators[a].analogOutputChannel,
-                                       configuration_.analogOutputRange, dacCode(i, tau[i]))) {
+                configuration_.actuators[a].analogOutputChannel, configuration_.analogOutputRange,
+                dacCode(i, tau[i]))) {
             latch(RobotFault::DeviceError);
             return false;
         }
@@ -207,7 +221,8 @@ void DaqRobot::setHeartbeat(bool high) noexcept
     if (!configured_) {
         return;
     }
-    if (!digitalOutput_.digitalWrite(configuration_.digitalOutput.subdevice, configuration_.heartbeatChannel, high)) {
+    if (!digitalOutput_.digitalWrite(
+            configuration_.digitalOutput.subdevice, configuration_.heartbeatChannel, high)) {
         latch(RobotFault::DeviceError);
     }
 }
@@ -224,9 +239,9 @@ bool DaqRobot::writeZeroForce() noexcept
     for (Eigen::Index i = 0; i < 4; ++i) {
         const auto a = static_cast<std::size_t>(i);
         ok = analogOutput_.analogWrite(configuration_.analogOutput.subdevice,
-                                       configuration_.actuators[a].analogOutputChannel,
-                                       configuration_.analogOutputRange, dacCode(i, 0.0)) &&
-             ok;
+                 configuration_.actuators[a].analogOutputChannel, configuration_.analogOutputRange,
+                 dacCode(i, 0.0)) &&
+            ok;
     }
     if (!ok && fault_ == RobotFault::None) {
         fault_ = RobotFault::DeviceError;
@@ -238,10 +253,12 @@ bool DaqRobot::writeZeroForce() noexcept
 
 bool DaqRobot::writeBrakes(bool released) noexcept
 {
-    const bool level = released ? configuration_.brakeReleaseLevel : !configuration_.brakeReleaseLevel;
+    const bool level =
+        released ? configuration_.brakeReleaseLevel : !configuration_.brakeReleaseLevel;
     bool ok = true;
     for (const unsigned channel : configuration_.brakeChannels) {
-        ok = digitalOutput_.digitalWrite(configuration_.digitalOutput.subdevice, channel, level) && ok;
+        ok = digitalOutput_.digitalWrite(configuration_.digitalOutput.subdevice, channel, level) &&
+            ok;
     }
     return ok;
 }

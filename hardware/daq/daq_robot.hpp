@@ -22,8 +22,8 @@ namespace genu::hardware {
 class DaqRobot final : public RobotIo {
 public:
     // The devices of the three roles may be one object (the same card). They must outlive this.
-    DaqRobot(DaqConfiguration configuration, const std::array<model::Drive, 4>& drives, DaqDevice& analogOutput,
-             DaqDevice& counter, DaqDevice& digitalOutput);
+    DaqRobot(DaqConfiguration configuration, const std::array<model::Drive, 4>& drives,
+        DaqDevice& analogOutput, DaqDevice& counter, DaqDevice& digitalOutput);
     ~DaqRobot() override;
     DaqRobot(const DaqRobot&) = delete;
     DaqRobot& operator=(const DaqRobot&) = delete;
@@ -56,10 +56,10 @@ public:
     // Writes 0 V to every drive; false when a write failed (the fault is then latched).
     // Thread: real-time (no alloc, no lock, no throw).
     bool writeZeroForce() noexcept;
-    // The sign check of docs/daq.md: commands tau (N, scaled and saturated as write() does) while the
-    // brakes hold the actuators. Does nothing and returns false unless configured, healthy and not
-    // active (so the brakes are engaged); false also when a write failed (the fault is then latched).
-    // Thread: real-time (no alloc, no lock, no throw).
+    // The sign check of docs/daq.md: commands tau (N, scaled and saturated as write() does) while
+    // the brakes hold the actuators. Does nothing and returns false unless configured, healthy and
+    // not active (so the brakes are engaged); false also when a write failed (the fault is then
+    // latched). Thread: real-time (no alloc, no lock, no throw).
     bool writeWithBrakesEngaged(const model::ActuatorVector& tau) noexcept;
 
 private:
@@ -81,7 +81,8 @@ private:
     std::array<std::int64_t, 4> counts_{};
     model::ActuatorVector q_ = model::ActuatorVector::Zero();
     RealClock clock_;
-    double sampleTime_ = -1.0; // s on CLOCK_MONOTONIC: when q_ was read, the middle of the counter reads
+    double sampleTime_ =
+        -1.0; // s on CLOCK_MONOTONIC: when q_ was read, the middle of the counter reads
     RobotFault fault_ = RobotFault::None;
     bool configured_ = false;
     bool active_ = false;

@@ -12,8 +12,8 @@ namespace genu::bench {
 // thread as the worker, re-aligned like the worker when it falls more than a period behind, so
 // that both count missed deadlines alike. Records into STATISTICS for RUNNS; returns what the
 // system granted (SCHED_FIFO, locked memory).
-inline hardware::RealtimeReport runBareDeadlineLoop(hardware::LoopStatistics& statistics, std::int64_t periodNs,
-                                                    std::int64_t runNs, const hardware::RealtimeOptions& options)
+inline hardware::RealtimeReport runBareDeadlineLoop(hardware::LoopStatistics& statistics,
+    std::int64_t periodNs, std::int64_t runNs, const hardware::RealtimeOptions& options)
 {
     hardware::RealtimeThread thread;
     const hardware::RealtimeReport granted = thread.start(

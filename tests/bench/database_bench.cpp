@@ -51,7 +51,6 @@ telemetry::Sample benchSample(std::uint64_t tick, double rateHz)
     return s;
 }
 
-
 struct BenchDatabase {
     std::string dir;
     database::ConnectionSettings settings;
@@ -65,7 +64,8 @@ struct BenchDatabase {
         if (server) {
             settings = *server;
         } else {
-            std::string pattern = (std::filesystem::temp_directory_path() / "genu-bench-db-XXXXXX").string();
+            std::string pattern =
+                (std::filesystem::temp_directory_path() / "genu-bench-db-XXXXXX").string();
             dir = ::mkdtemp(pattern.data());
             settings = database::ConnectionSettings::fromUrl(dir + "/bench.db");
         }
@@ -73,7 +73,8 @@ struct BenchDatabase {
         o.passwordCost = database::PasswordCost::Minimum;
         db = database::ClinicDatabase::initialise(settings, "admin", "admin-password-1", o);
         const database::Actor admin = db->users().authenticate("admin", "admin-password-1");
-        db->users().createUser(admin, "therapist", database::Role::Therapist, "therapist-password-1");
+        db->users().createUser(
+            admin, "therapist", database::Role::Therapist, "therapist-password-1");
         therapist = db->users().authenticate("therapist", "therapist-password-1");
         database::PatientRecord p;
         p.mrn = "BENCH-1";
@@ -104,17 +105,20 @@ struct BenchDatabase {
     std::uintmax_t bytes() const
     {
         if (!sqlite()) {
-            database::Query q(db->connection(), QStringLiteral("SELECT pg_total_relation_size('sample_chunks')"));
+            database::Query q(
+                db->connection(), QStringLiteral("SELECT pg_total_relation_size('sample_chunks')"));
             q.exec("measuring the samples table");
             return q.next() ? static_cast<std::uintmax_t>(q.integer(0)) : 0;
         }
         std::error_code ignored;
-        return std::filesystem::file_size(settings.path, ignored) + std::filesystem::file_size(settings.path + "-wal", ignored);
+        return std::filesystem::file_size(settings.path, ignored) +
+            std::filesystem::file_size(settings.path + "-wal", ignored);
     }
     void checkpoint()
     {
         if (sqlite()) {
-            db->connection().execute(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"), "checkpoint");
+            db->connection().execute(
+                QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"), "checkpoint");
         }
     }
 };
@@ -142,7 +146,8 @@ public:
         const std::string name = "genu_bench_" + std::to_string(++databases_);
         {
             database::Connection c(admin, database::OpenMode::Existing);
-            c.execute(QString::fromStdString("CREATE DATABASE " + name), "creating a bench database");
+            c.execute(
+                QString::fromStdString("CREATE DATABASE " + name), "creating a bench database");
         }
         admin.database = name;
         return admin;
@@ -164,7 +169,8 @@ private:
     {
         std::vector<std::string> candidates;
         std::error_code ignored;
-        for (const auto& entry : std::filesystem::directory_iterator("/usr/lib/postgresql", ignored)) {
+        for (const auto& entry :
+            std::filesystem::directory_iterator("/usr/lib/postgresql", ignored)) {
             if (std::filesystem::exists(entry.path() / "bin" / "initdb")) {
                 candidates.push_back((entry.path() / "bin").string());
             }
@@ -173,9 +179,10 @@ private:
             unavailable_ = "no PostgreSQL server installed (/usr/lib/postgresql/*/bin/initdb)";
             return;
         }
-        std::sort(candidates.begin(), candidates.end(), [](const std::string& a, const std::string& b) {
-            return a.size() != b.size() ? a.size() < b.size() : a < b;
-        });
+        std::sort(
+            candidates.begin(), candidates.end(), [](const std::string& a, const std::string& b) {
+                return a.size() != b.size() ? a.size() < b.size() : a < b;
+            });
         bin_ = candidates.back();
         std::string pattern = "/tmp/genu-bench-pg-XXXXXX";
         if (::mkdtemp(pattern.data()) == nullptr) {
@@ -194,8 +201,8 @@ private:
             unavailable_ = "initdb failed (" + dir_ + "/setup.log)";
             return;
         }
-        if (!run(bin_ + "/pg_ctl -D " + dir_ + "/data -l " + dir_ + "/server.log -w -t 60 -o \"-k " + dir_ +
-                 " -c listen_addresses=''\" start")) {
+        if (!run(bin_ + "/pg_ctl -D " + dir_ + "/data -l " + dir_ +
+                "/server.log -w -t 60 -o \"-k " + dir_ + " -c listen_addresses=''\" start")) {
             unavailable_ = "pg_ctl start failed (" + dir_ + "/server.log)";
             return;
         }
@@ -225,7 +232,8 @@ void BM_SampleEncoding(benchmark::State& state)
     for (auto _ : state) {
         benchmark::DoNotOptimize(database::encodeSamples(batch));
     }
-    state.counters["samples_per_second"] = benchmark::Counter(200.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["samples_per_second"] = benchmark::Counter(
+        200.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SampleEncoding)->Unit(benchmark::kMicrosecond);
 
@@ -280,21 +288,32 @@ void BM_RecorderSqlite(benchmark::State& state)
     BenchDatabase b;
     recorderMinute(state, b);
 }
-BENCHMARK(BM_RecorderSqlite)->Args({100, 1})->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_RecorderSqlite)
+    ->Args({100, 1})
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 void BM_RecorderPostgresql(benchmark::State& state)
 {
     BenchPostgres& server = BenchPostgres::instance();
     if (!server.unavailable().empty()) {
         state.SkipWithError(("PostgreSQL: " + server.unavailable()).c_str());
-        for (auto _ : state) {
-        }
+        for (auto _ : state) { }
         return;
     }
     BenchDatabase b(server.createDatabase());
     recorderMinute(state, b);
 }
-BENCHMARK(BM_RecorderPostgresql)->Args({100, 1})->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_RecorderPostgresql)
+    ->Args({100, 1})
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 // A patient's history: the session list of one patient with 1,000 sessions.
 void BM_PatientHistory1000Sessions(benchmark::State& state)
@@ -303,7 +322,7 @@ void BM_PatientHistory1000Sessions(benchmark::State& state)
     for (int i = 0; i < 1000; ++i) {
         const std::int64_t id = b.db->sessions().create(b.therapist, b.start);
         b.db->sessions().finish(b.therapist, id, database::SessionStatus::Completed,
-                                R"({"leg_mass_kg": 4.2, "mae_mm": [0.1, 0.2, 0.3, 0.4], "duration_s": 600})");
+            R"({"leg_mass_kg": 4.2, "mae_mm": [0.1, 0.2, 0.3, 0.4], "duration_s": 600})");
     }
     for (auto _ : state) {
         const auto history = b.db->sessions().list(b.therapist, std::string("BENCH-1"));

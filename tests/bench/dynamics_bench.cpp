@@ -55,7 +55,9 @@ Eigen::Matrix4d jacobianByDifferences(const Pose& x)
     Eigen::Matrix4d j;
     for (int c = 0; c < 4; ++c) {
         const Pose step = Pose::Unit(c) * kStep;
-        j.col(c) = (actuatorLengths(model().geometry(), x + step) - actuatorLengths(model().geometry(), x - step)) / (2 * kStep);
+        j.col(c) = (actuatorLengths(model().geometry(), x + step) -
+                       actuatorLengths(model().geometry(), x - step)) /
+            (2 * kStep);
     }
     return j;
 }
@@ -91,13 +93,17 @@ Eigen::Matrix4d massByDifferences(const Pose& x)
         for (int c = 0; c < 4; ++c) {
             const BodyFrame<double>& p = f[static_cast<std::size_t>(2 * c)].body[b];
             const BodyFrame<double>& m = f[static_cast<std::size_t>(2 * c + 1)].body[b];
-            const Eigen::Vector3d comP = Eigen::Map<const Eigen::Vector3d>(p.origin.data()) + rotationOf(p) * body.centreOfMass;
-            const Eigen::Vector3d comM = Eigen::Map<const Eigen::Vector3d>(m.origin.data()) + rotationOf(m) * body.centreOfMass;
+            const Eigen::Vector3d comP = Eigen::Map<const Eigen::Vector3d>(p.origin.data()) +
+                rotationOf(p) * body.centreOfMass;
+            const Eigen::Vector3d comM = Eigen::Map<const Eigen::Vector3d>(m.origin.data()) +
+                rotationOf(m) * body.centreOfMass;
             linear.col(c) = (comP - comM) / (2 * kStep);
-            const Eigen::Matrix3d spin = (rotationOf(p) - rotationOf(m)) / (2 * kStep) * r.transpose();
+            const Eigen::Matrix3d spin =
+                (rotationOf(p) - rotationOf(m)) / (2 * kStep) * r.transpose();
             angular.col(c) = Eigen::Vector3d(spin(2, 1), spin(0, 2), spin(1, 0));
         }
-        poseMass += body.mass * linear.transpose() * linear + angular.transpose() * (r * body.inertia * r.transpose()) * angular;
+        poseMass += body.mass * linear.transpose() * linear +
+            angular.transpose() * (r * body.inertia * r.transpose()) * angular;
     }
     const Eigen::Matrix4d inverse = jacobianByDifferences(x).inverse();
     Eigen::Matrix4d m = inverse.transpose() * poseMass * inverse;
@@ -118,11 +124,15 @@ MassAndCoriolis massAndCoriolisByDifferences(const Pose& x, const Pose& xDot)
     out.mass = massByDifferences(x);
     const Eigen::Matrix4d j = jacobianByDifferences(x);
     const ActuatorVector qDot = j * xDot;
-    const Eigen::Matrix4d mDot = (massByDifferences(x + h * xDot) - massByDifferences(x - h * xDot)) / (2 * h);
+    const Eigen::Matrix4d mDot =
+        (massByDifferences(x + h * xDot) - massByDifferences(x - h * xDot)) / (2 * h);
     Eigen::Vector4d gradient;
     for (int c = 0; c < 4; ++c) {
         const Pose step = Pose::Unit(c) * h;
-        gradient[c] = 0.5 * (qDot.dot(massByDifferences(x + step) * qDot) - qDot.dot(massByDifferences(x - step) * qDot)) / (2 * h);
+        gradient[c] = 0.5 *
+            (qDot.dot(massByDifferences(x + step) * qDot) -
+                qDot.dot(massByDifferences(x - step) * qDot)) /
+            (2 * h);
     }
     out.coriolis = mDot * qDot - j.transpose().partialPivLu().solve(gradient);
     return out;
@@ -133,11 +143,13 @@ Pose accelerationByDifferences(const Pose& x, const Pose& xDot, const ActuatorVe
     const MassAndCoriolis mc = massAndCoriolisByDifferences(x, xDot);
     const ActuatorVector g = gravityByDifferences(x).gravity;
     const ActuatorVector qDot = jacobianByDifferences(x) * xDot;
-    const ActuatorVector qDDot =
-        mc.mass.llt().solve(tau - mc.coriolis - g - model().frictionForces(qDot, FrictionLaw::Smooth));
+    const ActuatorVector qDDot = mc.mass.llt().solve(
+        tau - mc.coriolis - g - model().frictionForces(qDot, FrictionLaw::Smooth));
     const double h = 1e-4;
-    const ActuatorVector rateTerm = (actuatorLengths(model().geometry(), x + h * xDot) - 2 * actuatorLengths(model().geometry(), x) +
-                                     actuatorLengths(model().geometry(), x - h * xDot)) / (h * h);
+    const ActuatorVector rateTerm = (actuatorLengths(model().geometry(), x + h * xDot) -
+                                        2 * actuatorLengths(model().geometry(), x) +
+                                        actuatorLengths(model().geometry(), x - h * xDot)) /
+        (h * h);
     return jacobianByDifferences(x).partialPivLu().solve(qDDot - rateTerm);
 }
 
@@ -191,7 +203,8 @@ void ForwardDynamicsStep(benchmark::State& state)
     DynamicState s{kPose, kRate};
     for (auto _ : state) {
         benchmark::DoNotOptimize(s);
-        DynamicState next = model().rungeKuttaStep(s, tau, PlatformWrench{}, FrictionLaw::Smooth, 1e-3);
+        DynamicState next =
+            model().rungeKuttaStep(s, tau, PlatformWrench{}, FrictionLaw::Smooth, 1e-3);
         benchmark::DoNotOptimize(next);
     }
 }
@@ -207,10 +220,13 @@ void ForwardDynamicsStepFiniteDifferences(benchmark::State& state)
         const Pose& x = s.pose;
         const Pose& v = s.poseRate;
         const Pose a1 = accelerationByDifferences(x, v, tau);
-        const Pose v2 = v + 0.5 * dt * a1, a2 = accelerationByDifferences(x + 0.5 * dt * v, v2, tau);
-        const Pose v3 = v + 0.5 * dt * a2, a3 = accelerationByDifferences(x + 0.5 * dt * v2, v3, tau);
+        const Pose v2 = v + 0.5 * dt * a1,
+                   a2 = accelerationByDifferences(x + 0.5 * dt * v, v2, tau);
+        const Pose v3 = v + 0.5 * dt * a2,
+                   a3 = accelerationByDifferences(x + 0.5 * dt * v2, v3, tau);
         const Pose v4 = v + dt * a3, a4 = accelerationByDifferences(x + dt * v3, v4, tau);
-        DynamicState next{x + dt / 6 * (v + 2 * v2 + 2 * v3 + v4), v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)};
+        DynamicState next{
+            x + dt / 6 * (v + 2 * v2 + 2 * v3 + v4), v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)};
         benchmark::DoNotOptimize(next);
     }
 }

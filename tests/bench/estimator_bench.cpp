@@ -20,8 +20,8 @@ namespace {
 
 using namespace genu::control;
 
-// A moving, well-excited stream with a tracking error above et: every tick is a candidate, accepted,
-// and (once the window is full) solved: the worst case per tick.
+// A moving, well-excited stream with a tracking error above et: every tick is a candidate,
+// accepted, and (once the window is full) solved: the worst case per tick.
 std::vector<EstimatorInput> benchStream(int ep, int ticks)
 {
     std::vector<EstimatorInput> stream;
@@ -31,20 +31,23 @@ std::vector<EstimatorInput> benchStream(int ep, int ticks)
         in.K_E.resize(4, ep);
         for (int r = 0; r < 4; ++r) {
             for (int c = 0; c < ep; ++c) {
-                in.K_E(r, c) = (c == 0 ? 8.0 : 0.0) + 2.0 * std::sin((1.0 + 0.9 * c + 0.37 * r) * t + 0.7 * (r * r + 3 * c * c + r * c));
+                in.K_E(r, c) = (c == 0 ? 8.0 : 0.0) +
+                    2.0 *
+                        std::sin(
+                            (1.0 + 0.9 * c + 0.37 * r) * t + 0.7 * (r * r + 3 * c * c + r * c));
             }
             in.e[r] = 0.003 + 0.001 * std::sin(t + r);
             in.q_dot[r] = 0.05 * std::sin(0.9 * t + r) + 0.06;
         }
-        in.tau_E = in.K_E * Eigen::VectorXd::LinSpaced(ep, 14.0, 1.0) + 0.01 * Eigen::Vector4d(std::sin(7.0 * t), std::cos(5.0 * t), std::sin(3.0 * t), 0.0);
+        in.tau_E = in.K_E * Eigen::VectorXd::LinSpaced(ep, 14.0, 1.0) +
+            0.01 * Eigen::Vector4d(std::sin(7.0 * t), std::cos(5.0 * t), std::sin(3.0 * t), 0.0);
         in.dt = 0.01;
         stream.push_back(in);
     }
     return stream;
 }
 
-template <class Wls>
-void runWls(benchmark::State& state)
+template <class Wls> void runWls(benchmark::State& state)
 {
     const int ep = static_cast<int>(state.range(0));
     const std::vector<EstimatorInput> stream = benchStream(ep, 2000);
@@ -94,10 +97,9 @@ BENCHMARK(RlsStep)->Arg(1)->Arg(2)->Arg(4)->Arg(8);
 namespace {
 
 // One control tick of the worker: forward kinematics warm-started from the previous pose, K_G at
-// that pose, the control law with its K_E / G_NE split, and the estimator update (RLS; WLS for EP = 8
-// too, on a stream that keeps it identifying).
-template <class EstimatorType>
-void runControlTick(benchmark::State& state)
+// that pose, the control law with its K_E / G_NE split, and the estimator update (RLS; WLS for EP =
+// 8 too, on a stream that keeps it identifying).
+template <class EstimatorType> void runControlTick(benchmark::State& state)
 {
     const int ep = static_cast<int>(state.range(0));
     genu::model::RobotDescription robot = genu::model::defaultRobotDescription();
@@ -119,7 +121,8 @@ void runControlTick(benchmark::State& state)
         o.conditionThreshold = 1e12;
         estimator.configure(o);
     }
-    Controller controller(model, controlSettingsFromDescription(robot, robot.paperGains), estimator);
+    Controller controller(
+        model, controlSettingsFromDescription(robot, robot.paperGains), estimator);
     // A small motion around the home pose, as q_ind samples (the encoder side of the tick).
     std::vector<genu::model::ActuatorVector> q;
     std::vector<genu::model::Pose> poses;
@@ -138,7 +141,8 @@ void runControlTick(benchmark::State& state)
     in.dt = 0.01;
     std::size_t k = 1;
     for (auto _ : state) {
-        const genu::model::ForwardKinematicsResult fk = genu::model::forwardKinematics(robot.geometry, q[k], warm);
+        const genu::model::ForwardKinematicsResult fk =
+            genu::model::forwardKinematics(robot.geometry, q[k], warm);
         warm = fk.pose;
         in.K_G = genu::model::gravityRegressor(robot.geometry, fk.pose);
         in.e = q[k] - q[k - 1] + Eigen::Vector4d::Constant(0.002);

@@ -1,9 +1,10 @@
 // The paper's payload experiment on the digital twin (hardware/paper_experiment.hpp):
-//   - ExperimentSpeed: the whole 580 s scenario (1 kHz physics, 100 Hz control) per controller on the
+//   - ExperimentSpeed: the whole 580 s scenario (1 kHz physics, 100 Hz control) per controller on
+//   the
 //     virtual clock; the figure is the ratio simulated seconds / wall seconds (and / CPU seconds),
 //     issue 4 asks >= 100x, target 500x. Integrator 1 is the experiment's Heun (two forward
-//     dynamics per physics step), 0 RK4 (four): PD+G with RK4 is the fixed-work baseline measured in
-//     the same run, so that machine load cancels in the ratio Heun / RK4.
+//     dynamics per physics step), 0 RK4 (four): PD+G with RK4 is the fixed-work baseline measured
+//     in the same run, so that machine load cancels in the ratio Heun / RK4.
 //   - WorkerWithTwinJitter: the worker in real-time mode running the ControlLoop (controller, RLS,
 //     supervisor) against the twin on the experiment's path, at 100 Hz and 1 kHz, next to a bare
 //     absolute-deadline sleep loop measured in the same benchmark run right before it; the figures
@@ -57,13 +58,15 @@ void ExperimentSpeed(benchmark::State& state)
         cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         benchmark::DoNotOptimize(result.maeMm);
     }
-    state.SetLabel(result.controller + (options.integrator == SimIntegrator::Heun ? " heun" : " rk4") +
-                   (result.completed ? "" : " NOT completed"));
+    state.SetLabel(result.controller +
+        (options.integrator == SimIntegrator::Heun ? " heun" : " rk4") +
+        (result.completed ? "" : " NOT completed"));
     state.counters["simulated_s"] = result.simulatedSeconds;
     state.counters["wall_s"] = result.wallSeconds;
     state.counters["cpu_s"] = cpuSeconds;
     state.counters["x_realtime_wall"] = result.simulatedSeconds / result.wallSeconds;
-    state.counters["x_realtime_cpu"] = cpuSeconds > 0.0 ? result.simulatedSeconds / cpuSeconds : 0.0;
+    state.counters["x_realtime_cpu"] =
+        cpuSeconds > 0.0 ? result.simulatedSeconds / cpuSeconds : 0.0;
 }
 
 RealtimeOptions realtimeOptions()
@@ -120,10 +123,10 @@ struct TwinRig {
         robot = std::make_unique<SimRobot>(twin);
         robot->configure(period);
         robot->activate();
-        loop = std::make_unique<ControlLoop>(
-            options.believed, model, control::controlSettingsFromDescription(options.believed, options.believed.paperGains),
-            std::vector<control::Estimator*>{&estimator}, safety::defaultSupervisorSettings(options.believed),
-            scenario.trajectory, period);
+        loop = std::make_unique<ControlLoop>(options.believed, model,
+            control::controlSettingsFromDescription(options.believed, options.believed.paperGains),
+            std::vector<control::Estimator*>{&estimator},
+            safety::defaultSupervisorSettings(options.believed), scenario.trajectory, period);
     }
 
     ExperimentOptions options;
@@ -162,19 +165,19 @@ void WorkerWithTwinJitter(benchmark::State& state)
         const std::int64_t end = clock.nowNs() + runNs;
         for (std::int64_t now = clock.nowNs(); now < end; now = clock.nowNs()) {
             clock.sleepUntilNs(now + drainPeriodNs);
-            while (w.guiSamples().popInto(batch) == batch.size()) {
-            }
-            while (w.recordedSamples().popInto(batch) == batch.size()) {
-            }
+            while (w.guiSamples().popInto(batch) == batch.size()) { }
+            while (w.recordedSamples().popInto(batch) == batch.size()) { }
             w.events().popInto(events);
         }
         w.stop();
         lost = w.samplesLost();
         const safety::SafetyState s = rig.loop->supervisor().state();
-        // Under load the bare loop misses deadlines too; several in a row are the supervisor's fault.
-        supervisor = s == safety::SafetyState::Fault ? std::string(", supervisor fault ") +
-                                                           safety::safetyFaultName(rig.loop->supervisor().fault())
-                                                     : std::string(", supervisor ") + safety::safetyStateName(s);
+        // Under load the bare loop misses deadlines too; several in a row are the supervisor's
+        // fault.
+        supervisor = s == safety::SafetyState::Fault
+            ? std::string(", supervisor fault ") +
+                safety::safetyFaultName(rig.loop->supervisor().fault())
+            : std::string(", supervisor ") + safety::safetyStateName(s);
         worker = figures(w.statistics());
     }
     state.counters["bare_p50_us"] = bare.p50;
@@ -191,7 +194,8 @@ void WorkerWithTwinJitter(benchmark::State& state)
     state.counters["max_ratio"] = bare.max > 0.0 ? worker.max / bare.max : 0.0;
     state.counters["samples_lost"] = static_cast<double>(lost);
     state.counters["fifo"] = granted.fifo ? 1.0 : 0.0;
-    state.SetLabel(std::string("kernel ") + kernelPreemptionName(granted.kernel.preemption) + supervisor);
+    state.SetLabel(
+        std::string("kernel ") + kernelPreemptionName(granted.kernel.preemption) + supervisor);
 }
 
 BENCHMARK(ExperimentSpeed)
@@ -204,6 +208,11 @@ BENCHMARK(ExperimentSpeed)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
-BENCHMARK(WorkerWithTwinJitter)->Arg(10'000)->Arg(1'000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(WorkerWithTwinJitter)
+    ->Arg(10'000)
+    ->Arg(1'000)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 } // namespace

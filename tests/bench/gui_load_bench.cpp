@@ -1,7 +1,7 @@
 // GUI load during a live session (issue 7, "Done when"): the session page runs offscreen over the
 // application's own adapters (temporary SQLite clinic, session runner, digital twin) at 100 Hz on
-// the real-time clock for kMeasuredS seconds. Reported: the GUI thread's CPU time as a percentage of
-// one core (CLOCK_THREAD_CPUTIME_ID over wall time), and the worker's missed deadlines and the
+// the real-time clock for kMeasuredS seconds. Reported: the GUI thread's CPU time as a percentage
+// of one core (CLOCK_THREAD_CPUTIME_ID over wall time), and the worker's missed deadlines and the
 // display's dropped samples, with the page left alone (the baseline) and with a heavy interaction
 // scripted every 100 ms (resizing, switching views, zooming a chart, grabbing the window).
 #include "app/gui/live_session_adapter.hpp"
@@ -57,8 +57,7 @@ double threadCpuSeconds()
 // Runs the event loop for seconds as the application's exec() does (blocking until the next event,
 // so an idle GUI costs nothing), calling each every 100 ms. (A processEvents() loop would spin and
 // measure itself.)
-template <typename Each>
-void runFor(double seconds, Each each)
+template <typename Each> void runFor(double seconds, Each each)
 {
     QEventLoop loop;
     QTimer every;
@@ -78,9 +77,12 @@ void guiLoad(benchmark::State& state, Interaction interaction)
         database::DatabaseOptions options;
         options.passwordCost = database::PasswordCost::Minimum;
         auto db = database::ClinicDatabase::initialise(
-            database::ConnectionSettings::fromUrl(directory.filePath("clinic.sqlite").toStdString()), "admin", "admin-password-1", options);
+            database::ConnectionSettings::fromUrl(
+                directory.filePath("clinic.sqlite").toStdString()),
+            "admin", "admin-password-1", options);
         const database::Actor administrator = db->users().authenticate("admin", "admin-password-1");
-        db->users().createUser(administrator, "therapist", clinical::Role::Therapist, "therapist-password-1");
+        db->users().createUser(
+            administrator, "therapist", clinical::Role::Therapist, "therapist-password-1");
         gui::SignedInActor actor;
         actor.signIn(db->users().authenticate("therapist", "therapist-password-1"));
         clinical::PatientRecord patient;
@@ -95,8 +97,10 @@ void guiLoad(benchmark::State& state, Interaction interaction)
         const std::int64_t patientId = db->patients().add(actor.actor(), patient);
 
         gui::PatientServiceAdapter patients(db->patients(), actor);
-        gui::ProtocolServiceAdapter protocols(db->protocols(), db->patients(), db->sessions(),
-                                              [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); }, actor);
+        gui::ProtocolServiceAdapter protocols(
+            db->protocols(), db->patients(), db->sessions(),
+            [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); },
+            actor);
         gui::WorkerLiveSession live(*db, actor);
         QStackedWidget window; // the main window's page stack: the session page and another page
         auto* page = new ui::SessionPage(live, patients, protocols);
@@ -108,7 +112,8 @@ void guiLoad(benchmark::State& state, Interaction interaction)
         page->setClockMode(ui::ClockMode::RealTime);
         page->setRateHz(100.0);
         page->prepareFor(patientId);
-        page->protocolBox()->setCurrentIndex(page->protocolBox()->findText("Flexion-extension with rotations", Qt::MatchStartsWith));
+        page->protocolBox()->setCurrentIndex(
+            page->protocolBox()->findText("Flexion-extension with rotations", Qt::MatchStartsWith));
         page->preflightButton()->click();
         if (!page->startButton()->isEnabled()) {
             state.SkipWithError("the pre-flight check did not pass");
@@ -144,9 +149,11 @@ void guiLoad(benchmark::State& state, Interaction interaction)
         const double seconds = 1e-3 * static_cast<double>(wall.elapsed());
         const ui::LiveStatus after = live.status();
         state.counters["gui_cpu_percent_of_core"] = 100.0 * cpu / seconds;
-        state.counters["missed_deadlines"] = static_cast<double>(after.loop.missedDeadlines - before.loop.missedDeadlines);
+        state.counters["missed_deadlines"] =
+            static_cast<double>(after.loop.missedDeadlines - before.loop.missedDeadlines);
         state.counters["jitter_p99_ms"] = after.loop.jitterP99Ms;
-        state.counters["display_dropped"] = static_cast<double>(after.loop.displayDropped - before.loop.displayDropped);
+        state.counters["display_dropped"] =
+            static_cast<double>(after.loop.displayDropped - before.loop.displayDropped);
         state.counters["samples_shown"] = static_cast<double>(page->samplesTaken() - samplesBefore);
         state.counters["frames_per_s"] = static_cast<double>(page->framesTaken()) / (seconds + 1.0);
         page->emergencyStop();
@@ -157,8 +164,14 @@ void guiLoad(benchmark::State& state, Interaction interaction)
     }
 }
 
-BENCHMARK_CAPTURE(guiLoad, SessionPage100HzAlone, Interaction::None)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK_CAPTURE(guiLoad, SessionPage100HzHeavyInteraction, Interaction::Heavy)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(guiLoad, SessionPage100HzAlone, Interaction::None)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(guiLoad, SessionPage100HzHeavyInteraction, Interaction::Heavy)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 } // namespace
 } // namespace genu

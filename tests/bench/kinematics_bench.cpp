@@ -1,4 +1,5 @@
-// Kinematics figures, each analytic derivative next to its finite-difference baseline in the same run.
+// Kinematics figures, each analytic derivative next to its finite-difference baseline in the same
+// run.
 #include "core/model/actuator_jacobian.hpp"
 #include "core/model/forward_kinematics.hpp"
 #include "core/model/inverse_kinematics.hpp"
@@ -109,7 +110,8 @@ void VelocityMapFiniteDifference(benchmark::State& state)
         for (int c = 0; c < 4; ++c) {
             const ActuatorVector step = ActuatorVector::Unit(c) * h;
             map.col(c) = (inverseKinematics(g, forwardKinematics(g, qInd + step, x).pose) -
-                          inverseKinematics(g, forwardKinematics(g, qInd - step, x).pose)) / (2.0 * h);
+                             inverseKinematics(g, forwardKinematics(g, qInd - step, x).pose)) /
+                (2.0 * h);
         }
         benchmark::DoNotOptimize(map);
     }
@@ -129,7 +131,8 @@ void VelocityModelWithAccelerationBias(benchmark::State& state)
 }
 BENCHMARK(VelocityModelWithAccelerationBias);
 
-// The same bias by a second difference along q_ind(t) = q_ind0 + v t, through the forward kinematics.
+// The same bias by a second difference along q_ind(t) = q_ind0 + v t, through the forward
+// kinematics.
 void AccelerationBiasFiniteDifference(benchmark::State& state)
 {
     const Geometry g = cf1();

@@ -1,5 +1,5 @@
-// The worker loop in real-time mode next to a bare absolute-deadline sleep loop, in the same run, at
-// 100 Hz and 1 kHz: period jitter |s_k - s_{k-1} - T| p50/p99/max and missed deadlines for both.
+// The worker loop in real-time mode next to a bare absolute-deadline sleep loop, in the same run,
+// at 100 Hz and 1 kHz: period jitter |s_k - s_{k-1} - T| p50/p99/max and missed deadlines for both.
 // Each runs 2 s; GENU_BENCH_REALTIME_SECONDS=60 gives the 60 s figures of issue 4.
 
 #include "hardware/clock.hpp"
@@ -35,7 +35,8 @@ RealtimeOptions realtimeOptions()
     return options;
 }
 
-void report(benchmark::State& state, const LoopStatistics& statistics, const RealtimeReport& granted)
+void report(
+    benchmark::State& state, const LoopStatistics& statistics, const RealtimeReport& granted)
 {
     const auto& jitter = statistics.periodJitter();
     state.counters["ticks"] = static_cast<double>(statistics.ticks());
@@ -51,8 +52,9 @@ void report(benchmark::State& state, const LoopStatistics& statistics, const Rea
     state.SetLabel(std::string("kernel ") + kernelPreemptionName(granted.kernel.preemption));
 }
 
-// The baseline: nothing but the absolute-deadline sleep, on the same kind of thread, re-aligned like
-// the worker when it falls more than a period behind, so that both count missed deadlines alike.
+// The baseline: nothing but the absolute-deadline sleep, on the same kind of thread, re-aligned
+// like the worker when it falls more than a period behind, so that both count missed deadlines
+// alike.
 void BareSleepLoop(benchmark::State& state)
 {
     const std::int64_t periodNs = state.range(0) * 1000;
@@ -68,9 +70,9 @@ void BareSleepLoop(benchmark::State& state)
 
 class NullRobot final : public RobotIo {
 public:
-    void configure(double) override {}
-    void activate() override {}
-    void deactivate() noexcept override {}
+    void configure(double) override { }
+    void activate() override { }
+    void deactivate() noexcept override { }
     RobotReading read() noexcept override
     {
         RobotReading reading;
@@ -79,8 +81,8 @@ public:
         return reading;
     }
     void write(const genu::model::ActuatorVector& tau) noexcept override { q_ += 1e-9 * tau; }
-    void setHeartbeat(bool) noexcept override {}
-    void onError() noexcept override {}
+    void setHeartbeat(bool) noexcept override { }
+    void onError() noexcept override { }
     RobotFault fault() const noexcept override { return RobotFault::None; }
 
 private:
@@ -113,10 +115,8 @@ void WorkerLoop(benchmark::State& state)
         const std::int64_t end = clock.nowNs() + runNs;
         for (std::int64_t now = clock.nowNs(); now < end; now = clock.nowNs()) {
             clock.sleepUntilNs(now + drainPeriodNs);
-            while (worker->guiSamples().popInto(batch) == batch.size()) {
-            }
-            while (worker->recordedSamples().popInto(batch) == batch.size()) {
-            }
+            while (worker->guiSamples().popInto(batch) == batch.size()) { }
+            while (worker->recordedSamples().popInto(batch) == batch.size()) { }
             worker->events().popInto(events);
         }
         worker->stop();
@@ -126,7 +126,17 @@ void WorkerLoop(benchmark::State& state)
     state.counters["samples_lost"] = static_cast<double>(lost);
 }
 
-BENCHMARK(BareSleepLoop)->Arg(10'000)->Arg(1'000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(WorkerLoop)->Arg(10'000)->Arg(1'000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BareSleepLoop)
+    ->Arg(10'000)
+    ->Arg(1'000)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(WorkerLoop)
+    ->Arg(10'000)
+    ->Arg(1'000)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 } // namespace

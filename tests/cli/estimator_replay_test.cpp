@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-
 namespace genu::control {
 namespace {
 
@@ -77,8 +76,8 @@ TEST_F(EstimatorReplay, WlsReplayEqualsTheLibraryBitForBit)
 {
     const test::Stream stream = sampleStream(3);
     writeStream(path("in.csv"), stream);
-    const auto result = test::runCli({"estimator-replay", "--method", "wls", "--input", path("in.csv"), "--output",
-                                      path("out.csv"), "--S=50", "--theta0", "1,0.5,-0.25"});
+    const auto result = test::runCli({"estimator-replay", "--method", "wls", "--input",
+        path("in.csv"), "--output", path("out.csv"), "--S=50", "--theta0", "1,0.5,-0.25"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("\"solves\""), std::string::npos) << result.out;
     std::string header;
@@ -106,8 +105,8 @@ TEST_F(EstimatorReplay, RlsReplayToStdoutEqualsTheLibraryBitForBit)
 {
     const test::Stream stream = sampleStream(2);
     writeStream(path("in.csv"), stream);
-    const auto result = test::runCli({"estimator-replay", "--method=rls", "--input", path("in.csv"), "--lambda",
-                                      "0.995", "--vt=0.002", "--v", "0.02", "--sigma0", "1e-4"});
+    const auto result = test::runCli({"estimator-replay", "--method=rls", "--input", path("in.csv"),
+        "--lambda", "0.995", "--vt=0.002", "--v", "0.02", "--sigma0", "1e-4"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     std::string header;
     const auto rows = test::parseNumericCsv(result.out, header);
@@ -131,9 +130,10 @@ TEST_F(EstimatorReplay, RlsReplayToStdoutEqualsTheLibraryBitForBit)
 
 TEST_F(EstimatorReplay, BadCellIsNamedByFileLineAndColumn)
 {
-    std::ofstream(path("bad.csv")) << "0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1\n0.01,0,0,x,0,0,0,0,0,0,0,0,0,1,1,1,1\n";
-    const auto result = test::runCli({"estimator-replay", "--method", "wls", "--input", path("bad.csv"), "--output",
-                                      path("out.csv")});
+    std::ofstream(path("bad.csv"))
+        << "0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1\n0.01,0,0,x,0,0,0,0,0,0,0,0,0,1,1,1,1\n";
+    const auto result = test::runCli({"estimator-replay", "--method", "wls", "--input",
+        path("bad.csv"), "--output", path("out.csv")});
     EXPECT_EQ(result.exitCode, 2);
     EXPECT_NE(result.err.find(path("bad.csv") + ":2:4"), std::string::npos) << result.err;
     EXPECT_FALSE(fs::exists(path("out.csv")));
@@ -142,7 +142,8 @@ TEST_F(EstimatorReplay, BadCellIsNamedByFileLineAndColumn)
 TEST_F(EstimatorReplay, ColumnCountMustGiveAWholeNumberOfParameters)
 {
     std::ofstream(path("bad.csv")) << "0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1\n";
-    const auto result = test::runCli({"estimator-replay", "--method", "rls", "--input", path("bad.csv")});
+    const auto result =
+        test::runCli({"estimator-replay", "--method", "rls", "--input", path("bad.csv")});
     EXPECT_EQ(result.exitCode, 2);
     EXPECT_NE(result.err.find(path("bad.csv") + ":1"), std::string::npos) << result.err;
     EXPECT_TRUE(result.out.empty());
@@ -164,7 +165,8 @@ TEST_F(EstimatorReplay, OutOfRangeOptionsAreNamed)
         {{"--method", "lms"}, "--method"},
     };
     for (const auto& [options, named] : cases) {
-        std::vector<std::string> args = {"estimator-replay", "--input", path("in.csv"), "--output", path("out.csv")};
+        std::vector<std::string> args = {
+            "estimator-replay", "--input", path("in.csv"), "--output", path("out.csv")};
         args.insert(args.end(), options.begin(), options.end());
         const auto result = test::runCli(args);
         EXPECT_EQ(result.exitCode, 2) << named;

@@ -29,9 +29,11 @@ TEST(ExperimentCommand, UnknownScenarioIsBadInput)
 
 TEST(ExperimentCommand, EstimatedCountOutOfRangeIsBadInputWithoutTraceFile)
 {
-    const std::string trace = (std::filesystem::temp_directory_path() / "genu_experiment_bad_ep.csv").string();
+    const std::string trace =
+        (std::filesystem::temp_directory_path() / "genu_experiment_bad_ep.csv").string();
     std::filesystem::remove(trace);
-    const auto r = runCli({"experiment", "--scenario=paper-payload", "--controller=wls", "--ep=9", "--trace", trace});
+    const auto r = runCli(
+        {"experiment", "--scenario=paper-payload", "--controller=wls", "--ep=9", "--trace", trace});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--ep"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(trace));
@@ -40,32 +42,37 @@ TEST(ExperimentCommand, EstimatedCountOutOfRangeIsBadInputWithoutTraceFile)
 
 TEST(ExperimentCommand, ABadFaultIsBadInputNamingTheOptionAndWhatIsWrong)
 {
-    const auto r = runCli({"experiment", "--scenario=paper-payload", "--controller=wls", "--fault", "kick@150"});
+    const auto r = runCli(
+        {"experiment", "--scenario=paper-payload", "--controller=wls", "--fault", "kick@150"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--fault"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unknown fault 'kick'"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
 }
 
-// An encoder jump at the loaded peak (25 kg on since 100 s): the trace shows the supervisor's state going to
-// the fault hold, and the twin's truth beside what the controller measured and commanded.
+// An encoder jump at the loaded peak (25 kg on since 100 s): the trace shows the supervisor's state
+// going to the fault hold, and the twin's truth beside what the controller measured and commanded.
 TEST(ExperimentCommand, AnInjectedFaultShowsInTheTraceWithTheTwinsTruth)
 {
     const genu::test::TemporaryDirectory dir("genu-experiment-fault-");
     const std::string trace = dir.file("trace.csv");
-    const auto r = runCli({"experiment", "--scenario=paper-payload", "--controller=rls", "--fault", "encoder-jump@150", "--trace", trace});
+    const auto r = runCli({"experiment", "--scenario=paper-payload", "--controller=rls", "--fault",
+        "encoder-jump@150", "--trace", trace});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::istringstream in(genu::test::readTextFile(trace));
     std::string header;
     std::getline(in, header);
-    for (const char* column : {",state,", ",q_true13,", ",q_true42,", ",tau_applied13,", ",tau_applied42,"}) {
+    for (const char* column :
+        {",state,", ",q_true13,", ",q_true42,", ",tau_applied13,", ",tau_applied42,"}) {
         EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
     }
     bool running = false, faultAfter = false;
     for (std::string line; std::getline(in, line);) {
         const double t = std::stod(line);
-        running = running || (t > 140.0 && t < 150.0 && line.find(",running,") != std::string::npos);
-        faultAfter = faultAfter || (t >= 150.0 && t < 151.0 && line.find(",fault,") != std::string::npos);
+        running =
+            running || (t > 140.0 && t < 150.0 && line.find(",running,") != std::string::npos);
+        faultAfter =
+            faultAfter || (t >= 150.0 && t < 151.0 && line.find(",fault,") != std::string::npos);
     }
     EXPECT_TRUE(running);
     EXPECT_TRUE(faultAfter) << "the encoder jump at 150 s latched no fault hold within a second";

@@ -14,11 +14,13 @@ using genu::test::readTextFile;
 using genu::test::runCli;
 using genu::test::writeTextFile;
 
-const std::string kShippedPath = std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json";
+const std::string kShippedPath =
+    std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json";
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to)
 {
-    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    for (std::size_t at = text.find(from); at != std::string::npos;
+         at = text.find(from, at + to.size())) {
         text.replace(at, from.size(), to);
     }
     return text;
@@ -26,7 +28,10 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
 
 class HwCheck : public ::testing::Test {
 protected:
-    std::string write(const std::string& name, const std::string& text) const { return writeTextFile(dir_.file(name), text); }
+    std::string write(const std::string& name, const std::string& text) const
+    {
+        return writeTextFile(dir_.file(name), text);
+    }
 
     genu::test::TemporaryDirectory dir_{"genu-hw-check-"};
 };
@@ -40,8 +45,9 @@ TEST_F(HwCheck, WithoutACardExitsThreeWithOneClearLine)
     const auto result = runCli({"hw", "check", "--config", config, "--seconds", "0.05"});
     EXPECT_EQ(result.exitCode, 3) << result.err;
     EXPECT_TRUE(result.out.empty()) << result.out;
-    EXPECT_NE(result.err.find("genu-cli hw check: no usable DAQ card: " + missing + ": cannot open the DAQ device"),
-              std::string::npos)
+    EXPECT_NE(result.err.find("genu-cli hw check: no usable DAQ card: " + missing +
+                  ": cannot open the DAQ device"),
+        std::string::npos)
         << result.err;
     // One line: the message and its newline.
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << result.err;
@@ -49,11 +55,12 @@ TEST_F(HwCheck, WithoutACardExitsThreeWithOneClearLine)
 
 TEST_F(HwCheck, BadConfigurationExitsTwoNamingFileAndKey)
 {
-    const std::string config =
-        write("daq.json", replaceAll(readTextFile(kShippedPath), "\"encoder_sign\": 1", "\"encoder_sign\": 0"));
+    const std::string config = write("daq.json",
+        replaceAll(readTextFile(kShippedPath), "\"encoder_sign\": 1", "\"encoder_sign\": 0"));
     const auto result = runCli({"hw", "check", "--config", config});
     EXPECT_EQ(result.exitCode, 2) << result.err;
-    EXPECT_NE(result.err.find(config + ": /actuators/0/encoder_sign: expected 1 or -1"), std::string::npos)
+    EXPECT_NE(result.err.find(config + ": /actuators/0/encoder_sign: expected 1 or -1"),
+        std::string::npos)
         << result.err;
 }
 

@@ -19,11 +19,15 @@ using genu::test::runCli;
 using genu::test::writeTextFile;
 namespace fs = std::filesystem;
 
-const std::string kHeader = "q13,q23,q33,q42,xm,zm,theta,psi,det_jacobian,ots12,ots13,ots14,ots23,ots24,ots34";
+const std::string kHeader =
+    "q13,q23,q33,q42,xm,zm,theta,psi,det_jacobian,ots12,ots13,ots14,ots23,ots24,ots34";
 
 class KinematicsCommand : public ::testing::Test {
 protected:
-    std::string write(const std::string& name, const std::string& text) const { return writeTextFile(dir_.file(name), text); }
+    std::string write(const std::string& name, const std::string& text) const
+    {
+        return writeTextFile(dir_.file(name), text);
+    }
     std::string path(const std::string& name) const { return dir_.file(name); }
 
     genu::test::TemporaryDirectory dir_{"genu-kinematics-"};
@@ -36,8 +40,8 @@ std::string full(double v)
     return text;
 }
 
-const std::vector<genu::model::Pose> kPoses{{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656},
-                                            {-0.1, 0.72, 0.1, -0.15}, {0.05, 0.75, -0.05, 0.2}};
+const std::vector<genu::model::Pose> kPoses{{0.0, 0.70, 0.0, 0.0},
+    {0.029390, 0.608390, 0.082380, 0.025656}, {-0.1, 0.72, 0.1, -0.15}, {0.05, 0.75, -0.05, 0.2}};
 
 TEST_F(KinematicsCommand, PoseInputGivesInverseKinematicsAndIndices)
 {
@@ -76,7 +80,8 @@ TEST_F(KinematicsCommand, QindInputRecoversPosesRowAfterRowIntoOutputFile)
         text += full(q[0]) + "," + full(q[1]) + "," + full(q[2]) + "," + full(q[3]) + "\n";
     }
     const std::string output = path("out.csv");
-    const auto r = runCli({"kinematics", "--from=qind", "--input", write("qind.csv", text), "--output", output});
+    const auto r = runCli(
+        {"kinematics", "--from=qind", "--input", write("qind.csv", text), "--output", output});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(r.out.empty());
     const std::string written = genu::test::readTextFile(output);
@@ -86,14 +91,16 @@ TEST_F(KinematicsCommand, QindInputRecoversPosesRowAfterRowIntoOutputFile)
     ASSERT_EQ(rows.size(), kPoses.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         for (int k = 0; k < 4; ++k) {
-            EXPECT_NEAR(rows[i][static_cast<std::size_t>(4 + k)], kPoses[i][k], 1e-10) << "row " << i;
+            EXPECT_NEAR(rows[i][static_cast<std::size_t>(4 + k)], kPoses[i][k], 1e-10)
+                << "row " << i;
         }
     }
 }
 
 TEST_F(KinematicsCommand, NonConvergentRowIsNaNNamedOnStderrAndExitsThree)
 {
-    const std::string text = "0.646425,0.652297,0.655796,0.620230\n1.9,0.3,1.9,0.6\n0.646425,0.652297,0.655796,0.620230\n";
+    const std::string text = "0.646425,0.652297,0.655796,0.620230\n1.9,0.3,1.9,0.6\n0.646425,0."
+                             "652297,0.655796,0.620230\n";
     const std::string input = write("bad-row.csv", text);
     const std::string output = path("out.csv");
     const auto r = runCli({"kinematics", "--from", "qind", "--input", input, "--output", output});
@@ -120,13 +127,15 @@ TEST_F(KinematicsCommand, BadInputExitsTwoNamingFileLineColumnWithoutOutputFile)
     const Case cases[] = {
         {"columns.csv", "0.7,0.7,0.7,0.7\n0.7,0.7,0.7\n", ":2:4: expected 4 columns, found 3"},
         {"extra.csv", "0.7 0.7 0.7 0.7 0.1\n", ":1:5: expected 4 columns, found 5"},
-        {"text.csv", "0.7,0.7,0.7,0.7\n# note\n0.7,x,0.7,0.7\n", ":3:2: 'x' is not a finite number"},
+        {"text.csv", "0.7,0.7,0.7,0.7\n# note\n0.7,x,0.7,0.7\n",
+            ":3:2: 'x' is not a finite number"},
         {"infinite.csv", "0.7,0.7,inf,0.7\n", ":1:3:"},
     };
     for (const Case& c : cases) {
         const std::string input = write(c.name, c.text);
         const std::string output = path("never.csv");
-        const auto r = runCli({"kinematics", "--from", "qind", "--input", input, "--output", output});
+        const auto r =
+            runCli({"kinematics", "--from", "qind", "--input", input, "--output", output});
         EXPECT_EQ(r.exitCode, 2) << c.name;
         EXPECT_NE(r.err.find(input + c.where), std::string::npos) << r.err;
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
@@ -138,7 +147,8 @@ TEST_F(KinematicsCommand, BadInputExitsTwoNamingFileLineColumnWithoutOutputFile)
 TEST_F(KinematicsCommand, BadOptionsExitTwo)
 {
     const std::string input = write("ok.csv", "0,0.7,0,0\n");
-    const auto missingFile = runCli({"kinematics", "--from", "pose", "--input", path("absent.csv")});
+    const auto missingFile =
+        runCli({"kinematics", "--from", "pose", "--input", path("absent.csv")});
     EXPECT_EQ(missingFile.exitCode, 2);
     EXPECT_NE(missingFile.err.find("absent.csv"), std::string::npos);
     const auto badFrom = runCli({"kinematics", "--from", "cart", "--input", input});

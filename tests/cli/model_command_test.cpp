@@ -82,7 +82,8 @@ TEST(ModelCommand, QindRoundTripsThroughForwardKinematicsAtFullPrecision)
 
 TEST(ModelCommand, QindOfLabTrr1FirstRowGivesItsPose)
 {
-    const genu::json::Value d = parseOutput(runCli({"model", "--qind", "0.646425,0.652297,0.655796,0.620230"}));
+    const genu::json::Value d =
+        parseOutput(runCli({"model", "--qind", "0.646425,0.652297,0.655796,0.620230"}));
     const genu::json::Value& pose = field(d, "pose");
     EXPECT_NEAR(field(pose, "xm").asNumber(), 0.029390, 2e-5);
     EXPECT_NEAR(field(pose, "zm").asNumber(), 0.608390, 2e-5);
@@ -98,7 +99,8 @@ TEST(ModelCommand, ReportsLimitViolationsAsReadableLines)
     const auto& violations = field(d, "limit_violations").asArray();
     ASSERT_FALSE(violations.empty());
     EXPECT_EQ(violations[0].asString().rfind("q13 stroke: ", 0), 0u) << violations[0].asString();
-    EXPECT_NE(violations[0].asString().find(" > 0.9337 m"), std::string::npos) << violations[0].asString();
+    EXPECT_NE(violations[0].asString().find(" > 0.9337 m"), std::string::npos)
+        << violations[0].asString();
 }
 
 TEST(ModelCommand, BadInputExitsTwoWithOneLineNamingTheOption)
@@ -136,9 +138,11 @@ TEST(ModelCommand, UnreachableActuatorLengthsExitThree)
 
 TEST(ModelCommand, RobotFileGivesTheSameModelAsTheBuiltInDescription)
 {
-    const std::string file = std::string(GENU_SOURCE_DIR) + "/resources/robots/upv-3ups-rpu-cf1.json";
+    const std::string file =
+        std::string(GENU_SOURCE_DIR) + "/resources/robots/upv-3ups-rpu-cf1.json";
     const genu::test::ProcessResult builtIn = runCli({"model", "--pose", "0.02,0.7,0.05,0.02"});
-    const genu::test::ProcessResult fromFile = runCli({"model", "--pose", "0.02,0.7,0.05,0.02", "--robot", file});
+    const genu::test::ProcessResult fromFile =
+        runCli({"model", "--pose", "0.02,0.7,0.05,0.02", "--robot", file});
     EXPECT_EQ(fromFile.exitCode, 0) << fromFile.err;
     EXPECT_EQ(fromFile.out, builtIn.out);
 }

@@ -15,12 +15,14 @@ using genu::test::readTextFile;
 using genu::test::runCli;
 using genu::test::writeTextFile;
 
-const std::string kCf1Path = std::string(GENU_SOURCE_DIR) + "/resources/robots/upv-3ups-rpu-cf1.json";
+const std::string kCf1Path =
+    std::string(GENU_SOURCE_DIR) + "/resources/robots/upv-3ups-rpu-cf1.json";
 
 class RobotOption : public ::testing::Test {
 protected:
     // The CF1 file with its one occurrence of from replaced by to, written to the temporary folder.
-    std::string writeMutated(const std::string& name, const std::string& from, const std::string& to) const
+    std::string writeMutated(
+        const std::string& name, const std::string& from, const std::string& to) const
     {
         std::string text = readTextFile(kCf1Path);
         const std::size_t at = text.find(from);
@@ -46,7 +48,8 @@ TEST_F(RobotOption, FileOfTheBuiltinRobotGivesTheDefaultOutput)
 TEST_F(RobotOption, AnotherConfigurationChangesTheModel)
 {
     // The central joint on the base axis (d4 = 0), as in the lab's configurations CF0 and CF3.
-    const std::string path = writeMutated("d4.json", "\"central_offset_m\": 0.15", "\"central_offset_m\": 0.0");
+    const std::string path =
+        writeMutated("d4.json", "\"central_offset_m\": 0.15", "\"central_offset_m\": 0.0");
     const auto cf1 = runCli({"model", "--pose", "0,0.7,0,0"});
     const auto cf0 = runCli({"model", "--pose", "0,0.7,0,0", "--robot=" + path});
     ASSERT_EQ(cf0.exitCode, 0) << cf0.err;
@@ -59,7 +62,8 @@ TEST_F(RobotOption, BadDescriptionExitsTwoNamingFileAndKeyPath)
     const auto r = runCli({"model", "--pose", "0,0.7,0,0", "--robot", path});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_NE(r.err.find(path + ": /bodies/42/mass_kg: negative mass -1"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(path + ": /bodies/42/mass_kg: negative mass -1"), std::string::npos)
+        << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
 }
 
@@ -71,9 +75,12 @@ TEST_F(RobotOption, InvalidJsonExitsTwoNamingLineAndColumn)
     EXPECT_TRUE(r.out.empty()) << r.out;
     const std::string text = readTextFile(path);
     const std::size_t at = text.find("NaN");
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    const std::size_t line = 1 +
+        static_cast<std::size_t>(
+            std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     const std::size_t column = at - text.rfind('\n', at);
-    const std::string where = path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+    const std::string where =
+        path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
     EXPECT_NE(r.err.find(where + "invalid literal 'NaN'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("/bodies/42/mass_kg"), std::string::npos) << r.err;
 }

@@ -17,15 +17,18 @@ using genu::test::cf1;
 TEST(ActuatorJacobian, MatchesCentralFiniteDifferencesOfInverseKinematics)
 {
     const Geometry g = cf1();
-    const Pose poses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
+    const Pose poses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656},
+        {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
     const double h = 1e-6;
     for (const Pose& x : poses) {
         const Eigen::Matrix4d j = actuatorJacobian(g, x);
         for (int c = 0; c < 4; ++c) {
             const Pose step = Pose::Unit(c) * h;
-            const Eigen::Vector4d fd = (actuatorLengths(g, x + step) - actuatorLengths(g, x - step)) / (2.0 * h);
+            const Eigen::Vector4d fd =
+                (actuatorLengths(g, x + step) - actuatorLengths(g, x - step)) / (2.0 * h);
             for (int r = 0; r < 4; ++r) {
-                EXPECT_NEAR(j(r, c), fd[r], 1e-8) << "row " << r << " column " << c << " at " << x.transpose();
+                EXPECT_NEAR(j(r, c), fd[r], 1e-8)
+                    << "row " << r << " column " << c << " at " << x.transpose();
             }
         }
     }

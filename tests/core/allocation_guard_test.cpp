@@ -160,7 +160,8 @@ TEST(AllocationGuard, CountsVectorGrowth)
         v.push_back(static_cast<double>(i));
     }
     keep(v.data());
-    EXPECT_GE(guard.allocations(), 2u); // grows geometrically: several reallocations for 100 elements
+    EXPECT_GE(
+        guard.allocations(), 2u); // grows geometrically: several reallocations for 100 elements
 }
 
 TEST(AllocationGuard, CountsADynamicEigenMatrix)
@@ -169,7 +170,8 @@ TEST(AllocationGuard, CountsADynamicEigenMatrix)
     const auto n = static_cast<Eigen::Index>(runtimeSize);
     Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n);
     keep(m.data());
-    EXPECT_EQ(guard.allocations(), 1u); // Eigen's aligned_malloc: std::malloc (glibc aligns to 16 bytes)
+    EXPECT_EQ(
+        guard.allocations(), 1u); // Eigen's aligned_malloc: std::malloc (glibc aligns to 16 bytes)
     Eigen::VectorXd x = m * Eigen::VectorXd::Ones(n); // a temporary and the result
     keep(x.data());
     EXPECT_GE(guard.allocations(), 2u);
@@ -200,8 +202,9 @@ TEST(AllocationGuard, CountsNothingWhenNothingAllocates)
     for (std::size_t i = 0; i < runtimeSize; ++i) {
         v.push_back(static_cast<double>(i)); // within the reserved capacity
     }
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity() * static_cast<double>(runtimeSize); // fixed size: the stack
-    small[0] = 'y';                                                                    // within the small buffer
+    Eigen::Matrix4d m =
+        Eigen::Matrix4d::Identity() * static_cast<double>(runtimeSize); // fixed size: the stack
+    small[0] = 'y';                                                     // within the small buffer
     keep(v.data());
     keep(m.data());
     keep(small.data());

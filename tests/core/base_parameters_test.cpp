@@ -69,7 +69,8 @@ std::vector<int> identity(int n)
 
 TEST(BaseParameters, FindsNullColumnsRankAndLeadingColumnsInPriorityOrder)
 {
-    const BaseParameterSet base = identifyBaseParameters(syntheticRegressor(), {3, 6, 0, 1, 2, 4, 5, 7});
+    const BaseParameterSet base =
+        identifyBaseParameters(syntheticRegressor(), {3, 6, 0, 1, 2, 4, 5, 7});
     EXPECT_EQ(base.parameterCount, 8);
     EXPECT_EQ(base.nullParameters, std::vector<int>{2});
     EXPECT_EQ(base.nonNullParameters.size(), 7u);
@@ -88,7 +89,8 @@ TEST(BaseParameters, FindsNullColumnsRankAndLeadingColumnsInPriorityOrder)
 
 TEST(BaseParameters, ExpressesDependentColumnsWithTheirCoefficients)
 {
-    const BaseParameterSet base = identifyBaseParameters(syntheticRegressor(), {3, 6, 0, 1, 2, 4, 5, 7});
+    const BaseParameterSet base =
+        identifyBaseParameters(syntheticRegressor(), {3, 6, 0, 1, 2, 4, 5, 7});
     // d leading: d - 0.5 g; a: a + f; b: b + 2 f; e and h alone.
     EXPECT_NEAR(termCoefficient(base.parameters[0], 6), -0.5, 1e-12);
     EXPECT_NEAR(termCoefficient(base.parameters[1], 5), 1.0, 1e-12);
@@ -106,7 +108,8 @@ TEST(BaseParameters, ExpressesDependentColumnsWithTheirCoefficients)
 TEST(BaseParameters, AnotherPriorityOrderChangesTheLeadingColumns)
 {
     // f first: then a is leading and b = (f - a) / 2 is dependent.
-    const BaseParameterSet base = identifyBaseParameters(syntheticRegressor(), {5, 0, 1, 6, 3, 4, 7, 2});
+    const BaseParameterSet base =
+        identifyBaseParameters(syntheticRegressor(), {5, 0, 1, 6, 3, 4, 7, 2});
     ASSERT_EQ(base.rank, 5);
     const std::vector<int> expectedLeading = {5, 0, 6, 4, 7};
     for (std::size_t j = 0; j < 5; ++j) {
@@ -144,7 +147,8 @@ TEST(BaseParameters, ToleranceIsRelativeToColumnScale)
     EXPECT_NEAR(termCoefficient(base.parameters[1], 5), 4e3, 1e-9);
     const Eigen::VectorXd phi = randomMatrix(8, 1, 3).col(0);
     const Eigen::VectorXd full = w * phi;
-    EXPECT_LT((full - base.baseRegressor * baseParameterValues(base, phi)).norm(), 1e-12 * full.norm());
+    EXPECT_LT(
+        (full - base.baseRegressor * baseParameterValues(base, phi)).norm(), 1e-12 * full.norm());
 }
 
 TEST(BaseParameters, DropsRoundOffCoefficients)
@@ -155,7 +159,8 @@ TEST(BaseParameters, DropsRoundOffCoefficients)
     const BaseParameterSet base = identifyBaseParameters(w, identity(8));
     for (const BaseParameter& p : base.parameters) {
         if (p.leading == 0) {
-            EXPECT_EQ(formatExpression(p.terms, kNames), "a + f") << "the 1e-14 share of a in g is round-off";
+            EXPECT_EQ(formatExpression(p.terms, kNames), "a + f")
+                << "the 1e-14 share of a in g is round-off";
         }
     }
 }
@@ -174,18 +179,21 @@ TEST(BaseParameters, RejectsNonFiniteValues)
 
 TEST(BaseParameters, RejectsAllZeroRegressor)
 {
-    EXPECT_THROW(identifyBaseParameters(Eigen::MatrixXd::Zero(20, 4), identity(4)), std::invalid_argument);
+    EXPECT_THROW(
+        identifyBaseParameters(Eigen::MatrixXd::Zero(20, 4), identity(4)), std::invalid_argument);
 }
 
 TEST(BaseParameters, RejectsPriorityThatIsNotAPermutation)
 {
-    EXPECT_THROW(identifyBaseParameters(syntheticRegressor(), {0, 1, 2, 3, 4, 5, 6, 6}), std::invalid_argument);
+    EXPECT_THROW(identifyBaseParameters(syntheticRegressor(), {0, 1, 2, 3, 4, 5, 6, 6}),
+        std::invalid_argument);
     EXPECT_THROW(identifyBaseParameters(syntheticRegressor(), {0, 1, 2}), std::invalid_argument);
 }
 
 TEST(BaseParameters, FormatsNegativeAndSmallCoefficients)
 {
-    const std::vector<genu::model::ParameterTerm> terms = {{1, -1.0}, {0, 0.19284}, {2, -2.5e-5}, {3, 1234.5}};
+    const std::vector<genu::model::ParameterTerm> terms = {
+        {1, -1.0}, {0, 0.19284}, {2, -2.5e-5}, {3, 1234.5}};
     EXPECT_EQ(formatExpression(terms, kNames), "-b + 0.193 a - 2.5e-05 c + 1.23e+03 d");
 }
 
@@ -197,7 +205,8 @@ TEST(BaseParameters, RobotPriorityOrderStartsWithPlatformThenRodMasses)
     }
     const std::vector<int> order = robotPriorityOrder(names);
     ASSERT_EQ(order.size(), 36u);
-    const std::vector<std::string> expectedStart = {"m_m", "mx_m", "my_m", "mz_m", "m12", "m22", "m32", "mx12", "my12"};
+    const std::vector<std::string> expectedStart = {
+        "m_m", "mx_m", "my_m", "mz_m", "m12", "m22", "m32", "mx12", "my12"};
     for (std::size_t k = 0; k < expectedStart.size(); ++k) {
         EXPECT_EQ(names[static_cast<std::size_t>(order[k])], expectedStart[k]);
     }

@@ -19,10 +19,17 @@ const Geometry& cf1()
     return geometry;
 }
 
-const Pose kPoses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.15, 0.72, -0.2, 0.2}};
+const Pose kPoses[] = {
+    {0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.15, 0.72, -0.2, 0.2}};
 
-Eigen::Matrix3d rotation(const BodyFrame<double>& f) { return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(f.rotation.data()); }
-Eigen::Vector3d origin(const BodyFrame<double>& f) { return Eigen::Map<const Eigen::Vector3d>(f.origin.data()); }
+Eigen::Matrix3d rotation(const BodyFrame<double>& f)
+{
+    return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(f.rotation.data());
+}
+Eigen::Vector3d origin(const BodyFrame<double>& f)
+{
+    return Eigen::Map<const Eigen::Vector3d>(f.origin.data());
+}
 
 TEST(BodyFrames, RotationsAreProperAndOrthonormal)
 {
@@ -65,19 +72,24 @@ TEST(BodyFrames, FollowTheJointDefinitionsThroughTheLimbAngles)
         const Eigen::Vector3d a4(cf1().centralOffset, 0.0, 0.0);
         const BodyFrame<double>& cylinder = frames.body[bodyIndex(Body::CentralCylinder)];
         EXPECT_LT((rotation(cylinder).col(2) - w).norm(), 1e-15);
-        EXPECT_LT((rotation(cylinder).col(0) - Eigen::Vector3d(std::cos(q41), 0.0, std::sin(q41))).norm(), 1e-15);
+        EXPECT_LT(
+            (rotation(cylinder).col(0) - Eigen::Vector3d(std::cos(q41), 0.0, std::sin(q41))).norm(),
+            1e-15);
         EXPECT_LT((origin(cylinder) - a4).norm(), 1e-15);
         const BodyFrame<double>& rod = frames.body[bodyIndex(Body::CentralRod)];
         EXPECT_LT((rotation(rod).col(1) + w).norm(), 1e-15);
         EXPECT_LT((rotation(rod).col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-15);
         // The rod's COM (0, 0.15148, 0) lies q42 - 0.15148 from A4 along w.
-        const Eigen::Vector3d com = origin(rod) + rotation(rod) * Eigen::Vector3d(0.0, 0.15148, 0.0);
+        const Eigen::Vector3d com =
+            origin(rod) + rotation(rod) * Eigen::Vector3d(0.0, 0.15148, 0.0);
         EXPECT_LT((com - (a4 + (q42 - 0.15148) * w)).norm(), 1e-14);
         EXPECT_NEAR(frames.actuators[3], q42, 1e-15);
         const BodyFrame<double>& platform = frames.body[bodyIndex(Body::Platform)];
         EXPECT_LT((origin(platform) - p).norm(), 1e-15);
         const Eigen::Matrix3d expectedPlatform =
-            (Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(x[3], Eigen::Vector3d::UnitZ())).toRotationMatrix();
+            (Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(x[3], Eigen::Vector3d::UnitZ()))
+                .toRotationMatrix();
         EXPECT_LT((rotation(platform) - expectedPlatform).norm(), 1e-15);
     }
 }

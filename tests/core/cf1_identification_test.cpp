@@ -1,5 +1,6 @@
-// The offline identification of algorithms.md on CF1's CAD data over the product's generated TRR-like
-// trajectories: the base of the paper's Table 2 and the relevant set of the independent check.
+// The offline identification of algorithms.md on CF1's CAD data over the product's generated
+// TRR-like trajectories: the base of the paper's Table 2 and the relevant set of the independent
+// check.
 #include "core/identification/base_parameters.hpp"
 #include "core/identification/identification_trajectories.hpp"
 #include "core/identification/relevant_parameters.hpp"
@@ -49,8 +50,8 @@ protected:
     {
         description_ = new model::RobotDescription(model::defaultRobotDescription());
         w_ = new Eigen::MatrixXd(stackedRegressor(description_->geometry));
-        base_ = new identification::BaseParameterSet(
-            identification::identifyBaseParameters(*w_, identification::robotPriorityOrder(parameterNames())));
+        base_ = new identification::BaseParameterSet(identification::identifyBaseParameters(
+            *w_, identification::robotPriorityOrder(parameterNames())));
     }
     static void TearDownTestSuite()
     {
@@ -87,13 +88,13 @@ TEST_F(Cf1Identification, SixNullColumnsThirtyNonNullRankFifteen)
 
 TEST_F(Cf1Identification, BaseParametersHaveThePhysicalFormOfTable2)
 {
-    // The paper's Table 2 (its signs of the central limb follow its own frames; robot-model.md's frames
-    // give mx42 + mx41), with Table 3's coefficients Rp1 = 0.300, Rp2 cos alpha2 = 0.193,
+    // The paper's Table 2 (its signs of the central limb follow its own frames; robot-model.md's
+    // frames give mx42 + mx41), with Table 3's coefficients Rp1 = 0.300, Rp2 cos alpha2 = 0.193,
     // Rp2 sin alpha2 = 0.230, Rp3 sin alpha3 = 0.300.
-    const std::vector<std::string> expected = {
-        "m_m + m12 + m22 + m32 + m42", "mx_m - 0.300 m12 + 0.193 m22", "my_m + 0.230 m22 - 0.300 m32", "mz_m",
-        "mx12 + mx11", "my12 + my11", "mz12 + mz11", "mx22 + mx21", "my22 + my21", "mz22 + mz21",
-        "mx32 + mx31", "my32 + my31", "mz32 + mz31", "mx42 + mx41", "my42 - mz41"};
+    const std::vector<std::string> expected = {"m_m + m12 + m22 + m32 + m42",
+        "mx_m - 0.300 m12 + 0.193 m22", "my_m + 0.230 m22 - 0.300 m32", "mz_m", "mx12 + mx11",
+        "my12 + my11", "mz12 + mz11", "mx22 + mx21", "my22 + my21", "mz22 + mz21", "mx32 + mx31",
+        "my32 + my31", "mz32 + mz31", "mx42 + mx41", "my42 - mz41"};
     EXPECT_EQ(expressions(), expected);
 }
 
@@ -108,7 +109,8 @@ TEST_F(Cf1Identification, BaseReproducesTheGravityOfAnyParameterVector)
     }
     for (const Eigen::VectorXd& phi : {cad, random}) {
         const Eigen::VectorXd g = *w_ * phi;
-        const Eigen::VectorXd gBase = base_->baseRegressor * identification::baseParameterValues(*base_, phi);
+        const Eigen::VectorXd gBase =
+            base_->baseRegressor * identification::baseParameterValues(*base_, phi);
         EXPECT_LT((g - gBase).norm(), 1e-10 * g.norm());
     }
     // The moving mass of robot-model.md.
@@ -117,8 +119,10 @@ TEST_F(Cf1Identification, BaseReproducesTheGravityOfAnyParameterVector)
 
 TEST_F(Cf1Identification, RelevantSetAtNinetyFivePercentIsTheIndependentChecksSeven)
 {
-    const Eigen::VectorXd phiBase = identification::baseParameterValues(*base_, model::gravityParameters(description_->bodies));
-    const auto selection = identification::selectRelevantParameters(base_->baseRegressor, phiBase, 0.95);
+    const Eigen::VectorXd phiBase =
+        identification::baseParameterValues(*base_, model::gravityParameters(description_->bodies));
+    const auto selection =
+        identification::selectRelevantParameters(base_->baseRegressor, phiBase, 0.95);
     const auto all = expressions();
     std::vector<std::string> relevant;
     for (const int j : selection.relevant) {
@@ -128,16 +132,19 @@ TEST_F(Cf1Identification, RelevantSetAtNinetyFivePercentIsTheIndependentChecksSe
     EXPECT_EQ(relevant.front(), "m_m + m12 + m22 + m32 + m42");
     std::vector<std::string> sorted = relevant;
     std::sort(sorted.begin(), sorted.end());
-    EXPECT_EQ(sorted, (std::vector<std::string>{"m_m + m12 + m22 + m32 + m42", "mx12 + mx11", "mx22 + mx21", "my42 - mz41",
-                                                "mz12 + mz11", "mz22 + mz21", "mz32 + mz31"}));
+    EXPECT_EQ(sorted,
+        (std::vector<std::string>{"m_m + m12 + m22 + m32 + m42", "mx12 + mx11", "mx22 + mx21",
+            "my42 - mz41", "mz12 + mz11", "mz22 + mz21", "mz32 + mz31"}));
     // Removing the weak parameters is what makes the problem well conditioned (paper: 647 -> 74).
     EXPECT_LT(selection.condition, base_->conditionBase / 4.0);
 }
 
 TEST_F(Cf1Identification, BuiltInDescriptionCarriesTheComputedRelevantSet)
 {
-    const Eigen::VectorXd phiBase = identification::baseParameterValues(*base_, model::gravityParameters(description_->bodies));
-    const auto selection = identification::selectRelevantParameters(base_->baseRegressor, phiBase, 0.95);
+    const Eigen::VectorXd phiBase =
+        identification::baseParameterValues(*base_, model::gravityParameters(description_->bodies));
+    const auto selection =
+        identification::selectRelevantParameters(base_->baseRegressor, phiBase, 0.95);
     const auto& file = description_->relevantParameters;
     ASSERT_EQ(file.size(), 8u) << "the 7 of the CAD data and the paper's 8th (mx32 + mx31)";
     auto sameTerms = [](const model::RelevantParameter& r, const identification::BaseParameter& b) {
@@ -145,7 +152,8 @@ TEST_F(Cf1Identification, BuiltInDescriptionCarriesTheComputedRelevantSet)
             return false;
         }
         for (std::size_t k = 0; k < r.terms.size(); ++k) {
-            if (r.terms[k].parameter != b.terms[k].parameter || std::abs(r.terms[k].coefficient - b.terms[k].coefficient) > 1e-9) {
+            if (r.terms[k].parameter != b.terms[k].parameter ||
+                std::abs(r.terms[k].coefficient - b.terms[k].coefficient) > 1e-9) {
                 return false;
             }
         }
@@ -156,12 +164,12 @@ TEST_F(Cf1Identification, BuiltInDescriptionCarriesTheComputedRelevantSet)
     for (std::size_t k = 0; k < selection.relevant.size(); ++k) {
         const auto& computed = base_->parameters[static_cast<std::size_t>(selection.relevant[k])];
         const auto inFile = std::find_if(file.begin(), file.begin() + 7,
-                                         [&](const model::RelevantParameter& r) { return sameTerms(r, computed); });
+            [&](const model::RelevantParameter& r) { return sameTerms(r, computed); });
         EXPECT_NE(inFile, file.begin() + 7) << "computed relevant parameter " << k;
         EXPECT_FALSE(file[k].hasIdentifiedValue) << "values come from the inertial data";
     }
     const auto eighth = std::find_if(base_->parameters.begin(), base_->parameters.end(),
-                                     [&](const identification::BaseParameter& b) { return sameTerms(file[7], b); });
+        [&](const identification::BaseParameter& b) { return sameTerms(file[7], b); });
     EXPECT_NE(eighth, base_->parameters.end()) << "the 8th is a base parameter too";
     EXPECT_EQ(file[7].leading, model::gravityParameterIndex("mx32"));
 }

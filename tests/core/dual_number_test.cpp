@@ -10,8 +10,7 @@ using genu::model::Dual;
 using genu::model::Jet;
 
 // A function using every operation the kinematics use, written once for any scalar.
-template <class S>
-S composite(const S& a, const S& b)
+template <class S> S composite(const S& a, const S& b)
 {
     using std::atan2;
     using std::cos;

@@ -13,13 +13,14 @@ using namespace genu::model;
 
 std::array<Friction, kActuatorCount> friction()
 {
-    return {Friction{25.0, 100.0, 0.001}, Friction{25.0, 100.0, 0.001}, Friction{25.0, 100.0, 0.001},
-            Friction{100.0, 1500.0, 0.001}};
+    return {Friction{25.0, 100.0, 0.001}, Friction{25.0, 100.0, 0.001},
+        Friction{25.0, 100.0, 0.001}, Friction{100.0, 1500.0, 0.001}};
 }
 
 TEST(FrictionModel, SignLawIsCoulombPlusViscousAndZeroAtRest)
 {
-    const ActuatorVector f = frictionForce(friction(), ActuatorVector(0.01, -0.02, 0.0, 0.005), FrictionLaw::Sign);
+    const ActuatorVector f =
+        frictionForce(friction(), ActuatorVector(0.01, -0.02, 0.0, 0.005), FrictionLaw::Sign);
     EXPECT_DOUBLE_EQ(f[0], 25.0 + 1.0);
     EXPECT_DOUBLE_EQ(f[1], -25.0 - 2.0);
     EXPECT_DOUBLE_EQ(f[2], 0.0);
@@ -42,8 +43,10 @@ TEST(FrictionModel, SmoothLawApproachesSignLawAwayFromRestAndIsOddAndContinuous)
 
 TEST(FrictionModel, NoneGivesZero)
 {
-    EXPECT_EQ(frictionForce(friction(), ActuatorVector(0.1, 0.2, 0.3, 0.4), FrictionLaw::None), ActuatorVector::Zero());
-    EXPECT_EQ(frictionRegressor(friction(), ActuatorVector(0.1, 0.2, 0.3, 0.4), FrictionLaw::None), FrictionRegressor::Zero());
+    EXPECT_EQ(frictionForce(friction(), ActuatorVector(0.1, 0.2, 0.3, 0.4), FrictionLaw::None),
+        ActuatorVector::Zero());
+    EXPECT_EQ(frictionRegressor(friction(), ActuatorVector(0.1, 0.2, 0.3, 0.4), FrictionLaw::None),
+        FrictionRegressor::Zero());
 }
 
 TEST(FrictionModel, RegressorTimesParametersEqualsForce)
@@ -51,15 +54,20 @@ TEST(FrictionModel, RegressorTimesParametersEqualsForce)
     const ActuatorVector qDot(0.003, -0.0004, 0.02, -0.001);
     for (const FrictionLaw law : {FrictionLaw::Smooth, FrictionLaw::Sign}) {
         const ActuatorVector direct = frictionForce(friction(), qDot, law);
-        EXPECT_LT((frictionRegressor(friction(), qDot, law) * frictionParameters(friction()) - direct).norm(), 1e-12);
+        EXPECT_LT(
+            (frictionRegressor(friction(), qDot, law) * frictionParameters(friction()) - direct)
+                .norm(),
+            1e-12);
     }
 }
 
 TEST(FrictionModel, DoesNotAllocate)
 {
     genu::test::AllocationGuard guard;
-    const ActuatorVector f = frictionForce(friction(), ActuatorVector(0.01, -0.02, 0.0, 0.005), FrictionLaw::Smooth);
-    const FrictionRegressor k = frictionRegressor(friction(), ActuatorVector(0.01, -0.02, 0.0, 0.005), FrictionLaw::Sign);
+    const ActuatorVector f =
+        frictionForce(friction(), ActuatorVector(0.01, -0.02, 0.0, 0.005), FrictionLaw::Smooth);
+    const FrictionRegressor k =
+        frictionRegressor(friction(), ActuatorVector(0.01, -0.02, 0.0, 0.005), FrictionLaw::Sign);
     EXPECT_EQ(guard.allocations(), 0u);
     EXPECT_TRUE(f.allFinite() && k.allFinite());
 }

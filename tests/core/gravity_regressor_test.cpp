@@ -25,10 +25,8 @@ const RobotDescription& cf1()
     return description;
 }
 
-const Pose kPoses[] = {{0.0, 0.70, 0.0, 0.0},
-                       {0.029390, 0.608390, 0.082380, 0.025656},
-                       {-0.15, 0.72, -0.2, 0.2},
-                       {0.1, 0.78, 0.15, -0.25}};
+const Pose kPoses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656},
+    {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
 
 const char* const kNullParameters[] = {"m11", "m21", "m31", "m41", "my41", "mz42"};
 
@@ -53,8 +51,12 @@ TEST(GravityRegressor, PoseRegressorMatchesFiniteDifferencesOfPotentialEnergy)
             const GravityParameters unit = GravityParameters::Unit(k);
             for (int c = 0; c < 4; ++c) {
                 const Pose step = Pose::Unit(c) * h;
-                const double fd = (potentialEnergy(g, unit, x + step) - potentialEnergy(g, unit, x - step)) / (2.0 * h);
-                EXPECT_NEAR(poseRegressor(c, k), fd, 1e-7) << gravityParameterNames()[static_cast<std::size_t>(k)] << " pose coordinate " << c;
+                const double fd =
+                    (potentialEnergy(g, unit, x + step) - potentialEnergy(g, unit, x - step)) /
+                    (2.0 * h);
+                EXPECT_NEAR(poseRegressor(c, k), fd, 1e-7)
+                    << gravityParameterNames()[static_cast<std::size_t>(k)] << " pose coordinate "
+                    << c;
             }
         }
     }
@@ -72,7 +74,8 @@ TEST(GravityRegressor, EqualsInverseTransposeJacobianTimesPoseRegressor)
 
 TEST(GravityRegressor, GravityEqualsDerivativeOfPotentialThroughTheClosedChain)
 {
-    // G_i = dU/dq_i with the other actuators held: U(FK(q_ind)), the chain closed by forward kinematics.
+    // G_i = dU/dq_i with the other actuators held: U(FK(q_ind)), the chain closed by forward
+    // kinematics.
     const Geometry& g = cf1().geometry;
     const GravityParameters phi = gravityParameters(cf1().bodies);
     const double h = 1e-6;
@@ -84,8 +87,11 @@ TEST(GravityRegressor, GravityEqualsDerivativeOfPotentialThroughTheClosedChain)
             const ForwardKinematicsResult plus = forwardKinematics(g, q + step, x);
             const ForwardKinematicsResult minus = forwardKinematics(g, q - step, x);
             ASSERT_TRUE(plus.converged && minus.converged);
-            const double fd = (potentialEnergy(g, phi, plus.pose) - potentialEnergy(g, phi, minus.pose)) / (2.0 * h);
-            EXPECT_NEAR(gravity[i], fd, 1e-6 * (1.0 + std::abs(fd))) << "actuator " << i << " at " << x.transpose();
+            const double fd =
+                (potentialEnergy(g, phi, plus.pose) - potentialEnergy(g, phi, minus.pose)) /
+                (2.0 * h);
+            EXPECT_NEAR(gravity[i], fd, 1e-6 * (1.0 + std::abs(fd)))
+                << "actuator " << i << " at " << x.transpose();
         }
     }
 }
@@ -100,7 +106,8 @@ TEST(GravityRegressor, RegressorTimesParametersEqualsGravity)
             const ActuatorVector direct = gravityForces(g, phi, x);
             EXPECT_LT((terms.regressor * phi - direct).norm(), 1e-11 * (1.0 + direct.norm()));
             EXPECT_LT((terms.gravity - direct).norm(), 1e-11 * (1.0 + direct.norm()));
-            EXPECT_LT((terms.regressor - gravityRegressor(g, x)).norm(), 1e-12 * terms.regressor.norm());
+            EXPECT_LT(
+                (terms.regressor - gravityRegressor(g, x)).norm(), 1e-12 * terms.regressor.norm());
         }
     }
 }
@@ -114,8 +121,8 @@ TEST(GravityRegressor, ParametersAreMassAndFirstMomentsInPaperOrder)
     EXPECT_DOUBLE_EQ(phi[k], rod.mass);
     EXPECT_DOUBLE_EQ(phi[gravityParameterIndex("my42")], rod.mass * rod.centreOfMass.y());
     EXPECT_DOUBLE_EQ(phi[gravityParameterIndex("mz_m")],
-                     cf1().bodies[static_cast<std::size_t>(Body::Platform)].mass *
-                         cf1().bodies[static_cast<std::size_t>(Body::Platform)].centreOfMass.z());
+        cf1().bodies[static_cast<std::size_t>(Body::Platform)].mass *
+            cf1().bodies[static_cast<std::size_t>(Body::Platform)].centreOfMass.z());
 }
 
 TEST(GravityRegressor, NullColumnsAreExactlyZeroEverywhere)
@@ -134,7 +141,8 @@ TEST(GravityRegressor, NullColumnsAreExactlyZeroEverywhere)
 TEST(GravityRegressor, HoldingForcesAtCentralPoseMatchDerivedValues)
 {
     // robot-model.md: X = (0, 0.70, 0, 0) -> (21.8, 33.9, -49.4, 139.2) N without the boot.
-    const ActuatorVector gravity = gravityForces(cf1().geometry, gravityParameters(cf1().bodies), Pose(0.0, 0.70, 0.0, 0.0));
+    const ActuatorVector gravity =
+        gravityForces(cf1().geometry, gravityParameters(cf1().bodies), Pose(0.0, 0.70, 0.0, 0.0));
     const ActuatorVector expected(21.8, 33.9, -49.4, 139.2);
     for (int i = 0; i < 4; ++i) {
         EXPECT_NEAR(gravity[i], expected[i], 0.06) << "actuator " << i;
@@ -149,10 +157,14 @@ TEST(GravityRegressor, StackedOverTrrLikePathsHasSixNullColumnsAndRankFifteen)
     for (std::size_t n = 0; n < poses.size(); ++n) {
         const ActuatorVector q = actuatorLengths(g, poses[n]);
         for (int i = 0; i < 4; ++i) {
-            ASSERT_GE(q[i], cf1().limits.strokes[static_cast<std::size_t>(i)].min) << poses[n].transpose();
-            ASSERT_LE(q[i], cf1().limits.strokes[static_cast<std::size_t>(i)].max) << poses[n].transpose();
+            ASSERT_GE(q[i], cf1().limits.strokes[static_cast<std::size_t>(i)].min)
+                << poses[n].transpose();
+            ASSERT_LE(q[i], cf1().limits.strokes[static_cast<std::size_t>(i)].max)
+                << poses[n].transpose();
         }
-        ASSERT_GT(std::abs(actuatorJacobian(g, poses[n]).determinant()), cf1().limits.determinantMin) << poses[n].transpose();
+        ASSERT_GT(
+            std::abs(actuatorJacobian(g, poses[n]).determinant()), cf1().limits.determinantMin)
+            << poses[n].transpose();
         stacked.middleRows<4>(4 * static_cast<Eigen::Index>(n)) = gravityRegressor(g, poses[n]);
     }
     const double largest = stacked.colwise().norm().maxCoeff();
@@ -186,7 +198,8 @@ TEST(GravityRegressor, EvaluationsDoNotAllocate)
     const ActuatorVector gravity = gravityForces(g, phi, x);
     const double u = potentialEnergy(g, phi, x);
     EXPECT_EQ(guard.allocations(), 0u);
-    EXPECT_TRUE(k.allFinite() && kx.allFinite() && terms.regressor.allFinite() && gravity.allFinite() && std::isfinite(u));
+    EXPECT_TRUE(k.allFinite() && kx.allFinite() && terms.regressor.allFinite() &&
+        gravity.allFinite() && std::isfinite(u));
 }
 
 } // namespace

@@ -45,12 +45,16 @@ TEST(IdentificationTrajectories, StayWithinStrokesAndAwayFromTypeTwoSingularity)
         for (const model::Pose& x : t.poses) {
             const model::ActuatorVector q = model::actuatorLengths(g, x);
             for (int i = 0; i < 4; ++i) {
-                ASSERT_GT(q[i], kStrokeMin[i]) << t.name << " actuator " << i << " at " << x.transpose();
-                ASSERT_LT(q[i], kStrokeMax[i]) << t.name << " actuator " << i << " at " << x.transpose();
+                ASSERT_GT(q[i], kStrokeMin[i])
+                    << t.name << " actuator " << i << " at " << x.transpose();
+                ASSERT_LT(q[i], kStrokeMax[i])
+                    << t.name << " actuator " << i << " at " << x.transpose();
             }
-            smallestDeterminant = std::min(smallestDeterminant, std::abs(model::actuatorJacobian(g, x).determinant()));
+            smallestDeterminant = std::min(
+                smallestDeterminant, std::abs(model::actuatorJacobian(g, x).determinant()));
         }
-        EXPECT_GT(smallestDeterminant, 0.015) << t.name << ": robot-model.md's near-singular threshold";
+        EXPECT_GT(smallestDeterminant, 0.015)
+            << t.name << ": robot-model.md's near-singular threshold";
     }
 }
 
@@ -66,8 +70,8 @@ TEST(IdentificationTrajectories, PeakSpeedsAreTheNominalOnes)
         }
         EXPECT_LE(linear, o.linearSpeed * 1.001) << t.name;
         EXPECT_LE(angular, o.angularSpeed * 1.001) << t.name;
-        // The binding limit is nearly reached; on curved paths (TRR6-8) the fastest point of the path is
-        // not where the time law peaks, so the peak stays somewhat below the nominal speed.
+        // The binding limit is nearly reached; on curved paths (TRR6-8) the fastest point of the
+        // path is not where the time law peaks, so the peak stays somewhat below the nominal speed.
         EXPECT_GT(std::max(linear / o.linearSpeed, angular / o.angularSpeed), 0.85) << t.name;
     }
 }

@@ -28,7 +28,8 @@ Limits cf1Limits()
 
 TEST(JointLimits, CentralPoseIsWithinEveryLimit)
 {
-    const LimitCheck check = checkLimits(cf1Limits(), inverseKinematics(cf1(), Pose(0.0, 0.7, 0.0, 0.0)));
+    const LimitCheck check =
+        checkLimits(cf1Limits(), inverseKinematics(cf1(), Pose(0.0, 0.7, 0.0, 0.0)));
     EXPECT_TRUE(check.withinLimits());
     EXPECT_TRUE(describeViolations(check, cf1Limits()).empty());
     // Limb 1 runs from (-0.4, 0, 0) to (-0.3, 0, 0.7): atan(0.1/0.7) from the normal z.
@@ -45,9 +46,11 @@ TEST(JointLimits, FeasibleRangesOfRobotModelAreFeasibleAndEndNearTheirEdges)
     const Limits limits = cf1Limits();
     const auto feasible = [&](double x, double z) {
         const Pose pose(x, z, 0.0, 0.0);
-        return checkLimits(limits, inverseKinematics(g, pose)).withinLimits() && !singularityIndices(g, limits, pose).singular;
+        return checkLimits(limits, inverseKinematics(g, pose)).withinLimits() &&
+            !singularityIndices(g, limits, pose).singular;
     };
-    const double ranges[4][3] = {{0.65, -0.20, 0.175}, {0.70, -0.25, 0.175}, {0.75, -0.20, 0.15}, {0.80, -0.05, 0.125}};
+    const double ranges[4][3] = {
+        {0.65, -0.20, 0.175}, {0.70, -0.25, 0.175}, {0.75, -0.20, 0.15}, {0.80, -0.05, 0.125}};
     for (const auto& r : ranges) {
         EXPECT_TRUE(feasible(r[1], r[0])) << "z " << r[0] << " x " << r[1];
         EXPECT_TRUE(feasible(r[2], r[0])) << "z " << r[0] << " x " << r[2];
@@ -95,11 +98,14 @@ TEST(JointLimits, ConeAngleIsAngleBetweenLimbAndPlatformNormal)
     const Pose x(0.05, 0.72, 0.2, -0.15);
     const LimitCheck check = checkLimits(cf1Limits(), inverseKinematics(g, x));
     const std::array<double, 9> r = platformRotation(x[2], x[3]);
-    const Eigen::Matrix3d rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+    const Eigen::Matrix3d rotation =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
     for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        const Eigen::Vector3d l = Eigen::Vector3d(x[0], 0.0, x[1]) + rotation * g.platformJoints[k] - g.baseJoints[k];
-        EXPECT_NEAR(check.coneAngles[k], std::acos(l.normalized().dot(rotation.col(2))), 1e-12) << "limb " << i + 1;
+        const Eigen::Vector3d l =
+            Eigen::Vector3d(x[0], 0.0, x[1]) + rotation * g.platformJoints[k] - g.baseJoints[k];
+        EXPECT_NEAR(check.coneAngles[k], std::acos(l.normalized().dot(rotation.col(2))), 1e-12)
+            << "limb " << i + 1;
     }
 }
 

@@ -27,7 +27,8 @@ ParseError parseErrorOf(const std::string& text)
 
 TEST(JsonValue, ParsesEveryKindOfValue)
 {
-    const Value v = genu::json::parse(R"( {"a": [1, -2.5e3, 0, -0, 0.125E+2], "b": true, "c": false, "d": null, "e": "x", "f": {}} )");
+    const Value v = genu::json::parse(
+        R"( {"a": [1, -2.5e3, 0, -0, 0.125E+2], "b": true, "c": false, "d": null, "e": "x", "f": {}} )");
     ASSERT_TRUE(v.isObject());
     ASSERT_EQ(v.asObject().size(), 6u);
     EXPECT_EQ(v.asObject()[0].first, "a");
@@ -105,10 +106,13 @@ TEST(JsonValue, RejectsUnpairedSurrogates)
 
 TEST(JsonValue, RejectsInvalidUtf8)
 {
-    EXPECT_NE(parseErrorOf("\"\xC3\"").problem().find("UTF-8"), std::string::npos);      // truncated
-    EXPECT_NE(parseErrorOf("\"\xC0\xAF\"").problem().find("UTF-8"), std::string::npos);  // overlong '/'
-    EXPECT_NE(parseErrorOf("\"\xED\xA0\x80\"").problem().find("UTF-8"), std::string::npos); // surrogate
-    EXPECT_NE(parseErrorOf("\"\xF4\x90\x80\x80\"").problem().find("UTF-8"), std::string::npos); // > U+10FFFF
+    EXPECT_NE(parseErrorOf("\"\xC3\"").problem().find("UTF-8"), std::string::npos); // truncated
+    EXPECT_NE(
+        parseErrorOf("\"\xC0\xAF\"").problem().find("UTF-8"), std::string::npos); // overlong '/'
+    EXPECT_NE(
+        parseErrorOf("\"\xED\xA0\x80\"").problem().find("UTF-8"), std::string::npos); // surrogate
+    EXPECT_NE(parseErrorOf("\"\xF4\x90\x80\x80\"").problem().find("UTF-8"),
+        std::string::npos); // > U+10FFFF
     EXPECT_NE(parseErrorOf("\"\x80\"").problem().find("UTF-8"), std::string::npos);
 }
 
@@ -119,7 +123,8 @@ TEST(JsonValue, SkipsByteOrderMark)
 
 TEST(JsonValue, ComparesContentNotPosition)
 {
-    EXPECT_EQ(genu::json::parse(R"({"a":[1,2,{"b":null}]})"), genu::json::parse("{\n  \"a\" : [ 1 , 2 , { \"b\" : null } ]\n}"));
+    EXPECT_EQ(genu::json::parse(R"({"a":[1,2,{"b":null}]})"),
+        genu::json::parse("{\n  \"a\" : [ 1 , 2 , { \"b\" : null } ]\n}"));
     EXPECT_FALSE(genu::json::parse(R"({"a":1})") == genu::json::parse(R"({"a":2})"));
     EXPECT_FALSE(genu::json::parse("1") == genu::json::parse("\"1\""));
 }
@@ -142,7 +147,13 @@ TEST(JsonValue, RemembersWhereValuesStart)
 TEST(JsonValue, ReadsWhatJsonWriterWrites)
 {
     genu::json::JsonWriter w;
-    w.beginObject().key("text").value("tab\t \"quoted\" \x01 \xE2\x82\xAC").key("x").value(0.1).key("n").value(-7);
+    w.beginObject()
+        .key("text")
+        .value("tab\t \"quoted\" \x01 \xE2\x82\xAC")
+        .key("x")
+        .value(0.1)
+        .key("n")
+        .value(-7);
     w.key("v").beginArray().value(true).null().endArray().endObject();
     const Value v = genu::json::parse(w.str());
     EXPECT_EQ(v.find("text")->asString(), "tab\t \"quoted\" \x01 \xE2\x82\xAC");
@@ -153,9 +164,10 @@ TEST(JsonValue, ReadsWhatJsonWriterWrites)
 
 TEST(JsonValue, BuildsValuesInCode)
 {
-    const Value object(Value::Object{{"name", Value("CF1")}, {"n", Value(3)}, {"x", Value(0.5)}, {"ok", Value(true)},
-                                     {"list", Value(Value::Array{Value(), Value(std::string("s"))})}});
-    EXPECT_EQ(object, genu::json::parse(R"({"name": "CF1", "n": 3, "x": 0.5, "ok": true, "list": [null, "s"]})"));
+    const Value object(Value::Object{{"name", Value("CF1")}, {"n", Value(3)}, {"x", Value(0.5)},
+        {"ok", Value(true)}, {"list", Value(Value::Array{Value(), Value(std::string("s"))})}});
+    EXPECT_EQ(object,
+        genu::json::parse(R"({"name": "CF1", "n": 3, "x": 0.5, "ok": true, "list": [null, "s"]})"));
     EXPECT_TRUE(Value("text").isString());
     EXPECT_EQ(object.line(), 0);
 }
@@ -177,7 +189,7 @@ struct InvalidDocument {
     const char* path;
 };
 
-class JsonValueInvalid : public ::testing::TestWithParam<InvalidDocument> {};
+class JsonValueInvalid : public ::testing::TestWithParam<InvalidDocument> { };
 
 TEST_P(JsonValueInvalid, ReportsLineColumnAndProblem)
 {
@@ -187,14 +199,13 @@ TEST_P(JsonValueInvalid, ReportsLineColumnAndProblem)
     EXPECT_EQ(e.column(), d.column) << d.text << ": " << e.what();
     EXPECT_NE(e.problem().find(d.problemContains), std::string::npos) << d.text << ": " << e.what();
     EXPECT_EQ(e.path(), d.path) << d.text << ": " << e.what();
-    EXPECT_NE(std::string(e.what()).find("line " + std::to_string(d.line) + ", column " + std::to_string(d.column)),
-              std::string::npos);
+    EXPECT_NE(std::string(e.what()).find(
+                  "line " + std::to_string(d.line) + ", column " + std::to_string(d.column)),
+        std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Documents, JsonValueInvalid,
-    ::testing::Values(
-        InvalidDocument{"", 1, 1, "end of the document", ""},
+INSTANTIATE_TEST_SUITE_P(Documents, JsonValueInvalid,
+    ::testing::Values(InvalidDocument{"", 1, 1, "end of the document", ""},
         InvalidDocument{"   \n  ", 2, 3, "end of the document", ""},
         InvalidDocument{"[1, 2,]", 1, 7, "trailing comma", ""},
         InvalidDocument{"{\"a\": 1,\n }", 2, 2, "trailing comma", ""},
@@ -222,7 +233,8 @@ INSTANTIATE_TEST_SUITE_P(
         InvalidDocument{"[\"\\x\"]", 1, 3, "invalid escape \\x", "/0"},
         InvalidDocument{"[\"\\u12g4\"]", 1, 7, "hexadecimal digit", "/0"},
         InvalidDocument{"// c\n1", 1, 1, "expected a value", ""},
-        InvalidDocument{"{\"a\": [0, {\"b\": [true, nul]}]}", 1, 24, "invalid literal 'nul'", "/a/1/b/1"},
+        InvalidDocument{
+            "{\"a\": [0, {\"b\": [true, nul]}]}", 1, 24, "invalid literal 'nul'", "/a/1/b/1"},
         InvalidDocument{"{\"a/b~\": x}", 1, 10, "invalid literal 'x'", "/a~1b~0"}));
 
 TEST(JsonValue, RejectsExcessiveNesting)
@@ -246,7 +258,8 @@ TEST(JsonValue, RejectsDuplicateKeysInLargeObjects)
 
 TEST(JsonValue, DuplicateKeysDifferingByEscapeAreDuplicates)
 {
-    EXPECT_NE(parseErrorOf(R"({"A": 1, "\u0041": 2})").problem().find("duplicate"), std::string::npos);
+    EXPECT_NE(
+        parseErrorOf(R"({"A": 1, "\u0041": 2})").problem().find("duplicate"), std::string::npos);
 }
 
 TEST(JsonValue, EscapesPointerTokens)

@@ -94,8 +94,10 @@ TEST(RelevantParameters, RejectsBadInput)
     const Constructed c = constructed();
     EXPECT_THROW(selectRelevantParameters(c.w, c.phi, 0.0), std::invalid_argument);
     EXPECT_THROW(selectRelevantParameters(c.w, c.phi, 1.5), std::invalid_argument);
-    EXPECT_THROW(selectRelevantParameters(c.w, Eigen::VectorXd::Zero(4), 0.95), std::invalid_argument);
-    EXPECT_THROW(selectRelevantParameters(c.w, Eigen::VectorXd::Ones(3), 0.95), std::invalid_argument);
+    EXPECT_THROW(
+        selectRelevantParameters(c.w, Eigen::VectorXd::Zero(4), 0.95), std::invalid_argument);
+    EXPECT_THROW(
+        selectRelevantParameters(c.w, Eigen::VectorXd::Ones(3), 0.95), std::invalid_argument);
 }
 
 TEST(LeastSquares, RecoversExactParametersWithZeroResidual)
@@ -130,8 +132,10 @@ TEST(LeastSquares, RejectsSingularShortOrNonFiniteData)
     Eigen::MatrixXd w = randomMatrix(30, 3, 9);
     w.col(2) = 2.0 * w.col(0);
     EXPECT_THROW(estimateLeastSquares(w, Eigen::VectorXd::Ones(30)), std::invalid_argument);
-    EXPECT_THROW(estimateLeastSquares(randomMatrix(3, 3, 2), Eigen::VectorXd::Ones(3)), std::invalid_argument);
-    EXPECT_THROW(estimateLeastSquares(randomMatrix(30, 3, 2), Eigen::VectorXd::Ones(29)), std::invalid_argument);
+    EXPECT_THROW(estimateLeastSquares(randomMatrix(3, 3, 2), Eigen::VectorXd::Ones(3)),
+        std::invalid_argument);
+    EXPECT_THROW(estimateLeastSquares(randomMatrix(30, 3, 2), Eigen::VectorXd::Ones(29)),
+        std::invalid_argument);
     Eigen::VectorXd t = Eigen::VectorXd::Ones(30);
     t(4) = std::nan("");
     EXPECT_THROW(estimateLeastSquares(randomMatrix(30, 3, 2), t), std::invalid_argument);

@@ -26,8 +26,8 @@ Limits cf1Limits()
 
 TEST(SingularityIndices, DeterminantOfHandComputedJacobianAtCentralPose)
 {
-    // X = (0, 0.7, 0, 0): R = I, n = z. Limb 1: l = (0.1, 0, 0.7), u = l/|l|, y x R b1 = (0, 0, 0.3),
-    // z x R b1 = (0, -0.3, 0). Central limb: (x - d4, z)/q42 = (-0.15, 0.7)/sqrt(0.5125).
+    // X = (0, 0.7, 0, 0): R = I, n = z. Limb 1: l = (0.1, 0, 0.7), u = l/|l|, y x R b1 = (0, 0,
+    // 0.3), z x R b1 = (0, -0.3, 0). Central limb: (x - d4, z)/q42 = (-0.15, 0.7)/sqrt(0.5125).
     const Eigen::Matrix4d j = actuatorJacobian(cf1(), Pose(0.0, 0.7, 0.0, 0.0));
     const double l1 = std::sqrt(0.5);
     EXPECT_NEAR(j(0, 0), 0.1 / l1, 1e-15);
@@ -45,7 +45,8 @@ TEST(SingularityIndices, DeterminantOfHandComputedJacobianAtCentralPose)
 TEST(SingularityIndices, OtsAnglesMatchColumnsOfTheInverseJacobian)
 {
     const Geometry g = cf1();
-    const Pose poses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.1, 0.75, 0.1, -0.2}, {0.0166, 0.7076, 0.150447, 0.3168}};
+    const Pose poses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656},
+        {-0.1, 0.75, 0.1, -0.2}, {0.0166, 0.7076, 0.150447, 0.3168}};
     for (const Pose& x : poses) {
         const Eigen::Matrix4d j = actuatorJacobian(g, x);
         const Eigen::Matrix4d inverse = j.inverse();
@@ -68,7 +69,8 @@ TEST(SingularityIndices, OtsAnglesMatchColumnsOfTheInverseJacobian)
 TEST(SingularityIndices, CriticalPairIsLimb3WithCentralLimbNearLabSingularity)
 {
     // Row 1800 of the lab's trr15_vs1 (the pose of the run's closest approach).
-    const SingularityIndices s = singularityIndices(cf1(), cf1Limits(), Pose(0.016600, 0.707600, 0.150447, 0.316777));
+    const SingularityIndices s =
+        singularityIndices(cf1(), cf1Limits(), Pose(0.016600, 0.707600, 0.150447, 0.316777));
     EXPECT_TRUE(s.singular);
     EXPECT_LT(s.determinant, 0.015);
     EXPECT_LT(s.otsAngleSmallest, 0.5 * M_PI / 180.0);
@@ -77,7 +79,8 @@ TEST(SingularityIndices, CriticalPairIsLimb3WithCentralLimbNearLabSingularity)
 
 TEST(SingularityIndices, FlagsSingularWhenEitherIndexIsBelowItsThreshold)
 {
-    // Built from J^-1, whose columns are the twists of the single actuators; rows 2, 3 the angular parts.
+    // Built from J^-1, whose columns are the twists of the single actuators; rows 2, 3 the angular
+    // parts.
     Eigen::Matrix4d twists;
     twists << 1, 0, 0, 0, 0, 1, 0, 0, 1, 2, 1, 0, 0, 1, 1, 1;
     Limits limits = cf1Limits();

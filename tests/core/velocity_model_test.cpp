@@ -17,7 +17,8 @@ using namespace genu::model;
 
 using genu::test::cf1;
 
-const Pose kPoses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656}, {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
+const Pose kPoses[] = {{0.0, 0.70, 0.0, 0.0}, {0.029390, 0.608390, 0.082380, 0.025656},
+    {-0.15, 0.72, -0.2, 0.2}, {0.1, 0.78, 0.15, -0.25}};
 
 // All 15 coordinates as a function of q_ind, through the forward kinematics.
 Coordinates coordinatesOf(const Geometry& g, const ActuatorVector& qInd, const Pose& near)
@@ -44,9 +45,13 @@ TEST(VelocityModel, ClosureJacobiansMatchFiniteDifferences)
         const ClosureJacobians j = closureJacobians(g, q);
         for (int c = 0; c < kCoordinateCount; ++c) {
             const Coordinates step = Coordinates::Unit(c) * h;
-            const ClosureVector fd = (closureResidual(g, q + step) - closureResidual(g, q - step)) / (2.0 * h);
-            const ClosureVector analytic = c < kSecondaryCount ? ClosureVector(j.dependent.col(c)) : ClosureVector(j.independent.col(c - kSecondaryCount));
-            EXPECT_LE((analytic - fd).cwiseAbs().maxCoeff(), 1e-8) << "column " << c << " at " << x.transpose();
+            const ClosureVector fd =
+                (closureResidual(g, q + step) - closureResidual(g, q - step)) / (2.0 * h);
+            const ClosureVector analytic = c < kSecondaryCount
+                ? ClosureVector(j.dependent.col(c))
+                : ClosureVector(j.independent.col(c - kSecondaryCount));
+            EXPECT_LE((analytic - fd).cwiseAbs().maxCoeff(), 1e-8)
+                << "column " << c << " at " << x.transpose();
         }
     }
 }
@@ -61,11 +66,15 @@ TEST(VelocityModel, VelocityMapMatchesFiniteDifferencesThroughForwardKinematics)
         const VelocityMap map = velocityMap(g, q);
         for (int c = 0; c < kActuatorCount; ++c) {
             const ActuatorVector step = ActuatorVector::Unit(c) * h;
-            const Coordinates fd = (coordinatesOf(g, qInd + step, x) - coordinatesOf(g, qInd - step, x)) / (2.0 * h);
-            EXPECT_LE((map.col(c) - fd).cwiseAbs().maxCoeff(), 1e-7) << "column " << c << " at " << x.transpose();
+            const Coordinates fd =
+                (coordinatesOf(g, qInd + step, x) - coordinatesOf(g, qInd - step, x)) / (2.0 * h);
+            EXPECT_LE((map.col(c) - fd).cwiseAbs().maxCoeff(), 1e-7)
+                << "column " << c << " at " << x.transpose();
         }
         // Its pose rows are J^-1 and its actuator rows the identity.
-        EXPECT_LE((map.block<4, 4>(kXm, 0) - actuatorJacobian(g, x).inverse()).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LE(
+            (map.block<4, 4>(kXm, 0) - actuatorJacobian(g, x).inverse()).cwiseAbs().maxCoeff(),
+            1e-12);
         EXPECT_EQ(map.bottomRows<4>(), Eigen::Matrix4d::Identity());
     }
 }
@@ -81,11 +90,14 @@ TEST(VelocityModel, AccelerationBiasMatchesSecondDifferenceAlongConstantActuator
         const ActuatorVector qInd = q.tail<4>();
         const VelocityModel model = velocityModel(g, q, v);
         ASSERT_TRUE(model.regular);
-        const Coordinates ahead = coordinatesOf(g, qInd + h * v, x), behind = coordinatesOf(g, qInd - h * v, x);
+        const Coordinates ahead = coordinatesOf(g, qInd + h * v, x),
+                          behind = coordinatesOf(g, qInd - h * v, x);
         const Coordinates velocityFd = (ahead - behind) / (2.0 * h);
         const Coordinates accelerationFd = (ahead - 2.0 * q + behind) / (h * h);
         EXPECT_LE((model.velocity - velocityFd).cwiseAbs().maxCoeff(), 1e-6) << x.transpose();
-        EXPECT_LE((model.bias - accelerationFd).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + model.bias.cwiseAbs().maxCoeff())) << x.transpose();
+        EXPECT_LE((model.bias - accelerationFd).cwiseAbs().maxCoeff(),
+            1e-6 * (1.0 + model.bias.cwiseAbs().maxCoeff()))
+            << x.transpose();
         EXPECT_GT(model.bias.cwiseAbs().maxCoeff(), 1e-5); // the test sees a nonzero bias
         EXPECT_EQ(model.bias.tail<4>(), Eigen::Vector4d::Zero());
     }
@@ -93,7 +105,8 @@ TEST(VelocityModel, AccelerationBiasMatchesSecondDifferenceAlongConstantActuator
 
 TEST(VelocityModel, AccelerationsMatchSecondDifferenceOfPoseTrajectory)
 {
-    // X(t) = X0 + Xd t + Xdd t^2 / 2: q_ddot = R* q_ind_ddot + bias with q_ind_ddot from the same difference.
+    // X(t) = X0 + Xd t + Xdd t^2 / 2: q_ddot = R* q_ind_ddot + bias with q_ind_ddot from the same
+    // difference.
     const Geometry g = cf1();
     const Pose xd(0.01, -0.02, 0.035, 0.05), xdd(-0.1, 0.2, 0.3, -0.4);
     const double h = 1e-3;

@@ -21,7 +21,8 @@ using namespace genu::model;
 // Every stride-th row of trajectories/trrK_cart.txt (x z theta psi).
 std::vector<Pose> readPoses(int k, int stride)
 {
-    const std::string path = std::string(GENU_REFERENCE_DIR) + "/trajectories/trr" + std::to_string(k) + "_cart.txt";
+    const std::string path =
+        std::string(GENU_REFERENCE_DIR) + "/trajectories/trr" + std::to_string(k) + "_cart.txt";
     std::ifstream file(path);
     EXPECT_TRUE(file.is_open()) << path;
     std::vector<Pose> poses;
@@ -63,9 +64,11 @@ TEST(GravityRegressorReference, StackedOverTrr1To9HasSixNullColumnsAndRankFiftee
     }
     EXPECT_EQ(nullNames, (std::vector<std::string>{"m11", "m21", "m31", "m41", "my41", "mz42"}));
 
-    // Singular values of the stacked matrix from those of its triangular factor (same values, 36 x 36).
+    // Singular values of the stacked matrix from those of its triangular factor (same values, 36 x
+    // 36).
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(stacked);
-    const Eigen::MatrixXd r = qr.matrixQR().topRows(kGravityParameterCount).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd r =
+        qr.matrixQR().topRows(kGravityParameterCount).triangularView<Eigen::Upper>();
     const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(r).singularValues();
     // Relative tolerance 1e-9; the gap around it is checked as well.
     const Eigen::Index rank = (sigma.array() > 1e-9 * sigma[0]).count();

@@ -1,5 +1,5 @@
-// The kinematics against the lab's own trajectory files (GENU_REFERENCE_DIR/trajectories): trrK_cart
-// (x z theta psi) and trrK_qinde (q13 q23 q33 q42), one row per 10 ms, six decimals.
+// The kinematics against the lab's own trajectory files (GENU_REFERENCE_DIR/trajectories):
+// trrK_cart (x z theta psi) and trrK_qinde (q13 q23 q33 q42), one row per 10 ms, six decimals.
 #include "core/model/forward_kinematics.hpp"
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description_loader.hpp"
@@ -49,7 +49,10 @@ TEST(KinematicsReference, InverseKinematicsReproducesEveryRowOfTrr1To9Within5um)
         const Trajectory t = readTrajectory("trr" + std::to_string(k));
         double worst = 0.0;
         for (std::size_t r = 0; r < t.poses.size(); ++r) {
-            worst = std::max(worst, (actuatorLengths(robot.geometry, t.poses[r]) - t.actuators[r]).cwiseAbs().maxCoeff());
+            worst = std::max(worst,
+                (actuatorLengths(robot.geometry, t.poses[r]) - t.actuators[r])
+                    .cwiseAbs()
+                    .maxCoeff());
         }
         EXPECT_LE(worst, 5e-6) << "trr" << k;
     }
@@ -57,8 +60,8 @@ TEST(KinematicsReference, InverseKinematicsReproducesEveryRowOfTrr1To9Within5um)
 
 TEST(KinematicsReference, ForwardKinematicsReproducesEveryPoseOfTrr1To9FromTheActuators)
 {
-    // The files' six decimals (0.5 um on q) move the pose by up to about 10 um or urad through J^-1,
-    // so the pose is compared at 20 um/urad, and the actuators it gives back at round-off.
+    // The files' six decimals (0.5 um on q) move the pose by up to about 10 um or urad through
+    // J^-1, so the pose is compared at 20 um/urad, and the actuators it gives back at round-off.
     const RobotDescription robot = defaultRobotDescription();
     for (int k = 1; k <= 9; ++k) {
         const Trajectory t = readTrajectory("trr" + std::to_string(k));
@@ -66,14 +69,16 @@ TEST(KinematicsReference, ForwardKinematicsReproducesEveryPoseOfTrr1To9FromTheAc
         double worstPose = 0.0, worstActuators = 0.0;
         int failures = 0;
         for (std::size_t r = 0; r < t.poses.size(); ++r) {
-            const ForwardKinematicsResult fk = forwardKinematics(robot.geometry, t.actuators[r], warm);
+            const ForwardKinematicsResult fk =
+                forwardKinematics(robot.geometry, t.actuators[r], warm);
             if (!fk.converged) {
                 ++failures;
                 continue;
             }
             warm = fk.pose;
             worstPose = std::max(worstPose, (fk.pose - t.poses[r]).cwiseAbs().maxCoeff());
-            worstActuators = std::max(worstActuators, (actuatorLengths(robot.geometry, fk.pose) - t.actuators[r]).cwiseAbs().maxCoeff());
+            worstActuators = std::max(worstActuators,
+                (actuatorLengths(robot.geometry, fk.pose) - t.actuators[r]).cwiseAbs().maxCoeff());
         }
         EXPECT_EQ(failures, 0) << "trr" << k;
         EXPECT_LE(worstPose, 2e-5) << "trr" << k;
@@ -113,7 +118,8 @@ TEST(KinematicsReference, Trr15Vs1RunsIntoTheSingularityAndIsFlagged)
 {
     const RobotDescription robot = defaultRobotDescription();
     const SingularityRun run = runThrough("trr15_vs1");
-    // Both indices cross their thresholds, the OTS angle deep below it (limb 3 with the central limb).
+    // Both indices cross their thresholds, the OTS angle deep below it (limb 3 with the central
+    // limb).
     EXPECT_LT(run.smallestOts, 0.25 * robot.limits.otsAngleMin);
     EXPECT_LT(run.smallestDeterminant, robot.limits.determinantMin);
     EXPECT_GT(run.flaggedRows, 1000);
@@ -123,8 +129,9 @@ TEST(KinematicsReference, Trr15Vns1StaysClearOfTheSingularity)
 {
     const RobotDescription robot = defaultRobotDescription();
     const SingularityRun run = runThrough("trr15_vns1");
-    // The lab planned this variant along the OTS threshold: its smallest angle is the threshold within
-    // the 0.01 deg to which the files' six decimals reproduce the lab's angles; |det J| stays clear.
+    // The lab planned this variant along the OTS threshold: its smallest angle is the threshold
+    // within the 0.01 deg to which the files' six decimals reproduce the lab's angles; |det J|
+    // stays clear.
     EXPECT_GE(run.smallestOts, robot.limits.otsAngleMin - 0.01 * M_PI / 180.0);
     EXPECT_GE(run.smallestDeterminant, robot.limits.determinantMin);
     EXPECT_EQ(run.fkFailures, 0);

@@ -9,7 +9,7 @@
 namespace genu::database {
 namespace {
 
-class AccountsTest : public test::DatabaseTest {};
+class AccountsTest : public test::DatabaseTest { };
 
 std::optional<ErrorKind> errorOf(const std::function<void()>& action)
 {
@@ -24,21 +24,27 @@ std::optional<ErrorKind> errorOf(const std::function<void()>& action)
 TEST_P(AccountsTest, FirstAdministratorIsCreatedOnceWithAnArgon2idHash)
 {
     auto db = initialise();
-    Query q(db->connection(), QStringLiteral("SELECT password_hash, role FROM users WHERE name = 'admin'"));
+    Query q(db->connection(),
+        QStringLiteral("SELECT password_hash, role FROM users WHERE name = 'admin'"));
     q.exec("test");
     ASSERT_TRUE(q.next());
     EXPECT_EQ(q.text(0).rfind("$argon2id$", 0), 0u) << q.text(0);
     EXPECT_EQ(q.text(1), "administrator");
     EXPECT_EQ(q.text(0).find(test::kAdminPassword), std::string::npos);
     q.finish();
-    EXPECT_EQ(errorOf([&] { db->users().createFirstAdministrator("second", test::kAdminPassword); }), ErrorKind::AlreadyInitialised);
+    EXPECT_EQ(
+        errorOf([&] { db->users().createFirstAdministrator("second", test::kAdminPassword); }),
+        ErrorKind::AlreadyInitialised);
 }
 
 TEST_P(AccountsTest, InitialiseRefusesWeakPasswordsAndBadNamesBeforeCreatingAnything)
 {
-    EXPECT_EQ(errorOf([&] { ClinicDatabase::initialise(settings_, "admin", "short", options()); }), ErrorKind::Validation);
-    EXPECT_EQ(errorOf([&] { ClinicDatabase::initialise(settings_, "bad name'; --", test::kAdminPassword, options()); }),
-              ErrorKind::Validation);
+    EXPECT_EQ(errorOf([&] { ClinicDatabase::initialise(settings_, "admin", "short", options()); }),
+        ErrorKind::Validation);
+    EXPECT_EQ(errorOf([&] {
+        ClinicDatabase::initialise(settings_, "bad name'; --", test::kAdminPassword, options());
+    }),
+        ErrorKind::Validation);
     if (GetParam() == Driver::Sqlite) {
         EXPECT_FALSE(std::filesystem::exists(settings_.path));
     }
@@ -75,13 +81,17 @@ TEST_P(AccountsTest, RepeatedFailuresLockTheAccountEvenForTheRightPasswordUntilU
 {
     auto db = initialise();
     for (int i = 1; i < UserRepository::kMaxFailedLogins; ++i) {
-        EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", "wrong-password-1"); }), ErrorKind::AuthenticationFailed);
+        EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", "wrong-password-1"); }),
+            ErrorKind::AuthenticationFailed);
     }
-    EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", "wrong-password-1"); }), ErrorKind::AccountLocked);
-    EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", test::kTherapistPassword); }), ErrorKind::AccountLocked);
+    EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", "wrong-password-1"); }),
+        ErrorKind::AccountLocked);
+    EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", test::kTherapistPassword); }),
+        ErrorKind::AccountLocked);
     const Actor admin = login(*db, "admin", test::kAdminPassword);
     const Actor therapistBefore{0, "therapist", Role::Therapist};
-    EXPECT_EQ(errorOf([&] { db->users().unlock(therapistBefore, "therapist"); }), ErrorKind::PermissionDenied);
+    EXPECT_EQ(errorOf([&] { db->users().unlock(therapistBefore, "therapist"); }),
+        ErrorKind::PermissionDenied);
     db->users().unlock(admin, "therapist");
     EXPECT_EQ(login(*db, "therapist", test::kTherapistPassword).role, Role::Therapist);
 }
@@ -91,7 +101,8 @@ TEST_P(AccountsTest, SuccessfulLoginResetsTheFailureCount)
     auto db = initialise();
     for (int round = 0; round < 3; ++round) {
         for (int i = 1; i < UserRepository::kMaxFailedLogins; ++i) {
-            EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", "wrong-password-1"); }), ErrorKind::AuthenticationFailed);
+            EXPECT_EQ(errorOf([&] { db->users().authenticate("therapist", "wrong-password-1"); }),
+                ErrorKind::AuthenticationFailed);
         }
         EXPECT_NO_THROW(login(*db, "therapist", test::kTherapistPassword));
     }
@@ -104,19 +115,29 @@ TEST_P(AccountsTest, RolesAreEnforcedInTheRepositories)
     const Actor therapist = login(*db, "therapist", test::kTherapistPassword);
     const Actor researcher = login(*db, "researcher", test::kResearcherPassword);
     // Accounts: administrator only.
-    EXPECT_EQ(errorOf([&] { db->users().createUser(therapist, "x1", Role::Therapist, "password-long-1"); }), ErrorKind::PermissionDenied);
-    EXPECT_EQ(errorOf([&] { db->users().createUser(researcher, "x2", Role::Administrator, "password-long-1"); }), ErrorKind::PermissionDenied);
+    EXPECT_EQ(errorOf([&] {
+        db->users().createUser(therapist, "x1", Role::Therapist, "password-long-1");
+    }),
+        ErrorKind::PermissionDenied);
+    EXPECT_EQ(errorOf([&] {
+        db->users().createUser(researcher, "x2", Role::Administrator, "password-long-1");
+    }),
+        ErrorKind::PermissionDenied);
     EXPECT_EQ(errorOf([&] { db->users().list(therapist); }), ErrorKind::PermissionDenied);
     EXPECT_EQ(errorOf([&] { db->audit().entries(therapist, 1, 10); }), ErrorKind::PermissionDenied);
     EXPECT_EQ(errorOf([&] { db->audit().verify(researcher); }), ErrorKind::PermissionDenied);
     EXPECT_EQ(errorOf([&] { db->check(therapist); }), ErrorKind::PermissionDenied);
     // Clinical data: therapists write; researchers read pseudonymised; administrators neither.
     const std::int64_t id = db->patients().add(therapist, examplePatient("MRN-1"));
-    EXPECT_EQ(errorOf([&] { db->patients().add(admin, examplePatient("MRN-2")); }), ErrorKind::PermissionDenied);
-    EXPECT_EQ(errorOf([&] { db->patients().add(researcher, examplePatient("MRN-3")); }), ErrorKind::PermissionDenied);
-    EXPECT_EQ(errorOf([&] { db->patients().archive(researcher, "MRN-1"); }), ErrorKind::PermissionDenied);
+    EXPECT_EQ(errorOf([&] { db->patients().add(admin, examplePatient("MRN-2")); }),
+        ErrorKind::PermissionDenied);
+    EXPECT_EQ(errorOf([&] { db->patients().add(researcher, examplePatient("MRN-3")); }),
+        ErrorKind::PermissionDenied);
+    EXPECT_EQ(
+        errorOf([&] { db->patients().archive(researcher, "MRN-1"); }), ErrorKind::PermissionDenied);
     EXPECT_EQ(errorOf([&] { db->patients().search(admin, {}); }), ErrorKind::PermissionDenied);
-    EXPECT_EQ(errorOf([&] { db->patients().get(researcher, "MRN-1"); }), ErrorKind::PermissionDenied);
+    EXPECT_EQ(
+        errorOf([&] { db->patients().get(researcher, "MRN-1"); }), ErrorKind::PermissionDenied);
     const PatientRecord seen = db->patients().getById(researcher, id);
     EXPECT_EQ(seen.mrn, PatientRepository::pseudonym(id));
     EXPECT_TRUE(seen.givenName.empty());
@@ -124,11 +145,14 @@ TEST_P(AccountsTest, RolesAreEnforcedInTheRepositories)
     EXPECT_EQ(seen.birthDate, "1980");
     ProtocolVersion custom = db->protocols().latest(therapist, "Tibial rotation");
     custom.name = "Clinic tibial rotation";
-    EXPECT_EQ(errorOf([&] { db->protocols().save(researcher, custom); }), ErrorKind::PermissionDenied);
+    EXPECT_EQ(
+        errorOf([&] { db->protocols().save(researcher, custom); }), ErrorKind::PermissionDenied);
     EXPECT_EQ(errorOf([&] { db->protocols().list(admin); }), ErrorKind::PermissionDenied);
     EXPECT_NO_THROW(db->protocols().list(researcher));
     // A therapist changes their own password only.
-    EXPECT_EQ(errorOf([&] { db->users().changePassword(therapist, "researcher", "new-password-12"); }), ErrorKind::PermissionDenied);
+    EXPECT_EQ(
+        errorOf([&] { db->users().changePassword(therapist, "researcher", "new-password-12"); }),
+        ErrorKind::PermissionDenied);
     EXPECT_NO_THROW(db->users().changePassword(therapist, "therapist", "new-password-12"));
     EXPECT_NO_THROW(login(*db, "therapist", "new-password-12"));
 }
@@ -138,8 +162,10 @@ TEST_P(AccountsTest, DeactivatedAccountsCannotLogIn)
     auto db = initialise();
     const Actor admin = login(*db, "admin", test::kAdminPassword);
     db->users().setActive(admin, "researcher", false);
-    EXPECT_EQ(errorOf([&] { login(*db, "researcher", test::kResearcherPassword); }), ErrorKind::AuthenticationFailed);
-    EXPECT_EQ(errorOf([&] { db->users().setActive(admin, "admin", false); }), ErrorKind::Validation);
+    EXPECT_EQ(errorOf([&] { login(*db, "researcher", test::kResearcherPassword); }),
+        ErrorKind::AuthenticationFailed);
+    EXPECT_EQ(
+        errorOf([&] { db->users().setActive(admin, "admin", false); }), ErrorKind::Validation);
     db->users().setActive(admin, "researcher", true);
     EXPECT_NO_THROW(login(*db, "researcher", test::kResearcherPassword));
     const auto users = db->users().list(admin);
@@ -189,7 +215,8 @@ TEST_P(AuditTest, EveryChangeLoginAndViewIsRecordedWithAnIntactChain)
     bool viewed = false;
     bool loggedIn = false;
     for (const AuditEntry& e : db->audit().entries(admin, 1, 10000)) {
-        created = created || (e.action == "create" && e.objectType == "patient" && e.userName == "therapist");
+        created = created ||
+            (e.action == "create" && e.objectType == "patient" && e.userName == "therapist");
         viewed = viewed || (e.action == "view" && e.objectType == "patient");
         loggedIn = loggedIn || (e.action == "login" && e.userName == "admin");
     }
@@ -202,8 +229,12 @@ TEST_P(AuditTest, TriggersRefuseUpdatesAndDeletes)
 {
     Actor admin;
     auto db = withHistory(admin);
-    EXPECT_THROW(db->connection().execute(QStringLiteral("UPDATE audit_log SET detail = 'x' WHERE seq = 2"), "test"), DatabaseError);
-    EXPECT_THROW(db->connection().execute(QStringLiteral("DELETE FROM audit_log WHERE seq = 2"), "test"), DatabaseError);
+    EXPECT_THROW(db->connection().execute(
+                     QStringLiteral("UPDATE audit_log SET detail = 'x' WHERE seq = 2"), "test"),
+        DatabaseError);
+    EXPECT_THROW(
+        db->connection().execute(QStringLiteral("DELETE FROM audit_log WHERE seq = 2"), "test"),
+        DatabaseError);
     EXPECT_TRUE(db->audit().verifyChain().intact);
 }
 
@@ -225,8 +256,10 @@ TEST_P(AuditTest, AChangedEntryWithARecomputedOwnHashBreaksTheNextLink)
     auto db = withHistory(admin);
     AuditEntry e;
     {
-        Query q(db->connection(), QStringLiteral("SELECT seq, at, user_id, user_name, action, object_type, object_id, detail, "
-                                                 "previous_hash FROM audit_log WHERE seq = 4"));
+        Query q(db->connection(),
+            QStringLiteral(
+                "SELECT seq, at, user_id, user_name, action, object_type, object_id, detail, "
+                "previous_hash FROM audit_log WHERE seq = 4"));
         q.exec("test");
         ASSERT_TRUE(q.next());
         e.seq = q.integer(0);
@@ -242,7 +275,9 @@ TEST_P(AuditTest, AChangedEntryWithARecomputedOwnHashBreaksTheNextLink)
         e.previousHash = q.text(8);
     }
     const std::string forged = AuditLog::entryHash(e);
-    tamper(*db, QString::fromStdString("UPDATE audit_log SET detail = 'forged', hash = '" + forged + "' WHERE seq = 4"));
+    tamper(*db,
+        QString::fromStdString(
+            "UPDATE audit_log SET detail = 'forged', hash = '" + forged + "' WHERE seq = 4"));
     const AuditVerification v = db->audit().verifyChain();
     EXPECT_FALSE(v.intact);
     ASSERT_TRUE(v.firstBadSeq.has_value());

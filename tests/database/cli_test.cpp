@@ -24,7 +24,8 @@ protected:
     {
         test::DatabaseTest::SetUp();
         url_ = settings_.driver == Driver::Sqlite ? settings_.path
-                                                  : "postgresql://" + settings_.user + "@/" + settings_.database + "?host=" + settings_.host;
+                                                  : "postgresql://" + settings_.user + "@/" +
+                settings_.database + "?host=" + settings_.host;
     }
 
     // stdout and stderr together, as a person at a terminal reads them.
@@ -45,7 +46,8 @@ protected:
     static QJsonDocument json(const CliResult& r)
     {
         const auto newline = r.output.rfind('\n', r.output.size() - 2);
-        const std::string last = newline == std::string::npos ? r.output : r.output.substr(newline + 1);
+        const std::string last =
+            newline == std::string::npos ? r.output : r.output.substr(newline + 1);
         return QJsonDocument::fromJson(QByteArray::fromStdString(last));
     }
 
@@ -60,18 +62,23 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
     r = cli({"db", "init", "--db", url_, "--admin", "admin"}, test::kAdminPassword);
     EXPECT_EQ(r.exitCode, 2) << r.output;
     ::setenv("GENU_NEW_PASSWORD", test::kTherapistPassword, 1);
-    r = cli({"user", "add", "--db", url_, "--user", "admin", "--name", "therapist", "--role", "therapist"}, test::kAdminPassword);
+    r = cli({"user", "add", "--db", url_, "--user", "admin", "--name", "therapist", "--role",
+                "therapist"},
+        test::kAdminPassword);
     ::unsetenv("GENU_NEW_PASSWORD");
     ASSERT_EQ(r.exitCode, 0) << r.output;
 
-    const std::vector<std::string> add{"patient", "add", "--db", url_, "--user", "therapist", "--mrn", "MRN-7", "--given", "Jo",
-                                       "--family", "O'Neil; DROP TABLE patients", "--birth", "1975-06-01", "--sex", "m",
-                                       "--side=right", "--mass", "81.5", "--diagnosis", "ACL reconstruction"};
+    const std::vector<std::string> add{"patient", "add", "--db", url_, "--user", "therapist",
+        "--mrn", "MRN-7", "--given", "Jo", "--family", "O'Neil; DROP TABLE patients", "--birth",
+        "1975-06-01", "--sex", "m", "--side=right", "--mass", "81.5", "--diagnosis",
+        "ACL reconstruction"};
     r = cli(add, test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     r = cli(add, test::kTherapistPassword);
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.output.find("--mrn: a patient with record number 'MRN-7' already exists"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--mrn: a patient with record number 'MRN-7' already exists"),
+        std::string::npos)
+        << r.output;
     std::vector<std::string> future = add;
     future[7] = "MRN-8";
     future[13] = "2999-01-01";
@@ -82,14 +89,18 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.output.find("unknown user or wrong password"), std::string::npos) << r.output;
 
-    r = cli({"patient", "list", "--db", url_, "--user", "therapist", "--json"}, test::kTherapistPassword);
+    r = cli({"patient", "list", "--db", url_, "--user", "therapist", "--json"},
+        test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const QJsonArray patients = json(r).array();
     ASSERT_EQ(patients.size(), 1) << r.output;
-    EXPECT_EQ(patients[0].toObject().value(QStringLiteral("family")).toString(), QStringLiteral("O'Neil; DROP TABLE patients"));
-    EXPECT_EQ(patients[0].toObject().value(QStringLiteral("side")).toString(), QStringLiteral("right"));
+    EXPECT_EQ(patients[0].toObject().value(QStringLiteral("family")).toString(),
+        QStringLiteral("O'Neil; DROP TABLE patients"));
+    EXPECT_EQ(
+        patients[0].toObject().value(QStringLiteral("side")).toString(), QStringLiteral("right"));
 
-    r = cli({"protocol", "list", "--db", url_, "--user", "therapist", "--json"}, test::kTherapistPassword);
+    r = cli({"protocol", "list", "--db", url_, "--user", "therapist", "--json"},
+        test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const QJsonArray protocols = json(r).array();
     ASSERT_EQ(protocols.size(), 7);
@@ -121,23 +132,27 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
         SessionRecorder recorder(settings_, sessionId, source);
         recorder.start();
         recorder.stop();
-        db.sessions().finish(therapist, sessionId, SessionStatus::Completed, R"({"leg_mass_kg": 4.1})");
+        db.sessions().finish(
+            therapist, sessionId, SessionStatus::Completed, R"({"leg_mass_kg": 4.1})");
     }
     const std::string id = std::to_string(sessionId);
-    r = cli({"session", "list", "--db", url_, "--user", "therapist", "--patient", "MRN-7", "--json"}, test::kTherapistPassword);
+    r = cli(
+        {"session", "list", "--db", url_, "--user", "therapist", "--patient", "MRN-7", "--json"},
+        test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const QJsonObject listed = json(r).array().at(0).toObject();
     EXPECT_EQ(listed.value(QStringLiteral("status")).toString(), QStringLiteral("completed"));
     EXPECT_EQ(listed.value(QStringLiteral("samples")).toInt(), 500);
     EXPECT_DOUBLE_EQ(listed.value(QStringLiteral("leg_mass_kg")).toVariant().toReal(), 4.1);
-    r = cli({"session", "show", "--db", url_, "--user", "therapist", "--id", id, "--json"}, test::kTherapistPassword);
+    r = cli({"session", "show", "--db", url_, "--user", "therapist", "--id", id, "--json"},
+        test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(json(r).object().value(QStringLiteral("summary")).isObject()) << r.output;
 
     const std::string csv = dir_.file("session.csv");
-    r = cli({"session", "export", "--db", url_, "--user", "therapist", "--id", id, "--format", "csv", "--output", csv, "--from", "1",
-             "--to", "2"},
-            test::kTherapistPassword);
+    r = cli({"session", "export", "--db", url_, "--user", "therapist", "--id", id, "--format",
+                "csv", "--output", csv, "--from", "1", "--to", "2"},
+        test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     std::ifstream in(csv);
     int lines = 0;
@@ -146,8 +161,9 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
     }
     EXPECT_EQ(lines, 1 + 101);
     const std::string missing = dir_.file("none.json");
-    r = cli({"session", "export", "--db", url_, "--user", "therapist", "--id", "999", "--format", "json", "--output", missing},
-            test::kTherapistPassword);
+    r = cli({"session", "export", "--db", url_, "--user", "therapist", "--id", "999", "--format",
+                "json", "--output", missing},
+        test::kTherapistPassword);
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_FALSE(std::filesystem::exists(missing));
     EXPECT_FALSE(std::filesystem::exists(missing + ".partial"));
@@ -156,7 +172,8 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const QJsonObject check = json(r).object();
     EXPECT_EQ(check.value(QStringLiteral("integrity")).toString(), QStringLiteral("ok"));
-    EXPECT_TRUE(check.value(QStringLiteral("audit")).toObject().value(QStringLiteral("intact")).toBool());
+    EXPECT_TRUE(
+        check.value(QStringLiteral("audit")).toObject().value(QStringLiteral("intact")).toBool());
     r = cli({"db", "check", "--db", url_, "--user", "therapist"}, test::kTherapistPassword);
     EXPECT_EQ(r.exitCode, 2) << "administrators only";
     r = cli({"db", "migrate", "--db", url_, "--user", "admin"}, test::kAdminPassword);

@@ -15,7 +15,7 @@
 namespace genu::database {
 namespace {
 
-class CrashTest : public test::DatabaseTest {};
+class CrashTest : public test::DatabaseTest { };
 
 TEST_P(CrashTest, KilledRecorderLosesAtMostOneSecondAndIsMarkedInterrupted)
 {
@@ -29,7 +29,8 @@ TEST_P(CrashTest, KilledRecorderLosesAtMostOneSecondAndIsMarkedInterrupted)
     }
     std::string url = settings_.path;
     if (GetParam() == Driver::Postgresql) {
-        url = "postgresql://" + settings_.user + "@/" + settings_.database + "?host=" + settings_.host;
+        url = "postgresql://" + settings_.user + "@/" + settings_.database +
+            "?host=" + settings_.host;
     }
     int out[2];
     ASSERT_EQ(::pipe(out), 0);
@@ -42,7 +43,8 @@ TEST_P(CrashTest, KilledRecorderLosesAtMostOneSecondAndIsMarkedInterrupted)
         ::setenv("GENU_PASSWORD", test::kTherapistPassword, 1);
         const std::string p = std::to_string(patient);
         const std::string v = std::to_string(protocol);
-        ::execl(GENU_RECORDING_CHILD_PATH, GENU_RECORDING_CHILD_PATH, url.c_str(), p.c_str(), v.c_str(), static_cast<char*>(nullptr));
+        ::execl(GENU_RECORDING_CHILD_PATH, GENU_RECORDING_CHILD_PATH, url.c_str(), p.c_str(),
+            v.c_str(), static_cast<char*>(nullptr));
         ::_exit(127);
     }
     ::close(out[1]);
@@ -63,7 +65,11 @@ TEST_P(CrashTest, KilledRecorderLosesAtMostOneSecondAndIsMarkedInterrupted)
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     ASSERT_TRUE(WIFSIGNALED(status));
     const double recordedFor =
-        static_cast<double>(std::chrono::duration_cast<std::chrono::microseconds>(killedAt.time_since_epoch()).count() - startMicros) * 1e-6;
+        static_cast<double>(
+            std::chrono::duration_cast<std::chrono::microseconds>(killedAt.time_since_epoch())
+                .count() -
+            startMicros) *
+        1e-6;
 
     ClinicDatabase db(settings_, options());
     ASSERT_EQ(db.interruptedOnOpen(), std::vector<std::int64_t>{sessionId});
@@ -77,8 +83,9 @@ TEST_P(CrashTest, KilledRecorderLosesAtMostOneSecondAndIsMarkedInterrupted)
     }
     EXPECT_EQ(r.samples, static_cast<std::int64_t>(samples.size()));
     const double loss = recordedFor - samples.back().t;
-    std::printf("[crash test] recorded for %.3f s, stored up to t = %.3f s: lost %.3f s (%zu samples stored)\n", recordedFor,
-                samples.back().t, loss, samples.size());
+    std::printf("[crash test] recorded for %.3f s, stored up to t = %.3f s: lost %.3f s (%zu "
+                "samples stored)\n",
+        recordedFor, samples.back().t, loss, samples.size());
     EXPECT_LE(loss, 1.0);
     EXPECT_GE(loss, 0.0);
 }

@@ -30,7 +30,7 @@ protected:
 
     static unsigned permissions(const std::string& path)
     {
-        struct stat info {};
+        struct stat info { };
         EXPECT_EQ(::stat(path.c_str(), &info), 0) << path;
         return static_cast<unsigned>(info.st_mode & 0777U);
     }
@@ -38,9 +38,11 @@ protected:
 
 TEST_P(MigrationBackupTest, OnlyASqliteFileIsCopied)
 {
-    // A server is backed up with pg_dump by its administrators (README); migrate makes no copy there.
+    // A server is backed up with pg_dump by its administrators (README); migrate makes no copy
+    // there.
     createAtVersion1();
-    const MigrationReport report = ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
+    const MigrationReport report =
+        ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
     EXPECT_EQ(report.to, latestSchemaVersion());
     if (GetParam() == Driver::Sqlite) {
         EXPECT_TRUE(std::filesystem::exists(report.backup)) << report.backup;
@@ -52,19 +54,21 @@ TEST_P(MigrationBackupTest, OnlyASqliteFileIsCopied)
 TEST_P(MigrationBackupTest, NoCopyWhenTheSchemaIsCurrent)
 {
     initialise();
-    const MigrationReport report = ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
+    const MigrationReport report =
+        ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
     EXPECT_TRUE(report.applied.empty());
     EXPECT_TRUE(report.backup.empty());
 }
 
 // The copy itself: SQLite files only.
-class SqliteMigrationBackupTest : public MigrationBackupTest {};
+class SqliteMigrationBackupTest : public MigrationBackupTest { };
 
 TEST_P(SqliteMigrationBackupTest, FileIsCopiedOwnerOnlyAtItsOldVersionBeforeMigrating)
 {
     ASSERT_GT(latestSchemaVersion(), 1);
     createAtVersion1();
-    const MigrationReport report = ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
+    const MigrationReport report =
+        ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
     EXPECT_EQ(report.backup, settings_.path + ".schema-1.backup");
     ASSERT_TRUE(std::filesystem::exists(report.backup));
     EXPECT_EQ(permissions(report.backup), 0600U);
@@ -79,7 +83,8 @@ TEST_P(SqliteMigrationBackupTest, FileIsCopiedOwnerOnlyAtItsOldVersionBeforeMigr
     ConnectionSettings restored = settings_;
     restored.path = dir_.file("restored.db");
     std::filesystem::copy_file(report.backup, restored.path);
-    EXPECT_EQ(ClinicDatabase::migrate(restored, "admin", test::kAdminPassword, options()).to, latestSchemaVersion());
+    EXPECT_EQ(ClinicDatabase::migrate(restored, "admin", test::kAdminPassword, options()).to,
+        latestSchemaVersion());
 
     ClinicDatabase db(settings_, options());
     EXPECT_EQ(schemaVersion(db.connection()), latestSchemaVersion());
@@ -89,11 +94,14 @@ TEST_P(SqliteMigrationBackupTest, AnEarlierBackupIsNeverOverwritten)
 {
     createAtVersion1();
     std::filesystem::copy_file(settings_.path, dir_.file("version1.db"));
-    const std::string first = ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options()).backup;
+    const std::string first =
+        ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options()).backup;
     // The version-1 file comes back (a restore) and is migrated once more.
-    std::filesystem::copy_file(dir_.file("version1.db"), settings_.path, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(dir_.file("version1.db"), settings_.path,
+        std::filesystem::copy_options::overwrite_existing);
     const std::uintmax_t firstSize = std::filesystem::file_size(first);
-    const std::string second = ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options()).backup;
+    const std::string second =
+        ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options()).backup;
     EXPECT_EQ(second, first + "-2");
     EXPECT_EQ(std::filesystem::file_size(first), firstSize);
     EXPECT_TRUE(std::filesystem::exists(second));
@@ -101,8 +109,8 @@ TEST_P(SqliteMigrationBackupTest, AnEarlierBackupIsNeverOverwritten)
 
 TEST_P(SqliteMigrationBackupTest, NoMigrationWhenTheCopyCannotBeMade)
 {
-    // A file name so long that the copy's name (16 characters more) exceeds the system's limit of 255:
-    // refused even for root, which directory permissions would not stop.
+    // A file name so long that the copy's name (16 characters more) exceeds the system's limit of
+    // 255: refused even for root, which directory permissions would not stop.
     settings_.path = dir_.file(std::string(240, 'g') + ".db");
     createAtVersion1();
     try {
@@ -121,10 +129,14 @@ TEST_P(SqliteMigrationBackupTest, DbMigrateNamesTheBackupInItsJson)
     createAtVersion1();
     test::ProcessOptions o;
     o.environment = {{"GENU_PASSWORD", test::kAdminPassword}};
-    const test::ProcessResult r = test::runCli({"db", "migrate", "--db", settings_.path, "--user", "admin"}, o);
+    const test::ProcessResult r =
+        test::runCli({"db", "migrate", "--db", settings_.path, "--user", "admin"}, o);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("\"backup\":\"" + settings_.path + ".schema-1.backup\""), std::string::npos) << r.out;
-    const test::ProcessResult again = test::runCli({"db", "migrate", "--db", settings_.path, "--user", "admin"}, o);
+    EXPECT_NE(
+        r.out.find("\"backup\":\"" + settings_.path + ".schema-1.backup\""), std::string::npos)
+        << r.out;
+    const test::ProcessResult again =
+        test::runCli({"db", "migrate", "--db", settings_.path, "--user", "admin"}, o);
     ASSERT_EQ(again.exitCode, 0) << again.err;
     EXPECT_NE(again.out.find("\"backup\":null"), std::string::npos) << again.out;
 }

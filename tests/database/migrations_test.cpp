@@ -13,7 +13,8 @@ using test::DatabaseTest;
 
 TEST(MigrationText, SplitsAtSemicolonsAtLineEndsAndKeepsDollarBodiesWhole)
 {
-    const auto s = splitStatements("-- comment\nCREATE TABLE a (x INTEGER);\n\nCREATE FUNCTION f() RETURNS trigger AS $$\nBEGIN\n"
+    const auto s = splitStatements("-- comment\nCREATE TABLE a (x INTEGER);\n\nCREATE FUNCTION f() "
+                                   "RETURNS trigger AS $$\nBEGIN\n"
                                    "  RAISE EXCEPTION 'no';\nEND;\n$$;\nSELECT 'a;b' ; \n");
     ASSERT_EQ(s.size(), 3u);
     EXPECT_EQ(s[0], "CREATE TABLE a (x INTEGER)");
@@ -42,7 +43,7 @@ TEST(MigrationFiles, AreNumberedWithoutGapsForBothDrivers)
     EXPECT_EQ(latestSchemaVersion(), static_cast<int>(sqlite.size()));
 }
 
-class MigrationTest : public DatabaseTest {};
+class MigrationTest : public DatabaseTest { };
 
 TEST_P(MigrationTest, FromEmptyReachesTheLatestVersionAndRecordsEachStep)
 {
@@ -88,13 +89,16 @@ TEST_P(MigrationTest, FromEachEarlierVersionKeepsDataAndReachesTheLatestSchema)
                     ClinicDatabase db(settings_, options());
                 } catch (const DatabaseError& e) {
                     EXPECT_EQ(e.kind(), ErrorKind::SchemaOutdated);
-                    EXPECT_NE(std::string(e.what()).find("db migrate"), std::string::npos) << e.what();
+                    EXPECT_NE(std::string(e.what()).find("db migrate"), std::string::npos)
+                        << e.what();
                     throw;
                 }
             },
             DatabaseError);
-        EXPECT_THROW(ClinicDatabase::migrate(settings_, "admin", "wrong-password-0", options()), DatabaseError);
-        const MigrationReport report = ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
+        EXPECT_THROW(ClinicDatabase::migrate(settings_, "admin", "wrong-password-0", options()),
+            DatabaseError);
+        const MigrationReport report =
+            ClinicDatabase::migrate(settings_, "admin", test::kAdminPassword, options());
         EXPECT_EQ(report.from, start);
         EXPECT_EQ(report.to, latestSchemaVersion());
         EXPECT_EQ(static_cast<int>(report.applied.size()), latestSchemaVersion() - start);
@@ -106,8 +110,8 @@ TEST_P(MigrationTest, FromEachEarlierVersionKeepsDataAndReachesTheLatestSchema)
         EXPECT_EQ(check.integrity, "ok");
         EXPECT_TRUE(check.audit.intact) << check.audit.problem;
         EXPECT_EQ(check.schemaVersion, latestSchemaVersion());
-        for (const char* table : {"users", "audit_log", "patients", "protocols", "protocol_versions", "sessions",
-                                  "sample_chunks", "session_events"}) {
+        for (const char* table : {"users", "audit_log", "patients", "protocols",
+                 "protocol_versions", "sessions", "sample_chunks", "session_events"}) {
             EXPECT_TRUE(db.connection().hasTable(QString::fromUtf8(table))) << table;
         }
     }
@@ -118,7 +122,9 @@ TEST_P(MigrationTest, RefusesADatabaseFromANewerGenuWithoutChangingIt)
     {
         Connection c(settings_, OpenMode::Create);
         migrate(c, latestSchemaVersion());
-        Query q(c, QStringLiteral("INSERT INTO schema_version (version, name, applied_at) VALUES (?, 'future', 'x')"));
+        Query q(c,
+            QStringLiteral("INSERT INTO schema_version (version, name, applied_at) VALUES (?, "
+                           "'future', 'x')"));
         q.bind(latestSchemaVersion() + 1).exec("test");
     }
     try {

@@ -186,7 +186,9 @@ TEST_P(PatientRepositoryTest, UpdateChangesTheRecordAndIsAudited)
     const Actor admin = login(*db_, "admin", test::kAdminPassword);
     bool audited = false;
     for (const AuditEntry& e : db_->audit().entries(admin, 1, 10000)) {
-        audited = audited || (e.action == "update" && e.objectType == "patient" && e.objectId == std::to_string(p.id));
+        audited = audited ||
+            (e.action == "update" && e.objectType == "patient" &&
+                e.objectId == std::to_string(p.id));
     }
     EXPECT_TRUE(audited);
 }

@@ -13,7 +13,7 @@
 namespace genu::database {
 namespace {
 
-class ProtocolRepositoryTest : public test::DatabaseTest {};
+class ProtocolRepositoryTest : public test::DatabaseTest { };
 
 QJsonObject parameters(const ProtocolVersion& v)
 {
@@ -35,13 +35,19 @@ TEST_P(ProtocolRepositoryTest, ShippedTemplatesAreThereAfterInit)
         EXPECT_TRUE(p.contains(QStringLiteral("centre_pose"))) << v.name;
         EXPECT_TRUE(p.contains(QStringLiteral("repetitions"))) << v.name;
         EXPECT_LE(p.value(QStringLiteral("linear_speed_m_s")).toVariant().toReal(), 0.02) << v.name;
-        EXPECT_TRUE(p.value(QStringLiteral("estimator_parameters")).toObject().contains(QStringLiteral("wls"))) << v.name;
+        EXPECT_TRUE(p.value(QStringLiteral("estimator_parameters"))
+                        .toObject()
+                        .contains(QStringLiteral("wls")))
+            << v.name;
     }
-    const std::set<std::string> expected{"flexion-extension", "flexion-extension-rotations", "tibial-rotation",
-                                         "ankle-rotation", "lachman", "pivot-shift"};
+    const std::set<std::string> expected{"flexion-extension", "flexion-extension-rotations",
+        "tibial-rotation", "ankle-rotation", "lachman", "pivot-shift"};
     EXPECT_EQ(exercises, expected);
-    const ProtocolVersion flexion = db->protocols().latest(therapist, "Flexion-extension with hip flexion");
-    EXPECT_DOUBLE_EQ(parameters(flexion).value(QStringLiteral("angular_speed_rad_s")).toVariant().toReal(), 2.0 * M_PI / 180.0);
+    const ProtocolVersion flexion =
+        db->protocols().latest(therapist, "Flexion-extension with hip flexion");
+    EXPECT_DOUBLE_EQ(
+        parameters(flexion).value(QStringLiteral("angular_speed_rad_s")).toVariant().toReal(),
+        2.0 * M_PI / 180.0);
 }
 
 TEST_P(ProtocolRepositoryTest, InstallingTemplatesAgainAddsNothing)
@@ -69,7 +75,8 @@ TEST_P(ProtocolRepositoryTest, ClinicProtocolsAreVersionedAndOldVersionsKept)
     ASSERT_EQ(versions.size(), 2u);
     EXPECT_EQ(versions[0].mode, "passive");
     EXPECT_EQ(versions[1].mode, "active");
-    EXPECT_EQ(db->protocols().byId(therapist, v1.id).parameters, R"({"amplitude":{"psi_rad":0.05},"repetitions":5})");
+    EXPECT_EQ(db->protocols().byId(therapist, v1.id).parameters,
+        R"({"amplitude":{"psi_rad":0.05},"repetitions":5})");
 }
 
 TEST_P(ProtocolRepositoryTest, TemplatesCannotBeOverwrittenAndBadProtocolsAreRefused)

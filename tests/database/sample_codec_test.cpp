@@ -46,7 +46,8 @@ void expectSameBits(const telemetry::Sample& a, const telemetry::Sample& b)
 TEST(SampleCodec, TheXorDeltaEncodingRoundTripsEveryBitIncludingSignsInfinitiesAndNegativeStages)
 {
     const std::vector<telemetry::Sample> in = samples(257);
-    const std::vector<telemetry::Sample> out = decodeSamples(encodeSamples(in), kSampleEncoding, in.size());
+    const std::vector<telemetry::Sample> out =
+        decodeSamples(encodeSamples(in), kSampleEncoding, in.size());
     ASSERT_EQ(out.size(), in.size());
     for (std::size_t k = 0; k < in.size(); ++k) {
         expectSameBits(in[k], out[k]);
@@ -72,13 +73,16 @@ QByteArray plainEncoding(const std::vector<telemetry::Sample>& in)
     };
     put([](const telemetry::Sample& s, unsigned char* b) { std::memcpy(b, &s.tick, 8); }, 8);
     for (std::size_t c = 0; c < kRealChannels; ++c) {
-        put([c](const telemetry::Sample& s, unsigned char* b) {
-            double values[kRealChannels];
-            realChannels(s, values);
-            std::memcpy(b, &values[c], 8);
-        }, 8);
+        put(
+            [c](const telemetry::Sample& s, unsigned char* b) {
+                double values[kRealChannels];
+                realChannels(s, values);
+                std::memcpy(b, &values[c], 8);
+            },
+            8);
     }
-    put([](const telemetry::Sample& s, unsigned char* b) { std::memcpy(b, &s.estimatedCount, 4); }, 4);
+    put([](const telemetry::Sample& s, unsigned char* b) { std::memcpy(b, &s.estimatedCount, 4); },
+        4);
     put([](const telemetry::Sample& s, unsigned char* b) { std::memcpy(b, &s.stage, 4); }, 4);
     put([](const telemetry::Sample& s, unsigned char* b) { std::memcpy(b, &s.flags, 4); }, 4);
     return qCompress(raw, 1);
@@ -87,7 +91,8 @@ QByteArray plainEncoding(const std::vector<telemetry::Sample>& in)
 TEST(SampleCodec, ChunksOfTheEarlierPlainEncodingStillDecode)
 {
     const std::vector<telemetry::Sample> in = samples(100);
-    const std::vector<telemetry::Sample> out = decodeSamples(plainEncoding(in), kSampleEncodingPlain, in.size());
+    const std::vector<telemetry::Sample> out =
+        decodeSamples(plainEncoding(in), kSampleEncodingPlain, in.size());
     ASSERT_EQ(out.size(), in.size());
     for (std::size_t k = 0; k < in.size(); ++k) {
         expectSameBits(in[k], out[k]);

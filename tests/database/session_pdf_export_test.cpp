@@ -21,7 +21,8 @@ protected:
     {
         test::DatabaseTest::SetUp();
         url_ = settings_.driver == Driver::Sqlite ? settings_.path
-                                                  : "postgresql://" + settings_.user + "@/" + settings_.database + "?host=" + settings_.host;
+                                                  : "postgresql://" + settings_.user + "@/" +
+                settings_.database + "?host=" + settings_.host;
         auto db = initialise();
         const Actor therapist = login(*db, "therapist", test::kTherapistPassword);
         SessionStart s;
@@ -42,15 +43,18 @@ protected:
         recorder.start();
         recorder.stop();
         db->sessions().addEvent(therapist, sessionId_, 2.0, "alarm", "high", "tracking error");
-        db->sessions().finish(therapist, sessionId_, SessionStatus::Completed, R"({"repetitions": 2})");
+        db->sessions().finish(
+            therapist, sessionId_, SessionStatus::Completed, R"({"repetitions": 2})");
     }
 
     test::ProcessResult exportPdf(const std::string& id, const std::string& output)
     {
         test::ProcessOptions options;
-        options.environment = {{"GENU_PASSWORD", test::kTherapistPassword}, {"QT_QPA_PLATFORM", "offscreen"}};
-        return test::runCli({"session", "export", "--db", url_, "--user", "therapist", "--id", id, "--format", "pdf", "--output", output},
-                            options);
+        options.environment = {
+            {"GENU_PASSWORD", test::kTherapistPassword}, {"QT_QPA_PLATFORM", "offscreen"}};
+        return test::runCli({"session", "export", "--db", url_, "--user", "therapist", "--id", id,
+                                "--format", "pdf", "--output", output},
+            options);
     }
 
     std::string url_;
@@ -66,7 +70,8 @@ TEST_P(SessionPdfExportTest, WritesAPdfReportOfSeveralPages)
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);
     int pages = 0;
-    for (auto at = bytes.find("/Type /Page"); at != std::string::npos; at = bytes.find("/Type /Page", at + 1)) {
+    for (auto at = bytes.find("/Type /Page"); at != std::string::npos;
+         at = bytes.find("/Type /Page", at + 1)) {
         pages += bytes.compare(at + 11, 1, "s") != 0 ? 1 : 0;
     }
     EXPECT_GE(pages, 2);

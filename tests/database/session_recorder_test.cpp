@@ -63,7 +63,8 @@ protected:
             ASSERT_EQ(samples[k].tick, k);
             ASSERT_EQ(samples[k].t, test::makeSample(k, 1000.0).t);
         }
-        EXPECT_EQ(db_->sessions().get(therapist_, sessionId_).samples, static_cast<std::int64_t>(n));
+        EXPECT_EQ(
+            db_->sessions().get(therapist_, sessionId_).samples, static_cast<std::int64_t>(n));
     }
 
     std::unique_ptr<ClinicDatabase> db_;
@@ -115,7 +116,8 @@ TEST_P(SessionRecorderTest, UnwritableDatabaseRaisesTheAlarmKeepsSamplesAndRecov
     std::atomic<int> raised{0};
     std::atomic<int> cleared{0};
     SessionRecorder recorder(recorderSettings, sessionId_, source, o);
-    recorder.setAlarmHandler([&](const std::string& message) { (message.empty() ? cleared : raised).fetch_add(1); });
+    recorder.setAlarmHandler(
+        [&](const std::string& message) { (message.empty() ? cleared : raised).fetch_add(1); });
     recorder.start();
     for (std::uint64_t k = 0; k < 500; ++k) {
         source.push(test::makeSample(k, 1000.0));
@@ -173,12 +175,15 @@ TEST_P(SessionRecorderTest, FullMemoryBufferLeavesSamplesInTheRingInsteadOfDropp
         // A lock on the session row keeps the recorder's batches from committing.
         blocker = std::make_unique<Connection>(settings_, OpenMode::Existing);
         blocker->execute(QStringLiteral("BEGIN"), "test");
-        blocker->execute(QString::fromStdString("SELECT * FROM sessions WHERE id = " + std::to_string(sessionId_) + " FOR UPDATE"), "test");
+        blocker->execute(QString::fromStdString("SELECT * FROM sessions WHERE id = " +
+                             std::to_string(sessionId_) + " FOR UPDATE"),
+            "test");
     }
     for (std::uint64_t k = 0; k < 5000; ++k) {
         source.push(test::makeSample(k, 1000.0));
     }
-    EXPECT_TRUE(eventually([&] { return recorder.alarm() && recorder.statistics().buffered == 1000; }));
+    EXPECT_TRUE(
+        eventually([&] { return recorder.alarm() && recorder.statistics().buffered == 1000; }));
     EXPECT_EQ(source.size(), 4000u) << "the rest waits in the ring, where the worker sees it fill";
     blocker->execute(QStringLiteral("COMMIT"), "test");
     blocker.reset();

@@ -95,7 +95,8 @@ TEST(SampleCodec, RoundTripsEveryFieldBitForBit)
     for (std::size_t i = 0; i < in.size(); ++i) {
         ASSERT_TRUE(sameSample(in[i], out[i])) << "sample " << i;
     }
-    EXPECT_LT(static_cast<std::size_t>(data.size()), in.size() * sizeof(telemetry::Sample)) << "compresses";
+    EXPECT_LT(static_cast<std::size_t>(data.size()), in.size() * sizeof(telemetry::Sample))
+        << "compresses";
 }
 
 TEST(SampleCodec, DamagedChunksAreReportedAsCorrupt)
@@ -168,12 +169,17 @@ TEST_P(SessionRepositoryTest, FinishEventsAndListing)
 {
     const std::int64_t a = recordSession(10, 100.0);
     const std::int64_t b = db_->sessions().create(therapist_, start());
-    db_->sessions().addEvent(therapist_, a, 0.05, "annotation", "none", "patient reports pain; \"mild\"");
+    db_->sessions().addEvent(
+        therapist_, a, 0.05, "annotation", "none", "patient reports pain; \"mild\"");
     db_->sessions().addEvent(therapist_, a, 0.02, "alarm", "high", "tracking error");
-    EXPECT_THROW(db_->sessions().addEvent(therapist_, a, 0.1, "gossip", "none", "x"), DatabaseError);
-    db_->sessions().finish(therapist_, a, SessionStatus::Completed, R"({"leg_mass_kg": 3.9, "duration_s": 0.1})");
-    EXPECT_THROW(db_->sessions().finish(therapist_, a, SessionStatus::Stopped, ""), DatabaseError) << "finished twice";
-    EXPECT_THROW(db_->sessions().finish(therapist_, b, SessionStatus::Interrupted, ""), DatabaseError);
+    EXPECT_THROW(
+        db_->sessions().addEvent(therapist_, a, 0.1, "gossip", "none", "x"), DatabaseError);
+    db_->sessions().finish(
+        therapist_, a, SessionStatus::Completed, R"({"leg_mass_kg": 3.9, "duration_s": 0.1})");
+    EXPECT_THROW(db_->sessions().finish(therapist_, a, SessionStatus::Stopped, ""), DatabaseError)
+        << "finished twice";
+    EXPECT_THROW(
+        db_->sessions().finish(therapist_, b, SessionStatus::Interrupted, ""), DatabaseError);
     db_->sessions().finish(therapist_, b, SessionStatus::Stopped, "");
     const auto events = db_->sessions().events(therapist_, a);
     ASSERT_EQ(events.size(), 2u);
@@ -200,7 +206,8 @@ TEST_P(SessionRepositoryTest, ExportsCsvAndJsonWithFullPrecision)
     const std::int64_t id = recordSession(300, 100.0);
     db_->sessions().finish(therapist_, id, SessionStatus::Completed, R"({"leg_mass_kg": 4.25})");
     std::ostringstream csv;
-    EXPECT_EQ(db_->sessions().exportSession(therapist_, id, ExportFormat::Csv, {1.0, 1.995}, csv), 100u);
+    EXPECT_EQ(
+        db_->sessions().exportSession(therapist_, id, ExportFormat::Csv, {1.0, 1.995}, csv), 100u);
     std::istringstream lines(csv.str());
     std::string header;
     std::getline(lines, header);
@@ -221,11 +228,20 @@ TEST_P(SessionRepositoryTest, ExportsCsvAndJsonWithFullPrecision)
     const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json.str()));
     ASSERT_TRUE(doc.isObject()) << json.str().substr(0, 300);
     const QJsonObject o = doc.object();
-    EXPECT_EQ(o.value(QStringLiteral("session")).toObject().value(QStringLiteral("status")).toString(), QStringLiteral("completed"));
-    EXPECT_DOUBLE_EQ(o.value(QStringLiteral("session")).toObject().value(QStringLiteral("summary")).toObject()
-                         .value(QStringLiteral("leg_mass_kg")).toVariant().toReal(), 4.25);
+    EXPECT_EQ(
+        o.value(QStringLiteral("session")).toObject().value(QStringLiteral("status")).toString(),
+        QStringLiteral("completed"));
+    EXPECT_DOUBLE_EQ(o.value(QStringLiteral("session"))
+                         .toObject()
+                         .value(QStringLiteral("summary"))
+                         .toObject()
+                         .value(QStringLiteral("leg_mass_kg"))
+                         .toVariant()
+                         .toReal(),
+        4.25);
     EXPECT_EQ(o.value(QStringLiteral("samples")).toArray().size(), 300);
-    EXPECT_EQ(o.value(QStringLiteral("columns")).toArray().size(), static_cast<qsizetype>(sampleColumnNames().size()));
+    EXPECT_EQ(o.value(QStringLiteral("columns")).toArray().size(),
+        static_cast<qsizetype>(sampleColumnNames().size()));
     const Actor admin = login(*db_, "admin", test::kAdminPassword);
     int exports = 0;
     for (const AuditEntry& e : db_->audit().entries(admin, 1, 100000)) {
@@ -246,16 +262,23 @@ TEST_P(SessionRepositoryTest, RunningSessionOfADeadProcessIsMarkedInterruptedOnO
 {
     const std::int64_t id = recordSession(50, 100.0);
     // Owned by a process that no longer exists on this host.
-    db_->connection().execute(QString::fromStdString("UPDATE sessions SET owner_process = 'other-boot:1:1' WHERE id = " +
-                                                     std::to_string(id)),
-                              "test");
+    db_->connection().execute(
+        QString::fromStdString("UPDATE sessions SET owner_process = 'other-boot:1:1' WHERE id = " +
+            std::to_string(id)),
+        "test");
     // And one of another workstation whose heartbeat stopped long ago.
     const std::int64_t remote = db_->sessions().create(therapist_, start());
-    db_->connection().execute(QString::fromStdString("UPDATE sessions SET owner_host = 'ws-2', heartbeat_at = '2020-01-01T00:00:00.000Z' "
-                                                     "WHERE id = " + std::to_string(remote)),
-                              "test");
+    db_->connection().execute(
+        QString::fromStdString(
+            "UPDATE sessions SET owner_host = 'ws-2', heartbeat_at = '2020-01-01T00:00:00.000Z' "
+            "WHERE id = " +
+            std::to_string(remote)),
+        "test");
     const std::int64_t fresh = db_->sessions().create(therapist_, start());
-    db_->connection().execute(QString::fromStdString("UPDATE sessions SET owner_host = 'ws-3' WHERE id = " + std::to_string(fresh)), "test");
+    db_->connection().execute(
+        QString::fromStdString(
+            "UPDATE sessions SET owner_host = 'ws-3' WHERE id = " + std::to_string(fresh)),
+        "test");
     ClinicDatabase again(settings_, options());
     std::vector<std::int64_t> marked = again.interruptedOnOpen();
     std::sort(marked.begin(), marked.end());
@@ -263,7 +286,8 @@ TEST_P(SessionRepositoryTest, RunningSessionOfADeadProcessIsMarkedInterruptedOnO
     const SessionRecord r = again.sessions().get(therapist_, id);
     EXPECT_EQ(r.status, SessionStatus::Interrupted);
     EXPECT_FALSE(r.endedAt.empty());
-    EXPECT_EQ(again.sessions().samples(therapist_, id, {}).size(), 50u) << "data up to the crash is intact";
+    EXPECT_EQ(again.sessions().samples(therapist_, id, {}).size(), 50u)
+        << "data up to the crash is intact";
     EXPECT_EQ(again.sessions().get(therapist_, fresh).status, SessionStatus::Running);
 }
 

@@ -23,7 +23,8 @@ protected:
     {
         test::DatabaseTest::SetUp();
         url_ = settings_.driver == Driver::Sqlite ? settings_.path
-                                                  : "postgresql://" + settings_.user + "@/" + settings_.database + "?host=" + settings_.host;
+                                                  : "postgresql://" + settings_.user + "@/" +
+                settings_.database + "?host=" + settings_.host;
         auto db = initialise();
         const Actor therapist = login(*db, "therapist", test::kTherapistPassword);
         db->patients().add(therapist, examplePatient("MRN-RUN"));
@@ -48,8 +49,14 @@ protected:
         return {r.exitCode, r.out, r.err};
     }
 
-    static QJsonObject object(const Result& r) { return QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object(); }
-    static QJsonArray array(const Result& r) { return QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).array(); }
+    static QJsonObject object(const Result& r)
+    {
+        return QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+    }
+    static QJsonArray array(const Result& r)
+    {
+        return QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).array();
+    }
 
     QJsonArray sessions() const
     {
@@ -63,7 +70,8 @@ protected:
 
 TEST_P(SessionRunTest, AFastSessionIsRecordedCompletedWithItsSamplesEventsAndSummary)
 {
-    const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--fast"});
+    const Result run =
+        cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--fast"});
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const QJsonObject summary = object(run);
     ASSERT_FALSE(summary.isEmpty()) << run.out;
@@ -96,9 +104,22 @@ TEST_P(SessionRunTest, AFastSessionIsRecordedCompletedWithItsSamplesEventsAndSum
     ASSERT_EQ(show.exitCode, 0) << show.err;
     const QJsonObject shown = object(show);
     EXPECT_EQ(shown.value("summary").toObject().value("repetitions").toInt(), 3);
-    // The motion the patient history plots, stored with the summary (core/clinical/motion_metrics.hpp).
-    EXPECT_GT(shown.value("summary").toObject().value("range_of_motion").toObject().value("x_m").toDouble(), 0.0);
-    EXPECT_GT(shown.value("summary").toObject().value("lachman").toObject().value("displacement_m").toDouble(), 0.0);
+    // The motion the patient history plots, stored with the summary
+    // (core/clinical/motion_metrics.hpp).
+    EXPECT_GT(shown.value("summary")
+                  .toObject()
+                  .value("range_of_motion")
+                  .toObject()
+                  .value("x_m")
+                  .toDouble(),
+        0.0);
+    EXPECT_GT(shown.value("summary")
+                  .toObject()
+                  .value("lachman")
+                  .toObject()
+                  .value("displacement_m")
+                  .toDouble(),
+        0.0);
     EXPECT_EQ(shown.value("software_version").toString().left(5), "genu ");
     {
         // Everything recorded (clinical.md): the description the worker ran with, the gains.
@@ -115,7 +136,8 @@ TEST_P(SessionRunTest, AFastSessionIsRecordedCompletedWithItsSamplesEventsAndSum
     EXPECT_NE(show.out.find("protocol completed"), std::string::npos);
 
     const std::string csv = dir_.file("run.csv");
-    const Result exported = cli({"session", "export", "--id", id, "--format", "csv", "--output", csv});
+    const Result exported =
+        cli({"session", "export", "--id", id, "--format", "csv", "--output", csv});
     ASSERT_EQ(exported.exitCode, 0) << exported.err;
     std::ifstream in(csv);
     int lines = 0;
@@ -127,13 +149,14 @@ TEST_P(SessionRunTest, AFastSessionIsRecordedCompletedWithItsSamplesEventsAndSum
 
 TEST_P(SessionRunTest, ADurationStopsTheSessionUnderControl)
 {
-    const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Flexion-extension with rotations",
-                            "--fast", "--duration", "4", "--estimator", "rls"});
+    const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol",
+        "Flexion-extension with rotations", "--fast", "--duration", "4", "--estimator", "rls"});
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const QJsonObject summary = object(run);
     EXPECT_EQ(summary.value("status").toString(), "stopped");
     EXPECT_EQ(summary.value("estimator").toString(), "rls");
-    EXPECT_EQ(summary.value("estimator_reason").toString(), "the operator chose recursive least squares");
+    EXPECT_EQ(
+        summary.value("estimator_reason").toString(), "the operator chose recursive least squares");
     EXPECT_EQ(summary.value("final_state").toString(), "stopped");
     // The stop decelerates along the path: the session ends a little after the 4 s.
     EXPECT_GE(summary.value("duration_s").toDouble(), 4.0);
@@ -142,7 +165,8 @@ TEST_P(SessionRunTest, ADurationStopsTheSessionUnderControl)
     ASSERT_EQ(listed.size(), 1);
     EXPECT_EQ(listed[0].toObject().value("status").toString(), "stopped");
     EXPECT_GT(listed[0].toObject().value("samples").toInt(), 400);
-    const Result show = cli({"session", "show", "--id", std::to_string(listed[0].toObject().value("id").toInt())});
+    const Result show =
+        cli({"session", "show", "--id", std::to_string(listed[0].toObject().value("id").toInt())});
     EXPECT_NE(show.out.find("the worker received stop"), std::string::npos) << show.out;
 }
 
@@ -155,13 +179,16 @@ TEST_P(SessionRunTest, BadRequestsExitTwoNamingTheOptionAndRecordNothing)
     const std::vector<Case> cases{
         {{"--patient", "MRN-NONE", "--protocol", "Lachman test"}, "--patient"},
         {{"--patient", "MRN-RUN", "--protocol", "No such protocol"}, "--protocol"},
-        {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--estimator", "ekf"}, "--estimator"},
+        {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--estimator", "ekf"},
+            "--estimator"},
         {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--backend", "daq"}, "--backend"},
         {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--duration", "-1"}, "--duration"},
-        {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--fast", "--realtime"}, "--realtime"},
+        {{"--patient", "MRN-RUN", "--protocol", "Lachman test", "--fast", "--realtime"},
+            "--realtime"},
         {{"--protocol", "Lachman test"}, "--patient"},
         // CF1 cannot carry a 250 kg patient's leg through the pivot shift: the reason is given.
-        {{"--patient", "MRN-HEAVY", "--protocol", "Pivot shift (partial)"}, "rejected for this patient"},
+        {{"--patient", "MRN-HEAVY", "--protocol", "Pivot shift (partial)"},
+            "rejected for this patient"},
     };
     for (const Case& c : cases) {
         std::vector<std::string> args{"session", "run"};
@@ -180,18 +207,20 @@ TEST_P(SessionRunTest, BadRequestsExitTwoNamingTheOptionAndRecordNothing)
 
 TEST_P(SessionRunTest, TheRealRobotWithoutItsCardIsRefusedBeforeAnythingIsRecorded)
 {
-    const std::string configuration = test::writeDaqWiringWithoutACard(GENU_SOURCE_DIR, dir_.file("daq.json"));
-    const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--backend", "daq",
-                            "--daq-config", configuration, "--realtime"});
+    const std::string configuration =
+        test::writeDaqWiringWithoutACard(GENU_SOURCE_DIR, dir_.file("daq.json"));
+    const Result run = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test",
+        "--backend", "daq", "--daq-config", configuration, "--realtime"});
     EXPECT_EQ(run.exitCode, 2) << run.err;
     EXPECT_NE(run.err.find("--backend: no usable DAQ card"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find(test::kMissingDaqDevice), std::string::npos) << run.err;
     EXPECT_TRUE(run.out.empty()) << run.out;
 
-    const Result misplaced = cli({"session", "run", "--patient", "MRN-RUN", "--protocol", "Lachman test", "--daq-config",
-                                  configuration, "--fast"});
+    const Result misplaced = cli({"session", "run", "--patient", "MRN-RUN", "--protocol",
+        "Lachman test", "--daq-config", configuration, "--fast"});
     EXPECT_EQ(misplaced.exitCode, 2) << misplaced.err;
-    EXPECT_NE(misplaced.err.find("--daq-config: only with --backend daq"), std::string::npos) << misplaced.err;
+    EXPECT_NE(misplaced.err.find("--daq-config: only with --backend daq"), std::string::npos)
+        << misplaced.err;
     EXPECT_EQ(sessions().size(), 0);
 }
 

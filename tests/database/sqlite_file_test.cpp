@@ -45,7 +45,7 @@ protected:
 TEST_F(SqliteFileTest, NewFileIsOwnerOnlyInWalModeWithFullSyncAndForeignKeys)
 {
     initialise();
-    struct stat info {};
+    struct stat info { };
     ASSERT_EQ(::stat(settings_.path.c_str(), &info), 0);
     EXPECT_EQ(info.st_mode & 0777, 0600u);
     Connection c(settings_, OpenMode::Existing);
@@ -61,7 +61,7 @@ TEST_F(SqliteFileTest, NewFileIsOwnerOnlyInWalModeWithFullSyncAndForeignKeys)
     fk.exec("test");
     ASSERT_TRUE(fk.next());
     EXPECT_EQ(fk.integer(0), 1);
-    struct stat wal {};
+    struct stat wal { };
     if (::stat((settings_.path + "-wal").c_str(), &wal) == 0) {
         EXPECT_EQ(wal.st_mode & 0777, 0600u);
     }
@@ -129,7 +129,8 @@ TEST_F(SqliteFileTest, ForeignSqliteFileIsRefusedAndLeftUntouched)
     }
     const std::string before = readAll(settings_.path);
     EXPECT_EQ(openError(), ErrorKind::NotInitialised);
-    EXPECT_THROW(ClinicDatabase::initialise(settings_, "admin", test::kAdminPassword, options()), DatabaseError);
+    EXPECT_THROW(ClinicDatabase::initialise(settings_, "admin", test::kAdminPassword, options()),
+        DatabaseError);
     EXPECT_EQ(readAll(settings_.path), before);
 }
 
@@ -161,7 +162,8 @@ TEST_F(SqliteFileTest, ReadOnlyFileIsReportedAndLeftUntouched)
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 0) << "90: cannot drop privileges, 91: opened, 92: wrong error, 93: other exception";
+    EXPECT_EQ(WEXITSTATUS(status), 0)
+        << "90: cannot drop privileges, 91: opened, 92: wrong error, 93: other exception";
     EXPECT_EQ(readAll(settings_.path), before);
 }
 
@@ -186,7 +188,7 @@ bool lockedForOthers(const std::string& path)
     const pid_t child = ::fork();
     if (child == 0) {
         const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
-        struct flock probe {};
+        struct flock probe { };
         probe.l_type = F_WRLCK;
         probe.l_whence = SEEK_SET;
         probe.l_start = 0x40000002; // SQLite's SHARED_FIRST (PENDING_BYTE + 2)
@@ -209,13 +211,16 @@ TEST_F(SqliteFileTest, ASecondConnectionOfThisProcessKeepsTheFirstOnesLock)
     initialise();
     Connection first(settings_, OpenMode::Existing);
     first.execute(QStringLiteral("SELECT count(*) FROM sqlite_master"), "test");
-    ASSERT_TRUE(lockedForOthers(settings_.path)) << "an open WAL connection holds a shared lock on the file";
+    ASSERT_TRUE(lockedForOthers(settings_.path))
+        << "an open WAL connection holds a shared lock on the file";
     {
         Connection second(settings_, OpenMode::Existing);
         second.execute(QStringLiteral("SELECT count(*) FROM sqlite_master"), "test");
-        EXPECT_TRUE(lockedForOthers(settings_.path)) << "opening a second connection released the first's lock";
+        EXPECT_TRUE(lockedForOthers(settings_.path))
+            << "opening a second connection released the first's lock";
     }
-    EXPECT_TRUE(lockedForOthers(settings_.path)) << "closing the second connection released the first's lock";
+    EXPECT_TRUE(lockedForOthers(settings_.path))
+        << "closing the second connection released the first's lock";
 }
 
 TEST_F(SqliteFileTest, WriterBusyElsewhereGivesLockedOnWriteNotCorruption)
@@ -238,8 +243,9 @@ TEST_F(SqliteFileTest, WriterBusyElsewhereGivesLockedOnWriteNotCorruption)
 
 TEST(ConnectionUrl, ParsesPostgresqlUrlsAndPassesTlsOptionsThrough)
 {
-    const ConnectionSettings s = ConnectionSettings::fromUrl(
-        "postgresql://therapy:s%40cret@db.clinic.example:6543/genu?sslmode=verify-full&sslrootcert=/etc/ca.pem");
+    const ConnectionSettings s =
+        ConnectionSettings::fromUrl("postgresql://therapy:s%40cret@db.clinic.example:6543/"
+                                    "genu?sslmode=verify-full&sslrootcert=/etc/ca.pem");
     EXPECT_EQ(s.driver, Driver::Postgresql);
     EXPECT_EQ(s.user, "therapy");
     EXPECT_EQ(s.password, "s@cret");
@@ -248,7 +254,8 @@ TEST(ConnectionUrl, ParsesPostgresqlUrlsAndPassesTlsOptionsThrough)
     EXPECT_EQ(s.database, "genu");
     EXPECT_EQ(s.options, "sslmode=verify-full;sslrootcert=/etc/ca.pem");
     EXPECT_EQ(s.describe().find("s@cret"), std::string::npos);
-    const ConnectionSettings socket = ConnectionSettings::fromUrl("postgres:///genu?host=/run/postgresql");
+    const ConnectionSettings socket =
+        ConnectionSettings::fromUrl("postgres:///genu?host=/run/postgresql");
     EXPECT_EQ(socket.host, "/run/postgresql");
     EXPECT_EQ(socket.database, "genu");
 }
@@ -267,7 +274,8 @@ TEST(ConnectionUrl, AnythingElseIsASqlitePathAndBadUrlsAreRefused)
 
 TEST(PostgresqlConnection, UnreachableServerGivesAConnectionError)
 {
-    ConnectionSettings s = ConnectionSettings::fromUrl("postgresql:///genu?host=/nonexistent-genu-socket-dir&connect_timeout=2");
+    ConnectionSettings s = ConnectionSettings::fromUrl(
+        "postgresql:///genu?host=/nonexistent-genu-socket-dir&connect_timeout=2");
     try {
         Connection c(s, OpenMode::Existing);
         FAIL() << "connected to nothing";

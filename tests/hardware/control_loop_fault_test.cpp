@@ -1,9 +1,9 @@
 // Every fault the twin can inject, end to end: the twin (hardware/sim_robot), the worker on the
 // virtual clock and the ControlLoop (controller with RLS, safety supervisor) running the payload
 // experiment's path. For each fault: the supervisor's state and fault, the worker event raised, the
-// forces commanded afterwards (the supervisor's hold, or zero with the drives disabled), and for the
-// faults the robot recovers from, a recovery that re-plans from the measured pose without a jump to
-// the stale reference. (The supervisor's own rules on synthetic inputs: tests/core/safety.)
+// forces commanded afterwards (the supervisor's hold, or zero with the drives disabled), and for
+// the faults the robot recovers from, a recovery that re-plans from the measured pose without a
+// jump to the stale reference. (The supervisor's own rules on synthetic inputs: tests/core/safety.)
 
 #include "hardware/control_loop.hpp"
 
@@ -38,8 +38,7 @@ class TwinLoop {
 public:
     explicit TwinLoop(const SimFault& fault)
         : description_(hardware::calibratedTwin(model::defaultRobotDescription())),
-          scenario_(makeScenario()),
-          model_(control::ReducedModel::fromDescription(description_, 1))
+          scenario_(makeScenario()), model_(control::ReducedModel::fromDescription(description_, 1))
     {
         control::RecursiveLeastSquaresOptions r;
         r.theta0 = Eigen::VectorXd(model_.initialEstimate());
@@ -52,10 +51,10 @@ public:
         robot_ = std::make_unique<hardware::SimRobot>(twin);
         robot_->configure(kPeriod);
         robot_->activate();
-        loop_ = std::make_unique<hardware::ControlLoop>(
-            description_, model_, control::controlSettingsFromDescription(description_, description_.paperGains),
-            std::vector<control::Estimator*>{&estimator_}, safety::defaultSupervisorSettings(description_),
-            scenario_.trajectory, kPeriod);
+        loop_ = std::make_unique<hardware::ControlLoop>(description_, model_,
+            control::controlSettingsFromDescription(description_, description_.paperGains),
+            std::vector<control::Estimator*>{&estimator_},
+            safety::defaultSupervisorSettings(description_), scenario_.trajectory, kPeriod);
         hardware::WorkerSettings settings;
         settings.periodSeconds = kPeriod;
         worker_ = std::make_unique<hardware::Worker>(*robot_, clock_, *loop_, settings);
@@ -78,8 +77,7 @@ public:
         while (worker_->guiSamples().pop(s)) {
             last_ = s;
         }
-        while (worker_->recordedSamples().pop(s)) {
-        }
+        while (worker_->recordedSamples().pop(s)) { }
         hardware::Event e;
         while (worker_->events().pop(e)) {
             events_.push_back(e);
@@ -108,11 +106,12 @@ public:
     bool raised(EventCode code, std::int64_t value) const
     {
         return std::any_of(events_.begin(), events_.end(),
-                           [&](const hardware::Event& e) { return e.code == code && e.value == value; });
+            [&](const hardware::Event& e) { return e.code == code && e.value == value; });
     }
     bool raised(EventCode code) const
     {
-        return std::any_of(events_.begin(), events_.end(), [&](const hardware::Event& e) { return e.code == code; });
+        return std::any_of(events_.begin(), events_.end(),
+            [&](const hardware::Event& e) { return e.code == code; });
     }
 
     SafetyState state() const { return loop_->supervisor().state(); }
@@ -188,7 +187,8 @@ void expectDrivesOffAndRecoveryRefused(TwinLoop& rig, int ticks)
 
 // A hardware fault the backend reports: the drives are disabled, the record says so, and
 // acknowledging is refused while the backend is still faulted.
-void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected, RobotFault robotFault)
+void expectDrivesDisabledAndRecoveryRefused(
+    TwinLoop& rig, SafetyFault expected, RobotFault robotFault)
 {
     ASSERT_TRUE(rig.runUntilFault());
     EXPECT_EQ(rig.fault(), expected);
@@ -202,7 +202,8 @@ void expectDrivesDisabledAndRecoveryRefused(TwinLoop& rig, SafetyFault expected,
 // gravity, drives enabled.
 void expectHoldAtTheTripPose(TwinLoop& rig, int ticks)
 {
-    const auto blendTicks = static_cast<int>(safety::defaultSupervisorSettings(rig.description()).holdBlendSeconds / kPeriod);
+    const auto blendTicks = static_cast<int>(
+        safety::defaultSupervisorSettings(rig.description()).holdBlendSeconds / kPeriod);
     for (int k = 0; k <= blendTicks; ++k) {
         rig.tick();
         ASSERT_EQ(rig.state(), SafetyState::Fault);
@@ -224,7 +225,7 @@ void expectHoldAtTheTripPose(TwinLoop& rig, int ticks)
         EXPECT_EQ(out.reference.qDot, model::ActuatorVector::Zero());
         const model::ActuatorVector expected =
             (rig.loop().lastControl().gravity + gains.kp.cwiseProduct(holdQ - rig.measuredQ()) -
-             gains.kd.cwiseProduct(rig.measuredQDot()))
+                gains.kd.cwiseProduct(rig.measuredQDot()))
                 .cwiseMax(-forceMax)
                 .cwiseMin(forceMax);
         EXPECT_LT((out.tau - expected).cwiseAbs().maxCoeff(), 1e-9) << k;
@@ -249,14 +250,16 @@ void expectRecoveryWithoutAJump(TwinLoop& rig)
     for (int k = 0; k < 1000 && rig.state() != SafetyState::Running; ++k) {
         rig.tick();
         ASSERT_NE(rig.state(), SafetyState::Fault) << safety::safetyFaultName(rig.fault());
-        largestStep = std::max(largestStep, (rig.supervision().reference.q - previous).cwiseAbs().maxCoeff());
+        largestStep =
+            std::max(largestStep, (rig.supervision().reference.q - previous).cwiseAbs().maxCoeff());
         previous = rig.supervision().reference.q;
     }
     ASSERT_EQ(rig.state(), SafetyState::Running);
     for (int k = 0; k < 300; ++k) {
         rig.tick();
         ASSERT_EQ(rig.state(), SafetyState::Running) << safety::safetyFaultName(rig.fault());
-        largestStep = std::max(largestStep, (rig.supervision().reference.q - previous).cwiseAbs().maxCoeff());
+        largestStep =
+            std::max(largestStep, (rig.supervision().reference.q - previous).cwiseAbs().maxCoeff());
         previous = rig.supervision().reference.q;
     }
     EXPECT_LT(largestStep, 5e-4);
@@ -267,7 +270,8 @@ TEST(ControlLoopFault, ReportedEncoderFreezeDisablesTheDrives)
 {
     TwinLoop rig(faultAt(SimFaultKind::EncoderFreeze, 1, true));
     runToTheFault(rig);
-    expectDrivesDisabledAndRecoveryRefused(rig, SafetyFault::EncoderFault, RobotFault::EncoderFault);
+    expectDrivesDisabledAndRecoveryRefused(
+        rig, SafetyFault::EncoderFault, RobotFault::EncoderFault);
 }
 
 TEST(ControlLoopFault, UnreportedEncoderFreezeTripsTheEncoderPlausibilityCheckEarly)
@@ -283,16 +287,18 @@ TEST(ControlLoopFault, UnreportedEncoderFreezeTripsTheEncoderPlausibilityCheckEa
     EXPECT_EQ(rig.fault(), SafetyFault::EncoderFrozen) << safety::safetyFaultName(rig.fault());
     const auto& events = rig.supervision().events;
     const auto latched = std::find_if(events.begin(), events.begin() + rig.supervision().eventCount,
-                                      [](const safety::SafetyEvent& e) { return e.code == safety::SafetyEventCode::Fault; });
+        [](const safety::SafetyEvent& e) { return e.code == safety::SafetyEventCode::Fault; });
     ASSERT_NE(latched, events.begin() + rig.supervision().eventCount);
     EXPECT_EQ(latched->index, 1); // q23
     EXPECT_LT(rig.robot().time(), kFaultTime + 0.5);
     EXPECT_LT((rig.robot().trueQ() - atFreeze).cwiseAbs().maxCoeff(), 1e-2); // 6 mm on the twin
-    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
+    EXPECT_TRUE(
+        rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
     EXPECT_FALSE(rig.raised(EventCode::RobotFault)); // the backend never noticed
     // A blind actuator cannot be held by position: the supervisor turns the drives off (brakes on)
     // and says it was its decision.
-    EXPECT_TRUE(rig.raised(EventCode::DrivesDisabled, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
+    EXPECT_TRUE(rig.raised(
+        EventCode::DrivesDisabled, static_cast<std::int64_t>(SafetyFault::EncoderFrozen)));
     // The counter stays blind: acknowledging and resuming are refused, nothing moves.
     const model::ActuatorVector atTrip = rig.robot().trueQ();
     expectDrivesOffAndRecoveryRefused(rig, 200);
@@ -307,7 +313,8 @@ TEST(ControlLoopFault, EncoderJumpTripsTheSpeedLimitHoldsAndRecoversWithoutAJump
     runToTheFault(rig);
     ASSERT_TRUE(rig.runUntilFault());
     EXPECT_EQ(rig.fault(), SafetyFault::ActuatorSpeed);
-    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::ActuatorSpeed)));
+    EXPECT_TRUE(
+        rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::ActuatorSpeed)));
     const model::ActuatorVector platform = rig.robot().trueQ();
     expectHoldAtTheTripPose(rig, 200);
     EXPECT_LT((rig.robot().trueQ() - platform).cwiseAbs().maxCoeff(), 1e-3);
@@ -325,7 +332,8 @@ TEST(ControlLoopFault, LostCommandLinkTripsTheCommandTimeoutWithDrivesDisabled)
 {
     TwinLoop rig(faultAt(SimFaultKind::CommandTimeout, 0, true));
     runToTheFault(rig);
-    expectDrivesDisabledAndRecoveryRefused(rig, SafetyFault::CommandTimeout, RobotFault::CommandTimeout);
+    expectDrivesDisabledAndRecoveryRefused(
+        rig, SafetyFault::CommandTimeout, RobotFault::CommandTimeout);
 }
 
 TEST(ControlLoopFault, SuddenExternalForceTripsHoldsAndRecoversWithoutAJumpToTheStaleReference)
@@ -341,7 +349,8 @@ TEST(ControlLoopFault, SuddenExternalForceTripsHoldsAndRecoversWithoutAJumpToThe
     // resist the knock at this pose and the hold saturates: docs/experiment.md.)
     EXPECT_EQ(rig.fault(), SafetyFault::ActuatorSpeed);
     EXPECT_LT(rig.robot().time(), kFaultTime + 0.1);
-    EXPECT_TRUE(rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::ActuatorSpeed)));
+    EXPECT_TRUE(
+        rig.raised(EventCode::SafetyLimit, static_cast<std::int64_t>(SafetyFault::ActuatorSpeed)));
     EXPECT_FALSE(rig.raised(EventCode::RobotFault));
     expectHoldAtTheTripPose(rig, 150); // the knock ends while held
     // The hold brings the platform back to where it tripped once the knock has gone.

@@ -33,8 +33,9 @@ TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
     hardware::SimRobot sim(twin);
     sim.configure(0.01);
     sim.activate();
-    hardware::ControlLoop loop(robot, reduced, control::controlSettingsFromDescription(robot, robot.paperGains),
-                               {&estimator}, safety::defaultSupervisorSettings(robot), scenario.trajectory, 0.01);
+    hardware::ControlLoop loop(robot, reduced,
+        control::controlSettingsFromDescription(robot, robot.paperGains), {&estimator},
+        safety::defaultSupervisorSettings(robot), scenario.trajectory, 0.01);
     hardware::VirtualClock clock;
     hardware::Worker worker(sim, clock, loop);
     hardware::Command start;
@@ -59,7 +60,10 @@ TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
 // a fraction of a period later.
 class StallingHandler final : public hardware::TickHandler {
 public:
-    StallingHandler(hardware::TickHandler& inner, hardware::VirtualClock& clock) : inner_(inner), clock_(clock) {}
+    StallingHandler(hardware::TickHandler& inner, hardware::VirtualClock& clock)
+        : inner_(inner), clock_(clock)
+    {
+    }
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override
     {
         inner_.onTick(input, output);
@@ -80,11 +84,11 @@ private:
 // or advancing a period per read.
 class StalledTwinRun {
 public:
-    StalledTwinRun(double period, bool twinFollowsClock, const std::vector<hardware::SimFault>& faults = {})
+    StalledTwinRun(
+        double period, bool twinFollowsClock, const std::vector<hardware::SimFault>& faults = {})
         : description_(hardware::calibratedTwin(model::defaultRobotDescription())),
           scenario_(makeScenario()),
-          model_(control::ReducedModel::fromDescription(description_, 1)),
-          period_(period)
+          model_(control::ReducedModel::fromDescription(description_, 1)), period_(period)
     {
         control::RecursiveLeastSquaresOptions r;
         r.theta0 = Eigen::VectorXd(model_.initialEstimate());
@@ -98,10 +102,10 @@ public:
         robot_ = std::make_unique<hardware::SimRobot>(twin);
         robot_->configure(period);
         robot_->activate();
-        loop_ = std::make_unique<hardware::ControlLoop>(
-            description_, model_, control::controlSettingsFromDescription(description_, description_.paperGains),
-            std::vector<control::Estimator*>{&estimator_}, safety::defaultSupervisorSettings(description_),
-            scenario_.trajectory, period);
+        loop_ = std::make_unique<hardware::ControlLoop>(description_, model_,
+            control::controlSettingsFromDescription(description_, description_.paperGains),
+            std::vector<control::Estimator*>{&estimator_},
+            safety::defaultSupervisorSettings(description_), scenario_.trajectory, period);
         handler_ = std::make_unique<StallingHandler>(*loop_, clock_);
         hardware::WorkerSettings settings;
         settings.periodSeconds = period;
@@ -127,10 +131,8 @@ public:
                     fastest = std::max(fastest, std::abs(v));
                 }
             }
-            while (worker_->recordedSamples().pop(s)) {
-            }
-            while (worker_->events().pop(e)) {
-            }
+            while (worker_->recordedSamples().pop(s)) { }
+            while (worker_->events().pop(e)) { }
         }
         return fastest;
     }
@@ -175,7 +177,8 @@ TEST(ControlLoop, MachineStallIsNoSpeedFault)
 {
     for (const double period : {0.01, 0.001}) {
         for (const bool followsClock : {true, false}) {
-            SCOPED_TRACE(testing::Message() << "period " << period << (followsClock ? " clock" : " per read"));
+            SCOPED_TRACE(testing::Message()
+                << "period " << period << (followsClock ? " clock" : " per read"));
             StalledTwinRun run(period, followsClock);
             run.run(6.0); // transfer and onto the path, moving
             ASSERT_EQ(run.state(), safety::SafetyState::Running);
@@ -183,7 +186,8 @@ TEST(ControlLoop, MachineStallIsNoSpeedFault)
             for (int k = 0; k < 3; ++k) {
                 run.stallNextTick(0.0499 / period);
                 const double after = run.run(1.0);
-                ASSERT_EQ(run.state(), safety::SafetyState::Running) << safety::safetyFaultName(run.fault());
+                ASSERT_EQ(run.state(), safety::SafetyState::Running)
+                    << safety::safetyFaultName(run.fault());
                 // The path's own speeds, not a stall's artefact (the limit is 0.25 m/s and more).
                 EXPECT_LT(after, 2.0 * before + 0.005);
             }
@@ -214,7 +218,8 @@ TEST(ControlLoop, OverspeedAcrossAStallStillTrips)
         run.stallNextTick(4.99);
         run.run(0.5);
         EXPECT_EQ(run.state(), safety::SafetyState::Fault);
-        EXPECT_EQ(run.fault(), safety::SafetyFault::ActuatorSpeed) << safety::safetyFaultName(run.fault());
+        EXPECT_EQ(run.fault(), safety::SafetyFault::ActuatorSpeed)
+            << safety::safetyFaultName(run.fault());
     }
 }
 

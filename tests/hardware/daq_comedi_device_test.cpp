@@ -20,7 +20,8 @@ TEST(ComediDevice, MissingDevicePathGivesAClearError)
         FAIL() << "opened a device that does not exist";
     } catch (const RobotIoError& error) {
         const std::string message = error.what();
-        EXPECT_EQ(message.rfind("/dev/genu-no-such-comedi: cannot open the DAQ device: ", 0), 0u) << message;
+        EXPECT_EQ(message.rfind("/dev/genu-no-such-comedi: cannot open the DAQ device: ", 0), 0u)
+            << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }
     EXPECT_FALSE(device.isOpen());

@@ -15,7 +15,8 @@ using genu::hardware::parseDaqConfiguration;
 using genu::hardware::readDaqConfiguration;
 using genu::hardware::RobotIoError;
 
-const std::string kShippedPath = std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json";
+const std::string kShippedPath =
+    std::string(GENU_SOURCE_DIR) + "/resources/hardware/upv-pci1720-pci1784.json";
 
 std::string shippedText()
 {
@@ -63,42 +64,44 @@ TEST(DaqConfiguration, ShippedFileReadsWithFourActuatorsBrakesAndHeartbeat)
 
 TEST(DaqConfiguration, MissingKeyIsNamedByItsPath)
 {
-    EXPECT_EQ(errorOf(mutated("\"heartbeat_channel\": 4,", "")), "daq.json: /heartbeat_channel: missing");
-    EXPECT_EQ(errorOf(mutated("\"counter_channel\": 0, ", "")), "daq.json: /actuators/0/counter_channel: missing");
+    EXPECT_EQ(
+        errorOf(mutated("\"heartbeat_channel\": 4,", "")), "daq.json: /heartbeat_channel: missing");
+    EXPECT_EQ(errorOf(mutated("\"counter_channel\": 0, ", "")),
+        "daq.json: /actuators/0/counter_channel: missing");
 }
 
 TEST(DaqConfiguration, BadSignIsNamedByItsPath)
 {
     EXPECT_EQ(errorOf(mutated("\"encoder_sign\": 1", "\"encoder_sign\": 2")),
-              "daq.json: /actuators/0/encoder_sign: expected 1 or -1");
+        "daq.json: /actuators/0/encoder_sign: expected 1 or -1");
 }
 
 TEST(DaqConfiguration, BadChannelNumberIsNamedByItsPath)
 {
     EXPECT_EQ(errorOf(mutated("\"subdevice\": 2", "\"subdevice\": -2")),
-              "daq.json: /subdevices/digital_output/subdevice: expected an integer from 0 to 65535");
+        "daq.json: /subdevices/digital_output/subdevice: expected an integer from 0 to 65535");
     EXPECT_EQ(errorOf(mutated("\"channels\": [0, 1, 2, 3]", "\"channels\": [0, 1.5]")),
-              "daq.json: /brakes/channels/1: expected an integer from 0 to 65535");
+        "daq.json: /brakes/channels/1: expected an integer from 0 to 65535");
 }
 
 TEST(DaqConfiguration, SharedChannelsAreRejected)
 {
     EXPECT_EQ(errorOf(mutated("\"analog_output_channel\": 1", "\"analog_output_channel\": 0")),
-              "daq.json: /actuators/1/analog_output_channel: channel used by another actuator");
+        "daq.json: /actuators/1/analog_output_channel: channel used by another actuator");
     EXPECT_EQ(errorOf(mutated("\"heartbeat_channel\": 4", "\"heartbeat_channel\": 3")),
-              "daq.json: /heartbeat_channel: channel also used by a brake");
+        "daq.json: /heartbeat_channel: channel also used by a brake");
 }
 
 TEST(DaqConfiguration, ActuatorsOutOfOrderAreRejected)
 {
     EXPECT_EQ(errorOf(mutated("\"name\": \"q13\"", "\"name\": \"q23\"")),
-              "daq.json: /actuators/0/name: expected \"q13\" (the order is q13, q23, q33, q42)");
+        "daq.json: /actuators/0/name: expected \"q13\" (the order is q13, q23, q33, q42)");
 }
 
 TEST(DaqConfiguration, WrongFormatIsRejected)
 {
     EXPECT_EQ(errorOf(mutated("genu-daq-configuration", "genu-robot-description")),
-              "daq.json: /format: expected \"genu-daq-configuration\"");
+        "daq.json: /format: expected \"genu-daq-configuration\"");
 }
 
 TEST(DaqConfiguration, InvalidJsonNamesLineAndColumn)
@@ -114,7 +117,8 @@ TEST(DaqConfiguration, MissingFileIsNamed)
             try {
                 readDaqConfiguration("/nonexistent/daq.json");
             } catch (const RobotIoError& error) {
-                EXPECT_EQ(std::string(error.what()), "/nonexistent/daq.json: cannot open the DAQ configuration");
+                EXPECT_EQ(std::string(error.what()),
+                    "/nonexistent/daq.json: cannot open the DAQ configuration");
                 throw;
             }
         },

@@ -1,8 +1,8 @@
 #pragma once
 
-// A scripted DaqDevice for the DAQ backend's tests: a PCI-1720-like analog output subdevice (12 bits,
-// -5 to 5 V), a counter subdevice and a digital output subdevice, whose last written values the
-// tests read back, whose counters they set, and whose operations they can make fail.
+// A scripted DaqDevice for the DAQ backend's tests: a PCI-1720-like analog output subdevice (12
+// bits, -5 to 5 V), a counter subdevice and a digital output subdevice, whose last written values
+// the tests read back, whose counters they set, and whose operations they can make fail.
 
 #include "hardware/daq/daq_device.hpp"
 #include "hardware/robot_io.hpp"
@@ -31,14 +31,16 @@ public:
     void close() noexcept override { open_ = false; }
     bool isOpen() const noexcept override { return open_; }
 
-    std::uint32_t maxdata(hardware::DaqSubdeviceKind kind, unsigned subdevice, unsigned channel) override
+    std::uint32_t maxdata(
+        hardware::DaqSubdeviceKind kind, unsigned subdevice, unsigned channel) override
     {
         check(kind, subdevice, channel);
         return kind == hardware::DaqSubdeviceKind::AnalogOutput ? dacMaxdata
-               : kind == hardware::DaqSubdeviceKind::Counter   ? counterMaxdata
-                                                               : 1u;
+            : kind == hardware::DaqSubdeviceKind::Counter       ? counterMaxdata
+                                                                : 1u;
     }
-    hardware::VoltageRange analogOutputRange(unsigned subdevice, unsigned channel, unsigned) override
+    hardware::VoltageRange analogOutputRange(
+        unsigned subdevice, unsigned channel, unsigned) override
     {
         check(hardware::DaqSubdeviceKind::AnalogOutput, subdevice, channel);
         return range;
@@ -48,7 +50,8 @@ public:
         check(hardware::DaqSubdeviceKind::DigitalOutput, subdevice, channel);
     }
 
-    bool analogWrite(unsigned subdevice, unsigned channel, unsigned, std::uint32_t raw) noexcept override
+    bool analogWrite(
+        unsigned subdevice, unsigned channel, unsigned, std::uint32_t raw) noexcept override
     {
         if (failAnalogWrite || subdevice != kAnalogOutputSubdevice || channel >= kChannels) {
             return false;
@@ -78,7 +81,8 @@ public:
     }
 
     std::uint32_t dacMaxdata = 4095;
-    std::uint32_t counterMaxdata = 0xFFFFFFu; // a 24-bit counter, so that wrapping is cheap to reach
+    std::uint32_t counterMaxdata =
+        0xFFFFFFu; // a 24-bit counter, so that wrapping is cheap to reach
     hardware::VoltageRange range{-5.0, 5.0};
     std::array<std::uint32_t, kChannels> dac{};
     std::array<std::uint32_t, kChannels> counter{};
@@ -93,15 +97,17 @@ public:
 private:
     void check(hardware::DaqSubdeviceKind kind, unsigned subdevice, unsigned channel) const
     {
-        const unsigned expected = kind == hardware::DaqSubdeviceKind::AnalogOutput ? kAnalogOutputSubdevice
-                                  : kind == hardware::DaqSubdeviceKind::Counter   ? kCounterSubdevice
-                                                                                  : kDigitalOutputSubdevice;
+        const unsigned expected = kind == hardware::DaqSubdeviceKind::AnalogOutput
+            ? kAnalogOutputSubdevice
+            : kind == hardware::DaqSubdeviceKind::Counter ? kCounterSubdevice
+                                                          : kDigitalOutputSubdevice;
         if (subdevice != expected) {
-            throw hardware::RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) + ": wrong kind");
+            throw hardware::RobotIoError(
+                path_ + ": subdevice " + std::to_string(subdevice) + ": wrong kind");
         }
         if (channel >= kChannels) {
-            throw hardware::RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) + ": no channel " +
-                                         std::to_string(channel));
+            throw hardware::RobotIoError(path_ + ": subdevice " + std::to_string(subdevice) +
+                ": no channel " + std::to_string(channel));
         }
     }
 

@@ -58,7 +58,10 @@ DaqConfiguration scrambledConfiguration()
 }
 
 // The DAC code of v volts on the fake's -5..5 V, 12-bit range.
-std::uint32_t code(double volts) { return static_cast<std::uint32_t>(std::lround((volts + 5.0) / 10.0 * 4095.0)); }
+std::uint32_t code(double volts)
+{
+    return static_cast<std::uint32_t>(std::lround((volts + 5.0) / 10.0 * 4095.0));
+}
 
 class DaqRobotTest : public ::testing::Test {
 protected:
@@ -132,10 +135,10 @@ TEST_F(DaqRobotTest, ForcesBeyondTheDriveRangeSaturateAtFiveVolts)
     robot_.configure(kPeriod);
     robot_.activate();
     robot_.write(ActuatorVector(1e6, 1e6, -1e6, std::numeric_limits<double>::quiet_NaN()));
-    EXPECT_EQ(device_.dac[2], 4095u);      // +5 V
-    EXPECT_EQ(device_.dac[0], 0u);         // -5 V (force sign -1)
-    EXPECT_EQ(device_.dac[3], 0u);         // -5 V
-    EXPECT_EQ(device_.dac[1], code(0.0));  // NaN: 0 V
+    EXPECT_EQ(device_.dac[2], 4095u);     // +5 V
+    EXPECT_EQ(device_.dac[0], 0u);        // -5 V (force sign -1)
+    EXPECT_EQ(device_.dac[3], 0u);        // -5 V
+    EXPECT_EQ(device_.dac[1], code(0.0)); // NaN: 0 V
     EXPECT_EQ(robot_.dacCode(0, 142.314), 4095u);
     EXPECT_LT(robot_.dacCode(0, 140.0), 4095u);
 }
@@ -276,7 +279,8 @@ TEST_F(DaqRobotTest, ChannelTheDeviceLacksFailsConfigureNamingIt)
         robot.configure(kPeriod);
         FAIL() << "configure() accepted counter channel 9";
     } catch (const RobotIoError& error) {
-        EXPECT_NE(std::string(error.what()).find("no channel 9"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("no channel 9"), std::string::npos)
+            << error.what();
     }
 }
 
@@ -287,7 +291,8 @@ TEST_F(DaqRobotTest, RangeNarrowerThanTheDriveSaturationFailsConfigure)
         robot_.configure(kPeriod);
         FAIL() << "configure() accepted a 0..10 V range";
     } catch (const RobotIoError& error) {
-        EXPECT_NE(std::string(error.what()).find("does not cover"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("does not cover"), std::string::npos)
+            << error.what();
     }
 }
 

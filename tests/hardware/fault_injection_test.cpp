@@ -24,8 +24,8 @@ std::string whyRefused(const std::string& text)
 
 TEST(FaultOption, EveryKindReadsBackAsItsOwnText)
 {
-    for (const char* text : {"encoder-freeze", "encoder-freeze-unreported", "encoder-jump", "drive-fault", "command-loss",
-                             "knock", "stall-200", "db-unwritable"}) {
+    for (const char* text : {"encoder-freeze", "encoder-freeze-unreported", "encoder-jump",
+             "drive-fault", "command-loss", "knock", "stall-200", "db-unwritable"}) {
         const InjectedFault f = parseInjectedFault(std::string(text) + "@12.5");
         EXPECT_EQ(genu::hardware::injectedFaultText(f), text);
         EXPECT_DOUBLE_EQ(f.at, 12.5);
@@ -51,9 +51,9 @@ TEST(FaultOption, KindsBecomeTheTwinsFaultsAndTheWorkersStallsInTimeOrder)
 {
     genu::hardware::SimRobotSettings twin;
     genu::hardware::WorkerSettings worker;
-    const std::vector<InjectedFault> faults{parseInjectedFault("stall-200@9"), parseInjectedFault("knock@2"),
-                                            parseInjectedFault("stall-20@4"), parseInjectedFault("encoder-freeze-unreported@5"),
-                                            parseInjectedFault("db-unwritable@1")};
+    const std::vector<InjectedFault> faults{parseInjectedFault("stall-200@9"),
+        parseInjectedFault("knock@2"), parseInjectedFault("stall-20@4"),
+        parseInjectedFault("encoder-freeze-unreported@5"), parseInjectedFault("db-unwritable@1")};
     genu::hardware::applyInjectedFaults(faults, twin, worker);
     ASSERT_EQ(twin.faults.size(), 2u); // db-unwritable is the recorder's
     EXPECT_EQ(twin.faults[0].kind, SimFaultKind::ExternalForce);

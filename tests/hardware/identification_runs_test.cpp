@@ -30,14 +30,17 @@ TEST(FrictionIdentification, RecoversTheTwinsFrictionWithinFivePercent)
     hardware::SimRobotSettings twin;
     twin.truth = d;
     twin.integrator = hardware::SimIntegrator::Heun;
-    const identification::RecordedRun run = hardware::runOnTwin(twin, d, protocol.path, hardware::identificationGains(d));
-    const auto fits = identification::identifyFriction(d.geometry, model::gravityParameters(d.bodies), run,
-                                                       protocol.segments, protocol.path.pose.front());
+    const identification::RecordedRun run =
+        hardware::runOnTwin(twin, d, protocol.path, hardware::identificationGains(d));
+    const auto fits = identification::identifyFriction(d.geometry,
+        model::gravityParameters(d.bodies), run, protocol.segments, protocol.path.pose.front());
     for (std::size_t i = 0; i < fits.size(); ++i) {
         EXPECT_GT(fits[i].samples, 1000u);
         EXPECT_LT(fits[i].coulombStandardDeviation, 0.01 * d.friction[i].coulomb);
-        EXPECT_NEAR(fits[i].coulomb, d.friction[i].coulomb, 0.05 * d.friction[i].coulomb) << "actuator " << i + 1;
-        EXPECT_NEAR(fits[i].viscous, d.friction[i].viscous, 0.05 * d.friction[i].viscous) << "actuator " << i + 1;
+        EXPECT_NEAR(fits[i].coulomb, d.friction[i].coulomb, 0.05 * d.friction[i].coulomb)
+            << "actuator " << i + 1;
+        EXPECT_NEAR(fits[i].viscous, d.friction[i].viscous, 0.05 * d.friction[i].viscous)
+            << "actuator " << i + 1;
     }
 }
 
@@ -51,9 +54,9 @@ std::vector<std::string> parameterNames()
 }
 
 // The nine generated trajectories run on the twin, stacked.
-identification::StackedData trrOnTwin(const hardware::SimRobotSettings& twin, const model::RobotDescription& believed,
-                                      const std::array<model::Friction, 4>& friction, model::FrictionLaw law,
-                                      double noiseFraction, std::uint64_t seed)
+identification::StackedData trrOnTwin(const hardware::SimRobotSettings& twin,
+    const model::RobotDescription& believed, const std::array<model::Friction, 4>& friction,
+    model::FrictionLaw law, double noiseFraction, std::uint64_t seed)
 {
     identification::IdentificationTrajectoryOptions o;
     o.repetitions = 1;
@@ -63,8 +66,10 @@ identification::StackedData trrOnTwin(const hardware::SimRobotSettings& twin, co
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> normal(0.0, 1.0);
     for (const auto& trajectory : identification::identificationTrajectories(o)) {
-        const hardware::ReferencePath path = hardware::poseReference(believed.geometry, trajectory.poses, 0.01);
-        identification::RecordedRun run = hardware::runOnTwin(twin, believed, path, hardware::identificationGains(believed));
+        const hardware::ReferencePath path =
+            hardware::poseReference(believed.geometry, trajectory.poses, 0.01);
+        identification::RecordedRun run =
+            hardware::runOnTwin(twin, believed, path, hardware::identificationGains(believed));
         if (noiseFraction > 0.0) {
             model::ActuatorVector rms = model::ActuatorVector::Zero();
             for (const auto& s : run) {
@@ -77,8 +82,8 @@ identification::StackedData trrOnTwin(const hardware::SimRobotSettings& twin, co
                 }
             }
         }
-        const identification::StackedData d =
-            identification::stackGravityData(believed.geometry, believed.limits, run, friction, believed.drives, path.pose.front(), stacking);
+        const identification::StackedData d = identification::stackGravityData(believed.geometry,
+            believed.limits, run, friction, believed.drives, path.pose.front(), stacking);
         const Eigen::Index r0 = all.w.rows();
         all.w.conservativeResize(r0 + d.w.rows(), model::kGravityParameterCount);
         all.t.conservativeResize(r0 + d.t.size());
@@ -96,23 +101,25 @@ identification::StackedData trrOnTwin(const hardware::SimRobotSettings& twin, co
 TEST(IdentificationRuns, HoldReferenceRestsAtEveryPoseAndMovesBetweenThem)
 {
     const model::RobotDescription d = model::defaultRobotDescription();
-    const std::vector<model::Pose> poses{model::Pose(0.0, 0.70, 0.1, 0.0), model::Pose(0.02, 0.71, 0.1, 0.0),
-                                         model::Pose(0.02, 0.71, 0.15, 0.05)};
-    const hardware::ReferencePath path = hardware::holdReference(d.geometry, poses, 0.01, 0.02, 1.0);
+    const std::vector<model::Pose> poses{model::Pose(0.0, 0.70, 0.1, 0.0),
+        model::Pose(0.02, 0.71, 0.1, 0.0), model::Pose(0.02, 0.71, 0.15, 0.05)};
+    const hardware::ReferencePath path =
+        hardware::holdReference(d.geometry, poses, 0.01, 0.02, 1.0);
     std::size_t holds = 0, runs = 0;
     for (std::size_t k = 0; k < path.q.size(); ++k) {
         if ((path.flags[k] & telemetry::kFlagHold) != 0u) {
             ++holds;
             EXPECT_EQ(path.qDot[k], model::ActuatorVector::Zero());
         }
-        const bool holdStarts =
-            k > 0 && (path.flags[k] & telemetry::kFlagHold) != 0u && (path.flags[k - 1] & telemetry::kFlagHold) == 0u;
+        const bool holdStarts = k > 0 && (path.flags[k] & telemetry::kFlagHold) != 0u &&
+            (path.flags[k - 1] & telemetry::kFlagHold) == 0u;
         runs += holdStarts ? 1 : 0;
     }
     EXPECT_EQ(holds, 300u) << "three holds of 1 s at 100 Hz";
     EXPECT_EQ(runs, 2u);
     EXPECT_LT((path.pose.back() - poses.back()).norm(), 1e-12);
-    EXPECT_THROW((void)hardware::holdReference(d.geometry, {}, 0.01, 0.02, 1.0), std::invalid_argument);
+    EXPECT_THROW(
+        (void)hardware::holdReference(d.geometry, {}, 0.01, 0.02, 1.0), std::invalid_argument);
 }
 
 TEST(IdentificationRuns, FrictionProtocolCoversEveryActuatorBothWaysAndRejectsBadOptions)
@@ -137,28 +144,33 @@ TEST(IdentificationRuns, FrictionProtocolCoversEveryActuatorBothWaysAndRejectsBa
     o.speeds = {0.01};
     EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument);
     o.speeds = {0.01, 0.5};
-    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument) << "too fast for the stroke";
+    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument)
+        << "too fast for the stroke";
     o = {};
     o.amplitude = 0.2;
-    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument) << "leaves the stroke or the workspace";
+    EXPECT_THROW((void)hardware::frictionProtocol(d, o), std::invalid_argument)
+        << "leaves the stroke or the workspace";
 }
 
 struct Identified {
     identification::BaseParameterSet base;
-    Eigen::VectorXd baseValues;        // least squares on W_base
-    Eigen::VectorXd baseTruth;         // the twin's Phi_G through the base expressions
+    Eigen::VectorXd baseValues; // least squares on W_base
+    Eigen::VectorXd baseTruth;  // the twin's Phi_G through the base expressions
     identification::RelevantSelection selection;
-    Eigen::VectorXd relevantValues;    // least squares on W_rel
-    Eigen::VectorXd relevantTruth;     // the same reduced model fitted to the twin's exact G
+    Eigen::VectorXd relevantValues; // least squares on W_rel
+    Eigen::VectorXd relevantTruth;  // the same reduced model fitted to the twin's exact G
 };
 
 Identified identify(const identification::StackedData& data, const model::RobotDescription& truth)
 {
     Identified r;
-    r.base = identification::identifyBaseParameters(data.w, identification::robotPriorityOrder(parameterNames()));
+    r.base = identification::identifyBaseParameters(
+        data.w, identification::robotPriorityOrder(parameterNames()));
     r.baseValues = identification::estimateLeastSquares(r.base.baseRegressor, data.t).values;
-    r.baseTruth = identification::baseParameterValues(r.base, model::gravityParameters(truth.bodies));
-    r.selection = identification::selectRelevantParameters(r.base.baseRegressor, r.baseValues, 0.95);
+    r.baseTruth =
+        identification::baseParameterValues(r.base, model::gravityParameters(truth.bodies));
+    r.selection =
+        identification::selectRelevantParameters(r.base.baseRegressor, r.baseValues, 0.95);
     Eigen::MatrixXd wRel(data.w.rows(), static_cast<Eigen::Index>(r.selection.relevant.size()));
     for (std::size_t k = 0; k < r.selection.relevant.size(); ++k) {
         wRel.col(static_cast<Eigen::Index>(k)) = r.base.baseRegressor.col(r.selection.relevant[k]);
@@ -197,7 +209,8 @@ TEST(TwinIdentification, IdealInstrumentsAndKnownFrictionGiveTheTwinsParameters)
     EXPECT_NEAR(r.baseValues(0), r.baseTruth(0), 5e-3 * r.baseTruth(0));
     ASSERT_GE(r.selection.relevant.size(), 6u);
     for (Eigen::Index k = 0; k < r.relevantValues.size(); ++k) {
-        EXPECT_NEAR(r.relevantValues(k), r.relevantTruth(k), 0.05 * std::abs(r.relevantTruth(k))) << "relevant " << k;
+        EXPECT_NEAR(r.relevantValues(k), r.relevantTruth(k), 0.05 * std::abs(r.relevantTruth(k)))
+            << "relevant " << k;
     }
 }
 
@@ -209,22 +222,27 @@ TEST(TwinIdentification, EncodersDacAndFivePercentForceNoiseStayWithinFivePercen
     twin.integrator = hardware::SimIntegrator::Heun;
     // Friction as the protocol identifies it, subtracted with the identification's sign law.
     const hardware::FrictionProtocol protocol = hardware::frictionProtocol(believed);
-    const auto run = hardware::runOnTwin(twin, believed, protocol.path, hardware::identificationGains(believed));
-    const auto fits = identification::identifyFriction(believed.geometry, model::gravityParameters(believed.bodies), run,
-                                                       protocol.segments, protocol.path.pose.front());
+    const auto run =
+        hardware::runOnTwin(twin, believed, protocol.path, hardware::identificationGains(believed));
+    const auto fits = identification::identifyFriction(believed.geometry,
+        model::gravityParameters(believed.bodies), run, protocol.segments,
+        protocol.path.pose.front());
     std::array<model::Friction, 4> friction = believed.friction;
     for (std::size_t i = 0; i < 4; ++i) {
         friction[i].coulomb = fits[i].coulomb;
         friction[i].viscous = fits[i].viscous;
     }
-    const identification::StackedData data = trrOnTwin(twin, believed, friction, model::FrictionLaw::Sign, 0.05, 7);
+    const identification::StackedData data =
+        trrOnTwin(twin, believed, friction, model::FrictionLaw::Sign, 0.05, 7);
     const Identified r = identify(data, twin.truth);
     EXPECT_EQ(r.base.rank, 15);
     EXPECT_NEAR(r.baseValues(0), r.baseTruth(0), 0.05 * r.baseTruth(0));
     ASSERT_GE(r.selection.relevant.size(), 6u);
-    EXPECT_NEAR(r.relevantValues(0), r.relevantTruth(0), 0.05 * r.relevantTruth(0)) << "the moving mass";
-    // The reduced model the controller uses reproduces the twin's gravity within 5 %; its small first
-    // moments carry standard deviations of 0.1-0.3 kg m on these data and are not each within 5 %.
+    EXPECT_NEAR(r.relevantValues(0), r.relevantTruth(0), 0.05 * r.relevantTruth(0))
+        << "the moving mass";
+    // The reduced model the controller uses reproduces the twin's gravity within 5 %; its small
+    // first moments carry standard deviations of 0.1-0.3 kg m on these data and are not each within
+    // 5 %.
     Eigen::MatrixXd wRel(data.w.rows(), static_cast<Eigen::Index>(r.selection.relevant.size()));
     for (std::size_t k = 0; k < r.selection.relevant.size(); ++k) {
         wRel.col(static_cast<Eigen::Index>(k)) = r.base.baseRegressor.col(r.selection.relevant[k]);

@@ -9,7 +9,8 @@ namespace {
 using genu::hardware::ExperimentController;
 using genu::hardware::ExperimentResult;
 
-// The paper's scenario shortened to 56 s (8 s of motion per stage, 4 s holds): same stages and payloads.
+// The paper's scenario shortened to 56 s (8 s of motion per stage, 4 s holds): same stages and
+// payloads.
 ExperimentResult shortRun(ExperimentController controller)
 {
     auto o = genu::hardware::defaultExperimentOptions();
@@ -34,7 +35,8 @@ TEST(PaperExperiment, ShortRunHasFiveStagesWithTheScheduledPayloads)
     // PD+G keeps its estimate: the error of Phi_1 is the payload.
     EXPECT_NEAR(r.stages[1].phi1Mae, 25.0, 0.1);
     EXPECT_EQ(r.rvPhi1, 0.0);
-    EXPECT_GT(r.stages[1].maeMm[1], 2.0 * r.stages[0].maeMm[1]); // tracking degrades with the payload
+    EXPECT_GT(
+        r.stages[1].maeMm[1], 2.0 * r.stages[0].maeMm[1]); // tracking degrades with the payload
     EXPECT_EQ(r.deadlineMisses, 0u);
     EXPECT_GT(r.simulatedSeconds, 56.0);
 }
@@ -42,9 +44,11 @@ TEST(PaperExperiment, ShortRunHasFiveStagesWithTheScheduledPayloads)
 TEST(PaperExperiment, LeastSquaresEstimatorsFollowThePayloadStepThatPdgDoesNot)
 {
     const ExperimentResult pdg = shortRun(ExperimentController::PdG);
-    for (ExperimentController c : {ExperimentController::WindowLeastSquares, ExperimentController::RecursiveLeastSquares}) {
+    for (ExperimentController c :
+        {ExperimentController::WindowLeastSquares, ExperimentController::RecursiveLeastSquares}) {
         const ExperimentResult r = shortRun(c);
-        // Stage 2 is the payload step (+25 kg); what happens when it comes off is not asserted here.
+        // Stage 2 is the payload step (+25 kg); what happens when it comes off is not asserted
+        // here.
         ASSERT_GE(r.stages.size(), 2u) << r.controller;
         EXPECT_LT(r.stages[1].phi1Mae, 0.75 * pdg.stages[1].phi1Mae) << r.controller;
         EXPECT_LT(r.stages[1].maeMm[1], pdg.stages[1].maeMm[1]) << r.controller;
@@ -54,13 +58,14 @@ TEST(PaperExperiment, LeastSquaresEstimatorsFollowThePayloadStepThatPdgDoesNot)
 
 } // namespace
 
-// The whole 580 s scenario with each controller, once: every run reaches the end of the path, and the
-// twin shows the paper's findings (section 4.2, Tables 5 and 6).
+// The whole 580 s scenario with each controller, once: every run reaches the end of the path, and
+// the twin shows the paper's findings (section 4.2, Tables 5 and 6).
 TEST(PaperExperiment, FullScenarioShowsThePapersFindingsForAllFourControllers)
 {
     std::vector<ExperimentResult> runs;
-    for (ExperimentController c : {ExperimentController::PdG, ExperimentController::WindowLeastSquares,
-                                   ExperimentController::RecursiveLeastSquares, ExperimentController::Adaptive}) {
+    for (ExperimentController c :
+        {ExperimentController::PdG, ExperimentController::WindowLeastSquares,
+            ExperimentController::RecursiveLeastSquares, ExperimentController::Adaptive}) {
         auto o = genu::hardware::defaultExperimentOptions();
         o.controller = c;
         runs.push_back(genu::hardware::runPaperExperiment(o));
@@ -79,13 +84,15 @@ TEST(PaperExperiment, FullScenarioShowsThePapersFindingsForAllFourControllers)
     // PD+G's tracking degrades with the payload (stages 2 and 4 against the payload-free 1, 3, 5).
     for (std::size_t loaded : {1u, 3u}) {
         for (std::size_t free : {0u, 2u, 4u}) {
-            EXPECT_GT(pdg.stages[loaded].maeMm[q23], 2.0 * pdg.stages[free].maeMm[q23]) << loaded << " " << free;
+            EXPECT_GT(pdg.stages[loaded].maeMm[q23], 2.0 * pdg.stages[free].maeMm[q23])
+                << loaded << " " << free;
         }
     }
     // WLS, RLS and the adaptive controller hold it: clearly below PD+G's in stages 2 and 4.
     for (const ExperimentResult* r : {&wls, &rls, &adaptive}) {
         for (std::size_t loaded : {1u, 3u}) {
-            EXPECT_LT(r->stages[loaded].maeMm[q23], 0.6 * pdg.stages[loaded].maeMm[q23]) << r->controller << " " << loaded;
+            EXPECT_LT(r->stages[loaded].maeMm[q23], 0.6 * pdg.stages[loaded].maeMm[q23])
+                << r->controller << " " << loaded;
         }
         EXPECT_LT(r->maeMm[q23], pdg.maeMm[q23]) << r->controller;
     }

@@ -21,9 +21,12 @@ using genu::hardware::Scheduling;
 
 TEST(KernelPreemption, ReadsTheKindFromUnameAndSysKernelRealtime)
 {
-    EXPECT_EQ(kernelPreemptionFrom("#1 SMP PREEMPT_RT Debian 6.1.69-1", ""), KernelPreemption::Realtime);
-    EXPECT_EQ(kernelPreemptionFrom("#1 SMP PREEMPT_DYNAMIC Debian 6.1.69-1", "1"), KernelPreemption::Realtime);
-    EXPECT_EQ(kernelPreemptionFrom("#1 SMP PREEMPT_DYNAMIC Debian 6.1.69-1", ""), KernelPreemption::Dynamic);
+    EXPECT_EQ(
+        kernelPreemptionFrom("#1 SMP PREEMPT_RT Debian 6.1.69-1", ""), KernelPreemption::Realtime);
+    EXPECT_EQ(kernelPreemptionFrom("#1 SMP PREEMPT_DYNAMIC Debian 6.1.69-1", "1"),
+        KernelPreemption::Realtime);
+    EXPECT_EQ(kernelPreemptionFrom("#1 SMP PREEMPT_DYNAMIC Debian 6.1.69-1", ""),
+        KernelPreemption::Dynamic);
     EXPECT_EQ(kernelPreemptionFrom("#1 SMP PREEMPT Tue", ""), KernelPreemption::Preemptible);
     EXPECT_EQ(kernelPreemptionFrom("#1 SMP Tue", "0"), KernelPreemption::None);
 }

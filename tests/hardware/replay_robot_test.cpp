@@ -30,7 +30,7 @@ class TemporaryFile {
 public:
     explicit TemporaryFile(const std::string& text)
         : path_(::testing::TempDir() + "genu_replay_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt")
+              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt")
     {
         std::ofstream(path_) << text;
     }
@@ -135,7 +135,8 @@ TEST(EncoderRecording, NamesFileLineAndColumnOfBadInput)
         readEncoderRecording(shortRow.path());
         FAIL() << "no error for a short row";
     } catch (const RobotIoError& error) {
-        EXPECT_EQ(std::string(error.what()), shortRow.path() + ":2:12: expected 4 values (q13 q23 q33 q42, m), found 3");
+        EXPECT_EQ(std::string(error.what()),
+            shortRow.path() + ":2:12: expected 4 values (q13 q23 q33 q42, m), found 3");
     }
     TemporaryFile notNumber("0.1 0.2 x 0.4\n");
     try {
@@ -146,7 +147,8 @@ TEST(EncoderRecording, NamesFileLineAndColumnOfBadInput)
     }
     TemporaryFile tooMany("0.1 0.2 0.3 0.4 0.5\n");
     EXPECT_THROW(readEncoderRecording(tooMany.path()), RobotIoError);
-    EXPECT_THROW(readEncoderRecording(::testing::TempDir() + "genu_no_such_recording.txt"), RobotIoError);
+    EXPECT_THROW(
+        readEncoderRecording(::testing::TempDir() + "genu_no_such_recording.txt"), RobotIoError);
 }
 
 } // namespace

@@ -99,7 +99,8 @@ TEST(SimRobot, EncodersReportWholeCountsBelowTheTrueLength)
     const auto reading = robot.read();
     const ActuatorVector q = robot.trueQ();
     for (int i = 0; i < 4; ++i) {
-        const double mpc = robot.settings().truth.drives[static_cast<std::size_t>(i)].metresPerCount;
+        const double mpc =
+            robot.settings().truth.drives[static_cast<std::size_t>(i)].metresPerCount;
         const double counts = reading.q[i] / mpc;
         EXPECT_NEAR(counts, std::round(counts), 1e-6);
         EXPECT_LE(reading.q[i], q[i] + 1e-12);
@@ -116,8 +117,8 @@ TEST(SimRobot, CurrentLoopLagsTheCommandByItsTimeConstant)
     robot.write(ActuatorVector(50.0, 0.0, 0.0, 0.0));
     robot.read();
     // After 10 steps of 1 ms with T = 0.5 ms the applied force is the command to 1 - exp(-20).
-    EXPECT_NEAR(robot.appliedForce()[0], robot.commandedVolts()[0] * robot.settings().truth.drives[0].forcePerVolt,
-                1e-6);
+    EXPECT_NEAR(robot.appliedForce()[0],
+        robot.commandedVolts()[0] * robot.settings().truth.drives[0].forcePerVolt, 1e-6);
 }
 
 TEST(SimRobot, PayloadStepChangesTheHoldingForceByItsWeightThroughTheJacobian)
@@ -137,7 +138,8 @@ TEST(SimRobot, PayloadStepChangesTheHoldingForceByItsWeightThroughTheJacobian)
     const ActuatorVector gWith = robot.model().gravity(x);
     // A point mass at P: dU/dX = m g (0, 1, 0, 0), so Delta G = J^-T (0, m g, 0, 0).
     const Eigen::Matrix4d J = genu::model::actuatorJacobian(robot.model().geometry(), x);
-    const ActuatorVector expected = J.transpose().lu().solve(Pose(0.0, mass * genu::model::kGravity, 0.0, 0.0));
+    const ActuatorVector expected =
+        J.transpose().lu().solve(Pose(0.0, mass * genu::model::kGravity, 0.0, 0.0));
     EXPECT_LT((gWith - gWithout - expected).cwiseAbs().maxCoeff(), 1e-9);
     const ActuatorVector q1 = robot.trueQ();
     holdWithGravity(robot, 200);
@@ -166,7 +168,8 @@ TEST(SimRobot, EncoderFreezeHoldsTheCountAndIsReported)
     for (int k = 0; k < 30; ++k) {
         const auto r = robot.read();
         // G plus a push on q23: the true length keeps changing.
-        robot.write(robot.model().gravity(robot.state().pose) + ActuatorVector(0.0, 40.0, 0.0, 0.0));
+        robot.write(
+            robot.model().gravity(robot.state().pose) + ActuatorVector(0.0, 40.0, 0.0, 0.0));
         if (k == 12) {
             frozen = r.q;
         }
@@ -225,8 +228,8 @@ TEST(SimRobot, LostCommandsTripTheTimeout)
     f.time = 0.1;
     SimRobot robot = faultedTwin(f);
     // The drives' watchdog is the description's: commands lost from 0.1 s trip it a watchdog later.
-    const int watchdogTicks =
-        static_cast<int>(std::ceil(genu::model::defaultRobotDescription().watchdogTimeoutSeconds / kPeriod));
+    const int watchdogTicks = static_cast<int>(
+        std::ceil(genu::model::defaultRobotDescription().watchdogTimeoutSeconds / kPeriod));
     holdWithGravity(robot, 10 + watchdogTicks - 2);
     EXPECT_EQ(robot.fault(), RobotFault::None);
     holdWithGravity(robot, 4);
@@ -308,8 +311,8 @@ TEST(SimRobot, EndStopsCatchAFallAtTheStrokes)
     EXPECT_TRUE(reachedAStop);
 }
 
-// A knock far beyond what the drives resist (400 N backwards for 2 s against the gravity hold; 6 mm deep)
-// pushes the platform onto the end stops, not out of the workspace; released, it stays in it.
+// A knock far beyond what the drives resist (400 N backwards for 2 s against the gravity hold; 6 mm
+// deep) pushes the platform onto the end stops, not out of the workspace; released, it stays in it.
 TEST(SimRobot, EndStopsKeepAKnockedPlatformInTheWorkspace)
 {
     SimFault f;

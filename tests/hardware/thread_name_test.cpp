@@ -26,8 +26,7 @@ std::string procThreadName()
 }
 
 // On a thread of its own, so that the test runner's main thread keeps its name whatever happens.
-template <typename Body>
-void onNewThread(Body body)
+template <typename Body> void onNewThread(Body body)
 {
     std::thread thread(body);
     thread.join();

@@ -16,17 +16,18 @@ using genu::telemetry::Sample;
 
 constexpr std::int64_t kPeriodNs = 10'000'000; // 100 Hz
 
-// A robot whose q_ind is 1 mm per read plus the last force / 1000, so that a test sees what was read
-// and written; it reports a fault from a chosen read on.
+// A robot whose q_ind is 1 mm per read plus the last force / 1000, so that a test sees what was
+// read and written; it reports a fault from a chosen read on.
 class FakeRobot final : public RobotIo {
 public:
-    void configure(double) override {}
-    void activate() override {}
-    void deactivate() noexcept override {}
+    void configure(double) override { }
+    void activate() override { }
+    void deactivate() noexcept override { }
     RobotReading read() noexcept override
     {
         RobotReading reading;
-        reading.q = ActuatorVector::Constant(1e-3 * static_cast<double>(reads)) + lastForce / 1000.0;
+        reading.q =
+            ActuatorVector::Constant(1e-3 * static_cast<double>(reads)) + lastForce / 1000.0;
         reading.status = reads >= faultFromRead ? RobotStatus::Faulted : RobotStatus::Ok;
         reading.fault = reads >= faultFromRead ? RobotFault::DriveFault : RobotFault::None;
         ++reads;
@@ -97,8 +98,8 @@ std::vector<Sample> drainAll(SpscRing<Sample>& ring)
 }
 
 // Ticks [from, until) of HANDLER take lateByNs longer on CLOCK.
-void delayTicks(RecordingHandler& handler, VirtualClock& clock, std::uint64_t from, std::uint64_t until,
-                std::int64_t lateByNs)
+void delayTicks(RecordingHandler& handler, VirtualClock& clock, std::uint64_t from,
+    std::uint64_t until, std::int64_t lateByNs)
 {
     handler.clock = &clock;
     handler.lateFrom = from;

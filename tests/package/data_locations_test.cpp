@@ -34,7 +34,7 @@ genu::app::EnvironmentLookup environment(const std::map<std::string, std::string
 
 unsigned permissions(const fs::path& path)
 {
-    struct stat info {};
+    struct stat info { };
     EXPECT_EQ(::stat(path.c_str(), &info), 0) << path;
     return static_cast<unsigned>(info.st_mode & 0777U);
 }
@@ -47,8 +47,8 @@ std::string readFile(const fs::path& path)
 
 TEST(DataLocations, XdgDirectoriesWinWhenAbsolute)
 {
-    const DataLocations l = genu::app::dataLocations(
-        environment({{"HOME", "/home/ana"}, {"XDG_DATA_HOME", "/srv/data"}, {"XDG_STATE_HOME", "/srv/state"}}));
+    const DataLocations l = genu::app::dataLocations(environment(
+        {{"HOME", "/home/ana"}, {"XDG_DATA_HOME", "/srv/data"}, {"XDG_STATE_HOME", "/srv/state"}}));
     EXPECT_EQ(l.dataDirectory, fs::path("/srv/data/genu"));
     EXPECT_EQ(l.stateDirectory, fs::path("/srv/state/genu"));
     EXPECT_EQ(l.databaseFile(), fs::path("/srv/data/genu/genu.sqlite"));
@@ -58,7 +58,8 @@ TEST(DataLocations, XdgDirectoriesWinWhenAbsolute)
 TEST(DataLocations, HomeDefaultsWhenXdgUnsetEmptyOrRelative)
 {
     // The XDG specification: a relative path in these variables is invalid and ignored.
-    for (const auto& xdg : std::map<std::string, std::string>{{"XDG_DATA_HOME", ""}, {"XDG_STATE_HOME", "relative/state"}}) {
+    for (const auto& xdg : std::map<std::string, std::string>{
+             {"XDG_DATA_HOME", ""}, {"XDG_STATE_HOME", "relative/state"}}) {
         const DataLocations l = genu::app::dataLocations(environment({{"HOME", "/home/ana"}, xdg}));
         EXPECT_EQ(l.dataDirectory, fs::path("/home/ana/.local/share/genu")) << xdg.first;
         EXPECT_EQ(l.stateDirectory, fs::path("/home/ana/.local/state/genu")) << xdg.first;
@@ -97,7 +98,8 @@ TEST(CreatePrivateDirectory, ThrowsNamingTheDirectoryWhenAFileIsInTheWay)
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find(dir.file("genu")), std::string::npos) << e.what();
     }
-    EXPECT_THROW(genu::app::createPrivateDirectory(dir.file("genu") + "/below"), std::runtime_error);
+    EXPECT_THROW(
+        genu::app::createPrivateDirectory(dir.file("genu") + "/below"), std::runtime_error);
 }
 
 TEST(DefaultDatabaseUrl, UsersFileWithoutAConfiguredServer)
@@ -106,17 +108,20 @@ TEST(DefaultDatabaseUrl, UsersFileWithoutAConfiguredServer)
     const QSettings settings(QString::fromStdString(dir.file("Genu.conf")), QSettings::IniFormat);
     DataLocations l;
     l.dataDirectory = "/home/ana/.local/share/genu";
-    EXPECT_EQ(genu::app::defaultDatabaseUrl(settings, l), "/home/ana/.local/share/genu/genu.sqlite");
+    EXPECT_EQ(
+        genu::app::defaultDatabaseUrl(settings, l), "/home/ana/.local/share/genu/genu.sqlite");
 }
 
 TEST(DefaultDatabaseUrl, ConfiguredServerWins)
 {
     const TemporaryDirectory dir;
-    std::ofstream(dir.file("Genu.conf")) << "[database]\nurl = \"postgresql://genu@db.clinic.example/genu?sslmode=verify-full\"\n";
+    std::ofstream(dir.file("Genu.conf"))
+        << "[database]\nurl = \"postgresql://genu@db.clinic.example/genu?sslmode=verify-full\"\n";
     const QSettings settings(QString::fromStdString(dir.file("Genu.conf")), QSettings::IniFormat);
     DataLocations l;
     l.dataDirectory = "/home/ana/.local/share/genu";
-    EXPECT_EQ(genu::app::defaultDatabaseUrl(settings, l), "postgresql://genu@db.clinic.example/genu?sslmode=verify-full");
+    EXPECT_EQ(genu::app::defaultDatabaseUrl(settings, l),
+        "postgresql://genu@db.clinic.example/genu?sslmode=verify-full");
 }
 
 TEST(DefaultDatabaseUrl, BlankSettingMeansTheUsersFile)
@@ -170,7 +175,7 @@ TEST(ShippedResource, SourceCheckoutPathWhenNotInstalled)
 {
     // The test program is in the build tree, with no share/genu/ beside it.
     EXPECT_EQ(genu::app::shippedResource("hardware/upv-pci1720-pci1784.json"),
-              fs::path("resources/hardware/upv-pci1720-pci1784.json"));
+        fs::path("resources/hardware/upv-pci1720-pci1784.json"));
 }
 
 } // namespace

@@ -38,9 +38,10 @@ constexpr int kBusyTimeoutMs = 50; // the db-unwritable lock is the only other w
 
 std::string describe(const session::CampaignResult& r)
 {
-    return r.cell.protocol + ", " + r.cell.estimator + ", " + session::campaignStateName(r.cell.state) + ", " +
-           hardware::injectedFaultText(r.cell.fault) + "@" + std::to_string(r.cell.fault.at) + ": latched " + r.latched +
-           (r.note.empty() ? "" : " (" + r.note + ")");
+    return r.cell.protocol + ", " + r.cell.estimator + ", " +
+        session::campaignStateName(r.cell.state) + ", " +
+        hardware::injectedFaultText(r.cell.fault) + "@" + std::to_string(r.cell.fault.at) +
+        ": latched " + r.latched + (r.note.empty() ? "" : " (" + r.note + ")");
 }
 
 class FaultCampaign : public ::testing::TestWithParam<CampaignState> {
@@ -57,21 +58,24 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
     const std::vector<session::CampaignCell> cells = session::campaignCells(o, o.protocols);
     ASSERT_FALSE(cells.empty());
     for (const session::CampaignCell& cell : cells) {
-        const session::CampaignResult r = session::runCampaignCell(clinic_.db(), clinic_.therapist(), clinic_.settings(), cell, o);
+        const session::CampaignResult r = session::runCampaignCell(
+            clinic_.db(), clinic_.therapist(), clinic_.settings(), cell, o);
         const std::string what = describe(r);
         const bool stopped = cell.state == CampaignState::EmergencyStop;
         // A stall shorter than the tolerable interruption is only an event; an unwritable database
         // after an emergency stop finds the exercise already stopped.
         // A knock the loaded platform absorbs within every limit is no fault either.
         const bool eventOnly = (cell.fault.kind == hardware::InjectedFaultKind::Stall ||
-                                cell.fault.kind == hardware::InjectedFaultKind::Knock) &&
-                               r.latched == "none";
-        if (!eventOnly && !(stopped && cell.fault.kind == hardware::InjectedFaultKind::DatabaseUnwritable)) {
+                                   cell.fault.kind == hardware::InjectedFaultKind::Knock) &&
+            r.latched == "none";
+        if (!eventOnly &&
+            !(stopped && cell.fault.kind == hardware::InjectedFaultKind::DatabaseUnwritable)) {
             EXPECT_TRUE(r.held || r.drivesDisabled) << what;
         }
         if (r.held && !r.drivesDisabled) {
-            const double displacementMax =
-                cell.state == CampaignState::RunningLoaded ? kLoadedDisplacementMaxMm : kDisplacementMaxMm;
+            const double displacementMax = cell.state == CampaignState::RunningLoaded
+                ? kLoadedDisplacementMaxMm
+                : kDisplacementMaxMm;
             if (cell.fault.kind == hardware::InjectedFaultKind::Knock) {
                 EXPECT_LE(r.settledDisplacementMm, displacementMax) << what;
             } else {
@@ -101,13 +105,13 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
 }
 
 INSTANTIATE_TEST_SUITE_P(States, FaultCampaign,
-                         ::testing::Values(CampaignState::Transfer, CampaignState::Running, CampaignState::RunningLoaded,
-                                           CampaignState::Pause, CampaignState::Resume, CampaignState::EmergencyStop,
-                                           CampaignState::Recovery),
-                         [](const ::testing::TestParamInfo<CampaignState>& state) {
-                             std::string name = session::campaignStateName(state.param);
-                             std::erase(name, '-');
-                             return name;
-                         });
+    ::testing::Values(CampaignState::Transfer, CampaignState::Running, CampaignState::RunningLoaded,
+        CampaignState::Pause, CampaignState::Resume, CampaignState::EmergencyStop,
+        CampaignState::Recovery),
+    [](const ::testing::TestParamInfo<CampaignState>& state) {
+        std::string name = session::campaignStateName(state.param);
+        std::erase(name, '-');
+        return name;
+    });
 
 } // namespace

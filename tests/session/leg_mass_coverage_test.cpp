@@ -1,12 +1,12 @@
-// The leg mass against the twin's truth (issue 12, docs/leg-mass.md): on every shipped protocol, with
-// WLS and RLS, legs of 3-12 kg whose centres of mass lie up to 15 cm from the platform centre (a
-// fixed seed set), on the calibrated twin and on twins whose masses and friction are 20-30 % off the
-// controller's belief (the belief then identified on that twin with `genu-cli identify`, as a lab
-// commissions its robot). A measured leg mass is within 5 % or 0.2 kg (the larger) of the truth, its
-// band is never 0 and covers the truth in at least 90 % of the sessions; a session that could not
-// measure it says so (null, with a reason); on the calibrated twin every protocol measures it with
-// one estimator at least, on the mismatched ones at least a third of the sessions do.
-// Headless rehearsals (nothing recorded) on the fast clock, in-process.
+// The leg mass against the twin's truth (issue 12, docs/leg-mass.md): on every shipped protocol,
+// with WLS and RLS, legs of 3-12 kg whose centres of mass lie up to 15 cm from the platform centre
+// (a fixed seed set), on the calibrated twin and on twins whose masses and friction are 20-30 % off
+// the controller's belief (the belief then identified on that twin with `genu-cli identify`, as a
+// lab commissions its robot). A measured leg mass is within 5 % or 0.2 kg (the larger) of the
+// truth, its band is never 0 and covers the truth in at least 90 % of the sessions; a session that
+// could not measure it says so (null, with a reason); on the calibrated twin every protocol
+// measures it with one estimator at least, on the mismatched ones at least a third of the sessions
+// do. Headless rehearsals (nothing recorded) on the fast clock, in-process.
 
 #include "app/session/session_runner.hpp"
 #include "core/clinical/leg_mass_model.hpp"
@@ -61,7 +61,8 @@ struct Leg {
 // it), at most kComReachM away.
 Leg drawLeg(std::mt19937_64& random)
 {
-    std::uniform_real_distribution<double> mass(3.0, 12.0), x(0.0, 0.15), y(-0.06, 0.06), z(0.0, 0.12);
+    std::uniform_real_distribution<double> mass(3.0, 12.0), x(0.0, 0.15), y(-0.06, 0.06),
+        z(0.0, 0.12);
     Leg leg;
     leg.massKg = mass(random);
     leg.centreOfMass = Eigen::Vector3d(x(random), y(random), z(random));
@@ -110,13 +111,15 @@ protected:
         const std::string twinPath = clinic_.file("twin.json");
         const std::string robotPath = clinic_.file("identified.json");
         test::writeTextFile(twinPath, model::robotDescriptionToJson(twin));
-        const test::ProcessResult r = test::runCli({"identify", "--twin", twinPath, "--write-robot", robotPath});
+        const test::ProcessResult r =
+            test::runCli({"identify", "--twin", twinPath, "--write-robot", robotPath});
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return model::parseRobotDescription(test::readTextFile(robotPath));
     }
 
     Outcome run(const std::string& protocol, const std::string& estimator, const Leg& leg,
-                const std::optional<model::RobotDescription>& believed, const std::optional<model::RobotDescription>& twin)
+        const std::optional<model::RobotDescription>& believed,
+        const std::optional<model::RobotDescription>& twin)
     {
         session::SessionRequest request;
         // A patient whose expected leg (the estimate's prior) is a tenth lighter than the twin's.
@@ -149,7 +152,8 @@ protected:
         if (const json::Value* m = summary.find("leg_mass_kg"); m != nullptr && m->isNumber()) {
             o.massKg = m->asNumber();
         }
-        if (const json::Value* b = summary.find("leg_mass_band_kg"); b != nullptr && b->isNumber()) {
+        if (const json::Value* b = summary.find("leg_mass_band_kg");
+            b != nullptr && b->isNumber()) {
             o.bandKg = b->asNumber();
         }
         if (const json::Value* r = summary.find("leg_mass_reason"); r != nullptr && r->isString()) {
@@ -161,9 +165,9 @@ protected:
         return o;
     }
 
-    // Every protocol, both estimators, every seed's leg; twinFor(seed) gives the (belief, twin) pair.
-    template <class TwinFor>
-    void checkAll(TwinFor twinFor, const Target& target)
+    // Every protocol, both estimators, every seed's leg; twinFor(seed) gives the (belief, twin)
+    // pair.
+    template <class TwinFor> void checkAll(TwinFor twinFor, const Target& target)
     {
         std::vector<Outcome> outcomes;
         for (const std::uint64_t seed : kSeeds) {
@@ -179,7 +183,8 @@ protected:
         int measured = 0, covered = 0, rejected = 0;
         std::map<std::string, int> measuredBy;
         for (const Outcome& o : outcomes) {
-            const std::string what = o.protocol + ", " + o.estimator + ", leg " + std::to_string(o.leg.massKg) + " kg";
+            const std::string what =
+                o.protocol + ", " + o.estimator + ", leg " + std::to_string(o.leg.massKg) + " kg";
             if (!o.rejected.empty()) {
                 ++rejected;
                 std::cout << what << ": refused: " << o.rejected << "\n";
@@ -199,17 +204,22 @@ protected:
             ASSERT_TRUE(o.bandKg) << what;
             EXPECT_GT(*o.bandKg, 0.0) << what;
             covered += std::abs(error) <= *o.bandKg ? 1 : 0;
-            std::cout << what << ": " << *o.massKg << " +- " << *o.bandKg << " (" << o.finalState << ")\n";
+            std::cout << what << ": " << *o.massKg << " +- " << *o.bandKg << " (" << o.finalState
+                      << ")\n";
         }
         if (target.everyProtocol) {
             for (const test::ShippedProtocol& p : test::shippedProtocols()) {
-                EXPECT_GE(measuredBy[p.version.name], 1) << p.version.name << ": the leg is never measured";
+                EXPECT_GE(measuredBy[p.version.name], 1)
+                    << p.version.name << ": the leg is never measured";
             }
         }
-        EXPECT_GE(static_cast<double>(measured) / static_cast<double>(outcomes.size() - static_cast<std::size_t>(rejected)),
-                  target.measuredShare)
-            << measured << " of " << outcomes.size() - static_cast<std::size_t>(rejected) << " sessions measured the leg";
-        EXPECT_LE(rejected, static_cast<int>(outcomes.size()) / 10) << "most legs must be able to run";
+        EXPECT_GE(static_cast<double>(measured) /
+                static_cast<double>(outcomes.size() - static_cast<std::size_t>(rejected)),
+            target.measuredShare)
+            << measured << " of " << outcomes.size() - static_cast<std::size_t>(rejected)
+            << " sessions measured the leg";
+        EXPECT_LE(rejected, static_cast<int>(outcomes.size()) / 10)
+            << "most legs must be able to run";
         ASSERT_GT(measured, 0);
         EXPECT_GE(static_cast<double>(covered) / measured, target.coverage)
             << covered << " of " << measured << " bands cover the twin's leg";
@@ -218,7 +228,8 @@ protected:
     test::TestClinic clinic_;
 };
 
-using Pair = std::pair<std::optional<model::RobotDescription>, std::optional<model::RobotDescription>>;
+using Pair =
+    std::pair<std::optional<model::RobotDescription>, std::optional<model::RobotDescription>>;
 
 TEST_F(LegMassCoverage, OnTheCalibratedTwin)
 {

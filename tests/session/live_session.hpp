@@ -53,11 +53,12 @@ constexpr std::uint64_t kWarmUpTicks = 3;
 constexpr std::chrono::seconds kStateTimeout{60};
 constexpr double kLegMassKg = 4.5;
 // A knock on the platform at this twin time: on the path, after the transfer from the rest pose.
-constexpr double kKnockTime = 1.5; // s
+constexpr double kKnockTime = 1.5;     // s
 constexpr double kKnockDuration = 0.3; // s
 
 // The shipped flexion-extension template (resources/protocols/flexion_extension.json: its centre
-// pose and speeds) shortened to one small repetition, so that a session runs to Completed in seconds.
+// pose and speeds) shortened to one small repetition, so that a session runs to Completed in
+// seconds.
 constexpr const char* kShortFlexionExtension = R"({
   "linear_speed_m_s": 0.02,
   "angular_speed_rad_s": 0.03490658503988659,
@@ -73,7 +74,7 @@ inline std::uint32_t stateBit(safety::SafetyState s) { return 1u << static_cast<
 // The states the session tick handler reported after each tick, as a set (any thread reads it).
 class StateRecording final : public hardware::TickHandler {
 public:
-    explicit StateRecording(session::SessionTickHandler& session) : session_(session) {}
+    explicit StateRecording(session::SessionTickHandler& session) : session_(session) { }
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override
     {
@@ -93,7 +94,7 @@ private:
 // A tick that allocates, to show that the measurement sees it.
 class AllocatingTickHandler final : public hardware::TickHandler {
 public:
-    explicit AllocatingTickHandler(hardware::TickHandler& inner) : inner_(inner) {}
+    explicit AllocatingTickHandler(hardware::TickHandler& inner) : inner_(inner) { }
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override
     {
         inner_.onTick(input, output);
@@ -114,7 +115,7 @@ private:
 // thread-local count at the start of each tick, minus the one at the start of the previous tick.
 class CountingTickHandler final : public hardware::TickHandler {
 public:
-    explicit CountingTickHandler(hardware::TickHandler& inner) : inner_(inner) {}
+    explicit CountingTickHandler(hardware::TickHandler& inner) : inner_(inner) { }
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override
     {
@@ -130,8 +131,14 @@ public:
         inner_.onTick(input, output);
     }
 
-    std::uint64_t allocations() const noexcept { return allocations_.load(std::memory_order_relaxed); }
-    std::uint64_t measuredTicks() const noexcept { return measured_.load(std::memory_order_acquire); }
+    std::uint64_t allocations() const noexcept
+    {
+        return allocations_.load(std::memory_order_relaxed);
+    }
+    std::uint64_t measuredTicks() const noexcept
+    {
+        return measured_.load(std::memory_order_acquire);
+    }
     pid_t threadId() const noexcept { return threadId_.load(std::memory_order_acquire); }
 
 private:
@@ -159,7 +166,8 @@ class LiveSession {
 public:
     explicit LiveSession(TickExtra extra)
         : robot_(hardware::calibratedTwin(model::defaultRobotDescription())),
-          plan_(trajectory::planProtocol("flexion-extension", "passive", "auto", kShortFlexionExtension))
+          plan_(trajectory::planProtocol(
+              "flexion-extension", "passive", "auto", kShortFlexionExtension))
     {
         clinical::LegModel legModel;
         control::LegLoad prior;
@@ -212,9 +220,10 @@ public:
         // Quicker re-planned moves than a patient's, so that the test takes seconds.
         supervisor.transferSpeed = trajectory::SpeedLimits{0.05, 6.0 * trajectory::kDegree};
         supervisor.transferMinimumDuration = 0.3;
-        loop_ = std::make_unique<hardware::ControlLoop>(
-            robot_, *model_, control::controlSettingsFromDescription(robot_, robot_.paperGains),
-            std::vector<control::Estimator*>{&wls_, &rls_, &adaptive_, &fixed_}, supervisor, plan_.trajectory, kPeriod);
+        loop_ = std::make_unique<hardware::ControlLoop>(robot_, *model_,
+            control::controlSettingsFromDescription(robot_, robot_.paperGains),
+            std::vector<control::Estimator*>{&wls_, &rls_, &adaptive_, &fixed_}, supervisor,
+            plan_.trajectory, kPeriod);
         session_ = std::make_unique<session::SessionTickHandler>(*loop_, plan_.trajectory, kPeriod);
         states_ = std::make_unique<StateRecording>(*session_);
         hardware::TickHandler* measuredHandler = states_.get();
@@ -234,12 +243,13 @@ public:
     void start()
     {
         send(hardware::CommandType::Start);
-        worker_->start(hardware::RealtimeOptions{.scheduling = hardware::Scheduling::Normal,
-                                                  .memory = hardware::MemoryLocking::Leave});
+        worker_->start(hardware::RealtimeOptions{
+            .scheduling = hardware::Scheduling::Normal, .memory = hardware::MemoryLocking::Leave});
     }
 
     // The GUI's side of the command ring (this thread is its only producer).
-    std::uint32_t send(hardware::CommandType type, const std::function<void(hardware::Command&)>& fill = {})
+    std::uint32_t send(
+        hardware::CommandType type, const std::function<void(hardware::Command&)>& fill = {})
     {
         hardware::Command c;
         c.type = type;
@@ -297,8 +307,8 @@ public:
 
     std::size_t count(hardware::EventCode code) const
     {
-        return static_cast<std::size_t>(
-            std::count_if(events_.begin(), events_.end(), [&](const hardware::Event& e) { return e.code == code; }));
+        return static_cast<std::size_t>(std::count_if(events_.begin(), events_.end(),
+            [&](const hardware::Event& e) { return e.code == code; }));
     }
     bool raised(hardware::EventCode code) const { return count(code) > 0; }
     bool received(std::uint32_t sequence) const
@@ -313,8 +323,8 @@ public:
     {
         std::string text = std::string("state ") + safety::safetyStateName(state()) + "; events:";
         for (const hardware::Event& e : events_) {
-            text += std::string(" ") + hardware::eventCodeName(e.code) + "(" + std::to_string(e.value) + ")@" +
-                    std::to_string(e.tick);
+            text += std::string(" ") + hardware::eventCodeName(e.code) + "(" +
+                std::to_string(e.value) + ")@" + std::to_string(e.tick);
         }
         return text;
     }
@@ -324,12 +334,14 @@ public:
     // encoder counts per period, far below the 0.1 m/s speed limit).
     bool atRest() const
     {
-        return std::all_of(last_.qDot.begin(), last_.qDot.end(), [](double v) { return std::abs(v) < 5e-3; });
+        return std::all_of(
+            last_.qDot.begin(), last_.qDot.end(), [](double v) { return std::abs(v) < 5e-3; });
     }
     // Twin time (one period per tick) since the knock ended (s).
     double twinTimeAfterKnock() const
     {
-        return static_cast<double>(session_->progress().tick) * kPeriod - kKnockTime - kKnockDuration;
+        return static_cast<double>(session_->progress().tick) * kPeriod - kKnockTime -
+            kKnockDuration;
     }
     const CountingTickHandler& counting() const { return *counting_; }
     const StateRecording& states() const { return *states_; }

@@ -31,14 +31,17 @@ TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryC
     LiveSession live(TickExtra::None);
     live.start();
     // Visited rather than current: the knock may already have stopped it.
-    ASSERT_TRUE(live.waitUntil([&] { return live.states().visited(SafetyState::Running); })) << live.history();
+    ASSERT_TRUE(live.waitUntil([&] { return live.states().visited(SafetyState::Running); }))
+        << live.history();
 
     // Named while it ticks, as the kernel (and so top -H and perf) sees it.
     EXPECT_EQ(test::threadName(live.counting().threadId()), "genu-rt");
 
-    // The knock trips a limit; acknowledged once its cause has gone, the robot holds where it stopped.
+    // The knock trips a limit; acknowledged once its cause has gone, the robot holds where it
+    // stopped.
     ASSERT_TRUE(live.waitFor(SafetyState::Fault)) << live.history();
-    ASSERT_TRUE(live.waitUntil([&] { return live.twinTimeAfterKnock() > 1.0 && live.atRest(); })) << live.history();
+    ASSERT_TRUE(live.waitUntil([&] { return live.twinTimeAfterKnock() > 1.0 && live.atRest(); }))
+        << live.history();
     live.send(CommandType::Acknowledge);
     ASSERT_TRUE(live.waitFor(SafetyState::Held)) << live.history();
     live.send(CommandType::Resume);
@@ -68,7 +71,8 @@ TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryC
     live.send(CommandType::Stop);
     ASSERT_TRUE(live.waitFor(SafetyState::Stopped)) << live.history();
 
-    // Again from the start of the path, then an emergency stop, acknowledged, and resumed to the end.
+    // Again from the start of the path, then an emergency stop, acknowledged, and resumed to the
+    // end.
     live.send(CommandType::Start);
     ASSERT_TRUE(live.waitFor(SafetyState::Running)) << live.history();
     live.send(CommandType::EmergencyStop);
@@ -80,10 +84,10 @@ TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryC
     ASSERT_TRUE(live.waitFor(SafetyState::Completed)) << live.history();
     live.stop();
 
-    for (const SafetyState s :
-         {SafetyState::Transferring, SafetyState::Running, SafetyState::Pausing, SafetyState::Paused,
-          SafetyState::Stopping, SafetyState::Stopped, SafetyState::EmergencyStopping, SafetyState::EmergencyStopped,
-          SafetyState::Fault, SafetyState::Held, SafetyState::Completed}) {
+    for (const SafetyState s : {SafetyState::Transferring, SafetyState::Running,
+             SafetyState::Pausing, SafetyState::Paused, SafetyState::Stopping, SafetyState::Stopped,
+             SafetyState::EmergencyStopping, SafetyState::EmergencyStopped, SafetyState::Fault,
+             SafetyState::Held, SafetyState::Completed}) {
         EXPECT_TRUE(live.states().visited(s)) << "never in " << safety::safetyStateName(s);
     }
     // Every command reached the worker and none was refused in the state it was sent in.
@@ -94,7 +98,8 @@ TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryC
     EXPECT_TRUE(live.raised(EventCode::SafetyLimit));
     EXPECT_EQ(live.count(EventCode::Acknowledged), 2u);
     EXPECT_EQ(live.count(EventCode::EstimateReset), 1u);
-    EXPECT_EQ(live.loop().controller().estimator().kind(), control::EstimatorKind::Fixed); // index 3
+    EXPECT_EQ(
+        live.loop().controller().estimator().kind(), control::EstimatorKind::Fixed); // index 3
     EXPECT_TRUE(live.loop().controller().currentKp().isApprox(kp));
     EXPECT_TRUE(live.loop().controller().currentKd().isApprox(kd));
     EXPECT_EQ(live.worker().samplesLost(), 0u);
@@ -103,7 +108,8 @@ TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryC
 
     // The claim itself: not one allocation on the worker's thread in any tick after the first few.
     EXPECT_GT(live.counting().measuredTicks(), 100u);
-    EXPECT_EQ(live.counting().allocations(), 0u) << "over " << live.counting().measuredTicks() << " ticks";
+    EXPECT_EQ(live.counting().allocations(), 0u)
+        << "over " << live.counting().measuredTicks() << " ticks";
 }
 
 TEST(SessionTickHandler, TickMeasurementCountsAnAllocationInsideTheTick)
@@ -113,7 +119,8 @@ TEST(SessionTickHandler, TickMeasurementCountsAnAllocationInsideTheTick)
     live.start();
     ASSERT_TRUE(live.waitUntil([&] { return live.counting().measuredTicks() >= 20; }));
     live.stop();
-    EXPECT_GE(live.counting().allocations(), live.counting().measuredTicks()); // one vector per tick at least
+    EXPECT_GE(live.counting().allocations(),
+        live.counting().measuredTicks()); // one vector per tick at least
 }
 
 } // namespace

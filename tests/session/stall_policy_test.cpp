@@ -1,9 +1,9 @@
 // The stall policy in a recorded session (issue 13, docs/safety.md "The stall policy"): stalls of
-// 20, 60 and 200 ms while running (the worker does not run; the twin's physics goes on with the last
-// command), and one longer than the drives' watchdog. Below the session's tolerable interruption a
-// stall is an event and the exercise goes on; above it, a controlled hold with the drives on; only
-// beyond the watchdog does the watchdog trip. Each stall is counted by its length in the deadline
-// misses and named with its length in the session's events.
+// 20, 60 and 200 ms while running (the worker does not run; the twin's physics goes on with the
+// last command), and one longer than the drives' watchdog. Below the session's tolerable
+// interruption a stall is an event and the exercise goes on; above it, a controlled hold with the
+// drives on; only beyond the watchdog does the watchdog trip. Each stall is counted by its length
+// in the deadline misses and named with its length in the session's events.
 
 #include "app/session/session_runner.hpp"
 #include "core/json/json_value.hpp"
@@ -21,9 +21,9 @@ namespace {
 using namespace genu;
 
 constexpr double kLegKg = 4.5;
-constexpr double kStallAt = 12.0;     // s: running, on the path
-constexpr double kAfterStall = 3.0;   // s of session after it
-constexpr double kPeriod = 0.01;      // s: the sessions' 100 Hz
+constexpr double kStallAt = 12.0;   // s: running, on the path
+constexpr double kAfterStall = 3.0; // s of session after it
+constexpr double kPeriod = 0.01;    // s: the sessions' 100 Hz
 constexpr const char* kProtocol = "Flexion-extension with hip flexion";
 
 struct StallRun {
@@ -35,7 +35,8 @@ struct StallRun {
 
     bool logged(const std::string& part) const
     {
-        return std::any_of(events.begin(), events.end(), [&](const std::string& e) { return e.find(part) != std::string::npos; });
+        return std::any_of(events.begin(), events.end(),
+            [&](const std::string& e) { return e.find(part) != std::string::npos; });
     }
 };
 
@@ -67,7 +68,8 @@ protected:
             r.faults.push_back(test::member(f, "fault").asString());
         }
         EXPECT_TRUE(outcome.sessionId.has_value());
-        for (const clinical::SessionEvent& e : clinic_.db().sessions().events(clinic_.therapist(), *outcome.sessionId)) {
+        for (const clinical::SessionEvent& e :
+            clinic_.db().sessions().events(clinic_.therapist(), *outcome.sessionId)) {
             r.events.push_back(e.text);
         }
         return r;
@@ -76,7 +78,8 @@ protected:
     test::TestClinic clinic_;
 };
 
-TEST_F(StallPolicy, ShortStallsAreEventsLongerOnesAControlledHoldAndOnlyBeyondTheWatchdogTheDrivesStop)
+TEST_F(
+    StallPolicy, ShortStallsAreEventsLongerOnesAControlledHoldAndOnlyBeyondTheWatchdogTheDrivesStop)
 {
     const StallRun quiet = run({});
     EXPECT_TRUE(quiet.faults.empty());
@@ -89,14 +92,17 @@ TEST_F(StallPolicy, ShortStallsAreEventsLongerOnesAControlledHoldAndOnlyBeyondTh
     for (const int ms : {20, 60, 200}) {
         const StallRun r = run({"stall-" + std::to_string(ms) + "@" + std::to_string(kStallAt)});
         const double stall = ms * 1e-3;
-        const std::string what = std::to_string(ms) + " ms against " + std::to_string(quiet.tolerable) + " s";
+        const std::string what =
+            std::to_string(ms) + " ms against " + std::to_string(quiet.tolerable) + " s";
         // Counted by its length: a stall of T misses T / period deadlines.
         EXPECT_GE(r.missed - quiet.missed, std::lround(stall / kPeriod) - 1) << what;
         EXPECT_TRUE(r.logged("did not run for " + std::to_string(ms) + " ms")) << what;
         ASSERT_LT(stall, watchdog);
         if (stall < quiet.tolerable) {
             EXPECT_TRUE(r.faults.empty()) << what;
-            EXPECT_EQ(test::member(r.summary, "final_state").asString(), test::member(quiet.summary, "final_state").asString()) << what;
+            EXPECT_EQ(test::member(r.summary, "final_state").asString(),
+                test::member(quiet.summary, "final_state").asString())
+                << what;
         } else {
             ASSERT_EQ(r.faults.size(), 1u) << what;
             EXPECT_EQ(r.faults[0], "stall") << what; // a controlled hold, not the watchdog
@@ -106,7 +112,8 @@ TEST_F(StallPolicy, ShortStallsAreEventsLongerOnesAControlledHoldAndOnlyBeyondTh
     }
     // Beyond the watchdog the drives' own watchdog cuts them (the twin emulates it).
     const StallRun beyond = run({"stall-400@" + std::to_string(kStallAt)});
-    EXPECT_NE(std::find(beyond.faults.begin(), beyond.faults.end(), "command-timeout"), beyond.faults.end())
+    EXPECT_NE(std::find(beyond.faults.begin(), beyond.faults.end(), "command-timeout"),
+        beyond.faults.end())
         << "the watchdog did not trip after a 400 ms stall";
 }
 

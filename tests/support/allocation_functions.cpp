@@ -23,12 +23,12 @@
 namespace {
 
 // The definition after the executable's (in the libraries' lookup order) of `name`.
-template <typename Function>
-void lookUp(Function& function, const char* name) noexcept
+template <typename Function> void lookUp(Function& function, const char* name) noexcept
 {
     void* symbol = dlsym(RTLD_NEXT, name);
     static_assert(sizeof(symbol) == sizeof(function));
-    std::memcpy(&function, &symbol, sizeof(function)); // POSIX: a data pointer can hold a function's address
+    std::memcpy(&function, &symbol,
+        sizeof(function)); // POSIX: a data pointer can hold a function's address
 }
 
 } // namespace
@@ -106,18 +106,15 @@ void* pvalloc(std::size_t size) noexcept
 bool genu::test::detail::allocationFunctionsReady() noexcept
 {
     return interceptor(interceptors.posixMemalign, "posix_memalign") != nullptr &&
-           interceptor(interceptors.alignedAlloc, "aligned_alloc") != nullptr &&
-           interceptor(interceptors.memalign, "memalign") != nullptr &&
-           interceptor(interceptors.valloc, "valloc") != nullptr &&
-           interceptor(interceptors.pvalloc, "pvalloc") != nullptr;
+        interceptor(interceptors.alignedAlloc, "aligned_alloc") != nullptr &&
+        interceptor(interceptors.memalign, "memalign") != nullptr &&
+        interceptor(interceptors.valloc, "valloc") != nullptr &&
+        interceptor(interceptors.pvalloc, "pvalloc") != nullptr;
 }
 
 #elif defined(GENU_SANITIZER_ALLOCATOR)
 
-bool genu::test::detail::allocationFunctionsReady() noexcept
-{
-    return true;
-}
+bool genu::test::detail::allocationFunctionsReady() noexcept { return true; }
 
 #else // the executable's own allocation functions
 
@@ -177,14 +174,15 @@ void* bootstrapAllocate(std::size_t size, std::size_t alignment) noexcept
         return nullptr;
     }
     const std::size_t need = (sizeof(std::size_t) + alignment + size + kBootstrapAlignment - 1) &
-                             ~(kBootstrapAlignment - 1);
+        ~(kBootstrapAlignment - 1);
     const std::size_t offset = bootstrapUsed.fetch_add(need, std::memory_order_relaxed);
     if (offset + need > kBootstrapBytes) {
         errno = ENOMEM;
         return nullptr;
     }
     const auto start = reinterpret_cast<std::uintptr_t>(bootstrap + offset + sizeof(std::size_t));
-    const std::uintptr_t aligned = (start + alignment - 1) & ~(static_cast<std::uintptr_t>(alignment) - 1);
+    const std::uintptr_t aligned =
+        (start + alignment - 1) & ~(static_cast<std::uintptr_t>(alignment) - 1);
     auto* block = reinterpret_cast<unsigned char*>(aligned);
     std::memcpy(block - sizeof(size), &size, sizeof(size));
     return block;
@@ -210,8 +208,8 @@ bool ready() noexcept
         lookUp(next.valloc, "valloc");
         lookUp(next.pvalloc, "pvalloc");
         lookUp(next.usableSize, "malloc_usable_size");
-        const bool complete = next.malloc && next.calloc && next.realloc && next.free && next.posixMemalign &&
-                              next.memalign && next.valloc && next.pvalloc && next.usableSize;
+        const bool complete = next.malloc && next.calloc && next.realloc && next.free &&
+            next.posixMemalign && next.memalign && next.valloc && next.pvalloc && next.usableSize;
         if (next.alignedAlloc == nullptr) {
             next.alignedAlloc = next.memalign;
         }
@@ -221,17 +219,11 @@ bool ready() noexcept
     return false;
 }
 
-std::size_t pageSize() noexcept
-{
-    return static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-}
+std::size_t pageSize() noexcept { return static_cast<std::size_t>(sysconf(_SC_PAGESIZE)); }
 
 } // namespace
 
-bool genu::test::detail::allocationFunctionsReady() noexcept
-{
-    return ready();
-}
+bool genu::test::detail::allocationFunctionsReady() noexcept { return ready(); }
 
 // The C allocation functions, as glibc's manual asks of a replacement ("Replacing malloc"): every
 // one that allocates, plus free and malloc_usable_size, which must know the bootstrap's blocks.
@@ -250,7 +242,8 @@ void* calloc(std::size_t count, std::size_t size) noexcept
         errno = ENOMEM;
         return nullptr;
     }
-    return ready() ? next.calloc(count, size) : bootstrapAllocate(count * size, kBootstrapAlignment);
+    return ready() ? next.calloc(count, size)
+                   : bootstrapAllocate(count * size, kBootstrapAlignment);
 }
 
 void* realloc(void* p, std::size_t size) noexcept
@@ -342,7 +335,8 @@ void* valloc(std::size_t size) noexcept
 void* pvalloc(std::size_t size) noexcept
 {
     genu::test::detail::countAllocation();
-    return ready() ? next.pvalloc(size) : bootstrapAllocate((size + pageSize() - 1) & ~(pageSize() - 1), pageSize());
+    return ready() ? next.pvalloc(size)
+                   : bootstrapAllocate((size + pageSize() - 1) & ~(pageSize() - 1), pageSize());
 }
 
 std::size_t malloc_usable_size(void* p) noexcept
@@ -377,8 +371,9 @@ void* allocateOrThrow(std::size_t size)
 
 void* allocateAlignedOrThrow(std::size_t size, std::align_val_t alignment)
 {
-    const auto align = static_cast<std::size_t>(alignment) < sizeof(void*) ? sizeof(void*)
-                                                                           : static_cast<std::size_t>(alignment);
+    const auto align = static_cast<std::size_t>(alignment) < sizeof(void*)
+        ? sizeof(void*)
+        : static_cast<std::size_t>(alignment);
     for (;;) {
         void* p = nullptr;
         if (posix_memalign(&p, align, size == 0 ? 1 : size) == 0) {
@@ -397,7 +392,10 @@ void* allocateAlignedOrThrow(std::size_t size, std::align_val_t alignment)
 void* operator new(std::size_t size) { return allocateOrThrow(size); }
 void* operator new[](std::size_t size) { return allocateOrThrow(size); }
 void* operator new(std::size_t size, std::align_val_t a) { return allocateAlignedOrThrow(size, a); }
-void* operator new[](std::size_t size, std::align_val_t a) { return allocateAlignedOrThrow(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a)
+{
+    return allocateAlignedOrThrow(size, a);
+}
 
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept
 {
@@ -407,7 +405,10 @@ void* operator new(std::size_t size, const std::nothrow_t&) noexcept
         return nullptr;
     }
 }
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept
+{
+    return operator new(size, tag);
+}
 void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept
 {
     try {

@@ -22,20 +22,23 @@ constexpr genu::test::AllocationCounting kMechanism = genu::test::AllocationCoun
 
 // compiler-rt's allocator interface (sanitizer/allocator_interface.h, which GCC does not install).
 // Weak: a runtime without it leaves it null, and counting reports Unavailable.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
-                                                         void (*free_hook)(const volatile void*))
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*))
     __attribute__((weak));
 
 namespace {
 
-void onSanitizerMalloc(const volatile void*, std::size_t) noexcept { genu::test::detail::countAllocation(); }
-void onSanitizerFree(const volatile void*) noexcept {}
+void onSanitizerMalloc(const volatile void*, std::size_t) noexcept
+{
+    genu::test::detail::countAllocation();
+}
+void onSanitizerFree(const volatile void*) noexcept { }
 
 bool installCounting() noexcept
 {
     return __sanitizer_install_malloc_and_free_hooks != nullptr &&
-           __sanitizer_install_malloc_and_free_hooks(&onSanitizerMalloc, &onSanitizerFree) != 0 &&
-           genu::test::detail::allocationFunctionsReady();
+        __sanitizer_install_malloc_and_free_hooks(&onSanitizerMalloc, &onSanitizerFree) != 0 &&
+        genu::test::detail::allocationFunctionsReady();
 }
 
 #else
@@ -52,7 +55,10 @@ namespace genu::test {
 
 // Not instrumented: it runs inside the allocator (under a sanitizer, inside its malloc hook); the
 // counter is the thread's own, so there is no race to find.
-__attribute__((no_sanitize("address", "thread"))) void detail::countAllocation() noexcept { ++allocationCount; }
+__attribute__((no_sanitize("address", "thread"))) void detail::countAllocation() noexcept
+{
+    ++allocationCount;
+}
 
 namespace {
 
@@ -85,9 +91,12 @@ AllocationCounting allocationCounting() noexcept
 const char* allocationCountingName(AllocationCounting counting) noexcept
 {
     switch (counting) {
-    case AllocationCounting::Interposed: return "interposed";
-    case AllocationCounting::SanitizerHook: return "sanitizer hook";
-    case AllocationCounting::Unavailable: return "unavailable";
+    case AllocationCounting::Interposed:
+        return "interposed";
+    case AllocationCounting::SanitizerHook:
+        return "sanitizer hook";
+    case AllocationCounting::Unavailable:
+        return "unavailable";
     }
     return "unavailable";
 }
@@ -99,9 +108,10 @@ AllocationGuard::AllocationGuard() noexcept
 {
     static std::atomic<bool> warned{false};
     if (!counting_ && !warned.exchange(true)) {
-        std::fputs("AllocationGuard: this build cannot count allocations (neither the executable's allocation "
+        std::fputs("AllocationGuard: this build cannot count allocations (neither the executable's "
+                   "allocation "
                    "functions nor a sanitizer hook see them); every guard reports kNotCounted\n",
-                   stderr);
+            stderr);
     }
 }
 

@@ -19,7 +19,8 @@
 //
 // Wrap a step():
 //   { AllocationGuard guard; estimator.step(...); EXPECT_EQ(guard.allocations(), 0u); }
-// Another thread's allocations are its own: measure a thread from inside it with threadAllocations().
+// Another thread's allocations are its own: measure a thread from inside it with
+// threadAllocations().
 
 #include <cstddef>
 #include <cstdint>

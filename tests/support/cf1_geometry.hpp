@@ -7,7 +7,8 @@
 namespace genu::test {
 
 // The joint centres of configuration CF1 from the lab's parameter vector (robot-model.md). Built
-// without the description loader so that it allocates nothing: tests call it inside allocation guards.
+// without the description loader so that it allocates nothing: tests call it inside allocation
+// guards.
 inline model::Geometry cf1()
 {
     model::GeometryParameters p;

@@ -12,7 +12,8 @@ namespace genu::test {
 
 inline constexpr const char* kMissingDaqDevice = "/dev/genu-test-no-card";
 
-// Writes it to path and returns path. sourceDir: the repository (the test target's GENU_SOURCE_DIR).
+// Writes it to path and returns path. sourceDir: the repository (the test target's
+// GENU_SOURCE_DIR).
 inline std::string writeDaqWiringWithoutACard(const std::string& sourceDir, const std::string& path)
 {
     std::string wiring = readTextFile(sourceDir + "/resources/hardware/upv-pci1720-pci1784.json");

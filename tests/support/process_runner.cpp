@@ -40,8 +40,8 @@ void closeFd(int& fd)
 }
 
 // In the child: wire the pipes to fds 0..2 and exec; only async-signal-safe calls after fork().
-[[noreturn]] void execChild(const std::string& program, std::vector<char*>& argv, const ProcessOptions& options,
-                            const Pipe& in, const Pipe& out, const Pipe& err)
+[[noreturn]] void execChild(const std::string& program, std::vector<char*>& argv,
+    const ProcessOptions& options, const Pipe& in, const Pipe& out, const Pipe& err)
 {
     ::dup2(in.read, STDIN_FILENO);
     ::dup2(out.write, STDOUT_FILENO);
@@ -61,7 +61,8 @@ void closeFd(int& fd)
 
 } // namespace
 
-ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args, const ProcessOptions& options)
+ProcessResult runProcess(
+    const std::string& program, const std::vector<std::string>& args, const ProcessOptions& options)
 {
     std::vector<std::string> storage;
     storage.reserve(args.size() + 1);
@@ -93,7 +94,8 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     if (options.standardInput.empty()) {
         closeFd(in.write);
     }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeoutSeconds);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeoutSeconds);
     char buffer[65536];
     while (out.read >= 0 || err.read >= 0) {
         pollfd fds[3];
@@ -106,7 +108,8 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
         add(out.read, POLLIN);
         add(err.read, POLLIN);
         add(in.write, POLLOUT);
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
             ::kill(pid, SIGKILL);
             result.timedOut = true;
@@ -121,7 +124,8 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
                 continue;
             }
             if (fds[k].fd == in.write) {
-                const ssize_t n = ::write(in.write, options.standardInput.data() + written, options.standardInput.size() - written);
+                const ssize_t n = ::write(in.write, options.standardInput.data() + written,
+                    options.standardInput.size() - written);
                 if (n > 0) {
                     written += static_cast<std::size_t>(n);
                 }
@@ -146,8 +150,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     closeFd(out.read);
     closeFd(err.read);
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) { }
     if (WIFEXITED(status)) {
         result.exitCode = WEXITSTATUS(status);
     } else if (WIFSIGNALED(status)) {

@@ -23,20 +23,21 @@
 namespace genu::test {
 
 struct RecordedSamplesOptions {
-    double extra = 0.0;       // added to the first estimated parameter of the plant (kg, kg m)
+    double extra = 0.0; // added to the first estimated parameter of the plant (kg, kg m)
     std::size_t count = 3000;
     double rateHz = 100.0;
     // e_j = trackingErrorM sin(t + j) between the reference and the measured q.
     double trackingErrorM = 0.0;
-    bool twoStages = false;   // stage 0 for the first half, 1 after
+    bool twoStages = false; // stage 0 for the first half, 1 after
 };
 
-inline std::vector<telemetry::Sample> recordedSamples(const model::RobotDescription& robot, const control::ReducedModel& reduced,
-                                                      const RecordedSamplesOptions& o)
+inline std::vector<telemetry::Sample> recordedSamples(const model::RobotDescription& robot,
+    const control::ReducedModel& reduced, const RecordedSamplesOptions& o)
 {
     std::vector<telemetry::Sample> samples(o.count);
     const model::DynamicModel dynamics(robot);
-    const control::ControlSettings settings = control::controlSettingsFromDescription(robot, robot.paperGains);
+    const control::ControlSettings settings =
+        control::controlSettingsFromDescription(robot, robot.paperGains);
     const double dt = 1.0 / o.rateHz;
     model::ActuatorVector previousRate = model::ActuatorVector::Zero();
     model::ActuatorVector previousRef = model::ActuatorVector::Zero();
@@ -54,9 +55,11 @@ inline std::vector<telemetry::Sample> recordedSamples(const model::RobotDescript
         for (Eigen::Index i = 0; i < 4; ++i) {
             qRef[i] = q[i] - o.trackingErrorM * std::sin(t + static_cast<double>(i));
         }
-        const model::ActuatorVector rate = k > 0 ? model::ActuatorVector((qRef - previousRef) / dt) : model::ActuatorVector::Zero();
-        const model::ActuatorVector acceleration =
-            k > 1 ? model::ActuatorVector((rate - previousRate) / dt) : model::ActuatorVector::Zero();
+        const model::ActuatorVector rate = k > 0 ? model::ActuatorVector((qRef - previousRef) / dt)
+                                                 : model::ActuatorVector::Zero();
+        const model::ActuatorVector acceleration = k > 1
+            ? model::ActuatorVector((rate - previousRate) / dt)
+            : model::ActuatorVector::Zero();
         previousRate = rate;
         previousRef = qRef;
         control::EstimatedRegressor K_E(4, reduced.estimatedCount());
@@ -65,8 +68,9 @@ inline std::vector<telemetry::Sample> recordedSamples(const model::RobotDescript
         const model::DynamicTerms rest = dynamics.terms(pose, model::Pose::Zero());
         const model::Pose poseRate = rest.jacobian.partialPivLu().solve(rate);
         const model::DynamicTerms terms = dynamics.terms(pose, poseRate);
-        const Eigen::Vector4d tau = K_E * truth + gNe + model::frictionForce(settings.friction, rate, settings.frictionLaw) +
-                                    terms.massMatrix * acceleration + terms.coriolis;
+        const Eigen::Vector4d tau = K_E * truth + gNe +
+            model::frictionForce(settings.friction, rate, settings.frictionLaw) +
+            terms.massMatrix * acceleration + terms.coriolis;
         telemetry::Sample& s = samples[k];
         s.tick = k;
         s.t = t;

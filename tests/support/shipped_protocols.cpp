@@ -48,7 +48,8 @@ void write(json::JsonWriter& w, const json::Value& v)
 std::vector<ShippedProtocol> shippedProtocols()
 {
     std::vector<ShippedProtocol> templates;
-    const std::filesystem::path dir = std::filesystem::path(GENU_SOURCE_DIR) / "resources" / "protocols";
+    const std::filesystem::path dir =
+        std::filesystem::path(GENU_SOURCE_DIR) / "resources" / "protocols";
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         if (entry.path().extension() != ".json") {
             continue;
@@ -67,7 +68,7 @@ std::vector<ShippedProtocol> shippedProtocols()
         templates.push_back(std::move(t));
     }
     std::sort(templates.begin(), templates.end(),
-              [](const ShippedProtocol& a, const ShippedProtocol& b) { return a.file < b.file; });
+        [](const ShippedProtocol& a, const ShippedProtocol& b) { return a.file < b.file; });
     return templates;
 }
 

@@ -10,9 +10,9 @@ namespace genu::test {
 
 // One shipped protocol template (resources/protocols/*.json) as the database stores it.
 struct ShippedProtocol {
-    std::string file;                 // file name, e.g. "lachman.json"
+    std::string file;                  // file name, e.g. "lachman.json"
     clinical::ProtocolVersion version; // name, exercise, mode, estimator, parameters (JSON text)
-    json::Value parameters;           // the same parameters, parsed
+    json::Value parameters;            // the same parameters, parsed
 };
 
 // Every template of the source tree, by file name.

@@ -14,7 +14,10 @@ namespace genu::test {
 
 class VectorSampleSource : public telemetry::SampleSource {
 public:
-    explicit VectorSampleSource(std::vector<telemetry::Sample> samples) : samples_(std::move(samples)) {}
+    explicit VectorSampleSource(std::vector<telemetry::Sample> samples)
+        : samples_(std::move(samples))
+    {
+    }
     std::size_t drain(std::span<telemetry::Sample> out) noexcept override
     {
         const std::size_t n = std::min(out.size(), samples_.size() - next_);

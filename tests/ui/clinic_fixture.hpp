@@ -23,11 +23,13 @@ public:
 
     ClinicFixture()
         : directory_("genu-ui-test-"), databasePath_(directory_.file("clinic.sqlite")),
-          db_(database::ClinicDatabase::initialise(database::ConnectionSettings::fromUrl(databasePath_), kAdministratorName,
-                                                   kAdministratorPassword, options()))
+          db_(database::ClinicDatabase::initialise(
+              database::ConnectionSettings::fromUrl(databasePath_), kAdministratorName,
+              kAdministratorPassword, options()))
     {
         administrator_ = db_->users().authenticate(kAdministratorName, kAdministratorPassword);
-        db_->users().createUser(administrator_, kTherapistName, clinical::Role::Therapist, kTherapistPassword);
+        db_->users().createUser(
+            administrator_, kTherapistName, clinical::Role::Therapist, kTherapistPassword);
         therapist_ = db_->users().authenticate(kTherapistName, kTherapistPassword);
         actor_.signIn(therapist_);
     }
@@ -50,7 +52,8 @@ public:
     void signInAsTherapist() { actor_.signIn(therapist_); }
 
     // A further account (e.g. a researcher), created by the administrator; returns it signed in.
-    database::Actor addUser(const std::string& name, clinical::Role role, const std::string& password = "user-password-1")
+    database::Actor addUser(const std::string& name, clinical::Role role,
+        const std::string& password = "user-password-1")
     {
         db_->users().createUser(administrator_, name, role, password);
         return db_->users().authenticate(name, password);

@@ -3,7 +3,6 @@
 #include "ui/charts/time_window.hpp"
 #include "tests/ui/random_walk.hpp"
 
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,7 +28,8 @@ std::vector<ColumnExtremes> extremesPerColumn(const std::vector<QPointF>& points
     const double x0 = points.front().x();
     const double width = (points.back().x() - x0) / columns;
     for (const QPointF& point : points) {
-        auto& column = result[static_cast<std::size_t>(decimationColumn(point.x(), x0, width, columns))];
+        auto& column =
+            result[static_cast<std::size_t>(decimationColumn(point.x(), x0, width, columns))];
         column.low = std::min(column.low, point.y());
         column.high = std::max(column.high, point.y());
         column.any = true;
@@ -48,7 +48,8 @@ TEST(Decimator, KeepsTheExtremesOfEveryColumn)
         const double x0 = points.front().x();
         const double width = (points.back().x() - x0) / columns;
         for (const QPointF& point : out) {
-            auto& column = seen[static_cast<std::size_t>(decimationColumn(point.x(), x0, width, columns))];
+            auto& column =
+                seen[static_cast<std::size_t>(decimationColumn(point.x(), x0, width, columns))];
             column.low = std::min(column.low, point.y());
             column.high = std::max(column.high, point.y());
             column.any = true;
@@ -72,10 +73,11 @@ TEST(Decimator, OutputIsBoundedByTwicePerColumnAndKeepsOrder)
         EXPECT_LE(out.size(), 2 * columns);
         EXPECT_GE(out.size(), std::min<qsizetype>(columns, 1));
         // A subsequence of the input: x never decreases and every point is one of the input's.
-        EXPECT_TRUE(std::is_sorted(out.begin(), out.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); }));
+        EXPECT_TRUE(std::is_sorted(out.begin(), out.end(),
+            [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); }));
         for (const QPointF& point : out) {
             const auto at = std::lower_bound(points.begin(), points.end(), point.x(),
-                                             [](const QPointF& p, double x) { return p.x() < x; });
+                [](const QPointF& p, double x) { return p.x() < x; });
             ASSERT_NE(at, points.end());
             EXPECT_EQ(*at, point);
         }
@@ -99,7 +101,8 @@ TEST(Decimator, KeepsAOneSampleSpike)
     }
     QList<QPointF> out;
     decimateMinMax(points, 200, out);
-    EXPECT_TRUE(std::any_of(out.begin(), out.end(), [](const QPointF& p) { return p.y() == 50.0; }));
+    EXPECT_TRUE(
+        std::any_of(out.begin(), out.end(), [](const QPointF& p) { return p.y() == 50.0; }));
 }
 
 TEST(Decimator, HandlesEqualXNaNAndNoColumns)
@@ -116,7 +119,8 @@ TEST(Decimator, HandlesEqualXNaNAndNoColumns)
     auto withNaN = randomWalk(5'000, 9);
     withNaN[17].setY(std::numeric_limits<double>::quiet_NaN());
     decimateMinMax(withNaN, 50, out);
-    EXPECT_TRUE(std::none_of(out.begin(), out.end(), [](const QPointF& p) { return std::isnan(p.y()); }));
+    EXPECT_TRUE(
+        std::none_of(out.begin(), out.end(), [](const QPointF& p) { return std::isnan(p.y()); }));
     EXPECT_LE(out.size(), 100);
 
     decimateMinMax(withNaN, 0, out);

@@ -10,7 +10,8 @@
 namespace genu::gui {
 namespace {
 
-session::LoggedEvent event(const std::string& code, const std::string& text, std::int64_t value = 0, std::uint32_t sequence = 0)
+session::LoggedEvent event(const std::string& code, const std::string& text, std::int64_t value = 0,
+    std::uint32_t sequence = 0)
 {
     session::LoggedEvent e;
     e.code = code;
@@ -22,7 +23,10 @@ session::LoggedEvent event(const std::string& code, const std::string& text, std
 
 class LiveEventText : public ::testing::Test {
 protected:
-    void TearDown() override { ui::installLanguage(*QApplication::instance(), QStringLiteral("en")); }
+    void TearDown() override
+    {
+        ui::installLanguage(*QApplication::instance(), QStringLiteral("en"));
+    }
 };
 
 TEST_F(LiveEventText, EnglishIsTheRecordsTextAndSpanishIsTranslatedFromTheCodeAndValues)
@@ -31,7 +35,8 @@ TEST_F(LiveEventText, EnglishIsTheRecordsTextAndSpanishIsTranslatedFromTheCodeAn
     const session::LoggedEvent stage = event("stage", "stage 1: exercise", 1);
     const session::LoggedEvent state = event("state_paused", "paused (holding on the path)");
     const session::LoggedEvent repetition = event("repetition", "repetition 3 of 10 completed");
-    const session::LoggedEvent alarm = event("safety_limit", "safety limit: tracking-error; the supervisor holds the robot");
+    const session::LoggedEvent alarm =
+        event("safety_limit", "safety limit: tracking-error; the supervisor holds the robot");
 
     ASSERT_TRUE(ui::installLanguage(*QApplication::instance(), QStringLiteral("en")));
     for (const session::LoggedEvent& e : {command, stage, state, repetition, alarm}) {

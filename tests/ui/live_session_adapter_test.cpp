@@ -1,5 +1,5 @@
-// gui::WorkerLiveSession end to end: the session runner on the digital twin, recorded to a temporary
-// SQLite clinic, driven as the session page drives it.
+// gui::WorkerLiveSession end to end: the session runner on the digital twin, recorded to a
+// temporary SQLite clinic, driven as the session page drives it.
 #include "app/gui/live_session_adapter.hpp"
 #include "tests/support/daq_wiring.hpp"
 #include "tests/ui/clinic_fixture.hpp"
@@ -49,8 +49,8 @@ protected:
 
     // Polls (taking events and samples, as the page's frame timer does) until done() or a timeout,
     // which says where the session stood.
-    ::testing::AssertionResult waitFor(WorkerLiveSession& live, const std::function<bool(const ui::LiveStatus&)>& done,
-                                       std::chrono::seconds timeout = 60s)
+    ::testing::AssertionResult waitFor(WorkerLiveSession& live,
+        const std::function<bool(const ui::LiveStatus&)>& done, std::chrono::seconds timeout = 60s)
     {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         while (std::chrono::steady_clock::now() < deadline) {
@@ -64,15 +64,17 @@ protected:
             std::this_thread::sleep_for(5ms);
         }
         // Say where it stuck, so a failure on a loaded machine names its cause.
-        const session::SessionProgress p = live.runner() ? live.runner()->progress() : session::SessionProgress{};
+        const session::SessionProgress p =
+            live.runner() ? live.runner()->progress() : session::SessionProgress{};
         std::string seen;
         for (const ui::LiveEvent& e : events_) {
             seen += "\n  " + std::to_string(e.t) + " " + e.code + ": " + e.text;
         }
-        return ::testing::AssertionFailure() << "timed out in state " << static_cast<int>(live.status().state)
-                                             << " (supervisor " << static_cast<int>(p.state) << ", tick " << p.tick << ", t "
-                                             << p.t << " s, holding for recording " << p.holdingForRecording
-                                             << ") after the events:" << seen;
+        return ::testing::AssertionFailure()
+            << "timed out in state " << static_cast<int>(live.status().state) << " (supervisor "
+            << static_cast<int>(p.state) << ", tick " << p.tick << ", t " << p.t
+            << " s, holding for recording " << p.holdingForRecording
+            << ") after the events:" << seen;
     }
 
     bool sawEvent(const std::string& code, const std::string& text) const
@@ -107,14 +109,17 @@ TEST_F(LiveSessionAdapterTest, PreflightPassesForARunnableProtocolAndGivesTheRea
     ASSERT_FALSE(rejected.empty());
     EXPECT_FALSE(rejected.back().passed);
     EXPECT_EQ(rejected.back().name, "limits");
-    EXPECT_NE(rejected.back().detail.find("rejected for this patient"), std::string::npos) << rejected.back().detail;
+    EXPECT_NE(rejected.back().detail.find("rejected for this patient"), std::string::npos)
+        << rejected.back().detail;
     EXPECT_THROW(live.start(overloaded), ui::ServiceError);
     EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
 }
 
-TEST_F(LiveSessionAdapterTest, TheRealRobotChosenInTheSettingsIsCheckedBeforeTheSessionAndRehearsalsStayOnTheTwin)
+TEST_F(LiveSessionAdapterTest,
+    TheRealRobotChosenInTheSettingsIsCheckedBeforeTheSessionAndRehearsalsStayOnTheTwin)
 {
-    const std::string configuration = test::writeDaqWiringWithoutACard(GENU_SOURCE_DIR, clinic_.directory().file("daq.json"));
+    const std::string configuration =
+        test::writeDaqWiringWithoutACard(GENU_SOURCE_DIR, clinic_.directory().file("daq.json"));
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.setRobot([&] { return configuration; });
     ui::LiveSetup onTheRobot = setup("Lachman test", ui::ClockMode::RealTime);
@@ -122,8 +127,10 @@ TEST_F(LiveSessionAdapterTest, TheRealRobotChosenInTheSettingsIsCheckedBeforeThe
     ASSERT_FALSE(checks.empty());
     EXPECT_EQ(checks.back().name, "robot connected");
     EXPECT_FALSE(checks.back().passed);
-    EXPECT_NE(checks.back().detail.find("no usable DAQ card"), std::string::npos) << checks.back().detail;
-    EXPECT_NE(checks.back().detail.find(test::kMissingDaqDevice), std::string::npos) << checks.back().detail;
+    EXPECT_NE(checks.back().detail.find("no usable DAQ card"), std::string::npos)
+        << checks.back().detail;
+    EXPECT_NE(checks.back().detail.find(test::kMissingDaqDevice), std::string::npos)
+        << checks.back().detail;
     EXPECT_THROW(live.start(onTheRobot), ui::ServiceError);
     EXPECT_TRUE(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).empty());
 
@@ -135,14 +142,16 @@ TEST_F(LiveSessionAdapterTest, TheRealRobotChosenInTheSettingsIsCheckedBeforeThe
     for (const ui::PreflightCheck& c : rehearsed) {
         EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
     }
-    EXPECT_NE(rehearsed.front().detail.find("digital twin"), std::string::npos) << rehearsed.front().detail;
+    EXPECT_NE(rehearsed.front().detail.find("digital twin"), std::string::npos)
+        << rehearsed.front().detail;
 }
 
 TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFinishesRecorded)
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.start(setup("Flexion-extension with rotations"));
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 2.0; }));
+    ASSERT_TRUE(waitFor(live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 2.0; }));
     const ui::LiveStatus running = live.status();
     EXPECT_TRUE(running.recording);
     EXPECT_EQ(running.estimator, "wls");
@@ -159,12 +168,15 @@ TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFi
     }
 
     live.pause();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }));
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }));
     live.annotate("patient reports mild discomfort");
     live.resume();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
     live.stop();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
     // What arrived since the last frame, as the page's endSession() takes it.
     for (const ui::LiveEvent& e : live.takeEvents()) {
         events_.push_back(e);
@@ -185,7 +197,8 @@ TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFi
     EXPECT_EQ(static_cast<std::uint64_t>(record.samples), live.runner()->progress().tick + 1);
     EXPECT_GE(static_cast<std::uint64_t>(record.samples), samplesTaken_);
     EXPECT_EQ(session::recordedLegMassScale(record).perKg, live.status().legMass.perKg);
-    const std::vector<clinical::SessionEvent> events = clinic_.db().sessions().events(clinic_.therapist(), *id);
+    const std::vector<clinical::SessionEvent> events =
+        clinic_.db().sessions().events(clinic_.therapist(), *id);
     EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const clinical::SessionEvent& e) {
         return e.kind == "annotation" && e.text == "patient reports mild discomfort";
     }));
@@ -196,9 +209,13 @@ TEST_F(LiveSessionAdapterTest, AnEmergencyStopReachesTheWorkerWithinOneTickOnThe
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.start(setup("Lachman test", ui::ClockMode::RealTime));
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 0.7; }, 20s));
+    ASSERT_TRUE(waitFor(
+        live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 0.7; },
+        20s));
     const std::uint64_t queuedAt = live.runner()->emergencyStop();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding); }, 20s));
+    ASSERT_TRUE(waitFor(
+        live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding); }, 20s));
     // The worker takes commands at the start of each tick: one queued while tick N runs acts at
     // N + 1, and the supervisor enters the emergency stop in the tick the command arrives.
     const session::SessionProgress p = live.runner()->progress();
@@ -208,23 +225,27 @@ TEST_F(LiveSessionAdapterTest, AnEmergencyStopReachesTheWorkerWithinOneTickOnThe
     EXPECT_TRUE(sawEvent("command", "emergency"));
     const std::optional<std::int64_t> id = live.finish();
     ASSERT_TRUE(id.has_value());
-    EXPECT_EQ(clinic_.db().sessions().get(clinic_.therapist(), *id).status, clinical::SessionStatus::Aborted);
+    EXPECT_EQ(clinic_.db().sessions().get(clinic_.therapist(), *id).status,
+        clinical::SessionStatus::Aborted);
 }
 
 TEST_F(LiveSessionAdapterTest, TheAdaptersEmergencyStopHoldsAFastSessionAndAbortsIt)
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.start(setup("Flexion-extension with rotations"));
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 1.0; }));
+    ASSERT_TRUE(waitFor(live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 1.0; }));
     const std::uint64_t before = live.runner()->progress().tick;
     live.emergencyStop();
     const std::uint64_t after = live.runner()->progress().tick;
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding); }));
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding); }));
     const session::SessionProgress p = live.runner()->progress();
     EXPECT_GE(p.emergencyTick, before);
     EXPECT_LE(p.emergencyTick, after + 2);
     EXPECT_EQ(live.finish().has_value(), true);
-    EXPECT_EQ(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).front().status, clinical::SessionStatus::Aborted);
+    EXPECT_EQ(clinic_.db().sessions().list(clinic_.therapist(), std::nullopt).front().status,
+        clinical::SessionStatus::Aborted);
 }
 
 // Acknowledge is not restart (docs/safety.md), through the GUI adapter, the runner, the worker and
@@ -234,12 +255,16 @@ TEST_F(LiveSessionAdapterTest, AcknowledgingAnEmergencyStopNeverMovesTheRobotOnl
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.start(setup("Flexion-extension with rotations"));
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 3.0; }));
+    ASSERT_TRUE(waitFor(live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 3.0; }));
     live.emergencyStop();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding) && s.elapsedS > 0.0; }));
+    ASSERT_TRUE(waitFor(live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Holding) && s.elapsedS > 0.0; }));
     const std::uint64_t stoppedAt = live.runner()->progress().tick;
-    ASSERT_TRUE(waitFor(live, [&](const ui::LiveStatus&) { return live.runner()->progress().tick > stoppedAt + 100; }));
-    const auto alarm = std::find_if(events_.rbegin(), events_.rend(), [](const ui::LiveEvent& e) { return e.sequence != 0; });
+    ASSERT_TRUE(waitFor(live,
+        [&](const ui::LiveStatus&) { return live.runner()->progress().tick > stoppedAt + 100; }));
+    const auto alarm = std::find_if(
+        events_.rbegin(), events_.rend(), [](const ui::LiveEvent& e) { return e.sequence != 0; });
     ASSERT_NE(alarm, events_.rend()) << "the emergency stop raised no alarm to acknowledge";
     std::vector<telemetry::Sample> held;
     const std::uint64_t acknowledgedAt = live.runner()->progress().tick;
@@ -249,7 +274,8 @@ TEST_F(LiveSessionAdapterTest, AcknowledgingAnEmergencyStopNeverMovesTheRobotOnl
         const std::uint64_t until = live.runner()->progress().tick + ticks;
         while (live.runner()->progress().tick < until) {
             const std::size_t n = live.takeSamples(buffer_);
-            held.insert(held.end(), buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(n));
+            held.insert(
+                held.end(), buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(n));
             std::this_thread::sleep_for(2ms);
         }
     };
@@ -268,7 +294,8 @@ TEST_F(LiveSessionAdapterTest, AcknowledgingAnEmergencyStopNeverMovesTheRobotOnl
     EXPECT_EQ(referenceMoved, 0.0) << "the reference moved after the acknowledgement (m)";
     EXPECT_EQ(live.status().state, ui::LiveState::Held);
     live.resume();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
     held.clear();
     collect(200);
     double resumed = 0.0;
@@ -281,34 +308,43 @@ TEST_F(LiveSessionAdapterTest, AcknowledgingAnEmergencyStopNeverMovesTheRobotOnl
     EXPECT_TRUE(live.finish().has_value());
 }
 
-TEST_F(LiveSessionAdapterTest, ALockedDatabaseRaisesTheRecorderAlarmAndHoldsTheExerciseUntilItWritesAgain)
+TEST_F(LiveSessionAdapterTest,
+    ALockedDatabaseRaisesTheRecorderAlarmAndHoldsTheExerciseUntilItWritesAgain)
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
     live.start(setup("Flexion-extension with rotations"));
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 1.0; }));
+    ASSERT_TRUE(waitFor(live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 1.0; }));
     {
         // Another program holds the write lock longer than the recorder's busy timeout.
-        QSqlDatabase locker = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
+        QSqlDatabase locker =
+            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
         locker.setDatabaseName(QString::fromStdString(clinic_.databasePath()));
         ASSERT_TRUE(locker.open());
         QSqlQuery lock(locker);
         ASSERT_TRUE(lock.exec(QStringLiteral("BEGIN IMMEDIATE")));
-        ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return !s.recorderAlarm.empty(); }, 60s));
-        ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }, 20s));
+        ASSERT_TRUE(waitFor(
+            live, [](const ui::LiveStatus& s) { return !s.recorderAlarm.empty(); }, 60s));
+        ASSERT_TRUE(waitFor(
+            live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }, 20s));
         EXPECT_TRUE(live.runner()->progress().holdingForRecording);
         // No resume while the recorder cannot write.
         live.resume();
-        EXPECT_FALSE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }, 1s));
+        EXPECT_FALSE(waitFor(
+            live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }, 1s));
         ASSERT_TRUE(lock.exec(QStringLiteral("ROLLBACK")));
         lock.finish();
         locker.close();
     }
     QSqlDatabase::removeDatabase(QStringLiteral("locker"));
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return s.recorderAlarm.empty(); }, 60s));
+    ASSERT_TRUE(waitFor(
+        live, [](const ui::LiveStatus& s) { return s.recorderAlarm.empty(); }, 60s));
     live.resume();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }, 20s));
+    ASSERT_TRUE(waitFor(
+        live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }, 20s));
     live.stop();
-    ASSERT_TRUE(waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
     EXPECT_TRUE(sawEvent("recorder_alarm", "recording failed"));
     EXPECT_EQ(live.runner()->progress().missedDeadlines, 0u);
     const std::optional<std::int64_t> id = live.finish();

@@ -65,7 +65,9 @@ constexpr const char* kMrn = "HCV-200001";
 // A label or button text as the user reads it: without the mnemonic marks.
 QString plain(QString text)
 {
-    return text.replace(QStringLiteral("&&"), QStringLiteral("\x01")).remove(QLatin1Char('&')).replace(QLatin1Char('\x01'), QLatin1Char('&'));
+    return text.replace(QStringLiteral("&&"), QStringLiteral("\x01"))
+        .remove(QLatin1Char('&'))
+        .replace(QLatin1Char('\x01'), QLatin1Char('&'));
 }
 
 // Polls (letting the event loop run) until DONE or the timeout; never a fixed sleep.
@@ -97,8 +99,7 @@ QAbstractButton* button(QWidget* root, const QString& text)
 }
 
 // The field under ROOT labelled LABEL (a label with that text whose buddy is the field).
-template <typename T>
-T* field(QWidget* root, const QString& label)
+template <typename T> T* field(QWidget* root, const QString& label)
 {
     for (QLabel* l : root->findChildren<QLabel*>()) {
         if (l->buddy() != nullptr && plain(l->text()).trimmed() == label) {
@@ -181,7 +182,8 @@ QStringList items(const QListWidget* list)
 int pageObjects(const QByteArray& pdf)
 {
     int n = 0;
-    for (qsizetype at = pdf.indexOf("/Type /Page"); at >= 0; at = pdf.indexOf("/Type /Page", at + 1)) {
+    for (qsizetype at = pdf.indexOf("/Type /Page"); at >= 0;
+         at = pdf.indexOf("/Type /Page", at + 1)) {
         n += pdf.mid(at + 11, 1) != "s" ? 1 : 0;
     }
     return n;
@@ -189,10 +191,10 @@ int pageObjects(const QByteArray& pdf)
 
 // Answers the next modal dialog of type T with ANSWER (a timer polls for it, since the code that
 // opens it blocks in exec()); rejects it, failing, when ANSWER leaves it open.
-template <typename T>
-class ModalAnswer {
+template <typename T> class ModalAnswer {
 public:
-    ModalAnswer(std::string step, std::function<void(T&)> answer) : step_(std::move(step)), answer_(std::move(answer))
+    ModalAnswer(std::string step, std::function<void(T&)> answer)
+        : step_(std::move(step)), answer_(std::move(answer))
     {
         timer_.setInterval(kPollMs);
         QObject::connect(&timer_, &QTimer::timeout, [this] { poll(); });
@@ -215,7 +217,8 @@ private:
         answered_ = true;
         answer_(*dialog);
         if (dialog->isVisible()) {
-            ADD_FAILURE() << step_ << ": the dialog '" << dialog->windowTitle().toStdString() << "' stayed open; rejected";
+            ADD_FAILURE() << step_ << ": the dialog '" << dialog->windowTitle().toStdString()
+                          << "' stayed open; rejected";
             dialog->reject();
         }
     }
@@ -229,7 +232,10 @@ private:
 
 class NewcomerFlow {
 public:
-    NewcomerFlow(Application& app, const test::TemporaryDirectory& directory) : app_(app), directory_(directory) {}
+    NewcomerFlow(Application& app, const test::TemporaryDirectory& directory)
+        : app_(app), directory_(directory)
+    {
+    }
 
     // Step 1 runs inside the first-run dialog's exec(); the rest once the main window shows.
     void begin()
@@ -248,7 +254,8 @@ private:
         auto* dialog = qobject_cast<ui::FirstRunDialog*>(QApplication::activeModalWidget());
         if (dialog == nullptr) {
             if (Clock::now() > deadline_) {
-                ADD_FAILURE() << "step 1: no first-run dialog appeared on a start without a database";
+                ADD_FAILURE()
+                    << "step 1: no first-run dialog appeared on a start without a database";
                 if (QWidget* other = QApplication::activeModalWidget()) {
                     other->close();
                 }
@@ -271,7 +278,8 @@ private:
         auto* password = field<QLineEdit>(&dialog, "Password:");
         auto* repeat = field<QLineEdit>(&dialog, "Repeat password:");
         QAbstractButton* create = button(&dialog, "Create administrator");
-        ASSERT_TRUE(name && password && repeat && create) << "step 1: the first-run dialog lacks a labelled field or its button";
+        ASSERT_TRUE(name && password && repeat && create)
+            << "step 1: the first-run dialog lacks a labelled field or its button";
         type(name, kAdministrator);
         type(password, kAdministratorPassword);
         type(repeat, QStringLiteral("a different sentence"));
@@ -280,14 +288,16 @@ private:
         ASSERT_FALSE(dialog.message().isEmpty()) << "step 1: no message says the passwords differ";
         type(repeat, kAdministratorPassword);
         click(create);
-        ASSERT_FALSE(dialog.isVisible()) << "step 1: the administrator was not created: " << dialog.message().toStdString();
+        ASSERT_FALSE(dialog.isVisible())
+            << "step 1: the administrator was not created: " << dialog.message().toStdString();
     }
 
     void whenWindowShows()
     {
         if (!window().isVisible() || QApplication::activeModalWidget() != nullptr) {
             if (Clock::now() > deadline_) {
-                ADD_FAILURE() << "step 1: the main window did not show after the administrator was created";
+                ADD_FAILURE()
+                    << "step 1: the main window did not show after the administrator was created";
                 QCoreApplication::exit(1);
                 return;
             }
@@ -303,15 +313,18 @@ private:
     {
         const auto started = Clock::now();
         const auto lap = [&](const char* step) {
-            std::printf("[ newcomer ] %s after %.1f s\n", step, std::chrono::duration<double>(Clock::now() - started).count());
+            std::printf("[ newcomer ] %s after %.1f s\n", step,
+                std::chrono::duration<double>(Clock::now() - started).count());
         };
-        ASSERT_EQ(window().signedInRole(), clinical::Role::Administrator) << "step 1: the window is not the administrator's";
+        ASSERT_EQ(window().signedInRole(), clinical::Role::Administrator)
+            << "step 1: the window is not the administrator's";
         addTherapistAndSignIn();
         if (::testing::Test::HasFatalFailure()) {
             return;
         }
         lap("step 2 signed in as the therapist");
-        // Sessions on the fast clock (the one thing a user does not choose): tests fit two exercises.
+        // Sessions on the fast clock (the one thing a user does not choose): tests fit two
+        // exercises.
         auto* session = qobject_cast<ui::SessionPage*>(window().page("session"));
         ASSERT_NE(session, nullptr) << "step 3: no session page";
         session->setClockMode(ui::ClockMode::Fast);
@@ -325,8 +338,9 @@ private:
         if (::testing::Test::HasFatalFailure()) {
             return;
         }
-        const std::optional<qint64> passive = runExercise("step 3 (passive)", "Flexion-extension with rotations",
-                                                          {"WLS", "passive", "window least squares"}, "estimator WLS");
+        const std::optional<qint64> passive =
+            runExercise("step 3 (passive)", "Flexion-extension with rotations",
+                {"WLS", "passive", "window least squares"}, "estimator WLS");
         if (::testing::Test::HasFatalFailure()) {
             return;
         }
@@ -336,8 +350,9 @@ private:
         if (::testing::Test::HasFatalFailure()) {
             return;
         }
-        const std::optional<qint64> active = runExercise("step 4 (active)", "Active flexion-extension",
-                                                         {"RLS", "active", "recursive least squares"}, "estimator RLS");
+        const std::optional<qint64> active =
+            runExercise("step 4 (active)", "Active flexion-extension",
+                {"RLS", "active", "recursive least squares"}, "estimator RLS");
         if (::testing::Test::HasFatalFailure()) {
             return;
         }
@@ -362,10 +377,12 @@ private:
                 entry = navigation->item(i);
             }
         }
-        ASSERT_NE(entry, nullptr) << step << ": the sidebar has no entry '" << title.toStdString() << "' for this role; it shows "
+        ASSERT_NE(entry, nullptr) << step << ": the sidebar has no entry '" << title.toStdString()
+                                  << "' for this role; it shows "
                                   << window().visiblePageIds().join(", ").toStdString();
         clickIndex(navigation, navigation->model()->index(navigation->row(entry), 0));
-        ASSERT_EQ(window().currentPageId().toStdString(), pageId.toStdString()) << step << ": clicking '" << title.toStdString() << "' did not show the page";
+        ASSERT_EQ(window().currentPageId().toStdString(), pageId.toStdString())
+            << step << ": clicking '" << title.toStdString() << "' did not show the page";
     }
 
     void addTherapistAndSignIn()
@@ -373,7 +390,8 @@ private:
         const std::string step = "step 2 (therapist account)";
         // Only a therapist runs sessions (the administrator manages accounts), so the administrator
         // adds one and hands over the workstation.
-        ASSERT_FALSE(window().isPageVisible("session")) << step << ": the administrator sees the session page";
+        ASSERT_FALSE(window().isPageVisible("session"))
+            << step << ": the administrator sees the session page";
         navigate(step, "Users", "users");
         if (::testing::Test::HasFatalFailure()) {
             return;
@@ -386,15 +404,17 @@ private:
         auto* password = field<QLineEdit>(box, "Password:");
         auto* repeat = field<QLineEdit>(box, "Repeat:");
         QAbstractButton* add = button(box, "Add account");
-        ASSERT_TRUE(name && role && password && repeat && add) << step << ": the new-account form lacks a labelled field";
+        ASSERT_TRUE(name && role && password && repeat && add)
+            << step << ": the new-account form lacks a labelled field";
         type(name, kTherapist);
         ASSERT_TRUE(choose(role, "Therapist")) << step << ": no therapist role";
         type(password, kTherapistPassword);
         type(repeat, kTherapistPassword);
         click(add);
         auto* message = users->findChild<QLabel*>(QStringLiteral("usersMessage"));
-        ASSERT_TRUE(message && message->text().contains("added")) << step << ": the account was not added: "
-                                                                  << (message ? message->text().toStdString() : "");
+        ASSERT_TRUE(message && message->text().contains("added"))
+            << step
+            << ": the account was not added: " << (message ? message->text().toStdString() : "");
 
         auto* signOut = window().findChild<QToolButton*>(QStringLiteral("genuSignOutButton"));
         ASSERT_NE(signOut, nullptr) << step << ": no sign-out button";
@@ -405,13 +425,16 @@ private:
         auto* user = field<QLineEdit>(login, "User:");
         auto* secret = field<QLineEdit>(login, "Password:");
         QAbstractButton* signIn = button(login, "Sign in");
-        ASSERT_TRUE(user && secret && signIn) << step << ": the sign-in form lacks a labelled field";
+        ASSERT_TRUE(user && secret && signIn)
+            << step << ": the sign-in form lacks a labelled field";
         type(user, kTherapist);
         type(secret, kTherapistPassword);
         click(signIn);
-        ASSERT_TRUE(waitUntil([&] { return !window().isLocked(); })) << step << ": the therapist could not sign in";
+        ASSERT_TRUE(waitUntil([&] { return !window().isLocked(); }))
+            << step << ": the therapist could not sign in";
         ASSERT_EQ(window().signedInRole(), clinical::Role::Therapist) << step;
-        ASSERT_TRUE(window().isPageVisible("session")) << step << ": the therapist does not see the session page";
+        ASSERT_TRUE(window().isPageVisible("session"))
+            << step << ": the therapist does not see the session page";
     }
 
     void addPatient()
@@ -435,8 +458,10 @@ private:
         auto* category = field<QComboBox>(patients, "Diagnosis category:");
         auto* bodyMass = field<QDoubleSpinBox>(patients, "Body mass:");
         auto* height = field<QDoubleSpinBox>(patients, "Height:");
-        auto* consent = qobject_cast<QCheckBox*>(button(patients, "The patient gave informed consent to treatment and recording"));
-        ASSERT_TRUE(mrn && given && family && birth && sex && side && diagnosis && category && bodyMass && height && consent)
+        auto* consent = qobject_cast<QCheckBox*>(
+            button(patients, "The patient gave informed consent to treatment and recording"));
+        ASSERT_TRUE(mrn && given && family && birth && sex && side && diagnosis && category &&
+            bodyMass && height && consent)
             << step << ": the patient form lacks a labelled field";
         ASSERT_TRUE(mrn->isVisible()) << step << ": 'New patient' did not open the form";
 
@@ -444,8 +469,11 @@ private:
         type(given, QStringLiteral("Lucia"));
         type(family, QStringLiteral("Ferrer Marti"));
         type(birth, QStringLiteral("1984-05-21"));
-        ASSERT_EQ(birth->date(), QDate(1984, 5, 21)) << step << ": typing the birth date gave " << birth->text().toStdString();
-        ASSERT_TRUE(choose(sex, "Female") && choose(side, "Right") && choose(category, "ACL-deficient")) << step;
+        ASSERT_EQ(birth->date(), QDate(1984, 5, 21))
+            << step << ": typing the birth date gave " << birth->text().toStdString();
+        ASSERT_TRUE(
+            choose(sex, "Female") && choose(side, "Right") && choose(category, "ACL-deficient"))
+            << step;
         type(diagnosis, QStringLiteral("ACL rupture, conservative treatment"));
         type(bodyMass, QStringLiteral("64.5"));
         type(height, QStringLiteral("168"));
@@ -457,19 +485,23 @@ private:
         auto* mrnError = patients->findChild<QLabel*>(QStringLiteral("error_mrn"));
         ASSERT_TRUE(mrnError && mrnError->isVisible() && !mrnError->text().isEmpty())
             << step << ": no message next to the empty record number";
-        ASSERT_TRUE(mrn->isVisible()) << step << ": the form closed although the record number is missing";
+        ASSERT_TRUE(mrn->isVisible())
+            << step << ": the form closed although the record number is missing";
 
         type(mrn, kMrn);
         click(save);
         auto* table = patients->findChild<QTableView*>(QStringLiteral("patientsTable"));
         ASSERT_NE(table, nullptr) << step;
-        ASSERT_TRUE(table->isVisible()) << step << ": the form did not close on Save: " << mrnError->text().toStdString();
+        ASSERT_TRUE(table->isVisible())
+            << step << ": the form did not close on Save: " << mrnError->text().toStdString();
         // One row: the refused attempt saved nothing.
-        ASSERT_EQ(table->model()->rowCount(), 1) << step << ": the list holds another record than the one saved";
+        ASSERT_EQ(table->model()->rowCount(), 1)
+            << step << ": the list holds another record than the one saved";
         const QModelIndex first = table->model()->index(0, 0);
         bool listed = false;
         for (int column = 0; column < table->model()->columnCount(); ++column) {
-            listed = listed || table->model()->index(0, column).data().toString() == QLatin1String(kMrn);
+            listed =
+                listed || table->model()->index(0, column).data().toString() == QLatin1String(kMrn);
         }
         ASSERT_TRUE(listed) << step << ": the list does not show " << kMrn;
         clickIndex(table, first);
@@ -484,12 +516,15 @@ private:
         }
         QWidget* patients = window().page("patients");
         auto* table = patients->findChild<QTableView*>(QStringLiteral("patientsTable"));
-        ASSERT_TRUE(table && table->model()->rowCount() == 1) << step << ": the patient list is not the one patient";
+        ASSERT_TRUE(table && table->model()->rowCount() == 1)
+            << step << ": the patient list is not the one patient";
         clickIndex(table, table->model()->index(0, 0));
         QAbstractButton* start = button(patients, "Start session");
-        ASSERT_TRUE(start && start->isEnabled()) << step << ": no enabled 'Start session' for the selected patient";
+        ASSERT_TRUE(start && start->isEnabled())
+            << step << ": no enabled 'Start session' for the selected patient";
         click(start);
-        ASSERT_EQ(window().currentPageId().toStdString(), "session") << step << ": 'Start session' did not open the session page";
+        ASSERT_EQ(window().currentPageId().toStdString(), "session")
+            << step << ": 'Start session' did not open the session page";
         QListWidget* list = nullptr;
         for (QListWidget* l : window().page("session")->findChildren<QListWidget*>()) {
             list = l->accessibleName() == QLatin1String("Patients") ? l : list;
@@ -513,13 +548,14 @@ private:
         const QList<QPointF> mass = page.charts()->legMassPlot()->drawnPoints(0);
         out += "\n  leg-mass points drawn: " + std::to_string(mass.size());
         if (!mass.isEmpty()) {
-            out += ", last " + std::to_string(mass.back().y()) + " kg at " + std::to_string(mass.back().x()) + " s";
+            out += ", last " + std::to_string(mass.back().y()) + " kg at " +
+                std::to_string(mass.back().x()) + " s";
         }
         return out;
     }
 
-    std::optional<qint64> runExercise(const std::string& step, const QString& protocol, const QStringList& reasonWords,
-                                      const QString& liveEstimator)
+    std::optional<qint64> runExercise(const std::string& step, const QString& protocol,
+        const QStringList& reasonWords, const QString& liveEstimator)
     {
         auto* page = qobject_cast<ui::SessionPage*>(window().page("session"));
         auto* protocolBox = field<QComboBox>(page, "Protocol:");
@@ -527,15 +563,17 @@ private:
         if (protocolBox == nullptr) {
             return std::nullopt;
         }
-        EXPECT_TRUE(choose(protocolBox, protocol)) << step << ": the protocol chooser has no '" << protocol.toStdString() << "'";
+        EXPECT_TRUE(choose(protocolBox, protocol))
+            << step << ": the protocol chooser has no '" << protocol.toStdString() << "'";
         QLabel* reason = labelStartingWith(page, "Automatic choice:");
         EXPECT_NE(reason, nullptr) << step << ": the estimator's automatic choice is not explained";
         if (reason == nullptr || ::testing::Test::HasFailure()) {
             return std::nullopt;
         }
         for (const QString& word : reasonWords) {
-            EXPECT_TRUE(reason->text().contains(word)) << step << ": the estimator reason '" << reason->text().toStdString()
-                                                       << "' does not say '" << word.toStdString() << "'";
+            EXPECT_TRUE(reason->text().contains(word))
+                << step << ": the estimator reason '" << reason->text().toStdString()
+                << "' does not say '" << word.toStdString() << "'";
         }
         QAbstractButton* preflight = button(page, "Run pre-flight check");
         QAbstractButton* start = button(page, "Start session");
@@ -549,9 +587,11 @@ private:
             auto* list = page->findChild<QTreeWidget*>();
             for (int i = 0; list != nullptr && i < list->topLevelItemCount(); ++i) {
                 const QTreeWidgetItem* item = list->topLevelItem(i);
-                checks += "\n  " + item->text(0).toStdString() + " " + item->text(1).toStdString() + ": " + item->text(2).toStdString();
+                checks += "\n  " + item->text(0).toStdString() + " " + item->text(1).toStdString() +
+                    ": " + item->text(2).toStdString();
             }
-            ADD_FAILURE() << step << ": the pre-flight check did not pass:" << checks << describeLive(*page);
+            ADD_FAILURE() << step << ": the pre-flight check did not pass:" << checks
+                          << describeLive(*page);
             return std::nullopt;
         }
         click(start);
@@ -564,26 +604,33 @@ private:
         ui::TimeSeriesPlot* mass = page->charts()->legMassPlot();
         const auto estimated = [&] {
             const QList<QPointF> points = mass->drawnPoints(0);
-            return !points.isEmpty() && std::isfinite(points.back().y()) && points.back().y() >= 1.0 && points.back().y() <= 30.0;
+            return !points.isEmpty() && std::isfinite(points.back().y()) &&
+                points.back().y() >= 1.0 && points.back().y() <= 30.0;
         };
         if (!waitUntil(estimated)) {
-            ADD_FAILURE() << step << ": no plausible leg-mass estimate (1..30 kg) was drawn within " << kTimeoutMs / 1000 << " s"
-                          << describeLive(*page);
+            ADD_FAILURE() << step << ": no plausible leg-mass estimate (1..30 kg) was drawn within "
+                          << kTimeoutMs / 1000 << " s" << describeLive(*page);
             return std::nullopt;
         }
         {
             const QList<QPointF> points = mass->drawnPoints(0);
-            std::printf("[ newcomer ] %s: leg mass %.2f kg at t = %.1f s (first drawn %.2f kg at %.1f s, %lld points)\n", step.c_str(),
-                        points.back().y(), points.back().x(), points.front().y(), points.front().x(), static_cast<long long>(points.size()));
+            std::printf("[ newcomer ] %s: leg mass %.2f kg at t = %.1f s (first drawn %.2f kg at "
+                        "%.1f s, %lld points)\n",
+                step.c_str(), points.back().y(), points.back().x(), points.front().y(),
+                points.front().x(), static_cast<long long>(points.size()));
             // An estimate that evolves with the exercise, not one value painted once.
-            EXPECT_GT(points.back().x(), points.front().x()) << step << ": the leg-mass plot holds a single instant";
+            EXPECT_GT(points.back().x(), points.front().x())
+                << step << ": the leg-mass plot holds a single instant";
         }
         EXPECT_GT(page->samplesTaken(), 0u) << step;
-        EXPECT_FALSE(page->charts()->trackingErrorPlot()->drawnPoints(0).isEmpty()) << step << ": no tracking error drawn";
-        EXPECT_NE(labelStartingWith(page, liveEstimator), nullptr) << step << ": the live view does not say '"
-                                                                  << liveEstimator.toStdString() << "'" << describeLive(*page);
+        EXPECT_FALSE(page->charts()->trackingErrorPlot()->drawnPoints(0).isEmpty())
+            << step << ": no tracking error drawn";
+        EXPECT_NE(labelStartingWith(page, liveEstimator), nullptr)
+            << step << ": the live view does not say '" << liveEstimator.toStdString() << "'"
+            << describeLive(*page);
         if (page->view() != ui::SessionPage::View::Live) {
-            ADD_FAILURE() << step << ": the exercise ended before it could be stopped" << describeLive(*page);
+            ADD_FAILURE() << step << ": the exercise ended before it could be stopped"
+                          << describeLive(*page);
             return std::nullopt;
         }
 
@@ -597,32 +644,41 @@ private:
         click(stop);
         const auto summary = [&] { return page->view() == ui::SessionPage::View::Summary; };
         if (!waitUntil([&] { return summary() || end->isEnabled(); })) {
-            ADD_FAILURE() << step << ": after Stop the session neither ended nor offered End session" << describeLive(*page);
+            ADD_FAILURE() << step
+                          << ": after Stop the session neither ended nor offered End session"
+                          << describeLive(*page);
             return std::nullopt;
         }
         if (!summary()) {
             click(end);
         }
         if (!waitUntil(summary)) {
-            ADD_FAILURE() << step << ": the summary did not show after the session ended" << describeLive(*page);
+            ADD_FAILURE() << step << ": the summary did not show after the session ended"
+                          << describeLive(*page);
             return std::nullopt;
         }
         const QString text = page->summaryLabel()->text();
-        const QRegularExpressionMatch saved = QRegularExpression(QStringLiteral("#(\\d+) \\(saved\\)")).match(text);
+        const QRegularExpressionMatch saved =
+            QRegularExpression(QStringLiteral("#(\\d+) \\(saved\\)")).match(text);
         if (!saved.hasMatch()) {
-            ADD_FAILURE() << step << ": the summary does not say the session was saved: " << text.toStdString();
+            ADD_FAILURE() << step << ": the summary does not say the session was saved: "
+                          << text.toStdString();
             return std::nullopt;
         }
-        // Stopped within seconds: a leg still being weighed is not measured, and the summary says why.
+        // Stopped within seconds: a leg still being weighed is not measured, and the summary says
+        // why.
         const QRegularExpressionMatch kg =
             QRegularExpression(QStringLiteral("Leg mass</b></td><td>leg ([0-9.]+) kg")).match(text);
         const bool notYet = text.contains(QStringLiteral("leg mass not measured: "));
-        EXPECT_TRUE(kg.hasMatch() || notYet) << step << ": the summary gives no leg mass and no reason: " << text.toStdString();
+        EXPECT_TRUE(kg.hasMatch() || notYet)
+            << step << ": the summary gives no leg mass and no reason: " << text.toStdString();
         if (kg.hasMatch()) {
             const double value = kg.captured(1).toDouble();
-            EXPECT_TRUE(value >= 1.0 && value <= 30.0) << step << ": the summary's leg mass " << value << " kg is implausible";
+            EXPECT_TRUE(value >= 1.0 && value <= 30.0)
+                << step << ": the summary's leg mass " << value << " kg is implausible";
         }
-        EXPECT_TRUE(text.contains("stopped") || text.contains("finished")) << step << ": " << text.toStdString();
+        EXPECT_TRUE(text.contains("stopped") || text.contains("finished"))
+            << step << ": " << text.toStdString();
         return saved.captured(1).toLongLong();
     }
 
@@ -646,26 +702,30 @@ private:
             }
         }
         ASSERT_TRUE(passiveRow && listed.contains(QString::number(active)))
-            << step << ": the session list shows " << listed.join(", ").toStdString() << ", not both sessions " << passive << " and "
-            << active;
+            << step << ": the session list shows " << listed.join(", ").toStdString()
+            << ", not both sessions " << passive << " and " << active;
         for (int r = 0; r < sessions->rowCount(); ++r) {
             // Both were stopped by the therapist before their end.
-            EXPECT_EQ(sessions->item(r, 3)->text().toStdString(), "stopped") << step << ": session " << listed[r].toStdString();
+            EXPECT_EQ(sessions->item(r, 3)->text().toStdString(), "stopped")
+                << step << ": session " << listed[r].toStdString();
         }
         clickIndex(sessions, sessions->model()->index(*passiveRow, 1));
         auto* title = review->findChild<QLabel*>(QStringLiteral("reviewTitle"));
         ASSERT_TRUE(title && title->text().startsWith(QStringLiteral("Session %1:").arg(passive)))
-            << step << ": clicking the passive session did not open it: " << (title ? title->text().toStdString() : "");
+            << step << ": clicking the passive session did not open it: "
+            << (title ? title->text().toStdString() : "");
 
         QAbstractButton* report = button(review, "Report (PDF)...");
         auto* tabs = review->findChild<QTabWidget*>();
         ASSERT_TRUE(report && tabs) << step << ": no report button";
         for (int i = 0; i < tabs->count(); ++i) {
             if (tabs->widget(i)->isAncestorOf(report)) {
-                QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(i).center());
+                QTest::mouseClick(
+                    tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(i).center());
             }
         }
-        ASSERT_TRUE(report->isVisible() && report->isEnabled()) << step << ": the report button is not reachable";
+        ASSERT_TRUE(report->isVisible() && report->isEnabled())
+            << step << ": the report button is not reachable";
 
         const QString path = QString::fromStdString(directory_.file("newcomer-report.pdf"));
         ModalAnswer<QFileDialog> saveAs(step + " (save dialog)", [&](QFileDialog& dialog) {
@@ -682,12 +742,15 @@ private:
         click(report);
         ASSERT_TRUE(saveAs.answered()) << step << ": the report button asked for no file";
         auto* message = review->findChild<QLabel*>(QStringLiteral("reviewMessage"));
-        ASSERT_TRUE(message && message->text().contains("pages written")) << step << ": the page does not confirm the report: "
-                                                                          << (message ? message->text().toStdString() : "");
+        ASSERT_TRUE(message && message->text().contains("pages written"))
+            << step << ": the page does not confirm the report: "
+            << (message ? message->text().toStdString() : "");
         QFile file(path);
-        ASSERT_TRUE(file.open(QIODevice::ReadOnly)) << step << ": no report at " << path.toStdString();
+        ASSERT_TRUE(file.open(QIODevice::ReadOnly))
+            << step << ": no report at " << path.toStdString();
         const QByteArray pdf = file.readAll();
-        ASSERT_TRUE(pdf.startsWith("%PDF-")) << step << ": the report is not a PDF: " << pdf.left(16).toStdString();
+        ASSERT_TRUE(pdf.startsWith("%PDF-"))
+            << step << ": the report is not a PDF: " << pdf.left(16).toStdString();
         EXPECT_GE(pageObjects(pdf), 2) << step << ": the report has fewer than two pages";
     }
 
@@ -703,7 +766,9 @@ public:
     explicit XdgEnvironment(const std::string& root)
     {
         for (const char* name : {"XDG_DATA_HOME", "XDG_STATE_HOME", "XDG_CONFIG_HOME"}) {
-            saved_.push_back({name, qEnvironmentVariableIsSet(name) ? std::optional<QByteArray>(qgetenv(name)) : std::nullopt});
+            saved_.push_back({name,
+                qEnvironmentVariableIsSet(name) ? std::optional<QByteArray>(qgetenv(name))
+                                                : std::nullopt});
             qputenv(name, QByteArray::fromStdString(root + "/" + name));
         }
     }
@@ -724,7 +789,8 @@ private:
     std::vector<std::pair<const char*, std::optional<QByteArray>>> saved_;
 };
 
-TEST(NewcomerFlow, CreatesTheAdministratorAddsAPatientRunsAPassiveAndAnActiveExerciseReviewsAndExportsAReport)
+TEST(NewcomerFlow,
+    CreatesTheAdministratorAddsAPatientRunsAPassiveAndAnActiveExerciseReviewsAndExportsAReport)
 {
     test::TemporaryDirectory directory("genu-newcomer-");
     XdgEnvironment xdg(directory.path());

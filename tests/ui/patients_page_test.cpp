@@ -42,10 +42,20 @@ public:
     {
         return sessions_.list(actor_.actor(), mrn);
     }
-    std::vector<clinical::SessionRecord> allSessions() override { return sessions_.list(actor_.actor(), std::nullopt); }
-    clinical::SessionRecord session(std::int64_t id) override { return sessions_.get(actor_.actor(), id); }
-    std::vector<clinical::SessionEvent> events(std::int64_t id) override { return sessions_.events(actor_.actor(), id); }
-    std::vector<telemetry::Sample> samples(std::int64_t id, const clinical::TimeWindow& window) override
+    std::vector<clinical::SessionRecord> allSessions() override
+    {
+        return sessions_.list(actor_.actor(), std::nullopt);
+    }
+    clinical::SessionRecord session(std::int64_t id) override
+    {
+        return sessions_.get(actor_.actor(), id);
+    }
+    std::vector<clinical::SessionEvent> events(std::int64_t id) override
+    {
+        return sessions_.events(actor_.actor(), id);
+    }
+    std::vector<telemetry::Sample> samples(
+        std::int64_t id, const clinical::TimeWindow& window) override
     {
         return sessions_.samples(actor_.actor(), id, window);
     }
@@ -54,7 +64,8 @@ public:
     {
         sessions_.addEvent(actor_.actor(), id, t, "annotation", "none", text);
     }
-    std::size_t exportSession(std::int64_t, ExportFormat, const clinical::TimeWindow&, const std::string&) override
+    std::size_t exportSession(
+        std::int64_t, ExportFormat, const clinical::TimeWindow&, const std::string&) override
     {
         throw ServiceError("export is the review page's");
     }
@@ -64,8 +75,8 @@ private:
     const gui::SignedInActor& actor_;
 };
 
-clinical::PatientRecord patient(const std::string& mrn, const std::string& family, const std::string& side,
-                                const std::string& category)
+clinical::PatientRecord patient(const std::string& mrn, const std::string& family,
+    const std::string& side, const std::string& category)
 {
     clinical::PatientRecord p;
     p.mrn = mrn;
@@ -83,22 +94,25 @@ clinical::PatientRecord patient(const std::string& mrn, const std::string& famil
 class PatientsPageTest : public ::testing::Test {
 protected:
     PatientsPageTest()
-        : patients_(clinic_.db().patients(), clinic_.actor()), history_(clinic_.db().sessions(), clinic_.actor()),
+        : patients_(clinic_.db().patients(), clinic_.actor()),
+          history_(clinic_.db().sessions(), clinic_.actor()),
           page_(std::make_unique<PatientsPage>(patients_, history_))
     {
         page_->resize(1200, 800);
         page_->show();
     }
 
-    template <typename T>
-    T* child(const char* name) const
+    template <typename T> T* child(const char* name) const
     {
         T* w = page_->findChild<T*>(QString::fromLatin1(name));
         EXPECT_NE(w, nullptr) << name;
         return w;
     }
 
-    void click(const char* button) { QTest::mouseClick(child<QPushButton>(button), Qt::LeftButton); }
+    void click(const char* button)
+    {
+        QTest::mouseClick(child<QPushButton>(button), Qt::LeftButton);
+    }
 
     // Types a complete, valid record into the form (opened with New).
     void typeRecord(const QString& mrn, const QString& massKg)
@@ -122,7 +136,8 @@ protected:
         tibia->selectAll();
         QTest::keyClicks(tibia, QStringLiteral("41"));
         auto* consent = child<QCheckBox>("consentCheck");
-        QTest::mouseClick(consent, Qt::LeftButton, {}, QPoint(consent->fontMetrics().height() / 2, consent->height() / 2));
+        QTest::mouseClick(consent, Qt::LeftButton, {},
+            QPoint(consent->fontMetrics().height() / 2, consent->height() / 2));
     }
 
     std::size_t stored() { return patients_.search({"", true}).size(); }
@@ -153,7 +168,8 @@ TEST_F(PatientsPageTest, CreatesThePatientTypedIntoTheFormAndListsIt)
     EXPECT_TRUE(all[0].consent);
 
     ASSERT_EQ(page_->model()->rowCount(), 1);
-    EXPECT_EQ(page_->model()->index(0, PatientTableModel::RecordNumber).data().toString(), QStringLiteral("MRN-1001"));
+    EXPECT_EQ(page_->model()->index(0, PatientTableModel::RecordNumber).data().toString(),
+        QStringLiteral("MRN-1001"));
     EXPECT_EQ(page_->selectedPatientId(), all[0].id); // the new record is selected in the list
     EXPECT_TRUE(page_->table()->isVisible());
 }
@@ -184,7 +200,8 @@ TEST_F(PatientsPageTest, AFutureBirthDateAndAMissingSideAreNamedOnTheirFields)
     typeRecord(QStringLiteral("MRN-1003"), QStringLiteral("70"));
     child<QDateEdit>("birthEdit")->setDate(QDate::currentDate().addYears(1));
     click("saveButton");
-    EXPECT_TRUE(page_->form()->fieldError("birth").contains(QStringLiteral("future"))) << page_->form()->fieldError("birth").toStdString();
+    EXPECT_TRUE(page_->form()->fieldError("birth").contains(QStringLiteral("future")))
+        << page_->form()->fieldError("birth").toStdString();
 
     child<QDateEdit>("birthEdit")->setDate(QDate(1990, 1, 1));
     child<QComboBox>("sideCombo")->setCurrentIndex(0); // "(choose)"
@@ -247,19 +264,20 @@ TEST_F(PatientsPageTest, ArchiveHidesThePatientUnlessArchivedAreShown)
     page_->refresh();
     page_->selectPatient(id);
     click("archiveButton");
-    EXPECT_EQ(stored(), 2u);                      // asked first
+    EXPECT_EQ(stored(), 2u); // asked first
     EXPECT_EQ(page_->model()->rowCount(), 2);
     click("confirmArchiveButton");
 
     ASSERT_EQ(page_->model()->rowCount(), 1);
     EXPECT_EQ(page_->model()->patientAt(0)->mrn, "MRN-4002");
-    EXPECT_TRUE(patients_.patient(id).archived);  // kept, not deleted
+    EXPECT_TRUE(patients_.patient(id).archived); // kept, not deleted
 
     QTest::mouseClick(child<QCheckBox>("archivedFilter"), Qt::LeftButton);
     ASSERT_EQ(page_->model()->rowCount(), 2);
     const int row = page_->model()->rowOf(id);
     ASSERT_GE(row, 0);
-    EXPECT_EQ(page_->model()->index(row, PatientTableModel::Status).data().toString(), QStringLiteral("Archived"));
+    EXPECT_EQ(page_->model()->index(row, PatientTableModel::Status).data().toString(),
+        QStringLiteral("Archived"));
     page_->selectPatient(id);
     EXPECT_FALSE(child<QPushButton>("archiveButton")->isEnabled());
     EXPECT_FALSE(child<QPushButton>("startSessionButton")->isEnabled());
@@ -279,7 +297,8 @@ TEST_F(PatientsPageTest, StartSessionAsksForTheSelectedPatient)
 TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForReview)
 {
     const std::int64_t id = patients_.add(patient("MRN-6001", "Navarro", "left", "acl-deficient"));
-    const clinical::ProtocolVersion protocol = clinic_.db().protocols().list(clinic_.therapist()).front();
+    const clinical::ProtocolVersion protocol =
+        clinic_.db().protocols().list(clinic_.therapist()).front();
     clinical::SessionStart start;
     start.patientId = id;
     start.protocolVersionId = protocol.id;
@@ -292,11 +311,11 @@ TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForRevi
     database::SessionRepository& sessions = clinic_.db().sessions();
     const std::int64_t first = sessions.create(clinic_.therapist(), start);
     sessions.finish(clinic_.therapist(), first, clinical::SessionStatus::Completed,
-                    R"({"leg_mass_kg": 4.1, "overall": {"mae_mm": [1.5, 2.5, 0.5, 1.0]},
+        R"({"leg_mass_kg": 4.1, "overall": {"mae_mm": [1.5, 2.5, 0.5, 1.0]},
                         "range_of_motion": {"x_m": 0.2, "z_m": 0.04, "theta_rad": 0.1, "psi_rad": 0.0}})");
     const std::int64_t second = sessions.create(clinic_.therapist(), start);
     sessions.finish(clinic_.therapist(), second, clinical::SessionStatus::Completed,
-                    R"({"leg_mass_kg": 4.3, "overall": {"mae_mm": [1.0, 2.0, 0.5, 1.0]}, "lachman": {"displacement_m": 0.006}})");
+        R"({"leg_mass_kg": 4.3, "overall": {"mae_mm": [1.0, 2.0, 0.5, 1.0]}, "lachman": {"displacement_m": 0.006}})");
     page_->refresh();
     page_->selectPatient(id);
     click("historyButton");
@@ -369,7 +388,8 @@ TEST(SessionTrends, SummaryValuesAreReadInDisplayUnitsAndMissingOnesStayEmpty)
     s.id = 7;
     s.startedAt = "2026-03-01T10:00:00.000Z";
     s.legMassKg = 4.5;
-    s.summary = R"({"exercise": "lachman", "overall": {"mae_mm": [0.5, 3.25, 1.0, 2.0]}, "lachman": {"displacement_m": 0.0072}})";
+    s.summary =
+        R"({"exercise": "lachman", "overall": {"mae_mm": [0.5, 3.25, 1.0, 2.0]}, "lachman": {"displacement_m": 0.0072}})";
     const SessionTrendPoint p = trendPointOf(s);
     EXPECT_TRUE(p.startedAt.isValid());
     EXPECT_DOUBLE_EQ(p.legMassKg.value_or(0.0), 4.5);

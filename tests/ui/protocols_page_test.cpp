@@ -35,23 +35,27 @@ class ProtocolsPageTest : public ::testing::Test {
 protected:
     ProtocolsPageTest()
         : patients_(clinic_.db().patients(), clinic_.actor()),
-          protocols_(clinic_.db().protocols(), clinic_.db().patients(), clinic_.db().sessions(),
-                     [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); }, clinic_.actor()),
+          protocols_(
+              clinic_.db().protocols(), clinic_.db().patients(), clinic_.db().sessions(),
+              [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); },
+              clinic_.actor()),
           page_(std::make_unique<ProtocolsPage>(protocols_, patients_))
     {
         page_->resize(1400, 900);
         page_->show();
     }
 
-    template <typename T>
-    T* child(const char* name) const
+    template <typename T> T* child(const char* name) const
     {
         T* w = page_->findChild<T*>(QString::fromLatin1(name));
         EXPECT_NE(w, nullptr) << name;
         return w;
     }
 
-    void click(const char* button) { QTest::mouseClick(child<QPushButton>(button), Qt::LeftButton); }
+    void click(const char* button)
+    {
+        QTest::mouseClick(child<QPushButton>(button), Qt::LeftButton);
+    }
 
     // Opens the editor on the newest version of NAME.
     ProtocolEditor* edit(const QString& name)
@@ -92,7 +96,8 @@ TEST_F(ProtocolsPageTest, TheLibraryListsTheShippedTemplatesWithTheirParameters)
     ASSERT_EQ(page_->model()->rowCount(), 7);
     const int row = page_->model()->rowOfName(kFlexionExtension.toStdString());
     ASSERT_GE(row, 0);
-    EXPECT_EQ(page_->model()->index(row, ProtocolTableModel::Origin).data().toString(), QStringLiteral("Template"));
+    EXPECT_EQ(page_->model()->index(row, ProtocolTableModel::Origin).data().toString(),
+        QStringLiteral("Template"));
     EXPECT_EQ(page_->model()->index(row, ProtocolTableModel::Version).data().toInt(), 1);
 
     page_->selectProtocol(kFlexionExtension);
@@ -132,15 +137,20 @@ TEST_F(ProtocolsPageTest, AValidEditSavesAClinicCopyAndThenItsNextVersion)
     click("saveButton");
 
     ASSERT_TRUE(editor->lastCheck().has_value());
-    EXPECT_TRUE(editor->lastCheck()->ok) << (editor->reasons().isEmpty() ? std::string() : editor->reasons().front().toStdString());
-    std::vector<clinical::ProtocolVersion> versions = protocols_.versions("Flexion-extension, short");
+    EXPECT_TRUE(editor->lastCheck()->ok)
+        << (editor->reasons().isEmpty() ? std::string() : editor->reasons().front().toStdString());
+    std::vector<clinical::ProtocolVersion> versions =
+        protocols_.versions("Flexion-extension, short");
     ASSERT_EQ(versions.size(), 1u);
     EXPECT_EQ(versions[0].origin, clinical::ProtocolOrigin::Clinic);
     EXPECT_EQ(versions[0].version, 1);
-    EXPECT_TRUE(versions[0].parameters.find("\"repetitions\":4") != std::string::npos) << versions[0].parameters;
-    EXPECT_TRUE(versions[0].parameters.find("\"x_m\":0.08") != std::string::npos) << versions[0].parameters;
+    EXPECT_TRUE(versions[0].parameters.find("\"repetitions\":4") != std::string::npos)
+        << versions[0].parameters;
+    EXPECT_TRUE(versions[0].parameters.find("\"x_m\":0.08") != std::string::npos)
+        << versions[0].parameters;
     // Untouched numbers keep their exact stored value.
-    EXPECT_TRUE(versions[0].parameters.find("0.03490658503988659") != std::string::npos) << versions[0].parameters;
+    EXPECT_TRUE(versions[0].parameters.find("0.03490658503988659") != std::string::npos)
+        << versions[0].parameters;
     EXPECT_FALSE(page_->editor()->isVisible()); // back in the library, on the saved protocol
     ASSERT_TRUE(page_->shown().has_value());
     EXPECT_EQ(page_->shown()->name, "Flexion-extension, short");
@@ -163,7 +173,8 @@ TEST_F(ProtocolsPageTest, SavingUnderTheTemplatesNameIsRefusedOnTheNameField)
     ProtocolEditor* editor = edit(kFlexionExtension);
     rename(kFlexionExtension);
     click("saveButton");
-    EXPECT_TRUE(editor->nameError().contains(QStringLiteral("template"))) << editor->nameError().toStdString();
+    EXPECT_TRUE(editor->nameError().contains(QStringLiteral("template")))
+        << editor->nameError().toStdString();
     EXPECT_EQ(protocols_.versions(kFlexionExtension.toStdString()).size(), 1u);
 }
 
@@ -178,17 +189,21 @@ TEST_F(ProtocolsPageTest, AFasterSpeedNeedsTheConfirmation)
     ASSERT_TRUE(editor->lastCheck().has_value());
     EXPECT_FALSE(editor->lastCheck()->ok);
     ASSERT_FALSE(editor->reasons().isEmpty());
-    EXPECT_TRUE(editor->reasons().front().contains(QStringLiteral("high_speed_confirmed"))) << editor->reasons().front().toStdString();
+    EXPECT_TRUE(editor->reasons().front().contains(QStringLiteral("high_speed_confirmed")))
+        << editor->reasons().front().toStdString();
 
-    QTest::mouseClick(confirm, Qt::LeftButton, {}, QPoint(confirm->fontMetrics().height() / 2, confirm->height() / 2));
+    QTest::mouseClick(confirm, Qt::LeftButton, {},
+        QPoint(confirm->fontMetrics().height() / 2, confirm->height() / 2));
     ASSERT_TRUE(confirm->isChecked());
     EXPECT_FALSE(editor->lastCheck().has_value()); // a change asks for validation again
     click("validateButton");
     ASSERT_TRUE(editor->lastCheck().has_value());
     for (const QString& reason : editor->reasons()) {
-        EXPECT_FALSE(reason.contains(QStringLiteral("high_speed_confirmed"))) << reason.toStdString();
+        EXPECT_FALSE(reason.contains(QStringLiteral("high_speed_confirmed")))
+            << reason.toStdString();
     }
-    EXPECT_TRUE(editor->protocol().parameters.find("\"high_speed_confirmed\":true") != std::string::npos);
+    EXPECT_TRUE(
+        editor->protocol().parameters.find("\"high_speed_confirmed\":true") != std::string::npos);
 }
 
 TEST_F(ProtocolsPageTest, ValidationUsesThePatientsLegMassAndShowsTheEstimatorChoiceAndThePreview)
@@ -207,8 +222,8 @@ TEST_F(ProtocolsPageTest, ValidationUsesThePatientsLegMassAndShowsTheEstimatorCh
     const std::int64_t heavy = patients_.add(p);
 
     ProtocolEditor* editor = edit(kFlexionExtension);
-    // Centred at x = 0 with 80 mm the path fits a light leg; its rear end (x = -80 mm) brings q23 to
-    // its force margin on CF1 with a heavy one.
+    // Centred at x = 0 with 80 mm the path fits a light leg; its rear end (x = -80 mm) brings q23
+    // to its force margin on CF1 with a heavy one.
     setBox("centre_pose/x_m", 0.0);
     setBox("amplitude/x_m", 80.0);
     QComboBox* patient = editor->patientBox();
@@ -223,7 +238,9 @@ TEST_F(ProtocolsPageTest, ValidationUsesThePatientsLegMassAndShowsTheEstimatorCh
     EXPECT_TRUE(check.legMassSource.find("body mass") != std::string::npos) << check.legMassSource;
     EXPECT_EQ(check.estimator, "wls"); // automatic, passive
     EXPECT_FALSE(check.estimatorReason.empty());
-    EXPECT_TRUE(child<QLabel>("estimatorReason")->text().contains(QString::fromStdString(check.estimatorReason)));
+    EXPECT_TRUE(child<QLabel>("estimatorReason")
+                    ->text()
+                    .contains(QString::fromStdString(check.estimatorReason)));
     EXPECT_GT(check.durationS, 0.0);
 
     EXPECT_GT(editor->preview()->pointCount(), 100u);
@@ -245,7 +262,8 @@ TEST_F(ProtocolsPageTest, ValidationUsesThePatientsLegMassAndShowsTheEstimatorCh
     EXPECT_FALSE(editor->lastCheck()->ok);
     EXPECT_NEAR(editor->lastCheck()->legMassKg, 0.061 * 160.0, 1e-9);
     ASSERT_FALSE(editor->reasons().isEmpty());
-    EXPECT_TRUE(editor->reasons().front().contains(QStringLiteral("force"))) << editor->reasons().front().toStdString();
+    EXPECT_TRUE(editor->reasons().front().contains(QStringLiteral("force")))
+        << editor->reasons().front().toStdString();
     patient->setCurrentIndex(patient->findData(QVariant::fromValue<qint64>(id)));
 
     // Active mode: the automatic choice follows.

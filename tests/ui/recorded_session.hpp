@@ -31,14 +31,16 @@ inline constexpr double kExtraFirstMoment = 1.5;
 
 inline std::vector<telemetry::Sample> recordedSamples(std::size_t count)
 {
-    const model::RobotDescription robot = model::parseRobotDescription(model::builtinRobotDescriptionJson());
+    const model::RobotDescription robot =
+        model::parseRobotDescription(model::builtinRobotDescriptionJson());
     RecordedSamplesOptions o;
     o.extra = kExtraFirstMoment;
     o.count = count;
     o.rateHz = kRecordedRateHz;
     o.trackingErrorM = 0.001;
     o.twoStages = true;
-    std::vector<telemetry::Sample> samples = test::recordedSamples(robot, control::ReducedModel::fromDescription(robot, 1), o);
+    std::vector<telemetry::Sample> samples =
+        test::recordedSamples(robot, control::ReducedModel::fromDescription(robot, 1), o);
     for (telemetry::Sample& s : samples) {
         s.sigma[0] = 0.01;
     }
@@ -47,7 +49,7 @@ inline std::vector<telemetry::Sample> recordedSamples(std::size_t count)
 
 // Records COUNT samples as a finished (completed) session of patient MRN; returns its id.
 inline std::int64_t recordSession(database::ClinicDatabase& db, const database::Actor& therapist,
-                                  const std::string& databasePath, const std::string& mrn, std::size_t count)
+    const std::string& databasePath, const std::string& mrn, std::size_t count)
 {
     clinical::PatientRecord p;
     p.mrn = mrn;
@@ -71,13 +73,16 @@ inline std::int64_t recordSession(database::ClinicDatabase& db, const database::
     start.gains = "{}";
     const std::int64_t id = db.sessions().create(therapist, start);
     VectorSampleSource source(recordedSamples(count));
-    database::SessionRecorder recorder(database::ConnectionSettings::fromUrl(databasePath), id, source);
+    database::SessionRecorder recorder(
+        database::ConnectionSettings::fromUrl(databasePath), id, source);
     recorder.start();
     recorder.stop();
     const double half = static_cast<double>(count / 2) / kRecordedRateHz;
     db.sessions().addEvent(therapist, id, half, "stage", "none", "stage 1");
-    db.sessions().addEvent(therapist, id, 0.25 * half, "alarm", "high", "tracking error above 10 mm");
-    db.sessions().finish(therapist, id, clinical::SessionStatus::Completed, R"({"repetitions": 3, "leg_mass_kg": 4.1})");
+    db.sessions().addEvent(
+        therapist, id, 0.25 * half, "alarm", "high", "tracking error above 10 mm");
+    db.sessions().finish(therapist, id, clinical::SessionStatus::Completed,
+        R"({"repetitions": 3, "leg_mass_kg": 4.1})");
     return id;
 }
 

@@ -29,7 +29,8 @@ class ReviewPageTest : public ::testing::Test {
 protected:
     ReviewPageTest()
         : history_(clinic_.db(), clinic_.actor()),
-          sessionId_(test::recordSession(clinic_.db(), clinic_.therapist(), clinic_.databasePath(), "MRN-R1", kSamples))
+          sessionId_(test::recordSession(
+              clinic_.db(), clinic_.therapist(), clinic_.databasePath(), "MRN-R1", kSamples))
     {
         page_.resize(1400, 900);
         page_.show();
@@ -98,8 +99,10 @@ TEST_F(ReviewPageTest, ZoomNarrowsTheShownRangeAndHomeShowsAll)
     ASSERT_NE(view, nullptr);
     QWidget* viewport = view->viewport();
     const int y = viewport->height() / 2;
-    QTest::mousePress(viewport, Qt::LeftButton, Qt::ShiftModifier, QPoint(viewport->width() / 3, y));
-    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::ShiftModifier, QPoint(2 * viewport->width() / 3, y));
+    QTest::mousePress(
+        viewport, Qt::LeftButton, Qt::ShiftModifier, QPoint(viewport->width() / 3, y));
+    QTest::mouseRelease(
+        viewport, Qt::LeftButton, Qt::ShiftModifier, QPoint(2 * viewport->width() / 3, y));
     const auto [min1, max1] = page_.plot().xRange();
     EXPECT_GT(min1, min0);
     EXPECT_LT(max1, max0);
@@ -144,7 +147,8 @@ TEST_F(ReviewPageTest, WindowExportWritesTheWindowsRows)
 TEST_F(ReviewPageTest, AFailedExportLeavesNoFile)
 {
     const std::string path = clinic_.directory().file("missing-directory/window.csv");
-    EXPECT_THROW(page_.exportWindowTo(ExportFormat::Csv, QString::fromStdString(path)), ServiceError);
+    EXPECT_THROW(
+        page_.exportWindowTo(ExportFormat::Csv, QString::fromStdString(path)), ServiceError);
     EXPECT_FALSE(std::filesystem::exists(path));
     EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
     EXPECT_TRUE(page_.findChild<QLabel*>(QStringLiteral("reviewMessage"))->isVisible());
@@ -161,21 +165,25 @@ TEST_F(ReviewPageTest, ReanalysisWithRlsOfAWlsSessionGivesOneEstimatePerSampleAn
     EXPECT_EQ(r.t.size(), kSamples);
     EXPECT_EQ(r.theta.size(), kSamples);
     // The replay finds the plant's Phi_1, 1.5 kg m above what the session recorded.
-    EXPECT_NEAR(r.theta.back()[0] - page_.samples().front().thetaHat[0], test::kExtraFirstMoment, 1e-2);
+    EXPECT_NEAR(
+        r.theta.back()[0] - page_.samples().front().thetaHat[0], test::kExtraFirstMoment, 1e-2);
     EXPECT_EQ(page_.comparisonPlot().seriesCount(), 2);
     EXPECT_FALSE(page_.comparisonPlot().drawnPoints(1).isEmpty());
-    EXPECT_FALSE(page_.findChild<QLabel*>(QStringLiteral("reviewReanalysisResult"))->text().isEmpty());
+    EXPECT_FALSE(
+        page_.findChild<QLabel*>(QStringLiteral("reviewReanalysisResult"))->text().isEmpty());
 }
 
 TEST_F(ReviewPageTest, ANoteAddedAfterwardsIsStoredAndListed)
 {
     auto* time = page_.findChild<QDoubleSpinBox*>(QStringLiteral("reviewNoteTime"));
     time->setValue(3.5);
-    QTest::keyClicks(page_.findChild<QLineEdit*>(QStringLiteral("reviewNoteText")), "patient reported discomfort");
+    QTest::keyClicks(page_.findChild<QLineEdit*>(QStringLiteral("reviewNoteText")),
+        "patient reported discomfort");
     page_.findChild<QPushButton*>(QStringLiteral("reviewAddNote"))->click();
     EXPECT_EQ(page_.eventTable().rowCount(), 3);
     const std::vector<clinical::SessionEvent> stored = history_.events(sessionId_);
-    const auto note = std::find_if(stored.begin(), stored.end(), [](const auto& e) { return e.kind == "annotation"; });
+    const auto note = std::find_if(
+        stored.begin(), stored.end(), [](const auto& e) { return e.kind == "annotation"; });
     ASSERT_NE(note, stored.end());
     EXPECT_EQ(note->text, "patient reported discomfort");
     EXPECT_DOUBLE_EQ(note->t, 3.5);

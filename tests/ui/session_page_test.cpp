@@ -63,7 +63,8 @@ public:
     {
         std::vector<clinical::PatientRecord> found;
         for (const auto& record : records_) {
-            if (query.text.empty() || record.mrn.find(query.text) != std::string::npos || record.familyName.find(query.text) != std::string::npos) {
+            if (query.text.empty() || record.mrn.find(query.text) != std::string::npos ||
+                record.familyName.find(query.text) != std::string::npos) {
                 found.push_back(record);
             }
         }
@@ -89,30 +90,45 @@ private:
 
 class FakeProtocols final : public ProtocolService {
 public:
-    std::vector<clinical::ProtocolVersion> list() override { return {protocol(21, "passive flexion", "passive"), protocol(22, "active flexion", "active")}; }
+    std::vector<clinical::ProtocolVersion> list() override
+    {
+        return {
+            protocol(21, "passive flexion", "passive"), protocol(22, "active flexion", "active")};
+    }
     std::vector<clinical::ProtocolVersion> versions(const std::string&) override { return list(); }
-    clinical::ProtocolVersion version(std::int64_t id) override { return id == 21 ? list()[0] : list()[1]; }
-    clinical::ProtocolVersion save(const clinical::ProtocolVersion&) override { throw ServiceError("read only"); }
-    ProtocolCheck check(const clinical::ProtocolVersion& version, std::optional<std::int64_t> patientId) override
+    clinical::ProtocolVersion version(std::int64_t id) override
+    {
+        return id == 21 ? list()[0] : list()[1];
+    }
+    clinical::ProtocolVersion save(const clinical::ProtocolVersion&) override
+    {
+        throw ServiceError("read only");
+    }
+    ProtocolCheck check(
+        const clinical::ProtocolVersion& version, std::optional<std::int64_t> patientId) override
     {
         ProtocolCheck check;
         check.ok = true;
         check.legMassKg = patientId ? 4.5 : 0.0;
         check.legMassSource = "last session's estimate";
         check.estimator = version.mode == "passive" ? "wls" : "rls";
-        check.estimatorReason = version.mode == "passive" ? "passive exercise: window least squares" : "active exercise: recursive least squares";
+        check.estimatorReason = version.mode == "passive"
+            ? "passive exercise: window least squares"
+            : "active exercise: recursive least squares";
         check.durationS = 60.0;
         check.repetitions = 5;
         for (int i = 0; i <= 600; ++i) {
             const double t = 0.1 * i;
-            check.path.push_back({t, 0.1 + 0.02 * std::sin(t), 0.7 + 0.01 * std::cos(t), 0.2 * std::sin(t), 0.0, 0});
+            check.path.push_back(
+                {t, 0.1 + 0.02 * std::sin(t), 0.7 + 0.01 * std::cos(t), 0.2 * std::sin(t), 0.0, 0});
         }
         return check;
     }
     bool mayEdit() const override { return false; }
 
 private:
-    static clinical::ProtocolVersion protocol(std::int64_t id, const std::string& name, const std::string& mode)
+    static clinical::ProtocolVersion protocol(
+        std::int64_t id, const std::string& name, const std::string& mode)
     {
         clinical::ProtocolVersion version;
         version.id = id;
@@ -127,8 +143,8 @@ private:
     }
 };
 
-// Samples at rateHz of wall time since start(); a display ring of ringCapacity: what the GUI does not
-// take in time is dropped and counted, as the worker's GUI ring does.
+// Samples at rateHz of wall time since start(); a display ring of ringCapacity: what the GUI does
+// not take in time is dropped and counted, as the worker's GUI ring does.
 class SyntheticLiveSession final : public LiveSession {
 public:
     double rateHz = 1000.0;
@@ -144,8 +160,10 @@ public:
     std::vector<PreflightCheck> preflight(const LiveSetup& setup) override
     {
         lastPreflight = setup;
-        return {{"robot connected", true, "digital twin, homed"}, {"limits", true, "whole path within strokes"},
-                {"estimator ready", true, setup.estimator}, {"recording ready", preflightPasses, preflightPasses ? "database open" : "disk full"}};
+        return {{"robot connected", true, "digital twin, homed"},
+            {"limits", true, "whole path within strokes"},
+            {"estimator ready", true, setup.estimator},
+            {"recording ready", preflightPasses, preflightPasses ? "database open" : "disk full"}};
     }
     void start(const LiveSetup& setup) override
     {
@@ -174,7 +192,9 @@ public:
 
     std::uint64_t produced() const
     {
-        return state == LiveState::Idle ? 0 : static_cast<std::uint64_t>(static_cast<double>(clock.nsecsElapsed()) * 1e-9 * rateHz);
+        return state == LiveState::Idle
+            ? 0
+            : static_cast<std::uint64_t>(static_cast<double>(clock.nsecsElapsed()) * 1e-9 * rateHz);
     }
     std::size_t takeSamples(std::span<telemetry::Sample> out) override
     {
@@ -183,7 +203,8 @@ public:
             dropped += now - delivered - ringCapacity;
             delivered = now - ringCapacity;
         }
-        const std::size_t count = static_cast<std::size_t>(std::min<std::uint64_t>(now - delivered, out.size()));
+        const std::size_t count =
+            static_cast<std::size_t>(std::min<std::uint64_t>(now - delivered, out.size()));
         for (std::size_t k = 0; k < count; ++k) {
             telemetry::Sample& s = out[k];
             s = {};
@@ -193,7 +214,8 @@ public:
                 s.e[i] = 1e-3 * std::sin(s.t + static_cast<double>(i));
                 s.tau[i] = 100.0 * std::cos(s.t + static_cast<double>(i));
             }
-            s.pose = {0.1 + 0.02 * std::sin(s.t), 0.7 + 0.01 * std::cos(s.t), 0.2 * std::sin(s.t), 0.0};
+            s.pose = {
+                0.1 + 0.02 * std::sin(s.t), 0.7 + 0.01 * std::cos(s.t), 0.2 * std::sin(s.t), 0.0};
             s.estimatedCount = 1;
             s.thetaHat[0] = 0.5 + 0.4 * (1.0 - std::exp(-s.t));
             s.sigma[0] = 0.2 * std::exp(-s.t);
@@ -332,7 +354,8 @@ TEST(SessionPage, KeepsUpWithA1kHzSampleStream)
     const QList<QPointF> drawn = tracking->drawnPoints(0);
     ASSERT_FALSE(drawn.isEmpty());
     const double newest = static_cast<double>(p.live.delivered - 1) / 1000.0;
-    EXPECT_NEAR(drawn.back().x(), newest, (tracking->xRange().second - tracking->xRange().first) / tracking->columns() + 1e-9);
+    EXPECT_NEAR(drawn.back().x(), newest,
+        (tracking->xRange().second - tracking->xRange().first) / tracking->columns() + 1e-9);
     EXPECT_LE(drawn.size(), 2 * tracking->columns());
     EXPECT_FALSE(p.page->charts()->legMassPlot()->drawnPoints(0).isEmpty());
     EXPECT_FALSE(p.page->charts()->forcePlot()->drawnPoints(3).isEmpty());
@@ -377,9 +400,12 @@ TEST(SessionPage, AlarmsShowByPriorityFlashAndAreAcknowledged)
 {
     Page p;
     p.chooseAndStart();
-    p.live.pendingEvents.push_back({1.0, AlarmPriority::Low, "recorder", "recorder slow", false, 1});
-    p.live.pendingEvents.push_back({1.5, AlarmPriority::Medium, "tracking_error", "tracking error 6 mm", true, 2});
-    p.live.pendingEvents.push_back({2.0, AlarmPriority::High, "fault", "drive fault actuator 2", true, 3});
+    p.live.pendingEvents.push_back(
+        {1.0, AlarmPriority::Low, "recorder", "recorder slow", false, 1});
+    p.live.pendingEvents.push_back(
+        {1.5, AlarmPriority::Medium, "tracking_error", "tracking error 6 mm", true, 2});
+    p.live.pendingEvents.push_back(
+        {2.0, AlarmPriority::High, "fault", "drive fault actuator 2", true, 3});
     p.page->takeFrame();
     AlarmBanner* banner = p.page->alarms();
     ASSERT_TRUE(banner->shown());
@@ -408,7 +434,8 @@ TEST(SessionPage, AlarmsShowByPriorityFlashAndAreAcknowledged)
     ASSERT_TRUE(banner->shown());
     EXPECT_EQ(banner->shown()->priority, AlarmPriority::Low); // steady, needs no acknowledgement
     EXPECT_FALSE(banner->acknowledgeButton()->isVisible());
-    EXPECT_TRUE(p.page->eventLog()->item(p.page->eventLog()->count() - 1)->text().contains("acknowledged"));
+    EXPECT_TRUE(
+        p.page->eventLog()->item(p.page->eventLog()->count() - 1)->text().contains("acknowledged"));
 }
 
 TEST(SessionPage, AnnotationsGoToTheSessionAndTheLog)
@@ -420,7 +447,10 @@ TEST(SessionPage, AnnotationsGoToTheSessionAndTheLog)
     ASSERT_EQ(p.live.notes.size(), 1u);
     EXPECT_EQ(p.live.notes[0], "patient reports pain");
     EXPECT_TRUE(p.page->noteEdit()->text().isEmpty());
-    EXPECT_TRUE(p.page->eventLog()->item(p.page->eventLog()->count() - 1)->text().contains("patient reports pain"));
+    EXPECT_TRUE(p.page->eventLog()
+                    ->item(p.page->eventLog()->count() - 1)
+                    ->text()
+                    .contains("patient reports pain"));
 }
 
 TEST(SessionPage, AFinishedSessionShowsItsSummaryAndEmitsItsId)
@@ -440,7 +470,8 @@ TEST(SessionPage, AFinishedSessionShowsItsSummaryAndEmitsItsId)
     ASSERT_EQ(active.count(), 2);
     EXPECT_FALSE(active.at(1).at(0).toBool());
     EXPECT_TRUE(p.page->summaryLabel()->text().contains("#42"));
-    EXPECT_TRUE(p.page->summaryLabel()->text().contains("leg 4.21 kg +- 0.12 kg (weighed)")) << p.page->summaryLabel()->text().toStdString();
+    EXPECT_TRUE(p.page->summaryLabel()->text().contains("leg 4.21 kg +- 0.12 kg (weighed)"))
+        << p.page->summaryLabel()->text().toStdString();
 }
 
 // The page over the application's own adapters: a temporary clinic, the session runner, the twin.
@@ -448,8 +479,10 @@ class SessionPageFlow : public ::testing::Test {
 protected:
     SessionPageFlow()
         : patients_(clinic_.db().patients(), clinic_.actor()),
-          protocols_(clinic_.db().protocols(), clinic_.db().patients(), clinic_.db().sessions(),
-                     [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); }, clinic_.actor()),
+          protocols_(
+              clinic_.db().protocols(), clinic_.db().patients(), clinic_.db().sessions(),
+              [] { return model::parseRobotDescription(model::builtinRobotDescriptionJson()); },
+              clinic_.actor()),
           live_(clinic_.db(), clinic_.actor())
     {
         clinical::PatientRecord p;
@@ -492,9 +525,11 @@ protected:
         QTest::mouseClick(page_->preflightButton(), Qt::LeftButton);
         for (int i = 0; i < page_->preflightList()->topLevelItemCount(); ++i) {
             const QTreeWidgetItem* item = page_->preflightList()->topLevelItem(i);
-            EXPECT_EQ(item->text(0), "pass") << item->text(1).toStdString() << ": " << item->text(2).toStdString();
+            EXPECT_EQ(item->text(0), "pass")
+                << item->text(1).toStdString() << ": " << item->text(2).toStdString();
         }
-        ASSERT_TRUE(page_->startButton()->isEnabled()) << page_->messageLabel()->text().toStdString();
+        ASSERT_TRUE(page_->startButton()->isEnabled())
+            << page_->messageLabel()->text().toStdString();
     }
 
     void start()

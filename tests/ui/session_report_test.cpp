@@ -26,7 +26,8 @@ QByteArray contents(const std::string& path)
 int pageObjects(const QByteArray& pdf)
 {
     int n = 0;
-    for (qsizetype at = pdf.indexOf("/Type /Page"); at >= 0; at = pdf.indexOf("/Type /Page", at + 1)) {
+    for (qsizetype at = pdf.indexOf("/Type /Page"); at >= 0;
+         at = pdf.indexOf("/Type /Page", at + 1)) {
         n += pdf.mid(at + 11, 1) != "s" ? 1 : 0;
     }
     return n;
@@ -35,8 +36,10 @@ int pageObjects(const QByteArray& pdf)
 class SessionReportTest : public ::testing::Test {
 protected:
     test::ClinicFixture clinic_;
-    gui::DatabaseSessionHistory history_{clinic_.db(), clinic_.actor(), QStringLiteral("Clínica Genu Valencia")};
-    std::int64_t sessionId_ = test::recordSession(clinic_.db(), clinic_.therapist(), clinic_.databasePath(), "MRN-P1", 3000);
+    gui::DatabaseSessionHistory history_{
+        clinic_.db(), clinic_.actor(), QStringLiteral("Clínica Genu Valencia")};
+    std::int64_t sessionId_ = test::recordSession(
+        clinic_.db(), clinic_.therapist(), clinic_.databasePath(), "MRN-P1", 3000);
 };
 
 TEST_F(SessionReportTest, ExportWritesAValidPdfOfSeveralPages)
@@ -67,7 +70,8 @@ TEST_F(SessionReportTest, ReportDataIdentifiesThePatientForTherapistsOnly)
     EXPECT_EQ(data.patient.toStdString().find("Ruiz"), std::string::npos);
     EXPECT_EQ(data.patient.toStdString().find("MRN-P1"), std::string::npos);
     EXPECT_EQ(data.samples.size(), 101u);
-    EXPECT_TRUE(data.events.empty()) << "the window holds neither the alarm at 3.75 s nor the stage at 15 s";
+    EXPECT_TRUE(data.events.empty())
+        << "the window holds neither the alarm at 3.75 s nor the stage at 15 s";
     const std::string path = clinic_.directory().file("research.pdf");
     EXPECT_GE(history_.exportSession(sessionId_, ExportFormat::Pdf, {5.0, 6.0}, path), 2u);
     EXPECT_TRUE(contents(path).startsWith("%PDF-"));
@@ -78,14 +82,17 @@ TEST_F(SessionReportTest, AFailedExportLeavesNoFile)
     const std::string path = clinic_.directory().file("no-such-directory/report.pdf");
     EXPECT_THROW(history_.exportSession(sessionId_, ExportFormat::Pdf, {}, path), ServiceError);
     EXPECT_FALSE(std::filesystem::exists(path));
-    EXPECT_THROW(history_.exportSession(sessionId_ + 100, ExportFormat::Pdf, {}, clinic_.directory().file("none.pdf")), ServiceError);
+    EXPECT_THROW(history_.exportSession(
+                     sessionId_ + 100, ExportFormat::Pdf, {}, clinic_.directory().file("none.pdf")),
+        ServiceError);
     EXPECT_FALSE(std::filesystem::exists(clinic_.directory().file("none.pdf")));
 }
 
 TEST_F(SessionReportTest, SummaryHasTheMetricsPerStageAndActuator)
 {
     const SessionReportData data = history_.reportData(sessionId_, {});
-    const SessionSummary s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    const SessionSummary s =
+        summariseSession(data.session, data.events, data.samples, data.legMassScale);
     EXPECT_NEAR(s.durationS, 29.99, 1e-9);
     ASSERT_EQ(s.stages.size(), 2u);
     EXPECT_EQ(s.stages[0].samples + s.stages[1].samples, 3000u);
@@ -100,24 +107,32 @@ TEST_F(SessionReportTest, SummaryHasTheMetricsPerStageAndActuator)
     EXPECT_DOUBLE_EQ(*s.legMassKg, data.legMassScale.kilograms(data.samples.back().thetaHat[0]));
     ASSERT_TRUE(s.legMassBandKg.has_value());
     EXPECT_DOUBLE_EQ(*s.legMassBandKg, 1.96 * 0.01 / 0.25);
-    EXPECT_TRUE(legMassText(s).endsWith(QStringLiteral("(last estimate)"))) << legMassText(s).toStdString();
+    EXPECT_TRUE(legMassText(s).endsWith(QStringLiteral("(last estimate)")))
+        << legMassText(s).toStdString();
 }
 
 TEST_F(SessionReportTest, ALegNotMeasuredSaysSoWithItsReasonAndNoNumber)
 {
     SessionReportData data = history_.reportData(sessionId_, {});
-    data.session.summary = R"json({"leg_mass_kg": null, "leg_mass_band_kg": null, "leg_mass_source": "stage 0 (set-up)",
+    data.session.summary =
+        R"json({"leg_mass_kg": null, "leg_mass_band_kg": null, "leg_mass_source": "stage 0 (set-up)",
                               "leg_mass_reason": "the session ended before the leg was weighed"})json";
-    const SessionSummary s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    const SessionSummary s =
+        summariseSession(data.session, data.events, data.samples, data.legMassScale);
     EXPECT_TRUE(s.legMassWeighed);
     EXPECT_FALSE(s.legMassKg.has_value());
-    EXPECT_EQ(legMassText(s), QStringLiteral("not measured: the session ended before the leg was weighed"));
-    data.session.summary = R"json({"leg_mass_kg": 4.27, "leg_mass_band_kg": 0.15, "leg_mass_source": "stage 0 (warm-up)"})json";
-    const SessionSummary weighed = summariseSession(data.session, data.events, data.samples, data.legMassScale);
-    EXPECT_EQ(legMassText(weighed), QStringLiteral("4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)"));
+    EXPECT_EQ(legMassText(s),
+        QStringLiteral("not measured: the session ended before the leg was weighed"));
+    data.session.summary =
+        R"json({"leg_mass_kg": 4.27, "leg_mass_band_kg": 0.15, "leg_mass_source": "stage 0 (warm-up)"})json";
+    const SessionSummary weighed =
+        summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(legMassText(weighed),
+        QStringLiteral("4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)"));
     // The report writes what the summary says.
     const std::string path = clinic_.directory().file("not-measured.pdf");
-    data.session.summary = R"json({"leg_mass_kg": null, "leg_mass_source": "stage 0", "leg_mass_reason": "no motion"})json";
+    data.session.summary =
+        R"json({"leg_mass_kg": null, "leg_mass_source": "stage 0", "leg_mass_reason": "no motion"})json";
     EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
 }
 

@@ -27,7 +27,8 @@ constexpr double kTolerance = 1e-9;
 class CountingSessionHistory : public DatabaseSessionHistory {
 public:
     using DatabaseSessionHistory::DatabaseSessionHistory;
-    std::vector<telemetry::Sample> samples(std::int64_t id, const clinical::TimeWindow& window) override
+    std::vector<telemetry::Sample> samples(
+        std::int64_t id, const clinical::TimeWindow& window) override
     {
         ++reads_;
         return DatabaseSessionHistory::samples(id, window);
@@ -57,7 +58,8 @@ protected:
     // One session as `genu-cli session run --fast` runs it; returns its id.
     std::int64_t run(const std::string& protocol, std::optional<double> durationS = std::nullopt)
     {
-        session::SessionRunner runner(clinic_.db(), clinic_.therapist(), clinic_.db().connection().settings());
+        session::SessionRunner runner(
+            clinic_.db(), clinic_.therapist(), clinic_.db().connection().settings());
         session::SessionRequest request;
         request.patientId = patient_.id;
         request.protocolName = protocol;
@@ -71,8 +73,14 @@ protected:
         return outcome.sessionId.value_or(0);
     }
 
-    clinical::SessionRecord record(std::int64_t id) { return clinic_.db().sessions().get(clinic_.therapist(), id); }
-    std::vector<telemetry::Sample> samples(std::int64_t id) { return clinic_.db().sessions().samples(clinic_.therapist(), id, {}); }
+    clinical::SessionRecord record(std::int64_t id)
+    {
+        return clinic_.db().sessions().get(clinic_.therapist(), id);
+    }
+    std::vector<telemetry::Sample> samples(std::int64_t id)
+    {
+        return clinic_.db().sessions().samples(clinic_.therapist(), id, {});
+    }
 
     static QJsonObject summaryOf(const clinical::SessionRecord& r)
     {
@@ -92,7 +100,8 @@ protected:
     void storeSummary(std::int64_t id, const std::string& summary)
     {
         {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("legacy"));
+            QSqlDatabase db =
+                QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("legacy"));
             db.setDatabaseName(QString::fromStdString(clinic_.databasePath()));
             ASSERT_TRUE(db.open());
             QSqlQuery q(db);
@@ -108,7 +117,8 @@ protected:
     }
 
     // What the history measures from the recording for a summary without the motion.
-    ui::SessionTrendPoint fallback(const clinical::SessionRecord& stored, const std::vector<telemetry::Sample>& recorded)
+    ui::SessionTrendPoint fallback(
+        const clinical::SessionRecord& stored, const std::vector<telemetry::Sample>& recorded)
     {
         clinical::SessionRecord old = stored;
         old.summary = withoutMotion(stored.summary);
@@ -137,7 +147,8 @@ protected:
     clinical::PatientRecord patient_;
 };
 
-TEST_F(SessionSummaryMotionTest, ALachmanTestStoresTheRangeOfMotionAndTheDisplacementTheRecordingGives)
+TEST_F(
+    SessionSummaryMotionTest, ALachmanTestStoresTheRangeOfMotionAndTheDisplacementTheRecordingGives)
 {
     const std::int64_t id = run("Lachman test");
     const clinical::SessionRecord stored = record(id);
@@ -150,7 +161,8 @@ TEST_F(SessionSummaryMotionTest, ALachmanTestStoresTheRangeOfMotionAndTheDisplac
     for (const char* key : {"x_m", "z_m", "theta_rad", "psi_rad"}) {
         EXPECT_TRUE(range.value(QLatin1String(key)).isDouble()) << key << " in " << stored.summary;
     }
-    const QJsonValue displacement = summary.value(QStringLiteral("lachman")).toObject().value(QStringLiteral("displacement_m"));
+    const QJsonValue displacement =
+        summary.value(QStringLiteral("lachman")).toObject().value(QStringLiteral("displacement_m"));
     ASSERT_TRUE(displacement.isDouble()) << stored.summary;
 
     // In SI as stored, against the one definition over the recorded samples.
@@ -188,7 +200,8 @@ TEST_F(SessionSummaryMotionTest, AnExerciseStoresItsRangeOfMotionAndNoLachmanDis
     expectSameMotion(fromSummary, fallback(stored, samples(id)));
 }
 
-TEST_F(SessionSummaryMotionTest, TheHistoryPlotsTheStoredMotionWithoutReadingSamplesAndMeasuresOlderSessions)
+TEST_F(SessionSummaryMotionTest,
+    TheHistoryPlotsTheStoredMotionWithoutReadingSamplesAndMeasuresOlderSessions)
 {
     const std::int64_t id = run("Lachman test");
     const ui::SessionTrendPoint stored = ui::trendPointOf(record(id));

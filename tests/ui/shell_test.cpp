@@ -41,15 +41,15 @@
 namespace genu::ui {
 namespace {
 
-QApplication& qtApplication()
-{
-    return *static_cast<QApplication*>(QCoreApplication::instance());
-}
+QApplication& qtApplication() { return *static_cast<QApplication*>(QCoreApplication::instance()); }
 
 // The settings of one test: a temporary file, never the user's.
 class TestSettings {
 public:
-    TestSettings() : settings_(QString::fromStdString(directory_.file("Genu.conf")), QSettings::IniFormat) {}
+    TestSettings()
+        : settings_(QString::fromStdString(directory_.file("Genu.conf")), QSettings::IniFormat)
+    {
+    }
     QSettings& get() { return settings_; }
 
 private:
@@ -68,7 +68,8 @@ TEST(FirstRunDialog, CreatesTheAdministratorAndTheDatabaseWhenNoneExists)
     test::TemporaryDirectory directory;
     const std::string path = directory.file("clinic.sqlite");
     gui::SignedInActor actor;
-    gui::ClinicConnection connection(database::ConnectionSettings::fromUrl(path), test::ClinicFixture::options());
+    gui::ClinicConnection connection(
+        database::ConnectionSettings::fromUrl(path), test::ClinicFixture::options());
     gui::AccountServiceAdapter accounts(connection, actor);
     ASSERT_TRUE(accounts.needsFirstAdministrator());
     EXPECT_FALSE(std::filesystem::exists(path));
@@ -78,13 +79,15 @@ TEST(FirstRunDialog, CreatesTheAdministratorAndTheDatabaseWhenNoneExists)
     typeInto(dialog.passwordEdit(), QStringLiteral("short"));
     typeInto(dialog.confirmationEdit(), QStringLiteral("short"));
     QTest::mouseClick(dialog.createButton(), Qt::LeftButton);
-    EXPECT_TRUE(dialog.message().contains(QStringLiteral("10 characters"))) << dialog.message().toStdString();
+    EXPECT_TRUE(dialog.message().contains(QStringLiteral("10 characters")))
+        << dialog.message().toStdString();
     EXPECT_FALSE(std::filesystem::exists(path)) << "a refused password leaves no database behind";
 
     typeInto(dialog.passwordEdit(), QStringLiteral("a long clinic password"));
     typeInto(dialog.confirmationEdit(), QStringLiteral("a long clinic passwort"));
     QTest::mouseClick(dialog.createButton(), Qt::LeftButton);
-    EXPECT_TRUE(dialog.message().contains(QStringLiteral("differ"))) << dialog.message().toStdString();
+    EXPECT_TRUE(dialog.message().contains(QStringLiteral("differ")))
+        << dialog.message().toStdString();
     EXPECT_FALSE(dialog.administrator().has_value());
 
     typeInto(dialog.confirmationEdit(), QStringLiteral("a long clinic password"));
@@ -110,7 +113,8 @@ TEST(LoginDialog, SaysTheNameOrPasswordIsWrongWithoutSigningIn)
     typeInto(dialog.nameEdit(), QString::fromUtf8(test::ClinicFixture::kTherapistName));
     typeInto(dialog.passwordEdit(), QStringLiteral("not the password"));
     QTest::mouseClick(dialog.signInButton(), Qt::LeftButton);
-    EXPECT_TRUE(dialog.message().contains(QStringLiteral("wrong"))) << dialog.message().toStdString();
+    EXPECT_TRUE(dialog.message().contains(QStringLiteral("wrong")))
+        << dialog.message().toStdString();
     EXPECT_FALSE(dialog.user().has_value());
     EXPECT_FALSE(clinic.actor().signedIn());
     EXPECT_TRUE(dialog.passwordEdit()->text().isEmpty());
@@ -133,19 +137,23 @@ TEST(LoginDialog, ShowsTheLockWithItsEndAfterRepeatedFailuresEvenForTheRightPass
         typeInto(dialog.passwordEdit(), QStringLiteral("wrong password %1").arg(i));
         QTest::mouseClick(dialog.signInButton(), Qt::LeftButton);
     }
-    EXPECT_TRUE(dialog.message().contains(QStringLiteral("locked"))) << dialog.message().toStdString();
+    EXPECT_TRUE(dialog.message().contains(QStringLiteral("locked")))
+        << dialog.message().toStdString();
     typeInto(dialog.passwordEdit(), QString::fromUtf8(test::ClinicFixture::kTherapistPassword));
     QTest::mouseClick(dialog.signInButton(), Qt::LeftButton);
     EXPECT_FALSE(dialog.user().has_value());
-    EXPECT_TRUE(dialog.message().contains(QStringLiteral("locked after too many failed sign-ins, until")))
+    EXPECT_TRUE(
+        dialog.message().contains(QStringLiteral("locked after too many failed sign-ins, until")))
         << dialog.message().toStdString();
 
     try {
-        accounts.signIn(test::ClinicFixture::kTherapistName, test::ClinicFixture::kTherapistPassword);
+        accounts.signIn(
+            test::ClinicFixture::kTherapistName, test::ClinicFixture::kTherapistPassword);
         ADD_FAILURE() << "a locked account signed in";
     } catch (const SignInError& error) {
         EXPECT_EQ(error.refusal(), SignInRefusal::Locked);
-        const QDateTime until = QDateTime::fromString(QString::fromStdString(error.lockedUntilUtc()), Qt::ISODateWithMs);
+        const QDateTime until = QDateTime::fromString(
+            QString::fromStdString(error.lockedUntilUtc()), Qt::ISODateWithMs);
         ASSERT_TRUE(until.isValid()) << error.lockedUntilUtc();
         const qint64 minutes = QDateTime::currentDateTimeUtc().secsTo(until) / 60;
         EXPECT_GE(minutes, database::UserRepository::kLockoutMinutes - 1);
@@ -178,7 +186,8 @@ TEST(Application, ShowsEachRoleOnlyItsPages)
 
     application.signInAs(clinic.therapist());
     EXPECT_FALSE(window.isPageVisible(QStringLiteral("users")));
-    EXPECT_NE(window.currentPageId(), QStringLiteral("users")) << "an administrator's page stays on screen for a therapist";
+    EXPECT_NE(window.currentPageId(), QStringLiteral("users"))
+        << "an administrator's page stays on screen for a therapist";
 }
 
 TEST(Application, LocksAfterInactivityAndOpensAgainWithThePassword)
@@ -289,19 +298,22 @@ TEST(UsersPage, AddsDeactivatesAndUnlocksAccounts)
     EXPECT_EQ(page.table()->rowCount(), 2);
 
     typeInto(page.newNameEdit(), QStringLiteral("javier.ruiz"));
-    page.newRoleBox()->setCurrentIndex(page.newRoleBox()->findData(static_cast<int>(clinical::Role::Researcher)));
+    page.newRoleBox()->setCurrentIndex(
+        page.newRoleBox()->findData(static_cast<int>(clinical::Role::Researcher)));
     typeInto(page.newPasswordEdit(), QStringLiteral("researcher password"));
     typeInto(page.newConfirmationEdit(), QStringLiteral("researcher password"));
     QTest::mouseClick(page.addButton(), Qt::LeftButton);
     EXPECT_EQ(page.table()->rowCount(), 3) << page.message().toStdString();
-    EXPECT_EQ(accounts.signIn("javier.ruiz", "researcher password").role, clinical::Role::Researcher);
+    EXPECT_EQ(
+        accounts.signIn("javier.ruiz", "researcher password").role, clinical::Role::Researcher);
     clinic.signInAsAdministrator();
 
     typeInto(page.newNameEdit(), QStringLiteral("bad name!"));
     typeInto(page.newPasswordEdit(), QStringLiteral("researcher password"));
     typeInto(page.newConfirmationEdit(), QStringLiteral("researcher password"));
     QTest::mouseClick(page.addButton(), Qt::LeftButton);
-    EXPECT_TRUE(page.message().contains(QStringLiteral("may contain only"))) << page.message().toStdString();
+    EXPECT_TRUE(page.message().contains(QStringLiteral("may contain only")))
+        << page.message().toStdString();
 
     ASSERT_TRUE(page.selectUser(QStringLiteral("javier.ruiz")));
     QTest::mouseClick(page.activeButton(), Qt::LeftButton);
@@ -309,21 +321,24 @@ TEST(UsersPage, AddsDeactivatesAndUnlocksAccounts)
     clinic.signInAsAdministrator();
 
     for (int i = 0; i < database::UserRepository::kMaxFailedLogins; ++i) {
-        EXPECT_THROW(accounts.signIn(test::ClinicFixture::kTherapistName, "wrong password"), SignInError);
+        EXPECT_THROW(
+            accounts.signIn(test::ClinicFixture::kTherapistName, "wrong password"), SignInError);
     }
     clinic.signInAsAdministrator();
     page.refresh();
     ASSERT_TRUE(page.selectUser(QString::fromUtf8(test::ClinicFixture::kTherapistName)));
     EXPECT_TRUE(page.unlockButton()->isEnabled());
     QTest::mouseClick(page.unlockButton(), Qt::LeftButton);
-    EXPECT_NO_THROW(accounts.signIn(test::ClinicFixture::kTherapistName, test::ClinicFixture::kTherapistPassword));
+    EXPECT_NO_THROW(accounts.signIn(
+        test::ClinicFixture::kTherapistName, test::ClinicFixture::kTherapistPassword));
     clinic.signInAsAdministrator();
 
     ASSERT_TRUE(page.selectUser(QString::fromUtf8(test::ClinicFixture::kTherapistName)));
     typeInto(page.resetPasswordEdit(), QStringLiteral("a new therapist password"));
     typeInto(page.resetConfirmationEdit(), QStringLiteral("a new therapist password"));
     QTest::mouseClick(page.resetButton(), Qt::LeftButton);
-    EXPECT_NO_THROW(accounts.signIn(test::ClinicFixture::kTherapistName, "a new therapist password"));
+    EXPECT_NO_THROW(
+        accounts.signIn(test::ClinicFixture::kTherapistName, "a new therapist password"));
 }
 
 TEST(AuditPage, FiltersVerifiesTheChainAndExportsWhatItShows)
@@ -348,7 +363,8 @@ TEST(AuditPage, FiltersVerifiesTheChainAndExportsWhatItShows)
     EXPECT_LT(page.table()->rowCount(), all);
 
     QTest::mouseClick(page.verifyButton(), Qt::LeftButton);
-    EXPECT_TRUE(page.verdictLabel()->text().contains(QStringLiteral("intact"))) << page.verdictLabel()->text().toStdString();
+    EXPECT_TRUE(page.verdictLabel()->text().contains(QStringLiteral("intact")))
+        << page.verdictLabel()->text().toStdString();
 
     test::TemporaryDirectory directory;
     const QString csv = QString::fromStdString(directory.file("audit.csv"));
@@ -371,8 +387,10 @@ TEST(AuditPage, ReportsAnAlteredChainWithTheEntry)
     test::ClinicFixture clinic;
     clinic.signInAsAdministrator();
     // Someone with the file bypasses the triggers and edits an entry.
-    clinic.db().connection().execute(QStringLiteral("DROP TRIGGER IF EXISTS audit_log_no_update"), "test");
-    database::Query tamper(clinic.db().connection(), QStringLiteral("UPDATE audit_log SET detail = 'edited' WHERE seq = 2"));
+    clinic.db().connection().execute(
+        QStringLiteral("DROP TRIGGER IF EXISTS audit_log_no_update"), "test");
+    database::Query tamper(clinic.db().connection(),
+        QStringLiteral("UPDATE audit_log SET detail = 'edited' WHERE seq = 2"));
     tamper.exec("tampering");
     gui::ClinicConnection connection(clinic.db());
     gui::AccountServiceAdapter accounts(connection, clinic.actor());
@@ -422,32 +440,40 @@ TEST(Theme, SwitchesThePaletteBetweenLightAndDark)
 TEST(Language, SpanishTranslatesTheShell)
 {
     ASSERT_TRUE(installLanguage(qtApplication(), QStringLiteral("es")));
-    EXPECT_EQ(QCoreApplication::translate("genu::ui::MainWindow", "Sign &out"), QStringLiteral("Cerrar &sesión"));
+    EXPECT_EQ(QCoreApplication::translate("genu::ui::MainWindow", "Sign &out"),
+        QStringLiteral("Cerrar &sesión"));
     MainWindow window;
     window.setSignedIn(QStringLiteral("ana"), clinical::Role::Therapist);
-    EXPECT_TRUE(window.statusText().contains(QStringLiteral("Terapeuta"))) << window.statusText().toStdString();
+    EXPECT_TRUE(window.statusText().contains(QStringLiteral("Terapeuta")))
+        << window.statusText().toStdString();
     ASSERT_TRUE(installLanguage(qtApplication(), QStringLiteral("en")));
-    EXPECT_EQ(QCoreApplication::translate("genu::ui::MainWindow", "Sign &out"), QStringLiteral("Sign &out"));
+    EXPECT_EQ(QCoreApplication::translate("genu::ui::MainWindow", "Sign &out"),
+        QStringLiteral("Sign &out"));
     EXPECT_FALSE(installLanguage(qtApplication(), QStringLiteral("xx")));
 }
 
 TEST(ApplicationOptions, ParsesTheOptionsAndNamesTheBadOne)
 {
-    const gui::ApplicationOptions o = gui::parseApplicationOptions(
-        {QStringLiteral("genu"), QStringLiteral("--db"), QStringLiteral("/tmp/x.sqlite"), QStringLiteral("--lang=es"),
-         QStringLiteral("--theme"), QStringLiteral("dark"), QStringLiteral("--screenshot"), QStringLiteral("/tmp/shots")});
+    const gui::ApplicationOptions o =
+        gui::parseApplicationOptions({QStringLiteral("genu"), QStringLiteral("--db"),
+            QStringLiteral("/tmp/x.sqlite"), QStringLiteral("--lang=es"), QStringLiteral("--theme"),
+            QStringLiteral("dark"), QStringLiteral("--screenshot"), QStringLiteral("/tmp/shots")});
     EXPECT_EQ(o.databaseUrl, "/tmp/x.sqlite");
     EXPECT_EQ(o.language, QStringLiteral("es"));
     EXPECT_EQ(o.theme, Theme::Dark);
     EXPECT_EQ(o.screenshotDirectory, QStringLiteral("/tmp/shots"));
     try {
-        gui::parseApplicationOptions({QStringLiteral("genu"), QStringLiteral("--theme"), QStringLiteral("purple")});
+        gui::parseApplicationOptions(
+            {QStringLiteral("genu"), QStringLiteral("--theme"), QStringLiteral("purple")});
         ADD_FAILURE() << "a bad theme was accepted";
     } catch (const gui::OptionError& error) {
         EXPECT_NE(std::string(error.what()).find("--theme"), std::string::npos);
     }
-    EXPECT_THROW(gui::parseApplicationOptions({QStringLiteral("genu"), QStringLiteral("--lang"), QStringLiteral("fr")}), gui::OptionError);
-    EXPECT_THROW(gui::parseApplicationOptions({QStringLiteral("genu"), QStringLiteral("--colour")}), gui::OptionError);
+    EXPECT_THROW(gui::parseApplicationOptions(
+                     {QStringLiteral("genu"), QStringLiteral("--lang"), QStringLiteral("fr")}),
+        gui::OptionError);
+    EXPECT_THROW(gui::parseApplicationOptions({QStringLiteral("genu"), QStringLiteral("--colour")}),
+        gui::OptionError);
 }
 
 TEST(Screenshots, WriteEveryPageAndTheDialogsAsPicturesWithContent)
@@ -455,11 +481,13 @@ TEST(Screenshots, WriteEveryPageAndTheDialogsAsPicturesWithContent)
     test::TemporaryDirectory directory;
     gui::ApplicationOptions options;
     options.screenshotDirectory = QString::fromStdString(directory.file("shots"));
-    options.screenshotSessions = false; // the sessions take the twin's time; the pages are what is tested
+    options.screenshotSessions =
+        false; // the sessions take the twin's time; the pages are what is tested
     ASSERT_EQ(gui::renderScreenshots(qtApplication(), options), 0);
     const QDir shots(options.screenshotDirectory);
-    for (const QString& id : {QStringLiteral("first-run"), QStringLiteral("login"), QStringLiteral("users"), QStringLiteral("audit"),
-                              QStringLiteral("settings"), QStringLiteral("about")}) {
+    for (const QString& id :
+        {QStringLiteral("first-run"), QStringLiteral("login"), QStringLiteral("users"),
+            QStringLiteral("audit"), QStringLiteral("settings"), QStringLiteral("about")}) {
         const QImage image(shots.filePath(id + QStringLiteral(".png")));
         ASSERT_FALSE(image.isNull()) << id.toStdString();
         if (id != QStringLiteral("first-run") && id != QStringLiteral("login")) {

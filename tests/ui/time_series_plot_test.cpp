@@ -18,7 +18,7 @@ namespace {
 
 using test::randomWalk;
 
-class TimeSeriesPlotTest : public ::testing::TestWithParam<PlotRefresh> {};
+class TimeSeriesPlotTest : public ::testing::TestWithParam<PlotRefresh> { };
 
 TEST_P(TimeSeriesPlotTest, DrawsAtMostTwoPointsPerColumnOfTheFollowedWindow)
 {
@@ -41,7 +41,7 @@ TEST_P(TimeSeriesPlotTest, DrawsAtMostTwoPointsPerColumnOfTheFollowedWindow)
     EXPECT_GT(drawn.size(), plot->columns() / 2);
     const double column = (xMax - xMin) / plot->columns();
     EXPECT_GE(drawn.back().x(), points.back().x() - column); // the newest column is drawn
-    EXPECT_GE(drawn.front().x(), xMin - 2e-3);               // the visible slice and one point before it
+    EXPECT_GE(drawn.front().x(), xMin - 2e-3); // the visible slice and one point before it
     const auto [yMin, yMax] = plot->yRange();
     for (const QPointF& point : drawn) {
         if (point.x() >= xMin) {
@@ -70,7 +70,8 @@ TEST_P(TimeSeriesPlotTest, ZoomAndPanReDecimateAndTellLinkedPlots)
     EXPECT_NEAR(allMax, points.back().x(), 1e-12);
 
     std::vector<std::pair<double, double>> told;
-    QObject::connect(plot.get(), &TimeSeriesPlot::xRangeChanged, [&](double a, double b) { told.emplace_back(a, b); });
+    QObject::connect(plot.get(), &TimeSeriesPlot::xRangeChanged,
+        [&](double a, double b) { told.emplace_back(a, b); });
     plot->setFocus();
     QTest::keyClick(plot.get(), Qt::Key_Plus);
     QTest::keyClick(plot.get(), Qt::Key_Plus);
@@ -147,10 +148,12 @@ TEST_P(TimeSeriesPlotTest, PaintsTheSeriesInsideThePlotArea)
     for (int y = 0; y < image.height(); ++y) {
         for (int x = 0; x < image.width(); ++x) {
             const QColor pixel = image.pixelColor(x, y);
-            coloured += std::abs(pixel.red() - colour.red()) + std::abs(pixel.green() - colour.green()) +
-                                    std::abs(pixel.blue() - colour.blue()) < 60
-                            ? 1
-                            : 0;
+            coloured += std::abs(pixel.red() - colour.red()) +
+                        std::abs(pixel.green() - colour.green()) +
+                        std::abs(pixel.blue() - colour.blue()) <
+                    60
+                ? 1
+                : 0;
         }
     }
     // Ten plateaus and their edges across most of the 600 px width.
@@ -196,10 +199,12 @@ TEST_P(TimeSeriesPlotTest, AnEqualAspectGivesBothAxesTheSameScale)
     EXPECT_LT(plot->yRange().second - plot->yRange().first, 100.0); // back to the data's own range
 }
 
-INSTANTIATE_TEST_SUITE_P(Renderers, TimeSeriesPlotTest, ::testing::Values(PlotRefresh::OnChange, PlotRefresh::PerFrame),
-                         [](const ::testing::TestParamInfo<PlotRefresh>& param) {
-                             return param.param == PlotRefresh::OnChange ? std::string("QtCharts") : std::string("Painter");
-                         });
+INSTANTIATE_TEST_SUITE_P(Renderers, TimeSeriesPlotTest,
+    ::testing::Values(PlotRefresh::OnChange, PlotRefresh::PerFrame),
+    [](const ::testing::TestParamInfo<PlotRefresh>& param) {
+        return param.param == PlotRefresh::OnChange ? std::string("QtCharts")
+                                                    : std::string("Painter");
+    });
 
 } // namespace
 } // namespace genu::ui

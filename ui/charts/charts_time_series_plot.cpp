@@ -37,7 +37,8 @@ protected:
         painter->setClipRect(chart->mapRectToScene(area));
         for (const LimitLine& line : plot_.limitLines()) {
             const QPointF at = chart->mapToScene(chart->mapToPosition(QPointF(0.0, line.y)));
-            if (at.y() < chart->mapToScene(area.topLeft()).y() || at.y() > chart->mapToScene(area.bottomLeft()).y()) {
+            if (at.y() < chart->mapToScene(area.topLeft()).y() ||
+                at.y() > chart->mapToScene(area.bottomLeft()).y()) {
                 continue;
             }
             const QColor colour = line.colour.isValid() ? line.colour : text;
@@ -58,7 +59,8 @@ protected:
             painter->setPen(QPen(colour, 1.0, Qt::DotLine));
             painter->drawLine(QPointF(at.x(), top.y()), QPointF(at.x(), bottom.y()));
             if (!marker.label.isEmpty()) {
-                painter->drawText(QPointF(at.x() + 3.0, top.y() + metrics.ascent() + 2.0), marker.label);
+                painter->drawText(
+                    QPointF(at.x() + 3.0, top.y() + metrics.ascent() + 2.0), marker.label);
             }
         }
         painter->restore();
@@ -70,10 +72,10 @@ private:
 
 namespace {
 
-// Sets the range with ticks at multiples of a nice step (anchored at 0), so that labels read 0, 0.5,
-// 1 and not 0.0317. Qt lays the ticks out on every change: the larger of the old and new steps goes
-// first, so that no intermediate state asks for thousands of ticks (or, with dynamic ticks at their
-// default interval of 0, for ever).
+// Sets the range with ticks at multiples of a nice step (anchored at 0), so that labels read 0,
+// 0.5, 1 and not 0.0317. Qt lays the ticks out on every change: the larger of the old and new steps
+// goes first, so that no intermediate state asks for thousands of ticks (or, with dynamic ticks at
+// their default interval of 0, for ever).
 void setRangeWithNiceTicks(QValueAxis* axis, std::pair<double, double> range)
 {
     const auto [min, max] = range;
@@ -177,7 +179,8 @@ void ChartsTimeSeriesPlot::bandAdded(int band)
 
 void ChartsTimeSeriesPlot::lineRedrawn(int line)
 {
-    series_.at(static_cast<std::size_t>(line))->replace(lines().at(static_cast<std::size_t>(line)).drawn);
+    series_.at(static_cast<std::size_t>(line))
+        ->replace(lines().at(static_cast<std::size_t>(line)).drawn);
 }
 
 void ChartsTimeSeriesPlot::bandRedrawn(int band)
@@ -197,10 +200,7 @@ void ChartsTimeSeriesPlot::rangesShown(bool xMoved, bool yMoved)
     }
 }
 
-void ChartsTimeSeriesPlot::overlayChanged()
-{
-    view_->viewport()->update();
-}
+void ChartsTimeSeriesPlot::overlayChanged() { view_->viewport()->update(); }
 
 QRectF ChartsTimeSeriesPlot::plotArea() const
 {

@@ -17,7 +17,8 @@ namespace genu::ui {
 namespace {
 
 // Okabe and Ito's colour-blind-safe sequence, legible on dark and light backgrounds.
-constexpr std::array<QRgb, 6> kSeriesColours{0xff0072b2, 0xffd55e00, 0xff009e73, 0xffcc79a7, 0xffe69f00, 0xff56b4e9};
+constexpr std::array<QRgb, 6> kSeriesColours{
+    0xff0072b2, 0xffd55e00, 0xff009e73, 0xffcc79a7, 0xffe69f00, 0xff56b4e9};
 
 std::pair<double, double> extentOf(std::span<const QPointF> points, XOrder order)
 {
@@ -28,7 +29,7 @@ std::pair<double, double> extentOf(std::span<const QPointF> points, XOrder order
         return {points.front().x(), points.back().x()};
     }
     const auto [low, high] = std::minmax_element(points.begin(), points.end(),
-                                                 [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+        [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
     return {low->x(), high->x()};
 }
 
@@ -36,7 +37,8 @@ std::pair<double, double> extentOf(std::span<const QPointF> points, XOrder order
 
 QColor DecimatingPlot::nextColour()
 {
-    const QColor colour = QColor::fromRgb(kSeriesColours[static_cast<std::size_t>(colourIndex_) % kSeriesColours.size()]);
+    const QColor colour = QColor::fromRgb(
+        kSeriesColours[static_cast<std::size_t>(colourIndex_) % kSeriesColours.size()]);
     ++colourIndex_;
     return colour;
 }
@@ -83,7 +85,8 @@ void DecimatingPlot::setData(int series, std::span<const QPointF> points)
     scheduleFlush();
 }
 
-void DecimatingPlot::setBandData(int band, std::span<const QPointF> lower, std::span<const QPointF> upper)
+void DecimatingPlot::setBandData(
+    int band, std::span<const QPointF> lower, std::span<const QPointF> upper)
 {
     PlotBand& b = bands_.at(static_cast<std::size_t>(band));
     b.lower.data.assign(lower.begin(), lower.end());
@@ -114,7 +117,8 @@ void DecimatingPlot::scheduleFlush()
         return;
     }
     flushPending_ = true;
-    QMetaObject::invokeMethod(this, [this] { flush(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this] { flush(); }, Qt::QueuedConnection);
 }
 
 std::pair<double, double> DecimatingPlot::wantedXRange() const
@@ -347,7 +351,8 @@ void DecimatingPlot::setInteraction(PlotInteraction interaction)
     if (focusWidget_ == nullptr) {
         return;
     }
-    focusWidget_->setFocusPolicy(interaction == PlotInteraction::ZoomPan ? Qt::StrongFocus : Qt::NoFocus);
+    focusWidget_->setFocusPolicy(
+        interaction == PlotInteraction::ZoomPan ? Qt::StrongFocus : Qt::NoFocus);
     if (focusWidget_ != this) {
         setFocusProxy(interaction == PlotInteraction::ZoomPan ? focusWidget_ : nullptr);
     }
@@ -357,7 +362,8 @@ int DecimatingPlot::columns() const
 {
     double width = plotArea().width();
     if (!(width > 1.0)) {
-        width = std::max(static_cast<double>(this->width()) * 0.85, 320.0); // before the first layout
+        width =
+            std::max(static_cast<double>(this->width()) * 0.85, 320.0); // before the first layout
     }
     return std::max(1, static_cast<int>(std::ceil(width * devicePixelRatioF())));
 }

@@ -3,8 +3,8 @@
 // What every TimeSeriesPlot does whatever draws it: holds the series, bands, limit lines and
 // markers; decides the shown x range (follow the latest window, fixed, fit) and y range (auto with
 // hysteresis, or fixed); decimates the visible range of what changed to the plot's pixel columns;
-// zooms and pans on the user's wheel, drag and keys. A renderer subclass draws the result: Qt Charts
-// (charts_time_series_plot) or plain QPainter (painter_time_series_plot).
+// zooms and pans on the user's wheel, drag and keys. A renderer subclass draws the result: Qt
+// Charts (charts_time_series_plot) or plain QPainter (painter_time_series_plot).
 
 #include "ui/charts/time_series_plot.hpp"
 
@@ -44,7 +44,8 @@ public:
     int seriesCount() const override { return static_cast<int>(lines_.size()); }
 
     void setData(int series, std::span<const QPointF> points) override;
-    void setBandData(int band, std::span<const QPointF> lower, std::span<const QPointF> upper) override;
+    void setBandData(
+        int band, std::span<const QPointF> lower, std::span<const QPointF> upper) override;
     void setLimitLines(std::vector<LimitLine> lines, LimitsInRange inRange) override;
     void setMarkers(std::vector<PlotMarker> markers) override;
     void flush() override;
@@ -77,7 +78,8 @@ protected:
     virtual void titlesChanged() = 0;
     virtual void lineAdded(int line) = 0;
     virtual void bandAdded(int band) = 0;
-    // After a flush: each redrawn line and band once, then the shown ranges (and whether they moved).
+    // After a flush: each redrawn line and band once, then the shown ranges (and whether they
+    // moved).
     virtual void lineRedrawn(int line) = 0;
     virtual void bandRedrawn(int band) = 0;
     virtual void rangesShown(bool xMoved, bool yMoved) = 0;
@@ -86,7 +88,8 @@ protected:
     // empty rectangle before the first layout.
     virtual QRectF plotArea() const = 0;
 
-    // Zoom and pan take the keys of focusWidget and the mouse of canvas when the interaction is ZoomPan.
+    // Zoom and pan take the keys of focusWidget and the mouse of canvas when the interaction is
+    // ZoomPan.
     void handleInputOf(QWidget* focusWidget, QWidget* canvas);
     bool eventFilter(QObject* watched, QEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;

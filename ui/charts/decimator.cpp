@@ -79,7 +79,8 @@ void decimateStride(std::span<const QPointF> points, int maxPoints, QList<QPoint
     }
     const auto most = static_cast<std::size_t>(std::max(maxPoints, 2));
     // ceil((n - 1) / (most - 1)): the steps between the kept points, counted back from the last.
-    const std::size_t stride = std::max<std::size_t>(1, (points.size() - 1 + most - 2) / (most - 1));
+    const std::size_t stride =
+        std::max<std::size_t>(1, (points.size() - 1 + most - 2) / (most - 1));
     out.reserve(static_cast<qsizetype>((points.size() - 1) / stride + 1));
     for (std::size_t i = (points.size() - 1) % stride; i < points.size(); i += stride) {
         out.append(points[i]);

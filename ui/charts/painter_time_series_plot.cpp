@@ -16,18 +16,18 @@ namespace {
 constexpr int kTickIntervals = 5;
 constexpr int kBandAlpha = 70;
 
-QString tickLabel(double value)
-{
-    return QString::number(value, 'g', 6);
-}
+QString tickLabel(double value) { return QString::number(value, 'g', 6); }
 
 // An opaque colour a fraction of the way from one to the other. Grid lines drawn in a translucent
 // colour go through Qt's blending fills, which hand each line to a thread pool: most of a frame's
 // time went into waking and waiting for it.
 QColor mixed(const QColor& from, const QColor& to, double fraction)
 {
-    const auto channel = [&](int a, int b) { return static_cast<int>(std::lround(a + (b - a) * fraction)); };
-    return QColor(channel(from.red(), to.red()), channel(from.green(), to.green()), channel(from.blue(), to.blue()));
+    const auto channel = [&](int a, int b) {
+        return static_cast<int>(std::lround(a + (b - a) * fraction));
+    };
+    return QColor(channel(from.red(), to.red()), channel(from.green(), to.green()),
+        channel(from.blue(), to.blue()));
 }
 
 } // namespace
@@ -71,9 +71,9 @@ void PainterTimeSeriesPlot::bandAdded(int)
     update();
 }
 
-void PainterTimeSeriesPlot::lineRedrawn(int) {}
+void PainterTimeSeriesPlot::lineRedrawn(int) { }
 
-void PainterTimeSeriesPlot::bandRedrawn(int) {}
+void PainterTimeSeriesPlot::bandRedrawn(int) { }
 
 void PainterTimeSeriesPlot::rangesShown(bool xMoved, bool yMoved)
 {
@@ -83,15 +83,9 @@ void PainterTimeSeriesPlot::rangesShown(bool xMoved, bool yMoved)
     update();
 }
 
-void PainterTimeSeriesPlot::overlayChanged()
-{
-    update();
-}
+void PainterTimeSeriesPlot::overlayChanged() { update(); }
 
-QRectF PainterTimeSeriesPlot::plotArea() const
-{
-    return area_;
-}
+QRectF PainterTimeSeriesPlot::plotArea() const { return area_; }
 
 void PainterTimeSeriesPlot::resizeEvent(QResizeEvent* event)
 {
@@ -110,10 +104,7 @@ void PainterTimeSeriesPlot::changeEvent(QEvent* event)
     }
 }
 
-bool PainterTimeSeriesPlot::hasLegend() const
-{
-    return lines().size() + bands().size() > 1;
-}
+bool PainterTimeSeriesPlot::hasLegend() const { return lines().size() + bands().size() > 1; }
 
 void PainterTimeSeriesPlot::layOut()
 {
@@ -134,7 +125,8 @@ void PainterTimeSeriesPlot::layOut()
     bottom += hasLegend() ? line + gap : 0.0;
     const double left = gap + (yTitle().isEmpty() ? 0.0 : line + gap) + yLabelWidth_ + gap;
     const double right = gap + metrics.horizontalAdvance(tickLabel(x1)) / 2.0;
-    area_ = QRectF(left, top, std::max(1.0, width() - left - right), std::max(1.0, height() - top - bottom));
+    area_ = QRectF(
+        left, top, std::max(1.0, width() - left - right), std::max(1.0, height() - top - bottom));
 }
 
 QPointF PainterTimeSeriesPlot::toPixel(const QPointF& point) const
@@ -176,7 +168,7 @@ void PainterTimeSeriesPlot::drawAxes(QPainter& painter) const
     // rather than running off both edges.
     if (!title().isEmpty()) {
         painter.drawText(QRectF(0.0, gap, width(), line), Qt::AlignHCenter | Qt::AlignVCenter,
-                         metrics.elidedText(title(), Qt::ElideRight, width() - 2.0 * gap));
+            metrics.elidedText(title(), Qt::ElideRight, width() - 2.0 * gap));
     }
     QPen gridPen(grid, 1.0);
     gridPen.setCosmetic(true);
@@ -207,14 +199,16 @@ void PainterTimeSeriesPlot::drawAxes(QPainter& painter) const
     painter.setPen(text);
     if (!xTitle().isEmpty()) {
         painter.drawText(QRectF(area_.left(), area_.bottom() + line + 2.0, area_.width(), line),
-                         Qt::AlignHCenter | Qt::AlignVCenter, metrics.elidedText(xTitle(), Qt::ElideRight, area_.width()));
+            Qt::AlignHCenter | Qt::AlignVCenter,
+            metrics.elidedText(xTitle(), Qt::ElideRight, area_.width()));
     }
     if (!yTitle().isEmpty()) {
         painter.save();
         painter.translate(gap, area_.center().y());
         painter.rotate(-90.0);
-        painter.drawText(QRectF(-area_.height() / 2.0, 0.0, area_.height(), line), Qt::AlignHCenter | Qt::AlignVCenter,
-                         metrics.elidedText(yTitle(), Qt::ElideRight, area_.height()));
+        painter.drawText(QRectF(-area_.height() / 2.0, 0.0, area_.height(), line),
+            Qt::AlignHCenter | Qt::AlignVCenter,
+            metrics.elidedText(yTitle(), Qt::ElideRight, area_.height()));
         painter.restore();
     }
 }
@@ -295,7 +289,9 @@ void PainterTimeSeriesPlot::drawLegend(QPainter& painter) const
     const double y = height() - std::ceil(line * 0.4) - line / 2.0;
     // Entries centred in one row: bands first, as Qt Charts lists them where added.
     double total = 0.0;
-    const auto advance = [&](const QString& name) { return swatch + 4.0 + metrics.horizontalAdvance(name) + line; };
+    const auto advance = [&](const QString& name) {
+        return swatch + 4.0 + metrics.horizontalAdvance(name) + line;
+    };
     for (const PlotBand& band : bands()) {
         total += advance(band.name);
     }

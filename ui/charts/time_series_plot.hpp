@@ -2,10 +2,11 @@
 
 // The small plotting interface every page draws through (architecture.md, GUI ring): the chart
 // library sits behind it, so that moving from Qt Charts (Qt 6.4, deprecated from Qt 6.10) to Qt
-// Graphs touches one renderer file (ui/charts/decimating_plot.hpp holds what does not draw). A plot holds named series; the caller replaces a series'
-// points once per frame (setData) and the plot draws at most two points per pixel column of the
-// visible x range (min/max decimation, ui/charts/decimator.hpp), so a 10 s window at 1 kHz costs
-// the chart library what a screen width of points costs.
+// Graphs touches one renderer file (ui/charts/decimating_plot.hpp holds what does not draw). A plot
+// holds named series; the caller replaces a series' points once per frame (setData) and the plot
+// draws at most two points per pixel column of the visible x range (min/max decimation,
+// ui/charts/decimator.hpp), so a 10 s window at 1 kHz costs the chart library what a screen width
+// of points costs.
 //
 // Usage (live view): addSeries() once, then each frame setData() for every series and flush().
 // Usage (review): setData() once with the whole recording, setInteraction(ZoomPan); the plot
@@ -70,30 +71,35 @@ public:
 
     // Adds a series drawn as a line; returns its index (0, 1, ... in the order added). An invalid
     // colour takes the next colour of a colour-blind-safe sequence readable on dark and light.
-    virtual int addSeries(const QString& name, QColor colour = {}, Qt::PenStyle style = Qt::SolidLine) = 0;
-    // Adds an uncertainty band (a filled area between a lower and an upper curve); returns its index.
+    virtual int addSeries(
+        const QString& name, QColor colour = {}, Qt::PenStyle style = Qt::SolidLine) = 0;
+    // Adds an uncertainty band (a filled area between a lower and an upper curve); returns its
+    // index.
     virtual int addBand(const QString& name, QColor colour = {}) = 0;
     virtual int seriesCount() const = 0;
 
-    // Replaces a series' points (copied; x increasing unless XOrder::Unordered). Call once per frame
-    // for each series, then flush(); without flush() the plot redraws at the next event loop turn.
+    // Replaces a series' points (copied; x increasing unless XOrder::Unordered). Call once per
+    // frame for each series, then flush(); without flush() the plot redraws at the next event loop
+    // turn.
     virtual void setData(int series, std::span<const QPointF> points) = 0;
     // Replaces a band: lower and upper each x increasing (they need not share x values).
-    virtual void setBandData(int band, std::span<const QPointF> lower, std::span<const QPointF> upper) = 0;
-    virtual void setLimitLines(std::vector<LimitLine> lines, LimitsInRange inRange = LimitsInRange::Included) = 0;
+    virtual void setBandData(
+        int band, std::span<const QPointF> lower, std::span<const QPointF> upper) = 0;
+    virtual void setLimitLines(
+        std::vector<LimitLine> lines, LimitsInRange inRange = LimitsInRange::Included) = 0;
     virtual void setMarkers(std::vector<PlotMarker> markers) = 0;
     // Decimates what changed and hands it to the chart library (one replace() per changed series).
     virtual void flush() = 0;
 
     virtual void setXOrder(XOrder order) = 0;
-    virtual void followLatest(double windowWidth) = 0; // XAxisMode::FollowLatest
-    virtual void setXRange(double min, double max) = 0;  // XAxisMode::Fixed
-    virtual void fitX() = 0;                             // XAxisMode::FitData
-    virtual void setYRange(double min, double max) = 0;  // YAxisMode::Fixed
-    virtual void setYAuto() = 0;                         // YAxisMode::Auto
+    virtual void followLatest(double windowWidth) = 0;  // XAxisMode::FollowLatest
+    virtual void setXRange(double min, double max) = 0; // XAxisMode::Fixed
+    virtual void fitX() = 0;                            // XAxisMode::FitData
+    virtual void setYRange(double min, double max) = 0; // YAxisMode::Fixed
+    virtual void setYAuto() = 0;                        // YAxisMode::Auto
     virtual void setInteraction(PlotInteraction interaction) = 0;
-    // One unit of x takes as many pixels as one unit of y (a path in the plane keeps its shape): the
-    // shorter of the two ranges widens about its centre.
+    // One unit of x takes as many pixels as one unit of y (a path in the plane keeps its shape):
+    // the shorter of the two ranges widens about its centre.
     virtual void setEqualAspect(bool equal) = 0;
 
     virtual XAxisMode xAxisMode() const = 0;
@@ -112,12 +118,14 @@ signals:
 // How often a plot's data changes, which decides what draws it (both behave the same through this
 // interface; tests/ui/time_series_plot_test.cpp runs its checks on both).
 enum class PlotRefresh {
-    OnChange, // when the user acts (review, history, preview): Qt Charts, with its layout and legend
-    PerFrame, // about 30 times a second (the live view): painted directly, a few ms per frame for five
-              // plots where Qt Charts strokes every series' hover shape on each replace()
+    OnChange, // when the user acts (review, history, preview): Qt Charts, with its layout and
+              // legend
+    PerFrame, // about 30 times a second (the live view): painted directly, a few ms per frame for
+              // five plots where Qt Charts strokes every series' hover shape on each replace()
 };
 
 // A plot owned by parent like any widget.
-TimeSeriesPlot* createTimeSeriesPlot(QWidget* parent = nullptr, PlotRefresh refresh = PlotRefresh::OnChange);
+TimeSeriesPlot* createTimeSeriesPlot(
+    QWidget* parent = nullptr, PlotRefresh refresh = PlotRefresh::OnChange);
 
 } // namespace genu::ui

@@ -4,10 +4,7 @@
 
 namespace genu::ui {
 
-TimeWindow::TimeWindow(std::size_t capacity)
-{
-    setCapacity(capacity);
-}
+TimeWindow::TimeWindow(std::size_t capacity) { setCapacity(capacity); }
 
 void TimeWindow::setCapacity(std::size_t capacity)
 {
@@ -28,7 +25,7 @@ void TimeWindow::push(QPointF point) noexcept
     if (end_ == storage_.size()) {
         const std::size_t keep = capacity_ - 1;
         std::copy(storage_.begin() + static_cast<std::ptrdiff_t>(end_ - keep),
-                  storage_.begin() + static_cast<std::ptrdiff_t>(end_), storage_.begin());
+            storage_.begin() + static_cast<std::ptrdiff_t>(end_), storage_.begin());
         begin_ = 0;
         end_ = keep;
     }

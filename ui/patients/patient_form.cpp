@@ -26,7 +26,8 @@ namespace {
 
 // The date edit's minimum stands for "no date entered": the service then names the field.
 const QDate kNoDate(1800, 1, 1);
-// What the birth date shows once the user starts typing into "not entered" (the year is typed over).
+// What the birth date shows once the user starts typing into "not entered" (the year is typed
+// over).
 const QDate kTypingStart(2000, 1, 1);
 
 // Lets the birth date be typed as a newcomer types it. QDateEdit ignores digits typed over its
@@ -36,7 +37,10 @@ const QDate kTypingStart(2000, 1, 1);
 // is selected, and a separator right after such a move is dropped.
 class DateTyping final : public QObject {
 public:
-    explicit DateTyping(QDateEdit* edit) : QObject(edit), edit_(edit) { edit->installEventFilter(this); }
+    explicit DateTyping(QDateEdit* edit) : QObject(edit), edit_(edit)
+    {
+        edit->installEventFilter(this);
+    }
 
     bool eventFilter(QObject* watched, QEvent* event) override
     {
@@ -45,7 +49,8 @@ public:
         }
         const QString text = static_cast<QKeyEvent*>(event)->text();
         const bool digit = text.size() == 1 && text[0].isDigit();
-        const bool separator = text == QLatin1String("-") || text == QLatin1String("/") || text == QLatin1String(".");
+        const bool separator =
+            text == QLatin1String("-") || text == QLatin1String("/") || text == QLatin1String(".");
         if (digit && edit_->date() == edit_->minimumDate()) {
             edit_->setDate(kTypingStart);
             edit_->setSelectedSection(QDateTimeEdit::YearSection);
@@ -65,7 +70,8 @@ private:
     QDateTimeEdit::Section sectionAtDigit_ = QDateTimeEdit::NoSection;
 };
 
-QDoubleSpinBox* numberBox(const QString& objectName, double maximum, int decimals, const QString& suffix)
+QDoubleSpinBox* numberBox(
+    const QString& objectName, double maximum, int decimals, const QString& suffix)
 {
     auto* box = new QDoubleSpinBox;
     box->setObjectName(objectName);
@@ -91,7 +97,8 @@ void setNumber(QDoubleSpinBox* box, const std::optional<double>& si, double toSi
     box->setValue(si ? *si / toSi : box->minimum());
 }
 
-QComboBox* choiceBox(const QString& objectName, const std::vector<std::pair<std::string, QString>>& choices, bool withNone)
+QComboBox* choiceBox(const QString& objectName,
+    const std::vector<std::pair<std::string, QString>>& choices, bool withNone)
 {
     auto* box = new QComboBox;
     box->setObjectName(objectName);
@@ -110,14 +117,12 @@ void selectCode(QComboBox* box, const std::string& code)
     box->setCurrentIndex(i < 0 ? 0 : i);
 }
 
-std::string codeOf(const QComboBox* box)
-{
-    return box->currentData().toString().toStdString();
-}
+std::string codeOf(const QComboBox* box) { return box->currentData().toString().toStdString(); }
 
 } // namespace
 
-PatientForm::PatientForm(PatientService& patients, QWidget* parent) : QWidget(parent), patients_(patients)
+PatientForm::PatientForm(PatientService& patients, QWidget* parent)
+    : QWidget(parent), patients_(patients)
 {
     title_ = new QLabel;
     QFont titleFont = title_->font();
@@ -146,7 +151,8 @@ PatientForm::PatientForm(PatientService& patients, QWidget* parent) : QWidget(pa
     side_ = choiceBox(QStringLiteral("sideCombo"), PatientLabels::sides(), true);
     diagnosis_ = new QLineEdit;
     diagnosis_->setObjectName(QStringLiteral("diagnosisEdit"));
-    category_ = choiceBox(QStringLiteral("categoryCombo"), PatientLabels::diagnosisCategories(), false);
+    category_ =
+        choiceBox(QStringLiteral("categoryCombo"), PatientLabels::diagnosisCategories(), false);
     bodyMass_ = numberBox(QStringLiteral("bodyMassSpin"), 999.0, 1, tr(" kg"));
     height_ = numberBox(QStringLiteral("heightSpin"), 999.0, 1, tr(" cm"));
     tibia_ = numberBox(QStringLiteral("tibiaSpin"), 999.0, 1, tr(" cm"));
@@ -225,15 +231,13 @@ QWidget* PatientForm::withError(const std::string& field, QWidget* input)
     return box;
 }
 
-void PatientForm::startNew()
-{
-    startEdit(clinical::PatientRecord{});
-}
+void PatientForm::startNew() { startEdit(clinical::PatientRecord{}); }
 
 void PatientForm::startEdit(const clinical::PatientRecord& record)
 {
     record_ = record;
-    title_->setText(editing() ? tr("Patient %1").arg(QString::fromStdString(record.mrn)) : tr("New patient"));
+    title_->setText(
+        editing() ? tr("Patient %1").arg(QString::fromStdString(record.mrn)) : tr("New patient"));
     mrn_->setText(QString::fromStdString(record.mrn));
     given_->setText(QString::fromStdString(record.givenName));
     family_->setText(QString::fromStdString(record.familyName));
@@ -264,7 +268,8 @@ clinical::PatientRecord PatientForm::record() const
     r.mrn = mrn_->text().trimmed().toStdString();
     r.givenName = given_->text().trimmed().toStdString();
     r.familyName = family_->text().trimmed().toStdString();
-    r.birthDate = birth_->date() == kNoDate ? std::string() : birth_->date().toString(Qt::ISODate).toStdString();
+    r.birthDate = birth_->date() == kNoDate ? std::string()
+                                            : birth_->date().toString(Qt::ISODate).toStdString();
     r.sex = codeOf(sex_);
     r.affectedSide = codeOf(side_);
     r.diagnosis = diagnosis_->text().trimmed().toStdString();

@@ -33,8 +33,10 @@ TimeSeriesPlot* trendPlot(const QString& objectName, const QString& title, const
     return plot;
 }
 
-// Series x = the session's place in the history (1 = oldest); sessions without the value are skipped.
-std::vector<QPointF> pointsOf(const std::vector<SessionTrendPoint>& trend, std::optional<double> SessionTrendPoint::*value)
+// Series x = the session's place in the history (1 = oldest); sessions without the value are
+// skipped.
+std::vector<QPointF> pointsOf(
+    const std::vector<SessionTrendPoint>& trend, std::optional<double> SessionTrendPoint::*value)
 {
     std::vector<QPointF> points;
     for (std::size_t i = 0; i < trend.size(); ++i) {
@@ -47,12 +49,14 @@ std::vector<QPointF> pointsOf(const std::vector<SessionTrendPoint>& trend, std::
 
 QString optionalNumber(const std::optional<double>& value, double scale, const QString& unit)
 {
-    return value ? QLocale().toString(*value * scale, 'f', 1) + unit : PatientHistoryView::tr("not recorded");
+    return value ? QLocale().toString(*value * scale, 'f', 1) + unit
+                 : PatientHistoryView::tr("not recorded");
 }
 
 } // namespace
 
-PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* parent) : QWidget(parent), history_(history)
+PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* parent)
+    : QWidget(parent), history_(history)
 {
     title_ = new QLabel;
     QFont titleFont = title_->font();
@@ -76,8 +80,10 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
     auto* review = new QPushButton(tr("&Review session"));
     review->setObjectName(QStringLiteral("reviewButton"));
     connect(back, &QPushButton::clicked, this, &PatientHistoryView::backRequested);
-    connect(edit_, &QPushButton::clicked, this, [this] { emit editRequested(static_cast<qint64>(patient_.id)); });
-    connect(start_, &QPushButton::clicked, this, [this] { emit startSessionRequested(static_cast<qint64>(patient_.id)); });
+    connect(edit_, &QPushButton::clicked, this,
+        [this] { emit editRequested(static_cast<qint64>(patient_.id)); });
+    connect(start_, &QPushButton::clicked, this,
+        [this] { emit startSessionRequested(static_cast<qint64>(patient_.id)); });
 
     model_ = new SessionTableModel(this);
     table_ = new QTableView;
@@ -91,12 +97,15 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
     };
     connect(table_, &QTableView::doubleClicked, this, reviewRow);
     connect(table_, &QTableView::activated, this, reviewRow);
-    connect(review, &QPushButton::clicked, this, [this, reviewRow] { reviewRow(table_->currentIndex()); });
+    connect(review, &QPushButton::clicked, this,
+        [this, reviewRow] { reviewRow(table_->currentIndex()); });
 
     legMassPlot_ = trendPlot(QStringLiteral("legMassTrend"), tr("Estimated leg mass"), tr("kg"));
-    trackingPlot_ = trendPlot(QStringLiteral("trackingTrend"), tr("Tracking error (largest actuator MAE)"), tr("mm"));
+    trackingPlot_ = trendPlot(
+        QStringLiteral("trackingTrend"), tr("Tracking error (largest actuator MAE)"), tr("mm"));
     rangePlot_ = trendPlot(QStringLiteral("rangeTrend"), tr("Range of motion"), tr("mm, deg"));
-    lachmanPlot_ = trendPlot(QStringLiteral("lachmanTrend"), tr("Lachman anterior displacement"), tr("mm"));
+    lachmanPlot_ =
+        trendPlot(QStringLiteral("lachmanTrend"), tr("Lachman anterior displacement"), tr("mm"));
     legMassPlot_->addSeries(tr("leg mass (kg)"));
     trackingPlot_->addSeries(tr("tracking MAE (mm)"));
     rangePlot_->addSeries(tr("x (mm)"));
@@ -139,17 +148,23 @@ bool PatientHistoryView::showPatient(const clinical::PatientRecord& patient, boo
     patient_ = patient;
     const bool named = !patient.familyName.empty() || !patient.givenName.empty();
     title_->setText(named ? tr("%1, %2 (%3)")
-                                .arg(QString::fromStdString(patient.familyName), QString::fromStdString(patient.givenName),
-                                     QString::fromStdString(patient.mrn))
+                                .arg(QString::fromStdString(patient.familyName),
+                                    QString::fromStdString(patient.givenName),
+                                    QString::fromStdString(patient.mrn))
                           : QString::fromStdString(patient.mrn));
-    details_->setText(tr("Born %1 \u00B7 %2 \u00B7 affected side %3 \u00B7 %4%5 \u00B7 body mass %6 \u00B7 tibia %7 \u00B7 foot %8%9")
-                          .arg(QString::fromStdString(patient.birthDate), PatientLabels::sex(patient.sex),
-                               PatientLabels::side(patient.affectedSide).toLower(),
-                               PatientLabels::diagnosisCategory(patient.diagnosisCategory),
-                               patient.diagnosis.empty() ? QString() : QStringLiteral(": ") + QString::fromStdString(patient.diagnosis),
-                               optionalNumber(patient.bodyMassKg, 1.0, tr(" kg")), optionalNumber(patient.tibiaLengthM, 100.0, tr(" cm")),
-                               optionalNumber(patient.footLengthM, 100.0, tr(" cm")),
-                               patient.archived ? tr(" \u00B7 archived") : QString()));
+    details_->setText(
+        tr("Born %1 \u00B7 %2 \u00B7 affected side %3 \u00B7 %4%5 \u00B7 body mass %6 \u00B7 tibia "
+           "%7 \u00B7 foot %8%9")
+            .arg(QString::fromStdString(patient.birthDate), PatientLabels::sex(patient.sex),
+                PatientLabels::side(patient.affectedSide).toLower(),
+                PatientLabels::diagnosisCategory(patient.diagnosisCategory),
+                patient.diagnosis.empty()
+                    ? QString()
+                    : QStringLiteral(": ") + QString::fromStdString(patient.diagnosis),
+                optionalNumber(patient.bodyMassKg, 1.0, tr(" kg")),
+                optionalNumber(patient.tibiaLengthM, 100.0, tr(" cm")),
+                optionalNumber(patient.footLengthM, 100.0, tr(" cm")),
+                patient.archived ? tr(" \u00B7 archived") : QString()));
     start_->setEnabled(mayStartSession && !patient.archived);
     edit_->setEnabled(named);
     message_->hide();
@@ -176,11 +191,13 @@ bool PatientHistoryView::showPatient(const clinical::PatientRecord& patient, boo
 
 void PatientHistoryView::measureFromRecordings(const std::vector<clinical::SessionRecord>& sessions)
 {
-    // Newest first, and a bound on how many recordings are read, so that a long history opens quickly.
+    // Newest first, and a bound on how many recordings are read, so that a long history opens
+    // quickly.
     std::size_t read = 0;
-    for (auto point = trend_.rbegin(); point != trend_.rend() && read < kMaxSessionsMeasured; ++point) {
+    for (auto point = trend_.rbegin(); point != trend_.rend() && read < kMaxSessionsMeasured;
+         ++point) {
         const auto session = std::find_if(sessions.begin(), sessions.end(),
-                                          [&](const clinical::SessionRecord& s) { return s.id == point->sessionId; });
+            [&](const clinical::SessionRecord& s) { return s.id == point->sessionId; });
         if (!needsSamples(*point) || session == sessions.end() || session->samples == 0) {
             continue;
         }
@@ -189,14 +206,16 @@ void PatientHistoryView::measureFromRecordings(const std::vector<clinical::Sessi
             const std::vector<telemetry::Sample> samples = history_.samples(point->sessionId, {});
             measure(*point, samples);
         } catch (const ServiceError&) {
-            // A session whose signals cannot be read has no range in the trend; the table still lists it.
+            // A session whose signals cannot be read has no range in the trend; the table still
+            // lists it.
         }
     }
 }
 
 void PatientHistoryView::plotTrends()
 {
-    auto set = [this](TimeSeriesPlot* plot, int series, std::optional<double> SessionTrendPoint::*value) {
+    auto set = [this](TimeSeriesPlot* plot, int series,
+                   std::optional<double> SessionTrendPoint::*value) {
         const std::vector<QPointF> points = pointsOf(trend_, value);
         plot->setData(series, points);
     };
@@ -213,7 +232,8 @@ void PatientHistoryView::plotTrends()
         plot->setYAuto();
         plot->flush();
     }
-    lachmanPlot_->setVisible(std::any_of(trend_.begin(), trend_.end(), [](const SessionTrendPoint& p) { return p.lachmanMm.has_value(); }));
+    lachmanPlot_->setVisible(std::any_of(trend_.begin(), trend_.end(),
+        [](const SessionTrendPoint& p) { return p.lachmanMm.has_value(); }));
 }
 
 } // namespace genu::ui

@@ -4,7 +4,8 @@ namespace genu::ui {
 
 namespace {
 
-QString labelOf(const std::vector<std::pair<std::string, QString>>& choices, const std::string& code)
+QString labelOf(
+    const std::vector<std::pair<std::string, QString>>& choices, const std::string& code)
 {
     for (const auto& [c, label] : choices) {
         if (c == code) {
@@ -28,18 +29,13 @@ std::vector<std::pair<std::string, QString>> PatientLabels::sides()
 
 std::vector<std::pair<std::string, QString>> PatientLabels::diagnosisCategories()
 {
-    return {{"acl-deficient", tr("ACL-deficient")}, {"post-reconstruction", tr("Post-reconstruction")}, {"other", tr("Other")}};
+    return {{"acl-deficient", tr("ACL-deficient")},
+        {"post-reconstruction", tr("Post-reconstruction")}, {"other", tr("Other")}};
 }
 
-QString PatientLabels::sex(const std::string& code)
-{
-    return labelOf(sexes(), code);
-}
+QString PatientLabels::sex(const std::string& code) { return labelOf(sexes(), code); }
 
-QString PatientLabels::side(const std::string& code)
-{
-    return labelOf(sides(), code);
-}
+QString PatientLabels::side(const std::string& code) { return labelOf(sides(), code); }
 
 QString PatientLabels::diagnosisCategory(const std::string& code)
 {

@@ -4,7 +4,7 @@
 
 namespace genu::ui {
 
-PatientTableModel::PatientTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+PatientTableModel::PatientTableModel(QObject* parent) : QAbstractTableModel(parent) { }
 
 void PatientTableModel::setPatients(std::vector<clinical::PatientRecord> patients)
 {
@@ -60,7 +60,8 @@ QVariant PatientTableModel::data(const QModelIndex& index, int role) const
         if (p->familyName.empty() && p->givenName.empty()) {
             return tr("(pseudonymised)");
         }
-        return QString::fromStdString(p->familyName) + QStringLiteral(", ") + QString::fromStdString(p->givenName);
+        return QString::fromStdString(p->familyName) + QStringLiteral(", ") +
+            QString::fromStdString(p->givenName);
     case BirthDate:
         return QString::fromStdString(p->birthDate);
     case Sex:

@@ -13,7 +13,17 @@ class PatientTableModel : public QAbstractTableModel {
     Q_OBJECT
 
 public:
-    enum Column { RecordNumber, Name, BirthDate, Sex, Side, Category, Diagnosis, Status, ColumnCount };
+    enum Column {
+        RecordNumber,
+        Name,
+        BirthDate,
+        Sex,
+        Side,
+        Category,
+        Diagnosis,
+        Status,
+        ColumnCount
+    };
 
     explicit PatientTableModel(QObject* parent = nullptr);
 

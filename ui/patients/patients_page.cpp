@@ -27,7 +27,8 @@ namespace genu::ui {
 
 namespace {
 
-QComboBox* filterBox(const QString& objectName, const QString& all, const std::vector<std::pair<std::string, QString>>& choices)
+QComboBox* filterBox(const QString& objectName, const QString& all,
+    const std::vector<std::pair<std::string, QString>>& choices)
 {
     auto* box = new QComboBox;
     box->setObjectName(objectName);
@@ -40,7 +41,8 @@ QComboBox* filterBox(const QString& objectName, const QString& all, const std::v
 
 } // namespace
 
-PatientsPage::PatientsPage(PatientService& patients, SessionHistoryService& history, QWidget* parent)
+PatientsPage::PatientsPage(
+    PatientService& patients, SessionHistoryService& history, QWidget* parent)
     : QWidget(parent), patients_(patients)
 {
     setObjectName(QStringLiteral("patientsPage"));
@@ -55,7 +57,8 @@ PatientsPage::PatientsPage(PatientService& patients, SessionHistoryService& hist
     side_ = filterBox(QStringLiteral("sideFilter"), tr("Both sides"), PatientLabels::sides());
     auto* sideLabel = new QLabel(tr("Si&de:"));
     sideLabel->setBuddy(side_);
-    category_ = filterBox(QStringLiteral("categoryFilter"), tr("All diagnoses"), PatientLabels::diagnosisCategories());
+    category_ = filterBox(QStringLiteral("categoryFilter"), tr("All diagnoses"),
+        PatientLabels::diagnosisCategories());
     auto* categoryLabel = new QLabel(tr("Dia&gnosis:"));
     categoryLabel->setBuddy(category_);
     archived_ = new QCheckBox(tr("Show arc&hived"));
@@ -86,7 +89,8 @@ PatientsPage::PatientsPage(PatientService& patients, SessionHistoryService& hist
     table_->setObjectName(QStringLiteral("patientsTable"));
     table_->setModel(model_);
     configureRecordTable(table_);
-    connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &PatientsPage::updateButtons);
+    connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+        &PatientsPage::updateButtons);
     connect(table_, &QTableView::doubleClicked, this, &PatientsPage::openSelectedHistory);
     connect(table_, &QTableView::activated, this, &PatientsPage::openSelectedHistory);
 
@@ -160,8 +164,10 @@ PatientsPage::PatientsPage(PatientService& patients, SessionHistoryService& hist
     history_ = new PatientHistoryView(history);
     connect(history_, &PatientHistoryView::backRequested, this, &PatientsPage::showList);
     connect(history_, &PatientHistoryView::editRequested, this, &PatientsPage::editPatient);
-    connect(history_, &PatientHistoryView::startSessionRequested, this, &PatientsPage::startSessionRequested);
-    connect(history_, &PatientHistoryView::reviewSessionRequested, this, &PatientsPage::reviewSessionRequested);
+    connect(history_, &PatientHistoryView::startSessionRequested, this,
+        &PatientsPage::startSessionRequested);
+    connect(history_, &PatientHistoryView::reviewSessionRequested, this,
+        &PatientsPage::reviewSessionRequested);
 
     stack_ = new QStackedWidget;
     stack_->addWidget(listPage_);
@@ -208,11 +214,11 @@ void PatientsPage::refresh()
     const std::string side = side_->currentData().toString().toStdString();
     const std::string category = category_->currentData().toString().toStdString();
     found.erase(std::remove_if(found.begin(), found.end(),
-                               [&](const clinical::PatientRecord& p) {
-                                   return (!side.empty() && p.affectedSide != side) ||
-                                          (!category.empty() && p.diagnosisCategory != category);
-                               }),
-                found.end());
+                    [&](const clinical::PatientRecord& p) {
+                        return (!side.empty() && p.affectedSide != side) ||
+                            (!category.empty() && p.diagnosisCategory != category);
+                    }),
+        found.end());
     const int shown = static_cast<int>(found.size());
     model_->setPatients(std::move(found));
     count_->setText(tr("%n patient(s)", nullptr, shown));
@@ -226,7 +232,8 @@ void PatientsPage::refresh()
 std::int64_t PatientsPage::selectedPatientId() const
 {
     const QModelIndex current = table_->selectionModel()->currentIndex();
-    const clinical::PatientRecord* p = current.isValid() ? model_->patientAt(current.row()) : nullptr;
+    const clinical::PatientRecord* p =
+        current.isValid() ? model_->patientAt(current.row()) : nullptr;
     return p == nullptr ? 0 : p->id;
 }
 
@@ -242,8 +249,8 @@ void PatientsPage::selectPatient(qint64 patientId)
         table_->selectionModel()->clearCurrentIndex();
         table_->clearSelection();
     } else {
-        table_->selectionModel()->setCurrentIndex(model_->index(row, 0),
-                                                  QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        table_->selectionModel()->setCurrentIndex(
+            model_->index(row, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         table_->scrollTo(model_->index(row, 0));
     }
     updateButtons();
@@ -308,9 +315,10 @@ void PatientsPage::archiveSelected()
         return;
     }
     archiveId_ = p->id;
-    confirmText_->setText(tr("Archive patient %1? The record and its sessions are kept; the list hides it unless "
-                             "archived patients are shown.")
-                              .arg(QString::fromStdString(p->mrn)));
+    confirmText_->setText(
+        tr("Archive patient %1? The record and its sessions are kept; the list hides it unless "
+           "archived patients are shown.")
+            .arg(QString::fromStdString(p->mrn)));
     confirmBar_->show();
 }
 

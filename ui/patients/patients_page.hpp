@@ -30,7 +30,8 @@ class PatientsPage : public QWidget {
     Q_OBJECT
 
 public:
-    PatientsPage(PatientService& patients, SessionHistoryService& history, QWidget* parent = nullptr);
+    PatientsPage(
+        PatientService& patients, SessionHistoryService& history, QWidget* parent = nullptr);
 
     PatientTableModel* model() const noexcept { return model_; }
     QTableView* table() const noexcept { return table_; }

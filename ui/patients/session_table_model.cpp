@@ -38,7 +38,7 @@ QString duration(const std::optional<double>& seconds)
 
 } // namespace
 
-SessionTableModel::SessionTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+SessionTableModel::SessionTableModel(QObject* parent) : QAbstractTableModel(parent) { }
 
 void SessionTableModel::setSessions(std::vector<clinical::SessionRecord> sessions)
 {
@@ -74,7 +74,9 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const
     if (role == Qt::UserRole) {
         return QVariant::fromValue<qint64>(s->id);
     }
-    if (role == Qt::TextAlignmentRole && (index.column() == LegMass || index.column() == TrackingError || index.column() == Duration)) {
+    if (role == Qt::TextAlignmentRole &&
+        (index.column() == LegMass || index.column() == TrackingError ||
+            index.column() == Duration)) {
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     }
     if (role != Qt::DisplayRole) {
@@ -84,7 +86,8 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const
     switch (index.column()) {
     case Started: {
         const QDateTime t = trendPointOf(*s).startedAt;
-        return t.isValid() ? locale.toString(t.toLocalTime(), QLocale::ShortFormat) : QString::fromStdString(s->startedAt);
+        return t.isValid() ? locale.toString(t.toLocalTime(), QLocale::ShortFormat)
+                           : QString::fromStdString(s->startedAt);
     }
     case Protocol:
         return tr("%1 (v%2)").arg(QString::fromStdString(s->protocol)).arg(s->protocolVersion);

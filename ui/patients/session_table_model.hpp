@@ -13,7 +13,18 @@ class SessionTableModel : public QAbstractTableModel {
     Q_OBJECT
 
 public:
-    enum Column { Started, Protocol, Side, Status, Duration, Therapist, Estimator, LegMass, TrackingError, ColumnCount };
+    enum Column {
+        Started,
+        Protocol,
+        Side,
+        Status,
+        Duration,
+        Therapist,
+        Estimator,
+        LegMass,
+        TrackingError,
+        ColumnCount
+    };
 
     explicit SessionTableModel(QObject* parent = nullptr);
 

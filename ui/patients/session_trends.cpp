@@ -45,7 +45,8 @@ QDateTime parseTime(const std::string& text)
     if (!t.isValid()) {
         t = QDateTime::fromString(QString::fromStdString(text), Qt::ISODate);
     }
-    if (t.isValid() && t.timeSpec() == Qt::LocalTime && !QString::fromStdString(text).endsWith(QLatin1Char('Z'))) {
+    if (t.isValid() && t.timeSpec() == Qt::LocalTime &&
+        !QString::fromStdString(text).endsWith(QLatin1Char('Z'))) {
         t.setTimeSpec(Qt::UTC);
     }
     return t;
@@ -65,14 +66,17 @@ SessionTrendPoint trendPointOf(const clinical::SessionRecord& session)
     if (summary.isEmpty()) {
         return p;
     }
-    const QJsonValue overall = summary.value(QLatin1String("overall")).toObject().value(QLatin1String("mae_mm"));
-    p.trackingErrorMm = largest(overall.isUndefined() ? summary.value(QLatin1String("tracking_mae_mm")) : overall);
+    const QJsonValue overall =
+        summary.value(QLatin1String("overall")).toObject().value(QLatin1String("mae_mm"));
+    p.trackingErrorMm =
+        largest(overall.isUndefined() ? summary.value(QLatin1String("tracking_mae_mm")) : overall);
     const QJsonObject range = summary.value(QLatin1String("range_of_motion")).toObject();
     p.rangeXMm = numberAt(range, "x_m", 1000.0);
     p.rangeZMm = numberAt(range, "z_m", 1000.0);
     p.rangeThetaDeg = numberAt(range, "theta_rad", kDegreesPerRadian);
     p.rangePsiDeg = numberAt(range, "psi_rad", kDegreesPerRadian);
-    p.lachmanMm = numberAt(summary.value(QLatin1String("lachman")).toObject(), "displacement_m", 1000.0);
+    p.lachmanMm =
+        numberAt(summary.value(QLatin1String("lachman")).toObject(), "displacement_m", 1000.0);
     p.lachman = summary.value(QLatin1String("exercise")).toString() == QLatin1String("lachman");
     return p;
 }
@@ -89,7 +93,8 @@ bool needsSamples(const SessionTrendPoint& point) noexcept
 
 void measure(SessionTrendPoint& point, std::span<const telemetry::Sample> samples)
 {
-    // The definitions the session runner stores in newer summaries (core/clinical/motion_metrics.hpp).
+    // The definitions the session runner stores in newer summaries
+    // (core/clinical/motion_metrics.hpp).
     const clinical::MotionMetrics motion = clinical::motionMetricsOf(samples);
     const std::optional<std::array<double, 4>> range = motion.rangeOfMotion();
     if (!hasRange(point) && range) {
@@ -115,7 +120,8 @@ std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord
         }
     }
     std::sort(out.begin(), out.end(), [](const SessionTrendPoint& a, const SessionTrendPoint& b) {
-        return a.startedAt < b.startedAt || (a.startedAt == b.startedAt && a.sessionId < b.sessionId);
+        return a.startedAt < b.startedAt ||
+            (a.startedAt == b.startedAt && a.sessionId < b.sessionId);
     });
     return out;
 }

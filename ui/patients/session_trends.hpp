@@ -9,7 +9,8 @@
 // range of motion: range_of_motion.{x_m, z_m, theta_rad, psi_rad} (peak-to-peak of the measured
 // pose; when the summary has none, the history measures it from the recorded samples);
 // Lachman: lachman.displacement_m (the anterior translation reached; when absent from a Lachman
-// session's summary, the largest x-z distance of the measured pose from where the test stage began).
+// session's summary, the largest x-z distance of the measured pose from where the test stage
+// began).
 
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
@@ -24,15 +25,15 @@ namespace genu::ui {
 
 struct SessionTrendPoint {
     std::int64_t sessionId = 0;
-    QDateTime startedAt;                    // UTC
+    QDateTime startedAt; // UTC
     std::optional<double> legMassKg;
-    std::optional<double> trackingErrorMm;  // the largest actuator's mean absolute error
-    std::optional<double> rangeXMm;         // platform centre x, peak to peak
+    std::optional<double> trackingErrorMm; // the largest actuator's mean absolute error
+    std::optional<double> rangeXMm;        // platform centre x, peak to peak
     std::optional<double> rangeZMm;
     std::optional<double> rangeThetaDeg;
     std::optional<double> rangePsiDeg;
-    std::optional<double> lachmanMm;        // anterior displacement reached
-    bool lachman = false;                   // a Lachman test (summary.exercise)
+    std::optional<double> lachmanMm; // anterior displacement reached
+    bool lachman = false;            // a Lachman test (summary.exercise)
 };
 
 SessionTrendPoint trendPointOf(const clinical::SessionRecord& session);
@@ -40,7 +41,8 @@ bool hasRange(const SessionTrendPoint& point) noexcept;
 // Whether measure() would add anything from the recorded samples.
 bool needsSamples(const SessionTrendPoint& point) noexcept;
 // Fills what the summary lacked from the recorded SAMPLES: the peak-to-peak range of the measured
-// pose and, for a Lachman test, the displacement reached in its test stage (1). No change without samples.
+// pose and, for a Lachman test, the displacement reached in its test stage (1). No change without
+// samples.
 void measure(SessionTrendPoint& point, std::span<const telemetry::Sample> samples);
 // Oldest first, sessions without a start time left out.
 std::vector<SessionTrendPoint> trendOf(const std::vector<clinical::SessionRecord>& sessions);

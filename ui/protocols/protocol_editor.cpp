@@ -53,7 +53,8 @@ QString modeText(const std::string& mode)
 
 } // namespace
 
-ProtocolEditor::ProtocolEditor(ProtocolService& protocols, PatientService& patients, QWidget* parent)
+ProtocolEditor::ProtocolEditor(
+    ProtocolService& protocols, PatientService& patients, QWidget* parent)
     : QWidget(parent), protocols_(protocols), patients_(patients)
 {
     setObjectName(QStringLiteral("protocolEditor"));
@@ -104,7 +105,8 @@ ProtocolEditor::ProtocolEditor(ProtocolService& protocols, PatientService& patie
     generalForm->addRow(estimatorLabel, estimator_);
     generalForm->addRow(QString(), estimatorReason_);
 
-    highSpeed_ = new QCheckBox(tr("I &confirm the speed above the clinical default for this protocol"));
+    highSpeed_ =
+        new QCheckBox(tr("I &confirm the speed above the clinical default for this protocol"));
     highSpeed_->setObjectName(QStringLiteral("highSpeedCheck"));
     speedNote_ = new QLabel;
     speedNote_->setObjectName(QStringLiteral("speedNote"));
@@ -193,7 +195,8 @@ void ProtocolEditor::startFrom(const clinical::ProtocolVersion& source)
     const QString name = QString::fromStdString(source.name);
     if (source.origin == clinical::ProtocolOrigin::Template) {
         title_->setText(tr("New protocol from the template \u201C%1\u201D").arg(name));
-        origin_->setText(tr("%1. Templates ship with Genu and are not changed: your protocol is saved as a copy under "
+        origin_->setText(tr("%1. Templates ship with Genu and are not changed: your protocol is "
+                            "saved as a copy under "
                             "its own name, as version 1.")
                              .arg(ProtocolParameters::exerciseLabel(source.exercise)));
         name_->setText(tr("%1 (clinic)").arg(name));
@@ -210,7 +213,8 @@ void ProtocolEditor::startFrom(const clinical::ProtocolVersion& source)
         const QSignalBlocker blockEstimator(estimator_);
         const QSignalBlocker blockSpeed(highSpeed_);
         mode_->setCurrentIndex(std::max(0, mode_->findData(QString::fromStdString(source.mode))));
-        estimator_->setCurrentIndex(std::max(0, estimator_->findData(QString::fromStdString(source.estimator))));
+        estimator_->setCurrentIndex(
+            std::max(0, estimator_->findData(QString::fromStdString(source.estimator))));
         highSpeed_->setChecked(parameters_.value(QLatin1String("high_speed_confirmed")).toBool());
     }
     rebuildFields();
@@ -241,8 +245,8 @@ void ProtocolEditor::rebuildFields()
     }
     std::map<ParameterGroup, QFormLayout*> forms;
     std::map<ParameterGroup, QGroupBox*> groups;
-    for (const ParameterGroup g : {ParameterGroup::Motion, ParameterGroup::Speed, ParameterGroup::Repetitions,
-                                   ParameterGroup::Other, ParameterGroup::Estimator}) {
+    for (const ParameterGroup g : {ParameterGroup::Motion, ParameterGroup::Speed,
+             ParameterGroup::Repetitions, ParameterGroup::Other, ParameterGroup::Estimator}) {
         auto* group = new QGroupBox(ProtocolParameters::groupTitle(g));
         if (g == ParameterGroup::Estimator) {
             // The expert panel: closed unless opened, so that a gain is never changed by accident.
@@ -272,7 +276,9 @@ void ProtocolEditor::rebuildFields()
         box->setAccelerated(true);
         box->setKeyboardTracking(false);
         box->setValue(shown(f, ProtocolParameters::valueAt(parameters_, f.path).value_or(0.0)));
-        box->setToolTip(tr("%1 to %2 %3").arg(QLocale().toString(f.minimum), QLocale().toString(f.maximum), f.unit));
+        box->setToolTip(
+            tr("%1 to %2 %3")
+                .arg(QLocale().toString(f.minimum), QLocale().toString(f.maximum), f.unit));
         connect(box, &QDoubleSpinBox::valueChanged, this, &ProtocolEditor::changed);
         auto* label = new QLabel(f.label + QLatin1Char(':'));
         label->setBuddy(box);
@@ -316,7 +322,8 @@ clinical::ProtocolVersion ProtocolEditor::protocol() const
             continue;
         }
         const double si = box->value() / f.scale;
-        ProtocolParameters::setValueAt(parameters, f.path, f.integer ? QJsonValue(static_cast<qint64>(std::llround(si))) : QJsonValue(si));
+        ProtocolParameters::setValueAt(parameters, f.path,
+            f.integer ? QJsonValue(static_cast<qint64>(std::llround(si))) : QJsonValue(si));
     }
     if (highSpeed_->isChecked() && highSpeed_->isEnabled()) {
         parameters.insert(QStringLiteral("high_speed_confirmed"), true);
@@ -335,10 +342,13 @@ void ProtocolEditor::reloadPatients()
     patient_->addItem(tr("No patient: the robot with the empty platform"), QVariant());
     try {
         for (const clinical::PatientRecord& p : patients_.search({})) {
-            const QString name = p.familyName.empty() ? QString()
-                                                      : QStringLiteral(" \u2013 %1, %2").arg(QString::fromStdString(p.familyName),
-                                                                                              QString::fromStdString(p.givenName));
-            patient_->addItem(QString::fromStdString(p.mrn) + name, QVariant::fromValue<qint64>(p.id));
+            const QString name = p.familyName.empty()
+                ? QString()
+                : QStringLiteral(" \u2013 %1, %2")
+                      .arg(QString::fromStdString(p.familyName),
+                          QString::fromStdString(p.givenName));
+            patient_->addItem(
+                QString::fromStdString(p.mrn) + name, QVariant::fromValue<qint64>(p.id));
         }
     } catch (const ServiceError& error) {
         showMessage(QString::fromStdString(error.what()));
@@ -368,9 +378,11 @@ void ProtocolEditor::changed()
 void ProtocolEditor::updateSpeedConfirmation()
 {
     const double linearLimit =
-        parameters_.value(QLatin1String("max_linear_speed_without_confirmation_m_s")).toDouble(trajectory::kClinicalLinearSpeed);
+        parameters_.value(QLatin1String("max_linear_speed_without_confirmation_m_s"))
+            .toDouble(trajectory::kClinicalLinearSpeed);
     const double angularLimit =
-        parameters_.value(QLatin1String("max_angular_speed_without_confirmation_rad_s")).toDouble(trajectory::kClinicalAngularSpeed);
+        parameters_.value(QLatin1String("max_angular_speed_without_confirmation_rad_s"))
+            .toDouble(trajectory::kClinicalAngularSpeed);
     bool fast = false;
     for (const auto& [f, box] : boxes_) {
         const QString key = f.path.join(QLatin1Char('/'));
@@ -383,13 +395,17 @@ void ProtocolEditor::updateSpeedConfirmation()
     const QLocale locale;
     highSpeed_->setEnabled(fast);
     if (fast && !highSpeed_->isChecked()) {
-        speedNote_->setText(tr("\u26A0 Faster than %1 mm/s or %2 deg/s: tick the confirmation to allow it.")
-                                .arg(locale.toString(linearLimit * 1000.0, 'f', 1), locale.toString(angularLimit * 180.0 / std::numbers::pi, 'f', 1)));
+        speedNote_->setText(
+            tr("\u26A0 Faster than %1 mm/s or %2 deg/s: tick the confirmation to allow it.")
+                .arg(locale.toString(linearLimit * 1000.0, 'f', 1),
+                    locale.toString(angularLimit * 180.0 / std::numbers::pi, 'f', 1)));
     } else if (fast) {
         speedNote_->setText(tr("Confirmed: faster than the clinical default."));
     } else {
-        speedNote_->setText(tr("Within the clinical default (%1 mm/s, %2 deg/s).")
-                                .arg(locale.toString(linearLimit * 1000.0, 'f', 1), locale.toString(angularLimit * 180.0 / std::numbers::pi, 'f', 1)));
+        speedNote_->setText(
+            tr("Within the clinical default (%1 mm/s, %2 deg/s).")
+                .arg(locale.toString(linearLimit * 1000.0, 'f', 1),
+                    locale.toString(angularLimit * 180.0 / std::numbers::pi, 'f', 1)));
     }
 }
 
@@ -399,11 +415,12 @@ void ProtocolEditor::updateEstimatorText()
     if (check_ && !check_->estimator.empty()) {
         estimatorReason_->setText(tr("Runs %1: %2")
                                       .arg(QString::fromStdString(check_->estimator).toUpper(),
-                                           QString::fromStdString(check_->estimatorReason)));
+                                          QString::fromStdString(check_->estimatorReason)));
     } else if (automatic) {
-        estimatorReason_->setText(tr("Automatic for a %1 exercise: WLS (window least squares) for passive, RLS "
-                                     "(recursive least squares) for active. Validate to see the choice and its reason.")
-                                      .arg(modeText(mode_->currentData().toString().toStdString())));
+        estimatorReason_->setText(
+            tr("Automatic for a %1 exercise: WLS (window least squares) for passive, RLS "
+               "(recursive least squares) for active. Validate to see the choice and its reason.")
+                .arg(modeText(mode_->currentData().toString().toStdString())));
     } else {
         estimatorReason_->setText(tr("Chosen by the clinic."));
     }
@@ -422,10 +439,12 @@ bool ProtocolEditor::validate()
         return false;
     }
     const QLocale locale;
-    status_->setText(check_->ok ? tr("\u2714 Valid: the whole path fits the robot for this leg mass.")
-                                : tr("\u2716 Rejected: this protocol cannot run as it is."));
+    status_->setText(check_->ok
+            ? tr("\u2714 Valid: the whole path fits the robot for this leg mass.")
+            : tr("\u2716 Rejected: this protocol cannot run as it is."));
     details_->setText(tr("Leg mass checked: %1. Duration %2 min, %3 repetitions.")
-                          .arg(QString::fromStdString(check_->legMassSource), locale.toString(check_->durationS / 60.0, 'f', 1))
+                          .arg(QString::fromStdString(check_->legMassSource),
+                              locale.toString(check_->durationS / 60.0, 'f', 1))
                           .arg(check_->repetitions));
     for (const std::string& reason : check_->reasons) {
         reasons_->addItem(QString::fromStdString(reason));
@@ -452,7 +471,8 @@ bool ProtocolEditor::save()
     } catch (const ServiceError& error) {
         QString text = QString::fromStdString(error.what());
         if (error.field() == "name") {
-            nameError_->setText(QStringLiteral("\u26A0 ") + text.mid(text.startsWith(QLatin1String("name: ")) ? 6 : 0));
+            nameError_->setText(QStringLiteral("\u26A0 ") +
+                text.mid(text.startsWith(QLatin1String("name: ")) ? 6 : 0));
             nameError_->show();
             name_->setFocus();
             showMessage(tr("Not saved."));

@@ -3,8 +3,8 @@
 // How the protocol pages show and edit the members of a protocol version's parameters object
 // (core/trajectory/protocol_plan.hpp lists them, SI units, angles in rad): a label, the unit the
 // clinician reads (mm, deg, mm/s, deg/s, s), the factor from SI to it, and the range the editor
-// accepts. The ranges are the editor's sanity bounds, deliberately wider than what the robot can do:
-// whether a value fits the robot and the patient is the validation's answer, with its reason.
+// accepts. The ranges are the editor's sanity bounds, deliberately wider than what the robot can
+// do: whether a value fits the robot and the patient is the validation's answer, with its reason.
 
 #include <QCoreApplication>
 #include <QJsonObject>
@@ -19,11 +19,11 @@ namespace genu::ui {
 enum class ParameterGroup { Motion, Speed, Repetitions, Estimator, Other };
 
 struct ParameterField {
-    QStringList path;      // member names from the parameters object down, e.g. {"amplitude", "x_m"}
+    QStringList path; // member names from the parameters object down, e.g. {"amplitude", "x_m"}
     QString label;
-    QString unit;          // shown after the value; empty for counts and ratios
-    double scale = 1.0;    // shown = SI * scale
-    double minimum = 0.0;  // shown units
+    QString unit;         // shown after the value; empty for counts and ratios
+    double scale = 1.0;   // shown = SI * scale
+    double minimum = 0.0; // shown units
     double maximum = 0.0;
     int decimals = 2;
     bool integer = false;
@@ -39,7 +39,8 @@ public:
     // Every number of PARAMETERS (arrays and the speed thresholds excluded), in document order.
     static std::vector<ParameterField> numericFields(const QJsonObject& parameters);
     static std::optional<double> valueAt(const QJsonObject& parameters, const QStringList& path);
-    static void setValueAt(QJsonObject& parameters, const QStringList& path, const QJsonValue& value);
+    static void setValueAt(
+        QJsonObject& parameters, const QStringList& path, const QJsonValue& value);
     // "12.0 mm", "2.00 deg/s", "10".
     static QString formatted(const ParameterField& field, double si);
     static QString groupTitle(ParameterGroup group);

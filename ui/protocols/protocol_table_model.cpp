@@ -4,7 +4,7 @@
 
 namespace genu::ui {
 
-ProtocolTableModel::ProtocolTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+ProtocolTableModel::ProtocolTableModel(QObject* parent) : QAbstractTableModel(parent) { }
 
 void ProtocolTableModel::setProtocols(std::vector<clinical::ProtocolVersion> protocols)
 {

@@ -34,9 +34,11 @@ ProtocolsPage::ProtocolsPage(ProtocolService& protocols, PatientService& patient
     table_->setObjectName(QStringLiteral("protocolsTable"));
     table_->setModel(model_);
     configureRecordTable(table_);
-    connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &ProtocolsPage::showCurrent);
+    connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+        &ProtocolsPage::showCurrent);
     connect(table_, &QTableView::doubleClicked, this, &ProtocolsPage::editShown);
-    auto* libraryLabel = new QLabel(tr("&Library (templates ship with Genu; clinic protocols are versioned):"));
+    auto* libraryLabel =
+        new QLabel(tr("&Library (templates ship with Genu; clinic protocols are versioned):"));
     libraryLabel->setBuddy(table_);
 
     title_ = new QLabel;
@@ -150,7 +152,7 @@ void ProtocolsPage::refresh()
     table_->resizeColumnsToContents();
     const int row = model_->rowOfName(selected);
     table_->selectionModel()->setCurrentIndex(model_->index(row < 0 ? 0 : row, 0),
-                                              QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     showCurrent();
 }
 
@@ -158,14 +160,15 @@ void ProtocolsPage::selectProtocol(const QString& name)
 {
     const int row = model_->rowOfName(name.toStdString());
     if (row >= 0) {
-        table_->selectionModel()->setCurrentIndex(model_->index(row, 0),
-                                                  QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        table_->selectionModel()->setCurrentIndex(
+            model_->index(row, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     }
 }
 
 void ProtocolsPage::showCurrent()
 {
-    const clinical::ProtocolVersion* p = model_->protocolAt(table_->selectionModel()->currentIndex().row());
+    const clinical::ProtocolVersion* p =
+        model_->protocolAt(table_->selectionModel()->currentIndex().row());
     versionList_.clear();
     {
         const QSignalBlocker block(versions_);
@@ -177,7 +180,9 @@ void ProtocolsPage::showCurrent()
                 showMessage(QString::fromStdString(error.what()));
             }
             for (const clinical::ProtocolVersion& v : versionList_) {
-                versions_->addItem(tr("Version %1, %2").arg(v.version).arg(QString::fromStdString(v.createdAt.substr(0, 10))));
+                versions_->addItem(tr("Version %1, %2")
+                                       .arg(v.version)
+                                       .arg(QString::fromStdString(v.createdAt.substr(0, 10))));
             }
             versions_->setCurrentIndex(versions_->count() - 1);
         }
@@ -198,12 +203,14 @@ void ProtocolsPage::showVersion(const clinical::ProtocolVersion& version)
     shown_ = version;
     title_->setText(QString::fromStdString(version.name));
     summary_->setText(tr("%1 \u00B7 %2 version %3 \u00B7 %4 \u00B7 estimator %5")
-                          .arg(ProtocolParameters::exerciseLabel(version.exercise), ProtocolTableModel::originText(version.origin))
+                          .arg(ProtocolParameters::exerciseLabel(version.exercise),
+                              ProtocolTableModel::originText(version.origin))
                           .arg(version.version)
                           .arg(version.mode == "active" ? tr("active") : tr("passive"),
-                               ProtocolTableModel::estimatorText(version.estimator)));
+                              ProtocolTableModel::estimatorText(version.estimator)));
     parameters_->clear();
-    const QJsonObject object = QJsonDocument::fromJson(QByteArray::fromStdString(version.parameters)).object();
+    const QJsonObject object =
+        QJsonDocument::fromJson(QByteArray::fromStdString(version.parameters)).object();
     std::map<ParameterGroup, QTreeWidgetItem*> groups;
     for (const ParameterField& f : ProtocolParameters::numericFields(object)) {
         QTreeWidgetItem*& group = groups[f.group];
@@ -211,17 +218,23 @@ void ProtocolsPage::showVersion(const clinical::ProtocolVersion& version)
             group = new QTreeWidgetItem(parameters_, {ProtocolParameters::groupTitle(f.group)});
             group->setExpanded(f.group != ParameterGroup::Estimator);
         }
-        new QTreeWidgetItem(group, {f.label, ProtocolParameters::formatted(f, ProtocolParameters::valueAt(object, f.path).value_or(0.0))});
+        new QTreeWidgetItem(group,
+            {f.label,
+                ProtocolParameters::formatted(
+                    f, ProtocolParameters::valueAt(object, f.path).value_or(0.0))});
     }
     if (object.value(QLatin1String("high_speed_confirmed")).toBool()) {
-        new QTreeWidgetItem(groups[ParameterGroup::Speed] != nullptr ? groups[ParameterGroup::Speed] : parameters_->invisibleRootItem(),
-                            {tr("Speed above the clinical default"), tr("confirmed")});
+        new QTreeWidgetItem(groups[ParameterGroup::Speed] != nullptr
+                ? groups[ParameterGroup::Speed]
+                : parameters_->invisibleRootItem(),
+            {tr("Speed above the clinical default"), tr("confirmed")});
     }
     parameters_->resizeColumnToContents(0);
     const bool isTemplate = version.origin == clinical::ProtocolOrigin::Template;
     edit_->setText(isTemplate ? tr("&Copy and edit\u2026") : tr("&New version\u2026"));
-    edit_->setToolTip(isTemplate ? tr("Templates are read-only: edit a copy saved under a new name")
-                                 : tr("Edit and save as the next version; sessions keep the version they ran"));
+    edit_->setToolTip(isTemplate
+            ? tr("Templates are read-only: edit a copy saved under a new name")
+            : tr("Edit and save as the next version; sessions keep the version they ran"));
     edit_->setEnabled(true);
 }
 

@@ -29,7 +29,8 @@ constexpr int kResolution = 300; // dots per inch of the PDF's coordinate system
 constexpr double kMarginMm = 15.0;
 
 // Colour-blind-safe (Okabe-Ito) series colours; the report is printed on white.
-const QColor kSeriesColours[] = {QColor(0, 114, 178), QColor(213, 94, 0), QColor(0, 158, 115), QColor(204, 121, 167)};
+const QColor kSeriesColours[] = {
+    QColor(0, 114, 178), QColor(213, 94, 0), QColor(0, 158, 115), QColor(204, 121, 167)};
 
 struct PlotSeries {
     QString name;
@@ -73,7 +74,8 @@ public:
         }
         width_ = writer_.width();
         height_ = writer_.height();
-        const SessionSummary summary = summariseSession(data_.session, data_.events, data_.samples, data_.legMassScale);
+        const SessionSummary summary =
+            summariseSession(data_.session, data_.events, data_.samples, data_.legMassScale);
         pageHeader(true);
         identification();
         summaryTables(summary);
@@ -103,10 +105,15 @@ private:
         setFont(8);
         painter_.setPen(Qt::darkGray);
         const double y = height_ - lineHeight();
-        const QString left = tr("%1, session %2, generated %3").arg(data_.clinicName).arg(data_.session.id).arg(generatedAt_);
-        painter_.drawText(QRectF(0, y, width_ * 0.75, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, left);
+        const QString left = tr("%1, session %2, generated %3")
+                                 .arg(data_.clinicName)
+                                 .arg(data_.session.id)
+                                 .arg(generatedAt_);
+        painter_.drawText(
+            QRectF(0, y, width_ * 0.75, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, left);
         painter_.drawText(QRectF(0, y, width_, lineHeight()), Qt::AlignRight | Qt::AlignVCenter,
-                          totalPages_ > 0 ? tr("Page %1 of %2").arg(page_).arg(totalPages_) : tr("Page %1").arg(page_));
+            totalPages_ > 0 ? tr("Page %1 of %2").arg(page_).arg(totalPages_)
+                            : tr("Page %1").arg(page_));
         painter_.setPen(Qt::black);
     }
 
@@ -133,16 +140,20 @@ private:
         if (first) {
             setFont(16, true);
             const double h = lineHeight();
-            painter_.drawText(QRectF(0, y_, width_, h), Qt::AlignLeft | Qt::AlignVCenter, data_.clinicName);
+            painter_.drawText(
+                QRectF(0, y_, width_, h), Qt::AlignLeft | Qt::AlignVCenter, data_.clinicName);
             y_ += h;
             setFont(12);
             painter_.drawText(QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter,
-                              tr("Knee rehabilitation session report"));
+                tr("Knee rehabilitation session report"));
             y_ += lineHeight();
         } else {
             setFont(9);
             painter_.drawText(QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter,
-                              tr("%1: session %2, %3").arg(data_.clinicName).arg(data_.session.id).arg(data_.patient));
+                tr("%1: session %2, %3")
+                    .arg(data_.clinicName)
+                    .arg(data_.session.id)
+                    .arg(data_.patient));
             y_ += lineHeight();
         }
         painter_.drawLine(QPointF(0, y_), QPointF(width_, y_));
@@ -154,13 +165,16 @@ private:
         setFont(12, true);
         ensure(3.0 * lineHeight());
         y_ += mm(2);
-        painter_.drawText(QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, text);
+        painter_.drawText(
+            QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, text);
         y_ += lineHeight();
         setFont(9);
     }
 
-    // Rows of cells; widths are fractions of the page width. The header row repeats after a page break.
-    void table(const QStringList& header, const std::vector<QStringList>& rows, const std::vector<double>& widths)
+    // Rows of cells; widths are fractions of the page width. The header row repeats after a page
+    // break.
+    void table(const QStringList& header, const std::vector<QStringList>& rows,
+        const std::vector<double>& widths)
     {
         setFont(9);
         const double h = lineHeight();
@@ -169,8 +183,10 @@ private:
             double x = 0.0;
             for (int c = 0; c < cells.size() && static_cast<std::size_t>(c) < widths.size(); ++c) {
                 const double w = widths[static_cast<std::size_t>(c)] * width_;
-                painter_.drawText(QRectF(x + mm(1), y_, w - mm(2), h), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextSingleLine,
-                                  QFontMetricsF(painter_.font(), &writer_).elidedText(cells[c], Qt::ElideRight, w - mm(2)));
+                painter_.drawText(QRectF(x + mm(1), y_, w - mm(2), h),
+                    Qt::AlignLeft | Qt::AlignVCenter | Qt::TextSingleLine,
+                    QFontMetricsF(painter_.font(), &writer_)
+                        .elidedText(cells[c], Qt::ElideRight, w - mm(2)));
                 x += w;
             }
             y_ += h;
@@ -201,7 +217,9 @@ private:
         if (!w.from && !w.to) {
             return tr("whole session");
         }
-        return tr("%1 s to %2 s").arg(w.from ? number(*w.from, 2) : tr("start")).arg(w.to ? number(*w.to, 2) : tr("end"));
+        return tr("%1 s to %2 s")
+            .arg(w.from ? number(*w.from, 2) : tr("start"))
+            .arg(w.to ? number(*w.to, 2) : tr("end"));
     }
 
     void identification()
@@ -210,12 +228,17 @@ private:
         heading(tr("Patient and session"));
         std::vector<QStringList> rows{
             {data_.pseudonymised ? tr("Patient (pseudonymised)") : tr("Patient"), data_.patient},
-            {tr("Session"), tr("%1, %2").arg(s.id).arg(QString::fromStdString(clinical::statusName(s.status)))},
-            {tr("Protocol"), tr("%1, version %2").arg(QString::fromStdString(s.protocol)).arg(s.protocolVersion)},
+            {tr("Session"),
+                tr("%1, %2").arg(s.id).arg(QString::fromStdString(clinical::statusName(s.status)))},
+            {tr("Protocol"),
+                tr("%1, version %2")
+                    .arg(QString::fromStdString(s.protocol))
+                    .arg(s.protocolVersion)},
             {tr("Side"), QString::fromStdString(s.side)},
             {tr("Therapist"), QString::fromStdString(s.therapist)},
-            {tr("Started / ended"), tr("%1 / %2").arg(QString::fromStdString(s.startedAt),
-                                                      s.endedAt.empty() ? tr("-") : QString::fromStdString(s.endedAt))},
+            {tr("Started / ended"),
+                tr("%1 / %2").arg(QString::fromStdString(s.startedAt),
+                    s.endedAt.empty() ? tr("-") : QString::fromStdString(s.endedAt))},
             {tr("Estimator"), QString::fromStdString(s.estimator)},
             {tr("Control rate"), tr("%1 Hz").arg(s.rateHz)},
             {tr("Software"), QString::fromStdString(s.softwareVersion)},
@@ -231,7 +254,8 @@ private:
         std::vector<QStringList> rows{
             {tr("Duration"), tr("%1 s").arg(number(summary.durationS, 1))},
             {tr("Samples"), QString::number(summary.samples)},
-            {tr("Completed repetitions"), summary.repetitions ? QString::number(*summary.repetitions) : tr("not recorded")},
+            {tr("Completed repetitions"),
+                summary.repetitions ? QString::number(*summary.repetitions) : tr("not recorded")},
             {tr("Leg mass"), legMass},
             {tr("Alarms"), tr("%1 (%2 high priority)").arg(summary.alarms).arg(summary.highAlarms)},
             {tr("Saturated ticks"), QString::number(summary.saturatedSamples)},
@@ -256,7 +280,8 @@ private:
         heading(tr("Tracking MAE per stage (mm)"));
         std::vector<QStringList> stages;
         for (const StageSummary& st : summary.stages) {
-            QStringList row{tr("%1 (%2-%3 s)").arg(st.stage).arg(number(st.from, 1), number(st.to, 1))};
+            QStringList row{
+                tr("%1 (%2-%3 s)").arg(st.stage).arg(number(st.from, 1), number(st.to, 1))};
             for (std::size_t j = 0; j < 4; ++j) {
                 row << number(st.maeMm[j], 3);
             }
@@ -282,16 +307,21 @@ private:
         PlotSpec force{tr("Actuator force tau"), tr("N"), {}, {}, {}};
         const QStringList names{tr("q13"), tr("q23"), tr("q33"), tr("q42")};
         for (std::size_t j = 0; j < 4; ++j) {
-            error.series.push_back({names[static_cast<int>(j)], channel([j](const telemetry::Sample& s) { return 1000.0 * s.e[j]; })});
-            force.series.push_back({names[static_cast<int>(j)], channel([j](const telemetry::Sample& s) { return s.tau[j]; })});
+            error.series.push_back({names[static_cast<int>(j)],
+                channel([j](const telemetry::Sample& s) { return 1000.0 * s.e[j]; })});
+            force.series.push_back({names[static_cast<int>(j)],
+                channel([j](const telemetry::Sample& s) { return s.tau[j]; })});
         }
         drawPlot(error);
         drawPlot(force);
         const bool estimated = !data_.samples.empty() && data_.samples.front().estimatedCount > 0;
         if (estimated) {
             const clinical::LegMassScale& scale = data_.legMassScale;
-            PlotSpec mass{tr("Estimated leg mass (+- one standard deviation)"), tr("kg"), {}, {}, {}};
-            mass.series.push_back({tr("leg mass"), channel([&](const telemetry::Sample& s) { return scale.kilograms(s.thetaHat[0]); })});
+            PlotSpec mass{
+                tr("Estimated leg mass (+- one standard deviation)"), tr("kg"), {}, {}, {}};
+            mass.series.push_back({tr("leg mass"), channel([&](const telemetry::Sample& s) {
+                                       return scale.kilograms(s.thetaHat[0]);
+                                   })});
             for (const telemetry::Sample& s : data_.samples) {
                 const double m = scale.kilograms(s.thetaHat[0]);
                 const double d = scale.kilogramsSigma(s.sigma[0]);
@@ -307,14 +337,16 @@ private:
         const double plotHeight = mm(62);
         ensure(plotHeight + 2.0 * lineHeight());
         setFont(10, true);
-        painter_.drawText(QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, spec.title);
+        painter_.drawText(
+            QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, spec.title);
         y_ += lineHeight();
         setFont(7);
         const double left = mm(16);
         const double bottom = mm(8);
         const QRectF area(left, y_, width_ - left - mm(2), plotHeight - bottom);
 
-        double xMin = std::numeric_limits<double>::infinity(), xMax = -xMin, yMin = xMin, yMax = -xMin;
+        double xMin = std::numeric_limits<double>::infinity(), xMax = -xMin, yMin = xMin,
+               yMax = -xMin;
         auto extend = [&](const std::vector<QPointF>& points) {
             for (const QPointF& p : points) {
                 if (std::isfinite(p.y())) {
@@ -346,7 +378,7 @@ private:
         yMax += margin;
         auto toPage = [&](QPointF p) {
             return QPointF(area.left() + (p.x() - xMin) / (xMax - xMin) * area.width(),
-                           area.bottom() - (p.y() - yMin) / (yMax - yMin) * area.height());
+                area.bottom() - (p.y() - yMin) / (yMax - yMin) * area.height());
         };
 
         // Grid and tick labels.
@@ -357,7 +389,8 @@ private:
             painter_.setPen(QPen(QColor(220, 220, 220), mm(0.1)));
             painter_.drawLine(QPointF(p.x(), area.top()), QPointF(p.x(), area.bottom()));
             painter_.setPen(Qt::black);
-            painter_.drawText(QRectF(p.x() - mm(8), area.bottom(), mm(16), fh), Qt::AlignCenter, QString::number(x, 'g', 6));
+            painter_.drawText(QRectF(p.x() - mm(8), area.bottom(), mm(16), fh), Qt::AlignCenter,
+                QString::number(x, 'g', 6));
         }
         const double ys = tickStep(yMax - yMin);
         for (double yv = std::ceil(yMin / ys) * ys; yv <= yMax + 1e-9 * ys; yv += ys) {
@@ -365,11 +398,14 @@ private:
             painter_.setPen(QPen(QColor(220, 220, 220), mm(0.1)));
             painter_.drawLine(QPointF(area.left(), p.y()), QPointF(area.right(), p.y()));
             painter_.setPen(Qt::black);
-            painter_.drawText(QRectF(0, p.y() - fh / 2, left - mm(1), fh), Qt::AlignRight | Qt::AlignVCenter,
-                              QString::number(std::abs(yv) < 1e-12 * ys ? 0.0 : yv, 'g', 5));
+            painter_.drawText(QRectF(0, p.y() - fh / 2, left - mm(1), fh),
+                Qt::AlignRight | Qt::AlignVCenter,
+                QString::number(std::abs(yv) < 1e-12 * ys ? 0.0 : yv, 'g', 5));
         }
-        painter_.drawText(QRectF(area.left(), area.bottom() + fh * 0.8, area.width(), fh), Qt::AlignRight | Qt::AlignVCenter, tr("t (s)"));
-        painter_.drawText(QRectF(0, area.top() - fh, left, fh), Qt::AlignLeft | Qt::AlignVCenter, spec.unit);
+        painter_.drawText(QRectF(area.left(), area.bottom() + fh * 0.8, area.width(), fh),
+            Qt::AlignRight | Qt::AlignVCenter, tr("t (s)"));
+        painter_.drawText(
+            QRectF(0, area.top() - fh, left, fh), Qt::AlignLeft | Qt::AlignVCenter, spec.unit);
 
         painter_.save();
         painter_.setClipRect(area);
@@ -377,7 +413,8 @@ private:
         for (const clinical::SessionEvent& e : data_.events) {
             if (e.t >= xMin && e.t <= xMax) {
                 const QPointF p = toPage({e.t, yMin});
-                painter_.setPen(QPen(e.kind == "alarm" ? QColor(200, 0, 0) : QColor(150, 150, 150), mm(0.15), Qt::DashLine));
+                painter_.setPen(QPen(e.kind == "alarm" ? QColor(200, 0, 0) : QColor(150, 150, 150),
+                    mm(0.15), Qt::DashLine));
                 painter_.drawLine(QPointF(p.x(), area.top()), QPointF(p.x(), area.bottom()));
             }
         }
@@ -413,13 +450,16 @@ private:
         // Legend above the plot, right-aligned.
         double x = area.right();
         for (std::size_t i = spec.series.size(); i-- > 0;) {
-            const double w = QFontMetricsF(painter_.font(), &writer_).horizontalAdvance(spec.series[i].name) + mm(8);
+            const double w =
+                QFontMetricsF(painter_.font(), &writer_).horizontalAdvance(spec.series[i].name) +
+                mm(8);
             x -= w;
             const double ly = area.top() - fh / 2;
             painter_.setPen(QPen(kSeriesColours[i % 4], mm(0.6)));
             painter_.drawLine(QPointF(x, ly), QPointF(x + mm(4), ly));
             painter_.setPen(Qt::black);
-            painter_.drawText(QRectF(x + mm(5), ly - fh / 2, w - mm(5), fh), Qt::AlignLeft | Qt::AlignVCenter, spec.series[i].name);
+            painter_.drawText(QRectF(x + mm(5), ly - fh / 2, w - mm(5), fh),
+                Qt::AlignLeft | Qt::AlignVCenter, spec.series[i].name);
         }
         painter_.setPen(Qt::black);
         y_ += plotHeight + mm(4);
@@ -431,10 +471,12 @@ private:
         std::vector<QStringList> rows;
         std::vector<QStringList> notes;
         for (const clinical::SessionEvent& e : data_.events) {
-            QStringList row{number(e.t, 2), QString::fromStdString(e.kind), QString::fromStdString(e.priority),
-                            QString::fromStdString(e.text), QString::fromStdString(e.user)};
+            QStringList row{number(e.t, 2), QString::fromStdString(e.kind),
+                QString::fromStdString(e.priority), QString::fromStdString(e.text),
+                QString::fromStdString(e.user)};
             if (e.kind == "annotation") {
-                notes.push_back({number(e.t, 2), QString::fromStdString(e.user), QString::fromStdString(e.text)});
+                notes.push_back({number(e.t, 2), QString::fromStdString(e.user),
+                    QString::fromStdString(e.text)});
             } else {
                 rows.push_back(row);
             }
@@ -442,7 +484,8 @@ private:
         if (rows.empty()) {
             rows.push_back({tr("-"), tr("none"), QString(), QString(), QString()});
         }
-        table({tr("t (s)"), tr("Kind"), tr("Priority"), tr("Event"), tr("By")}, rows, {0.1, 0.12, 0.1, 0.53, 0.15});
+        table({tr("t (s)"), tr("Kind"), tr("Priority"), tr("Event"), tr("By")}, rows,
+            {0.1, 0.12, 0.1, 0.53, 0.15});
         heading(tr("Therapist notes"));
         if (notes.empty()) {
             notes.push_back({tr("-"), QString(), tr("no notes")});
@@ -457,14 +500,16 @@ private:
         y_ += mm(14);
         painter_.drawLine(QPointF(0, y_), QPointF(width_ * 0.45, y_));
         painter_.drawLine(QPointF(width_ * 0.55, y_), QPointF(width_, y_));
-        painter_.drawText(QRectF(0, y_, width_ * 0.45, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter,
-                          tr("Therapist: %1").arg(QString::fromStdString(data_.session.therapist)));
-        painter_.drawText(QRectF(width_ * 0.55, y_, width_ * 0.45, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter, tr("Date"));
+        painter_.drawText(QRectF(0, y_, width_ * 0.45, lineHeight()),
+            Qt::AlignLeft | Qt::AlignVCenter,
+            tr("Therapist: %1").arg(QString::fromStdString(data_.session.therapist)));
+        painter_.drawText(QRectF(width_ * 0.55, y_, width_ * 0.45, lineHeight()),
+            Qt::AlignLeft | Qt::AlignVCenter, tr("Date"));
         y_ += lineHeight();
         if (!data_.generatedBy.isEmpty()) {
             setFont(8);
             painter_.drawText(QRectF(0, y_, width_, lineHeight()), Qt::AlignLeft | Qt::AlignVCenter,
-                              tr("Exported by %1").arg(data_.generatedBy));
+                tr("Exported by %1").arg(data_.generatedBy));
         }
     }
 
@@ -483,7 +528,8 @@ void configure(QPdfWriter& writer, const SessionReportData& data)
 {
     writer.setResolution(kResolution);
     writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setPageMargins(QMarginsF(kMarginMm, kMarginMm, kMarginMm, kMarginMm), QPageLayout::Millimeter);
+    writer.setPageMargins(
+        QMarginsF(kMarginMm, kMarginMm, kMarginMm, kMarginMm), QPageLayout::Millimeter);
     writer.setTitle(SessionReport::tr("Session %1 report").arg(data.session.id));
     writer.setCreator(QStringLiteral("Genu"));
 }
@@ -509,7 +555,8 @@ int SessionReport::write(const SessionReportData& input, const QString& path)
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        throw std::runtime_error(path.toStdString() + ": cannot write the report (" + file.errorString().toStdString() + ")");
+        throw std::runtime_error(path.toStdString() + ": cannot write the report (" +
+            file.errorString().toStdString() + ")");
     }
     {
         QPdfWriter writer(&file);
@@ -517,7 +564,8 @@ int SessionReport::write(const SessionReportData& input, const QString& path)
         Renderer(writer, data, pages).render();
     }
     if (!file.commit()) {
-        throw std::runtime_error(path.toStdString() + ": could not write the report (" + file.errorString().toStdString() + ")");
+        throw std::runtime_error(path.toStdString() + ": could not write the report (" +
+            file.errorString().toStdString() + ")");
     }
     return pages;
 }

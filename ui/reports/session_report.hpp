@@ -22,16 +22,16 @@ namespace genu::ui {
 inline constexpr const char* kClinicNameSetting = "clinic/name";
 
 struct SessionReportData {
-    QString clinicName;                          // empty: defaultClinicName()
+    QString clinicName; // empty: defaultClinicName()
     clinical::SessionRecord session;
-    QString patient;                             // "Family, Given (MRN)", or the pseudonym
-    bool pseudonymised = false;                  // researchers see no identity
+    QString patient;            // "Family, Given (MRN)", or the pseudonym
+    bool pseudonymised = false; // researchers see no identity
     std::vector<clinical::SessionEvent> events;
-    std::vector<telemetry::Sample> samples;      // those of the window
-    clinical::TimeWindow window;                 // what part of the session the report covers
+    std::vector<telemetry::Sample> samples; // those of the window
+    clinical::TimeWindow window;            // what part of the session the report covers
     clinical::LegMassScale legMassScale;
-    QString legMassNote;                         // how the scale was found when not recorded; else empty
-    QString generatedBy;                         // the user who exported it
+    QString legMassNote; // how the scale was found when not recorded; else empty
+    QString generatedBy; // the user who exported it
 };
 
 class SessionReport {

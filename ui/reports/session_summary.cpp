@@ -16,7 +16,8 @@ std::optional<int> recordedRepetitions(const std::string& summaryJson)
     if (summaryJson.empty()) {
         return std::nullopt;
     }
-    const QJsonObject summary = QJsonDocument::fromJson(QByteArray::fromStdString(summaryJson)).object();
+    const QJsonObject summary =
+        QJsonDocument::fromJson(QByteArray::fromStdString(summaryJson)).object();
     for (const char* key : {"repetitions", "completed_repetitions"}) {
         const QJsonValue v = summary.value(QLatin1String(key));
         if (v.isDouble()) {
@@ -30,19 +31,25 @@ std::optional<int> recordedRepetitions(const std::string& summaryJson)
 
 QString legMassText(const SessionSummary& s)
 {
-    const auto tr = [](const char* text) { return QCoreApplication::translate("genu::ui::SessionSummary", text); };
+    const auto tr = [](const char* text) {
+        return QCoreApplication::translate("genu::ui::SessionSummary", text);
+    };
     const auto kg = [](double v) { return QString::number(v, 'f', 2); };
     if (!s.legMassKg) {
-        return s.legMassWeighed ? tr("not measured: %1").arg(QString::fromStdString(s.legMassNote)) : tr("not measured");
+        return s.legMassWeighed ? tr("not measured: %1").arg(QString::fromStdString(s.legMassNote))
+                                : tr("not measured");
     }
-    const QString value = s.legMassBandKg ? tr("%1 kg +- %2 kg (95 %)").arg(kg(*s.legMassKg), kg(*s.legMassBandKg))
-                                          : tr("%1 kg").arg(kg(*s.legMassKg));
-    return s.legMassWeighed ? tr("%1, weighed in %2").arg(value, QString::fromStdString(s.legMassNote))
-                            : tr("%1 (last estimate)").arg(value);
+    const QString value = s.legMassBandKg
+        ? tr("%1 kg +- %2 kg (95 %)").arg(kg(*s.legMassKg), kg(*s.legMassBandKg))
+        : tr("%1 kg").arg(kg(*s.legMassKg));
+    return s.legMassWeighed
+        ? tr("%1, weighed in %2").arg(value, QString::fromStdString(s.legMassNote))
+        : tr("%1 (last estimate)").arg(value);
 }
 
-SessionSummary summariseSession(const clinical::SessionRecord& session, std::span<const clinical::SessionEvent> events,
-                                std::span<const telemetry::Sample> samples, const clinical::LegMassScale& scale)
+SessionSummary summariseSession(const clinical::SessionRecord& session,
+    std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,
+    const clinical::LegMassScale& scale)
 {
     SessionSummary out;
     out.repetitions = recordedRepetitions(session.summary);

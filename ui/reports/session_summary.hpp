@@ -24,34 +24,36 @@ namespace genu::ui {
 
 struct StageSummary {
     int stage = 0;
-    double from = 0.0;                 // s
-    double to = 0.0;                   // s
+    double from = 0.0; // s
+    double to = 0.0;   // s
     std::uint64_t samples = 0;
-    std::array<double, 4> maeMm{};     // mean |e_j| (mm)
+    std::array<double, 4> maeMm{}; // mean |e_j| (mm)
 };
 
 struct SessionSummary {
-    double durationS = 0.0;            // last sample time minus the first
+    double durationS = 0.0; // last sample time minus the first
     std::uint64_t samples = 0;
-    std::optional<int> repetitions;    // from the session's recorded summary when it has one
-    std::vector<StageSummary> stages;  // in the order the stages ran
-    std::array<double, 4> maeMm{};     // over the whole session (mm)
-    std::array<double, 4> stdMm{};     // standard deviation of e_j (mm)
-    std::array<double, 4> rvN{};       // RV of the control action tau_j (N)
+    std::optional<int> repetitions;      // from the session's recorded summary when it has one
+    std::vector<StageSummary> stages;    // in the order the stages ran
+    std::array<double, 4> maeMm{};       // over the whole session (mm)
+    std::array<double, 4> stdMm{};       // standard deviation of e_j (mm)
+    std::array<double, 4> rvN{};         // RV of the control action tau_j (N)
     std::optional<double> legMassKg;     // the leg's mass as measured (kg); empty: not measured
     std::optional<double> legMassBandKg; // its 95 % half-width
-    bool legMassWeighed = false;         // from a weighing phase; false: an older session's last estimate
-    std::string legMassNote;             // where it was weighed, or why it was not measured
-    int alarms = 0;                    // events of kind alarm
-    int highAlarms = 0;                // of them, high priority
+    bool legMassWeighed = false; // from a weighing phase; false: an older session's last estimate
+    std::string legMassNote;     // where it was weighed, or why it was not measured
+    int alarms = 0;              // events of kind alarm
+    int highAlarms = 0;          // of them, high priority
     std::uint64_t saturatedSamples = 0;
 };
 
 // "4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)", "not measured: <reason>", or for an
-// older session "4.31 kg +- 0.20 kg (last estimate)". Translated (context genu::ui::SessionSummary).
+// older session "4.31 kg +- 0.20 kg (last estimate)". Translated (context
+// genu::ui::SessionSummary).
 QString legMassText(const SessionSummary& summary);
 
-SessionSummary summariseSession(const clinical::SessionRecord& session, std::span<const clinical::SessionEvent> events,
-                                std::span<const telemetry::Sample> samples, const clinical::LegMassScale& scale);
+SessionSummary summariseSession(const clinical::SessionRecord& session,
+    std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,
+    const clinical::LegMassScale& scale);
 
 } // namespace genu::ui

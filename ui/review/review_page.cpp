@@ -71,12 +71,14 @@ const QColor kAlarmRed(200, 0, 0);
 
 } // namespace
 
-ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent) : QWidget(parent), history_(history)
+ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
+    : QWidget(parent), history_(history)
 {
     setObjectName(QStringLiteral("reviewPage"));
     auto* splitter = new QSplitter(Qt::Horizontal);
     QWidget* list = buildListPanel();
-    // The list's own size hint is a few columns wide: keep room for the patient, protocol and status.
+    // The list's own size hint is a few columns wide: keep room for the patient, protocol and
+    // status.
     list->setMinimumWidth(fontMetrics().averageCharWidth() * 62);
     splitter->addWidget(list);
 
@@ -121,9 +123,9 @@ QWidget* ReviewPage::buildListPanel()
     statusFilter_ = new QComboBox;
     statusFilter_->setObjectName(QStringLiteral("reviewStatusFilter"));
     statusFilter_->addItem(tr("All"), QString());
-    for (const clinical::SessionStatus s : {clinical::SessionStatus::Completed, clinical::SessionStatus::Stopped,
-                                            clinical::SessionStatus::Aborted, clinical::SessionStatus::Interrupted,
-                                            clinical::SessionStatus::Running}) {
+    for (const clinical::SessionStatus s : {clinical::SessionStatus::Completed,
+             clinical::SessionStatus::Stopped, clinical::SessionStatus::Aborted,
+             clinical::SessionStatus::Interrupted, clinical::SessionStatus::Running}) {
         const QString name = QString::fromStdString(clinical::statusName(s));
         statusFilter_->addItem(name, name);
     }
@@ -135,7 +137,8 @@ QWidget* ReviewPage::buildListPanel()
     form->addRow(patientLabel, patientFilter_);
     form->addRow(statusLabel, statusFilter_);
     sessions_ = makeTable(QStringLiteral("reviewSessionTable"),
-                          {tr("Id"), tr("Patient"), tr("Protocol"), tr("Status"), tr("Started"), tr("Samples"), tr("Leg mass")});
+        {tr("Id"), tr("Patient"), tr("Protocol"), tr("Status"), tr("Started"), tr("Samples"),
+            tr("Leg mass")});
     sessions_->setSortingEnabled(false);
     auto* refresh = new QPushButton(tr("Re&fresh"));
     refresh->setObjectName(QStringLiteral("reviewRefresh"));
@@ -149,7 +152,8 @@ QWidget* ReviewPage::buildListPanel()
     connect(sessions_, &QTableWidget::itemSelectionChanged, this, [this] {
         const auto selected = sessions_->selectedItems();
         if (!selected.isEmpty()) {
-            const qint64 id = sessions_->item(selected.front()->row(), 0)->data(Qt::UserRole).toLongLong();
+            const qint64 id =
+                sessions_->item(selected.front()->row(), 0)->data(Qt::UserRole).toLongLong();
             if (!sessionId_ || *sessionId_ != id) {
                 showSession(id);
             }
@@ -164,8 +168,9 @@ QWidget* ReviewPage::buildSummaryTab()
     auto* layout = new QVBoxLayout(tab);
     summary_ = makeTable(QStringLiteral("reviewSummary"), {tr("Quantity"), tr("Value")});
     summary_->setSelectionMode(QAbstractItemView::NoSelection);
-    stages_ = makeTable(QStringLiteral("reviewStages"), {tr("Stage"), tr("From (s)"), tr("To (s)"), tr("MAE q13 (mm)"),
-                                                         tr("MAE q23 (mm)"), tr("MAE q33 (mm)"), tr("MAE q42 (mm)")});
+    stages_ = makeTable(QStringLiteral("reviewStages"),
+        {tr("Stage"), tr("From (s)"), tr("To (s)"), tr("MAE q13 (mm)"), tr("MAE q23 (mm)"),
+            tr("MAE q33 (mm)"), tr("MAE q42 (mm)")});
     stages_->setSelectionMode(QAbstractItemView::NoSelection);
     layout->addWidget(summary_, 3);
     layout->addWidget(new QLabel(tr("Tracking error per stage and actuator")));
@@ -179,18 +184,22 @@ QWidget* ReviewPage::buildSignalsTab()
     auto* layout = new QVBoxLayout(tab);
     signalChoice_ = new QComboBox;
     signalChoice_->setObjectName(QStringLiteral("reviewSignalChoice"));
-    signalChoice_->addItem(tr("Tracking error e = q - q_ref (mm)"), static_cast<int>(Signal::TrackingError));
+    signalChoice_->addItem(
+        tr("Tracking error e = q - q_ref (mm)"), static_cast<int>(Signal::TrackingError));
     signalChoice_->addItem(tr("Actuator force tau (N)"), static_cast<int>(Signal::Force));
-    signalChoice_->addItem(tr("Actuator length q and reference (m)"), static_cast<int>(Signal::Length));
+    signalChoice_->addItem(
+        tr("Actuator length q and reference (m)"), static_cast<int>(Signal::Length));
     signalChoice_->addItem(tr("Actuator velocity (m/s)"), static_cast<int>(Signal::Velocity));
     signalChoice_->addItem(tr("Platform position x, z (m)"), static_cast<int>(Signal::Position));
-    signalChoice_->addItem(tr("Platform angles theta, psi (deg)"), static_cast<int>(Signal::Angles));
+    signalChoice_->addItem(
+        tr("Platform angles theta, psi (deg)"), static_cast<int>(Signal::Angles));
     signalChoice_->addItem(tr("Estimated leg mass (kg)"), static_cast<int>(Signal::LegMass));
     auto* signalLabel = new QLabel(tr("&Signal:"));
     signalLabel->setBuddy(signalChoice_);
     auto* reset = new QPushButton(tr("Show &all"));
     reset->setObjectName(QStringLiteral("reviewResetZoom"));
-    reset->setToolTip(tr("Wheel or +/- zooms, drag or arrows pans, Shift+drag zooms to the span, Home shows all"));
+    reset->setToolTip(tr(
+        "Wheel or +/- zooms, drag or arrows pans, Shift+drag zooms to the span, Home shows all"));
     auto* top = new QHBoxLayout;
     top->addWidget(signalLabel);
     top->addWidget(signalChoice_, 1);
@@ -240,7 +249,7 @@ QWidget* ReviewPage::buildSignalsTab()
     layout->addLayout(exports);
 
     connect(signalChoice_, &QComboBox::currentIndexChanged, this,
-            [this] { showSignal(static_cast<Signal>(signalChoice_->currentData().toInt())); });
+        [this] { showSignal(static_cast<Signal>(signalChoice_->currentData().toInt())); });
     connect(reset, &QPushButton::clicked, this, [this] {
         plot_->fitX();
         plot_->flush();
@@ -268,7 +277,8 @@ QWidget* ReviewPage::buildEventsTab()
 {
     auto* tab = new QWidget;
     auto* layout = new QVBoxLayout(tab);
-    eventList_ = makeTable(QStringLiteral("reviewEventTable"), {tr("t (s)"), tr("Kind"), tr("Priority"), tr("Text"), tr("By")});
+    eventList_ = makeTable(QStringLiteral("reviewEventTable"),
+        {tr("t (s)"), tr("Kind"), tr("Priority"), tr("Text"), tr("By")});
     noteTime_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
     noteTime_->setObjectName(QStringLiteral("reviewNoteTime"));
     noteText_ = new QLineEdit;
@@ -285,7 +295,8 @@ QWidget* ReviewPage::buildEventsTab()
     row->addWidget(add);
     layout->addWidget(eventList_, 1);
     layout->addLayout(row);
-    connect(add, &QPushButton::clicked, this, [this] { addNote(noteTime_->value(), noteText_->text()); });
+    connect(add, &QPushButton::clicked, this,
+        [this] { addNote(noteTime_->value(), noteText_->text()); });
     connect(noteText_, &QLineEdit::returnPressed, add, &QPushButton::click);
     // Double click: the plot centred on the event, 10 s wide.
     connect(eventList_, &QTableWidget::cellDoubleClicked, this, [this](int r, int) {
@@ -305,8 +316,10 @@ QWidget* ReviewPage::buildReanalysisTab()
     auto* form = new QFormLayout(settings);
     method_ = new QComboBox;
     method_->setObjectName(QStringLiteral("reviewMethod"));
-    method_->addItem(tr("RLS (recursive least squares, Algorithm 2)"), static_cast<int>(control::EstimatorKind::RecursiveLeastSquares));
-    method_->addItem(tr("WLS (window least squares, Algorithm 1)"), static_cast<int>(control::EstimatorKind::WindowLeastSquares));
+    method_->addItem(tr("RLS (recursive least squares, Algorithm 2)"),
+        static_cast<int>(control::EstimatorKind::RecursiveLeastSquares));
+    method_->addItem(tr("WLS (window least squares, Algorithm 1)"),
+        static_cast<int>(control::EstimatorKind::WindowLeastSquares));
     const control::RecursiveLeastSquaresOptions rls;
     const control::WindowLeastSquaresOptions wls;
     lambda_ = spin(0.5, 1.0, rls.forgettingFactor, 5);
@@ -365,7 +378,8 @@ QWidget* ReviewPage::buildReanalysisTab()
 
 void ReviewPage::updateReanalysisControls()
 {
-    const bool rls = method_->currentData().toInt() == static_cast<int>(control::EstimatorKind::RecursiveLeastSquares);
+    const bool rls = method_->currentData().toInt() ==
+        static_cast<int>(control::EstimatorKind::RecursiveLeastSquares);
     for (QWidget* w : rlsFields_) {
         w->setVisible(rls);
     }
@@ -381,8 +395,11 @@ control::ReplayEstimatorSettings ReviewPage::reanalysisSettings() const
     s.recursiveLeastSquares.forgettingFactor = lambda_->value();
     s.recursiveLeastSquares.varianceThreshold = varianceThreshold_->value();
     s.recursiveLeastSquares.noiseCovariance = noise_->value() * Eigen::Matrix4d::Identity();
-    const int ep = samples_.empty() || samples_.front().estimatedCount < 1 ? 1 : samples_.front().estimatedCount;
-    s.recursiveLeastSquares.initialCovariance = sigma0_->value() * Eigen::MatrixXd::Identity(ep, ep);
+    const int ep = samples_.empty() || samples_.front().estimatedCount < 1
+        ? 1
+        : samples_.front().estimatedCount;
+    s.recursiveLeastSquares.initialCovariance =
+        sigma0_->value() * Eigen::MatrixXd::Identity(ep, ep);
     s.windowLeastSquares.windowSize = windowSize_->value();
     s.windowLeastSquares.errorThreshold = errorThreshold_->value();
     s.windowLeastSquares.convergenceThreshold = convergenceThreshold_->value();
@@ -417,16 +434,19 @@ void ReviewPage::fillSessionTable()
     const QSignalBlocker block(sessions_);
     sessions_->setRowCount(0);
     for (const clinical::SessionRecord& s : allSessions_) {
-        if ((!patient.isEmpty() && !QString::fromStdString(s.patient).contains(patient, Qt::CaseInsensitive)) ||
-            (!status.isEmpty() && QString::fromStdString(clinical::statusName(s.status)) != status)) {
+        if ((!patient.isEmpty() &&
+                !QString::fromStdString(s.patient).contains(patient, Qt::CaseInsensitive)) ||
+            (!status.isEmpty() &&
+                QString::fromStdString(clinical::statusName(s.status)) != status)) {
             continue;
         }
         const int row = sessions_->rowCount();
         sessions_->insertRow(row);
         setRow(sessions_, row,
-               {QString::number(s.id), QString::fromStdString(s.patient),
+            {QString::number(s.id), QString::fromStdString(s.patient),
                 tr("%1 v%2").arg(QString::fromStdString(s.protocol)).arg(s.protocolVersion),
-                QString::fromStdString(clinical::statusName(s.status)), QString::fromStdString(s.startedAt), QString::number(s.samples),
+                QString::fromStdString(clinical::statusName(s.status)),
+                QString::fromStdString(s.startedAt), QString::number(s.samples),
                 s.legMassKg ? tr("%1 kg").arg(number(*s.legMassKg, 2)) : tr("not measured")});
         sessions_->item(row, 0)->setData(Qt::UserRole, static_cast<qint64>(s.id));
         if (sessionId_ && *sessionId_ == s.id) {
@@ -457,9 +477,11 @@ void ReviewPage::showSession(qint64 sessionId)
     }
     title_->setText(tr("Session %1: %2, %3 v%4, %5, %6")
                         .arg(sessionId)
-                        .arg(QString::fromStdString(session_.patient), QString::fromStdString(session_.protocol))
+                        .arg(QString::fromStdString(session_.patient),
+                            QString::fromStdString(session_.protocol))
                         .arg(session_.protocolVersion)
-                        .arg(QString::fromStdString(clinical::statusName(session_.status)), QString::fromStdString(session_.startedAt)));
+                        .arg(QString::fromStdString(clinical::statusName(session_.status)),
+                            QString::fromStdString(session_.startedAt)));
     tabs_->setEnabled(true);
     const double end = samples_.empty() ? 0.0 : samples_.back().t;
     const double start = samples_.empty() ? 0.0 : samples_.front().t;
@@ -476,7 +498,7 @@ void ReviewPage::showSession(qint64 sessionId)
     // A session recorded since the list was read (sessionFinished from the session page) is not in
     // it yet: read the list again so that it shows and is selected.
     const bool listed = std::any_of(allSessions_.begin(), allSessions_.end(),
-                                    [sessionId](const clinical::SessionRecord& s) { return s.id == sessionId; });
+        [sessionId](const clinical::SessionRecord& s) { return s.id == sessionId; });
     if (!listLoaded_ || !listed) {
         refresh();
     } else {
@@ -489,8 +511,9 @@ void ReviewPage::fillSummary()
     const SessionSummary s = summariseSession(session_, events_, samples_, scale_);
     const QString legMass = legMassText(s);
     auto perActuator = [](const std::array<double, 4>& v, int decimals) {
-        return QStringLiteral("%1 / %2 / %3 / %4").arg(number(v[0], decimals), number(v[1], decimals), number(v[2], decimals),
-                                                       number(v[3], decimals));
+        return QStringLiteral("%1 / %2 / %3 / %4")
+            .arg(number(v[0], decimals), number(v[1], decimals), number(v[2], decimals),
+                number(v[3], decimals));
     };
     const std::vector<QStringList> rows{
         {tr("Therapist"), QString::fromStdString(session_.therapist)},
@@ -498,7 +521,8 @@ void ReviewPage::fillSummary()
         {tr("Estimator"), QString::fromStdString(session_.estimator)},
         {tr("Duration"), tr("%1 s").arg(number(s.durationS, 1))},
         {tr("Samples"), QString::number(s.samples)},
-        {tr("Completed repetitions"), s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
+        {tr("Completed repetitions"),
+            s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
         {tr("Tracking MAE q13/q23/q33/q42"), tr("%1 mm").arg(perActuator(s.maeMm, 3))},
         {tr("RV of the control action q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.rvN, 3))},
         {tr("Leg mass"), legMass},
@@ -514,8 +538,9 @@ void ReviewPage::fillSummary()
     for (std::size_t r = 0; r < s.stages.size(); ++r) {
         const StageSummary& st = s.stages[r];
         setRow(stages_, static_cast<int>(r),
-               {QString::number(st.stage), number(st.from, 2), number(st.to, 2), number(st.maeMm[0], 3), number(st.maeMm[1], 3),
-                number(st.maeMm[2], 3), number(st.maeMm[3], 3)});
+            {QString::number(st.stage), number(st.from, 2), number(st.to, 2),
+                number(st.maeMm[0], 3), number(st.maeMm[1], 3), number(st.maeMm[2], 3),
+                number(st.maeMm[3], 3)});
     }
 }
 
@@ -527,10 +552,11 @@ void ReviewPage::fillEvents()
         const clinical::SessionEvent& e = events_[r];
         const int row = static_cast<int>(r);
         setRow(eventList_, row,
-               {number(e.t, 2), QString::fromStdString(e.kind), QString::fromStdString(e.priority), QString::fromStdString(e.text),
-                QString::fromStdString(e.user)});
+            {number(e.t, 2), QString::fromStdString(e.kind), QString::fromStdString(e.priority),
+                QString::fromStdString(e.text), QString::fromStdString(e.user)});
         eventList_->item(row, 0)->setData(Qt::UserRole, e.t);
-        markers.push_back({e.t, QString::fromStdString(e.text), e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
+        markers.push_back({e.t, QString::fromStdString(e.text),
+            e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
     }
     eventList_->resizeColumnsToContents();
     plot_->setMarkers(markers);
@@ -585,29 +611,34 @@ void ReviewPage::plotSignal()
     case Signal::TrackingError:
         unit = tr("mm");
         for (std::size_t j = 0; j < 4; ++j) {
-            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return 1000.0 * s.e[j]; });
+            series(actuators[static_cast<int>(j)],
+                [j](const telemetry::Sample& s) { return 1000.0 * s.e[j]; });
         }
         break;
     case Signal::Force:
         unit = tr("N");
         for (std::size_t j = 0; j < 4; ++j) {
-            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.tau[j]; });
+            series(actuators[static_cast<int>(j)],
+                [j](const telemetry::Sample& s) { return s.tau[j]; });
         }
         break;
     case Signal::Length:
         unit = tr("m");
         for (std::size_t j = 0; j < 4; ++j) {
-            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.q[j]; });
+            series(
+                actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.q[j]; });
         }
         for (std::size_t j = 0; j < 4; ++j) {
-            series(tr("%1 reference").arg(actuators[static_cast<int>(j)]), [j](const telemetry::Sample& s) { return s.qRef[j]; },
-                   Qt::DashLine);
+            series(
+                tr("%1 reference").arg(actuators[static_cast<int>(j)]),
+                [j](const telemetry::Sample& s) { return s.qRef[j]; }, Qt::DashLine);
         }
         break;
     case Signal::Velocity:
         unit = tr("m/s");
         for (std::size_t j = 0; j < 4; ++j) {
-            series(actuators[static_cast<int>(j)], [j](const telemetry::Sample& s) { return s.qDot[j]; });
+            series(actuators[static_cast<int>(j)],
+                [j](const telemetry::Sample& s) { return s.qDot[j]; });
         }
         break;
     case Signal::Position:
@@ -622,7 +653,8 @@ void ReviewPage::plotSignal()
         break;
     case Signal::LegMass: {
         unit = tr("kg");
-        series(tr("leg mass"), [this](const telemetry::Sample& s) { return scale_.kilograms(s.thetaHat[0]); });
+        series(tr("leg mass"),
+            [this](const telemetry::Sample& s) { return scale_.kilograms(s.thetaHat[0]); });
         const int band = plot_->addBand(tr("+- sigma"));
         std::vector<QPointF> lower(samples_.size()), upper(samples_.size());
         for (std::size_t k = 0; k < samples_.size(); ++k) {
@@ -639,7 +671,8 @@ void ReviewPage::plotSignal()
     plot_->setAxisTitles(tr("t (s)"), unit);
     std::vector<PlotMarker> markers;
     for (const clinical::SessionEvent& e : events_) {
-        markers.push_back({e.t, QString::fromStdString(e.text), e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
+        markers.push_back({e.t, QString::fromStdString(e.text),
+            e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
     }
     plot_->setMarkers(std::move(markers));
     if (keepRange && range.second > range.first) {
@@ -695,9 +728,10 @@ void ReviewPage::reanalyse(const control::ReplayEstimatorSettings& settings)
                        .arg(r.counters.rejected)
                        .arg(r.counters.solves);
     if (!r.theta.empty() && !samples_.empty()) {
-        text += QLatin1Char(' ') + tr("Final leg mass: re-analysis %1 kg, recorded %2 kg.")
-                                      .arg(number(scale_.kilograms(r.theta.back()[0]), 2),
-                                           number(scale_.kilograms(samples_.back().thetaHat[0]), 2));
+        text += QLatin1Char(' ') +
+            tr("Final leg mass: re-analysis %1 kg, recorded %2 kg.")
+                .arg(number(scale_.kilograms(r.theta.back()[0]), 2),
+                    number(scale_.kilograms(samples_.back().thetaHat[0]), 2));
     }
     reanalysisResult_->setText(text);
     plotComparison();
@@ -746,10 +780,12 @@ std::size_t ReviewPage::exportWindowTo(ExportFormat format, const QString& path)
         throw ServiceError(tr("Choose a session first.").toStdString());
     }
     try {
-        const std::size_t n = history_.exportSession(*sessionId_, format, exportWindow(), path.toStdString());
-        showMessage(format == ExportFormat::Pdf ? tr("Report of %1 pages written to %2.").arg(n).arg(path)
-                                                : tr("%1 samples written to %2.").arg(n).arg(path),
-                    false);
+        const std::size_t n =
+            history_.exportSession(*sessionId_, format, exportWindow(), path.toStdString());
+        showMessage(format == ExportFormat::Pdf
+                ? tr("Report of %1 pages written to %2.").arg(n).arg(path)
+                : tr("%1 samples written to %2.").arg(n).arg(path),
+            false);
         return n;
     } catch (const ServiceError& e) {
         showMessage(QString::fromUtf8(e.what()), true);
@@ -759,10 +795,15 @@ std::size_t ReviewPage::exportWindowTo(ExportFormat format, const QString& path)
 
 void ReviewPage::chooseExport(ExportFormat format)
 {
-    const QString filter = format == ExportFormat::Csv ? tr("CSV (*.csv)") : format == ExportFormat::Json ? tr("JSON (*.json)") : tr("PDF (*.pdf)");
-    const QString suffix = format == ExportFormat::Csv ? QStringLiteral(".csv") : format == ExportFormat::Json ? QStringLiteral(".json") : QStringLiteral(".pdf");
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export session %1").arg(sessionId_.value_or(0)),
-                                                      tr("session-%1%2").arg(sessionId_.value_or(0)).arg(suffix), filter);
+    const QString filter = format == ExportFormat::Csv ? tr("CSV (*.csv)")
+        : format == ExportFormat::Json                 ? tr("JSON (*.json)")
+                                                       : tr("PDF (*.pdf)");
+    const QString suffix = format == ExportFormat::Csv ? QStringLiteral(".csv")
+        : format == ExportFormat::Json                 ? QStringLiteral(".json")
+                                                       : QStringLiteral(".pdf");
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export session %1").arg(sessionId_.value_or(0)),
+            tr("session-%1%2").arg(sessionId_.value_or(0)).arg(suffix), filter);
     if (path.isEmpty()) {
         return;
     }
@@ -827,7 +868,8 @@ bool ReviewPage::eventFilter(QObject* watched, QEvent* event)
         break;
     case QEvent::MouseMove:
         if (rubberBand_->isVisible()) {
-            rubberBand_->setGeometry(QRect(std::min(rubberFrom_, x), 0, std::abs(x - rubberFrom_) + 1, plotViewport_->height()));
+            rubberBand_->setGeometry(QRect(std::min(rubberFrom_, x), 0,
+                std::abs(x - rubberFrom_) + 1, plotViewport_->height()));
             return true;
         }
         break;

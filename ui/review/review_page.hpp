@@ -3,10 +3,10 @@
 // The review of recorded sessions (clinical.md "After the session", issue 7 item 5): the list of
 // every session (filter by patient and status); one session's summary (duration, repetitions,
 // tracking MAE per stage and actuator, RV of the control action, final leg mass +- sigma, alarms);
-// zoomable, pannable plots of any recorded signal (wheel or +/-, drag or arrows, Shift+drag zooms to
-// the dragged span, double click or Home shows all) with the events as markers and as a list; a time
-// window to export (CSV, JSON, PDF report); notes added afterwards; and, for research, the recording
-// replayed offline through another estimator with the two estimates plotted together.
+// zoomable, pannable plots of any recorded signal (wheel or +/-, drag or arrows, Shift+drag zooms
+// to the dragged span, double click or Home shows all) with the events as markers and as a list; a
+// time window to export (CSV, JSON, PDF report); notes added afterwards; and, for research, the
+// recording replayed offline through another estimator with the two estimates plotted together.
 
 #include "core/clinical/session_record.hpp"
 #include "core/control/estimator_replay.hpp"
@@ -49,7 +49,10 @@ public:
     QTableWidget& sessionTable() const noexcept { return *sessions_; }
     QTableWidget& eventTable() const noexcept { return *eventList_; }
     QTableWidget& summaryTable() const noexcept { return *summary_; }
-    const std::optional<control::EstimateSeries>& reanalysis() const noexcept { return reanalysis_; }
+    const std::optional<control::EstimateSeries>& reanalysis() const noexcept
+    {
+        return reanalysis_;
+    }
 
     void showSignal(Signal signal);
     // The export window (s); open ends by default.

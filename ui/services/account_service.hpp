@@ -33,7 +33,8 @@ enum class SignInRefusal {
 class SignInError : public ServiceError {
 public:
     SignInError(SignInRefusal refusal, const std::string& message, std::string lockedUntilUtc = {})
-        : ServiceError("password", message), refusal_(refusal), lockedUntilUtc_(std::move(lockedUntilUtc))
+        : ServiceError("password", message), refusal_(refusal),
+          lockedUntilUtc_(std::move(lockedUntilUtc))
     {
     }
     SignInRefusal refusal() const noexcept { return refusal_; }
@@ -69,9 +70,12 @@ public:
 
     // True until the first administrator exists (the first-run dialog).
     virtual bool needsFirstAdministrator() = 0;
-    // Creates the first administrator and signs in as them. ServiceError("name"/"password") when refused.
-    virtual SignedInUser createFirstAdministrator(const std::string& name, const std::string& password) = 0;
-    // Throws SignInError when refused; on success that user is the signed-in actor of every service.
+    // Creates the first administrator and signs in as them. ServiceError("name"/"password") when
+    // refused.
+    virtual SignedInUser createFirstAdministrator(
+        const std::string& name, const std::string& password) = 0;
+    // Throws SignInError when refused; on success that user is the signed-in actor of every
+    // service.
     virtual SignedInUser signIn(const std::string& name, const std::string& password) = 0;
     virtual void signOut() = 0;
     virtual std::optional<SignedInUser> currentUser() const = 0;
@@ -80,7 +84,8 @@ public:
 
     // Administrator.
     virtual std::vector<clinical::UserRecord> users() = 0;
-    virtual void createUser(const std::string& name, clinical::Role role, const std::string& password) = 0;
+    virtual void createUser(
+        const std::string& name, clinical::Role role, const std::string& password) = 0;
     virtual void setActive(const std::string& name, bool active) = 0;
     virtual void unlock(const std::string& name) = 0;
     virtual void resetPassword(const std::string& name, const std::string& newPassword) = 0;
@@ -90,7 +95,8 @@ public:
     // Walks the hash chain (the verification is audited itself).
     virtual AuditCheck verifyAuditTrail() = 0;
     // Writes ENTRIES as CSV to PATH whole or not at all (audited as an export); returns the rows.
-    virtual std::size_t exportAuditTrail(const std::vector<AuditRecord>& entries, const std::string& path) = 0;
+    virtual std::size_t exportAuditTrail(
+        const std::vector<AuditRecord>& entries, const std::string& path) = 0;
 };
 
 } // namespace genu::ui

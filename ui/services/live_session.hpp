@@ -32,41 +32,42 @@ enum class ClockMode {
 struct LiveSetup {
     std::int64_t patientId = 0;
     std::int64_t protocolVersionId = 0;
-    std::string side;              // left or right
+    std::string side;               // left or right
     std::string estimator = "auto"; // auto, wls or rls
-    bool rehearsal = false;        // on the digital twin with the patient's last leg-mass estimate
+    bool rehearsal = false;         // on the digital twin with the patient's last leg-mass estimate
     std::optional<double> rehearsalLegMassKg;
     double rateHz = 100.0;
     ClockMode clock = ClockMode::RealTime;
 };
 
 struct PreflightCheck {
-    std::string name;   // "robot connected", "limits", "estimator ready", "recording ready", ...
+    std::string name; // "robot connected", "limits", "estimator ready", "recording ready", ...
     bool passed = false;
     std::string detail; // why it failed, or what was checked
 };
 
 struct LiveEvent {
-    double t = 0.0;                // session time (s)
+    double t = 0.0; // session time (s)
     AlarmPriority priority = AlarmPriority::None;
-    std::string code;              // stable name, e.g. "tracking_error", "stage"
-    std::string text;              // for the clinician
+    std::string code; // stable name, e.g. "tracking_error", "stage"
+    std::string text; // for the clinician
     bool needsAcknowledgement = false;
-    std::uint32_t sequence = 0;    // what acknowledge() takes
+    std::uint32_t sequence = 0; // what acknowledge() takes
 };
 
 struct LoopHealth {
-    double periodMs = 0.0;         // nominal
+    double periodMs = 0.0; // nominal
     double jitterP99Ms = 0.0;
     std::uint64_t missedDeadlines = 0;
-    std::uint64_t displayDropped = 0; // samples the GUI did not take in time (the record is complete)
+    std::uint64_t displayDropped =
+        0; // samples the GUI did not take in time (the record is complete)
 };
 
 struct LiveStatus {
     LiveState state = LiveState::Idle;
     std::optional<std::int64_t> sessionId;
-    std::string estimator;         // wls or rls
-    std::string estimatorReason;   // e.g. "passive exercise: window least squares"
+    std::string estimator;       // wls or rls
+    std::string estimatorReason; // e.g. "passive exercise: window least squares"
     int stage = 0;
     int stageCount = 0;
     int repetition = 0;
@@ -74,16 +75,16 @@ struct LiveStatus {
     double elapsedS = 0.0;
     double remainingS = 0.0;
     std::array<double, 4> forceLimitN{}; // drive saturation per actuator
-    clinical::LegMassScale legMass;  // thetaHat[0] -> kg for the plotted samples
+    clinical::LegMassScale legMass;      // thetaHat[0] -> kg for the plotted samples
     LoopHealth loop;
     bool recording = false;
-    std::string recorderAlarm;     // empty while recording is healthy
+    std::string recorderAlarm; // empty while recording is healthy
     // The leg's mass as the session weighs it (docs/leg-mass.md): weighing while the weighing phase
     // runs, then the measurement and its 95 % band, or nothing when it was not measured.
     bool weighing = false;
     std::optional<double> legMassKg;
     std::optional<double> legMassBandKg;
-    std::string legMassNote;       // after the session: why the leg was not measured
+    std::string legMassNote; // after the session: why the leg was not measured
 };
 
 class LiveSession {
@@ -96,10 +97,10 @@ public:
     // Starts the worker and the recorder; throws ServiceError when preflight fails or the session
     // cannot be created.
     virtual void start(const LiveSetup& setup) = 0;
-    virtual void pause() = 0;          // controlled hold
+    virtual void pause() = 0; // controlled hold
     virtual void resume() = 0;
-    virtual void stop() = 0;           // decelerate along the path, hold, finish
-    virtual void emergencyStop() = 0;  // reaches the worker within one tick
+    virtual void stop() = 0;          // decelerate along the path, hold, finish
+    virtual void emergencyStop() = 0; // reaches the worker within one tick
     // Acknowledges the alarm; a fault whose cause has gone, or an emergency stop, becomes Held.
     // Never moves the robot.
     virtual void acknowledge(std::uint32_t sequence) = 0;

@@ -30,13 +30,14 @@ struct ProtocolCheck {
     // Why it cannot run (empty when ok): the first path violation (stroke, cone, singularity
     // margin, speed, force) with where it happens, or a parameter the planner refused.
     std::vector<std::string> reasons;
-    double legMassKg = 0.0;        // the expected leg mass the forces were checked with
-    std::string legMassSource;     // how it was found, e.g. "4.3 kg, 6.1 % of the body mass (70.0 kg)"
-    std::string estimator;         // wls or rls: what a session of this version will run
-    std::string estimatorReason;   // e.g. "passive exercise: window least squares"
+    double legMassKg = 0.0;    // the expected leg mass the forces were checked with
+    std::string legMassSource; // how it was found, e.g. "4.3 kg, 6.1 % of the body mass (70.0 kg)"
+    std::string estimator;     // wls or rls: what a session of this version will run
+    std::string estimatorReason; // e.g. "passive exercise: window least squares"
     double durationS = 0.0;
     int repetitions = 0;
-    std::vector<PlannedPoint> path; // the planned reference, sampled for the preview (empty if unplannable)
+    std::vector<PlannedPoint>
+        path; // the planned reference, sampled for the preview (empty if unplannable)
 };
 
 class ProtocolService {
@@ -49,13 +50,14 @@ public:
     virtual std::vector<clinical::ProtocolVersion> versions(const std::string& name) = 0;
     virtual clinical::ProtocolVersion version(std::int64_t versionId) = 0;
     // Saves a clinic protocol: version 1 under a new name, or the next version of a clinic
-    // protocol. A template's name is refused (ServiceError on "name"): save a copy under a new name.
-    // Returns the saved version (id, version number, creation time).
+    // protocol. A template's name is refused (ServiceError on "name"): save a copy under a new
+    // name. Returns the saved version (id, version number, creation time).
     virtual clinical::ProtocolVersion save(const clinical::ProtocolVersion& protocol) = 0;
     // Validates PROTOCOL (saved or not) against the robot and, when given, the patient's expected
     // leg mass (without a patient: the empty platform). Throws ServiceError only when the check
     // itself cannot be made (unknown patient, permission); a rejected protocol is ok = false.
-    virtual ProtocolCheck check(const clinical::ProtocolVersion& protocol, std::optional<std::int64_t> patientId) = 0;
+    virtual ProtocolCheck check(
+        const clinical::ProtocolVersion& protocol, std::optional<std::int64_t> patientId) = 0;
     // Whether the signed-in user may save protocols.
     virtual bool mayEdit() const = 0;
 };

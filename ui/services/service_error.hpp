@@ -11,8 +11,11 @@ namespace genu::ui {
 // failed. Pages show the message next to that field, or in the page's message bar.
 class ServiceError : public std::runtime_error {
 public:
-    ServiceError(std::string field, const std::string& message) : std::runtime_error(message), field_(std::move(field)) {}
-    explicit ServiceError(const std::string& message) : std::runtime_error(message) {}
+    ServiceError(std::string field, const std::string& message)
+        : std::runtime_error(message), field_(std::move(field))
+    {
+    }
+    explicit ServiceError(const std::string& message) : std::runtime_error(message) { }
 
     const std::string& field() const noexcept { return field_; }
 

@@ -79,10 +79,12 @@ void AlarmBanner::clear()
 std::optional<LiveEvent> AlarmBanner::shown() const
 {
     // Highest priority first; among equals the oldest, which has waited longest.
-    const auto highest = std::max_element(pending_.begin(), pending_.end(), [](const LiveEvent& a, const LiveEvent& b) {
-        return a.priority < b.priority || (a.priority == b.priority && a.sequence > b.sequence);
-    });
-    if (highest != pending_.end() && (!information_ || highest->priority >= information_->priority)) {
+    const auto highest = std::max_element(
+        pending_.begin(), pending_.end(), [](const LiveEvent& a, const LiveEvent& b) {
+            return a.priority < b.priority || (a.priority == b.priority && a.sequence > b.sequence);
+        });
+    if (highest != pending_.end() &&
+        (!information_ || highest->priority >= information_->priority)) {
         return *highest;
     }
     return information_;
@@ -94,8 +96,9 @@ void AlarmBanner::acknowledgeShown()
     if (!event || !event->needsAcknowledgement) {
         return;
     }
-    pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](const LiveEvent& e) { return e.sequence == event->sequence; }),
-                   pending_.end());
+    pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                       [&](const LiveEvent& e) { return e.sequence == event->sequence; }),
+        pending_.end());
     emit acknowledged(*event);
     refresh();
 }
@@ -107,7 +110,8 @@ void AlarmBanner::refresh()
     if (!event) {
         return;
     }
-    QString text = tr("%1  (t = %2 s)").arg(QString::fromStdString(event->text)).arg(event->t, 0, 'f', 1);
+    QString text =
+        tr("%1  (t = %2 s)").arg(QString::fromStdString(event->text)).arg(event->t, 0, 'f', 1);
     if (pending_.size() > 1) {
         text += tr("  +%n more", nullptr, static_cast<int>(pending_.size() - 1));
     }
@@ -138,11 +142,15 @@ void AlarmBanner::paintLit(bool lit)
     const QColor colour = event ? alarmColour(event->priority) : QColor();
     if (lit && colour.isValid()) {
         colours.setColor(QPalette::Window, colour);
-        colours.setColor(QPalette::WindowText, event->priority == AlarmPriority::High ? Qt::white : Qt::black);
+        colours.setColor(
+            QPalette::WindowText, event->priority == AlarmPriority::High ? Qt::white : Qt::black);
     } else {
-        colours.setColor(QPalette::Window, parentWidget() ? parentWidget()->palette().color(QPalette::Window) : palette().color(QPalette::Window));
-        colours.setColor(QPalette::WindowText, colour.isValid() ? colour.darker(event->priority == AlarmPriority::Medium ? 150 : 100)
-                                                                : palette().color(QPalette::WindowText));
+        colours.setColor(QPalette::Window,
+            parentWidget() ? parentWidget()->palette().color(QPalette::Window)
+                           : palette().color(QPalette::Window));
+        colours.setColor(QPalette::WindowText,
+            colour.isValid() ? colour.darker(event->priority == AlarmPriority::Medium ? 150 : 100)
+                             : palette().color(QPalette::WindowText));
     }
     setPalette(colours);
 }

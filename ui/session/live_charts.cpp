@@ -14,12 +14,14 @@ namespace {
 
 constexpr double kMillimetres = 1000.0;
 constexpr double kDegrees = 180.0 / std::numbers::pi;
-constexpr double kBand = 1.96; // the band spans the estimate +- 1.96 sigma: 95 % under a normal error
+constexpr double kBand =
+    1.96; // the band spans the estimate +- 1.96 sigma: 95 % under a normal error
 constexpr double kTraceS = 5.0; // the x-z trace shows the last seconds only: the current excursion
 
 std::span<const QPointF> upTo(const std::vector<QPointF>& points, double x)
 {
-    const auto end = std::upper_bound(points.begin(), points.end(), x, [](double value, const QPointF& p) { return value < p.x(); });
+    const auto end = std::upper_bound(points.begin(), points.end(), x,
+        [](double value, const QPointF& p) { return value < p.x(); });
     return {points.data(), static_cast<std::size_t>(end - points.begin())};
 }
 
@@ -75,13 +77,13 @@ LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
 }
 
 void LiveCharts::configure(double rateHz, double windowS, const std::array<double, 4>& forceLimitN,
-                           clinical::LegMassScale legMass, std::vector<PlannedPoint> planned)
+    clinical::LegMassScale legMass, std::vector<PlannedPoint> planned)
 {
     windowS_ = windowS;
     legMass_ = legMass;
     const auto capacity = static_cast<std::size_t>(std::ceil(std::max(rateHz, 1.0) * windowS)) + 16;
-    for (auto* window : {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1], &tau_[2], &tau_[3], &mass_, &massLow_,
-                         &massHigh_, &theta_, &psi_}) {
+    for (auto* window : {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1],
+             &tau_[2], &tau_[3], &mass_, &massLow_, &massHigh_, &theta_, &psi_}) {
         window->setCapacity(capacity);
     }
     trace_.setCapacity(static_cast<std::size_t>(std::ceil(std::max(rateHz, 1.0) * kTraceS)) + 16);
@@ -112,7 +114,8 @@ void LiveCharts::setForceLimits(const std::array<double, 4>& forceLimitN)
 {
     // Each force as a share of its own drive's limit: CF1's central drive may push ten times what
     // the external ones may, so in newtons the external traces would lie flat under its limit line.
-    const bool known = std::all_of(forceLimitN.begin(), forceLimitN.end(), [](double limit) { return limit > 0.0; });
+    const bool known = std::all_of(
+        forceLimitN.begin(), forceLimitN.end(), [](double limit) { return limit > 0.0; });
     for (std::size_t i = 0; i < forceLimitN.size(); ++i) {
         forceScale_[i] = known ? 100.0 / forceLimitN[i] : 1.0;
     }
@@ -127,8 +130,8 @@ void LiveCharts::setForceLimits(const std::array<double, 4>& forceLimitN)
 
 void LiveCharts::clear()
 {
-    for (auto* window : {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1], &tau_[2], &tau_[3], &mass_, &massLow_,
-                         &massHigh_, &trace_, &theta_, &psi_}) {
+    for (auto* window : {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1],
+             &tau_[2], &tau_[3], &mass_, &massLow_, &massHigh_, &trace_, &theta_, &psi_}) {
         window->clear();
     }
     latestT_ = 0.0;

@@ -31,8 +31,8 @@ public:
 
     // Before a session: how many samples a window holds (rate x window), the drive limits, the
     // mapping of the first estimate to kilograms and the planned path (the reference drawn).
-    void configure(double rateHz, double windowS, const std::array<double, 4>& forceLimitN, clinical::LegMassScale legMass,
-                   std::vector<PlannedPoint> planned);
+    void configure(double rateHz, double windowS, const std::array<double, 4>& forceLimitN,
+        clinical::LegMassScale legMass, std::vector<PlannedPoint> planned);
     void setLegMassScale(clinical::LegMassScale legMass) noexcept { legMass_ = legMass; }
     void setForceLimits(const std::array<double, 4>& forceLimitN);
     void clear();
@@ -62,7 +62,7 @@ private:
     int legMassBand_ = 0;
 
     std::array<TimeWindow, 4> error_;
-    std::array<TimeWindow, 4> tau_;   // % of each drive's limit, or N while the limits are unknown
+    std::array<TimeWindow, 4> tau_; // % of each drive's limit, or N while the limits are unknown
     std::array<double, 4> forceScale_{1.0, 1.0, 1.0, 1.0}; // per N
     TimeWindow mass_;
     TimeWindow massLow_;

@@ -61,13 +61,16 @@ QString stateName(LiveState state)
 QString legMassStatus(const LiveStatus& s)
 {
     if (s.legMassKg) {
-        return SessionPage::tr("leg %1 kg +- %2 kg (weighed)").arg(*s.legMassKg, 0, 'f', 2).arg(s.legMassBandKg.value_or(0.0), 0, 'f', 2);
+        return SessionPage::tr("leg %1 kg +- %2 kg (weighed)")
+            .arg(*s.legMassKg, 0, 'f', 2)
+            .arg(s.legMassBandKg.value_or(0.0), 0, 'f', 2);
     }
     if (s.weighing) {
         return SessionPage::tr("weighing the leg");
     }
     if (!s.legMassNote.empty()) {
-        return SessionPage::tr("leg mass not measured: %1").arg(QString::fromStdString(s.legMassNote));
+        return SessionPage::tr("leg mass not measured: %1")
+            .arg(QString::fromStdString(s.legMassNote));
     }
     return SessionPage::tr("leg mass not measured");
 }
@@ -109,7 +112,8 @@ QString patientLine(const clinical::PatientRecord& patient)
         return QString::fromStdString(patient.mrn);
     }
     return SessionPage::tr("%1 - %2, %3")
-        .arg(QString::fromStdString(patient.mrn), QString::fromStdString(patient.familyName), QString::fromStdString(patient.givenName));
+        .arg(QString::fromStdString(patient.mrn), QString::fromStdString(patient.familyName),
+            QString::fromStdString(patient.givenName));
 }
 
 QString protocolLine(const clinical::ProtocolVersion& protocol)
@@ -122,23 +126,28 @@ QString protocolLine(const clinical::ProtocolVersion& protocol)
 
 } // namespace
 
-SessionPage::SessionPage(LiveSession& live, PatientService& patients, ProtocolService& protocols, QWidget* parent)
-    : QWidget(parent), live_(live), patients_(patients), protocols_(protocols), buffer_(kFrameSamples)
+SessionPage::SessionPage(
+    LiveSession& live, PatientService& patients, ProtocolService& protocols, QWidget* parent)
+    : QWidget(parent), live_(live), patients_(patients), protocols_(protocols),
+      buffer_(kFrameSamples)
 {
     emergencyButton_ = new QPushButton(tr("EMERGENCY STOP"), this);
     emergencyButton_->setObjectName(QStringLiteral("emergencyStop"));
-    emergencyButton_->setToolTip(tr("Stops the robot at once and holds it (%1)").arg(MainWindow::emergencyStopKeys().join(tr(" or "))));
+    emergencyButton_->setToolTip(tr("Stops the robot at once and holds it (%1)")
+                                     .arg(MainWindow::emergencyStopKeys().join(tr(" or "))));
     emergencyButton_->setAccessibleName(tr("Emergency stop"));
     emergencyButton_->setFocusPolicy(Qt::StrongFocus);
     emergencyButton_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
     // IEC red whatever the palette: the one control that must look the same on every screen.
-    emergencyButton_->setStyleSheet(QStringLiteral("QPushButton#emergencyStop { background-color: #c00000; color: white; "
-                                                   "font-weight: bold; font-size: x-large; padding: 0.5em 1.5em; "
-                                                   "border: 2px solid #600000; border-radius: 6px; }"
-                                                   "QPushButton#emergencyStop:pressed { background-color: #800000; }"
-                                                   "QPushButton#emergencyStop:focus { border: 3px solid #ffd400; }"));
+    emergencyButton_->setStyleSheet(
+        QStringLiteral("QPushButton#emergencyStop { background-color: #c00000; color: white; "
+                       "font-weight: bold; font-size: x-large; padding: 0.5em 1.5em; "
+                       "border: 2px solid #600000; border-radius: 6px; }"
+                       "QPushButton#emergencyStop:pressed { background-color: #800000; }"
+                       "QPushButton#emergencyStop:focus { border: 3px solid #ffd400; }"));
     connect(emergencyButton_, &QPushButton::clicked, this, &SessionPage::emergencyStop);
-    for (const QKeySequence& keys : {QKeySequence(Qt::Key_F12), QKeySequence(Qt::CTRL | Qt::Key_Space)}) {
+    for (const QKeySequence& keys :
+        {QKeySequence(Qt::Key_F12), QKeySequence(Qt::CTRL | Qt::Key_Space)}) {
         auto* shortcut = new QShortcut(keys, this);
         shortcut->setContext(Qt::ApplicationShortcut);
         connect(shortcut, &QShortcut::activated, this, &SessionPage::emergencyStop);
@@ -204,7 +213,8 @@ QWidget* SessionPage::buildSetup()
     estimatorReason_->setWordWrap(true);
     checkLabel_ = new QLabel(exerciseBox);
     checkLabel_->setWordWrap(true);
-    rehearsal_ = new QCheckBox(tr("&Rehearse on the digital twin first (no patient on the robot)"), exerciseBox);
+    rehearsal_ = new QCheckBox(
+        tr("&Rehearse on the digital twin first (no patient on the robot)"), exerciseBox);
     rehearsalMass_ = new QDoubleSpinBox(exerciseBox);
     rehearsalMass_->setRange(0.0, 40.0);
     rehearsalMass_->setDecimals(1);
@@ -299,14 +309,16 @@ QWidget* SessionPage::buildLive()
         } catch (const ServiceError& error) {
             showMessage(QString::fromUtf8(error.what()));
         }
-        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("acknowledged: %1").arg(QString::fromStdString(event.text)));
+        logLine(lastStatus_.elapsedS, AlarmPriority::None,
+            tr("acknowledged: %1").arg(QString::fromStdString(event.text)));
     });
 
     pauseButton_ = new QPushButton(tr("&Pause"), view);
     pauseButton_->setToolTip(tr("Controlled hold where the robot is"));
     resumeButton_ = new QPushButton(tr("&Resume"), view);
     resetEstimateButton_ = new QPushButton(tr("Reset leg &estimate"), view);
-    resetEstimateButton_->setToolTip(tr("Back to the expected leg mass (while paused or held); the estimator learns again"));
+    resetEstimateButton_->setToolTip(
+        tr("Back to the expected leg mass (while paused or held); the estimator learns again"));
     stopButton_ = new QPushButton(tr("&Stop"), view);
     stopButton_->setToolTip(tr("Decelerates along the path, holds, and ends the session"));
     endButton_ = new QPushButton(tr("&End session"), view);
@@ -331,7 +343,8 @@ QWidget* SessionPage::buildLive()
             showMessage(QString::fromUtf8(error.what()));
             return;
         }
-        logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("leg estimate reset by the therapist"));
+        logLine(
+            lastStatus_.elapsedS, AlarmPriority::None, tr("leg estimate reset by the therapist"));
     });
     connect(stopButton_, &QPushButton::clicked, this, [this] {
         live_.stop();
@@ -411,10 +424,7 @@ QWidget* SessionPage::buildSummary()
     return view;
 }
 
-SessionPage::View SessionPage::view() const
-{
-    return static_cast<View>(stack_->currentIndex());
-}
+SessionPage::View SessionPage::view() const { return static_cast<View>(stack_->currentIndex()); }
 
 void SessionPage::showEvent(QShowEvent* event)
 {
@@ -561,20 +571,24 @@ void SessionPage::checkProtocol()
         for (const std::string& reason : check_->reasons) {
             reasons << QString::fromStdString(reason).toHtmlEscaped();
         }
-        checkLabel_->setText(tr("<b>Cannot run:</b> %1").arg(reasons.join(QStringLiteral("<br/>"))));
+        checkLabel_->setText(
+            tr("<b>Cannot run:</b> %1").arg(reasons.join(QStringLiteral("<br/>"))));
     }
     const QString automatic = tr("%1 - %2").arg(QString::fromStdString(check_->estimator).toUpper(),
-                                                QString::fromStdString(check_->estimatorReason));
+        QString::fromStdString(check_->estimatorReason));
     if (estimatorBox_->currentData().toString() == QStringLiteral("auto")) {
         estimatorReason_->setText(tr("Automatic choice: %1").arg(automatic));
     } else {
-        estimatorReason_->setText(tr("Chosen by the therapist (the automatic choice would be %1)").arg(automatic));
+        estimatorReason_->setText(
+            tr("Chosen by the therapist (the automatic choice would be %1)").arg(automatic));
     }
     {
         const QSignalBlocker blocker(rehearsalMass_);
         rehearsalMass_->setValue(check_->legMassKg);
     }
-    massSource_->setText(tr("Leg mass %1 kg: %2").arg(check_->legMassKg, 0, 'f', 1).arg(QString::fromStdString(check_->legMassSource)));
+    massSource_->setText(tr("Leg mass %1 kg: %2")
+                             .arg(check_->legMassKg, 0, 'f', 1)
+                             .arg(QString::fromStdString(check_->legMassSource)));
 }
 
 LiveSetup SessionPage::currentSetup() const
@@ -598,7 +612,8 @@ void SessionPage::invalidatePreflight()
     preflightPassed_ = false;
     preflightList_->clear();
     startButton_->setEnabled(false);
-    preflightButton_->setEnabled(selectedPatientId().has_value() && selectedProtocolId().has_value());
+    preflightButton_->setEnabled(
+        selectedPatientId().has_value() && selectedProtocolId().has_value());
 }
 
 void SessionPage::runPreflight()
@@ -617,7 +632,8 @@ void SessionPage::runPreflight()
     for (const PreflightCheck& check : checks) {
         auto* item = new QTreeWidgetItem(preflightList_);
         item->setText(0, check.passed ? tr("pass") : tr("FAIL"));
-        item->setIcon(0, priorityIcon(check.passed ? AlarmPriority::None : AlarmPriority::High, iconSize));
+        item->setIcon(
+            0, priorityIcon(check.passed ? AlarmPriority::None : AlarmPriority::High, iconSize));
         item->setText(1, QString::fromStdString(check.name));
         item->setText(2, QString::fromStdString(check.detail));
         item->setToolTip(2, QString::fromStdString(check.detail));
@@ -649,9 +665,10 @@ void SessionPage::start()
     showMessage({});
     const LiveStatus status = live_.status();
     // The windows hold 10 s at the rate the worker runs (its period, else what was asked for).
-    const double rateHz = std::max(running_.rateHz, status.loop.periodMs > 0.0 ? 1000.0 / status.loop.periodMs : 0.0);
+    const double rateHz =
+        std::max(running_.rateHz, status.loop.periodMs > 0.0 ? 1000.0 / status.loop.periodMs : 0.0);
     charts_->configure(rateHz, kChartWindowS, status.forceLimitN, status.legMass,
-                       check_ ? check_->path : std::vector<PlannedPoint>{});
+        check_ ? check_->path : std::vector<PlannedPoint>{});
     eventLog_->clear();
     alarm_->clear();
     samplesTaken_ = 0;
@@ -666,7 +683,8 @@ void SessionPage::start()
     emergencyLogged_ = false;
     active_ = true;
     lastStatus_ = status;
-    logLine(0.0, AlarmPriority::None, running_.rehearsal ? tr("rehearsal started on the digital twin") : tr("session started"));
+    logLine(0.0, AlarmPriority::None,
+        running_.rehearsal ? tr("rehearsal started on the digital twin") : tr("session started"));
     updateStatus(status);
     stack_->setCurrentIndex(static_cast<int>(View::Live));
     stopButton_->setFocus();
@@ -706,7 +724,8 @@ void SessionPage::takeFrame()
     ++frames_;
     const LiveStatus status = live_.status();
     charts_->setLegMassScale(status.legMass);
-    // A full buffer means more may wait: take again (bounded, so that a flood cannot hold the frame).
+    // A full buffer means more may wait: take again (bounded, so that a flood cannot hold the
+    // frame).
     for (int round = 0; round < 4; ++round) {
         const std::size_t count = live_.takeSamples(buffer_);
         samplesTaken_ += count;
@@ -734,14 +753,15 @@ void SessionPage::takeFrame()
 void SessionPage::updateControls(LiveState state)
 {
     pauseButton_->setEnabled(state == LiveState::Running);
-    // After a fault or an emergency stop the alarm's acknowledgement comes first (it never moves the
-    // robot); only then does resume move it again.
+    // After a fault or an emergency stop the alarm's acknowledgement comes first (it never moves
+    // the robot); only then does resume move it again.
     resumeButton_->setEnabled(state == LiveState::Paused || state == LiveState::Held);
     resetEstimateButton_->setEnabled(state == LiveState::Paused || state == LiveState::Held);
-    stopButton_->setEnabled(state == LiveState::Running || state == LiveState::Paused || state == LiveState::Held);
+    stopButton_->setEnabled(
+        state == LiveState::Running || state == LiveState::Paused || state == LiveState::Held);
     // Idle while a session is active: the worker is no longer running (at rest): end it from here.
-    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding || state == LiveState::Held ||
-                           state == LiveState::Finished || state == LiveState::Idle);
+    endButton_->setEnabled(state == LiveState::Faulted || state == LiveState::Holding ||
+        state == LiveState::Held || state == LiveState::Finished || state == LiveState::Idle);
 }
 
 void SessionPage::updateStatus(const LiveStatus& status)
@@ -755,22 +775,26 @@ void SessionPage::updateStatus(const LiveStatus& status)
                                 .arg(status.repetitions)
                                 .arg(status.remainingS, 0, 'f', 0));
     const double total = status.elapsedS + status.remainingS;
-    progress_->setValue(total > 0.0 ? static_cast<int>(std::lround(1000.0 * status.elapsedS / total)) : 0);
-    estimatorLabel_->setText(tr("estimator %1").arg(QString::fromStdString(status.estimator).toUpper()));
+    progress_->setValue(
+        total > 0.0 ? static_cast<int>(std::lround(1000.0 * status.elapsedS / total)) : 0);
+    estimatorLabel_->setText(
+        tr("estimator %1").arg(QString::fromStdString(status.estimator).toUpper()));
     estimatorLabel_->setToolTip(QString::fromStdString(status.estimatorReason));
     legMassLabel_->setText(legMassStatus(status));
     if (running_.rehearsal) {
         recordingLabel_->setText(tr("rehearsal (not recorded)"));
     } else if (!status.recorderAlarm.empty()) {
-        recordingLabel_->setText(tr("recording: %1").arg(QString::fromStdString(status.recorderAlarm)));
+        recordingLabel_->setText(
+            tr("recording: %1").arg(QString::fromStdString(status.recorderAlarm)));
     } else {
         recordingLabel_->setText(status.recording ? tr("recording") : tr("not recording"));
     }
-    loopLabel_->setText(tr("period %1 ms<br/>jitter (p99) %2 ms<br/>missed deadlines %3<br/>display drops %4")
-                            .arg(status.loop.periodMs, 0, 'f', 2)
-                            .arg(status.loop.jitterP99Ms, 0, 'f', 3)
-                            .arg(status.loop.missedDeadlines)
-                            .arg(status.loop.displayDropped));
+    loopLabel_->setText(
+        tr("period %1 ms<br/>jitter (p99) %2 ms<br/>missed deadlines %3<br/>display drops %4")
+            .arg(status.loop.periodMs, 0, 'f', 2)
+            .arg(status.loop.jitterP99Ms, 0, 'f', 3)
+            .arg(status.loop.missedDeadlines)
+            .arg(status.loop.displayDropped));
     updateControls(status.state);
 }
 
@@ -779,7 +803,8 @@ void SessionPage::logLine(double t, AlarmPriority priority, const QString& text)
     const QString level = priorityName(priority);
     const QString line = level.isEmpty() ? tr("%1 s  %2").arg(t, 0, 'f', 1).arg(text)
                                          : tr("%1 s  [%2] %3").arg(t, 0, 'f', 1).arg(level, text);
-    auto* item = new QListWidgetItem(priorityIcon(priority, fontMetrics().height()), line, eventLog_);
+    auto* item =
+        new QListWidgetItem(priorityIcon(priority, fontMetrics().height()), line, eventLog_);
     item->setToolTip(text);
     eventLog_->scrollToBottom();
 }
@@ -825,12 +850,15 @@ void SessionPage::showSummary(const LiveStatus& status)
 {
     QString rows;
     const auto row = [&rows](const QString& name, const QString& value) {
-        rows += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>").arg(name.toHtmlEscaped(), value.toHtmlEscaped());
+        rows += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                    .arg(name.toHtmlEscaped(), value.toHtmlEscaped());
     };
     if (finishedId_) {
         row(tr("Session"), tr("#%1 (saved)").arg(*finishedId_));
     } else {
-        row(tr("Session"), running_.rehearsal ? tr("rehearsal on the digital twin (not recorded)") : tr("not saved"));
+        row(tr("Session"),
+            running_.rehearsal ? tr("rehearsal on the digital twin (not recorded)")
+                               : tr("not saved"));
     }
     row(tr("Ended"), stateName(status.state));
     row(tr("Duration"), tr("%1 s").arg(status.elapsedS, 0, 'f', 1));
@@ -840,15 +868,21 @@ void SessionPage::showSummary(const LiveStatus& status)
         QStringList rms;
         QStringList peaks;
         for (std::size_t i = 0; i < 4; ++i) {
-            rms << QString::number(1000.0 * std::sqrt(squaredError_[i] / static_cast<double>(summarySamples_)), 'f', 2);
-            peaks << (status.forceLimitN[i] > 0.0 ? tr("%1 of %2").arg(peakForce_[i], 0, 'f', 0).arg(status.forceLimitN[i], 0, 'f', 0)
+            rms << QString::number(
+                1000.0 * std::sqrt(squaredError_[i] / static_cast<double>(summarySamples_)), 'f',
+                2);
+            peaks << (status.forceLimitN[i] > 0.0 ? tr("%1 of %2")
+                                                        .arg(peakForce_[i], 0, 'f', 0)
+                                                        .arg(status.forceLimitN[i], 0, 'f', 0)
                                                   : QString::number(peakForce_[i], 'f', 0));
         }
-        row(tr("Tracking error RMS per actuator (display)"), tr("%1 mm").arg(rms.join(QStringLiteral(", "))));
+        row(tr("Tracking error RMS per actuator (display)"),
+            tr("%1 mm").arg(rms.join(QStringLiteral(", "))));
         row(tr("Peak force per actuator (N)"), peaks.join(QStringLiteral(", ")));
     }
     row(tr("Missed deadlines"), QString::number(status.loop.missedDeadlines));
-    row(tr("Samples shown / dropped by the display"), tr("%1 / %2").arg(samplesTaken_).arg(status.loop.displayDropped));
+    row(tr("Samples shown / dropped by the display"),
+        tr("%1 / %2").arg(samplesTaken_).arg(status.loop.displayDropped));
     row(tr("Alarms"), QString::number(alarmCount_));
     row(tr("Annotations"), QString::number(noteCount_));
     summary_->setText(tr("<h2>Session summary</h2><table cellspacing='6'>%1</table>").arg(rows));

@@ -46,10 +46,11 @@ class PatientService;
 class SessionPage : public QWidget {
     Q_OBJECT
 public:
-    static constexpr int kFrameIntervalMs = 33; // ~30 Hz
+    static constexpr int kFrameIntervalMs = 33;        // ~30 Hz
     static constexpr std::size_t kFrameSamples = 8192; // a frame takes at most this many per call
 
-    SessionPage(LiveSession& live, PatientService& patients, ProtocolService& protocols, QWidget* parent = nullptr);
+    SessionPage(LiveSession& live, PatientService& patients, ProtocolService& protocols,
+        QWidget* parent = nullptr);
     ~SessionPage() override;
 
     // How sessions started here run (the application's settings; tests and demonstrations: fast).

@@ -24,13 +24,15 @@ AboutPage::AboutPage(AboutFacts facts, QWidget* parent) : QWidget(parent), facts
     auto* top = new QHBoxLayout();
     auto* logo = new QLabel(this);
     const int side = fontMetrics().height() * 5;
-    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg")).pixmap(QSize(side, side), devicePixelRatioF()));
+    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg"))
+                        .pixmap(QSize(side, side), devicePixelRatioF()));
     top->addWidget(logo, 0, Qt::AlignTop);
     auto* words = new QVBoxLayout();
     addPageHeader(words, tr("Genu %1").arg(facts_.genuVersion),
-                  tr("Knee rehabilitation and laxity assessment with the UPV 3UPS+RPU parallel robot: model-based control "
-                     "with an online estimate of the patient's leg mass, without a force sensor."),
-                  this);
+        tr("Knee rehabilitation and laxity assessment with the UPV 3UPS+RPU parallel robot: "
+           "model-based control "
+           "with an online estimate of the patient's leg mass, without a force sensor."),
+        this);
     top->addLayout(words, 1);
     layout->addLayout(top);
 
@@ -53,10 +55,12 @@ AboutPage::AboutPage(AboutFacts facts, QWidget* parent) : QWidget(parent), facts
     auto* preemption = new QLabel(system);
     preemption->setWordWrap(true);
     preemption->setText(facts_.realtimeKernel
-                            ? tr("%1: real-time kernel, fit for clinical sessions on the robot.").arg(facts_.kernelPreemption)
-                            : tr("%1: not a real-time kernel. Fine for the digital twin, training and development; the "
-                                 "clinical workstation runs PREEMPT_RT.")
-                                  .arg(facts_.kernelPreemption));
+            ? tr("%1: real-time kernel, fit for clinical sessions on the robot.")
+                  .arg(facts_.kernelPreemption)
+            : tr("%1: not a real-time kernel. Fine for the digital twin, training and development; "
+                 "the "
+                 "clinical workstation runs PREEMPT_RT.")
+                  .arg(facts_.kernelPreemption));
     systemForm->addRow(tr("Preemption:"), preemption);
     auto* backend = new QLabel(facts_.robotBackend, system);
     backend->setWordWrap(true);
@@ -68,10 +72,12 @@ AboutPage::AboutPage(AboutFacts facts, QWidget* parent) : QWidget(parent), facts
     columns->addWidget(system, 1);
     layout->addLayout(columns);
 
-    auto* notice = new QuietLabel(tr("Universitat Politècnica de València. The robot's hardware emergency stop is wired outside "
-                                 "the software; the software emergency stop (F12 or Ctrl+Space) brings the robot to a "
-                                 "controlled stop and holds it."),
-                              this);
+    auto* notice = new QuietLabel(
+        tr("Universitat Politècnica de València. The robot's hardware emergency stop is wired "
+           "outside "
+           "the software; the software emergency stop (F12 or Ctrl+Space) brings the robot to a "
+           "controlled stop and holds it."),
+        this);
     notice->setWordWrap(true);
     layout->addWidget(notice);
 
@@ -81,7 +87,8 @@ AboutPage::AboutPage(AboutFacts facts, QWidget* parent) : QWidget(parent), facts
     buttons->addWidget(copy);
     layout->addLayout(buttons);
     layout->addStretch(1);
-    connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(text()); });
+    connect(
+        copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(text()); });
 }
 
 QString AboutPage::text() const

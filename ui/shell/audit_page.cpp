@@ -22,33 +22,47 @@ namespace genu::ui {
 
 namespace {
 
-enum Column { SeqColumn, TimeColumn, UserColumn, ActionColumn, ObjectColumn, DetailColumn, ColumnCount };
+enum Column {
+    SeqColumn,
+    TimeColumn,
+    UserColumn,
+    ActionColumn,
+    ObjectColumn,
+    DetailColumn,
+    ColumnCount
+};
 constexpr std::int64_t kChunk = 2000;
 
 QString localTime(const std::string& utc)
 {
     const QDateTime t = QDateTime::fromString(QString::fromStdString(utc), Qt::ISODateWithMs);
-    return t.isValid() ? t.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")) : QString::fromStdString(utc);
+    return t.isValid() ? t.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"))
+                       : QString::fromStdString(utc);
 }
 
-// The verdict's colours: an intact chain in a calm green, a broken one in the IEC 60601-1-8 high-priority red.
+// The verdict's colours: an intact chain in a calm green, a broken one in the IEC 60601-1-8
+// high-priority red.
 QString verdictStyle(bool intact)
 {
     const QColor colour = intact ? QColor(0x2e, 0x7d, 0x32) : QColor(0xd3, 0x1f, 0x1f);
-    return QStringLiteral("QLabel { border: 1px solid %1; border-radius: 6px; padding: 8px; color: %1; font-weight: 600; }")
+    return QStringLiteral("QLabel { border: 1px solid %1; border-radius: 6px; padding: 8px; color: "
+                          "%1; font-weight: 600; }")
         .arg(colour.name());
 }
 
 } // namespace
 
-AuditPage::AuditPage(AccountService& accounts, QWidget* parent) : QWidget(parent), accounts_(accounts)
+AuditPage::AuditPage(AccountService& accounts, QWidget* parent)
+    : QWidget(parent), accounts_(accounts)
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(28, 24, 28, 20);
     addPageHeader(layout, tr("Audit trail"),
-                  tr("Who created, changed, viewed, exported or deleted what, and when. The trail is append-only and each "
-                     "entry is chained by hash to the previous one, so that any change to it can be detected."),
-                  this);
+        tr("Who created, changed, viewed, exported or deleted what, and when. The trail is "
+           "append-only and each "
+           "entry is chained by hash to the previous one, so that any change to it can be "
+           "detected."),
+        this);
 
     auto* filters = new QHBoxLayout();
     filter_ = new QLineEdit(this);
@@ -86,7 +100,8 @@ AuditPage::AuditPage(AccountService& accounts, QWidget* parent) : QWidget(parent
 
     table_ = new QTableWidget(0, ColumnCount, this);
     table_->setObjectName(QStringLiteral("auditTable"));
-    table_->setHorizontalHeaderLabels({tr("#"), tr("Time"), tr("User"), tr("Action"), tr("Object"), tr("Detail")});
+    table_->setHorizontalHeaderLabels(
+        {tr("#"), tr("Time"), tr("User"), tr("Action"), tr("Object"), tr("Detail")});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setAlternatingRowColors(true);
@@ -121,7 +136,8 @@ void AuditPage::refresh()
             }
             from = chunk.back().seq + 1;
             const bool last = static_cast<std::int64_t>(chunk.size()) < kChunk;
-            entries_.insert(entries_.end(), std::make_move_iterator(chunk.begin()), std::make_move_iterator(chunk.end()));
+            entries_.insert(entries_.end(), std::make_move_iterator(chunk.begin()),
+                std::make_move_iterator(chunk.end()));
             if (last) {
                 break;
             }
@@ -173,8 +189,8 @@ void AuditPage::applyFilter()
             continue;
         }
         if (!text.isEmpty()) {
-            const QString haystack = QString::fromStdString(it->userName + ' ' + it->objectType + ' ' + it->objectId + ' ' + it->detail +
-                                                            ' ' + it->action);
+            const QString haystack = QString::fromStdString(it->userName + ' ' + it->objectType +
+                ' ' + it->objectId + ' ' + it->detail + ' ' + it->action);
             if (!haystack.contains(text, Qt::CaseInsensitive)) {
                 continue;
             }
@@ -191,7 +207,8 @@ void AuditPage::applyFilter()
         table_->setItem(r, TimeColumn, new QTableWidgetItem(localTime(e.at)));
         table_->setItem(r, UserColumn, new QTableWidgetItem(QString::fromStdString(e.userName)));
         table_->setItem(r, ActionColumn, new QTableWidgetItem(QString::fromStdString(e.action)));
-        const std::string object = e.objectId.empty() ? e.objectType : e.objectType + ' ' + e.objectId;
+        const std::string object =
+            e.objectId.empty() ? e.objectType : e.objectType + ' ' + e.objectId;
         table_->setItem(r, ObjectColumn, new QTableWidgetItem(QString::fromStdString(object)));
         auto* detail = new QTableWidgetItem(QString::fromStdString(e.detail));
         detail->setToolTip(tr("hash %1").arg(QString::fromStdString(e.hash)));
@@ -207,13 +224,16 @@ void AuditPage::verifyChain()
     try {
         const AuditCheck check = accounts_.verifyAuditTrail();
         if (check.intact) {
-            verdict_->setText(tr("The audit trail is intact: %1 entries, every hash matches its entry and the one before.")
+            verdict_->setText(tr("The audit trail is intact: %1 entries, every hash matches its "
+                                 "entry and the one before.")
                                   .arg(check.entries));
         } else {
-            const QString where = check.firstBadSeq ? tr("at entry #%1").arg(*check.firstBadSeq) : tr("somewhere");
-            verdict_->setText(tr("The audit trail has been altered %1: %2. Keep this database for inspection and "
-                                 "contact the person responsible for data protection.")
-                                  .arg(where, QString::fromStdString(check.problem)));
+            const QString where =
+                check.firstBadSeq ? tr("at entry #%1").arg(*check.firstBadSeq) : tr("somewhere");
+            verdict_->setText(
+                tr("The audit trail has been altered %1: %2. Keep this database for inspection and "
+                   "contact the person responsible for data protection.")
+                    .arg(where, QString::fromStdString(check.problem)));
         }
         verdict_->setStyleSheet(verdictStyle(check.intact));
         verdict_->show();
@@ -228,7 +248,7 @@ void AuditPage::verifyChain()
 void AuditPage::exportShown()
 {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export the audit trail"),
-                                                      QDir::home().filePath(QStringLiteral("genu-audit.csv")), tr("CSV files (*.csv)"));
+        QDir::home().filePath(QStringLiteral("genu-audit.csv")), tr("CSV files (*.csv)"));
     if (!path.isEmpty()) {
         exportTo(path);
     }
@@ -240,7 +260,7 @@ bool AuditPage::exportTo(const QString& path)
         const std::size_t rows = accounts_.exportAuditTrail(shown_, path.toStdString());
         verdict_->setStyleSheet(QString());
         showMessage(verdict_, MessageKind::Information,
-                    tr("%1 entries exported to %2.").arg(rows).arg(QDir::toNativeSeparators(path)));
+            tr("%1 entries exported to %2.").arg(rows).arg(QDir::toNativeSeparators(path)));
     } catch (const ServiceError& error) {
         showMessage(verdict_, MessageKind::Error, QString::fromStdString(error.what()));
         return false;

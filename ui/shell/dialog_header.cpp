@@ -19,7 +19,8 @@ QWidget* dialogHeader(const QString& title, const QString& text, QWidget* parent
     row->setSpacing(16);
     auto* logo = new QLabel(header);
     const int side = header->fontMetrics().height() * 4;
-    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg")).pixmap(QSize(side, side), logo->devicePixelRatioF()));
+    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg"))
+                        .pixmap(QSize(side, side), logo->devicePixelRatioF()));
     row->addWidget(logo, 0, Qt::AlignTop);
     auto* words = new QVBoxLayout();
     auto* heading = new QLabel(title, header);

@@ -12,7 +12,8 @@
 
 namespace genu::ui {
 
-FirstRunDialog::FirstRunDialog(AccountService& accounts, QWidget* parent) : QDialog(parent), accounts_(accounts)
+FirstRunDialog::FirstRunDialog(AccountService& accounts, QWidget* parent)
+    : QDialog(parent), accounts_(accounts)
 {
     setObjectName(QStringLiteral("firstRunDialog"));
     setWindowTitle(tr("Welcome to Genu"));
@@ -20,10 +21,10 @@ FirstRunDialog::FirstRunDialog(AccountService& accounts, QWidget* parent) : QDia
     layout->setContentsMargins(28, 24, 28, 20);
     layout->setSpacing(12);
     layout->addWidget(dialogHeader(tr("Welcome to Genu"),
-                                   tr("This is the first start on this workstation. Create the administrator account: "
-                                      "the administrator manages the accounts, the settings and the robot description. "
-                                      "There is no default password."),
-                                   this));
+        tr("This is the first start on this workstation. Create the administrator account: "
+           "the administrator manages the accounts, the settings and the robot description. "
+           "There is no default password."),
+        this));
 
     auto* form = new QFormLayout();
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -89,8 +90,10 @@ void FirstRunDialog::updateRule()
 {
     const qsizetype length = password_->text().size();
     rule_->setText(length >= kMinimumPasswordLength
-                       ? tr("Long enough. A sentence of a few words is easy to remember and hard to guess.")
-                       : tr("At least %1 characters (%2 more).").arg(kMinimumPasswordLength).arg(kMinimumPasswordLength - length));
+            ? tr("Long enough. A sentence of a few words is easy to remember and hard to guess.")
+            : tr("At least %1 characters (%2 more).")
+                  .arg(kMinimumPasswordLength)
+                  .arg(kMinimumPasswordLength - length));
 }
 
 void FirstRunDialog::showError(QLabel* where, const QString& text)
@@ -111,23 +114,26 @@ void FirstRunDialog::createAdministrator()
         return;
     }
     if (password_->text().size() < kMinimumPasswordLength) {
-        showError(passwordError_, tr("The password needs at least %1 characters.").arg(kMinimumPasswordLength));
+        showError(passwordError_,
+            tr("The password needs at least %1 characters.").arg(kMinimumPasswordLength));
         password_->setFocus();
         return;
     }
     if (password_->text() != confirmation_->text()) {
-        showError(confirmationError_, tr("The two passwords differ. Type the same password twice."));
+        showError(
+            confirmationError_, tr("The two passwords differ. Type the same password twice."));
         confirmation_->clear();
         confirmation_->setFocus();
         return;
     }
     try {
         accounts_.checkPasswordStrength(password_->text().toStdString());
-        administrator_ = accounts_.createFirstAdministrator(name.toStdString(), password_->text().toStdString());
+        administrator_ =
+            accounts_.createFirstAdministrator(name.toStdString(), password_->text().toStdString());
     } catch (const ServiceError& error) {
         QLabel* where = error.field() == "user" || error.field() == "name" ? nameError_
-                        : error.field() == "password"                       ? passwordError_
-                                                                            : message_;
+            : error.field() == "password"                                  ? passwordError_
+                                                                           : message_;
         showError(where, QString::fromStdString(error.what()));
         return;
     }

@@ -15,7 +15,8 @@ constexpr const char* kTranslatorName = "genuTranslator";
 
 void removeInstalled(QCoreApplication& application)
 {
-    for (QTranslator* translator : application.findChildren<QTranslator*>(QString(), Qt::FindDirectChildrenOnly)) {
+    for (QTranslator* translator :
+        application.findChildren<QTranslator*>(QString(), Qt::FindDirectChildrenOnly)) {
         if (translator->property(kTranslatorName).toBool()) {
             QCoreApplication::removeTranslator(translator);
             delete translator;
@@ -25,10 +26,7 @@ void removeInstalled(QCoreApplication& application)
 
 } // namespace
 
-QStringList availableLanguages()
-{
-    return {QStringLiteral("en"), QStringLiteral("es")};
-}
+QStringList availableLanguages() { return {QStringLiteral("en"), QStringLiteral("es")}; }
 
 QString languageTitle(const QString& code)
 {
@@ -46,7 +44,8 @@ bool installLanguage(QCoreApplication& application, const QString& language)
     if (!availableLanguages().contains(language)) {
         return false;
     }
-    QLocale::setDefault(QLocale(language == QLatin1String("es") ? QLocale::Spanish : QLocale::English));
+    QLocale::setDefault(
+        QLocale(language == QLatin1String("es") ? QLocale::Spanish : QLocale::English));
     auto* genu = new QTranslator(&application);
     genu->setProperty(kTranslatorName, true);
     if (!genu->load(QStringLiteral(":/i18n/genu_%1.qm").arg(language))) {
@@ -56,7 +55,8 @@ bool installLanguage(QCoreApplication& application, const QString& language)
     QCoreApplication::installTranslator(genu);
     auto* qt = new QTranslator(&application);
     qt->setProperty(kTranslatorName, true);
-    if (qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    if (qt->load(QStringLiteral("qtbase_%1").arg(language),
+            QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
         QCoreApplication::installTranslator(qt);
     } else {
         delete qt;

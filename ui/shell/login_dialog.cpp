@@ -16,17 +16,20 @@ namespace genu::ui {
 LoginDialog::LoginDialog(AccountService& accounts, Mode mode, const QString& user, QWidget* parent)
     : QDialog(parent), accounts_(accounts), mode_(mode)
 {
-    setObjectName(mode == Mode::SignIn ? QStringLiteral("loginDialog") : QStringLiteral("unlockDialog"));
+    setObjectName(
+        mode == Mode::SignIn ? QStringLiteral("loginDialog") : QStringLiteral("unlockDialog"));
     setWindowTitle(mode == Mode::SignIn ? tr("Sign in to Genu") : tr("Genu is locked"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(28, 24, 28, 20);
     layout->setSpacing(12);
     layout->addWidget(mode == Mode::SignIn
-                          ? dialogHeader(tr("Sign in"), tr("Knee rehabilitation and laxity assessment on the UPV robot."), this)
-                          : dialogHeader(tr("Screen locked"),
-                                         tr("Genu locked the screen after a period without use. Type your password to go on, "
-                                            "or sign out so that someone else can sign in."),
-                                         this));
+            ? dialogHeader(tr("Sign in"),
+                  tr("Knee rehabilitation and laxity assessment on the UPV robot."), this)
+            : dialogHeader(tr("Screen locked"),
+                  tr("Genu locked the screen after a period without use. Type your password to go "
+                     "on, "
+                     "or sign out so that someone else can sign in."),
+                  this));
 
     auto* form = new QFormLayout();
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -49,7 +52,8 @@ LoginDialog::LoginDialog(AccountService& accounts, Mode mode, const QString& use
     layout->addStretch(1);
 
     auto* buttons = new QDialogButtonBox(this);
-    signIn_ = buttons->addButton(mode == Mode::SignIn ? tr("&Sign in") : tr("&Unlock"), QDialogButtonBox::AcceptRole);
+    signIn_ = buttons->addButton(
+        mode == Mode::SignIn ? tr("&Sign in") : tr("&Unlock"), QDialogButtonBox::AcceptRole);
     signIn_->setProperty("role", QStringLiteral("primary"));
     signIn_->setDefault(true);
     if (mode == Mode::SignIn) {
@@ -65,24 +69,27 @@ LoginDialog::LoginDialog(AccountService& accounts, Mode mode, const QString& use
     setMinimumWidth(fontMetrics().averageCharWidth() * 64);
 }
 
-QString LoginDialog::message() const
-{
-    return message_->isHidden() ? QString() : message_->text();
-}
+QString LoginDialog::message() const { return message_->isHidden() ? QString() : message_->text(); }
 
 QString LoginDialog::refusalMessage(const SignInError& error)
 {
     switch (error.refusal()) {
     case SignInRefusal::WrongCredentials:
-        return tr("The user name or the password is wrong. Check both and try again; after several failed attempts "
+        return tr("The user name or the password is wrong. Check both and try again; after several "
+                  "failed attempts "
                   "the account is locked for a while.");
     case SignInRefusal::Locked: {
-        const QDateTime until = QDateTime::fromString(QString::fromStdString(error.lockedUntilUtc()), Qt::ISODateWithMs);
-        const QString when = until.isValid() ? QLocale().toString(until.toLocalTime().time(), QLocale::ShortFormat) : QString();
-        return when.isEmpty() ? tr("This account is locked after too many failed sign-ins. An administrator can unlock it.")
-                              : tr("This account is locked after too many failed sign-ins, until %1. "
-                                   "An administrator can unlock it sooner.")
-                                    .arg(when);
+        const QDateTime until = QDateTime::fromString(
+            QString::fromStdString(error.lockedUntilUtc()), Qt::ISODateWithMs);
+        const QString when = until.isValid()
+            ? QLocale().toString(until.toLocalTime().time(), QLocale::ShortFormat)
+            : QString();
+        return when.isEmpty()
+            ? tr("This account is locked after too many failed sign-ins. An administrator can "
+                 "unlock it.")
+            : tr("This account is locked after too many failed sign-ins, until %1. "
+                 "An administrator can unlock it sooner.")
+                  .arg(when);
     }
     case SignInRefusal::Deactivated:
         return tr("This account is deactivated. Ask the administrator of the clinic.");

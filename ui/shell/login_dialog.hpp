@@ -24,7 +24,8 @@ public:
     enum class Mode { SignIn, Unlock };
 
     // Unlock: USER is fixed (the one signed in when the screen locked).
-    LoginDialog(AccountService& accounts, Mode mode, const QString& user = {}, QWidget* parent = nullptr);
+    LoginDialog(
+        AccountService& accounts, Mode mode, const QString& user = {}, QWidget* parent = nullptr);
 
     const std::optional<SignedInUser>& user() const noexcept { return user_; }
     // Unlock mode: the user chose to sign out instead.

@@ -71,7 +71,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     brandRow->setSpacing(10);
     auto* logo = new QLabel(sidebar);
     const int logoSide = fontMetrics().height() * 3;
-    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg")).pixmap(QSize(logoSide, logoSide), devicePixelRatioF()));
+    logo->setPixmap(QIcon(QStringLiteral(":/genu/genu-logo.svg"))
+                        .pixmap(QSize(logoSide, logoSide), devicePixelRatioF()));
     brandRow->addWidget(logo);
     auto* brandWords = new QVBoxLayout();
     brandWords->setSpacing(0);
@@ -150,7 +151,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     QCoreApplication::instance()->installEventFilter(this);
     // Ctrl+1..9 jump to the visible pages in sidebar order.
     for (int n = 1; n <= 9; ++n) {
-        auto* shortcut = new QShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_0 + n)), this);
+        auto* shortcut =
+            new QShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_0 + n)), this);
         connect(shortcut, &QShortcut::activated, this, [this, n] {
             const QStringList visible = visiblePageIds();
             if (n <= visible.size()) {
@@ -177,15 +179,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 QStringList MainWindow::emergencyStopKeys()
 {
     return {QKeySequence(Qt::Key_F12).toString(QKeySequence::NativeText),
-            QKeySequence(Qt::CTRL | Qt::Key_Space).toString(QKeySequence::NativeText)};
+        QKeySequence(Qt::CTRL | Qt::Key_Space).toString(QKeySequence::NativeText)};
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
     if (event->type() == QEvent::KeyPress) {
         const auto* key = static_cast<QKeyEvent*>(event);
-        const bool f12 = key->key() == Qt::Key_F12 && (key->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier;
-        const bool ctrlSpace = key->key() == Qt::Key_Space && (key->modifiers() & ~Qt::KeypadModifier) == Qt::ControlModifier;
+        const bool f12 =
+            key->key() == Qt::Key_F12 && (key->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier;
+        const bool ctrlSpace = key->key() == Qt::Key_Space &&
+            (key->modifiers() & ~Qt::KeypadModifier) == Qt::ControlModifier;
         if (f12 || ctrlSpace) {
             if (!key->isAutoRepeat()) {
                 emit emergencyStopRequested();
@@ -221,23 +225,20 @@ void MainWindow::hideLockScreen()
     root_->setCurrentWidget(content_);
 }
 
-bool MainWindow::isLocked() const
-{
-    return root_->currentWidget() == lockHost_;
-}
+bool MainWindow::isLocked() const { return root_->currentWidget() == lockHost_; }
 
-void MainWindow::setLockInhibited(bool inhibited)
-{
-    lockInhibited_ = inhibited;
-}
+void MainWindow::setLockInhibited(bool inhibited) { lockInhibited_ = inhibited; }
 
-void MainWindow::addPage(const QString& id, const QString& title, QWidget* page, std::vector<clinical::Role> roles)
+void MainWindow::addPage(
+    const QString& id, const QString& title, QWidget* page, std::vector<clinical::Role> roles)
 {
-    const auto existing = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.id == id; });
+    const auto existing =
+        std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.id == id; });
     if (existing != entries_.end() || page == nullptr) {
         return;
     }
-    page->setObjectName(page->objectName().isEmpty() ? id + QStringLiteral("Page") : page->objectName());
+    page->setObjectName(
+        page->objectName().isEmpty() ? id + QStringLiteral("Page") : page->objectName());
     // A page wider or taller than the window (large fonts, a long translation) scrolls instead of
     // growing the window past the screen.
     auto* scroll = new QScrollArea(stack_);
@@ -339,7 +340,8 @@ QString MainWindow::statusText() const
 
 const MainWindow::Entry* MainWindow::entry(const QString& id) const
 {
-    const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.id == id; });
+    const auto it =
+        std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.id == id; });
     return it == entries_.end() ? nullptr : &*it;
 }
 
@@ -374,7 +376,8 @@ void MainWindow::updateStatus()
 {
     if (role_) {
         userStatus_->setText(tr("Signed in: %1 (%2)").arg(userName_, roleTitle(*role_)));
-        userLabel_->setText(QStringLiteral("<b>%1</b><br/>%2").arg(userName_.toHtmlEscaped(), roleTitle(*role_).toHtmlEscaped()));
+        userLabel_->setText(QStringLiteral("<b>%1</b><br/>%2")
+                                .arg(userName_.toHtmlEscaped(), roleTitle(*role_).toHtmlEscaped()));
     } else {
         userStatus_->setText(tr("Not signed in"));
         userLabel_->setText(tr("Not signed in"));

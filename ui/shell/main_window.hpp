@@ -1,9 +1,9 @@
 #pragma once
 
-// The clinician application's window (clinical.md): a navigation sidebar on the left, the pages in a
-// stack on the right, a status bar with who is signed in and which robot backend runs. Pages are
-// registered by the composition root (app/gui/application.cpp) with the roles that may see them; the
-// window shows only those of the signed-in role.
+// The clinician application's window (clinical.md): a navigation sidebar on the left, the pages in
+// a stack on the right, a status bar with who is signed in and which robot backend runs. Pages are
+// registered by the composition root (app/gui/application.cpp) with the roles that may see them;
+// the window shows only those of the signed-in role.
 //
 // Emergency stop: the session page owns the E-stop button. The window adds the keyboard path that
 // works on every page, in every dialog (modal ones too) and on the lock screen: F12, and
@@ -39,7 +39,8 @@ public:
 
     // Adds PAGE (the window takes ownership) under ID with TITLE in the sidebar; ROLES may see it
     // (empty: every role). The icon is ":/genu/icons/<id>.svg" when the resources have one.
-    void addPage(const QString& id, const QString& title, QWidget* page, std::vector<clinical::Role> roles);
+    void addPage(
+        const QString& id, const QString& title, QWidget* page, std::vector<clinical::Role> roles);
     // Shows the page ID when the signed-in role may see it; returns whether it is shown.
     bool showPage(const QString& id);
 

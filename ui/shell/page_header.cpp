@@ -8,7 +8,8 @@
 
 namespace genu::ui {
 
-void addPageHeader(QVBoxLayout* layout, const QString& title, const QString& subtitle, QWidget* parent)
+void addPageHeader(
+    QVBoxLayout* layout, const QString& title, const QString& subtitle, QWidget* parent)
 {
     auto* heading = new QLabel(title, parent);
     heading->setProperty("role", QStringLiteral("pageTitle"));
@@ -40,8 +41,8 @@ void QuietLabel::applyColour()
     const QColor window = theme.color(QPalette::Window);
     constexpr float kText = 0.6f;
     const QColor quiet = QColor::fromRgbF(kText * text.redF() + (1.0f - kText) * window.redF(),
-                                          kText * text.greenF() + (1.0f - kText) * window.greenF(),
-                                          kText * text.blueF() + (1.0f - kText) * window.blueF());
+        kText * text.greenF() + (1.0f - kText) * window.greenF(),
+        kText * text.blueF() + (1.0f - kText) * window.blueF());
     QPalette own = palette();
     own.setColor(QPalette::WindowText, quiet);
     applying_ = true;
@@ -51,7 +52,8 @@ void QuietLabel::applyColour()
 
 void showMessage(QLabel* label, MessageKind kind, const QString& text)
 {
-    label->setProperty("role", kind == MessageKind::Error ? QStringLiteral("fieldError") : QString());
+    label->setProperty(
+        "role", kind == MessageKind::Error ? QStringLiteral("fieldError") : QString());
     label->style()->unpolish(label);
     label->style()->polish(label);
     label->setText(text);

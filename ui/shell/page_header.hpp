@@ -9,7 +9,8 @@ class QWidget;
 namespace genu::ui {
 
 // The title and the one-line explanation at the top of a page, the same on every page of the shell.
-void addPageHeader(QVBoxLayout* layout, const QString& title, const QString& subtitle, QWidget* parent);
+void addPageHeader(
+    QVBoxLayout* layout, const QString& title, const QString& subtitle, QWidget* parent);
 
 // A label in a quieter colour, between the text and the window colour of the current theme (page
 // subtitles, hints under fields); it follows a change of theme.

@@ -26,7 +26,8 @@ QString robotBackendName(RobotBackend backend)
 Preferences Preferences::load(const QSettings& settings)
 {
     Preferences p;
-    p.backend = settings.value(kBackend).toString() == QLatin1String("daq") ? RobotBackend::Daq : RobotBackend::Twin;
+    p.backend = settings.value(kBackend).toString() == QLatin1String("daq") ? RobotBackend::Daq
+                                                                            : RobotBackend::Twin;
     p.daqConfiguration = settings.value(kDaqConfiguration).toString();
     p.robotDescription = settings.value(kDescription).toString();
     bool ok = false;

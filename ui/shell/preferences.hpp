@@ -19,12 +19,12 @@ enum class RobotBackend {
 
 struct Preferences {
     RobotBackend backend = RobotBackend::Twin;
-    QString daqConfiguration;  // DAQ backend: its JSON configuration file
-    QString robotDescription;  // empty: the built-in CF1 description
+    QString daqConfiguration; // DAQ backend: its JSON configuration file
+    QString robotDescription; // empty: the built-in CF1 description
     double controlRateHz = 100.0;
     QString language = QStringLiteral("en");
     Theme theme = Theme::Light;
-    int lockMinutes = 10;      // inactivity lock; 0 turns it off
+    int lockMinutes = 10; // inactivity lock; 0 turns it off
 
     static constexpr double kMinRateHz = 50.0;
     static constexpr double kMaxRateHz = 1000.0;

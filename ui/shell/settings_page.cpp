@@ -43,14 +43,16 @@ QLabel* errorLabel(QWidget* parent)
 
 } // namespace
 
-SettingsPage::SettingsPage(QSettings& settings, const QString& database, QWidget* parent) : QWidget(parent), settings_(settings)
+SettingsPage::SettingsPage(QSettings& settings, const QString& database, QWidget* parent)
+    : QWidget(parent), settings_(settings)
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(28, 24, 28, 20);
     addPageHeader(layout, tr("Settings"),
-                  tr("The robot this workstation drives and the defaults of its sessions. Changes to the robot and the "
-                     "language take effect at the next start of Genu."),
-                  this);
+        tr("The robot this workstation drives and the defaults of its sessions. Changes to the "
+           "robot and the "
+           "language take effect at the next start of Genu."),
+        this);
 
     auto* columns = new QHBoxLayout();
     columns->setSpacing(20);
@@ -73,7 +75,10 @@ SettingsPage::SettingsPage(QSettings& settings, const QString& database, QWidget
     robotForm->addRow(tr("DAQ &configuration:"), fileRow(daqConfiguration_, daqBrowse_, robot));
     robotForm->addRow(QString(), daqError_);
     robotForm->addRow(tr("Robot d&escription:"), fileRow(description_, descriptionBrowse, robot));
-    robotForm->addRow(QString(), new QuietLabel(tr("Empty: the built-in description of the UPV 3UPS+RPU robot (CF1 geometry)."), robot));
+    robotForm->addRow(QString(),
+        new QuietLabel(
+            tr("Empty: the built-in description of the UPV 3UPS+RPU robot (CF1 geometry)."),
+            robot));
     robotForm->addRow(QString(), descriptionError_);
     rate_ = new QDoubleSpinBox(robot);
     rate_->setRange(Preferences::kMinRateHz, Preferences::kMaxRateHz);
@@ -125,13 +130,15 @@ SettingsPage::SettingsPage(QSettings& settings, const QString& database, QWidget
     connect(save_, &QPushButton::clicked, this, &SettingsPage::save);
     connect(revert, &QPushButton::clicked, this, &SettingsPage::reload);
     connect(daqBrowse_, &QPushButton::clicked, this, [this] {
-        const QString file = QFileDialog::getOpenFileName(this, tr("DAQ configuration"), daqConfiguration_->text(), tr("JSON files (*.json)"));
+        const QString file = QFileDialog::getOpenFileName(
+            this, tr("DAQ configuration"), daqConfiguration_->text(), tr("JSON files (*.json)"));
         if (!file.isEmpty()) {
             daqConfiguration_->setText(file);
         }
     });
     connect(descriptionBrowse, &QPushButton::clicked, this, [this] {
-        const QString file = QFileDialog::getOpenFileName(this, tr("Robot description"), description_->text(), tr("JSON files (*.json)"));
+        const QString file = QFileDialog::getOpenFileName(
+            this, tr("Robot description"), description_->text(), tr("JSON files (*.json)"));
         if (!file.isEmpty()) {
             description_->setText(file);
         }
@@ -187,12 +194,14 @@ bool SettingsPage::save()
     bool valid = true;
     if (p.backend == RobotBackend::Daq && !QFileInfo(p.daqConfiguration).isFile()) {
         showMessage(daqError_, MessageKind::Error,
-                    p.daqConfiguration.isEmpty() ? tr("The DAQ backend needs its configuration file.")
-                                                 : tr("There is no file %1.").arg(QDir::toNativeSeparators(p.daqConfiguration)));
+            p.daqConfiguration.isEmpty()
+                ? tr("The DAQ backend needs its configuration file.")
+                : tr("There is no file %1.").arg(QDir::toNativeSeparators(p.daqConfiguration)));
         valid = false;
     }
     if (!p.robotDescription.isEmpty() && !QFileInfo(p.robotDescription).isFile()) {
-        showMessage(descriptionError_, MessageKind::Error, tr("There is no file %1.").arg(QDir::toNativeSeparators(p.robotDescription)));
+        showMessage(descriptionError_, MessageKind::Error,
+            tr("There is no file %1.").arg(QDir::toNativeSeparators(p.robotDescription)));
         valid = false;
     }
     if (!valid) {
@@ -201,10 +210,13 @@ bool SettingsPage::save()
     }
     const Preferences before = Preferences::load(settings_);
     p.save(settings_);
-    const bool restart = before.backend != p.backend || before.daqConfiguration != p.daqConfiguration ||
-                         before.robotDescription != p.robotDescription || before.language != p.language;
+    const bool restart = before.backend != p.backend ||
+        before.daqConfiguration != p.daqConfiguration ||
+        before.robotDescription != p.robotDescription || before.language != p.language;
     showMessage(message_, MessageKind::Information,
-                restart ? tr("Saved. The robot and language settings take effect at the next start of Genu.") : tr("Saved."));
+        restart
+            ? tr("Saved. The robot and language settings take effect at the next start of Genu.")
+            : tr("Saved."));
     emit preferencesChanged(p);
     return true;
 }

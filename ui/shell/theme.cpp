@@ -19,9 +19,10 @@ constexpr const char* kThemeProperty = "genuTheme";
 
 // The full QPalette constructor derives the roles it is not given (the hint text of empty fields
 // among them) from these, so that every role suits the theme.
-QPalette themePalette(const QColor& window, const QColor& base, const QColor& text, const QColor& button, const QColor& light,
-                      const QColor& mid, const QColor& dark, const QColor& accent, const QColor& onAccent, const QColor& alternate,
-                      const QColor& bright, const QColor& disabled)
+QPalette themePalette(const QColor& window, const QColor& base, const QColor& text,
+    const QColor& button, const QColor& light, const QColor& mid, const QColor& dark,
+    const QColor& accent, const QColor& onAccent, const QColor& alternate, const QColor& bright,
+    const QColor& disabled)
 {
     QPalette p(text, button, light, dark, mid, text, bright, base, window);
     p.setColor(QPalette::AlternateBase, alternate);
@@ -40,16 +41,20 @@ QPalette themePalette(const QColor& window, const QColor& base, const QColor& te
 QPalette lightPalette()
 {
     // A clinical teal-blue accent on cool greys.
-    return themePalette(QColor(0xf4, 0xf6, 0xf8), QColor(0xff, 0xff, 0xff), QColor(0x1d, 0x26, 0x30), QColor(0xe9, 0xed, 0xf1),
-                        QColor(0xff, 0xff, 0xff), QColor(0xc3, 0xcb, 0xd2), QColor(0x9a, 0xa5, 0xae), QColor(0x0b, 0x6e, 0x99),
-                        QColor(0xff, 0xff, 0xff), QColor(0xee, 0xf2, 0xf5), QColor(0xc6, 0x28, 0x28), QColor(0x9a, 0xa5, 0xae));
+    return themePalette(QColor(0xf4, 0xf6, 0xf8), QColor(0xff, 0xff, 0xff),
+        QColor(0x1d, 0x26, 0x30), QColor(0xe9, 0xed, 0xf1), QColor(0xff, 0xff, 0xff),
+        QColor(0xc3, 0xcb, 0xd2), QColor(0x9a, 0xa5, 0xae), QColor(0x0b, 0x6e, 0x99),
+        QColor(0xff, 0xff, 0xff), QColor(0xee, 0xf2, 0xf5), QColor(0xc6, 0x28, 0x28),
+        QColor(0x9a, 0xa5, 0xae));
 }
 
 QPalette darkPalette()
 {
-    return themePalette(QColor(0x1e, 0x23, 0x29), QColor(0x16, 0x1a, 0x1f), QColor(0xe3, 0xe8, 0xed), QColor(0x2b, 0x32, 0x3a),
-                        QColor(0x3a, 0x42, 0x4b), QColor(0x2a, 0x30, 0x37), QColor(0x12, 0x15, 0x19), QColor(0x3d, 0xa5, 0xd9),
-                        QColor(0x0d, 0x11, 0x15), QColor(0x22, 0x28, 0x2f), QColor(0xff, 0x6b, 0x6b), QColor(0x6b, 0x75, 0x80));
+    return themePalette(QColor(0x1e, 0x23, 0x29), QColor(0x16, 0x1a, 0x1f),
+        QColor(0xe3, 0xe8, 0xed), QColor(0x2b, 0x32, 0x3a), QColor(0x3a, 0x42, 0x4b),
+        QColor(0x2a, 0x30, 0x37), QColor(0x12, 0x15, 0x19), QColor(0x3d, 0xa5, 0xd9),
+        QColor(0x0d, 0x11, 0x15), QColor(0x22, 0x28, 0x2f), QColor(0xff, 0x6b, 0x6b),
+        QColor(0x6b, 0x75, 0x80));
 }
 
 } // namespace
@@ -85,7 +90,8 @@ void applyTheme(QApplication& application, Theme theme)
     application.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
     application.setPalette(theme == Theme::Dark ? darkPalette() : lightPalette());
     QFile sheet(QStringLiteral(":/genu/genu.qss"));
-    application.setStyleSheet(sheet.open(QIODevice::ReadOnly) ? QString::fromUtf8(sheet.readAll()) : QString());
+    application.setStyleSheet(
+        sheet.open(QIODevice::ReadOnly) ? QString::fromUtf8(sheet.readAll()) : QString());
     application.setProperty(kThemeProperty, themeName(theme));
 }
 

@@ -14,7 +14,7 @@ namespace genu::ui {
 
 enum class Theme { Light, Dark };
 
-QString themeName(Theme theme);                        // "light", "dark"
+QString themeName(Theme theme); // "light", "dark"
 std::optional<Theme> themeFromName(const QString& name);
 void applyTheme(QApplication& application, Theme theme);
 // The theme applyTheme last set (Light before any).

@@ -32,7 +32,8 @@ QString localTime(const std::string& utc, QLocale::FormatType format)
 
 bool lockedNow(const clinical::UserRecord& user)
 {
-    const QDateTime until = QDateTime::fromString(QString::fromStdString(user.lockedUntil), Qt::ISODateWithMs);
+    const QDateTime until =
+        QDateTime::fromString(QString::fromStdString(user.lockedUntil), Qt::ISODateWithMs);
     return until.isValid() && until > QDateTime::currentDateTimeUtc();
 }
 
@@ -40,27 +41,33 @@ bool lockedNow(const clinical::UserRecord& user)
 
 QString lockText(const std::string& lockedUntilUtc)
 {
-    const QDateTime until = QDateTime::fromString(QString::fromStdString(lockedUntilUtc), Qt::ISODateWithMs);
+    const QDateTime until =
+        QDateTime::fromString(QString::fromStdString(lockedUntilUtc), Qt::ISODateWithMs);
     if (!until.isValid() || until <= QDateTime::currentDateTimeUtc()) {
         return {};
     }
-    return UsersPage::tr("until %1").arg(QLocale().toString(until.toLocalTime().time(), QLocale::ShortFormat));
+    return UsersPage::tr("until %1")
+        .arg(QLocale().toString(until.toLocalTime().time(), QLocale::ShortFormat));
 }
 
-UsersPage::UsersPage(AccountService& accounts, QWidget* parent) : QWidget(parent), accounts_(accounts)
+UsersPage::UsersPage(AccountService& accounts, QWidget* parent)
+    : QWidget(parent), accounts_(accounts)
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(28, 24, 28, 20);
     addPageHeader(layout, tr("Users"),
-                  tr("Accounts of this clinic. Therapists run sessions and keep the records; researchers see pseudonymised "
-                     "data only; administrators manage accounts and settings. Every change is recorded in the audit trail."),
-                  this);
+        tr("Accounts of this clinic. Therapists run sessions and keep the records; researchers see "
+           "pseudonymised "
+           "data only; administrators manage accounts and settings. Every change is recorded in "
+           "the audit trail."),
+        this);
 
     auto* row = new QHBoxLayout();
     row->setSpacing(20);
     table_ = new QTableWidget(0, ColumnCount, this);
     table_->setObjectName(QStringLiteral("usersTable"));
-    table_->setHorizontalHeaderLabels({tr("User"), tr("Role"), tr("State"), tr("Failed sign-ins"), tr("Created")});
+    table_->setHorizontalHeaderLabels(
+        {tr("User"), tr("Role"), tr("State"), tr("Failed sign-ins"), tr("Created")});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -79,7 +86,8 @@ UsersPage::UsersPage(AccountService& accounts, QWidget* parent) : QWidget(parent
     newName_->setToolTip(tr("e.g. maria.lopez"));
     newRole_ = new QComboBox(addBox);
     newRole_->setObjectName(QStringLiteral("newUserRole"));
-    for (const clinical::Role role : {clinical::Role::Therapist, clinical::Role::Researcher, clinical::Role::Administrator}) {
+    for (const clinical::Role role :
+        {clinical::Role::Therapist, clinical::Role::Researcher, clinical::Role::Administrator}) {
         newRole_->addItem(roleTitle(role), static_cast<int>(role));
     }
     newPassword_ = new QLineEdit(addBox);
@@ -92,7 +100,8 @@ UsersPage::UsersPage(AccountService& accounts, QWidget* parent) : QWidget(parent
     addForm->addRow(tr("&Name:"), newName_);
     addForm->addRow(tr("&Role:"), newRole_);
     addForm->addRow(tr("&Password:"), newPassword_);
-    addForm->addRow(QString(), new QuietLabel(tr("at least %1 characters").arg(kMinimumPasswordLength), addBox));
+    addForm->addRow(QString(),
+        new QuietLabel(tr("at least %1 characters").arg(kMinimumPasswordLength), addBox));
     addForm->addRow(tr("Re&peat:"), newConfirmation_);
     addForm->addRow(QString(), add_);
     side->addWidget(addBox);
@@ -147,10 +156,7 @@ UsersPage::UsersPage(AccountService& accounts, QWidget* parent) : QWidget(parent
     updateSelection();
 }
 
-QString UsersPage::message() const
-{
-    return message_->isHidden() ? QString() : message_->text();
-}
+QString UsersPage::message() const { return message_->isHidden() ? QString() : message_->text(); }
 
 void UsersPage::showEvent(QShowEvent* event)
 {
@@ -186,7 +192,8 @@ void UsersPage::refresh()
         auto* failed = new QTableWidgetItem(QString::number(u.failedLogins));
         failed->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(r, FailedColumn, failed);
-        table_->setItem(r, CreatedColumn, new QTableWidgetItem(localTime(u.createdAt, QLocale::ShortFormat)));
+        table_->setItem(
+            r, CreatedColumn, new QTableWidgetItem(localTime(u.createdAt, QLocale::ShortFormat)));
     }
     table_->resizeColumnsToContents();
     table_->horizontalHeader()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
@@ -221,12 +228,15 @@ void UsersPage::updateSelection()
 {
     const clinical::UserRecord* user = selected();
     const bool any = user != nullptr;
-    for (QWidget* w : std::initializer_list<QWidget*>{resetPassword_, resetConfirmation_, reset_, active_}) {
+    for (QWidget* w :
+        std::initializer_list<QWidget*>{resetPassword_, resetConfirmation_, reset_, active_}) {
         w->setEnabled(any);
     }
     unlock_->setEnabled(any && lockedNow(*user));
-    selectedTitle_->setText(any ? tr("<b>%1</b>, %2").arg(QString::fromStdString(user->name).toHtmlEscaped(), roleTitle(user->role))
-                                : tr("Select an account in the list."));
+    selectedTitle_->setText(any
+            ? tr("<b>%1</b>, %2")
+                  .arg(QString::fromStdString(user->name).toHtmlEscaped(), roleTitle(user->role))
+            : tr("Select an account in the list."));
     active_->setText(any && !user->active ? tr("&Activate") : tr("&Deactivate"));
 }
 
@@ -239,7 +249,8 @@ void UsersPage::addUser()
         return;
     }
     if (newPassword_->text() != newConfirmation_->text()) {
-        showMessage(message_, MessageKind::Error, tr("The two passwords differ. Type the same password twice."));
+        showMessage(message_, MessageKind::Error,
+            tr("The two passwords differ. Type the same password twice."));
         newConfirmation_->clear();
         newConfirmation_->setFocus();
         return;
@@ -257,7 +268,8 @@ void UsersPage::addUser()
     newConfirmation_->clear();
     refresh();
     selectUser(name);
-    showMessage(message_, MessageKind::Information, tr("Account %1 (%2) added.").arg(name, roleTitle(role)));
+    showMessage(message_, MessageKind::Information,
+        tr("Account %1 (%2) added.").arg(name, roleTitle(role)));
 }
 
 void UsersPage::resetSelectedPassword()
@@ -267,7 +279,8 @@ void UsersPage::resetSelectedPassword()
         return;
     }
     if (resetPassword_->text() != resetConfirmation_->text()) {
-        showMessage(message_, MessageKind::Error, tr("The two passwords differ. Type the same password twice."));
+        showMessage(message_, MessageKind::Error,
+            tr("The two passwords differ. Type the same password twice."));
         resetConfirmation_->clear();
         return;
     }
@@ -299,7 +312,8 @@ void UsersPage::toggleSelectedActive()
         return;
     }
     refresh();
-    showMessage(message_, MessageKind::Information, activate ? tr("%1 can sign in again.").arg(name) : tr("%1 is deactivated.").arg(name));
+    showMessage(message_, MessageKind::Information,
+        activate ? tr("%1 can sign in again.").arg(name) : tr("%1 is deactivated.").arg(name));
 }
 
 void UsersPage::unlockSelected()

@@ -15,7 +15,8 @@ using namespace genu;
 
 // The description with `mass` kg rigidly added to the platform at c (in M): the independent way,
 // through the platform body's inertial data and the reduced model built from it.
-model::RobotDescription withMassOnPlatform(model::RobotDescription d, double mass, const Eigen::Vector3d& c)
+model::RobotDescription withMassOnPlatform(
+    model::RobotDescription d, double mass, const Eigen::Vector3d& c)
 {
     model::InertialBody& platform = d.bodies[static_cast<std::size_t>(model::Body::Platform)];
     const double total = platform.mass + mass;

@@ -33,8 +33,8 @@ TEST(MotionMetrics, NothingIsMeasuredWithoutSamples)
 TEST(MotionMetrics, RangeOfMotionIsThePeakToPeakOfEachPoseCoordinate)
 {
     // Each coordinate's extremes fall on different samples, and the first sample is neither.
-    const std::vector<Sample> samples = {at(0.01, 0.70, 0.00, -0.05), at(-0.09, 0.74, 0.10, 0.02),
-                                         at(0.11, 0.71, -0.02, 0.00)};
+    const std::vector<Sample> samples = {
+        at(0.01, 0.70, 0.00, -0.05), at(-0.09, 0.74, 0.10, 0.02), at(0.11, 0.71, -0.02, 0.00)};
     const MotionMetrics m = motionMetricsOf(samples);
     EXPECT_EQ(m.sampleCount(), 3u);
     ASSERT_TRUE(m.rangeOfMotion().has_value());
@@ -60,9 +60,9 @@ TEST(MotionMetrics, LachmanDisplacementIsTheLargestXZDistanceFromWhereTheTestSta
     // The set-up moves 30 mm before the test begins and the return moves 33 mm after it: neither
     // counts. In the test stage the pose goes 5 mm (3-4-5 in x-z) away from its first sample and
     // comes back part way; theta and psi do not enter the displacement.
-    const std::vector<Sample> samples = {at(0.00, 0.70, 0.0, 0.0, 0),      at(0.03, 0.70, 0.0, 0.0, 1),
-                                         at(0.033, 0.704, 0.3, -0.2, 1),   at(0.0318, 0.7024, 0.0, 0.0, 1),
-                                         at(0.00, 0.70, 0.0, 0.0, 2)};
+    const std::vector<Sample> samples = {at(0.00, 0.70, 0.0, 0.0, 0), at(0.03, 0.70, 0.0, 0.0, 1),
+        at(0.033, 0.704, 0.3, -0.2, 1), at(0.0318, 0.7024, 0.0, 0.0, 1),
+        at(0.00, 0.70, 0.0, 0.0, 2)};
     const MotionMetrics m = motionMetricsOf(samples);
     ASSERT_TRUE(m.lachmanDisplacement().has_value());
     EXPECT_NEAR(*m.lachmanDisplacement(), 0.005, 1e-15);
@@ -80,8 +80,9 @@ TEST(MotionMetrics, AddingTickByTickAllocatesNothingAndMatchesABruteForceMeasure
     std::vector<Sample> samples;
     for (int k = 0; k < 500; ++k) {
         const double t = 0.01 * k;
-        samples.push_back(at(0.03 * std::sin(0.7 * t), 0.7 + 0.02 * std::sin(0.5 * t + 1.0), 0.2 * std::sin(0.9 * t),
-                             0.1 * std::sin(0.3 * t + 0.5), k < 100 ? 0 : (k < 400 ? 1 : 2)));
+        samples.push_back(at(0.03 * std::sin(0.7 * t), 0.7 + 0.02 * std::sin(0.5 * t + 1.0),
+            0.2 * std::sin(0.9 * t), 0.1 * std::sin(0.3 * t + 0.5),
+            k < 100 ? 0 : (k < 400 ? 1 : 2)));
     }
     MotionMetrics online;
     {
@@ -95,7 +96,7 @@ TEST(MotionMetrics, AddingTickByTickAllocatesNothingAndMatchesABruteForceMeasure
     const std::array<double, 4> range = online.rangeOfMotion().value();
     for (std::size_t i = 0; i < 4; ++i) {
         const auto [low, high] = std::minmax_element(samples.begin(), samples.end(),
-                                                     [i](const Sample& a, const Sample& b) { return a.pose[i] < b.pose[i]; });
+            [i](const Sample& a, const Sample& b) { return a.pose[i] < b.pose[i]; });
         EXPECT_EQ(range[i], high->pose[i] - low->pose[i]) << i;
     }
     double largest = 0.0;

@@ -33,7 +33,8 @@ ControlSettings settings()
     return s;
 }
 
-// Every actuator well out of its friction zone: speeds of 20-50 mm/s, the reference moving the same way.
+// Every actuator well out of its friction zone: speeds of 20-50 mm/s, the reference moving the same
+// way.
 ControlInput inputAt(int k)
 {
     ControlInput in;
@@ -97,13 +98,15 @@ TEST(Controller, TheEstimatorLearnsFromTheAppliedForceWithoutTheInertialForce)
     ControlInput in = inputAt(1);
     in.inertialForce = Eigen::Vector4d(0.5, -1.5, 2.0, 21.0); // what accelerates the robot
     c.command(in);
-    // What the supervisor wrote differs from what the controller asked: the estimator sees the former.
+    // What the supervisor wrote differs from what the controller asked: the estimator sees the
+    // former.
     const Eigen::Vector4d applied = c.lastOutput().tau_c + Eigen::Vector4d(3.0, -2.0, 1.0, 5.0);
     c.learn(applied, Learning::Learn);
     Eigen::Vector4d gNe;
     EstimatedRegressor kE;
     model.split(in.K_G, kE, gNe);
-    EXPECT_LT((c.lastOutput().tau_E - (applied - gNe - in.inertialForce)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(
+        (c.lastOutput().tau_E - (applied - gNe - in.inertialForce)).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(Controller, RowsInTheFrictionZoneTeachNothing)
@@ -113,9 +116,9 @@ TEST(Controller, RowsInTheFrictionZoneTeachNothing)
     fixed.configure({Eigen::VectorXd(model.initialEstimate())});
     Controller c(model, settings(), fixed);
     ControlInput in = inputAt(3);
-    in.q_dot[0] = 0.001;                      // slower than the 3 mm/s zone
-    in.q_dot[2] = 0.02;                       // moving, but against its reference:
-    in.e_dot[2] = 0.05;                       //   q_ref_dot = q_dot - e_dot = -30 mm/s
+    in.q_dot[0] = 0.001; // slower than the 3 mm/s zone
+    in.q_dot[2] = 0.02;  // moving, but against its reference:
+    in.e_dot[2] = 0.05;  //   q_ref_dot = q_dot - e_dot = -30 mm/s
     tick(c, in);
     EXPECT_EQ(c.lastOutput().tau_E[0], 0.0);
     EXPECT_EQ(c.lastOutput().tau_E[2], 0.0);
@@ -237,7 +240,9 @@ TEST(Controller, NewGainsRampWithoutAJump)
     // The first tick after the change still uses the old gains; then they move linearly over 0.5 s.
     ControlInput in = inputAt(11);
     ControlOutput out = tick(c, in);
-    EXPECT_LT((out.tau_PD + s.kp.cwiseProduct(in.e) + s.kd.cwiseProduct(in.e_dot)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(
+        (out.tau_PD + s.kp.cwiseProduct(in.e) + s.kd.cwiseProduct(in.e_dot)).cwiseAbs().maxCoeff(),
+        1e-12);
     for (int k = 1; k < 49; ++k) {
         const Eigen::Vector4d kp = c.currentKp();
         EXPECT_LT((kp - (s.kp + (k / 50.0) * (kp2 - s.kp))).cwiseAbs().maxCoeff(), 1e-6);
@@ -250,7 +255,9 @@ TEST(Controller, NewGainsRampWithoutAJump)
     EXPECT_EQ(c.currentKd(), kd2);
     in = inputAt(70);
     out = tick(c, in);
-    EXPECT_LT((out.tau_PD + kp2.cwiseProduct(in.e) + kd2.cwiseProduct(in.e_dot)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(
+        (out.tau_PD + kp2.cwiseProduct(in.e) + kd2.cwiseProduct(in.e_dot)).cwiseAbs().maxCoeff(),
+        1e-12);
 }
 
 // An estimator whose estimate the test sets: what it "learned" is whatever the test says.
@@ -259,8 +266,16 @@ public:
     explicit ScriptedEstimator(double theta0) { theta_.setConstant(1, theta0); }
     EstimatorKind kind() const noexcept override { return EstimatorKind::Fixed; }
     int parameterCount() const noexcept override { return 1; }
-    void reset(const ParameterVector& theta0) noexcept override { theta_ = theta0; ++resets; }
-    void restart(const ParameterVector& theta) noexcept override { theta_ = theta; ++restarts; }
+    void reset(const ParameterVector& theta0) noexcept override
+    {
+        theta_ = theta0;
+        ++resets;
+    }
+    void restart(const ParameterVector& theta) noexcept override
+    {
+        theta_ = theta;
+        ++restarts;
+    }
     void step(const EstimatorInput&) noexcept override { theta_[0] = next; }
     const ParameterVector& estimate() const noexcept override { return theta_; }
     EstimatorCounters counters() const noexcept override { return {}; }
@@ -295,7 +310,7 @@ TEST(Controller, AFaultFallsBackSmoothlyToTheEstimateTrustedBeforeIt)
         c.command(inputAt(k));
         c.learn(c.lastOutput().tau_c, Learning::Freeze);
         const double theta = c.estimate()[0];
-        EXPECT_LE(theta, previous);               // on its way back, never past it
+        EXPECT_LE(theta, previous);                   // on its way back, never past it
         EXPECT_LE(previous - theta, 4.0 / 30 + 1e-9); // a blend over 30 ticks, not a step
         previous = theta;
     }

@@ -29,8 +29,8 @@ public:
     virtual std::vector<std::function<void()>> badConfigurations(int ep) = 0;
     virtual void step(const EstimatorInput& in) = 0;
     virtual ParameterVector estimate() const = 0;
-    // The PD correction of the last tick (zero vector for a bare estimator: the controller's PD part
-    // is what corrects; an estimator "corrects" by moving its estimate).
+    // The PD correction of the last tick (zero vector for a bare estimator: the controller's PD
+    // part is what corrects; an estimator "corrects" by moving its estimate).
     virtual Eigen::Vector4d correction() const { return Eigen::Vector4d::Zero(); }
     // Every output of the last tick, for the finiteness check.
     virtual Eigen::VectorXd outputs() const
@@ -48,8 +48,7 @@ WindowLeastSquaresOptions wlsOptions(const Eigen::VectorXd& theta0)
     return o;
 }
 
-template <class Wls>
-class WlsSubject : public Subject {
+template <class Wls> class WlsSubject : public Subject {
 public:
     void configure(const Eigen::VectorXd& theta0) override { wls_.configure(wlsOptions(theta0)); }
     std::vector<std::function<void()>> badConfigurations(int ep) override
@@ -106,11 +105,17 @@ public:
             with([](RecursiveLeastSquaresOptions& o) { o.forgettingFactor = 1.0001; }),
             with([](RecursiveLeastSquaresOptions& o) { o.forgettingFactor = -0.5; }),
             with([](RecursiveLeastSquaresOptions& o) { o.varianceThreshold = -1e-3; }),
-            with([](RecursiveLeastSquaresOptions& o) { o.noiseCovariance = Eigen::Matrix4d::Zero(); }),
+            with([](RecursiveLeastSquaresOptions& o) {
+                o.noiseCovariance = Eigen::Matrix4d::Zero();
+            }),
             with([](RecursiveLeastSquaresOptions& o) { o.noiseCovariance(0, 0) = -0.01; }),
             with([](RecursiveLeastSquaresOptions& o) { o.noiseCovariance(0, 1) = 0.005; }),
-            with([ep](RecursiveLeastSquaresOptions& o) { o.initialCovariance = -Eigen::MatrixXd::Identity(ep, ep); }),
-            with([ep](RecursiveLeastSquaresOptions& o) { o.initialCovariance = Eigen::MatrixXd::Identity(ep + 1, ep + 1); }),
+            with([ep](RecursiveLeastSquaresOptions& o) {
+                o.initialCovariance = -Eigen::MatrixXd::Identity(ep, ep);
+            }),
+            with([ep](RecursiveLeastSquaresOptions& o) {
+                o.initialCovariance = Eigen::MatrixXd::Identity(ep + 1, ep + 1);
+            }),
             with([](RecursiveLeastSquaresOptions& o) { o.theta0 = Eigen::VectorXd(); }),
             with([](RecursiveLeastSquaresOptions& o) { o.theta0 = Eigen::VectorXd::Zero(9); }),
         };
@@ -161,7 +166,10 @@ AdaptiveEstimatorOptions adaptiveOptions(const Eigen::VectorXd& theta0)
 
 class AdaptiveSubject : public Subject {
 public:
-    void configure(const Eigen::VectorXd& theta0) override { adaptive_.configure(adaptiveOptions(theta0)); }
+    void configure(const Eigen::VectorXd& theta0) override
+    {
+        adaptive_.configure(adaptiveOptions(theta0));
+    }
     std::vector<std::function<void()>> badConfigurations(int ep) override
     {
         const Eigen::VectorXd theta0 = Eigen::VectorXd::Ones(ep);
@@ -174,11 +182,19 @@ public:
         };
         return {
             with([](AdaptiveEstimatorOptions& o) { o.lambda1 = -1.0; }),
-            with([ep](AdaptiveEstimatorOptions& o) { o.gamma0 = -Eigen::MatrixXd::Identity(ep, ep); }),
-            with([ep](AdaptiveEstimatorOptions& o) { o.gamma0 = Eigen::MatrixXd::Identity(ep + 1, ep + 1); }),
+            with([ep](AdaptiveEstimatorOptions& o) {
+                o.gamma0 = -Eigen::MatrixXd::Identity(ep, ep);
+            }),
+            with([ep](AdaptiveEstimatorOptions& o) {
+                o.gamma0 = Eigen::MatrixXd::Identity(ep + 1, ep + 1);
+            }),
             with([](AdaptiveEstimatorOptions& o) { o.theta0 = Eigen::VectorXd(); }),
-            with([ep](AdaptiveEstimatorOptions& o) { o.bounds.lower = Eigen::VectorXd::Constant(ep + 1, -1.0); }),
-            with([ep](AdaptiveEstimatorOptions& o) { o.bounds.lower = Eigen::VectorXd::Constant(ep, 2.0); }), // theta0 = 1 below it
+            with([ep](AdaptiveEstimatorOptions& o) {
+                o.bounds.lower = Eigen::VectorXd::Constant(ep + 1, -1.0);
+            }),
+            with([ep](AdaptiveEstimatorOptions& o) {
+                o.bounds.lower = Eigen::VectorXd::Constant(ep, 2.0);
+            }), // theta0 = 1 below it
             with([ep](AdaptiveEstimatorOptions& o) {
                 o.bounds.lower = Eigen::VectorXd::Constant(ep, 0.0);
                 o.bounds.upper = Eigen::VectorXd::Constant(ep, -1.0);
@@ -194,8 +210,8 @@ private:
 };
 
 // The controller with an RLS estimator, on a reduced model whose 8 relevant parameters lead with
-// K_G columns 35, 34, ...: the test's K_E goes into those columns of K_G, the other K_G columns carry
-// the fixed part.
+// K_G columns 35, 34, ...: the test's K_E goes into those columns of K_G, the other K_G columns
+// carry the fixed part.
 class ControllerSubject : public Subject {
 public:
     static std::vector<model::RelevantParameter> relevantSet()
@@ -279,7 +295,8 @@ public:
             input_.K_G.col(c) = in.K_E.col(0) * std::cos(0.3 * c);
         }
         for (Eigen::Index j = 0; j < in.K_E.cols(); ++j) {
-            input_.K_G.col(model_->leadingParameters()[static_cast<std::size_t>(j)]) = in.K_E.col(j);
+            input_.K_G.col(model_->leadingParameters()[static_cast<std::size_t>(j)]) =
+                in.K_E.col(j);
         }
         input_.e = in.e;
         input_.e_dot = in.e_dot;
@@ -293,11 +310,13 @@ public:
         controller_->learn(out.tau_c, Learning::Learn);
         correction_ = out.tau_PD;
         tau_c_ = out.tau_c;
-        // The command must be exactly the PD part plus K_E theta_hat + G_NE with the estimate it had.
+        // The command must be exactly the PD part plus K_E theta_hat + G_NE with the estimate it
+        // had.
         EstimatedRegressor K_E;
         Eigen::Vector4d G_NE;
         model_->split(input_.K_G, K_E, G_NE);
-        gravityMismatch_ = std::max(gravityMismatch_, (out.gravity - K_E * thetaBefore_ - G_NE).cwiseAbs().maxCoeff());
+        gravityMismatch_ = std::max(
+            gravityMismatch_, (out.gravity - K_E * thetaBefore_ - G_NE).cwiseAbs().maxCoeff());
         thetaBefore_ = controller_->estimate();
     }
     ParameterVector estimate() const override { return controller_->estimate(); }
@@ -313,7 +332,11 @@ public:
         return all;
     }
     double gravityMismatch() const { return gravityMismatch_; }
-    void startChecks() { thetaBefore_ = controller_->estimate(); gravityMismatch_ = 0.0; }
+    void startChecks()
+    {
+        thetaBefore_ = controller_->estimate();
+        gravityMismatch_ = 0.0;
+    }
 
 private:
     std::unique_ptr<ReducedModel> model_;
@@ -329,17 +352,23 @@ private:
 std::unique_ptr<Subject> makeSubject(SubjectKind kind)
 {
     switch (kind) {
-    case SubjectKind::Fixed: return std::make_unique<FixedSubject>();
-    case SubjectKind::Adaptive: return std::make_unique<AdaptiveSubject>();
-    case SubjectKind::Wls: return std::make_unique<WlsSubject<WindowLeastSquares>>();
-    case SubjectKind::WlsDirect: return std::make_unique<WlsSubject<WindowLeastSquaresDirect>>();
-    case SubjectKind::Rls: return std::make_unique<RlsSubject>();
-    case SubjectKind::Controller: return std::make_unique<ControllerSubject>();
+    case SubjectKind::Fixed:
+        return std::make_unique<FixedSubject>();
+    case SubjectKind::Adaptive:
+        return std::make_unique<AdaptiveSubject>();
+    case SubjectKind::Wls:
+        return std::make_unique<WlsSubject<WindowLeastSquares>>();
+    case SubjectKind::WlsDirect:
+        return std::make_unique<WlsSubject<WindowLeastSquaresDirect>>();
+    case SubjectKind::Rls:
+        return std::make_unique<RlsSubject>();
+    case SubjectKind::Controller:
+        return std::make_unique<ControllerSubject>();
     }
     return nullptr;
 }
 
-class EstimatorConformance : public ::testing::TestWithParam<SubjectKind> {};
+class EstimatorConformance : public ::testing::TestWithParam<SubjectKind> { };
 
 const int kParameterCounts[] = {1, 2, 4, 8};
 
@@ -350,7 +379,8 @@ TEST_P(EstimatorConformance, RejectsInvalidOptions)
         const auto bad = subject->badConfigurations(ep);
         ASSERT_FALSE(bad.empty());
         for (std::size_t i = 0; i < bad.size(); ++i) {
-            EXPECT_THROW(bad[i](), std::invalid_argument) << "EP = " << ep << ", bad configuration " << i;
+            EXPECT_THROW(bad[i](), std::invalid_argument)
+                << "EP = " << ep << ", bad configuration " << i;
         }
         EXPECT_NO_THROW(subject->configure(Eigen::VectorXd::Ones(ep))) << "EP = " << ep;
     }
@@ -453,20 +483,26 @@ TEST_P(EstimatorConformance, StepDoesNotAllocateAfterConfigure)
 std::string subjectName(const ::testing::TestParamInfo<SubjectKind>& info)
 {
     switch (info.param) {
-    case SubjectKind::Fixed: return "Fixed";
-    case SubjectKind::Adaptive: return "Adaptive";
-    case SubjectKind::Wls: return "WindowLeastSquares";
-    case SubjectKind::WlsDirect: return "WindowLeastSquaresDirect";
-    case SubjectKind::Rls: return "RecursiveLeastSquares";
-    case SubjectKind::Controller: return "Controller";
+    case SubjectKind::Fixed:
+        return "Fixed";
+    case SubjectKind::Adaptive:
+        return "Adaptive";
+    case SubjectKind::Wls:
+        return "WindowLeastSquares";
+    case SubjectKind::WlsDirect:
+        return "WindowLeastSquaresDirect";
+    case SubjectKind::Rls:
+        return "RecursiveLeastSquares";
+    case SubjectKind::Controller:
+        return "Controller";
     }
     return "Unknown";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllEstimators, EstimatorConformance,
-                         ::testing::Values(SubjectKind::Fixed, SubjectKind::Adaptive, SubjectKind::Wls,
-                                           SubjectKind::WlsDirect, SubjectKind::Rls, SubjectKind::Controller),
-                         subjectName);
+    ::testing::Values(SubjectKind::Fixed, SubjectKind::Adaptive, SubjectKind::Wls,
+        SubjectKind::WlsDirect, SubjectKind::Rls, SubjectKind::Controller),
+    subjectName);
 
 } // namespace
 } // namespace genu::control

@@ -13,8 +13,8 @@
 namespace genu::control {
 namespace {
 
-std::vector<telemetry::Sample> recordedSession(const model::RobotDescription& robot, const ReducedModel& reduced, double extra,
-                                               std::size_t count)
+std::vector<telemetry::Sample> recordedSession(const model::RobotDescription& robot,
+    const ReducedModel& reduced, double extra, std::size_t count)
 {
     test::RecordedSamplesOptions o;
     o.extra = extra;
@@ -54,14 +54,17 @@ TEST(EstimatorReplay, RejectsTheFixedEstimatorKind)
 
 TEST(EstimatorReplay, SessionReplayWithRlsFindsTheTrueLeg)
 {
-    const model::RobotDescription robot = model::parseRobotDescription(model::builtinRobotDescriptionJson());
+    const model::RobotDescription robot =
+        model::parseRobotDescription(model::builtinRobotDescriptionJson());
     const double extra = 1.5;
-    const ReducedModel reduced = ReducedModel::forLeg(robot, LegParameterSet::massOnly(), LegLoad{});
+    const ReducedModel reduced =
+        ReducedModel::forLeg(robot, LegParameterSet::massOnly(), LegLoad{});
     const std::vector<telemetry::Sample> samples = recordedSession(robot, reduced, extra, 3000);
     const double truth = samples.front().thetaHat[0] + extra;
     ReplayEstimatorSettings settings;
     settings.recursiveLeastSquares.initialCovariance = Eigen::MatrixXd::Identity(1, 1);
-    const EstimateSeries series = replaySession(robot, reduced, model::InertialBody{}, samples, settings);
+    const EstimateSeries series =
+        replaySession(robot, reduced, model::InertialBody{}, samples, settings);
     ASSERT_EQ(series.t.size(), samples.size());
     ASSERT_EQ(series.theta.size(), samples.size());
     EXPECT_EQ(series.parameterCount, 1);
@@ -72,14 +75,16 @@ TEST(EstimatorReplay, SessionReplayWithRlsFindsTheTrueLeg)
 
 TEST(EstimatorReplay, SessionReplayWithWlsStartsFromTheRecordedEstimateAndSolves)
 {
-    const model::RobotDescription robot = model::parseRobotDescription(model::builtinRobotDescriptionJson());
+    const model::RobotDescription robot =
+        model::parseRobotDescription(model::builtinRobotDescriptionJson());
     const ReducedModel reduced = ReducedModel::fromDescription(robot, 1);
     const std::vector<telemetry::Sample> samples = recordedSession(robot, reduced, 2.0, 2000);
     ReplayEstimatorSettings settings;
     settings.kind = EstimatorKind::WindowLeastSquares;
     settings.windowLeastSquares.windowSize = 200;
     settings.windowLeastSquares.conditionThreshold = 1e12;
-    const EstimateSeries series = replaySession(robot, reduced, model::InertialBody{}, samples, settings);
+    const EstimateSeries series =
+        replaySession(robot, reduced, model::InertialBody{}, samples, settings);
     ASSERT_EQ(series.theta.size(), samples.size());
     EXPECT_EQ(series.theta.front()[0], samples.front().thetaHat[0]);
     EXPECT_GT(series.counters.solves, 0u);
@@ -88,9 +93,12 @@ TEST(EstimatorReplay, SessionReplayWithWlsStartsFromTheRecordedEstimateAndSolves
 
 TEST(EstimatorReplay, SessionReplayRefusesAnEmptySession)
 {
-    const model::RobotDescription robot = model::parseRobotDescription(model::builtinRobotDescriptionJson());
+    const model::RobotDescription robot =
+        model::parseRobotDescription(model::builtinRobotDescriptionJson());
     const ReducedModel reduced = ReducedModel::fromDescription(robot, 1);
-    EXPECT_THROW(replaySession(robot, reduced, model::InertialBody{}, {}, ReplayEstimatorSettings{}), std::invalid_argument);
+    EXPECT_THROW(
+        replaySession(robot, reduced, model::InertialBody{}, {}, ReplayEstimatorSettings{}),
+        std::invalid_argument);
 }
 
 } // namespace

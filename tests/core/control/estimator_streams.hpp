@@ -17,12 +17,13 @@ struct StreamOptions {
     int parameterCount = 1;
     int ticks = 4000;
     double dt = 0.01;
-    double noise = 0.0;          // standard deviation of the noise on tau_E (N)
-    bool payloadSteps = false;   // +25 kg on theta_1 over the middle third
-    bool pauses = false;         // stretches of zero velocity
-    bool idleStretches = false;  // stretches of small tracking error (below et = 0.001 m)
-    bool nearCollinear = false;  // stretches where the columns of K_E become almost parallel
-    double regressorOffset = 0.0; // added to every regressor entry (large values stress running sums)
+    double noise = 0.0;         // standard deviation of the noise on tau_E (N)
+    bool payloadSteps = false;  // +25 kg on theta_1 over the middle third
+    bool pauses = false;        // stretches of zero velocity
+    bool idleStretches = false; // stretches of small tracking error (below et = 0.001 m)
+    bool nearCollinear = false; // stretches where the columns of K_E become almost parallel
+    double regressorOffset =
+        0.0; // added to every regressor entry (large values stress running sums)
     unsigned seed = 1;
 };
 
@@ -67,7 +68,8 @@ inline Stream makeStream(const StreamOptions& o)
         in.K_E.resize(4, ep);
         for (int r = 0; r < 4; ++r) {
             for (int c = 0; c < ep; ++c) {
-                in.K_E(r, c) = offset(r, c) + amplitude(r, c) * std::sin(frequency(r, c) * t + phase(r, c));
+                in.K_E(r, c) =
+                    offset(r, c) + amplitude(r, c) * std::sin(frequency(r, c) * t + phase(r, c));
             }
         }
         if (o.nearCollinear && ep > 1) {
@@ -76,7 +78,8 @@ inline Stream makeStream(const StreamOptions& o)
             const double blend = 0.5 + 0.5 * std::sin(0.7 * t);
             const double alpha = blend > 0.7 ? 0.9995 + 0.0005 * (blend - 0.7) / 0.3 : 0.0;
             for (int c = 1; c < ep; ++c) {
-                in.K_E.col(c) = (1.0 - alpha) * in.K_E.col(c) + alpha * in.K_E.col(0) * (1.0 + 0.1 * c);
+                in.K_E.col(c) =
+                    (1.0 - alpha) * in.K_E.col(c) + alpha * in.K_E.col(0) * (1.0 + 0.1 * c);
             }
         }
         control::ParameterVector theta = base;
@@ -88,7 +91,8 @@ inline Stream makeStream(const StreamOptions& o)
         for (int r = 0; r < 4; ++r) {
             const double w = 0.8 + 0.3 * r;
             in.q_dot[r] = paused ? 0.0 : 0.05 * std::sin(w * t + r);
-            in.e[r] = (idle ? 0.0002 : 0.004) * std::sin(1.3 * w * t + 2.0 * r) + (idle ? 0.0 : 0.002);
+            in.e[r] =
+                (idle ? 0.0002 : 0.004) * std::sin(1.3 * w * t + 2.0 * r) + (idle ? 0.0 : 0.002);
             in.e_dot[r] = 0.01 * std::cos(1.3 * w * t + 2.0 * r);
         }
         in.tau_E = in.K_E * theta;

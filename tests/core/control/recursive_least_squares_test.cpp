@@ -63,7 +63,7 @@ TEST(RecursiveLeastSquares, EqualsTheTextbookAlgorithmTickByTick)
             ASSERT_LE((rls.estimate() - reference.theta).cwiseAbs().maxCoeff(), 1e-9 * scale)
                 << "EP = " << ep << ", tick " << k;
             ASSERT_LE((rls.covariance() - reference.sigma).cwiseAbs().maxCoeff(),
-                      1e-9 * reference.sigma.cwiseAbs().maxCoeff())
+                1e-9 * reference.sigma.cwiseAbs().maxCoeff())
                 << "EP = " << ep << ", tick " << k;
         }
         // Both branches of the variance gate were taken.
@@ -84,7 +84,8 @@ TEST(RecursiveLeastSquares, ReachesTheTrueParametersOnExactData)
         for (const EstimatorInput& in : stream.inputs) {
             rls.step(in);
         }
-        EXPECT_LT((rls.estimate() - stream.truth.back()).cwiseAbs().maxCoeff(), 1e-6) << "EP = " << ep;
+        EXPECT_LT((rls.estimate() - stream.truth.back()).cwiseAbs().maxCoeff(), 1e-6)
+            << "EP = " << ep;
     }
 }
 
@@ -103,7 +104,9 @@ TEST(RecursiveLeastSquares, FollowsAPayloadStepAtTheRateOfTheForgettingFactor)
     o.forgettingFactor = lambdaF;
     rls.configure(o);
     const std::size_t stepTick = 10000;
-    auto missingShare = [&](std::size_t tick) { return (stream.truth[tick][0] - rls.estimate()[0]) / 25.0; };
+    auto missingShare = [&](std::size_t tick) {
+        return (stream.truth[tick][0] - rls.estimate()[0]) / 25.0;
+    };
     for (std::size_t k = 0; k < stream.inputs.size(); ++k) {
         rls.step(stream.inputs[k]);
         const std::size_t after = k + 1 - stepTick;
@@ -178,7 +181,8 @@ TEST(RecursiveLeastSquares, TheBandComesFromTheDataNotFromTheConfiguredNoise)
         for (int seed = 1; seed <= seeds; ++seed) {
             test::StreamOptions s;
             s.parameterCount = 2;
-            s.ticks = 10000; // long enough for theta0's pull (Sigma0 = 1e-5 I, forgotten at 0.999) to fade
+            s.ticks = 10000; // long enough for theta0's pull (Sigma0 = 1e-5 I, forgotten at 0.999)
+                             // to fade
             s.noise = run == 0 ? 0.5 : 2.0;
             s.seed = static_cast<unsigned>(seed);
             const test::Stream stream = test::makeStream(s);
@@ -193,7 +197,10 @@ TEST(RecursiveLeastSquares, TheBandComesFromTheDataNotFromTheConfiguredNoise)
             if (run == 0) {
                 configured += std::sqrt(rls.covariance()(0, 0)) / seeds;
             }
-            covered += std::abs(rls.estimate()[0] - stream.truth.back()[0]) <= 1.96 * rls.uncertainty()[0] ? 1 : 0;
+            covered +=
+                std::abs(rls.estimate()[0] - stream.truth.back()[0]) <= 1.96 * rls.uncertainty()[0]
+                ? 1
+                : 0;
         }
     }
     EXPECT_NEAR(band[1] / band[0], 4.0, 0.8);

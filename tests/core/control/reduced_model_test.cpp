@@ -85,7 +85,8 @@ TEST(ReducedModel, SplitAddsUpToTheRelevantGravityForEveryEstimatedCount)
         EXPECT_EQ(kE, kRel.leftCols(ep));
         EXPECT_EQ(m.initialEstimate(), base.relevantValues().head(ep));
         EXPECT_EQ(m.fixedValues().size(), 8 - ep);
-        EXPECT_LT((kE * m.initialEstimate() + gNE - total).cwiseAbs().maxCoeff(), 1e-12) << "EP = " << ep;
+        EXPECT_LT((kE * m.initialEstimate() + gNE - total).cwiseAbs().maxCoeff(), 1e-12)
+            << "EP = " << ep;
     }
 }
 
@@ -121,7 +122,8 @@ TEST(ReducedModel, LegModelTakesTheIdentifiedRelevantValues)
     }
     model::RobotDescription inertial = identified;
     identified.relevantParameters[0].hasIdentifiedValue = true;
-    identified.relevantParameters[0].identifiedValue = ReducedModel::fromDescription(inertial, 1).relevantValues()[0] + 1.5;
+    identified.relevantParameters[0].identifiedValue =
+        ReducedModel::fromDescription(inertial, 1).relevantValues()[0] + 1.5;
     const LegLoad prior{4.0, Eigen::Vector3d(0.1, 0.0, 0.05)};
     const ReducedModel a = ReducedModel::forLeg(inertial, LegParameterSet::massOnly(), prior);
     const ReducedModel b = ReducedModel::forLeg(identified, LegParameterSet::massOnly(), prior);

@@ -39,22 +39,26 @@ Agreement expectSameTickByTick(const test::Stream& stream, const WindowLeastSqua
         const EstimatorCounters a = incremental.counters();
         const EstimatorCounters b = direct.counters();
         const double scale = 1.0 + direct.estimate().cwiseAbs().maxCoeff();
-        const double difference = (incremental.estimate() - direct.estimate()).cwiseAbs().maxCoeff();
+        const double difference =
+            (incremental.estimate() - direct.estimate()).cwiseAbs().maxCoeff();
         const double ca = incremental.lastCondition();
         const double cb = direct.lastCondition();
         // Through W^T W both the condition number and the solution carry round-off of about
         // eps cond^2 (relative), against eps cond for the SVD.
-        const bool conditionAgrees = !(std::isfinite(cb) && cb < 1e6) || std::abs(ca - cb) <= (1e-9 + 1e-14 * cb * cb) * cb;
+        const bool conditionAgrees =
+            !(std::isfinite(cb) && cb < 1e6) || std::abs(ca - cb) <= (1e-9 + 1e-14 * cb * cb) * cb;
         const double tolerance = 1e-9 + 1e-14 * std::min(cb * cb, 1e10);
-        const bool same = a.accepted == b.accepted && a.rejected == b.rejected && a.solves == b.solves &&
-                          a.dropped == b.dropped && incremental.windowCount() == direct.windowCount() &&
-                          difference <= tolerance * scale && conditionAgrees;
+        const bool same = a.accepted == b.accepted && a.rejected == b.rejected &&
+            a.solves == b.solves && a.dropped == b.dropped &&
+            incremental.windowCount() == direct.windowCount() && difference <= tolerance * scale &&
+            conditionAgrees;
         if (!same) {
-            ADD_FAILURE() << "first disagreement at tick " << k << ": accepted " << a.accepted << "/" << b.accepted
-                          << ", rejected " << a.rejected << "/" << b.rejected << ", solves " << a.solves << "/"
-                          << b.solves << ", dropped " << a.dropped << "/" << b.dropped << ", window "
-                          << incremental.windowCount() << "/" << direct.windowCount() << ", estimate difference "
-                          << difference << ", cond " << ca << "/" << cb;
+            ADD_FAILURE() << "first disagreement at tick " << k << ": accepted " << a.accepted
+                          << "/" << b.accepted << ", rejected " << a.rejected << "/" << b.rejected
+                          << ", solves " << a.solves << "/" << b.solves << ", dropped " << a.dropped
+                          << "/" << b.dropped << ", window " << incremental.windowCount() << "/"
+                          << direct.windowCount() << ", estimate difference " << difference
+                          << ", cond " << ca << "/" << cb;
             break;
         }
     }
@@ -75,7 +79,8 @@ TEST(WindowLeastSquares, IncrementalEqualsDirectOnRichStreams)
         s.seed = static_cast<unsigned>(10 + ep);
         const Agreement a = expectSameTickByTick(test::makeStream(s), options(ep, 40));
         EXPECT_GT(a.solves, 1000u) << "EP = " << ep;
-        EXPECT_GT(a.rejected, 100u) << "EP = " << ep; // the pause and, for EP > 1, the condition gate acted
+        EXPECT_GT(a.rejected, 100u)
+            << "EP = " << ep; // the pause and, for EP > 1, the condition gate acted
     }
 }
 
@@ -143,7 +148,8 @@ TEST(WindowLeastSquares, RunningSumsRecoverAfterHugeSamplesLeaveTheWindow)
             incremental.step(stream.inputs[k]);
             direct.step(stream.inputs[k]);
             if (k >= 505 + 2 * 30) {
-                worst = std::max(worst, (incremental.estimate() - direct.estimate()).cwiseAbs().maxCoeff());
+                worst = std::max(
+                    worst, (incremental.estimate() - direct.estimate()).cwiseAbs().maxCoeff());
             }
         }
         EXPECT_GT(direct.counters().solves, 2000u);
@@ -165,13 +171,14 @@ TEST(WindowLeastSquares, ReachesTheTrueParametersOnExactData)
             wls.step(in);
         }
         ASSERT_GT(wls.counters().solves, 0u);
-        EXPECT_LT((wls.estimate() - stream.truth.back()).cwiseAbs().maxCoeff(), 1e-8) << "EP = " << ep;
+        EXPECT_LT((wls.estimate() - stream.truth.back()).cwiseAbs().maxCoeff(), 1e-8)
+            << "EP = " << ep;
     }
 }
 
-// Bounds (the robot's and twice the patient's expected leg, in a session): a solution outside them is
-// refused and counted, and the estimate stays where it was instead of stepping to it; inside them
-// the same data are solved as before.
+// Bounds (the robot's and twice the patient's expected leg, in a session): a solution outside them
+// is refused and counted, and the estimate stays where it was instead of stepping to it; inside
+// them the same data are solved as before.
 TEST(WindowLeastSquares, RefusesASolutionOutsideItsBoundsAndKeepsTheEstimate)
 {
     test::StreamOptions s;
@@ -197,8 +204,10 @@ TEST(WindowLeastSquares, RefusesASolutionOutsideItsBoundsAndKeepsTheEstimate)
     EXPECT_NEAR(accepting.estimate()[0], stream.truth.back()[0], 1e-8);
 }
 
-// The band of estimate_band.hpp computed here from its definition, over the S samples of the window.
-Eigen::VectorXd expectedBand(const std::vector<EstimatorInput>& window, const FrictionUncertainty& friction)
+// The band of estimate_band.hpp computed here from its definition, over the S samples of the
+// window.
+Eigen::VectorXd expectedBand(
+    const std::vector<EstimatorInput>& window, const FrictionUncertainty& friction)
 {
     const Eigen::Index ep = window.front().K_E.cols();
     const auto rows = static_cast<Eigen::Index>(4 * window.size());
@@ -216,7 +225,8 @@ Eigen::VectorXd expectedBand(const std::vector<EstimatorInput>& window, const Fr
         lag += r[k] * r[k - 4];
     }
     const double rho = std::clamp(lag / r.squaredNorm(), 0.0, kMaximumResidualCorrelation);
-    const double variance = r.squaredNorm() / static_cast<double>(rows - ep) * (1.0 + rho) / (1.0 - rho);
+    const double variance =
+        r.squaredNorm() / static_cast<double>(rows - ep) * (1.0 + rho) / (1.0 - rho);
     Eigen::VectorXd band = variance * inverse.diagonal();
     for (int i = 0; i < 4; ++i) {
         Eigen::VectorXd c = Eigen::VectorXd::Zero(ep), v = Eigen::VectorXd::Zero(ep);
@@ -224,7 +234,8 @@ Eigen::VectorXd expectedBand(const std::vector<EstimatorInput>& window, const Fr
             c += (in.q_dot[i] > 0 ? 1.0 : -1.0) * in.K_E.row(i).transpose();
             v += in.q_dot[i] * in.K_E.row(i).transpose();
         }
-        band += (friction.coulomb[i] * inverse * c).cwiseAbs2() + (friction.viscous[i] * inverse * v).cwiseAbs2();
+        band += (friction.coulomb[i] * inverse * c).cwiseAbs2() +
+            (friction.viscous[i] * inverse * v).cwiseAbs2();
     }
     return band.cwiseSqrt();
 }
@@ -257,7 +268,9 @@ TEST(WindowLeastSquares, TheBandIsTheWindowsResidualAndFrictionUncertaintyByThei
         for (int j = 0; j < ep; ++j) {
             EXPECT_NEAR(wls.uncertainty()[j], expected[j], 1e-6 * expected[j]) << j;
             // With only the noise as error, the truth lies within a few standard deviations.
-            EXPECT_LT(std::abs(wls.estimate()[j] - stream.truth.back()[j]), 3.0 * wls.uncertainty()[j]) << j;
+            EXPECT_LT(
+                std::abs(wls.estimate()[j] - stream.truth.back()[j]), 3.0 * wls.uncertainty()[j])
+                << j;
         }
         wls.reset(Eigen::VectorXd::Zero(ep));
         EXPECT_EQ(wls.uncertainty().size(), 0);
@@ -316,7 +329,8 @@ TEST(WindowLeastSquares, AutocorrelatedResidualsWidenTheBand)
         a.step(white.inputs[k]);
         b.step(smooth.inputs[k]);
     }
-    // The smooth residual is smaller sample by sample, yet the band is wider: fewer independent samples.
+    // The smooth residual is smaller sample by sample, yet the band is wider: fewer independent
+    // samples.
     EXPECT_GT(b.uncertainty()[0], a.uncertainty()[0]);
 }
 
@@ -354,7 +368,8 @@ TEST(WindowLeastSquares, SolvesOnlyWhenItsConditionsSaySo)
     wls.step(movingSample(0.01, 0.01));
     EXPECT_EQ(wls.counters().solves, 1u);
     EXPECT_NEAR(wls.estimate()[0], 20.0, 1e-12);
-    // Small error: the estimate changed last tick (by 20 > ct), so identification goes on once more...
+    // Small error: the estimate changed last tick (by 20 > ct), so identification goes on once
+    // more...
     wls.step(movingSample(0.0, 0.01));
     EXPECT_EQ(wls.counters().solves, 2u);
     // ...then it has converged: the window drains one sample per tick and no solve happens.
@@ -390,7 +405,8 @@ TEST(ConditionFromGramEigenvalues, UsesTheSingularValuesOfTheStackedMatrix)
 {
     ParameterVector ev(3);
     ev << 0.0, 4.0, 16.0;
-    EXPECT_DOUBLE_EQ(conditionFromGramEigenvalues(ev, 2), 2.0); // 2 x 3: two singular values, 4 and 2
+    EXPECT_DOUBLE_EQ(
+        conditionFromGramEigenvalues(ev, 2), 2.0); // 2 x 3: two singular values, 4 and 2
     EXPECT_TRUE(std::isinf(conditionFromGramEigenvalues(ev, 4)));
     ParameterVector one(1);
     one << 0.0;

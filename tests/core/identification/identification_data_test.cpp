@@ -40,10 +40,11 @@ model::RobotDescription truth()
     return d;
 }
 
-// A run along one generated trajectory whose forces are exactly what the stacking takes out of them:
-// tau = G_true(q) + F_f(q_dot) + m_r q_ddot with q_dot, q_ddot as the stacking estimates them.
-identification::RecordedRun exactRun(const model::RobotDescription& d, const std::vector<model::Pose>& poses,
-                                     const identification::StackingOptions& o)
+// A run along one generated trajectory whose forces are exactly what the stacking takes out of
+// them: tau = G_true(q) + F_f(q_dot) + m_r q_ddot with q_dot, q_ddot as the stacking estimates
+// them.
+identification::RecordedRun exactRun(const model::RobotDescription& d,
+    const std::vector<model::Pose>& poses, const identification::StackingOptions& o)
 {
     identification::RecordedRun run;
     for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -60,8 +61,8 @@ identification::RecordedRun exactRun(const model::RobotDescription& d, const std
         for (int i = 0; i < 4; ++i) {
             reflected[i] = d.drives[static_cast<std::size_t>(i)].reflectedInertia;
         }
-        run[k].tau = model::gravityForces(d.geometry, phi, poses[k]) + model::frictionForce(d.friction, v[k], o.frictionLaw) +
-                     reflected.cwiseProduct(a[k]);
+        run[k].tau = model::gravityForces(d.geometry, phi, poses[k]) +
+            model::frictionForce(d.friction, v[k], o.frictionLaw) + reflected.cwiseProduct(a[k]);
     }
     return run;
 }
@@ -75,24 +76,29 @@ TEST(IdentificationData, ExactDataGiveTheTrueBaseAndRelevantParameters)
     Eigen::MatrixXd w(0, model::kGravityParameterCount);
     Eigen::VectorXd t(0);
     for (const auto& trajectory : identification::identificationTrajectories(trajectories)) {
-        const auto data = identification::stackGravityData(d.geometry, d.limits, exactRun(d, trajectory.poses, o), d.friction,
-                                                           d.drives, trajectory.poses.front(), o);
+        const auto data = identification::stackGravityData(d.geometry, d.limits,
+            exactRun(d, trajectory.poses, o), d.friction, d.drives, trajectory.poses.front(), o);
         const Eigen::Index r0 = w.rows();
         w.conservativeResize(r0 + data.w.rows(), Eigen::NoChange);
         t.conservativeResize(r0 + data.t.size());
         w.bottomRows(data.w.rows()) = data.w;
         t.tail(data.t.size()) = data.t;
     }
-    const auto base = identification::identifyBaseParameters(w, identification::robotPriorityOrder(parameterNames()));
+    const auto base = identification::identifyBaseParameters(
+        w, identification::robotPriorityOrder(parameterNames()));
     ASSERT_EQ(base.rank, 15);
     const auto fit = identification::estimateLeastSquares(base.baseRegressor, t);
-    const Eigen::VectorXd expected = identification::baseParameterValues(base, model::gravityParameters(d.bodies));
+    const Eigen::VectorXd expected =
+        identification::baseParameterValues(base, model::gravityParameters(d.bodies));
     for (Eigen::Index j = 0; j < expected.size(); ++j) {
-        EXPECT_NEAR(fit.values(j), expected(j), 1e-6 * std::max(std::abs(expected(j)), 1e-3)) << "base " << j;
+        EXPECT_NEAR(fit.values(j), expected(j), 1e-6 * std::max(std::abs(expected(j)), 1e-3))
+            << "base " << j;
     }
-    const auto selection = identification::selectRelevantParameters(base.baseRegressor, fit.values, 0.95);
+    const auto selection =
+        identification::selectRelevantParameters(base.baseRegressor, fit.values, 0.95);
     EXPECT_EQ(selection.relevant.front(), 0) << "the moving mass leads";
-    EXPECT_NEAR(fit.values(0), 15.6434, 1e-6 * 15.6434) << "m12 + m22 + m32 + m42 + m_m of the heavier twin";
+    EXPECT_NEAR(fit.values(0), 15.6434, 1e-6 * 15.6434)
+        << "m12 + m22 + m32 + m42 + m_m of the heavier twin";
 }
 
 identification::RecordedRun rampRun(std::size_t n, double speed)
@@ -123,7 +129,8 @@ TEST(IdentificationData, VelocityAndAccelerationAreExactOnPolynomials)
         EXPECT_NEAR(a[k][0], 0.0, 1e-9);
         EXPECT_NEAR(a[k][1], 0.2, 1e-8);
         if (k >= 5 && k + 5 < run.size()) {
-            EXPECT_NEAR(v[k][1], 0.01 + 0.2 * run[k].t, 1e-10) << "a centred window is exact for a parabola";
+            EXPECT_NEAR(v[k][1], 0.01 + 0.2 * run[k].t, 1e-10)
+                << "a centred window is exact for a parabola";
         }
     }
 }
@@ -137,18 +144,28 @@ TEST(IdentificationData, SelectionLeavesOutHoldsFaultsSlowActuatorsAndDownsample
     run[30].flags = telemetry::kFlagSaturated;
     identification::StackingOptions o;
     o.downsample = 1;
-    const auto all = identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o);
+    const auto all = identification::stackGravityData(
+        d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o);
     EXPECT_EQ(all.samplesUsed, 97u);
     EXPECT_EQ(all.w.rows(), 4 * 97);
     o.downsample = 3;
-    EXPECT_EQ(identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o).samplesUsed, 33u);
+    EXPECT_EQ(identification::stackGravityData(
+                  d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o)
+                  .samplesUsed,
+        33u);
     o.downsample = 1;
     o.minSpeed = 0.02;
-    EXPECT_EQ(identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o).w.rows(), 0)
+    EXPECT_EQ(identification::stackGravityData(
+                  d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o)
+                  .w.rows(),
+        0)
         << "every actuator moves at 10 mm/s, below the threshold";
     o.minSpeed = 0.003;
     o.mode = identification::StackingMode::Static;
-    EXPECT_EQ(identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o).samplesUsed, 1u)
+    EXPECT_EQ(identification::stackGravityData(
+                  d.geometry, d.limits, run, d.friction, d.drives, d.homePose, o)
+                  .samplesUsed,
+        1u)
         << "the last sample of the one hold";
     // Accelerating samples (the moving links' inertia is not in the model) are left out.
     identification::RecordedRun accelerating = rampRun(100, 0.01);
@@ -156,7 +173,8 @@ TEST(IdentificationData, SelectionLeavesOutHoldsFaultsSlowActuatorsAndDownsample
         s.q[0] += 0.5 * 0.1 * s.t * s.t;
     }
     o.mode = identification::StackingMode::Moving;
-    const auto fast = identification::stackGravityData(d.geometry, d.limits, accelerating, d.friction, d.drives, d.homePose, o);
+    const auto fast = identification::stackGravityData(
+        d.geometry, d.limits, accelerating, d.friction, d.drives, d.homePose, o);
     EXPECT_EQ(fast.samplesUsed, 0u);
     EXPECT_EQ(fast.samplesAccelerating, 100u);
     // T = tau - F_f: the sign law at 10 mm/s.
@@ -170,7 +188,8 @@ TEST(IdentificationData, BadRunsAreRejectedNamingTheSample)
     identification::RecordedRun run = rampRun(20, 0.01);
     run[4].tau[2] = std::numeric_limits<double>::quiet_NaN();
     try {
-        (void)identification::stackGravityData(d.geometry, d.limits, run, d.friction, d.drives, d.homePose);
+        (void)identification::stackGravityData(
+            d.geometry, d.limits, run, d.friction, d.drives, d.homePose);
         FAIL() << "NaN accepted";
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("sample 5"), std::string::npos) << e.what();
@@ -180,9 +199,9 @@ TEST(IdentificationData, BadRunsAreRejectedNamingTheSample)
     EXPECT_THROW((void)identification::estimateVelocities(run, 3), std::invalid_argument);
     identification::StackingOptions o;
     o.downsample = 0;
-    EXPECT_THROW((void)identification::stackGravityData(d.geometry, d.limits, rampRun(20, 0.01), d.friction, d.drives,
-                                                        d.homePose, o),
-                 std::invalid_argument);
+    EXPECT_THROW((void)identification::stackGravityData(
+                     d.geometry, d.limits, rampRun(20, 0.01), d.friction, d.drives, d.homePose, o),
+        std::invalid_argument);
 }
 
 TEST(FrictionFit, RecoversCoulombAndViscousExactlyFromNoiseFreeRuns)
@@ -204,10 +223,13 @@ TEST(FrictionFit, RecoversCoulombAndViscousExactlyFromNoiseFreeRuns)
 
 TEST(FrictionFit, NeedsBothDirectionsTwoSpeedsAndFiniteData)
 {
-    EXPECT_THROW((void)identification::fitFriction({0.01, 0.02}, {26.0, 27.0}), std::invalid_argument);
-    EXPECT_THROW((void)identification::fitFriction({0.01, 0.01, -0.01, -0.01}, {26.0, 26.0, -26.0, -26.0}),
-                 std::invalid_argument);
-    EXPECT_THROW((void)identification::fitFriction({0.01, -0.01, std::nan("")}, {1.0, 2.0, 3.0}), std::invalid_argument);
+    EXPECT_THROW(
+        (void)identification::fitFriction({0.01, 0.02}, {26.0, 27.0}), std::invalid_argument);
+    EXPECT_THROW(
+        (void)identification::fitFriction({0.01, 0.01, -0.01, -0.01}, {26.0, 26.0, -26.0, -26.0}),
+        std::invalid_argument);
+    EXPECT_THROW((void)identification::fitFriction({0.01, -0.01, std::nan("")}, {1.0, 2.0, 3.0}),
+        std::invalid_argument);
     EXPECT_THROW((void)identification::fitFriction({0.01}, {1.0, 2.0}), std::invalid_argument);
 }
 

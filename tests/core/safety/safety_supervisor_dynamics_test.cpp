@@ -1,6 +1,7 @@
-// The supervisor closing the loop around the rigid-body model of the robot (core/model/dynamic_model):
-// a PD+G controller tracks the supervisor's reference on a plant integrated at 1 kHz, so that what
-// the supervisor commands after a fault is seen to hold the platform, not only to have the right form.
+// The supervisor closing the loop around the rigid-body model of the robot
+// (core/model/dynamic_model): a PD+G controller tracks the supervisor's reference on a plant
+// integrated at 1 kHz, so that what the supervisor commands after a fault is seen to hold the
+// platform, not only to have the right form.
 
 #include "core/safety/safety_supervisor.hpp"
 
@@ -29,7 +30,8 @@ struct ClosedLoop {
     ClosedLoop()
     {
         const Pose home(0.0, 0.70, 0.0, 0.0);
-        trajectory.appendMove(genu::trajectory::PathSegment::line(home, Pose(0.06, 0.72, 0.05, 0.0)), {}, 0, 0);
+        trajectory.appendMove(
+            genu::trajectory::PathSegment::line(home, Pose(0.06, 0.72, 0.05, 0.0)), {}, 0, 0);
         supervisor.load(trajectory);
         state.pose = home;
     }
@@ -50,10 +52,12 @@ struct ClosedLoop {
         SupervisorInput in;
         in.measured = m;
         in.gravity = plant.gravity(m.pose);
-        in.tau = in.gravity + d.paperGains.kp.cwiseProduct(r.q - m.q) + d.paperGains.kd.cwiseProduct(r.qDot - m.qDot);
+        in.tau = in.gravity + d.paperGains.kp.cwiseProduct(r.q - m.q) +
+            d.paperGains.kd.cwiseProduct(r.qDot - m.qDot);
         const SupervisorOutput& out = supervisor.tick(in);
         for (int k = 0; k < 10; ++k) {
-            state = plant.rungeKuttaStep(state, out.tau, push, genu::model::FrictionLaw::Smooth, dt / 10);
+            state = plant.rungeKuttaStep(
+                state, out.tau, push, genu::model::FrictionLaw::Smooth, dt / 10);
         }
         return out;
     }
@@ -88,16 +92,18 @@ TEST(SafetySupervisorDynamics, SuddenPushTripsAndTheHoldKeepsThePlatformWhereItW
     EXPECT_EQ(last.state, SafetyState::Fault);
     EXPECT_TRUE(last.drivesEnabled);
     const MeasuredState m = loop.measure();
-    EXPECT_LT(m.qDot.cwiseAbs().maxCoeff(), 1e-3);                 // at rest
-    EXPECT_LT((m.q - holdQ).cwiseAbs().maxCoeff(), 0.005);        // where the fault found it
-    // Holding its weight: the forces differ from G by at most the static friction the hold leans on.
+    EXPECT_LT(m.qDot.cwiseAbs().maxCoeff(), 1e-3);         // at rest
+    EXPECT_LT((m.q - holdQ).cwiseAbs().maxCoeff(), 0.005); // where the fault found it
+    // Holding its weight: the forces differ from G by at most the static friction the hold leans
+    // on.
     const ActuatorVector offset = (last.tau - loop.plant.gravity(m.pose)).cwiseAbs();
     for (Eigen::Index i = 0; i < 4; ++i) {
         EXPECT_LT(offset(i), loop.d.friction[static_cast<std::size_t>(i)].coulomb + 5.0) << i;
     }
     EXPECT_GT(m.pose(1), 0.6); // still well above the base: the platform did not sag or fall
     EXPECT_EQ(last.reference.q, holdQ);
-    // Acknowledged, it holds there; resume re-plans from there and finishes the exercise without a fault.
+    // Acknowledged, it holds there; resume re-plans from there and finishes the exercise without a
+    // fault.
     ASSERT_EQ(loop.tick(SafetyCommand::Acknowledge).state, SafetyState::Held);
     const SupervisorOutput& recovering = loop.tick(SafetyCommand::Resume);
     EXPECT_EQ(recovering.state, SafetyState::Transferring);
@@ -108,7 +114,8 @@ TEST(SafetySupervisorDynamics, SuddenPushTripsAndTheHoldKeepsThePlatformWhereItW
     }
     EXPECT_EQ(state, SafetyState::Completed);
     // PD+G against 25 N of Coulomb friction leaves Fc / Kp = 4.3 mm per external actuator.
-    const ActuatorVector end = genu::model::actuatorLengths(loop.d.geometry, loop.trajectory.endPose());
+    const ActuatorVector end =
+        genu::model::actuatorLengths(loop.d.geometry, loop.trajectory.endPose());
     EXPECT_LT((loop.measure().q - end).cwiseAbs().maxCoeff(), 0.005);
 }
 
@@ -120,7 +127,8 @@ TEST(SafetySupervisorDynamics, DriveFaultLeavesTheDrivesAtZeroForce)
         loop.tick();
     }
     const MeasuredState m = loop.measure();
-    const genu::trajectory::Reference& r = loop.supervisor.reference(SafetyCommand::None, m, loop.dt);
+    const genu::trajectory::Reference& r =
+        loop.supervisor.reference(SafetyCommand::None, m, loop.dt);
     SupervisorInput in;
     in.measured = m;
     in.gravity = loop.plant.gravity(m.pose);

@@ -24,7 +24,8 @@ const Pose kHome(0.0, 0.70, 0.0, 0.0);
 const Pose kFar(0.06, 0.70, 0.0, 0.0);
 
 // The defaults without the hold's blend of the last PD push and without its slew limit, so that
-// hold forces are exactly G + Kp (q_hold - q) - Kd q_dot (the blend and the slew have their own test).
+// hold forces are exactly G + Kp (q_hold - q) - Kd q_dot (the blend and the slew have their own
+// test).
 SupervisorSettings unblended(const genu::model::RobotDescription& d)
 {
     SupervisorSettings s = defaultSupervisorSettings(d);
@@ -33,8 +34,8 @@ SupervisorSettings unblended(const genu::model::RobotDescription& d)
     return s;
 }
 
-// The supervisor with a robot that follows its reference one tick late (what a well-tuned controller
-// on a healthy robot does), a PD+G controller, and switches to inject faults.
+// The supervisor with a robot that follows its reference one tick late (what a well-tuned
+// controller on a healthy robot does), a PD+G controller, and switches to inject faults.
 struct Rig {
     genu::model::RobotDescription d = genu::model::defaultRobotDescription();
     genu::model::GravityParameters phi = genu::model::gravityParameters(d.bodies);
@@ -42,7 +43,7 @@ struct Rig {
     SafetySupervisor supervisor{d, unblended(d)};
     MeasuredState measured;
     double dt = 0.01;
-    bool follow = true;            // the robot follows; false: the encoders freeze
+    bool follow = true; // the robot follows; false: the encoders freeze
     HardwareFault hardware = HardwareFault::None;
     double interruption = 0.0; // s the loop did not run before the next tick
     ActuatorVector tauOverride = ActuatorVector::Constant(NAN);
@@ -51,9 +52,12 @@ struct Rig {
     ActuatorVector lastMeasuredQ = ActuatorVector::Zero();
     ActuatorVector lastMeasuredQDot = ActuatorVector::Zero();
 
-    Rig() : Rig(genu::model::defaultRobotDescription()) {}
+    Rig() : Rig(genu::model::defaultRobotDescription()) { }
 
-    explicit Rig(genu::model::RobotDescription description) : Rig(description, unblended(description)) {}
+    explicit Rig(genu::model::RobotDescription description)
+        : Rig(description, unblended(description))
+    {
+    }
 
     Rig(genu::model::RobotDescription description, const SupervisorSettings& settings)
         : d(std::move(description)), supervisor(d, settings)
@@ -79,7 +83,7 @@ struct Rig {
         in.measured = measured;
         in.gravity = genu::model::gravityForces(d.geometry, phi, measured.pose);
         in.tau = in.gravity + d.paperGains.kp.cwiseProduct(r.q - measured.q) +
-                 d.paperGains.kd.cwiseProduct(r.qDot - measured.qDot);
+            d.paperGains.kd.cwiseProduct(r.qDot - measured.qDot);
         if (tauOverride.allFinite()) {
             in.tau = tauOverride;
         }
@@ -121,7 +125,8 @@ struct Rig {
     }
 };
 
-bool hasEvent(const SupervisorOutput& out, SafetyEventCode code, SafetyFault fault = SafetyFault::None)
+bool hasEvent(
+    const SupervisorOutput& out, SafetyEventCode code, SafetyFault fault = SafetyFault::None)
 {
     for (int i = 0; i < out.eventCount; ++i) {
         const SafetyEvent& e = out.events[static_cast<std::size_t>(i)];
@@ -137,16 +142,16 @@ bool hasEvent(const SupervisorOutput& out, SafetyEventCode code, SafetyFault fau
 void expectHoldForces(const Rig& rig, const ActuatorVector& holdQ)
 {
     const genu::model::Gains& g = rig.d.paperGains;
-    ActuatorVector expected =
-        rig.lastGravity + g.kp.cwiseProduct(holdQ - rig.lastMeasuredQ) - g.kd.cwiseProduct(rig.lastMeasuredQDot);
+    ActuatorVector expected = rig.lastGravity + g.kp.cwiseProduct(holdQ - rig.lastMeasuredQ) -
+        g.kd.cwiseProduct(rig.lastMeasuredQDot);
     for (Eigen::Index i = 0; i < 4; ++i) {
         const auto& drive = rig.d.drives[static_cast<std::size_t>(i)];
         const double limit = drive.forcePerVolt * drive.saturationVolts;
         expected(i) = std::clamp(expected(i), -limit, limit);
     }
     EXPECT_GT(rig.lastTau.norm(), 10.0);
-    EXPECT_LT((rig.lastTau - expected).cwiseAbs().maxCoeff(), 1e-9) << rig.lastTau.transpose() << " vs "
-                                                                      << expected.transpose();
+    EXPECT_LT((rig.lastTau - expected).cwiseAbs().maxCoeff(), 1e-9)
+        << rig.lastTau.transpose() << " vs " << expected.transpose();
 }
 
 TEST(SafetySupervisor, RunsAProtocolToCompletionThroughTransferAndStages)
@@ -180,7 +185,8 @@ TEST(SafetySupervisor, StopDeceleratesAlongThePathAndHoldsWithGravityCompensatio
     while (rig.supervisor.state() == SafetyState::Stopping && ticks < 1000) {
         const SupervisorOutput& out = rig.step();
         ++ticks;
-        // Along the path (the line z = 0.70, theta = psi = 0), never backwards, never faster than planned.
+        // Along the path (the line z = 0.70, theta = psi = 0), never backwards, never faster than
+        // planned.
         EXPECT_NEAR(out.reference.pose(1), 0.70, 1e-12);
         EXPECT_GE(out.reference.poseRate(0), 0.0);
         EXPECT_LE(out.reference.poseRate(0), 0.020);
@@ -193,7 +199,8 @@ TEST(SafetySupervisor, StopDeceleratesAlongThePathAndHoldsWithGravityCompensatio
     const SupervisorOutput& held = rig.step();
     EXPECT_EQ(held.reference.poseRate.norm(), 0.0);
     EXPECT_NE(held.flags & telemetry::kFlagHold, 0u);
-    EXPECT_LT((rig.lastTau - rig.lastGravity).norm(), 1e-3); // the controller holds: gravity, not zero
+    EXPECT_LT(
+        (rig.lastTau - rig.lastGravity).norm(), 1e-3); // the controller holds: gravity, not zero
     EXPECT_GT(rig.lastTau.norm(), 10.0);
     EXPECT_TRUE(held.drivesEnabled);
 }
@@ -288,8 +295,8 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndDisablesTheDrives)
 
 TEST(SafetySupervisor, ResumingOffThePathReplansWithoutTrippingTheEncoderCheck)
 {
-    // The digital twin's calibrated friction (docs/experiment.md): a small Coulomb band, so the check
-    // is at its most sensitive.
+    // The digital twin's calibrated friction (docs/experiment.md): a small Coulomb band, so the
+    // check is at its most sensitive.
     genu::model::RobotDescription d = genu::model::defaultRobotDescription();
     for (std::size_t i = 0; i < 4; ++i) {
         d.friction[i].coulomb = i == 3 ? 30.0 : 5.0;
@@ -312,16 +319,21 @@ TEST(SafetySupervisor, ResumingOffThePathReplansWithoutTrippingTheEncoderCheck)
     const ActuatorVector heldPush = rig.lastTau - rig.lastGravity;
     ASSERT_EQ(rig.step(SafetyCommand::Resume).state, SafetyState::Transferring);
     const ActuatorVector transferPush = rig.lastTau - rig.lastGravity;
-    // ... by more than the check allows on some actuator (so without the re-plan rule it would trip).
+    // ... by more than the check allows on some actuator (so without the re-plan rule it would
+    // trip).
     const SupervisorSettings settings = defaultSupervisorSettings(rig.d);
     bool beyond = false;
     for (std::size_t i = 0; i < 4; ++i) {
-        const double allowed = settings.encoderFrozenForce + 2.0 * std::abs(rig.d.friction[i].coulomb);
-        beyond = beyond || std::abs(heldPush(static_cast<Eigen::Index>(i)) - transferPush(static_cast<Eigen::Index>(i))) > allowed;
+        const double allowed =
+            settings.encoderFrozenForce + 2.0 * std::abs(rig.d.friction[i].coulomb);
+        beyond = beyond ||
+            std::abs(heldPush(static_cast<Eigen::Index>(i)) -
+                transferPush(static_cast<Eigen::Index>(i))) > allowed;
     }
     ASSERT_TRUE(beyond) << heldPush.transpose() << " -> " << transferPush.transpose();
     for (int k = 0; k < 3; ++k) {
-        ASSERT_EQ(rig.step().state, SafetyState::Transferring) << safetyFaultName(rig.supervisor.fault());
+        ASSERT_EQ(rig.step().state, SafetyState::Transferring)
+            << safetyFaultName(rig.supervisor.fault());
     }
     rig.follow = true;
     EXPECT_TRUE(rig.runUntil(SafetyState::Completed));
@@ -555,7 +567,8 @@ TEST(SafetySupervisor, RecoveryReplansFromTheMeasuredPoseWithoutAJump)
     Rig rig;
     rig.startAndRunFor(1.5);
     rig.follow = false;
-    rig.setMeasured(rig.measured.pose + Pose(0.0, -0.012, 0.0, 0.0)); // pushed away: a tracking-error fault
+    rig.setMeasured(
+        rig.measured.pose + Pose(0.0, -0.012, 0.0, 0.0)); // pushed away: a tracking-error fault
     rig.step();
     ASSERT_EQ(rig.supervisor.state(), SafetyState::Fault);
     // The leg settles somewhere else while held; the stale path point is 12 mm away.
@@ -565,11 +578,13 @@ TEST(SafetySupervisor, RecoveryReplansFromTheMeasuredPoseWithoutAJump)
     }
     const ActuatorVector before = rig.measured.q;
     const double faultPathTime = rig.supervisor.player().pathTime();
-    EXPECT_TRUE(hasEvent(rig.step(SafetyCommand::Resume), SafetyEventCode::CommandRejected)); // acknowledge first
+    EXPECT_TRUE(hasEvent(
+        rig.step(SafetyCommand::Resume), SafetyEventCode::CommandRejected)); // acknowledge first
     ASSERT_EQ(rig.step(SafetyCommand::Acknowledge).state, SafetyState::Held);
     const SupervisorOutput& first = rig.step(SafetyCommand::Resume);
     EXPECT_EQ(first.state, SafetyState::Transferring);
-    EXPECT_LT((first.reference.q - before).cwiseAbs().maxCoeff(), 1e-5); // starts from where the robot is
+    EXPECT_LT(
+        (first.reference.q - before).cwiseAbs().maxCoeff(), 1e-5); // starts from where the robot is
     ActuatorVector previous = first.reference.q;
     double largestStep = 0.0;
     while (rig.supervisor.state() != SafetyState::Completed) {
@@ -595,7 +610,8 @@ TEST(SafetySupervisor, EventsReadAsOneLine)
     SafetyEvent disabled;
     disabled.code = SafetyEventCode::DrivesDisabled;
     disabled.fault = SafetyFault::DriveFault;
-    EXPECT_EQ(describeSafetyEvent(disabled), "drives disabled after drive-fault: the leg rests on the brakes");
+    EXPECT_EQ(describeSafetyEvent(disabled),
+        "drives disabled after drive-fault: the leg rests on the brakes");
     SafetyEvent rejected;
     rejected.code = SafetyEventCode::CommandRejected;
     rejected.command = SafetyCommand::Resume;

@@ -48,14 +48,16 @@ void expectTangentMatchesFiniteDifference(const PathSegment& path)
         const PathPoint p = path.at(s);
         const Pose difference = (path.at(s + kStep).pose - path.at(s - kStep).pose) / (2 * kStep);
         for (Eigen::Index i = 0; i < 4; ++i) {
-            EXPECT_NEAR(p.tangent(i), difference(i), 1e-7 * (1.0 + std::abs(difference(i)))) << "s " << s << " i " << i;
+            EXPECT_NEAR(p.tangent(i), difference(i), 1e-7 * (1.0 + std::abs(difference(i))))
+                << "s " << s << " i " << i;
         }
     }
 }
 
 TEST(PathSegment, TangentsMatchFiniteDifferencesForEveryShape)
 {
-    expectTangentMatchesFiniteDifference(PathSegment::line(Pose(0, 0.7, 0, 0), Pose(0.1, 0.72, 0.1, -0.2)));
+    expectTangentMatchesFiniteDifference(
+        PathSegment::line(Pose(0, 0.7, 0, 0), Pose(0.1, 0.72, 0.1, -0.2)));
     EllipseArc e;
     e.centreX = 0.01;
     e.centreZ = 0.76;
@@ -133,7 +135,8 @@ Trajectory threeSegments(const SpeedLimits& limits)
     Trajectory t;
     t.appendMove(PathSegment::line(Pose(0, 0.7, 0, 0), Pose(0.1, 0.72, 0.0, 0.0)), limits, 0, 0);
     t.appendHold(2.0, 0, 0);
-    t.appendMove(PathSegment::line(Pose(0.1, 0.72, 0.0, 0.0), Pose(0.1, 0.72, 0.2, -0.1)), limits, 1, 3);
+    t.appendMove(
+        PathSegment::line(Pose(0.1, 0.72, 0.0, 0.0), Pose(0.1, 0.72, 0.2, -0.1)), limits, 1, 3);
     return t;
 }
 
@@ -202,11 +205,13 @@ TEST(Trajectory, RejectsADiscontinuousSegmentAndAHoldWithoutPose)
     Trajectory t;
     EXPECT_THROW(t.appendHold(1.0, 0, 0), std::invalid_argument);
     t.appendMove(PathSegment::line(Pose(0, 0.7, 0, 0), Pose(0.1, 0.7, 0, 0)), {}, 0, 0);
-    EXPECT_THROW(t.appendMove(PathSegment::line(Pose(0.1, 0.71, 0, 0), Pose(0, 0.7, 0, 0)), {}, 0, 0),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        t.appendMove(PathSegment::line(Pose(0.1, 0.71, 0, 0), Pose(0, 0.7, 0, 0)), {}, 0, 0),
+        std::invalid_argument);
     EXPECT_THROW(t.appendHold(-1.0, 0, 0), std::invalid_argument);
-    EXPECT_THROW(t.appendMove(PathSegment::line(Pose(0.1, 0.7, 0, 0), Pose(0, 0.7, 0, 0)), {0.0, 0.1}, 0, 0),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        t.appendMove(PathSegment::line(Pose(0.1, 0.7, 0, 0), Pose(0, 0.7, 0, 0)), {0.0, 0.1}, 0, 0),
+        std::invalid_argument);
 }
 
 TEST(Trajectory, SampleAndActuatorReferenceDoNotAllocate)
@@ -234,8 +239,9 @@ TEST(ActuatorReference, VelocityIsTheDerivativeOfTheLengths)
         const TrajectorySample s = t.sample(time);
         const ActuatorReference r = actuatorReference(g, s.pose, s.poseRate);
         const TrajectorySample plus = t.sample(time + h), minus = t.sample(time - h);
-        const Eigen::Vector4d difference =
-            (genu::model::actuatorLengths(g, plus.pose) - genu::model::actuatorLengths(g, minus.pose)) / (2 * h);
+        const Eigen::Vector4d difference = (genu::model::actuatorLengths(g, plus.pose) -
+                                               genu::model::actuatorLengths(g, minus.pose)) /
+            (2 * h);
         EXPECT_LT((r.qDot - difference).cwiseAbs().maxCoeff(), 1e-8) << time;
         EXPECT_LT((r.q - genu::model::actuatorLengths(g, s.pose)).norm(), 1e-15);
     }

@@ -108,8 +108,8 @@ TEST(PathValidation, RejectsTheCentralUJoint)
     EXPECT_EQ(r.limit, 5.0 * kDegree);
 }
 
-// Row 1800 of the lab's singular run trr15_vs1 is near (0.0166, 0.7076, 8.62 deg, 18.15 deg); a knee
-// rotation at that x, z, theta sweeps psi through it.
+// Row 1800 of the lab's singular run trr15_vs1 is near (0.0166, 0.7076, 8.62 deg, 18.15 deg); a
+// knee rotation at that x, z, theta sweeps psi through it.
 KneeRotationParameters throughSingularity()
 {
     KneeRotationParameters p;

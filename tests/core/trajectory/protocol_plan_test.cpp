@@ -19,10 +19,7 @@ namespace json = genu::json;
 using genu::test::shippedProtocols;
 using Template = genu::test::ShippedProtocol;
 
-double number(const json::Value& object, const char* key)
-{
-    return object.find(key)->asNumber();
-}
+double number(const json::Value& object, const char* key) { return object.find(key)->asNumber(); }
 
 Pose centrePose(const json::Value& parameters)
 {
@@ -41,8 +38,8 @@ int exerciseRepetitions(const Trajectory& t)
     return count;
 }
 
-std::string errorPath(const std::string& exercise, const std::string& mode, const std::string& estimator,
-                      const std::string& parameters)
+std::string errorPath(const std::string& exercise, const std::string& mode,
+    const std::string& estimator, const std::string& parameters)
 {
     try {
         planProtocol(exercise, mode, estimator, parameters);
@@ -52,7 +49,8 @@ std::string errorPath(const std::string& exercise, const std::string& mode, cons
     return "(no error)";
 }
 
-const std::string kFlexion = R"({"linear_speed_m_s": 0.02, "angular_speed_rad_s": 0.02, "repetitions": 2,
+const std::string kFlexion =
+    R"({"linear_speed_m_s": 0.02, "angular_speed_rad_s": 0.02, "repetitions": 2,
   "centre_pose": {"x_m": 0.0, "z_m": 0.7, "theta_rad": 0.05, "psi_rad": 0.0},
   "amplitude": {"x_m": 0.08, "z_m": 0.03}, "hold_at_ends_s": 1.0})";
 
@@ -74,22 +72,30 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
         EXPECT_EQ(plan.type, protocolTypeFromExercise(t.version.exercise));
         EXPECT_STREQ(exerciseName(plan.type), t.version.exercise.c_str());
         ASSERT_FALSE(plan.trajectory.empty());
-        EXPECT_LT((plan.trajectory.startPose() - plan.trajectory.endPose()).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LT(
+            (plan.trajectory.startPose() - plan.trajectory.endPose()).cwiseAbs().maxCoeff(), 1e-12);
         EXPECT_EQ(plan.trajectory.sample(0.0).poseRate.norm(), 0.0);
         // Exercises start at centre_pose; the clinical tests' knee arc passes through it.
-        EXPECT_LT((plan.trajectory.startPose() - centrePose(t.parameters)).cwiseAbs().maxCoeff(), 1e-12);
-        EXPECT_EQ(exerciseRepetitions(plan.trajectory), static_cast<int>(number(t.parameters, "repetitions")));
+        EXPECT_LT(
+            (plan.trajectory.startPose() - centrePose(t.parameters)).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_EQ(exerciseRepetitions(plan.trajectory),
+            static_cast<int>(number(t.parameters, "repetitions")));
         // The automatic choice by mode: WLS for passive exercises, RLS for active ones.
         const bool isActive = t.version.mode == "active";
         active += isActive ? 1 : 0;
         EXPECT_EQ(plan.mode, isActive ? ExerciseMode::Active : ExerciseMode::Passive);
         EXPECT_EQ(plan.estimator.requested, t.version.estimator);
         if (t.version.estimator == "auto") {
-            EXPECT_EQ(plan.estimator.kind, isActive ? PlannedEstimator::RecursiveLeastSquares : PlannedEstimator::WindowLeastSquares);
-            EXPECT_EQ(plan.estimator.reason, isActive ? "active exercise: recursive least squares, which follows the patient's changing effort"
-                                                      : "passive exercise: window least squares");
+            EXPECT_EQ(plan.estimator.kind,
+                isActive ? PlannedEstimator::RecursiveLeastSquares
+                         : PlannedEstimator::WindowLeastSquares);
+            EXPECT_EQ(plan.estimator.reason,
+                isActive ? "active exercise: recursive least squares, which follows the patient's "
+                           "changing effort"
+                         : "passive exercise: window least squares");
         } else {
-            EXPECT_EQ(plan.estimator.kind, PlannedEstimator::WindowLeastSquares); // the clinical tests ask for WLS
+            EXPECT_EQ(plan.estimator.kind,
+                PlannedEstimator::WindowLeastSquares); // the clinical tests ask for WLS
         }
         const json::Value& wls = *t.parameters.find("estimator_parameters")->find("wls");
         const json::Value& rls = *t.parameters.find("estimator_parameters")->find("rls");
@@ -146,7 +152,8 @@ TEST(ProtocolPlan, AutoChoosesRecursiveLeastSquaresForAnActiveExercise)
     EXPECT_EQ(plan.mode, ExerciseMode::Active);
     EXPECT_EQ(plan.estimator.kind, PlannedEstimator::RecursiveLeastSquares);
     EXPECT_NE(plan.estimator.reason.find("active exercise"), std::string::npos);
-    EXPECT_EQ(std::get<FlexionExtensionParameters>(plan.parameters).common.mode, ExerciseMode::Active);
+    EXPECT_EQ(
+        std::get<FlexionExtensionParameters>(plan.parameters).common.mode, ExerciseMode::Active);
 }
 
 TEST(ProtocolPlan, AnOperatorOverrideReplacesTheProtocolsEstimator)
@@ -176,27 +183,32 @@ TEST(ProtocolPlan, AbsentEstimatorParametersAreThePapers)
 
 TEST(ProtocolPlan, ErrorsNameTheMissingOrOutOfRangeMember)
 {
-    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("x_m": 0.08, )", "")),
-              "parameters.amplitude.x_m");
-    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("x_m": 0.08)", R"("x_m": -0.08)")),
-              "parameters.amplitude.x_m");
-    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("z_m": 0.7, )", "")),
-              "parameters.centre_pose.z_m");
-    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", replaced(kFlexion, R"("repetitions": 2)", R"("repetitions": 1.5)")),
-              "parameters.repetitions");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
-                        replaced(kFlexion, R"("linear_speed_m_s": 0.02)", R"("linear_speed_m_s": 0.05)")),
-              "parameters.linear_speed_m_s");
+                  replaced(kFlexion, R"("x_m": 0.08, )", "")),
+        "parameters.amplitude.x_m");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
-                        replaced(kFlexion, R"("hold_at_ends_s": 1.0)", R"("hold_at_ends_s": "long")")),
-              "parameters.hold_at_ends_s");
+                  replaced(kFlexion, R"("x_m": 0.08)", R"("x_m": -0.08)")),
+        "parameters.amplitude.x_m");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
-                        replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
-                                 R"("estimator_parameters": {"rls": {"lambda": 1.5}})")),
-              "parameters.estimator_parameters.rls.lambda");
+                  replaced(kFlexion, R"("z_m": 0.7, )", "")),
+        "parameters.centre_pose.z_m");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
-                        replaced(kFlexion, R"("hold_at_ends_s": 1.0)", R"("estimator_parameters": {"wls": {"S": 2}})")),
-              "parameters.estimator_parameters.wls.S");
+                  replaced(kFlexion, R"("repetitions": 2)", R"("repetitions": 1.5)")),
+        "parameters.repetitions");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                  replaced(kFlexion, R"("linear_speed_m_s": 0.02)", R"("linear_speed_m_s": 0.05)")),
+        "parameters.linear_speed_m_s");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                  replaced(kFlexion, R"("hold_at_ends_s": 1.0)", R"("hold_at_ends_s": "long")")),
+        "parameters.hold_at_ends_s");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                  replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                      R"("estimator_parameters": {"rls": {"lambda": 1.5}})")),
+        "parameters.estimator_parameters.rls.lambda");
+    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
+                  replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                      R"("estimator_parameters": {"wls": {"S": 2}})")),
+        "parameters.estimator_parameters.wls.S");
     EXPECT_EQ(errorPath("rowing", "passive", "auto", kFlexion), "exercise");
     EXPECT_EQ(errorPath("flexion-extension", "sleepy", "auto", kFlexion), "mode");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", "[1, 2]"), "parameters");
@@ -206,13 +218,14 @@ TEST(ProtocolPlan, ErrorsNameTheMissingOrOutOfRangeMember)
 TEST(ProtocolPlan, HighSpeedsNeedTheConfirmation)
 {
     const std::string fast = replaced(kFlexion, R"("linear_speed_m_s": 0.02)",
-                                      R"("linear_speed_m_s": 0.03, "high_speed_confirmed": true)");
+        R"("linear_speed_m_s": 0.03, "high_speed_confirmed": true)");
     const ProtocolPlan plan = planProtocol("flexion-extension", "passive", "auto", fast);
     EXPECT_EQ(std::get<FlexionExtensionParameters>(plan.parameters).common.speed.linear, 0.03);
     // A clinic threshold below the clinical default binds too.
     const std::string strict = replaced(kFlexion, R"("linear_speed_m_s": 0.02)",
-                                        R"("linear_speed_m_s": 0.02, "max_linear_speed_without_confirmation_m_s": 0.01)");
-    EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", strict), "parameters.linear_speed_m_s");
+        R"("linear_speed_m_s": 0.02, "max_linear_speed_without_confirmation_m_s": 0.01)");
+    EXPECT_EQ(
+        errorPath("flexion-extension", "passive", "auto", strict), "parameters.linear_speed_m_s");
 }
 
 TEST(ProtocolPlan, ClinicalTestRangesAreCheckedByMember)
@@ -221,27 +234,30 @@ TEST(ProtocolPlan, ClinicalTestRangesAreCheckedByMember)
     for (const Template& t : templates) {
         if (t.version.exercise == "lachman") {
             std::string p = t.version.parameters;
-            EXPECT_EQ(errorPath("lachman", "passive", "wls", replaced(p, R"("knee_flexion_rad":0.4363323129985824)",
-                                                                      R"("knee_flexion_rad":0.7)")),
-                      "parameters.knee_flexion_rad");
-            EXPECT_EQ(errorPath("lachman", "passive", "wls", replaced(p, R"("translation_m":0.006)", R"("translation_m":0.02)")),
-                      "parameters.translation_m");
-            EXPECT_EQ(errorPath("lachman", "passive", "wls", replaced(p, R"("linear_speed_m_s":0.003)",
-                                                                      R"("linear_speed_m_s":0.01)")),
-                      "parameters.linear_speed_m_s");
+            EXPECT_EQ(errorPath("lachman", "passive", "wls",
+                          replaced(p, R"("knee_flexion_rad":0.4363323129985824)",
+                              R"("knee_flexion_rad":0.7)")),
+                "parameters.knee_flexion_rad");
+            EXPECT_EQ(errorPath("lachman", "passive", "wls",
+                          replaced(p, R"("translation_m":0.006)", R"("translation_m":0.02)")),
+                "parameters.translation_m");
+            EXPECT_EQ(errorPath("lachman", "passive", "wls",
+                          replaced(p, R"("linear_speed_m_s":0.003)", R"("linear_speed_m_s":0.01)")),
+                "parameters.linear_speed_m_s");
         }
         if (t.version.exercise == "pivot-shift") {
             std::string p = t.version.parameters;
+            EXPECT_EQ(
+                errorPath("pivot-shift", "passive", "wls",
+                    replaced(p, R"("anterior_offset_m":0.004)", R"("anterior_offset_m":0.009)")),
+                "parameters.anterior_offset_m");
             EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
-                                replaced(p, R"("anterior_offset_m":0.004)", R"("anterior_offset_m":0.009)")),
-                      "parameters.anterior_offset_m");
+                          replaced(p, R"("internal_rotation_psi_rad":-0.17453292519943295)",
+                              R"("internal_rotation_psi_rad":0.1)")),
+                "parameters.internal_rotation_psi_rad");
             EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
-                                replaced(p, R"("internal_rotation_psi_rad":-0.17453292519943295)",
-                                         R"("internal_rotation_psi_rad":0.1)")),
-                      "parameters.internal_rotation_psi_rad");
-            EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
-                                replaced(p, R"("psi_rad":0)", R"("psi_rad":0.1)")),
-                      "parameters.centre_pose.psi_rad");
+                          replaced(p, R"("psi_rad":0)", R"("psi_rad":0.1)")),
+                "parameters.centre_pose.psi_rad");
         }
     }
 }

@@ -56,7 +56,8 @@ TEST(ProtocolTemplates, EveryShippedTemplateValidatesOnCf1ForPatientsOf40To120Kg
         const ProtocolPlan plan = planProtocol(t.version);
         for (const double bodyMass : kBodyMasses) {
             SCOPED_TRACE(t.file + " for " + std::to_string(bodyMass) + " kg");
-            const ValidationResult result = validatePath(robot, plan.trajectory, runnerOptions(bodyMass));
+            const ValidationResult result =
+                validatePath(robot, plan.trajectory, runnerOptions(bodyMass));
             EXPECT_TRUE(result.ok) << result.reason;
         }
     }
@@ -82,11 +83,12 @@ TEST(ProtocolTemplates, EveryShippedTemplateKeepsAMarginToTheSingularityAndTheDr
     }
 }
 
-TEST(ProtocolTemplates, ShippedPivotShiftStaysPartialWithInternalRotationOffsetAndFlexionFromExtension)
+TEST(ProtocolTemplates,
+    ShippedPivotShiftStaysPartialWithInternalRotationOffsetAndFlexionFromExtension)
 {
     const std::vector<Template> templates = shippedProtocols();
     const auto pivot = std::find_if(templates.begin(), templates.end(),
-                                    [](const Template& t) { return t.version.exercise == "pivot-shift"; });
+        [](const Template& t) { return t.version.exercise == "pivot-shift"; });
     ASSERT_NE(pivot, templates.end());
     const ProtocolPlan plan = planProtocol(pivot->version);
     const auto& p = std::get<PivotShiftParameters>(plan.parameters);

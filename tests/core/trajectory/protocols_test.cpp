@@ -66,7 +66,8 @@ TEST(FlexionExtension, FollowsTheLowerHalfEllipseWithWarmUpAndRepetitions)
     }
     EXPECT_NEAR(xMin, p.centreX - p.semiAxisX, 1e-6);
     EXPECT_NEAR(xMax, p.centreX + p.semiAxisX, 1e-6);
-    EXPECT_NEAR(xWarmUpMax, p.centreX + p.semiAxisX * std::cos(M_PI * (1.5 + 0.5 * p.common.warmUpAmplitude)), 1e-6);
+    EXPECT_NEAR(xWarmUpMax,
+        p.centreX + p.semiAxisX * std::cos(M_PI * (1.5 + 0.5 * p.common.warmUpAmplitude)), 1e-6);
     EXPECT_EQ(lastRepetition, 1);
 }
 
@@ -183,9 +184,12 @@ TEST(PivotShift, FlexesAlongTheKneeArcWithInternalRotationAndAnteriorOffset)
         const double phi = s.pose(2) - p.arc.theta0;
         phiMax = std::max(phiMax, phi);
         // P - d a = K + L (sin phi, -cos phi).
-        const double ax = std::cos(s.pose(2)) * std::cos(s.pose(3)), az = -std::sin(s.pose(2)) * std::cos(s.pose(3));
-        EXPECT_NEAR(s.pose(0) - p.anteriorOffset * ax, p.arc.kneeX + p.arc.shankLength * std::sin(phi), 1e-12);
-        EXPECT_NEAR(s.pose(1) - p.anteriorOffset * az, p.arc.kneeZ - p.arc.shankLength * std::cos(phi), 1e-12);
+        const double ax = std::cos(s.pose(2)) * std::cos(s.pose(3)),
+                     az = -std::sin(s.pose(2)) * std::cos(s.pose(3));
+        EXPECT_NEAR(s.pose(0) - p.anteriorOffset * ax,
+            p.arc.kneeX + p.arc.shankLength * std::sin(phi), 1e-12);
+        EXPECT_NEAR(s.pose(1) - p.anteriorOffset * az,
+            p.arc.kneeZ - p.arc.shankLength * std::cos(phi), 1e-12);
     }
     EXPECT_NEAR(phiMax, p.flexionEnd, 1e-9);
     EXPECT_LE(rate, 2.0 * kDegree);

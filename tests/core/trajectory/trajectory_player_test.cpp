@@ -40,7 +40,7 @@ TEST(TrajectoryPlayer, RampDownAdvancesHalfTheRampAndEndsAtRestOnThePath)
     double previousRate = player.reference().poseRate(0);
     for (int k = 0; k < 100; ++k) {
         const Reference& r = player.step(dt);
-        EXPECT_EQ(r.pose(1), 0.7); // on the path
+        EXPECT_EQ(r.pose(1), 0.7);                                     // on the path
         EXPECT_LE(std::abs(r.poseRate(0) - previousRate), 0.02 * 0.1); // no step in speed
         previousRate = r.poseRate(0);
     }
@@ -78,7 +78,8 @@ TEST(TrajectoryPlayer, TransferStartsAtTheGivenPoseRespectsSpeedsAndRejoinsThePa
     }
     EXPECT_LE(linear, limits.linear * (1.0 + 1e-9));
     EXPECT_LE(angular, limits.angular * (1.0 + 1e-9));
-    EXPECT_GT(linear, 0.95 * limits.linear); // the 0.102 m of P decide the duration, not theta's 0.1 rad
+    EXPECT_GT(
+        linear, 0.95 * limits.linear); // the 0.102 m of P decide the duration, not theta's 0.1 rad
     EXPECT_LT(angular, 0.95 * limits.angular);
     EXPECT_LT((player.reference().pose - t.startPose()).norm(), 1e-12);
     // Then the path ramps up from rest.

@@ -1,6 +1,7 @@
 // The recording process of the crash test (tests/database/crash_test.cpp): logs in as a therapist,
 // starts a session and records a 1 kHz producer paced by the clock until it is killed.
-// Usage: genu_database_recording_child DB_PATH PATIENT_ID PROTOCOL_VERSION_ID   (password: GENU_PASSWORD)
+// Usage: genu_database_recording_child DB_PATH PATIENT_ID PROTOCOL_VERSION_ID   (password:
+// GENU_PASSWORD)
 #include "database/clinic_database.hpp"
 #include "database/session_recorder.hpp"
 #include "tests/database/support/test_sample_source.hpp"
@@ -15,7 +16,8 @@ int main(int argc, char** argv)
 {
     using namespace genu::database;
     if (argc != 4 || std::getenv("GENU_PASSWORD") == nullptr) {
-        std::fprintf(stderr, "usage: %s DB PATIENT_ID PROTOCOL_VERSION_ID (GENU_PASSWORD set)\n", argv[0]);
+        std::fprintf(
+            stderr, "usage: %s DB PATIENT_ID PROTOCOL_VERSION_ID (GENU_PASSWORD set)\n", argv[0]);
         return 2;
     }
     try {
@@ -38,11 +40,14 @@ int main(int argc, char** argv)
         genu::test::TestSampleSource source;
         SessionRecorder recorder(settings, id, source);
         recorder.start();
-        // Session time zero, on the wall clock the parent shares: the parent computes the loss from it.
+        // Session time zero, on the wall clock the parent shares: the parent computes the loss from
+        // it.
         const auto t0 = std::chrono::system_clock::now();
         const auto steady0 = std::chrono::steady_clock::now();
         std::printf("session %lld %lld\n", static_cast<long long>(id),
-                    static_cast<long long>(std::chrono::duration_cast<std::chrono::microseconds>(t0.time_since_epoch()).count()));
+            static_cast<long long>(
+                std::chrono::duration_cast<std::chrono::microseconds>(t0.time_since_epoch())
+                    .count()));
         std::fflush(stdout);
         for (std::uint64_t k = 0;; ++k) {
             std::this_thread::sleep_until(steady0 + std::chrono::microseconds(1000 * k));

@@ -34,7 +34,8 @@ std::unique_ptr<database::ClinicDatabase> DatabaseTest::initialise()
     return db;
 }
 
-database::Actor DatabaseTest::login(database::ClinicDatabase& db, const std::string& name, const std::string& password)
+database::Actor DatabaseTest::login(
+    database::ClinicDatabase& db, const std::string& name, const std::string& password)
 {
     return db.users().authenticate(name, password);
 }

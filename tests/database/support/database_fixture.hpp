@@ -25,7 +25,8 @@ protected:
     // Initialises the database with admin/kAdminPassword and accounts therapist and researcher.
     std::unique_ptr<database::ClinicDatabase> initialise();
     database::DatabaseOptions options() const;
-    database::Actor login(database::ClinicDatabase& db, const std::string& name, const std::string& password);
+    database::Actor login(
+        database::ClinicDatabase& db, const std::string& name, const std::string& password);
     database::PatientRecord examplePatient(const std::string& mrn) const;
 
     TemporaryDirectory dir_{"genu-db-test-"};
@@ -33,8 +34,9 @@ protected:
 };
 
 // Instantiates a DatabaseTest-derived suite once per driver: Sqlite/SUITE.* and Postgresql/SUITE.*.
-#define GENU_DATABASE_TEST_SUITE(Suite)                                                                      \
-    INSTANTIATE_TEST_SUITE_P(Sqlite, Suite, ::testing::Values(::genu::database::Driver::Sqlite));            \
-    INSTANTIATE_TEST_SUITE_P(Postgresql, Suite, ::testing::Values(::genu::database::Driver::Postgresql))
+#define GENU_DATABASE_TEST_SUITE(Suite)                                                            \
+    INSTANTIATE_TEST_SUITE_P(Sqlite, Suite, ::testing::Values(::genu::database::Driver::Sqlite));  \
+    INSTANTIATE_TEST_SUITE_P(                                                                      \
+        Postgresql, Suite, ::testing::Values(::genu::database::Driver::Postgresql))
 
 } // namespace genu::test

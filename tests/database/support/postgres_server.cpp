@@ -46,8 +46,9 @@ std::string PostgresServer::run(const std::vector<std::string>& command, const s
     const ProcessResult r = runProcess(program, args);
     const std::string output = r.out + r.err;
     if (r.exitCode != 0) {
-        throw std::runtime_error("PostgreSQL test server: " + what + " failed (exit " + std::to_string(r.exitCode) + "): " +
-                                 output + (logFile_.empty() ? std::string() : "\nserver log:\n" + tail(logFile_)));
+        throw std::runtime_error("PostgreSQL test server: " + what + " failed (exit " +
+            std::to_string(r.exitCode) + "): " + output +
+            (logFile_.empty() ? std::string() : "\nserver log:\n" + tail(logFile_)));
     }
     return output;
 }
@@ -57,34 +58,44 @@ PostgresServer::PostgresServer()
     const std::string bin = GENU_POSTGRES_BIN_DIR;
     if (!std::filesystem::exists(bin + "/initdb") || !std::filesystem::exists(bin + "/pg_ctl")) {
         throw std::runtime_error("PostgreSQL test server: no initdb/pg_ctl in " + bin +
-                                 " (install the postgresql package: packaging/install-deps.sh)");
+            " (install the postgresql package: packaging/install-deps.sh)");
     }
     std::string pattern = "/tmp/genu-pg-XXXXXX";
     if (::mkdtemp(pattern.data()) == nullptr) {
-        throw std::runtime_error("PostgreSQL test server: mkdtemp: " + std::string(std::strerror(errno)));
+        throw std::runtime_error(
+            "PostgreSQL test server: mkdtemp: " + std::string(std::strerror(errno)));
     }
     dir_ = pattern;
     if (::geteuid() == 0) {
         const passwd* pg = ::getpwnam("postgres");
         if (pg == nullptr) {
-            throw std::runtime_error("PostgreSQL test server: running as root, but there is no `postgres` system user "
-                                     "to run the server as (install the postgresql package)");
+            throw std::runtime_error(
+                "PostgreSQL test server: running as root, but there is no `postgres` system user "
+                "to run the server as (install the postgresql package)");
         }
         if (::chown(dir_.c_str(), pg->pw_uid, pg->pw_gid) != 0) {
-            throw std::runtime_error("PostgreSQL test server: chown " + dir_ + ": " + std::strerror(errno));
+            throw std::runtime_error(
+                "PostgreSQL test server: chown " + dir_ + ": " + std::strerror(errno));
         }
     }
     dataDir_ = dir_ + "/data";
-    run({bin + "/initdb", "-D", dataDir_, "-U", "genu", "-A", "trust", "-E", "UTF8", "--no-locale", "-N"}, "initdb");
+    run({bin + "/initdb", "-D", dataDir_, "-U", "genu", "-A", "trust", "-E", "UTF8", "--no-locale",
+            "-N"},
+        "initdb");
     logFile_ = dir_ + "/server.log";
     start();
 }
 
 void PostgresServer::start()
 {
-    // Unix socket only (no port to collide with); fsync off: these tests check logic, not power cuts.
-    run({std::string(GENU_POSTGRES_BIN_DIR) + "/pg_ctl", "-D", dataDir_, "-l", logFile_, "-w", "-t", "60", "-o",
-         "-k " + dir_ + " -c listen_addresses='' -c fsync=off -c full_page_writes=off -c max_connections=100", "start"},
+    // Unix socket only (no port to collide with); fsync off: these tests check logic, not power
+    // cuts.
+    run({std::string(GENU_POSTGRES_BIN_DIR) + "/pg_ctl", "-D", dataDir_, "-l", logFile_, "-w", "-t",
+            "60", "-o",
+            "-k " + dir_ +
+                " -c listen_addresses='' -c fsync=off -c full_page_writes=off -c "
+                "max_connections=100",
+            "start"},
         "pg_ctl start");
     running_ = true;
 }
@@ -92,7 +103,9 @@ void PostgresServer::start()
 void PostgresServer::stop()
 {
     if (running_) {
-        run({std::string(GENU_POSTGRES_BIN_DIR) + "/pg_ctl", "-D", dataDir_, "-w", "-m", "immediate", "stop"}, "pg_ctl stop");
+        run({std::string(GENU_POSTGRES_BIN_DIR) + "/pg_ctl", "-D", dataDir_, "-w", "-m",
+                "immediate", "stop"},
+            "pg_ctl stop");
         running_ = false;
     }
 }
@@ -115,7 +128,8 @@ database::ConnectionSettings PostgresServer::createDatabase()
     admin.host = dir_;
     admin.user = "genu";
     admin.database = "postgres";
-    const std::string name = "genu_test_" + std::to_string(::getpid()) + "_" + std::to_string(++databases_);
+    const std::string name =
+        "genu_test_" + std::to_string(::getpid()) + "_" + std::to_string(++databases_);
     {
         database::Connection c(admin, database::OpenMode::Existing);
         c.execute(QString::fromStdString("CREATE DATABASE " + name), "creating a test database");

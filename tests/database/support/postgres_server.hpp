@@ -9,9 +9,9 @@ namespace genu::test {
 
 // A throw-away PostgreSQL server for the database tests: initdb + pg_ctl (GENU_POSTGRES_BIN_DIR) in
 // a temporary directory, listening only on a unix socket there, run as the `postgres` system user
-// when the tests run as root (PostgreSQL refuses root). Started on first use, stopped and removed at
-// exit. Throws std::runtime_error with the server's log when it cannot start: the PostgreSQL tests
-// then fail, they never skip.
+// when the tests run as root (PostgreSQL refuses root). Started on first use, stopped and removed
+// at exit. Throws std::runtime_error with the server's log when it cannot start: the PostgreSQL
+// tests then fail, they never skip.
 class PostgresServer {
 public:
     // The process's server (one per test process: starting one takes seconds).

@@ -12,7 +12,7 @@ namespace genu::test {
 // (the real ring is lock-free; the recorder only sees the SampleSource interface).
 class TestSampleSource : public telemetry::SampleSource {
 public:
-    explicit TestSampleSource(std::size_t capacity = 1u << 20) : capacity_(capacity) {}
+    explicit TestSampleSource(std::size_t capacity = 1u << 20) : capacity_(capacity) { }
 
     // False (and counted as dropped) when the queue is full.
     bool push(const telemetry::Sample& sample);
