@@ -161,29 +161,25 @@ void SessionRepository::finish(
     tx.commit();
 }
 
-void SessionRepository::addEvent(const Actor& actor, std::int64_t id, double t,
-    const std::string& kind, const std::string& priority, const std::string& text)
+void SessionRepository::addEvent(const Actor& actor, std::int64_t id, const SessionEvent& event)
 {
     requirePermission(actor, Permission::EditClinical, "annotate sessions");
-    if (kind != "event" && kind != "alarm" && kind != "stage" && kind != "annotation") {
-        throw validationError("kind", "must be event, alarm, stage or annotation");
-    }
-    if (priority != "none" && priority != "low" && priority != "medium" && priority != "high") {
-        throw validationError("priority", "must be none, low, medium or high");
-    }
-    if (!std::isfinite(t) || t < 0.0) {
+    if (!std::isfinite(event.t) || event.t < 0.0) {
         throw validationError("t", "must be a time >= 0 s");
     }
-    checkTextField("text", text, kMaxFreeTextBytes, Presence::Required);
+    checkTextField("text", event.text, kMaxFreeTextBytes, Presence::Required);
     Transaction tx(connection_, TransactionKind::Write);
     Query q(connection_,
-        QStringLiteral(
-            "INSERT INTO session_events (session_id, t, kind, priority, text, user_id, created_at) "
-            "SELECT id, ?, ?, ?, ?, ?, ? FROM sessions WHERE id = ? RETURNING id"));
-    q.bind(t)
-        .bind(kind)
-        .bind(priority)
-        .bind(text)
+        QStringLiteral("INSERT INTO session_events (session_id, t, kind, priority, code, value, "
+                       "text, user_id, "
+                       "created_at) SELECT id, ?, ?, ?, ?, ?, ?, ?, ? FROM sessions WHERE id = ? "
+                       "RETURNING id"));
+    q.bind(event.t)
+        .bind(std::string(clinical::eventKindName(event.kind)))
+        .bind(std::string(clinical::alarmPriorityName(event.priority)))
+        .bind(std::string(clinical::sessionEventCodeName(event.code)))
+        .bind(static_cast<std::int64_t>(event.value))
+        .bind(event.text)
         .bind(actor.userId)
         .bind(utcNow())
         .bind(id)
@@ -194,7 +190,7 @@ void SessionRepository::addEvent(const Actor& actor, std::int64_t id, double t,
     const std::int64_t eventId = q.integer(0);
     q.finish();
     audit_.append(AuditSubject::of(actor), "create", "session-event", std::to_string(eventId),
-        "session " + std::to_string(id) + ", " + kind);
+        "session " + std::to_string(id) + ", " + clinical::eventKindName(event.kind));
     tx.commit();
 }
 
@@ -289,23 +285,49 @@ SessionRecord SessionRepository::get(const Actor& actor, std::int64_t id)
     return found.front();
 }
 
+std::vector<SessionEvent> SessionRepository::readEvents(std::int64_t id)
+{
+    std::vector<SessionEvent> out;
+    Query q(connection_,
+        QStringLiteral("SELECT e.id, e.t, e.kind, e.priority, e.code, e.value, e.text, u.name, "
+                       "e.created_at FROM session_events e LEFT JOIN users u ON u.id = e.user_id "
+                       "WHERE e.session_id = ? ORDER BY e.t, e.id"));
+    q.bind(id).exec("reading session events");
+    while (q.next()) {
+        SessionEvent e;
+        e.id = q.integer(0);
+        e.t = q.real(1);
+        const std::string kind = q.text(2);
+        const std::string priority = q.text(3);
+        const std::optional<clinical::EventKind> k = clinical::eventKindFromName(kind);
+        const std::optional<clinical::AlarmPriority> p = clinical::alarmPriorityFromName(priority);
+        if (!k || !p) {
+            // The schema's CHECK constraints allow neither: the file was changed behind Genu.
+            throw DatabaseError(ErrorKind::Corrupt,
+                "session event " + std::to_string(e.id) + " has kind '" + kind +
+                    "' and priority '" + priority + "', which no Genu writes");
+        }
+        e.kind = *k;
+        e.priority = *p;
+        // A code this build does not know (a newer Genu's) reads as unspecified, kind and text
+        // kept.
+        e.code = clinical::sessionEventCodeFromName(q.text(4)).value_or(
+            clinical::SessionEventCode::Unspecified);
+        e.value = q.integer(5);
+        e.text = q.text(6);
+        e.user = q.isNull(7) ? std::string() : q.text(7);
+        e.createdAt = q.text(8);
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
 std::vector<SessionEvent> SessionRepository::events(const Actor& actor, std::int64_t id)
 {
     requirePermission(actor, Permission::ViewPseudonymised, "view session events");
     std::vector<SessionEvent> out;
     Transaction tx(connection_, TransactionKind::Write);
-    {
-        Query q(connection_,
-            QStringLiteral(
-                "SELECT e.id, e.t, e.kind, e.priority, e.text, u.name, e.created_at FROM "
-                "session_events e "
-                "LEFT JOIN users u ON u.id = e.user_id WHERE e.session_id = ? ORDER BY e.t, e.id"));
-        q.bind(id).exec("reading session events");
-        while (q.next()) {
-            out.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), q.text(4),
-                q.isNull(5) ? std::string() : q.text(5), q.text(6)});
-        }
-    }
+    out = readEvents(id);
     audit_.append(AuditSubject::of(actor), "view", "session-event", std::to_string(id),
         std::to_string(out.size()) + " events");
     tx.commit();
@@ -372,19 +394,7 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
             ++rows;
         });
     } else {
-        std::vector<SessionEvent> events;
-        {
-            Query q(connection_,
-                QStringLiteral("SELECT e.id, e.t, e.kind, e.priority, e.text, u.name, e.created_at "
-                               "FROM session_events e "
-                               "LEFT JOIN users u ON u.id = e.user_id WHERE e.session_id = ? ORDER "
-                               "BY e.t, e.id"));
-            q.bind(id).exec("reading session events");
-            while (q.next()) {
-                events.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), q.text(4),
-                    q.isNull(5) ? std::string() : q.text(5), q.text(6)});
-            }
-        }
+        const std::vector<SessionEvent> events = readEvents(id);
         json::JsonWriter head;
         head.beginObject();
         head.key("id").value(static_cast<long long>(r.id));
@@ -420,9 +430,13 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
                 .key("t")
                 .value(e.t)
                 .key("kind")
-                .value(e.kind)
+                .value(clinical::eventKindName(e.kind))
                 .key("priority")
-                .value(e.priority)
+                .value(clinical::alarmPriorityName(e.priority))
+                .key("code")
+                .value(clinical::sessionEventCodeName(e.code))
+                .key("value")
+                .value(static_cast<long long>(e.value))
                 .key("text")
                 .value(e.text)
                 .key("user")

@@ -38,8 +38,9 @@ public:
     // STATUS is completed, stopped or aborted; SUMMARY a JSON object (or empty).
     void finish(
         const Actor& actor, std::int64_t id, SessionStatus status, const std::string& summary);
-    void addEvent(const Actor& actor, std::int64_t id, double t, const std::string& kind,
-        const std::string& priority, const std::string& text);
+    // Adds the event's t, kind, priority, code, value and text (id, user and createdAt are the
+    // database's: the actor's account, now).
+    void addEvent(const Actor& actor, std::int64_t id, const SessionEvent& event);
 
     // Newest first; PATIENT (a record number) restricts to one patient (therapists only).
     std::vector<SessionRecord> list(
@@ -64,6 +65,8 @@ private:
         const std::vector<std::string>& binds, std::optional<std::int64_t> id);
     void forEachChunk(std::int64_t id, const TimeWindow& window,
         const std::function<void(const telemetry::Sample&)>& visit);
+    // The session's events in time order, without an audit entry (the caller writes it).
+    std::vector<SessionEvent> readEvents(std::int64_t id);
 
     Connection& connection_;
     AuditLog& audit_;

@@ -33,19 +33,6 @@ const char* eventCodeName(EventCode code) noexcept
     return "unknown";
 }
 
-const char* eventPriorityName(EventPriority priority) noexcept
-{
-    switch (priority) {
-    case EventPriority::Low:
-        return "low";
-    case EventPriority::Medium:
-        return "medium";
-    case EventPriority::High:
-        return "high";
-    }
-    return "unknown";
-}
-
 EventPriority defaultPriority(EventCode code) noexcept
 {
     switch (code) {

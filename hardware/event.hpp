@@ -30,7 +30,6 @@ enum class EventCode : std::uint16_t {
 };
 
 const char* eventCodeName(EventCode code) noexcept;
-const char* eventPriorityName(EventPriority priority) noexcept;
 // The priority an event of this code carries unless its producer knows better.
 EventPriority defaultPriority(EventCode code) noexcept;
 

@@ -27,6 +27,7 @@ file(GLOB_RECURSE genu_ui_translated_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_
 qt_add_lupdate(genu_ui TS_FILES ${genu_ts_files}
   SOURCES ${genu_ui_translated_sources} "${PROJECT_SOURCE_DIR}/app/gui/application.cpp" "${PROJECT_SOURCE_DIR}/app/gui/application.hpp"
           "${PROJECT_SOURCE_DIR}/app/gui/live_session_adapter.cpp" "${PROJECT_SOURCE_DIR}/app/gui/live_event_text.cpp"
+          "${PROJECT_SOURCE_DIR}/app/session/event_text.cpp"
   INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}"
   OPTIONS -no-obsolete -locations none)
 qt_add_lrelease(genu_ui TS_FILES ${genu_ts_files} QM_FILES_OUTPUT_VARIABLE genu_qm_files)

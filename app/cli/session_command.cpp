@@ -121,9 +121,13 @@ int runShow(const Arguments& args)
                 .key("t")
                 .value(e.t)
                 .key("kind")
-                .value(e.kind)
+                .value(clinical::eventKindName(e.kind))
                 .key("priority")
-                .value(e.priority)
+                .value(clinical::alarmPriorityName(e.priority))
+                .key("code")
+                .value(clinical::sessionEventCodeName(e.code))
+                .key("value")
+                .value(static_cast<long long>(e.value))
                 .key("text")
                 .value(e.text)
                 .key("user")
@@ -144,8 +148,8 @@ int runShow(const Arguments& args)
             static_cast<long long>(s.samples), s.rateHz, s.estimator.c_str(), s.therapist.c_str());
         std::printf("  summary: %s\n", s.summary.empty() ? "-" : s.summary.c_str());
         for (const database::SessionEvent& e : events) {
-            std::printf("  %10.3f s  %-10s %-6s %s\n", e.t, e.kind.c_str(), e.priority.c_str(),
-                e.text.c_str());
+            std::printf("  %10.3f s  %-10s %-6s %s\n", e.t, clinical::eventKindName(e.kind),
+                clinical::alarmPriorityName(e.priority), e.text.c_str());
         }
         return 0;
     });

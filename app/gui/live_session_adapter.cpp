@@ -4,6 +4,7 @@
 #include "app/gui/service_call.hpp"
 #include "core/clinical/leg_mass_measurement.hpp"
 #include "core/clinical/recorded_leg_mass.hpp"
+#include "core/clinical/recorded_tracking.hpp"
 #include "database/session_recorder.hpp"
 
 #include <QCoreApplication>
@@ -27,20 +28,6 @@ std::string translated(const char* text, const std::string& argument)
     return QCoreApplication::translate("genu::gui::WorkerLiveSession", text)
         .arg(QString::fromStdString(argument))
         .toStdString();
-}
-
-ui::AlarmPriority priorityOf(const std::string& name)
-{
-    if (name == "high") {
-        return ui::AlarmPriority::High;
-    }
-    if (name == "medium") {
-        return ui::AlarmPriority::Medium;
-    }
-    if (name == "low") {
-        return ui::AlarmPriority::Low;
-    }
-    return ui::AlarmPriority::None;
 }
 
 ui::LiveState liveState(SafetyState s)
@@ -189,6 +176,7 @@ void WorkerLiveSession::start(const ui::LiveSetup& setup)
     finished_ = false;
     rehearsal_ = setup.rehearsal;
     finishedId_.reset();
+    tracking_.reset();
 }
 
 void WorkerLiveSession::pause()
@@ -245,7 +233,8 @@ std::vector<ui::LiveEvent> WorkerLiveSession::takeEvents()
         serviceCall("reading the session's events", [&] { return runner_->pollEvents(); })) {
         ui::LiveEvent live;
         live.t = e.t;
-        live.priority = e.kind == "alarm" ? priorityOf(e.priority) : ui::AlarmPriority::None;
+        live.priority =
+            e.kind == clinical::EventKind::Alarm ? e.priority : clinical::AlarmPriority::None;
         live.code = e.code;
         live.text = liveEventText(e);
         live.needsAcknowledgement =
@@ -293,6 +282,7 @@ ui::LiveStatus WorkerLiveSession::status() const
     }
     if (finished_) {
         s.legMassNote = legMassNote_;
+        s.tracking = tracking_;
     }
     return s;
 }
@@ -309,6 +299,7 @@ std::optional<std::int64_t> WorkerLiveSession::finish()
         serviceCall("finishing the session", [&] { return runner_->finish(); });
     finished_ = true;
     legMassNote_ = clinical::recordedLegMass(outcome.summary).reason;
+    tracking_ = clinical::recordedTracking(outcome.summary);
     finishedId_ = outcome.sessionId;
     return finishedId_;
 }

@@ -58,6 +58,7 @@ private:
     std::unique_ptr<session::SessionRunner> runner_;
     bool finished_ = false;
     std::string legMassNote_; // the finished session's reason for not measuring the leg
+    std::optional<clinical::RecordedTracking> tracking_; // the finished session's figures
     bool rehearsal_ = false;
     std::optional<std::int64_t> finishedId_;
 };

@@ -117,8 +117,12 @@ std::string DatabaseSessionHistory::legMassScaleNote(std::int64_t id)
 
 void DatabaseSessionHistory::annotate(std::int64_t id, double t, const std::string& text)
 {
-    serviceCall("adding a note",
-        [&] { database_.sessions().addEvent(actor_.actor(), id, t, "annotation", "none", text); });
+    clinical::SessionEvent note;
+    note.t = t;
+    note.kind = clinical::EventKind::Annotation;
+    note.code = clinical::SessionEventCode::Annotation;
+    note.text = text;
+    serviceCall("adding a note", [&] { database_.sessions().addEvent(actor_.actor(), id, note); });
 }
 
 ui::SessionReportData DatabaseSessionHistory::reportData(
@@ -141,7 +145,7 @@ ui::SessionReportData DatabaseSessionHistory::reportData(
                         QString::fromStdString(p.mrn));
         }
         for (clinical::SessionEvent& e : database_.sessions().events(actor, id)) {
-            if (e.kind == "annotation" || within(window, e.t)) {
+            if (e.kind == clinical::EventKind::Annotation || within(window, e.t)) {
                 data.events.push_back(std::move(e));
             }
         }

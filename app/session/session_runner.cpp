@@ -1,5 +1,7 @@
 #include "app/session/session_runner.hpp"
 
+#include "app/session/event_text.hpp"
+
 #include "core/control/recursive_least_squares.hpp"
 #include "core/control/window_least_squares.hpp"
 #include "core/clinical/leg_mass_measurement.hpp"
@@ -86,25 +88,17 @@ bool finalState(SafetyState s) noexcept
     return s == SafetyState::Completed || s == SafetyState::Stopped;
 }
 
-bool clinicalTest(trajectory::ProtocolType type) noexcept
+clinical::AlarmPriority alarmPriority(hardware::EventPriority priority)
 {
-    return type == trajectory::ProtocolType::Lachman ||
-        type == trajectory::ProtocolType::PivotShift;
-}
-
-std::string stageName(trajectory::ProtocolType type, int stage)
-{
-    if (clinicalTest(type)) {
-        switch (stage) {
-        case 0:
-            return "set-up";
-        case 1:
-            return "test";
-        default:
-            return "back to neutral";
-        }
+    switch (priority) {
+    case hardware::EventPriority::Low:
+        return clinical::AlarmPriority::Low;
+    case hardware::EventPriority::Medium:
+        return clinical::AlarmPriority::Medium;
+    case hardware::EventPriority::High:
+        return clinical::AlarmPriority::High;
     }
-    return stage == 0 ? "warm-up" : "exercise";
+    return clinical::AlarmPriority::High;
 }
 
 std::string format(double value, int decimals)
@@ -112,37 +106,6 @@ std::string format(double value, int decimals)
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
     return buffer;
-}
-
-std::string stateText(SafetyState s)
-{
-    switch (s) {
-    case SafetyState::Transferring:
-        return "moving to the path";
-    case SafetyState::Running:
-        return "running";
-    case SafetyState::Pausing:
-        return "pausing";
-    case SafetyState::Paused:
-        return "paused (holding on the path)";
-    case SafetyState::Stopping:
-        return "stopping";
-    case SafetyState::Stopped:
-        return "stopped (holding)";
-    case SafetyState::EmergencyStopping:
-        return "emergency stop";
-    case SafetyState::EmergencyStopped:
-        return "emergency stopped (holding); acknowledge to go on";
-    case SafetyState::Fault:
-        return "fault: the supervisor holds; acknowledge the alarm";
-    case SafetyState::Held:
-        return "held: resume re-plans from here, or end the session";
-    case SafetyState::Completed:
-        return "protocol completed";
-    case SafetyState::Idle:
-        return "idle";
-    }
-    return "idle";
 }
 
 // What the session says of the leg's mass (docs/leg-mass.md): the estimate at the end of the
@@ -564,9 +527,7 @@ void SessionRunner::start(bool ownThread)
         });
         recorder_->start();
         LoggedEvent started;
-        started.kind = "event";
-        started.priority = "none";
-        started.code = "session";
+        started.code = clinical::SessionEventCode::SessionStarted;
         started.text = "session started: " + p.protocol.name + " v" +
             std::to_string(p.protocol.version) + ", " + p.side + " side, " +
             p.plan.estimator.reason + ", leg " + format(p.legMassKg, 1) + " kg on the " +
@@ -639,9 +600,8 @@ void SessionRunner::annotate(const std::string& text)
     LoggedEvent e;
     e.t = handler_ ? handler_->progress().t : 0.0;
     e.tick = handler_ ? handler_->progress().tick : 0;
-    e.kind = "annotation";
-    e.priority = "none";
-    e.code = "annotation";
+    e.kind = clinical::EventKind::Annotation;
+    e.code = clinical::SessionEventCode::Annotation;
     e.text = text;
     logEvent(e, actor_.name);
 }
@@ -653,9 +613,8 @@ void SessionRunner::acknowledge(std::uint32_t sequence)
     send(hardware::CommandType::Acknowledge);
     LoggedEvent e;
     e.t = handler_ ? handler_->progress().t : 0.0;
-    e.kind = "event";
-    e.priority = "none";
-    e.code = "acknowledged";
+    e.code = clinical::SessionEventCode::Acknowledged;
+    e.value = sequence;
     e.text = "alarm #" + std::to_string(sequence) + " acknowledged by " + actor_.name;
     logEvent(e, actor_.name);
 }
@@ -666,8 +625,14 @@ void SessionRunner::logEvent(const LoggedEvent& event, const std::string&)
         return;
     }
     try {
-        db_.sessions().addEvent(
-            actor_, *sessionId_, std::max(0.0, event.t), event.kind, event.priority, event.text);
+        clinical::SessionEvent recorded;
+        recorded.t = std::max(0.0, event.t);
+        recorded.kind = event.kind;
+        recorded.priority = event.priority;
+        recorded.code = event.code;
+        recorded.value = event.value;
+        recorded.text = event.text;
+        db_.sessions().addEvent(actor_, *sessionId_, recorded);
     } catch (const database::DatabaseError&) {
         // The database is unwritable: the recorder has raised the alarm and the exercise holds;
         // the event stays in the session's summary (alarms) and in the GUI's list.
@@ -810,40 +775,41 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         e.t = event.t;
         e.tick = event.tick;
         e.value = event.value;
-        e.kind = "alarm";
-        e.priority = hardware::eventPriorityName(event.priority);
+        // A worker event is an alarm of its priority unless it says what happened and no more.
+        e.kind = clinical::EventKind::Alarm;
+        e.priority = alarmPriority(event.priority);
+        const auto notice = [&e](clinical::SessionEventCode code) {
+            e.kind = clinical::EventKind::Event;
+            e.priority = clinical::AlarmPriority::None;
+            e.code = code;
+        };
         switch (event.code) {
         case hardware::EventCode::StageChanged:
-            e.kind = "stage";
-            e.priority = "none";
-            e.code = "stage";
-            e.text = "stage " + std::to_string(event.value) + ": " +
-                stageName(p.plan.type, static_cast<int>(event.value));
+            notice(clinical::SessionEventCode::Stage);
+            e.kind = clinical::EventKind::Stage;
+            e.stageName = stageName(p.plan.type, static_cast<int>(event.value));
+            e.text = "stage " + std::to_string(event.value) + ": " + e.stageName;
             break;
         case hardware::EventCode::CommandReceived:
-            e.kind = "event";
-            e.priority = "none";
-            e.code = "command";
+            notice(clinical::SessionEventCode::Command);
             e.text = std::string("the worker received ") +
                 hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) + " (#" +
                 std::to_string(event.sequence) + ")";
             break;
         case hardware::EventCode::RecordingBacklog:
-            e.code = "recording_backlog";
+            e.code = clinical::SessionEventCode::RecordingBacklog;
             e.text = "recording backlog: the exercise holds until the recorder catches up";
             break;
         case hardware::EventCode::RecordingRecovered:
-            e.kind = "event";
-            e.priority = "none";
-            e.code = "recording_recovered";
+            notice(clinical::SessionEventCode::RecordingRecovered);
             e.text = "the recorder caught up";
             break;
         case hardware::EventCode::RecordingLost:
-            e.code = "recording_lost";
+            e.code = clinical::SessionEventCode::RecordingLost;
             e.text = "samples could not be recorded (" + std::to_string(event.value) + " so far)";
             break;
         case hardware::EventCode::LoopStall:
-            e.code = "loop_stall";
+            e.code = clinical::SessionEventCode::LoopStall;
             e.text = "the control loop did not run for " +
                 format(static_cast<double>(event.value) * 1e-3, 0) + " ms" +
                 (event.priority == hardware::EventPriority::High
@@ -851,16 +817,12 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
                         : "; the exercise goes on");
             break;
         case hardware::EventCode::Acknowledged:
-            e.kind = "event";
-            e.priority = "none";
-            e.code = "held";
+            notice(clinical::SessionEventCode::Held);
             e.text = "acknowledged: holding where the robot stopped; resume re-plans from here, or "
                      "end the session";
             break;
         case hardware::EventCode::CommandRefused: {
-            e.kind = "event";
-            e.priority = "none";
-            e.code = "command_refused";
+            notice(clinical::SessionEventCode::CommandRefused);
             const auto refused = static_cast<hardware::CommandType>(event.value & 0xff);
             const auto state = static_cast<SafetyState>((event.value >> 8) & 0xff);
             e.text = std::string(hardware::commandTypeName(refused)) + " refused while " +
@@ -871,17 +833,15 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
             break;
         }
         case hardware::EventCode::EstimateReset:
-            e.kind = "event";
-            e.priority = "none";
-            e.code = "estimate_reset";
+            notice(clinical::SessionEventCode::EstimateReset);
             e.text = "the leg-mass estimate was reset to its prior by the therapist";
             break;
         case hardware::EventCode::RobotFault:
-            e.code = "robot_fault";
+            e.code = clinical::SessionEventCode::RobotFault;
             e.text = "the robot backend reported a fault (" + std::to_string(event.value) + ")";
             break;
         case hardware::EventCode::DrivesDisabled:
-            e.code = "drives_disabled";
+            e.code = clinical::SessionEventCode::DrivesDisabled;
             e.text = std::string("drives off, brakes on after ") +
                 safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
                 ": the leg rests on the brakes; end the session";
@@ -889,7 +849,7 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         case hardware::EventCode::SafetyLimit:
             faultsSeen_.push_back(
                 {event.t, safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value))});
-            e.code = "safety_limit";
+            e.code = clinical::SessionEventCode::SafetyLimit;
             e.text = std::string("safety limit: ") +
                 safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
                 (static_cast<safety::SafetyFault>(event.value) == safety::SafetyFault::EncoderFrozen
@@ -897,7 +857,7 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
                         : "; the supervisor holds the robot");
             break;
         }
-        e.sequence = e.kind == "alarm" ? nextAlarm_++ : event.sequence;
+        e.sequence = e.kind == clinical::EventKind::Alarm ? nextAlarm_++ : event.sequence;
         out.push_back(e);
     }
     std::vector<std::string> recorderMessages;
@@ -910,9 +870,11 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         LoggedEvent e;
         e.t = now.t;
         e.tick = now.tick;
-        e.kind = message.empty() ? "event" : "alarm";
-        e.priority = message.empty() ? "none" : "high";
-        e.code = message.empty() ? "recorder_recovered" : "recorder_alarm";
+        e.kind = message.empty() ? clinical::EventKind::Event : clinical::EventKind::Alarm;
+        e.priority =
+            message.empty() ? clinical::AlarmPriority::None : clinical::AlarmPriority::High;
+        e.code = message.empty() ? clinical::SessionEventCode::RecorderRecovered
+                                 : clinical::SessionEventCode::RecorderAlarm;
         e.text = message.empty() ? "the recorder writes again; resume when ready"
                                  : "recording failed: " + message + "; the exercise holds";
         e.sequence = message.empty() ? 0 : nextAlarm_++;
@@ -923,9 +885,8 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         LoggedEvent e;
         e.t = now.t;
         e.tick = now.tick;
-        e.kind = "event";
-        e.priority = "none";
-        e.code = std::string("state_") + safety::safetyStateName(now.state);
+        e.code = clinical::SessionEventCode::StateChanged;
+        e.value = static_cast<std::int64_t>(now.state);
         e.text = stateText(now.state);
         out.push_back(e);
     }
@@ -934,9 +895,9 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
         LoggedEvent e;
         e.t = now.t;
         e.tick = now.tick;
-        e.kind = "event";
-        e.priority = "none";
-        e.code = "repetition";
+        e.code = clinical::SessionEventCode::Repetition;
+        e.value = now.completedRepetitions;
+        e.plannedRepetitions = handler_->exerciseRepetitions();
         e.text = "repetition " + std::to_string(now.completedRepetitions) + " of " +
             std::to_string(handler_->exerciseRepetitions()) + " completed";
         out.push_back(e);
@@ -1092,6 +1053,11 @@ std::string SessionRunner::summaryJson(SessionStatus status) const
     w.key("rv_control_n").beginArray();
     for (const auto& c : m.controlN) {
         w.value(c.relativeVariation());
+    }
+    w.endArray();
+    w.key("peak_force_n").beginArray();
+    for (const double f : m.peakForceN) {
+        w.value(f);
     }
     w.endArray();
     w.endObject();

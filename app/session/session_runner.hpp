@@ -145,16 +145,19 @@ struct SessionOutcome {
     std::string summary; // JSON object
 };
 
-// A worker event or a runner event, as logged.
+// A worker event or a runner event, as logged: typed (core/clinical/session_event.hpp), with the
+// English text the record keeps and what the live view needs to say it in its own words.
 struct LoggedEvent {
     double t = 0.0;
     std::uint64_t tick = 0;
-    std::string kind;     // event, alarm, stage, annotation
-    std::string priority; // none, low, medium, high
-    std::string code;     // stable name: stage, command, safety_limit, recording_backlog, ...
-    std::string text;
-    std::uint32_t sequence = 0; // alarms: what acknowledge() takes
-    std::int64_t value = 0;     // the worker event's value
+    clinical::EventKind kind = clinical::EventKind::Event;
+    clinical::AlarmPriority priority = clinical::AlarmPriority::None;
+    clinical::SessionEventCode code = clinical::SessionEventCode::Unspecified;
+    std::int64_t value = 0;     // code-specific, see clinical::SessionEventCode
+    std::string text;           // English, as recorded
+    std::uint32_t sequence = 0; // alarms: what acknowledge() takes; commands: the command's
+    std::string stageName;      // Stage: the stage's name (set-up, test, warm-up, ...)
+    int plannedRepetitions = 0; // Repetition: the exercise's repetitions
 };
 
 class SessionRunner {

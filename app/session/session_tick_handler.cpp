@@ -71,8 +71,10 @@ void SessionTickHandler::onTick(
         repetitionEnds_[static_cast<std::size_t>(completed)] <= pathTime + 1e-9) {
         ++completed;
     }
+    // The session's figures are over every tick, as the record holds them: the review and the
+    // report compute theirs from the recorded samples, and the therapist sees one number.
+    accumulate(output, input.t);
     if (state == safety::SafetyState::Running) {
-        accumulate(output, input.t);
         if ((output.sample.flags & telemetry::kFlagWeighing) != 0) {
             weigh(output.sample);
         }
@@ -167,7 +169,6 @@ void SessionTickHandler::accumulate(const hardware::TickOutput& output, double t
 {
     // The worker fills the sample's tau after the handler: the commanded forces are output.tau.
     const telemetry::Sample& sample = output.sample;
-    ++metrics_.runningTicks;
     const int stageIndex = std::clamp(static_cast<int>(sample.stage), 0, kMaxStages - 1);
     StageMetrics& stage = metrics_.stages[static_cast<std::size_t>(stageIndex)];
     if (!stage.seen) {
@@ -179,7 +180,9 @@ void SessionTickHandler::accumulate(const hardware::TickOutput& output, double t
         const double eMm = sample.e[j] * kMillimetresPerMetre;
         stage.errorMm[j].add(eMm);
         metrics_.errorMm[j].add(eMm);
-        metrics_.controlN[j].add(output.tau[static_cast<Eigen::Index>(j)]);
+        const double tau = output.tau[static_cast<Eigen::Index>(j)];
+        metrics_.controlN[j].add(tau);
+        metrics_.peakForceN[j] = std::max(metrics_.peakForceN[j], std::abs(tau));
     }
 }
 

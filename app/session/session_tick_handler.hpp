@@ -46,9 +46,9 @@ struct SessionMetrics {
     std::array<StageMetrics, kMaxStages> stages;
     std::array<metrics::SignalStatistics, 4> errorMm;
     std::array<metrics::VariationStatistics, 4> controlN;
-    std::uint64_t runningTicks = 0;
-    clinical::MotionMetrics motion; // every tick, whatever the supervisor's state
-    telemetry::Sample last;         // the last tick's sample (estimate, sigma)
+    std::array<double, 4> peakForceN{}; // largest |tau_j| commanded (N)
+    clinical::MotionMetrics motion;     // every tick, whatever the supervisor's state
+    telemetry::Sample last;             // the last tick's sample (estimate, sigma)
     bool haveLast = false;
     // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing
     // phase have taught. WLS: the mean of every window's solution of the phase weighted by

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/clinical/session_event.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -45,16 +47,6 @@ struct SessionRecord {
     std::int64_t samples = 0;
     std::optional<double> lastT;
     std::optional<double> legMassKg; // summary.leg_mass_kg when present
-};
-
-struct SessionEvent {
-    std::int64_t id = 0;
-    double t = 0.0;
-    std::string kind;     // event, alarm, stage, annotation
-    std::string priority; // none, low, medium, high
-    std::string text;
-    std::string user; // empty for the worker's own events
-    std::string createdAt;
 };
 
 // A window of session time in s; open ends by default.

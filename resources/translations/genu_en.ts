@@ -2,6 +2,41 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>EventLabels</name>
+    <message>
+        <source>event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>annotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>medium</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>PatientLabels</name>
     <message>
         <source>Female</source>
@@ -292,14 +327,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>emergency stopped (holding)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>fault: the supervisor holds</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>protocol completed</source>
         <translation type="unfinished"></translation>
     </message>
@@ -369,6 +396,18 @@
     </message>
     <message>
         <source>repetition %1 of %2 completed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency stopped (holding); acknowledge to go on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fault: the supervisor holds; acknowledge the alarm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>held: resume re-plans from here, or end the session</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1857,23 +1896,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Leg-mass scale %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Session %1: %2, %3 v%4, %5, %6</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>not estimated</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 kg +- %2 kg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1918,10 +1945,6 @@
     </message>
     <message>
         <source>%1 N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Final leg-mass estimate</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2056,6 +2079,14 @@
         <source>Review</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>not measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peak force q13/q23/q33/q42</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionPage</name>
@@ -2073,14 +2104,6 @@
     </message>
     <message>
         <source>stopping</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>holding</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>fault: holding</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2404,19 +2427,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Leg mass (last estimate)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 kg +- %2 kg (95 %)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 of %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Tracking error RMS per actuator (display)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2449,6 +2460,54 @@
     </message>
     <message>
         <source>&lt;h2&gt;Session summary&lt;/h2&gt;&lt;table cellspacing=&apos;6&apos;&gt;%1&lt;/table&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>emergency stop: holding; acknowledge the alarm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fault: holding; acknowledge the alarm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>held: resume re-plans from here, or end the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>leg %1 kg +- %2 kg (weighed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>weighing the leg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>leg mass not measured: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>leg mass not measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset leg &amp;estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the expected leg mass (while paused or held); the estimator learns again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>leg estimate reset by the therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leg mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracking MAE q13/q23/q33/q42</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2563,14 +2622,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 kg +- %2 kg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 kg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Duration</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2588,10 +2639,6 @@
     </message>
     <message>
         <source>not recorded</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Final leg-mass estimate</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2746,6 +2793,37 @@
         <source>Exported by %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Leg mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>genu::ui::SessionSummary</name>
+    <message>
+        <source>not measured: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 kg +- %2 kg (95 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, weighed in %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (last estimate)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionTableModel</name>
@@ -2807,6 +2885,10 @@
     </message>
     <message>
         <source>Tracking MAE (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

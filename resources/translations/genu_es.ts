@@ -2,6 +2,41 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
+    <name>EventLabels</name>
+    <message>
+        <source>event</source>
+        <translation>evento</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>alarma</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>etapa</translation>
+    </message>
+    <message>
+        <source>annotation</source>
+        <translation>anotación</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguna</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>baja</translation>
+    </message>
+    <message>
+        <source>medium</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>alta</translation>
+    </message>
+</context>
+<context>
     <name>PatientLabels</name>
     <message>
         <source>Female</source>
@@ -292,14 +327,6 @@
         <translation>parada de emergencia</translation>
     </message>
     <message>
-        <source>emergency stopped (holding)</source>
-        <translation>parado por emergencia (sujeto)</translation>
-    </message>
-    <message>
-        <source>fault: the supervisor holds</source>
-        <translation>fallo: el supervisor sujeta el robot</translation>
-    </message>
-    <message>
         <source>protocol completed</source>
         <translation>protocolo completado</translation>
     </message>
@@ -370,6 +397,18 @@
     <message>
         <source>repetition %1 of %2 completed</source>
         <translation>repetición %1 de %2 completada</translation>
+    </message>
+    <message>
+        <source>emergency stopped (holding); acknowledge to go on</source>
+        <translation>parado por emergencia (sujeto); confirme para continuar</translation>
+    </message>
+    <message>
+        <source>fault: the supervisor holds; acknowledge the alarm</source>
+        <translation>fallo: el supervisor sujeta el robot; confirme la alarma</translation>
+    </message>
+    <message>
+        <source>held: resume re-plans from here, or end the session</source>
+        <translation>sujeto: reanudar replanifica desde aquí, o finalice la sesión</translation>
     </message>
 </context>
 <context>
@@ -1857,24 +1896,12 @@
         <translation>%1 kg</translation>
     </message>
     <message>
-        <source>-</source>
-        <translation>-</translation>
-    </message>
-    <message>
         <source>Leg-mass scale %1</source>
         <translation>Escala de masa de la pierna %1</translation>
     </message>
     <message>
         <source>Session %1: %2, %3 v%4, %5, %6</source>
         <translation>Sesión %1: %2, %3 v%4, %5, %6</translation>
-    </message>
-    <message>
-        <source>not estimated</source>
-        <translation>no estimada</translation>
-    </message>
-    <message>
-        <source>%1 kg +- %2 kg</source>
-        <translation>%1 kg +- %2 kg</translation>
     </message>
     <message>
         <source>Therapist</source>
@@ -1919,10 +1946,6 @@
     <message>
         <source>%1 N</source>
         <translation>%1 N</translation>
-    </message>
-    <message>
-        <source>Final leg-mass estimate</source>
-        <translation>Estimación final de la masa de la pierna</translation>
     </message>
     <message>
         <source>Alarms</source>
@@ -2056,6 +2079,14 @@
         <source>Review</source>
         <translation>Revisión</translation>
     </message>
+    <message>
+        <source>not measured</source>
+        <translation>no medida</translation>
+    </message>
+    <message>
+        <source>Peak force q13/q23/q33/q42</source>
+        <translation>Fuerza máxima q13/q23/q33/q42</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionPage</name>
@@ -2074,14 +2105,6 @@
     <message>
         <source>stopping</source>
         <translation>deteniendo</translation>
-    </message>
-    <message>
-        <source>holding</source>
-        <translation>manteniendo</translation>
-    </message>
-    <message>
-        <source>fault: holding</source>
-        <translation>fallo: manteniendo</translation>
     </message>
     <message>
         <source>finished</source>
@@ -2404,20 +2427,8 @@
         <translation>Estimador</translation>
     </message>
     <message>
-        <source>Leg mass (last estimate)</source>
-        <translation>Masa de la pierna (última estimación)</translation>
-    </message>
-    <message>
-        <source>%1 kg +- %2 kg (95 %)</source>
-        <translation>%1 kg +- %2 kg (95 %)</translation>
-    </message>
-    <message>
         <source>%1 of %2</source>
         <translation>%1 de %2</translation>
-    </message>
-    <message>
-        <source>Tracking error RMS per actuator (display)</source>
-        <translation>Error de seguimiento RMS por actuador (vista)</translation>
     </message>
     <message>
         <source>%1 mm</source>
@@ -2450,6 +2461,54 @@
     <message>
         <source>&lt;h2&gt;Session summary&lt;/h2&gt;&lt;table cellspacing=&apos;6&apos;&gt;%1&lt;/table&gt;</source>
         <translation>&lt;h2&gt;Resumen de la sesión&lt;/h2&gt;&lt;table cellspacing=&apos;6&apos;&gt;%1&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source>emergency stop: holding; acknowledge the alarm</source>
+        <translation>parada de emergencia: sujeto; confirme la alarma</translation>
+    </message>
+    <message>
+        <source>fault: holding; acknowledge the alarm</source>
+        <translation>fallo: sujeto; confirme la alarma</translation>
+    </message>
+    <message>
+        <source>held: resume re-plans from here, or end the session</source>
+        <translation>sujeto: reanudar replanifica desde aquí, o finalice la sesión</translation>
+    </message>
+    <message>
+        <source>leg %1 kg +- %2 kg (weighed)</source>
+        <translation>pierna %1 kg +- %2 kg (pesada)</translation>
+    </message>
+    <message>
+        <source>weighing the leg</source>
+        <translation>pesando la pierna</translation>
+    </message>
+    <message>
+        <source>leg mass not measured: %1</source>
+        <translation>masa de la pierna no medida: %1</translation>
+    </message>
+    <message>
+        <source>leg mass not measured</source>
+        <translation>masa de la pierna no medida</translation>
+    </message>
+    <message>
+        <source>Reset leg &amp;estimate</source>
+        <translation>Reiniciar la &amp;estimación</translation>
+    </message>
+    <message>
+        <source>Back to the expected leg mass (while paused or held); the estimator learns again</source>
+        <translation>Vuelve a la masa esperada de la pierna (en pausa o sujeto); el estimador aprende de nuevo</translation>
+    </message>
+    <message>
+        <source>leg estimate reset by the therapist</source>
+        <translation>estimación de la pierna reiniciada por el terapeuta</translation>
+    </message>
+    <message>
+        <source>Leg mass</source>
+        <translation>Masa de la pierna</translation>
+    </message>
+    <message>
+        <source>Tracking MAE q13/q23/q33/q42</source>
+        <translation>MAE de seguimiento q13/q23/q33/q42</translation>
     </message>
 </context>
 <context>
@@ -2563,14 +2622,6 @@
         <translation>Resumen</translation>
     </message>
     <message>
-        <source>%1 kg +- %2 kg</source>
-        <translation>%1 kg +- %2 kg</translation>
-    </message>
-    <message>
-        <source>%1 kg</source>
-        <translation>%1 kg</translation>
-    </message>
-    <message>
         <source>Duration</source>
         <translation>Duración</translation>
     </message>
@@ -2589,10 +2640,6 @@
     <message>
         <source>not recorded</source>
         <translation>no registrado</translation>
-    </message>
-    <message>
-        <source>Final leg-mass estimate</source>
-        <translation>Estimación final de la masa de la pierna</translation>
     </message>
     <message>
         <source>Alarms</source>
@@ -2746,6 +2793,37 @@
         <source>Exported by %1</source>
         <translation>Exportado por %1</translation>
     </message>
+    <message>
+        <source>Leg mass</source>
+        <translation>Masa de la pierna</translation>
+    </message>
+</context>
+<context>
+    <name>genu::ui::SessionSummary</name>
+    <message>
+        <source>not measured: %1</source>
+        <translation>no medida: %1</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>no medida</translation>
+    </message>
+    <message>
+        <source>%1 kg +- %2 kg (95 %)</source>
+        <translation>%1 kg +- %2 kg (95 %)</translation>
+    </message>
+    <message>
+        <source>%1 kg</source>
+        <translation>%1 kg</translation>
+    </message>
+    <message>
+        <source>%1, weighed in %2</source>
+        <translation>%1, pesada en %2</translation>
+    </message>
+    <message>
+        <source>%1 (last estimate)</source>
+        <translation>%1 (última estimación)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionTableModel</name>
@@ -2808,6 +2886,10 @@
     <message>
         <source>Tracking MAE (mm)</source>
         <translation>MAE de seguimiento (mm)</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>no medida</translation>
     </message>
 </context>
 <context>

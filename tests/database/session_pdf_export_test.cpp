@@ -5,6 +5,7 @@
 #include "tests/database/support/database_fixture.hpp"
 #include "tests/database/support/test_sample_source.hpp"
 #include "tests/support/process_runner.hpp"
+#include "tests/support/session_events.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +43,7 @@ protected:
         SessionRecorder recorder(settings_, sessionId_, source);
         recorder.start();
         recorder.stop();
-        db->sessions().addEvent(therapist, sessionId_, 2.0, "alarm", "high", "tracking error");
+        db->sessions().addEvent(therapist, sessionId_, test::highAlarm(2.0, "tracking error"));
         db->sessions().finish(
             therapist, sessionId_, SessionStatus::Completed, R"({"repetitions": 2})");
     }

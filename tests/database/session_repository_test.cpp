@@ -3,6 +3,7 @@
 #include "database/session_recorder.hpp"
 #include "tests/database/support/database_fixture.hpp"
 #include "tests/database/support/test_sample_source.hpp"
+#include "tests/support/session_events.hpp"
 
 #include <gtest/gtest.h>
 
@@ -165,15 +166,36 @@ TEST_P(SessionRepositoryTest, RecordedSamplesReadBackExactlyAndByTimeWindow)
     EXPECT_DOUBLE_EQ(*r.lastT, 12.33);
 }
 
+TEST_P(SessionRepositoryTest, AnEventRecordedBeforeEventCodesReadsAsUnspecifiedWithItsKindAndText)
+{
+    // As a Genu of schema 3 wrote it: no code, no value (migration 0004 adds both).
+    const std::int64_t id = recordSession(10, 100.0);
+    Query q(db_->connection(),
+        QStringLiteral("INSERT INTO session_events (session_id, t, kind, priority, text, "
+                       "created_at) VALUES (?, 0.5, 'alarm', 'high', 'tracking error', "
+                       "'2026-01-01T00:00:00Z')"));
+    q.bind(id).exec("writing an old event");
+    q.finish();
+    const auto events = db_->sessions().events(therapist_, id);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].code, clinical::SessionEventCode::Unspecified);
+    EXPECT_EQ(events[0].value, 0);
+    EXPECT_TRUE(clinical::isHighAlarm(events[0]));
+    EXPECT_EQ(events[0].text, "tracking error");
+}
+
 TEST_P(SessionRepositoryTest, FinishEventsAndListing)
 {
     const std::int64_t a = recordSession(10, 100.0);
     const std::int64_t b = db_->sessions().create(therapist_, start());
     db_->sessions().addEvent(
-        therapist_, a, 0.05, "annotation", "none", "patient reports pain; \"mild\"");
-    db_->sessions().addEvent(therapist_, a, 0.02, "alarm", "high", "tracking error");
+        therapist_, a, test::annotation(0.05, "patient reports pain; \"mild\""));
+    clinical::SessionEvent alarm = test::highAlarm(0.02, "tracking error");
+    alarm.value = 7;
+    db_->sessions().addEvent(therapist_, a, alarm);
     EXPECT_THROW(
-        db_->sessions().addEvent(therapist_, a, 0.1, "gossip", "none", "x"), DatabaseError);
+        db_->sessions().addEvent(therapist_, a, test::annotation(-0.1, "x")), DatabaseError)
+        << "a time before the session";
     db_->sessions().finish(
         therapist_, a, SessionStatus::Completed, R"({"leg_mass_kg": 3.9, "duration_s": 0.1})");
     EXPECT_THROW(db_->sessions().finish(therapist_, a, SessionStatus::Stopped, ""), DatabaseError)
@@ -183,7 +205,11 @@ TEST_P(SessionRepositoryTest, FinishEventsAndListing)
     db_->sessions().finish(therapist_, b, SessionStatus::Stopped, "");
     const auto events = db_->sessions().events(therapist_, a);
     ASSERT_EQ(events.size(), 2u);
-    EXPECT_EQ(events[0].kind, "alarm");
+    EXPECT_EQ(events[0].kind, clinical::EventKind::Alarm);
+    EXPECT_EQ(events[0].priority, clinical::AlarmPriority::High);
+    EXPECT_EQ(events[0].code, clinical::SessionEventCode::SafetyLimit);
+    EXPECT_EQ(events[0].value, 7);
+    EXPECT_EQ(events[1].code, clinical::SessionEventCode::Annotation);
     EXPECT_EQ(events[1].text, "patient reports pain; \"mild\"");
     EXPECT_EQ(events[1].user, "therapist");
     const auto list = db_->sessions().list(therapist_, std::string("MRN-S"));

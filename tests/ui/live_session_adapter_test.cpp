@@ -3,6 +3,7 @@
 #include "app/gui/live_session_adapter.hpp"
 #include "tests/support/daq_wiring.hpp"
 #include "tests/ui/clinic_fixture.hpp"
+#include "ui/reports/session_summary.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +69,8 @@ protected:
             live.runner() ? live.runner()->progress() : session::SessionProgress{};
         std::string seen;
         for (const ui::LiveEvent& e : events_) {
-            seen += "\n  " + std::to_string(e.t) + " " + e.code + ": " + e.text;
+            seen += "\n  " + std::to_string(e.t) + " " + clinical::sessionEventCodeName(e.code) +
+                ": " + e.text;
         }
         return ::testing::AssertionFailure()
             << "timed out in state " << static_cast<int>(live.status().state) << " (supervisor "
@@ -77,7 +79,7 @@ protected:
             << ") after the events:" << seen;
     }
 
-    bool sawEvent(const std::string& code, const std::string& text) const
+    bool sawEvent(clinical::SessionEventCode code, const std::string& text) const
     {
         return std::any_of(events_.begin(), events_.end(), [&](const ui::LiveEvent& e) {
             return e.code == code && e.text.find(text) != std::string::npos;
@@ -146,6 +148,45 @@ TEST_F(LiveSessionAdapterTest,
         << rehearsed.front().detail;
 }
 
+TEST_F(LiveSessionAdapterTest, TheLiveSummaryShowsTheSameTrackingFiguresAsTheReview)
+{
+    // One number for one thing: the live summary's MAE and peak force are the tick handler's over
+    // every tick; the review and the report compute theirs from the recorded samples. A pause, a
+    // resume and a stop on the way, so that holds and the stop count in both.
+    WorkerLiveSession live(clinic_.db(), clinic_.actor());
+    live.start(setup("Flexion-extension with rotations"));
+    ASSERT_TRUE(waitFor(live,
+        [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && s.elapsedS > 3.0; }));
+    live.pause();
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }));
+    live.resume();
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
+    live.stop();
+    ASSERT_TRUE(
+        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
+    EXPECT_FALSE(live.status().tracking.has_value()) << "figures only once the session is over";
+    const std::optional<std::int64_t> id = live.finish();
+    ASSERT_TRUE(id.has_value());
+    const std::optional<clinical::RecordedTracking> shown = live.status().tracking;
+    ASSERT_TRUE(shown.has_value());
+    ASSERT_TRUE(shown->peakForceN.has_value());
+
+    const clinical::SessionRecord record = clinic_.db().sessions().get(clinic_.therapist(), *id);
+    const std::vector<clinical::SessionEvent> events =
+        clinic_.db().sessions().events(clinic_.therapist(), *id);
+    const std::vector<telemetry::Sample> samples =
+        clinic_.db().sessions().samples(clinic_.therapist(), *id, {});
+    const ui::SessionSummary reviewed =
+        ui::summariseSession(record, events, samples, session::recordedLegMassScale(record));
+    for (std::size_t j = 0; j < 4; ++j) {
+        EXPECT_GT(shown->maeMm[j], 0.0);
+        EXPECT_NEAR(shown->maeMm[j], reviewed.maeMm[j], 1e-9) << "actuator " << j;
+        EXPECT_NEAR((*shown->peakForceN)[j], reviewed.peakForceN[j], 1e-9) << "actuator " << j;
+    }
+}
+
 TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFinishesRecorded)
 {
     WorkerLiveSession live(clinic_.db(), clinic_.actor());
@@ -181,10 +222,10 @@ TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFi
     for (const ui::LiveEvent& e : live.takeEvents()) {
         events_.push_back(e);
     }
-    EXPECT_TRUE(sawEvent("command", "pause"));
-    EXPECT_TRUE(sawEvent("command", "resume"));
-    EXPECT_TRUE(sawEvent("command", "stop"));
-    EXPECT_TRUE(sawEvent("stage", "stage 0: warm-up"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "pause"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "resume"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "stop"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Stage, "stage 0: warm-up"));
 
     const std::optional<std::int64_t> id = live.finish();
     ASSERT_TRUE(id.has_value());
@@ -200,7 +241,8 @@ TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFi
     const std::vector<clinical::SessionEvent> events =
         clinic_.db().sessions().events(clinic_.therapist(), *id);
     EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const clinical::SessionEvent& e) {
-        return e.kind == "annotation" && e.text == "patient reports mild discomfort";
+        return e.kind == clinical::EventKind::Annotation &&
+            e.text == "patient reports mild discomfort";
     }));
     EXPECT_THROW(live.pause(), ui::ServiceError);
 }
@@ -222,7 +264,7 @@ TEST_F(LiveSessionAdapterTest, AnEmergencyStopReachesTheWorkerWithinOneTickOnThe
     ASSERT_TRUE(p.emergency);
     EXPECT_GE(p.emergencyTick, queuedAt);
     EXPECT_LE(p.emergencyTick, queuedAt + 1);
-    EXPECT_TRUE(sawEvent("command", "emergency"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "emergency"));
     const std::optional<std::int64_t> id = live.finish();
     ASSERT_TRUE(id.has_value());
     EXPECT_EQ(clinic_.db().sessions().get(clinic_.therapist(), *id).status,
@@ -345,7 +387,7 @@ TEST_F(LiveSessionAdapterTest,
     live.stop();
     ASSERT_TRUE(
         waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
-    EXPECT_TRUE(sawEvent("recorder_alarm", "recording failed"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::RecorderAlarm, "recording failed"));
     EXPECT_EQ(live.runner()->progress().missedDeadlines, 0u);
     const std::optional<std::int64_t> id = live.finish();
     ASSERT_TRUE(id.has_value());

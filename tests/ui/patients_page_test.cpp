@@ -4,6 +4,7 @@
 #include "app/gui/patient_service_adapter.hpp"
 #include "core/model/builtin_robot_description.hpp"
 #include "tests/ui/clinic_fixture.hpp"
+#include "tests/support/session_events.hpp"
 #include "ui/charts/time_series_plot.hpp"
 #include "ui/patients/patient_form.hpp"
 #include "ui/patients/patient_history_view.hpp"
@@ -62,7 +63,7 @@ public:
     clinical::LegMassScale legMassScale(std::int64_t) override { return {}; }
     void annotate(std::int64_t id, double t, const std::string& text) override
     {
-        sessions_.addEvent(actor_.actor(), id, t, "annotation", "none", text);
+        sessions_.addEvent(actor_.actor(), id, test::annotation(t, text));
     }
     std::size_t exportSession(
         std::int64_t, ExportFormat, const clinical::TimeWindow&, const std::string&) override

@@ -15,6 +15,7 @@
 #include "database/clinic_database.hpp"
 #include "database/session_recorder.hpp"
 #include "tests/support/recorded_samples.hpp"
+#include "tests/support/session_events.hpp"
 #include "tests/support/vector_sample_source.hpp"
 
 #include <algorithm>
@@ -78,9 +79,11 @@ inline std::int64_t recordSession(database::ClinicDatabase& db, const database::
     recorder.start();
     recorder.stop();
     const double half = static_cast<double>(count / 2) / kRecordedRateHz;
-    db.sessions().addEvent(therapist, id, half, "stage", "none", "stage 1");
+    db.sessions().addEvent(therapist, id,
+        test::sessionEvent(half, clinical::EventKind::Stage, clinical::AlarmPriority::None,
+            clinical::SessionEventCode::Stage, "stage 1"));
     db.sessions().addEvent(
-        therapist, id, 0.25 * half, "alarm", "high", "tracking error above 10 mm");
+        therapist, id, test::highAlarm(0.25 * half, "tracking error above 10 mm"));
     db.sessions().finish(therapist, id, clinical::SessionStatus::Completed,
         R"({"repetitions": 3, "leg_mass_kg": 4.1})");
     return id;

@@ -182,8 +182,8 @@ TEST_F(ReviewPageTest, ANoteAddedAfterwardsIsStoredAndListed)
     page_.findChild<QPushButton*>(QStringLiteral("reviewAddNote"))->click();
     EXPECT_EQ(page_.eventTable().rowCount(), 3);
     const std::vector<clinical::SessionEvent> stored = history_.events(sessionId_);
-    const auto note = std::find_if(
-        stored.begin(), stored.end(), [](const auto& e) { return e.kind == "annotation"; });
+    const auto note = std::find_if(stored.begin(), stored.end(),
+        [](const auto& e) { return e.kind == clinical::EventKind::Annotation; });
     ASSERT_NE(note, stored.end());
     EXPECT_EQ(note->text, "patient reported discomfort");
     EXPECT_DOUBLE_EQ(note->t, 3.5);

@@ -400,12 +400,12 @@ TEST(SessionPage, AlarmsShowByPriorityFlashAndAreAcknowledged)
 {
     Page p;
     p.chooseAndStart();
-    p.live.pendingEvents.push_back(
-        {1.0, AlarmPriority::Low, "recorder", "recorder slow", false, 1});
-    p.live.pendingEvents.push_back(
-        {1.5, AlarmPriority::Medium, "tracking_error", "tracking error 6 mm", true, 2});
-    p.live.pendingEvents.push_back(
-        {2.0, AlarmPriority::High, "fault", "drive fault actuator 2", true, 3});
+    p.live.pendingEvents.push_back({1.0, AlarmPriority::Low,
+        clinical::SessionEventCode::RecordingBacklog, "recorder slow", false, 1});
+    p.live.pendingEvents.push_back({1.5, AlarmPriority::Medium,
+        clinical::SessionEventCode::SafetyLimit, "tracking error 6 mm", true, 2});
+    p.live.pendingEvents.push_back({2.0, AlarmPriority::High,
+        clinical::SessionEventCode::RobotFault, "drive fault actuator 2", true, 3});
     p.page->takeFrame();
     AlarmBanner* banner = p.page->alarms();
     ASSERT_TRUE(banner->shown());

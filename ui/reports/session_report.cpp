@@ -2,6 +2,7 @@
 
 #include "ui/charts/decimator.hpp"
 #include "ui/reports/session_summary.hpp"
+#include "ui/widgets/event_labels.hpp"
 
 #include <QBuffer>
 #include <QDateTime>
@@ -413,7 +414,8 @@ private:
         for (const clinical::SessionEvent& e : data_.events) {
             if (e.t >= xMin && e.t <= xMax) {
                 const QPointF p = toPage({e.t, yMin});
-                painter_.setPen(QPen(e.kind == "alarm" ? QColor(200, 0, 0) : QColor(150, 150, 150),
+                painter_.setPen(QPen(e.kind == clinical::EventKind::Alarm ? QColor(200, 0, 0)
+                                                                          : QColor(150, 150, 150),
                     mm(0.15), Qt::DashLine));
                 painter_.drawLine(QPointF(p.x(), area.top()), QPointF(p.x(), area.bottom()));
             }
@@ -471,10 +473,10 @@ private:
         std::vector<QStringList> rows;
         std::vector<QStringList> notes;
         for (const clinical::SessionEvent& e : data_.events) {
-            QStringList row{number(e.t, 2), QString::fromStdString(e.kind),
-                QString::fromStdString(e.priority), QString::fromStdString(e.text),
+            QStringList row{number(e.t, 2), EventLabels::kind(e.kind),
+                EventLabels::priority(e.priority), QString::fromStdString(e.text),
                 QString::fromStdString(e.user)};
-            if (e.kind == "annotation") {
+            if (e.kind == clinical::EventKind::Annotation) {
                 notes.push_back({number(e.t, 2), QString::fromStdString(e.user),
                     QString::fromStdString(e.text)});
             } else {

@@ -7,6 +7,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
+#include <cmath>
+
 namespace genu::ui {
 
 namespace {
@@ -31,20 +34,26 @@ std::optional<int> recordedRepetitions(const std::string& summaryJson)
 
 QString legMassText(const SessionSummary& s)
 {
-    const auto tr = [](const char* text) {
+    // Literal contexts, so that lupdate files these under the context they are looked up in.
+    const auto translated = [](const char* text) {
         return QCoreApplication::translate("genu::ui::SessionSummary", text);
     };
     const auto kg = [](double v) { return QString::number(v, 'f', 2); };
     if (!s.legMassKg) {
-        return s.legMassWeighed ? tr("not measured: %1").arg(QString::fromStdString(s.legMassNote))
-                                : tr("not measured");
+        return s.legMassWeighed
+            ? translated(QT_TRANSLATE_NOOP("genu::ui::SessionSummary", "not measured: %1"))
+                  .arg(QString::fromStdString(s.legMassNote))
+            : translated(QT_TRANSLATE_NOOP("genu::ui::SessionSummary", "not measured"));
     }
     const QString value = s.legMassBandKg
-        ? tr("%1 kg +- %2 kg (95 %)").arg(kg(*s.legMassKg), kg(*s.legMassBandKg))
-        : tr("%1 kg").arg(kg(*s.legMassKg));
+        ? translated(QT_TRANSLATE_NOOP("genu::ui::SessionSummary", "%1 kg +- %2 kg (95 %)"))
+              .arg(kg(*s.legMassKg), kg(*s.legMassBandKg))
+        : translated(QT_TRANSLATE_NOOP("genu::ui::SessionSummary", "%1 kg")).arg(kg(*s.legMassKg));
     return s.legMassWeighed
-        ? tr("%1, weighed in %2").arg(value, QString::fromStdString(s.legMassNote))
-        : tr("%1 (last estimate)").arg(value);
+        ? translated(QT_TRANSLATE_NOOP("genu::ui::SessionSummary", "%1, weighed in %2"))
+              .arg(value, QString::fromStdString(s.legMassNote))
+        : translated(QT_TRANSLATE_NOOP("genu::ui::SessionSummary", "%1 (last estimate)"))
+              .arg(value);
 }
 
 SessionSummary summariseSession(const clinical::SessionRecord& session,
@@ -54,9 +63,9 @@ SessionSummary summariseSession(const clinical::SessionRecord& session,
     SessionSummary out;
     out.repetitions = recordedRepetitions(session.summary);
     for (const clinical::SessionEvent& e : events) {
-        if (e.kind == "alarm") {
+        if (e.kind == clinical::EventKind::Alarm) {
             ++out.alarms;
-            out.highAlarms += e.priority == "high" ? 1 : 0;
+            out.highAlarms += clinical::isHighAlarm(e) ? 1 : 0;
         }
     }
     if (samples.empty()) {
@@ -88,6 +97,7 @@ SessionSummary summariseSession(const clinical::SessionRecord& session,
             error[j].add(sample.e[j]);
             stageError[j].add(sample.e[j]);
             action[j].add(sample.tau[j]);
+            out.peakForceN[j] = std::max(out.peakForceN[j], std::abs(sample.tau[j]));
         }
         out.saturatedSamples += (sample.flags & telemetry::kFlagSaturated) != 0 ? 1 : 0;
     }

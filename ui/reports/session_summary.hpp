@@ -38,6 +38,7 @@ struct SessionSummary {
     std::array<double, 4> maeMm{};       // over the whole session (mm)
     std::array<double, 4> stdMm{};       // standard deviation of e_j (mm)
     std::array<double, 4> rvN{};         // RV of the control action tau_j (N)
+    std::array<double, 4> peakForceN{};  // largest |tau_j| (N)
     std::optional<double> legMassKg;     // the leg's mass as measured (kg); empty: not measured
     std::optional<double> legMassBandKg; // its 95 % half-width
     bool legMassWeighed = false; // from a weighing phase; false: an older session's last estimate

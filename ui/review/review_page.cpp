@@ -3,6 +3,7 @@
 #include "ui/charts/time_series_plot.hpp"
 #include "ui/reports/session_summary.hpp"
 #include "ui/services/service_error.hpp"
+#include "ui/widgets/event_labels.hpp"
 
 #include <QChart>
 #include <QChartView>
@@ -525,6 +526,7 @@ void ReviewPage::fillSummary()
             s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
         {tr("Tracking MAE q13/q23/q33/q42"), tr("%1 mm").arg(perActuator(s.maeMm, 3))},
         {tr("RV of the control action q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.rvN, 3))},
+        {tr("Peak force q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.peakForceN, 0))},
         {tr("Leg mass"), legMass},
         {tr("Alarms"), tr("%1 (%2 high priority)").arg(s.alarms).arg(s.highAlarms)},
         {tr("Saturated ticks"), QString::number(s.saturatedSamples)},
@@ -552,11 +554,11 @@ void ReviewPage::fillEvents()
         const clinical::SessionEvent& e = events_[r];
         const int row = static_cast<int>(r);
         setRow(eventList_, row,
-            {number(e.t, 2), QString::fromStdString(e.kind), QString::fromStdString(e.priority),
+            {number(e.t, 2), EventLabels::kind(e.kind), EventLabels::priority(e.priority),
                 QString::fromStdString(e.text), QString::fromStdString(e.user)});
         eventList_->item(row, 0)->setData(Qt::UserRole, e.t);
-        markers.push_back({e.t, QString::fromStdString(e.text),
-            e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
+        markers.push_back(
+            {e.t, QString::fromStdString(e.text), clinical::isHighAlarm(e) ? kAlarmRed : QColor()});
     }
     eventList_->resizeColumnsToContents();
     plot_->setMarkers(markers);
@@ -671,8 +673,8 @@ void ReviewPage::plotSignal()
     plot_->setAxisTitles(tr("t (s)"), unit);
     std::vector<PlotMarker> markers;
     for (const clinical::SessionEvent& e : events_) {
-        markers.push_back({e.t, QString::fromStdString(e.text),
-            e.kind == "alarm" && e.priority == "high" ? kAlarmRed : QColor()});
+        markers.push_back(
+            {e.t, QString::fromStdString(e.text), clinical::isHighAlarm(e) ? kAlarmRed : QColor()});
     }
     plot_->setMarkers(std::move(markers));
     if (keepRange && range.second > range.first) {

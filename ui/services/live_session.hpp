@@ -7,6 +7,8 @@
 // (counted), never recorded ones.
 
 #include "core/clinical/leg_mass_scale.hpp"
+#include "core/clinical/recorded_tracking.hpp"
+#include "core/clinical/session_event.hpp"
 #include "core/telemetry/sample.hpp"
 
 #include <array>
@@ -22,7 +24,7 @@ namespace genu::ui {
 // Holding: after an emergency stop; Faulted: after a fault, the supervisor holds; Held: either one
 // acknowledged, the robot held where it stopped until a resume (re-planned from there) or the end.
 enum class LiveState { Idle, Running, Paused, Stopping, Holding, Faulted, Held, Finished };
-enum class AlarmPriority { None, Low, Medium, High }; // IEC 60601-1-8 colours in the view
+using clinical::AlarmPriority; // IEC 60601-1-8 colours in the view
 
 enum class ClockMode {
     RealTime, // the worker paced by the clock (clinical use, rehearsal)
@@ -49,7 +51,7 @@ struct PreflightCheck {
 struct LiveEvent {
     double t = 0.0; // session time (s)
     AlarmPriority priority = AlarmPriority::None;
-    std::string code; // stable name, e.g. "tracking_error", "stage"
+    clinical::SessionEventCode code = clinical::SessionEventCode::Unspecified;
     std::string text; // for the clinician
     bool needsAcknowledgement = false;
     std::uint32_t sequence = 0; // what acknowledge() takes
@@ -85,6 +87,8 @@ struct LiveStatus {
     std::optional<double> legMassKg;
     std::optional<double> legMassBandKg;
     std::string legMassNote; // after the session: why the leg was not measured
+    // After the session: its tracking figures over every tick, the same the review shows.
+    std::optional<clinical::RecordedTracking> tracking;
 };
 
 class LiveSession {

@@ -16,6 +16,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLocale>
 #include <QPainter>
 #include <QPixmap>
 #include <QProgressBar>
@@ -673,10 +674,6 @@ void SessionPage::start()
     alarm_->clear();
     samplesTaken_ = 0;
     frames_ = 0;
-    squaredError_ = {};
-    peakForce_ = {};
-    summarySamples_ = 0;
-    lastSample_.reset();
     alarmCount_ = 0;
     noteCount_ = 0;
     finishedId_.reset();
@@ -701,21 +698,6 @@ void SessionPage::emergencyStop()
     }
 }
 
-void SessionPage::accumulate(std::size_t count) noexcept
-{
-    for (std::size_t k = 0; k < count; ++k) {
-        const telemetry::Sample& sample = buffer_[k];
-        for (std::size_t i = 0; i < 4; ++i) {
-            squaredError_[i] += sample.e[i] * sample.e[i];
-            peakForce_[i] = std::max(peakForce_[i], std::abs(sample.tau[i]));
-        }
-    }
-    summarySamples_ += count;
-    if (count > 0) {
-        lastSample_ = buffer_[count - 1];
-    }
-}
-
 void SessionPage::takeFrame()
 {
     if (!active_) {
@@ -729,7 +711,6 @@ void SessionPage::takeFrame()
     for (int round = 0; round < 4; ++round) {
         const std::size_t count = live_.takeSamples(buffer_);
         samplesTaken_ += count;
-        accumulate(count);
         charts_->push(std::span<const telemetry::Sample>(buffer_.data(), count));
         if (count < buffer_.size()) {
             break;
@@ -818,7 +799,6 @@ void SessionPage::endSession()
     // What arrived since the last frame still belongs in the log and the summary.
     const std::size_t count = live_.takeSamples(buffer_);
     samplesTaken_ += count;
-    accumulate(count);
     charts_->push(std::span<const telemetry::Sample>(buffer_.data(), count));
     charts_->flush();
     for (const LiveEvent& event : live_.takeEvents()) {
@@ -833,6 +813,7 @@ void SessionPage::endSession()
         status.legMassKg = finished.legMassKg;
         status.legMassBandKg = finished.legMassBandKg;
         status.legMassNote = finished.legMassNote;
+        status.tracking = finished.tracking;
     } catch (const ServiceError& error) {
         showMessage(QString::fromUtf8(error.what()));
     }
@@ -864,21 +845,28 @@ void SessionPage::showSummary(const LiveStatus& status)
     row(tr("Duration"), tr("%1 s").arg(status.elapsedS, 0, 'f', 1));
     row(tr("Estimator"), QString::fromStdString(status.estimator).toUpper());
     row(tr("Leg mass"), legMassStatus(status));
-    if (summarySamples_ > 0) {
-        QStringList rms;
-        QStringList peaks;
-        for (std::size_t i = 0; i < 4; ++i) {
-            rms << QString::number(
-                1000.0 * std::sqrt(squaredError_[i] / static_cast<double>(summarySamples_)), 'f',
-                2);
-            peaks << (status.forceLimitN[i] > 0.0 ? tr("%1 of %2")
-                                                        .arg(peakForce_[i], 0, 'f', 0)
-                                                        .arg(status.forceLimitN[i], 0, 'f', 0)
-                                                  : QString::number(peakForce_[i], 'f', 0));
+    if (status.tracking) {
+        // The session's own figures over every tick (the tick handler's), as the review shows
+        // them; the display may have dropped samples.
+        const auto perActuator = [](const std::array<double, 4>& v, int decimals) {
+            return QStringLiteral("%1 / %2 / %3 / %4")
+                .arg(QLocale().toString(v[0], 'f', decimals),
+                    QLocale().toString(v[1], 'f', decimals),
+                    QLocale().toString(v[2], 'f', decimals),
+                    QLocale().toString(v[3], 'f', decimals));
+        };
+        row(tr("Tracking MAE q13/q23/q33/q42"),
+            tr("%1 mm").arg(perActuator(status.tracking->maeMm, 3)));
+        if (status.tracking->peakForceN) {
+            QStringList peaks;
+            for (std::size_t i = 0; i < 4; ++i) {
+                const double peak = (*status.tracking->peakForceN)[i];
+                peaks << (status.forceLimitN[i] > 0.0
+                        ? tr("%1 of %2").arg(peak, 0, 'f', 0).arg(status.forceLimitN[i], 0, 'f', 0)
+                        : QString::number(peak, 'f', 0));
+            }
+            row(tr("Peak force per actuator (N)"), peaks.join(QStringLiteral(", ")));
         }
-        row(tr("Tracking error RMS per actuator (display)"),
-            tr("%1 mm").arg(rms.join(QStringLiteral(", "))));
-        row(tr("Peak force per actuator (N)"), peaks.join(QStringLiteral(", ")));
     }
     row(tr("Missed deadlines"), QString::number(status.loop.missedDeadlines));
     row(tr("Samples shown / dropped by the display"),

@@ -124,7 +124,6 @@ private:
     void updateControls(LiveState state);
     void logLine(double t, AlarmPriority priority, const QString& text);
     void showMessage(const QString& text);
-    void accumulate(std::size_t count) noexcept;
     void showSummary(const LiveStatus& status);
     std::optional<std::int64_t> selectedPatientId() const;
     std::optional<std::int64_t> selectedProtocolId() const;
@@ -184,11 +183,6 @@ private:
     std::uint64_t samplesTaken_ = 0;
     std::uint64_t frames_ = 0;
     std::optional<std::int64_t> finishedId_;
-    // What the summary says about the samples the display saw.
-    std::array<double, 4> squaredError_{};
-    std::array<double, 4> peakForce_{};
-    std::uint64_t summarySamples_ = 0;
-    std::optional<telemetry::Sample> lastSample_;
     int alarmCount_ = 0;
     int noteCount_ = 0;
     LiveStatus lastStatus_;
