@@ -1,6 +1,7 @@
 #include "app/gui/session_history_adapter.hpp"
 
 #include "app/gui/service_call.hpp"
+#include "app/session/recorded_estimation.hpp"
 #include "app/session/session_runner.hpp"
 #include "core/model/robot_description_loader.hpp"
 

@@ -2,6 +2,8 @@
 
 #include <QtGlobal>
 
+#include <cstdio>
+
 namespace genu::session {
 
 // lupdate reads the sources below for the live view's context; at run time they are plain English.
@@ -65,6 +67,13 @@ const char* stageName(trajectory::ProtocolType type, int stage) noexcept
     }
     return stage == 0 ? QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "warm-up")
                       : QT_TRANSLATE_NOOP("genu::gui::LiveEventText", "exercise");
+}
+
+std::string decimal(double value, int decimals)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    return buffer;
 }
 
 } // namespace genu::session

@@ -1,14 +1,10 @@
 #include "app/session/session_runner.hpp"
 
+#include "app/session/estimator_set.hpp"
 #include "app/session/event_text.hpp"
-
-#include "core/control/recursive_least_squares.hpp"
-#include "core/control/window_least_squares.hpp"
-#include "core/clinical/leg_mass_measurement.hpp"
-#include "core/json/json_value.hpp"
-#include "core/json/json_writer.hpp"
+#include "app/session/session_record_json.hpp"
+#include "app/session/twin_settings.hpp"
 #include "core/model/robot_description_loader.hpp"
-#include "core/trajectory/leg_weighing.hpp"
 #include "database/clinic_database.hpp"
 #include "database/database_error.hpp"
 #include "database/session_recorder.hpp"
@@ -16,7 +12,6 @@
 #include "hardware/clock.hpp"
 #include "hardware/control_loop.hpp"
 #include "hardware/daq/daq_rig.hpp"
-#include "hardware/paper_experiment.hpp"
 #include "hardware/ring_sample_source.hpp"
 #include "hardware/sim_robot.hpp"
 #include "hardware/thread_name.hpp"
@@ -37,44 +32,12 @@ namespace genu::session {
 
 namespace {
 
-// A record the request names but the database does not have is the request's fault (the field
-// it came from); any other database failure stays what it is.
-template <typename Lookup> auto namingMissing(const char* field, Lookup lookup)
-{
-    try {
-        return lookup();
-    } catch (const database::DatabaseError& e) {
-        if (e.kind() == database::ErrorKind::NotFound) {
-            throw SessionError(field, e.what());
-        }
-        throw;
-    }
-}
-
 using clinical::SessionStatus;
 using safety::SafetyState;
 
-constexpr double kMinimumRateHz = 100.0;
-constexpr double kMaximumRateHz = 1000.0;
-// Without a recorded body mass the leg is that of a 70 kg adult (the validation needs a load).
-constexpr double kReferenceBodyMassKg = 70.0;
-// An active patient's scripted effort on the twin: a push along the tibia every period.
-constexpr double kEffortPeriodS = 12.0;
-constexpr double kEffortDurationS = 4.0;
-constexpr double kEffortRampS = 1.0;
-constexpr double kEffortForceN = 15.0;
-// Twin time before the path starts: the transfer from where the twin rests to the path's start.
-constexpr double kTransferAllowanceS = 2.0;
 constexpr std::uint64_t kFastTicksPerPoll = 50;
 // run(), with nobody at the controls: how long a hold for an unwritable database may last (s).
 constexpr double kHeadlessRecordingHoldS = 10.0;
-// A centre of mass of the leg further than this from the platform centre is not a leg on the boot.
-constexpr double kLegReachM = 0.3;
-// The heaviest leg the estimators believe for a patient, in expected legs (body mass x the leg's
-// share): individuals differ from the share by a quarter or so, a boot, a cast or an oedema add to
-// it; twice is beyond all of them, and a solution beyond it is a window that saw too little.
-constexpr double kPlausibleLegFactor = 2.0;
-
 // Nothing moves and nothing will until someone acts: a headless run ends here, a session may.
 bool restState(SafetyState s) noexcept
 {
@@ -86,107 +49,6 @@ bool restState(SafetyState s) noexcept
 bool finalState(SafetyState s) noexcept
 {
     return s == SafetyState::Completed || s == SafetyState::Stopped;
-}
-
-clinical::AlarmPriority alarmPriority(hardware::EventPriority priority)
-{
-    switch (priority) {
-    case hardware::EventPriority::Low:
-        return clinical::AlarmPriority::Low;
-    case hardware::EventPriority::Medium:
-        return clinical::AlarmPriority::Medium;
-    case hardware::EventPriority::High:
-        return clinical::AlarmPriority::High;
-    }
-    return clinical::AlarmPriority::High;
-}
-
-std::string format(double value, int decimals)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-    return buffer;
-}
-
-// What the session says of the leg's mass (docs/leg-mass.md): the estimate at the end of the
-// weighing phase (stage 0, the patient relaxed), when it was measured there; never a number that
-// only the prior or an estimator that never solved gave.
-struct LegMassReport {
-    std::optional<double> massKg;
-    std::optional<double> sigmaKg;
-    std::array<std::optional<double>, 3> centreOfMass{}; // m, where the moments were estimated
-    std::string source;
-    std::string reason; // why not measured
-};
-
-LegMassReport legMassReport(const SessionPreparation& p, const SessionMetrics& m)
-{
-    LegMassReport r;
-    r.source = p.weighingPhaseAdded ? "weighing phase before the protocol"
-                                    : "stage 0 (" +
-            std::string(p.plan.type == trajectory::ProtocolType::Lachman ||
-                        p.plan.type == trajectory::ProtocolType::PivotShift
-                    ? "set-up"
-                    : "warm-up") +
-            ")";
-    const bool wls = p.plan.estimator.kind == trajectory::PlannedEstimator::WindowLeastSquares;
-    if (!p.leg.massIdentified) {
-        r.reason = "the weighing phase cannot weigh the leg: " + p.leg.reason;
-    } else if (!m.weighingStarted) {
-        r.reason = "the session ended before the leg was weighed";
-    } else if (wls && m.weighingSolves == 0) {
-        r.reason =
-            "window least squares found no full, well-conditioned window of motion while weighing";
-    } else if (m.weighingLearningTicks < kWeighingWarmUpTicks) {
-        r.reason = "too little motion out of the friction zone while weighing (" +
-            std::to_string(m.weighingLearningTicks) + " ticks)";
-    } else if (!m.haveWeighed) {
-        r.reason = "the estimator gave no band while weighing";
-    } else {
-        const double mass = p.legMassScale.kilograms(m.weighed.thetaHat[0]);
-        const double sigma = p.legMassScale.kilogramsSigma(m.weighed.sigma[0]);
-        const clinical::LegMassMeasurementRule rule;
-        if (!rule.measured(mass, sigma)) {
-            r.reason = "the 95 % band of +-" + format(rule.band(sigma), 2) +
-                " kg is wider than the " + format(rule.bandLimit(mass), 2) +
-                " kg a measurement may have";
-        } else {
-            r.massKg = mass;
-            r.sigmaKg = sigma;
-        }
-    }
-    if (r.massKg && p.leg.massIdentified) {
-        const control::LegParameterSet set = p.leg.parameters;
-        int index = 1;
-        for (int axis = 0; axis < 3; ++axis) {
-            if (set.contains(static_cast<control::LegParameter>(axis + 1))) {
-                r.centreOfMass[static_cast<std::size_t>(axis)] =
-                    m.weighed.thetaHat[static_cast<std::size_t>(index)] / *r.massKg;
-                ++index;
-            }
-        }
-    }
-    return r;
-}
-
-control::FrictionUncertainty frictionUncertainty(const model::RobotDescription& robot)
-{
-    control::FrictionUncertainty u;
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        u.coulomb[i] = robot.friction[static_cast<std::size_t>(i)].coulombUncertainty;
-        u.viscous[i] = robot.friction[static_cast<std::size_t>(i)].viscousUncertainty;
-    }
-    return u;
-}
-
-void writeGains(json::JsonWriter& w, const control::ControlSettings& c)
-{
-    w.beginObject();
-    w.key("kp_n_per_m").vector(c.kp);
-    w.key("kd_n_s_per_m").vector(c.kd);
-    w.key("force_limit_n").vector(c.forceLimit);
-    w.key("gain_transition_s").value(c.gainTransitionSeconds);
-    w.endObject();
 }
 
 } // namespace
@@ -222,86 +84,7 @@ const SessionPreparation& SessionRunner::prepare(const SessionRequest& request)
     if (worker_) {
         throw std::logic_error("session runner: a session is already running");
     }
-    auto p = std::make_unique<SessionPreparation>();
-    if (!(request.rateHz >= kMinimumRateHz && request.rateHz <= kMaximumRateHz)) {
-        throw SessionError("rate",
-            "the control rate must lie in [100, 1000] Hz, not " + format(request.rateHz, 1));
-    }
-    if (request.durationS && !(*request.durationS > 0.0 && std::isfinite(*request.durationS))) {
-        throw SessionError("duration", "the duration must be a positive number of seconds");
-    }
-    p->patient = namingMissing("patient", [&] {
-        return request.patientId > 0 ? db_.patients().getById(actor_, request.patientId)
-                                     : db_.patients().get(actor_, request.patientMrn);
-    });
-    p->protocol = namingMissing("protocol", [&] {
-        return request.protocolVersionId > 0
-            ? db_.protocols().byId(actor_, request.protocolVersionId)
-            : db_.protocols().latest(actor_, request.protocolName);
-    });
-    p->side = request.side.empty() ? p->patient.affectedSide : request.side;
-    if (p->side != "left" && p->side != "right") {
-        throw SessionError("side", "the side must be left or right, not '" + p->side + "'");
-    }
-    try {
-        p->plan = trajectory::planProtocol(p->protocol, request.estimator);
-    } catch (const trajectory::ProtocolPlanError& e) {
-        throw SessionError(e.path() == "estimator" ? "estimator" : e.path(),
-            "protocol '" + p->protocol.name + "' version " + std::to_string(p->protocol.version) +
-                ": " + e.what());
-    }
-    p->robot = request.believedRobot ? *request.believedRobot
-                                     : hardware::calibratedTwin(model::defaultRobotDescription());
-    p->truth = request.twinRobot ? *request.twinRobot : p->robot;
-    if (!request.faults.empty() &&
-        (request.clock != ClockMode::Fast || !request.daqConfiguration.empty())) {
-        throw SessionError(
-            "fault", "faults are injected on the digital twin and the virtual clock only");
-    }
-    if (request.legMassKg) {
-        if (!(*request.legMassKg >= 0.0 && *request.legMassKg < 50.0)) {
-            throw SessionError("leg_mass", "the leg mass must lie in [0, 50) kg");
-        }
-        p->legMassKg = *request.legMassKg;
-    }
-    p->expectedLegMassKg = clinical::expectedLegMass(
-        p->legModel, p->patient.bodyMassKg.value_or(kReferenceBodyMassKg));
-    if (!request.legMassKg) {
-        p->legMassKg = p->expectedLegMassKg;
-    }
-    p->legCentreOfMass = p->legModel.centreOfMass;
-    if (request.legCentreOfMass) {
-        if (!request.legCentreOfMass->allFinite() || request.legCentreOfMass->norm() > kLegReachM) {
-            throw SessionError(
-                "leg_com", "the leg's centre of mass must lie within 0.3 m of the platform centre");
-        }
-        p->legCentreOfMass = *request.legCentreOfMass;
-    }
-    // The leg is weighed in stage 0 (the warm-up, or a test's set-up); a path whose stage 0 cannot
-    // weigh it gets a short weighing phase of its own first (core/trajectory/leg_weighing.hpp).
-    control::LegIdentifiabilityOptions weighing;
-    weighing.until = trajectory::firstStageEnd(p->plan.trajectory);
-    p->leg = control::legIdentifiability(p->robot, p->plan.trajectory, weighing);
-    if (!p->leg.massIdentified) {
-        const double protocolDuration = p->plan.trajectory.duration();
-        p->plan.trajectory = trajectory::withLegWeighing(p->plan.trajectory);
-        p->weighingPhaseAdded = true;
-        weighing.until = p->plan.trajectory.duration() - protocolDuration;
-        p->leg = control::legIdentifiability(p->robot, p->plan.trajectory, weighing);
-    }
-    p->weighingEnd = weighing.until;
-    trajectory::ValidationOptions validation;
-    validation.legMass = p->legMassKg;
-    validation.legCentreOfMass = p->legCentreOfMass;
-    p->validation = trajectory::validatePath(p->robot, p->plan.trajectory, validation);
-    if (!p->validation.ok) {
-        throw SessionError("validation",
-            "protocol '" + p->protocol.name + "' is rejected for this patient (leg " +
-                format(p->legMassKg, 1) + " kg): " + p->validation.reason);
-    }
-    // The estimate is the leg itself (ReducedModel::forLeg): theta[0] is its mass in kg.
-    p->legMassScale = clinical::LegMassScale{0.0, 1.0};
-    p->control = control::controlSettingsFromDescription(p->robot, p->robot.paperGains);
+    std::unique_ptr<SessionPreparation> p = prepareSession(db_, actor_, request);
     daq_.reset();
     if (!request.daqConfiguration.empty() && !request.rehearsal) {
         daq_ = openRobot(request, p->robot);
@@ -332,58 +115,6 @@ std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(
 
 double SessionRunner::plannedDuration() const { return preparation().plan.trajectory.duration(); }
 
-std::string SessionRunner::startRecord() const
-{
-    const SessionPreparation& p = *preparation_;
-    const trajectory::EstimatorPlan& e = p.plan.estimator;
-    json::JsonWriter w;
-    w.beginObject();
-    w.key("estimator").value(trajectory::plannedEstimatorName(e.kind));
-    w.key("requested").value(e.requested);
-    w.key("reason").value(e.reason);
-    w.key("estimated_parameters").value(model_->estimatedCount());
-    w.key("parameter_names").beginArray();
-    for (const std::string& name : model_->names()) {
-        w.value(name);
-    }
-    w.endArray();
-    w.key("theta0").vector(Eigen::VectorXd(model_->initialEstimate()));
-    w.key("wls").beginObject();
-    w.key("S").value(e.wls.windowSize);
-    w.key("et").value(e.wls.errorThreshold);
-    w.key("ct").value(e.wls.convergenceThreshold);
-    w.key("nt").value(e.wls.conditionThreshold);
-    w.key("qpt").value(e.wls.velocityThreshold);
-    w.endObject();
-    w.key("rls").beginObject();
-    w.key("lambda").value(e.rls.forgettingFactor);
-    w.key("vt").value(e.rls.varianceThreshold);
-    w.key("v").value(e.rls.noiseVariance);
-    w.key("sigma0").value(e.rls.initialVariance);
-    w.endObject();
-    w.key("leg_mass_scale").beginObject();
-    w.key("offset").value(p.legMassScale.offset);
-    w.key("per_kg").value(p.legMassScale.perKg);
-    w.endObject();
-    w.key("leg_model").beginObject();
-    w.key("centre_of_mass_m").vector(p.legModel.centreOfMass);
-    w.key("expected_leg_mass_kg").value(p.expectedLegMassKg);
-    w.endObject();
-    // What recordedEstimation() rebuilds the session's estimation from (the re-analysis).
-    w.key("leg_parameters").beginArray();
-    for (int i = 0; i < control::kLegParameterCount; ++i) {
-        if (p.leg.parameters.contains(static_cast<control::LegParameter>(i))) {
-            w.value(control::legParameterName(static_cast<control::LegParameter>(i)));
-        }
-    }
-    w.endArray();
-    w.key("weighing_end_s").value(p.weighingEnd);
-    w.key("backend").value(daq_ ? "daq" : "sim");
-    w.key("clock").value(request_.clock == ClockMode::Fast ? "fast" : "realtime");
-    w.endObject();
-    return w.str();
-}
-
 void SessionRunner::start(bool ownThread)
 {
     const SessionPreparation& p = preparation();
@@ -397,61 +128,9 @@ void SessionRunner::start(bool ownThread)
     prior.centreOfMass = p.legModel.centreOfMass;
     model_ = std::make_unique<control::ReducedModel>(
         control::ReducedModel::forLeg(p.robot, p.leg.parameters, prior));
-    const Eigen::VectorXd theta0 = model_->initialEstimate();
-    auto wls = std::make_unique<control::WindowLeastSquares>();
-    control::WindowLeastSquaresOptions w;
-    w.theta0 = theta0;
-    w.windowSize = p.plan.estimator.wls.windowSize;
-    w.errorThreshold = p.plan.estimator.wls.errorThreshold;
-    w.convergenceThreshold = p.plan.estimator.wls.convergenceThreshold;
-    w.conditionThreshold = p.plan.estimator.wls.conditionThreshold;
-    w.velocityThreshold = p.plan.estimator.wls.velocityThreshold;
-    w.friction = frictionUncertainty(p.robot);
-    w.bounds = control::legParameterBounds(
-        p.leg.parameters, kPlausibleLegFactor * p.expectedLegMassKg, kLegReachM);
-    wls->configure(w);
-    auto rls = std::make_unique<control::RecursiveLeastSquares>();
-    control::RecursiveLeastSquaresOptions r;
-    r.theta0 = theta0;
-    r.forgettingFactor = p.plan.estimator.rls.forgettingFactor;
-    r.varianceThreshold = p.plan.estimator.rls.varianceThreshold;
-    r.noiseCovariance = p.plan.estimator.rls.noiseVariance * Eigen::Matrix4d::Identity();
-    r.initialCovariance = p.plan.estimator.rls.initialVariance *
-        Eigen::MatrixXd::Identity(theta0.size(), theta0.size());
-    r.friction = w.friction;
-    rls->configure(r);
-    // The chosen one first (in control); the other stays configured for a bumpless switch.
-    if (p.plan.estimator.kind == trajectory::PlannedEstimator::WindowLeastSquares) {
-        estimators_.push_back(std::move(wls));
-        estimators_.push_back(std::move(rls));
-    } else {
-        estimators_.push_back(std::move(rls));
-        estimators_.push_back(std::move(wls));
-    }
+    estimators_ = makeEstimators(p, model_->initialEstimate());
 
-    hardware::SimRobotSettings twin;
-    twin.truth = p.truth;
-    twin.physicsRateHz = std::max(1000.0, request_.rateHz);
-    twin.integrator = hardware::SimIntegrator::Heun;
-    twin.initialPose = p.plan.trajectory.startPose();
-    twin.legPresent = p.legMassKg > 0.0;
-    clinical::LegModel twinLeg = p.legModel;
-    twinLeg.centreOfMass = p.legCentreOfMass;
-    twin.leg = clinical::legBody(twinLeg, p.legMassKg);
-    if (p.plan.mode == trajectory::ExerciseMode::Active) {
-        // The patient relaxes while the leg is weighed (stage 0) and works in the exercise.
-        const double horizon = p.plan.trajectory.duration() + 60.0;
-        const double relaxed = p.weighingEnd + kTransferAllowanceS;
-        for (double t = relaxed + kEffortPeriodS; t < horizon; t += kEffortPeriodS) {
-            hardware::ScriptedWrench effort;
-            effort.start = t;
-            effort.duration = kEffortDurationS;
-            effort.rampSeconds = kEffortRampS;
-            effort.wrench.force = Eigen::Vector3d(kEffortForceN, 0.0, 0.0);
-            effort.wrench.point = p.legModel.centreOfMass;
-            twin.voluntary.push_back(effort);
-        }
-    }
+    hardware::SimRobotSettings twin = twinSettings(p, request_.rateHz);
     workerSettings_ = hardware::WorkerSettings{};
     workerSettings_.periodSeconds = period_;
     workerSettings_.guiRingCapacity = 4096;
@@ -505,10 +184,9 @@ void SessionRunner::start(bool ownThread)
         start.robotDescription = model::robotDescriptionToJson(p.robot);
         start.softwareVersion = std::string("genu ") + GENU_SESSION_VERSION;
         start.estimator = trajectory::plannedEstimatorName(p.plan.estimator.kind);
-        start.estimatorParameters = startRecord();
-        json::JsonWriter gains;
-        writeGains(gains, p.control);
-        start.gains = gains.str();
+        start.estimatorParameters =
+            estimatorParametersJson(p, *model_, daq_ != nullptr, request_.clock);
+        start.gains = gainsJson(p.control);
         sessionId_ = db_.sessions().create(actor_, start);
         recordingSource_ = std::make_unique<hardware::RingSampleSource>(worker_->recordedSamples());
         database::RecorderOptions options;
@@ -530,8 +208,9 @@ void SessionRunner::start(bool ownThread)
         started.code = clinical::SessionEventCode::SessionStarted;
         started.text = "session started: " + p.protocol.name + " v" +
             std::to_string(p.protocol.version) + ", " + p.side + " side, " +
-            p.plan.estimator.reason + ", leg " + format(p.legMassKg, 1) + " kg on the " +
-            "digital twin, " + format(request_.rateHz, 0) + " Hz";
+            p.plan.estimator.reason + ", leg " + decimal(p.legMassKg, 1) + " kg, on " +
+            (daq_ ? "the robot (DAQ)" : "the digital twin") + ", " + decimal(request_.rateHz, 0) +
+            " Hz";
         logEvent(started, actor_.name);
     }
 
@@ -771,91 +450,10 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
     }
     hardware::Event event;
     while (worker_->events().pop(event)) {
-        LoggedEvent e;
-        e.t = event.t;
-        e.tick = event.tick;
-        e.value = event.value;
-        // A worker event is an alarm of its priority unless it says what happened and no more.
-        e.kind = clinical::EventKind::Alarm;
-        e.priority = alarmPriority(event.priority);
-        const auto notice = [&e](clinical::SessionEventCode code) {
-            e.kind = clinical::EventKind::Event;
-            e.priority = clinical::AlarmPriority::None;
-            e.code = code;
-        };
-        switch (event.code) {
-        case hardware::EventCode::StageChanged:
-            notice(clinical::SessionEventCode::Stage);
-            e.kind = clinical::EventKind::Stage;
-            e.stageName = stageName(p.plan.type, static_cast<int>(event.value));
-            e.text = "stage " + std::to_string(event.value) + ": " + e.stageName;
-            break;
-        case hardware::EventCode::CommandReceived:
-            notice(clinical::SessionEventCode::Command);
-            e.text = std::string("the worker received ") +
-                hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) + " (#" +
-                std::to_string(event.sequence) + ")";
-            break;
-        case hardware::EventCode::RecordingBacklog:
-            e.code = clinical::SessionEventCode::RecordingBacklog;
-            e.text = "recording backlog: the exercise holds until the recorder catches up";
-            break;
-        case hardware::EventCode::RecordingRecovered:
-            notice(clinical::SessionEventCode::RecordingRecovered);
-            e.text = "the recorder caught up";
-            break;
-        case hardware::EventCode::RecordingLost:
-            e.code = clinical::SessionEventCode::RecordingLost;
-            e.text = "samples could not be recorded (" + std::to_string(event.value) + " so far)";
-            break;
-        case hardware::EventCode::LoopStall:
-            e.code = clinical::SessionEventCode::LoopStall;
-            e.text = "the control loop did not run for " +
-                format(static_cast<double>(event.value) * 1e-3, 0) + " ms" +
-                (event.priority == hardware::EventPriority::High
-                        ? "; the supervisor holds the robot"
-                        : "; the exercise goes on");
-            break;
-        case hardware::EventCode::Acknowledged:
-            notice(clinical::SessionEventCode::Held);
-            e.text = "acknowledged: holding where the robot stopped; resume re-plans from here, or "
-                     "end the session";
-            break;
-        case hardware::EventCode::CommandRefused: {
-            notice(clinical::SessionEventCode::CommandRefused);
-            const auto refused = static_cast<hardware::CommandType>(event.value & 0xff);
-            const auto state = static_cast<SafetyState>((event.value >> 8) & 0xff);
-            e.text = std::string(hardware::commandTypeName(refused)) + " refused while " +
-                stateText(state) +
-                (state == SafetyState::Fault || state == SafetyState::EmergencyStopped
-                        ? ": acknowledge the alarm first"
-                        : "");
-            break;
-        }
-        case hardware::EventCode::EstimateReset:
-            notice(clinical::SessionEventCode::EstimateReset);
-            e.text = "the leg-mass estimate was reset to its prior by the therapist";
-            break;
-        case hardware::EventCode::RobotFault:
-            e.code = clinical::SessionEventCode::RobotFault;
-            e.text = "the robot backend reported a fault (" + std::to_string(event.value) + ")";
-            break;
-        case hardware::EventCode::DrivesDisabled:
-            e.code = clinical::SessionEventCode::DrivesDisabled;
-            e.text = std::string("drives off, brakes on after ") +
-                safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
-                ": the leg rests on the brakes; end the session";
-            break;
-        case hardware::EventCode::SafetyLimit:
+        LoggedEvent e = loggedWorkerEvent(event, p.plan.type);
+        if (event.code == hardware::EventCode::SafetyLimit) {
             faultsSeen_.push_back(
                 {event.t, safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value))});
-            e.code = clinical::SessionEventCode::SafetyLimit;
-            e.text = std::string("safety limit: ") +
-                safety::safetyFaultName(static_cast<safety::SafetyFault>(event.value)) +
-                (static_cast<safety::SafetyFault>(event.value) == safety::SafetyFault::EncoderFrozen
-                        ? "; the drives go off"
-                        : "; the supervisor holds the robot");
-            break;
         }
         e.sequence = e.kind == clinical::EventKind::Alarm ? nextAlarm_++ : event.sequence;
         out.push_back(e);
@@ -986,257 +584,15 @@ SessionOutcome SessionRunner::finish()
     if (recorder_) {
         recorder_->stop();
     }
-    outcome.summary = summaryJson(status);
+    const std::string alarm = recorderAlarm();
+    outcome.summary =
+        summaryJson({*preparation_, *handler_, *model_, *loop_, *worker_, recorder_.get(),
+            sessionId_, status, period_, realtime_, daq_ != nullptr, alarm, faultsSeen_});
     if (sessionId_) {
         db_.sessions().finish(actor_, *sessionId_, status, outcome.summary);
     }
     outcome_ = outcome;
     return outcome;
-}
-
-std::string SessionRunner::summaryJson(SessionStatus status) const
-{
-    const SessionPreparation& p = *preparation_;
-    const SessionMetrics& m = handler_->metrics();
-    const SessionProgress progress = handler_->progress();
-    json::JsonWriter w;
-    w.beginObject();
-    if (sessionId_) {
-        w.key("session_id").value(static_cast<long long>(*sessionId_));
-    }
-    w.key("status").value(clinical::statusName(status));
-    w.key("patient").value(p.patient.mrn);
-    w.key("protocol").value(p.protocol.name);
-    w.key("protocol_version").value(p.protocol.version);
-    w.key("exercise").value(p.protocol.exercise);
-    w.key("mode").value(p.protocol.mode);
-    w.key("side").value(p.side);
-    w.key("estimator").value(trajectory::plannedEstimatorName(p.plan.estimator.kind));
-    w.key("estimator_reason").value(p.plan.estimator.reason);
-    w.key("rate_hz").value(1.0 / period_);
-    w.key("clock").value(realtime_ ? "realtime" : "fast");
-    w.key("duration_s").value(progress.t);
-    w.key("planned_duration_s").value(p.plan.trajectory.duration());
-    w.key("path_time_s").value(progress.pathTime);
-    w.key("repetitions").value(progress.completedRepetitions);
-    w.key("planned_repetitions").value(handler_->exerciseRepetitions());
-    w.key("stages").beginArray();
-    for (int i = 0; i < kMaxStages; ++i) {
-        const StageMetrics& s = m.stages[static_cast<std::size_t>(i)];
-        if (!s.seen) {
-            continue;
-        }
-        w.beginObject();
-        w.key("index").value(i);
-        w.key("name").value(stageName(p.plan.type, i));
-        w.key("t_start").value(s.tStart);
-        w.key("t_end").value(s.tEnd);
-        w.key("mae_mm").beginArray();
-        for (const auto& e : s.errorMm) {
-            w.value(e.meanAbsolute());
-        }
-        w.endArray();
-        w.endObject();
-    }
-    w.endArray();
-    w.key("overall").beginObject();
-    w.key("mae_mm").beginArray();
-    for (const auto& e : m.errorMm) {
-        w.value(e.meanAbsolute());
-    }
-    w.endArray();
-    w.key("std_mm").beginArray();
-    for (const auto& e : m.errorMm) {
-        w.value(e.standardDeviation());
-    }
-    w.endArray();
-    w.key("rv_control_n").beginArray();
-    for (const auto& c : m.controlN) {
-        w.value(c.relativeVariation());
-    }
-    w.endArray();
-    w.key("peak_force_n").beginArray();
-    for (const double f : m.peakForceN) {
-        w.value(f);
-    }
-    w.endArray();
-    w.endObject();
-    // What the patient history plots (clinical.md "Trends"), read back by
-    // ui/patients/session_trends.
-    if (const std::optional<std::array<double, 4>> range = m.motion.rangeOfMotion()) {
-        w.key("range_of_motion").beginObject();
-        w.key("x_m").value((*range)[0]);
-        w.key("z_m").value((*range)[1]);
-        w.key("theta_rad").value((*range)[2]);
-        w.key("psi_rad").value((*range)[3]);
-        w.endObject();
-    }
-    const std::optional<double> displacement = m.motion.lachmanDisplacement();
-    if (p.plan.type == trajectory::ProtocolType::Lachman && displacement) {
-        w.key("lachman").beginObject();
-        w.key("displacement_m").value(*displacement);
-        w.endObject();
-    }
-    w.key("leg_mass_expected_kg").value(p.legMassKg);
-    w.key("leg_parameters").beginArray();
-    for (const std::string& name : model_->estimatedNames()) {
-        w.value(name);
-    }
-    w.endArray();
-    w.key("leg_identifiability").beginObject();
-    w.key("mass_identified").value(p.leg.massIdentified);
-    w.key("condition").value(p.leg.condition);
-    w.key("mass_sensitivity_kg_per_n").value(p.leg.massSensitivity);
-    w.key("note").value(p.leg.reason);
-    w.endObject();
-    const LegMassReport leg = legMassReport(p, m);
-    if (leg.massKg) {
-        w.key("leg_mass_kg").value(*leg.massKg);
-        w.key("leg_mass_sigma_kg").value(*leg.sigmaKg);
-        w.key("leg_mass_band_kg").value(clinical::LegMassMeasurementRule{}.band(*leg.sigmaKg));
-    } else {
-        w.key("leg_mass_kg").null();
-        w.key("leg_mass_sigma_kg").null();
-        w.key("leg_mass_band_kg").null();
-        w.key("leg_mass_reason").value(leg.reason);
-    }
-    w.key("leg_mass_source").value(leg.source);
-    w.key("leg_com_m").beginArray();
-    for (const std::optional<double>& c : leg.centreOfMass) {
-        if (c) {
-            w.value(*c);
-        } else {
-            w.null();
-        }
-    }
-    w.endArray();
-    if (m.haveLast && m.last.estimatedCount > 0) {
-        w.key("leg_mass_final_estimate_kg").value(m.last.thetaHat[0]);
-    }
-    if (!daq_) {
-        w.key("twin").beginObject();
-        w.key("leg_mass_kg").value(p.legMassKg);
-        w.key("leg_com_m").vector(p.legCentreOfMass);
-        w.endObject();
-    }
-    w.key("leg_mass_scale").beginObject();
-    w.key("offset").value(p.legMassScale.offset);
-    w.key("per_kg").value(p.legMassScale.perKg);
-    w.endObject();
-    const control::EstimatorCounters counters = loop_->controller().estimator().counters();
-    w.key("estimator_solves").value(static_cast<long long>(counters.solves));
-    w.key("estimator_counters").beginObject();
-    w.key("learning_ticks").value(static_cast<long long>(loop_->controller().learningTicks()));
-    w.key("accepted").value(static_cast<long long>(counters.accepted));
-    w.key("rejected").value(static_cast<long long>(counters.rejected));
-    w.key("dropped").value(static_cast<long long>(counters.dropped));
-    w.key("refused").value(static_cast<long long>(counters.refused));
-    w.endObject();
-    w.key("final_state").value(safety::safetyStateName(progress.state));
-    if (progress.state == SafetyState::Fault) {
-        w.key("fault").value(safety::safetyFaultName(loop_->supervisor().fault()));
-    }
-    // Every fault the session latched, acknowledged or not.
-    w.key("faults").beginArray();
-    for (const auto& [t, name] : faultsSeen_) {
-        w.beginObject();
-        w.key("t").value(t);
-        w.key("fault").value(name);
-        w.endObject();
-    }
-    w.endArray();
-    w.key("alarms").beginObject();
-    w.key("deadline_misses").value(static_cast<long long>(progress.missedDeadlines));
-    // The stall policy this session ran under (docs/safety.md): shorter interruptions are events.
-    w.key("tolerable_interruption_s").value(loop_->supervisor().tolerableInterruption());
-    w.key("worker_faults").value(static_cast<long long>(worker_->faults()));
-    w.key("samples_lost").value(static_cast<long long>(worker_->samplesLost()));
-    w.key("events_dropped").value(static_cast<long long>(worker_->eventsDropped()));
-    w.key("emergency_stop").value(progress.emergency);
-    if (recorder_) {
-        const database::RecorderStatistics r = recorder_->statistics();
-        w.key("recorder_failed_batches").value(static_cast<long long>(r.failedBatches));
-        w.key("samples_unwritten").value(static_cast<long long>(r.buffered));
-        w.key("recorder_alarm").value(recorderAlarm());
-    }
-    w.endObject();
-    if (recorder_) {
-        w.key("samples").value(static_cast<long long>(recorder_->statistics().written));
-    }
-    w.endObject();
-    return w.str();
-}
-
-RecordedEstimation recordedEstimation(
-    const clinical::SessionRecord& session, const model::RobotDescription& robot)
-{
-    const auto legacy = [&](int ep) {
-        return RecordedEstimation{control::ReducedModel::fromDescription(
-                                      robot, std::clamp(ep, 1, control::kMaxRelevantParameters)),
-            model::InertialBody{}};
-    };
-    json::Value v;
-    try {
-        v = json::parse(session.estimatorParameters);
-    } catch (const json::ParseError&) {
-        return legacy(1);
-    }
-    const json::Value* count = v.find("estimated_parameters");
-    const int ep = count != nullptr && count->isNumber() ? static_cast<int>(count->asNumber()) : 1;
-    const json::Value* names = v.find("leg_parameters");
-    const json::Value* legModel = v.find("leg_model");
-    if (names == nullptr || !names->isArray() || legModel == nullptr) {
-        return legacy(ep);
-    }
-    control::LegParameterSet set;
-    for (const json::Value& name : names->asArray()) {
-        for (int i = 0; i < control::kLegParameterCount; ++i) {
-            const auto p = static_cast<control::LegParameter>(i);
-            if (name.isString() && name.asString() == control::legParameterName(p)) {
-                set = set.with(p);
-            }
-        }
-    }
-    clinical::LegModel leg;
-    double expected = 0.0;
-    if (const json::Value* c = legModel->find("centre_of_mass_m");
-        c != nullptr && c->isArray() && c->asArray().size() == 3) {
-        for (Eigen::Index k = 0; k < 3; ++k) {
-            const json::Value& x = c->asArray()[static_cast<std::size_t>(k)];
-            leg.centreOfMass[k] = x.isNumber() ? x.asNumber() : leg.centreOfMass[k];
-        }
-    }
-    if (const json::Value* m = legModel->find("expected_leg_mass_kg");
-        m != nullptr && m->isNumber()) {
-        expected = m->asNumber();
-    }
-    control::LegLoad prior;
-    prior.mass = expected;
-    prior.centreOfMass = leg.centreOfMass;
-    return RecordedEstimation{
-        control::ReducedModel::forLeg(robot, set, prior), clinical::legBody(leg, expected)};
-}
-
-clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& session)
-{
-    clinical::LegMassScale scale;
-    try {
-        const json::Value v = json::parse(session.estimatorParameters);
-        const json::Value* s = v.find("leg_mass_scale");
-        if (s == nullptr) {
-            return scale;
-        }
-        const json::Value* offset = s->find("offset");
-        const json::Value* perKg = s->find("per_kg");
-        if (offset != nullptr && offset->isNumber() && perKg != nullptr && perKg->isNumber() &&
-            perKg->asNumber() != 0.0) {
-            scale.offset = offset->asNumber();
-            scale.perKg = perKg->asNumber();
-        }
-    } catch (const json::ParseError&) {
-        return scale;
-    }
-    return scale;
 }
 
 } // namespace genu::session

@@ -23,22 +23,14 @@
 // Threads: every member function is for one controlling thread (the GUI's, or the CLI's main
 // thread), except progress(), which any thread may call.
 
+#include "app/session/logged_event.hpp"
+#include "app/session/session_preparation.hpp"
 #include "app/session/session_tick_handler.hpp"
-#include "core/clinical/leg_mass_model.hpp"
-#include "core/clinical/patient_record.hpp"
-#include "core/clinical/protocol_version.hpp"
 #include "core/clinical/session_record.hpp"
-#include "core/control/controller.hpp"
 #include "core/control/estimator.hpp"
-#include "core/control/leg_identifiability.hpp"
 #include "core/control/reduced_model.hpp"
-#include "core/model/robot_description.hpp"
-#include "core/trajectory/path_validation.hpp"
-#include "core/trajectory/protocol_plan.hpp"
-#include "database/access_control.hpp"
-#include "hardware/worker.hpp"
-#include "hardware/fault_injection.hpp"
 #include "database/connection_settings.hpp"
+#include "hardware/worker.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -70,94 +62,10 @@ class Worker;
 
 namespace genu::session {
 
-enum class ClockMode {
-    RealTime, // the worker paced by CLOCK_MONOTONIC in its real-time thread
-    Fast,     // the virtual clock, as fast as the machine allows
-};
-
-// A request that cannot run: field() names what to fix ("patient", "protocol", "estimator",
-// "side", "duration", "rate", "validation", or a protocol parameter such as
-// "parameters.amplitude.x_m").
-class SessionError : public std::runtime_error {
-public:
-    SessionError(std::string field, const std::string& message)
-        : std::runtime_error(message), field_(std::move(field))
-    {
-    }
-    const std::string& field() const noexcept { return field_; }
-
-private:
-    std::string field_;
-};
-
-struct SessionRequest {
-    // The patient by id, else by record number.
-    std::int64_t patientId = 0;
-    std::string patientMrn;
-    // The protocol version by id, else the newest version of the protocol named.
-    std::int64_t protocolVersionId = 0;
-    std::string protocolName;
-    std::string side;      // left or right; empty: the patient's affected side
-    std::string estimator; // auto, wls or rls; empty: the protocol's
-    double rateHz = 100.0; // control rate, 100..1000 Hz
-    ClockMode clock = ClockMode::RealTime;
-    std::optional<double> durationS; // stop (controlled) after this much session time
-    // Rehearsal: the same protocol on the twin with this leg mass, nothing recorded.
-    bool rehearsal = false;
-    std::optional<double> legMassKg; // the leg on the twin; empty: expected from the body mass
-    // Where the twin's leg has its centre of mass (m, platform frame); empty: the leg model's.
-    std::optional<Eigen::Vector3d> legCentreOfMass;
-    // The robot: empty, the digital twin; else the DAQ configuration file of the real robot
-    // (hardware/daq, docs/daq.md), on the real clock only. Rehearsals always run on the twin.
-    std::string daqConfiguration;
-    // What the controller believes (empty: the built-in CF1 with the twin's calibrated friction)
-    // and the twin's own plant (empty: the same), for a model mismatch.
-    std::optional<model::RobotDescription> believedRobot;
-    std::optional<model::RobotDescription> twinRobot;
-    // Faults on demand (hardware/fault_injection.hpp), on the twin and the fast clock.
-    std::vector<hardware::InjectedFault> faults;
-};
-
-// What prepare() found.
-struct SessionPreparation {
-    clinical::PatientRecord patient;
-    clinical::ProtocolVersion protocol;
-    trajectory::ProtocolPlan plan;
-    trajectory::ValidationResult validation;
-    std::string side;
-    double legMassKg = 0.0;         // the leg placed on the twin and assumed by the validation
-    double expectedLegMassKg = 0.0; // the patient's expected leg: the estimate's prior
-    Eigen::Vector3d legCentreOfMass = Eigen::Vector3d::Zero(); // of the twin's leg (m, in M)
-    clinical::LegMassScale legMassScale;
-    clinical::LegModel legModel;
-    // Which of the leg's platform parameters the planned path identifies (the estimated ones).
-    control::LegIdentifiability leg;
-    bool weighingPhaseAdded = false; // the plan starts with a weighing phase of its own
-    double weighingEnd = 0.0;        // path time (s) up to which the session weighs the leg
-    model::RobotDescription robot;   // what the controller believes
-    model::RobotDescription truth;   // the twin's plant
-    control::ControlSettings control;
-};
-
 struct SessionOutcome {
     std::optional<std::int64_t> sessionId; // none for a rehearsal
     clinical::SessionStatus status = clinical::SessionStatus::Completed;
     std::string summary; // JSON object
-};
-
-// A worker event or a runner event, as logged: typed (core/clinical/session_event.hpp), with the
-// English text the record keeps and what the live view needs to say it in its own words.
-struct LoggedEvent {
-    double t = 0.0;
-    std::uint64_t tick = 0;
-    clinical::EventKind kind = clinical::EventKind::Event;
-    clinical::AlarmPriority priority = clinical::AlarmPriority::None;
-    clinical::SessionEventCode code = clinical::SessionEventCode::Unspecified;
-    std::int64_t value = 0;     // code-specific, see clinical::SessionEventCode
-    std::string text;           // English, as recorded
-    std::uint32_t sequence = 0; // alarms: what acknowledge() takes; commands: the command's
-    std::string stageName;      // Stage: the stage's name (set-up, test, warm-up, ...)
-    int plannedRepetitions = 0; // Repetition: the exercise's repetitions
 };
 
 class SessionRunner {
@@ -236,8 +144,6 @@ private:
     void injectDatabaseFaults();
     void logEvent(const LoggedEvent& event, const std::string& user);
     void stopWorker();
-    std::string summaryJson(clinical::SessionStatus status) const;
-    std::string startRecord() const;
 
     database::ClinicDatabase& db_;
     database::Actor actor_;
@@ -282,19 +188,5 @@ private:
     std::vector<std::pair<double, std::string>>
         faultsSeen_; // (t, fault name) of every latched fault
 };
-
-// What a recorded session estimated, from its estimator parameters: the reduced model (the leg's
-// parameters it estimated, from its prior; a session recorded before the leg model, the first EP
-// relevant parameters) and the prior leg its dynamic model carried. For the re-analysis.
-struct RecordedEstimation {
-    control::ReducedModel model;
-    model::InertialBody leg;
-};
-RecordedEstimation recordedEstimation(
-    const clinical::SessionRecord& session, const model::RobotDescription& robot);
-
-// The leg-mass scale a session recorded (its estimator parameters' "leg_mass_scale"); the default
-// scale (offset 0, 1 per kg) for a session recorded without one.
-clinical::LegMassScale recordedLegMassScale(const clinical::SessionRecord& session);
 
 } // namespace genu::session

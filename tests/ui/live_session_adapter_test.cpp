@@ -1,6 +1,7 @@
 // gui::WorkerLiveSession end to end: the session runner on the digital twin, recorded to a
 // temporary SQLite clinic, driven as the session page drives it.
 #include "app/gui/live_session_adapter.hpp"
+#include "app/session/recorded_estimation.hpp"
 #include "tests/support/daq_wiring.hpp"
 #include "tests/ui/clinic_fixture.hpp"
 #include "ui/reports/session_summary.hpp"
