@@ -40,6 +40,8 @@ endforeach()
 
 # --- documentation: compressed with gzip -9n (no name, no time stamp: the same bytes every build) --
 set(genu_package_outputs "")
+# Ninja makes an output's folder itself, make does not.
+file(MAKE_DIRECTORY "${genu_packaging_build_dir}")
 function(genu_gzip source output)
   add_custom_command(OUTPUT "${output}"
                      COMMAND sh -c "gzip -9n -c \"$1\" > \"$2\"" sh "${source}" "${output}"
