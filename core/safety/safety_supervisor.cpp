@@ -1,9 +1,5 @@
 #include "core/safety/safety_supervisor.hpp"
 
-#include "core/model/inverse_kinematics.hpp"
-#include "core/model/joint_limits.hpp"
-#include "core/model/singularity.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +39,37 @@ bool moving(SafetyState s) noexcept
         s == SafetyState::EmergencyStopping;
 }
 
+LimitMonitorSettings limitSettings(const SupervisorSettings& s) noexcept
+{
+    LimitMonitorSettings l;
+    l.trackingErrorMax = s.trackingErrorMax;
+    l.strokeWarningMargin = s.strokeWarningMargin;
+    l.singularityWarningFactor = s.singularityWarningFactor;
+    return l;
+}
+
+EncoderPlausibilitySettings encoderSettings(const SupervisorSettings& s) noexcept
+{
+    EncoderPlausibilitySettings e;
+    e.frozenSeconds = s.encoderFrozenSeconds;
+    e.suspectShare = s.encoderSuspectShare;
+    e.suspectStillSeconds = s.encoderSuspectStillSeconds;
+    e.suspectMotion = s.encoderSuspectMotion;
+    return e;
+}
+
+// Within +/- Fc a drive may change its push without moving anything.
+ActuatorVector frozenForceLimit(
+    const model::RobotDescription& description, const SupervisorSettings& s) noexcept
+{
+    ActuatorVector limit;
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        limit(i) = s.encoderFrozenForce +
+            2.0 * std::abs(description.friction[static_cast<std::size_t>(i)].coulomb);
+    }
+    return limit;
+}
+
 // Raised cosine from 1 to 0 over T.
 double fade(double t, double T) noexcept
 {
@@ -53,173 +80,6 @@ double fade(double t, double T) noexcept
 }
 
 } // namespace
-
-const char* safetyStateName(SafetyState state) noexcept
-{
-    switch (state) {
-    case SafetyState::Idle:
-        return "idle";
-    case SafetyState::Transferring:
-        return "transferring";
-    case SafetyState::Running:
-        return "running";
-    case SafetyState::Pausing:
-        return "pausing";
-    case SafetyState::Paused:
-        return "paused";
-    case SafetyState::Stopping:
-        return "stopping";
-    case SafetyState::Stopped:
-        return "stopped";
-    case SafetyState::EmergencyStopping:
-        return "emergency-stopping";
-    case SafetyState::EmergencyStopped:
-        return "emergency-stopped";
-    case SafetyState::Fault:
-        return "fault";
-    case SafetyState::Completed:
-        return "completed";
-    case SafetyState::Held:
-        return "held";
-    }
-    return "unknown";
-}
-
-const char* safetyFaultName(SafetyFault fault) noexcept
-{
-    switch (fault) {
-    case SafetyFault::None:
-        return "none";
-    case SafetyFault::TrackingError:
-        return "tracking-error";
-    case SafetyFault::ActuatorSpeed:
-        return "actuator-speed";
-    case SafetyFault::Stroke:
-        return "stroke";
-    case SafetyFault::SphericalCone:
-        return "spherical-cone";
-    case SafetyFault::CentralUJoint:
-        return "central-u-joint";
-    case SafetyFault::Singularity:
-        return "singularity";
-    case SafetyFault::ForceSaturation:
-        return "force-saturation";
-    case SafetyFault::Stall:
-        return "stall";
-    case SafetyFault::PoseLost:
-        return "pose-lost";
-    case SafetyFault::EncoderFault:
-        return "encoder-fault";
-    case SafetyFault::DriveFault:
-        return "drive-fault";
-    case SafetyFault::CommandTimeout:
-        return "command-timeout";
-    case SafetyFault::DeviceError:
-        return "device-error";
-    case SafetyFault::EncoderFrozen:
-        return "encoder-frozen";
-    }
-    return "unknown";
-}
-
-const char* safetyCommandName(SafetyCommand command) noexcept
-{
-    switch (command) {
-    case SafetyCommand::None:
-        return "none";
-    case SafetyCommand::Start:
-        return "start";
-    case SafetyCommand::Pause:
-        return "pause";
-    case SafetyCommand::Resume:
-        return "resume";
-    case SafetyCommand::Stop:
-        return "stop";
-    case SafetyCommand::EmergencyStop:
-        return "emergency-stop";
-    case SafetyCommand::Acknowledge:
-        return "acknowledge";
-    }
-    return "unknown";
-}
-
-std::string describeSafetyEvent(const SafetyEvent& e)
-{
-    static constexpr std::array<const char*, model::kActuatorCount> kActuators{
-        "q13", "q23", "q33", "q42"};
-    auto number = [](double v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.4g", v);
-        return std::string(text);
-    };
-    auto actuator = [&](int i) {
-        return i >= 0 && i < model::kActuatorCount
-            ? std::string(" on ") + kActuators[static_cast<std::size_t>(i)]
-            : std::string();
-    };
-    switch (e.code) {
-    case SafetyEventCode::StateChanged:
-        return std::string("state ") + safetyStateName(e.state);
-    case SafetyEventCode::Fault: {
-        std::string text = std::string("fault ") + safetyFaultName(e.fault);
-        switch (e.fault) {
-        case SafetyFault::TrackingError:
-        case SafetyFault::Stroke:
-            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm, limit " +
-                number(e.limit * 1e3) + " mm";
-        case SafetyFault::ActuatorSpeed:
-            return text + actuator(e.index) + ": " + number(e.value * 1e3) + " mm/s > " +
-                number(e.limit * 1e3) + " mm/s";
-        case SafetyFault::ForceSaturation:
-            return text + actuator(e.index) + ": " + number(e.value) + " N > " + number(e.limit) +
-                " N";
-        case SafetyFault::EncoderFrozen:
-            if (e.limit < 1.0) { // the held-still rule: metres the others moved
-                return text + actuator(e.index) +
-                    ": the reading stood still while the others moved by " + number(e.value * 1e3) +
-                    " mm > " + number(e.limit * 1e3) + " mm";
-            }
-            return text + actuator(e.index) +
-                ": the reading stood still while the drive's push changed by " + number(e.value) +
-                " N > " + number(e.limit) + " N";
-        case SafetyFault::SphericalCone:
-            return text + " of limb " + std::to_string(e.index + 1) + ": " +
-                number(e.value / trajectory::kDegree) + " deg > " +
-                number(e.limit / trajectory::kDegree) + " deg";
-        case SafetyFault::CentralUJoint:
-            return text + ": " + number(e.value / trajectory::kDegree) + " deg, limit " +
-                number(e.limit / trajectory::kDegree) + " deg";
-        case SafetyFault::Singularity:
-            return e.index < 0 ? text + ": |det J| " + number(e.value) + " < " + number(e.limit)
-                               : text + ": OTS angle " + number(e.value / trajectory::kDegree) +
-                    " deg < " + number(e.limit / trajectory::kDegree) + " deg";
-        case SafetyFault::Stall:
-            return text + ": the loop did not run for " + number(e.value * 1e3) +
-                " ms, tolerable " + number(e.limit * 1e3) + " ms";
-        default:
-            return text;
-        }
-    }
-    case SafetyEventCode::DrivesDisabled:
-        return std::string("drives disabled after ") + safetyFaultName(e.fault) +
-            ": the leg rests on the brakes";
-    case SafetyEventCode::StallTolerated:
-        return "the loop did not run for " + number(e.value * 1e3) + " ms (tolerable " +
-            number(e.limit * 1e3) + " ms): the exercise goes on";
-    case SafetyEventCode::Acknowledged:
-        return std::string("acknowledged ") +
-            (e.fault == SafetyFault::None ? "emergency stop" : safetyFaultName(e.fault)) +
-            ": holding; resume re-plans from here";
-    case SafetyEventCode::LimitWarning:
-        return "close to a stroke or singularity limit";
-    case SafetyEventCode::CommandRejected:
-        return std::string("command ") + safetyCommandName(e.command) + " refused in state " +
-            safetyStateName(e.state);
-    case SafetyEventCode::StageChanged:
-        return "stage " + std::to_string(e.index);
-    }
-    return "unknown event";
-}
 
 bool isHardwareFault(SafetyFault fault) noexcept
 {
@@ -237,8 +97,9 @@ SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& desc
 
 SafetySupervisor::SafetySupervisor(
     const model::RobotDescription& description, const SupervisorSettings& settings)
-    : geometry_(description.geometry), limits_(description.limits), settings_(settings),
-      player_(description.geometry)
+    : geometry_(description.geometry), settings_(settings), player_(description.geometry),
+      limitMonitor_(description.geometry, description.limits, limitSettings(settings)),
+      encoders_(encoderSettings(settings), frozenForceLimit(description, settings))
 {
     const SupervisorSettings& s = settings;
     if (!positiveFinite(s.trackingErrorMax) || !nonNegativeFinite(s.strokeWarningMargin) ||
@@ -263,8 +124,6 @@ SafetySupervisor::SafetySupervisor(
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const model::Drive& drive = description.drives[static_cast<std::size_t>(i)];
         forceMax_(i) = drive.forcePerVolt * drive.saturationVolts;
-        frozenForceLimit_(i) = s.encoderFrozenForce +
-            2.0 * std::abs(description.friction[static_cast<std::size_t>(i)].coulomb);
     }
 }
 
@@ -367,7 +226,7 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
             // Moving again after a fault or an emergency stop: only from a pose still within its
             // limits, with healthy drives, and always re-planned from where the robot is.
             if (hardwareFaultActive_ || !measured.poseValid || trajectory_ == nullptr ||
-                !poseWithinLimits(measured)) {
+                !limitMonitor_.poseWithinLimits(measured)) {
                 reject(command);
                 return;
             }
@@ -436,7 +295,7 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
         fault_ = SafetyFault::None;
         drivesEnabled_ = true;
         saturatedTicks_ = 0;
-        encoderTracked_ = false;
+        encoders_.restart();
         raise(e);
         enter(SafetyState::Held);
         return;
@@ -505,7 +364,7 @@ void SafetySupervisor::transferFrom(const MeasuredState& measured) noexcept
     // The new reference starts at the measured pose, so the PD push that held the robot off its old
     // reference (against friction and the gravity model's error) vanishes in one tick while nothing
     // moves: a legitimate step, not a frozen counter. The plausibility check starts again from it.
-    encoderTracked_ = false;
+    encoders_.restart();
 }
 
 void SafetySupervisor::latch(SafetyFault fault, int index, double value, double limit,
@@ -524,7 +383,7 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
     latchedThisTick_ = true;
     saturatedTicks_ = 0;
     unguided_ = 0.0;
-    encoderTracked_ = false;
+    encoders_.restart();
     SafetyEvent e;
     e.code = SafetyEventCode::Fault;
     e.fault = fault;
@@ -534,26 +393,6 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
     e.state = SafetyState::Fault;
     raise(e);
     enter(SafetyState::Fault);
-}
-
-bool SafetySupervisor::poseWithinLimits(const MeasuredState& m) const noexcept
-{
-    if (!m.poseValid || !m.q.allFinite() || !m.pose.allFinite()) {
-        return false;
-    }
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        const model::Interval& stroke = limits_.strokes[static_cast<std::size_t>(i)];
-        if (m.q(i) < stroke.min || m.q(i) > stroke.max) {
-            return false;
-        }
-    }
-    if (model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose)).violations != 0) {
-        return false;
-    }
-    const model::SingularityIndices singularity =
-        model::singularityIndices(geometry_, limits_, m.pose);
-    return std::abs(singularity.determinant) >= limits_.determinantMin &&
-        singularity.otsAngleSmallest >= limits_.otsAngleMin;
 }
 
 bool SafetySupervisor::applyStallPolicy(const SupervisorInput& input) noexcept
@@ -581,161 +420,21 @@ bool SafetySupervisor::applyStallPolicy(const SupervisorInput& input) noexcept
 SafetyFault SafetySupervisor::checkLimits(
     const SupervisorInput& input, int& index, double& value, double& limit) noexcept
 {
-    const MeasuredState& m = input.measured;
-    warning_ = false;
-    index = -1;
-    value = limit = 0.0;
-    if (!m.poseValid || !m.q.allFinite() || !m.qDot.allFinite() || !m.pose.allFinite()) {
-        return SafetyFault::PoseLost;
+    const LimitViolation v = limitMonitor_.check(input.measured, player_.reference().q);
+    warning_ = v.warning;
+    index = v.index;
+    value = v.value;
+    limit = v.limit;
+    if (v.fault != SafetyFault::None) {
+        return v.fault;
     }
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        const model::Interval& stroke = limits_.strokes[static_cast<std::size_t>(i)];
-        const double q = m.q(i);
-        if (q < stroke.min || q > stroke.max) {
-            index = i;
-            value = q;
-            limit = q < stroke.min ? stroke.min : stroke.max;
-            return SafetyFault::Stroke;
-        }
-        if (q < stroke.min + settings_.strokeWarningMargin ||
-            q > stroke.max - settings_.strokeWarningMargin) {
-            warning_ = true;
-        }
-    }
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        const double speedMax = limits_.speedMax[static_cast<std::size_t>(i)];
-        if (std::abs(m.qDot(i)) > speedMax) {
-            index = i;
-            value = std::abs(m.qDot(i));
-            limit = speedMax;
-            return SafetyFault::ActuatorSpeed;
-        }
-    }
-    const ActuatorVector error = m.q - player_.reference().q;
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        if (std::abs(error(i)) > settings_.trackingErrorMax) {
-            index = i;
-            value = std::abs(error(i));
-            limit = settings_.trackingErrorMax;
-            return SafetyFault::TrackingError;
-        }
-    }
-    const model::LimitCheck joints =
-        model::checkLimits(limits_, model::inverseKinematics(geometry_, m.pose));
-    for (int i = 0; i < 3; ++i) {
-        if ((joints.violations & (model::kCone1 << i)) != 0) {
-            index = i;
-            value = joints.coneAngles[static_cast<std::size_t>(i)];
-            limit = limits_.sphericalConeMax;
-            return SafetyFault::SphericalCone;
-        }
-    }
-    if ((joints.violations & model::kCentralUJoint) != 0) {
-        value = joints.centralUJointAngle;
-        limit = limits_.centralUJointMax;
-        return SafetyFault::CentralUJoint;
-    }
-    const model::SingularityIndices singularity =
-        model::singularityIndices(geometry_, limits_, m.pose);
-    const double determinant = std::abs(singularity.determinant);
-    if (!(determinant >= limits_.determinantMin)) {
-        value = determinant;
-        limit = limits_.determinantMin;
-        return SafetyFault::Singularity;
-    }
-    if (!(singularity.otsAngleSmallest >= limits_.otsAngleMin)) {
-        const auto smallest =
-            std::min_element(singularity.otsAngles.begin(), singularity.otsAngles.end());
-        index = static_cast<int>(smallest - singularity.otsAngles.begin());
-        value = singularity.otsAngleSmallest;
-        limit = limits_.otsAngleMin;
-        return SafetyFault::Singularity;
-    }
-    const double factor = settings_.singularityWarningFactor;
-    if (determinant < factor * limits_.determinantMin ||
-        singularity.otsAngleSmallest < factor * limits_.otsAngleMin) {
-        warning_ = true;
-    }
-    index = frozenEncoder(input, value, limit);
+    index = encoders_.frozen(
+        input.measured.q, input.tau - input.gravity, player_.reference().q, dt_, value, limit);
     if (index >= 0) {
         return SafetyFault::EncoderFrozen;
     }
     value = limit = 0.0;
     return SafetyFault::None;
-}
-
-int SafetySupervisor::frozenEncoder(
-    const SupervisorInput& input, double& value, double& limit) noexcept
-{
-    const ActuatorVector push = input.tau - input.gravity;
-    if (!encoderTracked_ || !push.allFinite()) {
-        encoderTracked_ = push.allFinite();
-        encoderQ_ = input.measured.q;
-        encoderPush_ = push;
-        encoderStill_.setZero();
-        encoderPushChange_.setZero();
-        encoderSnapshot_.colwise() = ActuatorVector(input.measured.q - player_.reference().q);
-        encoderLastError_ = encoderError_ = input.measured.q - player_.reference().q;
-        return -1;
-    }
-    encoderLastError_ = encoderError_;
-    encoderError_ = input.measured.q - player_.reference().q;
-    int frozen = -1;
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        if (input.measured.q(i) != encoderQ_(i)) {
-            encoderQ_(i) = input.measured.q(i);
-            encoderPush_(i) = push(i);
-            encoderStill_(i) = 0.0;
-            encoderPushChange_(i) = 0.0;
-            encoderSnapshot_.col(i) = input.measured.q - player_.reference().q;
-            continue;
-        }
-        encoderStill_(i) += dt_;
-        // The largest change since the reading last moved: a reference that turns back brings the
-        // push back too, and must not hide that the counter never followed it.
-        encoderPushChange_(i) =
-            std::max(encoderPushChange_(i), std::abs(push(i) - encoderPush_(i)));
-        const double change = encoderPushChange_(i);
-        if (frozen < 0 && encoderStill_(i) >= settings_.encoderFrozenSeconds &&
-            change > frozenForceLimit_(i)) {
-            frozen = i;
-            value = change;
-            limit = frozenForceLimit_(i);
-        }
-    }
-    return frozen;
-}
-
-int SafetySupervisor::suspectEncoder(double& value, double& limit) const noexcept
-{
-    if (!encoderTracked_) {
-        return -1;
-    }
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        const double suspicious = settings_.encoderSuspectShare * frozenForceLimit_(i);
-        if (encoderStill_(i) >= settings_.encoderFrozenSeconds &&
-            encoderPushChange_(i) > suspicious) {
-            value = encoderPushChange_(i);
-            limit = suspicious;
-            return i;
-        }
-    }
-    for (int i = 0; i < model::kActuatorCount; ++i) {
-        // How far the others had moved off their references since this counter last changed, up to
-        // the tick before this one (whose reading may be what tripped: a jump is not a drift).
-        // Along the path an actuator may stand still while the others follow theirs; held still,
-        // nothing but an unseen drift moves them.
-        ActuatorVector change = encoderLastError_ - encoderSnapshot_.col(i);
-        change(i) = 0.0;
-        const double elsewhere = change.cwiseAbs().maxCoeff();
-        if (encoderStill_(i) >= settings_.encoderSuspectStillSeconds &&
-            elsewhere > settings_.encoderSuspectMotion) {
-            value = elsewhere;
-            limit = settings_.encoderSuspectMotion;
-            return i;
-        }
-    }
-    return -1;
 }
 
 void SafetySupervisor::disableDrives() noexcept
@@ -816,7 +515,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
             double suspectValue = 0.0, suspectLimit = 0.0;
             const int suspect = fault == SafetyFault::EncoderFrozen
                 ? -1
-                : suspectEncoder(suspectValue, suspectLimit);
+                : encoders_.suspect(suspectValue, suspectLimit);
             latch(fault, index, value, limit, m);
             if (suspect >= 0) {
                 latch(SafetyFault::EncoderFrozen, suspect, suspectValue, suspectLimit, m);

@@ -38,6 +38,11 @@
 // track), tick(input) after it (the possibly replaced reference and tau, the flags, the events).
 
 #include "core/model/coordinates.hpp"
+#include "core/safety/encoder_plausibility.hpp"
+#include "core/safety/limit_monitor.hpp"
+#include "core/safety/measured_state.hpp"
+#include "core/safety/safety_text.hpp"
+#include "core/safety/safety_types.hpp"
 #include "core/model/robot_description.hpp"
 #include "core/telemetry/sample.hpp"
 #include "core/trajectory/motion_profile.hpp"
@@ -52,87 +57,6 @@ namespace genu::safety {
 using model::ActuatorVector;
 using model::Pose;
 using trajectory::Reference;
-
-enum class SafetyState : std::uint8_t {
-    Idle,         // no exercise: holding where the robot was found
-    Transferring, // re-planning: a smooth move from the measured pose to the path (start, resume,
-                  // recovery)
-    Running,      // following the path
-    Pausing,      // decelerating along the path to a pause
-    Paused,       // holding on the path; resume continues
-    Stopping,     // decelerating along the path to a stop
-    Stopped,      // holding after a stop; start runs the exercise again from its start
-    EmergencyStopping, // decelerating fast along the path
-    EmergencyStopped,  // holding after an emergency stop; acknowledge it to go on
-    Fault,             // a latched fault: the supervisor's own hold, or the drives disabled
-    Completed,         // the path ended: holding its end pose
-    Held // an acknowledged fault or emergency stop: holding where it stopped; resume re-plans
-};
-
-enum class SafetyCommand : std::uint8_t {
-    None,
-    Start,
-    Pause,
-    Resume,
-    Stop,
-    EmergencyStop,
-    Acknowledge
-};
-
-enum class SafetyFault : std::uint8_t {
-    None,
-    TrackingError,   // index: actuator; value |q - q_ref| (m)
-    ActuatorSpeed,   // index: actuator; value |q_dot| (m/s)
-    Stroke,          // index: actuator; value q (m)
-    SphericalCone,   // index: limb; value the angle (rad)
-    CentralUJoint,   // value theta + q41 (rad)
-    Singularity,     // value |det J| (index -1) or the smallest OTS angle (index: the pair, rad)
-    ForceSaturation, // index: actuator; value the commanded force (N)
-    Stall,           // value: the loop's interruption (s), limit the tolerable one
-    PoseLost,        // forward kinematics gave no pose
-    EncoderFault,    // hardware: a counter froze, jumped or stopped answering
-    DriveFault,      // hardware: a drive reported an error
-    CommandTimeout,  // hardware: the backend received no command in time
-    DeviceError,     // hardware: the card or its driver failed
-    EncoderFrozen // index: actuator; value how much its push changed while its reading stood still
-                  // (N), or (limit < 1) how far the others moved meanwhile (m)
-};
-
-// What the backend reports (mirrors the hardware layer's RobotFault without depending on it).
-enum class HardwareFault : std::uint8_t { None, Encoder, Drive, CommandTimeout, Device };
-
-enum class SafetyEventCode : std::uint8_t {
-    StateChanged,    // state: the new state
-    Fault,           // fault, index, value, limit
-    DrivesDisabled,  // fault: the hardware fault; the leg rests on the brakes
-    LimitWarning,    // close to a stroke or singularity limit (once per approach)
-    CommandRejected, // command: not allowed in this state (or the hardware is still faulted)
-    StageChanged,    // index: the new stage
-    StallTolerated,  // value: the loop's interruption (s), limit the tolerable one: the exercise
-                     // goes on
-    Acknowledged     // fault: what was acknowledged (None for an emergency stop); now Held
-};
-
-struct SafetyEvent {
-    SafetyEventCode code = SafetyEventCode::StateChanged;
-    SafetyState state = SafetyState::Idle;
-    SafetyFault fault = SafetyFault::None;
-    SafetyCommand command = SafetyCommand::None;
-    int index = -1;
-    double value = 0.0;
-    double limit = 0.0;
-};
-
-inline constexpr int kMaxSafetyEvents = 8;
-
-const char* safetyStateName(SafetyState state) noexcept;
-const char* safetyFaultName(SafetyFault fault) noexcept;
-const char* safetyCommandName(SafetyCommand command) noexcept;
-bool isHardwareFault(SafetyFault fault) noexcept;
-
-// One readable line for the event log and the GUI, e.g. "fault tracking-error on q23: 10.4 mm > 10
-// mm". Allocates: not for the real-time path (the GUI thread formats what the events ring carries).
-std::string describeSafetyEvent(const SafetyEvent& event);
 
 struct SupervisorSettings {
     double trackingErrorMax = 0.010;    // m: |q - q_ref| beyond this on any actuator trips
@@ -185,12 +109,6 @@ struct SupervisorSettings {
 SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& description);
 
 // The robot as measured this tick.
-struct MeasuredState {
-    ActuatorVector q = ActuatorVector::Zero();    // m
-    ActuatorVector qDot = ActuatorVector::Zero(); // m/s
-    Pose pose = Pose::Zero();                     // forward kinematics of q
-    bool poseValid = true;                        // false when forward kinematics failed
-};
 
 struct SupervisorInput {
     MeasuredState measured;
@@ -255,27 +173,16 @@ private:
     SafetyFault checkLimits(
         const SupervisorInput& input, int& index, double& value, double& limit) noexcept;
     ActuatorVector holdForces(const SupervisorInput& input) const noexcept;
-    // The measured pose within strokes, cones, the central U joint and the singularity margins.
-    bool poseWithinLimits(const MeasuredState& measured) const noexcept;
     // The stall policy for this tick's interruption; true when it latched the hold.
     bool applyStallPolicy(const SupervisorInput& input) noexcept;
     bool clamp(ActuatorVector& tau) const noexcept;
     // Drives off, brakes on, for the latched fault_, with its DrivesDisabled event.
     void disableDrives() noexcept;
     ActuatorVector slewLimited(const ActuatorVector& tau) const noexcept;
-    // The encoder plausibility check of SupervisorSettings::encoderFrozenSeconds; -1 when none
-    // trips.
-    int frozenEncoder(const SupervisorInput& input, double& value, double& limit) noexcept;
-    // The actuator whose counter is suspect by SupervisorSettings::encoderSuspectShare; -1 when
-    // none.
-    int suspectEncoder(double& value, double& limit) const noexcept;
     bool active() const noexcept;
 
     model::Geometry geometry_;
-    model::Limits limits_;
     ActuatorVector forceMax_ = ActuatorVector::Zero(); // N, drive saturation
-    ActuatorVector frozenForceLimit_ =
-        ActuatorVector::Zero(); // N, encoderFrozenForce + 2 Fc per actuator
     SupervisorSettings settings_;
     trajectory::TrajectoryPlayer player_;
     const trajectory::Trajectory* trajectory_ = nullptr;
@@ -300,17 +207,8 @@ private:
     double holdElapsed_ = 0.0;
     ActuatorVector lastTau_ = ActuatorVector::Zero();     // what the previous tick wrote (N)
     ActuatorVector lastGravity_ = ActuatorVector::Zero(); // its gravity compensation (N)
-    // Per actuator: the reading last seen to change, the push (tau - G) then, how long since (s).
-    bool encoderTracked_ = false;
-    ActuatorVector encoderQ_ = ActuatorVector::Zero();
-    ActuatorVector encoderPush_ = ActuatorVector::Zero();
-    ActuatorVector encoderStill_ = ActuatorVector::Zero();
-    ActuatorVector encoderPushChange_ =
-        ActuatorVector::Zero(); // the largest |push - push then| since (N)
-    Eigen::Matrix4d encoderSnapshot_ =
-        Eigen::Matrix4d::Zero(); // column i: every q - q_ref when i's reading last changed (m)
-    ActuatorVector encoderError_ = ActuatorVector::Zero();     // this tick's q - q_ref (m)
-    ActuatorVector encoderLastError_ = ActuatorVector::Zero(); // the previous tick's
+    LimitMonitor limitMonitor_;
+    EncoderPlausibility encoders_;
 };
 
 } // namespace genu::safety
