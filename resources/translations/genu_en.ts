@@ -2123,14 +2123,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 - %2, %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (v%2, %3, %4)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>EMERGENCY STOP</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2148,94 +2140,6 @@
     </message>
     <message>
         <source>&lt;b&gt;Therapy session&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Search by record number or name</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Patients</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exercise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>left</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>right</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>automatic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>window least squares (WLS)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>recursive least squares (RLS)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Rehearse on the digital twin first (no patient on the robot)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> kg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Protocol:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Si&amp;de:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Estimator:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Leg &amp;mass on the twin:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pre-flight check</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run pre-&amp;flight check</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Result</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Check</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Detail</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>S&amp;tart session</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2312,38 +2216,6 @@
     </message>
     <message>
         <source>&amp;New session</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fits the robot for this patient: %1 repetitions, %2 s.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Cannot run:&lt;/b&gt; %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 - %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Automatic choice: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Chosen by the therapist (the automatic choice would be %1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Leg mass %1 kg: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>pass</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>FAIL</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2795,6 +2667,137 @@
     </message>
     <message>
         <source>Leg mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>genu::ui::SessionSetupPanel</name>
+    <message>
+        <source>%1 - %2, %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (v%2, %3, %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search by record number or name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Search:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>window least squares (WLS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recursive least squares (RLS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Rehearse on the digital twin first (no patient on the robot)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Protocol:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Si&amp;de:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Estimator:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leg &amp;mass on the twin:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-flight check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run pre-&amp;flight check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;tart session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fits the robot for this patient: %1 repetitions, %2 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Cannot run:&lt;/b&gt; %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 - %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic choice: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Chosen by the therapist (the automatic choice would be %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leg mass %1 kg: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FAIL</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2123,14 +2123,6 @@
         <translation>BAJA</translation>
     </message>
     <message>
-        <source>%1 - %2, %3</source>
-        <translation>%1 - %2, %3</translation>
-    </message>
-    <message>
-        <source>%1 (v%2, %3, %4)</source>
-        <translation>%1 (v%2, %3, %4)</translation>
-    </message>
-    <message>
         <source>EMERGENCY STOP</source>
         <translation>PARADA DE EMERGENCIA</translation>
     </message>
@@ -2149,94 +2141,6 @@
     <message>
         <source>&lt;b&gt;Therapy session&lt;/b&gt;</source>
         <translation>&lt;b&gt;Sesión de terapia&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation>Paciente</translation>
-    </message>
-    <message>
-        <source>Search by record number or name</source>
-        <translation>Buscar por n.º de historia o nombre</translation>
-    </message>
-    <message>
-        <source>Patients</source>
-        <translation>Pacientes</translation>
-    </message>
-    <message>
-        <source>&amp;Search:</source>
-        <translation>&amp;Buscar:</translation>
-    </message>
-    <message>
-        <source>Exercise</source>
-        <translation>Ejercicio</translation>
-    </message>
-    <message>
-        <source>left</source>
-        <translation>izquierda</translation>
-    </message>
-    <message>
-        <source>right</source>
-        <translation>derecha</translation>
-    </message>
-    <message>
-        <source>automatic</source>
-        <translation>automático</translation>
-    </message>
-    <message>
-        <source>window least squares (WLS)</source>
-        <translation>mínimos cuadrados por ventana (WLS)</translation>
-    </message>
-    <message>
-        <source>recursive least squares (RLS)</source>
-        <translation>mínimos cuadrados recursivos (RLS)</translation>
-    </message>
-    <message>
-        <source>&amp;Rehearse on the digital twin first (no patient on the robot)</source>
-        <translation>&amp;Ensayar antes en el gemelo digital (sin paciente en el robot)</translation>
-    </message>
-    <message>
-        <source> kg</source>
-        <translation> kg</translation>
-    </message>
-    <message>
-        <source>&amp;Protocol:</source>
-        <translation>&amp;Protocolo:</translation>
-    </message>
-    <message>
-        <source>Si&amp;de:</source>
-        <translation>La&amp;do:</translation>
-    </message>
-    <message>
-        <source>&amp;Estimator:</source>
-        <translation>&amp;Estimador:</translation>
-    </message>
-    <message>
-        <source>Leg &amp;mass on the twin:</source>
-        <translation>&amp;Masa de la pierna en el gemelo:</translation>
-    </message>
-    <message>
-        <source>Pre-flight check</source>
-        <translation>Comprobación previa</translation>
-    </message>
-    <message>
-        <source>Run pre-&amp;flight check</source>
-        <translation>Hacer la comprobación &amp;previa</translation>
-    </message>
-    <message>
-        <source>Result</source>
-        <translation>Resultado</translation>
-    </message>
-    <message>
-        <source>Check</source>
-        <translation>Comprobación</translation>
-    </message>
-    <message>
-        <source>Detail</source>
-        <translation>Detalle</translation>
-    </message>
-    <message>
-        <source>S&amp;tart session</source>
-        <translation>Emp&amp;ezar la sesión</translation>
     </message>
     <message>
         <source>acknowledged: %1</source>
@@ -2313,38 +2217,6 @@
     <message>
         <source>&amp;New session</source>
         <translation>&amp;Nueva sesión</translation>
-    </message>
-    <message>
-        <source>Fits the robot for this patient: %1 repetitions, %2 s.</source>
-        <translation>Cabe en el robot para este paciente: %1 repeticiones, %2 s.</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Cannot run:&lt;/b&gt; %1</source>
-        <translation>&lt;b&gt;No se puede ejecutar:&lt;/b&gt; %1</translation>
-    </message>
-    <message>
-        <source>%1 - %2</source>
-        <translation>%1 - %2</translation>
-    </message>
-    <message>
-        <source>Automatic choice: %1</source>
-        <translation>Elección automática: %1</translation>
-    </message>
-    <message>
-        <source>Chosen by the therapist (the automatic choice would be %1)</source>
-        <translation>Elegido por el terapeuta (la elección automática sería %1)</translation>
-    </message>
-    <message>
-        <source>Leg mass %1 kg: %2</source>
-        <translation>Masa de la pierna %1 kg: %2</translation>
-    </message>
-    <message>
-        <source>pass</source>
-        <translation>correcto</translation>
-    </message>
-    <message>
-        <source>FAIL</source>
-        <translation>FALLO</translation>
     </message>
     <message>
         <source>rehearsal started on the digital twin</source>
@@ -2796,6 +2668,137 @@
     <message>
         <source>Leg mass</source>
         <translation>Masa de la pierna</translation>
+    </message>
+</context>
+<context>
+    <name>genu::ui::SessionSetupPanel</name>
+    <message>
+        <source>%1 - %2, %3</source>
+        <translation>%1 - %2, %3</translation>
+    </message>
+    <message>
+        <source>%1 (v%2, %3, %4)</source>
+        <translation>%1 (v%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Search by record number or name</source>
+        <translation>Buscar por n.º de historia o nombre</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Pacientes</translation>
+    </message>
+    <message>
+        <source>&amp;Search:</source>
+        <translation>&amp;Buscar:</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Ejercicio</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>izquierda</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>derecha</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automático</translation>
+    </message>
+    <message>
+        <source>window least squares (WLS)</source>
+        <translation>mínimos cuadrados por ventana (WLS)</translation>
+    </message>
+    <message>
+        <source>recursive least squares (RLS)</source>
+        <translation>mínimos cuadrados recursivos (RLS)</translation>
+    </message>
+    <message>
+        <source>&amp;Rehearse on the digital twin first (no patient on the robot)</source>
+        <translation>&amp;Ensayar antes en el gemelo digital (sin paciente en el robot)</translation>
+    </message>
+    <message>
+        <source> kg</source>
+        <translation> kg</translation>
+    </message>
+    <message>
+        <source>&amp;Protocol:</source>
+        <translation>&amp;Protocolo:</translation>
+    </message>
+    <message>
+        <source>Si&amp;de:</source>
+        <translation>La&amp;do:</translation>
+    </message>
+    <message>
+        <source>&amp;Estimator:</source>
+        <translation>&amp;Estimador:</translation>
+    </message>
+    <message>
+        <source>Leg &amp;mass on the twin:</source>
+        <translation>&amp;Masa de la pierna en el gemelo:</translation>
+    </message>
+    <message>
+        <source>Pre-flight check</source>
+        <translation>Comprobación previa</translation>
+    </message>
+    <message>
+        <source>Run pre-&amp;flight check</source>
+        <translation>Hacer la comprobación &amp;previa</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Comprobación</translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation>Detalle</translation>
+    </message>
+    <message>
+        <source>S&amp;tart session</source>
+        <translation>Emp&amp;ezar la sesión</translation>
+    </message>
+    <message>
+        <source>Fits the robot for this patient: %1 repetitions, %2 s.</source>
+        <translation>Cabe en el robot para este paciente: %1 repeticiones, %2 s.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Cannot run:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;No se puede ejecutar:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>%1 - %2</source>
+        <translation>%1 - %2</translation>
+    </message>
+    <message>
+        <source>Automatic choice: %1</source>
+        <translation>Elección automática: %1</translation>
+    </message>
+    <message>
+        <source>Chosen by the therapist (the automatic choice would be %1)</source>
+        <translation>Elegido por el terapeuta (la elección automática sería %1)</translation>
+    </message>
+    <message>
+        <source>Leg mass %1 kg: %2</source>
+        <translation>Masa de la pierna %1 kg: %2</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>correcto</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>FALLO</translation>
     </message>
 </context>
 <context>

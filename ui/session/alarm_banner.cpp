@@ -1,6 +1,8 @@
 #include "ui/session/alarm_banner.hpp"
 
 #include <QHBoxLayout>
+#include <QPainter>
+#include <QPixmap>
 #include <QLabel>
 #include <QPushButton>
 
@@ -21,6 +23,22 @@ QColor alarmColour(AlarmPriority priority)
         break;
     }
     return {};
+}
+
+QIcon alarmIcon(AlarmPriority priority, int size)
+{
+    const QColor colour = alarmColour(priority);
+    if (!colour.isValid()) {
+        return {};
+    }
+    QPixmap square(size, size);
+    square.fill(Qt::transparent);
+    QPainter painter(&square);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setBrush(colour);
+    painter.setPen(Qt::NoPen);
+    painter.drawEllipse(QRectF(1.0, 1.0, size - 2.0, size - 2.0));
+    return QIcon(square);
 }
 
 int alarmFlashPeriodMs(AlarmPriority priority)

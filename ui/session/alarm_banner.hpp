@@ -11,6 +11,7 @@
 
 #include <QColor>
 #include <QElapsedTimer>
+#include <QIcon>
 #include <QWidget>
 
 #include <cstdint>
@@ -23,6 +24,8 @@ class QPushButton;
 namespace genu::ui {
 
 QColor alarmColour(AlarmPriority priority);
+// A filled circle of the priority's colour, size pixels across; none for AlarmPriority::None.
+QIcon alarmIcon(AlarmPriority priority, int size);
 // Flashing period in ms (0 = steady): high 500 (2 Hz), medium 1600 (0.625 Hz), low steady.
 int alarmFlashPeriodMs(AlarmPriority priority);
 

@@ -4,6 +4,7 @@
 #include "ui/services/service_error.hpp"
 #include "ui/session/alarm_banner.hpp"
 #include "ui/session/live_charts.hpp"
+#include "ui/session/session_setup_panel.hpp"
 #include "ui/shell/main_window.hpp"
 
 #include <QCheckBox>
@@ -91,40 +92,6 @@ QString priorityName(AlarmPriority priority)
     return {};
 }
 
-QIcon priorityIcon(AlarmPriority priority, int size)
-{
-    const QColor colour = alarmColour(priority);
-    if (!colour.isValid()) {
-        return {};
-    }
-    QPixmap square(size, size);
-    square.fill(Qt::transparent);
-    QPainter painter(&square);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setBrush(colour);
-    painter.setPen(Qt::NoPen);
-    painter.drawEllipse(QRectF(1.0, 1.0, size - 2.0, size - 2.0));
-    return QIcon(square);
-}
-
-QString patientLine(const clinical::PatientRecord& patient)
-{
-    if (patient.familyName.empty() && patient.givenName.empty()) {
-        return QString::fromStdString(patient.mrn);
-    }
-    return SessionPage::tr("%1 - %2, %3")
-        .arg(QString::fromStdString(patient.mrn), QString::fromStdString(patient.familyName),
-            QString::fromStdString(patient.givenName));
-}
-
-QString protocolLine(const clinical::ProtocolVersion& protocol)
-{
-    return SessionPage::tr("%1 (v%2, %3, %4)")
-        .arg(QString::fromStdString(protocol.name))
-        .arg(protocol.version)
-        .arg(QString::fromStdString(protocol.exercise), QString::fromStdString(protocol.mode));
-}
-
 } // namespace
 
 SessionPage::SessionPage(
@@ -167,7 +134,10 @@ SessionPage::SessionPage(
     header->addWidget(emergencyButton_);
 
     stack_ = new QStackedWidget(this);
-    stack_->addWidget(buildSetup());
+    setup_ = new SessionSetupPanel(live_, patients_, protocols_, this);
+    connect(setup_, &SessionSetupPanel::startRequested, this, &SessionPage::start);
+    connect(setup_, &SessionSetupPanel::message, this, &SessionPage::showMessage);
+    stack_->addWidget(setup_);
     stack_->addWidget(buildLive());
     stack_->addWidget(buildSummary());
 
@@ -181,102 +151,6 @@ SessionPage::SessionPage(
 }
 
 SessionPage::~SessionPage() = default;
-
-QWidget* SessionPage::buildSetup()
-{
-    auto* view = new QWidget(this);
-
-    auto* patientBox = new QGroupBox(tr("Patient"), view);
-    patientSearch_ = new QLineEdit(patientBox);
-    patientSearch_->setPlaceholderText(tr("Search by record number or name"));
-    patientSearch_->setClearButtonEnabled(true);
-    patientList_ = new QListWidget(patientBox);
-    patientList_->setAccessibleName(tr("Patients"));
-    auto* searchLabel = new QLabel(tr("&Search:"), patientBox);
-    searchLabel->setBuddy(patientSearch_);
-    auto* patientLayout = new QVBoxLayout(patientBox);
-    patientLayout->addWidget(searchLabel);
-    patientLayout->addWidget(patientSearch_);
-    patientLayout->addWidget(patientList_, 1);
-    connect(patientSearch_, &QLineEdit::textChanged, this, &SessionPage::searchPatients);
-    connect(patientList_, &QListWidget::currentRowChanged, this, &SessionPage::patientChosen);
-
-    auto* exerciseBox = new QGroupBox(tr("Exercise"), view);
-    protocolBox_ = new QComboBox(exerciseBox);
-    sideBox_ = new QComboBox(exerciseBox);
-    sideBox_->addItem(tr("left"), QStringLiteral("left"));
-    sideBox_->addItem(tr("right"), QStringLiteral("right"));
-    estimatorBox_ = new QComboBox(exerciseBox);
-    estimatorBox_->addItem(tr("automatic"), QStringLiteral("auto"));
-    estimatorBox_->addItem(tr("window least squares (WLS)"), QStringLiteral("wls"));
-    estimatorBox_->addItem(tr("recursive least squares (RLS)"), QStringLiteral("rls"));
-    estimatorReason_ = new QLabel(exerciseBox);
-    estimatorReason_->setWordWrap(true);
-    checkLabel_ = new QLabel(exerciseBox);
-    checkLabel_->setWordWrap(true);
-    rehearsal_ = new QCheckBox(
-        tr("&Rehearse on the digital twin first (no patient on the robot)"), exerciseBox);
-    rehearsalMass_ = new QDoubleSpinBox(exerciseBox);
-    rehearsalMass_->setRange(0.0, 40.0);
-    rehearsalMass_->setDecimals(1);
-    rehearsalMass_->setSuffix(tr(" kg"));
-    rehearsalMass_->setEnabled(false);
-    massSource_ = new QLabel(exerciseBox);
-    massSource_->setWordWrap(true);
-    auto* form = new QFormLayout(exerciseBox);
-    form->addRow(tr("&Protocol:"), protocolBox_);
-    form->addRow(QString(), checkLabel_);
-    form->addRow(tr("Si&de:"), sideBox_);
-    form->addRow(tr("&Estimator:"), estimatorBox_);
-    form->addRow(QString(), estimatorReason_);
-    form->addRow(rehearsal_);
-    form->addRow(tr("Leg &mass on the twin:"), rehearsalMass_);
-    form->addRow(QString(), massSource_);
-    connect(protocolBox_, &QComboBox::currentIndexChanged, this, &SessionPage::checkProtocol);
-    connect(sideBox_, &QComboBox::currentIndexChanged, this, &SessionPage::invalidatePreflight);
-    connect(estimatorBox_, &QComboBox::currentIndexChanged, this, &SessionPage::checkProtocol);
-    connect(rehearsal_, &QCheckBox::toggled, this, [this](bool on) {
-        rehearsalMass_->setEnabled(on);
-        invalidatePreflight();
-    });
-    connect(rehearsalMass_, &QDoubleSpinBox::valueChanged, this, &SessionPage::invalidatePreflight);
-
-    auto* preflightBox = new QGroupBox(tr("Pre-flight check"), view);
-    preflightButton_ = new QPushButton(tr("Run pre-&flight check"), preflightBox);
-    preflightList_ = new QTreeWidget(preflightBox);
-    preflightList_->setColumnCount(3);
-    preflightList_->setHeaderLabels({tr("Result"), tr("Check"), tr("Detail")});
-    preflightList_->setRootIsDecorated(false);
-    preflightList_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    preflightList_->header()->setStretchLastSection(true);
-    startButton_ = new QPushButton(tr("S&tart session"), preflightBox);
-    startButton_->setEnabled(false);
-    startButton_->setDefault(true);
-    auto* preflightLayout = new QVBoxLayout(preflightBox);
-    preflightLayout->addWidget(preflightButton_);
-    preflightLayout->addWidget(preflightList_, 1);
-    preflightLayout->addWidget(startButton_);
-    connect(preflightButton_, &QPushButton::clicked, this, &SessionPage::runPreflight);
-    connect(startButton_, &QPushButton::clicked, this, &SessionPage::start);
-
-    auto* layout = new QHBoxLayout(view);
-    layout->addWidget(patientBox, 2);
-    auto* right = new QVBoxLayout;
-    right->addWidget(exerciseBox);
-    right->addWidget(preflightBox, 1);
-    layout->addLayout(right, 3);
-
-    setTabOrder(patientSearch_, patientList_);
-    setTabOrder(patientList_, protocolBox_);
-    setTabOrder(protocolBox_, sideBox_);
-    setTabOrder(sideBox_, estimatorBox_);
-    setTabOrder(estimatorBox_, rehearsal_);
-    setTabOrder(rehearsal_, rehearsalMass_);
-    setTabOrder(rehearsalMass_, preflightButton_);
-    setTabOrder(preflightButton_, preflightList_);
-    setTabOrder(preflightList_, startButton_);
-    return view;
-}
 
 QWidget* SessionPage::buildLive()
 {
@@ -414,7 +288,7 @@ QWidget* SessionPage::buildSummary()
     newSessionButton_ = new QPushButton(tr("&New session"), view);
     connect(newSessionButton_, &QPushButton::clicked, this, [this] {
         stack_->setCurrentIndex(static_cast<int>(View::Setup));
-        invalidatePreflight();
+        setup_->invalidatePreflight();
     });
     auto* layout = new QVBoxLayout(view);
     layout->addWidget(summary_, 1);
@@ -425,14 +299,26 @@ QWidget* SessionPage::buildSummary()
     return view;
 }
 
+void SessionPage::setClockMode(ClockMode clock) noexcept { setup_->setClockMode(clock); }
+void SessionPage::setRateHz(double rateHz) noexcept { setup_->setRateHz(rateHz); }
+QLineEdit* SessionPage::patientSearch() const noexcept { return setup_->patientSearch(); }
+QListWidget* SessionPage::patientList() const noexcept { return setup_->patientList(); }
+QComboBox* SessionPage::protocolBox() const noexcept { return setup_->protocolBox(); }
+QComboBox* SessionPage::estimatorBox() const noexcept { return setup_->estimatorBox(); }
+QLabel* SessionPage::estimatorReason() const noexcept { return setup_->estimatorReason(); }
+QCheckBox* SessionPage::rehearsalBox() const noexcept { return setup_->rehearsalBox(); }
+QDoubleSpinBox* SessionPage::rehearsalMass() const noexcept { return setup_->rehearsalMass(); }
+QPushButton* SessionPage::preflightButton() const noexcept { return setup_->preflightButton(); }
+QTreeWidget* SessionPage::preflightList() const noexcept { return setup_->preflightList(); }
+QPushButton* SessionPage::startButton() const noexcept { return setup_->startButton(); }
+
 SessionPage::View SessionPage::view() const { return static_cast<View>(stack_->currentIndex()); }
 
 void SessionPage::showEvent(QShowEvent* event)
 {
     QWidget::showEvent(event);
     if (!active_ && view() == View::Setup) {
-        searchPatients();
-        refreshProtocols();
+        setup_->refresh();
     }
 }
 
@@ -442,217 +328,20 @@ void SessionPage::showMessage(const QString& text)
     message_->setVisible(!text.isEmpty());
 }
 
-void SessionPage::searchPatients()
-{
-    const std::optional<std::int64_t> selected = selectedPatientId();
-    clinical::PatientQuery query;
-    query.text = patientSearch_->text().trimmed().toStdString();
-    std::vector<clinical::PatientRecord> found;
-    try {
-        found = patients_.search(query);
-    } catch (const ServiceError& error) {
-        showMessage(QString::fromUtf8(error.what()));
-        return;
-    }
-    {
-        const QSignalBlocker blocker(patientList_);
-        patientList_->clear();
-        for (const clinical::PatientRecord& patient : found) {
-            auto* item = new QListWidgetItem(patientLine(patient), patientList_);
-            item->setData(Qt::UserRole, QVariant::fromValue<qint64>(patient.id));
-            if (selected && *selected == patient.id) {
-                patientList_->setCurrentItem(item);
-            }
-        }
-    }
-    if (selectedPatientId() != selected) {
-        patientChosen();
-    }
-}
-
-void SessionPage::patientChosen()
-{
-    if (const auto id = selectedPatientId()) {
-        try {
-            const clinical::PatientRecord patient = patients_.patient(*id);
-            const int side = sideBox_->findData(QString::fromStdString(patient.affectedSide));
-            if (side >= 0) {
-                sideBox_->setCurrentIndex(side);
-            }
-        } catch (const ServiceError& error) {
-            showMessage(QString::fromUtf8(error.what()));
-        }
-    }
-    checkProtocol();
-}
-
-void SessionPage::refreshProtocols()
-{
-    const std::optional<std::int64_t> selected = selectedProtocolId();
-    std::vector<clinical::ProtocolVersion> protocols;
-    try {
-        protocols = protocols_.list();
-    } catch (const ServiceError& error) {
-        showMessage(QString::fromUtf8(error.what()));
-        return;
-    }
-    {
-        const QSignalBlocker blocker(protocolBox_);
-        protocolBox_->clear();
-        for (const clinical::ProtocolVersion& protocol : protocols) {
-            protocolBox_->addItem(protocolLine(protocol), QVariant::fromValue<qint64>(protocol.id));
-            if (selected && *selected == protocol.id) {
-                protocolBox_->setCurrentIndex(protocolBox_->count() - 1);
-            }
-        }
-    }
-    if (selectedProtocolId() != selected) {
-        checkProtocol();
-    }
-}
-
-std::optional<std::int64_t> SessionPage::selectedPatientId() const
-{
-    const QListWidgetItem* item = patientList_->currentItem();
-    if (item == nullptr) {
-        return std::nullopt;
-    }
-    return item->data(Qt::UserRole).value<qint64>();
-}
-
-std::optional<std::int64_t> SessionPage::selectedProtocolId() const
-{
-    if (protocolBox_->currentIndex() < 0) {
-        return std::nullopt;
-    }
-    return protocolBox_->currentData().value<qint64>();
-}
-
 void SessionPage::prepareFor(qint64 patientId)
 {
     if (active_) {
         return; // a live session keeps the page; the patient waits until it is finished
     }
     stack_->setCurrentIndex(static_cast<int>(View::Setup));
-    patientSearch_->clear();
-    searchPatients();
-    refreshProtocols();
-    for (int row = 0; row < patientList_->count(); ++row) {
-        if (patientList_->item(row)->data(Qt::UserRole).value<qint64>() == patientId) {
-            patientList_->setCurrentRow(row);
-            break;
-        }
-    }
+    setup_->selectPatient(patientId);
 }
 
-void SessionPage::checkProtocol()
-{
-    invalidatePreflight();
-    check_.reset();
-    checkLabel_->clear();
-    estimatorReason_->clear();
-    massSource_->clear();
-    const std::optional<std::int64_t> protocolId = selectedProtocolId();
-    if (!protocolId) {
-        return;
-    }
-    try {
-        const clinical::ProtocolVersion version = protocols_.version(*protocolId);
-        check_ = protocols_.check(version, selectedPatientId());
-    } catch (const ServiceError& error) {
-        checkLabel_->setText(QString::fromUtf8(error.what()));
-        return;
-    }
-    if (check_->ok) {
-        checkLabel_->setText(tr("Fits the robot for this patient: %1 repetitions, %2 s.")
-                                 .arg(check_->repetitions)
-                                 .arg(check_->durationS, 0, 'f', 0));
-    } else {
-        QStringList reasons;
-        for (const std::string& reason : check_->reasons) {
-            reasons << QString::fromStdString(reason).toHtmlEscaped();
-        }
-        checkLabel_->setText(
-            tr("<b>Cannot run:</b> %1").arg(reasons.join(QStringLiteral("<br/>"))));
-    }
-    const QString automatic = tr("%1 - %2").arg(QString::fromStdString(check_->estimator).toUpper(),
-        QString::fromStdString(check_->estimatorReason));
-    if (estimatorBox_->currentData().toString() == QStringLiteral("auto")) {
-        estimatorReason_->setText(tr("Automatic choice: %1").arg(automatic));
-    } else {
-        estimatorReason_->setText(
-            tr("Chosen by the therapist (the automatic choice would be %1)").arg(automatic));
-    }
-    {
-        const QSignalBlocker blocker(rehearsalMass_);
-        rehearsalMass_->setValue(check_->legMassKg);
-    }
-    massSource_->setText(tr("Leg mass %1 kg: %2")
-                             .arg(check_->legMassKg, 0, 'f', 1)
-                             .arg(QString::fromStdString(check_->legMassSource)));
-}
-
-LiveSetup SessionPage::currentSetup() const
-{
-    LiveSetup setup;
-    setup.patientId = selectedPatientId().value_or(0);
-    setup.protocolVersionId = selectedProtocolId().value_or(0);
-    setup.side = sideBox_->currentData().toString().toStdString();
-    setup.estimator = estimatorBox_->currentData().toString().toStdString();
-    setup.rehearsal = rehearsal_->isChecked();
-    if (setup.rehearsal) {
-        setup.rehearsalLegMassKg = rehearsalMass_->value();
-    }
-    setup.rateHz = rateHz_;
-    setup.clock = clock_;
-    return setup;
-}
-
-void SessionPage::invalidatePreflight()
-{
-    preflightPassed_ = false;
-    preflightList_->clear();
-    startButton_->setEnabled(false);
-    preflightButton_->setEnabled(
-        selectedPatientId().has_value() && selectedProtocolId().has_value());
-}
-
-void SessionPage::runPreflight()
-{
-    invalidatePreflight();
-    showMessage({});
-    std::vector<PreflightCheck> checks;
-    try {
-        checks = live_.preflight(currentSetup());
-    } catch (const ServiceError& error) {
-        showMessage(QString::fromUtf8(error.what()));
-        return;
-    }
-    bool passed = !checks.empty();
-    const int iconSize = fontMetrics().height();
-    for (const PreflightCheck& check : checks) {
-        auto* item = new QTreeWidgetItem(preflightList_);
-        item->setText(0, check.passed ? tr("pass") : tr("FAIL"));
-        item->setIcon(
-            0, priorityIcon(check.passed ? AlarmPriority::None : AlarmPriority::High, iconSize));
-        item->setText(1, QString::fromStdString(check.name));
-        item->setText(2, QString::fromStdString(check.detail));
-        item->setToolTip(2, QString::fromStdString(check.detail));
-        passed = passed && check.passed;
-    }
-    if (check_ && !check_->ok) {
-        passed = false;
-    }
-    preflightPassed_ = passed;
-    startButton_->setEnabled(passed);
-    if (passed) {
-        startButton_->setFocus();
-    }
-}
+LiveSetup SessionPage::currentSetup() const { return setup_->setup(); }
 
 void SessionPage::start()
 {
-    if (!preflightPassed_ || active_) {
+    if (!setup_->preflightPassed() || active_) {
         return;
     }
     running_ = currentSetup();
@@ -660,7 +349,7 @@ void SessionPage::start()
         live_.start(running_);
     } catch (const ServiceError& error) {
         showMessage(QString::fromUtf8(error.what()));
-        invalidatePreflight();
+        setup_->invalidatePreflight();
         return;
     }
     showMessage({});
@@ -669,7 +358,7 @@ void SessionPage::start()
     const double rateHz =
         std::max(running_.rateHz, status.loop.periodMs > 0.0 ? 1000.0 / status.loop.periodMs : 0.0);
     charts_->configure(rateHz, kChartWindowS, status.forceLimitN, status.legMass,
-        check_ ? check_->path : std::vector<PlannedPoint>{});
+        setup_->check() ? setup_->check()->path : std::vector<PlannedPoint>{});
     eventLog_->clear();
     alarm_->clear();
     samplesTaken_ = 0;
@@ -784,8 +473,7 @@ void SessionPage::logLine(double t, AlarmPriority priority, const QString& text)
     const QString level = priorityName(priority);
     const QString line = level.isEmpty() ? tr("%1 s  %2").arg(t, 0, 'f', 1).arg(text)
                                          : tr("%1 s  [%2] %3").arg(t, 0, 'f', 1).arg(level, text);
-    auto* item =
-        new QListWidgetItem(priorityIcon(priority, fontMetrics().height()), line, eventLog_);
+    auto* item = new QListWidgetItem(alarmIcon(priority, fontMetrics().height()), line, eventLog_);
     item->setToolTip(text);
     eventLog_->scrollToBottom();
 }

@@ -42,6 +42,7 @@ namespace genu::ui {
 class AlarmBanner;
 class LiveCharts;
 class PatientService;
+class SessionSetupPanel;
 
 class SessionPage : public QWidget {
     Q_OBJECT
@@ -54,8 +55,8 @@ public:
     ~SessionPage() override;
 
     // How sessions started here run (the application's settings; tests and demonstrations: fast).
-    void setClockMode(ClockMode clock) noexcept { clock_ = clock; }
-    void setRateHz(double rateHz) noexcept { rateHz_ = rateHz; }
+    void setClockMode(ClockMode clock) noexcept;
+    void setRateHz(double rateHz) noexcept;
 
     enum class View { Setup, Live, Summary };
     View view() const;
@@ -71,16 +72,16 @@ public:
     std::optional<std::int64_t> finishedSessionId() const noexcept { return finishedId_; }
     LiveCharts* charts() const noexcept { return charts_; }
     AlarmBanner* alarms() const noexcept { return alarm_; }
-    QLineEdit* patientSearch() const noexcept { return patientSearch_; }
-    QListWidget* patientList() const noexcept { return patientList_; }
-    QComboBox* protocolBox() const noexcept { return protocolBox_; }
-    QComboBox* estimatorBox() const noexcept { return estimatorBox_; }
-    QLabel* estimatorReason() const noexcept { return estimatorReason_; }
-    QCheckBox* rehearsalBox() const noexcept { return rehearsal_; }
-    QDoubleSpinBox* rehearsalMass() const noexcept { return rehearsalMass_; }
-    QPushButton* preflightButton() const noexcept { return preflightButton_; }
-    QTreeWidget* preflightList() const noexcept { return preflightList_; }
-    QPushButton* startButton() const noexcept { return startButton_; }
+    QLineEdit* patientSearch() const noexcept;
+    QListWidget* patientList() const noexcept;
+    QComboBox* protocolBox() const noexcept;
+    QComboBox* estimatorBox() const noexcept;
+    QLabel* estimatorReason() const noexcept;
+    QCheckBox* rehearsalBox() const noexcept;
+    QDoubleSpinBox* rehearsalMass() const noexcept;
+    QPushButton* preflightButton() const noexcept;
+    QTreeWidget* preflightList() const noexcept;
+    QPushButton* startButton() const noexcept;
     QPushButton* pauseButton() const noexcept { return pauseButton_; }
     QPushButton* resumeButton() const noexcept { return resumeButton_; }
     QPushButton* resetEstimateButton() const noexcept { return resetEstimateButton_; }
@@ -109,15 +110,8 @@ protected:
     void showEvent(QShowEvent* event) override;
 
 private:
-    QWidget* buildSetup();
     QWidget* buildLive();
     QWidget* buildSummary();
-    void searchPatients();
-    void patientChosen();
-    void refreshProtocols();
-    void checkProtocol();
-    void invalidatePreflight();
-    void runPreflight();
     void start();
     void endSession();
     void updateStatus(const LiveStatus& status);
@@ -125,32 +119,15 @@ private:
     void logLine(double t, AlarmPriority priority, const QString& text);
     void showMessage(const QString& text);
     void showSummary(const LiveStatus& status);
-    std::optional<std::int64_t> selectedPatientId() const;
-    std::optional<std::int64_t> selectedProtocolId() const;
 
     LiveSession& live_;
     PatientService& patients_;
     ProtocolService& protocols_;
-    ClockMode clock_ = ClockMode::RealTime;
-    double rateHz_ = 100.0;
 
     QStackedWidget* stack_ = nullptr;
     QPushButton* emergencyButton_ = nullptr;
     QLabel* message_ = nullptr;
-    // Setup.
-    QLineEdit* patientSearch_ = nullptr;
-    QListWidget* patientList_ = nullptr;
-    QComboBox* protocolBox_ = nullptr;
-    QComboBox* sideBox_ = nullptr;
-    QComboBox* estimatorBox_ = nullptr;
-    QLabel* estimatorReason_ = nullptr;
-    QLabel* checkLabel_ = nullptr;
-    QCheckBox* rehearsal_ = nullptr;
-    QDoubleSpinBox* rehearsalMass_ = nullptr;
-    QLabel* massSource_ = nullptr;
-    QPushButton* preflightButton_ = nullptr;
-    QTreeWidget* preflightList_ = nullptr;
-    QPushButton* startButton_ = nullptr;
+    SessionSetupPanel* setup_ = nullptr;
     // Live.
     QLabel* stateLabel_ = nullptr;
     QLabel* progressLabel_ = nullptr;
@@ -173,8 +150,6 @@ private:
     QLabel* summary_ = nullptr;
     QPushButton* newSessionButton_ = nullptr;
 
-    std::optional<ProtocolCheck> check_;
-    bool preflightPassed_ = false;
     bool active_ = false;
     bool emergencyLogged_ = false;
     LiveSetup running_;
