@@ -1586,6 +1586,113 @@
     </message>
 </context>
 <context>
+    <name>genu::ui::ReanalysisPanel</name>
+    <message>
+        <source>Replay the recording through</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RLS (recursive least squares, Algorithm 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>WLS (window least squares, Algorithm 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> N^2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Method:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forgetting factor &amp;lambda:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Variance threshold vt:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Noise covariance V = v I:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Initial covariance Sigma0 = s I:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Window size S:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Error threshold et:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Convergence threshold ct:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Con&amp;dition threshold nt:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Velocity threshold &amp;qpt:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leg mass: recorded estimate and re-analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>re-analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>re-analysis +- sigma</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The replay failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ticks replayed through %2: %3 accepted, %4 rejected, %5 solves.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Final leg mass: re-analysis %1 kg, recorded %2 kg.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>genu::ui::ReviewPage</name>
     <message>
         <source>Choose a session from the list.</source>
@@ -1800,91 +1907,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Replay the recording through</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>RLS (recursive least squares, Algorithm 2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>WLS (window least squares, Algorithm 1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> N^2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> m/s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Method:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Forgetting factor &amp;lambda:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Variance threshold vt:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Noise covariance V = v I:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Initial covariance Sigma0 = s I:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Window size S:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Error threshold et:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Convergence threshold ct:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Con&amp;dition threshold nt:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Velocity threshold &amp;qpt:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Replay</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Leg mass: recorded estimate and re-analysis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>kg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>recorded</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>re-analysis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>re-analysis +- sigma</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2021,18 +2044,6 @@
     </message>
     <message>
         <source>+- sigma</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The replay failed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 ticks replayed through %2: %3 accepted, %4 rejected, %5 solves.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Final leg mass: re-analysis %1 kg, recorded %2 kg.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1586,6 +1586,113 @@
     </message>
 </context>
 <context>
+    <name>genu::ui::ReanalysisPanel</name>
+    <message>
+        <source>Replay the recording through</source>
+        <translation>Reproducir la grabación con</translation>
+    </message>
+    <message>
+        <source>RLS (recursive least squares, Algorithm 2)</source>
+        <translation>RLS (mínimos cuadrados recursivos, algoritmo 2)</translation>
+    </message>
+    <message>
+        <source>WLS (window least squares, Algorithm 1)</source>
+        <translation>WLS (mínimos cuadrados por ventana, algoritmo 1)</translation>
+    </message>
+    <message>
+        <source> N^2</source>
+        <translation> N^2</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>&amp;Method:</source>
+        <translation>&amp;Método:</translation>
+    </message>
+    <message>
+        <source>Forgetting factor &amp;lambda:</source>
+        <translation>Factor de olvido &amp;lambda:</translation>
+    </message>
+    <message>
+        <source>&amp;Variance threshold vt:</source>
+        <translation>Umbral de &amp;varianza vt:</translation>
+    </message>
+    <message>
+        <source>&amp;Noise covariance V = v I:</source>
+        <translation>Covarianza del &amp;ruido V = v I:</translation>
+    </message>
+    <message>
+        <source>&amp;Initial covariance Sigma0 = s I:</source>
+        <translation>Covarianza &amp;inicial Sigma0 = s I:</translation>
+    </message>
+    <message>
+        <source>&amp;Window size S:</source>
+        <translation>Tamaño de &amp;ventana S:</translation>
+    </message>
+    <message>
+        <source>&amp;Error threshold et:</source>
+        <translation>Umbral de &amp;error et:</translation>
+    </message>
+    <message>
+        <source>&amp;Convergence threshold ct:</source>
+        <translation>Umbral de &amp;convergencia ct:</translation>
+    </message>
+    <message>
+        <source>Con&amp;dition threshold nt:</source>
+        <translation>Umbral de con&amp;dición nt:</translation>
+    </message>
+    <message>
+        <source>Velocity threshold &amp;qpt:</source>
+        <translation>Umbral de velocidad &amp;qpt:</translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation>&amp;Reproducir</translation>
+    </message>
+    <message>
+        <source>Leg mass: recorded estimate and re-analysis</source>
+        <translation>Masa de la pierna: estimación grabada y reanálisis</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <source>kg</source>
+        <translation>kg</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>grabada</translation>
+    </message>
+    <message>
+        <source>re-analysis</source>
+        <translation>reanálisis</translation>
+    </message>
+    <message>
+        <source>re-analysis +- sigma</source>
+        <translation>reanálisis +- sigma</translation>
+    </message>
+    <message>
+        <source>The replay failed: %1</source>
+        <translation>La reproducción falló: %1</translation>
+    </message>
+    <message>
+        <source>%1 ticks replayed through %2: %3 accepted, %4 rejected, %5 solves.</source>
+        <translation>%1 ciclos reproducidos con %2: %3 aceptados, %4 rechazados, %5 resoluciones.</translation>
+    </message>
+    <message>
+        <source>Final leg mass: re-analysis %1 kg, recorded %2 kg.</source>
+        <translation>Masa final de la pierna: reanálisis %1 kg, grabada %2 kg.</translation>
+    </message>
+</context>
+<context>
     <name>genu::ui::ReviewPage</name>
     <message>
         <source>Choose a session from the list.</source>
@@ -1800,92 +1907,8 @@
         <translation>Nota &amp;en:</translation>
     </message>
     <message>
-        <source>Replay the recording through</source>
-        <translation>Reproducir la grabación con</translation>
-    </message>
-    <message>
-        <source>RLS (recursive least squares, Algorithm 2)</source>
-        <translation>RLS (mínimos cuadrados recursivos, algoritmo 2)</translation>
-    </message>
-    <message>
-        <source>WLS (window least squares, Algorithm 1)</source>
-        <translation>WLS (mínimos cuadrados por ventana, algoritmo 1)</translation>
-    </message>
-    <message>
-        <source> N^2</source>
-        <translation> N^2</translation>
-    </message>
-    <message>
-        <source> m</source>
-        <translation> m</translation>
-    </message>
-    <message>
-        <source> m/s</source>
-        <translation> m/s</translation>
-    </message>
-    <message>
-        <source>&amp;Method:</source>
-        <translation>&amp;Método:</translation>
-    </message>
-    <message>
-        <source>Forgetting factor &amp;lambda:</source>
-        <translation>Factor de olvido &amp;lambda:</translation>
-    </message>
-    <message>
-        <source>&amp;Variance threshold vt:</source>
-        <translation>Umbral de &amp;varianza vt:</translation>
-    </message>
-    <message>
-        <source>&amp;Noise covariance V = v I:</source>
-        <translation>Covarianza del &amp;ruido V = v I:</translation>
-    </message>
-    <message>
-        <source>&amp;Initial covariance Sigma0 = s I:</source>
-        <translation>Covarianza &amp;inicial Sigma0 = s I:</translation>
-    </message>
-    <message>
-        <source>&amp;Window size S:</source>
-        <translation>Tamaño de &amp;ventana S:</translation>
-    </message>
-    <message>
-        <source>&amp;Error threshold et:</source>
-        <translation>Umbral de &amp;error et:</translation>
-    </message>
-    <message>
-        <source>&amp;Convergence threshold ct:</source>
-        <translation>Umbral de &amp;convergencia ct:</translation>
-    </message>
-    <message>
-        <source>Con&amp;dition threshold nt:</source>
-        <translation>Umbral de con&amp;dición nt:</translation>
-    </message>
-    <message>
-        <source>Velocity threshold &amp;qpt:</source>
-        <translation>Umbral de velocidad &amp;qpt:</translation>
-    </message>
-    <message>
-        <source>&amp;Replay</source>
-        <translation>&amp;Reproducir</translation>
-    </message>
-    <message>
-        <source>Leg mass: recorded estimate and re-analysis</source>
-        <translation>Masa de la pierna: estimación grabada y reanálisis</translation>
-    </message>
-    <message>
         <source>kg</source>
         <translation>kg</translation>
-    </message>
-    <message>
-        <source>recorded</source>
-        <translation>grabada</translation>
-    </message>
-    <message>
-        <source>re-analysis</source>
-        <translation>reanálisis</translation>
-    </message>
-    <message>
-        <source>re-analysis +- sigma</source>
-        <translation>reanálisis +- sigma</translation>
     </message>
     <message>
         <source>%1 v%2</source>
@@ -2022,18 +2045,6 @@
     <message>
         <source>+- sigma</source>
         <translation>+- sigma</translation>
-    </message>
-    <message>
-        <source>The replay failed: %1</source>
-        <translation>La reproducción falló: %1</translation>
-    </message>
-    <message>
-        <source>%1 ticks replayed through %2: %3 accepted, %4 rejected, %5 solves.</source>
-        <translation>%1 ciclos reproducidos con %2: %3 aceptados, %4 rechazados, %5 resoluciones.</translation>
-    </message>
-    <message>
-        <source>Final leg mass: re-analysis %1 kg, recorded %2 kg.</source>
-        <translation>Masa final de la pierna: reanálisis %1 kg, grabada %2 kg.</translation>
     </message>
     <message>
         <source>Write the note first.</source>

@@ -2,6 +2,8 @@
 
 #include "ui/charts/time_series_plot.hpp"
 #include "ui/reports/session_summary.hpp"
+#include "ui/review/reanalysis_panel.hpp"
+#include "ui/review/review_widgets.hpp"
 #include "ui/services/service_error.hpp"
 #include "ui/widgets/event_labels.hpp"
 
@@ -31,47 +33,6 @@
 
 namespace genu::ui {
 
-namespace {
-
-QTableWidget* makeTable(const QString& objectName, const QStringList& headers)
-{
-    auto* table = new QTableWidget(0, static_cast<int>(headers.size()));
-    table->setObjectName(objectName);
-    table->setHorizontalHeaderLabels(headers);
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table->setSelectionMode(QAbstractItemView::SingleSelection);
-    table->verticalHeader()->hide();
-    table->horizontalHeader()->setStretchLastSection(true);
-    table->setAlternatingRowColors(true);
-    return table;
-}
-
-void setRow(QTableWidget* table, int row, const QStringList& cells)
-{
-    for (int c = 0; c < cells.size(); ++c) {
-        table->setItem(row, c, new QTableWidgetItem(cells[c]));
-    }
-}
-
-QDoubleSpinBox* spin(double min, double max, double value, int decimals, const QString& suffix = {})
-{
-    auto* s = new QDoubleSpinBox;
-    s->setRange(min, max);
-    s->setDecimals(decimals);
-    s->setValue(value);
-    s->setSuffix(suffix);
-    s->setAccelerated(true);
-    return s;
-}
-
-QString number(double v, int decimals) { return QLocale().toString(v, 'f', decimals); }
-
-// IEC 60601-1-8 alarm colour for the markers of high-priority alarms; the palette's for the rest.
-const QColor kAlarmRed(200, 0, 0);
-
-} // namespace
-
 ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
     : QWidget(parent), history_(history)
 {
@@ -100,7 +61,8 @@ ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
     tabs_->addTab(buildSummaryTab(), tr("S&ummary"));
     tabs_->addTab(buildSignalsTab(), tr("Si&gnals"));
     tabs_->addTab(buildEventsTab(), tr("E&vents and notes"));
-    tabs_->addTab(buildReanalysisTab(), tr("Re-a&nalysis"));
+    reanalysis_ = new ReanalysisPanel(history_);
+    tabs_->addTab(reanalysis_, tr("Re-a&nalysis"));
     tabs_->setEnabled(false);
     detailLayout->addWidget(title_);
     detailLayout->addWidget(message_);
@@ -137,7 +99,7 @@ QWidget* ReviewPage::buildListPanel()
     statusLabel->setBuddy(statusFilter_);
     form->addRow(patientLabel, patientFilter_);
     form->addRow(statusLabel, statusFilter_);
-    sessions_ = makeTable(QStringLiteral("reviewSessionTable"),
+    sessions_ = makeReviewTable(QStringLiteral("reviewSessionTable"),
         {tr("Id"), tr("Patient"), tr("Protocol"), tr("Status"), tr("Started"), tr("Samples"),
             tr("Leg mass")});
     sessions_->setSortingEnabled(false);
@@ -167,9 +129,9 @@ QWidget* ReviewPage::buildSummaryTab()
 {
     auto* tab = new QWidget;
     auto* layout = new QVBoxLayout(tab);
-    summary_ = makeTable(QStringLiteral("reviewSummary"), {tr("Quantity"), tr("Value")});
+    summary_ = makeReviewTable(QStringLiteral("reviewSummary"), {tr("Quantity"), tr("Value")});
     summary_->setSelectionMode(QAbstractItemView::NoSelection);
-    stages_ = makeTable(QStringLiteral("reviewStages"),
+    stages_ = makeReviewTable(QStringLiteral("reviewStages"),
         {tr("Stage"), tr("From (s)"), tr("To (s)"), tr("MAE q13 (mm)"), tr("MAE q23 (mm)"),
             tr("MAE q33 (mm)"), tr("MAE q42 (mm)")});
     stages_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -211,9 +173,9 @@ QWidget* ReviewPage::buildSignalsTab()
     plot_->setInteraction(PlotInteraction::ZoomPan);
     plot_->setMinimumHeight(plot_->fontMetrics().height() * 16);
 
-    windowFrom_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
+    windowFrom_ = reviewSpin(0.0, 1e6, 0.0, 2, tr(" s"));
     windowFrom_->setObjectName(QStringLiteral("reviewWindowFrom"));
-    windowTo_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
+    windowTo_ = reviewSpin(0.0, 1e6, 0.0, 2, tr(" s"));
     windowTo_->setObjectName(QStringLiteral("reviewWindowTo"));
     auto* fromLabel = new QLabel(tr("Window &from:"));
     fromLabel->setBuddy(windowFrom_);
@@ -254,8 +216,8 @@ QWidget* ReviewPage::buildSignalsTab()
     connect(reset, &QPushButton::clicked, this, [this] {
         plot_->fitX();
         plot_->flush();
-        comparison_->fitX();
-        comparison_->flush();
+        reanalysis_->plot().fitX();
+        reanalysis_->plot().flush();
     });
     connect(useShown, &QPushButton::clicked, this, [this] {
         const auto [from, to] = plot_->xRange();
@@ -278,9 +240,9 @@ QWidget* ReviewPage::buildEventsTab()
 {
     auto* tab = new QWidget;
     auto* layout = new QVBoxLayout(tab);
-    eventList_ = makeTable(QStringLiteral("reviewEventTable"),
+    eventList_ = makeReviewTable(QStringLiteral("reviewEventTable"),
         {tr("t (s)"), tr("Kind"), tr("Priority"), tr("Text"), tr("By")});
-    noteTime_ = spin(0.0, 1e6, 0.0, 2, tr(" s"));
+    noteTime_ = reviewSpin(0.0, 1e6, 0.0, 2, tr(" s"));
     noteTime_->setObjectName(QStringLiteral("reviewNoteTime"));
     noteText_ = new QLineEdit;
     noteText_->setObjectName(QStringLiteral("reviewNoteText"));
@@ -307,106 +269,6 @@ QWidget* ReviewPage::buildEventsTab()
         tabs_->setCurrentIndex(1);
     });
     return tab;
-}
-
-QWidget* ReviewPage::buildReanalysisTab()
-{
-    auto* tab = new QWidget;
-    auto* layout = new QVBoxLayout(tab);
-    auto* settings = new QGroupBox(tr("Replay the recording through"));
-    auto* form = new QFormLayout(settings);
-    method_ = new QComboBox;
-    method_->setObjectName(QStringLiteral("reviewMethod"));
-    method_->addItem(tr("RLS (recursive least squares, Algorithm 2)"),
-        static_cast<int>(control::EstimatorKind::RecursiveLeastSquares));
-    method_->addItem(tr("WLS (window least squares, Algorithm 1)"),
-        static_cast<int>(control::EstimatorKind::WindowLeastSquares));
-    const control::RecursiveLeastSquaresOptions rls;
-    const control::WindowLeastSquaresOptions wls;
-    lambda_ = spin(0.5, 1.0, rls.forgettingFactor, 5);
-    varianceThreshold_ = spin(0.0, 1e3, rls.varianceThreshold, 5);
-    noise_ = spin(1e-6, 1e6, 0.01, 5, tr(" N^2"));
-    sigma0_ = spin(1e-9, 1e6, 1e-5, 9);
-    windowSize_ = new QSpinBox;
-    windowSize_->setRange(1, 10000000);
-    windowSize_->setValue(wls.windowSize);
-    errorThreshold_ = spin(0.0, 1.0, wls.errorThreshold, 5, tr(" m"));
-    convergenceThreshold_ = spin(0.0, 1e3, wls.convergenceThreshold, 5);
-    conditionThreshold_ = spin(1.0, 1e12, wls.conditionThreshold, 1);
-    velocityThreshold_ = spin(0.0, 10.0, wls.velocityThreshold, 5, tr(" m/s"));
-    auto addField = [&](const QString& label, QWidget* field, QList<QWidget*>& group) {
-        auto* l = new QLabel(label);
-        l->setBuddy(field);
-        form->addRow(l, field);
-        group << l << field;
-    };
-    QList<QWidget*> none;
-    addField(tr("&Method:"), method_, none);
-    addField(tr("Forgetting factor &lambda:"), lambda_, rlsFields_);
-    addField(tr("&Variance threshold vt:"), varianceThreshold_, rlsFields_);
-    addField(tr("&Noise covariance V = v I:"), noise_, rlsFields_);
-    addField(tr("&Initial covariance Sigma0 = s I:"), sigma0_, rlsFields_);
-    addField(tr("&Window size S:"), windowSize_, wlsFields_);
-    addField(tr("&Error threshold et:"), errorThreshold_, wlsFields_);
-    addField(tr("&Convergence threshold ct:"), convergenceThreshold_, wlsFields_);
-    addField(tr("Con&dition threshold nt:"), conditionThreshold_, wlsFields_);
-    addField(tr("Velocity threshold &qpt:"), velocityThreshold_, wlsFields_);
-    auto* run = new QPushButton(tr("&Replay"));
-    run->setObjectName(QStringLiteral("reviewReplay"));
-    form->addRow(run);
-    reanalysisResult_ = new QLabel;
-    reanalysisResult_->setObjectName(QStringLiteral("reviewReanalysisResult"));
-    reanalysisResult_->setWordWrap(true);
-    comparison_ = createTimeSeriesPlot();
-    comparison_->setObjectName(QStringLiteral("reviewComparisonPlot"));
-    comparison_->setTitle(tr("Leg mass: recorded estimate and re-analysis"));
-    comparison_->setAxisTitles(tr("t (s)"), tr("kg"));
-    comparison_->setInteraction(PlotInteraction::ZoomPan);
-    comparison_->setMinimumHeight(comparison_->fontMetrics().height() * 14);
-    comparison_->addSeries(tr("recorded"));
-    comparison_->addSeries(tr("re-analysis"));
-    comparison_->addBand(tr("re-analysis +- sigma"));
-    auto* top = new QHBoxLayout;
-    top->addWidget(settings);
-    top->addWidget(reanalysisResult_, 1);
-    layout->addLayout(top);
-    layout->addWidget(comparison_, 1);
-    connect(method_, &QComboBox::currentIndexChanged, this, [this] { updateReanalysisControls(); });
-    connect(run, &QPushButton::clicked, this, [this] { reanalyse(reanalysisSettings()); });
-    updateReanalysisControls();
-    return tab;
-}
-
-void ReviewPage::updateReanalysisControls()
-{
-    const bool rls = method_->currentData().toInt() ==
-        static_cast<int>(control::EstimatorKind::RecursiveLeastSquares);
-    for (QWidget* w : rlsFields_) {
-        w->setVisible(rls);
-    }
-    for (QWidget* w : wlsFields_) {
-        w->setVisible(!rls);
-    }
-}
-
-control::ReplayEstimatorSettings ReviewPage::reanalysisSettings() const
-{
-    control::ReplayEstimatorSettings s;
-    s.kind = static_cast<control::EstimatorKind>(method_->currentData().toInt());
-    s.recursiveLeastSquares.forgettingFactor = lambda_->value();
-    s.recursiveLeastSquares.varianceThreshold = varianceThreshold_->value();
-    s.recursiveLeastSquares.noiseCovariance = noise_->value() * Eigen::Matrix4d::Identity();
-    const int ep = samples_.empty() || samples_.front().estimatedCount < 1
-        ? 1
-        : samples_.front().estimatedCount;
-    s.recursiveLeastSquares.initialCovariance =
-        sigma0_->value() * Eigen::MatrixXd::Identity(ep, ep);
-    s.windowLeastSquares.windowSize = windowSize_->value();
-    s.windowLeastSquares.errorThreshold = errorThreshold_->value();
-    s.windowLeastSquares.convergenceThreshold = convergenceThreshold_->value();
-    s.windowLeastSquares.conditionThreshold = conditionThreshold_->value();
-    s.windowLeastSquares.velocityThreshold = velocityThreshold_->value();
-    return s;
 }
 
 void ReviewPage::showEvent(QShowEvent* event)
@@ -443,12 +305,12 @@ void ReviewPage::fillSessionTable()
         }
         const int row = sessions_->rowCount();
         sessions_->insertRow(row);
-        setRow(sessions_, row,
+        setReviewRow(sessions_, row,
             {QString::number(s.id), QString::fromStdString(s.patient),
                 tr("%1 v%2").arg(QString::fromStdString(s.protocol)).arg(s.protocolVersion),
                 QString::fromStdString(clinical::statusName(s.status)),
                 QString::fromStdString(s.startedAt), QString::number(s.samples),
-                s.legMassKg ? tr("%1 kg").arg(number(*s.legMassKg, 2)) : tr("not measured")});
+                s.legMassKg ? tr("%1 kg").arg(reviewNumber(*s.legMassKg, 2)) : tr("not measured")});
         sessions_->item(row, 0)->setData(Qt::UserRole, static_cast<qint64>(s.id));
         if (sessionId_ && *sessionId_ == s.id) {
             sessions_->selectRow(row);
@@ -466,8 +328,6 @@ void ReviewPage::showSession(qint64 sessionId)
         scale_ = history_.legMassScale(sessionId);
         const std::string note = history_.legMassScaleNote(sessionId);
         sessionId_ = sessionId;
-        reanalysis_.reset();
-        reanalysisResult_->clear();
         message_->hide();
         if (!note.empty()) {
             showMessage(tr("Leg-mass scale %1").arg(QString::fromStdString(note)), false);
@@ -495,7 +355,7 @@ void ReviewPage::showSession(qint64 sessionId)
     fillSummary();
     fillEvents();
     plotSignal();
-    plotComparison();
+    reanalysis_->setSession(*sessionId_, samples_, scale_);
     // A session recorded since the list was read (sessionFinished from the session page) is not in
     // it yet: read the list again so that it shows and is selected.
     const bool listed = std::any_of(allSessions_.begin(), allSessions_.end(),
@@ -513,14 +373,14 @@ void ReviewPage::fillSummary()
     const QString legMass = legMassText(s);
     auto perActuator = [](const std::array<double, 4>& v, int decimals) {
         return QStringLiteral("%1 / %2 / %3 / %4")
-            .arg(number(v[0], decimals), number(v[1], decimals), number(v[2], decimals),
-                number(v[3], decimals));
+            .arg(reviewNumber(v[0], decimals), reviewNumber(v[1], decimals),
+                reviewNumber(v[2], decimals), reviewNumber(v[3], decimals));
     };
     const std::vector<QStringList> rows{
         {tr("Therapist"), QString::fromStdString(session_.therapist)},
         {tr("Side"), QString::fromStdString(session_.side)},
         {tr("Estimator"), QString::fromStdString(session_.estimator)},
-        {tr("Duration"), tr("%1 s").arg(number(s.durationS, 1))},
+        {tr("Duration"), tr("%1 s").arg(reviewNumber(s.durationS, 1))},
         {tr("Samples"), QString::number(s.samples)},
         {tr("Completed repetitions"),
             s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
@@ -533,36 +393,33 @@ void ReviewPage::fillSummary()
     };
     summary_->setRowCount(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
-        setRow(summary_, static_cast<int>(r), rows[r]);
+        setReviewRow(summary_, static_cast<int>(r), rows[r]);
     }
     summary_->resizeColumnToContents(0);
     stages_->setRowCount(static_cast<int>(s.stages.size()));
     for (std::size_t r = 0; r < s.stages.size(); ++r) {
         const StageSummary& st = s.stages[r];
-        setRow(stages_, static_cast<int>(r),
-            {QString::number(st.stage), number(st.from, 2), number(st.to, 2),
-                number(st.maeMm[0], 3), number(st.maeMm[1], 3), number(st.maeMm[2], 3),
-                number(st.maeMm[3], 3)});
+        setReviewRow(stages_, static_cast<int>(r),
+            {QString::number(st.stage), reviewNumber(st.from, 2), reviewNumber(st.to, 2),
+                reviewNumber(st.maeMm[0], 3), reviewNumber(st.maeMm[1], 3),
+                reviewNumber(st.maeMm[2], 3), reviewNumber(st.maeMm[3], 3)});
     }
 }
 
 void ReviewPage::fillEvents()
 {
     eventList_->setRowCount(static_cast<int>(events_.size()));
-    std::vector<PlotMarker> markers;
     for (std::size_t r = 0; r < events_.size(); ++r) {
         const clinical::SessionEvent& e = events_[r];
         const int row = static_cast<int>(r);
-        setRow(eventList_, row,
-            {number(e.t, 2), EventLabels::kind(e.kind), EventLabels::priority(e.priority),
+        setReviewRow(eventList_, row,
+            {reviewNumber(e.t, 2), EventLabels::kind(e.kind), EventLabels::priority(e.priority),
                 QString::fromStdString(e.text), QString::fromStdString(e.user)});
         eventList_->item(row, 0)->setData(Qt::UserRole, e.t);
-        markers.push_back(
-            {e.t, QString::fromStdString(e.text), clinical::isHighAlarm(e) ? kAlarmRed : QColor()});
     }
     eventList_->resizeColumnsToContents();
-    plot_->setMarkers(markers);
-    comparison_->setMarkers(std::move(markers));
+    plot_->setMarkers(eventMarkers(events_));
+    reanalysis_->plot().setMarkers(eventMarkers(events_));
 }
 
 void ReviewPage::showSignal(Signal signal)
@@ -590,14 +447,16 @@ void ReviewPage::plotSignal()
     plot_->deleteLater();
     plot_ = fresh;
     installRubberBand();
-    connect(comparison_, &TimeSeriesPlot::xRangeChanged, plot_, [this](double min, double max) {
-        plot_->setXRange(min, max);
-        plot_->flush();
-    });
-    connect(plot_, &TimeSeriesPlot::xRangeChanged, comparison_, [this](double min, double max) {
-        comparison_->setXRange(min, max);
-        comparison_->flush();
-    });
+    connect(&reanalysis_->plot(), &TimeSeriesPlot::xRangeChanged, plot_,
+        [this](double min, double max) {
+            plot_->setXRange(min, max);
+            plot_->flush();
+        });
+    connect(plot_, &TimeSeriesPlot::xRangeChanged, &reanalysis_->plot(),
+        [this](double min, double max) {
+            reanalysis_->plot().setXRange(min, max);
+            reanalysis_->plot().flush();
+        });
 
     const QStringList actuators{tr("q13"), tr("q23"), tr("q33"), tr("q42")};
     std::vector<QPointF> points(samples_.size());
@@ -671,12 +530,7 @@ void ReviewPage::plotSignal()
     }
     plot_->setTitle(signalChoice_->itemText(signalChoice_->findData(static_cast<int>(signal_))));
     plot_->setAxisTitles(tr("t (s)"), unit);
-    std::vector<PlotMarker> markers;
-    for (const clinical::SessionEvent& e : events_) {
-        markers.push_back(
-            {e.t, QString::fromStdString(e.text), clinical::isHighAlarm(e) ? kAlarmRed : QColor()});
-    }
-    plot_->setMarkers(std::move(markers));
+    plot_->setMarkers(eventMarkers(events_));
     if (keepRange && range.second > range.first) {
         plot_->setXRange(range.first, range.second);
     } else {
@@ -685,58 +539,9 @@ void ReviewPage::plotSignal()
     plot_->flush();
 }
 
-void ReviewPage::plotComparison()
-{
-    std::vector<QPointF> recorded(samples_.size());
-    for (std::size_t k = 0; k < samples_.size(); ++k) {
-        recorded[k] = QPointF(samples_[k].t, scale_.kilograms(samples_[k].thetaHat[0]));
-    }
-    comparison_->setData(0, recorded);
-    std::vector<QPointF> replayed, lower, upper;
-    if (reanalysis_) {
-        const control::EstimateSeries& r = *reanalysis_;
-        for (std::size_t k = 0; k < r.t.size(); ++k) {
-            const double m = scale_.kilograms(r.theta[k][0]);
-            const double d = scale_.kilogramsSigma(r.sigma[k][0]);
-            replayed.emplace_back(r.t[k], m);
-            lower.emplace_back(r.t[k], m - d);
-            upper.emplace_back(r.t[k], m + d);
-        }
-    }
-    comparison_->setData(1, replayed);
-    comparison_->setBandData(0, lower, upper);
-    comparison_->fitX();
-    comparison_->flush();
-}
-
 void ReviewPage::reanalyse(const control::ReplayEstimatorSettings& settings)
 {
-    if (!sessionId_) {
-        return;
-    }
-    try {
-        reanalysis_ = history_.reanalyse(*sessionId_, settings);
-    } catch (const ServiceError& e) {
-        reanalysis_.reset();
-        reanalysisResult_->setText(tr("The replay failed: %1").arg(QString::fromUtf8(e.what())));
-        plotComparison();
-        return;
-    }
-    const control::EstimateSeries& r = *reanalysis_;
-    QString text = tr("%1 ticks replayed through %2: %3 accepted, %4 rejected, %5 solves.")
-                       .arg(r.t.size())
-                       .arg(QString::fromLatin1(control::estimatorKindName(settings.kind)))
-                       .arg(r.counters.accepted)
-                       .arg(r.counters.rejected)
-                       .arg(r.counters.solves);
-    if (!r.theta.empty() && !samples_.empty()) {
-        text += QLatin1Char(' ') +
-            tr("Final leg mass: re-analysis %1 kg, recorded %2 kg.")
-                .arg(number(scale_.kilograms(r.theta.back()[0]), 2),
-                    number(scale_.kilograms(samples_.back().thetaHat[0]), 2));
-    }
-    reanalysisResult_->setText(text);
-    plotComparison();
+    reanalysis_->reanalyse(settings);
 }
 
 void ReviewPage::addNote(double t, const QString& text)
@@ -755,7 +560,7 @@ void ReviewPage::addNote(double t, const QString& text)
     noteText_->clear();
     fillEvents();
     fillSummary();
-    showMessage(tr("Note added at %1 s.").arg(number(t, 2)), false);
+    showMessage(tr("Note added at %1 s.").arg(reviewNumber(t, 2)), false);
 }
 
 void ReviewPage::setExportWindow(const clinical::TimeWindow& window)
@@ -883,8 +688,8 @@ bool ReviewPage::eventFilter(QObject* watched, QEvent* event)
                 const double b = plotX(x);
                 plot_->setXRange(std::min(a, b), std::max(a, b));
                 plot_->flush();
-                comparison_->setXRange(std::min(a, b), std::max(a, b));
-                comparison_->flush();
+                reanalysis_->plot().setXRange(std::min(a, b), std::max(a, b));
+                reanalysis_->plot().flush();
             }
             return true;
         }

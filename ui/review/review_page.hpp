@@ -11,6 +11,7 @@
 #include "core/clinical/session_record.hpp"
 #include "core/control/estimator_replay.hpp"
 #include "core/telemetry/sample.hpp"
+#include "ui/review/reanalysis_panel.hpp"
 #include "ui/services/session_history_service.hpp"
 
 #include <QWidget>
@@ -45,13 +46,13 @@ public:
     const std::vector<telemetry::Sample>& samples() const noexcept { return samples_; }
     const std::vector<clinical::SessionEvent>& sessionEvents() const noexcept { return events_; }
     TimeSeriesPlot& plot() const noexcept { return *plot_; }
-    TimeSeriesPlot& comparisonPlot() const noexcept { return *comparison_; }
+    TimeSeriesPlot& comparisonPlot() const noexcept { return reanalysis_->plot(); }
     QTableWidget& sessionTable() const noexcept { return *sessions_; }
     QTableWidget& eventTable() const noexcept { return *eventList_; }
     QTableWidget& summaryTable() const noexcept { return *summary_; }
     const std::optional<control::EstimateSeries>& reanalysis() const noexcept
     {
-        return reanalysis_;
+        return reanalysis_->result();
     }
 
     void showSignal(Signal signal);
@@ -79,14 +80,10 @@ private:
     QWidget* buildSummaryTab();
     QWidget* buildSignalsTab();
     QWidget* buildEventsTab();
-    QWidget* buildReanalysisTab();
     void fillSessionTable();
     void fillSummary();
     void fillEvents();
     void plotSignal();
-    void plotComparison();
-    void updateReanalysisControls();
-    control::ReplayEstimatorSettings reanalysisSettings() const;
     void chooseExport(ExportFormat format);
     void showMessage(const QString& text, bool error);
     void installRubberBand();
@@ -99,7 +96,6 @@ private:
     std::vector<telemetry::Sample> samples_;
     std::vector<clinical::SessionEvent> events_;
     clinical::LegMassScale scale_;
-    std::optional<control::EstimateSeries> reanalysis_;
     Signal signal_ = Signal::TrackingError;
 
     QLineEdit* patientFilter_ = nullptr;
@@ -117,20 +113,7 @@ private:
     QTableWidget* eventList_ = nullptr;
     QDoubleSpinBox* noteTime_ = nullptr;
     QLineEdit* noteText_ = nullptr;
-    QComboBox* method_ = nullptr;
-    QDoubleSpinBox* lambda_ = nullptr;
-    QDoubleSpinBox* varianceThreshold_ = nullptr;
-    QDoubleSpinBox* noise_ = nullptr;
-    QDoubleSpinBox* sigma0_ = nullptr;
-    QSpinBox* windowSize_ = nullptr;
-    QDoubleSpinBox* errorThreshold_ = nullptr;
-    QDoubleSpinBox* convergenceThreshold_ = nullptr;
-    QDoubleSpinBox* conditionThreshold_ = nullptr;
-    QDoubleSpinBox* velocityThreshold_ = nullptr;
-    QList<QWidget*> rlsFields_;
-    QList<QWidget*> wlsFields_;
-    TimeSeriesPlot* comparison_ = nullptr;
-    QLabel* reanalysisResult_ = nullptr;
+    ReanalysisPanel* reanalysis_ = nullptr;
     QWidget* plotViewport_ = nullptr;
     QRubberBand* rubberBand_ = nullptr;
     int rubberFrom_ = 0;
