@@ -1715,94 +1715,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Record number or pseudonym</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Patient:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>S&amp;tatus:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Id</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Protocol</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Started</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Samples</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Leg mass</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Re&amp;fresh</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Quantity</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stage</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>From (s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>To (s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE q13 (mm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE q23 (mm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE q33 (mm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE q42 (mm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Tracking error per stage and actuator</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Tracking error e = q - q_ref (mm)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1911,75 +1823,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 v%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 kg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Leg-mass scale %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Session %1: %2, %3 v%4, %5, %6</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Therapist</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Side</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Estimator</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Completed repetitions</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>not recorded</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Tracking MAE q13/q23/q33/q42</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>RV of the control action q13/q23/q33/q42</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Alarms</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (%2 high priority)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saturated ticks</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2090,12 +1938,67 @@
         <source>Review</source>
         <translation type="unfinished"></translation>
     </message>
+</context>
+<context>
+    <name>genu::ui::SessionListPanel</name>
     <message>
-        <source>not measured</source>
+        <source>Record number or pseudonym</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Peak force q13/q23/q33/q42</source>
+        <source>All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Patient:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;tatus:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leg mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;fresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 v%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2836,6 +2739,117 @@
     </message>
     <message>
         <source>%1 (last estimate)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>genu::ui::SessionSummaryTab</name>
+    <message>
+        <source>Quantity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>To (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE q13 (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE q23 (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE q33 (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE q42 (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracking error per stage and actuator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Completed repetitions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tracking MAE q13/q23/q33/q42</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RV of the control action q13/q23/q33/q42</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peak force q13/q23/q33/q42</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leg mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Alarms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 high priority)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saturated ticks</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

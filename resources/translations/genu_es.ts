@@ -1715,94 +1715,6 @@
         <translation>Re&amp;análisis</translation>
     </message>
     <message>
-        <source>Record number or pseudonym</source>
-        <translation>N.º de historia o seudónimo</translation>
-    </message>
-    <message>
-        <source>All</source>
-        <translation>Todos</translation>
-    </message>
-    <message>
-        <source>&amp;Patient:</source>
-        <translation>&amp;Paciente:</translation>
-    </message>
-    <message>
-        <source>S&amp;tatus:</source>
-        <translation>Es&amp;tado:</translation>
-    </message>
-    <message>
-        <source>Id</source>
-        <translation>Id</translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation>Paciente</translation>
-    </message>
-    <message>
-        <source>Protocol</source>
-        <translation>Protocolo</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Estado</translation>
-    </message>
-    <message>
-        <source>Started</source>
-        <translation>Inicio</translation>
-    </message>
-    <message>
-        <source>Samples</source>
-        <translation>Muestras</translation>
-    </message>
-    <message>
-        <source>Leg mass</source>
-        <translation>Masa de la pierna</translation>
-    </message>
-    <message>
-        <source>Re&amp;fresh</source>
-        <translation>Actuali&amp;zar</translation>
-    </message>
-    <message>
-        <source>Quantity</source>
-        <translation>Magnitud</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Valor</translation>
-    </message>
-    <message>
-        <source>Stage</source>
-        <translation>Etapa</translation>
-    </message>
-    <message>
-        <source>From (s)</source>
-        <translation>Desde (s)</translation>
-    </message>
-    <message>
-        <source>To (s)</source>
-        <translation>Hasta (s)</translation>
-    </message>
-    <message>
-        <source>MAE q13 (mm)</source>
-        <translation>MAE q13 (mm)</translation>
-    </message>
-    <message>
-        <source>MAE q23 (mm)</source>
-        <translation>MAE q23 (mm)</translation>
-    </message>
-    <message>
-        <source>MAE q33 (mm)</source>
-        <translation>MAE q33 (mm)</translation>
-    </message>
-    <message>
-        <source>MAE q42 (mm)</source>
-        <translation>MAE q42 (mm)</translation>
-    </message>
-    <message>
-        <source>Tracking error per stage and actuator</source>
-        <translation>Error de seguimiento por etapa y actuador</translation>
-    </message>
-    <message>
         <source>Tracking error e = q - q_ref (mm)</source>
         <translation>Error de seguimiento e = q - q_ref (mm)</translation>
     </message>
@@ -1911,76 +1823,12 @@
         <translation>kg</translation>
     </message>
     <message>
-        <source>%1 v%2</source>
-        <translation>%1 v%2</translation>
-    </message>
-    <message>
-        <source>%1 kg</source>
-        <translation>%1 kg</translation>
-    </message>
-    <message>
         <source>Leg-mass scale %1</source>
         <translation>Escala de masa de la pierna %1</translation>
     </message>
     <message>
         <source>Session %1: %2, %3 v%4, %5, %6</source>
         <translation>Sesión %1: %2, %3 v%4, %5, %6</translation>
-    </message>
-    <message>
-        <source>Therapist</source>
-        <translation>Terapeuta</translation>
-    </message>
-    <message>
-        <source>Side</source>
-        <translation>Lado</translation>
-    </message>
-    <message>
-        <source>Estimator</source>
-        <translation>Estimador</translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation>Duración</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>Completed repetitions</source>
-        <translation>Repeticiones completadas</translation>
-    </message>
-    <message>
-        <source>not recorded</source>
-        <translation>no registrado</translation>
-    </message>
-    <message>
-        <source>Tracking MAE q13/q23/q33/q42</source>
-        <translation>MAE de seguimiento q13/q23/q33/q42</translation>
-    </message>
-    <message>
-        <source>%1 mm</source>
-        <translation>%1 mm</translation>
-    </message>
-    <message>
-        <source>RV of the control action q13/q23/q33/q42</source>
-        <translation>RV de la acción de control q13/q23/q33/q42</translation>
-    </message>
-    <message>
-        <source>%1 N</source>
-        <translation>%1 N</translation>
-    </message>
-    <message>
-        <source>Alarms</source>
-        <translation>Alarmas</translation>
-    </message>
-    <message>
-        <source>%1 (%2 high priority)</source>
-        <translation>%1 (%2 de prioridad alta)</translation>
-    </message>
-    <message>
-        <source>Saturated ticks</source>
-        <translation>Ciclos saturados</translation>
     </message>
     <message>
         <source>q13</source>
@@ -2090,13 +1938,68 @@
         <source>Review</source>
         <translation>Revisión</translation>
     </message>
+</context>
+<context>
+    <name>genu::ui::SessionListPanel</name>
+    <message>
+        <source>Record number or pseudonym</source>
+        <translation>N.º de historia o seudónimo</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>Todos</translation>
+    </message>
+    <message>
+        <source>&amp;Patient:</source>
+        <translation>&amp;Paciente:</translation>
+    </message>
+    <message>
+        <source>S&amp;tatus:</source>
+        <translation>Es&amp;tado:</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Id</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>Protocolo</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <source>Leg mass</source>
+        <translation>Masa de la pierna</translation>
+    </message>
+    <message>
+        <source>Re&amp;fresh</source>
+        <translation>Actuali&amp;zar</translation>
+    </message>
+    <message>
+        <source>%1 v%2</source>
+        <translation>%1 v%2</translation>
+    </message>
+    <message>
+        <source>%1 kg</source>
+        <translation>%1 kg</translation>
+    </message>
     <message>
         <source>not measured</source>
         <translation>no medida</translation>
-    </message>
-    <message>
-        <source>Peak force q13/q23/q33/q42</source>
-        <translation>Fuerza máxima q13/q23/q33/q42</translation>
     </message>
 </context>
 <context>
@@ -2837,6 +2740,117 @@
     <message>
         <source>%1 (last estimate)</source>
         <translation>%1 (última estimación)</translation>
+    </message>
+</context>
+<context>
+    <name>genu::ui::SessionSummaryTab</name>
+    <message>
+        <source>Quantity</source>
+        <translation>Magnitud</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valor</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>Etapa</translation>
+    </message>
+    <message>
+        <source>From (s)</source>
+        <translation>Desde (s)</translation>
+    </message>
+    <message>
+        <source>To (s)</source>
+        <translation>Hasta (s)</translation>
+    </message>
+    <message>
+        <source>MAE q13 (mm)</source>
+        <translation>MAE q13 (mm)</translation>
+    </message>
+    <message>
+        <source>MAE q23 (mm)</source>
+        <translation>MAE q23 (mm)</translation>
+    </message>
+    <message>
+        <source>MAE q33 (mm)</source>
+        <translation>MAE q33 (mm)</translation>
+    </message>
+    <message>
+        <source>MAE q42 (mm)</source>
+        <translation>MAE q42 (mm)</translation>
+    </message>
+    <message>
+        <source>Tracking error per stage and actuator</source>
+        <translation>Error de seguimiento por etapa y actuador</translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation>Terapeuta</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lado</translation>
+    </message>
+    <message>
+        <source>Estimator</source>
+        <translation>Estimador</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Duración</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <source>Completed repetitions</source>
+        <translation>Repeticiones completadas</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>no registrado</translation>
+    </message>
+    <message>
+        <source>Tracking MAE q13/q23/q33/q42</source>
+        <translation>MAE de seguimiento q13/q23/q33/q42</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>RV of the control action q13/q23/q33/q42</source>
+        <translation>RV de la acción de control q13/q23/q33/q42</translation>
+    </message>
+    <message>
+        <source>%1 N</source>
+        <translation>%1 N</translation>
+    </message>
+    <message>
+        <source>Peak force q13/q23/q33/q42</source>
+        <translation>Fuerza máxima q13/q23/q33/q42</translation>
+    </message>
+    <message>
+        <source>Leg mass</source>
+        <translation>Masa de la pierna</translation>
+    </message>
+    <message>
+        <source>Alarms</source>
+        <translation>Alarmas</translation>
+    </message>
+    <message>
+        <source>%1 (%2 high priority)</source>
+        <translation>%1 (%2 de prioridad alta)</translation>
+    </message>
+    <message>
+        <source>Saturated ticks</source>
+        <translation>Ciclos saturados</translation>
     </message>
 </context>
 <context>

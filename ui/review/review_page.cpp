@@ -4,6 +4,8 @@
 #include "ui/reports/session_summary.hpp"
 #include "ui/review/reanalysis_panel.hpp"
 #include "ui/review/review_widgets.hpp"
+#include "ui/review/session_list_panel.hpp"
+#include "ui/review/session_summary_tab.hpp"
 #include "ui/services/service_error.hpp"
 #include "ui/widgets/event_labels.hpp"
 
@@ -38,7 +40,10 @@ ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
 {
     setObjectName(QStringLiteral("reviewPage"));
     auto* splitter = new QSplitter(Qt::Horizontal);
-    QWidget* list = buildListPanel();
+    list_ = new SessionListPanel;
+    connect(list_, &SessionListPanel::sessionChosen, this, &ReviewPage::showSession);
+    connect(list_, &SessionListPanel::refreshRequested, this, &ReviewPage::refresh);
+    QWidget* list = list_;
     // The list's own size hint is a few columns wide: keep room for the patient, protocol and
     // status.
     list->setMinimumWidth(fontMetrics().averageCharWidth() * 62);
@@ -58,7 +63,8 @@ ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
     message_->setWordWrap(true);
     message_->hide();
     tabs_ = new QTabWidget;
-    tabs_->addTab(buildSummaryTab(), tr("S&ummary"));
+    summaryTab_ = new SessionSummaryTab;
+    tabs_->addTab(summaryTab_, tr("S&ummary"));
     tabs_->addTab(buildSignalsTab(), tr("Si&gnals"));
     tabs_->addTab(buildEventsTab(), tr("E&vents and notes"));
     reanalysis_ = new ReanalysisPanel(history_);
@@ -73,72 +79,6 @@ ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
 
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(splitter);
-}
-
-QWidget* ReviewPage::buildListPanel()
-{
-    auto* panel = new QWidget;
-    auto* layout = new QVBoxLayout(panel);
-    patientFilter_ = new QLineEdit;
-    patientFilter_->setObjectName(QStringLiteral("reviewPatientFilter"));
-    patientFilter_->setPlaceholderText(tr("Record number or pseudonym"));
-    patientFilter_->setClearButtonEnabled(true);
-    statusFilter_ = new QComboBox;
-    statusFilter_->setObjectName(QStringLiteral("reviewStatusFilter"));
-    statusFilter_->addItem(tr("All"), QString());
-    for (const clinical::SessionStatus s : {clinical::SessionStatus::Completed,
-             clinical::SessionStatus::Stopped, clinical::SessionStatus::Aborted,
-             clinical::SessionStatus::Interrupted, clinical::SessionStatus::Running}) {
-        const QString name = QString::fromStdString(clinical::statusName(s));
-        statusFilter_->addItem(name, name);
-    }
-    auto* form = new QFormLayout;
-    auto* patientLabel = new QLabel(tr("&Patient:"));
-    patientLabel->setBuddy(patientFilter_);
-    auto* statusLabel = new QLabel(tr("S&tatus:"));
-    statusLabel->setBuddy(statusFilter_);
-    form->addRow(patientLabel, patientFilter_);
-    form->addRow(statusLabel, statusFilter_);
-    sessions_ = makeReviewTable(QStringLiteral("reviewSessionTable"),
-        {tr("Id"), tr("Patient"), tr("Protocol"), tr("Status"), tr("Started"), tr("Samples"),
-            tr("Leg mass")});
-    sessions_->setSortingEnabled(false);
-    auto* refresh = new QPushButton(tr("Re&fresh"));
-    refresh->setObjectName(QStringLiteral("reviewRefresh"));
-    layout->addLayout(form);
-    layout->addWidget(sessions_, 1);
-    layout->addWidget(refresh);
-
-    connect(patientFilter_, &QLineEdit::textChanged, this, [this] { fillSessionTable(); });
-    connect(statusFilter_, &QComboBox::currentIndexChanged, this, [this] { fillSessionTable(); });
-    connect(refresh, &QPushButton::clicked, this, &ReviewPage::refresh);
-    connect(sessions_, &QTableWidget::itemSelectionChanged, this, [this] {
-        const auto selected = sessions_->selectedItems();
-        if (!selected.isEmpty()) {
-            const qint64 id =
-                sessions_->item(selected.front()->row(), 0)->data(Qt::UserRole).toLongLong();
-            if (!sessionId_ || *sessionId_ != id) {
-                showSession(id);
-            }
-        }
-    });
-    return panel;
-}
-
-QWidget* ReviewPage::buildSummaryTab()
-{
-    auto* tab = new QWidget;
-    auto* layout = new QVBoxLayout(tab);
-    summary_ = makeReviewTable(QStringLiteral("reviewSummary"), {tr("Quantity"), tr("Value")});
-    summary_->setSelectionMode(QAbstractItemView::NoSelection);
-    stages_ = makeReviewTable(QStringLiteral("reviewStages"),
-        {tr("Stage"), tr("From (s)"), tr("To (s)"), tr("MAE q13 (mm)"), tr("MAE q23 (mm)"),
-            tr("MAE q33 (mm)"), tr("MAE q42 (mm)")});
-    stages_->setSelectionMode(QAbstractItemView::NoSelection);
-    layout->addWidget(summary_, 3);
-    layout->addWidget(new QLabel(tr("Tracking error per stage and actuator")));
-    layout->addWidget(stages_, 2);
-    return tab;
 }
 
 QWidget* ReviewPage::buildSignalsTab()
@@ -282,41 +222,11 @@ void ReviewPage::showEvent(QShowEvent* event)
 void ReviewPage::refresh()
 {
     try {
-        allSessions_ = history_.allSessions();
+        list_->setSessions(history_.allSessions());
         listLoaded_ = true;
-        fillSessionTable();
     } catch (const ServiceError& e) {
         showMessage(QString::fromUtf8(e.what()), true);
     }
-}
-
-void ReviewPage::fillSessionTable()
-{
-    const QString patient = patientFilter_->text().trimmed();
-    const QString status = statusFilter_->currentData().toString();
-    const QSignalBlocker block(sessions_);
-    sessions_->setRowCount(0);
-    for (const clinical::SessionRecord& s : allSessions_) {
-        if ((!patient.isEmpty() &&
-                !QString::fromStdString(s.patient).contains(patient, Qt::CaseInsensitive)) ||
-            (!status.isEmpty() &&
-                QString::fromStdString(clinical::statusName(s.status)) != status)) {
-            continue;
-        }
-        const int row = sessions_->rowCount();
-        sessions_->insertRow(row);
-        setReviewRow(sessions_, row,
-            {QString::number(s.id), QString::fromStdString(s.patient),
-                tr("%1 v%2").arg(QString::fromStdString(s.protocol)).arg(s.protocolVersion),
-                QString::fromStdString(clinical::statusName(s.status)),
-                QString::fromStdString(s.startedAt), QString::number(s.samples),
-                s.legMassKg ? tr("%1 kg").arg(reviewNumber(*s.legMassKg, 2)) : tr("not measured")});
-        sessions_->item(row, 0)->setData(Qt::UserRole, static_cast<qint64>(s.id));
-        if (sessionId_ && *sessionId_ == s.id) {
-            sessions_->selectRow(row);
-        }
-    }
-    sessions_->resizeColumnsToContents();
 }
 
 void ReviewPage::showSession(qint64 sessionId)
@@ -352,57 +262,15 @@ void ReviewPage::showSession(qint64 sessionId)
     windowFrom_->setValue(start);
     windowTo_->setValue(end);
     noteTime_->setValue(start);
-    fillSummary();
+    summaryTab_->show(session_, summariseSession(session_, events_, samples_, scale_));
     fillEvents();
     plotSignal();
     reanalysis_->setSession(*sessionId_, samples_, scale_);
     // A session recorded since the list was read (sessionFinished from the session page) is not in
     // it yet: read the list again so that it shows and is selected.
-    const bool listed = std::any_of(allSessions_.begin(), allSessions_.end(),
-        [sessionId](const clinical::SessionRecord& s) { return s.id == sessionId; });
-    if (!listLoaded_ || !listed) {
+    list_->setCurrent(sessionId_);
+    if (!listLoaded_ || !list_->lists(sessionId)) {
         refresh();
-    } else {
-        fillSessionTable();
-    }
-}
-
-void ReviewPage::fillSummary()
-{
-    const SessionSummary s = summariseSession(session_, events_, samples_, scale_);
-    const QString legMass = legMassText(s);
-    auto perActuator = [](const std::array<double, 4>& v, int decimals) {
-        return QStringLiteral("%1 / %2 / %3 / %4")
-            .arg(reviewNumber(v[0], decimals), reviewNumber(v[1], decimals),
-                reviewNumber(v[2], decimals), reviewNumber(v[3], decimals));
-    };
-    const std::vector<QStringList> rows{
-        {tr("Therapist"), QString::fromStdString(session_.therapist)},
-        {tr("Side"), QString::fromStdString(session_.side)},
-        {tr("Estimator"), QString::fromStdString(session_.estimator)},
-        {tr("Duration"), tr("%1 s").arg(reviewNumber(s.durationS, 1))},
-        {tr("Samples"), QString::number(s.samples)},
-        {tr("Completed repetitions"),
-            s.repetitions ? QString::number(*s.repetitions) : tr("not recorded")},
-        {tr("Tracking MAE q13/q23/q33/q42"), tr("%1 mm").arg(perActuator(s.maeMm, 3))},
-        {tr("RV of the control action q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.rvN, 3))},
-        {tr("Peak force q13/q23/q33/q42"), tr("%1 N").arg(perActuator(s.peakForceN, 0))},
-        {tr("Leg mass"), legMass},
-        {tr("Alarms"), tr("%1 (%2 high priority)").arg(s.alarms).arg(s.highAlarms)},
-        {tr("Saturated ticks"), QString::number(s.saturatedSamples)},
-    };
-    summary_->setRowCount(static_cast<int>(rows.size()));
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-        setReviewRow(summary_, static_cast<int>(r), rows[r]);
-    }
-    summary_->resizeColumnToContents(0);
-    stages_->setRowCount(static_cast<int>(s.stages.size()));
-    for (std::size_t r = 0; r < s.stages.size(); ++r) {
-        const StageSummary& st = s.stages[r];
-        setReviewRow(stages_, static_cast<int>(r),
-            {QString::number(st.stage), reviewNumber(st.from, 2), reviewNumber(st.to, 2),
-                reviewNumber(st.maeMm[0], 3), reviewNumber(st.maeMm[1], 3),
-                reviewNumber(st.maeMm[2], 3), reviewNumber(st.maeMm[3], 3)});
     }
 }
 
@@ -559,7 +427,7 @@ void ReviewPage::addNote(double t, const QString& text)
     }
     noteText_->clear();
     fillEvents();
-    fillSummary();
+    summaryTab_->show(session_, summariseSession(session_, events_, samples_, scale_));
     showMessage(tr("Note added at %1 s.").arg(reviewNumber(t, 2)), false);
 }
 

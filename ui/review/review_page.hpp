@@ -12,6 +12,8 @@
 #include "core/control/estimator_replay.hpp"
 #include "core/telemetry/sample.hpp"
 #include "ui/review/reanalysis_panel.hpp"
+#include "ui/review/session_list_panel.hpp"
+#include "ui/review/session_summary_tab.hpp"
 #include "ui/services/session_history_service.hpp"
 
 #include <QWidget>
@@ -47,9 +49,9 @@ public:
     const std::vector<clinical::SessionEvent>& sessionEvents() const noexcept { return events_; }
     TimeSeriesPlot& plot() const noexcept { return *plot_; }
     TimeSeriesPlot& comparisonPlot() const noexcept { return reanalysis_->plot(); }
-    QTableWidget& sessionTable() const noexcept { return *sessions_; }
+    QTableWidget& sessionTable() const noexcept { return list_->table(); }
     QTableWidget& eventTable() const noexcept { return *eventList_; }
-    QTableWidget& summaryTable() const noexcept { return *summary_; }
+    QTableWidget& summaryTable() const noexcept { return summaryTab_->table(); }
     const std::optional<control::EstimateSeries>& reanalysis() const noexcept
     {
         return reanalysis_->result();
@@ -76,12 +78,8 @@ protected:
     void showEvent(QShowEvent* event) override;
 
 private:
-    QWidget* buildListPanel();
-    QWidget* buildSummaryTab();
     QWidget* buildSignalsTab();
     QWidget* buildEventsTab();
-    void fillSessionTable();
-    void fillSummary();
     void fillEvents();
     void plotSignal();
     void chooseExport(ExportFormat format);
@@ -90,7 +88,6 @@ private:
     double plotX(int viewportX) const;
 
     SessionHistoryService& history_;
-    std::vector<clinical::SessionRecord> allSessions_;
     std::optional<qint64> sessionId_;
     clinical::SessionRecord session_;
     std::vector<telemetry::Sample> samples_;
@@ -98,14 +95,9 @@ private:
     clinical::LegMassScale scale_;
     Signal signal_ = Signal::TrackingError;
 
-    QLineEdit* patientFilter_ = nullptr;
-    QComboBox* statusFilter_ = nullptr;
-    QTableWidget* sessions_ = nullptr;
     QLabel* title_ = nullptr;
     QLabel* message_ = nullptr;
     QTabWidget* tabs_ = nullptr;
-    QTableWidget* summary_ = nullptr;
-    QTableWidget* stages_ = nullptr;
     QComboBox* signalChoice_ = nullptr;
     TimeSeriesPlot* plot_ = nullptr;
     QDoubleSpinBox* windowFrom_ = nullptr;
@@ -113,6 +105,8 @@ private:
     QTableWidget* eventList_ = nullptr;
     QDoubleSpinBox* noteTime_ = nullptr;
     QLineEdit* noteText_ = nullptr;
+    SessionListPanel* list_ = nullptr;
+    SessionSummaryTab* summaryTab_ = nullptr;
     ReanalysisPanel* reanalysis_ = nullptr;
     QWidget* plotViewport_ = nullptr;
     QRubberBand* rubberBand_ = nullptr;
