@@ -14,8 +14,8 @@ packages=(
   qt6-base-dev libqt6sql6-sqlite libqt6sql6-psql libsodium-dev sqlite3 postgresql
   # ui
   qt6-charts-dev libqt6opengl6-dev libxkbcommon-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev xvfb xauth
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks (make bench-check runs tests/bench/bench_check.py)
+  libgtest-dev libgmock-dev libbenchmark-dev python3
   # packaging (make package, the package test)
   lintian librsvg2-bin appstream desktop-file-utils
 )

@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <pwd.h>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -280,6 +281,19 @@ void recorderMinute(benchmark::State& state, BenchDatabase& b)
     state.counters["samples_per_second"] = samples / seconds;
     state.counters["realtime_factor"] = (samples / rateHz) / seconds;
     state.counters["bytes_per_session_minute"] = bytesPerMinute / static_cast<double>(sessions);
+    // The bytes' baseline: the same minute encoded without the database, in chunks of the size the
+    // recorder writes (its chunk size, or a live batch when smaller; transaction ends ignored).
+    const database::RecorderOptions defaults;
+    const std::size_t perChunk = std::min(defaults.samplesPerChunk,
+        state.range(1) == 1 ? static_cast<std::size_t>(rateHz * 0.2)
+                            : defaults.maxSamplesPerTransaction);
+    double encodedBytes = 0.0;
+    for (std::size_t first = 0; first < minute.size(); first += perChunk) {
+        encodedBytes += static_cast<double>(database::encodeSamples(
+            std::span(minute).subspan(first, std::min(perChunk, minute.size() - first)))
+                                                .size());
+    }
+    state.counters["encoded_bytes_per_session_minute"] = encodedBytes;
 }
 
 // SQLite: WAL, synchronous=FULL.
