@@ -191,7 +191,9 @@ ExperimentResult runPaperExperiment(const ExperimentOptions& options)
     Worker worker(robot, clock, loop, ws);
     Command start;
     start.type = CommandType::Start;
-    worker.commands().push(start);
+    if (!worker.commands().push(start)) {
+        throw std::logic_error("experiment: the worker's command ring refused the start");
+    }
 
     ExperimentResult result;
     result.controller = experimentControllerName(options.controller);

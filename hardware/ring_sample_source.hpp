@@ -11,7 +11,7 @@ namespace genu::hardware {
 class RingSampleSource final : public telemetry::SampleSource {
 public:
     // The ring outlives this adapter; the adapter's owner is the ring's only consumer.
-    explicit RingSampleSource(SpscRing<telemetry::Sample>& ring) noexcept : ring_(ring) { }
+    explicit RingSampleSource(RingConsumer<telemetry::Sample> ring) noexcept : ring_(ring) { }
 
     std::size_t drain(std::span<telemetry::Sample> out) noexcept override
     {
@@ -23,7 +23,7 @@ public:
     }
 
 private:
-    SpscRing<telemetry::Sample>& ring_;
+    RingConsumer<telemetry::Sample> ring_;
 };
 
 } // namespace genu::hardware

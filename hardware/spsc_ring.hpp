@@ -36,7 +36,7 @@ public:
 
     // Producer: appends item; false (and one more drop counted) when the ring is full.
     // Thread: real-time (no alloc, no lock, no throw).
-    bool push(const T& item) noexcept
+    [[nodiscard]] bool push(const T& item) noexcept
     {
         const std::uint64_t head = head_.load(std::memory_order_relaxed);
         if (head - producerTailCache_ >= capacity_) {
@@ -64,7 +64,7 @@ public:
     }
 
     // Consumer: takes the oldest item into out; false when empty.
-    bool pop(T& out) noexcept
+    [[nodiscard]] bool pop(T& out) noexcept
     {
         const std::uint64_t tail = tail_.load(std::memory_order_relaxed);
         if (tail == consumerHeadCache_) {
@@ -125,6 +125,46 @@ private:
     std::atomic<std::uint64_t> dropped_{0};                       // written by the producer
     alignas(kCacheLineBytes) std::atomic<std::uint64_t> tail_{0}; // written by the consumer
     std::uint64_t consumerHeadCache_ = 0;                         // consumer's last view of head_
+};
+
+// The two ends of a ring, for the two threads that share it: whoever holds the producer can only
+// push, the consumer only take. The worker hands out one of each per channel, so that a second
+// producer (the reason for a lock) cannot appear by accident.
+template <typename T> class RingProducer {
+public:
+    explicit RingProducer(SpscRing<T>& ring) noexcept : ring_(&ring) { }
+    // False (counted in dropped()) when the ring is full.
+    [[nodiscard]] bool push(const T& item) noexcept { return ring_->push(item); }
+    std::size_t freeSlots() const noexcept { return ring_->freeSlots(); }
+    std::size_t capacity() const noexcept { return ring_->capacity(); }
+    std::uint64_t dropped() const noexcept { return ring_->dropped(); }
+
+private:
+    SpscRing<T>* ring_;
+};
+
+template <typename T> class RingConsumer {
+public:
+    explicit RingConsumer(SpscRing<T>& ring) noexcept : ring_(&ring) { }
+    // False when empty.
+    [[nodiscard]] bool pop(T& out) noexcept { return ring_->pop(out); }
+    std::size_t popInto(std::span<T> out) noexcept { return ring_->popInto(out); }
+    std::size_t size() const noexcept { return ring_->size(); }
+    std::size_t capacity() const noexcept { return ring_->capacity(); }
+    std::uint64_t dropped() const noexcept { return ring_->dropped(); }
+    // Drops everything waiting; returns how many.
+    std::size_t discard() noexcept
+    {
+        std::size_t n = 0;
+        T item;
+        while (ring_->pop(item)) {
+            ++n;
+        }
+        return n;
+    }
+
+private:
+    SpscRing<T>* ring_;
 };
 
 } // namespace genu::hardware

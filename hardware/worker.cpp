@@ -237,7 +237,9 @@ void Worker::tick() noexcept
     if (faults() != 0) {
         sample.flags |= telemetry::kFlagFault;
     }
-    gui_.push(sample);
+    // The display may lose samples (counted by the ring, shown as display drops); the record may
+    // not.
+    static_cast<void>(gui_.push(sample));
     if (recorded_.push(sample)) {
         recordingFailing_ = false;
     } else {

@@ -134,14 +134,18 @@ public:
     Worker(const Worker&) = delete;
     Worker& operator=(const Worker&) = delete;
 
-    // Channel endpoints; each has one producer and one consumer thread.
-    SpscRing<Command>& commands() noexcept { return commands_; }        // GUI -> worker
-    SpscRing<telemetry::Sample>& guiSamples() noexcept { return gui_; } // worker -> GUI
-    SpscRing<telemetry::Sample>& recordedSamples() noexcept
+    // The other end of each channel (the worker holds this one): one producer and one consumer
+    // thread each.
+    RingProducer<Command> commands() noexcept { return RingProducer<Command>(commands_); } // GUI ->
+    RingConsumer<telemetry::Sample> guiSamples() noexcept                                  // -> GUI
     {
-        return recorded_;
-    }                                                      // worker -> recorder
-    SpscRing<Event>& events() noexcept { return events_; } // worker -> GUI
+        return RingConsumer<telemetry::Sample>(gui_);
+    }
+    RingConsumer<telemetry::Sample> recordedSamples() noexcept // -> recorder
+    {
+        return RingConsumer<telemetry::Sample>(recorded_);
+    }
+    RingConsumer<Event> events() noexcept { return RingConsumer<Event>(events_); } // -> GUI
 
     // Headless runs: tick 0 is released now; statistics and counters restart.
     // Thread: real-time (no alloc, no lock, no throw).

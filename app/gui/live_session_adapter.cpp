@@ -170,7 +170,7 @@ void WorkerLiveSession::start(const ui::LiveSetup& setup)
         } catch (const session::SessionError& e) {
             throw ui::ServiceError(e.field(), e.what());
         }
-        runner->start(true);
+        runner->start(session::SessionRunner::FastTicking::OnOwnThread);
         runner_ = std::move(runner);
     });
     finished_ = false;

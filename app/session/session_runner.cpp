@@ -115,7 +115,7 @@ std::unique_ptr<hardware::DaqRig> SessionRunner::openRobot(
 
 double SessionRunner::plannedDuration() const { return preparation().plan.trajectory.duration(); }
 
-void SessionRunner::start(bool ownThread)
+void SessionRunner::start(FastTicking ticking)
 {
     const SessionPreparation& p = preparation();
     if (worker_) {
@@ -173,6 +173,9 @@ void SessionRunner::start(bool ownThread)
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
     handler_ =
         std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);
+    if (request_.durationS) {
+        handler_->stopAt(*request_.durationS);
+    }
     worker_ = std::make_unique<hardware::Worker>(*robot_, *clock_, *handler_, workerSettings_);
 
     if (!request_.rehearsal) {
@@ -219,7 +222,7 @@ void SessionRunner::start(bool ownThread)
         worker_->start(hardware::RealtimeOptions{});
     } else {
         worker_->begin();
-        if (ownThread) {
+        if (ticking == FastTicking::OnOwnThread) {
             fastThread_ = std::thread([this] {
                 const hardware::ScopedThreadName name(
                     hardware::kRealtimeThreadName); // it runs the ticks
@@ -238,7 +241,6 @@ void SessionRunner::start(bool ownThread)
                         continue;
                     }
                     tickFast(kFastTicksPerPoll);
-                    checkDuration();
                 }
             });
         }
@@ -250,7 +252,6 @@ std::uint64_t SessionRunner::send(hardware::CommandType type)
     if (!worker_) {
         throw std::logic_error("session runner: not started");
     }
-    std::lock_guard<std::mutex> lock(commandMutex_);
     hardware::Command c;
     c.type = type;
     c.sequence = nextSequence_++;
@@ -320,18 +321,17 @@ void SessionRunner::logEvent(const LoggedEvent& event, const std::string&)
 
 void SessionRunner::tickFast(std::uint64_t ticks)
 {
-    hardware::SpscRing<telemetry::Sample>& recorded = worker_->recordedSamples();
+    hardware::RingConsumer<telemetry::Sample> recorded = worker_->recordedSamples();
     if (recorder_) {
         // The recorder drains on its own period (into memory while the database refuses writes):
         // wait for it rather than outrun it, which would fill the ring and lose samples that real
         // time would never produce that fast.
-        while (recorded.freeSlots() < recorded.capacity() / 2 &&
+        while (recorded.size() > recorded.capacity() / 2 &&
             !fastStop_.load(std::memory_order_acquire)) {
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
     } else {
-        telemetry::Sample discarded;
-        while (recorded.pop(discarded)) { }
+        recorded.discard();
     }
     worker_->runTicks(ticks);
 }
@@ -344,17 +344,6 @@ void SessionRunner::injectDatabaseFaults()
             writeLock_ = std::make_unique<database::WriteLock>(settings_);
             writeLock_->acquire();
         }
-    }
-}
-
-void SessionRunner::checkDuration()
-{
-    if (!request_.durationS || durationStopSent_ || !handler_) {
-        return;
-    }
-    if (handler_->progress().t >= *request_.durationS) {
-        durationStopSent_ = true;
-        send(hardware::CommandType::Stop);
     }
 }
 
@@ -415,7 +404,6 @@ void SessionRunner::run(const std::atomic<bool>* interrupt)
         }
         pollEvents();
         injectDatabaseFaults();
-        checkDuration();
         const SessionProgress now = handler_->progress();
         if (interrupt != nullptr && interrupt->load(std::memory_order_acquire) &&
             !stopRequested_.load(std::memory_order_acquire)) {
@@ -445,8 +433,7 @@ std::vector<LoggedEvent> SessionRunner::pollEvents()
     }
     const SessionPreparation& p = *preparation_;
     if (realtime_ && !recorder_) {
-        telemetry::Sample discarded;
-        while (worker_->recordedSamples().pop(discarded)) { }
+        worker_->recordedSamples().discard();
     }
     hardware::Event event;
     while (worker_->events().pop(event)) {
@@ -511,7 +498,7 @@ std::size_t SessionRunner::takeSamples(std::span<telemetry::Sample> out)
     if (!worker_) {
         return 0;
     }
-    hardware::SpscRing<telemetry::Sample>& ring = worker_->guiSamples();
+    hardware::RingConsumer<telemetry::Sample> ring = worker_->guiSamples();
     // Only the newest out.size() are shown: older ones are display losses (the record is whole).
     telemetry::Sample discarded;
     while (ring.size() > out.size()) {

@@ -82,9 +82,11 @@ public:
     const SessionPreparation& preparation() const;
     bool prepared() const noexcept { return preparation_ != nullptr; }
 
-    // Starts what prepare() planned. Fast sessions with ownThread tick on a thread of the runner
-    // (the GUI); without it run() ticks them in the caller's thread (the CLI).
-    void start(bool ownThread = false);
+    // Who ticks a fast session: the caller, through run() or advance() (the CLI, the campaign), or
+    // a thread of the runner (the GUI). A real-time session always has the worker's own thread.
+    enum class FastTicking { ByCaller, OnOwnThread };
+    // Starts what prepare() planned.
+    void start(FastTicking ticking = FastTicking::ByCaller);
     bool started() const noexcept { return worker_ != nullptr; }
     std::optional<std::int64_t> sessionId() const noexcept { return sessionId_; }
 
@@ -139,7 +141,6 @@ public:
 private:
     std::uint64_t send(hardware::CommandType type);
     void tickFast(std::uint64_t ticks);
-    void checkDuration();
     // --fault db-unwritable: from its time on another connection holds the database's write lock.
     void injectDatabaseFaults();
     void logEvent(const LoggedEvent& event, const std::string& user);
@@ -170,12 +171,10 @@ private:
     std::unique_ptr<database::WriteLock> writeLock_; // an injected unwritable database
     std::optional<std::int64_t> sessionId_;
 
-    std::mutex commandMutex_; // the command ring has one producer: whoever holds this
     std::uint32_t nextSequence_ = 1;
     bool realtime_ = false;
     std::thread fastThread_;
     std::atomic<bool> fastStop_{false};
-    bool durationStopSent_ = false;
     std::atomic<bool> stopRequested_{false};
     std::uint32_t nextAlarm_ = 1; // the sequence acknowledge() takes
     safety::SafetyState loggedState_ = safety::SafetyState::Idle;

@@ -58,6 +58,12 @@ void SessionTickHandler::onTick(
         commands_[n++] = pause;
         pauseSent_ = true;
     }
+    if (stopAt_ >= 0.0 && !stopSent_ && input.t >= stopAt_ && n < commands_.size()) {
+        hardware::Command stop;
+        stop.type = hardware::CommandType::Stop;
+        commands_[n++] = stop;
+        stopSent_ = true;
+    }
     hardware::TickInput forwarded = input;
     forwarded.commands = std::span<const hardware::Command>(commands_.data(), n);
     loop_.onTick(forwarded, output);

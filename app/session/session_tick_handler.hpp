@@ -97,6 +97,10 @@ public:
     // Thread: real-time (no alloc, no lock, no throw).
     void onTick(const hardware::TickInput& input, hardware::TickOutput& output) noexcept override;
 
+    // Before the worker starts: a controlled stop once the session has run this long (s), from the
+    // worker's own tick (no second producer on the command ring).
+    void stopAt(double sessionSeconds) noexcept { stopAt_ = sessionSeconds; }
+
     // Any thread: the recorder cannot write (true) or writes again (false).
     void setRecorderAlarm(bool raised) noexcept
     {
@@ -120,8 +124,11 @@ private:
     clinical::LegMassScale legMassScale_;
     std::vector<double> repetitionEnds_; // path time at which each exercise repetition ends
     int stageCount_ = 0;
-    std::array<hardware::Command, hardware::kMaxCommandsPerTick + 1> commands_{};
+    // The commands of the tick and the handler's own: a recording hold's pause, a duration stop.
+    std::array<hardware::Command, hardware::kMaxCommandsPerTick + 2> commands_{};
     bool pauseSent_ = false;
+    double stopAt_ = -1.0; // s; negative: no duration limit
+    bool stopSent_ = false;
     std::atomic<bool> recorderAlarm_{false};
     SessionMetrics metrics_;
     std::uint64_t solvesBeforeWeighing_ = 0;

@@ -31,6 +31,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -160,7 +161,9 @@ void WorkerWithTwinJitter(benchmark::State& state)
         Worker w(*rig.robot, clock, *rig.loop, settings);
         Command start;
         start.type = CommandType::Start;
-        w.commands().push(start);
+        if (!w.commands().push(start)) {
+            throw std::logic_error("the worker's command ring refused the start");
+        }
         granted = w.start(realtimeOptions());
         const std::int64_t end = clock.nowNs() + runNs;
         for (std::int64_t now = clock.nowNs(); now < end; now = clock.nowNs()) {

@@ -66,7 +66,7 @@ public:
     {
         hardware::Command c;
         c.type = type;
-        worker_->commands().push(c);
+        ASSERT_TRUE(worker_->commands().push(c));
     }
 
     // One tick; the rings are drained as the GUI and the recorder would.

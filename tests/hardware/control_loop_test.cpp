@@ -40,7 +40,7 @@ TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
     hardware::Worker worker(sim, clock, loop);
     hardware::Command start;
     start.type = hardware::CommandType::Start;
-    worker.commands().push(start);
+    ASSERT_TRUE(worker.commands().push(start));
     worker.begin();
     worker.runTicks(300); // transfer and onto the path
     ASSERT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
@@ -112,7 +112,7 @@ public:
         worker_ = std::make_unique<hardware::Worker>(*robot_, clock_, *handler_, settings);
         hardware::Command start;
         start.type = hardware::CommandType::Start;
-        worker_->commands().push(start);
+        EXPECT_TRUE(worker_->commands().push(start));
         worker_->begin();
     }
 

@@ -68,7 +68,7 @@ TEST(SpscRing, PopIntoTakesAtMostTheSpanAndKeepsTheRest)
 {
     SpscRing<int> ring(16);
     for (int i = 0; i < 10; ++i) {
-        ring.push(i);
+        ASSERT_TRUE(ring.push(i));
     }
     std::array<int, 4> out{};
     EXPECT_EQ(ring.popInto(out), 4u);
@@ -143,11 +143,11 @@ TEST(SpscRing, CountsEveryDropWhenTheConsumerFallsBehindAcrossTwoThreads)
 TEST(RingSampleSource, DrainsTheRingOldestFirstAndReportsItsDrops)
 {
     SpscRing<genu::telemetry::Sample> ring(2);
-    RingSampleSource source(ring);
+    RingSampleSource source{genu::hardware::RingConsumer<genu::telemetry::Sample>(ring)};
     for (std::uint64_t k = 0; k < 3; ++k) {
         genu::telemetry::Sample sample;
         sample.tick = k;
-        ring.push(sample);
+        EXPECT_EQ(ring.push(sample), k < 2) << "a ring of 2 refuses the third";
     }
     std::array<genu::telemetry::Sample, 4> out{};
     ASSERT_EQ(source.drain(out), 2u);

@@ -87,7 +87,7 @@ struct RecordingHandler final : TickHandler {
     std::int64_t lateByNs = 0;
 };
 
-std::vector<Sample> drainAll(SpscRing<Sample>& ring)
+std::vector<Sample> drainAll(RingConsumer<Sample> ring)
 {
     std::vector<Sample> samples;
     Sample sample;
@@ -108,7 +108,7 @@ void delayTicks(RecordingHandler& handler, VirtualClock& clock, std::uint64_t fr
 }
 
 // Drains the ring; keeps the events of CODE, oldest first.
-std::vector<Event> eventsOf(SpscRing<Event>& ring, EventCode code)
+std::vector<Event> eventsOf(RingConsumer<Event> ring, EventCode code)
 {
     std::vector<Event> events;
     Event event;
@@ -427,12 +427,12 @@ TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
     // Acknowledge cannot release it while the robot still reports the fault.
     Command clear;
     clear.type = CommandType::Acknowledge;
-    worker.commands().push(clear);
+    ASSERT_TRUE(worker.commands().push(clear));
     worker.runTicks(1);
     EXPECT_EQ(worker.faults(), kWorkerFaultRobot);
     EXPECT_EQ(robot.errors, 1u);
     robot.faultFromRead = ~std::uint64_t{0};
-    worker.commands().push(clear);
+    ASSERT_TRUE(worker.commands().push(clear));
     worker.runTicks(1);
     EXPECT_EQ(worker.faults(), 0u);
     EXPECT_EQ(handler.lastInput.faults, 0u);
@@ -454,7 +454,7 @@ TEST(Worker, TicksAllocateNothingAfterBegin)
     worker.runTicks(10);
     Command command;
     command.type = CommandType::SetGains;
-    worker.commands().push(command);
+    ASSERT_TRUE(worker.commands().push(command));
     std::array<Sample, 64> gui{};
     std::array<Event, 64> events{};
     {
