@@ -105,9 +105,8 @@ struct SessionPreparation {
     control::ControlSettings control;
 };
 
-
 // Loads and plans; throws SessionError (a bad request, a rejected path) or DatabaseError.
-std::unique_ptr<SessionPreparation> prepareSession(
+[[nodiscard]] std::unique_ptr<SessionPreparation> prepareSession(
     database::ClinicDatabase& db, const database::Actor& actor, const SessionRequest& request);
 
 } // namespace genu::session

@@ -33,10 +33,10 @@ public:
     void restart() noexcept { tracked_ = false; }
     // One tick: the measured q, the push tau - G, the reference q and the tick's period. The frozen
     // actuator, with how much its push changed (value) against its limit; -1 when none.
-    int frozen(const ActuatorVector& q, const ActuatorVector& push, const ActuatorVector& qRef,
-        double dt, double& value, double& limit) noexcept;
+    [[nodiscard]] int frozen(const ActuatorVector& q, const ActuatorVector& push,
+        const ActuatorVector& qRef, double dt, double& value, double& limit) noexcept;
     // The actuator whose counter is suspect (value against limit, N or m); -1 when none.
-    int suspect(double& value, double& limit) const noexcept;
+    [[nodiscard]] int suspect(double& value, double& limit) const noexcept;
 
 private:
     EncoderPlausibilitySettings settings_;

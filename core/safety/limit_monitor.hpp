@@ -33,7 +33,8 @@ public:
 
     // The first limit the measured state violates against the reference qRef; fault None when
     // within all.
-    LimitViolation check(const MeasuredState& measured, const ActuatorVector& qRef) const noexcept;
+    [[nodiscard]] LimitViolation check(
+        const MeasuredState& measured, const ActuatorVector& qRef) const noexcept;
     // The measured pose within strokes, cones, the central U joint and the singularity margins
     // (before a resume moves it).
     bool poseWithinLimits(const MeasuredState& measured) const noexcept;

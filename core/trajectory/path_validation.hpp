@@ -64,7 +64,7 @@ struct ValidationResult {
 // payloads: loads added to the platform at scheduled times (a Scenario's), on top of the leg.
 // Throws std::invalid_argument for a non-positive sample period or force share, a negative leg
 // mass.
-ValidationResult validatePath(const model::RobotDescription& description,
+[[nodiscard]] ValidationResult validatePath(const model::RobotDescription& description,
     const Trajectory& trajectory, const ValidationOptions& options = {},
     const std::vector<PayloadChange>& payloads = {});
 

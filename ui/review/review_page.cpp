@@ -225,7 +225,7 @@ void ReviewPage::refresh()
         list_->setSessions(history_.allSessions());
         listLoaded_ = true;
     } catch (const ServiceError& e) {
-        showMessage(QString::fromUtf8(e.what()), true);
+        showMessage(QString::fromUtf8(e.what()), Message::Error);
     }
 }
 
@@ -240,10 +240,11 @@ void ReviewPage::showSession(qint64 sessionId)
         sessionId_ = sessionId;
         message_->hide();
         if (!note.empty()) {
-            showMessage(tr("Leg-mass scale %1").arg(QString::fromStdString(note)), false);
+            showMessage(
+                tr("Leg-mass scale %1").arg(QString::fromStdString(note)), Message::Information);
         }
     } catch (const ServiceError& e) {
-        showMessage(QString::fromUtf8(e.what()), true);
+        showMessage(QString::fromUtf8(e.what()), Message::Error);
         return;
     }
     title_->setText(tr("Session %1: %2, %3 v%4, %5, %6")
@@ -415,20 +416,20 @@ void ReviewPage::reanalyse(const control::ReplayEstimatorSettings& settings)
 void ReviewPage::addNote(double t, const QString& text)
 {
     if (!sessionId_ || text.trimmed().isEmpty()) {
-        showMessage(tr("Write the note first."), true);
+        showMessage(tr("Write the note first."), Message::Error);
         return;
     }
     try {
         history_.annotate(*sessionId_, t, text.trimmed().toStdString());
         events_ = history_.events(*sessionId_);
     } catch (const ServiceError& e) {
-        showMessage(QString::fromUtf8(e.what()), true);
+        showMessage(QString::fromUtf8(e.what()), Message::Error);
         return;
     }
     noteText_->clear();
     fillEvents();
     summaryTab_->show(session_, summariseSession(session_, events_, samples_, scale_));
-    showMessage(tr("Note added at %1 s.").arg(reviewNumber(t, 2)), false);
+    showMessage(tr("Note added at %1 s.").arg(reviewNumber(t, 2)), Message::Information);
 }
 
 void ReviewPage::setExportWindow(const clinical::TimeWindow& window)
@@ -460,10 +461,10 @@ std::size_t ReviewPage::exportWindowTo(ExportFormat format, const QString& path)
         showMessage(format == ExportFormat::Pdf
                 ? tr("Report of %1 pages written to %2.").arg(n).arg(path)
                 : tr("%1 samples written to %2.").arg(n).arg(path),
-            false);
+            Message::Information);
         return n;
     } catch (const ServiceError& e) {
-        showMessage(QString::fromUtf8(e.what()), true);
+        showMessage(QString::fromUtf8(e.what()), Message::Error);
         throw;
     }
 }
@@ -490,8 +491,9 @@ void ReviewPage::chooseExport(ExportFormat format)
     }
 }
 
-void ReviewPage::showMessage(const QString& text, bool error)
+void ReviewPage::showMessage(const QString& text, Message kind)
 {
+    const bool error = kind == Message::Error;
     message_->setText(text);
     message_->setForegroundRole(error ? QPalette::BrightText : QPalette::WindowText);
     message_->setBackgroundRole(error ? QPalette::Highlight : QPalette::Window);

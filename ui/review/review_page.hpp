@@ -83,7 +83,8 @@ private:
     void fillEvents();
     void plotSignal();
     void chooseExport(ExportFormat format);
-    void showMessage(const QString& text, bool error);
+    enum class Message { Information, Error };
+    void showMessage(const QString& text, Message kind);
     void installRubberBand();
     double plotX(int viewportX) const;
 
