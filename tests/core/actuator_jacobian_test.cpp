@@ -1,6 +1,7 @@
 #include "core/model/actuator_jacobian.hpp"
 
 #include "core/model/inverse_kinematics.hpp"
+#include "tests/support/finite_difference.hpp"
 #include "tests/support/allocation_guard.hpp"
 #include "tests/support/cf1_geometry.hpp"
 
@@ -23,13 +24,10 @@ TEST(ActuatorJacobian, MatchesCentralFiniteDifferencesOfInverseKinematics)
     for (const Pose& x : poses) {
         const Eigen::Matrix4d j = actuatorJacobian(g, x);
         for (int c = 0; c < 4; ++c) {
-            const Pose step = Pose::Unit(c) * h;
-            const Eigen::Vector4d fd =
-                (actuatorLengths(g, x + step) - actuatorLengths(g, x - step)) / (2.0 * h);
-            for (int r = 0; r < 4; ++r) {
-                EXPECT_NEAR(j(r, c), fd[r], 1e-8)
-                    << "row " << r << " column " << c << " at " << x.transpose();
-            }
+            const Eigen::Vector4d fd = genu::test::centralDifferenceAt(
+                [&](const Pose& p) { return actuatorLengths(g, p); }, x, c, h);
+            EXPECT_TRUE(genu::test::matrixNear(j.col(c), fd, 1e-8))
+                << "column " << c << " at " << x.transpose();
         }
     }
 }

@@ -4,6 +4,7 @@
 #include "core/model/body_frames.hpp"
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description_loader.hpp"
+#include "tests/support/finite_difference.hpp"
 #include "tests/support/allocation_guard.hpp"
 
 #include <Eigen/Dense>
@@ -191,15 +192,13 @@ TEST(DynamicModel, CoriolisTermMatchesLagrangeEquationsByFiniteDifferences)
     for (const Pose& x : kPoses) {
         for (const Pose& xDot : kRates) {
             const DynamicTerms t = model.terms(x, xDot);
-            const Eigen::Matrix4d mDot =
-                (model.massMatrix(x + h * xDot) - model.massMatrix(x - h * xDot)) / (2.0 * h);
+            const Eigen::Matrix4d mDot = genu::test::centralDifference(
+                [&](const Pose& p) { return model.massMatrix(p); }, x, xDot, h);
             Eigen::Vector4d poseGradient;
             for (int k = 0; k < 4; ++k) {
-                const Pose step = Pose::Unit(k) * h;
-                poseGradient[k] = 0.5 *
-                    (t.qDot.dot(model.massMatrix(x + step) * t.qDot) -
-                        t.qDot.dot(model.massMatrix(x - step) * t.qDot)) /
-                    (2.0 * h);
+                poseGradient[k] = genu::test::centralDifferenceAt(
+                    [&](const Pose& p) { return 0.5 * t.qDot.dot(model.massMatrix(p) * t.qDot); },
+                    x, k, h);
             }
             const ActuatorVector expected =
                 mDot * t.qDot - t.jacobian.transpose().partialPivLu().solve(poseGradient);

@@ -5,6 +5,7 @@
 #include "core/model/gravity_parameter_names.hpp"
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description_loader.hpp"
+#include "tests/support/finite_difference.hpp"
 #include "tests/support/allocation_guard.hpp"
 #include "tests/support/trajectory_shapes.hpp"
 
@@ -50,10 +51,8 @@ TEST(GravityRegressor, PoseRegressorMatchesFiniteDifferencesOfPotentialEnergy)
         for (int k = 0; k < kGravityParameterCount; ++k) {
             const GravityParameters unit = GravityParameters::Unit(k);
             for (int c = 0; c < 4; ++c) {
-                const Pose step = Pose::Unit(c) * h;
-                const double fd =
-                    (potentialEnergy(g, unit, x + step) - potentialEnergy(g, unit, x - step)) /
-                    (2.0 * h);
+                const double fd = genu::test::centralDifferenceAt(
+                    [&](const Pose& p) { return potentialEnergy(g, unit, p); }, x, c, h);
                 EXPECT_NEAR(poseRegressor(c, k), fd, 1e-7)
                     << gravityParameterNames()[static_cast<std::size_t>(k)] << " pose coordinate "
                     << c;

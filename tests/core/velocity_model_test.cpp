@@ -3,6 +3,7 @@
 #include "core/model/actuator_jacobian.hpp"
 #include "core/model/forward_kinematics.hpp"
 #include "core/model/inverse_kinematics.hpp"
+#include "tests/support/finite_difference.hpp"
 #include "tests/support/allocation_guard.hpp"
 #include "tests/support/cf1_geometry.hpp"
 
@@ -44,13 +45,12 @@ TEST(VelocityModel, ClosureJacobiansMatchFiniteDifferences)
         const Coordinates q = inverseKinematics(g, x);
         const ClosureJacobians j = closureJacobians(g, q);
         for (int c = 0; c < kCoordinateCount; ++c) {
-            const Coordinates step = Coordinates::Unit(c) * h;
-            const ClosureVector fd =
-                (closureResidual(g, q + step) - closureResidual(g, q - step)) / (2.0 * h);
+            const ClosureVector fd = genu::test::centralDifferenceAt(
+                [&](const Coordinates& p) { return closureResidual(g, p); }, q, c, h);
             const ClosureVector analytic = c < kSecondaryCount
                 ? ClosureVector(j.dependent.col(c))
                 : ClosureVector(j.independent.col(c - kSecondaryCount));
-            EXPECT_LE((analytic - fd).cwiseAbs().maxCoeff(), 1e-8)
+            EXPECT_TRUE(genu::test::matrixNear(analytic, fd, 1e-8))
                 << "column " << c << " at " << x.transpose();
         }
     }
@@ -65,10 +65,9 @@ TEST(VelocityModel, VelocityMapMatchesFiniteDifferencesThroughForwardKinematics)
         const ActuatorVector qInd = q.tail<4>();
         const VelocityMap map = velocityMap(g, q);
         for (int c = 0; c < kActuatorCount; ++c) {
-            const ActuatorVector step = ActuatorVector::Unit(c) * h;
-            const Coordinates fd =
-                (coordinatesOf(g, qInd + step, x) - coordinatesOf(g, qInd - step, x)) / (2.0 * h);
-            EXPECT_LE((map.col(c) - fd).cwiseAbs().maxCoeff(), 1e-7)
+            const Coordinates fd = genu::test::centralDifferenceAt(
+                [&](const ActuatorVector& p) { return coordinatesOf(g, p, x); }, qInd, c, h);
+            EXPECT_TRUE(genu::test::matrixNear(map.col(c), fd, 1e-7))
                 << "column " << c << " at " << x.transpose();
         }
         // Its pose rows are J^-1 and its actuator rows the identity.
