@@ -1,5 +1,6 @@
 #include "core/json/json_value.hpp"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace genu::json {
@@ -44,6 +45,22 @@ const Value::Object& Value::asObject() const
     return std::get<Object>(data_);
 }
 
+Value::Array& Value::asArray()
+{
+    if (!isArray()) {
+        throw std::logic_error("json::Value: not an array");
+    }
+    return std::get<Array>(data_);
+}
+
+Value::Object& Value::asObject()
+{
+    if (!isObject()) {
+        throw std::logic_error("json::Value: not an object");
+    }
+    return std::get<Object>(data_);
+}
+
 const Value* Value::find(std::string_view key) const noexcept
 {
     if (!isObject()) {
@@ -55,6 +72,62 @@ const Value* Value::find(std::string_view key) const noexcept
         }
     }
     return nullptr;
+}
+
+Value* Value::find(std::string_view key) noexcept
+{
+    return const_cast<Value*>(std::as_const(*this).find(key));
+}
+
+Value& Value::set(std::string_view key, Value value)
+{
+    Object& members = asObject();
+    for (Member& m : members) {
+        if (m.first == key) {
+            m.second = std::move(value);
+            return m.second;
+        }
+    }
+    members.emplace_back(std::string(key), std::move(value));
+    return members.back().second;
+}
+
+bool Value::erase(std::string_view key)
+{
+    Object& members = asObject();
+    const auto it = std::find_if(
+        members.begin(), members.end(), [key](const Member& m) { return m.first == key; });
+    if (it == members.end()) {
+        return false;
+    }
+    members.erase(it);
+    return true;
+}
+
+void sortKeys(Value& value)
+{
+    if (value.isArray()) {
+        for (Value& element : value.asArray()) {
+            sortKeys(element);
+        }
+    } else if (value.isObject()) {
+        Value::Object& members = value.asObject();
+        for (Value::Member& m : members) {
+            sortKeys(m.second);
+        }
+        // std::string compares bytes as unsigned char: UTF-8 in code point order.
+        std::stable_sort(members.begin(), members.end(),
+            [](const Value::Member& a, const Value::Member& b) { return a.first < b.first; });
+    }
+}
+
+std::optional<Value> tryParse(std::string_view text)
+{
+    try {
+        return parse(text);
+    } catch (const ParseError&) {
+        return std::nullopt;
+    }
 }
 
 std::string_view typeName(Type type) noexcept

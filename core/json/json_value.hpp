@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -46,9 +47,18 @@ public:
     const std::string& asString() const;
     const Array& asArray() const;
     const Object& asObject() const;
+    Array& asArray();
+    Object& asObject();
 
     // The member named key of an object, or nullptr (also when this is not an object).
     const Value* find(std::string_view key) const noexcept;
+    Value* find(std::string_view key) noexcept;
+
+    // Editing an object (std::logic_error when this is not one). set() replaces the value of the
+    // member named key where it is, or appends a member; it returns the member's value. erase()
+    // removes the member and says whether there was one.
+    Value& set(std::string_view key, Value value);
+    bool erase(std::string_view key);
 
     int line() const noexcept { return line_; }
     int column() const noexcept { return column_; }
@@ -66,6 +76,13 @@ private:
     int line_ = 0;
     int column_ = 0;
 };
+
+// Sorts the members of every object in value (value itself and every nested one) by key, in byte
+// order, which for UTF-8 is code point order. That is the order of Qt's JSON objects, in which Genu
+// stored JSON texts before it had this library (json::canonicalText), but for one case: Qt put two
+// keys that were both written with escapes in the order of their UTF-16 code units, which puts a
+// character above U+FFFF (a surrogate pair) before U+E000..U+FFFF.
+void sortKeys(Value& value);
 
 // "null", "boolean", "number", "string", "array", "object": for error messages.
 std::string_view typeName(Type type) noexcept;
@@ -92,6 +109,10 @@ private:
 // unpaired surrogates, or anything but whitespace after the value. Nesting is limited to 256
 // levels. Throws ParseError.
 Value parse(std::string_view text);
+
+// parse(), or nullopt when text is not valid JSON: for readers that take a malformed text as an
+// absent one.
+std::optional<Value> tryParse(std::string_view text);
 
 // One reference token of a JSON pointer: '~' -> "~0", '/' -> "~1" (RFC 6901).
 std::string escapePointerToken(std::string_view token);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/json/json_value.hpp"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -28,6 +30,8 @@ public:
     // A vector as an array, a matrix as an array of rows.
     JsonWriter& value(const Eigen::Ref<const Eigen::MatrixXd>& m);
     JsonWriter& vector(const Eigen::Ref<const Eigen::VectorXd>& v);
+    // A parsed or built value, members in their order, numbers as value(double) writes them.
+    JsonWriter& value(const Value& v);
 
     const std::string& str() const noexcept { return out_; }
 
@@ -41,5 +45,15 @@ private:
 
 // Quotes and escapes text as a JSON string (control characters as \u00XX).
 std::string quote(std::string_view text);
+
+// The canonical compact text of VALUE, in which Genu stores protocol parameters and compares them
+// (an unchanged template compares equal to the stored one); byte for byte the compact form of Qt's
+// JSON documents, which wrote them before this library. No whitespace; the members of every object
+// sorted as sortKeys() sorts them; a whole number in [-2^63, 2^63) as an integer (100000, and 0 for
+// -0), any other number in the shortest form that reads back exactly, with an exponent only when
+// that is shorter (0.005, 0.0123, 1e-05, 1.5e+20); non-finite numbers as null; in strings, the
+// escapes \" \\ \b \f \n \r \t and \u00xx for the other control characters, everything else as it
+// is (UTF-8).
+std::string canonicalText(const Value& value);
 
 } // namespace genu::json
