@@ -1,11 +1,12 @@
 #include "database/protocol_repository.hpp"
 
+#include "core/json/json_value.hpp"
+#include "core/json/json_writer.hpp"
 #include "database/embedded_resources.hpp"
-#include "database/qt_text.hpp"
 #include "database/text_field.hpp"
 
-#include <QJsonDocument>
-#include <QJsonObject>
+#include <cmath>
+#include <string_view>
 
 namespace genu::database {
 
@@ -31,21 +32,66 @@ ProtocolVersion readVersion(const Query& q)
     return v;
 }
 
-// Canonical compact JSON, so that an unchanged template compares equal.
+// A number too large for a double (Genu's writers never write one; Qt's parser, which read these
+// texts before, rejected it).
+const json::Value* firstNonFinite(const json::Value& v)
+{
+    if (v.isNumber()) {
+        return std::isfinite(v.asNumber()) ? nullptr : &v;
+    }
+    if (v.isArray()) {
+        for (const json::Value& element : v.asArray()) {
+            if (const json::Value* found = firstNonFinite(element)) {
+                return found;
+            }
+        }
+    } else if (v.isObject()) {
+        for (const json::Value::Member& m : v.asObject()) {
+            if (const json::Value* found = firstNonFinite(m.second)) {
+                return found;
+            }
+        }
+    }
+    return nullptr;
+}
+
+std::string where(int line, int column)
+{
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// The JSON object in TEXT, or a validation error of FIELD that says where the text goes wrong.
+json::Value parseObject(const std::string& field, const std::string& text)
+{
+    json::Value v;
+    try {
+        v = json::parse(text);
+    } catch (const json::ParseError& e) {
+        throw validationError(field,
+            "is not a JSON object (" + where(e.line(), e.column()) + ": " + e.problem() + ")");
+    }
+    if (!v.isObject()) {
+        throw validationError(field, "is not a JSON object");
+    }
+    if (const json::Value* bad = firstNonFinite(v)) {
+        throw validationError(field,
+            "is not a JSON object (" + where(bad->line(), bad->column()) +
+                ": the number is out of range)");
+    }
+    return v;
+}
+
+// Canonical compact JSON (sorted keys, json::canonicalText), so that an unchanged template
+// compares equal.
 std::string canonicalObject(const std::string& field, const std::string& text)
 {
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(
-        QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-        throw validationError(field,
-            "is not a JSON object" +
-                (error.error != QJsonParseError::NoError ? " (" + toStd(error.errorString()) +
-                            " at offset " + std::to_string(error.offset) + ")"
-                                                         : std::string()));
-    }
-    const QByteArray compact = doc.toJson(QJsonDocument::Compact);
-    return std::string(compact.constData(), static_cast<std::size_t>(compact.size()));
+    return json::canonicalText(parseObject(field, text));
+}
+
+std::string stringMember(const json::Value& object, std::string_view key)
+{
+    const json::Value* v = object.find(key);
+    return v != nullptr && v->isString() ? v->asString() : std::string();
 }
 
 } // namespace
@@ -76,23 +122,17 @@ void validateProtocol(const ProtocolVersion& p)
 
 ProtocolVersion parseProtocolTemplate(const std::string& json)
 {
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(
-        QByteArray(json.data(), static_cast<qsizetype>(json.size())), &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-        throw validationError(
-            "template", "is not a JSON object (" + toStd(error.errorString()) + ")");
-    }
-    const QJsonObject o = doc.object();
+    const json::Value o = parseObject("template", json);
     ProtocolVersion p;
     p.origin = ProtocolOrigin::Template;
-    p.name = toStd(o.value(QStringLiteral("name")).toString());
-    p.exercise = toStd(o.value(QStringLiteral("exercise")).toString());
-    p.mode = toStd(o.value(QStringLiteral("mode")).toString());
-    p.estimator = toStd(o.value(QStringLiteral("estimator")).toString());
-    const QByteArray parameters = QJsonDocument(o.value(QStringLiteral("parameters")).toObject())
-                                      .toJson(QJsonDocument::Compact);
-    p.parameters = std::string(parameters.constData(), static_cast<std::size_t>(parameters.size()));
+    p.name = stringMember(o, "name");
+    p.exercise = stringMember(o, "exercise");
+    p.mode = stringMember(o, "mode");
+    p.estimator = stringMember(o, "estimator");
+    const json::Value* parameters = o.find("parameters");
+    p.parameters = json::canonicalText(parameters != nullptr && parameters->isObject()
+            ? *parameters
+            : json::Value(json::Value::Object{}));
     validateProtocol(p);
     return p;
 }

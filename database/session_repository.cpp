@@ -1,5 +1,6 @@
 #include "database/session_repository.hpp"
 
+#include "core/json/json_value.hpp"
 #include "database/json_text.hpp"
 #include "database/patient_repository.hpp"
 #include "database/process_identity.hpp"
@@ -8,7 +9,6 @@
 #include "database/text_field.hpp"
 
 #include <QDateTime>
-#include <QJsonDocument>
 
 #include <cmath>
 #include <cstdio>
@@ -24,10 +24,8 @@ void checkJsonObject(const std::string& field, const std::string& text, Presence
     if (text.empty()) {
         return;
     }
-    QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(
-        QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
+    const std::optional<json::Value> v = json::tryParse(text);
+    if (!v || !v->isObject()) {
         throw validationError(field, "is not a JSON object");
     }
 }
