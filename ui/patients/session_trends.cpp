@@ -1,10 +1,7 @@
 #include "ui/patients/session_trends.hpp"
 
 #include "core/clinical/motion_metrics.hpp"
-
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
+#include "core/json/json_value.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,25 +12,31 @@ namespace genu::ui {
 
 namespace {
 
-std::optional<double> numberAt(const QJsonObject& object, const char* key, double scale)
+// The finite number at KEY of OBJECT (nullptr or not an object: none), times SCALE.
+std::optional<double> numberAt(const json::Value* object, const char* key, double scale)
 {
-    const QJsonValue v = object.value(QLatin1String(key));
-    if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+    const json::Value* v = object != nullptr ? object->find(key) : nullptr;
+    if (v == nullptr || !v->isNumber() || !std::isfinite(v->asNumber())) {
         return std::nullopt;
     }
-    return v.toDouble() * scale;
+    return v->asNumber() * scale;
 }
 
 // A number, or the largest of an array of numbers.
-std::optional<double> largest(const QJsonValue& v)
+std::optional<double> largest(const json::Value* v)
 {
-    if (v.isDouble()) {
-        return v.toDouble();
+    if (v == nullptr) {
+        return std::nullopt;
+    }
+    if (v->isNumber()) {
+        return v->asNumber();
     }
     std::optional<double> out;
-    for (const QJsonValue& e : v.toArray()) {
-        if (e.isDouble() && std::isfinite(e.toDouble())) {
-            out = std::max(out.value_or(e.toDouble()), e.toDouble());
+    if (v->isArray()) {
+        for (const json::Value& e : v->asArray()) {
+            if (e.isNumber() && std::isfinite(e.asNumber())) {
+                out = std::max(out.value_or(e.asNumber()), e.asNumber());
+            }
         }
     }
     return out;
@@ -61,23 +64,23 @@ SessionTrendPoint trendPointOf(const clinical::SessionRecord& session)
     p.sessionId = session.id;
     p.startedAt = parseTime(session.startedAt);
     p.legMassKg = session.legMassKg;
-    const QJsonObject summary =
-        QJsonDocument::fromJson(QByteArray::fromStdString(session.summary)).object();
-    if (summary.isEmpty()) {
+    // A malformed summary reads as an empty one.
+    const std::optional<json::Value> summary = json::tryParse(session.summary);
+    if (!summary || !summary->isObject() || summary->asObject().empty()) {
         return p;
     }
-    const QJsonValue overall =
-        summary.value(QLatin1String("overall")).toObject().value(QLatin1String("mae_mm"));
+    const json::Value* overall = summary->find("overall");
+    const json::Value* overallMae = overall != nullptr ? overall->find("mae_mm") : nullptr;
     p.trackingErrorMm =
-        largest(overall.isUndefined() ? summary.value(QLatin1String("tracking_mae_mm")) : overall);
-    const QJsonObject range = summary.value(QLatin1String("range_of_motion")).toObject();
+        largest(overallMae != nullptr ? overallMae : summary->find("tracking_mae_mm"));
+    const json::Value* range = summary->find("range_of_motion");
     p.rangeXMm = numberAt(range, "x_m", 1000.0);
     p.rangeZMm = numberAt(range, "z_m", 1000.0);
     p.rangeThetaDeg = numberAt(range, "theta_rad", kDegreesPerRadian);
     p.rangePsiDeg = numberAt(range, "psi_rad", kDegreesPerRadian);
-    p.lachmanMm =
-        numberAt(summary.value(QLatin1String("lachman")).toObject(), "displacement_m", 1000.0);
-    p.lachman = summary.value(QLatin1String("exercise")).toString() == QLatin1String("lachman");
+    p.lachmanMm = numberAt(summary->find("lachman"), "displacement_m", 1000.0);
+    const json::Value* exercise = summary->find("exercise");
+    p.lachman = exercise != nullptr && exercise->isString() && exercise->asString() == "lachman";
     return p;
 }
 

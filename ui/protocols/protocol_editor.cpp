@@ -1,5 +1,6 @@
 #include "ui/protocols/protocol_editor.hpp"
 
+#include "core/json/json_writer.hpp"
 #include "core/trajectory/protocols.hpp"
 #include "ui/protocols/protocol_preview.hpp"
 #include "ui/services/patient_service.hpp"
@@ -11,7 +12,6 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -190,7 +190,9 @@ ProtocolEditor::ProtocolEditor(
 void ProtocolEditor::startFrom(const clinical::ProtocolVersion& source)
 {
     source_ = source;
-    parameters_ = QJsonDocument::fromJson(QByteArray::fromStdString(source.parameters)).object();
+    std::optional<json::Value> parameters = json::tryParse(source.parameters);
+    parameters_ = parameters && parameters->isObject() ? std::move(*parameters)
+                                                       : json::Value(json::Value::Object{});
     check_.reset();
     const QString name = QString::fromStdString(source.name);
     if (source.origin == clinical::ProtocolOrigin::Template) {
@@ -215,7 +217,9 @@ void ProtocolEditor::startFrom(const clinical::ProtocolVersion& source)
         mode_->setCurrentIndex(std::max(0, mode_->findData(QString::fromStdString(source.mode))));
         estimator_->setCurrentIndex(
             std::max(0, estimator_->findData(QString::fromStdString(source.estimator))));
-        highSpeed_->setChecked(parameters_.value(QLatin1String("high_speed_confirmed")).toBool());
+        const json::Value* confirmed = parameters_.find("high_speed_confirmed");
+        highSpeed_->setChecked(
+            confirmed != nullptr && confirmed->isBoolean() && confirmed->asBoolean());
     }
     rebuildFields();
     reloadPatients();
@@ -314,7 +318,7 @@ clinical::ProtocolVersion ProtocolEditor::protocol() const
     p.name = name_->text().trimmed().toStdString();
     p.mode = mode_->currentData().toString().toStdString();
     p.estimator = estimator_->currentData().toString().toStdString();
-    QJsonObject parameters = parameters_;
+    json::Value parameters = parameters_;
     for (const auto& [f, box] : boxes_) {
         const double original = ProtocolParameters::valueAt(parameters_, f.path).value_or(0.0);
         // An untouched box keeps the exact stored number: no new digits from the unit conversion.
@@ -323,14 +327,14 @@ clinical::ProtocolVersion ProtocolEditor::protocol() const
         }
         const double si = box->value() / f.scale;
         ProtocolParameters::setValueAt(parameters, f.path,
-            f.integer ? QJsonValue(static_cast<qint64>(std::llround(si))) : QJsonValue(si));
+            json::Value(f.integer ? static_cast<double>(std::llround(si)) : si));
     }
     if (highSpeed_->isChecked() && highSpeed_->isEnabled()) {
-        parameters.insert(QStringLiteral("high_speed_confirmed"), true);
+        parameters.set("high_speed_confirmed", json::Value(true));
     } else {
-        parameters.remove(QStringLiteral("high_speed_confirmed"));
+        parameters.erase("high_speed_confirmed");
     }
-    p.parameters = QJsonDocument(parameters).toJson(QJsonDocument::Compact).toStdString();
+    p.parameters = json::canonicalText(parameters);
     return p;
 }
 
@@ -377,12 +381,13 @@ void ProtocolEditor::changed()
 
 void ProtocolEditor::updateSpeedConfirmation()
 {
+    const auto limit = [this](const char* key, double fallback) {
+        return ProtocolParameters::valueAt(parameters_, {QLatin1String(key)}).value_or(fallback);
+    };
     const double linearLimit =
-        parameters_.value(QLatin1String("max_linear_speed_without_confirmation_m_s"))
-            .toDouble(trajectory::kClinicalLinearSpeed);
+        limit("max_linear_speed_without_confirmation_m_s", trajectory::kClinicalLinearSpeed);
     const double angularLimit =
-        parameters_.value(QLatin1String("max_angular_speed_without_confirmation_rad_s"))
-            .toDouble(trajectory::kClinicalAngularSpeed);
+        limit("max_angular_speed_without_confirmation_rad_s", trajectory::kClinicalAngularSpeed);
     bool fast = false;
     for (const auto& [f, box] : boxes_) {
         const QString key = f.path.join(QLatin1Char('/'));

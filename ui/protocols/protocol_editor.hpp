@@ -1,10 +1,10 @@
 #pragma once
 
 #include "core/clinical/protocol_version.hpp"
+#include "core/json/json_value.hpp"
 #include "ui/protocols/protocol_parameters.hpp"
 #include "ui/services/protocol_service.hpp"
 
-#include <QJsonObject>
 #include <QWidget>
 
 #include <optional>
@@ -75,7 +75,9 @@ private:
     ProtocolService& protocols_;
     PatientService& patients_;
     clinical::ProtocolVersion source_;
-    QJsonObject parameters_; // the source's parameters; the fields' values are written over them
+    // The source's parameters (an object; empty when the text is not one); the fields' values are
+    // written over them.
+    json::Value parameters_{json::Value::Object{}};
     std::optional<ProtocolCheck> check_;
 
     QLabel* title_ = nullptr;

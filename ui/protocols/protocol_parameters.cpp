@@ -1,12 +1,12 @@
 #include "ui/protocols/protocol_parameters.hpp"
 
-#include <QJsonArray>
 #include <QLocale>
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <numbers>
+#include <utility>
 
 namespace genu::ui {
 
@@ -100,13 +100,14 @@ const Known kKnown[] = {
         1000.0, 8, false, ParameterGroup::Estimator},
 };
 
-void collect(const QJsonObject& object, QStringList& path, std::vector<ParameterField>& out)
+void collect(const json::Value& object, QStringList& path, std::vector<ParameterField>& out)
 {
-    for (auto i = object.begin(); i != object.end(); ++i) {
-        path.push_back(i.key());
-        if (i.value().isObject()) {
-            collect(i.value().toObject(), path, out);
-        } else if (i.value().isDouble() && !i.key().startsWith(QLatin1String("max_"))) {
+    for (const auto& [key, value] : object.asObject()) {
+        const QString name = QString::fromStdString(key);
+        path.push_back(name);
+        if (value.isObject()) {
+            collect(value, path, out);
+        } else if (value.isNumber() && !name.startsWith(QLatin1String("max_"))) {
             // The max_..._without_confirmation thresholds are the clinic's policy, not the
             // protocol's.
             out.push_back(ProtocolParameters::field(path));
@@ -140,13 +141,19 @@ ParameterField ProtocolParameters::field(const QStringList& path)
     return f;
 }
 
-std::vector<ParameterField> ProtocolParameters::numericFields(const QJsonObject& parameters)
+std::vector<ParameterField> ProtocolParameters::numericFields(const json::Value& parameters)
 {
     std::vector<ParameterField> out;
+    if (!parameters.isObject()) {
+        return out;
+    }
+    // The members sorted by key first (the order Qt's JSON objects kept, so the unknown members
+    // still come in it); then the clinician reads them in the table's order (x, z, theta, psi; the
+    // centre before the amplitude), members the table does not know last.
+    json::Value sorted = parameters;
+    json::sortKeys(sorted);
     QStringList path;
-    collect(parameters, path, out);
-    // QJsonObject keeps its keys sorted; the clinician reads them in the table's order (x, z,
-    // theta, psi; the centre before the amplitude), members the table does not know last.
+    collect(sorted, path, out);
     auto rank = [](const ParameterField& f) {
         const QString joined = f.path.join(QLatin1Char('/'));
         const auto known = std::find_if(std::begin(kKnown), std::end(kKnown),
@@ -159,31 +166,40 @@ std::vector<ParameterField> ProtocolParameters::numericFields(const QJsonObject&
 }
 
 std::optional<double> ProtocolParameters::valueAt(
-    const QJsonObject& parameters, const QStringList& path)
+    const json::Value& parameters, const QStringList& path)
 {
-    QJsonValue v = parameters;
+    const json::Value* v = &parameters;
     for (const QString& key : path) {
-        v = v.toObject().value(key);
+        v = v->find(key.toStdString());
+        if (v == nullptr) {
+            return std::nullopt;
+        }
     }
-    if (!v.isDouble()) {
+    if (!v->isNumber()) {
         return std::nullopt;
     }
-    return v.toDouble();
+    return v->asNumber();
 }
 
 void ProtocolParameters::setValueAt(
-    QJsonObject& parameters, const QStringList& path, const QJsonValue& value)
+    json::Value& parameters, const QStringList& path, json::Value value)
 {
     if (path.isEmpty()) {
         return;
     }
+    if (!parameters.isObject()) {
+        parameters = json::Value(json::Value::Object{});
+    }
+    const std::string key = path.front().toStdString();
     if (path.size() == 1) {
-        parameters.insert(path.front(), value);
+        parameters.set(key, std::move(value));
         return;
     }
-    QJsonObject child = parameters.value(path.front()).toObject();
-    setValueAt(child, path.mid(1), value);
-    parameters.insert(path.front(), child);
+    json::Value* child = parameters.find(key);
+    if (child == nullptr || !child->isObject()) {
+        child = &parameters.set(key, json::Value(json::Value::Object{}));
+    }
+    setValueAt(*child, path.mid(1), std::move(value));
 }
 
 QString ProtocolParameters::formatted(const ParameterField& field, double si)

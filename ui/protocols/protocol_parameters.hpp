@@ -6,8 +6,9 @@
 // accepts. The ranges are the editor's sanity bounds, deliberately wider than what the robot can
 // do: whether a value fits the robot and the patient is the validation's answer, with its reason.
 
+#include "core/json/json_value.hpp"
+
 #include <QCoreApplication>
-#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
@@ -36,11 +37,13 @@ class ProtocolParameters {
 public:
     // The field for PATH: a known member's, or a generic one (SI, wide range) for other numbers.
     static ParameterField field(const QStringList& path);
-    // Every number of PARAMETERS (arrays and the speed thresholds excluded), in document order.
-    static std::vector<ParameterField> numericFields(const QJsonObject& parameters);
-    static std::optional<double> valueAt(const QJsonObject& parameters, const QStringList& path);
-    static void setValueAt(
-        QJsonObject& parameters, const QStringList& path, const QJsonValue& value);
+    // Every number of the PARAMETERS object (arrays and the speed thresholds excluded), in the
+    // order of the table of known members, the others after them sorted by key.
+    static std::vector<ParameterField> numericFields(const json::Value& parameters);
+    static std::optional<double> valueAt(const json::Value& parameters, const QStringList& path);
+    // Sets the member at PATH, making the objects on the way (a member on the way that is not an
+    // object is replaced by one).
+    static void setValueAt(json::Value& parameters, const QStringList& path, json::Value value);
     // "12.0 mm", "2.00 deg/s", "10".
     static QString formatted(const ParameterField& field, double si);
     static QString groupTitle(ParameterGroup group);

@@ -1,5 +1,6 @@
 #include "ui/protocols/protocols_page.hpp"
 
+#include "core/json/json_value.hpp"
 #include "ui/protocols/protocol_editor.hpp"
 #include "ui/protocols/protocol_parameters.hpp"
 #include "ui/protocols/protocol_table_model.hpp"
@@ -11,8 +12,6 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QItemSelectionModel>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
@@ -209,8 +208,9 @@ void ProtocolsPage::showVersion(const clinical::ProtocolVersion& version)
                           .arg(version.mode == "active" ? tr("active") : tr("passive"),
                               ProtocolTableModel::estimatorText(version.estimator)));
     parameters_->clear();
-    const QJsonObject object =
-        QJsonDocument::fromJson(QByteArray::fromStdString(version.parameters)).object();
+    // Malformed parameters show as none.
+    const json::Value object =
+        json::tryParse(version.parameters).value_or(json::Value(json::Value::Object{}));
     std::map<ParameterGroup, QTreeWidgetItem*> groups;
     for (const ParameterField& f : ProtocolParameters::numericFields(object)) {
         QTreeWidgetItem*& group = groups[f.group];
@@ -223,7 +223,8 @@ void ProtocolsPage::showVersion(const clinical::ProtocolVersion& version)
                 ProtocolParameters::formatted(
                     f, ProtocolParameters::valueAt(object, f.path).value_or(0.0))});
     }
-    if (object.value(QLatin1String("high_speed_confirmed")).toBool()) {
+    const json::Value* confirmed = object.find("high_speed_confirmed");
+    if (confirmed != nullptr && confirmed->isBoolean() && confirmed->asBoolean()) {
         new QTreeWidgetItem(groups[ParameterGroup::Speed] != nullptr
                 ? groups[ParameterGroup::Speed]
                 : parameters_->invisibleRootItem(),

@@ -1,14 +1,14 @@
 #include "ui/reports/session_summary.hpp"
 
 #include "core/clinical/recorded_leg_mass.hpp"
+#include "core/json/json_value.hpp"
 #include "core/metrics/tracking_metrics.hpp"
 
 #include <QCoreApplication>
-#include <QJsonDocument>
-#include <QJsonObject>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace genu::ui {
 
@@ -19,12 +19,16 @@ std::optional<int> recordedRepetitions(const std::string& summaryJson)
     if (summaryJson.empty()) {
         return std::nullopt;
     }
-    const QJsonObject summary =
-        QJsonDocument::fromJson(QByteArray::fromStdString(summaryJson)).object();
+    // A malformed summary reads as one without the count.
+    const std::optional<json::Value> summary = json::tryParse(summaryJson);
     for (const char* key : {"repetitions", "completed_repetitions"}) {
-        const QJsonValue v = summary.value(QLatin1String(key));
-        if (v.isDouble()) {
-            return v.toInt();
+        const json::Value* v = summary ? summary->find(key) : nullptr;
+        if (v != nullptr && v->isNumber()) {
+            // A count that is not a whole number in int's range reads as 0.
+            const double n = v->asNumber();
+            const bool whole = n == std::trunc(n) && n >= std::numeric_limits<int>::min() &&
+                n <= std::numeric_limits<int>::max();
+            return whole ? static_cast<int>(n) : 0;
         }
     }
     return std::nullopt;
