@@ -1,12 +1,14 @@
 #include "app/gui/demo_clinic.hpp"
 
 #include "app/session/session_runner.hpp"
+#include "core/json/json_value.hpp"
+#include "core/json/json_writer.hpp"
 
 #include <QDir>
-#include <QJsonDocument>
-#include <QJsonObject>
 
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace genu::gui {
 
@@ -106,17 +108,20 @@ void DemoClinic::addSessions()
     // over a shorter range for early rehabilitation. (The active exercise is a shipped template.)
     const clinical::ProtocolVersion base =
         db_->protocols().latest(therapist_, "Flexion-extension with hip flexion");
-    QJsonObject parameters =
-        QJsonDocument::fromJson(QByteArray::fromStdString(base.parameters)).object();
-    QJsonObject amplitude = parameters.value(QStringLiteral("amplitude")).toObject();
-    amplitude.insert(QStringLiteral("x_m"), 0.08);
-    amplitude.insert(QStringLiteral("z_m"), 0.03);
-    parameters.insert(QStringLiteral("amplitude"), amplitude);
-    parameters.insert(QStringLiteral("repetitions"), 4);
+    std::optional<json::Value> stored = json::tryParse(base.parameters);
+    json::Value parameters =
+        stored && stored->isObject() ? std::move(*stored) : json::Value(json::Value::Object{});
+    json::Value* amplitude = parameters.find("amplitude");
+    if (amplitude == nullptr || !amplitude->isObject()) {
+        amplitude = &parameters.set("amplitude", json::Value(json::Value::Object{}));
+    }
+    amplitude->set("x_m", json::Value(0.08));
+    amplitude->set("z_m", json::Value(0.03));
+    parameters.set("repetitions", json::Value(4));
     clinical::ProtocolVersion early = base;
     early.name = "Early flexion-extension";
     early.estimator = "auto";
-    early.parameters = QJsonDocument(parameters).toJson(QJsonDocument::Compact).toStdString();
+    early.parameters = json::canonicalText(parameters);
     db_->protocols().save(therapist_, early);
 
     struct Run {

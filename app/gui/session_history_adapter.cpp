@@ -3,15 +3,15 @@
 #include "app/gui/service_call.hpp"
 #include "app/session/recorded_estimation.hpp"
 #include "app/session/session_runner.hpp"
+#include "core/json/json_value.hpp"
 #include "core/model/robot_description_loader.hpp"
 
 #include <QCoreApplication>
-#include <QJsonDocument>
-#include <QJsonObject>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <utility>
 
 namespace genu::gui {
@@ -57,9 +57,9 @@ clinical::LegMassScale sessionLegMassScale(const clinical::SessionRecord& sessio
 
 std::string sessionLegMassScaleNote(const clinical::SessionRecord& session)
 {
-    const QJsonObject parameters =
-        QJsonDocument::fromJson(QByteArray::fromStdString(session.estimatorParameters)).object();
-    if (parameters.value(QStringLiteral("leg_mass_scale")).isObject()) {
+    const std::optional<json::Value> parameters = json::tryParse(session.estimatorParameters);
+    const json::Value* scale = parameters ? parameters->find("leg_mass_scale") : nullptr;
+    if (scale != nullptr && scale->isObject()) {
         return {};
     }
     return QCoreApplication::translate("genu::gui::DatabaseSessionHistory",
