@@ -51,6 +51,34 @@ TEST_P(TimeSeriesPlotTest, DrawsAtMostTwoPointsPerColumnOfTheFollowedWindow)
     }
 }
 
+TEST_P(TimeSeriesPlotTest, ClearSeriesEmptiesThePlotAndNumbersTheNextSeriesFromZero)
+{
+    // The review shows another signal in the same plot: old series go, the zoom stays.
+    std::unique_ptr<TimeSeriesPlot> plot(createTimeSeriesPlot(nullptr, GetParam()));
+    plot->resize(800, 300);
+    plot->show();
+    QApplication::processEvents();
+    plot->addSeries("a");
+    plot->addSeries("b");
+    plot->addBand("band");
+    const auto points = randomWalk(1'000, 3);
+    plot->setData(1, points);
+    plot->setXRange(0.2, 0.6);
+    plot->flush();
+    plot->clearSeries();
+    EXPECT_EQ(plot->seriesCount(), 0);
+    EXPECT_EQ(plot->addSeries("c"), 0);
+    EXPECT_EQ(plot->addBand("band"), 0);
+    plot->setData(0, points);
+    plot->flush();
+    QApplication::processEvents();
+    plot->flush();
+    EXPECT_EQ(plot->seriesCount(), 1);
+    EXPECT_FALSE(plot->drawnPoints(0).isEmpty());
+    EXPECT_EQ(plot->xAxisMode(), XAxisMode::Fixed);
+    EXPECT_NEAR(plot->xRange().first, 0.2, 1e-12);
+}
+
 TEST_P(TimeSeriesPlotTest, ZoomAndPanReDecimateAndTellLinkedPlots)
 {
     std::unique_ptr<TimeSeriesPlot> plot(createTimeSeriesPlot(nullptr, GetParam()));

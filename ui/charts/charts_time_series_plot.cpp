@@ -177,6 +177,21 @@ void ChartsTimeSeriesPlot::bandAdded(int band)
     applyPalette();
 }
 
+void ChartsTimeSeriesPlot::seriesCleared()
+{
+    for (QLineSeries* s : series_) {
+        chart_->removeSeries(s);
+        delete s;
+    }
+    for (const Band& b : bandSeries_) {
+        chart_->removeSeries(b.area);
+        delete b.area; // and its lower and upper series, its children
+    }
+    series_.clear();
+    bandSeries_.clear();
+    chart_->legend()->setVisible(false);
+}
+
 void ChartsTimeSeriesPlot::lineRedrawn(int line)
 {
     series_.at(static_cast<std::size_t>(line))

@@ -28,6 +28,7 @@ protected:
     void titlesChanged() override;
     void lineAdded(int line) override;
     void bandAdded(int band) override;
+    void seriesCleared() override;
     void lineRedrawn(int line) override;
     void bandRedrawn(int band) override;
     void rangesShown(bool xMoved, bool yMoved) override;

@@ -77,6 +77,14 @@ int DecimatingPlot::addBand(const QString& name, QColor colour)
     return static_cast<int>(bands_.size()) - 1;
 }
 
+void DecimatingPlot::clearSeries()
+{
+    lines_.clear();
+    bands_.clear();
+    colourIndex_ = 0;
+    seriesCleared();
+}
+
 void DecimatingPlot::setData(int series, std::span<const QPointF> points)
 {
     PlotLine& line = lines_.at(static_cast<std::size_t>(series));

@@ -42,6 +42,7 @@ public:
     int addSeries(const QString& name, QColor colour, Qt::PenStyle style) override;
     int addBand(const QString& name, QColor colour) override;
     int seriesCount() const override { return static_cast<int>(lines_.size()); }
+    void clearSeries() override;
 
     void setData(int series, std::span<const QPointF> points) override;
     void setBandData(
@@ -78,6 +79,7 @@ protected:
     virtual void titlesChanged() = 0;
     virtual void lineAdded(int line) = 0;
     virtual void bandAdded(int band) = 0;
+    virtual void seriesCleared() = 0;
     // After a flush: each redrawn line and band once, then the shown ranges (and whether they
     // moved).
     virtual void lineRedrawn(int line) = 0;

@@ -71,6 +71,12 @@ void PainterTimeSeriesPlot::bandAdded(int)
     update();
 }
 
+void PainterTimeSeriesPlot::seriesCleared()
+{
+    layOut();
+    update();
+}
+
 void PainterTimeSeriesPlot::lineRedrawn(int) { }
 
 void PainterTimeSeriesPlot::bandRedrawn(int) { }

@@ -77,6 +77,9 @@ public:
     // index.
     virtual int addBand(const QString& name, QColor colour = {}) = 0;
     virtual int seriesCount() const = 0;
+    // Removes every series and band: the next added is index 0 again, with the first colour. The
+    // axes, ranges, limit lines and markers stay (a page showing another signal in the same plot).
+    virtual void clearSeries() = 0;
 
     // Replaces a series' points (copied; x increasing unless XOrder::Unordered). Call once per
     // frame for each series, then flush(); without flush() the plot redraws at the next event loop

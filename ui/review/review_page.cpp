@@ -69,6 +69,17 @@ ReviewPage::ReviewPage(SessionHistoryService& history, QWidget* parent)
     tabs_->addTab(buildEventsTab(), tr("E&vents and notes"));
     reanalysis_ = new ReanalysisPanel(history_);
     tabs_->addTab(reanalysis_, tr("Re-a&nalysis"));
+    // The signal and the re-analysis show the same span of the session.
+    connect(&reanalysis_->plot(), &TimeSeriesPlot::xRangeChanged, plot_,
+        [this](double min, double max) {
+            plot_->setXRange(min, max);
+            plot_->flush();
+        });
+    connect(plot_, &TimeSeriesPlot::xRangeChanged, &reanalysis_->plot(),
+        [this](double min, double max) {
+            reanalysis_->plot().setXRange(min, max);
+            reanalysis_->plot().flush();
+        });
     tabs_->setEnabled(false);
     detailLayout->addWidget(title_);
     detailLayout->addWidget(message_);
@@ -304,28 +315,10 @@ void ReviewPage::showSignal(Signal signal)
 
 void ReviewPage::plotSignal()
 {
-    // A fresh set of series for each signal: the plot interface adds series but never removes them.
+    // The same plot for every signal: its series replaced, its zoom kept when the user set one.
     const auto range = plot_->xRange();
     const bool keepRange = plot_->xAxisMode() == XAxisMode::Fixed;
-    auto* fresh = createTimeSeriesPlot();
-    fresh->setObjectName(QStringLiteral("reviewPlot"));
-    fresh->setInteraction(PlotInteraction::ZoomPan);
-    fresh->setMinimumHeight(plot_->minimumHeight());
-    auto* layout = static_cast<QVBoxLayout*>(plot_->parentWidget()->layout());
-    layout->replaceWidget(plot_, fresh);
-    plot_->deleteLater();
-    plot_ = fresh;
-    installRubberBand();
-    connect(&reanalysis_->plot(), &TimeSeriesPlot::xRangeChanged, plot_,
-        [this](double min, double max) {
-            plot_->setXRange(min, max);
-            plot_->flush();
-        });
-    connect(plot_, &TimeSeriesPlot::xRangeChanged, &reanalysis_->plot(),
-        [this](double min, double max) {
-            reanalysis_->plot().setXRange(min, max);
-            reanalysis_->plot().flush();
-        });
+    plot_->clearSeries();
 
     const QStringList actuators{tr("q13"), tr("q23"), tr("q33"), tr("q42")};
     std::vector<QPointF> points(samples_.size());
