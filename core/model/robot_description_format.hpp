@@ -2,14 +2,13 @@
 
 // What the robot description's file format fixes, shared by its reader
 // (robot_description_loader.cpp) and its writer (robot_description_writer.cpp): the format's name
-// and version, the bodies' keys, angles in degrees, numbers in their shortest exact text.
+// and version, the bodies' keys, angles in degrees, numbers in their shortest exact text
+// (json::shortestNumber).
 
 #include "core/model/robot_description.hpp"
 
 #include <array>
-#include <charconv>
 #include <numbers>
-#include <string>
 #include <string_view>
 
 namespace genu::model::format {
@@ -21,13 +20,5 @@ inline constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 // Keys of the nine bodies in the paper's order (enum Body).
 inline constexpr std::array<std::string_view, kBodyCount> kBodyKeys{
     "11", "12", "21", "22", "31", "32", "41", "42", "m"};
-
-// Shortest text that reads back to v (locale-independent).
-inline std::string shortestNumber(double v)
-{
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
-}
 
 } // namespace genu::model::format

@@ -1,9 +1,9 @@
 #include "core/model/robot_description_loader.hpp"
 
 #include "core/json/json_pointer.hpp"
+#include "core/json/json_reader.hpp"
 #include "core/json/json_value.hpp"
 #include "core/model/builtin_robot_description.hpp"
-#include "core/model/description_node.hpp"
 #include "core/model/gravity_parameter_names.hpp"
 #include "core/model/robot_description_format.hpp"
 
@@ -22,6 +22,22 @@ DescriptionError::DescriptionError(std::string keyPath, std::string problem, int
 }
 
 namespace {
+
+using json::Node;
+using json::numbers;
+
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+Eigen::Vector4d vector4(const Node& node, double (Node::*read)() const)
+{
+    const std::array<double, 4> a = numbers<4>(node, read);
+    return {a[0], a[1], a[2], a[3]};
+}
+
+double radians(const Node& node, double (Node::*read)() const)
+{
+    return (node.*read)() * format::kRadiansPerDegree;
+}
 
 // Inertia checks allow this fraction of the trace: the lab publishes inertia rounded to 1e-5 kg
 // m^2, which can push a thin rod's principal moments just across the triangle inequality.
@@ -47,8 +63,8 @@ void checkInertia(const Node& node, const Eigen::Matrix3d& inertia)
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia, Eigen::EigenvaluesOnly);
     const Eigen::Vector3d moments = solver.eigenvalues(); // ascending
     const double tolerance = kInertiaTolerance * std::max(inertia.trace(), 0.0) + 1e-12;
-    const std::string list = format::shortestNumber(moments[0]) + ", " +
-        format::shortestNumber(moments[1]) + ", " + format::shortestNumber(moments[2]);
+    const std::string list = json::shortestNumber(moments[0]) + ", " +
+        json::shortestNumber(moments[1]) + ", " + json::shortestNumber(moments[2]);
     if (moments[0] < -tolerance) {
         node.fail("inertia not positive semi-definite (principal moments " + list + ")");
     }
@@ -65,7 +81,7 @@ InertialBody readBody(const Node& node)
     const Node mass = node.member("mass_kg");
     b.mass = mass.number();
     if (b.mass < 0.0) {
-        mass.fail("negative mass " + format::shortestNumber(b.mass));
+        mass.fail("negative mass " + json::shortestNumber(b.mass));
     }
     const std::array<double, 3> c = numbers<3>(node.member("com_m"), &Node::number);
     b.centreOfMass = {c[0], c[1], c[2]};
@@ -85,8 +101,8 @@ Limits readLimits(const Node& node)
     for (std::size_t k = 0; k < strokes.size(); ++k) {
         const std::array<double, 2> s = numbers<2>(strokes[k], &Node::positive);
         if (s[0] >= s[1]) {
-            strokes[k].fail("inverted stroke: min " + format::shortestNumber(s[0]) + " >= max " +
-                format::shortestNumber(s[1]));
+            strokes[k].fail("inverted stroke: min " + json::shortestNumber(s[0]) + " >= max " +
+                json::shortestNumber(s[1]));
         }
         l.strokes[k] = {s[0], s[1]};
     }
@@ -218,7 +234,7 @@ RobotDescription readDescription(const json::Value& document)
     }
     const Node version = root.member("format_version");
     if (const double v = version.number(); v != format::kFormatVersion) {
-        version.fail("unsupported format version " + format::shortestNumber(v) +
+        version.fail("unsupported format version " + json::shortestNumber(v) +
             " (this build reads version " + std::to_string(format::kFormatVersion) + ")");
     }
     root.requireKeys(
@@ -282,7 +298,11 @@ RobotDescription parseRobotDescription(std::string_view jsonText)
     } catch (const json::ParseError& e) {
         throw DescriptionError(e.path(), e.problem(), e.line(), e.column());
     }
-    return readDescription(document);
+    try {
+        return readDescription(document);
+    } catch (const json::SchemaError& e) {
+        throw DescriptionError(e.path(), e.problem(), e.line(), e.column());
+    }
 }
 
 RobotDescription defaultRobotDescription()

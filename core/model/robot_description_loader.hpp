@@ -10,8 +10,9 @@ namespace genu::model {
 
 // A robot description file that cannot be used. keyPath is the JSON pointer (RFC 6901) of the
 // offending key ("/bodies/42/mass_kg"; "" for the whole document), problem says what is wrong;
-// what() is "<keyPath>: <problem>" (only the problem for the whole document). When the text is not
-// even valid JSON, line and column locate the syntax error (1-based); otherwise they are 0.
+// what() is "<keyPath>: <problem>" (only the problem for the whole document). line and column
+// (1-based) locate the syntax error, or the value refused; 0 for a problem of the whole description
+// found after reading it (e.g. a relevant parameter defined twice).
 class DescriptionError : public std::runtime_error {
 public:
     DescriptionError(std::string keyPath, std::string problem, int line = 0, int column = 0);

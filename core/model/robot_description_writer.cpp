@@ -1,10 +1,12 @@
 // robotDescriptionToJson() (core/model/robot_description_loader.hpp): the description as the file
 // a researcher reads and edits, which parseRobotDescription() reads back to the same description.
+#include "core/json/json_reader.hpp"
 #include "core/json/json_writer.hpp"
 #include "core/model/gravity_parameter_names.hpp"
 #include "core/model/robot_description_format.hpp"
 #include "core/model/robot_description_loader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -25,9 +27,9 @@ double degreesFor(double radiansValue)
     for (int step = 0; step < 16; ++step) {
         for (const double candidate : {up, down}) {
             if (candidate * format::kRadiansPerDegree == radiansValue &&
-                format::shortestNumber(candidate).size() < bestLength) {
+                json::shortestNumber(candidate).size() < bestLength) {
                 best = candidate;
-                bestLength = format::shortestNumber(candidate).size();
+                bestLength = json::shortestNumber(candidate).size();
             }
         }
         up = std::nextafter(up, std::numeric_limits<double>::infinity());
@@ -130,7 +132,7 @@ std::string indent(const std::string& compact)
             double v = 0.0;
             const auto parsed = std::from_chars(token.data(), token.data() + token.size(), v);
             out += parsed.ec == std::errc() && parsed.ptr == token.data() + token.size()
-                ? format::shortestNumber(v)
+                ? json::shortestNumber(v)
                 : std::string(token);
             i = end - 1;
         } else {

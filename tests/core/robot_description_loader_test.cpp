@@ -239,7 +239,14 @@ TEST(RobotDescriptionLoader, RejectsNegativeMass)
 {
     const DescriptionError e = errorOf(mutated("\"mass_kg\": 1.73524", "\"mass_kg\": -1"));
     EXPECT_STREQ(e.what(), "/bodies/42/mass_kg: negative mass -1");
-    EXPECT_EQ(e.line(), 0);
+    // Where the value is in the file, so that the CLI can name file, line and column.
+    const std::string text = mutated("\"mass_kg\": 1.73524", "\"mass_kg\": -1");
+    const std::size_t at = text.find("\"mass_kg\": -1") + std::string("\"mass_kg\": ").size();
+    EXPECT_EQ(e.line(),
+        1 +
+            static_cast<int>(
+                std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n')));
+    EXPECT_EQ(e.column(), static_cast<int>(at - text.rfind('\n', at)));
 }
 
 TEST(RobotDescriptionLoader, AcceptsZeroMass)

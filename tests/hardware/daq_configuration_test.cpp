@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <regex>
 #include <iterator>
 #include <string>
 
@@ -46,6 +48,21 @@ std::string errorOf(const std::string& text)
     return "no error";
 }
 
+// "daq.json:LINE:COLUMN: <what>": the file, where the value is in it, its JSON pointer and the
+// problem, worded as every Genu JSON file's reader words it (core/json/json_reader.hpp).
+::testing::AssertionResult locatedError(const std::string& error, const std::string& what)
+{
+    static const std::regex located(R"(^daq\.json:[0-9]+:[0-9]+: (.*)$)");
+    std::smatch m;
+    if (!std::regex_match(error, m, located)) {
+        return ::testing::AssertionFailure() << "not located by line and column: " << error;
+    }
+    if (m[1] != what) {
+        return ::testing::AssertionFailure() << "'" << m[1] << "' instead of '" << what << "'";
+    }
+    return ::testing::AssertionSuccess();
+}
+
 TEST(DaqConfiguration, ShippedFileReadsWithFourActuatorsBrakesAndHeartbeat)
 {
     const auto c = readDaqConfiguration(kShippedPath);
@@ -64,44 +81,59 @@ TEST(DaqConfiguration, ShippedFileReadsWithFourActuatorsBrakesAndHeartbeat)
 
 TEST(DaqConfiguration, MissingKeyIsNamedByItsPath)
 {
-    EXPECT_EQ(
-        errorOf(mutated("\"heartbeat_channel\": 4,", "")), "daq.json: /heartbeat_channel: missing");
-    EXPECT_EQ(errorOf(mutated("\"counter_channel\": 0, ", "")),
-        "daq.json: /actuators/0/counter_channel: missing");
+    EXPECT_TRUE(locatedError(
+        errorOf(mutated("\"heartbeat_channel\": 4,", "")), "/heartbeat_channel: missing key"));
+    EXPECT_TRUE(locatedError(errorOf(mutated("\"counter_channel\": 0, ", "")),
+        "/actuators/0/counter_channel: missing key"));
 }
 
 TEST(DaqConfiguration, BadSignIsNamedByItsPath)
 {
-    EXPECT_EQ(errorOf(mutated("\"encoder_sign\": 1", "\"encoder_sign\": 2")),
-        "daq.json: /actuators/0/encoder_sign: expected 1 or -1");
+    EXPECT_TRUE(locatedError(errorOf(mutated("\"encoder_sign\": 1", "\"encoder_sign\": 2")),
+        "/actuators/0/encoder_sign: expected 1 or -1"));
 }
 
 TEST(DaqConfiguration, BadChannelNumberIsNamedByItsPath)
 {
-    EXPECT_EQ(errorOf(mutated("\"subdevice\": 2", "\"subdevice\": -2")),
-        "daq.json: /subdevices/digital_output/subdevice: expected an integer from 0 to 65535");
-    EXPECT_EQ(errorOf(mutated("\"channels\": [0, 1, 2, 3]", "\"channels\": [0, 1.5]")),
-        "daq.json: /brakes/channels/1: expected an integer from 0 to 65535");
+    EXPECT_TRUE(locatedError(errorOf(mutated("\"subdevice\": 2", "\"subdevice\": -2")),
+        "/subdevices/digital_output/subdevice: must be in [0, 65535], found -2"));
+    EXPECT_TRUE(
+        locatedError(errorOf(mutated("\"channels\": [0, 1, 2, 3]", "\"channels\": [0, 1.5]")),
+            "/brakes/channels/1: expected an integer, found 1.5"));
 }
 
 TEST(DaqConfiguration, SharedChannelsAreRejected)
 {
-    EXPECT_EQ(errorOf(mutated("\"analog_output_channel\": 1", "\"analog_output_channel\": 0")),
-        "daq.json: /actuators/1/analog_output_channel: channel used by another actuator");
-    EXPECT_EQ(errorOf(mutated("\"heartbeat_channel\": 4", "\"heartbeat_channel\": 3")),
-        "daq.json: /heartbeat_channel: channel also used by a brake");
+    EXPECT_TRUE(locatedError(
+        errorOf(mutated("\"analog_output_channel\": 1", "\"analog_output_channel\": 0")),
+        "/actuators/1/analog_output_channel: channel used by another actuator"));
+    EXPECT_TRUE(
+        locatedError(errorOf(mutated("\"heartbeat_channel\": 4", "\"heartbeat_channel\": 3")),
+            "/heartbeat_channel: channel also used by a brake"));
 }
 
 TEST(DaqConfiguration, ActuatorsOutOfOrderAreRejected)
 {
-    EXPECT_EQ(errorOf(mutated("\"name\": \"q13\"", "\"name\": \"q23\"")),
-        "daq.json: /actuators/0/name: expected \"q13\" (the order is q13, q23, q33, q42)");
+    EXPECT_TRUE(locatedError(errorOf(mutated("\"name\": \"q13\"", "\"name\": \"q23\"")),
+        "/actuators/0/name: expected \"q13\" (the order is q13, q23, q33, q42)"));
 }
 
 TEST(DaqConfiguration, WrongFormatIsRejected)
 {
-    EXPECT_EQ(errorOf(mutated("genu-daq-configuration", "genu-robot-description")),
-        "daq.json: /format: expected \"genu-daq-configuration\"");
+    EXPECT_TRUE(locatedError(errorOf(mutated("genu-daq-configuration", "genu-robot-description")),
+        "/format: expected \"genu-daq-configuration\""));
+}
+
+TEST(DaqConfiguration, ARefusedValueIsLocatedWhereItStandsInTheFile)
+{
+    const std::string text = mutated("\"heartbeat_channel\": 4", "\"heartbeat_channel\": 3");
+    const std::size_t at = text.find("\"heartbeat_channel\": 3") + 21; // the 3
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    const auto column = static_cast<long>(at - text.rfind('\n', at));
+    EXPECT_EQ(errorOf(text),
+        "daq.json:" + std::to_string(line) + ":" + std::to_string(column) +
+            ": /heartbeat_channel: channel also used by a brake");
 }
 
 TEST(DaqConfiguration, InvalidJsonNamesLineAndColumn)

@@ -1,51 +1,62 @@
 #pragma once
 
-// The robot description's validating reader: a JSON value with its key path and typed accessors
-// that throw DescriptionError naming the path and what is wrong ("must be positive, found -1").
+// The one validating reader of Genu's JSON files (the robot description, the DAQ configuration,
+// the protocols): a value with its JSON pointer and typed accessors that throw SchemaError naming
+// the pointer, what is wrong in one wording ("missing key", "expected a number, found a string",
+// "must be positive, found -1") and where the value is in the file (line and column).
 
 #include "core/json/json_value.hpp"
-#include "core/model/robot_description_format.hpp"
-#include "core/model/robot_description_loader.hpp"
-
-#include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace genu::model {
+namespace genu::json {
 
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+// A document that parses but holds what its reader refuses. path is the JSON pointer of the value
+// ("" for the document), problem what is wrong; line and column locate the value (1-based; 0 for a
+// value built in code). what() is "<path>: <problem>" ("<problem>" for the document).
+class SchemaError : public std::runtime_error {
+public:
+    SchemaError(std::string path, std::string problem, int line = 0, int column = 0);
+    const std::string& path() const noexcept { return path_; }
+    const std::string& problem() const noexcept { return problem_; }
+    int line() const noexcept { return line_; }
+    int column() const noexcept { return column_; }
 
-std::string keyList(std::initializer_list<std::string_view> keys)
-{
-    std::string out;
-    for (const std::string_view k : keys) {
-        out += out.empty() ? "" : ", ";
-        out += k;
-    }
-    return out;
-}
+private:
+    std::string path_;
+    std::string problem_;
+    int line_;
+    int column_;
+};
+
+// Shortest text that reads back to v (locale-independent), as the messages write numbers.
+std::string shortestNumber(double v);
+// "a, b, c".
+std::string keyList(std::initializer_list<std::string_view> keys);
 
 // A JSON value together with its key path, with typed, validating accessors.
 class Node {
 public:
-    Node(const json::Value& value, std::string path) : value_(&value), path_(std::move(path)) { }
+    Node(const Value& value, std::string path) : value_(&value), path_(std::move(path)) { }
 
-    const json::Value& value() const noexcept { return *value_; }
+    const Value& value() const noexcept { return *value_; }
     const std::string& path() const noexcept { return path_; }
 
     [[noreturn]] void fail(const std::string& problem) const
     {
-        throw DescriptionError(path_, problem);
+        throw SchemaError(path_, problem, value_->line(), value_->column());
     }
 
-    void requireType(json::Type type) const
+    void requireType(Type type) const
     {
         if (value_->type() != type) {
             fail("expected " + withArticle(type) + ", found " + withArticle(value_->type()));
@@ -56,8 +67,8 @@ public:
     void requireKeys(std::initializer_list<std::string_view> required,
         std::initializer_list<std::string_view> optional = {}) const
     {
-        requireType(json::Type::Object);
-        for (const json::Value::Member& m : value_->asObject()) {
+        requireType(Type::Object);
+        for (const Value::Member& m : value_->asObject()) {
             const bool known =
                 std::find(required.begin(), required.end(), m.first) != required.end() ||
                 std::find(optional.begin(), optional.end(), m.first) != optional.end();
@@ -66,31 +77,32 @@ public:
                 if (optional.size() > 0) {
                     expected += " (optional: " + keyList(optional) + ")";
                 }
-                throw DescriptionError(
-                    childPath(m.first), "unknown key (expected one of: " + expected + ")");
+                throw SchemaError(childPath(m.first),
+                    "unknown key (expected one of: " + expected + ")", m.second.line(),
+                    m.second.column());
             }
         }
         for (const std::string_view k : required) {
             if (value_->find(k) == nullptr) {
-                throw DescriptionError(childPath(k), "missing key");
+                throw SchemaError(childPath(k), "missing key", value_->line(), value_->column());
             }
         }
     }
 
     Node member(std::string_view key) const
     {
-        requireType(json::Type::Object);
-        const json::Value* v = value_->find(key);
+        requireType(Type::Object);
+        const Value* v = value_->find(key);
         if (v == nullptr) {
-            throw DescriptionError(childPath(key), "missing key");
+            throw SchemaError(childPath(key), "missing key", value_->line(), value_->column());
         }
         return Node(*v, childPath(key));
     }
 
     std::optional<Node> optionalMember(std::string_view key) const
     {
-        requireType(json::Type::Object);
-        const json::Value* v = value_->find(key);
+        requireType(Type::Object);
+        const Value* v = value_->find(key);
         if (v == nullptr) {
             return std::nullopt;
         }
@@ -100,8 +112,8 @@ public:
     // The elements of an array; count >= 0 requires exactly that many.
     std::vector<Node> elements(int count = -1) const
     {
-        requireType(json::Type::Array);
-        const json::Value::Array& a = value_->asArray();
+        requireType(Type::Array);
+        const Value::Array& a = value_->asArray();
         if (count >= 0 && a.size() != static_cast<std::size_t>(count)) {
             fail("expected " + std::to_string(count) + " elements, found " +
                 std::to_string(a.size()));
@@ -116,10 +128,10 @@ public:
 
     double number() const
     {
-        requireType(json::Type::Number);
+        requireType(Type::Number);
         const double v = value_->asNumber();
         if (!std::isfinite(v)) {
-            fail("non-finite number " + format::shortestNumber(v));
+            fail("non-finite number " + shortestNumber(v));
         }
         return v;
     }
@@ -128,7 +140,7 @@ public:
     {
         const double v = number();
         if (!(v > 0.0)) {
-            fail("must be positive, found " + format::shortestNumber(v));
+            fail("must be positive, found " + shortestNumber(v));
         }
         return v;
     }
@@ -137,7 +149,7 @@ public:
     {
         const double v = number();
         if (v < 0.0) {
-            fail("must not be negative, found " + format::shortestNumber(v));
+            fail("must not be negative, found " + shortestNumber(v));
         }
         return v;
     }
@@ -147,9 +159,8 @@ public:
     {
         const double v = number();
         if (!(v > low && (highOpen ? v < high : v <= high))) {
-            fail("must be in (" + format::shortestNumber(low) + ", " +
-                format::shortestNumber(high) + (highOpen ? ")" : "]") + ", found " +
-                format::shortestNumber(v));
+            fail("must be in (" + shortestNumber(low) + ", " + shortestNumber(high) +
+                (highOpen ? ")" : "]") + ", found " + shortestNumber(v));
         }
         return v;
     }
@@ -158,18 +169,24 @@ public:
     {
         const double v = number();
         if (v != std::floor(v)) {
-            fail("expected an integer, found " + format::shortestNumber(v));
+            fail("expected an integer, found " + shortestNumber(v));
         }
         if (v < low || v > high) {
             fail("must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], found " +
-                format::shortestNumber(v));
+                shortestNumber(v));
         }
         return static_cast<int>(v);
     }
 
+    bool boolean() const
+    {
+        requireType(Type::Boolean);
+        return value_->asBoolean();
+    }
+
     std::string string() const
     {
-        requireType(json::Type::String);
+        requireType(Type::String);
         return value_->asString();
     }
 
@@ -184,20 +201,21 @@ public:
 
     std::string childPath(std::string_view key) const
     {
-        return path_ + "/" + json::escapePointerToken(key);
+        return path_ + "/" + escapePointerToken(key);
     }
 
 private:
-    static std::string withArticle(json::Type type)
+    static std::string withArticle(Type type)
     {
-        const std::string_view name = json::typeName(type);
+        const std::string_view name = typeName(type);
         return (name == "array" || name == "object" ? "an " : "a ") + std::string(name);
     }
 
-    const json::Value* value_;
+    const Value* value_;
     std::string path_;
 };
 
+// The N elements of an array node, each read by `read` (e.g. &Node::positive).
 template <std::size_t N>
 std::array<double, N> numbers(const Node& node, double (Node::*read)() const)
 {
@@ -209,15 +227,4 @@ std::array<double, N> numbers(const Node& node, double (Node::*read)() const)
     return out;
 }
 
-Eigen::Vector4d vector4(const Node& node, double (Node::*read)() const)
-{
-    const std::array<double, 4> a = numbers<4>(node, read);
-    return {a[0], a[1], a[2], a[3]};
-}
-
-double radians(const Node& node, double (Node::*read)() const)
-{
-    return (node.*read)() * format::kRadiansPerDegree;
-}
-
-} // namespace genu::model
+} // namespace genu::json
