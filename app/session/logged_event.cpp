@@ -49,8 +49,9 @@ LoggedEvent loggedWorkerEvent(const hardware::Event& event, trajectory::Protocol
     case hardware::EventCode::CommandReceived:
         notice(clinical::SessionEventCode::Command);
         e.text = std::string("the worker received ") +
-            hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) + " (#" +
-            std::to_string(event.sequence) + ")";
+            hardware::commandTypeName(static_cast<hardware::CommandType>(event.value)) +
+            (event.sequence == 0 ? std::string(" (the session's set duration is over)")
+                                 : " (#" + std::to_string(event.sequence) + ")");
         break;
     case hardware::EventCode::RecordingBacklog:
         e.code = clinical::SessionEventCode::RecordingBacklog;

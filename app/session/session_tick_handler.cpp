@@ -63,6 +63,9 @@ void SessionTickHandler::onTick(
         stop.type = hardware::CommandType::Stop;
         commands_[n++] = stop;
         stopSent_ = true;
+        // In the record like a therapist's stop, with no command sequence: the session's own.
+        output.raise(hardware::EventCode::CommandReceived,
+            static_cast<std::int64_t>(hardware::CommandType::Stop), 0);
     }
     hardware::TickInput forwarded = input;
     forwarded.commands = std::span<const hardware::Command>(commands_.data(), n);

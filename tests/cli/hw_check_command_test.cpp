@@ -59,8 +59,9 @@ TEST_F(HwCheck, BadConfigurationExitsTwoNamingFileAndKey)
         replaceAll(readTextFile(kShippedPath), "\"encoder_sign\": 1", "\"encoder_sign\": 0"));
     const auto result = runCli({"hw", "check", "--config", config});
     EXPECT_EQ(result.exitCode, 2) << result.err;
-    EXPECT_NE(result.err.find(config + ": /actuators/0/encoder_sign: expected 1 or -1"),
-        std::string::npos)
+    // File, line and column of the value, its JSON pointer and the problem.
+    EXPECT_NE(result.err.find(config + ":11:"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(": /actuators/0/encoder_sign: expected 1 or -1"), std::string::npos)
         << result.err;
 }
 

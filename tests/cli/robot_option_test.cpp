@@ -62,7 +62,9 @@ TEST_F(RobotOption, BadDescriptionExitsTwoNamingFileAndKeyPath)
     const auto r = runCli({"model", "--pose", "0,0.7,0,0", "--robot", path});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_NE(r.err.find(path + ": /bodies/42/mass_kg: negative mass -1"), std::string::npos)
+    // File, line and column of the value, the problem, and its key path.
+    EXPECT_NE(
+        r.err.find(path + ":24:24: negative mass -1 (at /bodies/42/mass_kg)"), std::string::npos)
         << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
 }
