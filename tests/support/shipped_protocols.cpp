@@ -5,45 +5,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <string_view>
 
 namespace genu::test {
-namespace {
-
-void write(json::JsonWriter& w, const json::Value& v)
-{
-    switch (v.type()) {
-    case json::Type::Null:
-        w.null();
-        break;
-    case json::Type::Boolean:
-        w.value(v.asBoolean());
-        break;
-    case json::Type::Number:
-        w.value(v.asNumber());
-        break;
-    case json::Type::String:
-        w.value(std::string_view(v.asString()));
-        break;
-    case json::Type::Array:
-        w.beginArray();
-        for (const json::Value& item : v.asArray()) {
-            write(w, item);
-        }
-        w.endArray();
-        break;
-    case json::Type::Object:
-        w.beginObject();
-        for (const json::Value::Member& m : v.asObject()) {
-            w.key(m.first);
-            write(w, m.second);
-        }
-        w.endObject();
-        break;
-    }
-}
-
-} // namespace
 
 std::vector<ShippedProtocol> shippedProtocols()
 {
@@ -63,7 +26,7 @@ std::vector<ShippedProtocol> shippedProtocols()
         t.version.estimator = document.find("estimator")->asString();
         t.parameters = *document.find("parameters");
         json::JsonWriter w;
-        write(w, t.parameters);
+        w.value(t.parameters);
         t.version.parameters = w.str();
         templates.push_back(std::move(t));
     }
