@@ -43,7 +43,7 @@ enum class ClockMode {
 
 // A request that cannot run: field() names what to fix ("patient", "protocol", "estimator",
 // "side", "duration", "rate", "validation", or a protocol parameter such as
-// "parameters.amplitude.x_m").
+// "/parameters/amplitude/x_m").
 class SessionError : public std::runtime_error {
 public:
     SessionError(std::string field, const std::string& message)

@@ -1,5 +1,6 @@
 #include "core/trajectory/protocol_plan.hpp"
 
+#include "core/json/json_reader.hpp"
 #include "core/json/json_value.hpp"
 
 #include <charconv>
@@ -28,46 +29,31 @@ std::string number(double value)
     return std::string(buffer, result.ptr);
 }
 
-// One JSON object of the parameters with the key path that leads to it, so that every error names
-// the member it is about.
+// One JSON object of the parameters (json::Node: its JSON pointer, the shared wording of type
+// errors), with the protocols' own range checks, which say their limits in clinical units (mm,
+// deg).
 class Reader {
 public:
-    Reader(const json::Value& object, std::string path)
-        : object_(object), path_(std::move(path)) { }
+    explicit Reader(json::Node node) : node_(std::move(node))
+    {
+        node_.requireType(json::Type::Object);
+    }
 
-    const std::string& path() const noexcept { return path_; }
-    std::string pathOf(std::string_view key) const { return path_ + "." + std::string(key); }
+    const std::string& path() const noexcept { return node_.path(); }
+    std::string pathOf(std::string_view key) const { return node_.childPath(key); }
 
     [[noreturn]] void fail(std::string_view key, const std::string& problem) const
     {
         throw ProtocolPlanError(pathOf(key), problem);
     }
 
-    bool has(std::string_view key) const noexcept { return object_.find(key) != nullptr; }
-
     std::optional<double> optionalNumber(std::string_view key) const
     {
-        const json::Value* v = object_.find(key);
-        if (v == nullptr) {
-            return std::nullopt;
-        }
-        if (!v->isNumber()) {
-            fail(key, "must be a number, not " + std::string(json::typeName(v->type())));
-        }
-        if (!std::isfinite(v->asNumber())) {
-            fail(key, "must be finite");
-        }
-        return v->asNumber();
+        const std::optional<json::Node> v = node_.optionalMember(key);
+        return v ? std::optional<double>(v->number()) : std::nullopt;
     }
 
-    double requiredNumber(std::string_view key) const
-    {
-        const std::optional<double> v = optionalNumber(key);
-        if (!v) {
-            fail(key, "is missing");
-        }
-        return *v;
-    }
+    double requiredNumber(std::string_view key) const { return node_.member(key).number(); }
 
     double numberOr(std::string_view key, double fallback) const
     {
@@ -82,8 +68,8 @@ public:
         const double slack = 1e-9 * std::max(std::abs(low), std::abs(high));
         if (!(value >= low - slack && value <= high + slack)) {
             fail(key,
-                "must lie in [" + number(low / unit) + ", " + number(high / unit) + "] " +
-                    unitName + ", not " + number(value / unit));
+                "must be in [" + number(low / unit) + ", " + number(high / unit) + "] " + unitName +
+                    ", found " + number(value / unit));
         }
         return value;
     }
@@ -91,7 +77,7 @@ public:
     double positive(std::string_view key, double value) const
     {
         if (!(value > 0.0)) {
-            fail(key, "must be positive, not " + number(value));
+            fail(key, "must be positive, found " + number(value));
         }
         return value;
     }
@@ -99,7 +85,7 @@ public:
     double nonNegative(std::string_view key, double value) const
     {
         if (!(value >= 0.0)) {
-            fail(key, "must not be negative, not " + number(value));
+            fail(key, "must not be negative, found " + number(value));
         }
         return value;
     }
@@ -113,7 +99,7 @@ public:
         }
         if (*v != std::floor(*v) || *v < minimum || *v > 10000.0) {
             fail(key,
-                "must be a whole number in [" + std::to_string(minimum) + ", 10000], not " +
+                "must be a whole number in [" + std::to_string(minimum) + ", 10000], found " +
                     number(*v));
         }
         return static_cast<int>(*v);
@@ -121,42 +107,22 @@ public:
 
     bool booleanOr(std::string_view key, bool fallback) const
     {
-        const json::Value* v = object_.find(key);
-        if (v == nullptr) {
-            return fallback;
-        }
-        if (!v->isBoolean()) {
-            fail(key, "must be true or false, not " + std::string(json::typeName(v->type())));
-        }
-        return v->asBoolean();
+        const std::optional<json::Node> v = node_.optionalMember(key);
+        return v ? v->boolean() : fallback;
     }
 
     std::optional<Reader> optionalObject(std::string_view key) const
     {
-        const json::Value* v = object_.find(key);
-        if (v == nullptr) {
-            return std::nullopt;
-        }
-        if (!v->isObject()) {
-            fail(key, "must be an object, not " + std::string(json::typeName(v->type())));
-        }
-        return Reader(*v, pathOf(key));
+        const std::optional<json::Node> v = node_.optionalMember(key);
+        return v ? std::optional<Reader>(Reader(*v)) : std::nullopt;
     }
 
-    Reader requiredObject(std::string_view key) const
-    {
-        std::optional<Reader> r = optionalObject(key);
-        if (!r) {
-            fail(key, "is missing");
-        }
-        return *r;
-    }
+    Reader requiredObject(std::string_view key) const { return Reader(node_.member(key)); }
 
-    const json::Value* find(std::string_view key) const noexcept { return object_.find(key); }
+    const json::Value* find(std::string_view key) const noexcept { return node_.value().find(key); }
 
 private:
-    const json::Value& object_;
-    std::string path_;
+    json::Node node_;
 };
 
 Pose readPose(const Reader& parameters)
@@ -268,7 +234,7 @@ AnkleRotationParameters readAnkleRotation(const Reader& p, ExerciseMode mode)
 KneeArcParameters arcThrough(const Reader& p, const Pose& start, double phi, double defaultLength)
 {
     if (start(3) != 0.0) {
-        throw ProtocolPlanError(p.pathOf("centre_pose") + ".psi_rad",
+        throw ProtocolPlanError(p.pathOf("centre_pose") + "/psi_rad",
             "the clinical tests start at psi = 0, not " + number(start(3)) + " rad");
     }
     KneeArcParameters arc;
@@ -401,6 +367,50 @@ Trajectory build(const Parameters& parameters, Builder builder)
     }
 }
 
+void readParameters(ProtocolPlan& plan, const json::Value& document, std::string_view estimator,
+    std::string_view estimatorOverride)
+{
+    // The version's parameters as one JSON document: its members are named /parameters/...
+    const Reader p(json::Node(document, "/parameters"));
+    switch (plan.type) {
+    case ProtocolType::FlexionExtension:
+    case ProtocolType::FlexionExtensionWithRotations: {
+        const FlexionExtensionParameters f = readFlexionExtension(
+            p, plan.mode, plan.type == ProtocolType::FlexionExtensionWithRotations);
+        plan.trajectory = build(f, flexionExtension);
+        plan.parameters = f;
+        break;
+    }
+    case ProtocolType::KneeRotation: {
+        const KneeRotationParameters k = readKneeRotation(p, plan.mode);
+        plan.trajectory = build(k, kneeRotation);
+        plan.parameters = k;
+        break;
+    }
+    case ProtocolType::AnkleRotation: {
+        const AnkleRotationParameters a = readAnkleRotation(p, plan.mode);
+        plan.trajectory = build(a, ankleRotation);
+        plan.parameters = a;
+        break;
+    }
+    case ProtocolType::Lachman: {
+        const LachmanParameters l = readLachman(p, plan.mode);
+        plan.trajectory = build(l, lachman);
+        plan.parameters = l;
+        break;
+    }
+    case ProtocolType::PivotShift: {
+        const PivotShiftParameters s = readPivotShift(p, plan.mode);
+        plan.trajectory = build(s, pivotShift);
+        plan.parameters = s;
+        break;
+    }
+    }
+    const bool byOperator = !estimatorOverride.empty();
+    plan.estimator =
+        readEstimator(p, byOperator ? estimatorOverride : estimator, byOperator, plan.mode);
+}
+
 } // namespace
 
 ProtocolType protocolTypeFromExercise(std::string_view exercise)
@@ -473,44 +483,11 @@ ProtocolPlan planProtocol(std::string_view exercise, std::string_view mode,
         throw ProtocolPlanError(
             "parameters", "must be an object, not " + std::string(json::typeName(document.type())));
     }
-    const Reader p(document, "parameters");
-    switch (plan.type) {
-    case ProtocolType::FlexionExtension:
-    case ProtocolType::FlexionExtensionWithRotations: {
-        const FlexionExtensionParameters f = readFlexionExtension(
-            p, plan.mode, plan.type == ProtocolType::FlexionExtensionWithRotations);
-        plan.trajectory = build(f, flexionExtension);
-        plan.parameters = f;
-        break;
+    try {
+        readParameters(plan, document, estimator, estimatorOverride);
+    } catch (const json::SchemaError& e) {
+        throw ProtocolPlanError(e.path(), e.problem());
     }
-    case ProtocolType::KneeRotation: {
-        const KneeRotationParameters k = readKneeRotation(p, plan.mode);
-        plan.trajectory = build(k, kneeRotation);
-        plan.parameters = k;
-        break;
-    }
-    case ProtocolType::AnkleRotation: {
-        const AnkleRotationParameters a = readAnkleRotation(p, plan.mode);
-        plan.trajectory = build(a, ankleRotation);
-        plan.parameters = a;
-        break;
-    }
-    case ProtocolType::Lachman: {
-        const LachmanParameters l = readLachman(p, plan.mode);
-        plan.trajectory = build(l, lachman);
-        plan.parameters = l;
-        break;
-    }
-    case ProtocolType::PivotShift: {
-        const PivotShiftParameters s = readPivotShift(p, plan.mode);
-        plan.trajectory = build(s, pivotShift);
-        plan.parameters = s;
-        break;
-    }
-    }
-    const bool byOperator = !estimatorOverride.empty();
-    plan.estimator =
-        readEstimator(p, byOperator ? estimatorOverride : estimator, byOperator, plan.mode);
     return plan;
 }
 

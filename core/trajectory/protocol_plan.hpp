@@ -41,8 +41,9 @@
 
 namespace genu::trajectory {
 
-// A protocol version that cannot be planned. path names the offending member, e.g.
-// "parameters.amplitude.x_m" ("exercise", "mode" and "estimator" for the version's own fields).
+// A protocol version that cannot be planned. path names the offending member by its JSON pointer,
+// e.g. "/parameters/amplitude/x_m" (core/json/json_reader.hpp words the type errors); "exercise",
+// "mode", "estimator" and "parameters" name the version's own fields as a whole.
 class ProtocolPlanError : public std::invalid_argument {
 public:
     ProtocolPlanError(std::string path, const std::string& problem);

@@ -185,30 +185,30 @@ TEST(ProtocolPlan, ErrorsNameTheMissingOrOutOfRangeMember)
 {
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("x_m": 0.08, )", "")),
-        "parameters.amplitude.x_m");
+        "/parameters/amplitude/x_m");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("x_m": 0.08)", R"("x_m": -0.08)")),
-        "parameters.amplitude.x_m");
+        "/parameters/amplitude/x_m");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("z_m": 0.7, )", "")),
-        "parameters.centre_pose.z_m");
+        "/parameters/centre_pose/z_m");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("repetitions": 2)", R"("repetitions": 1.5)")),
-        "parameters.repetitions");
+        "/parameters/repetitions");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("linear_speed_m_s": 0.02)", R"("linear_speed_m_s": 0.05)")),
-        "parameters.linear_speed_m_s");
+        "/parameters/linear_speed_m_s");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("hold_at_ends_s": 1.0)", R"("hold_at_ends_s": "long")")),
-        "parameters.hold_at_ends_s");
+        "/parameters/hold_at_ends_s");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
                       R"("estimator_parameters": {"rls": {"lambda": 1.5}})")),
-        "parameters.estimator_parameters.rls.lambda");
+        "/parameters/estimator_parameters/rls/lambda");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto",
                   replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
                       R"("estimator_parameters": {"wls": {"S": 2}})")),
-        "parameters.estimator_parameters.wls.S");
+        "/parameters/estimator_parameters/wls/S");
     EXPECT_EQ(errorPath("rowing", "passive", "auto", kFlexion), "exercise");
     EXPECT_EQ(errorPath("flexion-extension", "sleepy", "auto", kFlexion), "mode");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", "[1, 2]"), "parameters");
@@ -225,7 +225,7 @@ TEST(ProtocolPlan, HighSpeedsNeedTheConfirmation)
     const std::string strict = replaced(kFlexion, R"("linear_speed_m_s": 0.02)",
         R"("linear_speed_m_s": 0.02, "max_linear_speed_without_confirmation_m_s": 0.01)");
     EXPECT_EQ(
-        errorPath("flexion-extension", "passive", "auto", strict), "parameters.linear_speed_m_s");
+        errorPath("flexion-extension", "passive", "auto", strict), "/parameters/linear_speed_m_s");
 }
 
 TEST(ProtocolPlan, ClinicalTestRangesAreCheckedByMember)
@@ -237,27 +237,27 @@ TEST(ProtocolPlan, ClinicalTestRangesAreCheckedByMember)
             EXPECT_EQ(errorPath("lachman", "passive", "wls",
                           replaced(p, R"("knee_flexion_rad":0.4363323129985824)",
                               R"("knee_flexion_rad":0.7)")),
-                "parameters.knee_flexion_rad");
+                "/parameters/knee_flexion_rad");
             EXPECT_EQ(errorPath("lachman", "passive", "wls",
                           replaced(p, R"("translation_m":0.006)", R"("translation_m":0.02)")),
-                "parameters.translation_m");
+                "/parameters/translation_m");
             EXPECT_EQ(errorPath("lachman", "passive", "wls",
                           replaced(p, R"("linear_speed_m_s":0.003)", R"("linear_speed_m_s":0.01)")),
-                "parameters.linear_speed_m_s");
+                "/parameters/linear_speed_m_s");
         }
         if (t.version.exercise == "pivot-shift") {
             std::string p = t.version.parameters;
             EXPECT_EQ(
                 errorPath("pivot-shift", "passive", "wls",
                     replaced(p, R"("anterior_offset_m":0.004)", R"("anterior_offset_m":0.009)")),
-                "parameters.anterior_offset_m");
+                "/parameters/anterior_offset_m");
             EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
                           replaced(p, R"("internal_rotation_psi_rad":-0.17453292519943295)",
                               R"("internal_rotation_psi_rad":0.1)")),
-                "parameters.internal_rotation_psi_rad");
+                "/parameters/internal_rotation_psi_rad");
             EXPECT_EQ(errorPath("pivot-shift", "passive", "wls",
                           replaced(p, R"("psi_rad":0)", R"("psi_rad":0.1)")),
-                "parameters.centre_pose.psi_rad");
+                "/parameters/centre_pose/psi_rad");
         }
     }
 }
