@@ -346,6 +346,8 @@ public:
     const CountingTickHandler& counting() const { return *counting_; }
     const StateRecording& states() const { return *states_; }
     const hardware::ControlLoop& loop() const { return *loop_; }
+    // Before start(): the session's own handler (e.g. its duration stop).
+    session::SessionTickHandler& handler() { return *session_; }
     const hardware::Worker& worker() const { return *worker_; }
     const model::RobotDescription& robot() const { return robot_; }
     std::uint64_t recorded() const { return recorded_; }

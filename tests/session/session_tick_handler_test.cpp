@@ -112,6 +112,25 @@ TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryC
         << "over " << live.counting().measuredTicks() << " ticks";
 }
 
+TEST(SessionTickHandler, TheDurationStopComesFromTheTickItselfAllocationFree)
+{
+    // --duration: the handler stops the session on the worker's own tick (no second producer on
+    // the command ring), says so in an event, and allocates nothing doing it.
+    ASSERT_NE(test::allocationCounting(), test::AllocationCounting::Unavailable);
+    LiveSession live(TickExtra::None);
+    live.handler().stopAt(0.8); // on the path, and stopped before the fixture's knock at 1.5 s
+    live.start();
+    ASSERT_TRUE(live.waitUntil([&] { return live.states().visited(SafetyState::Stopped); }))
+        << live.history();
+    live.stop();
+    EXPECT_TRUE(live.states().visited(SafetyState::Stopping));
+    EXPECT_EQ(live.count(EventCode::CommandReceived), 2u) << "start, and the duration's stop";
+    EXPECT_EQ(live.lastSequence(), 1u) << "only the start came through the ring";
+    EXPECT_GT(live.counting().measuredTicks(), 100u);
+    EXPECT_EQ(live.counting().allocations(), 0u)
+        << "over " << live.counting().measuredTicks() << " ticks";
+}
+
 TEST(SessionTickHandler, TickMeasurementCountsAnAllocationInsideTheTick)
 {
     ASSERT_NE(test::allocationCounting(), test::AllocationCounting::Unavailable);
