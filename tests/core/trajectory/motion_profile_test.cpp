@@ -4,6 +4,7 @@
 #include "core/model/inverse_kinematics.hpp"
 #include "core/model/robot_description_loader.hpp"
 #include "tests/support/allocation_guard.hpp"
+#include "tests/support/finite_difference.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,9 +37,13 @@ TEST(MinimumJerk, DerivativesMatchFiniteDifferences)
 {
     for (double u = 0.05; u < 1.0; u += 0.1) {
         const TimeLaw law = minimumJerk(u);
-        const TimeLaw plus = minimumJerk(u + kStep), minus = minimumJerk(u - kStep);
-        EXPECT_NEAR(law.rate, (plus.s - minus.s) / (2 * kStep), 1e-8);
-        EXPECT_NEAR(law.acceleration, (plus.rate - minus.rate) / (2 * kStep), 1e-7);
+        EXPECT_NEAR(law.rate,
+            genu::test::centralDifference([](double v) { return minimumJerk(v).s; }, u, 1.0, kStep),
+            1e-8);
+        EXPECT_NEAR(law.acceleration,
+            genu::test::centralDifference(
+                [](double v) { return minimumJerk(v).rate; }, u, 1.0, kStep),
+            1e-7);
     }
 }
 
@@ -46,7 +51,8 @@ void expectTangentMatchesFiniteDifference(const PathSegment& path)
 {
     for (double s = 0.03; s < 1.0; s += 0.07) {
         const PathPoint p = path.at(s);
-        const Pose difference = (path.at(s + kStep).pose - path.at(s - kStep).pose) / (2 * kStep);
+        const Pose difference =
+            genu::test::centralDifference([&](double v) { return path.at(v).pose; }, s, 1.0, kStep);
         for (Eigen::Index i = 0; i < 4; ++i) {
             EXPECT_NEAR(p.tangent(i), difference(i), 1e-7 * (1.0 + std::abs(difference(i))))
                 << "s " << s << " i " << i;
@@ -165,8 +171,9 @@ TEST(Trajectory, RateIsTheDerivativeOfThePoseAndPoseIsContinuous)
     Pose previous = t.sample(0.0).pose;
     for (double time = 0.013; time < t.duration(); time += 0.05) {
         const TrajectorySample s = t.sample(time);
-        const Pose difference = (t.sample(time + h).pose - t.sample(time - h).pose) / (2 * h);
-        EXPECT_LT((s.poseRate - difference).cwiseAbs().maxCoeff(), 1e-8) << time;
+        const Pose difference =
+            genu::test::centralDifference([&](double v) { return t.sample(v).pose; }, time, 1.0, h);
+        EXPECT_TRUE(genu::test::matrixNear(s.poseRate, difference, 1e-8)) << time;
         EXPECT_LT((s.pose - previous).cwiseAbs().maxCoeff(), 0.05 * 0.035 + 1e-12);
         previous = s.pose;
     }
@@ -238,11 +245,10 @@ TEST(ActuatorReference, VelocityIsTheDerivativeOfTheLengths)
     for (double time = 0.3; time < t.duration(); time += 0.4) {
         const TrajectorySample s = t.sample(time);
         const ActuatorReference r = actuatorReference(g, s.pose, s.poseRate);
-        const TrajectorySample plus = t.sample(time + h), minus = t.sample(time - h);
-        const Eigen::Vector4d difference = (genu::model::actuatorLengths(g, plus.pose) -
-                                               genu::model::actuatorLengths(g, minus.pose)) /
-            (2 * h);
-        EXPECT_LT((r.qDot - difference).cwiseAbs().maxCoeff(), 1e-8) << time;
+        const Eigen::Vector4d difference = genu::test::centralDifference(
+            [&](double v) { return genu::model::actuatorLengths(g, t.sample(v).pose); }, time, 1.0,
+            h);
+        EXPECT_TRUE(genu::test::matrixNear(r.qDot, difference, 1e-8)) << time;
         EXPECT_LT((r.q - genu::model::actuatorLengths(g, s.pose)).norm(), 1e-15);
     }
 }
