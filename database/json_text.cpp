@@ -31,4 +31,24 @@ std::optional<double> jsonNumber(const std::string& text, const char* key)
     return member->asNumber();
 }
 
+void writeSessionEvent(json::JsonWriter& w, const clinical::SessionEvent& e)
+{
+    w.beginObject()
+        .key("t")
+        .value(e.t)
+        .key("kind")
+        .value(clinical::eventKindName(e.kind))
+        .key("priority")
+        .value(clinical::alarmPriorityName(e.priority))
+        .key("code")
+        .value(clinical::sessionEventCodeName(e.code))
+        .key("value")
+        .value(static_cast<long long>(e.value))
+        .key("text")
+        .value(e.text)
+        .key("user")
+        .value(e.user)
+        .endObject();
+}
+
 } // namespace genu::database

@@ -138,6 +138,29 @@ void PatientRepository::checkMrnFree(const std::string& mrn, std::int64_t except
     }
 }
 
+namespace {
+
+// The record's columns from mrn to consent, in the order the INSERT and the UPDATE list them.
+Query& bindRecord(Query& q, const PatientRecord& p)
+{
+    return q.bind(p.mrn)
+        .bind(p.givenName)
+        .bind(p.familyName)
+        .bind(p.birthDate)
+        .bind(p.sex)
+        .bind(p.affectedSide)
+        .bind(p.diagnosis)
+        .bind(p.diagnosisCategory)
+        .bind(p.bodyMassKg)
+        .bind(p.heightM)
+        .bind(p.tibiaLengthM)
+        .bind(p.footLengthM)
+        .bind(p.notes)
+        .bind(p.consent ? 1 : 0);
+}
+
+} // namespace
+
 std::int64_t PatientRepository::add(const Actor& actor, const PatientRecord& p)
 {
     requirePermission(actor, Permission::EditClinical, "add patients");
@@ -151,22 +174,7 @@ std::int64_t PatientRepository::add(const Actor& actor, const PatientRecord& p)
             "diagnosis, diagnosis_category, body_mass_kg, height_m, tibia_length_m, foot_length_m, "
             "notes, consent, archived, created_at, updated_at) "
             "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 0, ?, ?) RETURNING id"));
-    q.bind(p.mrn)
-        .bind(p.givenName)
-        .bind(p.familyName)
-        .bind(p.birthDate)
-        .bind(p.sex)
-        .bind(p.affectedSide)
-        .bind(p.diagnosis)
-        .bind(p.diagnosisCategory)
-        .bind(p.bodyMassKg)
-        .bind(p.heightM)
-        .bind(p.tibiaLengthM)
-        .bind(p.footLengthM)
-        .bind(p.notes)
-        .bind(p.consent ? 1 : 0)
-        .bind(now)
-        .bind(now);
+    bindRecord(q, p).bind(now).bind(now);
     const std::int64_t id = q.execReturningId("adding a patient");
     audit_.append(AuditSubject::of(actor), "create", "patient", std::to_string(id), "mrn " + p.mrn);
     tx.commit();
@@ -186,23 +194,7 @@ void PatientRepository::update(const Actor& actor, const PatientRecord& p)
                        "?, height_m = ?, "
                        "tibia_length_m = ?, foot_length_m = ?, notes = ?, consent = ?, updated_at "
                        "= ? WHERE id = ?"));
-    q.bind(p.mrn)
-        .bind(p.givenName)
-        .bind(p.familyName)
-        .bind(p.birthDate)
-        .bind(p.sex)
-        .bind(p.affectedSide)
-        .bind(p.diagnosis)
-        .bind(p.diagnosisCategory)
-        .bind(p.bodyMassKg)
-        .bind(p.heightM)
-        .bind(p.tibiaLengthM)
-        .bind(p.footLengthM)
-        .bind(p.notes)
-        .bind(p.consent ? 1 : 0)
-        .bind(utcNow())
-        .bind(p.id)
-        .exec("changing a patient");
+    bindRecord(q, p).bind(utcNow()).bind(p.id).exec("changing a patient");
     if (q.rowsAffected() != 1) {
         throw DatabaseError(ErrorKind::NotFound, "no patient with id " + std::to_string(p.id));
     }

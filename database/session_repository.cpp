@@ -424,22 +424,7 @@ std::size_t SessionRepository::exportSession(const Actor& actor, std::int64_t id
         json::JsonWriter ev;
         ev.beginArray();
         for (const SessionEvent& e : events) {
-            ev.beginObject()
-                .key("t")
-                .value(e.t)
-                .key("kind")
-                .value(clinical::eventKindName(e.kind))
-                .key("priority")
-                .value(clinical::alarmPriorityName(e.priority))
-                .key("code")
-                .value(clinical::sessionEventCodeName(e.code))
-                .key("value")
-                .value(static_cast<long long>(e.value))
-                .key("text")
-                .value(e.text)
-                .key("user")
-                .value(e.user)
-                .endObject();
+            writeSessionEvent(ev, e);
         }
         ev.endArray();
         json::JsonWriter cols;

@@ -117,22 +117,7 @@ int runShow(const Arguments& args)
         database::writeJsonText(w, s.summary);
         w.key("events").beginArray();
         for (const database::SessionEvent& e : events) {
-            w.beginObject()
-                .key("t")
-                .value(e.t)
-                .key("kind")
-                .value(clinical::eventKindName(e.kind))
-                .key("priority")
-                .value(clinical::alarmPriorityName(e.priority))
-                .key("code")
-                .value(clinical::sessionEventCodeName(e.code))
-                .key("value")
-                .value(static_cast<long long>(e.value))
-                .key("text")
-                .value(e.text)
-                .key("user")
-                .value(e.user)
-                .endObject();
+            database::writeSessionEvent(w, e);
         }
         w.endArray();
         w.endObject();

@@ -19,6 +19,12 @@ std::string quote(std::string_view text)
         case '\\':
             out += "\\\\";
             break;
+        case '\b':
+            out += "\\b";
+            break;
+        case '\f':
+            out += "\\f";
+            break;
         case '\n':
             out += "\\n";
             break;
@@ -179,45 +185,9 @@ JsonWriter& JsonWriter::value(const Value& v)
 
 namespace {
 
-void putCanonicalString(std::string& out, std::string_view text)
-{
-    out += '"';
-    for (const char c : text) {
-        switch (c) {
-        case '"':
-            out += "\\\"";
-            break;
-        case '\\':
-            out += "\\\\";
-            break;
-        case '\b':
-            out += "\\b";
-            break;
-        case '\f':
-            out += "\\f";
-            break;
-        case '\n':
-            out += "\\n";
-            break;
-        case '\r':
-            out += "\\r";
-            break;
-        case '\t':
-            out += "\\t";
-            break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x",
-                    static_cast<unsigned>(static_cast<unsigned char>(c)));
-                out += buf;
-            } else {
-                out += c;
-            }
-        }
-    }
-    out += '"';
-}
+// Qt's compact form escapes exactly what quote() does: the quotes, the backslash, \b \f \n \r \t
+// and the other control characters as \u00xx.
+void putCanonicalString(std::string& out, std::string_view text) { out += quote(text); }
 
 void putCanonicalNumber(std::string& out, double v)
 {
