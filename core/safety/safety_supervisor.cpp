@@ -467,7 +467,9 @@ ActuatorVector SafetySupervisor::slewLimited(const ActuatorVector& tau) const no
     // Only over the take-over: a PD whose force is rate-limited for good lags any motion it has to
     // stop, and on the stiff central actuator (65 kN/m) a knock then grew into an oscillation and a
     // runaway (200 mm on the twin) instead of a hold.
-    const double step = settings_.holdSlewRate * (dt_ > 0.0 ? dt_ : 0.0);
+    // Per tick of the loop's own period: a stall's catch-up tick, whose interval is the stall's
+    // length, steps no more than any other (a 200 ms stall at 25 kg stepped 69 N).
+    const double step = settings_.holdSlewRate * std::max(0.0, period_);
     if (!lastTau_.allFinite() || !(step > 0.0) || holdElapsed_ >= settings_.holdBlendSeconds) {
         return tau;
     }
@@ -492,6 +494,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     const MeasuredState& m = input.measured;
     std::uint32_t flags = 0;
 
+    period_ = dt_ - std::max(0.0, input.interruptionSeconds);
     hardwareFaultActive_ = input.hardwareFault != HardwareFault::None;
     if (hardwareFaultActive_ && !(state_ == SafetyState::Fault && isHardwareFault(fault_))) {
         const SafetyFault fault = fromHardware(input.hardwareFault);
@@ -547,7 +550,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     if (state_ == SafetyState::Fault) {
         tau = drivesEnabled_ ? slewLimited(holdForces(input))
                              : ActuatorVector(ActuatorVector::Zero());
-        holdElapsed_ += dt_;
+        holdElapsed_ += period_;
     }
     ActuatorVector commanded = tau;
     const bool saturated = clamp(tau);
@@ -562,7 +565,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
             latch(SafetyFault::ForceSaturation, static_cast<int>(worst), std::abs(commanded(worst)),
                 forceMax_(worst), m);
             tau = slewLimited(holdForces(input));
-            holdElapsed_ += dt_;
+            holdElapsed_ += period_;
             clamp(tau);
         }
     }

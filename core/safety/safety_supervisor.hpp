@@ -75,7 +75,8 @@ struct SupervisorSettings {
     // s: the last PD push fades out of the fault hold over this time (raised cosine).
     double holdBlendSeconds = 0.2;
     // N/s: over the take-over (holdBlendSeconds) the fault hold's force changes at most this fast
-    // on any actuator (10 N a tick at 100 Hz); after it the hold is a plain PD.
+    // on any actuator (10 N a tick at 100 Hz); after it the hold is a plain PD. Both count the
+    // loop's periods, not the time between ticks: a stall's catch-up tick is one tick of them.
     double holdSlewRate = 1000.0;
     double stopDuration = 1.0;             // s, deceleration along the path of a stop
     double pauseDuration = 1.0;            // s, of a pause
@@ -199,7 +200,8 @@ private:
     bool idleHoldSet_ = false;
     int lastStage_ = -1;
     int saturatedTicks_ = 0;
-    double dt_ = 0.0;                    // s, this tick's period (from reference())
+    double dt_ = 0.0;                    // s, this tick's interval (from reference())
+    double period_ = 0.0;                // s, the loop's period: dt_ less any interruption
     double tolerableInterruption_ = 0.0; // s
     double unguided_ = 0.0;              // s of interruption in a row, while moving
     // The fault hold's blend: the last tick's PD push, faded out over holdBlendSeconds.

@@ -78,7 +78,9 @@ struct Rig {
 
     const SupervisorOutput& step(SafetyCommand command = SafetyCommand::None)
     {
-        const genu::trajectory::Reference& r = supervisor.reference(command, measured, dt);
+        // As the control loop calls it: the tick's interval includes the interruption before it.
+        const genu::trajectory::Reference& r =
+            supervisor.reference(command, measured, dt + interruption);
         SupervisorInput in;
         in.measured = measured;
         in.gravity = genu::model::gravityForces(d.geometry, phi, measured.pose);
@@ -505,6 +507,35 @@ TEST(SafetySupervisor, TheFaultHoldFadesTheLastPushOutInsteadOfSteppingTheForce)
     // hold's slew limit (1000 N/s) caps every tick's change at 10 N whatever the blend leaves.
     EXPECT_LE(largestStep, defaultSupervisorSettings(d).holdSlewRate * rig.dt + 1e-9);
     expectHoldForces(rig, rig.lastMeasuredQ); // faded out: the plain hold
+}
+
+TEST(SafetySupervisor, AStallsCatchUpTickStepsTheHoldsForceNoMoreThanAnyOtherTick)
+{
+    const genu::model::RobotDescription d = genu::model::defaultRobotDescription();
+    const SupervisorSettings settings = defaultSupervisorSettings(d);
+    Rig rig(d, settings);
+    rig.startAndRunFor(1.0);
+    rig.follow = false;
+    for (int k = 0; k < 8; ++k) { // 8 mm off the reference: 46 N of PD push to fade out
+        rig.measured.q(0) -= 0.001;
+        rig.step();
+    }
+    ASSERT_EQ(rig.supervisor.state(), SafetyState::Running);
+    ActuatorVector previous = rig.lastTau;
+    rig.interruption = 0.2; // a 200 ms stall: a controlled hold
+    ASSERT_EQ(rig.step().fault, SafetyFault::Stall);
+    rig.interruption = 0.0;
+    double largestStep = (rig.lastTau - previous).cwiseAbs().maxCoeff();
+    previous = rig.lastTau;
+    for (int k = 0; k < 40; ++k) {
+        rig.step();
+        largestStep = std::max(largestStep, (rig.lastTau - previous).cwiseAbs().maxCoeff());
+        previous = rig.lastTau;
+    }
+    // The slew and the take-over count the loop's periods: the catch-up tick, whose interval is
+    // 0.2 s, neither steps 200 N nor uses up the 0.2 s take-over at once.
+    EXPECT_LE(largestStep, settings.holdSlewRate * rig.dt + 1e-9);
+    expectHoldForces(rig, rig.lastMeasuredQ);
 }
 
 TEST(SafetySupervisor, StrokeViolationIsAFault)
