@@ -53,6 +53,27 @@ bool holding(const Probe& p, hardware::InjectedFaultKind kind)
     return p.state == SafetyState::Fault;
 }
 
+// A cell's own random stream, from the campaign's seed and the cell's name alone: a cell draws the
+// same times and leg whatever else runs with it (`--state`, `--kind`, `--protocol` reproduce a run
+// of the full campaign).
+std::mt19937_64 cellRandom(std::uint64_t seed, CampaignState state, const std::string& protocol,
+    const std::string& estimator, hardware::InjectedFaultKind kind)
+{
+    auto fnv1a = [](const std::string& text) {
+        std::uint64_t h = 14695981039346656037ull;
+        for (const char c : text) {
+            h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        }
+        return h;
+    };
+    const std::uint64_t p = fnv1a(protocol), e = fnv1a(estimator);
+    std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+        static_cast<std::uint32_t>(state), static_cast<std::uint32_t>(p),
+        static_cast<std::uint32_t>(p >> 32), static_cast<std::uint32_t>(e),
+        static_cast<std::uint32_t>(e >> 32), static_cast<std::uint32_t>(kind)};
+    return std::mt19937_64(sequence);
+}
+
 double uniform(std::mt19937_64& random, double from, double to)
 {
     return std::uniform_real_distribution<double>(from, to)(random);
@@ -219,7 +240,6 @@ std::vector<CampaignCell> campaignCells(
     }
     const std::vector<std::string>& protocols =
         o.protocols.empty() ? shippedProtocols : o.protocols;
-    std::mt19937_64 random(o.seed);
     constexpr std::array<double, 3> kStalls{0.02, 0.06, 0.2};
     std::vector<CampaignCell> cells;
     for (CampaignState state : states) {
@@ -232,6 +252,7 @@ std::vector<CampaignCell> campaignCells(
                     if (state == CampaignState::RunningLoaded && kind == Kind::DatabaseUnwritable) {
                         continue; // the experiment records nothing
                     }
+                    std::mt19937_64 random = cellRandom(o.seed, state, protocol, estimator, kind);
                     CampaignCell c;
                     c.protocol = protocol;
                     c.estimator = estimator;
