@@ -243,22 +243,24 @@ void Controller::learn(const Eigen::Vector4d& tauApplied, Learning learning) noe
     copyEstimatorEstimate();
 }
 
-void Controller::holdTrustedEstimate() noexcept
+void Controller::holdTrustedEstimate(double causeAgeSeconds) noexcept
 {
     if (holdingTrusted_) {
         return;
     }
-    // The newest snapshot at least a horizon old; the oldest kept when the run is younger than
-    // that.
+    const double age = std::isfinite(causeAgeSeconds) && causeAgeSeconds >= 0.0
+        ? causeAgeSeconds
+        : settings_.trustHorizonSeconds;
+    // The newest snapshot at least that old; the oldest kept when the run is younger than that.
+    // A cause of this very tick taught nothing yet: the estimate in use is the trusted one.
     const Snapshot* trusted = nullptr;
     const Snapshot* oldest = nullptr;
-    for (int k = 0; k < snapshotCount_; ++k) {
+    for (int k = 0; age > 0.0 && k < snapshotCount_; ++k) {
         const Snapshot& s = snapshots_[static_cast<std::size_t>(k)];
         if (oldest == nullptr || s.time < oldest->time) {
             oldest = &s;
         }
-        if (s.time <= time_ - settings_.trustHorizonSeconds &&
-            (trusted == nullptr || s.time > trusted->time)) {
+        if (s.time <= time_ - age && (trusted == nullptr || s.time > trusted->time)) {
             trusted = &s;
         }
     }

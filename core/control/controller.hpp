@@ -120,10 +120,12 @@ public:
     // negative or non-finite gain.
     // Thread: real-time (no alloc, no lock, no throw).
     bool setGains(const Eigen::Vector4d& kp, const Eigen::Vector4d& kd) noexcept;
-    // A fault: the estimate of trustHorizonSeconds ago (the oldest kept when the run is younger),
-    // with its uncertainty, until learning resumes from it.
+    // A fault whose cause began causeAgeSeconds ago: the newest estimate from before it (the
+    // oldest kept when the run, or the history, is younger), with its uncertainty, until learning
+    // resumes from it. 0: the estimate in use (nothing was learned from the cause); negative:
+    // unknown, trustHorizonSeconds ago.
     // Thread: real-time (no alloc, no lock, no throw).
-    void holdTrustedEstimate() noexcept;
+    void holdTrustedEstimate(double causeAgeSeconds = -1.0) noexcept;
     // The therapist's reset: the model's initial estimate, the estimator restarted from it.
     // Thread: real-time (no alloc, no lock, no throw).
     void resetEstimate() noexcept;
@@ -148,7 +150,9 @@ public:
     Eigen::Vector4d friction(const Eigen::Vector4d& q_dot) const noexcept;
 
 private:
-    static constexpr int kTrustSnapshots = 8;
+    // A quarter of the horizon apart: 6 s of history at the default 0.5 s, enough for a counter
+    // that froze unseen seconds before it was found.
+    static constexpr int kTrustSnapshots = 48;
     struct Snapshot {
         double time = 0.0;
         ParameterVector theta;

@@ -38,6 +38,9 @@ public:
     // The actuator whose counter is suspect (value against limit, N or m); -1 when none.
     [[nodiscard]] int suspect(double& value, double& limit) const noexcept;
 
+    // How long actuator i's reading has not changed (s).
+    double stillSeconds(int i) const noexcept { return still_(i); }
+
 private:
     EncoderPlausibilitySettings settings_;
     ActuatorVector frozenForceLimit_;

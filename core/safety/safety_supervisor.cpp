@@ -371,6 +371,22 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
     const MeasuredState& measured) noexcept
 {
     fault_ = fault;
+    switch (fault) {
+    case SafetyFault::EncoderFault:
+    case SafetyFault::DriveFault:
+    case SafetyFault::DeviceError:
+        causeAge_ = 0.0;
+        break;
+    case SafetyFault::CommandTimeout:
+        causeAge_ = settings_.watchdogSeconds;
+        break;
+    case SafetyFault::EncoderFrozen:
+        causeAge_ = index >= 0 && index < model::kActuatorCount ? encoders_.stillSeconds(index) : -1.0;
+        break;
+    default:
+        causeAge_ = -1.0;
+        break;
+    }
     // Hold where the robot IS, never where a stale reference says it should be.
     player_.hold(measured.poseValid ? measured.pose : player_.reference().pose, measured.q);
     holdQ_ = measured.q;
@@ -584,6 +600,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     out.flags = flags;
     out.drivesEnabled = drivesEnabled_;
     out.latched = latchedThisTick_;
+    out.causeAgeSeconds = causeAge_;
     lastTau_ = tau;
     lastGravity_ = input.gravity;
     return out;

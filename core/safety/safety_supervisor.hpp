@@ -130,6 +130,11 @@ struct SupervisorOutput {
     std::uint32_t flags = 0;               // telemetry::SampleFlag bits
     bool drivesEnabled = true;
     bool latched = false; // a fault latched this tick
+    // How long before this tick the latched fault's cause began, when known (s): 0 for a fault the
+    // backend reported in this tick's reading, the watchdog's time for a lost command link, how
+    // long the counter stood still for a frozen one; -1 when unknown (a limit that a knock, a drift
+    // or a model error may have been building up to).
+    double causeAgeSeconds = -1.0;
     std::array<SafetyEvent, kMaxSafetyEvents> events{};
     int eventCount = 0;
 };
@@ -207,6 +212,7 @@ private:
     // The fault hold's blend: the last tick's PD push, faded out over holdBlendSeconds.
     ActuatorVector holdPush_ = ActuatorVector::Zero();
     double holdElapsed_ = 0.0;
+    double causeAge_ = -1.0; // s, of the fault latched last (SupervisorOutput::causeAgeSeconds)
     ActuatorVector lastTau_ = ActuatorVector::Zero();     // what the previous tick wrote (N)
     ActuatorVector lastGravity_ = ActuatorVector::Zero(); // its gravity compensation (N)
     LimitMonitor limitMonitor_;

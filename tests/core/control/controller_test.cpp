@@ -324,6 +324,50 @@ TEST(Controller, AFaultFallsBackSmoothlyToTheEstimateTrustedBeforeIt)
     EXPECT_EQ(scripted.resets, 0); // a fault never resets the estimate
 }
 
+TEST(Controller, AFaultWithAKnownCauseFallsBackToTheEstimateFromBeforeThatCause)
+{
+    const ReducedModel model(relevantSet(8), FullGravityParameters::Zero(), 1);
+    const ControlSettings s = settings(); // horizon 0.5 s: snapshots every 0.125 s, 6 s kept
+    auto settle = [](Controller& c, int ticks) {
+        for (int j = 0; j < ticks; ++j) {
+            c.command(inputAt(j));
+            c.learn(c.lastOutput().tau_c, Learning::Freeze);
+        }
+    };
+    {
+        // A fault the backend reported in this tick's reading taught nothing: keep the estimate.
+        ScriptedEstimator scripted(5.0);
+        Controller c(model, s, scripted);
+        int k = 0;
+        for (; k < 200; ++k) {
+            scripted.next = 5.0 + 0.01 * k; // still converging
+            tick(c, inputAt(k));
+        }
+        const double now = c.estimate()[0];
+        c.holdTrustedEstimate(0.0);
+        settle(c, 40);
+        EXPECT_EQ(c.estimate()[0], now);
+    }
+    {
+        // A counter that froze unseen 3 s before it was found: from before those 3 s, not the
+        // horizon's 0.5 s.
+        ScriptedEstimator scripted(5.0);
+        Controller c(model, s, scripted);
+        int k = 0;
+        scripted.next = 5.0;
+        for (; k < 200; ++k) {
+            tick(c, inputAt(k));
+        }
+        scripted.next = 7.0; // learning from a blind counter
+        for (; k < 500; ++k) {
+            tick(c, inputAt(k));
+        }
+        c.holdTrustedEstimate(3.0);
+        settle(c, 40);
+        EXPECT_EQ(c.estimate()[0], 5.0);
+    }
+}
+
 TEST(Controller, OnlyTheTherapistsResetReturnsToThePrior)
 {
     const ReducedModel model(relevantSet(8), FullGravityParameters::Zero(), 2);

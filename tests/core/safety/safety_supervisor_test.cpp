@@ -278,6 +278,8 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndDisablesTheDrives)
     EXPECT_TRUE(hasEvent(*out, SafetyEventCode::Fault, SafetyFault::EncoderFrozen));
     EXPECT_TRUE(out->latched);
     EXPECT_NE(out->flags & telemetry::kFlagFault, 0u);
+    // The cause began when the counter stopped: the estimate to trust is from before that.
+    EXPECT_GE(out->causeAgeSeconds, defaultSupervisorSettings(rig.d).encoderFrozenSeconds - 1e-9);
     // A blind actuator cannot be held by position (its push would grow without anything moving):
     // the drives go off, the brakes on, as for a reported encoder fault.
     EXPECT_FALSE(out->drivesEnabled);
@@ -368,6 +370,7 @@ TEST(SafetySupervisor, DriveFaultDisablesTheDrivesAndSaysSo)
     const SupervisorOutput& out = rig.step();
     EXPECT_EQ(out.state, SafetyState::Fault);
     EXPECT_EQ(out.fault, SafetyFault::DriveFault);
+    EXPECT_EQ(out.causeAgeSeconds, 0.0); // reported in this tick's reading
     EXPECT_TRUE(hasEvent(out, SafetyEventCode::DrivesDisabled, SafetyFault::DriveFault));
     EXPECT_FALSE(out.drivesEnabled);
     EXPECT_EQ(out.tau.norm(), 0.0);
@@ -395,6 +398,8 @@ TEST(SafetySupervisor, CommandTimeoutIsAHardwareFaultWithDrivesDisabled)
     rig.hardware = HardwareFault::CommandTimeout;
     const SupervisorOutput& out = rig.step();
     EXPECT_EQ(out.fault, SafetyFault::CommandTimeout);
+    // The link was lost a watchdog's time before the backend noticed.
+    EXPECT_EQ(out.causeAgeSeconds, defaultSupervisorSettings(rig.d).watchdogSeconds);
     EXPECT_TRUE(hasEvent(out, SafetyEventCode::DrivesDisabled));
     EXPECT_FALSE(out.drivesEnabled);
     EXPECT_EQ(out.tau.norm(), 0.0);
