@@ -201,7 +201,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     const safety::SupervisorOutput& out = supervisor_.tick(check);
     lastSupervision_ = &out;
     if (out.latched) {
-        controller_.holdTrustedEstimate(out.causeAgeSeconds);
+        controller_.holdTrustedEstimate(out.causeAgeSeconds,
+            out.drivesEnabled ? control::EstimateBlend::Blended : control::EstimateBlend::AtOnce);
     }
     // Only a tick of normal running along the path (not one of its planned holds: algorithms.md),
     // whose command reached the drives unclamped, teaches.

@@ -243,7 +243,7 @@ void Controller::learn(const Eigen::Vector4d& tauApplied, Learning learning) noe
     copyEstimatorEstimate();
 }
 
-void Controller::holdTrustedEstimate(double causeAgeSeconds) noexcept
+void Controller::holdTrustedEstimate(double causeAgeSeconds, EstimateBlend blend) noexcept
 {
     if (holdingTrusted_) {
         return;
@@ -273,6 +273,9 @@ void Controller::holdTrustedEstimate(double causeAgeSeconds) noexcept
         blendTowards(trusted->theta);
     } else {
         blendTowards(theta_);
+    }
+    if (blend == EstimateBlend::AtOnce) {
+        advanceBlend(settings_.estimateBlendSeconds);
     }
     // The history starts again from the trusted estimate: a second fault falls back no further.
     snapshotCount_ = 0;

@@ -38,6 +38,9 @@ enum class FrictionFeedForward { Off, On };
 
 // Whether a tick may teach the estimator (decided by the caller from the supervisor's verdict).
 enum class Learning { Learn, Freeze };
+// How the compensation reaches a trusted estimate: blended (the drives apply it), or at once (the
+// drives are off: no force to step, and nothing should still use what a fault taught).
+enum class EstimateBlend { Blended, AtOnce };
 
 struct ControlSettings {
     Eigen::Vector4d kp = Eigen::Vector4d::Zero();         // Kp per actuator (N/m), >= 0
@@ -125,7 +128,8 @@ public:
     // resumes from it. 0: the estimate in use (nothing was learned from the cause); negative:
     // unknown, trustHorizonSeconds ago.
     // Thread: real-time (no alloc, no lock, no throw).
-    void holdTrustedEstimate(double causeAgeSeconds = -1.0) noexcept;
+    void holdTrustedEstimate(
+        double causeAgeSeconds = -1.0, EstimateBlend blend = EstimateBlend::Blended) noexcept;
     // The therapist's reset: the model's initial estimate, the estimator restarted from it.
     // Thread: real-time (no alloc, no lock, no throw).
     void resetEstimate() noexcept;

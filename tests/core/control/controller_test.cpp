@@ -366,6 +366,22 @@ TEST(Controller, AFaultWithAKnownCauseFallsBackToTheEstimateFromBeforeThatCause)
         settle(c, 40);
         EXPECT_EQ(c.estimate()[0], 5.0);
     }
+    {
+        // With the drives off nothing applies the estimate: no force to step, so no blend.
+        ScriptedEstimator scripted(5.0);
+        Controller c(model, s, scripted);
+        int k = 0;
+        scripted.next = 5.0;
+        for (; k < 200; ++k) {
+            tick(c, inputAt(k));
+        }
+        scripted.next = 7.0;
+        for (; k < 300; ++k) {
+            tick(c, inputAt(k));
+        }
+        c.holdTrustedEstimate(1.2, EstimateBlend::AtOnce); // the cause 1 s ago
+        EXPECT_EQ(c.estimate()[0], 5.0);
+    }
 }
 
 TEST(Controller, OnlyTheTherapistsResetReturnsToThePrior)
