@@ -74,8 +74,8 @@ void writeParameter(json::JsonWriter& out, const std::string& name,
     out.endObject();
 }
 
-constexpr double kCoulombShare = 0.02;
-constexpr double kViscousShare = 0.2;
+constexpr double kCoulombShare = 0.005;
+constexpr double kViscousShare = 0.05;
 
 // The description with the identified relevant set (name = expression, identified values) and
 // friction (with the uncertainty the leg-mass band carries).
@@ -92,8 +92,8 @@ void writeRobot(const std::string& path, model::RobotDescription robot,
             f.viscous = fitted.viscous;
             // The fit's standard deviations see only the noise of thousands of samples (hundredths
             // of a newton); on twins whose masses are 20-30 % off the description the fitted
-            // viscous term is off by up to a fifth and the Coulomb by a few tenths of a percent
-            // (docs/leg-mass.md). The leg-mass band carries what the fit can vouch for, not less.
+            // viscous term is off by up to 3 % and the Coulomb by 0.15 % (six twins,
+            // docs/leg-mass.md): the leg-mass band carries about twice that, never less.
             f.coulombUncertainty =
                 std::max(fitted.coulombStandardDeviation, kCoulombShare * std::abs(fitted.coulomb));
             f.viscousUncertainty =

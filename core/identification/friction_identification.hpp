@@ -34,10 +34,16 @@ struct FrictionFit {
     std::size_t samples = 0;
 };
 
-// Fits one actuator from paired velocities (m/s) and friction forces F_f = tau - G (N). Needs
-// samples in both directions and at least two speeds; throws std::invalid_argument otherwise or
-// on non-finite values.
-FrictionFit fitFriction(const std::vector<double>& velocities, const std::vector<double>& forces);
+// The gravity model's error along a stroke: a polynomial of this degree in the actuator's length
+// beside the offset b (fitFriction with positions).
+inline constexpr int kPositionTerms = 3;
+
+// Fits one actuator from paired velocities (m/s) and friction forces F_f = tau - G (N), and, when
+// given, the actuator's lengths (m): then the gravity model's error is taken as b plus a cubic in
+// the length instead of b alone. Needs samples in both directions and at least two speeds; throws
+// std::invalid_argument otherwise or on non-finite values.
+FrictionFit fitFriction(const std::vector<double>& velocities, const std::vector<double>& forces,
+    const std::vector<double>& positions = {});
 
 // The whole protocol: for every sample of the run inside a segment, actuator segment.actuator's
 // velocity (estimated from the measured q, options.velocityHalfWindow) and F_f = tau - G(q) with G

@@ -221,6 +221,34 @@ TEST(FrictionFit, RecoversCoulombAndViscousExactlyFromNoiseFreeRuns)
     EXPECT_EQ(fit.samples, 60u);
 }
 
+TEST(FrictionFit, TakesTheGravityModelsErrorAlongTheStrokeOutOfTheViscousTerm)
+{
+    // The gravity model is off by a smooth function of the length (as on a twin whose masses are
+    // off the CAD data), and the runs do not cover the stroke alike: the slow ones go out over its
+    // lower half and come back over its upper half, the fast ones cover all of it. An offset alone
+    // leaves that error to the Coulomb and viscous terms; whatever part of the stroke each run
+    // covers, the cubic in the length takes it out.
+    std::vector<double> v, f, q;
+    const auto gravityError = [](double length) { return 6.0 * std::sin(8.0 * length) + 2.0; };
+    for (const double speed : {0.005, 0.01, 0.02, -0.005, -0.01, -0.02}) {
+        const bool slow = std::abs(speed) < 0.015;
+        const double reach = slow ? 0.1 : 0.2;
+        const double from = slow && speed < 0.0 ? 0.8 : 0.7;
+        for (int k = 0; k <= 40; ++k) {
+            const double length = from + reach * k / 40.0;
+            v.push_back(speed);
+            q.push_back(length);
+            f.push_back(25.0 * (speed > 0 ? 1.0 : -1.0) + 100.0 * speed + gravityError(length));
+        }
+    }
+    const identification::FrictionFit offsetOnly = identification::fitFriction(v, f);
+    const identification::FrictionFit alongTheStroke = identification::fitFriction(v, f, q);
+    EXPECT_GT(std::abs(offsetOnly.viscous - 100.0), 10.0); // the error this fit takes out
+    EXPECT_NEAR(alongTheStroke.viscous, 100.0, 2.0);
+    EXPECT_NEAR(alongTheStroke.coulomb, 25.0, 0.05);
+    EXPECT_THROW((void)identification::fitFriction(v, f, {0.7}), std::invalid_argument);
+}
+
 TEST(FrictionFit, NeedsBothDirectionsTwoSpeedsAndFiniteData)
 {
     EXPECT_THROW(
