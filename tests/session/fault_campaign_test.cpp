@@ -29,8 +29,10 @@ using session::CampaignState;
 
 constexpr std::uint64_t kSeed = 1;
 constexpr double kDisplacementMaxMm = 2.0;
-// With 25 kg on the platform (the paper's experiment) the target is not met yet: an encoder jump
-// and a knock leave up to 2.7 mm (docs/safety.md); this bound keeps it from getting worse.
+// With 25 kg on the platform (the paper's experiment) the target is not met: an encoder jump at the
+// loaded peak moves it 2.3 mm (the hold brakes at the 10 N step limit from its first tick; stopping
+// the central drive's 550 kg at 19 mm/s takes 1.8 mm at that rate, docs/safety.md) and a knock
+// leaves 2.1 mm (the hold's friction band); this bound keeps it from getting worse.
 constexpr double kLoadedDisplacementMaxMm = 3.0;
 constexpr double kForceStepMaxN = 10.0;
 constexpr double kEstimateDeviationMaxKg = 0.2;
