@@ -381,7 +381,8 @@ void SafetySupervisor::latch(SafetyFault fault, int index, double value, double 
         causeAge_ = settings_.watchdogSeconds;
         break;
     case SafetyFault::EncoderFrozen:
-        causeAge_ = index >= 0 && index < model::kActuatorCount ? encoders_.stillSeconds(index) : -1.0;
+        causeAge_ =
+            index >= 0 && index < model::kActuatorCount ? encoders_.stillSeconds(index) : -1.0;
         break;
     default:
         causeAge_ = -1.0;
