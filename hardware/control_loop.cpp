@@ -186,6 +186,7 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     if (poseValid_) {
         const model::DynamicTerms terms = dynamics_.terms(pose_, reference.poseRate);
         controlInput_.inertialForce = terms.massMatrix * qRefDdot + terms.coriolis;
+        jacobian_ = terms.jacobian;
     }
     controlInput_.weighing = supervisor_.player().mode() == trajectory::PlayerMode::Path &&
         supervisor_.player().pathTime() <= weighingEnd_;
@@ -208,9 +209,14 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     // whose command reached the drives unclamped, teaches.
     const bool learn = out.state == safety::SafetyState::Running &&
         (out.flags & telemetry::kFlagSaturated) == 0 && out.drivesEnabled &&
-        input.reading.fault == RobotFault::None;
+        input.reading.fault == RobotFault::None &&
+        (!learnOnlyWhileWeighing_ || controlInput_.weighing);
     controller_.learn(out.tau, learn ? control::Learning::Learn : control::Learning::Freeze);
     lastControl_ = controller_.lastOutput();
+    controller_.effortInput(out.tau, effortInput_);
+    effortInput_.jacobian = jacobian_;
+    effortInput_.poseRate = out.reference.poseRate;
+    control::estimatePatientEffort(controller_.settings(), effortInput_, effort_);
     output.tau = out.tau;
     output.disableDrives = !out.drivesEnabled;
     output.disableReason = static_cast<std::int64_t>(out.fault);
@@ -230,6 +236,14 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     for (Eigen::Index i = 0; i < theta.size() && i < telemetry::kMaxEstimated; ++i) {
         s.thetaHat[static_cast<std::size_t>(i)] = theta[i];
         s.sigma[static_cast<std::size_t>(i)] = i < sigma.size() ? sigma[i] : 0.0;
+    }
+    for (int i = 0; i < model::kActuatorCount; ++i) {
+        s.effort[static_cast<std::size_t>(i)] = effort_.platform[i];
+    }
+    s.effortAlongPath = effort_.alongPathValid ? effort_.alongPath : 0.0;
+    s.effortAlongPathSigma = effort_.alongPathValid ? effort_.alongPathSigma : 0.0;
+    if (effort_.alongPathValid) {
+        s.flags |= telemetry::kFlagEffortAlongPath;
     }
     s.stage = tracked.stage;
     s.flags |= out.flags;

@@ -12,6 +12,7 @@
 
 #include "core/control/controller.hpp"
 #include "core/control/estimator.hpp"
+#include "core/control/patient_effort.hpp"
 #include "core/control/reduced_model.hpp"
 #include "core/model/dynamic_model.hpp"
 #include "core/model/robot_description.hpp"
@@ -40,6 +41,10 @@ public:
     // Ticks of the path up to this path time (s) weigh the leg (EstimatorInput::weighing); negative
     // (the default): none.
     void weighLegUntil(double pathTime) noexcept { weighingEnd_ = pathTime; }
+    // An active exercise: the leg is learned only while it is weighed (the patient relaxed) and
+    // held while the patient works, so that what the model leaves unexplained is the patient's
+    // effort (patient_effort.hpp), not a changing leg mass.
+    void learnOnlyWhileWeighing(bool only) noexcept { learnOnlyWhileWeighing_ = only; }
     // The leg the inertial model carries on the platform (the prior, not the estimate: inertia is a
     // small term of tau_E and must not feed back on the estimate).
     void carryLeg(const model::InertialBody& leg) noexcept { dynamics_.setPayload(leg); }
@@ -52,6 +57,8 @@ public:
     const control::ControlOutput& lastControl() const noexcept { return lastControl_; }
     const safety::SupervisorOutput& lastSupervision() const noexcept { return *lastSupervision_; }
     const model::Pose& pose() const noexcept { return pose_; }
+    // The patient's effort of the last tick, from the force the drives received.
+    const control::PatientEffort& effort() const noexcept { return effort_; }
     bool poseValid() const noexcept { return poseValid_; }
 
     // A sample closer than this fraction of the period to the previous one gives no velocity of its
@@ -72,6 +79,7 @@ private:
     safety::SafetySupervisor supervisor_;
     double period_;
     double weighingEnd_ = -1.0;
+    bool learnOnlyWhileWeighing_ = false;
 
     model::Pose pose_;
     bool poseValid_ = true;
@@ -87,6 +95,9 @@ private:
     control::ControlInput controlInput_;
     control::ControlOutput lastControl_;
     const safety::SupervisorOutput* lastSupervision_ = nullptr;
+    Eigen::Matrix4d jacobian_ = Eigen::Matrix4d::Identity(); // dq/dX at the last valid pose
+    control::PatientEffortInput effortInput_;
+    control::PatientEffort effort_;
     safety::SupervisorOutput idleSupervision_;
 };
 

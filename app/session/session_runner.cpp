@@ -170,6 +170,7 @@ void SessionRunner::start(FastTicking ticking)
     loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
         safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
     loop_->weighLegUntil(p.weighingEnd);
+    loop_->learnOnlyWhileWeighing(p.plan.mode == trajectory::ExerciseMode::Active);
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
     handler_ =
         std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);

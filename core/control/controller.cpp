@@ -1,5 +1,7 @@
 #include "core/control/controller.hpp"
 
+#include "core/control/patient_effort.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -241,6 +243,22 @@ void Controller::learn(const Eigen::Vector4d& tauApplied, Learning learning) noe
     estimator_->step(estimatorInput_);
     ++learningTicks_;
     copyEstimatorEstimate();
+}
+
+void Controller::effortInput(
+    const Eigen::Vector4d& tauApplied, PatientEffortInput& out) const noexcept
+{
+    out.K_E = K_E_;
+    out.G_NE = G_NE_;
+    out.theta = theta_;
+    if (sigma_.size() == theta_.size()) {
+        out.thetaSigma = sigma_;
+    } else {
+        out.thetaSigma.setZero(theta_.size());
+    }
+    out.tauApplied = tauApplied;
+    out.qDot = qDot_;
+    out.inertialForce = inertialForce_;
 }
 
 void Controller::holdTrustedEstimate(double causeAgeSeconds, EstimateBlend blend) noexcept

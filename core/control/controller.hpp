@@ -100,6 +100,8 @@ struct ControlOutput {
     bool saturated = false;                            // some actuator hit its force limit
 };
 
+struct PatientEffortInput; // patient_effort.hpp
+
 class Controller {
 public:
     // The estimator is configured by the caller and referenced, not owned; its estimate is where
@@ -134,6 +136,12 @@ public:
     // Thread: real-time (no alloc, no lock, no throw).
     void resetEstimate() noexcept;
 
+    // What the patient's effort this tick is estimated from (patient_effort.hpp): the regressor
+    // split and the measurements of the last command(), the estimate in use, and tauApplied.
+    // Thread: real-time (no alloc, no lock, no throw).
+    void effortInput(const Eigen::Vector4d& tauApplied, PatientEffortInput& out) const noexcept;
+
+    const ControlSettings& settings() const noexcept { return settings_; }
     const Estimator& estimator() const noexcept { return *estimator_; }
     // The last command(), with the tau_E of the last learn().
     const ControlOutput& lastOutput() const noexcept { return output_; }

@@ -18,6 +18,7 @@ enum SampleFlag : std::uint32_t {
     kFlagDeadlineMissed = 1u << 4, // this tick started late
     kFlagLearning = 1u << 5, // the estimator learned from this tick (normal running, unclamped)
     kFlagWeighing = 1u << 6, // the tick belongs to the session's weighing phase (docs/leg-mass.md)
+    kFlagEffortAlongPath = 1u << 7, // effortAlongPath is defined (the platform's centre moves)
 };
 
 // One control tick, as the worker publishes it to the GUI and to the recorder (architecture.md,
@@ -33,9 +34,14 @@ struct Sample {
     std::array<double, 4> pose{};                 // measured pose (x_m, z_m, theta, psi)
     std::array<double, kMaxEstimated> thetaHat{}; // estimate (first estimatedCount entries)
     std::array<double, kMaxEstimated> sigma{};    // its standard deviation, 0 where none exists
-    std::int32_t estimatedCount = 0;              // EP
-    std::int32_t stage = 0;                       // protocol stage index
-    std::uint32_t flags = 0;                      // SampleFlag bits
+    // The patient's effort (control::PatientEffort): the generalized force on the platform
+    // (N, N, N m, N m in x, z, theta, psi) and along the path at its centre (N, with its sigma).
+    std::array<double, 4> effort{};
+    double effortAlongPath = 0.0;
+    double effortAlongPathSigma = 0.0;
+    std::int32_t estimatedCount = 0; // EP
+    std::int32_t stage = 0;          // protocol stage index
+    std::uint32_t flags = 0;         // SampleFlag bits
 };
 
 static_assert(std::is_trivially_copyable_v<Sample>);
