@@ -105,6 +105,9 @@ void SimRobot::configure(double controlPeriodSeconds)
     volts_.setZero();
     applied_.setZero();
     payload_ = model::InertialBody{};
+    motionFiltered_.setZero();
+    motionDirection_.setZero();
+    motionEnvelope_ = 0.0;
     time_ = 0.0;
     lastWrite_ = 0.0;
     nextPayload_ = nextFault_ = 0;
@@ -237,6 +240,8 @@ model::PlatformWrench SimRobot::scriptedWrench() const noexcept
         w.point = s.wrench.point;
         w.force += k * s.wrench.force;
         w.torque += k * s.wrench.torque;
+        w.force += k * motionEnvelope_ * s.alongMotion *
+            Eigen::Vector3d(motionDirection_.x(), 0.0, motionDirection_.y());
     }
     return w;
 }
@@ -267,10 +272,30 @@ void SimRobot::integrate(
     }
 }
 
+void SimRobot::followMotion() noexcept
+{
+    const Eigen::Vector2d v(state_.poseRate[0], state_.poseRate[1]);
+    motionFiltered_ += std::min(1.0, step_ / kMotionFilterSeconds) * (v - motionFiltered_);
+    const double speed = motionFiltered_.norm();
+    const double fade = step_ / kMotionFadeSeconds;
+    if (speed > kMotionSpeedMin) {
+        const Eigen::Vector2d direction = motionFiltered_ / speed;
+        if (motionEnvelope_ <= 0.0 || direction.dot(motionDirection_) > 0.0) {
+            motionDirection_ = direction; // the same stroke, or a new one from rest
+            motionEnvelope_ = std::min(1.0, motionEnvelope_ + fade);
+        } else {
+            motionEnvelope_ = std::max(0.0, motionEnvelope_ - fade); // reversed: fade out first
+        }
+    } else {
+        motionEnvelope_ = std::max(0.0, motionEnvelope_ - fade);
+    }
+}
+
 void SimRobot::advance(int steps) noexcept
 {
     for (int s = 0; s < steps; ++s) {
         applySchedules();
+        followMotion();
         if (active_ && fault_ == RobotFault::None &&
             time_ - lastWrite_ > settings_.commandTimeoutSeconds + kTimeTolerance) {
             latch(RobotFault::CommandTimeout);

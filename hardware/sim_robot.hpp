@@ -48,7 +48,17 @@ struct ScriptedWrench {
     double duration = 0.0; // s
     double rampSeconds = 0.0;
     model::PlatformWrench wrench; // at full strength
+    // N, besides the wrench: a force at the wrench's point along the direction the platform's
+    // centre moves in the x-z plane (> 0 helps the motion, < 0 resists it). As a patient does, it
+    // follows the stroke, not each instant: the direction is that of the velocity low-passed over
+    // kMotionFilterSeconds, held while that is slower than kMotionSpeedMin, and the force fades
+    // out (kMotionFadeSeconds) around a reversal and back in after it. A force in proportion to
+    // the speed would be a negative damper the position control cannot hold.
+    double alongMotion = 0.0;
 };
+inline constexpr double kMotionFilterSeconds = 0.2;
+inline constexpr double kMotionSpeedMin = 0.005; // m/s
+inline constexpr double kMotionFadeSeconds = 0.2;
 
 enum class SimFaultKind : std::uint8_t {
     EncoderFreeze,  // the actuator's counter stops changing
@@ -149,6 +159,12 @@ public:
         return volts_;
     } // after saturation and DAC (V)
     double payloadMass() const noexcept { return payload_.mass; }
+    // The scripted patient's effort now, as forces at the actuators (N): what an effort estimate
+    // is checked against. Thread: real-time (no alloc, no lock, no throw).
+    model::ActuatorVector patientForces() const noexcept
+    {
+        return model_.externalForces(state_.pose, scriptedWrench());
+    }
     // Moving mass m12 + m22 + m32 + m42 + m_m of the truth (kg), without payload or leg.
     double movingMass() const noexcept { return movingMass_; }
     bool brakesApplied() const noexcept { return !active_ || fault_ != RobotFault::None; }
@@ -167,6 +183,7 @@ private:
     void applyBodies() noexcept;
     void latch(RobotFault fault) noexcept;
     model::PlatformWrench scriptedWrench() const noexcept;
+    void followMotion() noexcept; // the scripted patient's sense of the stroke, one physics step
 
     SimRobotSettings settings_;
     model::DynamicModel model_;
@@ -192,6 +209,9 @@ private:
     bool driveFailed_[model::kActuatorCount] = {false, false, false, false};
     bool linkLost_ = false;
     double externalUntil_ = -1.0;
+    Eigen::Vector2d motionFiltered_ = Eigen::Vector2d::Zero();  // (x_dot, z_dot) low-passed
+    Eigen::Vector2d motionDirection_ = Eigen::Vector2d::Zero(); // unit, the stroke's
+    double motionEnvelope_ = 0.0;                               // 0..1
     model::PlatformWrench external_;
     RobotFault fault_ = RobotFault::None;
     bool configured_ = false;

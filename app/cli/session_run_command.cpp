@@ -2,7 +2,9 @@
 // the GUI records it (app/session/session_runner.hpp). Prints the summary JSON.
 #include "app/cli/clinic_access.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/effort_trace.hpp"
 #include "app/cli/fault_option.hpp"
+#include "app/cli/output_file.hpp"
 #include "app/cli/robot_option.hpp"
 #include "app/common/data_locations.hpp"
 #include "app/session/session_runner.hpp"
@@ -34,6 +36,7 @@ std::string optionOf(const std::string& field)
         {"robot", "--backend"},
         {"leg_com", "--leg-com"},
         {"fault", "--fault"},
+        {"patient_behaviour", "--patient-behaviour"},
     };
     const auto it = kOptions.find(field);
     return it != kOptions.end() ? it->second : "--protocol";
@@ -78,6 +81,14 @@ int runSession(const Arguments& args)
     if (const std::optional<std::vector<double>> com = args.numbers("leg-com", 3)) {
         request.legCentreOfMass = Eigen::Vector3d((*com)[0], (*com)[1], (*com)[2]);
     }
+    if (args.has("patient-behaviour") && backend != "sim") {
+        throw badInput("--patient-behaviour: the twin's scripted patient; only with --backend sim");
+    }
+    request.scriptedPatient = patientBehaviourOption(args);
+    const std::optional<std::string> tracePath = args.value("trace");
+    if (tracePath && (!args.flag("fast") || backend != "sim")) {
+        throw badInput("--trace: only with --fast on the twin (--backend sim)");
+    }
     if (backend == "daq") {
         request.daqConfiguration = args.valueOr(
             "daq-config", app::shippedResource(app::kShippedDaqConfiguration).string());
@@ -93,6 +104,16 @@ int runSession(const Arguments& args)
         std::signal(SIGINT, onInterrupt);
         std::signal(SIGTERM, onInterrupt);
         runner.start();
+        if (tracePath) {
+            // Tick by tick on this thread, a row after each (the virtual clock waits for it).
+            OutputFile trace(*tracePath);
+            writeEffortTraceHeader(trace.stream());
+            while (!runner.atRest() && !interrupted.load()) {
+                runner.advance(1);
+                writeEffortTraceRow(trace.stream(), runner);
+            }
+            trace.commit();
+        }
         runner.run(&interrupted);
         const session::SessionOutcome outcome = runner.finish();
         std::signal(SIGINT, SIG_DFL);
@@ -133,6 +154,14 @@ Command sessionRunCommand()
                 {"leg-com", "X,Y,Z",
                     "the twin's leg's centre of mass, m in the platform frame (default "
                     "0.12,0,0.10)"},
+                {"patient-behaviour", "KIND[:N]",
+                    "the twin's patient in an active exercise, after the relaxed weighing: "
+                    "pushing (along the tibia, the default, 15 N), relaxed, helping or resisting "
+                    "(along the motion), spasm (a sudden 0.3 s push); N: the force (N)"},
+                {"trace", "FILE",
+                    "with --fast: per tick, the patient's effort estimate beside the twin's "
+                    "scripted truth as CSV (t, state, stage, effort_x..psi, effort_path, "
+                    "effort_path_sigma, true_x..psi, true_path)"},
                 {"realtime", "", "pace the worker by the clock (default)"},
                 {"fast", "", "the virtual clock: as fast as the machine allows"}})},
         runSession};

@@ -14,6 +14,9 @@ namespace genu::session {
 namespace {
 
 constexpr double kMinimumRateHz = 100.0;
+// N: what a leg pushes at most in the twin's scripts (a strong quadriceps at the shin, through the
+// boot: about the drives' own 142 N).
+constexpr double kScriptedEffortMaxN = 150.0;
 constexpr double kMaximumRateHz = 1000.0;
 // Without a recorded body mass the leg is that of a 70 kg adult (the validation needs a load).
 constexpr double kReferenceBodyMassKg = 70.0;
@@ -33,6 +36,23 @@ template <typename Lookup> auto namingMissing(const char* field, Lookup lookup)
 }
 
 } // namespace
+
+const char* patientBehaviourName(PatientBehaviour behaviour) noexcept
+{
+    switch (behaviour) {
+    case PatientBehaviour::Pushing:
+        return "pushing";
+    case PatientBehaviour::Relaxed:
+        return "relaxed";
+    case PatientBehaviour::Helping:
+        return "helping";
+    case PatientBehaviour::Resisting:
+        return "resisting";
+    case PatientBehaviour::Spasm:
+        return "spasm";
+    }
+    return "pushing";
+}
 
 std::unique_ptr<SessionPreparation> prepareSession(
     database::ClinicDatabase& db, const database::Actor& actor, const SessionRequest& request)
@@ -83,6 +103,13 @@ std::unique_ptr<SessionPreparation> prepareSession(
     if (!request.legMassKg) {
         p->legMassKg = p->expectedLegMassKg;
     }
+    if (!(std::isfinite(request.scriptedPatient.forceN) && request.scriptedPatient.forceN >= 0.0 &&
+            request.scriptedPatient.forceN <= kScriptedEffortMaxN)) {
+        throw SessionError("patient_behaviour",
+            "the scripted patient's force must be 0.." +
+                std::to_string(static_cast<int>(kScriptedEffortMaxN)) + " N");
+    }
+    p->scriptedPatient = request.scriptedPatient;
     p->legCentreOfMass = p->legModel.centreOfMass;
     if (request.legCentreOfMass) {
         if (!request.legCentreOfMass->allFinite() || request.legCentreOfMass->norm() > kLegReachM) {

@@ -56,6 +56,22 @@ private:
     std::string field_;
 };
 
+// The twin's scripted patient in an active exercise (after the relaxed weighing phase): what an
+// effort estimate is checked against (docs/active-exercises.md).
+enum class PatientBehaviour : std::uint8_t {
+    Pushing,   // a push of forceN along the tibia (forwards), 4 s in every 12 s
+    Relaxed,   // no effort at all
+    Helping,   // forceN along the platform's motion, 4 s in every 12 s
+    Resisting, // forceN against it, 4 s in every 12 s
+    Spasm,     // a sudden push of forceN along the tibia for 0.3 s, once every 12 s
+};
+struct ScriptedPatient {
+    PatientBehaviour behaviour = PatientBehaviour::Pushing;
+    double forceN = 15.0;
+};
+// "pushing", "relaxed", "helping", "resisting", "spasm".
+const char* patientBehaviourName(PatientBehaviour behaviour) noexcept;
+
 struct SessionRequest {
     // The patient by id, else by record number.
     std::int64_t patientId = 0;
@@ -82,6 +98,8 @@ struct SessionRequest {
     std::optional<model::RobotDescription> twinRobot;
     // Faults on demand (hardware/fault_injection.hpp), on the twin and the fast clock.
     std::vector<hardware::InjectedFault> faults;
+    // The twin's patient in an active exercise.
+    ScriptedPatient scriptedPatient;
 };
 
 // What prepare() found.
@@ -103,6 +121,7 @@ struct SessionPreparation {
     model::RobotDescription robot;   // what the controller believes
     model::RobotDescription truth;   // the twin's plant
     control::ControlSettings control;
+    ScriptedPatient scriptedPatient; // the twin's, in an active exercise
 };
 
 // Loads and plans; throws SessionError (a bad request, a rejected path) or DatabaseError.

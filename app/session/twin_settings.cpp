@@ -6,11 +6,13 @@ namespace genu::session {
 
 namespace {
 
-// An active patient's scripted effort on the twin: a push along the tibia every period.
+// An active patient's scripted effort on the twin (SessionRequest::patient): one effort every
+// period, ramped in and out; a spasm is short and sudden.
 constexpr double kEffortPeriodS = 12.0;
 constexpr double kEffortDurationS = 4.0;
 constexpr double kEffortRampS = 1.0;
-constexpr double kEffortForceN = 15.0;
+constexpr double kSpasmDurationS = 0.3;
+constexpr double kSpasmRampS = 0.05;
 // Twin time before the path starts: the transfer from where the twin rests to the path's start.
 constexpr double kTransferAllowanceS = 2.0;
 
@@ -31,13 +33,29 @@ hardware::SimRobotSettings twinSettings(const SessionPreparation& p, double rate
         // The patient relaxes while the leg is weighed (stage 0) and works in the exercise.
         const double horizon = p.plan.trajectory.duration() + 60.0;
         const double relaxed = p.weighingEnd + kTransferAllowanceS;
-        for (double t = relaxed + kEffortPeriodS; t < horizon; t += kEffortPeriodS) {
+        const ScriptedPatient& patient = p.scriptedPatient;
+        const bool spasm = patient.behaviour == PatientBehaviour::Spasm;
+        for (double t = relaxed + kEffortPeriodS;
+             patient.behaviour != PatientBehaviour::Relaxed && t < horizon; t += kEffortPeriodS) {
             hardware::ScriptedWrench effort;
             effort.start = t;
-            effort.duration = kEffortDurationS;
-            effort.rampSeconds = kEffortRampS;
-            effort.wrench.force = Eigen::Vector3d(kEffortForceN, 0.0, 0.0);
+            effort.duration = spasm ? kSpasmDurationS : kEffortDurationS;
+            effort.rampSeconds = spasm ? kSpasmRampS : kEffortRampS;
             effort.wrench.point = p.legModel.centreOfMass;
+            switch (patient.behaviour) {
+            case PatientBehaviour::Pushing:
+            case PatientBehaviour::Spasm:
+                effort.wrench.force = Eigen::Vector3d(patient.forceN, 0.0, 0.0);
+                break;
+            case PatientBehaviour::Helping:
+                effort.alongMotion = patient.forceN;
+                break;
+            case PatientBehaviour::Resisting:
+                effort.alongMotion = -patient.forceN;
+                break;
+            case PatientBehaviour::Relaxed:
+                break;
+            }
             twin.voluntary.push_back(effort);
         }
     }

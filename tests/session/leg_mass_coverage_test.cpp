@@ -5,7 +5,7 @@
 // lab commissions its robot). A measured leg mass is within 5 % or 0.2 kg (the larger) of the
 // truth, its band is never 0 and covers the truth in at least 90 % of the sessions; a session that
 // could not measure it says so (null, with a reason); on the calibrated twin every protocol
-// measures it with one estimator at least, on the mismatched ones at least a third of the sessions
+// measures it with one estimator at least, on the mismatched ones at least half of the sessions
 // do. Headless rehearsals (nothing recorded) on the fast clock, in-process.
 
 #include "app/session/session_runner.hpp"
@@ -14,6 +14,7 @@
 #include "core/model/robot_description_loader.hpp"
 #include "database/clinic_database.hpp"
 #include "hardware/paper_experiment.hpp"
+#include "tests/session/mismatched_twin.hpp"
 #include "tests/session/test_clinic.hpp"
 #include "tests/support/process_runner.hpp"
 #include "tests/support/shipped_protocols.hpp"
@@ -47,9 +48,9 @@ struct Target {
 // Issue 12's target. On the calibrated twin every protocol measures the leg.
 constexpr Target kCalibrated{0.05, 0.2, 0.9, 0.9, true};
 // On twins 20-30 % off the belief the measured sessions meet the same target, but the bands of
-// many are too wide to count as a measurement (docs/leg-mass.md: 17 of 40 measured, the tibial
+// many are too wide to count as a measurement (docs/leg-mass.md: 21 of 40 measured, the tibial
 // rotation in none): they say "not measured" instead. This holds that standing.
-constexpr Target kMismatched{0.05, 0.2, 0.9, 0.35, false};
+constexpr Target kMismatched{0.05, 0.2, 0.9, 0.5, false};
 constexpr double kComReachM = 0.15;
 
 struct Leg {
@@ -72,28 +73,6 @@ Leg drawLeg(std::mt19937_64& random)
     return leg;
 }
 
-// The built-in robot with every body's mass (and inertia) and every friction coefficient scaled by
-// 1 +- (20..30 %), signs at random.
-model::RobotDescription mismatchedTwin(std::uint64_t seed)
-{
-    std::mt19937_64 random(seed);
-    std::uniform_real_distribution<double> size(0.2, 0.3);
-    std::bernoulli_distribution sign(0.5);
-    const auto factor = [&] { return 1.0 + (sign(random) ? 1.0 : -1.0) * size(random); };
-    model::RobotDescription twin = model::defaultRobotDescription();
-    for (model::InertialBody& body : twin.bodies) {
-        const double s = factor();
-        body.mass *= s;
-        body.inertia *= s;
-    }
-    for (model::Friction& f : twin.friction) {
-        f.coulomb *= factor();
-        f.viscous *= factor();
-    }
-    twin.name += " (mismatched twin, seed " + std::to_string(seed) + ")";
-    return twin;
-}
-
 struct Outcome {
     std::string protocol, estimator;
     Leg leg;
@@ -105,16 +84,9 @@ struct Outcome {
 
 class LegMassCoverage : public ::testing::Test {
 protected:
-    // The belief identified on a twin, as `genu-cli identify --twin --write-robot` writes it.
     model::RobotDescription identifiedOn(const model::RobotDescription& twin)
     {
-        const std::string twinPath = clinic_.file("twin.json");
-        const std::string robotPath = clinic_.file("identified.json");
-        test::writeTextFile(twinPath, model::robotDescriptionToJson(twin));
-        const test::ProcessResult r =
-            test::runCli({"identify", "--twin", twinPath, "--write-robot", robotPath});
-        EXPECT_EQ(r.exitCode, 0) << r.err;
-        return model::parseRobotDescription(test::readTextFile(robotPath));
+        return test::identifiedOn(twin, clinic_.file("twin.json"), clinic_.file("identified.json"));
     }
 
     Outcome run(const std::string& protocol, const std::string& estimator, const Leg& leg,
@@ -240,7 +212,7 @@ TEST_F(LegMassCoverage, OnTwinsTwentyToThirtyPercentOffTheBelief)
 {
     checkAll(
         [this](std::uint64_t seed) {
-            const model::RobotDescription twin = mismatchedTwin(seed);
+            const model::RobotDescription twin = test::mismatchedTwin(seed);
             return Pair{identifiedOn(twin), twin};
         },
         kMismatched);

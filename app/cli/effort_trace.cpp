@@ -1,0 +1,95 @@
+#include "app/cli/effort_trace.hpp"
+
+#include "app/cli/cli_error.hpp"
+#include "core/model/actuator_jacobian.hpp"
+#include "core/safety/safety_text.hpp"
+#include "hardware/control_loop.hpp"
+#include "hardware/sim_robot.hpp"
+
+#include <array>
+#include <cmath>
+#include <iomanip>
+
+namespace genu::cli {
+
+session::ScriptedPatient patientBehaviourOption(const Arguments& args)
+{
+    session::ScriptedPatient patient;
+    const std::optional<std::string> value = args.value("patient-behaviour");
+    if (!value) {
+        return patient;
+    }
+    const std::string::size_type colon = value->find(':');
+    const std::string kind = value->substr(0, colon);
+    constexpr std::array kBehaviours{session::PatientBehaviour::Pushing,
+        session::PatientBehaviour::Relaxed, session::PatientBehaviour::Helping,
+        session::PatientBehaviour::Resisting, session::PatientBehaviour::Spasm};
+    bool known = false;
+    for (const session::PatientBehaviour b : kBehaviours) {
+        if (kind == session::patientBehaviourName(b)) {
+            patient.behaviour = b;
+            known = true;
+        }
+    }
+    if (!known) {
+        throw badInput("--patient-behaviour: '" + kind +
+            "' is none of pushing, relaxed, helping, resisting, spasm");
+    }
+    if (colon != std::string::npos) {
+        const std::string number = value->substr(colon + 1);
+        std::size_t used = 0;
+        double force = 0.0;
+        try {
+            force = std::stod(number, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != number.size() || !std::isfinite(force)) {
+            throw badInput("--patient-behaviour: '" + number + "' after ':' is not a force in N");
+        }
+        patient.forceN = force;
+    }
+    return patient;
+}
+
+void writeEffortTraceHeader(std::ostream& out)
+{
+    out << "t,state,stage,effort_x,effort_z,effort_theta,effort_psi,effort_path,"
+           "effort_path_sigma,true_x,true_z,true_theta,true_psi,true_path\n";
+}
+
+void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner)
+{
+    const hardware::ControlLoop& loop = *runner.loop();
+    const control::PatientEffort& e = loop.effort();
+    const safety::SupervisorOutput& supervision = loop.lastSupervision();
+    out << std::setprecision(9) << runner.progress().t << ','
+        << safety::safetyStateName(supervision.state) << ',' << supervision.reference.stage;
+    for (int k = 0; k < 4; ++k) {
+        out << ',' << e.platform[k];
+    }
+    out << ',' << e.alongPath << ',' << e.alongPathSigma;
+    // The truth, projected through the same J and along the same reference as the estimate.
+    const hardware::SimRobot* twin = runner.twin();
+    if (twin == nullptr) {
+        out << ",,,,,\n";
+        return;
+    }
+    const Eigen::Matrix4d j =
+        model::actuatorJacobian(runner.preparation().robot.geometry, loop.pose());
+    const Eigen::Vector4d f = twin->patientForces();
+    const Eigen::Vector4d q = j.transpose() * f;
+    for (int k = 0; k < 4; ++k) {
+        out << ',' << q[k];
+    }
+    const Eigen::Vector4d& rate = supervision.reference.poseRate;
+    const double speed = std::hypot(rate[0], rate[1]);
+    if (e.alongPathValid && speed > 0.0) {
+        out << ',' << f.dot(j * rate / speed);
+    } else {
+        out << ",0";
+    }
+    out << '\n';
+}
+
+} // namespace genu::cli
