@@ -74,6 +74,39 @@ LegMassReport legMassReport(const SessionPreparation& p, const SessionMetrics& m
     return r;
 }
 
+// The patient's effort in an active exercise (docs/active-exercises.md); null where the force
+// along the path was never defined.
+void writeEffort(json::JsonWriter& w, const clinical::EffortMetrics& e)
+{
+    w.key("effort");
+    if (e.ticks() == 0) {
+        w.null();
+        return;
+    }
+    w.beginObject();
+    w.key("ticks").value(static_cast<long long>(e.ticks()));
+    w.key("mean_along_path_n").value(e.meanN());
+    w.key("band_n").value(e.meanBandN());
+    w.key("peak_assisting_n").value(e.peakAssistingN());
+    w.key("peak_resisting_n").value(e.peakResistingN());
+    w.key("work_j").value(e.workJ());
+    w.key("repetitions").beginArray();
+    int index = 0;
+    for (const clinical::RepetitionEffort& r : e.repetitions()) {
+        if (r.seen) {
+            w.beginObject();
+            w.key("index").value(index);
+            w.key("peak_assisting_n").value(r.peakAssistingN);
+            w.key("peak_resisting_n").value(r.peakResistingN);
+            w.key("work_j").value(r.workJ);
+            w.endObject();
+        }
+        ++index;
+    }
+    w.endArray();
+    w.endObject();
+}
+
 } // namespace
 
 std::string estimatorParametersJson(
@@ -222,6 +255,9 @@ std::string summaryJson(const SummarySources& s)
         w.key("lachman").beginObject();
         w.key("displacement_m").value(*displacement);
         w.endObject();
+    }
+    if (p.plan.mode == trajectory::ExerciseMode::Active) {
+        writeEffort(w, m.effort);
     }
     w.key("leg_mass_expected_kg").value(p.legMassKg);
     w.key("leg_parameters").beginArray();

@@ -86,6 +86,10 @@ void SessionTickHandler::onTick(
     if (state == safety::SafetyState::Running) {
         if ((output.sample.flags & telemetry::kFlagWeighing) != 0) {
             weigh(output.sample);
+        } else if ((output.sample.flags & telemetry::kFlagEffortAlongPath) != 0) {
+            const Eigen::Vector4d& rate = loop_.lastSupervision().reference.poseRate;
+            metrics_.effort.add(output.sample.effortAlongPath, output.sample.effortAlongPathSigma,
+                std::hypot(rate[0], rate[1]), input.dt, planned.repetition);
         }
     }
     // The worker completes the sample after the handler (tick, t, q, tau, flags), not its pose or

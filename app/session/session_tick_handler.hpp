@@ -14,6 +14,7 @@
 //     samples the recorder stores, so the summary's range of motion and Lachman displacement equal
 //     what the patient history would measure from the recording.
 
+#include "core/clinical/effort_metrics.hpp"
 #include "core/clinical/leg_mass_scale.hpp"
 #include "core/clinical/motion_metrics.hpp"
 #include "core/metrics/tracking_metrics.hpp"
@@ -48,7 +49,10 @@ struct SessionMetrics {
     std::array<metrics::VariationStatistics, 4> controlN;
     std::array<double, 4> peakForceN{}; // largest |tau_j| commanded (N)
     clinical::MotionMetrics motion;     // every tick, whatever the supervisor's state
-    telemetry::Sample last;             // the last tick's sample (estimate, sigma)
+    // The patient's effort along the path, in the exercise (after the weighing phase) while
+    // running.
+    clinical::EffortMetrics effort;
+    telemetry::Sample last; // the last tick's sample (estimate, sigma)
     bool haveLast = false;
     // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing
     // phase have taught. WLS: the mean of every window's solution of the phase weighted by

@@ -7,6 +7,7 @@
 // no effort, and a spasm ends in a controlled hold.
 
 #include "app/session/session_runner.hpp"
+#include "core/json/json_value.hpp"
 #include "core/model/actuator_jacobian.hpp"
 #include "core/safety/safety_text.hpp"
 #include "hardware/control_loop.hpp"
@@ -39,6 +40,7 @@ struct EffortRun {
     double coverage = 0.0;
     std::string finalState;
     std::string fault;
+    std::optional<double> summaryPeakResistingN; // the summary's effort.peak_resisting_n
 };
 
 class PatientEffort : public ::testing::Test {
@@ -88,7 +90,11 @@ protected:
             r.rms = std::sqrt(squares / r.ticks);
             r.coverage = static_cast<double>(covered) / r.ticks;
         }
-        (void)runner.finish();
+        const json::Value summary = json::parse(runner.finish().summary);
+        if (const json::Value* effort = summary.find("effort");
+            effort != nullptr && effort->isObject()) {
+            r.summaryPeakResistingN = effort->find("peak_resisting_n")->asNumber();
+        }
         return r;
     }
 
@@ -115,6 +121,9 @@ TEST_F(PatientEffort, OnTheCalibratedTwinEveryBehaviourIsMeasuredWithinTheTarget
     const EffortRun resisting = run(PatientBehaviour::Resisting, 30.0);
     expectWithinTarget(resisting, "resisting 30 N");
     EXPECT_GT(resisting.peakTrue, 25.0); // the script did push
+    // The summary reports it as a dynamometer would: the largest force against the motion.
+    ASSERT_TRUE(resisting.summaryPeakResistingN);
+    EXPECT_NEAR(*resisting.summaryPeakResistingN, 30.0, kAbsoluteRmsMaxN);
     expectWithinTarget(run(PatientBehaviour::Pushing, 30.0), "pushing 30 N along the tibia");
 }
 
