@@ -268,6 +268,7 @@ ui::LiveStatus WorkerLiveSession::status() const
         s.forceLimitN[i] = p.control.forceLimit[static_cast<Eigen::Index>(i)];
     }
     s.legMass = p.legMassScale;
+    s.activeExercise = p.plan.mode == trajectory::ExerciseMode::Active;
     s.loop.periodMs = runner_->periodSeconds() * 1e3;
     // The largest deviation of the last second: an upper bound of its 99th percentile.
     s.loop.jitterP99Ms = progress.jitterMaxMs;

@@ -783,6 +783,14 @@
         <source>load (% of drive limit)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Patient effort along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (N; &gt; 0 helps the motion)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::LoginDialog</name>

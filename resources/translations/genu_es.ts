@@ -783,6 +783,14 @@
         <source>load (% of drive limit)</source>
         <translation>carga (% del límite)</translation>
     </message>
+    <message>
+        <source>Patient effort along the path</source>
+        <translation>Esfuerzo del paciente a lo largo de la trayectoria</translation>
+    </message>
+    <message>
+        <source>force (N; &gt; 0 helps the motion)</source>
+        <translation>fuerza (N; &gt; 0 ayuda al movimiento)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::LoginDialog</name>

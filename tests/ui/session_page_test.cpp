@@ -156,6 +156,7 @@ public:
     std::vector<std::uint32_t> acknowledged;
     std::vector<std::string> notes;
     std::vector<LiveEvent> pendingEvents;
+    bool activeExercise = false;
 
     std::vector<PreflightCheck> preflight(const LiveSetup& setup) override
     {
@@ -219,6 +220,12 @@ public:
             s.estimatedCount = 1;
             s.thetaHat[0] = 0.5 + 0.4 * (1.0 - std::exp(-s.t));
             s.sigma[0] = 0.2 * std::exp(-s.t);
+            // The patient's effort along the path: 20 N sin t, defined in every other 100 ms.
+            if ((s.tick / (static_cast<std::uint64_t>(rateHz) / 10)) % 2 == 0) {
+                s.flags |= telemetry::kFlagEffortAlongPath;
+                s.effortAlongPath = 20.0 * std::sin(s.t);
+                s.effortAlongPathSigma = 1.0;
+            }
         }
         delivered += count;
         return count;
@@ -239,6 +246,7 @@ public:
         s.loop.periodMs = 1000.0 / rateHz;
         s.loop.displayDropped = dropped;
         s.recording = true;
+        s.activeExercise = activeExercise;
         // Weighed once started: what the status row and the summary show.
         if (started) {
             s.legMassKg = 4.21;
@@ -376,6 +384,31 @@ TEST(SessionPage, LegMassIsPlottedInKilogramsWithItsBand)
     const QPointF last = mass.back();
     EXPECT_NEAR(last.y(), 4.0 * (1.0 - std::exp(-last.x())), 1e-9);
     EXPECT_LE(p.page->charts()->legMassPlot()->yRange().first, last.y());
+}
+
+TEST(SessionPage, AnActiveExercisePlotsThePatientsEffortWhereTheAnglesWere)
+{
+    Page p;
+    p.chooseAndStart();
+    EXPECT_TRUE(p.page->charts()->anglePlot()->isVisibleTo(p.page.get()));
+    EXPECT_FALSE(p.page->charts()->effortPlot()->isVisibleTo(p.page.get()));
+
+    Page active;
+    active.live.activeExercise = true;
+    active.chooseAndStart();
+    QTest::qWait(300);
+    active.page->takeFrame();
+    TimeSeriesPlot* effort = active.page->charts()->effortPlot();
+    EXPECT_TRUE(effort->isVisibleTo(active.page.get()));
+    EXPECT_FALSE(active.page->charts()->anglePlot()->isVisibleTo(active.page.get()));
+    const QList<QPointF> drawn = effort->drawnPoints(0);
+    ASSERT_FALSE(drawn.isEmpty());
+    // Only where the force along the path is defined, in newtons.
+    for (const QPointF& point : drawn) {
+        EXPECT_NEAR(point.y(), 20.0 * std::sin(point.x()), 1e-9);
+        const auto tick = static_cast<std::uint64_t>(std::llround(point.x() * active.live.rateHz));
+        EXPECT_EQ((tick / 100) % 2, 0u) << point.x();
+    }
 }
 
 TEST(SessionPage, EmergencyStopButtonAndShortcutsReachTheSession)

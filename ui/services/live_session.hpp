@@ -78,6 +78,7 @@ struct LiveStatus {
     double remainingS = 0.0;
     std::array<double, 4> forceLimitN{}; // drive saturation per actuator
     clinical::LegMassScale legMass;      // thetaHat[0] -> kg for the plotted samples
+    bool activeExercise = false;         // the patient works: the live view plots the effort
     LoopHealth loop;
     bool recording = false;
     std::string recorderAlarm; // empty while recording is healthy

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace genu::ui {
@@ -65,6 +66,13 @@ LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
     angle_->addSeries(tr("theta planned"), QColor::fromRgb(0x0072b2), Qt::DashLine);
     angle_->addSeries(tr("psi planned"), QColor::fromRgb(0xd55e00), Qt::DashLine);
 
+    effort_ = createTimeSeriesPlot(this, PlotRefresh::PerFrame);
+    effort_->setTitle(tr("Patient effort along the path"));
+    effort_->setAxisTitles(tr("time (s)"), tr("force (N; > 0 helps the motion)"));
+    effortBand_ = effort_->addBand(tr("95 % band"), QColor::fromRgb(0xe69f00));
+    effort_->addSeries(tr("estimate"), QColor::fromRgb(0xd55e00));
+    effort_->hide();
+
     grid_ = new QGridLayout(this);
     auto* grid = grid_;
     grid->setContentsMargins(0, 0, 0, 0);
@@ -73,6 +81,7 @@ LiveCharts::LiveCharts(QWidget* parent) : QWidget(parent)
     grid->addWidget(force_, 0, 2);
     grid->addWidget(path_, 1, 0);
     grid->addWidget(angle_, 1, 1);
+    grid->addWidget(effort_, 1, 1);
     configure(100.0, windowS_, {}, {}, {});
 }
 
@@ -82,12 +91,13 @@ void LiveCharts::configure(double rateHz, double windowS, const std::array<doubl
     windowS_ = windowS;
     legMass_ = legMass;
     const auto capacity = static_cast<std::size_t>(std::ceil(std::max(rateHz, 1.0) * windowS)) + 16;
-    for (auto* window : {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1],
-             &tau_[2], &tau_[3], &mass_, &massLow_, &massHigh_, &theta_, &psi_}) {
+    for (auto* window :
+        {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1], &tau_[2], &tau_[3],
+            &mass_, &massLow_, &massHigh_, &theta_, &psi_, &effortN_, &effortLow_, &effortHigh_}) {
         window->setCapacity(capacity);
     }
     trace_.setCapacity(static_cast<std::size_t>(std::ceil(std::max(rateHz, 1.0) * kTraceS)) + 16);
-    for (TimeSeriesPlot* plot : {tracking_, legMassPlot_, force_, angle_}) {
+    for (TimeSeriesPlot* plot : {tracking_, legMassPlot_, force_, angle_, effort_}) {
         plot->followLatest(windowS);
     }
     planned_ = std::move(planned);
@@ -102,6 +112,12 @@ void LiveCharts::configure(double rateHz, double windowS, const std::array<doubl
     path_->setData(0, plannedTrace_);
     setForceLimits(forceLimitN);
     clear();
+}
+
+void LiveCharts::showEffort(bool show)
+{
+    effort_->setVisible(show);
+    angle_->setVisible(!show);
 }
 
 void LiveCharts::setSidePanel(QWidget* panel)
@@ -131,7 +147,8 @@ void LiveCharts::setForceLimits(const std::array<double, 4>& forceLimitN)
 void LiveCharts::clear()
 {
     for (auto* window : {&error_[0], &error_[1], &error_[2], &error_[3], &tau_[0], &tau_[1],
-             &tau_[2], &tau_[3], &mass_, &massLow_, &massHigh_, &trace_, &theta_, &psi_}) {
+             &tau_[2], &tau_[3], &mass_, &massLow_, &massHigh_, &trace_, &theta_, &psi_, &effortN_,
+             &effortLow_, &effortHigh_}) {
         window->clear();
     }
     latestT_ = 0.0;
@@ -157,6 +174,13 @@ void LiveCharts::push(std::span<const telemetry::Sample> samples) noexcept
         }
         trace_.push(QPointF(sample.pose[0] * kMillimetres, sample.pose[1] * kMillimetres));
         theta_.push(QPointF(t, sample.pose[2] * kDegrees));
+        const bool defined = (sample.flags & telemetry::kFlagEffortAlongPath) != 0;
+        const double effort =
+            defined ? sample.effortAlongPath : std::numeric_limits<double>::quiet_NaN();
+        const double band = kBand * sample.effortAlongPathSigma;
+        effortN_.push(QPointF(t, effort));
+        effortLow_.push(QPointF(t, effort - band));
+        effortHigh_.push(QPointF(t, effort + band));
         psi_.push(QPointF(t, sample.pose[3] * kDegrees));
         latestT_ = t;
     }
@@ -184,8 +208,10 @@ void LiveCharts::flush()
     path_->setData(1, trace_.points());
     angle_->setData(0, theta_.points());
     angle_->setData(1, psi_.points());
+    effort_->setBandData(effortBand_, effortLow_.points(), effortHigh_.points());
+    effort_->setData(0, effortN_.points());
     setReferenceUpTo(latestT_);
-    for (TimeSeriesPlot* plot : {tracking_, legMassPlot_, force_, path_, angle_}) {
+    for (TimeSeriesPlot* plot : {tracking_, legMassPlot_, force_, path_, angle_, effort_}) {
         plot->flush();
     }
 }

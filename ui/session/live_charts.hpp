@@ -2,7 +2,9 @@
 
 // The live view's plots (clinical.md "Running a session"): tracking error per actuator (mm), the
 // estimated leg mass (kg) with its 95 % band, actuator forces against the drive limits, the pose
-// against the planned reference (the x-z trace and the two angles). Each channel keeps the last
+// against the planned reference (the x-z trace and the two angles; in an active exercise the
+// patient's effort along the path with its 95 % band takes the angles' place,
+// docs/active-exercises.md). Each channel keeps the last
 // window of samples in a TimeWindow; once per frame every plot gets its series replaced and
 // decimated to its pixel columns (architecture.md, GUI ring).
 
@@ -35,6 +37,8 @@ public:
         clinical::LegMassScale legMass, std::vector<PlannedPoint> planned);
     void setLegMassScale(clinical::LegMassScale legMass) noexcept { legMass_ = legMass; }
     void setForceLimits(const std::array<double, 4>& forceLimitN);
+    // An active exercise: the effort plot instead of the angles.
+    void showEffort(bool show);
     void clear();
     // The widget in the grid's sixth cell (the page's loop health and event log).
     void setSidePanel(QWidget* panel);
@@ -49,6 +53,7 @@ public:
     TimeSeriesPlot* forcePlot() const noexcept { return force_; }
     TimeSeriesPlot* pathPlot() const noexcept { return path_; }
     TimeSeriesPlot* anglePlot() const noexcept { return angle_; }
+    TimeSeriesPlot* effortPlot() const noexcept { return effort_; }
 
 private:
     void setReferenceUpTo(double t);
@@ -59,7 +64,9 @@ private:
     TimeSeriesPlot* force_ = nullptr;
     TimeSeriesPlot* path_ = nullptr;
     TimeSeriesPlot* angle_ = nullptr;
+    TimeSeriesPlot* effort_ = nullptr;
     int legMassBand_ = 0;
+    int effortBand_ = 0;
 
     std::array<TimeWindow, 4> error_;
     std::array<TimeWindow, 4> tau_; // % of each drive's limit, or N while the limits are unknown
@@ -70,6 +77,9 @@ private:
     TimeWindow trace_; // measured x-z (mm)
     TimeWindow theta_;
     TimeWindow psi_;
+    TimeWindow effortN_; // NaN where the force along the path is not defined
+    TimeWindow effortLow_;
+    TimeWindow effortHigh_;
     std::vector<PlannedPoint> planned_;
     std::vector<QPointF> plannedTrace_; // mm
     std::vector<QPointF> plannedTheta_; // deg over t

@@ -359,6 +359,7 @@ void SessionPage::start()
         std::max(running_.rateHz, status.loop.periodMs > 0.0 ? 1000.0 / status.loop.periodMs : 0.0);
     charts_->configure(rateHz, kChartWindowS, status.forceLimitN, status.legMass,
         setup_->check() ? setup_->check()->path : std::vector<PlannedPoint>{});
+    charts_->showEffort(status.activeExercise);
     eventLog_->clear();
     alarm_->clear();
     samplesTaken_ = 0;
