@@ -5,7 +5,8 @@
 // stamped positions; see velocity()) -> forward kinematics (warm start from the previous pose) ->
 // the supervisor's reference -> K_G(q) -> K_E, G_NE -> control law (eq. 22) -> safety supervisor
 // (clamp, or its own hold after a fault) -> the estimator update from the force that reached the
-// drives, only in a tick the supervisor let run normally -> tau for RobotIo::write; it fills the
+// drives, only in a tick the supervisor let run normally -> the patient's effort from that force
+// (core/control/patient_effort.hpp) -> tau for RobotIo::write; it fills the
 // Sample's fields and turns the supervisor's events into worker events. A fault makes the
 // compensation fall back to the estimate trusted before it (Controller::holdTrustedEstimate);
 // nothing resets the estimate except the therapist's ResetEstimate, accepted only while holding.

@@ -6,8 +6,8 @@ namespace genu::session {
 
 namespace {
 
-// An active patient's scripted effort on the twin (SessionRequest::patient): one effort every
-// period, ramped in and out; a spasm is short and sudden.
+// An active patient's scripted effort on the twin (SessionRequest::scriptedPatient): one effort
+// every period, ramped in and out; a spasm is short and sudden.
 constexpr double kEffortPeriodS = 12.0;
 constexpr double kEffortDurationS = 4.0;
 constexpr double kEffortRampS = 1.0;
