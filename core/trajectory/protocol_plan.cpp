@@ -312,8 +312,8 @@ EstimatorPlan readEstimator(
             e.reason = "passive exercise: window least squares";
         } else {
             e.kind = PlannedEstimator::RecursiveLeastSquares;
-            e.reason = "active exercise: recursive least squares, which follows the patient's "
-                       "changing effort";
+            e.reason = "active exercise: recursive least squares weighs the leg while the patient "
+                       "relaxes; the rest is the patient's effort";
         }
     } else if (requested == "wls") {
         e.kind = PlannedEstimator::WindowLeastSquares;

@@ -90,8 +90,8 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
                 isActive ? PlannedEstimator::RecursiveLeastSquares
                          : PlannedEstimator::WindowLeastSquares);
             EXPECT_EQ(plan.estimator.reason,
-                isActive ? "active exercise: recursive least squares, which follows the patient's "
-                           "changing effort"
+                isActive ? "active exercise: recursive least squares weighs the leg while the "
+                           "patient relaxes; the rest is the patient's effort"
                          : "passive exercise: window least squares");
         } else {
             EXPECT_EQ(plan.estimator.kind,
