@@ -326,8 +326,13 @@ private:
             for (const telemetry::Sample& s : data_.samples) {
                 const double m = scale.kilograms(s.thetaHat[0]);
                 const double d = scale.kilogramsSigma(s.sigma[0]);
-                mass.bandLower.emplace_back(s.t, m - d);
-                mass.bandUpper.emplace_back(s.t, m + d);
+                // A band wider than the estimate itself says "nothing known yet" (RLS starts from a
+                // covariance of thousands of kilograms): left out, or it would scale the axis and
+                // flatten the estimate into a line.
+                const bool informative = d <= std::max(1.0, std::abs(m));
+                const double nan = std::numeric_limits<double>::quiet_NaN();
+                mass.bandLower.emplace_back(s.t, informative ? m - d : nan);
+                mass.bandUpper.emplace_back(s.t, informative ? m + d : nan);
             }
             drawPlot(mass);
         }
@@ -344,6 +349,11 @@ private:
         setFont(7);
         const double left = mm(16);
         const double bottom = mm(8);
+        // The unit on a line of its own above the axis: drawn in the title's line it overprinted
+        // the title (issue 17).
+        const double fh = lineHeight();
+        painter_.drawText(QRectF(0, y_, width_, fh), Qt::AlignLeft | Qt::AlignVCenter, spec.unit);
+        y_ += fh;
         const QRectF area(left, y_, width_ - left - mm(2), plotHeight - bottom);
 
         double xMin = std::numeric_limits<double>::infinity(), xMax = -xMin, yMin = xMin,
@@ -383,7 +393,6 @@ private:
         };
 
         // Grid and tick labels.
-        const double fh = lineHeight();
         const double xs = tickStep(xMax - xMin);
         for (double x = std::ceil(xMin / xs) * xs; x <= xMax + 1e-9 * xs; x += xs) {
             const QPointF p = toPage({x, yMin});
@@ -405,8 +414,6 @@ private:
         }
         painter_.drawText(QRectF(area.left(), area.bottom() + fh * 0.8, area.width(), fh),
             Qt::AlignRight | Qt::AlignVCenter, tr("t (s)"));
-        painter_.drawText(
-            QRectF(0, area.top() - fh, left, fh), Qt::AlignLeft | Qt::AlignVCenter, spec.unit);
 
         painter_.save();
         painter_.setClipRect(area);
