@@ -15,16 +15,20 @@ void EffortMetrics::add(
     ++ticks_;
     sum_ += alongPathN;
     sigmaSum_ += sigmaN;
-    peakAssisting_ = std::max(peakAssisting_, alongPathN);
-    peakResisting_ = std::max(peakResisting_, -alongPathN);
+    smoothed_ = haveSmoothed_
+        ? smoothed_ + std::min(1.0, dt / kPeakSmoothingSeconds) * (alongPathN - smoothed_)
+        : alongPathN;
+    haveSmoothed_ = true;
+    peakAssisting_ = std::max(peakAssisting_, smoothed_);
+    peakResisting_ = std::max(peakResisting_, -smoothed_);
     const double work = alongPathN * speedMps * dt;
     work_ += work;
     RepetitionEffort& r =
         repetitions_[static_cast<std::size_t>(std::clamp(repetition, 0, kMaxRepetitions - 1))];
     r.seen = true;
     ++r.ticks;
-    r.peakAssistingN = std::max(r.peakAssistingN, alongPathN);
-    r.peakResistingN = std::max(r.peakResistingN, -alongPathN);
+    r.peakAssistingN = std::max(r.peakAssistingN, smoothed_);
+    r.peakResistingN = std::max(r.peakResistingN, -smoothed_);
     r.workJ += work;
 }
 

@@ -4,7 +4,9 @@
 // (control::PatientEffort, docs/active-exercises.md), per repetition as a dynamometer reports it:
 // the largest force helping the motion and resisting it, and the patient's work (the force along
 // the path times the centre's speed, integrated: > 0 the patient drove the motion, < 0 the robot
-// drove it against the patient). Only ticks where the force along the path is defined count.
+// drove it against the patient). Only ticks where the force along the path is defined count. The
+// peaks are of the force smoothed over kPeakSmoothingSeconds (exponentially), as a dynamometer's
+// are of its filtered torque: one tick's estimate at a turn of the stroke is no peak effort.
 // Thread: real-time (no alloc, no lock, no throw), fixed storage.
 
 #include <array>
@@ -23,6 +25,7 @@ struct RepetitionEffort {
 class EffortMetrics {
 public:
     static constexpr int kMaxRepetitions = 32;
+    static constexpr double kPeakSmoothingSeconds = 0.1;
 
     // One tick: the force along the path (N) with its sigma, the centre's speed (m/s) over dt (s),
     // in repetition (from 0; beyond kMaxRepetitions - 1 counted in the last one).
@@ -50,6 +53,8 @@ private:
     double peakAssisting_ = 0.0;
     double peakResisting_ = 0.0;
     double work_ = 0.0;
+    double smoothed_ = 0.0;
+    bool haveSmoothed_ = false;
     std::array<RepetitionEffort, kMaxRepetitions> repetitions_{};
 };
 

@@ -2591,6 +2591,30 @@
         <source>Leg mass</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Patient effort along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient effort per repetition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repetition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Helping, peak (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resisting, peak (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Work (J)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSetupPanel</name>
@@ -2749,6 +2773,10 @@
         <source>%1 (last estimate)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>helping up to %1 N, resisting up to %2 N, work %3 J (band +- %4 N)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSummaryTab</name>
@@ -2858,6 +2886,10 @@
     </message>
     <message>
         <source>Saturated ticks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient effort along the path</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

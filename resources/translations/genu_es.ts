@@ -2591,6 +2591,30 @@
         <source>Leg mass</source>
         <translation>Masa de la pierna</translation>
     </message>
+    <message>
+        <source>Patient effort along the path</source>
+        <translation>Esfuerzo del paciente a lo largo de la trayectoria</translation>
+    </message>
+    <message>
+        <source>Patient effort per repetition</source>
+        <translation>Esfuerzo del paciente por repetición</translation>
+    </message>
+    <message>
+        <source>Repetition</source>
+        <translation>Repetición</translation>
+    </message>
+    <message>
+        <source>Helping, peak (N)</source>
+        <translation>A favor, pico (N)</translation>
+    </message>
+    <message>
+        <source>Resisting, peak (N)</source>
+        <translation>En contra, pico (N)</translation>
+    </message>
+    <message>
+        <source>Work (J)</source>
+        <translation>Trabajo (J)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSetupPanel</name>
@@ -2749,6 +2773,10 @@
         <source>%1 (last estimate)</source>
         <translation>%1 (última estimación)</translation>
     </message>
+    <message>
+        <source>helping up to %1 N, resisting up to %2 N, work %3 J (band +- %4 N)</source>
+        <translation>a favor hasta %1 N, en contra hasta %2 N, trabajo %3 J (banda +- %4 N)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSummaryTab</name>
@@ -2859,6 +2887,10 @@
     <message>
         <source>Saturated ticks</source>
         <translation>Ciclos saturados</translation>
+    </message>
+    <message>
+        <source>Patient effort along the path</source>
+        <translation>Esfuerzo del paciente a lo largo de la trayectoria</translation>
     </message>
 </context>
 <context>

@@ -136,5 +136,25 @@ TEST_F(SessionReportTest, ALegNotMeasuredSaysSoWithItsReasonAndNoNumber)
     EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
 }
 
+TEST_F(SessionReportTest, AnActiveSessionsEffortIsInTheSummaryAndTheReport)
+{
+    SessionReportData data = history_.reportData(sessionId_, {});
+    data.session.summary = R"json({"mode": "active", "effort": {"ticks": 900, "band_n": 5.0,
+        "peak_assisting_n": 6.4, "peak_resisting_n": 31.6, "work_j": -8.57, "repetitions": [
+        {"index": 0, "peak_assisting_n": 4.2, "peak_resisting_n": 31.6, "work_j": -1.52}]}})json";
+    SessionSummary s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(effortText(s),
+        QStringLiteral(
+            "helping up to 6.4 N, resisting up to 31.6 N, work -8.57 J (band +- 5.0 N)"));
+    const std::string path = clinic_.directory().file("effort.pdf");
+    EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
+    data.session.summary = R"json({"mode": "active", "effort": null})json";
+    s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(effortText(s), QStringLiteral("not measured"));
+    data.session.summary = R"json({"mode": "passive"})json";
+    s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_TRUE(effortText(s).isEmpty()); // a passive session has no effort row
+}
+
 } // namespace
 } // namespace genu::ui

@@ -264,7 +264,22 @@ private:
         if (!data_.legMassNote.isEmpty()) {
             rows.push_back({tr("Leg-mass scale"), data_.legMassNote});
         }
+        if (const QString effort = effortText(summary); !effort.isEmpty()) {
+            rows.push_back({tr("Patient effort along the path"), effort});
+        }
         table({}, rows, {0.3, 0.7});
+        if (summary.effort.values && !summary.effort.values->repetitions.empty()) {
+            // As a dynamometer reports it (docs/active-exercises.md).
+            heading(tr("Patient effort per repetition"));
+            std::vector<QStringList> reps;
+            for (const clinical::RecordedRepetitionEffort& r : summary.effort.values->repetitions) {
+                reps.push_back({QString::number(r.index + 1), number(r.peakAssistingN, 1),
+                    number(r.peakResistingN, 1), number(r.workJ, 2)});
+            }
+            table({tr("Repetition"), tr("Helping, peak (N)"), tr("Resisting, peak (N)"),
+                      tr("Work (J)")},
+                reps, {0.25, 0.25, 0.25, 0.25});
+        }
 
         heading(tr("Tracking and control action per actuator"));
         const QStringList actuators{tr("q13"), tr("q23"), tr("q33"), tr("q42")};

@@ -60,12 +60,28 @@ QString legMassText(const SessionSummary& s)
               .arg(value);
 }
 
+QString effortText(const SessionSummary& summary)
+{
+    if (!summary.effort.recorded) {
+        return {};
+    }
+    if (!summary.effort.values) {
+        return QCoreApplication::translate("genu::ui::SessionSummary", "not measured");
+    }
+    const clinical::RecordedEffortValues& e = *summary.effort.values;
+    return QCoreApplication::translate("genu::ui::SessionSummary",
+        "helping up to %1 N, resisting up to %2 N, work %3 J (band +- %4 N)")
+        .arg(QString::number(e.peakAssistingN, 'f', 1), QString::number(e.peakResistingN, 'f', 1),
+            QString::number(e.workJ, 'f', 2), QString::number(e.bandN, 'f', 1));
+}
+
 SessionSummary summariseSession(const clinical::SessionRecord& session,
     std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,
     const clinical::LegMassScale& scale)
 {
     SessionSummary out;
     out.repetitions = recordedRepetitions(session.summary);
+    out.effort = clinical::recordedEffort(session.summary);
     for (const clinical::SessionEvent& e : events) {
         if (e.kind == clinical::EventKind::Alarm) {
             ++out.alarms;

@@ -8,6 +8,7 @@
 // priority.
 
 #include "core/clinical/leg_mass_scale.hpp"
+#include "core/clinical/recorded_effort.hpp"
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
 
@@ -46,12 +47,18 @@ struct SessionSummary {
     int alarms = 0;              // events of kind alarm
     int highAlarms = 0;          // of them, high priority
     std::uint64_t saturatedSamples = 0;
+    // An active exercise's effort along the path (docs/active-exercises.md), from its summary.
+    clinical::RecordedEffort effort;
 };
 
 // "4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)", "not measured: <reason>", or for an
 // older session "4.31 kg +- 0.20 kg (last estimate)". Translated (context
 // genu::ui::SessionSummary).
 QString legMassText(const SessionSummary& summary);
+
+// "helping up to 4 N, resisting up to 32 N, work -3.1 J (band +- 5 N)" or "not measured"; empty
+// for a session that records no effort (a passive one). Translated.
+QString effortText(const SessionSummary& summary);
 
 SessionSummary summariseSession(const clinical::SessionRecord& session,
     std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,

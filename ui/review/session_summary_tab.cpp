@@ -30,7 +30,7 @@ void SessionSummaryTab::show(const clinical::SessionRecord& session, const Sessi
             .arg(reviewNumber(v[0], decimals), reviewNumber(v[1], decimals),
                 reviewNumber(v[2], decimals), reviewNumber(v[3], decimals));
     };
-    const std::vector<QStringList> rows{
+    std::vector<QStringList> rows{
         {tr("Therapist"), QString::fromStdString(session.therapist)},
         {tr("Side"), QString::fromStdString(session.side)},
         {tr("Estimator"), QString::fromStdString(session.estimator)},
@@ -45,6 +45,9 @@ void SessionSummaryTab::show(const clinical::SessionRecord& session, const Sessi
         {tr("Alarms"), tr("%1 (%2 high priority)").arg(s.alarms).arg(s.highAlarms)},
         {tr("Saturated ticks"), QString::number(s.saturatedSamples)},
     };
+    if (const QString effort = effortText(s); !effort.isEmpty()) {
+        rows.insert(rows.begin() + 10, {tr("Patient effort along the path"), effort});
+    }
     summary_->setRowCount(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
         setReviewRow(summary_, static_cast<int>(r), rows[r]);

@@ -25,16 +25,27 @@ TEST(EffortMetrics, PeaksBothWaysAndTheWorkPerRepetition)
     EXPECT_EQ(m.ticks(), 200u);
     EXPECT_NEAR(m.meanN(), -5.0, 1e-12);
     EXPECT_NEAR(m.meanBandN(), 1.96 * 1.5, 1e-12);
-    EXPECT_EQ(m.peakAssistingN(), 20.0);
-    EXPECT_EQ(m.peakResistingN(), 30.0);
+    // Peaks of the force smoothed over 0.1 s: the steady 20 N and 30 N, within 10 mN.
+    EXPECT_NEAR(m.peakAssistingN(), 20.0, 1e-3);
+    EXPECT_NEAR(m.peakResistingN(), 30.0, 1e-2);
     EXPECT_NEAR(m.workJ(), 0.4 - 0.6, 1e-12);
     const auto& r = m.repetitions();
     ASSERT_TRUE(r[0].seen && r[1].seen);
     EXPECT_FALSE(r[2].seen);
     EXPECT_NEAR(r[0].workJ, 0.4, 1e-12);
     EXPECT_EQ(r[0].peakResistingN, 0.0);
-    EXPECT_EQ(r[1].peakResistingN, 30.0);
+    EXPECT_NEAR(r[1].peakResistingN, 30.0, 1e-2);
     EXPECT_NEAR(r[1].workJ, -0.6, 1e-12);
+}
+
+TEST(EffortMetrics, OneTicksSpikeIsNoPeak)
+{
+    EffortMetrics m;
+    for (int k = 0; k < 100; ++k) {
+        m.add(k == 50 ? 60.0 : 10.0, 1.0, 0.02, 0.01, 0);
+    }
+    EXPECT_LT(m.peakAssistingN(), 16.0); // 10 N and a tenth of the 50 N spike
+    EXPECT_GT(m.peakAssistingN(), 10.0);
 }
 
 TEST(EffortMetrics, IgnoresWhatIsNotANumberAndKeepsLateRepetitionsInTheLast)
