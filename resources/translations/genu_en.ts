@@ -1127,6 +1127,22 @@
         <source>No sessions recorded yet.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Patient effort in active exercises (peak along the path)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>against the motion (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with the motion (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::PatientTableModel</name>

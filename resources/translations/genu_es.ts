@@ -1127,6 +1127,22 @@
         <source>No sessions recorded yet.</source>
         <translation>Aún no hay sesiones registradas.</translation>
     </message>
+    <message>
+        <source>Patient effort in active exercises (peak along the path)</source>
+        <translation>Esfuerzo del paciente en ejercicios activos (pico a lo largo de la trayectoria)</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>against the motion (N)</source>
+        <translation>en contra del movimiento (N)</translation>
+    </message>
+    <message>
+        <source>with the motion (N)</source>
+        <translation>a favor del movimiento (N)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::PatientTableModel</name>

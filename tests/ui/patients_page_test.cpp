@@ -332,6 +332,22 @@ TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForRevi
     EXPECT_FALSE(view->trend()[0].lachmanMm.has_value());
     EXPECT_NEAR(view->trend()[1].lachmanMm.value_or(0.0), 6.0, 1e-9);
     EXPECT_EQ(view->legMassPlot()->drawnPoints(0).size(), 2);
+    EXPECT_FALSE(view->effortPlot()->isVisibleTo(view)); // no active exercise yet
+
+    // An active exercise's effort joins the trend: its own plot, shown once there is one.
+    const std::int64_t third = sessions.create(clinic_.therapist(), start);
+    sessions.finish(clinic_.therapist(), third, clinical::SessionStatus::Completed,
+        R"({"leg_mass_kg": 4.2, "effort": {"peak_resisting_n": 31.5, "peak_assisting_n": 6.0}})");
+    page_->refresh();
+    page_->selectPatient(id);
+    click("historyButton");
+    view = page_->historyView();
+    ASSERT_EQ(view->trend().size(), 3u);
+    EXPECT_DOUBLE_EQ(view->trend()[2].effortResistingN.value_or(0.0), 31.5);
+    EXPECT_DOUBLE_EQ(view->trend()[2].effortAssistingN.value_or(0.0), 6.0);
+    EXPECT_FALSE(view->trend()[0].effortResistingN.has_value());
+    EXPECT_TRUE(view->effortPlot()->isVisibleTo(view));
+    EXPECT_EQ(view->effortPlot()->drawnPoints(0).size(), 1);
 
     QSignalSpy spy(page_.get(), &PatientsPage::reviewSessionRequested);
     QTableView* table = view->sessionsTable();
@@ -339,7 +355,7 @@ TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForRevi
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     ASSERT_GE(spy.count(), 1);
-    EXPECT_EQ(spy.at(0).at(0).value<qint64>(), second);
+    EXPECT_EQ(spy.at(0).at(0).value<qint64>(), third);
 }
 
 TEST(SessionTrends, RangeOfMotionIsThePeakToPeakOfTheMeasuredPose)

@@ -113,6 +113,10 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
     rangePlot_->addSeries(tr("\u03B8 ankle (deg)"), QColor(), Qt::DashLine);
     rangePlot_->addSeries(tr("\u03C8 tibial (deg)"), QColor(), Qt::DashLine);
     lachmanPlot_->addSeries(tr("displacement (mm)"));
+    effortPlot_ = trendPlot(QStringLiteral("effortTrend"),
+        tr("Patient effort in active exercises (peak along the path)"), tr("N"));
+    effortPlot_->addSeries(tr("against the motion (N)"));
+    effortPlot_->addSeries(tr("with the motion (N)"), QColor(), Qt::DashLine);
 
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(back);
@@ -128,6 +132,7 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
     grid->addWidget(trackingPlot_, 0, 1);
     grid->addWidget(rangePlot_, 1, 0);
     grid->addWidget(lachmanPlot_, 1, 1);
+    grid->addWidget(effortPlot_, 2, 0, 1, 2);
 
     auto* split = new QSplitter(Qt::Vertical);
     split->addWidget(table_);
@@ -226,14 +231,19 @@ void PatientHistoryView::plotTrends()
     set(rangePlot_, 2, &SessionTrendPoint::rangeThetaDeg);
     set(rangePlot_, 3, &SessionTrendPoint::rangePsiDeg);
     set(lachmanPlot_, 0, &SessionTrendPoint::lachmanMm);
+    set(effortPlot_, 0, &SessionTrendPoint::effortResistingN);
+    set(effortPlot_, 1, &SessionTrendPoint::effortAssistingN);
     const double last = static_cast<double>(std::max<std::size_t>(trend_.size(), 1));
-    for (TimeSeriesPlot* plot : {legMassPlot_, trackingPlot_, rangePlot_, lachmanPlot_}) {
+    for (TimeSeriesPlot* plot :
+        {legMassPlot_, trackingPlot_, rangePlot_, lachmanPlot_, effortPlot_}) {
         plot->setXRange(0.5, last + 0.5);
         plot->setYAuto();
         plot->flush();
     }
     lachmanPlot_->setVisible(std::any_of(trend_.begin(), trend_.end(),
         [](const SessionTrendPoint& p) { return p.lachmanMm.has_value(); }));
+    effortPlot_->setVisible(std::any_of(trend_.begin(), trend_.end(),
+        [](const SessionTrendPoint& p) { return p.effortResistingN.has_value(); }));
 }
 
 } // namespace genu::ui

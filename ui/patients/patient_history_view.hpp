@@ -33,6 +33,7 @@ public:
     const std::vector<SessionTrendPoint>& trend() const noexcept { return trend_; }
     QTableView* sessionsTable() const noexcept { return table_; }
     TimeSeriesPlot* legMassPlot() const noexcept { return legMassPlot_; }
+    TimeSeriesPlot* effortPlot() const noexcept { return effortPlot_; }
 
 signals:
     void reviewSessionRequested(qint64 sessionId);
@@ -61,6 +62,7 @@ private:
     TimeSeriesPlot* trackingPlot_ = nullptr;
     TimeSeriesPlot* rangePlot_ = nullptr;
     TimeSeriesPlot* lachmanPlot_ = nullptr;
+    TimeSeriesPlot* effortPlot_ = nullptr;
 };
 
 } // namespace genu::ui

@@ -78,6 +78,11 @@ SessionTrendPoint trendPointOf(const clinical::SessionRecord& session)
     p.rangeZMm = numberAt(range, "z_m", 1000.0);
     p.rangeThetaDeg = numberAt(range, "theta_rad", kDegreesPerRadian);
     p.rangePsiDeg = numberAt(range, "psi_rad", kDegreesPerRadian);
+    const json::Value* effort = summary->find("effort");
+    if (effort != nullptr && effort->isObject()) {
+        p.effortResistingN = numberAt(effort, "peak_resisting_n", 1.0);
+        p.effortAssistingN = numberAt(effort, "peak_assisting_n", 1.0);
+    }
     p.lachmanMm = numberAt(summary->find("lachman"), "displacement_m", 1000.0);
     const json::Value* exercise = summary->find("exercise");
     p.lachman = exercise != nullptr && exercise->isString() && exercise->asString() == "lachman";

@@ -10,7 +10,8 @@
 // pose; when the summary has none, the history measures it from the recorded samples);
 // Lachman: lachman.displacement_m (the anterior translation reached; when absent from a Lachman
 // session's summary, the largest x-z distance of the measured pose from where the test stage
-// began).
+// began); active exercises: effort.{peak_resisting_n, peak_assisting_n} (the patient's largest
+// force along the path against and with the motion, docs/active-exercises.md).
 
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
@@ -32,8 +33,10 @@ struct SessionTrendPoint {
     std::optional<double> rangeZMm;
     std::optional<double> rangeThetaDeg;
     std::optional<double> rangePsiDeg;
-    std::optional<double> lachmanMm; // anterior displacement reached
-    bool lachman = false;            // a Lachman test (summary.exercise)
+    std::optional<double> lachmanMm;        // anterior displacement reached
+    bool lachman = false;                   // a Lachman test (summary.exercise)
+    std::optional<double> effortResistingN; // an active exercise's peak force against the motion
+    std::optional<double> effortAssistingN; // and with it
 };
 
 SessionTrendPoint trendPointOf(const clinical::SessionRecord& session);
