@@ -4,6 +4,8 @@
 
 #include <bit>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace genu::database {
 
@@ -28,7 +30,15 @@ auto channelPointer(SampleType& s, std::size_t c) noexcept -> decltype(&s.t)
     if (c < telemetry::kMaxEstimated) {
         return &s.thetaHat[c];
     }
-    return &s.sigma[c - telemetry::kMaxEstimated];
+    c -= telemetry::kMaxEstimated;
+    if (c < telemetry::kMaxEstimated) {
+        return &s.sigma[c];
+    }
+    c -= telemetry::kMaxEstimated;
+    if (c < 4) {
+        return &s.effort[c];
+    }
+    return c == 4 ? &s.effortAlongPath : &s.effortAlongPathSigma;
 }
 
 // Writes N values of WIDTH bytes each (little-endian in the low bytes of VALUES) to DST,
@@ -66,7 +76,15 @@ std::uint64_t bits(std::int32_t v) noexcept { return static_cast<std::uint32_t>(
 
 std::uint64_t bits(std::uint32_t v) noexcept { return v; }
 
-constexpr std::size_t kBytesPerSample = 8 + kRealChannels * 8 + 3 * 4;
+std::size_t realChannelsOf(int encoding) noexcept
+{
+    return encoding == kSampleEncodingWithEffort ? kRealChannels : kRealChannelsWithoutEffort;
+}
+
+std::size_t bytesPerSample(int encoding) noexcept
+{
+    return 8 + realChannelsOf(encoding) * 8 + 3 * 4;
+}
 
 } // namespace
 
@@ -94,6 +112,10 @@ const std::vector<std::string>& sampleColumnNames()
                 n.push_back(std::string(group) + std::to_string(i));
             }
         }
+        for (const char* e : {"effort_x", "effort_z", "effort_theta", "effort_psi", "effort_path",
+                 "effort_path_sigma"}) {
+            n.emplace_back(e);
+        }
         for (const char* tail : {"estimated_count", "stage", "flags"}) {
             n.emplace_back(tail);
         }
@@ -102,10 +124,15 @@ const std::vector<std::string>& sampleColumnNames()
     return names;
 }
 
-QByteArray encodeSamples(std::span<const telemetry::Sample> samples)
+QByteArray encodeSamples(std::span<const telemetry::Sample> samples, int encoding)
 {
+    if (encoding != kSampleEncodingXorDelta && encoding != kSampleEncodingWithEffort) {
+        throw std::invalid_argument(
+            "samples are written in encoding 2 or 3, not " + std::to_string(encoding));
+    }
     const std::size_t n = samples.size();
-    QByteArray raw(static_cast<qsizetype>(n * kBytesPerSample), Qt::Uninitialized);
+    const std::size_t channels = realChannelsOf(encoding);
+    QByteArray raw(static_cast<qsizetype>(n * bytesPerSample(encoding)), Qt::Uninitialized);
     auto* dst = reinterpret_cast<unsigned char*>(raw.data());
     std::vector<std::uint64_t> column(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -113,7 +140,7 @@ QByteArray encodeSamples(std::span<const telemetry::Sample> samples)
     }
     putShuffled(dst, column.data(), n, 8, true);
     dst += n * 8;
-    for (std::size_t c = 0; c < kRealChannels; ++c) {
+    for (std::size_t c = 0; c < channels; ++c) {
         for (std::size_t i = 0; i < n; ++i) {
             column[i] = bits(*channelPointer(samples[i], c));
         }
@@ -136,13 +163,15 @@ QByteArray encodeSamples(std::span<const telemetry::Sample> samples)
 std::vector<telemetry::Sample> decodeSamples(
     const QByteArray& data, int encoding, std::size_t count)
 {
-    if (encoding != kSampleEncodingPlain && encoding != kSampleEncodingXorDelta) {
+    if (encoding != kSampleEncodingPlain && encoding != kSampleEncodingXorDelta &&
+        encoding != kSampleEncodingWithEffort) {
         throw DatabaseError(
             ErrorKind::Corrupt, "sample chunk in unknown encoding " + std::to_string(encoding));
     }
-    const bool delta = encoding == kSampleEncodingXorDelta;
+    const bool delta = encoding != kSampleEncodingPlain;
+    const std::size_t channels = realChannelsOf(encoding);
     const QByteArray raw = qUncompress(data);
-    if (static_cast<std::size_t>(raw.size()) != count * kBytesPerSample) {
+    if (static_cast<std::size_t>(raw.size()) != count * bytesPerSample(encoding)) {
         throw DatabaseError(ErrorKind::Corrupt,
             "sample chunk of " + std::to_string(count) + " samples has " +
                 std::to_string(raw.size()) + " bytes after decompression");
@@ -155,7 +184,7 @@ std::vector<telemetry::Sample> decodeSamples(
     for (std::size_t i = 0; i < count; ++i) {
         out[i].tick = column[i];
     }
-    for (std::size_t c = 0; c < kRealChannels; ++c) {
+    for (std::size_t c = 0; c < channels; ++c) {
         getShuffled(src, column.data(), count, 8, delta);
         src += count * 8;
         for (std::size_t i = 0; i < count; ++i) {

@@ -1,5 +1,5 @@
-// The sample chunk encodings: the current one round-trips bit-exactly; chunks stored in encoding 1
-// by earlier versions still decode.
+// The sample chunk encodings: the current one round-trips bit-exactly; chunks stored in encodings 1
+// and 2 by earlier versions still decode (without the effort, which they did not hold).
 #include "database/database_error.hpp"
 #include "database/sample_codec.hpp"
 
@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 namespace genu::database {
 namespace {
@@ -34,8 +35,22 @@ std::vector<telemetry::Sample> samples(std::size_t n)
         s.estimatedCount = 1;
         s.stage = static_cast<std::int32_t>(k / 3) - 1;
         s.flags = k % 5 == 0 ? 0xffffffffu : 4u;
+        s.effort = {12.5 * std::sin(s.t), -3.0, 0.25, -0.0};
+        s.effortAlongPath =
+            k == 4 ? -std::numeric_limits<double>::infinity() : 20.0 * std::cos(s.t);
+        s.effortAlongPathSigma = 2.0;
     }
     return out;
+}
+
+// What a chunk written before the effort was recorded gives back: the samples without it.
+std::vector<telemetry::Sample> withoutEffort(std::vector<telemetry::Sample> in)
+{
+    for (telemetry::Sample& s : in) {
+        s.effort = {};
+        s.effortAlongPath = s.effortAlongPathSigma = 0.0;
+    }
+    return in;
 }
 
 void expectSameBits(const telemetry::Sample& a, const telemetry::Sample& b)
@@ -43,7 +58,7 @@ void expectSameBits(const telemetry::Sample& a, const telemetry::Sample& b)
     EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "tick " << a.tick;
 }
 
-TEST(SampleCodec, TheXorDeltaEncodingRoundTripsEveryBitIncludingSignsInfinitiesAndNegativeStages)
+TEST(SampleCodec, TheCurrentEncodingRoundTripsEveryBitIncludingSignsInfinitiesAndNegativeStages)
 {
     const std::vector<telemetry::Sample> in = samples(257);
     const std::vector<telemetry::Sample> out =
@@ -52,7 +67,23 @@ TEST(SampleCodec, TheXorDeltaEncodingRoundTripsEveryBitIncludingSignsInfinitiesA
     for (std::size_t k = 0; k < in.size(); ++k) {
         expectSameBits(in[k], out[k]);
     }
-    EXPECT_EQ(kSampleEncoding, kSampleEncodingXorDelta);
+    EXPECT_EQ(kSampleEncoding, kSampleEncodingWithEffort);
+}
+
+TEST(SampleCodec, ChunksOfTheEarlierXorDeltaEncodingStillDecodeWithoutTheEffort)
+{
+    const std::vector<telemetry::Sample> in = samples(120);
+    const QByteArray older = encodeSamples(in, kSampleEncodingXorDelta);
+    const std::vector<telemetry::Sample> out =
+        decodeSamples(older, kSampleEncodingXorDelta, in.size());
+    const std::vector<telemetry::Sample> expected = withoutEffort(in);
+    ASSERT_EQ(out.size(), in.size());
+    for (std::size_t k = 0; k < in.size(); ++k) {
+        expectSameBits(expected[k], out[k]);
+    }
+    // A chunk reads only in the encoding it was written in.
+    EXPECT_THROW(decodeSamples(older, kSampleEncodingWithEffort, in.size()), DatabaseError);
+    EXPECT_THROW((void)encodeSamples(in, kSampleEncodingPlain), std::invalid_argument);
 }
 
 // Encoding 1 as earlier versions wrote it: plain values, byte-shuffled per column, qCompress.
@@ -72,7 +103,7 @@ QByteArray plainEncoding(const std::vector<telemetry::Sample>& in)
         }
     };
     put([](const telemetry::Sample& s, unsigned char* b) { std::memcpy(b, &s.tick, 8); }, 8);
-    for (std::size_t c = 0; c < kRealChannels; ++c) {
+    for (std::size_t c = 0; c < kRealChannelsWithoutEffort; ++c) {
         put(
             [c](const telemetry::Sample& s, unsigned char* b) {
                 double values[kRealChannels];
@@ -93,17 +124,18 @@ TEST(SampleCodec, ChunksOfTheEarlierPlainEncodingStillDecode)
     const std::vector<telemetry::Sample> in = samples(100);
     const std::vector<telemetry::Sample> out =
         decodeSamples(plainEncoding(in), kSampleEncodingPlain, in.size());
+    const std::vector<telemetry::Sample> expected = withoutEffort(in);
     ASSERT_EQ(out.size(), in.size());
     for (std::size_t k = 0; k < in.size(); ++k) {
-        expectSameBits(in[k], out[k]);
+        expectSameBits(expected[k], out[k]);
     }
-    EXPECT_THROW(decodeSamples(plainEncoding(in), 3, in.size()), DatabaseError);
+    EXPECT_THROW(decodeSamples(plainEncoding(in), 4, in.size()), DatabaseError);
 }
 
 TEST(SampleCodec, XorDeltaStoresASmoothSessionInLessSpaceThanThePlainEncoding)
 {
     const std::vector<telemetry::Sample> in = samples(200);
-    EXPECT_LT(encodeSamples(in).size(), plainEncoding(in).size());
+    EXPECT_LT(encodeSamples(in, kSampleEncodingXorDelta).size(), plainEncoding(in).size());
 }
 
 } // namespace

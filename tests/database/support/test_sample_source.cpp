@@ -52,7 +52,10 @@ telemetry::Sample makeSample(std::uint64_t tick, double rateHz)
         s.e[i] = s.q[i] - s.qRef[i];
         s.tau[i] = 100.0 * k + 20.0 * std::sin(t * k);
         s.pose[i] = 0.1 * std::sin(0.3 * t * k);
+        s.effort[i] = 15.0 * std::sin(0.7 * t + k);
     }
+    s.effortAlongPath = 20.0 * std::sin(0.7 * t);
+    s.effortAlongPathSigma = 2.5;
     s.estimatedCount = 2;
     s.thetaHat[0] = 3.5 + 1e-3 * t;
     s.thetaHat[1] = -0.25;
