@@ -82,13 +82,9 @@ void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner
     for (int k = 0; k < 4; ++k) {
         out << ',' << q[k];
     }
-    const Eigen::Vector4d& rate = supervision.reference.poseRate;
-    const double speed = std::hypot(rate[0], rate[1]);
-    if (e.alongPathValid && speed > 0.0) {
-        out << ',' << f.dot(j * rate / speed);
-    } else {
-        out << ",0";
-    }
+    Eigen::Vector4d share;
+    const bool along = control::pathShare(j, supervision.reference.poseRate, share);
+    out << ',' << (e.alongPathValid && along ? f.dot(share) : 0.0);
     out << '\n';
 }
 

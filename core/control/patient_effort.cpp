@@ -14,6 +14,18 @@ constexpr double kZoneShareMax = 0.1;
 
 } // namespace
 
+bool pathShare(const Eigen::Matrix4d& jacobian, const Eigen::Vector4d& poseRate,
+    Eigen::Vector4d& share) noexcept
+{
+    const double speed = std::hypot(poseRate[0], poseRate[1]);
+    if (!(speed > kAlongPathMinimumSpeed)) {
+        share.setZero();
+        return false;
+    }
+    share = jacobian * poseRate / speed;
+    return share.allFinite();
+}
+
 void estimatePatientEffort(
     const ControlSettings& settings, const PatientEffortInput& in, PatientEffort& out) noexcept
 {
@@ -42,10 +54,8 @@ void estimatePatientEffort(
     out.actuatorsSigma = variance.cwiseSqrt();
     out.platform = in.jacobian.transpose() * out.actuators;
     out.platformSigma = (in.jacobian.cwiseAbs2().transpose() * variance).cwiseSqrt();
-    const double speed = std::hypot(in.poseRate[0], in.poseRate[1]);
-    out.alongPathValid = speed > kAlongPathMinimumSpeed && out.actuators.allFinite();
-    const Eigen::Vector4d share = speed > 0.0 ? Eigen::Vector4d(in.jacobian * in.poseRate / speed)
-                                              : Eigen::Vector4d(Eigen::Vector4d::Zero());
+    Eigen::Vector4d share;
+    out.alongPathValid = pathShare(in.jacobian, in.poseRate, share) && out.actuators.allFinite();
     for (int i = 0; i < model::kActuatorCount && out.alongPathValid; ++i) {
         // An actuator that carries the motion but turns (the friction zone) reads its friction's
         // flip as effort: along the path nothing is said there.
@@ -55,7 +65,6 @@ void estimatePatientEffort(
         }
     }
     if (out.alongPathValid) {
-        // F_path = f . (J X_dot) / speed: the actuators' share of the centre's motion.
         out.alongPath = out.actuators.dot(share);
         out.alongPathSigma = std::sqrt(share.cwiseAbs2().dot(variance));
     } else {

@@ -50,6 +50,13 @@ struct PatientEffortInput {
     Eigen::Vector4d poseRate = Eigen::Vector4d::Zero();
 };
 
+// The actuators' share of the centre's motion along the path, J X_dot / |(x_dot, z_dot)| (m of
+// length per m of path): F_path = f . share for forces f at the actuators. False (share zero)
+// while the centre moves slower than kAlongPathMinimumSpeed.
+// Thread: real-time (no alloc, no lock, no throw).
+bool pathShare(const Eigen::Matrix4d& jacobian, const Eigen::Vector4d& poseRate,
+    Eigen::Vector4d& share) noexcept;
+
 // Thread: real-time (no alloc, no lock, no throw).
 void estimatePatientEffort(
     const ControlSettings& settings, const PatientEffortInput& in, PatientEffort& out) noexcept;

@@ -75,9 +75,12 @@ protected:
             }
             // The truth through the same J, along the same reference.
             const Eigen::Matrix4d j = model::actuatorJacobian(p.robot.geometry, loop.pose());
-            const Eigen::Vector4d& rate = s.reference.poseRate;
-            const double speed = std::hypot(rate[0], rate[1]);
-            const double truth = runner.twin()->patientForces().dot(j * rate / speed);
+            Eigen::Vector4d share;
+            if (!control::pathShare(j, s.reference.poseRate, share)) {
+                ADD_FAILURE() << "a force along the path where the centre does not move";
+                continue;
+            }
+            const double truth = runner.twin()->patientForces().dot(share);
             const double error = e.alongPath - truth;
             squares += error * error;
             covered += std::abs(error) <= 1.96 * e.alongPathSigma ? 1 : 0;

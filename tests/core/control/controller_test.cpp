@@ -324,6 +324,16 @@ TEST(Controller, AFaultFallsBackSmoothlyToTheEstimateTrustedBeforeIt)
     EXPECT_EQ(scripted.resets, 0); // a fault never resets the estimate
 }
 
+// Ticks from k up to `until` with the scripted estimator teaching `value`; returns until.
+int teach(Controller& c, ScriptedEstimator& scripted, double value, int k, int until)
+{
+    scripted.next = value;
+    for (; k < until; ++k) {
+        tick(c, inputAt(k));
+    }
+    return until;
+}
+
 TEST(Controller, AFaultWithAKnownCauseFallsBackToTheEstimateFromBeforeThatCause)
 {
     const ReducedModel model(relevantSet(8), FullGravityParameters::Zero(), 1);
@@ -353,15 +363,8 @@ TEST(Controller, AFaultWithAKnownCauseFallsBackToTheEstimateFromBeforeThatCause)
         // horizon's 0.5 s.
         ScriptedEstimator scripted(5.0);
         Controller c(model, s, scripted);
-        int k = 0;
-        scripted.next = 5.0;
-        for (; k < 200; ++k) {
-            tick(c, inputAt(k));
-        }
-        scripted.next = 7.0; // learning from a blind counter
-        for (; k < 500; ++k) {
-            tick(c, inputAt(k));
-        }
+        const int k = teach(c, scripted, 5.0, 0, 200);
+        teach(c, scripted, 7.0, k, 500); // learning from a blind counter
         c.holdTrustedEstimate(3.0);
         settle(c, 40);
         EXPECT_EQ(c.estimate()[0], 5.0);
@@ -370,15 +373,8 @@ TEST(Controller, AFaultWithAKnownCauseFallsBackToTheEstimateFromBeforeThatCause)
         // With the drives off nothing applies the estimate: no force to step, so no blend.
         ScriptedEstimator scripted(5.0);
         Controller c(model, s, scripted);
-        int k = 0;
-        scripted.next = 5.0;
-        for (; k < 200; ++k) {
-            tick(c, inputAt(k));
-        }
-        scripted.next = 7.0;
-        for (; k < 300; ++k) {
-            tick(c, inputAt(k));
-        }
+        const int k = teach(c, scripted, 5.0, 0, 200);
+        teach(c, scripted, 7.0, k, 300);
         c.holdTrustedEstimate(1.2, EstimateBlend::AtOnce); // the cause 1 s ago
         EXPECT_EQ(c.estimate()[0], 5.0);
     }
