@@ -23,6 +23,8 @@ const char* commandTypeName(CommandType type) noexcept
         return "acknowledge";
     case CommandType::ResetEstimate:
         return "reset-estimate";
+    case CommandType::SetGuidance:
+        return "set-guidance";
     }
     return "unknown";
 }

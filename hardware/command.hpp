@@ -20,6 +20,7 @@ enum class CommandType : std::uint8_t {
     Acknowledge,   // acknowledge a fault or an emergency stop: latches whose cause has gone clear;
                    // never moves
     ResetEstimate, // the therapist's reset of the leg estimate to its prior (only while holding)
+    SetGuidance,   // a guided exercise's guidance (0..1), reached without a bump
 };
 
 const char* commandTypeName(CommandType type) noexcept;
@@ -30,6 +31,7 @@ struct Command {
     std::array<double, 4> kp{}; // SetGains: Kp per actuator (N/m)
     std::array<double, 4> kd{}; // SetGains: Kd per actuator (N s/m)
     std::int32_t estimator = 0; // SwitchEstimator: index into the estimators the app configured
+    double guidance = 1.0;      // SetGuidance: 0 (the patient leads alone) .. 1 (the path's timing)
 };
 
 static_assert(std::is_trivially_copyable_v<Command>);

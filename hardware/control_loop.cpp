@@ -129,6 +129,17 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         case CommandType::SetGains:
             controller_.setGains(Eigen::Vector4d(c.kp.data()), Eigen::Vector4d(c.kd.data()));
             break;
+        case CommandType::SetGuidance:
+            if (supervisor_.setGuidance(c.guidance)) {
+                output.raise(EventCode::GuidanceChanged,
+                    static_cast<std::int64_t>(
+                        std::llround(supervisor_.guidance().target() * 100.0)));
+            } else {
+                output.raise(EventCode::CommandRefused,
+                    static_cast<std::int64_t>(CommandType::SetGuidance) |
+                        (static_cast<std::int64_t>(supervisor_.state()) << 8));
+            }
+            break;
         case CommandType::SwitchEstimator:
             if (c.estimator >= 0 && static_cast<std::size_t>(c.estimator) < estimators_.size()) {
                 controller_.switchEstimator(*estimators_[static_cast<std::size_t>(c.estimator)]);
@@ -172,7 +183,8 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
         controlInput_.K_G = model::gravityRegressor(geometry_, pose_);
     }
     controlInput_.regressorCurrent = poseValid_;
-    controlInput_.e = q - reference.q;
+    // A guided exercise's PD sees g of the error across the path (path_guidance.hpp).
+    controlInput_.e = supervisor_.guidance().shaped(q - reference.q);
     controlInput_.e_dot = measured.qDot - reference.qDot;
     controlInput_.q_dot = measured.qDot;
     controlInput_.dt = dt;

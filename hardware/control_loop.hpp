@@ -41,7 +41,12 @@ public:
 
     // Ticks of the path up to this path time (s) weigh the leg (EstimatorInput::weighing); negative
     // (the default): none.
-    void weighLegUntil(double pathTime) noexcept { weighingEnd_ = pathTime; }
+    // A guided exercise's guidance engages after the weighing.
+    void weighLegUntil(double pathTime) noexcept
+    {
+        weighingEnd_ = pathTime;
+        supervisor_.guideFrom(pathTime);
+    }
     // An active exercise: the leg is learned only while it is weighed (the patient relaxed) and
     // held while the patient works, so that what the model leaves unexplained is the patient's
     // effort (patient_effort.hpp), not a changing leg mass.

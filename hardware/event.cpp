@@ -29,6 +29,8 @@ const char* eventCodeName(EventCode code) noexcept
         return "command-refused";
     case EventCode::EstimateReset:
         return "estimate-reset";
+    case EventCode::GuidanceChanged:
+        return "guidance-changed";
     }
     return "unknown";
 }
@@ -42,6 +44,7 @@ EventPriority defaultPriority(EventCode code) noexcept
     case EventCode::Acknowledged:
     case EventCode::CommandRefused:
     case EventCode::EstimateReset:
+    case EventCode::GuidanceChanged:
         return EventPriority::Low;
     case EventCode::RecordingBacklog:
     case EventCode::LoopStall:

@@ -24,9 +24,10 @@ enum class EventCode : std::uint16_t {
     LoopStall,    // the loop was interrupted and the exercise went on (value: the interruption, us)
     Acknowledged, // a fault or emergency stop was acknowledged; holding (value: the SafetyFault, 0:
                   // e-stop)
-    CommandRefused, // a command the state does not allow (value: CommandType | SafetyState << 8)
-    EstimateReset,  // the leg estimate went back to its prior (the therapist's command)
-    DrivesDisabled, // the supervisor turned the drives off, brakes on (value: which SafetyFault)
+    CommandRefused,  // a command the state does not allow (value: CommandType | SafetyState << 8)
+    EstimateReset,   // the leg estimate went back to its prior (the therapist's command)
+    DrivesDisabled,  // the supervisor turned the drives off, brakes on (value: which SafetyFault)
+    GuidanceChanged, // the therapist set a guided exercise's guidance (value: percent)
 };
 
 const char* eventCodeName(EventCode code) noexcept;

@@ -92,6 +92,10 @@ LoggedEvent loggedWorkerEvent(const hardware::Event& event, trajectory::Protocol
         notice(clinical::SessionEventCode::EstimateReset);
         e.text = "the leg-mass estimate was reset to its prior by the therapist";
         break;
+    case hardware::EventCode::GuidanceChanged:
+        notice(clinical::SessionEventCode::GuidanceChanged);
+        e.text = "guidance set to " + std::to_string(event.value) + " %";
+        break;
     case hardware::EventCode::RobotFault:
         e.code = clinical::SessionEventCode::RobotFault;
         e.text = "the robot backend reported a fault (" + std::to_string(event.value) + ")";

@@ -21,7 +21,7 @@ constexpr std::array<std::pair<AlarmPriority, const char*>, 4> kPriorities{{
     {AlarmPriority::High, "high"},
 }};
 
-constexpr std::array<std::pair<SessionEventCode, const char*>, 20> kCodes{{
+constexpr std::array<std::pair<SessionEventCode, const char*>, 21> kCodes{{
     {SessionEventCode::Unspecified, "unspecified"},
     {SessionEventCode::SessionStarted, "session_started"},
     {SessionEventCode::Annotation, "annotation"},
@@ -42,6 +42,7 @@ constexpr std::array<std::pair<SessionEventCode, const char*>, 20> kCodes{{
     {SessionEventCode::RobotFault, "robot_fault"},
     {SessionEventCode::SafetyLimit, "safety_limit"},
     {SessionEventCode::DrivesDisabled, "drives_disabled"},
+    {SessionEventCode::GuidanceChanged, "guidance_changed"},
 }};
 
 template <typename Enum, std::size_t N>

@@ -41,6 +41,7 @@ enum class SessionEventCode : std::uint8_t {
     RobotFault,         // the robot backend latched a fault (value: the RobotFault)
     SafetyLimit,        // a safety limit tripped (value: the SafetyFault)
     DrivesDisabled,     // the drives went off, brakes on (value: the SafetyFault)
+    GuidanceChanged,    // the therapist set a guided exercise's guidance (value: percent)
 };
 
 struct SessionEvent {

@@ -26,7 +26,7 @@ LimitMonitor::LimitMonitor(const model::Geometry& geometry, const model::Limits&
 }
 
 LimitViolation LimitMonitor::check(
-    const MeasuredState& m, const ActuatorVector& qRef) const noexcept
+    const MeasuredState& m, const ActuatorVector& trackingError) const noexcept
 {
     LimitViolation v;
     if (!m.poseValid || !m.q.allFinite() || !m.qDot.allFinite() || !m.pose.allFinite()) {
@@ -55,7 +55,7 @@ LimitViolation LimitMonitor::check(
             return violated(v, SafetyFault::ActuatorSpeed);
         }
     }
-    const ActuatorVector error = m.q - qRef;
+    const ActuatorVector& error = trackingError;
     for (int i = 0; i < model::kActuatorCount; ++i) {
         if (std::abs(error(i)) > settings_.trackingErrorMax) {
             v.index = i;

@@ -31,10 +31,11 @@ public:
     LimitMonitor(const model::Geometry& geometry, const model::Limits& limits,
         const LimitMonitorSettings& settings);
 
-    // The first limit the measured state violates against the reference qRef; fault None when
-    // within all.
+    // The first limit the measured state violates, with trackingError the part of q - q_ref the
+    // tracking-error limit holds (all of it, or a guided exercise's part along the path); fault
+    // None when within all.
     [[nodiscard]] LimitViolation check(
-        const MeasuredState& measured, const ActuatorVector& qRef) const noexcept;
+        const MeasuredState& measured, const ActuatorVector& trackingError) const noexcept;
     // The measured pose within strokes, cones, the central U joint and the singularity margins
     // (before a resume moves it).
     bool poseWithinLimits(const MeasuredState& measured) const noexcept;

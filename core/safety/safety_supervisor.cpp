@@ -98,7 +98,7 @@ SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& desc
 SafetySupervisor::SafetySupervisor(
     const model::RobotDescription& description, const SupervisorSettings& settings)
     : geometry_(description.geometry), settings_(settings), player_(description.geometry),
-      limitMonitor_(description.geometry, description.limits, limitSettings(settings)),
+      guidance_(settings.guidance), limitMonitor_(description.geometry, description.limits, limitSettings(settings)),
       encoders_(encoderSettings(settings), frozenForceLimit(description, settings))
 {
     const SupervisorSettings& s = settings;
@@ -121,6 +121,9 @@ SafetySupervisor::SafetySupervisor(
         (s.holdGains.kp.array() < 0.0).any() || (s.holdGains.kd.array() < 0.0).any()) {
         throw std::invalid_argument("safety supervisor: settings out of range");
     }
+    if (s.guidance.enabled && !trajectory::validGuidanceSettings(s.guidance)) {
+        throw std::invalid_argument("safety supervisor: guidance settings out of range");
+    }
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const model::Drive& drive = description.drives[static_cast<std::size_t>(i)];
         forceMax_(i) = drive.forcePerVolt * drive.saturationVolts;
@@ -136,14 +139,21 @@ void SafetySupervisor::load(const trajectory::Trajectory& trajectory) noexcept
     idleHoldSet_ = false;
     lastStage_ = -1;
     // The fastest any actuator moves on the path (sampled every 20 ms) or in a re-planned transfer.
-    double peak = settings_.transferSpeed.linear;
+    double pathPeak = 0.0;
     for (double t = 0.0; t <= trajectory.duration(); t += 0.02) {
         const trajectory::TrajectorySample s = trajectory.sample(t);
         const trajectory::ActuatorReference r =
             trajectory::actuatorReference(geometry_, s.pose, s.poseRate);
         if (r.qDot.allFinite()) {
-            peak = std::max(peak, r.qDot.cwiseAbs().maxCoeff());
+            pathPeak = std::max(pathPeak, r.qDot.cwiseAbs().maxCoeff());
         }
+    }
+    double peak = std::max(settings_.transferSpeed.linear, pathPeak);
+    guidance_.restart();
+    guidance_.setPathPeakSpeed(pathPeak);
+    if (settings_.guidance.enabled) {
+        // A patient who leads may take the path faster than planned, up to the speed limit.
+        peak = std::max(peak, guidance_.speedLimit());
     }
     tolerableInterruption_ = std::clamp(settings_.unguidedDriftMax / peak,
         settings_.minimumTolerableInterruption, 0.5 * settings_.watchdogSeconds);
@@ -206,6 +216,7 @@ void SafetySupervisor::apply(SafetyCommand command, const MeasuredState& measure
             return;
         }
         player_.restart();
+        guidance_.restart();
         transferFrom(measured);
         idleHoldSet_ = false;
         lastStage_ = -1;
@@ -314,7 +325,15 @@ const Reference& SafetySupervisor::reference(
         idleHoldSet_ = true;
     }
     apply(command, measured);
+    const bool guided = guidance_.enabled() && state_ == SafetyState::Running &&
+        player_.mode() == trajectory::PlayerMode::Path && player_.pathTime() >= guidedFrom_;
+    if (guided && player_.rampDone()) {
+        player_.setRate(
+            guidance_.rate(player_.reference(), measured.q, measured.qDot, player_.rate(), dt),
+            guidance_.speedLimit());
+    }
     const Reference& r = player_.step(dt);
+    guidance_.advance(r, guided, dt);
     switch (state_) {
     case SafetyState::Transferring:
         if (player_.mode() == trajectory::PlayerMode::Path) {
@@ -437,13 +456,25 @@ bool SafetySupervisor::applyStallPolicy(const SupervisorInput& input) noexcept
 SafetyFault SafetySupervisor::checkLimits(
     const SupervisorInput& input, int& index, double& value, double& limit) noexcept
 {
-    const LimitViolation v = limitMonitor_.check(input.measured, player_.reference().q);
+    // Guided, the tracking-error limit holds along the path and the corridor across it.
+    const ActuatorVector error = input.measured.q - player_.reference().q;
+    const LimitViolation v = limitMonitor_.check(
+        input.measured, guidance_.enabled() ? guidance_.along(error) : error);
     warning_ = v.warning;
     index = v.index;
     value = v.value;
     limit = v.limit;
     if (v.fault != SafetyFault::None) {
         return v.fault;
+    }
+    if (guidance_.enabled()) {
+        const double across = guidance_.across(error);
+        if (across > settings_.guidance.corridorHalfWidth) {
+            index = -1;
+            value = across;
+            limit = settings_.guidance.corridorHalfWidth;
+            return SafetyFault::Corridor;
+        }
     }
     index = encoders_.frozen(
         input.measured.q, input.tau - input.gravity, player_.reference().q, dt_, value, limit);

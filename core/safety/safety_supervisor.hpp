@@ -46,6 +46,7 @@
 #include "core/model/robot_description.hpp"
 #include "core/telemetry/sample.hpp"
 #include "core/trajectory/motion_profile.hpp"
+#include "core/trajectory/path_guidance.hpp"
 #include "core/trajectory/trajectory_player.hpp"
 
 #include <array>
@@ -104,6 +105,9 @@ struct SupervisorSettings {
     // its reference is taken as the cause too.
     double encoderSuspectStillSeconds = 0.2; // s
     double encoderSuspectMotion = 0.001;     // m
+    // A guided exercise (path_guidance.hpp): the patient leads along the path at the guidance set,
+    // and the corridor's half-width takes the tracking-error limit's place across the path.
+    trajectory::GuidanceSettings guidance;
 };
 
 // The defaults above with the description's paper gains for the hold and its watchdog.
@@ -165,6 +169,15 @@ public:
     // nothing about motion, such as resetting the estimate, are allowed there.
     static bool holding(SafetyState state) noexcept;
     const trajectory::TrajectoryPlayer& player() const noexcept { return player_; }
+    const SupervisorSettings& settings() const noexcept { return settings_; }
+
+    // A guided exercise: the therapist's guidance (0..1), reached without a bump; false (nothing
+    // changes) when the exercise is not guided or the value is not finite.
+    // Thread: real-time (no alloc, no lock, no throw).
+    bool setGuidance(double guidance) noexcept { return guidance_.setGuidance(guidance); }
+    // The guidance engages from this path time on (after the leg's weighing); 0 by default.
+    void guideFrom(double pathTime) noexcept { guidedFrom_ = pathTime; }
+    const trajectory::PathGuidance& guidance() const noexcept { return guidance_; }
 
 private:
     void apply(SafetyCommand command, const MeasuredState& measured) noexcept;
@@ -192,6 +205,8 @@ private:
     SupervisorSettings settings_;
     trajectory::TrajectoryPlayer player_;
     const trajectory::Trajectory* trajectory_ = nullptr;
+    trajectory::PathGuidance guidance_;
+    double guidedFrom_ = 0.0; // s of path time
 
     SafetyState state_ = SafetyState::Idle;
     SafetyFault fault_ = SafetyFault::None;

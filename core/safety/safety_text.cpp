@@ -72,6 +72,8 @@ const char* safetyFaultName(SafetyFault fault) noexcept
         return "device-error";
     case SafetyFault::EncoderFrozen:
         return "encoder-frozen";
+    case SafetyFault::Corridor:
+        return "corridor";
     }
     return "unknown";
 }
@@ -136,6 +138,9 @@ std::string describeSafetyEvent(const SafetyEvent& e)
             return text + actuator(e.index) +
                 ": the reading stood still while the drive's push changed by " + number(e.value) +
                 " N > " + number(e.limit) + " N";
+        case SafetyFault::Corridor:
+            return text + ": " + number(e.value * 1e3) + " mm across the path, limit " +
+                number(e.limit * 1e3) + " mm";
         case SafetyFault::SphericalCone:
             return text + " of limb " + std::to_string(e.index + 1) + ": " +
                 number(e.value / trajectory::kDegree) + " deg > " +

@@ -49,8 +49,9 @@ enum class SafetyFault : std::uint8_t {
     DriveFault,      // hardware: a drive reported an error
     CommandTimeout,  // hardware: the backend received no command in time
     DeviceError,     // hardware: the card or its driver failed
-    EncoderFrozen // index: actuator; value how much its push changed while its reading stood still
-                  // (N), or (limit < 1) how far the others moved meanwhile (m)
+    EncoderFrozen,   // index: actuator; value how much its push changed while its reading stood
+                     // still (N), or (limit < 1) how far the others moved meanwhile (m)
+    Corridor         // a guided exercise: value the distance across the path (m, actuator space)
 };
 
 // What the backend reports (mirrors the hardware layer's RobotFault without depending on it).

@@ -1,9 +1,19 @@
 #include "core/trajectory/trajectory_player.hpp"
 
+#include "core/model/inverse_kinematics.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace genu::trajectory {
+
+namespace {
+
+// Below these the path's tangent, and the chord ahead, have no direction (m/s, m).
+constexpr double kTangentMin = 1e-4;
+constexpr double kChordMin = 1e-6;
+
+} // namespace
 
 void TrajectoryPlayer::load(const Trajectory& trajectory) noexcept
 {
@@ -17,6 +27,7 @@ void TrajectoryPlayer::restart() noexcept
     pathTime_ = 0.0;
     rate_ = rateStart_ = rateTarget_ = 0.0;
     rampElapsed_ = rampDuration_ = 0.0;
+    speedCap_ = 0.0;
     evaluate();
 }
 
@@ -29,6 +40,7 @@ void TrajectoryPlayer::rampRate(double target, double duration) noexcept
 {
     rateStart_ = rate_;
     rateTarget_ = std::max(0.0, target);
+    speedCap_ = 0.0;
     rampElapsed_ = 0.0;
     rampDuration_ = std::max(0.0, duration);
     if (rampDuration_ == 0.0) {
@@ -59,7 +71,18 @@ void TrajectoryPlayer::transferFrom(const Pose& from, const SpeedLimits& limits,
     // The transfer's own time runs at rate 1 (it starts and ends at rest by itself).
     rate_ = rateStart_ = rateTarget_ = 1.0;
     rampElapsed_ = rampDuration_ = 0.0;
+    speedCap_ = 0.0;
     evaluate();
+}
+
+void TrajectoryPlayer::setRate(double rate, double speedCap) noexcept
+{
+    if (mode_ != PlayerMode::Path || !std::isfinite(rate) || !(speedCap > 0.0)) {
+        return;
+    }
+    rate_ = rateStart_ = rateTarget_ = std::max(0.0, rate);
+    rampElapsed_ = rampDuration_ = 0.0;
+    speedCap_ = speedCap;
 }
 
 void TrajectoryPlayer::hold(const Pose& pose, const ActuatorVector& q) noexcept
@@ -69,6 +92,7 @@ void TrajectoryPlayer::hold(const Pose& pose, const ActuatorVector& q) noexcept
     holdQ_ = q;
     rate_ = rateStart_ = rateTarget_ = 0.0;
     rampElapsed_ = rampDuration_ = 0.0;
+    speedCap_ = 0.0;
     evaluate();
 }
 
@@ -121,15 +145,32 @@ void TrajectoryPlayer::evaluate() noexcept
             break;
         }
         const TrajectorySample s = trajectory_->sample(pathTime_);
-        const Pose rate = s.poseRate * rate_;
-        const ActuatorReference a = actuatorReference(geometry_, s.pose, rate);
+        // q_ref_dot = J X_ref_dot is linear in the rate: one Jacobian gives the tangent and it.
+        const ActuatorReference a = actuatorReference(geometry_, s.pose, s.poseRate);
+        const double fastest = a.qDot.cwiseAbs().maxCoeff();
+        if (speedCap_ > 0.0 && rate_ * fastest > speedCap_) {
+            rate_ = rateStart_ = rateTarget_ = speedCap_ / fastest;
+        }
+        const double speed = s.finished ? 0.0 : a.qDot.norm();
+        if (speed > kTangentMin) {
+            reference_.qDirection = a.qDot / speed;
+        } else {
+            const double ahead = std::min(pathTime_ + kDirectionLookAhead, trajectory_->duration());
+            const ActuatorVector chord =
+                model::actuatorLengths(geometry_, trajectory_->sample(ahead).pose) - a.q;
+            const double length = chord.norm();
+            reference_.qDirection =
+                length > kChordMin ? ActuatorVector(chord / length) : ActuatorVector::Zero();
+        }
         reference_.pose = s.pose;
-        reference_.poseRate = rate;
+        reference_.poseRate = s.poseRate * rate_;
         reference_.q = a.q;
-        reference_.qDot = a.qDot;
+        reference_.qTangent = s.finished ? ActuatorVector(ActuatorVector::Zero()) : a.qDot;
+        reference_.qDot = a.qDot * rate_;
         reference_.stage = s.stage;
         reference_.repetition = s.repetition;
         reference_.holding = s.holding || s.finished || rate_ == 0.0;
+        reference_.plannedHold = s.holding || s.finished;
         break;
     }
     case PlayerMode::Transfer: {
@@ -142,7 +183,10 @@ void TrajectoryPlayer::evaluate() noexcept
         reference_.poseRate = rate;
         reference_.q = a.q;
         reference_.qDot = a.qDot;
+        reference_.qTangent.setZero();
+        reference_.qDirection.setZero();
         reference_.holding = false;
+        reference_.plannedHold = false;
         break;
     }
     case PlayerMode::Hold:
@@ -150,7 +194,10 @@ void TrajectoryPlayer::evaluate() noexcept
         reference_.poseRate.setZero();
         reference_.q = holdQ_;
         reference_.qDot.setZero();
+        reference_.qTangent.setZero();
+        reference_.qDirection.setZero();
         reference_.holding = true;
+        reference_.plannedHold = false;
         break;
     }
 }

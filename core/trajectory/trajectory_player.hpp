@@ -21,13 +21,24 @@ struct Reference {
     Pose poseRate = Pose::Zero();                 // X_ref_dot
     ActuatorVector q = ActuatorVector::Zero();    // q_ref = IK(X_ref) (m)
     ActuatorVector qDot = ActuatorVector::Zero(); // q_ref_dot = J X_ref_dot (m/s)
+    // dq_ref / d(path time) at the path's planned pace, whatever the rate (m/s): the direction the
+    // path goes on, and how fast (zero in a hold, a transfer or at the path's end).
+    ActuatorVector qTangent = ActuatorVector::Zero();
+    // The unit direction in actuator space the path goes on from here: qTangent's, or where the
+    // path is at rest (its start, a turning point) the chord to kDirectionLookAhead ahead; zero in
+    // a hold, a transfer, or where the path stays put that long.
+    ActuatorVector qDirection = ActuatorVector::Zero();
     int stage = 0;
     int repetition = 0;
     bool holding =
         false; // at rest on purpose (a planned hold, a paused or stopped path, a fixed hold)
+    bool plannedHold = false; // a hold the protocol plans (the path's own, whatever the rate)
 };
 
 enum class PlayerMode : std::uint8_t { Path, Transfer, Hold };
+
+// s of path time: how far ahead Reference::qDirection looks where the path is at rest.
+inline constexpr double kDirectionLookAhead = 0.25;
 
 class TrajectoryPlayer {
 public:
@@ -48,6 +59,10 @@ public:
     // resumeDuration when resume is true (otherwise it stays at rest).
     void transferFrom(const Pose& from, const SpeedLimits& limits, double minimumDuration,
         double resumeDuration, bool resume) noexcept;
+    // The rate at once (a guided path, where the patient's lead sets it each tick:
+    // path_guidance.hpp), lowered where it would move an actuator faster than speedCap (m/s, > 0)
+    // until the next ramp, transfer or hold; ends any ramp. Only on the path.
+    void setRate(double rate, double speedCap) noexcept;
     // Holds this pose and these actuator lengths (they may differ from IK(pose) when the pose is
     // unknown); the path time stays where it is.
     void hold(const Pose& pose, const ActuatorVector& q) noexcept;
@@ -81,6 +96,7 @@ private:
     double rateTarget_ = 0.0;
     double rampElapsed_ = 0.0;
     double rampDuration_ = 0.0;
+    double speedCap_ = 0.0; // m/s, 0: none (setRate)
 
     Pose transferFrom_ = Pose::Zero();
     Pose transferTo_ = Pose::Zero();

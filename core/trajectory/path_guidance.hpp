@@ -1,0 +1,96 @@
+#pragma once
+
+// Guidance from full to none (assist-as-needed; docs/active-exercises.md, "Guidance"). In a guided
+// exercise the patient leads along the protocol's path and the therapist's guidance g (0..1) sets
+// how much the robot does. The reference is a virtual mass the patient moves along the path: its
+// path-time rate is the patient's own rate plus the patient's lead closed over followSeconds,
+// reached through a lag of massSeconds, never backwards and never faster than the speed limit
+// (speedLimit times the path's own peak actuator speed, wherever on the path: a patient may take
+// the slow ends of a minimum-jerk stroke at the speed of its middle). What the PD's stiffness sees:
+//   - along the path, a patient ahead of the reference pushes the virtual mass: the whole error,
+//     which the follower keeps to the lag. A patient behind it is pulled by the robot's assist:
+//     g of the error, the reference advancing at no less than g times the protocol's pace while
+//     the patient is less than assistLead / (1 - g) behind it (beyond that it waits, so a weak
+//     assist never stretches the leg to the tracking-error limit).
+//   - across the path, g of the error: deviations are pulled back as firmly as the therapist
+//     sets. The damping stays whole: the error rate reaches the PD unshaped.
+//   - in the path's planned holds (no direction to move along), and where the path slows to rest
+//     (slower than turningSpeed at its pace: a stroke's end and start) with the patient there
+//     (less than assistLead behind), the protocol's time.
+// g = 1 is today's position tracking: the protocol's rate, the whole error. Before the guidance
+// engages (while the leg is weighed, in transfers, pauses and stops) the guidance in force goes to
+// 1; every change of it, the therapist's included, runs at most rampPerSecond, so the commanded
+// force never steps. The corridor: the safety supervisor holds the leg when it is further than
+// corridorHalfWidth across the path; along the path the tracking-error limit still holds (a
+// patient faster than the speed limit, or pushing back against the assist, is held).
+//
+// Directions are in actuator space: u is the path's Reference::qDirection, kept through the holds
+// (a stroke rests at its end and turns back along the same line). The patient's lead along u is
+// measured in path time at the path's pace there, taken no slower than turningSpeed.
+
+#include "core/trajectory/trajectory_player.hpp"
+
+namespace genu::trajectory {
+
+struct GuidanceSettings {
+    bool enabled = false;        // a guided exercise (otherwise g is 1 and nothing here acts)
+    double guidance = 1.0;       // the therapist's g at the start, 0..1
+    double rampPerSecond = 1.0;  // 1/s: g in force changes at most this fast
+    double followSeconds = 0.05; // s: the reference closes the patient's lead over this time
+    double massSeconds = 0.1;    // s: the virtual mass's lag on the rate
+    double speedLimit = 1.5;     // the reference's fastest, times the path's peak actuator speed
+    double turningSpeed = 0.002; // m/s: the slowest pace the lead is measured at
+    double assistLead = 0.002;   // m: how far behind at g = 0 the reference waits (grows with g)
+    double corridorHalfWidth = 0.010; // m across the path
+};
+
+// Whether the settings are usable (finite, g and the shares in range, times > 0).
+bool validGuidanceSettings(const GuidanceSettings& settings) noexcept;
+
+class PathGuidance {
+public:
+    explicit PathGuidance(const GuidanceSettings& settings = {}) noexcept;
+
+    // The loaded path's peak actuator speed at its planned pace (m/s): the speed limit's scale.
+    void setPathPeakSpeed(double speed) noexcept;
+    // The fastest any actuator may move on the guided path (m/s).
+    double speedLimit() const noexcept { return settings_.speedLimit * peakSpeed_; }
+
+    // Thread: real-time (no alloc, no lock, no throw) for everything below.
+    // A new exercise: g in force 1, no direction yet, the therapist's g from the settings.
+    void restart() noexcept;
+    // The therapist's g (clamped to 0..1), reached at rampPerSecond. False (nothing changes) when
+    // not finite or the exercise is not guided.
+    bool setGuidance(double guidance) noexcept;
+    // One tick: g in force moves towards the therapist's (engaged: the patient leads) or 1, and the
+    // direction of the path at `reference` is updated. Before the rate and the shaping.
+    void advance(const Reference& reference, bool engaged, double dt) noexcept;
+    // The path-time rate for the next step from the measured q, q_dot against `reference` (the one
+    // tracked now) and the player's rate now.
+    [[nodiscard]] double rate(const Reference& reference, const ActuatorVector& q,
+        const ActuatorVector& qDot, double currentRate, double dt) const noexcept;
+    // What the PD's stiffness sees of the error e = q - q_ref (the header's rule).
+    [[nodiscard]] ActuatorVector shaped(const ActuatorVector& e) const noexcept;
+    // The error's parts along the path and across it (m); across is its Euclidean length.
+    [[nodiscard]] ActuatorVector along(const ActuatorVector& e) const noexcept;
+    [[nodiscard]] double across(const ActuatorVector& e) const noexcept;
+
+    const GuidanceSettings& settings() const noexcept { return settings_; }
+    bool enabled() const noexcept { return settings_.enabled; }
+    double guidance() const noexcept { return inForce_; } // g in force this tick
+    double target() const noexcept { return target_; }    // the therapist's g
+    bool hasDirection() const noexcept { return hasDirection_; }
+
+private:
+    GuidanceSettings settings_;
+    double target_ = 1.0;
+    double inForce_ = 1.0;
+    ActuatorVector direction_ = ActuatorVector::Zero(); // u (unit)
+    double pace_ = 0.0;      // |dq_ref/d(path time)| now, at least turningSpeed (m/s)
+    double fastest_ = 0.0;   // its largest component now (m/s)
+    double peakSpeed_ = 0.0; // of the path (m/s)
+    bool hasDirection_ = false;
+    bool plannedHold_ = false;
+};
+
+} // namespace genu::trajectory
