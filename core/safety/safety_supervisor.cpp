@@ -98,7 +98,8 @@ SupervisorSettings defaultSupervisorSettings(const model::RobotDescription& desc
 SafetySupervisor::SafetySupervisor(
     const model::RobotDescription& description, const SupervisorSettings& settings)
     : geometry_(description.geometry), settings_(settings), player_(description.geometry),
-      guidance_(settings.guidance), limitMonitor_(description.geometry, description.limits, limitSettings(settings)),
+      guidance_(settings.guidance),
+      limitMonitor_(description.geometry, description.limits, limitSettings(settings)),
       encoders_(encoderSettings(settings), frozenForceLimit(description, settings))
 {
     const SupervisorSettings& s = settings;
@@ -458,8 +459,8 @@ SafetyFault SafetySupervisor::checkLimits(
 {
     // Guided, the tracking-error limit holds along the path and the corridor across it.
     const ActuatorVector error = input.measured.q - player_.reference().q;
-    const LimitViolation v = limitMonitor_.check(
-        input.measured, guidance_.enabled() ? guidance_.along(error) : error);
+    const LimitViolation v =
+        limitMonitor_.check(input.measured, guidance_.enabled() ? guidance_.along(error) : error);
     warning_ = v.warning;
     index = v.index;
     value = v.value;
