@@ -235,11 +235,12 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
 
     telemetry::Sample& s = output.sample;
     const trajectory::Reference& tracked = out.reference;
+    error_ = q - tracked.q;
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
         s.qRef[k] = tracked.q[i];
         s.qDot[k] = measured.qDot[i];
-        s.e[k] = q[i] - tracked.q[i];
+        s.e[k] = error_[i];
         s.pose[k] = pose_[i];
     }
     const control::ParameterVector& theta = controller_.estimate();

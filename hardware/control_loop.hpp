@@ -66,6 +66,8 @@ public:
     // The patient's effort of the last tick, from the force the drives received.
     const control::PatientEffort& effort() const noexcept { return effort_; }
     bool poseValid() const noexcept { return poseValid_; }
+    // q - q_ref of the last tick against what was tracked (m).
+    const model::ActuatorVector& trackingError() const noexcept { return error_; }
 
     // A sample closer than this fraction of the period to the previous one gives no velocity of its
     // own: the previous estimate is kept and the next difference spans both intervals. After a
@@ -96,6 +98,7 @@ private:
     double tickTime_ =
         0.0; // sum of the worker's measured tick intervals (s), for unstamped backends
     model::ActuatorVector qDot_ = model::ActuatorVector::Zero();            // m/s
+    model::ActuatorVector error_ = model::ActuatorVector::Zero();           // m
     model::ActuatorVector qRefDotPrevious_ = model::ActuatorVector::Zero(); // m/s
     bool haveReference_ = false;
     control::ControlInput controlInput_;

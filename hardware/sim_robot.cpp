@@ -1,5 +1,6 @@
 #include "hardware/sim_robot.hpp"
 
+#include "core/model/actuator_jacobian.hpp"
 #include "core/model/inverse_kinematics.hpp"
 
 #include <algorithm>
@@ -57,7 +58,8 @@ model::InertialBody combinedBody(
 }
 
 SimRobot::SimRobot(SimRobotSettings settings)
-    : settings_(std::move(settings)), model_(settings_.truth)
+    : settings_(std::move(settings)), model_(settings_.truth),
+      paced_(settings_.truth.geometry, settings_.paced)
 {
     if (!(settings_.physicsRateHz >= 1.0) || !std::isfinite(settings_.physicsRateHz)) {
         throw RobotIoError("sim: physics rate must be a finite number >= 1 Hz");
@@ -108,6 +110,7 @@ void SimRobot::configure(double controlPeriodSeconds)
     motionFiltered_.setZero();
     motionDirection_.setZero();
     motionEnvelope_ = 0.0;
+    paced_.restart();
     time_ = 0.0;
     lastWrite_ = 0.0;
     nextPayload_ = nextFault_ = 0;
@@ -312,7 +315,13 @@ void SimRobot::advance(int steps) noexcept
         if (brakesApplied()) {
             state_.poseRate.setZero();
         } else {
-            model::ActuatorVector tau = applied_ + endStopForces(trueQ());
+            const model::ActuatorVector q = trueQ();
+            model::ActuatorVector tau = applied_ + endStopForces(q);
+            if (settings_.paced.path != nullptr) {
+                const model::ActuatorVector qDot =
+                    model::actuatorJacobian(model_.geometry(), state_.pose) * state_.poseRate;
+                tau += paced_.step(time_, step_, q, qDot);
+            }
             if (time_ < externalUntil_) {
                 tau += model_.externalForces(state_.pose, external_);
             }

@@ -27,6 +27,7 @@
 #include "core/model/dynamic_model.hpp"
 #include "core/model/robot_description.hpp"
 #include "hardware/clock.hpp"
+#include "hardware/paced_patient.hpp"
 #include "hardware/robot_io.hpp"
 
 #include <cstddef>
@@ -99,6 +100,7 @@ struct SimRobotSettings {
     bool legPresent = false;
     model::InertialBody leg; // the patient's leg (with the boot) as one rigid body in M
     std::vector<ScriptedWrench> voluntary;  // an active patient's effort (empty: passive)
+    PacedPatientSettings paced;             // a patient who leads along the path (path: none)
     std::vector<ScheduledPayload> payloads; // by time
     std::vector<SimFault> faults;           // by time
     // Null: one control period per read. Otherwise the physics follows this clock (from the first
@@ -163,8 +165,9 @@ public:
     // is checked against. Thread: real-time (no alloc, no lock, no throw).
     model::ActuatorVector patientForces() const noexcept
     {
-        return model_.externalForces(state_.pose, scriptedWrench());
+        return model_.externalForces(state_.pose, scriptedWrench()) + paced_.force();
     }
+    const PacedPatient& pacedPatient() const noexcept { return paced_; }
     // Moving mass m12 + m22 + m32 + m42 + m_m of the truth (kg), without payload or leg.
     double movingMass() const noexcept { return movingMass_; }
     bool brakesApplied() const noexcept { return !active_ || fault_ != RobotFault::None; }
@@ -213,6 +216,7 @@ private:
     Eigen::Vector2d motionDirection_ = Eigen::Vector2d::Zero(); // unit, the stroke's
     double motionEnvelope_ = 0.0;                               // 0..1
     model::PlatformWrench external_;
+    PacedPatient paced_;
     RobotFault fault_ = RobotFault::None;
     bool configured_ = false;
     bool active_ = false;

@@ -23,7 +23,9 @@ session::ScriptedPatient patientBehaviourOption(const Arguments& args)
     const std::string kind = value->substr(0, colon);
     constexpr std::array kBehaviours{session::PatientBehaviour::Pushing,
         session::PatientBehaviour::Relaxed, session::PatientBehaviour::Helping,
-        session::PatientBehaviour::Resisting, session::PatientBehaviour::Spasm};
+        session::PatientBehaviour::Resisting, session::PatientBehaviour::Spasm,
+        session::PatientBehaviour::Leading, session::PatientBehaviour::Stopping,
+        session::PatientBehaviour::PushingBack};
     bool known = false;
     for (const session::PatientBehaviour b : kBehaviours) {
         if (kind == session::patientBehaviourName(b)) {
@@ -33,7 +35,8 @@ session::ScriptedPatient patientBehaviourOption(const Arguments& args)
     }
     if (!known) {
         throw badInput("--patient-behaviour: '" + kind +
-            "' is none of pushing, relaxed, helping, resisting, spasm");
+            "' is none of pushing, relaxed, helping, resisting, spasm, leading, stopping, "
+                           "pushing-back");
     }
     if (colon != std::string::npos) {
         const std::string number = value->substr(colon + 1);
@@ -44,10 +47,12 @@ session::ScriptedPatient patientBehaviourOption(const Arguments& args)
         } catch (const std::exception&) {
             used = 0;
         }
+        const bool paced = session::leadsAlongThePath(patient.behaviour);
         if (used == 0 || used != number.size() || !std::isfinite(force)) {
-            throw badInput("--patient-behaviour: '" + number + "' after ':' is not a force in N");
+            throw badInput("--patient-behaviour: '" + number + "' after ':' is not " +
+                (paced ? "a pace in mm/s" : "a force in N"));
         }
-        patient.forceN = force;
+        (paced ? patient.paceMmS : patient.forceN) = force;
     }
     return patient;
 }
@@ -55,7 +60,8 @@ session::ScriptedPatient patientBehaviourOption(const Arguments& args)
 void writeEffortTraceHeader(std::ostream& out)
 {
     out << "t,state,stage,effort_x,effort_z,effort_theta,effort_psi,effort_path,"
-           "effort_path_sigma,true_x,true_z,true_theta,true_psi,true_path\n";
+           "effort_path_sigma,true_x,true_z,true_theta,true_psi,true_path,path_time,path_rate,"
+           "guidance,along_mm,across_mm,patient_path_time\n";
 }
 
 void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner)
@@ -71,8 +77,21 @@ void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner
     out << ',' << e.alongPath << ',' << e.alongPathSigma;
     // The truth, projected through the same J and along the same reference as the estimate.
     const hardware::SimRobot* twin = runner.twin();
+    const auto guidance = [&] {
+        // Where the path is, how fast its time runs, and the error along and across it.
+        const safety::SafetySupervisor& s = loop.supervisor();
+        const model::ActuatorVector& error = loop.trackingError();
+        const trajectory::PathGuidance& g = s.guidance();
+        out << ',' << s.player().pathTime() << ',' << s.player().rate() << ',' << g.guidance()
+            << ',' << g.ahead(error) * 1e3 << ',' << g.across(error) * 1e3 << ',';
+        if (twin != nullptr && twin->pacedPatient().active()) {
+            out << twin->pacedPatient().intentTime();
+        }
+        out << '\n';
+    };
     if (twin == nullptr) {
-        out << ",,,,,\n";
+        out << ",,,,,";
+        guidance();
         return;
     }
     const Eigen::Matrix4d j =
@@ -85,7 +104,7 @@ void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner
     Eigen::Vector4d share;
     const bool along = control::pathShare(j, supervision.reference.poseRate, share);
     out << ',' << (e.alongPathValid && along ? f.dot(share) : 0.0);
-    out << '\n';
+    guidance();
 }
 
 } // namespace genu::cli

@@ -37,6 +37,7 @@ std::string optionOf(const std::string& field)
         {"leg_com", "--leg-com"},
         {"fault", "--fault"},
         {"patient_behaviour", "--patient-behaviour"},
+        {"guidance", "--guidance"},
     };
     const auto it = kOptions.find(field);
     return it != kOptions.end() ? it->second : "--protocol";
@@ -85,6 +86,7 @@ int runSession(const Arguments& args)
         throw badInput("--patient-behaviour: the twin's scripted patient; only with --backend sim");
     }
     request.scriptedPatient = patientBehaviourOption(args);
+    request.guidancePercent = args.number("guidance");
     const std::optional<std::string> tracePath = args.value("trace");
     if (tracePath && (!args.flag("fast") || backend != "sim")) {
         throw badInput("--trace: only with --fast on the twin (--backend sim)");
@@ -157,7 +159,12 @@ Command sessionRunCommand()
                 {"patient-behaviour", "KIND[:N]",
                     "the twin's patient in an active exercise, after the relaxed weighing: "
                     "pushing (along the tibia, the default, 15 N), relaxed, helping or resisting "
-                    "(along the motion), spasm (a sudden 0.3 s push); N: the force (N)"},
+                    "(along the motion), spasm (a sudden 0.3 s push); N: the force (N). Or it "
+                    "leads along the path: leading, stopping (halfway), pushing-back (from "
+                    "halfway); N: the pace of the platform's centre (mm/s, default 20)"},
+                {"guidance", "PERCENT",
+                    "an active exercise guided at this guidance, 0 (the patient leads alone) to "
+                    "100 (the path's timing), instead of the protocol's"},
                 {"trace", "FILE",
                     "with --fast: per tick, the patient's effort estimate beside the twin's "
                     "scripted truth as CSV (t, state, stage, effort_x..psi, effort_path, "

@@ -17,6 +17,8 @@ constexpr double kMinimumRateHz = 100.0;
 // N: what a leg pushes at most in the twin's scripts (a strong quadriceps at the shin, through the
 // boot: about the drives' own 142 N).
 constexpr double kScriptedEffortMaxN = 150.0;
+constexpr double kScriptedPaceMinMmS = 1.0;
+constexpr double kScriptedPaceMaxMmS = 60.0;
 constexpr double kMaximumRateHz = 1000.0;
 // Without a recorded body mass the leg is that of a 70 kg adult (the validation needs a load).
 constexpr double kReferenceBodyMassKg = 70.0;
@@ -50,8 +52,20 @@ const char* patientBehaviourName(PatientBehaviour behaviour) noexcept
         return "resisting";
     case PatientBehaviour::Spasm:
         return "spasm";
+    case PatientBehaviour::Leading:
+        return "leading";
+    case PatientBehaviour::Stopping:
+        return "stopping";
+    case PatientBehaviour::PushingBack:
+        return "pushing-back";
     }
     return "pushing";
+}
+
+bool leadsAlongThePath(PatientBehaviour behaviour) noexcept
+{
+    return behaviour == PatientBehaviour::Leading || behaviour == PatientBehaviour::Stopping ||
+        behaviour == PatientBehaviour::PushingBack;
 }
 
 std::unique_ptr<SessionPreparation> prepareSession(
@@ -109,7 +123,28 @@ std::unique_ptr<SessionPreparation> prepareSession(
             "the scripted patient's force must be 0.." +
                 std::to_string(static_cast<int>(kScriptedEffortMaxN)) + " N");
     }
+    if (!(std::isfinite(request.scriptedPatient.paceMmS) &&
+            request.scriptedPatient.paceMmS >= kScriptedPaceMinMmS &&
+            request.scriptedPatient.paceMmS <= kScriptedPaceMaxMmS)) {
+        throw SessionError("patient_behaviour",
+            "the scripted patient's pace must be " +
+                std::to_string(static_cast<int>(kScriptedPaceMinMmS)) + ".." +
+                std::to_string(static_cast<int>(kScriptedPaceMaxMmS)) + " mm/s");
+    }
     p->scriptedPatient = request.scriptedPatient;
+    if (request.guidancePercent) {
+        if (p->plan.mode != trajectory::ExerciseMode::Active ||
+            p->plan.type == trajectory::ProtocolType::Lachman ||
+            p->plan.type == trajectory::ProtocolType::PivotShift) {
+            throw SessionError("guidance", "only an active exercise is guided (the patient leads)");
+        }
+        if (!(*request.guidancePercent >= 0.0 && *request.guidancePercent <= 100.0)) {
+            throw SessionError("guidance", "the guidance must lie in [0, 100] %");
+        }
+        trajectory::GuidancePlan guidance = p->plan.guidance.value_or(trajectory::GuidancePlan{});
+        guidance.guidance = *request.guidancePercent / 100.0;
+        p->plan.guidance = guidance;
+    }
     p->legCentreOfMass = p->legModel.centreOfMass;
     if (request.legCentreOfMass) {
         if (!request.legCentreOfMass->allFinite() || request.legCentreOfMass->norm() > kLegReachM) {

@@ -64,12 +64,20 @@ enum class PatientBehaviour : std::uint8_t {
     Helping,   // forceN along the platform's motion, 4 s in every 12 s
     Resisting, // forceN against it, 4 s in every 12 s
     Spasm,     // a sudden push of forceN along the tibia for 0.3 s, once every 12 s
+    // Patients who lead (hardware/paced_patient.hpp): the leg moved along the path at paceMmS
+    // from the end of the weighing on,
+    Leading,     // to the path's end;
+    Stopping,    // to halfway through the exercise, then standing still;
+    PushingBack, // to halfway, then back along the path.
 };
 struct ScriptedPatient {
     PatientBehaviour behaviour = PatientBehaviour::Pushing;
     double forceN = 15.0;
+    double paceMmS = 20.0; // of the platform's centre, for the patients who lead
 };
-// "pushing", "relaxed", "helping", "resisting", "spasm".
+// True for Leading, Stopping and PushingBack.
+bool leadsAlongThePath(PatientBehaviour behaviour) noexcept;
+// "pushing", "relaxed", "helping", "resisting", "spasm", "leading", "stopping", "pushing-back".
 const char* patientBehaviourName(PatientBehaviour behaviour) noexcept;
 
 struct SessionRequest {
@@ -100,6 +108,9 @@ struct SessionRequest {
     std::vector<hardware::InjectedFault> faults;
     // The twin's patient in an active exercise.
     ScriptedPatient scriptedPatient;
+    // A guided active exercise at this guidance (0..100 %) instead of the protocol's; on an active
+    // exercise the protocol does not guide, it makes it guided.
+    std::optional<double> guidancePercent;
 };
 
 // What prepare() found.

@@ -35,6 +35,18 @@ namespace {
 using clinical::SessionStatus;
 using safety::SafetyState;
 
+// The supervisor's defaults for the believed robot, with the plan's guidance when it is guided.
+safety::SupervisorSettings supervisorSettings(const SessionPreparation& p)
+{
+    safety::SupervisorSettings s = safety::defaultSupervisorSettings(p.robot);
+    if (p.plan.guidance) {
+        s.guidance.enabled = true;
+        s.guidance.guidance = p.plan.guidance->guidance;
+        s.guidance.corridorHalfWidth = p.plan.guidance->corridorHalfWidth;
+    }
+    return s;
+}
+
 constexpr std::uint64_t kFastTicksPerPoll = 50;
 // run(), with nobody at the controls: how long a hold for an unwritable database may last (s).
 constexpr double kHeadlessRecordingHoldS = 10.0;
@@ -168,7 +180,7 @@ void SessionRunner::start(FastTicking ticking)
         estimators.push_back(e.get());
     }
     loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
-        safety::defaultSupervisorSettings(p.robot), p.plan.trajectory, period_);
+        supervisorSettings(p), p.plan.trajectory, period_);
     loop_->weighLegUntil(p.weighingEnd);
     loop_->learnOnlyWhileWeighing(p.plan.mode == trajectory::ExerciseMode::Active);
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
@@ -248,13 +260,14 @@ void SessionRunner::start(FastTicking ticking)
     }
 }
 
-std::uint64_t SessionRunner::send(hardware::CommandType type)
+std::uint64_t SessionRunner::send(hardware::CommandType type, double guidance)
 {
     if (!worker_) {
         throw std::logic_error("session runner: not started");
     }
     hardware::Command c;
     c.type = type;
+    c.guidance = guidance;
     c.sequence = nextSequence_++;
     const std::uint64_t tick = worker_->ticks();
     if (!worker_->commands().push(c)) {
@@ -264,6 +277,17 @@ std::uint64_t SessionRunner::send(hardware::CommandType type)
         stopRequested_.store(true, std::memory_order_release);
     }
     return tick;
+}
+
+std::uint64_t SessionRunner::setGuidance(double percent)
+{
+    if (!preparation_ || !preparation_->plan.guidance) {
+        throw std::logic_error("session runner: the exercise is not guided");
+    }
+    if (!(percent >= 0.0 && percent <= 100.0)) {
+        throw std::invalid_argument("session runner: the guidance must lie in [0, 100] %");
+    }
+    return send(hardware::CommandType::SetGuidance, percent / 100.0);
 }
 
 std::uint64_t SessionRunner::pause() { return send(hardware::CommandType::Pause); }

@@ -92,6 +92,9 @@ public:
 
     // Commands through the worker's command ring; each returns the worker tick at which it was
     // queued (the command acts at that tick or the next).
+    // A guided exercise's guidance (0..100 %), reached without a bump; throws std::logic_error
+    // when the exercise is not guided, std::invalid_argument outside 0..100.
+    std::uint64_t setGuidance(double percent);
     std::uint64_t pause();
     std::uint64_t resume();
     std::uint64_t stop();
@@ -139,7 +142,7 @@ public:
     const hardware::ControlLoop* loop() const noexcept { return loop_.get(); }
 
 private:
-    std::uint64_t send(hardware::CommandType type);
+    std::uint64_t send(hardware::CommandType type, double guidance = 1.0);
     void tickFast(std::uint64_t ticks);
     // --fault db-unwritable: from its time on another connection holds the database's write lock.
     void injectDatabaseFaults();

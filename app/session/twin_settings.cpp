@@ -35,6 +35,22 @@ hardware::SimRobotSettings twinSettings(const SessionPreparation& p, double rate
         const double relaxed = p.weighingEnd + kTransferAllowanceS;
         const ScriptedPatient& patient = p.scriptedPatient;
         const bool spasm = patient.behaviour == PatientBehaviour::Spasm;
+        if (leadsAlongThePath(patient.behaviour)) {
+            hardware::PacedPatientSettings& paced = twin.paced;
+            paced.path = &p.plan.trajectory;
+            paced.start = relaxed;
+            paced.pathTime = p.weighingEnd;
+            paced.speed = patient.paceMmS * 1e-3;
+            paced.intent = patient.behaviour == PatientBehaviour::Stopping
+                ? hardware::PacedIntent::Stopping
+                : patient.behaviour == PatientBehaviour::PushingBack
+                ? hardware::PacedIntent::Returning
+                : hardware::PacedIntent::Leading;
+            paced.turnAt = patient.behaviour == PatientBehaviour::Leading
+                ? -1.0
+                : 0.5 * (p.weighingEnd + p.plan.trajectory.duration());
+            return twin;
+        }
         for (double t = relaxed + kEffortPeriodS;
              patient.behaviour != PatientBehaviour::Relaxed && t < horizon; t += kEffortPeriodS) {
             hardware::ScriptedWrench effort;
@@ -54,6 +70,9 @@ hardware::SimRobotSettings twinSettings(const SessionPreparation& p, double rate
                 effort.alongMotion = -patient.forceN;
                 break;
             case PatientBehaviour::Relaxed:
+            case PatientBehaviour::Leading:
+            case PatientBehaviour::Stopping:
+            case PatientBehaviour::PushingBack:
                 break;
             }
             twin.voluntary.push_back(effort);

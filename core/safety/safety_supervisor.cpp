@@ -334,7 +334,7 @@ const Reference& SafetySupervisor::reference(
             guidance_.speedLimit());
     }
     const Reference& r = player_.step(dt);
-    guidance_.advance(r, guided, dt);
+    guidance_.advance(r, measured.q, guided, dt);
     switch (state_) {
     case SafetyState::Transferring:
         if (player_.mode() == trajectory::PlayerMode::Path) {

@@ -38,6 +38,7 @@ void PathGuidance::restart() noexcept
 {
     target_ = settings_.enabled ? std::clamp(settings_.guidance, 0.0, 1.0) : 1.0;
     inForce_ = 1.0;
+    alongShare_ = 1.0;
     direction_.setZero();
     pace_ = settings_.turningSpeed;
     hasDirection_ = false;
@@ -53,11 +54,20 @@ bool PathGuidance::setGuidance(double guidance) noexcept
     return true;
 }
 
-void PathGuidance::advance(const Reference& reference, bool engaged, double dt) noexcept
+namespace {
+
+double towards(double value, double goal, double step) noexcept
 {
-    const double goal = engaged ? target_ : 1.0;
-    const double step = settings_.rampPerSecond * std::max(dt, 0.0);
-    inForce_ = goal > inForce_ ? std::min(goal, inForce_ + step) : std::max(goal, inForce_ - step);
+    return goal > value ? std::min(goal, value + step) : std::max(goal, value - step);
+}
+
+} // namespace
+
+void PathGuidance::advance(
+    const Reference& reference, const ActuatorVector& q, bool engaged, double dt) noexcept
+{
+    const double period = std::max(dt, 0.0);
+    inForce_ = towards(inForce_, engaged ? target_ : 1.0, settings_.rampPerSecond * period);
     if (reference.qDirection.squaredNorm() > 0.5) {
         direction_ = reference.qDirection;
         hasDirection_ = true;
@@ -65,6 +75,9 @@ void PathGuidance::advance(const Reference& reference, bool engaged, double dt) 
     pace_ = std::max(reference.qTangent.norm(), settings_.turningSpeed);
     fastest_ = reference.qTangent.cwiseAbs().maxCoeff();
     plannedHold_ = reference.plannedHold;
+    const double share = ahead(q - reference.q) < 0.0 ? inForce_ : 1.0;
+    alongShare_ =
+        std::clamp(towards(alongShare_, share, kAlongChangePerSecond * period), inForce_, 1.0);
 }
 
 double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
@@ -72,16 +85,18 @@ double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
 {
     const double g = inForce_;
     double target = 1.0;
-    if (hasDirection_ && !plannedHold_ && g < 1.0) {
-        const double ahead = (q - reference.q).dot(direction_); // m, < 0: behind the reference
-        const double follow = (qDot.dot(direction_) + ahead / settings_.followSeconds) / pace_;
+    if (hasDirection_ && g < 1.0) {
+        const double lead = ahead(q - reference.q);
+        const double follow = (qDot.dot(direction_) + lead / settings_.followSeconds) / pace_;
         // The assist's pace, fading out between half the assist's lead and all of it behind.
-        const double lead = settings_.assistLead / (1.0 - g);
-        double floor = g * std::clamp(2.0 - 2.0 * (-ahead) / lead, 0.0, 1.0);
+        const double waitBehind = settings_.assistLead / (1.0 - g);
+        double floor = g * std::clamp(2.0 + 2.0 * lead / waitBehind, 0.0, 1.0);
         // Where the path slows to rest (a stroke's end, its start), the protocol's time while the
         // patient is there: the patient's lead shrinks with the path's pace, and a reference that
         // only followed would creep towards the end of a stroke without reaching it.
-        if (fastest_ < settings_.turningSpeed && -ahead < settings_.assistLead) {
+        // In a planned hold, the protocol's time too, unless the patient leaves it early along
+        // the path's way on.
+        if (plannedHold_ || (fastest_ < settings_.turningSpeed && -lead < settings_.assistLead)) {
             floor = 1.0;
         }
         // The speed limit as a rate (the player caps the speed itself): at least the planned
@@ -97,6 +112,11 @@ double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
     const double rate = currentRate + (target - currentRate) * lag;
     // Come to rest rather than creep towards it.
     return target == 0.0 && rate < kRestRate ? 0.0 : std::max(0.0, rate);
+}
+
+double PathGuidance::ahead(const ActuatorVector& e) const noexcept
+{
+    return hasDirection_ ? e.dot(direction_) : 0.0;
 }
 
 ActuatorVector PathGuidance::along(const ActuatorVector& e) const noexcept
@@ -115,9 +135,8 @@ ActuatorVector PathGuidance::shaped(const ActuatorVector& e) const noexcept
     if (!hasDirection_) {
         return e;
     }
-    const double ahead = e.dot(direction_);
-    const ActuatorVector a = ahead * direction_;
-    return (ahead >= 0.0 ? 1.0 : inForce_) * a + inForce_ * (e - a);
+    const ActuatorVector a = along(e);
+    return alongShare_ * a + inForce_ * (e - a);
 }
 
 } // namespace genu::trajectory

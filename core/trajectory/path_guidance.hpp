@@ -14,9 +14,10 @@
 //     assist never stretches the leg to the tracking-error limit).
 //   - across the path, g of the error: deviations are pulled back as firmly as the therapist
 //     sets. The damping stays whole: the error rate reaches the PD unshaped.
-//   - in the path's planned holds (no direction to move along), and where the path slows to rest
-//     (slower than turningSpeed at its pace: a stroke's end and start) with the patient there
-//     (less than assistLead behind), the protocol's time.
+//   - in the path's planned holds, and where the path slows to rest (slower than turningSpeed at
+//     its pace: a stroke's end and start) with the patient there (less than assistLead behind),
+//     at least the protocol's time: a patient who leaves a hold early along the path's way on is
+//     followed, and one who waits rests for the hold's time.
 // g = 1 is today's position tracking: the protocol's rate, the whole error. Before the guidance
 // engages (while the leg is weighed, in transfers, pauses and stops) the guidance in force goes to
 // 1; every change of it, the therapist's included, runs at most rampPerSecond, so the commanded
@@ -24,8 +25,8 @@
 // corridorHalfWidth across the path; along the path the tracking-error limit still holds (a
 // patient faster than the speed limit, or pushing back against the assist, is held).
 //
-// Directions are in actuator space: u is the path's Reference::qDirection, kept through the holds
-// (a stroke rests at its end and turns back along the same line). The patient's lead along u is
+// Directions are in actuator space: u is the path's Reference::qDirection (in a hold, the way the
+// path goes on after it). The patient's lead along u is
 // measured in path time at the path's pace there, taken no slower than turningSpeed.
 
 #include "core/trajectory/trajectory_player.hpp"
@@ -49,6 +50,9 @@ bool validGuidanceSettings(const GuidanceSettings& settings) noexcept;
 
 class PathGuidance {
 public:
+    // 1/s: how fast the stiffness along the path changes between g and the whole.
+    static constexpr double kAlongChangePerSecond = 5.0;
+
     explicit PathGuidance(const GuidanceSettings& settings = {}) noexcept;
 
     // The loaded path's peak actuator speed at its planned pace (m/s): the speed limit's scale.
@@ -62,16 +66,22 @@ public:
     // The therapist's g (clamped to 0..1), reached at rampPerSecond. False (nothing changes) when
     // not finite or the exercise is not guided.
     bool setGuidance(double guidance) noexcept;
-    // One tick: g in force moves towards the therapist's (engaged: the patient leads) or 1, and the
-    // direction of the path at `reference` is updated. Before the rate and the shaping.
-    void advance(const Reference& reference, bool engaged, double dt) noexcept;
+    // One tick: g in force moves towards the therapist's (engaged: the patient leads) or 1, the
+    // direction of the path at `reference` is updated, and the stiffness along it moves towards
+    // the whole (the leg at q ahead of the reference) or g (behind) at kAlongChangePerSecond: the
+    // direction turns over at a stroke's end, and with it ahead and behind. After the step, before
+    // the shaping.
+    void advance(
+        const Reference& reference, const ActuatorVector& q, bool engaged, double dt) noexcept;
     // The path-time rate for the next step from the measured q, q_dot against `reference` (the one
     // tracked now) and the player's rate now.
     [[nodiscard]] double rate(const Reference& reference, const ActuatorVector& q,
         const ActuatorVector& qDot, double currentRate, double dt) const noexcept;
     // What the PD's stiffness sees of the error e = q - q_ref (the header's rule).
     [[nodiscard]] ActuatorVector shaped(const ActuatorVector& e) const noexcept;
-    // The error's parts along the path and across it (m); across is its Euclidean length.
+    // How far the leg is ahead along the path (m, < 0 behind), and the error's parts along the
+    // path and across it (m; across is its Euclidean length).
+    [[nodiscard]] double ahead(const ActuatorVector& e) const noexcept;
     [[nodiscard]] ActuatorVector along(const ActuatorVector& e) const noexcept;
     [[nodiscard]] double across(const ActuatorVector& e) const noexcept;
 
@@ -85,6 +95,7 @@ private:
     GuidanceSettings settings_;
     double target_ = 1.0;
     double inForce_ = 1.0;
+    double alongShare_ = 1.0; // of the stiffness along the path, g..1
     ActuatorVector direction_ = ActuatorVector::Zero(); // u (unit)
     double pace_ = 0.0;      // |dq_ref/d(path time)| now, at least turningSpeed (m/s)
     double fastest_ = 0.0;   // its largest component now (m/s)

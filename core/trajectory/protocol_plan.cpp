@@ -367,6 +367,30 @@ Trajectory build(const Parameters& parameters, Builder builder)
     }
 }
 
+std::optional<GuidancePlan> readGuidance(const Reader& p, const ProtocolPlan& plan)
+{
+    const bool guided = p.find("guidance_percent") != nullptr;
+    if (!guided) {
+        if (p.find("corridor_half_width_m") != nullptr) {
+            p.fail("corridor_half_width_m", "only with guidance_percent (a guided exercise)");
+        }
+        return std::nullopt;
+    }
+    if (plan.mode != ExerciseMode::Active) {
+        p.fail("guidance_percent", "only an active exercise is guided (the patient leads)");
+    }
+    if (plan.type == ProtocolType::Lachman || plan.type == ProtocolType::PivotShift) {
+        p.fail("guidance_percent", "a clinical test moves the knee itself; it is not guided");
+    }
+    GuidancePlan g;
+    g.guidance =
+        p.inRange("guidance_percent", p.requiredNumber("guidance_percent"), 0.0, 100.0, 1.0, "%") /
+        100.0;
+    g.corridorHalfWidth = p.inRange("corridor_half_width_m",
+        p.numberOr("corridor_half_width_m", g.corridorHalfWidth), 0.003, 0.020, 1e-3, "mm");
+    return g;
+}
+
 void readParameters(ProtocolPlan& plan, const json::Value& document, std::string_view estimator,
     std::string_view estimatorOverride)
 {
@@ -406,6 +430,7 @@ void readParameters(ProtocolPlan& plan, const json::Value& document, std::string
         break;
     }
     }
+    plan.guidance = readGuidance(p, plan);
     const bool byOperator = !estimatorOverride.empty();
     plan.estimator =
         readEstimator(p, byOperator ? estimatorOverride : estimator, byOperator, plan.mode);

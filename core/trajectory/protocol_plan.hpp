@@ -34,6 +34,7 @@
 #include "core/trajectory/protocols.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -85,12 +86,21 @@ struct EstimatorPlan {
 using ProtocolParameters = std::variant<FlexionExtensionParameters, KneeRotationParameters,
     AnkleRotationParameters, LachmanParameters, PivotShiftParameters>;
 
+// A guided active exercise (path_guidance.hpp): parameters "guidance_percent" (0..100, the
+// guidance it starts at; the therapist changes it during the session) and, optionally,
+// "corridor_half_width_m" (3..20 mm).
+struct GuidancePlan {
+    double guidance = 1.0;            // 0..1
+    double corridorHalfWidth = 0.010; // m
+};
+
 struct ProtocolPlan {
     ProtocolType type = ProtocolType::FlexionExtension;
     ExerciseMode mode = ExerciseMode::Passive;
     ProtocolParameters parameters;
     Trajectory trajectory;
     EstimatorPlan estimator;
+    std::optional<GuidancePlan> guidance; // empty: the path tracked in position (100 %)
 };
 
 // The exercise names of the stored versions: flexion-extension, flexion-extension-rotations,

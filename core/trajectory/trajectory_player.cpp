@@ -12,6 +12,8 @@ namespace {
 // Below these the path's tangent, and the chord ahead, have no direction (m/s, m).
 constexpr double kTangentMin = 1e-4;
 constexpr double kChordMin = 1e-6;
+// s of path time: the furthest a path at rest is looked along for its way on (a hold's length).
+constexpr double kDirectionHorizon = 10.0;
 
 } // namespace
 
@@ -155,12 +157,22 @@ void TrajectoryPlayer::evaluate() noexcept
         if (speed > kTangentMin) {
             reference_.qDirection = a.qDot / speed;
         } else {
-            const double ahead = std::min(pathTime_ + kDirectionLookAhead, trajectory_->duration());
-            const ActuatorVector chord =
-                model::actuatorLengths(geometry_, trajectory_->sample(ahead).pose) - a.q;
-            const double length = chord.norm();
-            reference_.qDirection =
-                length > kChordMin ? ActuatorVector(chord / length) : ActuatorVector::Zero();
+            // At rest here: the way the path goes on, past a hold.
+            reference_.qDirection.setZero();
+            for (double ahead = kDirectionLookAhead; ahead <= kDirectionHorizon;
+                 ahead += kDirectionLookAhead) {
+                const double t = std::min(pathTime_ + ahead, trajectory_->duration());
+                const ActuatorVector chord =
+                    model::actuatorLengths(geometry_, trajectory_->sample(t).pose) - a.q;
+                const double length = chord.norm();
+                if (length > kChordMin) {
+                    reference_.qDirection = chord / length;
+                    break;
+                }
+                if (t >= trajectory_->duration()) {
+                    break;
+                }
+            }
         }
         reference_.pose = s.pose;
         reference_.poseRate = s.poseRate * rate_;

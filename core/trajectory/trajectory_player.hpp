@@ -25,8 +25,9 @@ struct Reference {
     // path goes on, and how fast (zero in a hold, a transfer or at the path's end).
     ActuatorVector qTangent = ActuatorVector::Zero();
     // The unit direction in actuator space the path goes on from here: qTangent's, or where the
-    // path is at rest (its start, a turning point) the chord to kDirectionLookAhead ahead; zero in
-    // a hold, a transfer, or where the path stays put that long.
+    // path is at rest (its start, a turning point, a planned hold) the chord to the first point
+    // ahead (in steps of kDirectionLookAhead, up to 10 s) where it has moved; zero in a fixed
+    // hold, a transfer, or at the path's end.
     ActuatorVector qDirection = ActuatorVector::Zero();
     int stage = 0;
     int repetition = 0;

@@ -60,7 +60,7 @@ struct Rig {
         player.load(path);
         player.rampRate(1.0, 0.0);
         guidance.setPathPeakSpeed(peakSpeed(path));
-        guidance.advance(player.reference(), false, 0.0);
+        guidance.advance(player.reference(), player.reference().q, false, 0.0);
     }
     const Reference& step(const ActuatorVector& q, const ActuatorVector& qDot, bool engaged = true)
     {
@@ -69,7 +69,7 @@ struct Rig {
                 guidance.speedLimit());
         }
         const Reference& r = player.step(dt);
-        guidance.advance(r, engaged, dt);
+        guidance.advance(r, q, engaged, dt);
         return r;
     }
     Trajectory path;
@@ -109,8 +109,9 @@ TEST(PathGuidance, AtNoGuidanceTheReferenceFollowsAPatientWhoLeadsAndNeverPullsO
             // The reference has caught up with the patient: what the PD pushes against is the lag.
             EXPECT_LT((a.q - r.q).cwiseAbs().maxCoeff(), 0.0002);
         }
-        if (k >= 200) {
-            // Stopped: the virtual mass may coast a little past the patient, but nothing pulls.
+        if (k >= 200 + 30) {
+            // Stopped: the virtual mass may coast a little past the patient, but nothing pulls
+            // (once the stiffness along the path has gone to g's, at kAlongChangePerSecond).
             EXPECT_LT(rig.guidance.shaped(a.q - r.q).norm(), 1e-12) << k;
         }
     }
@@ -193,7 +194,7 @@ TEST(PathGuidance, ThePdSeesTheShareOfTheErrorAcrossThePathAndAllOfItAlong)
     ASSERT_TRUE(rig.guidance.setGuidance(0.25));
     for (int k = 0; k < 200; ++k) {
         const Reference r = rig.player.reference();
-        rig.step(r.q, r.qDot);
+        rig.step(r.q + 0.001 * r.qDirection, r.qDot); // leading
     }
     ASSERT_DOUBLE_EQ(rig.guidance.guidance(), 0.25);
     const Reference& r = rig.player.reference();

@@ -1,0 +1,93 @@
+#include "hardware/paced_patient.hpp"
+
+#include "core/model/actuator_jacobian.hpp"
+#include "core/model/inverse_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace genu::hardware {
+
+namespace {
+
+// The centre's speed at the path's pace, below which the intent runs at kMaximumRate (m/s).
+constexpr double kSlowestCentre = 1e-4;
+constexpr double kSearchStep = 0.01; // s
+
+} // namespace
+
+PacedPatient::PacedPatient(
+    const model::Geometry& geometry, const PacedPatientSettings& settings) noexcept
+    : geometry_(geometry), settings_(settings)
+{
+}
+
+void PacedPatient::restart() noexcept
+{
+    started_ = false;
+    turned_ = false;
+    intent_ = 0.0;
+    pace_ = 0.0;
+    integral_.setZero();
+    force_.setZero();
+}
+
+void PacedPatient::findIntent(const model::ActuatorVector& q) noexcept
+{
+    const trajectory::Trajectory& path = *settings_.path;
+    double best = 1e300;
+    const double from = std::max(0.0, settings_.pathTime - kSearchSeconds);
+    const double to = std::min(path.duration(), settings_.pathTime + kSearchSeconds);
+    for (double t = from; t <= to; t += kSearchStep) {
+        const double d = (model::actuatorLengths(geometry_, path.sample(t).pose) - q).norm();
+        if (d < best) {
+            best = d;
+            intent_ = t;
+        }
+    }
+}
+
+const model::ActuatorVector& PacedPatient::step(double t, double h,
+    const model::ActuatorVector& q, const model::ActuatorVector& qDot) noexcept
+{
+    if (settings_.path == nullptr || t < settings_.start || settings_.path->empty()) {
+        force_.setZero();
+        return force_;
+    }
+    if (!started_) {
+        findIntent(q);
+        started_ = true;
+    }
+    const trajectory::Trajectory& path = *settings_.path;
+    trajectory::TrajectorySample s = path.sample(intent_);
+    const double lag = (model::actuatorLengths(geometry_, s.pose) - q).norm();
+    const double wait = std::clamp((kWaitFull - lag) / (kWaitFull - kWaitFrom), 0.0, 1.0);
+    const double centre = std::hypot(s.poseRate(0), s.poseRate(1));
+    pace_ = s.holding ? 0.0
+                      : std::min(settings_.speed, pace_ + settings_.speed * h / kAccelerationSeconds);
+    double rate = wait *
+        (s.holding ? 1.0 : std::min(pace_ / std::max(centre, kSlowestCentre), kMaximumRate));
+    turned_ = turned_ || (settings_.turnAt >= 0.0 && intent_ >= settings_.turnAt);
+    if (turned_ && settings_.intent == PacedIntent::Stopping) {
+        rate = 0.0;
+    } else if (turned_ && settings_.intent == PacedIntent::Returning) {
+        rate = -rate;
+    }
+    intent_ = std::clamp(intent_ + rate * h, 0.0, path.duration());
+    s = path.sample(intent_);
+    const model::ActuatorVector qIntent = model::actuatorLengths(geometry_, s.pose);
+    const model::ActuatorVector qDotIntent =
+        model::actuatorJacobian(geometry_, s.pose) * (s.poseRate * rate);
+    const model::ActuatorVector spring = settings_.stiffness * (qIntent - q);
+    const double ki = settings_.stiffness / kIntegralSeconds;
+    // Persistence that never alone exceeds the force limit (no wind-up).
+    integral_ = (integral_ + (qIntent - q) * h)
+                    .cwiseMax(-settings_.forceMax / ki)
+                    .cwiseMin(settings_.forceMax / ki);
+    force_ = (spring + ki * integral_ + settings_.damping * (qDotIntent - qDot))
+                 .cwiseMax(-settings_.forceMax)
+                 .cwiseMin(settings_.forceMax);
+    return force_;
+}
+
+} // namespace genu::hardware
