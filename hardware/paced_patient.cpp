@@ -47,8 +47,8 @@ void PacedPatient::findIntent(const model::ActuatorVector& q) noexcept
     }
 }
 
-const model::ActuatorVector& PacedPatient::step(double t, double h,
-    const model::ActuatorVector& q, const model::ActuatorVector& qDot) noexcept
+const model::ActuatorVector& PacedPatient::step(
+    double t, double h, const model::ActuatorVector& q, const model::ActuatorVector& qDot) noexcept
 {
     if (settings_.path == nullptr || t < settings_.start || settings_.path->empty()) {
         force_.setZero();
@@ -63,10 +63,11 @@ const model::ActuatorVector& PacedPatient::step(double t, double h,
     const double lag = (model::actuatorLengths(geometry_, s.pose) - q).norm();
     const double wait = std::clamp((kWaitFull - lag) / (kWaitFull - kWaitFrom), 0.0, 1.0);
     const double centre = std::hypot(s.poseRate(0), s.poseRate(1));
-    pace_ = s.holding ? 0.0
-                      : std::min(settings_.speed, pace_ + settings_.speed * h / kAccelerationSeconds);
-    double rate = wait *
-        (s.holding ? 1.0 : std::min(pace_ / std::max(centre, kSlowestCentre), kMaximumRate));
+    pace_ = s.holding
+        ? 0.0
+        : std::min(settings_.speed, pace_ + settings_.speed * h / kAccelerationSeconds);
+    double rate =
+        wait * (s.holding ? 1.0 : std::min(pace_ / std::max(centre, kSlowestCentre), kMaximumRate));
     turned_ = turned_ || (settings_.turnAt >= 0.0 && intent_ >= settings_.turnAt);
     if (turned_ && settings_.intent == PacedIntent::Stopping) {
         rate = 0.0;

@@ -54,8 +54,8 @@ public:
     PacedPatient(const model::Geometry& geometry, const PacedPatientSettings& settings) noexcept;
 
     void restart() noexcept;
-    // One physics step of h (s) at twin time t with the leg at q, q_dot: the patient's forces at the
-    // actuators (N). Thread: real-time (no alloc, no lock, no throw).
+    // One physics step of h (s) at twin time t with the leg at q, q_dot: the patient's forces at
+    // the actuators (N). Thread: real-time (no alloc, no lock, no throw).
     const model::ActuatorVector& step(double t, double h, const model::ActuatorVector& q,
         const model::ActuatorVector& qDot) noexcept;
 

@@ -95,7 +95,7 @@ private:
     GuidanceSettings settings_;
     double target_ = 1.0;
     double inForce_ = 1.0;
-    double alongShare_ = 1.0; // of the stiffness along the path, g..1
+    double alongShare_ = 1.0;                           // of the stiffness along the path, g..1
     ActuatorVector direction_ = ActuatorVector::Zero(); // u (unit)
     double pace_ = 0.0;      // |dq_ref/d(path time)| now, at least turningSpeed (m/s)
     double fastest_ = 0.0;   // its largest component now (m/s)
