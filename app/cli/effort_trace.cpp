@@ -12,12 +12,12 @@
 
 namespace genu::cli {
 
-session::ScriptedPatient patientBehaviourOption(const Arguments& args)
+std::optional<session::ScriptedPatient> patientBehaviourOption(const Arguments& args)
 {
     session::ScriptedPatient patient;
     const std::optional<std::string> value = args.value("patient-behaviour");
     if (!value) {
-        return patient;
+        return std::nullopt;
     }
     const std::string::size_type colon = value->find(':');
     const std::string kind = value->substr(0, colon);

@@ -7,12 +7,13 @@
 #include "app/cli/arguments.hpp"
 #include "app/session/session_runner.hpp"
 
+#include <optional>
 #include <ostream>
 
 namespace genu::cli {
 
 // --patient-behaviour pushing|relaxed|helping|resisting|spasm[:N]; the default when absent.
-session::ScriptedPatient patientBehaviourOption(const Arguments& args);
+std::optional<session::ScriptedPatient> patientBehaviourOption(const Arguments& args);
 
 // The trace's header line, and one row for the tick the runner has just run.
 void writeEffortTraceHeader(std::ostream& out);

@@ -158,10 +158,11 @@ Command sessionRunCommand()
                     "0.12,0,0.10)"},
                 {"patient-behaviour", "KIND[:N]",
                     "the twin's patient in an active exercise, after the relaxed weighing: "
-                    "pushing (along the tibia, the default, 15 N), relaxed, helping or resisting "
-                    "(along the motion), spasm (a sudden 0.3 s push); N: the force (N). Or it "
-                    "leads along the path: leading, stopping (halfway), pushing-back (from "
-                    "halfway); N: the pace of the platform's centre (mm/s, default 20)"},
+                    "pushing (along the tibia, 15 N, the default of a tracked exercise), relaxed, "
+                    "helping or resisting (along the motion), spasm (a sudden 0.3 s push); N: the "
+                    "force (N). Or it leads along the path: leading (the default of a guided "
+                    "exercise), stopping (halfway), pushing-back (from halfway); N: the pace of "
+                    "the platform's centre (mm/s, default 20)"},
                 {"guidance", "PERCENT",
                     "an active exercise guided at this guidance, 0 (the patient leads alone) to "
                     "100 (the path's timing), instead of the protocol's"},

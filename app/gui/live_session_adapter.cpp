@@ -175,6 +175,7 @@ void WorkerLiveSession::start(const ui::LiveSetup& setup)
     });
     finished_ = false;
     rehearsal_ = setup.rehearsal;
+    guidancePercent_.reset();
     finishedId_.reset();
     tracking_.reset();
 }
@@ -211,6 +212,13 @@ void WorkerLiveSession::resetEstimate()
 {
     serviceCall("resetting the leg estimate",
         [&] { active("resetting the leg estimate").resetEstimate(); });
+}
+
+void WorkerLiveSession::setGuidance(double percent)
+{
+    serviceCall(
+        "setting the guidance", [&] { active("setting the guidance").setGuidance(percent); });
+    guidancePercent_ = percent;
 }
 
 void WorkerLiveSession::annotate(const std::string& text)
@@ -269,6 +277,9 @@ ui::LiveStatus WorkerLiveSession::status() const
     }
     s.legMass = p.legMassScale;
     s.activeExercise = p.plan.mode == trajectory::ExerciseMode::Active;
+    if (p.plan.guidance) {
+        s.guidancePercent = guidancePercent_.value_or(p.plan.guidance->guidance * 100.0);
+    }
     s.loop.periodMs = runner_->periodSeconds() * 1e3;
     // The largest deviation of the last second: an upper bound of its 99th percentile.
     s.loop.jitterP99Ms = progress.jitterMaxMs;

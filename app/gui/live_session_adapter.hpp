@@ -30,6 +30,7 @@ public:
     void emergencyStop() override;
     void acknowledge(std::uint32_t sequence) override;
     void resetEstimate() override;
+    void setGuidance(double percent) override;
     void annotate(const std::string& text) override;
     std::size_t takeSamples(std::span<telemetry::Sample> out) override;
     std::vector<ui::LiveEvent> takeEvents() override;
@@ -61,6 +62,7 @@ private:
     std::optional<clinical::RecordedTracking> tracking_; // the finished session's figures
     bool rehearsal_ = false;
     std::optional<std::int64_t> finishedId_;
+    std::optional<double> guidancePercent_; // the therapist's, of a guided exercise
 };
 
 } // namespace genu::gui

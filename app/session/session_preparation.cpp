@@ -117,21 +117,6 @@ std::unique_ptr<SessionPreparation> prepareSession(
     if (!request.legMassKg) {
         p->legMassKg = p->expectedLegMassKg;
     }
-    if (!(std::isfinite(request.scriptedPatient.forceN) && request.scriptedPatient.forceN >= 0.0 &&
-            request.scriptedPatient.forceN <= kScriptedEffortMaxN)) {
-        throw SessionError("patient_behaviour",
-            "the scripted patient's force must be 0.." +
-                std::to_string(static_cast<int>(kScriptedEffortMaxN)) + " N");
-    }
-    if (!(std::isfinite(request.scriptedPatient.paceMmS) &&
-            request.scriptedPatient.paceMmS >= kScriptedPaceMinMmS &&
-            request.scriptedPatient.paceMmS <= kScriptedPaceMaxMmS)) {
-        throw SessionError("patient_behaviour",
-            "the scripted patient's pace must be " +
-                std::to_string(static_cast<int>(kScriptedPaceMinMmS)) + ".." +
-                std::to_string(static_cast<int>(kScriptedPaceMaxMmS)) + " mm/s");
-    }
-    p->scriptedPatient = request.scriptedPatient;
     if (request.guidancePercent) {
         if (p->plan.mode != trajectory::ExerciseMode::Active ||
             p->plan.type == trajectory::ProtocolType::Lachman ||
@@ -145,6 +130,23 @@ std::unique_ptr<SessionPreparation> prepareSession(
         guidance.guidance = *request.guidancePercent / 100.0;
         p->plan.guidance = guidance;
     }
+    ScriptedPatient patient;
+    patient.behaviour = p->plan.guidance ? PatientBehaviour::Leading : PatientBehaviour::Pushing;
+    patient = request.scriptedPatient.value_or(patient);
+    if (!(std::isfinite(patient.forceN) && patient.forceN >= 0.0 &&
+            patient.forceN <= kScriptedEffortMaxN)) {
+        throw SessionError("patient_behaviour",
+            "the scripted patient's force must be 0.." +
+                std::to_string(static_cast<int>(kScriptedEffortMaxN)) + " N");
+    }
+    if (!(std::isfinite(patient.paceMmS) && patient.paceMmS >= kScriptedPaceMinMmS &&
+            patient.paceMmS <= kScriptedPaceMaxMmS)) {
+        throw SessionError("patient_behaviour",
+            "the scripted patient's pace must be " +
+                std::to_string(static_cast<int>(kScriptedPaceMinMmS)) + ".." +
+                std::to_string(static_cast<int>(kScriptedPaceMaxMmS)) + " mm/s");
+    }
+    p->scriptedPatient = patient;
     p->legCentreOfMass = p->legModel.centreOfMass;
     if (request.legCentreOfMass) {
         if (!request.legCentreOfMass->allFinite() || request.legCentreOfMass->norm() > kLegReachM) {

@@ -106,8 +106,9 @@ struct SessionRequest {
     std::optional<model::RobotDescription> twinRobot;
     // Faults on demand (hardware/fault_injection.hpp), on the twin and the fast clock.
     std::vector<hardware::InjectedFault> faults;
-    // The twin's patient in an active exercise.
-    ScriptedPatient scriptedPatient;
+    // The twin's patient in an active exercise; empty: the rehearsal's usual one, pushing along the
+    // tibia in a tracked exercise, leading along the path (20 mm/s) in a guided one.
+    std::optional<ScriptedPatient> scriptedPatient;
     // A guided active exercise at this guidance (0..100 %) instead of the protocol's; on an active
     // exercise the protocol does not guide, it makes it guided.
     std::optional<double> guidancePercent;

@@ -190,6 +190,17 @@ std::string summaryJson(const SummarySources& s)
     w.key("exercise").value(p.protocol.exercise);
     w.key("mode").value(p.protocol.mode);
     w.key("side").value(p.side);
+    if (p.plan.guidance) {
+        // Guided: what it started at and its corridor; the therapist's changes and the guidance at
+        // the end (the supervisor's) follow, each change is also an event.
+        const trajectory::PathGuidance& g = s.loop.supervisor().guidance();
+        w.key("guidance");
+        w.beginObject();
+        w.key("initial_percent").value(p.plan.guidance->guidance * 100.0);
+        w.key("final_percent").value(g.target() * 100.0);
+        w.key("corridor_half_width_mm").value(p.plan.guidance->corridorHalfWidth * 1e3);
+        w.endObject();
+    }
     w.key("estimator").value(trajectory::plannedEstimatorName(p.plan.estimator.kind));
     w.key("estimator_reason").value(p.plan.estimator.reason);
     w.key("rate_hz").value(1.0 / s.periodSeconds);

@@ -179,8 +179,8 @@ void SessionRunner::start(FastTicking ticking)
     for (const auto& e : estimators_) {
         estimators.push_back(e.get());
     }
-    loop_ = std::make_unique<hardware::ControlLoop>(p.robot, *model_, p.control, estimators,
-        supervisorSettings(p), p.plan.trajectory, period_);
+    loop_ = std::make_unique<hardware::ControlLoop>(
+        p.robot, *model_, p.control, estimators, supervisorSettings(p), p.plan.trajectory, period_);
     loop_->weighLegUntil(p.weighingEnd);
     loop_->learnOnlyWhileWeighing(p.plan.mode == trajectory::ExerciseMode::Active);
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));

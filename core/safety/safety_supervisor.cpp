@@ -331,7 +331,7 @@ const Reference& SafetySupervisor::reference(
     if (guided && player_.rampDone()) {
         player_.setRate(
             guidance_.rate(player_.reference(), measured.q, measured.qDot, player_.rate(), dt),
-            guidance_.speedLimit());
+            guidance_.speedLimit(), settings_.guidance.accelerationLimit);
     }
     const Reference& r = player_.step(dt);
     guidance_.advance(r, measured.q, guided, dt);

@@ -21,7 +21,7 @@ bool validGuidanceSettings(const GuidanceSettings& s) noexcept
     return std::isfinite(s.guidance) && s.guidance >= 0.0 && s.guidance <= 1.0 &&
         positive(s.rampPerSecond) && positive(s.followSeconds) && positive(s.massSeconds) &&
         std::isfinite(s.speedLimit) && s.speedLimit >= 1.0 && positive(s.turningSpeed) &&
-        positive(s.assistLead) && positive(s.corridorHalfWidth);
+        positive(s.assistLead) && positive(s.accelerationLimit) && positive(s.corridorHalfWidth);
 }
 
 PathGuidance::PathGuidance(const GuidanceSettings& settings) noexcept : settings_(settings)
@@ -108,8 +108,9 @@ double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
     if (!std::isfinite(target)) {
         target = g;
     }
-    const double lag = std::max(dt, 0.0) / (settings_.massSeconds + std::max(dt, 0.0));
-    const double rate = currentRate + (target - currentRate) * lag;
+    const double period = std::max(dt, 0.0);
+    const double rate =
+        currentRate + (target - currentRate) * period / (settings_.massSeconds + period);
     // Come to rest rather than creep towards it.
     return target == 0.0 && rate < kRestRate ? 0.0 : std::max(0.0, rate);
 }

@@ -38,8 +38,12 @@ struct GuidanceSettings {
     double guidance = 1.0;       // the therapist's g at the start, 0..1
     double rampPerSecond = 1.0;  // 1/s: g in force changes at most this fast
     double followSeconds = 0.05; // s: the reference closes the patient's lead over this time
-    double massSeconds = 0.1;    // s: the virtual mass's lag on the rate
+    double massSeconds = 0.03;   // s: the virtual mass's lag on the rate
     double speedLimit = 1.5;     // the reference's fastest, times the path's peak actuator speed
+    // m/s^2: the reference's speed (its fastest actuator's) grows at most this fast, a mass and
+    // not a jump: the effort estimate's inertial force follows the reference's acceleration, and
+    // the central drive carries some 550 kg (the player applies it, as the speed limit).
+    double accelerationLimit = 0.1;
     double turningSpeed = 0.002; // m/s: the slowest pace the lead is measured at
     double assistLead = 0.002;   // m: how far behind at g = 0 the reference waits (grows with g)
     double corridorHalfWidth = 0.010; // m across the path

@@ -30,6 +30,7 @@ void TrajectoryPlayer::restart() noexcept
     rate_ = rateStart_ = rateTarget_ = 0.0;
     rampElapsed_ = rampDuration_ = 0.0;
     speedCap_ = 0.0;
+    lastSpeed_ = 0.0;
     evaluate();
 }
 
@@ -77,14 +78,16 @@ void TrajectoryPlayer::transferFrom(const Pose& from, const SpeedLimits& limits,
     evaluate();
 }
 
-void TrajectoryPlayer::setRate(double rate, double speedCap) noexcept
+void TrajectoryPlayer::setRate(double rate, double speedCap, double accelerationCap) noexcept
 {
-    if (mode_ != PlayerMode::Path || !std::isfinite(rate) || !(speedCap > 0.0)) {
+    if (mode_ != PlayerMode::Path || !std::isfinite(rate) || !(speedCap > 0.0) ||
+        !(accelerationCap > 0.0)) {
         return;
     }
     rate_ = rateStart_ = rateTarget_ = std::max(0.0, rate);
     rampElapsed_ = rampDuration_ = 0.0;
     speedCap_ = speedCap;
+    accelerationCap_ = accelerationCap;
 }
 
 void TrajectoryPlayer::hold(const Pose& pose, const ActuatorVector& q) noexcept
@@ -114,6 +117,7 @@ const Reference& TrajectoryPlayer::step(double dt) noexcept
     if (!(dt > 0.0) || !std::isfinite(dt)) {
         dt = 0.0;
     }
+    lastStep_ = dt;
     switch (mode_) {
     case PlayerMode::Path:
         pathTime_ += advanceRate(dt);
@@ -150,9 +154,14 @@ void TrajectoryPlayer::evaluate() noexcept
         // q_ref_dot = J X_ref_dot is linear in the rate: one Jacobian gives the tangent and it.
         const ActuatorReference a = actuatorReference(geometry_, s.pose, s.poseRate);
         const double fastest = a.qDot.cwiseAbs().maxCoeff();
-        if (speedCap_ > 0.0 && rate_ * fastest > speedCap_) {
-            rate_ = rateStart_ = rateTarget_ = speedCap_ / fastest;
+        if (speedCap_ > 0.0) {
+            const double cap =
+                std::min(speedCap_, lastSpeed_ + accelerationCap_ * std::max(lastStep_, 0.0));
+            if (rate_ * fastest > cap) {
+                rate_ = rateStart_ = rateTarget_ = cap / fastest;
+            }
         }
+        lastSpeed_ = rate_ * fastest;
         const double speed = s.finished ? 0.0 : a.qDot.norm();
         if (speed > kTangentMin) {
             reference_.qDirection = a.qDot / speed;

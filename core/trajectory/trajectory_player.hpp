@@ -62,8 +62,9 @@ public:
         double resumeDuration, bool resume) noexcept;
     // The rate at once (a guided path, where the patient's lead sets it each tick:
     // path_guidance.hpp), lowered where it would move an actuator faster than speedCap (m/s, > 0)
-    // until the next ramp, transfer or hold; ends any ramp. Only on the path.
-    void setRate(double rate, double speedCap) noexcept;
+    // or speed the fastest one up by more than accelerationCap (m/s^2, > 0), until the next ramp,
+    // transfer or hold; ends any ramp. Only on the path.
+    void setRate(double rate, double speedCap, double accelerationCap) noexcept;
     // Holds this pose and these actuator lengths (they may differ from IK(pose) when the pose is
     // unknown); the path time stays where it is.
     void hold(const Pose& pose, const ActuatorVector& q) noexcept;
@@ -97,7 +98,10 @@ private:
     double rateTarget_ = 0.0;
     double rampElapsed_ = 0.0;
     double rampDuration_ = 0.0;
-    double speedCap_ = 0.0; // m/s, 0: none (setRate)
+    double speedCap_ = 0.0;        // m/s, 0: none (setRate)
+    double accelerationCap_ = 0.0; // m/s^2
+    double lastSpeed_ = 0.0;       // m/s, the fastest actuator's in the last evaluation
+    double lastStep_ = 0.0;        // s, the last step's dt
 
     Pose transferFrom_ = Pose::Zero();
     Pose transferTo_ = Pose::Zero();

@@ -241,6 +241,14 @@
         <source>Pivot-shift test (partial)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Guidance (100 % carries the leg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corridor (furthest across the path)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>SessionReport</name>
@@ -2318,6 +2326,22 @@
     </message>
     <message>
         <source>Tracking MAE q13/q23/q33/q42</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How much the robot does: at 100 % it carries the leg along the path at the protocol&apos;s pace, at 0 % the patient leads and the robot only follows and compensates gravity. A change reaches the robot over about a second.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Guidance:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>guidance set to %1 % by the therapist</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -241,6 +241,14 @@
         <source>Pivot-shift test (partial)</source>
         <translation>Prueba de pivot-shift (parcial)</translation>
     </message>
+    <message>
+        <source>Guidance (100 % carries the leg)</source>
+        <translation>Guiado (100 % lleva la pierna)</translation>
+    </message>
+    <message>
+        <source>Corridor (furthest across the path)</source>
+        <translation>Pasillo (máximo a través de la trayectoria)</translation>
+    </message>
 </context>
 <context>
     <name>SessionReport</name>
@@ -2319,6 +2327,22 @@
     <message>
         <source>Tracking MAE q13/q23/q33/q42</source>
         <translation>MAE de seguimiento q13/q23/q33/q42</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>How much the robot does: at 100 % it carries the leg along the path at the protocol&apos;s pace, at 0 % the patient leads and the robot only follows and compensates gravity. A change reaches the robot over about a second.</source>
+        <translation>Cuánto hace el robot: al 100 % lleva la pierna por la trayectoria al ritmo del protocolo, al 0 % el paciente guía y el robot solo le sigue y compensa la gravedad. Un cambio llega al robot en alrededor de un segundo.</translation>
+    </message>
+    <message>
+        <source>&amp;Guidance:</source>
+        <translation>&amp;Guiado:</translation>
+    </message>
+    <message>
+        <source>guidance set to %1 % by the therapist</source>
+        <translation>guiado fijado al %1 % por el terapeuta</translation>
     </message>
 </context>
 <context>

@@ -320,7 +320,7 @@ std::vector<std::string> shippedJsonTexts()
 
 TEST(CanonicalJson, ShippedTemplatesKeepTheParametersTextQtWrote)
 {
-    ASSERT_GE(protocolResources().size(), 7u);
+    ASSERT_GE(protocolResources().size(), 8u);
     for (const EmbeddedResource& r : protocolResources()) {
         const std::string expected = qtTemplateParameters(r.text);
         ASSERT_GT(expected.size(), 2u) << r.name;

@@ -58,8 +58,10 @@ protected:
         r.clock = session::ClockMode::Fast;
         r.rehearsal = true;
         r.durationS = 120.0;
-        r.scriptedPatient.behaviour = behaviour;
-        r.scriptedPatient.paceMmS = kPaceMmS;
+        session::ScriptedPatient patient;
+        patient.behaviour = behaviour;
+        patient.paceMmS = kPaceMmS;
+        r.scriptedPatient = patient;
         r.guidancePercent = guidance;
         return r;
     }

@@ -1,10 +1,11 @@
 // Issue 7's first "Done when": a newcomer, without reading code, creates the administrator, adds a
 // patient, runs a passive and an active exercise, watches the leg mass being estimated, stops,
-// reviews and exports a PDF report. Driven through gui::Application (the composition the genu
-// binary runs, from its first start without a database) with what a user does: widgets found by
-// the text on screen (labels, buttons, sidebar entries), typing into fields, clicks, and the
-// modal dialogs answered as they appear. The one thing a user does not do: the session page runs
-// on the fast clock, so that two exercises fit in a test.
+// reviews them and exports their PDF reports (the active one's effort in its summary). The active
+// exercise is the guided template, its guidance changed live (issue 15). Driven through
+// gui::Application (the composition the genu binary runs, from its first start without a database)
+// with what a user does: widgets found by the text on screen (labels, buttons, sidebar entries),
+// typing into fields, clicks, and the modal dialogs answered as they appear. The one thing a user
+// does not do: the session page runs on the fast clock, so that two exercises fit in a test.
 #include "app/gui/application.hpp"
 #include "tests/support/temporary_directory.hpp"
 #include "ui/charts/time_series_plot.hpp"
@@ -28,6 +29,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSpinBox>
 #include <QSettings>
 #include <QTabBar>
 #include <QTabWidget>
@@ -351,8 +353,8 @@ private:
             return;
         }
         const std::optional<qint64> active =
-            runExercise("step 4 (active)", "Active flexion-extension",
-                {"RLS", "active", "recursive least squares"}, "estimator RLS");
+            runExercise("step 4 (active, guided)", "Active-assisted flexion-extension (guided)",
+                {"RLS", "active", "recursive least squares"}, "estimator RLS", 20);
         if (::testing::Test::HasFatalFailure()) {
             return;
         }
@@ -554,8 +556,47 @@ private:
         return out;
     }
 
+    // guideTo: a guided exercise, its guidance changed live to this (%) while it runs.
+    // s of session time: the guided template's weighing (its warm-up) is over by then.
+    static constexpr double kPastTheWeighingS = 40.0;
+
+    // The Guidance box of the live view, typed into as a therapist does; the worker confirms the
+    // new guidance in the session's events. Then the exercise runs past the weighing.
+    void changeGuidance(const std::string& step, ui::SessionPage& page, int percent)
+    {
+        auto* guidance = field<QSpinBox>(&page, "Guidance:");
+        ASSERT_NE(guidance, nullptr) << step << ": the live view has no Guidance box";
+        ASSERT_TRUE(guidance->isVisible()) << step << ": the Guidance box is hidden";
+        EXPECT_EQ(guidance->value(), 50) << step << ": not the protocol's guidance";
+        guidance->setFocus();
+        guidance->selectAll();
+        QTest::keyClicks(guidance, QString::number(percent));
+        QTest::keyClick(guidance, Qt::Key_Return);
+        const QString said = QStringLiteral("guidance set to %1 %").arg(percent);
+        const auto confirmed = [&] {
+            int lines = 0;
+            for (int i = 0; i < page.eventLog()->count(); ++i) {
+                lines += page.eventLog()->item(i)->text().contains(said) ? 1 : 0;
+            }
+            return lines >= 2; // the therapist's line and the worker's event
+        };
+        ASSERT_TRUE(waitUntil(confirmed)) << step << ": the session did not confirm '"
+                                          << said.toStdString() << "'" << describeLive(page);
+        std::printf("[ newcomer ] %s: guidance changed live to %d %%\n", step.c_str(), percent);
+        // Past the weighing, the patient works at the new guidance: the effort plot draws it.
+        ui::TimeSeriesPlot* effort = page.charts()->effortPlot();
+        const auto working = [&] {
+            const QList<QPointF> points = effort->drawnPoints(0);
+            return !points.isEmpty() && points.back().x() > kPastTheWeighingS;
+        };
+        ASSERT_TRUE(effort->isVisible()) << step << ": the live view shows no effort plot";
+        ASSERT_TRUE(waitUntil(working)) << step << ": no effort drawn after " << kPastTheWeighingS
+                                        << " s" << describeLive(page);
+    }
+
     std::optional<qint64> runExercise(const std::string& step, const QString& protocol,
-        const QStringList& reasonWords, const QString& liveEstimator)
+        const QStringList& reasonWords, const QString& liveEstimator,
+        std::optional<int> guideTo = std::nullopt)
     {
         auto* page = qobject_cast<ui::SessionPage*>(window().page("session"));
         auto* protocolBox = field<QComboBox>(page, "Protocol:");
@@ -623,6 +664,12 @@ private:
                 << step << ": the leg-mass plot holds a single instant";
         }
         EXPECT_GT(page->samplesTaken(), 0u) << step;
+        if (guideTo) {
+            changeGuidance(step, *page, *guideTo);
+            if (::testing::Test::HasFatalFailure()) {
+                return std::nullopt;
+            }
+        }
         EXPECT_FALSE(page->charts()->trackingErrorPlot()->drawnPoints(0).isEmpty())
             << step << ": no tracking error drawn";
         EXPECT_NE(labelStartingWith(page, liveEstimator), nullptr)
@@ -727,7 +774,44 @@ private:
         ASSERT_TRUE(report->isVisible() && report->isEnabled())
             << step << ": the report button is not reachable";
 
-        const QString path = QString::fromStdString(directory_.file("newcomer-report.pdf"));
+        exportReport(step, *review, *report, "newcomer-report.pdf");
+        if (::testing::Test::HasFatalFailure()) {
+            return;
+        }
+
+        // The active, guided session: the patient's effort in its summary, and in its report.
+        const std::string activeStep = "step 5 (review, active)";
+        int activeRow = 0;
+        for (int r = 0; r < sessions->rowCount(); ++r) {
+            activeRow = listed[r] == QString::number(active) ? r : activeRow;
+        }
+        clickIndex(sessions, sessions->model()->index(activeRow, 1));
+        ASSERT_TRUE(title->text().startsWith(QStringLiteral("Session %1:").arg(active)))
+            << activeStep
+            << ": clicking the active session did not open it: " << title->text().toStdString();
+        QString effort;
+        for (QTableWidget* table : review->findChildren<QTableWidget*>()) {
+            for (int r = 0; r < table->rowCount(); ++r) {
+                if (table->item(r, 0) != nullptr && table->item(r, 1) != nullptr &&
+                    table->item(r, 0)->text() == QStringLiteral("Patient effort along the path")) {
+                    effort = table->item(r, 1)->text();
+                }
+            }
+        }
+        EXPECT_TRUE(effort.contains(QStringLiteral(" N")))
+            << activeStep << ": the summary does not show the patient's effort: '"
+            << effort.toStdString() << "'";
+        std::printf("[ newcomer ] %s: patient effort along the path: %s\n", activeStep.c_str(),
+            effort.toStdString().c_str());
+        exportReport(activeStep, *review, *report, "newcomer-active-report.pdf");
+    }
+
+    // The review's report button, its save dialog answered with FILE in the test's directory; the
+    // report is a PDF of at least two pages.
+    void exportReport(const std::string& step, QWidget& review, QAbstractButton& report,
+        const std::string& fileName)
+    {
+        const QString path = QString::fromStdString(directory_.file(fileName));
         ModalAnswer<QFileDialog> saveAs(step + " (save dialog)", [&](QFileDialog& dialog) {
             auto* name = dialog.findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
             auto* buttons = dialog.findChild<QDialogButtonBox*>(QStringLiteral("buttonBox"));
@@ -739,9 +823,9 @@ private:
             name->setText(path);
             click(buttons->button(QDialogButtonBox::Save));
         });
-        click(report);
+        click(&report);
         ASSERT_TRUE(saveAs.answered()) << step << ": the report button asked for no file";
-        auto* message = review->findChild<QLabel*>(QStringLiteral("reviewMessage"));
+        auto* message = review.findChild<QLabel*>(QStringLiteral("reviewMessage"));
         ASSERT_TRUE(message && message->text().contains("pages written"))
             << step << ": the page does not confirm the report: "
             << (message ? message->text().toStdString() : "");

@@ -26,6 +26,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTest>
 #include <QTreeWidget>
 
@@ -188,6 +189,13 @@ public:
     }
     void acknowledge(std::uint32_t sequence) override { acknowledged.push_back(sequence); }
     void resetEstimate() override { ++estimateResets; }
+    void setGuidance(double percent) override
+    {
+        guidanceSet.push_back(percent);
+        guidancePercent = percent;
+    }
+    std::optional<double> guidancePercent; // a guided exercise when set
+    std::vector<double> guidanceSet;
     void annotate(const std::string& text) override { notes.push_back(text); }
     int estimateResets = 0;
 
@@ -247,6 +255,7 @@ public:
         s.loop.displayDropped = dropped;
         s.recording = true;
         s.activeExercise = activeExercise;
+        s.guidancePercent = guidancePercent;
         // Weighed once started: what the status row and the summary show.
         if (started) {
             s.legMassKg = 4.21;
@@ -409,6 +418,36 @@ TEST(SessionPage, AnActiveExercisePlotsThePatientsEffortWhereTheAnglesWere)
         const auto tick = static_cast<std::uint64_t>(std::llround(point.x() * active.live.rateHz));
         EXPECT_EQ((tick / 100) % 2, 0u) << point.x();
     }
+}
+
+TEST(SessionPage, AGuidedExercisesGuidanceIsShownAndChangedLive)
+{
+    Page tracked;
+    tracked.chooseAndStart();
+    tracked.page->takeFrame();
+    EXPECT_FALSE(tracked.page->guidanceSpin()->isVisibleTo(tracked.page.get()));
+
+    Page guided;
+    guided.live.activeExercise = true;
+    guided.live.guidancePercent = 80.0;
+    guided.chooseAndStart();
+    guided.page->takeFrame();
+    QSpinBox* spin = guided.page->guidanceSpin();
+    ASSERT_TRUE(spin->isVisibleTo(guided.page.get()));
+    EXPECT_EQ(spin->value(), 80);
+    EXPECT_TRUE(guided.live.guidanceSet.empty()); // showing the session's value sends nothing
+    spin->setValue(30);
+    ASSERT_EQ(guided.live.guidanceSet.size(), 1u);
+    EXPECT_EQ(guided.live.guidanceSet.back(), 30.0);
+    guided.page->takeFrame();
+    EXPECT_EQ(spin->value(), 30);
+    EXPECT_EQ(guided.live.guidanceSet.size(), 1u);
+    // The change is in the session's log for the therapist.
+    bool logged = false;
+    for (int i = 0; i < guided.page->eventLog()->count(); ++i) {
+        logged = logged || guided.page->eventLog()->item(i)->text().contains("30 %");
+    }
+    EXPECT_TRUE(logged);
 }
 
 TEST(SessionPage, EmergencyStopButtonAndShortcutsReachTheSession)

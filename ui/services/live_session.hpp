@@ -79,6 +79,9 @@ struct LiveStatus {
     std::array<double, 4> forceLimitN{}; // drive saturation per actuator
     clinical::LegMassScale legMass;      // thetaHat[0] -> kg for the plotted samples
     bool activeExercise = false;         // the patient works: the live view plots the effort
+    // A guided active exercise: the guidance the therapist set (0..100 %), changed with
+    // setGuidance; empty when the path is tracked in position.
+    std::optional<double> guidancePercent;
     LoopHealth loop;
     bool recording = false;
     std::string recorderAlarm; // empty while recording is healthy
@@ -112,6 +115,9 @@ public:
     // The leg-mass estimate back to its prior (while paused or held only; the worker refuses it
     // otherwise and says so in the events).
     virtual void resetEstimate() = 0;
+    // A guided exercise's guidance, 0 (the patient leads alone) .. 100 % (the path's timing),
+    // reached over about a second without a bump; ServiceError when the exercise is not guided.
+    virtual void setGuidance(double percent) = 0;
     virtual void annotate(const std::string& text) = 0; // an event marker at the current time
 
     // GUI thread, once per frame: the samples that arrived since the last call, oldest first, at

@@ -22,6 +22,8 @@
 #include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
 #include <QShortcut>
 #include <QStackedWidget>
 #include <QTreeWidget>
@@ -194,6 +196,19 @@ QWidget* SessionPage::buildLive()
     resetEstimateButton_ = new QPushButton(tr("Reset leg &estimate"), view);
     resetEstimateButton_->setToolTip(
         tr("Back to the expected leg mass (while paused or held); the estimator learns again"));
+    guidanceSpin_ = new QSpinBox(view);
+    guidanceSpin_->setRange(0, 100);
+    guidanceSpin_->setSingleStep(10);
+    guidanceSpin_->setSuffix(tr(" %"));
+    guidanceSpin_->setKeyboardTracking(false); // one change per value typed, not per digit
+    guidanceSpin_->setToolTip(
+        tr("How much the robot does: at 100 % it carries the leg along the path at the "
+           "protocol's pace, at 0 % the patient leads and the robot only follows and compensates "
+           "gravity. A change reaches the robot over about a second."));
+    guidanceLabel_ = new QLabel(tr("&Guidance:"), view);
+    guidanceLabel_->setBuddy(guidanceSpin_);
+    guidanceLabel_->setVisible(false);
+    guidanceSpin_->setVisible(false);
     stopButton_ = new QPushButton(tr("&Stop"), view);
     stopButton_->setToolTip(tr("Decelerates along the path, holds, and ends the session"));
     endButton_ = new QPushButton(tr("&End session"), view);
@@ -221,6 +236,20 @@ QWidget* SessionPage::buildLive()
         logLine(
             lastStatus_.elapsedS, AlarmPriority::None, tr("leg estimate reset by the therapist"));
     });
+    connect(guidanceSpin_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int percent) {
+        if (!lastStatus_.guidancePercent || std::lround(*lastStatus_.guidancePercent) == percent) {
+            return; // the status showing the session's own value
+        }
+        try {
+            live_.setGuidance(percent);
+        } catch (const ServiceError& error) {
+            showMessage(QString::fromUtf8(error.what()));
+            return;
+        }
+        lastStatus_.guidancePercent = percent;
+        logLine(lastStatus_.elapsedS, AlarmPriority::None,
+            tr("guidance set to %1 % by the therapist").arg(percent));
+    });
     connect(stopButton_, &QPushButton::clicked, this, [this] {
         live_.stop();
         logLine(lastStatus_.elapsedS, AlarmPriority::None, tr("stop requested by the therapist"));
@@ -243,6 +272,8 @@ QWidget* SessionPage::buildLive()
     controls->addWidget(pauseButton_);
     controls->addWidget(resumeButton_);
     controls->addWidget(resetEstimateButton_);
+    controls->addWidget(guidanceLabel_);
+    controls->addWidget(guidanceSpin_);
     controls->addWidget(stopButton_);
     controls->addWidget(endButton_);
     controls->addSpacing(fontMetrics().averageCharWidth() * 4);
@@ -438,6 +469,12 @@ void SessionPage::updateControls(LiveState state)
 void SessionPage::updateStatus(const LiveStatus& status)
 {
     lastStatus_ = status;
+    guidanceLabel_->setVisible(status.guidancePercent.has_value());
+    guidanceSpin_->setVisible(status.guidancePercent.has_value());
+    if (status.guidancePercent && !guidanceSpin_->hasFocus()) {
+        const QSignalBlocker quiet(guidanceSpin_); // the session's value, not a new one
+        guidanceSpin_->setValue(static_cast<int>(std::lround(*status.guidancePercent)));
+    }
     stateLabel_->setText(stateName(status.state));
     progressLabel_->setText(tr("stage %1/%2, repetition %3/%4, %5 s left")
                                 .arg(status.stage + (status.stageCount > 0 ? 1 : 0))

@@ -33,6 +33,7 @@ class QLabel;
 class QLineEdit;
 class QListWidget;
 class QProgressBar;
+class QSpinBox;
 class QPushButton;
 class QStackedWidget;
 class QTreeWidget;
@@ -85,6 +86,8 @@ public:
     QPushButton* pauseButton() const noexcept { return pauseButton_; }
     QPushButton* resumeButton() const noexcept { return resumeButton_; }
     QPushButton* resetEstimateButton() const noexcept { return resetEstimateButton_; }
+    // A guided exercise's guidance (%), shown only then; a new value goes to the session.
+    QSpinBox* guidanceSpin() const noexcept { return guidanceSpin_; }
     QPushButton* stopButton() const noexcept { return stopButton_; }
     QPushButton* endButton() const noexcept { return endButton_; }
     QPushButton* emergencyStopButton() const noexcept { return emergencyButton_; }
@@ -140,6 +143,8 @@ private:
     QPushButton* pauseButton_ = nullptr;
     QPushButton* resumeButton_ = nullptr;
     QPushButton* resetEstimateButton_ = nullptr;
+    QLabel* guidanceLabel_ = nullptr;
+    QSpinBox* guidanceSpin_ = nullptr;
     QPushButton* stopButton_ = nullptr;
     QPushButton* endButton_ = nullptr;
     QLineEdit* noteEdit_ = nullptr;

@@ -66,7 +66,7 @@ struct Rig {
     {
         if (engaged) {
             player.setRate(guidance.rate(player.reference(), q, qDot, player.rate(), dt),
-                guidance.speedLimit());
+                guidance.speedLimit(), guidance.settings().accelerationLimit);
         }
         const Reference& r = player.step(dt);
         guidance.advance(r, q, engaged, dt);
@@ -194,7 +194,7 @@ TEST(PathGuidance, ThePdSeesTheShareOfTheErrorAcrossThePathAndAllOfItAlong)
     ASSERT_TRUE(rig.guidance.setGuidance(0.25));
     for (int k = 0; k < 200; ++k) {
         const Reference r = rig.player.reference();
-        rig.step(r.q + 0.001 * r.qDirection, r.qDot); // leading
+        rig.step(r.q + 0.005 * r.qDirection, r.qDot); // leading, well ahead
     }
     ASSERT_DOUBLE_EQ(rig.guidance.guidance(), 0.25);
     const Reference& r = rig.player.reference();

@@ -64,8 +64,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitionsAndEstimator)
 {
     const std::vector<Template> templates = shippedProtocols();
-    ASSERT_EQ(templates.size(), 7u);
+    ASSERT_EQ(templates.size(), 8u);
     int active = 0;
+    int guided = 0;
     for (const Template& t : templates) {
         SCOPED_TRACE(t.file);
         const ProtocolPlan plan = planProtocol(t.version);
@@ -108,8 +109,16 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
         EXPECT_EQ(plan.estimator.rls.varianceThreshold, number(rls, "vt"));
         EXPECT_EQ(plan.estimator.rls.noiseVariance, number(rls, "v"));
         EXPECT_EQ(plan.estimator.rls.initialVariance, number(rls, "sigma0"));
+        // Guided exactly when it says a guidance, at what it says.
+        const json::Value* guidance = t.parameters.find("guidance_percent");
+        ASSERT_EQ(plan.guidance.has_value(), guidance != nullptr);
+        if (guidance != nullptr) {
+            ++guided;
+            EXPECT_DOUBLE_EQ(plan.guidance->guidance * 100.0, guidance->asNumber());
+        }
     }
-    EXPECT_EQ(active, 1); // the active flexion-extension
+    EXPECT_EQ(active, 2); // the active flexion-extension, tracked and guided
+    EXPECT_EQ(guided, 1);
 }
 
 TEST(ProtocolPlan, TemplateAmplitudesReachTheTrajectory)
