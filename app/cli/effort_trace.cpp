@@ -36,7 +36,7 @@ std::optional<session::ScriptedPatient> patientBehaviourOption(const Arguments& 
     if (!known) {
         throw badInput("--patient-behaviour: '" + kind +
             "' is none of pushing, relaxed, helping, resisting, spasm, leading, stopping, "
-                           "pushing-back");
+            "pushing-back");
     }
     if (colon != std::string::npos) {
         const std::string number = value->substr(colon + 1);

@@ -58,10 +58,31 @@ struct Leg {
     Eigen::Vector3d centreOfMass = Eigen::Vector3d::Zero();
 };
 
-// A leg of 3-12 kg, its centre of mass forward of and above the platform centre (where a boot puts
-// it), at most kComReachM away.
-Leg drawLeg(std::mt19937_64& random)
+// The shipped templates, each path the leg is weighed on once: a guided template weighs it exactly
+// as its tracked twin (the same path; the guidance engages after the weighing), which covers it.
+std::vector<test::ShippedProtocol> weighingPaths()
 {
+    std::vector<test::ShippedProtocol> paths;
+    for (test::ShippedProtocol& p : test::shippedProtocols()) {
+        if (p.parameters.find("guidance_percent") == nullptr) {
+            paths.push_back(std::move(p));
+        }
+    }
+    return paths;
+}
+
+// A leg of 3-12 kg, its centre of mass forward of and above the platform centre (where a boot puts
+// it), at most kComReachM away; each protocol's from its own stream of the seed, so that a new
+// template changes no other protocol's legs.
+Leg drawLeg(std::uint64_t seed, const std::string& protocol)
+{
+    std::uint64_t hash = 14695981039346656037ull; // FNV-1a
+    for (const char c : protocol) {
+        hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    }
+    std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+        static_cast<std::uint32_t>(hash), static_cast<std::uint32_t>(hash >> 32)};
+    std::mt19937_64 random(sequence);
     std::uniform_real_distribution<double> mass(3.0, 12.0), x(0.0, 0.15), y(-0.06, 0.06),
         z(0.0, 0.12);
     Leg leg;
@@ -144,9 +165,8 @@ protected:
         std::vector<Outcome> outcomes;
         for (const std::uint64_t seed : kSeeds) {
             const auto [believed, twin] = twinFor(seed);
-            std::mt19937_64 random(seed);
-            for (const test::ShippedProtocol& p : test::shippedProtocols()) {
-                const Leg leg = drawLeg(random);
+            for (const test::ShippedProtocol& p : weighingPaths()) {
+                const Leg leg = drawLeg(seed, p.version.name);
                 for (const char* estimator : {"wls", "rls"}) {
                     outcomes.push_back(run(p.version.name, estimator, leg, believed, twin));
                 }
@@ -180,7 +200,7 @@ protected:
                       << ")\n";
         }
         if (target.everyProtocol) {
-            for (const test::ShippedProtocol& p : test::shippedProtocols()) {
+            for (const test::ShippedProtocol& p : weighingPaths()) {
                 EXPECT_GE(measuredBy[p.version.name], 1)
                     << p.version.name << ": the leg is never measured";
             }
