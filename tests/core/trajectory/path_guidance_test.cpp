@@ -1,6 +1,6 @@
 #include "core/trajectory/path_guidance.hpp"
 
-#include "core/model/robot_description_loader.hpp"
+#include "tests/support/cf1_geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +11,7 @@ namespace {
 
 using namespace genu::trajectory;
 using genu::model::Pose;
-
-const genu::model::Geometry& cf1()
-{
-    static const genu::model::Geometry g = genu::model::defaultRobotDescription().geometry;
-    return g;
-}
+using genu::test::cf1;
 
 // Two strokes of 5 cm along x (4.7 s each) with a planned hold between them: a path that turns
 // back.

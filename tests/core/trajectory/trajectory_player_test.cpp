@@ -1,7 +1,7 @@
 #include "core/trajectory/trajectory_player.hpp"
 
 #include "core/model/inverse_kinematics.hpp"
-#include "core/model/robot_description_loader.hpp"
+#include "tests/support/cf1_geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +11,7 @@ namespace {
 
 using namespace genu::trajectory;
 using genu::model::Pose;
-
-const genu::model::Geometry& cf1()
-{
-    static const genu::model::Geometry g = genu::model::defaultRobotDescription().geometry;
-    return g;
-}
+using genu::test::cf1;
 
 Trajectory longLine()
 {
