@@ -54,6 +54,52 @@ TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
     EXPECT_LT(loop.lastControl().tau_PD.cwiseAbs().maxCoeff(), 200.0);
 }
 
+TEST(ControlLoop, AGuidedExerciseWithAPatientWhoLeadsRunsWithoutAllocating)
+{
+    const model::RobotDescription robot = model::defaultRobotDescription();
+    const trajectory::Scenario scenario = trajectory::paperExperiment();
+    const control::ReducedModel reduced = control::ReducedModel::fromDescription(robot, 1);
+    control::FixedEstimator estimator;
+    estimator.configure({Eigen::VectorXd(reduced.initialEstimate())});
+    hardware::SimRobotSettings twin;
+    twin.truth = robot;
+    twin.initialPose = scenario.trajectory.startPose();
+    twin.paced.path = &scenario.trajectory;
+    twin.paced.start = 3.0;
+    twin.paced.pathTime = 2.0;
+    hardware::SimRobot sim(twin);
+    sim.configure(0.01);
+    sim.activate();
+    safety::SupervisorSettings supervision = safety::defaultSupervisorSettings(robot);
+    supervision.guidance.enabled = true;
+    supervision.guidance.guidance = 0.0;
+    hardware::ControlLoop loop(robot, reduced,
+        control::controlSettingsFromDescription(robot, robot.paperGains), {&estimator}, supervision,
+        scenario.trajectory, 0.01);
+    hardware::VirtualClock clock;
+    hardware::Worker worker(sim, clock, loop);
+    hardware::Command start;
+    start.type = hardware::CommandType::Start;
+    ASSERT_TRUE(worker.commands().push(start));
+    worker.begin();
+    worker.runTicks(400); // transfer, onto the path, the patient leading from 3 s
+    ASSERT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
+    hardware::Command guidance;
+    guidance.type = hardware::CommandType::SetGuidance;
+    guidance.guidance = 0.5;
+    {
+        test::AllocationGuard guard;
+        worker.runTicks(150);
+        const bool queued = worker.commands().push(guidance);
+        worker.runTicks(150);
+        EXPECT_EQ(guard.allocations(), 0u);
+        EXPECT_TRUE(queued);
+    }
+    EXPECT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
+    EXPECT_TRUE(sim.pacedPatient().active());
+    EXPECT_EQ(loop.supervisor().guidance().target(), 0.5);
+}
+
 // The ControlLoop with a tick that stalls: after its handler returns, the clock has moved on by
 // stallNs, as when the machine preempts the worker for tens of milliseconds. The worker then gives
 // up the passed releases and runs the next tick at once and the one after it on the period grid,
