@@ -14,6 +14,11 @@ constexpr double kRestRate = 1e-3;
 
 bool positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
 
+double towards(double value, double goal, double step) noexcept
+{
+    return goal > value ? std::min(goal, value + step) : std::max(goal, value - step);
+}
+
 } // namespace
 
 bool validGuidanceSettings(const GuidanceSettings& s) noexcept
@@ -53,15 +58,6 @@ bool PathGuidance::setGuidance(double guidance) noexcept
     target_ = std::clamp(guidance, 0.0, 1.0);
     return true;
 }
-
-namespace {
-
-double towards(double value, double goal, double step) noexcept
-{
-    return goal > value ? std::min(goal, value + step) : std::max(goal, value - step);
-}
-
-} // namespace
 
 void PathGuidance::advance(
     const Reference& reference, const ActuatorVector& q, bool engaged, double dt) noexcept
