@@ -20,84 +20,80 @@ namespace {
 
 using namespace genu;
 
-TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
-{
+// The paper experiment's path on the calibrated twin under a fixed estimate, the loop in a worker
+// on the virtual clock; guided (at 0 %) with a twin patient who leads when asked.
+struct TwinLoop {
+    explicit TwinLoop(bool guided)
+    {
+        estimator.configure({Eigen::VectorXd(reduced.initialEstimate())});
+        hardware::SimRobotSettings twin;
+        twin.truth = robot;
+        twin.initialPose = scenario.trajectory.startPose();
+        safety::SupervisorSettings supervision = safety::defaultSupervisorSettings(robot);
+        if (guided) {
+            twin.paced.path = &scenario.trajectory;
+            twin.paced.start = 3.0;
+            twin.paced.pathTime = 2.0;
+            supervision.guidance.enabled = true;
+            supervision.guidance.guidance = 0.0;
+        }
+        sim = std::make_unique<hardware::SimRobot>(twin);
+        sim->configure(0.01);
+        sim->activate();
+        loop = std::make_unique<hardware::ControlLoop>(robot, reduced,
+            control::controlSettingsFromDescription(robot, robot.paperGains),
+            std::vector<control::Estimator*>{&estimator}, supervision, scenario.trajectory, 0.01);
+        worker = std::make_unique<hardware::Worker>(*sim, clock, *loop);
+        hardware::Command start;
+        start.type = hardware::CommandType::Start;
+        EXPECT_TRUE(worker->commands().push(start));
+        worker->begin();
+    }
+
     const model::RobotDescription robot = model::defaultRobotDescription();
     const trajectory::Scenario scenario = trajectory::paperExperiment();
     const control::ReducedModel reduced = control::ReducedModel::fromDescription(robot, 1);
     control::FixedEstimator estimator;
-    estimator.configure({Eigen::VectorXd(reduced.initialEstimate())});
-    hardware::SimRobotSettings twin;
-    twin.truth = robot;
-    twin.initialPose = scenario.trajectory.startPose();
-    hardware::SimRobot sim(twin);
-    sim.configure(0.01);
-    sim.activate();
-    hardware::ControlLoop loop(robot, reduced,
-        control::controlSettingsFromDescription(robot, robot.paperGains), {&estimator},
-        safety::defaultSupervisorSettings(robot), scenario.trajectory, 0.01);
+    std::unique_ptr<hardware::SimRobot> sim;
+    std::unique_ptr<hardware::ControlLoop> loop;
     hardware::VirtualClock clock;
-    hardware::Worker worker(sim, clock, loop);
-    hardware::Command start;
-    start.type = hardware::CommandType::Start;
-    ASSERT_TRUE(worker.commands().push(start));
-    worker.begin();
-    worker.runTicks(300); // transfer and onto the path
-    ASSERT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
+    std::unique_ptr<hardware::Worker> worker;
+};
+
+TEST(ControlLoop, RunsThePathOnTheTwinWithoutAllocating)
+{
+    TwinLoop t(false);
+    t.worker->runTicks(300); // transfer and onto the path
+    ASSERT_EQ(t.loop->supervisor().state(), safety::SafetyState::Running);
     {
         test::AllocationGuard guard;
-        worker.runTicks(300);
+        t.worker->runTicks(300);
         EXPECT_EQ(guard.allocations(), 0u);
     }
-    EXPECT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
-    EXPECT_TRUE(loop.poseValid());
-    EXPECT_LT(loop.lastControl().tau_PD.cwiseAbs().maxCoeff(), 200.0);
+    EXPECT_EQ(t.loop->supervisor().state(), safety::SafetyState::Running);
+    EXPECT_TRUE(t.loop->poseValid());
+    EXPECT_LT(t.loop->lastControl().tau_PD.cwiseAbs().maxCoeff(), 200.0);
 }
 
 TEST(ControlLoop, AGuidedExerciseWithAPatientWhoLeadsRunsWithoutAllocating)
 {
-    const model::RobotDescription robot = model::defaultRobotDescription();
-    const trajectory::Scenario scenario = trajectory::paperExperiment();
-    const control::ReducedModel reduced = control::ReducedModel::fromDescription(robot, 1);
-    control::FixedEstimator estimator;
-    estimator.configure({Eigen::VectorXd(reduced.initialEstimate())});
-    hardware::SimRobotSettings twin;
-    twin.truth = robot;
-    twin.initialPose = scenario.trajectory.startPose();
-    twin.paced.path = &scenario.trajectory;
-    twin.paced.start = 3.0;
-    twin.paced.pathTime = 2.0;
-    hardware::SimRobot sim(twin);
-    sim.configure(0.01);
-    sim.activate();
-    safety::SupervisorSettings supervision = safety::defaultSupervisorSettings(robot);
-    supervision.guidance.enabled = true;
-    supervision.guidance.guidance = 0.0;
-    hardware::ControlLoop loop(robot, reduced,
-        control::controlSettingsFromDescription(robot, robot.paperGains), {&estimator}, supervision,
-        scenario.trajectory, 0.01);
-    hardware::VirtualClock clock;
-    hardware::Worker worker(sim, clock, loop);
-    hardware::Command start;
-    start.type = hardware::CommandType::Start;
-    ASSERT_TRUE(worker.commands().push(start));
-    worker.begin();
-    worker.runTicks(400); // transfer, onto the path, the patient leading from 3 s
-    ASSERT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
+    TwinLoop t(true);
+    t.worker->runTicks(400); // transfer, onto the path, the patient leading from 3 s
+    ASSERT_EQ(t.loop->supervisor().state(), safety::SafetyState::Running);
     hardware::Command guidance;
     guidance.type = hardware::CommandType::SetGuidance;
     guidance.guidance = 0.5;
     {
         test::AllocationGuard guard;
-        worker.runTicks(150);
-        const bool queued = worker.commands().push(guidance);
-        worker.runTicks(150);
+        t.worker->runTicks(150);
+        const bool queued = t.worker->commands().push(guidance);
+        t.worker->runTicks(150);
         EXPECT_EQ(guard.allocations(), 0u);
         EXPECT_TRUE(queued);
     }
-    EXPECT_EQ(loop.supervisor().state(), safety::SafetyState::Running);
-    EXPECT_TRUE(sim.pacedPatient().active());
-    EXPECT_EQ(loop.supervisor().guidance().target(), 0.5);
+    EXPECT_EQ(t.loop->supervisor().state(), safety::SafetyState::Running);
+    EXPECT_TRUE(t.sim->pacedPatient().active());
+    EXPECT_EQ(t.loop->supervisor().guidance().target(), 0.5);
 }
 
 // The ControlLoop with a tick that stalls: after its handler returns, the clock has moved on by
