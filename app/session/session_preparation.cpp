@@ -118,10 +118,8 @@ std::unique_ptr<SessionPreparation> prepareSession(
         p->legMassKg = p->expectedLegMassKg;
     }
     if (request.guidancePercent) {
-        if (p->plan.mode != trajectory::ExerciseMode::Active ||
-            p->plan.type == trajectory::ProtocolType::Lachman ||
-            p->plan.type == trajectory::ProtocolType::PivotShift) {
-            throw SessionError("guidance", "only an active exercise is guided (the patient leads)");
+        if (const char* why = trajectory::whyNotGuided(p->plan)) {
+            throw SessionError("guidance", why);
         }
         if (!(*request.guidancePercent >= 0.0 && *request.guidancePercent <= 100.0)) {
             throw SessionError("guidance", "the guidance must lie in [0, 100] %");

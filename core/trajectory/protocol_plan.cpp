@@ -376,11 +376,8 @@ std::optional<GuidancePlan> readGuidance(const Reader& p, const ProtocolPlan& pl
         }
         return std::nullopt;
     }
-    if (plan.mode != ExerciseMode::Active) {
-        p.fail("guidance_percent", "only an active exercise is guided (the patient leads)");
-    }
-    if (plan.type == ProtocolType::Lachman || plan.type == ProtocolType::PivotShift) {
-        p.fail("guidance_percent", "a clinical test moves the knee itself; it is not guided");
+    if (const char* why = whyNotGuided(plan)) {
+        p.fail("guidance_percent", why);
     }
     GuidancePlan g;
     g.guidance =
@@ -437,6 +434,17 @@ void readParameters(ProtocolPlan& plan, const json::Value& document, std::string
 }
 
 } // namespace
+
+const char* whyNotGuided(const ProtocolPlan& plan) noexcept
+{
+    if (plan.mode != ExerciseMode::Active) {
+        return "only an active exercise is guided (the patient leads)";
+    }
+    if (plan.type == ProtocolType::Lachman || plan.type == ProtocolType::PivotShift) {
+        return "a clinical test moves the knee itself; it is not guided";
+    }
+    return nullptr;
+}
 
 ProtocolType protocolTypeFromExercise(std::string_view exercise)
 {

@@ -94,6 +94,11 @@ struct GuidancePlan {
     double corridorHalfWidth = 0.010; // m
 };
 
+struct ProtocolPlan;
+// Why this plan cannot be guided (not an active exercise, or a clinical test), or nullptr when it
+// can: the one rule for the protocol's guidance_percent and the operator's --guidance.
+const char* whyNotGuided(const ProtocolPlan& plan) noexcept;
+
 struct ProtocolPlan {
     ProtocolType type = ProtocolType::FlexionExtension;
     ExerciseMode mode = ExerciseMode::Passive;
