@@ -172,7 +172,7 @@ public:
     {
         for (int i = 0; i < model::kActuatorCount; ++i) {
             const model::Drive& d = believed.drives[static_cast<std::size_t>(i)];
-            forceMax_[i] = d.forcePerVolt * d.saturationVolts;
+            forceMax_[i] = d.saturationForce();
             reflected_[i] = d.reflectedInertia;
         }
     }

@@ -28,7 +28,7 @@ ControlSettings controlSettingsFromDescription(
     s.kd = gains.kd;
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const model::Drive& d = robot.drives[static_cast<std::size_t>(i)];
-        s.forceLimit[i] = d.forcePerVolt * d.saturationVolts;
+        s.forceLimit[i] = d.saturationForce();
     }
     s.friction = robot.friction;
     return s;

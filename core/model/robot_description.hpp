@@ -90,6 +90,7 @@ struct Drive {
     double currentLoopTimeConstant = 0.0; // s
     int dacBits = 12;
 
+    double saturationForce() const noexcept { return forcePerVolt * saturationVolts; } // N
     bool operator==(const Drive&) const = default;
 };
 

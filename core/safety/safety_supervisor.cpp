@@ -127,7 +127,7 @@ SafetySupervisor::SafetySupervisor(
     }
     for (int i = 0; i < model::kActuatorCount; ++i) {
         const model::Drive& drive = description.drives[static_cast<std::size_t>(i)];
-        forceMax_(i) = drive.forcePerVolt * drive.saturationVolts;
+        forceMax_(i) = drive.saturationForce();
     }
 }
 

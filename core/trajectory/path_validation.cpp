@@ -149,7 +149,7 @@ struct Checker {
         }
         for (int i = 0; i < model::kActuatorCount; ++i) {
             const model::Drive& drive = d.drives[static_cast<std::size_t>(i)];
-            const double limit = options.forceShare * drive.forcePerVolt * drive.saturationVolts;
+            const double limit = options.forceShare * drive.saturationForce();
             if (!(std::abs(force(i)) <= limit)) {
                 r.check = ValidationCheck::ActuatorForce;
                 r.index = i;
