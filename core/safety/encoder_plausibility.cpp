@@ -63,6 +63,14 @@ int EncoderPlausibility::suspect(double& value, double& limit) const noexcept
             return i;
         }
     }
+    return drifted(value, limit);
+}
+
+int EncoderPlausibility::drifted(double& value, double& limit) const noexcept
+{
+    if (!tracked_) {
+        return -1;
+    }
     for (int i = 0; i < model::kActuatorCount; ++i) {
         // How far the others had moved off their references since this counter last changed, up to
         // the tick before this one (whose reading may be what tripped: a jump is not a drift).

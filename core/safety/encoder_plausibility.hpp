@@ -37,6 +37,10 @@ public:
         const ActuatorVector& qRef, double dt, double& value, double& limit) noexcept;
     // The actuator whose counter is suspect (value against limit, N or m); -1 when none.
     [[nodiscard]] int suspect(double& value, double& limit) const noexcept;
+    // Of suspect's rules, the one for a robot held still: the actuator whose counter has stood
+    // still for suspectStillSeconds while another moved more than suspectMotion off its reference
+    // (value against limit, m); -1 when none.
+    [[nodiscard]] int drifted(double& value, double& limit) const noexcept;
 
     // How long actuator i's reading has not changed (s).
     double stillSeconds(int i) const noexcept { return still_(i); }

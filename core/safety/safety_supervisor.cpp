@@ -477,8 +477,20 @@ SafetyFault SafetySupervisor::checkLimits(
             return SafetyFault::Corridor;
         }
     }
+    // Held still on purpose, nothing but an unseen drift moves the actuators off the hold: there
+    // a counter that stands still while another moves is frozen without waiting for another limit
+    // to trip (a relaxed leg on a blind actuator drifted 55 mm through a pause on the twin and
+    // tripped nothing). From the hold's start: the errors of the motion before it say nothing.
+    const bool heldStill = holding(state_) && player_.reference().holding;
+    if (heldStill && !heldStill_) {
+        encoders_.restart();
+    }
+    heldStill_ = heldStill;
     index = encoders_.frozen(
         input.measured.q, input.tau - input.gravity, player_.reference().q, dt_, value, limit);
+    if (index < 0 && heldStill) {
+        index = encoders_.drifted(value, limit);
+    }
     if (index >= 0) {
         return SafetyFault::EncoderFrozen;
     }

@@ -102,7 +102,8 @@ struct SupervisorSettings {
     // Held still, a frozen counter changes no push at all (the PD sees no error) while its actuator
     // drifts unseen and the others follow: when another limit trips, a counter still for
     // encoderSuspectStillSeconds while another actuator moved more than encoderSuspectMotion off
-    // its reference is taken as the cause too.
+    // its reference is taken as the cause too, and while the robot holds still on purpose (a
+    // pause, a stop, a held alarm) that alone is a frozen counter.
     double encoderSuspectStillSeconds = 0.2; // s
     double encoderSuspectMotion = 0.001;     // m
     // A guided exercise (path_guidance.hpp): the patient leads along the path at the guidance set,
@@ -218,6 +219,7 @@ private:
     bool warning_ = false;
     bool warned_ = false;
     bool idleHoldSet_ = false;
+    bool heldStill_ = false; // the last limit check found the robot held still on purpose
     int lastStage_ = -1;
     int saturatedTicks_ = 0;
     double dt_ = 0.0;                    // s, this tick's interval (from reference())

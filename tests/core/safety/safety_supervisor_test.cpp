@@ -297,6 +297,45 @@ TEST(SafetySupervisor, EncoderFreezeTripsTheEncoderCheckAndDisablesTheDrives)
     EXPECT_FALSE(acknowledged.drivesEnabled);
 }
 
+// Held still, a blind actuator's push never changes (its PD sees no error) while the platform
+// drifts on it: the other actuators move off the hold while its counter stands still. In a hold
+// nothing else moves them, so that is a frozen counter on its own (a relaxed leg drifted 55 mm
+// through a pause on the twin before, tripping nothing); every counter moving (a push on the
+// platform) is not.
+TEST(SafetySupervisor, ACounterStillWhileTheHeldPlatformDriftsIsFrozen)
+{
+    for (const bool frozen : {true, false}) {
+        Rig rig;
+        rig.startAndRunFor(3.0);
+        rig.step(SafetyCommand::Pause);
+        ASSERT_TRUE(rig.runUntil(SafetyState::Paused, 200));
+        rig.follow = false;
+        for (int k = 0; k < 100; ++k) {
+            ASSERT_EQ(rig.step().state, SafetyState::Paused); // held still: nothing to see
+        }
+        const double rate = 1e-5; // m a tick on each moving actuator: 1 mm/s
+        SafetyState state = SafetyState::Paused;
+        const SupervisorOutput* out = nullptr;
+        int ticks = 0;
+        for (; ticks < 150 && state == SafetyState::Paused; ++ticks) {
+            for (int i = frozen ? 1 : 0; i < 4; ++i) {
+                rig.measured.q(i) += rate;
+            }
+            out = &rig.step();
+            state = out->state;
+        }
+        if (frozen) {
+            ASSERT_EQ(state, SafetyState::Fault);
+            EXPECT_EQ(out->fault, SafetyFault::EncoderFrozen);
+            EXPECT_FALSE(out->drivesEnabled);
+            // Once the others have moved encoderSuspectMotion (1 mm) off the hold, not later.
+            EXPECT_LE(ticks, 1e-3 / rate + 2);
+        } else {
+            EXPECT_EQ(state, SafetyState::Paused) << "every counter moves: no frozen one";
+        }
+    }
+}
+
 TEST(SafetySupervisor, ResumingOffThePathReplansWithoutTrippingTheEncoderCheck)
 {
     // The digital twin's calibrated friction (docs/experiment.md): a small Coulomb band, so the
