@@ -28,6 +28,9 @@ void PacedPatient::restart() noexcept
     turned_ = false;
     intent_ = 0.0;
     pace_ = 0.0;
+    runs_ = true;
+    stoppedFor_ = 0.0;
+    relaxFrom_.setZero();
     integral_.setZero();
     force_.setZero();
 }
@@ -47,12 +50,43 @@ void PacedPatient::findIntent(const model::ActuatorVector& q) noexcept
     }
 }
 
+void PacedPatient::setExerciseRuns(bool runs) noexcept
+{
+    if (runs && !runs_ && stoppedFor_ >= kReactionSeconds) {
+        // Let go: lead afresh from where the leg is, from rest.
+        settings_.pathTime = intent_;
+        started_ = false;
+        pace_ = 0.0;
+        integral_.setZero();
+    }
+    if (runs != runs_) {
+        stoppedFor_ = 0.0;
+    }
+    runs_ = runs;
+}
+
 const model::ActuatorVector& PacedPatient::step(
     double t, double h, const model::ActuatorVector& q, const model::ActuatorVector& qDot) noexcept
 {
     if (settings_.path == nullptr || t < settings_.start || settings_.path->empty()) {
         force_.setZero();
         return force_;
+    }
+    if (!started_ && !runs_) {
+        force_.setZero(); // waits for the exercise to run
+        return force_;
+    }
+    if (!runs_) {
+        stoppedFor_ += h;
+        if (stoppedFor_ >= kReactionSeconds) {
+            if (stoppedFor_ - h < kReactionSeconds) {
+                relaxFrom_ = force_;
+            }
+            const double left =
+                std::max(0.0, 1.0 - (stoppedFor_ - kReactionSeconds) / kRelaxSeconds);
+            force_ = left * relaxFrom_;
+            return force_;
+        }
     }
     if (!started_) {
         findIntent(q);

@@ -11,6 +11,12 @@
 // the intent does past `turnAt` (path time) is the behaviour: go on, stop there, or go back along
 // the path. The forces are the truth an effort estimate and the transparency of guidance 0 % are
 // measured against.
+// The patient leads only while the exercise runs, as a therapist tells a patient to (the alarm
+// banner, a pause, a word): told that it does not (setExerciseRuns(false): a pause, a stop, an
+// alarm's hold, the re-planned move of a resume), the patient pushes on for kReactionSeconds,
+// lets go over kRelaxSeconds, and once told it runs again leads afresh from where the leg is.
+// Without it the twin's patient pushed every hold with its persistence's whole 400 N per
+// actuator (more than the outer drives' 142 N) and walked a held platform 5-45 mm away.
 
 #include "core/model/robot_description.hpp"
 #include "core/trajectory/motion_profile.hpp"
@@ -50,6 +56,10 @@ public:
     // The intent slows from kWaitFrom of lag (m, actuator space) and stands at kWaitFull.
     static constexpr double kWaitFrom = 0.002;
     static constexpr double kWaitFull = 0.005;
+    // s from being told the exercise does not run to letting go (a person's reaction), and of the
+    // letting go.
+    static constexpr double kReactionSeconds = 0.4;
+    static constexpr double kRelaxSeconds = 0.3;
 
     PacedPatient(const model::Geometry& geometry, const PacedPatientSettings& settings) noexcept;
 
@@ -58,6 +68,9 @@ public:
     // the actuators (N). Thread: real-time (no alloc, no lock, no throw).
     const model::ActuatorVector& step(double t, double h, const model::ActuatorVector& q,
         const model::ActuatorVector& qDot) noexcept;
+
+    // Whether the exercise runs (true until told otherwise). Thread: real-time.
+    void setExerciseRuns(bool runs) noexcept;
 
     const model::ActuatorVector& force() const noexcept { return force_; }
     bool active() const noexcept { return settings_.path != nullptr && started_; }
@@ -72,7 +85,10 @@ private:
     bool turned_ = false; // the intent reached turnAt
     double intent_ = 0.0;
     double pace_ = 0.0; // m/s now, towards settings_.speed
-    model::ActuatorVector integral_ = model::ActuatorVector::Zero(); // m s
+    bool runs_ = true;
+    double stoppedFor_ = 0.0; // s since told the exercise does not run
+    model::ActuatorVector relaxFrom_ = model::ActuatorVector::Zero(); // N, when letting go
+    model::ActuatorVector integral_ = model::ActuatorVector::Zero();  // m s
     model::ActuatorVector force_ = model::ActuatorVector::Zero();
 };
 

@@ -168,6 +168,9 @@ public:
         return model_.externalForces(state_.pose, scriptedWrench()) + paced_.force();
     }
     const PacedPatient& pacedPatient() const noexcept { return paced_; }
+    // What the patient is told (paced_patient.hpp): whether the exercise runs. Thread: the one
+    // that steps the twin.
+    void setExerciseRuns(bool runs) noexcept { paced_.setExerciseRuns(runs); }
     // Moving mass m12 + m22 + m32 + m42 + m_m of the truth (kg), without payload or leg.
     double movingMass() const noexcept { return movingMass_; }
     bool brakesApplied() const noexcept { return !active_ || fault_ != RobotFault::None; }

@@ -119,6 +119,7 @@ void writeJson(
         optional(w, "time_to_hold_s", r.timeToHoldS);
         w.key("displacement_mm").value(r.displacementMm);
         w.key("settled_displacement_mm").value(r.settledDisplacementMm);
+        w.key("held_drift_mm").value(r.heldDriftMm);
         optional(w, "force_step_n", r.forceStepN);
         optional(w, "force_step_after_n", r.forceStepAfterN);
         w.key("estimate_before").value(r.estimateBeforeKg);
@@ -141,8 +142,8 @@ void writeTable(const std::vector<session::CampaignResult>& results)
 {
     struct Worst {
         int runs = 0, held = 0, disabled = 0, recovered = 0;
-        double hold = 0.0, displacement = 0.0, settled = 0.0, step = 0.0, stepAfter = 0.0,
-               estimate = 0.0, recovery = 0.0;
+        double hold = 0.0, drift = 0.0, displacement = 0.0, settled = 0.0, step = 0.0,
+               stepAfter = 0.0, estimate = 0.0, recovery = 0.0;
         bool incomplete = false;
     };
     std::map<std::pair<std::string, std::string>, Worst> table;
@@ -153,6 +154,7 @@ void writeTable(const std::vector<session::CampaignResult>& results)
         w.held += r.held ? 1 : 0;
         w.disabled += r.drivesDisabled ? 1 : 0;
         w.hold = std::max(w.hold, r.timeToHoldS.value_or(0.0));
+        w.drift = std::max(w.drift, r.heldDriftMm);
         w.displacement = std::max(w.displacement, r.displacementMm);
         w.settled = std::max(w.settled, r.settledDisplacementMm);
         w.step = std::max(w.step, r.forceStepN.value_or(0.0));
@@ -162,17 +164,17 @@ void writeTable(const std::vector<session::CampaignResult>& results)
         w.recovered += r.estimateRecoveryDeviationKg ? 1 : 0;
         w.incomplete = w.incomplete || (r.recordComplete && !*r.recordComplete);
     }
-    std::cout << "| state | fault | runs | held | drives off | time to hold (s) | displacement "
-                 "(mm) | settled (mm) | "
+    std::cout << "| state | fault | runs | held | drives off | time to hold (s) | held drift "
+                 "(mm) | displacement (mm) | settled (mm) | "
                  "force step at take-over (N) | force step after (N) | estimate in hold (kg) | "
                  "after recovery (kg) | records |\n"
-                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::cout << std::fixed << std::setprecision(2);
     for (const auto& [key, w] : table) {
         std::cout << "| " << key.first << " | " << key.second << " | " << w.runs << " | " << w.held
-                  << " | " << w.disabled << " | " << w.hold << " | " << w.displacement << " | "
-                  << w.settled << " | " << w.step << " | " << w.stepAfter << " | " << w.estimate
-                  << " | ";
+                  << " | " << w.disabled << " | " << w.hold << " | " << w.drift << " | "
+                  << w.displacement << " | " << w.settled << " | " << w.step << " | " << w.stepAfter
+                  << " | " << w.estimate << " | ";
         if (w.recovered > 0) {
             std::cout << w.recovery;
         } else {

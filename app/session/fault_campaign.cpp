@@ -87,6 +87,14 @@ void analyse(const std::vector<Probe>& probes, double injectedAt, double estimat
     r.estimateBeforeKg = estimateBefore;
     const auto trip = std::find_if(probes.begin(), probes.end(),
         [&](const Probe& p) { return p.t >= injectedAt - 1e-9 && holding(p, r.cell.fault.kind); });
+    const auto injected = std::find_if(
+        probes.begin(), probes.end(), [&](const Probe& p) { return p.t >= injectedAt - 1e-9; });
+    // Before anything latched, while the robot held still on purpose: what moved it unseen.
+    for (auto it = injected; it != trip; ++it) {
+        if (safety::SafetySupervisor::holding(it->state) && it->state != SafetyState::Idle) {
+            r.heldDriftMm = std::max(r.heldDriftMm, 1e3 * (it->centre - injected->centre).norm());
+        }
+    }
     if (trip == probes.end()) {
         return;
     }

@@ -186,6 +186,7 @@ void SessionRunner::start(FastTicking ticking)
     loop_->carryLeg(clinical::legBody(p.legModel, p.expectedLegMassKg));
     handler_ =
         std::make_unique<SessionTickHandler>(*loop_, p.plan.trajectory, period_, p.legMassScale);
+    handler_->tellPatientOf(twin_.get());
     if (request_.durationS) {
         handler_->stopAt(*request_.durationS);
     }

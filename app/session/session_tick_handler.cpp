@@ -72,6 +72,9 @@ void SessionTickHandler::onTick(
     loop_.onTick(forwarded, output);
 
     const safety::SafetyState state = loop_.supervisor().state();
+    if (twin_ != nullptr) {
+        twin_->setExerciseRuns(state == safety::SafetyState::Running);
+    }
     const trajectory::TrajectoryPlayer& player = loop_.supervisor().player();
     const double pathTime = player.pathTime();
     const trajectory::TrajectorySample planned = trajectory_.sample(pathTime);

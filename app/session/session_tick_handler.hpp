@@ -22,6 +22,7 @@
 #include "core/telemetry/sample.hpp"
 #include "core/trajectory/motion_profile.hpp"
 #include "hardware/control_loop.hpp"
+#include "hardware/sim_robot.hpp"
 #include "hardware/worker.hpp"
 
 #include <array>
@@ -105,6 +106,11 @@ public:
     // worker's own tick (no second producer on the command ring).
     void stopAt(double sessionSeconds) noexcept { stopAt_ = sessionSeconds; }
 
+    // Before the worker starts: the twin whose patient is told every tick whether the exercise
+    // runs (hardware/paced_patient.hpp), as the therapist and the alarm banner tell a patient;
+    // none on the robot.
+    void tellPatientOf(hardware::SimRobot* twin) noexcept { twin_ = twin; }
+
     // Any thread: the recorder cannot write (true) or writes again (false).
     void setRecorderAlarm(bool raised) noexcept
     {
@@ -134,6 +140,7 @@ private:
     double stopAt_ = -1.0; // s; negative: no duration limit
     bool stopSent_ = false;
     std::atomic<bool> recorderAlarm_{false};
+    hardware::SimRobot* twin_ = nullptr;
     SessionMetrics metrics_;
     std::uint64_t solvesBeforeWeighing_ = 0;
     std::uint64_t lastWeighingSolves_ = 0; // solves not refused, at the last tick
