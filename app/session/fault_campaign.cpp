@@ -89,11 +89,20 @@ void analyse(const std::vector<Probe>& probes, double injectedAt, double estimat
         [&](const Probe& p) { return p.t >= injectedAt - 1e-9 && holding(p, r.cell.fault.kind); });
     const auto injected = std::find_if(
         probes.begin(), probes.end(), [&](const Probe& p) { return p.t >= injectedAt - 1e-9; });
-    // Before anything latched, while the robot held still on purpose: what moved it unseen.
+    // Before anything latched, while the robot held still on purpose (a pause, an emergency stop,
+    // a held alarm; not the path's end): how far it moved from where it came to rest, unseen.
+    auto still = [](SafetyState state) {
+        return state == SafetyState::Paused || state == SafetyState::EmergencyStopped ||
+            state == SafetyState::Held;
+    };
+    const Probe* rest = nullptr;
     for (auto it = injected; it != trip; ++it) {
-        if (safety::SafetySupervisor::holding(it->state) && it->state != SafetyState::Idle) {
-            r.heldDriftMm = std::max(r.heldDriftMm, 1e3 * (it->centre - injected->centre).norm());
+        if (!still(it->state)) {
+            rest = nullptr;
+            continue;
         }
+        rest = rest == nullptr ? &*it : rest;
+        r.heldDriftMm = std::max(r.heldDriftMm, 1e3 * (it->centre - rest->centre).norm());
     }
     if (trip == probes.end()) {
         return;

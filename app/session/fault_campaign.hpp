@@ -9,7 +9,7 @@
 //   - the largest displacement of the platform's centre from where it was when the hold began,
 //     over the next holdWindowSeconds (the true pose, not the measured one);
 //   - while the robot held still on purpose before anything latched, the largest displacement
-//     from where it was at the injection (a frozen counter in a hold is found once it drifts);
+//     from where it came to rest (a frozen counter in a hold is found once it drifts);
 //   - the same at the end of the window (its last settledSeconds): what is left once an external
 //     push has ended (a knock moves the platform while it pushes, by the push over the hold's
 //     stiffness; that part is physics, not the hold's doing);
@@ -67,8 +67,8 @@ struct CampaignResult {
     double settledDisplacementMm = 0.0; // the same over the window's last settledSeconds
     // From the injection until anything latched (or the run ended), while the robot held still
     // on purpose (paused, emergency-stopped, held): the largest displacement from where the
-    // platform was at the injection (a counter frozen on a platform that never moves reads the
-    // truth; one the platform drifts on is found only once the drift shows).
+    // platform came to rest (a counter frozen on a platform that never moves reads the truth; one
+    // the platform drifts on is found only once the drift shows).
     double heldDriftMm = 0.0;
     std::optional<double> forceStepN;      // over the take-over; none when the drives were disabled
     std::optional<double> forceStepAfterN; // over the rest of the hold window
