@@ -2655,6 +2655,10 @@
         <source>Work (J)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Guidance</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSetupPanel</name>
@@ -2817,6 +2821,10 @@
         <source>helping up to %1 N, resisting up to %2 N, work %3 J (band +- %4 N)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 % at the start, %2 % at the end (corridor +- %3 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSummaryTab</name>
@@ -2930,6 +2938,10 @@
     </message>
     <message>
         <source>Patient effort along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Guidance</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

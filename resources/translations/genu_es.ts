@@ -2655,6 +2655,10 @@
         <source>Work (J)</source>
         <translation>Trabajo (J)</translation>
     </message>
+    <message>
+        <source>Guidance</source>
+        <translation>Guiado</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSetupPanel</name>
@@ -2817,6 +2821,10 @@
         <source>helping up to %1 N, resisting up to %2 N, work %3 J (band +- %4 N)</source>
         <translation>a favor hasta %1 N, en contra hasta %2 N, trabajo %3 J (banda +- %4 N)</translation>
     </message>
+    <message>
+        <source>%1 % at the start, %2 % at the end (corridor +- %3 mm)</source>
+        <translation>%1 % al inicio, %2 % al final (pasillo +- %3 mm)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSummaryTab</name>
@@ -2931,6 +2939,10 @@
     <message>
         <source>Patient effort along the path</source>
         <translation>Esfuerzo del paciente a lo largo de la trayectoria</translation>
+    </message>
+    <message>
+        <source>Guidance</source>
+        <translation>Guiado</translation>
     </message>
 </context>
 <context>

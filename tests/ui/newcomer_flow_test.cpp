@@ -789,18 +789,27 @@ private:
         ASSERT_TRUE(title->text().startsWith(QStringLiteral("Session %1:").arg(active)))
             << activeStep
             << ": clicking the active session did not open it: " << title->text().toStdString();
-        QString effort;
+        QString effort, guidance;
         for (QTableWidget* table : review->findChildren<QTableWidget*>()) {
             for (int r = 0; r < table->rowCount(); ++r) {
-                if (table->item(r, 0) != nullptr && table->item(r, 1) != nullptr &&
-                    table->item(r, 0)->text() == QStringLiteral("Patient effort along the path")) {
+                if (table->item(r, 0) == nullptr || table->item(r, 1) == nullptr) {
+                    continue;
+                }
+                const QString label = table->item(r, 0)->text();
+                if (label == QStringLiteral("Patient effort along the path")) {
                     effort = table->item(r, 1)->text();
+                } else if (label == QStringLiteral("Guidance")) {
+                    guidance = table->item(r, 1)->text();
                 }
             }
         }
         EXPECT_TRUE(effort.contains(QStringLiteral(" N")))
             << activeStep << ": the summary does not show the patient's effort: '"
             << effort.toStdString() << "'";
+        // The template's 50 %, and the 20 % the therapist set during the session.
+        EXPECT_EQ(
+            guidance, QStringLiteral("50 % at the start, 20 % at the end (corridor +- 10 mm)"))
+            << activeStep << ": the summary does not show the guidance";
         std::printf("[ newcomer ] %s: patient effort along the path: %s\n", activeStep.c_str(),
             effort.toStdString().c_str());
         exportReport(activeStep, *review, *report, "newcomer-active-report.pdf");

@@ -153,7 +153,21 @@ TEST_F(SessionReportTest, AnActiveSessionsEffortIsInTheSummaryAndTheReport)
     EXPECT_EQ(effortText(s), QStringLiteral("not measured"));
     data.session.summary = R"json({"mode": "passive"})json";
     s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
-    EXPECT_TRUE(effortText(s).isEmpty()); // a passive session has no effort row
+    EXPECT_TRUE(effortText(s).isEmpty());   // a passive session has no effort row
+    EXPECT_TRUE(guidanceText(s).isEmpty()); // nor a guidance one
+}
+
+TEST_F(SessionReportTest, AGuidedSessionsGuidanceIsInTheSummaryAndTheReport)
+{
+    SessionReportData data = history_.reportData(sessionId_, {});
+    data.session.summary = R"json({"mode": "active", "guidance": {"initial_percent": 50,
+        "final_percent": 20, "corridor_half_width_mm": 10}})json";
+    const SessionSummary s =
+        summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(
+        guidanceText(s), QStringLiteral("50 % at the start, 20 % at the end (corridor +- 10 mm)"));
+    const std::string path = clinic_.directory().file("guided.pdf");
+    EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
 }
 
 } // namespace

@@ -264,6 +264,9 @@ private:
         if (!data_.legMassNote.isEmpty()) {
             rows.push_back({tr("Leg-mass scale"), data_.legMassNote});
         }
+        if (const QString guidance = guidanceText(summary); !guidance.isEmpty()) {
+            rows.push_back({tr("Guidance"), guidance});
+        }
         if (const QString effort = effortText(summary); !effort.isEmpty()) {
             rows.push_back({tr("Patient effort along the path"), effort});
         }

@@ -75,6 +75,18 @@ QString effortText(const SessionSummary& summary)
             QString::number(e.workJ, 'f', 2), QString::number(e.bandN, 'f', 1));
 }
 
+QString guidanceText(const SessionSummary& summary)
+{
+    if (!summary.guidance) {
+        return {};
+    }
+    const clinical::RecordedGuidance& g = *summary.guidance;
+    return QCoreApplication::translate(
+        "genu::ui::SessionSummary", "%1 % at the start, %2 % at the end (corridor +- %3 mm)")
+        .arg(QString::number(g.initialPercent, 'f', 0), QString::number(g.finalPercent, 'f', 0),
+            QString::number(g.corridorHalfWidthMm, 'f', 0));
+}
+
 SessionSummary summariseSession(const clinical::SessionRecord& session,
     std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,
     const clinical::LegMassScale& scale)
@@ -82,6 +94,7 @@ SessionSummary summariseSession(const clinical::SessionRecord& session,
     SessionSummary out;
     out.repetitions = recordedRepetitions(session.summary);
     out.effort = clinical::recordedEffort(session.summary);
+    out.guidance = clinical::recordedGuidance(session.summary);
     for (const clinical::SessionEvent& e : events) {
         if (e.kind == clinical::EventKind::Alarm) {
             ++out.alarms;

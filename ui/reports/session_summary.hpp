@@ -9,6 +9,7 @@
 
 #include "core/clinical/leg_mass_scale.hpp"
 #include "core/clinical/recorded_effort.hpp"
+#include "core/clinical/recorded_guidance.hpp"
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
 
@@ -49,6 +50,8 @@ struct SessionSummary {
     std::uint64_t saturatedSamples = 0;
     // An active exercise's effort along the path (docs/active-exercises.md), from its summary.
     clinical::RecordedEffort effort;
+    // A guided exercise's guidance, from its summary; none when unguided.
+    std::optional<clinical::RecordedGuidance> guidance;
 };
 
 // "4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)", "not measured: <reason>", or for an
@@ -59,6 +62,10 @@ QString legMassText(const SessionSummary& summary);
 // "helping up to 4 N, resisting up to 32 N, work -3.1 J (band +- 5 N)" or "not measured"; empty
 // for a session that records no effort (a passive one). Translated.
 QString effortText(const SessionSummary& summary);
+
+// "50 % at the start, 20 % at the end (corridor +- 10 mm)"; empty for an unguided session.
+// Translated.
+QString guidanceText(const SessionSummary& summary);
 
 SessionSummary summariseSession(const clinical::SessionRecord& session,
     std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,

@@ -48,6 +48,9 @@ void SessionSummaryTab::show(const clinical::SessionRecord& session, const Sessi
     if (const QString effort = effortText(s); !effort.isEmpty()) {
         rows.insert(rows.begin() + 10, {tr("Patient effort along the path"), effort});
     }
+    if (const QString guidance = guidanceText(s); !guidance.isEmpty()) {
+        rows.insert(rows.begin() + 10, {tr("Guidance"), guidance});
+    }
     summary_->setRowCount(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
         setReviewRow(summary_, static_cast<int>(r), rows[r]);
