@@ -1,6 +1,7 @@
 #include "app/session/session_tick_handler.hpp"
 
 #include "core/clinical/leg_mass_measurement.hpp"
+#include "hardware/sim_robot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -22,13 +22,16 @@
 #include "core/telemetry/sample.hpp"
 #include "core/trajectory/motion_profile.hpp"
 #include "hardware/control_loop.hpp"
-#include "hardware/sim_robot.hpp"
 #include "hardware/worker.hpp"
 
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <vector>
+
+namespace genu::hardware {
+class SimRobot;
+}
 
 namespace genu::session {
 
