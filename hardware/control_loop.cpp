@@ -232,6 +232,7 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     output.tau = out.tau;
     output.disableDrives = !out.drivesEnabled;
     output.disableReason = static_cast<std::int64_t>(out.fault);
+    output.brakesApplied = out.brakesApplied;
 
     telemetry::Sample& s = output.sample;
     const trajectory::Reference& tracked = out.reference;
@@ -266,6 +267,9 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
     if (controlInput_.weighing) {
         s.flags |= telemetry::kFlagWeighing;
     }
+    if (out.brakesApplied) {
+        s.flags |= telemetry::kFlagBrakes;
+    }
     for (int i = 0; i < out.eventCount; ++i) {
         const safety::SafetyEvent& e = out.events[static_cast<std::size_t>(i)];
         switch (e.code) {
@@ -291,6 +295,9 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
             output.raise(EventCode::CommandRefused,
                 static_cast<std::int64_t>(commandTypeOf(e.command)) |
                     (static_cast<std::int64_t>(e.state) << 8));
+            break;
+        case safety::SafetyEventCode::Brakes:
+            output.raise(EventCode::Brakes, e.value > 0.5 ? 1 : 0);
             break;
         case safety::SafetyEventCode::StateChanged:
         case safety::SafetyEventCode::DrivesDisabled:

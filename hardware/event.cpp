@@ -31,6 +31,8 @@ const char* eventCodeName(EventCode code) noexcept
         return "estimate-reset";
     case EventCode::GuidanceChanged:
         return "guidance-changed";
+    case EventCode::Brakes:
+        return "brakes";
     }
     return "unknown";
 }
@@ -45,6 +47,7 @@ EventPriority defaultPriority(EventCode code) noexcept
     case EventCode::CommandRefused:
     case EventCode::EstimateReset:
     case EventCode::GuidanceChanged:
+    case EventCode::Brakes:
         return EventPriority::Low;
     case EventCode::RecordingBacklog:
     case EventCode::LoopStall:

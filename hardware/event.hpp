@@ -28,6 +28,7 @@ enum class EventCode : std::uint16_t {
     EstimateReset,   // the leg estimate went back to its prior (the therapist's command)
     DrivesDisabled,  // the supervisor turned the drives off, brakes on (value: which SafetyFault)
     GuidanceChanged, // the therapist set a guided exercise's guidance (value: percent)
+    Brakes,          // value 1: the brakes went on, the held platform standing still; 0: released
 };
 
 const char* eventCodeName(EventCode code) noexcept;

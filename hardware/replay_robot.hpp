@@ -37,6 +37,10 @@ public:
     void write(const model::ActuatorVector& tau) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
     void setHeartbeat(bool high) noexcept override;
+    // A replay has no brakes: what the loop asked for is kept for tests.
+    // Thread: real-time (no alloc, no lock, no throw).
+    void setBrakes(bool applied) noexcept override { brakesCommanded_ = applied; }
+    bool brakesCommanded() const noexcept { return brakesCommanded_; }
     // Thread: real-time (no alloc, no lock, no throw).
     void onError() noexcept override;
     RobotFault fault() const noexcept override { return RobotFault::None; }
@@ -58,6 +62,7 @@ private:
     std::size_t commandLogCapacity_;
     std::vector<model::ActuatorVector> forceLog_;
     model::ActuatorVector lastForce_ = model::ActuatorVector::Zero();
+    bool brakesCommanded_ = false;
     std::uint64_t reads_ = 0;
     std::uint64_t writes_ = 0;
     std::uint64_t heartbeatToggles_ = 0;

@@ -69,6 +69,11 @@ public:
     // drive power is removed when the loop stops (architecture.md, "Safety semantics").
     // Thread: real-time (no alloc, no lock, no throw).
     virtual void setHeartbeat(bool high) noexcept = 0;
+    // The brakes while active: applied holds the actuators where they are (the supervisor's
+    // standstill in a hold; the drives stay enabled and keep their force), released lets them
+    // move. activate() releases them; deactivate() and onError() apply them whatever this says.
+    // Thread: real-time (no alloc, no lock, no throw).
+    virtual void setBrakes(bool applied) noexcept = 0;
     // Called by the worker once when read() first reports a fault: the backend commands zero force
     // and disables its drives, without waiting for deactivate().
     // Thread: real-time (no alloc, no lock, no throw).

@@ -139,6 +139,7 @@ void SimRobot::activate()
     volts_.setZero();
     lastWrite_ = time_;
     active_ = true;
+    brakesCommanded_ = false;
 }
 
 void SimRobot::deactivate() noexcept

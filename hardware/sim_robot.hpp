@@ -141,6 +141,8 @@ public:
     // Thread: real-time (no alloc, no lock, no throw).
     void setHeartbeat(bool high) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
+    void setBrakes(bool applied) noexcept override { brakesCommanded_ = applied; }
+    // Thread: real-time (no alloc, no lock, no throw).
     void onError() noexcept override;
     RobotFault fault() const noexcept override { return fault_; }
 
@@ -173,7 +175,10 @@ public:
     void setExerciseRuns(bool runs) noexcept { paced_.setExerciseRuns(runs); }
     // Moving mass m12 + m22 + m32 + m42 + m_m of the truth (kg), without payload or leg.
     double movingMass() const noexcept { return movingMass_; }
-    bool brakesApplied() const noexcept { return !active_ || fault_ != RobotFault::None; }
+    bool brakesApplied() const noexcept
+    {
+        return !active_ || fault_ != RobotFault::None || brakesCommanded_;
+    }
     bool heartbeat() const noexcept { return heartbeat_; }
     int substeps() const noexcept { return substeps_; }
     const model::DynamicModel& model() const noexcept { return model_; }
@@ -224,6 +229,7 @@ private:
     bool configured_ = false;
     bool active_ = false;
     bool heartbeat_ = false;
+    bool brakesCommanded_ = false; // setBrakes(); activate() releases them
     std::uint64_t reads_ = 0;
     std::int64_t clockOriginNs_ = 0; // the clock's time at the first read (twin time 0)
     std::int64_t stepsTaken_ = 0;    // physics steps since configure()

@@ -80,6 +80,7 @@ void TickOutput::reset(std::uint64_t tick, double t) noexcept
     tau.setZero();
     disableDrives = false;
     disableReason = 0;
+    brakesApplied = false;
     sample = telemetry::Sample{};
     sample.tick = tick;
     sample.t = t;
@@ -215,6 +216,7 @@ void Worker::tick() noexcept
         latch(kWorkerFaultRobot, EventCode::DrivesDisabled,
             static_cast<std::int64_t>(output_.disableReason));
     }
+    robot_.setBrakes(output_.brakesApplied);
     robot_.write(output_.tau);
     heartbeat_ = !heartbeat_;
     robot_.setHeartbeat(heartbeat_);

@@ -82,6 +82,8 @@ public:
     // backend itself has not seen (a counter found frozen).
     bool disableDrives = false;
     std::int64_t disableReason = 0; // what turned them off (the supervisor's SafetyFault)
+    // The brakes hold the platform this tick (the supervisor's standstill in a hold).
+    bool brakesApplied = false;
     telemetry::Sample sample;
 
     // Queues an event for the GUI with the code's default priority; false when this tick already

@@ -96,6 +96,11 @@ LoggedEvent loggedWorkerEvent(const hardware::Event& event, trajectory::Protocol
         notice(clinical::SessionEventCode::GuidanceChanged);
         e.text = "guidance set to " + std::to_string(event.value) + " %";
         break;
+    case hardware::EventCode::Brakes:
+        notice(clinical::SessionEventCode::Brakes);
+        e.text =
+            event.value != 0 ? "brakes on: the held leg stands still on them" : "brakes released";
+        break;
     case hardware::EventCode::RobotFault:
         e.code = clinical::SessionEventCode::RobotFault;
         e.text = "the robot backend reported a fault (" + std::to_string(event.value) + ")";

@@ -21,7 +21,7 @@ constexpr std::array<std::pair<AlarmPriority, const char*>, 4> kPriorities{{
     {AlarmPriority::High, "high"},
 }};
 
-constexpr std::array<std::pair<SessionEventCode, const char*>, 21> kCodes{{
+constexpr std::array<std::pair<SessionEventCode, const char*>, 22> kCodes{{
     {SessionEventCode::Unspecified, "unspecified"},
     {SessionEventCode::SessionStarted, "session_started"},
     {SessionEventCode::Annotation, "annotation"},
@@ -43,6 +43,7 @@ constexpr std::array<std::pair<SessionEventCode, const char*>, 21> kCodes{{
     {SessionEventCode::SafetyLimit, "safety_limit"},
     {SessionEventCode::DrivesDisabled, "drives_disabled"},
     {SessionEventCode::GuidanceChanged, "guidance_changed"},
+    {SessionEventCode::Brakes, "brakes"},
 }};
 
 template <typename Enum, std::size_t N>

@@ -42,6 +42,7 @@ enum class SessionEventCode : std::uint8_t {
     SafetyLimit,        // a safety limit tripped (value: the SafetyFault)
     DrivesDisabled,     // the drives went off, brakes on (value: the SafetyFault)
     GuidanceChanged,    // the therapist set a guided exercise's guidance (value: percent)
+    Brakes,             // value 1: the brakes went on in a hold's standstill; 0: released
 };
 
 struct SessionEvent {

@@ -100,7 +100,8 @@ SafetySupervisor::SafetySupervisor(
     : geometry_(description.geometry), settings_(settings), player_(description.geometry),
       guidance_(settings.guidance),
       limitMonitor_(description.geometry, description.limits, limitSettings(settings)),
-      encoders_(encoderSettings(settings), frozenForceLimit(description, settings))
+      encoders_(encoderSettings(settings), frozenForceLimit(description, settings)),
+      brake_(settings.brakes)
 {
     const SupervisorSettings& s = settings;
     if (!positiveFinite(s.trackingErrorMax) || !nonNegativeFinite(s.strokeWarningMargin) ||
@@ -118,6 +119,7 @@ SafetySupervisor::SafetySupervisor(
         !(s.encoderSuspectShare > 0.0 && s.encoderSuspectShare <= 1.0) ||
         !positiveFinite(s.encoderSuspectStillSeconds) ||
         !(s.encoderSuspectMotion > 0.0 && s.encoderSuspectMotion < 1.0) ||
+        !positiveFinite(s.brakes.stillSeconds) || !positiveFinite(s.brakes.stillBand) ||
         !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() ||
         (s.holdGains.kp.array() < 0.0).any() || (s.holdGains.kd.array() < 0.0).any()) {
         throw std::invalid_argument("safety supervisor: settings out of range");
@@ -135,6 +137,7 @@ void SafetySupervisor::load(const trajectory::Trajectory& trajectory) noexcept
 {
     trajectory_ = &trajectory;
     player_.load(trajectory);
+    brake_ = StandstillBrake(settings_.brakes);
     state_ = SafetyState::Idle;
     fault_ = SafetyFault::None;
     idleHoldSet_ = false;
@@ -631,6 +634,24 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
         }
     }
 
+    // After every command and latch of the tick: a resume releases the brakes in the tick it
+    // arrives, before the path moves.
+    const bool wasBraked = brake_.applied();
+    Standstill standstill = Standstill::None;
+    if (drivesEnabled_ && state_ == SafetyState::Fault) {
+        standstill = Standstill::Settling;
+    } else if (drivesEnabled_ && holding(state_) && player_.reference().holding) {
+        standstill = Standstill::Planned;
+    }
+    if (brake_.update(standstill, m.q, dt_) != wasBraked) {
+        SafetyEvent e;
+        e.code = SafetyEventCode::Brakes;
+        e.state = state_;
+        e.fault = fault_;
+        e.value = brake_.applied() ? 1.0 : 0.0;
+        raise(e);
+    }
+
     SupervisorOutput& out = output_;
     out.reference = player_.reference();
     out.tau = tau;
@@ -646,6 +667,7 @@ const SupervisorOutput& SafetySupervisor::tick(const SupervisorInput& input) noe
     out.drivesEnabled = drivesEnabled_;
     out.latched = latchedThisTick_;
     out.causeAgeSeconds = causeAge_;
+    out.brakesApplied = brake_.applied() || !drivesEnabled_;
     lastTau_ = tau;
     lastGravity_ = input.gravity;
     return out;

@@ -19,6 +19,10 @@
 //     tolerableInterruption() (unguidedDriftMax at that speed, and at most half the drives'
 //     watchdog) is an event and the exercise goes on, a longer one (or several in a row that add up
 //     to it) is a controlled hold; the drives' watchdog acts only beyond that.
+//   - The brakes hold a standstill: once a hold with the drives on has stood still for a moment
+//     the brakes go on (the drives keep the hold's force under them) until the robot leaves the
+//     hold, so that what the counters cannot see (one frozen unnoticed, a patient pushing harder
+//     than the drives) does not move the held leg.
 //   - A fault latches: the drives go off (brakes on) for a hardware fault and for a frozen counter
 //     (a blind actuator cannot be held by position); otherwise the reference is replaced by a hold
 //     at the MEASURED pose and the supervisor commands its own hold, tau = G + Kp (q_hold - q) - Kd
@@ -43,6 +47,7 @@
 #include "core/safety/measured_state.hpp"
 #include "core/safety/safety_text.hpp"
 #include "core/safety/safety_types.hpp"
+#include "core/safety/standstill_brake.hpp"
 #include "core/model/robot_description.hpp"
 #include "core/telemetry/sample.hpp"
 #include "core/trajectory/motion_profile.hpp"
@@ -109,6 +114,8 @@ struct SupervisorSettings {
     // A guided exercise (path_guidance.hpp): the patient leads along the path at the guidance set,
     // and the corridor's half-width takes the tracking-error limit's place across the path.
     trajectory::GuidanceSettings guidance;
+    // The brakes of a standstill in a hold (standstill_brake.hpp).
+    StandstillBrakeSettings brakes;
 };
 
 // The defaults above with the description's paper gains for the hold and its watchdog.
@@ -140,6 +147,9 @@ struct SupervisorOutput {
     // long the counter stood still for a frozen one; -1 when unknown (a limit that a knock, a drift
     // or a model error may have been building up to).
     double causeAgeSeconds = -1.0;
+    // The brakes hold the platform: a standstill in a hold with the drives on
+    // (standstill_brake.hpp), or the drives off.
+    bool brakesApplied = false;
     std::array<SafetyEvent, kMaxSafetyEvents> events{};
     int eventCount = 0;
 };
@@ -234,6 +244,7 @@ private:
     ActuatorVector lastGravity_ = ActuatorVector::Zero(); // its gravity compensation (N)
     LimitMonitor limitMonitor_;
     EncoderPlausibility encoders_;
+    StandstillBrake brake_;
 };
 
 } // namespace genu::safety

@@ -169,6 +169,9 @@ std::string describeSafetyEvent(const SafetyEvent& e)
         return std::string("acknowledged ") +
             (e.fault == SafetyFault::None ? "emergency stop" : safetyFaultName(e.fault)) +
             ": holding; resume re-plans from here";
+    case SafetyEventCode::Brakes:
+        return e.value > 0.5 ? "brakes on: the held platform stands still on them"
+                             : "brakes released";
     case SafetyEventCode::LimitWarning:
         return "close to a stroke or singularity limit";
     case SafetyEventCode::CommandRejected:

@@ -66,7 +66,8 @@ enum class SafetyEventCode : std::uint8_t {
     StageChanged,    // index: the new stage
     StallTolerated,  // value: the loop's interruption (s), limit the tolerable one: the exercise
                      // goes on
-    Acknowledged     // fault: what was acknowledged (None for an emergency stop); now Held
+    Acknowledged,    // fault: what was acknowledged (None for an emergency stop); now Held
+    Brakes           // value: 1 the brakes went on (a standstill in a hold), 0 released
 };
 
 struct SafetyEvent {

@@ -19,6 +19,7 @@ enum SampleFlag : std::uint32_t {
     kFlagLearning = 1u << 5, // the estimator learned from this tick (normal running, unclamped)
     kFlagWeighing = 1u << 6, // the tick belongs to the session's weighing phase (docs/leg-mass.md)
     kFlagEffortAlongPath = 1u << 7, // effortAlongPath is defined (the platform's centre moves)
+    kFlagBrakes = 1u << 8, // the brakes hold the platform (a hold's standstill, or the drives off)
 };
 
 // One control tick, as the worker publishes it to the GUI and to the recorder (architecture.md,

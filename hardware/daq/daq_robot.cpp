@@ -119,6 +119,7 @@ void DaqRobot::activate()
         throw RobotIoError(digitalOutput_.path() + ": cannot release the brakes with zero force");
     }
     active_ = true;
+    brakesCommanded_ = false;
 }
 
 void DaqRobot::deactivate() noexcept
@@ -223,6 +224,17 @@ void DaqRobot::setHeartbeat(bool high) noexcept
     }
     if (!digitalOutput_.digitalWrite(
             configuration_.digitalOutput.subdevice, configuration_.heartbeatChannel, high)) {
+        latch(RobotFault::DeviceError);
+    }
+}
+
+void DaqRobot::setBrakes(bool applied) noexcept
+{
+    if (!active_ || fault_ != RobotFault::None || applied == brakesCommanded_) {
+        return;
+    }
+    brakesCommanded_ = applied;
+    if (!writeBrakes(!applied)) {
         latch(RobotFault::DeviceError);
     }
 }

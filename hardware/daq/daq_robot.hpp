@@ -44,6 +44,9 @@ public:
     void write(const model::ActuatorVector& tau) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
     void setHeartbeat(bool high) noexcept override;
+    // Writes the brake outputs when the wish changes (the digital output is not rewritten every
+    // tick). Ignored unless active and healthy. Thread: real-time (no alloc, no lock, no throw).
+    void setBrakes(bool applied) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
     void onError() noexcept override;
     RobotFault fault() const noexcept override { return fault_; }
@@ -86,6 +89,7 @@ private:
     RobotFault fault_ = RobotFault::None;
     bool configured_ = false;
     bool active_ = false;
+    bool brakesCommanded_ = false; // setBrakes() while active; activate() releases them
 };
 
 } // namespace genu::hardware

@@ -82,6 +82,7 @@ public:
     }
     void write(const genu::model::ActuatorVector& tau) noexcept override { q_ += 1e-9 * tau; }
     void setHeartbeat(bool) noexcept override { }
+    void setBrakes(bool) noexcept override { }
     void onError() noexcept override { }
     RobotFault fault() const noexcept override { return RobotFault::None; }
 

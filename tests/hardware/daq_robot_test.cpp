@@ -182,6 +182,49 @@ TEST_F(DaqRobotTest, BrakesReleaseOnActivateAndEngageOnDeactivateWithZeroForce)
     EXPECT_EQ(robot_.read().status, RobotStatus::Inactive);
 }
 
+// The supervisor's standstill in a hold: the brakes go on while the drives stay enabled and keep
+// their hold force, the outputs are written only when the wish changes, and a failed write is a
+// device error (zero force, brakes on).
+TEST_F(DaqRobotTest, BrakesHoldAStandstillWhileTheDrivesKeepTheirForce)
+{
+    robot_.configure(kPeriod);
+    robot_.activate();
+    robot_.setBrakes(true);
+    EXPECT_FALSE(device_.digital[kBrakeA]);
+    EXPECT_FALSE(device_.digital[kBrakeB]);
+    robot_.write(ActuatorVector::Constant(50.0));
+    EXPECT_NE(device_.dac[2], code(0.0)) << "the drives hold under the brakes";
+    EXPECT_EQ(robot_.read().status, RobotStatus::Ok);
+    const int toggles = device_.digitalToggles[kBrakeA];
+    for (int k = 0; k < 10; ++k) {
+        robot_.setBrakes(true);
+    }
+    EXPECT_EQ(device_.digitalToggles[kBrakeA], toggles);
+    robot_.setBrakes(false);
+    EXPECT_TRUE(device_.digital[kBrakeA]);
+    EXPECT_TRUE(device_.digital[kBrakeB]);
+
+    device_.failDigitalWrite = true;
+    robot_.setBrakes(true);
+    EXPECT_EQ(robot_.fault(), RobotFault::DeviceError);
+    EXPECT_EQ(robot_.read().status, RobotStatus::Faulted);
+    for (const unsigned channel : {0u, 1u, 2u, 3u}) {
+        EXPECT_EQ(device_.dac[channel], code(0.0));
+    }
+}
+
+TEST_F(DaqRobotTest, ActivateReleasesBrakesASessionLeftOn)
+{
+    robot_.configure(kPeriod);
+    robot_.activate();
+    robot_.setBrakes(true);
+    robot_.deactivate();
+    robot_.activate();
+    EXPECT_TRUE(device_.digital[kBrakeA]);
+    robot_.setBrakes(true); // a new wish, written again
+    EXPECT_FALSE(device_.digital[kBrakeA]);
+}
+
 TEST_F(DaqRobotTest, ActiveLowBrakesUseTheOtherLevel)
 {
     DaqConfiguration c = scrambledConfiguration();
@@ -307,6 +350,7 @@ TEST_F(DaqRobotTest, TickPathDoesNotAllocate)
         const auto reading = robot_.read();
         robot_.write(tau + reading.q);
         robot_.setHeartbeat(tick % 2 == 0);
+        robot_.setBrakes(tick % 20 >= 10);
     }
     robot_.onError();
     EXPECT_EQ(guard.allocations(), 0u);

@@ -74,6 +74,33 @@ TEST(SimRobot, WithoutForceItFallsAndWithBrakesItDoesNot)
     EXPECT_GT((robot.trueQ() - q0).cwiseAbs().maxCoeff(), 1e-4);
 }
 
+// The supervisor's standstill: commanded brakes hold the active twin whatever the force (here
+// none at all: the platform would fall), and released it moves again; activate() releases them.
+TEST(SimRobot, CommandedBrakesHoldTheActivePlatformAndReleasedItMoves)
+{
+    SimRobot robot(restingTwin());
+    robot.configure(kPeriod);
+    robot.activate();
+    robot.setBrakes(true);
+    const ActuatorVector q0 = robot.trueQ();
+    for (int k = 0; k < 50; ++k) {
+        EXPECT_EQ(robot.read().status, RobotStatus::Ok);
+        robot.write(ActuatorVector::Zero());
+    }
+    EXPECT_TRUE(robot.brakesApplied());
+    EXPECT_EQ((robot.trueQ() - q0).cwiseAbs().maxCoeff(), 0.0);
+    robot.setBrakes(false);
+    for (int k = 0; k < 5; ++k) {
+        robot.read();
+        robot.write(ActuatorVector::Zero());
+    }
+    EXPECT_GT((robot.trueQ() - q0).cwiseAbs().maxCoeff(), 1e-4);
+    robot.setBrakes(true);
+    robot.deactivate();
+    robot.activate();
+    EXPECT_FALSE(robot.brakesApplied());
+}
+
 TEST(SimRobot, CommandIsSaturatedAndQuantizedByTheDac)
 {
     SimRobot robot(restingTwin());

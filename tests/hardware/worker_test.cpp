@@ -43,11 +43,13 @@ public:
         toggles += high != heartbeat ? 1 : 0;
         heartbeat = high;
     }
+    void setBrakes(bool applied) noexcept override { brakes = applied; }
     void onError() noexcept override { ++errors; }
     RobotFault fault() const noexcept override { return RobotFault::None; }
 
     std::uint64_t faultFromRead = ~std::uint64_t{0};
     std::uint64_t reads = 0;
+    bool brakes = false;
     std::uint64_t writes = 0;
     std::uint64_t toggles = 0;
     std::uint64_t errors = 0;
@@ -72,6 +74,7 @@ struct RecordingHandler final : TickHandler {
             output.raise(EventCode::StageChanged, output.sample.stage);
         }
         holdSeen = holdSeen || input.holdRequested;
+        output.brakesApplied = input.tick >= brakeFrom;
         if (clock != nullptr && input.tick >= lateFrom && input.tick < lateUntil) {
             clock->advanceNs(lateByNs);
         }
@@ -85,6 +88,7 @@ struct RecordingHandler final : TickHandler {
     std::uint64_t lateFrom = 0;
     std::uint64_t lateUntil = 0;
     std::int64_t lateByNs = 0;
+    std::uint64_t brakeFrom = ~std::uint64_t{0}; // the handler asks for the brakes from this tick
 };
 
 std::vector<Sample> drainAll(RingConsumer<Sample> ring)
@@ -436,6 +440,24 @@ TEST(Worker, ARobotFaultCallsOnErrorOnceAndIsLatched)
     worker.runTicks(1);
     EXPECT_EQ(worker.faults(), 0u);
     EXPECT_EQ(handler.lastInput.faults, 0u);
+}
+
+// The handler's standstill reaches the backend's brakes in the same tick, every tick.
+TEST(Worker, PassesTheHandlersBrakesToTheRobotEveryTick)
+{
+    FakeRobot robot;
+    VirtualClock clock;
+    RecordingHandler handler;
+    handler.brakeFrom = 5;
+    Worker worker(robot, clock, handler);
+    worker.begin();
+    worker.runTicks(5);
+    EXPECT_FALSE(robot.brakes);
+    worker.runTicks(1);
+    EXPECT_TRUE(robot.brakes);
+    handler.brakeFrom = ~std::uint64_t{0};
+    worker.runTicks(1);
+    EXPECT_FALSE(robot.brakes);
 }
 
 TEST(Worker, TicksAllocateNothingAfterBegin)

@@ -43,11 +43,11 @@ constexpr double kLoadedDisplacementMaxMm = 3.0;
 // friction over the paper's 5800 N/m is up to 4.3 mm) once the patient has let go; this bound keeps
 // it from getting worse.
 constexpr double kGuidedSettledMaxMm = 3.2;
-// A counter frozen unreported while the platform is held still is found only once the platform
-// drifts on it (the supervisor's held-still drift rule): in one guided pause the relaxed leg crept
-// 4.1 mm over the window, too slowly for the others to move 1 mm off the hold (four counters for
-// four degrees of freedom: a blind actuator's drift is nearly invisible to the other three).
-constexpr double kUnseenDriftMaxMm = 5.0;
+// Held still on purpose (a pause, an emergency stop), the brakes go on 0.2 s after the hold's
+// reference came to rest (core/safety/standstill_brake.hpp): a counter frozen unreported then lets
+// the platform run along the blind actuator only until they do, at most 3.5 mm on the twin, where
+// it ran up to 111 mm before them. A knock moves it by its impulse before anything can hold it.
+constexpr double kHeldDriftMaxMm = 4.0;
 constexpr char kGuided[] = "Active-assisted flexion-extension (guided)";
 constexpr double kForceStepMaxN = 10.0;
 constexpr double kEstimateDeviationMaxKg = 0.2;
@@ -89,7 +89,11 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
         // moves (the guided patient lets go of a hold, the tracked one keeps pushing).
         const bool unseenAndHarmless =
             cell.fault.kind == hardware::InjectedFaultKind::EncoderFreezeUnreported &&
-            r.latched == "none" && r.heldDriftMm <= kUnseenDriftMaxMm;
+            r.latched == "none" && r.heldDriftMm <= kHeldDriftMaxMm;
+        if ((cell.state == CampaignState::Pause || stopped) &&
+            cell.fault.kind != hardware::InjectedFaultKind::Knock) {
+            EXPECT_LE(r.heldDriftMm, kHeldDriftMaxMm) << what;
+        }
         if (!eventOnly && !unseenAndHarmless &&
             !(stopped && cell.fault.kind == hardware::InjectedFaultKind::DatabaseUnwritable)) {
             EXPECT_TRUE(r.held || r.drivesDisabled) << what;

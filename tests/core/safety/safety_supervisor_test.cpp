@@ -731,3 +731,92 @@ TEST(SafetySupervisor, TicksDoNotAllocate)
 }
 
 } // namespace
+
+namespace brakes {
+
+const SafetyEvent* brakeEvent(const SupervisorOutput& out)
+{
+    for (int i = 0; i < out.eventCount; ++i) {
+        if (out.events[static_cast<std::size_t>(i)].code == SafetyEventCode::Brakes) {
+            return &out.events[static_cast<std::size_t>(i)];
+        }
+    }
+    return nullptr;
+}
+
+// A pause's hold brakes stillSeconds after its reference came to rest, whatever the counters say
+// (a counter frozen as the path stopped reads still while its actuator runs away), keeps the
+// drives' hold force under the brakes, and releases them in the very tick resume arrives.
+TEST(SafetySupervisor, APausedHoldBrakesOnceItsReferenceRestsAndResumeReleasesThem)
+{
+    Rig rig;
+    rig.startAndRunFor(0.5);
+    for (int k = 0; k < 50; ++k) {
+        ASSERT_FALSE(rig.step().brakesApplied) << "running never brakes";
+    }
+    rig.step(SafetyCommand::Pause);
+    ASSERT_TRUE(rig.runUntil(SafetyState::Paused, 200));
+    const double still = rig.supervisor.settings().brakes.stillSeconds;
+    int ticks = 1;
+    const SupervisorOutput* out = &rig.step();
+    for (; !out->brakesApplied && ticks < 100; ++ticks) {
+        out = &rig.step();
+    }
+    ASSERT_TRUE(out->brakesApplied);
+    EXPECT_NEAR(ticks * rig.dt, still, 2 * rig.dt);
+    ASSERT_NE(brakeEvent(*out), nullptr);
+    EXPECT_EQ(brakeEvent(*out)->value, 1.0);
+    EXPECT_TRUE(out->drivesEnabled);
+    EXPECT_EQ(out->state, SafetyState::Paused);
+    expectHoldForces(rig, rig.lastMeasuredQ); // the drives still hold under the brakes
+    for (int k = 0; k < 100; ++k) {
+        ASSERT_TRUE(rig.step().brakesApplied);
+    }
+    const SupervisorOutput& resumed = rig.step(SafetyCommand::Resume);
+    EXPECT_NE(resumed.state, SafetyState::Paused);
+    EXPECT_FALSE(resumed.brakesApplied);
+    ASSERT_NE(brakeEvent(resumed), nullptr);
+    EXPECT_EQ(brakeEvent(resumed)->value, 0.0);
+}
+
+// A fault's hold pulls the platform back to where it tripped: the brakes wait until every counter
+// has settled, then stay on through the acknowledge (which moves nothing), until resume.
+TEST(SafetySupervisor, AFaultHoldBrakesOnceTheCountersSettleAndKeepsThemThroughTheAcknowledge)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.follow = false;
+    rig.measured.q(0) -= 0.011; // the tracking error trips: the supervisor's own hold
+    ASSERT_EQ(rig.step().fault, SafetyFault::TrackingError);
+    // Settling: a counter still moving by more than the band keeps the brakes off.
+    for (int k = 0; k < 60; ++k) {
+        rig.measured.q(0) += 0.0002;
+        ASSERT_FALSE(rig.step().brakesApplied) << k;
+    }
+    int ticks = 0;
+    const SupervisorOutput* out = &rig.step();
+    for (; !out->brakesApplied && ticks < 100; ++ticks) {
+        out = &rig.step();
+    }
+    ASSERT_TRUE(out->brakesApplied);
+    EXPECT_NEAR((ticks + 1) * rig.dt, rig.supervisor.settings().brakes.stillSeconds, 2 * rig.dt);
+    EXPECT_TRUE(out->drivesEnabled);
+    const SupervisorOutput& acknowledged = rig.step(SafetyCommand::Acknowledge);
+    ASSERT_EQ(acknowledged.state, SafetyState::Held);
+    EXPECT_TRUE(acknowledged.brakesApplied);
+    EXPECT_EQ(brakeEvent(acknowledged), nullptr) << "acknowledge releases nothing";
+    EXPECT_FALSE(rig.step(SafetyCommand::Resume).brakesApplied);
+}
+
+// Drives off (a frozen counter found): the brakes are the backend's, and said so.
+TEST(SafetySupervisor, DrivesOffMeansBrakesOn)
+{
+    Rig rig;
+    rig.startAndRunFor(1.0);
+    rig.hardware = HardwareFault::Encoder;
+    const SupervisorOutput& out = rig.step();
+    EXPECT_FALSE(out.drivesEnabled);
+    EXPECT_TRUE(out.brakesApplied);
+}
+
+} // namespace brakes
