@@ -288,6 +288,7 @@ ui::LiveStatus WorkerLiveSession::status() const
     s.recording = !rehearsal_ && runner_->sessionId().has_value() && !finished_;
     s.recorderAlarm = runner_->recorderAlarm();
     s.weighing = progress.weighing && !finished_;
+    s.brakes = progress.brakes && !finished_;
     if (progress.legWeighed) {
         s.legMassKg = progress.legMassKg;
         s.legMassBandKg = clinical::LegMassMeasurementRule{}.band(progress.legMassSigmaKg);

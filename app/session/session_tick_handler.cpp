@@ -124,6 +124,7 @@ void SessionTickHandler::onTick(
     }
     weighing_.store(
         (output.sample.flags & telemetry::kFlagWeighing) != 0, std::memory_order_relaxed);
+    brakes_.store(output.brakesApplied, std::memory_order_relaxed);
     t_.store(input.t, std::memory_order_relaxed);
     pathTime_.store(pathTime, std::memory_order_relaxed);
     stage_.store(planned.stage, std::memory_order_relaxed);
@@ -219,6 +220,7 @@ SessionProgress SessionTickHandler::progress() const noexcept
     p.emergency = emergency_.load(std::memory_order_acquire);
     p.emergencyTick = emergencyTick_.load(std::memory_order_relaxed);
     p.weighing = weighing_.load(std::memory_order_relaxed);
+    p.brakes = brakes_.load(std::memory_order_relaxed);
     p.legWeighed = legWeighed_.load(std::memory_order_acquire);
     p.legMassKg = legMassKg_.load(std::memory_order_relaxed);
     p.legMassSigmaKg = legMassSigmaKg_.load(std::memory_order_relaxed);

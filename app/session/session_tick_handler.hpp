@@ -89,6 +89,7 @@ struct SessionProgress {
     bool emergency = false;          // an emergency stop was entered
     std::uint64_t emergencyTick = 0; // the first tick of it
     bool weighing = false;           // the path is in its weighing phase
+    bool brakes = false;             // the brakes hold the platform (a hold's standstill)
     bool legWeighed =
         false; // the weighing phase has measured the leg (clinical/leg_mass_measurement.hpp)
     double legMassKg = 0.0; // that measurement, while legWeighed
@@ -166,6 +167,7 @@ private:
     std::atomic<bool> emergency_{false};
     std::atomic<std::uint64_t> emergencyTick_{0};
     std::atomic<bool> weighing_{false};
+    std::atomic<bool> brakes_{false};
     std::atomic<bool> legWeighed_{false};
     std::atomic<double> legMassKg_{0.0};
     std::atomic<double> legMassSigmaKg_{0.0};

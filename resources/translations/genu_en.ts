@@ -2344,6 +2344,10 @@
         <source>guidance set to %1 % by the therapist</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1; brakes on</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionReport</name>

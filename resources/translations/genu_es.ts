@@ -2344,6 +2344,10 @@
         <source>guidance set to %1 % by the therapist</source>
         <translation>guiado fijado al %1 % por el terapeuta</translation>
     </message>
+    <message>
+        <source>%1; brakes on</source>
+        <translation>%1; frenos puestos</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionReport</name>

@@ -212,10 +212,13 @@ TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFi
     live.pause();
     ASSERT_TRUE(
         waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused); }));
+    // The held leg goes on the brakes once the pause stands still, and comes off them on resume.
+    ASSERT_TRUE(waitFor(
+        live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Paused) && s.brakes; }));
     live.annotate("patient reports mild discomfort");
     live.resume();
-    ASSERT_TRUE(
-        waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running); }));
+    ASSERT_TRUE(waitFor(
+        live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Running) && !s.brakes; }));
     live.stop();
     ASSERT_TRUE(
         waitFor(live, [](const ui::LiveStatus& s) { return is(s, ui::LiveState::Finished); }));
@@ -225,6 +228,8 @@ TEST_F(LiveSessionAdapterTest, AFastSessionStreamsSamplesPausesResumesStopsAndFi
     }
     EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "pause"));
     EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "resume"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Brakes, "brakes on"));
+    EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Brakes, "brakes released"));
     EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Command, "stop"));
     EXPECT_TRUE(sawEvent(clinical::SessionEventCode::Stage, "stage 0: warm-up"));
 

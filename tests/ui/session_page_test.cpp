@@ -158,6 +158,7 @@ public:
     std::vector<std::string> notes;
     std::vector<LiveEvent> pendingEvents;
     bool activeExercise = false;
+    bool brakes = false;
 
     std::vector<PreflightCheck> preflight(const LiveSetup& setup) override
     {
@@ -243,6 +244,7 @@ public:
     {
         LiveStatus s;
         s.state = state;
+        s.brakes = brakes;
         s.estimator = "wls";
         s.stageCount = 3;
         s.repetitions = 5;
@@ -466,6 +468,23 @@ TEST(SessionPage, EmergencyStopButtonAndShortcutsReachTheSession)
     EXPECT_FALSE(p.page->pauseButton()->isEnabled()); // holding
     EXPECT_TRUE(p.page->endButton()->isEnabled());
     EXPECT_TRUE(p.page->emergencyStopButton()->isVisible());
+}
+
+// The therapist sees when the held leg stands on the brakes, and when it no longer does.
+TEST(SessionPage, APausedHoldOnTheBrakesSaysSo)
+{
+    Page p;
+    p.chooseAndStart();
+    QTest::mouseClick(p.page->pauseButton(), Qt::LeftButton);
+    p.page->takeFrame();
+    EXPECT_EQ(p.page->stateLabel()->text(), "paused (holding)");
+    p.live.brakes = true;
+    p.page->takeFrame();
+    EXPECT_EQ(p.page->stateLabel()->text(), "paused (holding); brakes on");
+    p.live.brakes = false;
+    QTest::mouseClick(p.page->resumeButton(), Qt::LeftButton);
+    p.page->takeFrame();
+    EXPECT_EQ(p.page->stateLabel()->text(), "running");
 }
 
 TEST(SessionPage, AlarmsShowByPriorityFlashAndAreAcknowledged)

@@ -88,6 +88,7 @@ struct LiveStatus {
     // The leg's mass as the session weighs it (docs/leg-mass.md): weighing while the weighing phase
     // runs, then the measurement and its 95 % band, or nothing when it was not measured.
     bool weighing = false;
+    bool brakes = false; // the brakes hold the platform: the hold stands still on them
     std::optional<double> legMassKg;
     std::optional<double> legMassBandKg;
     std::string legMassNote; // after the session: why the leg was not measured

@@ -475,7 +475,9 @@ void SessionPage::updateStatus(const LiveStatus& status)
         const QSignalBlocker quiet(guidanceSpin_); // the session's value, not a new one
         guidanceSpin_->setValue(static_cast<int>(std::lround(*status.guidancePercent)));
     }
-    stateLabel_->setText(stateName(status.state));
+    stateLabel_->setText(status.brakes && status.state != LiveState::Finished
+            ? tr("%1; brakes on").arg(stateName(status.state))
+            : stateName(status.state));
     progressLabel_->setText(tr("stage %1/%2, repetition %3/%4, %5 s left")
                                 .arg(status.stage + (status.stageCount > 0 ? 1 : 0))
                                 .arg(status.stageCount)

@@ -95,6 +95,7 @@ public:
     QPushButton* noteButton() const noexcept { return noteButton_; }
     QListWidget* eventLog() const noexcept { return eventLog_; }
     QLabel* loopHealthLabel() const noexcept { return loopLabel_; }
+    QLabel* stateLabel() const noexcept { return stateLabel_; }
     QLabel* summaryLabel() const noexcept { return summary_; }
     QLabel* messageLabel() const noexcept { return message_; }
 
