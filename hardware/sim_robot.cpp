@@ -70,6 +70,10 @@ SimRobot::SimRobot(SimRobotSettings settings)
     if (!(settings_.commandTimeoutSeconds > 0.0)) {
         throw RobotIoError("sim: command timeout must be > 0 s");
     }
+    if (!(settings_.brakeEngageSeconds >= 0.0 && settings_.brakeEngageSeconds < 1.0) ||
+        !(settings_.brakeReleaseSeconds >= 0.0 && settings_.brakeReleaseSeconds < 1.0)) {
+        throw RobotIoError("sim: brake engage and release times must be within 0-1 s");
+    }
     for (const model::Drive& d : settings_.truth.drives) {
         if (!(d.forcePerVolt > 0.0) || !(d.saturationVolts > 0.0) || !(d.metresPerCount > 0.0) ||
             d.dacBits < 1 || d.dacBits > 32 || d.currentLoopTimeConstant < 0.0) {
@@ -139,7 +143,15 @@ void SimRobot::activate()
     volts_.setZero();
     lastWrite_ = time_;
     active_ = true;
-    brakesCommanded_ = false;
+    brakesCommanded_ = brakesHolding_ = false;
+}
+
+void SimRobot::setBrakes(bool applied) noexcept
+{
+    if (applied != brakesCommanded_) {
+        brakesCommanded_ = applied;
+        brakesChanged_ = time_;
+    }
 }
 
 void SimRobot::deactivate() noexcept
@@ -299,6 +311,10 @@ void SimRobot::advance(int steps) noexcept
 {
     for (int s = 0; s < steps; ++s) {
         applySchedules();
+        const double sinceChange = time_ - brakesChanged_ + kTimeTolerance;
+        brakesHolding_ = brakesCommanded_
+            ? brakesHolding_ || sinceChange >= settings_.brakeEngageSeconds
+            : brakesHolding_ && sinceChange < settings_.brakeReleaseSeconds;
         followMotion();
         if (active_ && fault_ == RobotFault::None &&
             time_ - lastWrite_ > settings_.commandTimeoutSeconds + kTimeTolerance) {

@@ -106,6 +106,12 @@ struct SimRobotSettings {
     // Null: one control period per read. Otherwise the physics follows this clock (from the first
     // read on), at most kMaxCatchUpSeconds per read; it outlives the twin.
     Clock* clock = nullptr;
+    // The brakes the supervisor applies in a hold's standstill (RobotIo::setBrakes) take this long
+    // to hold after they are applied and to let go after they are released (s; spring-applied
+    // holding brakes of this size: tens of milliseconds, proposed). The brakes of the safe state
+    // (inactive, faulted) hold at once.
+    double brakeEngageSeconds = 0.03;
+    double brakeReleaseSeconds = 0.03;
 };
 
 // A body combining two rigidly joined bodies of the same frame (COM and inertia about the combined
@@ -141,7 +147,7 @@ public:
     // Thread: real-time (no alloc, no lock, no throw).
     void setHeartbeat(bool high) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
-    void setBrakes(bool applied) noexcept override { brakesCommanded_ = applied; }
+    void setBrakes(bool applied) noexcept override;
     // Thread: real-time (no alloc, no lock, no throw).
     void onError() noexcept override;
     RobotFault fault() const noexcept override { return fault_; }
@@ -177,7 +183,7 @@ public:
     double movingMass() const noexcept { return movingMass_; }
     bool brakesApplied() const noexcept
     {
-        return !active_ || fault_ != RobotFault::None || brakesCommanded_;
+        return !active_ || fault_ != RobotFault::None || brakesHolding_;
     }
     bool heartbeat() const noexcept { return heartbeat_; }
     int substeps() const noexcept { return substeps_; }
@@ -230,6 +236,8 @@ private:
     bool active_ = false;
     bool heartbeat_ = false;
     bool brakesCommanded_ = false; // setBrakes(); activate() releases them
+    bool brakesHolding_ = false;   // the commanded brakes hold (after their engage time)
+    double brakesChanged_ = 0.0;   // twin time of the last change of brakesCommanded_ (s)
     std::uint64_t reads_ = 0;
     std::int64_t clockOriginNs_ = 0; // the clock's time at the first read (twin time 0)
     std::int64_t stepsTaken_ = 0;    // physics steps since configure()

@@ -119,9 +119,10 @@ SafetySupervisor::SafetySupervisor(
         !(s.encoderSuspectShare > 0.0 && s.encoderSuspectShare <= 1.0) ||
         !positiveFinite(s.encoderSuspectStillSeconds) ||
         !(s.encoderSuspectMotion > 0.0 && s.encoderSuspectMotion < 1.0) ||
-        !positiveFinite(s.brakes.stillSeconds) || !positiveFinite(s.brakes.stillBand) ||
-        !s.holdGains.kp.allFinite() || !s.holdGains.kd.allFinite() ||
-        (s.holdGains.kp.array() < 0.0).any() || (s.holdGains.kd.array() < 0.0).any()) {
+        !positiveFinite(s.brakes.plannedSeconds) || !positiveFinite(s.brakes.stillSeconds) ||
+        !positiveFinite(s.brakes.stillBand) || !s.holdGains.kp.allFinite() ||
+        !s.holdGains.kd.allFinite() || (s.holdGains.kp.array() < 0.0).any() ||
+        (s.holdGains.kd.array() < 0.0).any()) {
         throw std::invalid_argument("safety supervisor: settings out of range");
     }
     if (s.guidance.enabled && !trajectory::validGuidanceSettings(s.guidance)) {

@@ -23,7 +23,7 @@ bool StandstillBrake::update(Standstill standstill, const ActuatorVector& q, dou
         still_ = 0.0;
     }
     // A reading that is not a number cannot show the hold settling: the brakes hold what the
-    // counters do not see, so it brakes on the planned hold's time.
+    // counters do not see, so it brakes once the settling time has passed.
     if (standstill == Standstill::Settling && q.allFinite()) {
         if (!watching_ || (q - from_).cwiseAbs().maxCoeff() > settings_.stillBand) {
             watching_ = true;
@@ -33,7 +33,9 @@ bool StandstillBrake::update(Standstill standstill, const ActuatorVector& q, dou
         }
     }
     still_ += std::max(0.0, dt);
-    applied_ = still_ >= settings_.stillSeconds;
+    // Within a nanosecond: ten periods of 0.01 s add up to a hair under 0.1 s.
+    applied_ = still_ + 1e-9 >=
+        (standstill == Standstill::Planned ? settings_.plannedSeconds : settings_.stillSeconds);
     return applied_;
 }
 

@@ -3,16 +3,15 @@
 // The brakes of a hold (docs/safety.md, "The brakes hold a standstill"): once the robot holds
 // still on purpose with its drives on, the brakes go on, and they stay on until the robot leaves
 // the hold. A planned hold (a pause, a stop, an emergency stop, a held alarm: the path has come to
-// rest) brakes stillSeconds after its reference came to rest, whatever the counters say: a counter
-// frozen as the path stopped shows nothing moving while its actuator runs away. A fault's hold,
-// which pulls the platform back to where it tripped, brakes once every counter has stayed within
-// stillBand for stillSeconds: a brake that caught the leg mid-way would hold it where a knock left
-// it. A position hold keeps what its
-// counters see; the brakes keep what they do not: an actuator whose counter froze unnoticed, a
-// patient who pushes harder than the outer drives can answer. The drives keep their hold force
-// under the brakes, so releasing them (resume, start) lets nothing drop: the path then ramps up
-// from rest, and the brake's release time passes while the reference has moved micrometres.
-// Real-time: no allocation, no throw.
+// rest) brakes plannedSeconds after its reference came to rest, whatever the counters say: a
+// counter frozen as the path stopped shows nothing moving while its actuator runs away. A fault's
+// hold, which pulls the platform back to where it tripped, brakes once every counter has stayed
+// within stillBand for stillSeconds: a brake that caught the leg mid-way would hold it where a
+// knock left it. A position hold keeps what its counters see; the brakes keep what they do not: an
+// actuator whose counter froze unnoticed, a patient who pushes harder than the outer drives can
+// answer. The drives keep their hold force under the brakes, so releasing them (resume, start) lets
+// nothing drop: the path then ramps up from rest, and the brake's release time passes while the
+// reference has moved micrometres. Real-time: no allocation, no throw.
 
 #include "core/model/coordinates.hpp"
 
@@ -29,8 +28,11 @@ enum class Standstill : std::uint8_t {
 };
 
 struct StandstillBrakeSettings {
-    // s: after a planned hold's reference came to rest (the PD's own settling, about 0.2 s at
-    // the paper's gains), or with every counter within stillBand in a fault's hold.
+    // s after a planned hold's reference came to rest: the path decelerated to it, so the PD has
+    // little left to settle, and a counter frozen as the path stopped lets its actuator run until
+    // the brakes hold (their own engage time comes on top).
+    double plannedSeconds = 0.1;
+    // s with every counter within stillBand in a fault's hold.
     double stillSeconds = 0.2;
     double stillBand = 1e-4; // m (5 counts of an outer actuator): a count or two of dither is still
 };

@@ -75,25 +75,39 @@ TEST(SimRobot, WithoutForceItFallsAndWithBrakesItDoesNot)
 }
 
 // The supervisor's standstill: commanded brakes hold the active twin whatever the force (here
-// none at all: the platform would fall), and released it moves again; activate() releases them.
-TEST(SimRobot, CommandedBrakesHoldTheActivePlatformAndReleasedItMoves)
+// none at all: the platform would fall) once their engage time has passed, and released they let
+// go after their release time; activate() releases them.
+TEST(SimRobot, CommandedBrakesHoldTheActivePlatformAfterTheirEngageTimeAndLetGoAfterTheirRelease)
 {
     SimRobot robot(restingTwin());
     robot.configure(kPeriod);
     robot.activate();
+    const int engageTicks =
+        static_cast<int>(std::lround(robot.settings().brakeEngageSeconds / kPeriod));
+    ASSERT_GE(engageTicks, 1);
+    holdWithGravity(robot, 10);
     robot.setBrakes(true);
+    for (int k = 0; k < engageTicks; ++k) {
+        EXPECT_FALSE(robot.brakesApplied()) << k;
+        robot.read();
+        robot.write(robot.model().gravity(robot.state().pose));
+    }
+    robot.read();
+    EXPECT_TRUE(robot.brakesApplied());
     const ActuatorVector q0 = robot.trueQ();
     for (int k = 0; k < 50; ++k) {
         EXPECT_EQ(robot.read().status, RobotStatus::Ok);
         robot.write(ActuatorVector::Zero());
     }
-    EXPECT_TRUE(robot.brakesApplied());
     EXPECT_EQ((robot.trueQ() - q0).cwiseAbs().maxCoeff(), 0.0);
     robot.setBrakes(false);
-    for (int k = 0; k < 5; ++k) {
-        robot.read();
+    robot.read();
+    EXPECT_TRUE(robot.brakesApplied()) << "a brake takes its time to let go";
+    for (int k = 0; k < engageTicks + 5; ++k) {
         robot.write(ActuatorVector::Zero());
+        robot.read();
     }
+    EXPECT_FALSE(robot.brakesApplied());
     EXPECT_GT((robot.trueQ() - q0).cwiseAbs().maxCoeff(), 1e-4);
     robot.setBrakes(true);
     robot.deactivate();

@@ -43,11 +43,12 @@ constexpr double kLoadedDisplacementMaxMm = 3.0;
 // friction over the paper's 5800 N/m is up to 4.3 mm) once the patient has let go; this bound keeps
 // it from getting worse.
 constexpr double kGuidedSettledMaxMm = 3.2;
-// Held still on purpose (a pause, an emergency stop), the brakes go on 0.2 s after the hold's
-// reference came to rest (core/safety/standstill_brake.hpp): a counter frozen unreported then lets
-// the platform run along the blind actuator only until they do, at most 3.5 mm on the twin, where
-// it ran up to 111 mm before them. A knock moves it by its impulse before anything can hold it.
-constexpr double kHeldDriftMaxMm = 4.0;
+// Held still on purpose (a pause, an emergency stop), the brakes go on 0.1 s after the hold's
+// reference came to rest (core/safety/standstill_brake.hpp) and hold 30 ms later (the twin's
+// brakes): a counter frozen unreported then lets the platform run along the blind actuator only
+// until they do, at most 2.0 mm on the twin, where it ran up to 111 mm before them. A knock moves
+// it by its impulse before anything can hold it.
+constexpr double kHeldDriftMaxMm = 3.0;
 constexpr char kGuided[] = "Active-assisted flexion-extension (guided)";
 constexpr double kForceStepMaxN = 10.0;
 constexpr double kEstimateDeviationMaxKg = 0.2;

@@ -744,7 +744,7 @@ const SafetyEvent* brakeEvent(const SupervisorOutput& out)
     return nullptr;
 }
 
-// A pause's hold brakes stillSeconds after its reference came to rest, whatever the counters say
+// A pause's hold brakes plannedSeconds after its reference came to rest, whatever the counters say
 // (a counter frozen as the path stopped reads still while its actuator runs away), keeps the
 // drives' hold force under the brakes, and releases them in the very tick resume arrives.
 TEST(SafetySupervisor, APausedHoldBrakesOnceItsReferenceRestsAndResumeReleasesThem)
@@ -756,7 +756,7 @@ TEST(SafetySupervisor, APausedHoldBrakesOnceItsReferenceRestsAndResumeReleasesTh
     }
     rig.step(SafetyCommand::Pause);
     ASSERT_TRUE(rig.runUntil(SafetyState::Paused, 200));
-    const double still = rig.supervisor.settings().brakes.stillSeconds;
+    const double still = rig.supervisor.settings().brakes.plannedSeconds;
     int ticks = 1;
     const SupervisorOutput* out = &rig.step();
     for (; !out->brakesApplied && ticks < 100; ++ticks) {

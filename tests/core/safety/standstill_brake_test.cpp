@@ -29,7 +29,7 @@ TEST(StandstillBrake, APlannedHoldBrakesAfterItsTimeWhateverTheCountersDo)
 {
     StandstillBrake brake{StandstillBrakeSettings{}};
     // Counters running at 10 mm/s: a planned hold still brakes, on time.
-    EXPECT_EQ(ticksToBrake(brake, Standstill::Planned, ActuatorVector::Constant(0.01), 100), 20);
+    EXPECT_EQ(ticksToBrake(brake, Standstill::Planned, ActuatorVector::Constant(0.01), 100), 10);
 }
 
 TEST(StandstillBrake, AFaultHoldBrakesOnlyOnceEveryCounterStaysWithinTheBand)
