@@ -39,9 +39,9 @@ constexpr double kDisplacementMaxMm = 2.0;
 // leaves 2.1 mm (the hold's friction band); this bound keeps it from getting worse.
 constexpr double kLoadedDisplacementMaxMm = 3.0;
 // Guided: back within 2 mm of the hold's pose in every cell but one, at 3.0 mm (a recovery's
-// encoder jump): what the hold PD leaves within the outer drives' friction band (25 N of Coulomb
-// friction over the paper's 5800 N/m is up to 4.3 mm) once the patient has let go; this bound keeps
-// it from getting worse.
+// encoder jump) once the patient has let go; not the hold's friction band (the calibrated twin's
+// 5 N over 5800 N/m is 0.9 mm), what it is remains open (docs/safety.md); this bound keeps it from
+// getting worse.
 constexpr double kGuidedSettledMaxMm = 3.2;
 // Held still on purpose (a pause, an emergency stop), the brakes go on 0.1 s after the hold's
 // reference came to rest (core/safety/standstill_brake.hpp) and hold 30 ms later (the twin's
