@@ -43,6 +43,7 @@ safety::SupervisorSettings supervisorSettings(const SessionPreparation& p)
         s.guidance.enabled = true;
         s.guidance.guidance = p.plan.guidance->guidance;
         s.guidance.corridorHalfWidth = p.plan.guidance->corridorHalfWidth;
+        s.guidance.isokineticSpeed = p.plan.guidance->isokineticSpeed;
     }
     return s;
 }

@@ -335,7 +335,8 @@ const Reference& SafetySupervisor::reference(
     if (guided && player_.rampDone()) {
         player_.setRate(
             guidance_.rate(player_.reference(), measured.q, measured.qDot, player_.rate(), dt),
-            guidance_.speedLimit(), settings_.guidance.accelerationLimit);
+            guidance_.speedLimit(), settings_.guidance.accelerationLimit,
+            guidance_.isokinetic() ? settings_.guidance.isokineticSpeed : 0.0);
     }
     const Reference& r = player_.step(dt);
     guidance_.advance(r, measured.q, guided, dt);

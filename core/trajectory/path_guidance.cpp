@@ -26,7 +26,9 @@ bool validGuidanceSettings(const GuidanceSettings& s) noexcept
     return std::isfinite(s.guidance) && s.guidance >= 0.0 && s.guidance <= 1.0 &&
         positive(s.rampPerSecond) && positive(s.followSeconds) && positive(s.massSeconds) &&
         std::isfinite(s.speedLimit) && s.speedLimit >= 1.0 && positive(s.turningSpeed) &&
-        positive(s.assistLead) && positive(s.accelerationLimit) && positive(s.corridorHalfWidth);
+        positive(s.assistLead) && positive(s.accelerationLimit) && positive(s.corridorHalfWidth) &&
+        std::isfinite(s.isokineticSpeed) && s.isokineticSpeed >= 0.0 &&
+        std::isfinite(s.isokineticStiffness) && s.isokineticStiffness >= 1.0;
 }
 
 PathGuidance::PathGuidance(const GuidanceSettings& settings) noexcept : settings_(settings)
@@ -70,6 +72,7 @@ void PathGuidance::advance(
     }
     pace_ = std::max(reference.qTangent.norm(), settings_.turningSpeed);
     fastest_ = reference.qTangent.cwiseAbs().maxCoeff();
+    centrePace_ = std::isfinite(reference.centrePace) ? reference.centrePace : 0.0;
     plannedHold_ = reference.plannedHold;
     const double share = ahead(q - reference.q) < 0.0 ? inForce_ : 1.0;
     alongShare_ =
@@ -99,7 +102,8 @@ double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
         // pace, and finite where the path slows to rest.
         const double limit =
             std::clamp(speedLimit() / std::max(fastest_, 1e-12), 1.0, kMaximumRate);
-        target = std::clamp(follow, floor, g + (1.0 - g) * limit);
+        const double ceiling = std::min(g + (1.0 - g) * limit, isokineticRate());
+        target = std::clamp(follow, std::min(floor, ceiling), ceiling);
     }
     if (!std::isfinite(target)) {
         target = g;
@@ -107,8 +111,17 @@ double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
     const double period = std::max(dt, 0.0);
     const double rate =
         currentRate + (target - currentRate) * period / (settings_.massSeconds + period);
-    // Come to rest rather than creep towards it.
+    // Come to rest rather than creep towards it. (The player holds the isokinetic speed itself,
+    // where the path's sample is: out of a turn it speeds up within a tick.)
     return target == 0.0 && rate < kRestRate ? 0.0 : std::max(0.0, rate);
+}
+
+double PathGuidance::isokineticRate() const noexcept
+{
+    if (!isokinetic() || !(centrePace_ * kMaximumRate > settings_.isokineticSpeed)) {
+        return kMaximumRate;
+    }
+    return settings_.isokineticSpeed / centrePace_;
 }
 
 double PathGuidance::ahead(const ActuatorVector& e) const noexcept
@@ -133,7 +146,18 @@ ActuatorVector PathGuidance::shaped(const ActuatorVector& e) const noexcept
         return e;
     }
     const ActuatorVector a = along(e);
-    return alongShare_ * a + inForce_ * (e - a);
+    if (!isokinetic()) {
+        return alongShare_ * a + inForce_ * (e - a);
+    }
+    // Isokinetic, the leg is held as a dynamometer holds its arm: across the path (one degree of
+    // freedom) and ahead of the set speed by isokineticStiffness times the PD, not by its lag: the
+    // paper's gains are soft where the centre moves along x (a 50 N push at the centre ran the
+    // leg at 140 mm/s across the corridor). The factor grows as the guidance in force leaves 1
+    // (the weighing tracks as every exercise does), so the force never steps.
+    // Behind, the whole PD too: a leg the patient does not press is held where it is on the path
+    // (the reference waits for it), not left to drift back along it as a guided one at 0 % is.
+    const double stiffer = 1.0 + (settings_.isokineticStiffness - 1.0) * (1.0 - inForce_);
+    return stiffer * e;
 }
 
 } // namespace genu::trajectory

@@ -47,6 +47,12 @@ struct GuidanceSettings {
     double turningSpeed = 0.002; // m/s: the slowest pace the lead is measured at
     double assistLead = 0.002;   // m: how far behind at g = 0 the reference waits (grows with g)
     double corridorHalfWidth = 0.010; // m across the path
+    // m/s of the platform's centre, > 0: an isokinetic exercise. The reference never moves the
+    // centre faster: below it the robot follows the patient as at the guidance set, and a patient
+    // who pushes for more is held at it by the stiffness along the path, times
+    // isokineticStiffness where the leg is ahead (the effort at that speed is the measurement).
+    double isokineticSpeed = 0.0;
+    double isokineticStiffness = 4.0;
 };
 
 // Whether the settings are usable (finite, g and the shares in range, times > 0).
@@ -94,6 +100,13 @@ public:
     double guidance() const noexcept { return inForce_; } // g in force this tick
     double target() const noexcept { return target_; }    // the therapist's g
     bool hasDirection() const noexcept { return hasDirection_; }
+    bool isokinetic() const noexcept
+    {
+        return settings_.enabled && settings_.isokineticSpeed > 0.0;
+    }
+    // The rate that moves the platform's centre at the isokinetic speed here (kMaximumRate where
+    // the path is at rest or the exercise is not isokinetic).
+    double isokineticRate() const noexcept;
 
 private:
     GuidanceSettings settings_;
@@ -101,9 +114,10 @@ private:
     double inForce_ = 1.0;
     double alongShare_ = 1.0;                           // of the stiffness along the path, g..1
     ActuatorVector direction_ = ActuatorVector::Zero(); // u (unit)
-    double pace_ = 0.0;      // |dq_ref/d(path time)| now, at least turningSpeed (m/s)
-    double fastest_ = 0.0;   // its largest component now (m/s)
-    double peakSpeed_ = 0.0; // of the path (m/s)
+    double pace_ = 0.0;       // |dq_ref/d(path time)| now, at least turningSpeed (m/s)
+    double fastest_ = 0.0;    // its largest component now (m/s)
+    double peakSpeed_ = 0.0;  // of the path (m/s)
+    double centrePace_ = 0.0; // the reference's Reference::centrePace now (m/s)
     bool hasDirection_ = false;
     bool plannedHold_ = false;
 };

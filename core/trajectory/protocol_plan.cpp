@@ -371,8 +371,10 @@ std::optional<GuidancePlan> readGuidance(const Reader& p, const ProtocolPlan& pl
 {
     const bool guided = p.find("guidance_percent") != nullptr;
     if (!guided) {
-        if (p.find("corridor_half_width_m") != nullptr) {
-            p.fail("corridor_half_width_m", "only with guidance_percent (a guided exercise)");
+        for (const char* name : {"corridor_half_width_m", "isokinetic_speed_m_s"}) {
+            if (p.find(name) != nullptr) {
+                p.fail(name, "only with guidance_percent (a guided exercise)");
+            }
         }
         return std::nullopt;
     }
@@ -385,6 +387,10 @@ std::optional<GuidancePlan> readGuidance(const Reader& p, const ProtocolPlan& pl
         100.0;
     g.corridorHalfWidth = p.inRange("corridor_half_width_m",
         p.numberOr("corridor_half_width_m", g.corridorHalfWidth), 0.003, 0.020, 1e-3, "mm");
+    if (p.find("isokinetic_speed_m_s") != nullptr) {
+        g.isokineticSpeed = p.inRange("isokinetic_speed_m_s",
+            p.requiredNumber("isokinetic_speed_m_s"), 0.005, 0.050, 1e-3, "mm/s");
+    }
     return g;
 }
 

@@ -88,10 +88,12 @@ using ProtocolParameters = std::variant<FlexionExtensionParameters, KneeRotation
 
 // A guided active exercise (path_guidance.hpp): parameters "guidance_percent" (0..100, the
 // guidance it starts at; the therapist changes it during the session) and, optionally,
-// "corridor_half_width_m" (3..20 mm).
+// "corridor_half_width_m" (3..20 mm) and "isokinetic_speed_m_s" (5..50 mm/s of the platform's
+// centre: an isokinetic exercise, the reference never faster).
 struct GuidancePlan {
     double guidance = 1.0;            // 0..1
     double corridorHalfWidth = 0.010; // m
+    double isokineticSpeed = 0.0;     // m/s, 0: not isokinetic
 };
 
 struct ProtocolPlan;

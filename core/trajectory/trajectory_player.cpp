@@ -30,6 +30,7 @@ void TrajectoryPlayer::restart() noexcept
     rate_ = rateStart_ = rateTarget_ = 0.0;
     rampElapsed_ = rampDuration_ = 0.0;
     speedCap_ = 0.0;
+    centreSpeedCap_ = 0.0;
     lastSpeed_ = 0.0;
     evaluate();
 }
@@ -44,6 +45,7 @@ void TrajectoryPlayer::rampRate(double target, double duration) noexcept
     rateStart_ = rate_;
     rateTarget_ = std::max(0.0, target);
     speedCap_ = 0.0;
+    centreSpeedCap_ = 0.0;
     rampElapsed_ = 0.0;
     rampDuration_ = std::max(0.0, duration);
     if (rampDuration_ == 0.0) {
@@ -75,10 +77,12 @@ void TrajectoryPlayer::transferFrom(const Pose& from, const SpeedLimits& limits,
     rate_ = rateStart_ = rateTarget_ = 1.0;
     rampElapsed_ = rampDuration_ = 0.0;
     speedCap_ = 0.0;
+    centreSpeedCap_ = 0.0;
     evaluate();
 }
 
-void TrajectoryPlayer::setRate(double rate, double speedCap, double accelerationCap) noexcept
+void TrajectoryPlayer::setRate(
+    double rate, double speedCap, double accelerationCap, double centreSpeedCap) noexcept
 {
     if (mode_ != PlayerMode::Path || !std::isfinite(rate) || !(speedCap > 0.0) ||
         !(accelerationCap > 0.0)) {
@@ -87,6 +91,7 @@ void TrajectoryPlayer::setRate(double rate, double speedCap, double acceleration
     rate_ = rateStart_ = rateTarget_ = std::max(0.0, rate);
     rampElapsed_ = rampDuration_ = 0.0;
     speedCap_ = speedCap;
+    centreSpeedCap_ = std::isfinite(centreSpeedCap) ? std::max(centreSpeedCap, 0.0) : 0.0;
     accelerationCap_ = accelerationCap;
 }
 
@@ -98,6 +103,7 @@ void TrajectoryPlayer::hold(const Pose& pose, const ActuatorVector& q) noexcept
     rate_ = rateStart_ = rateTarget_ = 0.0;
     rampElapsed_ = rampDuration_ = 0.0;
     speedCap_ = 0.0;
+    centreSpeedCap_ = 0.0;
     evaluate();
 }
 
@@ -161,6 +167,12 @@ void TrajectoryPlayer::evaluate() noexcept
                 rate_ = rateStart_ = rateTarget_ = cap / fastest;
             }
         }
+        // The centre's cap where the sample is, not where the last tick was: out of a turn the
+        // path speeds up within a tick.
+        const double centre = s.finished ? 0.0 : std::hypot(s.poseRate(0), s.poseRate(1));
+        if (centreSpeedCap_ > 0.0 && rate_ * centre > centreSpeedCap_) {
+            rate_ = rateStart_ = rateTarget_ = centreSpeedCap_ / centre;
+        }
         lastSpeed_ = rate_ * fastest;
         const double speed = s.finished ? 0.0 : a.qDot.norm();
         if (speed > kTangentMin) {
@@ -187,6 +199,7 @@ void TrajectoryPlayer::evaluate() noexcept
         reference_.poseRate = s.poseRate * rate_;
         reference_.q = a.q;
         reference_.qTangent = s.finished ? ActuatorVector(ActuatorVector::Zero()) : a.qDot;
+        reference_.centrePace = centre;
         reference_.qDot = a.qDot * rate_;
         reference_.stage = s.stage;
         reference_.repetition = s.repetition;
@@ -205,6 +218,7 @@ void TrajectoryPlayer::evaluate() noexcept
         reference_.q = a.q;
         reference_.qDot = a.qDot;
         reference_.qTangent.setZero();
+        reference_.centrePace = 0.0;
         reference_.qDirection.setZero();
         reference_.holding = false;
         reference_.plannedHold = false;
@@ -216,6 +230,7 @@ void TrajectoryPlayer::evaluate() noexcept
         reference_.q = holdQ_;
         reference_.qDot.setZero();
         reference_.qTangent.setZero();
+        reference_.centrePace = 0.0;
         reference_.qDirection.setZero();
         reference_.holding = true;
         reference_.plannedHold = false;

@@ -29,6 +29,9 @@ struct Reference {
     // ahead (in steps of kDirectionLookAhead, up to 10 s) where it has moved; zero in a fixed
     // hold, a transfer, or at the path's end.
     ActuatorVector qDirection = ActuatorVector::Zero();
+    // |d(x, z)_ref / d(path time)| at the path's planned pace (m/s): how fast the platform's centre
+    // moves per unit of rate (zero where qTangent is).
+    double centrePace = 0.0;
     int stage = 0;
     int repetition = 0;
     bool holding =
@@ -62,9 +65,11 @@ public:
         double resumeDuration, bool resume) noexcept;
     // The rate at once (a guided path, where the patient's lead sets it each tick:
     // path_guidance.hpp), lowered where it would move an actuator faster than speedCap (m/s, > 0)
-    // or speed the fastest one up by more than accelerationCap (m/s^2, > 0), until the next ramp,
-    // transfer or hold; ends any ramp. Only on the path.
-    void setRate(double rate, double speedCap, double accelerationCap) noexcept;
+    // or speed the fastest one up by more than accelerationCap (m/s^2, > 0), or move the
+    // platform's centre faster than centreSpeedCap (m/s, > 0; 0: no such cap), until the next
+    // ramp, transfer or hold; ends any ramp. Only on the path.
+    void setRate(
+        double rate, double speedCap, double accelerationCap, double centreSpeedCap = 0.0) noexcept;
     // Holds this pose and these actuator lengths (they may differ from IK(pose) when the pose is
     // unknown); the path time stays where it is.
     void hold(const Pose& pose, const ActuatorVector& q) noexcept;
@@ -99,6 +104,7 @@ private:
     double rampElapsed_ = 0.0;
     double rampDuration_ = 0.0;
     double speedCap_ = 0.0;        // m/s, 0: none (setRate)
+    double centreSpeedCap_ = 0.0;  // m/s, 0: none (setRate)
     double accelerationCap_ = 0.0; // m/s^2
     double lastSpeed_ = 0.0;       // m/s, the fastest actuator's in the last evaluation
     double lastStep_ = 0.0;        // s, the last step's dt

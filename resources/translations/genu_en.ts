@@ -249,6 +249,10 @@
         <source>Corridor (furthest across the path)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Isokinetic speed (never faster)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>SessionReport</name>

@@ -249,6 +249,10 @@
         <source>Corridor (furthest across the path)</source>
         <translation>Pasillo (máximo a través de la trayectoria)</translation>
     </message>
+    <message>
+        <source>Isokinetic speed (never faster)</source>
+        <translation>Velocidad isocinética (nunca más rápido)</translation>
+    </message>
 </context>
 <context>
     <name>SessionReport</name>

@@ -49,8 +49,9 @@ GuidanceSettings guided(double g, double rampPerSecond = 1.0)
 // The player and the guidance as the supervisor runs them in a guided exercise, with a platform
 // that is wherever the test puts it. The guidance engages at once unless the ramp is given.
 struct Rig {
-    explicit Rig(double g, double rampPerSecond = 1e6)
-        : path(strokes()), player(cf1()), guidance(guided(g, rampPerSecond))
+    explicit Rig(double g, double rampPerSecond = 1e6) : Rig(guided(g, rampPerSecond)) { }
+    explicit Rig(const GuidanceSettings& settings)
+        : path(strokes()), player(cf1()), guidance(settings)
     {
         player.load(path);
         player.rampRate(1.0, 0.0);
@@ -61,7 +62,8 @@ struct Rig {
     {
         if (engaged) {
             player.setRate(guidance.rate(player.reference(), q, qDot, player.rate(), dt),
-                guidance.speedLimit(), guidance.settings().accelerationLimit);
+                guidance.speedLimit(), guidance.settings().accelerationLimit,
+                guidance.isokinetic() ? guidance.settings().isokineticSpeed : 0.0);
         }
         const Reference& r = player.step(dt);
         guidance.advance(r, q, engaged, dt);
@@ -234,8 +236,76 @@ TEST(PathGuidance, ThePlannedHoldKeepsTheProtocolsTimeAndTheStrokesLine)
     EXPECT_LT(rig.player.rate(), 0.05);
 }
 
+GuidanceSettings isokinetic(double speed, double rampPerSecond = 1e6)
+{
+    GuidanceSettings s = guided(0.0, rampPerSecond);
+    s.isokineticSpeed = speed;
+    return s;
+}
+
+TEST(PathGuidance, AnIsokineticReferenceNeverMovesTheCentreFasterThanTheSetSpeed)
+{
+    // The strokes' centre peaks at 1.875 times its mean (minimum jerk): 5 cm in 4.7 s.
+    constexpr double kSet = 0.012; // m/s, below the stroke's peak of about 20 mm/s
+    Rig rig(isokinetic(kSet));
+    ASSERT_TRUE(rig.guidance.isokinetic());
+    // A patient who leads at 1.4 times the planned pace, always a little ahead of the reference.
+    double fastest = 0.0;
+    int atTheSetSpeed = 0;
+    for (int k = 0; k < 400 && !rig.player.reference().plannedHold; ++k) {
+        const Reference r = rig.player.reference();
+        const Reference& next =
+            rig.step(r.q + 0.003 * r.qDirection, r.qDot * 1.4 + 0.01 * r.qDirection);
+        const double speed = rig.player.rate() * next.centrePace;
+        fastest = std::max(fastest, speed);
+        atTheSetSpeed += speed > 0.98 * kSet ? 1 : 0;
+    }
+    EXPECT_LE(fastest, 1.02 * kSet);
+    EXPECT_GT(atTheSetSpeed, 100); // held at it, not below
+    // Not isokinetic, the same patient takes the reference faster.
+    Rig free(0.0);
+    double freeFastest = 0.0;
+    for (int k = 0; k < 400 && !free.player.reference().plannedHold; ++k) {
+        const Reference r = free.player.reference();
+        const Reference& next =
+            free.step(r.q + 0.003 * r.qDirection, r.qDot * 1.4 + 0.01 * r.qDirection);
+        freeFastest = std::max(freeFastest, free.player.rate() * next.centrePace);
+    }
+    EXPECT_GT(freeFastest, 1.3 * kSet);
+}
+
+TEST(PathGuidance, AnIsokineticHoldStiffensWithoutABumpAsTheGuidanceInForceLeavesFull)
+{
+    GuidanceSettings settings = isokinetic(0.012, 1.0);
+    settings.isokineticStiffness = 4.0;
+    Rig rig(settings);
+    const Reference r = rig.player.reference();
+    ActuatorVector across = ActuatorVector(1.0, -2.0, 0.5, 0.3);
+    across -= across.dot(r.qDirection) * r.qDirection;
+    // Ahead and across the path, and behind it: the leg is held in every direction alike.
+    const ActuatorVector e = 0.002 * r.qDirection + 0.001 * across;
+    EXPECT_LT((rig.guidance.shaped(e) - e).norm(), 1e-15); // not engaged yet: the tracking PD
+    ActuatorVector last = rig.guidance.shaped(e);
+    for (int k = 0; k < 150; ++k) {
+        rig.step(rig.player.reference().q, ActuatorVector::Zero());
+        const ActuatorVector now = rig.guidance.shaped(e);
+        // 3 (the extra stiffness) times the guidance's ramp of 1/s, per tick of 10 ms.
+        EXPECT_LE((now - last).norm(), 3.0 * 1.0 * rig.dt * e.norm() * (1.0 + 1e-9)) << k;
+        last = now;
+    }
+    ASSERT_DOUBLE_EQ(rig.guidance.guidance(), 0.0);
+    EXPECT_LT((rig.guidance.shaped(e) - 4.0 * e).norm(), 1e-15);
+    EXPECT_LT((rig.guidance.shaped(-e) + 4.0 * e).norm(), 1e-15);
+}
+
 TEST(PathGuidance, SettingsOutOfRangeAreRejected)
 {
+    EXPECT_TRUE(validGuidanceSettings(isokinetic(0.02)));
+    GuidanceSettings iso = isokinetic(-0.01);
+    EXPECT_FALSE(validGuidanceSettings(iso));
+    iso = isokinetic(0.02);
+    iso.isokineticStiffness = 0.5;
+    EXPECT_FALSE(validGuidanceSettings(iso));
     EXPECT_TRUE(validGuidanceSettings(guided(0.3)));
     GuidanceSettings s = guided(1.2);
     EXPECT_FALSE(validGuidanceSettings(s));

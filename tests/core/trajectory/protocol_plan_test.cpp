@@ -64,9 +64,10 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitionsAndEstimator)
 {
     const std::vector<Template> templates = shippedProtocols();
-    ASSERT_EQ(templates.size(), 8u);
+    ASSERT_EQ(templates.size(), 9u);
     int active = 0;
     int guided = 0;
+    int isokinetics = 0;
     for (const Template& t : templates) {
         SCOPED_TRACE(t.file);
         const ProtocolPlan plan = planProtocol(t.version);
@@ -115,10 +116,16 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
         if (guidance != nullptr) {
             ++guided;
             EXPECT_DOUBLE_EQ(plan.guidance->guidance * 100.0, guidance->asNumber());
+            const json::Value* isokinetic = t.parameters.find("isokinetic_speed_m_s");
+            EXPECT_DOUBLE_EQ(
+                plan.guidance->isokineticSpeed, isokinetic ? isokinetic->asNumber() : 0.0);
+            isokinetics += isokinetic ? 1 : 0;
         }
     }
-    EXPECT_EQ(active, 2); // the active flexion-extension, tracked and guided
-    EXPECT_EQ(guided, 1);
+    // The active flexion-extension, tracked, guided and isokinetic.
+    EXPECT_EQ(active, 3);
+    EXPECT_EQ(guided, 2);
+    EXPECT_EQ(isokinetics, 1);
 }
 
 TEST(ProtocolPlan, TemplateAmplitudesReachTheTrajectory)
@@ -218,6 +225,22 @@ TEST(ProtocolPlan, ErrorsNameTheMissingOrOutOfRangeMember)
                   replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
                       R"("estimator_parameters": {"wls": {"S": 2}})")),
         "/parameters/estimator_parameters/wls/S");
+    // The isokinetic speed: only in a guided exercise, and within 5..50 mm/s.
+    EXPECT_EQ(errorPath("flexion-extension", "active", "auto",
+                  replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                      R"("hold_at_ends_s": 1.0, "isokinetic_speed_m_s": 0.02)")),
+        "/parameters/isokinetic_speed_m_s");
+    EXPECT_EQ(
+        errorPath("flexion-extension", "active", "auto",
+            replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                R"("hold_at_ends_s": 1.0, "guidance_percent": 0, "isokinetic_speed_m_s": 0.2)")),
+        "/parameters/isokinetic_speed_m_s");
+    EXPECT_DOUBLE_EQ(
+        planProtocol("flexion-extension", "active", "auto",
+            replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                R"("hold_at_ends_s": 1.0, "guidance_percent": 0, "isokinetic_speed_m_s": 0.02)"))
+            .guidance->isokineticSpeed,
+        0.02);
     EXPECT_EQ(errorPath("rowing", "passive", "auto", kFlexion), "exercise");
     EXPECT_EQ(errorPath("flexion-extension", "sleepy", "auto", kFlexion), "mode");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", "[1, 2]"), "parameters");
