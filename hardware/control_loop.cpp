@@ -1,7 +1,10 @@
 #include "hardware/control_loop.hpp"
 
+#include "core/model/actuator_jacobian.hpp"
 #include "core/model/forward_kinematics.hpp"
 #include "core/model/gravity_regressor.hpp"
+
+#include <Eigen/LU>
 
 #include <cmath>
 #include <stdexcept>
@@ -305,6 +308,16 @@ void ControlLoop::onTick(const TickInput& input, TickOutput& output) noexcept
             break;
         }
     }
+}
+
+model::Pose ControlLoop::measuredPoseRate() const noexcept
+{
+    if (!poseValid_) {
+        return model::Pose::Zero();
+    }
+    const model::Pose rate =
+        model::actuatorJacobian(geometry_, pose_).partialPivLu().solve(controlInput_.q_dot);
+    return rate.allFinite() ? rate : model::Pose(model::Pose::Zero());
 }
 
 } // namespace genu::hardware

@@ -68,6 +68,9 @@ public:
     bool poseValid() const noexcept { return poseValid_; }
     // q - q_ref of the last tick against what was tracked (m).
     const model::ActuatorVector& trackingError() const noexcept { return error_; }
+    // The platform's measured velocity of the last tick, J^-1 q_dot at its pose (zero while the
+    // pose is not valid). Thread: real-time.
+    model::Pose measuredPoseRate() const noexcept;
 
     // A sample closer than this fraction of the period to the previous one gives no velocity of its
     // own: the previous estimate is kept and the next difference spans both intervals. After a

@@ -13,6 +13,10 @@ namespace {
 // The centre's speed at the path's pace, below which the intent runs at kMaximumRate (m/s).
 constexpr double kSlowestCentre = 1e-4;
 constexpr double kSearchStep = 0.01; // s
+// A pressing patient's intent: the slowest actuator pace it measures the leg's progress at (m/s)
+// and the time it closes the leg's lead over (s).
+constexpr double kPressSlowest = 0.002;
+constexpr double kPressFollowSeconds = 0.2;
 
 } // namespace
 
@@ -93,6 +97,10 @@ const model::ActuatorVector& PacedPatient::step(
         started_ = true;
     }
     const trajectory::Trajectory& path = *settings_.path;
+    if (settings_.pressForce > 0.0) {
+        press(q, qDot, h);
+        return force_;
+    }
     trajectory::TrajectorySample s = path.sample(intent_);
     const double lag = (model::actuatorLengths(geometry_, s.pose) - q).norm();
     const double wait = std::clamp((kWaitFull - lag) / (kWaitFull - kWaitFrom), 0.0, 1.0);
@@ -123,6 +131,48 @@ const model::ActuatorVector& PacedPatient::step(
                  .cwiseMax(-settings_.forceMax)
                  .cwiseMin(settings_.forceMax);
     return force_;
+}
+
+void PacedPatient::press(
+    const model::ActuatorVector& q, const model::ActuatorVector& qDot, double h) noexcept
+{
+    // Where the leg is on the path: the intent follows the leg's progress along it (its speed
+    // along the path's tangent, and its lead closed over kPressFollowSeconds), never back, and
+    // through a hold or a turn at no less than the protocol's time, as a patient who knows the
+    // motion.
+    const trajectory::Trajectory& path = *settings_.path;
+    trajectory::TrajectorySample s = path.sample(intent_);
+    const Eigen::Matrix4d j = model::actuatorJacobian(geometry_, s.pose);
+    const model::ActuatorVector tangent = j * s.poseRate;
+    const double pace = std::max(tangent.norm(), kPressSlowest);
+    const model::ActuatorVector u = tangent / pace;
+    const model::ActuatorVector lead = q - model::actuatorLengths(geometry_, s.pose);
+    // Through a hold and a turn (where the press fades), at least the protocol's time.
+    const bool resting = s.holding || std::hypot(s.poseRate(0), s.poseRate(1)) < kPressFadeSpeed;
+    const double rate = std::clamp((qDot.dot(u) + lead.dot(u) / kPressFollowSeconds) / pace,
+        resting ? 1.0 : 0.0, kMaximumRate);
+    intent_ = std::clamp(intent_ + rate * h, 0.0, path.duration());
+    s = path.sample(intent_);
+    pace_ = s.holding
+        ? 0.0
+        : std::min(settings_.speed, pace_ + settings_.speed * h / kAccelerationSeconds);
+    // Along the path as the actuators move it: the least actuator forces with F_path = f . share
+    // = F (share = J X_dot / |(x_dot, z_dot)|), f = F share / |share|^2. A push along the centre's
+    // own (x, z) direction instead leaves the path where the centre barely moves (the turns, made
+    // of the hip's rotation) and the robot, holding the leg across the path, stalled it there.
+    const double along = std::hypot(s.poseRate(0), s.poseRate(1));
+    const double fade = std::min(1.0, along / kPressFadeSpeed) * pace_ / settings_.speed;
+    force_.setZero();
+    if (along > 0.0) {
+        const model::ActuatorVector share =
+            model::actuatorJacobian(geometry_, s.pose) * s.poseRate / along;
+        if (share.squaredNorm() > 0.0) {
+            force_ = settings_.pressForce * fade * share / share.squaredNorm();
+        }
+    }
+    if (!force_.allFinite()) {
+        force_.setZero();
+    }
 }
 
 } // namespace genu::hardware

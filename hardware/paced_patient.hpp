@@ -42,6 +42,12 @@ struct PacedPatientSettings {
     double stiffness = 20000.0; // N/m per actuator
     double damping = 1500.0;    // N s/m per actuator
     double forceMax = 400.0;    // N per actuator (a leg press reaches several times that)
+    // N, > 0: the patient presses along the path with this force at the platform's centre (the
+    // least actuator forces that make it), ramped in as the intent leaves rest and out as the path
+    // slows to a turn, instead of pulling the leg towards its intent: an isokinetic test's
+    // patient, whose effort at the set speed is known. The intent then is where the leg is on the
+    // path, and tells the direction.
+    double pressForce = 0.0;
 };
 
 class PacedPatient {
@@ -60,6 +66,9 @@ public:
     // letting go.
     static constexpr double kReactionSeconds = 0.4;
     static constexpr double kRelaxSeconds = 0.3;
+    // m/s of the centre at the path's pace below which a pressing patient's force fades out (a
+    // stroke's end, where the path turns).
+    static constexpr double kPressFadeSpeed = 0.005;
 
     PacedPatient(const model::Geometry& geometry, const PacedPatientSettings& settings) noexcept;
 
@@ -78,6 +87,8 @@ public:
 
 private:
     void findIntent(const model::ActuatorVector& q) noexcept;
+    void press(
+        const model::ActuatorVector& q, const model::ActuatorVector& qDot, double h) noexcept;
 
     model::Geometry geometry_;
     PacedPatientSettings settings_;

@@ -25,7 +25,7 @@ std::optional<session::ScriptedPatient> patientBehaviourOption(const Arguments& 
         session::PatientBehaviour::Relaxed, session::PatientBehaviour::Helping,
         session::PatientBehaviour::Resisting, session::PatientBehaviour::Spasm,
         session::PatientBehaviour::Leading, session::PatientBehaviour::Stopping,
-        session::PatientBehaviour::PushingBack};
+        session::PatientBehaviour::PushingBack, session::PatientBehaviour::Pressing};
     bool known = false;
     for (const session::PatientBehaviour b : kBehaviours) {
         if (kind == session::patientBehaviourName(b)) {
@@ -36,7 +36,7 @@ std::optional<session::ScriptedPatient> patientBehaviourOption(const Arguments& 
     if (!known) {
         throw badInput("--patient-behaviour: '" + kind +
             "' is none of pushing, relaxed, helping, resisting, spasm, leading, stopping, "
-            "pushing-back");
+            "pushing-back, pressing");
     }
     if (colon != std::string::npos) {
         const std::string number = value->substr(colon + 1);
@@ -47,7 +47,9 @@ std::optional<session::ScriptedPatient> patientBehaviourOption(const Arguments& 
         } catch (const std::exception&) {
             used = 0;
         }
-        const bool paced = session::leadsAlongThePath(patient.behaviour);
+        // A pressing patient leads at its own pace: its number is its force.
+        const bool paced = session::leadsAlongThePath(patient.behaviour) &&
+            patient.behaviour != session::PatientBehaviour::Pressing;
         if (used == 0 || used != number.size() || !std::isfinite(force)) {
             throw badInput("--patient-behaviour: '" + number + "' after ':' is not " +
                 (paced ? "a pace in mm/s" : "a force in N"));
@@ -61,7 +63,7 @@ void writeEffortTraceHeader(std::ostream& out)
 {
     out << "t,state,stage,effort_x,effort_z,effort_theta,effort_psi,effort_path,"
            "effort_path_sigma,true_x,true_z,true_theta,true_psi,true_path,path_time,path_rate,"
-           "guidance,along_mm,across_mm,patient_path_time\n";
+           "guidance,along_mm,across_mm,patient_path_time,reference_speed_mm_s,centre_speed_mm_s\n";
 }
 
 void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner)
@@ -86,6 +88,12 @@ void writeEffortTraceRow(std::ostream& out, const session::SessionRunner& runner
             << ',' << g.ahead(error) * 1e3 << ',' << g.across(error) * 1e3 << ',';
         if (twin != nullptr && twin->pacedPatient().active()) {
             out << twin->pacedPatient().intentTime();
+        }
+        // How fast the reference moves the platform's centre, and how fast the twin's moves.
+        out << ',' << s.player().rate() * supervision.reference.centrePace * 1e3 << ',';
+        if (twin != nullptr) {
+            const model::Pose& rate = twin->state().poseRate;
+            out << std::hypot(rate(0), rate(1)) * 1e3;
         }
         out << '\n';
     };

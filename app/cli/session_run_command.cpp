@@ -162,7 +162,8 @@ Command sessionRunCommand()
                     "helping or resisting (along the motion), spasm (a sudden 0.3 s push); N: the "
                     "force (N). Or it leads along the path: leading (the default of a guided "
                     "exercise), stopping (halfway), pushing-back (from halfway); N: the pace of "
-                    "the platform's centre (mm/s, default 20)"},
+                    "the platform's centre (mm/s, default 20); or pressing, an isokinetic "
+                    "test's patient, faster than the set speed, pressing with N along the path"},
                 {"guidance", "PERCENT",
                     "an active exercise guided at this guidance, 0 (the patient leads alone) to "
                     "100 (the path's timing), instead of the protocol's"},

@@ -58,6 +58,8 @@ const char* patientBehaviourName(PatientBehaviour behaviour) noexcept
         return "stopping";
     case PatientBehaviour::PushingBack:
         return "pushing-back";
+    case PatientBehaviour::Pressing:
+        return "pressing";
     }
     return "pushing";
 }
@@ -65,7 +67,7 @@ const char* patientBehaviourName(PatientBehaviour behaviour) noexcept
 bool leadsAlongThePath(PatientBehaviour behaviour) noexcept
 {
     return behaviour == PatientBehaviour::Leading || behaviour == PatientBehaviour::Stopping ||
-        behaviour == PatientBehaviour::PushingBack;
+        behaviour == PatientBehaviour::PushingBack || behaviour == PatientBehaviour::Pressing;
 }
 
 std::unique_ptr<SessionPreparation> prepareSession(

@@ -68,8 +68,13 @@ enum class PatientBehaviour : std::uint8_t {
     // from the end of the weighing on,
     Leading,     // to the path's end;
     Stopping,    // to halfway through the exercise, then standing still;
-    PushingBack, // to halfway, then back along the path.
+    PushingBack, // to halfway, then back along the path;
+    // faster than any isokinetic speed (kPressingPaceMmS), pressing along the path with forceN at
+    // the platform's centre: the patient of an isokinetic test, who is held at the set speed and
+    // whose effort there is the measurement.
+    Pressing,
 };
+inline constexpr double kPressingPaceMmS = 40.0;
 struct ScriptedPatient {
     PatientBehaviour behaviour = PatientBehaviour::Pushing;
     double forceN = 15.0;

@@ -107,6 +107,39 @@ void writeEffort(json::JsonWriter& w, const clinical::EffortMetrics& e)
     w.endObject();
 }
 
+// An isokinetic exercise's load range (docs/active-exercises.md, "Isokinetic"); null where the
+// reference never ran at the set speed with the force along the path defined.
+void writeIsokinetic(json::JsonWriter& w, const clinical::IsokineticMetrics& k)
+{
+    w.key("isokinetic");
+    if (k.ticks() == 0) {
+        w.null();
+        return;
+    }
+    w.beginObject();
+    w.key("set_speed_mm_s").value(k.setSpeed() * 1e3);
+    w.key("load_range_ticks").value(static_cast<long long>(k.ticks()));
+    w.key("mean_speed_mm_s").value(k.meanSpeed() * 1e3);
+    w.key("peak_n").value(k.peakN());
+    w.key("repetitions").beginArray();
+    int index = 0;
+    for (const clinical::IsokineticRepetition& r : k.repetitions()) {
+        if (r.seen) {
+            w.beginObject();
+            w.key("index").value(index);
+            w.key("load_range_ticks").value(static_cast<long long>(r.ticks));
+            w.key("mean_speed_mm_s").value(r.meanSpeed() * 1e3);
+            w.key("peak_n").value(r.peakN);
+            w.key("peak_path_time_s").value(r.peakPathTimeS);
+            w.key("work_j").value(r.workJ);
+            w.endObject();
+        }
+        ++index;
+    }
+    w.endArray();
+    w.endObject();
+}
+
 } // namespace
 
 std::string estimatorParametersJson(
@@ -269,6 +302,9 @@ std::string summaryJson(const SummarySources& s)
     }
     if (p.plan.mode == trajectory::ExerciseMode::Active) {
         writeEffort(w, m.effort);
+    }
+    if (p.plan.guidance && p.plan.guidance->isokineticSpeed > 0.0) {
+        writeIsokinetic(w, m.isokinetic);
     }
     w.key("leg_mass_expected_kg").value(p.legMassKg);
     w.key("leg_parameters").beginArray();

@@ -33,6 +33,10 @@ SessionTickHandler::SessionTickHandler(hardware::ControlLoop& loop,
         repetitionEnds_.back() = s.startTime + s.duration;
     }
     stageCount_ = std::min(stageCount_, kMaxStages);
+    const trajectory::PathGuidance& guidance = loop.supervisor().guidance();
+    if (guidance.isokinetic()) {
+        metrics_.isokinetic = clinical::IsokineticMetrics(guidance.settings().isokineticSpeed);
+    }
 }
 
 void SessionTickHandler::onTick(
@@ -94,6 +98,14 @@ void SessionTickHandler::onTick(
             const Eigen::Vector4d& rate = loop_.lastSupervision().reference.poseRate;
             metrics_.effort.add(output.sample.effortAlongPath, output.sample.effortAlongPathSigma,
                 std::hypot(rate[0], rate[1]), input.dt, planned.repetition);
+        }
+        if (metrics_.isokinetic.setSpeed() > 0.0 &&
+            (output.sample.flags & telemetry::kFlagWeighing) == 0) {
+            const model::Pose measured = loop_.measuredPoseRate();
+            metrics_.isokinetic.add(player.rate() * loop_.lastSupervision().reference.centrePace,
+                std::hypot(measured[0], measured[1]),
+                (output.sample.flags & telemetry::kFlagEffortAlongPath) != 0,
+                output.sample.effortAlongPath, input.dt, planned.repetition, pathTime);
         }
     }
     // The worker completes the sample after the handler (tick, t, q, tau, flags), not its pose or

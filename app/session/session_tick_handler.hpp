@@ -15,6 +15,7 @@
 //     what the patient history would measure from the recording.
 
 #include "core/clinical/effort_metrics.hpp"
+#include "core/clinical/isokinetic_metrics.hpp"
 #include "core/clinical/leg_mass_scale.hpp"
 #include "core/clinical/motion_metrics.hpp"
 #include "core/metrics/tracking_metrics.hpp"
@@ -56,6 +57,8 @@ struct SessionMetrics {
     // The patient's effort along the path, in the exercise (after the weighing phase) while
     // running.
     clinical::EffortMetrics effort;
+    // An isokinetic exercise's load range (its set speed 0 otherwise: nothing counted).
+    clinical::IsokineticMetrics isokinetic;
     telemetry::Sample last; // the last tick's sample (estimate, sigma)
     bool haveLast = false;
     // The leg as weighed (docs/leg-mass.md), once at least kWeighingWarmUpTicks of the weighing

@@ -41,12 +41,17 @@ hardware::SimRobotSettings twinSettings(const SessionPreparation& p, double rate
             paced.start = relaxed;
             paced.pathTime = p.weighingEnd;
             paced.speed = patient.paceMmS * 1e-3;
+            if (patient.behaviour == PatientBehaviour::Pressing) {
+                paced.speed = kPressingPaceMmS * 1e-3;
+                paced.pressForce = patient.forceN;
+            }
             paced.intent = patient.behaviour == PatientBehaviour::Stopping
                 ? hardware::PacedIntent::Stopping
                 : patient.behaviour == PatientBehaviour::PushingBack
                 ? hardware::PacedIntent::Returning
                 : hardware::PacedIntent::Leading;
-            paced.turnAt = patient.behaviour == PatientBehaviour::Leading
+            paced.turnAt = patient.behaviour == PatientBehaviour::Leading ||
+                    patient.behaviour == PatientBehaviour::Pressing
                 ? -1.0
                 : 0.5 * (p.weighingEnd + p.plan.trajectory.duration());
             return twin;
@@ -73,6 +78,7 @@ hardware::SimRobotSettings twinSettings(const SessionPreparation& p, double rate
             case PatientBehaviour::Leading:
             case PatientBehaviour::Stopping:
             case PatientBehaviour::PushingBack:
+            case PatientBehaviour::Pressing:
                 break;
             }
             twin.voluntary.push_back(effort);
