@@ -119,6 +119,7 @@ void writeIsokinetic(json::JsonWriter& w, const clinical::IsokineticMetrics& k)
     w.beginObject();
     w.key("set_speed_mm_s").value(k.setSpeed() * 1e3);
     w.key("load_range_ticks").value(static_cast<long long>(k.ticks()));
+    w.key("load_range_s").value(k.seconds());
     w.key("mean_speed_mm_s").value(k.meanSpeed() * 1e3);
     w.key("peak_n").value(k.peakN());
     w.key("repetitions").beginArray();

@@ -25,6 +25,7 @@ void IsokineticMetrics::add(double referenceSpeed, double measuredSpeed, bool ef
         return;
     }
     ++ticks_;
+    seconds_ += dt;
     speedSum_ += measuredSpeed;
     peak_ = std::max(peak_, smoothed_);
     IsokineticRepetition& r =

@@ -45,6 +45,7 @@ public:
 
     double setSpeed() const noexcept { return setSpeed_; }
     std::uint64_t ticks() const noexcept { return ticks_; }
+    double seconds() const noexcept { return seconds_; } // of load range
     double meanSpeed() const noexcept
     {
         return ticks_ > 0 ? speedSum_ / static_cast<double>(ticks_) : 0.0;
@@ -61,6 +62,7 @@ private:
     double smoothed_ = 0.0;
     bool haveSmoothed_ = false;
     std::uint64_t ticks_ = 0;
+    double seconds_ = 0.0;
     double speedSum_ = 0.0;
     double peak_ = 0.0;
     std::array<IsokineticRepetition, kMaxRepetitions> repetitions_{};

@@ -61,6 +61,12 @@ Value::Object& Value::asObject()
     return std::get<Object>(data_);
 }
 
+double Value::numberOr(std::string_view key, double otherwise) const noexcept
+{
+    const Value* v = find(key);
+    return v != nullptr && v->isNumber() ? std::get<double>(v->data_) : otherwise;
+}
+
 const Value* Value::find(std::string_view key) const noexcept
 {
     if (!isObject()) {

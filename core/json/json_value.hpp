@@ -53,6 +53,8 @@ public:
     // The member named key of an object, or nullptr (also when this is not an object).
     const Value* find(std::string_view key) const noexcept;
     Value* find(std::string_view key) noexcept;
+    // The number of the member named key, or `otherwise` where there is none or it is no number.
+    double numberOr(std::string_view key, double otherwise) const noexcept;
 
     // Editing an object (std::logic_error when this is not one). set() replaces the value of the
     // member named key where it is, or appends a member; it returns the member's value. erase()

@@ -1155,6 +1155,22 @@
         <source>with the motion (N)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Isokinetic strength (peak over the load range)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N, mm/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>peak at the set speed (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>set speed (mm/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::PatientTableModel</name>
@@ -2667,6 +2683,26 @@
         <source>Guidance</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Isokinetic load range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Isokinetic load range per repetition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed (mm/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peak (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peak at (s of path)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSetupPanel</name>
@@ -2833,6 +2869,14 @@
         <source>%1 % at the start, %2 % at the end (corridor +- %3 mm)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>not measured: the patient never pressed for the set speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>set %1 mm/s: held at %2 mm/s for %3 s, peak %4 N</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSummaryTab</name>
@@ -2950,6 +2994,10 @@
     </message>
     <message>
         <source>Guidance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Isokinetic load range</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1155,6 +1155,22 @@
         <source>with the motion (N)</source>
         <translation>a favor del movimiento (N)</translation>
     </message>
+    <message>
+        <source>Isokinetic strength (peak over the load range)</source>
+        <translation>Fuerza isocinética (pico en el rango de carga)</translation>
+    </message>
+    <message>
+        <source>N, mm/s</source>
+        <translation>N, mm/s</translation>
+    </message>
+    <message>
+        <source>peak at the set speed (N)</source>
+        <translation>pico a la velocidad fijada (N)</translation>
+    </message>
+    <message>
+        <source>set speed (mm/s)</source>
+        <translation>velocidad fijada (mm/s)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::PatientTableModel</name>
@@ -2667,6 +2683,26 @@
         <source>Guidance</source>
         <translation>Guiado</translation>
     </message>
+    <message>
+        <source>Isokinetic load range</source>
+        <translation>Rango de carga isocinético</translation>
+    </message>
+    <message>
+        <source>Isokinetic load range per repetition</source>
+        <translation>Rango de carga isocinético por repetición</translation>
+    </message>
+    <message>
+        <source>Speed (mm/s)</source>
+        <translation>Velocidad (mm/s)</translation>
+    </message>
+    <message>
+        <source>Peak (N)</source>
+        <translation>Pico (N)</translation>
+    </message>
+    <message>
+        <source>Peak at (s of path)</source>
+        <translation>Pico en (s de trayectoria)</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSetupPanel</name>
@@ -2833,6 +2869,14 @@
         <source>%1 % at the start, %2 % at the end (corridor +- %3 mm)</source>
         <translation>%1 % al inicio, %2 % al final (pasillo +- %3 mm)</translation>
     </message>
+    <message>
+        <source>not measured: the patient never pressed for the set speed</source>
+        <translation>no medido: el paciente nunca empujó hasta la velocidad fijada</translation>
+    </message>
+    <message>
+        <source>set %1 mm/s: held at %2 mm/s for %3 s, peak %4 N</source>
+        <translation>fijada %1 mm/s: mantenida a %2 mm/s durante %3 s, pico %4 N</translation>
+    </message>
 </context>
 <context>
     <name>genu::ui::SessionSummaryTab</name>
@@ -2951,6 +2995,10 @@
     <message>
         <source>Guidance</source>
         <translation>Guiado</translation>
+    </message>
+    <message>
+        <source>Isokinetic load range</source>
+        <translation>Rango de carga isocinético</translation>
     </message>
 </context>
 <context>

@@ -348,6 +348,24 @@ TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForRevi
     EXPECT_FALSE(view->trend()[0].effortResistingN.has_value());
     EXPECT_TRUE(view->effortPlot()->isVisibleTo(view));
     EXPECT_EQ(view->effortPlot()->drawnPoints(0).size(), 1);
+    EXPECT_FALSE(view->isokineticPlot()->isVisibleTo(view)); // no isokinetic test yet
+
+    // An isokinetic test's strength joins it: its peak at the set speed, beside the speed.
+    const std::int64_t fourth = sessions.create(clinic_.therapist(), start);
+    sessions.finish(clinic_.therapist(), fourth, clinical::SessionStatus::Completed,
+        R"({"leg_mass_kg": 4.2, "effort": {"peak_resisting_n": 0, "peak_assisting_n": 44.0},
+            "isokinetic": {"set_speed_mm_s": 20, "peak_n": 42.6}})");
+    page_->refresh();
+    page_->selectPatient(id);
+    click("historyButton");
+    view = page_->historyView();
+    ASSERT_EQ(view->trend().size(), 4u);
+    EXPECT_DOUBLE_EQ(view->trend()[3].isokineticPeakN.value_or(0.0), 42.6);
+    EXPECT_DOUBLE_EQ(view->trend()[3].isokineticSpeedMmS.value_or(0.0), 20.0);
+    EXPECT_FALSE(view->trend()[2].isokineticPeakN.has_value());
+    EXPECT_TRUE(view->isokineticPlot()->isVisibleTo(view));
+    EXPECT_EQ(view->isokineticPlot()->drawnPoints(0).size(), 1);
+    EXPECT_EQ(view->isokineticPlot()->drawnPoints(1).size(), 1);
 
     QSignalSpy spy(page_.get(), &PatientsPage::reviewSessionRequested);
     QTableView* table = view->sessionsTable();
@@ -355,7 +373,7 @@ TEST_F(PatientsPageTest, HistoryListsTheSessionsWithTheirTrendAndOpensOneForRevi
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     ASSERT_GE(spy.count(), 1);
-    EXPECT_EQ(spy.at(0).at(0).value<qint64>(), third);
+    EXPECT_EQ(spy.at(0).at(0).value<qint64>(), fourth);
 }
 
 TEST(SessionTrends, RangeOfMotionIsThePeakToPeakOfTheMeasuredPose)

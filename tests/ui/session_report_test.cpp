@@ -170,5 +170,26 @@ TEST_F(SessionReportTest, AGuidedSessionsGuidanceIsInTheSummaryAndTheReport)
     EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
 }
 
+TEST_F(SessionReportTest, AnIsokineticSessionsLoadRangeIsInTheSummaryAndTheReport)
+{
+    SessionReportData data = history_.reportData(sessionId_, {});
+    data.session.summary = R"json({"mode": "active", "isokinetic": {"set_speed_mm_s": 20,
+        "load_range_ticks": 3875, "load_range_s": 38.75, "mean_speed_mm_s": 20.37,
+        "peak_n": 42.6, "repetitions": [{"index": 0, "load_range_ticks": 848,
+        "mean_speed_mm_s": 20.36, "peak_n": 42.6, "peak_path_time_s": 62.7, "work_j": 6.93}]}})json";
+    SessionSummary s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(isokineticText(s),
+        QStringLiteral("set 20 mm/s: held at 20.4 mm/s for 38.8 s, peak 42.6 N"));
+    const std::string path = clinic_.directory().file("isokinetic.pdf");
+    EXPECT_GT(SessionReport::write(data, QString::fromStdString(path)), 0);
+    data.session.summary = R"json({"mode": "active", "isokinetic": null})json";
+    s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_EQ(isokineticText(s),
+        QStringLiteral("not measured: the patient never pressed for the set speed"));
+    data.session.summary = R"json({"mode": "active", "effort": null})json";
+    s = summariseSession(data.session, data.events, data.samples, data.legMassScale);
+    EXPECT_TRUE(isokineticText(s).isEmpty()); // not isokinetic: no row
+}
+
 } // namespace
 } // namespace genu::ui

@@ -117,6 +117,12 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
         tr("Patient effort in active exercises (peak along the path)"), tr("N"));
     effortPlot_->addSeries(tr("against the motion (N)"));
     effortPlot_->addSeries(tr("with the motion (N)"), QColor(), Qt::DashLine);
+    // Strength as a dynamometer trends it: the peak at the set speed, beside the speed (a peak
+    // means little without the speed it was pressed at).
+    isokineticPlot_ = trendPlot(QStringLiteral("isokineticTrend"),
+        tr("Isokinetic strength (peak over the load range)"), tr("N, mm/s"));
+    isokineticPlot_->addSeries(tr("peak at the set speed (N)"));
+    isokineticPlot_->addSeries(tr("set speed (mm/s)"), QColor(), Qt::DashLine);
 
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(back);
@@ -133,6 +139,7 @@ PatientHistoryView::PatientHistoryView(SessionHistoryService& history, QWidget* 
     grid->addWidget(rangePlot_, 1, 0);
     grid->addWidget(lachmanPlot_, 1, 1);
     grid->addWidget(effortPlot_, 2, 0, 1, 2);
+    grid->addWidget(isokineticPlot_, 3, 0, 1, 2);
 
     auto* split = new QSplitter(Qt::Vertical);
     split->addWidget(table_);
@@ -233,9 +240,11 @@ void PatientHistoryView::plotTrends()
     set(lachmanPlot_, 0, &SessionTrendPoint::lachmanMm);
     set(effortPlot_, 0, &SessionTrendPoint::effortResistingN);
     set(effortPlot_, 1, &SessionTrendPoint::effortAssistingN);
+    set(isokineticPlot_, 0, &SessionTrendPoint::isokineticPeakN);
+    set(isokineticPlot_, 1, &SessionTrendPoint::isokineticSpeedMmS);
     const double last = static_cast<double>(std::max<std::size_t>(trend_.size(), 1));
     for (TimeSeriesPlot* plot :
-        {legMassPlot_, trackingPlot_, rangePlot_, lachmanPlot_, effortPlot_}) {
+        {legMassPlot_, trackingPlot_, rangePlot_, lachmanPlot_, effortPlot_, isokineticPlot_}) {
         plot->setXRange(0.5, last + 0.5);
         plot->setYAuto();
         plot->flush();
@@ -244,6 +253,8 @@ void PatientHistoryView::plotTrends()
         [](const SessionTrendPoint& p) { return p.lachmanMm.has_value(); }));
     effortPlot_->setVisible(std::any_of(trend_.begin(), trend_.end(),
         [](const SessionTrendPoint& p) { return p.effortResistingN.has_value(); }));
+    isokineticPlot_->setVisible(std::any_of(trend_.begin(), trend_.end(),
+        [](const SessionTrendPoint& p) { return p.isokineticPeakN.has_value(); }));
 }
 
 } // namespace genu::ui

@@ -34,6 +34,7 @@ public:
     QTableView* sessionsTable() const noexcept { return table_; }
     TimeSeriesPlot* legMassPlot() const noexcept { return legMassPlot_; }
     TimeSeriesPlot* effortPlot() const noexcept { return effortPlot_; }
+    TimeSeriesPlot* isokineticPlot() const noexcept { return isokineticPlot_; }
 
 signals:
     void reviewSessionRequested(qint64 sessionId);
@@ -63,6 +64,7 @@ private:
     TimeSeriesPlot* rangePlot_ = nullptr;
     TimeSeriesPlot* lachmanPlot_ = nullptr;
     TimeSeriesPlot* effortPlot_ = nullptr;
+    TimeSeriesPlot* isokineticPlot_ = nullptr;
 };
 
 } // namespace genu::ui

@@ -83,6 +83,11 @@ SessionTrendPoint trendPointOf(const clinical::SessionRecord& session)
         p.effortResistingN = numberAt(effort, "peak_resisting_n", 1.0);
         p.effortAssistingN = numberAt(effort, "peak_assisting_n", 1.0);
     }
+    const json::Value* isokinetic = summary->find("isokinetic");
+    if (isokinetic != nullptr && isokinetic->isObject()) {
+        p.isokineticPeakN = numberAt(isokinetic, "peak_n", 1.0);
+        p.isokineticSpeedMmS = numberAt(isokinetic, "set_speed_mm_s", 1.0);
+    }
     p.lachmanMm = numberAt(summary->find("lachman"), "displacement_m", 1000.0);
     const json::Value* exercise = summary->find("exercise");
     p.lachman = exercise != nullptr && exercise->isString() && exercise->asString() == "lachman";

@@ -37,6 +37,9 @@ struct SessionTrendPoint {
     bool lachman = false;                   // a Lachman test (summary.exercise)
     std::optional<double> effortResistingN; // an active exercise's peak force against the motion
     std::optional<double> effortAssistingN; // and with it
+    // An isokinetic exercise's peak effort over its load range, and the set speed it was at.
+    std::optional<double> isokineticPeakN;
+    std::optional<double> isokineticSpeedMmS;
 };
 
 SessionTrendPoint trendPointOf(const clinical::SessionRecord& session);

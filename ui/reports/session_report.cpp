@@ -270,6 +270,9 @@ private:
         if (const QString effort = effortText(summary); !effort.isEmpty()) {
             rows.push_back({tr("Patient effort along the path"), effort});
         }
+        if (const QString isokinetic = isokineticText(summary); !isokinetic.isEmpty()) {
+            rows.push_back({tr("Isokinetic load range"), isokinetic});
+        }
         table({}, rows, {0.3, 0.7});
         if (summary.effort.values && !summary.effort.values->repetitions.empty()) {
             // As a dynamometer reports it (docs/active-exercises.md).
@@ -282,6 +285,19 @@ private:
             table({tr("Repetition"), tr("Helping, peak (N)"), tr("Resisting, peak (N)"),
                       tr("Work (J)")},
                 reps, {0.25, 0.25, 0.25, 0.25});
+        }
+        if (summary.isokinetic.values && !summary.isokinetic.values->repetitions.empty()) {
+            // Over each repetition's load range, at the set speed (docs/active-exercises.md).
+            heading(tr("Isokinetic load range per repetition"));
+            std::vector<QStringList> reps;
+            for (const clinical::RecordedIsokineticRepetition& r :
+                summary.isokinetic.values->repetitions) {
+                reps.push_back({QString::number(r.index + 1), number(r.meanSpeedMmS, 1),
+                    number(r.peakN, 1), number(r.peakPathTimeS, 1), number(r.workJ, 2)});
+            }
+            table({tr("Repetition"), tr("Speed (mm/s)"), tr("Peak (N)"), tr("Peak at (s of path)"),
+                      tr("Work (J)")},
+                reps, {0.2, 0.2, 0.2, 0.2, 0.2});
         }
 
         heading(tr("Tracking and control action per actuator"));

@@ -87,6 +87,22 @@ QString guidanceText(const SessionSummary& summary)
             QString::number(g.corridorHalfWidthMm, 'f', 0));
 }
 
+QString isokineticText(const SessionSummary& summary)
+{
+    if (!summary.isokinetic.recorded) {
+        return {};
+    }
+    if (!summary.isokinetic.values) {
+        return QCoreApplication::translate("genu::ui::SessionSummary",
+            "not measured: the patient never pressed for the set speed");
+    }
+    const clinical::RecordedIsokineticValues& k = *summary.isokinetic.values;
+    return QCoreApplication::translate(
+        "genu::ui::SessionSummary", "set %1 mm/s: held at %2 mm/s for %3 s, peak %4 N")
+        .arg(QString::number(k.setSpeedMmS, 'f', 0), QString::number(k.meanSpeedMmS, 'f', 1),
+            QString::number(k.loadRangeS, 'f', 1), QString::number(k.peakN, 'f', 1));
+}
+
 SessionSummary summariseSession(const clinical::SessionRecord& session,
     std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,
     const clinical::LegMassScale& scale)
@@ -95,6 +111,7 @@ SessionSummary summariseSession(const clinical::SessionRecord& session,
     out.repetitions = recordedRepetitions(session.summary);
     out.effort = clinical::recordedEffort(session.summary);
     out.guidance = clinical::recordedGuidance(session.summary);
+    out.isokinetic = clinical::recordedIsokinetic(session.summary);
     for (const clinical::SessionEvent& e : events) {
         if (e.kind == clinical::EventKind::Alarm) {
             ++out.alarms;

@@ -10,6 +10,7 @@
 #include "core/clinical/leg_mass_scale.hpp"
 #include "core/clinical/recorded_effort.hpp"
 #include "core/clinical/recorded_guidance.hpp"
+#include "core/clinical/recorded_isokinetic.hpp"
 #include "core/clinical/session_record.hpp"
 #include "core/telemetry/sample.hpp"
 
@@ -52,6 +53,8 @@ struct SessionSummary {
     clinical::RecordedEffort effort;
     // A guided exercise's guidance, from its summary; none when unguided.
     std::optional<clinical::RecordedGuidance> guidance;
+    // An isokinetic exercise's load range, from its summary.
+    clinical::RecordedIsokinetic isokinetic;
 };
 
 // "4.27 kg +- 0.15 kg (95 %), weighed in stage 0 (warm-up)", "not measured: <reason>", or for an
@@ -66,6 +69,10 @@ QString effortText(const SessionSummary& summary);
 // "50 % at the start, 20 % at the end (corridor +- 10 mm)"; empty for an unguided session.
 // Translated.
 QString guidanceText(const SessionSummary& summary);
+
+// "set 20 mm/s: held at 20.4 mm/s for 38.8 s, peak 42.6 N", "set 20 mm/s: not measured (...)",
+// empty for a session that is not isokinetic. Translated.
+QString isokineticText(const SessionSummary& summary);
 
 SessionSummary summariseSession(const clinical::SessionRecord& session,
     std::span<const clinical::SessionEvent> events, std::span<const telemetry::Sample> samples,

@@ -51,6 +51,9 @@ void SessionSummaryTab::show(const clinical::SessionRecord& session, const Sessi
     if (const QString guidance = guidanceText(s); !guidance.isEmpty()) {
         rows.insert(rows.begin() + 10, {tr("Guidance"), guidance});
     }
+    if (const QString isokinetic = isokineticText(s); !isokinetic.isEmpty()) {
+        rows.insert(rows.begin() + 10, {tr("Isokinetic load range"), isokinetic});
+    }
     summary_->setRowCount(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
         setReviewRow(summary_, static_cast<int>(r), rows[r]);

@@ -30,6 +30,7 @@ TEST(IsokineticMetrics, CountsOnlyTheLoadRangeAfterTheReferenceSettledAtTheSetSp
     }
     EXPECT_NEAR(static_cast<double>(m.ticks()), expected, 1.0);
     EXPECT_NEAR(m.meanSpeed(), 0.021, 1e-12);
+    EXPECT_NEAR(m.seconds(), static_cast<double>(m.ticks()) * kDt, 1e-12);
     EXPECT_FALSE(m.repetitions()[0].seen);
     ASSERT_TRUE(m.repetitions()[1].seen);
     // The peak is of the smoothed force (which started from the 50 N of the acceleration and came
