@@ -13,7 +13,8 @@
 //   - the leg-mass estimate in use stays within 0.2 kg of the one before the fault, during the hold
 //     and after an acknowledgement and a resume;
 //   - every session's record is complete.
-// The same on the guided template, where the twin's patient leads (hardware/paced_patient.hpp):
+// The same on the guided and the isokinetic templates, where the twin's patient leads
+// (hardware/paced_patient.hpp):
 // there the patient pushes on for a reaction's time after the hold began and then lets go, a push
 // like the knock's, so the platform must be back by the last second of the window, and the hold's
 // answer to the letting go is not a take-over's step.
@@ -50,6 +51,9 @@ constexpr double kGuidedSettledMaxMm = 3.2;
 // it by its impulse before anything can hold it.
 constexpr double kHeldDriftMaxMm = 3.0;
 constexpr char kGuided[] = "Active-assisted flexion-extension (guided)";
+// The patient leads here too (pressing for more than the set speed is the test): the guided
+// template's bounds.
+constexpr char kIsokinetic[] = "Isokinetic knee test (flexion-extension)";
 constexpr double kForceStepMaxN = 10.0;
 constexpr double kEstimateDeviationMaxKg = 0.2;
 constexpr int kBusyTimeoutMs = 50; // the db-unwritable lock is the only other writer
@@ -72,7 +76,7 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
     session::CampaignOptions o;
     o.seed = kSeed;
     o.states = {GetParam()};
-    o.protocols = {"Flexion-extension with hip flexion", kGuided};
+    o.protocols = {"Flexion-extension with hip flexion", kGuided, kIsokinetic};
     const std::vector<session::CampaignCell> cells = session::campaignCells(o, o.protocols);
     ASSERT_FALSE(cells.empty());
     for (const session::CampaignCell& cell : cells) {
@@ -100,7 +104,7 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
             EXPECT_TRUE(r.held || r.drivesDisabled) << what;
         }
         if (r.held && !r.drivesDisabled) {
-            const bool guided = cell.protocol == kGuided;
+            const bool guided = cell.protocol == kGuided || cell.protocol == kIsokinetic;
             const bool pushed = guided || cell.fault.kind == hardware::InjectedFaultKind::Knock;
             const double displacementMax = cell.state == CampaignState::RunningLoaded
                 ? kLoadedDisplacementMaxMm
