@@ -160,11 +160,14 @@ inline std::string threadName(pid_t tid)
 }
 
 enum class TickExtra { None, Allocate };
+// The exercise's mode: tracked in position, or isokinetic at 0 % guidance (path_guidance.hpp).
+enum class TickMode { Tracked, Isokinetic };
+inline constexpr double kIsokineticSpeed = 0.02; // m/s
 
 // A live session's objects, wired as SessionRunner::start() wires them, without the database.
 class LiveSession {
 public:
-    explicit LiveSession(TickExtra extra)
+    explicit LiveSession(TickExtra extra, TickMode mode = TickMode::Tracked)
         : robot_(hardware::calibratedTwin(model::defaultRobotDescription())),
           plan_(trajectory::planProtocol(
               "flexion-extension", "passive", "auto", kShortFlexionExtension))
@@ -220,6 +223,11 @@ public:
         // Quicker re-planned moves than a patient's, so that the test takes seconds.
         supervisor.transferSpeed = trajectory::SpeedLimits{0.05, 6.0 * trajectory::kDegree};
         supervisor.transferMinimumDuration = 0.3;
+        if (mode == TickMode::Isokinetic) {
+            supervisor.guidance.enabled = true;
+            supervisor.guidance.guidance = 0.0;
+            supervisor.guidance.isokineticSpeed = kIsokineticSpeed;
+        }
         loop_ = std::make_unique<hardware::ControlLoop>(robot_, *model_,
             control::controlSettingsFromDescription(robot_, robot_.paperGains),
             std::vector<control::Estimator*>{&wls_, &rls_, &adaptive_, &fixed_}, supervisor,

@@ -24,6 +24,7 @@ using hardware::EventCode;
 using safety::SafetyState;
 using test::LiveSession;
 using test::TickExtra;
+using test::TickMode;
 
 TEST(SessionTickHandler, WholeTickAllocatesNothingOnTheWorkerThreadThroughEveryCommandAndState)
 {
@@ -126,6 +127,24 @@ TEST(SessionTickHandler, TheDurationStopComesFromTheTickItselfAllocationFree)
     EXPECT_TRUE(live.states().visited(SafetyState::Stopping));
     EXPECT_EQ(live.count(EventCode::CommandReceived), 2u) << "start, and the duration's stop";
     EXPECT_EQ(live.lastSequence(), 1u) << "only the start came through the ring";
+    EXPECT_GT(live.counting().measuredTicks(), 100u);
+    EXPECT_EQ(live.counting().allocations(), 0u)
+        << "over " << live.counting().measuredTicks() << " ticks";
+}
+
+TEST(SessionTickHandler, AnIsokineticTickAllocatesNothingEither)
+{
+    // The guidance's rate and shaping, the player's centre cap, the measured pose rate and the
+    // load range's metrics, on the worker's thread.
+    ASSERT_NE(test::allocationCounting(), test::AllocationCounting::Unavailable);
+    LiveSession live(TickExtra::None, TickMode::Isokinetic);
+    live.handler().stopAt(1.2); // before the fixture's knock at 1.5 s
+    live.start();
+    ASSERT_TRUE(live.waitUntil([&] { return live.states().visited(SafetyState::Stopped); }))
+        << live.history();
+    live.stop();
+    ASSERT_TRUE(live.loop().supervisor().guidance().isokinetic());
+    EXPECT_DOUBLE_EQ(live.handler().metrics().isokinetic.setSpeed(), test::kIsokineticSpeed);
     EXPECT_GT(live.counting().measuredTicks(), 100u);
     EXPECT_EQ(live.counting().allocations(), 0u)
         << "over " << live.counting().measuredTicks() << " ticks";
