@@ -44,6 +44,7 @@ safety::SupervisorSettings supervisorSettings(const SessionPreparation& p)
         s.guidance.guidance = p.plan.guidance->guidance;
         s.guidance.corridorHalfWidth = p.plan.guidance->corridorHalfWidth;
         s.guidance.isokineticSpeed = p.plan.guidance->isokineticSpeed;
+        s.guidance.resistanceN = p.plan.guidance->resistanceN;
     }
     return s;
 }

@@ -103,6 +103,7 @@ SafetySupervisor::SafetySupervisor(
       encoders_(encoderSettings(settings), frozenForceLimit(description, settings)),
       brake_(settings.brakes)
 {
+    guidance_.setStiffness(settings.holdGains.kp);
     const SupervisorSettings& s = settings;
     if (!positiveFinite(s.trackingErrorMax) || !nonNegativeFinite(s.strokeWarningMargin) ||
         !(s.singularityWarningFactor >= 1.0) || s.saturationTripTicks < 1 ||

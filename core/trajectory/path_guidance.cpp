@@ -28,7 +28,9 @@ bool validGuidanceSettings(const GuidanceSettings& s) noexcept
         std::isfinite(s.speedLimit) && s.speedLimit >= 1.0 && positive(s.turningSpeed) &&
         positive(s.assistLead) && positive(s.accelerationLimit) && positive(s.corridorHalfWidth) &&
         std::isfinite(s.isokineticSpeed) && s.isokineticSpeed >= 0.0 &&
-        std::isfinite(s.isokineticStiffness) && s.isokineticStiffness >= 1.0;
+        std::isfinite(s.isokineticStiffness) && s.isokineticStiffness >= 1.0 &&
+        std::isfinite(s.resistanceN) && s.resistanceN >= 0.0 && positive(s.maxTrail) &&
+        positive(s.trailRatePerSecond);
 }
 
 PathGuidance::PathGuidance(const GuidanceSettings& settings) noexcept : settings_(settings)
@@ -50,6 +52,8 @@ void PathGuidance::restart() noexcept
     pace_ = settings_.turningSpeed;
     hasDirection_ = false;
     plannedHold_ = false;
+    trail_ = 0.0;
+    alongForcePerMetre_ = 0.0;
 }
 
 bool PathGuidance::setGuidance(double guidance) noexcept
@@ -77,6 +81,18 @@ void PathGuidance::advance(
     const double share = ahead(q - reference.q) < 0.0 ? inForce_ : 1.0;
     alongShare_ =
         std::clamp(towards(alongShare_, share, kAlongChangePerSecond * period), inForce_, 1.0);
+    // The PD's force along the path at the centre per metre of lead: f = K (a u), F_path = f .
+    // share with share = J X_dot / |(x_dot, z_dot)| = qTangent / centrePace.
+    if (centrePace_ > settings_.turningSpeed) {
+        alongForcePerMetre_ =
+            stiffness_.cwiseProduct(direction_).dot(reference.qTangent / centrePace_);
+    }
+    double trail = 0.0;
+    if (resisted() && hasDirection_ && alongForcePerMetre_ > 0.0) {
+        trail = std::min(settings_.resistanceN / alongForcePerMetre_, settings_.maxTrail) *
+            (1.0 - inForce_);
+    }
+    trail_ = towards(trail_, trail, settings_.trailRatePerSecond * period);
 }
 
 double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
@@ -86,7 +102,9 @@ double PathGuidance::rate(const Reference& reference, const ActuatorVector& q,
     double target = 1.0;
     if (hasDirection_ && g < 1.0) {
         const double lead = ahead(q - reference.q);
-        const double follow = (qDot.dot(direction_) + lead / settings_.followSeconds) / pace_;
+        // Resisted, the reference runs trail_ behind the leg: the PD pushes back with the force.
+        const double follow =
+            (qDot.dot(direction_) + (lead - trail_) / settings_.followSeconds) / pace_;
         // The assist's pace, fading out between half the assist's lead and all of it behind.
         const double waitBehind = settings_.assistLead / (1.0 - g);
         double floor = g * std::clamp(2.0 + 2.0 * lead / waitBehind, 0.0, 1.0);

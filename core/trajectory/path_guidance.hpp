@@ -24,6 +24,9 @@
 // force never steps. The corridor: the safety supervisor holds the leg when it is further than
 // corridorHalfWidth across the path; along the path the tracking-error limit still holds (a
 // patient faster than the speed limit, or pushing back against the assist, is held).
+// Two modes on top (docs/active-exercises.md): isokinetic (the reference never moves the centre
+// faster than isokineticSpeed, and the PD holds the leg stiffer) and resisted (the reference
+// trails the leg so that the PD pushes back with resistanceN along the path).
 //
 // Directions are in actuator space: u is the path's Reference::qDirection (in a hold, the way the
 // path goes on after it). The patient's lead along u is
@@ -53,6 +56,13 @@ struct GuidanceSettings {
     // isokineticStiffness where the leg is ahead (the effort at that speed is the measurement).
     double isokineticSpeed = 0.0;
     double isokineticStiffness = 4.0;
+    // N at the platform's centre along the path, > 0: a resisted exercise. The reference trails
+    // the leg by the lead at which the PD's stiffness along the path pushes back with this force
+    // (at most maxTrail), as a weight does: the patient moves the leg against it, and a patient
+    // who lets go is pulled back to the reference, never past it. It grows with 1 - g in force.
+    double resistanceN = 0.0;
+    double maxTrail = 0.005;           // m along the path (half the tracking-error limit)
+    double trailRatePerSecond = 0.005; // m/s: the trail changes at most this fast
 };
 
 // Whether the settings are usable (finite, g and the shares in range, times > 0).
@@ -67,6 +77,8 @@ public:
 
     // The loaded path's peak actuator speed at its planned pace (m/s): the speed limit's scale.
     void setPathPeakSpeed(double speed) noexcept;
+    // The PD's stiffness per actuator (N/m): the resistance's scale.
+    void setStiffness(const ActuatorVector& kp) noexcept { stiffness_ = kp; }
     // The fastest any actuator may move on the guided path (m/s).
     double speedLimit() const noexcept { return settings_.speedLimit * peakSpeed_; }
 
@@ -104,6 +116,11 @@ public:
     {
         return settings_.enabled && settings_.isokineticSpeed > 0.0;
     }
+    bool resisted() const noexcept { return settings_.enabled && settings_.resistanceN > 0.0; }
+    // How far behind the leg the reference runs now (m along the path), and the force along the
+    // path at the centre that makes at the PD's stiffness (N).
+    double trail() const noexcept { return trail_; }
+    double trailForce() const noexcept { return trail_ * alongForcePerMetre_; }
     // The rate that moves the platform's centre at the isokinetic speed here (kMaximumRate where
     // the path is at rest or the exercise is not isokinetic).
     double isokineticRate() const noexcept;
@@ -118,6 +135,9 @@ private:
     double fastest_ = 0.0;    // its largest component now (m/s)
     double peakSpeed_ = 0.0;  // of the path (m/s)
     double centrePace_ = 0.0; // the reference's Reference::centrePace now (m/s)
+    ActuatorVector stiffness_ = ActuatorVector::Zero();
+    double trail_ = 0.0;              // m
+    double alongForcePerMetre_ = 0.0; // N at the centre along the path per m of lead
     bool hasDirection_ = false;
     bool plannedHold_ = false;
 };

@@ -371,7 +371,7 @@ std::optional<GuidancePlan> readGuidance(const Reader& p, const ProtocolPlan& pl
 {
     const bool guided = p.find("guidance_percent") != nullptr;
     if (!guided) {
-        for (const char* name : {"corridor_half_width_m", "isokinetic_speed_m_s"}) {
+        for (const char* name : {"corridor_half_width_m", "isokinetic_speed_m_s", "resistance_n"}) {
             if (p.find(name) != nullptr) {
                 p.fail(name, "only with guidance_percent (a guided exercise)");
             }
@@ -390,6 +390,10 @@ std::optional<GuidancePlan> readGuidance(const Reader& p, const ProtocolPlan& pl
     if (p.find("isokinetic_speed_m_s") != nullptr) {
         g.isokineticSpeed = p.inRange("isokinetic_speed_m_s",
             p.requiredNumber("isokinetic_speed_m_s"), 0.005, 0.050, 1e-3, "mm/s");
+    }
+    if (p.find("resistance_n") != nullptr) {
+        g.resistanceN =
+            p.inRange("resistance_n", p.requiredNumber("resistance_n"), 1.0, 50.0, 1.0, "N");
     }
     return g;
 }

@@ -89,11 +89,13 @@ using ProtocolParameters = std::variant<FlexionExtensionParameters, KneeRotation
 // A guided active exercise (path_guidance.hpp): parameters "guidance_percent" (0..100, the
 // guidance it starts at; the therapist changes it during the session) and, optionally,
 // "corridor_half_width_m" (3..20 mm) and "isokinetic_speed_m_s" (5..50 mm/s of the platform's
-// centre: an isokinetic exercise, the reference never faster).
+// centre: an isokinetic exercise, the reference never faster) and "resistance_n" (1..50 N along
+// the path: a resisted exercise).
 struct GuidancePlan {
     double guidance = 1.0;            // 0..1
     double corridorHalfWidth = 0.010; // m
     double isokineticSpeed = 0.0;     // m/s, 0: not isokinetic
+    double resistanceN = 0.0;         // N along the path, 0: not resisted
 };
 
 struct ProtocolPlan;

@@ -253,6 +253,10 @@
         <source>Isokinetic speed (never faster)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Resistance along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>SessionReport</name>

@@ -253,6 +253,10 @@
         <source>Isokinetic speed (never faster)</source>
         <translation>Velocidad isocinética (nunca más rápido)</translation>
     </message>
+    <message>
+        <source>Resistance along the path</source>
+        <translation>Resistencia a lo largo de la trayectoria</translation>
+    </message>
 </context>
 <context>
     <name>SessionReport</name>

@@ -58,7 +58,7 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
 {
     auto r = cli({"db", "init", "--db", url_, "--admin", "admin"}, test::kAdminPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_EQ(json(r).object().value(QStringLiteral("protocol_templates")).toInt(), 9) << r.output;
+    EXPECT_EQ(json(r).object().value(QStringLiteral("protocol_templates")).toInt(), 10) << r.output;
     r = cli({"db", "init", "--db", url_, "--admin", "admin"}, test::kAdminPassword);
     EXPECT_EQ(r.exitCode, 2) << r.output;
     ::setenv("GENU_NEW_PASSWORD", test::kTherapistPassword, 1);
@@ -103,7 +103,7 @@ TEST_P(CliTest, ClinicWorkflowFromInitToExport)
         test::kTherapistPassword);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const QJsonArray protocols = json(r).array();
-    ASSERT_EQ(protocols.size(), 9);
+    ASSERT_EQ(protocols.size(), 10);
     for (const QJsonValue& p : protocols) {
         for (const char* key : {"name", "version", "exercise", "mode", "estimator"}) {
             EXPECT_TRUE(p.toObject().contains(QString::fromUtf8(key))) << key;

@@ -93,7 +93,7 @@ protected:
 
 TEST_F(ProtocolsPageTest, TheLibraryListsTheShippedTemplatesWithTheirParameters)
 {
-    ASSERT_EQ(page_->model()->rowCount(), 9);
+    ASSERT_EQ(page_->model()->rowCount(), 10);
     const int row = page_->model()->rowOfName(kFlexionExtension.toStdString());
     ASSERT_GE(row, 0);
     EXPECT_EQ(page_->model()->index(row, ProtocolTableModel::Origin).data().toString(),

@@ -72,6 +72,8 @@ const Known kKnown[] = {
     {"isokinetic_speed_m_s",
         QT_TRANSLATE_NOOP("ProtocolParameters", "Isokinetic speed (never faster)"), "mm/s", 1000.0,
         5.0, 50.0, 1, false, ParameterGroup::Speed},
+    {"resistance_n", QT_TRANSLATE_NOOP("ProtocolParameters", "Resistance along the path"), "N", 1.0,
+        1.0, 50.0, 0, false, ParameterGroup::Speed},
     {"repetitions", QT_TRANSLATE_NOOP("ProtocolParameters", "Repetitions"), "", 1.0, 1.0, 200.0, 0,
         true, ParameterGroup::Repetitions},
     {"warm_up_repetitions", QT_TRANSLATE_NOOP("ProtocolParameters", "Warm-up repetitions"), "", 1.0,

@@ -298,8 +298,46 @@ TEST(PathGuidance, AnIsokineticHoldStiffensWithoutABumpAsTheGuidanceInForceLeave
     EXPECT_LT((rig.guidance.shaped(-e) + 4.0 * e).norm(), 1e-15);
 }
 
+TEST(PathGuidance, AResistedReferenceTrailsTheLegByTheLeadAtWhichThePdPushesBackTheForce)
+{
+    GuidanceSettings settings = guided(0.0, 1.0);
+    settings.resistanceN = 10.0;
+    Rig rig(settings);
+    const ActuatorVector kp(5800.0, 5800.0, 5800.0, 65000.0); // the paper's gains
+    rig.guidance.setStiffness(kp);
+    ASSERT_TRUE(rig.guidance.resisted());
+    double lastTrail = 0.0;
+    double largestStep = 0.0;
+    for (int k = 0; k < 250 && !rig.player.reference().plannedHold; ++k) {
+        const Reference r = rig.player.reference();
+        // A patient who leads at the planned pace, ahead of the reference by what it trails.
+        rig.step(r.q + rig.guidance.trail() * r.qDirection, r.qDot);
+        largestStep = std::max(largestStep, std::abs(rig.guidance.trail() - lastTrail));
+        lastTrail = rig.guidance.trail();
+    }
+    // Grown with 1 - g in force at no more than its rate, to the lead where the PD's force along
+    // the path at the centre is the set one (or the cap).
+    EXPECT_LE(largestStep, settings.trailRatePerSecond * rig.dt * (1.0 + 1e-9));
+    EXPECT_GT(rig.guidance.trail(), 0.0);
+    EXPECT_LE(rig.guidance.trail(), settings.maxTrail);
+    if (rig.guidance.trail() < settings.maxTrail) {
+        EXPECT_NEAR(rig.guidance.trailForce(), settings.resistanceN, 0.05 * settings.resistanceN);
+    }
+    // Not resisted, nothing trails.
+    Rig free(0.0);
+    free.guidance.setStiffness(kp);
+    for (int k = 0; k < 100; ++k) {
+        const Reference r = free.player.reference();
+        free.step(r.q, r.qDot);
+    }
+    EXPECT_EQ(free.guidance.trail(), 0.0);
+}
+
 TEST(PathGuidance, SettingsOutOfRangeAreRejected)
 {
+    GuidanceSettings resisted = guided(0.0);
+    resisted.resistanceN = -1.0;
+    EXPECT_FALSE(validGuidanceSettings(resisted));
     EXPECT_TRUE(validGuidanceSettings(isokinetic(0.02)));
     GuidanceSettings iso = isokinetic(-0.01);
     EXPECT_FALSE(validGuidanceSettings(iso));

@@ -64,7 +64,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitionsAndEstimator)
 {
     const std::vector<Template> templates = shippedProtocols();
-    ASSERT_EQ(templates.size(), 9u);
+    ASSERT_EQ(templates.size(), 10u);
     int active = 0;
     int guided = 0;
     int isokinetics = 0;
@@ -120,11 +120,13 @@ TEST(ProtocolPlan, EveryShippedTemplatePlansFromRestAtItsStartWithItsRepetitions
             EXPECT_DOUBLE_EQ(
                 plan.guidance->isokineticSpeed, isokinetic ? isokinetic->asNumber() : 0.0);
             isokinetics += isokinetic ? 1 : 0;
+            const json::Value* resistance = t.parameters.find("resistance_n");
+            EXPECT_DOUBLE_EQ(plan.guidance->resistanceN, resistance ? resistance->asNumber() : 0.0);
         }
     }
-    // The active flexion-extension, tracked, guided and isokinetic.
-    EXPECT_EQ(active, 3);
-    EXPECT_EQ(guided, 2);
+    // The active flexion-extension, tracked, guided, isokinetic and resisted.
+    EXPECT_EQ(active, 4);
+    EXPECT_EQ(guided, 3);
     EXPECT_EQ(isokinetics, 1);
 }
 
@@ -241,6 +243,15 @@ TEST(ProtocolPlan, ErrorsNameTheMissingOrOutOfRangeMember)
                 R"("hold_at_ends_s": 1.0, "guidance_percent": 0, "isokinetic_speed_m_s": 0.02)"))
             .guidance->isokineticSpeed,
         0.02);
+    // The resistance: only in a guided exercise, and within 1..50 N.
+    EXPECT_EQ(errorPath("flexion-extension", "active", "auto",
+                  replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                      R"("hold_at_ends_s": 1.0, "resistance_n": 20)")),
+        "/parameters/resistance_n");
+    EXPECT_EQ(errorPath("flexion-extension", "active", "auto",
+                  replaced(kFlexion, R"("hold_at_ends_s": 1.0)",
+                      R"("hold_at_ends_s": 1.0, "guidance_percent": 0, "resistance_n": 80)")),
+        "/parameters/resistance_n");
     EXPECT_EQ(errorPath("rowing", "passive", "auto", kFlexion), "exercise");
     EXPECT_EQ(errorPath("flexion-extension", "sleepy", "auto", kFlexion), "mode");
     EXPECT_EQ(errorPath("flexion-extension", "passive", "auto", "[1, 2]"), "parameters");

@@ -51,7 +51,7 @@ TEST(ProtocolTemplates, EveryShippedTemplateValidatesOnCf1ForPatientsOf40To120Kg
 {
     const model::RobotDescription robot = cf1();
     const std::vector<Template> templates = shippedProtocols();
-    ASSERT_EQ(templates.size(), 9u);
+    ASSERT_EQ(templates.size(), 10u);
     for (const Template& t : templates) {
         const ProtocolPlan plan = planProtocol(t.version);
         for (const double bodyMass : kBodyMasses) {
@@ -70,7 +70,7 @@ TEST(ProtocolTemplates, EveryShippedTemplateKeepsAMarginToTheSingularityAndTheDr
     model::RobotDescription robot = cf1();
     robot.limits.otsAngleMin *= 1.25;
     const std::vector<Template> templates = shippedProtocols();
-    ASSERT_EQ(templates.size(), 9u);
+    ASSERT_EQ(templates.size(), 10u);
     for (const Template& t : templates) {
         const ProtocolPlan plan = planProtocol(t.version);
         for (const double bodyMass : kBodyMasses) {
