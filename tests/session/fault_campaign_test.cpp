@@ -13,7 +13,7 @@
 //   - the leg-mass estimate in use stays within 0.2 kg of the one before the fault, during the hold
 //     and after an acknowledgement and a resume;
 //   - every session's record is complete.
-// The same on the guided and the isokinetic templates, where the twin's patient leads
+// The same on the guided, the isokinetic and the resisted templates, where the twin's patient leads
 // (hardware/paced_patient.hpp):
 // there the patient pushes on for a reaction's time after the hold began and then lets go, a push
 // like the knock's, so the platform must be back by the last second of the window, and the hold's
@@ -54,6 +54,7 @@ constexpr char kGuided[] = "Active-assisted flexion-extension (guided)";
 // The patient leads here too (pressing for more than the set speed is the test): the guided
 // template's bounds.
 constexpr char kIsokinetic[] = "Isokinetic knee test (flexion-extension)";
+constexpr char kResisted[] = "Resisted flexion-extension";
 constexpr double kForceStepMaxN = 10.0;
 constexpr double kEstimateDeviationMaxKg = 0.2;
 constexpr int kBusyTimeoutMs = 50; // the db-unwritable lock is the only other writer
@@ -76,7 +77,7 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
     session::CampaignOptions o;
     o.seed = kSeed;
     o.states = {GetParam()};
-    o.protocols = {"Flexion-extension with hip flexion", kGuided, kIsokinetic};
+    o.protocols = {"Flexion-extension with hip flexion", kGuided, kIsokinetic, kResisted};
     const std::vector<session::CampaignCell> cells = session::campaignCells(o, o.protocols);
     ASSERT_FALSE(cells.empty());
     for (const session::CampaignCell& cell : cells) {
@@ -104,7 +105,8 @@ TEST_P(FaultCampaign, MeetsTheTargetsInThisState)
             EXPECT_TRUE(r.held || r.drivesDisabled) << what;
         }
         if (r.held && !r.drivesDisabled) {
-            const bool guided = cell.protocol == kGuided || cell.protocol == kIsokinetic;
+            const bool guided = cell.protocol == kGuided || cell.protocol == kIsokinetic ||
+                cell.protocol == kResisted;
             const bool pushed = guided || cell.fault.kind == hardware::InjectedFaultKind::Knock;
             const double displacementMax = cell.state == CampaignState::RunningLoaded
                 ? kLoadedDisplacementMaxMm
