@@ -50,12 +50,7 @@ protected:
     IsokineticRun run(double forceN, const char* protocol = kIsokinetic,
         std::optional<double> guidance = std::nullopt)
     {
-        session::SessionRequest request;
-        request.patientMrn = clinic_.patient(70.0);
-        request.protocolName = protocol;
-        request.clock = session::ClockMode::Fast;
-        request.rehearsal = true;
-        request.durationS = kSessionSeconds;
+        session::SessionRequest request = clinic_.rehearsal(protocol, kSessionSeconds);
         session::ScriptedPatient patient;
         patient.behaviour = PatientBehaviour::Pressing;
         patient.forceN = forceN;

@@ -49,12 +49,7 @@ protected:
     ResistedRun run(const char* protocol, PatientBehaviour behaviour,
         std::optional<double> guidance = std::nullopt)
     {
-        session::SessionRequest request;
-        request.patientMrn = clinic_.patient(70.0);
-        request.protocolName = protocol;
-        request.clock = session::ClockMode::Fast;
-        request.rehearsal = true;
-        request.durationS = kSessionSeconds;
+        session::SessionRequest request = clinic_.rehearsal(protocol, kSessionSeconds);
         session::ScriptedPatient patient;
         patient.behaviour = behaviour;
         patient.paceMmS = 20.0;

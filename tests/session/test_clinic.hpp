@@ -3,6 +3,7 @@
 // A clinic for the session tests: a real SQLite file in a temporary directory, its administrator, a
 // therapist, and patients made on demand by body mass (the leg model makes their expected leg).
 
+#include "app/session/session_preparation.hpp"
 #include "core/clinical/leg_mass_model.hpp"
 #include "core/json/json_value.hpp"
 #include "database/clinic_database.hpp"
@@ -40,6 +41,20 @@ public:
         const database::Actor admin = db_->users().authenticate("admin", kPassword);
         db_->users().createUser(admin, "therapist", clinical::Role::Therapist, kPassword);
         therapist_ = db_->users().authenticate("therapist", kPassword);
+    }
+
+    // A rehearsal on the twin's fast clock of this protocol for a patient of bodyMassKg, stopped
+    // after durationS.
+    session::SessionRequest rehearsal(
+        const std::string& protocol, double durationS, double bodyMassKg = 70.0)
+    {
+        session::SessionRequest r;
+        r.patientMrn = patient(bodyMassKg);
+        r.protocolName = protocol;
+        r.clock = session::ClockMode::Fast;
+        r.rehearsal = true;
+        r.durationS = durationS;
+        return r;
     }
 
     // The record number of a patient of this body mass (kg, rounded), added on first use.
