@@ -9,6 +9,8 @@
 // time of the peak and the patient's work.
 // Thread: real-time (no alloc, no lock, no throw), fixed storage.
 
+#include "core/clinical/effort_metrics.hpp"
+
 #include <array>
 #include <cstdint>
 
@@ -32,7 +34,8 @@ public:
     static constexpr int kMaxRepetitions = 32;
     static constexpr double kSettleSeconds = 0.5;
     static constexpr double kAtSpeedShare = 0.98; // of the set speed: at it
-    static constexpr double kPeakSmoothingSeconds = 0.1;
+    // The peaks are smoothed as every effort peak is.
+    static constexpr double kPeakSmoothingSeconds = EffortMetrics::kPeakSmoothingSeconds;
 
     // setSpeed: m/s of the platform's centre (> 0).
     explicit IsokineticMetrics(double setSpeed = 0.0) noexcept : setSpeed_(setSpeed) { }
